@@ -67,7 +67,12 @@ fn model_parameters_match_the_reference_model() {
             assert_eq!(l.velocity, body["velocity_limit"].as_f64().unwrap());
             assert_eq!(l.effort, body["effort_limit"].as_f64().unwrap());
             if k > 0 {
-                assert_pose_close(&arm.urdf_chain.x_parent_joint[k], &body["T_parent_joint_at_q0"], 1e-12, "placement");
+                assert_pose_close(
+                    &arm.urdf_chain.x_parent_joint[k],
+                    &body["T_parent_joint_at_q0"],
+                    1e-12,
+                    "placement",
+                );
             }
         }
     }

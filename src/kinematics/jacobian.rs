@@ -67,7 +67,8 @@ mod tests {
             let xm = hand_pose(chain, &qm);
             let dv = (xp.translation - xm.translation) / (2.0 * h);
             let dr = xp.rotation * xm.rotation.transpose();
-            let dw = Vec3::new(dr[(2, 1)] - dr[(1, 2)], dr[(0, 2)] - dr[(2, 0)], dr[(1, 0)] - dr[(0, 1)]) / (4.0 * h);
+            let dw = Vec3::new(dr[(2, 1)] - dr[(1, 2)], dr[(0, 2)] - dr[(2, 0)], dr[(1, 0)] - dr[(0, 1)])
+                / (4.0 * h);
             for r in 0..3 {
                 assert!((j[(r, k)] - dv[r]).abs() < 1e-8);
                 assert!((j[(r + 3, k)] - dw[r]).abs() < 1e-8);

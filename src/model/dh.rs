@@ -79,9 +79,11 @@ pub fn chain_from_table(table: &[DhRow; N_JOINTS], x_base_shoulder: &Se3) -> Cha
     let mut x_parent_joint = [Se3::identity(); N_JOINTS];
     x_parent_joint[0] = *x_base_shoulder * urdf_frame_correction(0);
     for k in 1..N_JOINTS {
-        x_parent_joint[k] =
-            urdf_frame_correction(k - 1).inverse() * dh_transform_at_zero(&table[k - 1]) * urdf_frame_correction(k);
+        x_parent_joint[k] = urdf_frame_correction(k - 1).inverse()
+            * dh_transform_at_zero(&table[k - 1])
+            * urdf_frame_correction(k);
     }
-    let x_w2_hand = urdf_frame_correction(N_JOINTS - 1).inverse() * dh_transform_at_zero(&table[N_JOINTS - 1]);
+    let x_w2_hand =
+        urdf_frame_correction(N_JOINTS - 1).inverse() * dh_transform_at_zero(&table[N_JOINTS - 1]);
     Chain { x_parent_joint, x_w2_hand }
 }

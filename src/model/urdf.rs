@@ -86,7 +86,10 @@ impl<'a> Tree<'a> {
             }
             for end in [&j.parent.link, &j.child.link] {
                 if !links.contains_key(end.as_str()) {
-                    return Err(invalid(format!("joint '{}' names link '{}', which is not defined", j.name, end)));
+                    return Err(invalid(format!(
+                        "joint '{}' names link '{}', which is not defined",
+                        j.name, end
+                    )));
                 }
             }
             if parent_joint.insert(j.child.link.as_str(), j).is_some() {
@@ -156,7 +159,10 @@ impl<'a> Tree<'a> {
         let mut previous_child: &str = mount_name.as_str();
         for (k, short) in JOINT_NAMES.iter().enumerate() {
             let name = format!("{prefix}_{short}");
-            let j = self.joints.get(name.as_str()).ok_or_else(|| invalid(format!("joint '{name}' is missing")))?;
+            let j = self
+                .joints
+                .get(name.as_str())
+                .ok_or_else(|| invalid(format!("joint '{name}' is missing")))?;
             if !matches!(j.joint_type, urdf_rs::JointType::Revolute) {
                 return Err(invalid(format!("joint '{name}' must be revolute")));
             }
@@ -191,7 +197,8 @@ impl<'a> Tree<'a> {
                     lim.lower, lim.upper
                 )));
             }
-            if !(lim.velocity.is_finite() && lim.velocity > 0.0 && lim.effort.is_finite() && lim.effort > 0.0) {
+            if !(lim.velocity.is_finite() && lim.velocity > 0.0 && lim.effort.is_finite() && lim.effort > 0.0)
+            {
                 return Err(invalid(format!("joint '{name}' needs positive velocity and effort limits")));
             }
             limits[k] = lim;

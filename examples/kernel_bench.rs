@@ -1,0 +1,98 @@
+//! Times the hot kernels the way `bench/pinocchio` times Pinocchio's, for a paired comparison:
+//! 1024 random configurations inside the limits (v in ±2 rad/s, a in ±5 rad/s², τ in ±10 N·m),
+//! `--reps` repetitions (15) of `--iters` calls (100,000), cycling through the samples.
+//!
+//! Prints one line per kernel: `rust <kernel> <median_ns> <min_ns>`, the format `sweep.sh` reads.
+//!
+//!     cargo build --release --example kernel_bench
+//!     target/release/examples/kernel_bench [--reps R] [--iters N] [--only KERNEL]
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use baxter_kinematics::kinematics::{fk, jacobian};
+use baxter_kinematics::model::{JointVector, KinematicModel, N_JOINTS, Robot};
+use rand::{Rng, SeedableRng};
+
+struct Inputs {
+    q: Vec<JointVector>,
+    #[allow(dead_code)]
+    v: Vec<JointVector>,
+    #[allow(dead_code)]
+    a: Vec<JointVector>,
+    #[allow(dead_code)]
+    tau: Vec<JointVector>,
+}
+
+fn time_kernel(reps: usize, iters: usize, samples: usize, mut body: impl FnMut(usize)) -> (f64, f64) {
+    let mask = samples - 1;
+    for it in 0..iters.min(20_000) {
+        body(it & mask);
+    }
+    let mut per_call = Vec::with_capacity(reps);
+    for _ in 0..reps {
+        let t0 = Instant::now();
+        for it in 0..iters {
+            body(it & mask);
+        }
+        per_call.push(t0.elapsed().as_nanos() as f64 / iters as f64);
+    }
+    per_call.sort_by(f64::total_cmp);
+    (per_call[reps / 2], per_call[0])
+}
+
+fn main() {
+    let mut reps = 15usize;
+    let mut iters = 100_000usize;
+    let mut only: Option<String> = None;
+    let mut args = std::env::args().skip(1);
+    while let Some(a) = args.next() {
+        match a.as_str() {
+            "--reps" => reps = args.next().and_then(|v| v.parse().ok()).expect("--reps N"),
+            "--iters" => iters = args.next().and_then(|v| v.parse().ok()).expect("--iters N"),
+            "--only" => only = args.next(),
+            _ => {}
+        }
+    }
+    let robot = Robot::embedded();
+    let arm = &robot.left;
+    let chain = *arm.chain(KinematicModel::Urdf);
+    let samples = 1024;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(42);
+    let mut draw = |lo: f64, hi: f64| -> JointVector { std::array::from_fn(|_| rng.random_range(lo..hi)) };
+    let mut inputs = Inputs { q: vec![], v: vec![], a: vec![], tau: vec![] };
+    for _ in 0..samples {
+        let mut q = draw(0.0, 1.0);
+        for k in 0..N_JOINTS {
+            q[k] = arm.limits[k].lower + q[k] * (arm.limits[k].upper - arm.limits[k].lower);
+        }
+        inputs.q.push(q);
+        inputs.v.push(draw(-2.0, 2.0));
+        inputs.a.push(draw(-5.0, 5.0));
+        inputs.tau.push(draw(-10.0, 10.0));
+    }
+    let want = |name: &str| only.as_deref().is_none_or(|o| o == name);
+    let mut results: Vec<(&str, (f64, f64))> = Vec::new();
+
+    if want("fk") {
+        results.push((
+            "fk",
+            time_kernel(reps, iters, samples, |i| {
+                black_box(fk::hand_pose(black_box(&chain), black_box(&inputs.q[i])));
+            }),
+        ));
+    }
+    if want("jacobian") {
+        results.push((
+            "jacobian",
+            time_kernel(reps, iters, samples, |i| {
+                black_box(jacobian::ee_pose_and_jacobian(black_box(&chain), black_box(&inputs.q[i]), None));
+            }),
+        ));
+    }
+
+    println!("# baxter-kinematics kernels, left arm, samples={samples} reps={reps} iters/rep={iters}");
+    for (name, (median, min)) in results {
+        println!("rust {name} {median:.1} {min:.1}");
+    }
+}
