@@ -10,9 +10,10 @@
 //! | [`math`] | [`math::Se3`] rigid transforms, rotation conversions |
 //! | [`model`] | the robot: arms, joints, limits, inertias, the embedded URDF, DH tables |
 //! | [`kinematics`] | forward kinematics and the kernels built on it |
+//! | [`dynamics`] | rigid-body (Featherstone) and point-mass (Euler–Lagrange) dynamics |
 //! | [`api`] | the HTTP layer: router, request and response types, validation, errors, OpenAPI |
 //!
-//! The math core ([`math`], [`model`], [`kinematics`], `dynamics`) never sees JSON or HTTP: the
+//! The math core ([`math`], [`model`], [`kinematics`], [`dynamics`]) never sees JSON or HTTP: the
 //! [`api`] layer parses requests into validated values first.
 //!
 //! ## Notation
@@ -34,6 +35,7 @@
 //! Units are SI throughout (m, rad, s, kg, N·m); the API converts degrees at its edge.
 
 pub mod api;
+pub mod dynamics;
 pub mod kinematics;
 pub mod math;
 pub mod model;
