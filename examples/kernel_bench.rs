@@ -10,17 +10,15 @@
 use std::hint::black_box;
 use std::time::Instant;
 
+use baxter_kinematics::dynamics::{self, DynamicsModel};
 use baxter_kinematics::kinematics::{fk, jacobian};
 use baxter_kinematics::model::{JointVector, KinematicModel, N_JOINTS, Robot};
 use rand::{Rng, SeedableRng};
 
 struct Inputs {
     q: Vec<JointVector>,
-    #[allow(dead_code)]
     v: Vec<JointVector>,
-    #[allow(dead_code)]
     a: Vec<JointVector>,
-    #[allow(dead_code)]
     tau: Vec<JointVector>,
 }
 
@@ -87,6 +85,61 @@ fn main() {
             "jacobian",
             time_kernel(reps, iters, samples, |i| {
                 black_box(jacobian::ee_pose_and_jacobian(black_box(&chain), black_box(&inputs.q[i]), None));
+            }),
+        ));
+    }
+    let model = DynamicsModel::new(arm);
+    if want("rnea") {
+        results.push((
+            "rnea",
+            time_kernel(reps, iters, samples, |i| {
+                black_box(dynamics::rnea(
+                    black_box(&model),
+                    black_box(&inputs.q[i]),
+                    black_box(&inputs.v[i]),
+                    black_box(&inputs.a[i]),
+                ));
+            }),
+        ));
+    }
+    if want("gravity") {
+        results.push((
+            "gravity",
+            time_kernel(reps, iters, samples, |i| {
+                black_box(dynamics::gravity_torques(black_box(&model), black_box(&inputs.q[i])));
+            }),
+        ));
+    }
+    if want("crba") {
+        results.push((
+            "crba",
+            time_kernel(reps, iters, samples, |i| {
+                black_box(dynamics::mass_matrix(black_box(&model), black_box(&inputs.q[i])));
+            }),
+        ));
+    }
+    if want("aba") {
+        results.push((
+            "aba",
+            time_kernel(reps, iters, samples, |i| {
+                black_box(dynamics::aba(
+                    black_box(&model),
+                    black_box(&inputs.q[i]),
+                    black_box(&inputs.v[i]),
+                    black_box(&inputs.tau[i]),
+                ));
+            }),
+        ));
+    }
+    if want("coriolis") {
+        results.push((
+            "coriolis",
+            time_kernel(reps, iters, samples, |i| {
+                black_box(dynamics::coriolis_matrix(
+                    black_box(&model),
+                    black_box(&inputs.q[i]),
+                    black_box(&inputs.v[i]),
+                ));
             }),
         ));
     }

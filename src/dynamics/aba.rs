@@ -14,6 +14,7 @@
 //! third column of `I_i^A` and `D_i` its (2, 2) entry.
 
 use super::model::DynamicsModel;
+use super::sincos::sin_cos;
 use super::spatial::{ArticulatedInertia, Force, Motion, Se3Ext};
 use crate::math::{Se3, Vec3};
 use crate::model::{JointVector, N_JOINTS};
@@ -31,7 +32,7 @@ pub fn aba(model: &DynamicsModel, q: &JointVector, v: &JointVector, tau: &JointV
     let mut pa = [Force::default(); N_JOINTS];
     let mut v_parent = Motion::zero();
     for i in 0..N_JOINTS {
-        let (s, co) = q[i].sin_cos();
+        let (s, co) = sin_cos(q[i]);
         x[i] = model.x_parent_joint[i].then_rot_z(s, co);
         let mut vi = x[i].motion_to_child(&v_parent);
         vi.angular.z += v[i];

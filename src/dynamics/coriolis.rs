@@ -20,6 +20,7 @@
 
 use super::crba::JointMatrix;
 use super::model::DynamicsModel;
+use super::sincos::sin_cos;
 use super::spatial::{Force, Motion, RigidInertia, skew};
 use crate::math::{Mat3, Se3, Vec3};
 use crate::model::{JointVector, N_JOINTS};
@@ -36,7 +37,7 @@ pub fn coriolis_matrix(model: &DynamicsModel, q: &JointVector, v: &JointVector) 
     let mut x = Se3::identity();
     let mut vel = Motion::zero();
     for i in 0..N_JOINTS {
-        let (sn, cs) = q[i].sin_cos();
+        let (sn, cs) = sin_cos(q[i]);
         x = (x * model.x_parent_joint[i]).then_rot_z(sn, cs);
         let z: Vec3 = x.rotation.column(2).into();
         s[i] = Motion { angular: z, linear: x.translation.cross(&z) };

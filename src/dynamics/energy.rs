@@ -5,6 +5,7 @@
 //! the base origin, Pinocchio's `computePotentialEnergy`).
 
 use super::model::DynamicsModel;
+use super::sincos::sin_cos;
 use super::spatial::{Motion, Se3Ext};
 use crate::math::Se3;
 use crate::model::{JointVector, N_JOINTS};
@@ -15,7 +16,7 @@ pub fn kinetic_energy(model: &DynamicsModel, q: &JointVector, v: &JointVector) -
     let mut vel = Motion::zero();
     let mut t = 0.0;
     for i in 0..N_JOINTS {
-        let (s, c) = q[i].sin_cos();
+        let (s, c) = sin_cos(q[i]);
         let x = model.x_parent_joint[i].then_rot_z(s, c);
         vel = x.motion_to_child(&vel);
         vel.angular.z += v[i];
@@ -31,7 +32,7 @@ pub fn potential_energy(model: &DynamicsModel, q: &JointVector) -> f64 {
     let mut x = Se3::identity();
     let mut u = 0.0;
     for i in 0..N_JOINTS {
-        let (s, c) = q[i].sin_cos();
+        let (s, c) = sin_cos(q[i]);
         x = (x * model.x_parent_joint[i]).then_rot_z(s, c);
         let body = &model.bodies[i];
         u -= body.mass * model.gravity.dot(&x.transform_point(&body.com_in_joint));

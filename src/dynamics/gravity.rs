@@ -11,6 +11,7 @@
 //! ```
 
 use super::model::DynamicsModel;
+use super::sincos::sin_cos;
 use crate::math::{Mat3, Vec3};
 use crate::model::{JointVector, N_JOINTS};
 
@@ -22,7 +23,7 @@ pub fn gravity_torques(model: &DynamicsModel, q: &JointVector) -> JointVector {
     let mut g = [Vec3::zeros(); N_JOINTS];
     let mut g_parent = model.gravity;
     for i in 0..N_JOINTS {
-        let (s, c) = q[i].sin_cos();
+        let (s, c) = sin_cos(q[i]);
         r[i] = model.x_parent_joint[i].then_rot_z(s, c).rotation;
         g[i] = r[i].tr_mul(&g_parent);
         g_parent = g[i];

@@ -25,6 +25,7 @@ pub mod gravity;
 pub mod model;
 pub mod point_mass;
 pub mod rnea;
+pub mod sincos;
 pub mod spatial;
 
 pub use aba::aba;

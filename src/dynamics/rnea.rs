@@ -13,6 +13,7 @@
 //! `a_base = (0, −g)` (§5.3). Torques in N·m, inputs in rad, rad/s, rad/s².
 
 use super::model::DynamicsModel;
+use super::sincos::sin_cos;
 use super::spatial::{Force, Motion, Se3Ext};
 use crate::math::{Se3, Vec3};
 use crate::model::{JointVector, N_JOINTS};
@@ -52,7 +53,7 @@ fn rnea_with_gravity(
     let mut v_parent = Motion::zero();
     let mut a_parent = Motion { angular: Vec3::zeros(), linear: -gravity };
     for i in 0..N_JOINTS {
-        let (s, c) = q[i].sin_cos();
+        let (s, c) = sin_cos(q[i]);
         x[i] = model.x_parent_joint[i].then_rot_z(s, c);
         let mut vi = x[i].motion_to_child(&v_parent);
         vi.angular.z += v[i];

@@ -137,6 +137,8 @@ pub trait Se3Ext {
     /// A motion given in the child frame, expressed in the parent frame:
     /// `ω' = R ω`, `v' = R v + p × ω'`.
     fn motion_to_parent(&self, m: &Motion) -> Motion;
+    /// Only `n'_z` of [`Se3Ext::force_to_parent`]: `(R n)_z + p_x (R f)_y − p_y (R f)_x`.
+    fn force_to_parent_nz(&self, f: &Force) -> f64;
 }
 
 impl Se3Ext for Se3 {
@@ -156,6 +158,15 @@ impl Se3Ext for Se3 {
     fn motion_to_parent(&self, m: &Motion) -> Motion {
         let angular = self.rotation * m.angular;
         Motion { angular, linear: self.rotation * m.linear + self.translation.cross(&angular) }
+    }
+
+    #[inline(always)]
+    fn force_to_parent_nz(&self, f: &Force) -> f64 {
+        let r = &self.rotation;
+        let p = &self.translation;
+        let fx = r.row(0).transpose().dot(&f.linear);
+        let fy = r.row(1).transpose().dot(&f.linear);
+        r.row(2).transpose().dot(&f.angular) + p.x * fy - p.y * fx
     }
 }
 
@@ -237,6 +248,18 @@ impl RigidInertia {
             }
         }
         RigidInertia { mass: self.mass, h: u + p * self.mass, i_o }
+    }
+}
+
+impl RigidInertia {
+    /// Only the `(2, 2)` entry of [`RigidInertia::to_parent`]'s `I_O'`:
+    /// `r₂ᵀ I_O r₂ − 2 w_z p_z + 2 w·p` with `r₂` the third row of `R`.
+    #[inline(always)]
+    pub fn to_parent_izz(&self, x: &Se3) -> f64 {
+        let p = &x.translation;
+        let w = x.rotation * self.h + p * (0.5 * self.mass);
+        let r2: Vec3 = x.rotation.row(2).transpose();
+        r2.dot(&(self.i_o * r2)) - 2.0 * w.z * p.z + 2.0 * w.dot(p)
     }
 }
 
@@ -382,6 +405,7 @@ mod tests {
         let w = Motion { angular: Vec3::new(1.0, 2.0, -0.5), linear: Vec3::new(0.1, 0.0, 0.3) };
         let p_child = w.dot(&f);
         let p_parent = x.motion_to_parent(&w).dot(&x.force_to_parent(&f));
+        assert!((x.force_to_parent_nz(&f) - x.force_to_parent(&f).angular.z).abs() < 1e-15);
         assert!((p_child - p_parent).abs() < 1e-13);
     }
 
@@ -393,6 +417,7 @@ mod tests {
         let expected = xinv.transpose() * m6(&ArticulatedInertia::from_rigid(&inertia)) * xinv;
         let rigid = ArticulatedInertia::from_rigid(&inertia.to_parent(&x));
         assert!((m6(&rigid) - expected).norm() < 1e-13);
+        assert!((inertia.to_parent_izz(&x) - expected[(2, 2)]).abs() < 1e-14);
         let art = ArticulatedInertia::from_rigid(&inertia).to_parent(&x);
         assert!((m6(&art) - expected).norm() < 1e-13);
         // I v transforms as a force.
