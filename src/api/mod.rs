@@ -1,1 +1,179 @@
-//! HTTP layer.
+//! The HTTP layer: router, request and response types, validation, problem+json errors and the
+//! OpenAPI document.
+//!
+//! [`app`] builds the whole application from an [`AppState`], so tests can drive it on any
+//! listener. Each endpoint lives in its own module; the router is assembled with utoipa-axum so
+//! that the OpenAPI document is generated from the handlers themselves.
+
+pub mod error;
+pub mod extract;
+pub mod fk;
+pub mod robot;
+pub mod types;
+
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
+
+use axum::Router;
+use axum::body::Body;
+use axum::extract::{DefaultBodyLimit, Request};
+use axum::http::{HeaderValue, StatusCode, header};
+use axum::middleware::{self, Next};
+use axum::response::{IntoResponse, Response};
+use utoipa::OpenApi;
+use utoipa_axum::router::OpenApiRouter;
+use utoipa_axum::routes;
+
+use crate::model::Robot;
+use error::{ApiError, PROBLEM_JSON};
+
+/// Caps that bound the cost of every request.
+#[derive(Clone, Debug)]
+pub struct ServiceLimits {
+    /// Largest request body \[bytes\].
+    pub body_limit: usize,
+    /// Largest batch (`configurations`, `targets`).
+    pub max_batch: usize,
+}
+
+impl Default for ServiceLimits {
+    fn default() -> Self {
+        Self { body_limit: 8 * 1024 * 1024, max_batch: 10_000 }
+    }
+}
+
+/// What every handler shares: the immutable model and the service's caps.
+#[derive(Clone)]
+pub struct AppState {
+    /// The robot model.
+    pub robot: Arc<Robot>,
+    /// Request caps.
+    pub limits: Arc<ServiceLimits>,
+    /// Set once the model's self-check has passed.
+    pub ready: Arc<AtomicBool>,
+}
+
+impl AppState {
+    /// State for `robot` with `limits`; ready once the model's self-check passes.
+    pub fn new(robot: Robot, limits: ServiceLimits) -> Self {
+        let ready = robot.self_check().is_ok();
+        Self { robot: Arc::new(robot), limits: Arc::new(limits), ready: Arc::new(AtomicBool::new(ready)) }
+    }
+}
+
+/// The OpenAPI document's fixed parts; paths and schemas come from the routes.
+#[derive(OpenApi)]
+#[openapi(
+    info(
+        title = "baxter-kinematics",
+        description = "Kinematics and dynamics of the Baxter robot's two 7-DOF arms. SI units \
+                       (m, rad, s, kg, N·m) unless a request says \"angle_unit\": \"deg\". Every error is \
+                       application/problem+json (RFC 9457) with JSON Pointers into the request.",
+        license(name = "MIT OR Apache-2.0")
+    ),
+    tags(
+        (name = "kinematics", description = "Forward and inverse kinematics, Jacobians, velocities, workspace"),
+        (name = "model", description = "The robot model"),
+        (name = "operations", description = "Health and readiness"),
+    )
+)]
+struct ApiDoc;
+
+/// The routes and the OpenAPI document they generate.
+fn routes() -> (Router<AppState>, utoipa::openapi::OpenApi) {
+    OpenApiRouter::with_openapi(ApiDoc::openapi())
+        .routes(routes!(fk::fk))
+        .routes(routes!(robot::robot))
+        .routes(routes!(robot::healthz))
+        .routes(routes!(robot::readyz))
+        .split_for_parts()
+}
+
+/// The OpenAPI 3.1 document of the service (the committed `openapi/openapi.json`).
+pub fn openapi() -> utoipa::openapi::OpenApi {
+    routes().1
+}
+
+/// The OpenAPI document as pretty JSON with a trailing newline.
+pub fn openapi_json() -> String {
+    let mut s = openapi().to_pretty_json().expect("the OpenAPI document serialises");
+    s.push('\n');
+    s
+}
+
+/// The whole application.
+pub fn app(state: AppState) -> Router {
+    let (router, doc) = routes();
+    let doc_json = Arc::new(openapi_json());
+    let body_limit = state.limits.body_limit;
+    router
+        .route(
+            "/openapi.json",
+            axum::routing::get(move || {
+                let doc_json = doc_json.clone();
+                async move { ([(header::CONTENT_TYPE, "application/json")], (*doc_json).clone()) }
+            }),
+        )
+        .merge(utoipa_swagger_ui::SwaggerUi::new("/docs").url("/docs/openapi.json", doc))
+        .fallback(not_found)
+        .method_not_allowed_fallback(method_not_allowed)
+        .layer(middleware::from_fn(problem_for_bare_errors))
+        .layer(DefaultBodyLimit::max(body_limit))
+        .with_state(state)
+}
+
+async fn not_found(req: Request) -> ApiError {
+    ApiError::not_found(req.uri().path())
+}
+
+async fn method_not_allowed(req: Request) -> ApiError {
+    ApiError::method_not_allowed(req.method().as_str(), req.uri().path())
+}
+
+/// Turns any error response that is not problem+json (a framework rejection, a layer's answer)
+/// into one, keeping its status.
+async fn problem_for_bare_errors(req: Request, next: Next) -> Response {
+    let res = next.run(req).await;
+    let status = res.status();
+    if !(status.is_client_error() || status.is_server_error()) {
+        return res;
+    }
+    let is_problem =
+        res.headers().get(header::CONTENT_TYPE).is_some_and(|v| v.as_bytes() == PROBLEM_JSON.as_bytes());
+    if is_problem {
+        return res;
+    }
+    let detail = match status {
+        StatusCode::PAYLOAD_TOO_LARGE => "the request body is larger than the limit".to_string(),
+        StatusCode::REQUEST_TIMEOUT => "the request took longer than the server's time limit".to_string(),
+        s => s.canonical_reason().unwrap_or("error").to_string(),
+    };
+    let (parts, _) = res.into_parts();
+    let mut new = ApiError::from_status(status, detail).into_response();
+    for (name, value) in parts.headers.iter() {
+        if name != header::CONTENT_TYPE && name != header::CONTENT_LENGTH {
+            new.headers_mut().insert(name.clone(), value.clone());
+        }
+    }
+    new.headers_mut().insert(header::CONTENT_TYPE, HeaderValue::from_static(PROBLEM_JSON));
+    new
+}
+
+/// Runs CPU-bound work on the blocking pool, off the async workers.
+pub async fn run_blocking<T, F>(f: F) -> Result<T, ApiError>
+where
+    F: FnOnce() -> T + Send + 'static,
+    T: Send + 'static,
+{
+    tokio::task::spawn_blocking(f).await.map_err(|e| {
+        tracing::error!(error = %e, "blocking task failed");
+        ApiError::internal()
+    })
+}
+
+/// A response body of bytes with a content type (for images and other non-JSON answers).
+pub fn bytes_response(content_type: &'static str, body: Vec<u8>) -> Response {
+    let mut res = Response::new(Body::from(body));
+    res.headers_mut().insert(header::CONTENT_TYPE, HeaderValue::from_static(content_type));
+    res
+}

@@ -42,3 +42,64 @@ pub fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
     assert_eq!(a.len(), b.len());
     a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
 }
+
+/// A server on a free loopback port, driven through reqwest.
+pub struct TestApp {
+    /// `http://127.0.0.1:PORT`.
+    pub base: String,
+    /// A client for it.
+    pub client: reqwest::Client,
+}
+
+impl TestApp {
+    /// The URL of `path`.
+    pub fn url(&self, path: &str) -> String {
+        format!("{}{path}", self.base)
+    }
+
+    /// POSTs `body` as JSON to `path`; returns the status and the parsed body.
+    pub async fn post(&self, path: &str, body: &Value) -> (u16, Value) {
+        let res = self.client.post(self.url(path)).json(body).send().await.expect("request");
+        let status = res.status().as_u16();
+        let text = res.text().await.expect("body");
+        (status, serde_json::from_str(&text).unwrap_or(Value::String(text)))
+    }
+
+    /// GETs `path`; returns the status and the parsed body.
+    pub async fn get(&self, path: &str) -> (u16, Value) {
+        let res = self.client.get(self.url(path)).send().await.expect("request");
+        let status = res.status().as_u16();
+        let text = res.text().await.expect("body");
+        (status, serde_json::from_str(&text).unwrap_or(Value::String(text)))
+    }
+}
+
+/// Starts the application with the embedded model and default caps on 127.0.0.1:0.
+pub async fn spawn_app() -> TestApp {
+    spawn_app_with(baxter_kinematics::api::ServiceLimits::default()).await
+}
+
+/// Starts the application with the embedded model and the given caps on 127.0.0.1:0.
+pub async fn spawn_app_with(limits: baxter_kinematics::api::ServiceLimits) -> TestApp {
+    use baxter_kinematics::api::{AppState, app};
+    use baxter_kinematics::model::Robot;
+    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.expect("bind");
+    let addr = listener.local_addr().unwrap();
+    let router = app(AppState::new(Robot::embedded(), limits));
+    tokio::spawn(async move {
+        axum::serve(listener, router).await.expect("serve");
+    });
+    TestApp { base: format!("http://{addr}"), client: reqwest::Client::new() }
+}
+
+/// Asserts that `body` is a problem+json body of `status` with an error at `pointer`.
+pub fn assert_problem(status: u16, body: &Value, expected: u16, pointer: Option<&str>) {
+    assert_eq!(status, expected, "{body}");
+    assert_eq!(body["status"].as_u64(), Some(expected as u64), "{body}");
+    assert!(body["type"].as_str().is_some() && body["title"].as_str().is_some(), "{body}");
+    assert!(body["detail"].as_str().is_some(), "{body}");
+    if let Some(p) = pointer {
+        let errors = body["errors"].as_array().unwrap_or_else(|| panic!("no errors in {body}"));
+        assert!(errors.iter().any(|e| e["pointer"] == p), "no error at {p} in {body}");
+    }
+}

@@ -1,0 +1,218 @@
+//! `GET /robot`: the loaded model, and `GET /healthz`, `GET /readyz`.
+
+use axum::Json;
+use axum::extract::State;
+use serde::{Deserialize, Serialize};
+use utoipa::ToSchema;
+
+use super::AppState;
+use super::error::ApiError;
+use super::types::{AngleUnit, PoseOut, Position};
+use crate::model::dh::{DhRow, EXACT_TABLE, PAPER_TABLE};
+use crate::model::{Arm, JOINT_NAMES, N_JOINTS};
+
+/// One joint of an arm.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct JointInfo {
+    /// Short name (`s0` …).
+    pub name: String,
+    /// Full ROS name (`left_s0` …).
+    pub full_name: String,
+    /// Lowest position \[rad\].
+    pub lower: f64,
+    /// Highest position \[rad\].
+    pub upper: f64,
+    /// Speed limit \[rad/s\].
+    pub velocity: f64,
+    /// Torque limit \[N·m\].
+    pub effort: f64,
+}
+
+/// The mass properties of one moving body (the joint's child link with every rigidly attached
+/// link merged in), in the joint's frame.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct LinkMass {
+    /// The joint that moves the body.
+    pub joint: String,
+    /// Mass \[kg\].
+    pub mass: f64,
+    /// Centre of mass in the joint frame \[m\].
+    pub center_of_mass: Position,
+    /// Inertia about the centre of mass, joint-frame axes \[kg·m²\], row-major.
+    pub inertia: [[f64; 3]; 3],
+}
+
+/// Named fixed frames of an arm, in the base frame.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct ArmFrames {
+    /// The `<arm>_arm_mount` link.
+    pub arm_mount: PoseOut,
+    /// DH frame 0: the S0 joint frame at S0 = 0.
+    pub shoulder: PoseOut,
+    /// The hand frame in the W2 joint frame.
+    pub hand_in_w2: PoseOut,
+}
+
+/// One arm of the model.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct ArmInfo {
+    /// Joints in chain order with their limits.
+    pub joints: Vec<JointInfo>,
+    /// Name of the hand link in the URDF.
+    pub hand_link: String,
+    /// Fixed frames, in the base frame (angles in rad).
+    pub frames: ArmFrames,
+    /// The moving bodies' mass properties.
+    pub links: Vec<LinkMass>,
+    /// Total moving mass \[kg\].
+    pub total_mass: f64,
+}
+
+/// One row of a standard DH table: `A = Rz(q + theta_offset) · Tz(d) · Tx(a) · Rx(alpha)`.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct DhRowInfo {
+    /// The joint.
+    pub joint: String,
+    /// Joint-angle offset \[rad\].
+    pub theta_offset: f64,
+    /// Offset along the previous z \[m\].
+    pub d: f64,
+    /// Length along the new x \[m\].
+    pub a: f64,
+    /// Twist about the new x \[rad\].
+    pub alpha: f64,
+}
+
+/// The DH tables (frame 0 = the shoulder frame, frame 7 = the hand).
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct DhTables {
+    /// The seed paper's table, sign-corrected, with its own lengths (`"model": "dh"`).
+    pub paper: Vec<DhRowInfo>,
+    /// The exact table of the URDF geometry (reproduces `"model": "urdf"` to ~1e-11).
+    pub exact: Vec<DhRowInfo>,
+}
+
+/// Both arms.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct Arms {
+    /// The left arm.
+    pub left: ArmInfo,
+    /// The right arm.
+    pub right: ArmInfo,
+}
+
+/// The robot model the service computes with.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct RobotResponse {
+    /// The URDF's robot name.
+    pub name: String,
+    /// `embedded` or the file name given with `--urdf`.
+    pub source: String,
+    /// Joint names in chain order.
+    pub joint_names: Vec<String>,
+    /// The base frame of poses with `frame: "base"`.
+    pub base_frame: String,
+    /// Both arms.
+    pub arms: Arms,
+    /// The DH tables, the same for both arms (each from its own shoulder frame).
+    pub dh: DhTables,
+}
+
+fn arm_info(arm: &Arm) -> ArmInfo {
+    let rad = AngleUnit::Rad;
+    ArmInfo {
+        joints: (0..N_JOINTS)
+            .map(|k| JointInfo {
+                name: JOINT_NAMES[k].to_string(),
+                full_name: arm.joint_names[k].clone(),
+                lower: arm.limits[k].lower,
+                upper: arm.limits[k].upper,
+                velocity: arm.limits[k].velocity,
+                effort: arm.limits[k].effort,
+            })
+            .collect(),
+        hand_link: arm.hand_link.clone(),
+        frames: ArmFrames {
+            arm_mount: PoseOut::from_se3(&arm.x_base_mount, rad),
+            shoulder: PoseOut::from_se3(&arm.x_base_shoulder(), rad),
+            hand_in_w2: PoseOut::from_se3(&arm.urdf_chain.x_w2_hand, rad),
+        },
+        links: (0..N_JOINTS)
+            .map(|k| {
+                let b = &arm.bodies[k];
+                LinkMass {
+                    joint: arm.joint_names[k].clone(),
+                    mass: b.mass,
+                    center_of_mass: Position::from_vec(&b.com_in_joint),
+                    inertia: std::array::from_fn(|i| std::array::from_fn(|j| b.inertia_about_com[(i, j)])),
+                }
+            })
+            .collect(),
+        total_mass: arm.total_mass(),
+    }
+}
+
+fn table(rows: &[DhRow; N_JOINTS]) -> Vec<DhRowInfo> {
+    rows.iter()
+        .zip(JOINT_NAMES)
+        .map(|(r, j)| DhRowInfo {
+            joint: j.to_string(),
+            theta_offset: r.theta_offset,
+            d: r.d,
+            a: r.a,
+            alpha: r.alpha,
+        })
+        .collect()
+}
+
+/// The robot model.
+///
+/// Joint names and limits (position, velocity, effort), fixed frames, link masses and inertias,
+/// and both DH tables.
+#[utoipa::path(get, path = "/robot", tag = "model", responses((status = 200, description = "The model", body = RobotResponse)))]
+pub async fn robot(State(state): State<AppState>) -> Json<RobotResponse> {
+    let r = &state.robot;
+    Json(RobotResponse {
+        name: r.name.clone(),
+        source: r.source.clone(),
+        joint_names: JOINT_NAMES.iter().map(|s| s.to_string()).collect(),
+        base_frame: "base".to_string(),
+        arms: Arms { left: arm_info(&r.left), right: arm_info(&r.right) },
+        dh: DhTables { paper: table(&PAPER_TABLE), exact: table(&EXACT_TABLE) },
+    })
+}
+
+/// A health answer.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct Health {
+    /// `ok`.
+    #[schema(example = "ok")]
+    pub status: String,
+}
+
+/// Liveness: the process answers.
+#[utoipa::path(get, path = "/healthz", tag = "operations", responses((status = 200, description = "Alive", body = Health)))]
+pub async fn healthz() -> Json<Health> {
+    Json(Health { status: "ok".into() })
+}
+
+/// Readiness: the model is loaded and its self-check passed.
+#[utoipa::path(
+    get,
+    path = "/readyz",
+    tag = "operations",
+    responses(
+        (status = 200, description = "Ready", body = Health),
+        (status = 503, description = "Not ready", body = super::error::Problem, content_type = "application/problem+json"),
+    )
+)]
+pub async fn readyz(State(state): State<AppState>) -> Result<Json<Health>, ApiError> {
+    if state.ready.load(std::sync::atomic::Ordering::Relaxed) {
+        Ok(Json(Health { status: "ok".into() }))
+    } else {
+        Err(ApiError::from_status(
+            axum::http::StatusCode::SERVICE_UNAVAILABLE,
+            "the model self-check has not passed",
+        ))
+    }
+}
