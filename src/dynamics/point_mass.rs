@@ -222,7 +222,7 @@ fn check_definite(m: &JointMatrix) -> Result<(), SingularMassMatrix> {
     let mut l = *m;
     for k in 0..N_JOINTS {
         let pivot = l[(k, k)];
-        if !(pivot > 1e-10 * scale) {
+        if pivot.is_nan() || pivot <= 1e-10 * scale {
             return Err(SingularMassMatrix(k));
         }
         for i in (k + 1)..N_JOINTS {

@@ -8,13 +8,14 @@
 
 /// `(sin x, cos x)`.
 #[inline(always)]
+#[allow(clippy::excessive_precision)] // fdlibm's constants, digit for digit
 pub fn sin_cos(x: f64) -> (f64, f64) {
     const FRAC_2_PI: f64 = std::f64::consts::FRAC_2_PI;
     // π/2 = P1 + P2 + P3 (fdlibm's pio2_1, pio2_2, pio2_3: 33 + 33 + 53 bits).
     const P1: f64 = 1.570_796_326_734_125_614_17e+00;
     const P2: f64 = 6.077_100_506_303_965_976_6e-11;
     const P3: f64 = 2.022_266_248_711_166_455_8e-21;
-    if !(x.abs() <= 1_048_576.0) {
+    if x.abs().partial_cmp(&1_048_576.0) != Some(std::cmp::Ordering::Less) {
         return x.sin_cos();
     }
     // Round to the nearest integer by the 1.5·2⁵² trick (no SSE4.1 `round` on baseline x86-64);

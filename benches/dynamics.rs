@@ -1,0 +1,110 @@
+//! Criterion benchmarks of the dynamics kernels on the left arm, with inputs drawn as Pinocchio's
+//! benchmark draws them (q inside the limits, v in ±2 rad/s, a in ±5 rad/s², τ in ±10 N·m).
+//!
+//!     cargo bench --bench dynamics
+
+use std::hint::black_box;
+
+use baxter_kinematics::dynamics::{self, DynamicsModel, MassPlacement, Payload, PointMassModel};
+use baxter_kinematics::math::Vec3;
+use baxter_kinematics::model::{JointVector, N_JOINTS, Robot};
+use criterion::{Criterion, criterion_group, criterion_main};
+use rand::{Rng, SeedableRng};
+
+const SAMPLES: usize = 256;
+
+struct Inputs {
+    q: Vec<JointVector>,
+    v: Vec<JointVector>,
+    a: Vec<JointVector>,
+    tau: Vec<JointVector>,
+}
+
+fn inputs(robot: &Robot) -> Inputs {
+    let arm = &robot.left;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+    let mut draw = |lo: f64, hi: f64| -> JointVector { std::array::from_fn(|_| rng.random_range(lo..hi)) };
+    let mut out = Inputs { q: vec![], v: vec![], a: vec![], tau: vec![] };
+    for _ in 0..SAMPLES {
+        let mut q = draw(0.0, 1.0);
+        for k in 0..N_JOINTS {
+            q[k] = arm.limits[k].lower + q[k] * (arm.limits[k].upper - arm.limits[k].lower);
+        }
+        out.q.push(q);
+        out.v.push(draw(-2.0, 2.0));
+        out.a.push(draw(-5.0, 5.0));
+        out.tau.push(draw(-10.0, 10.0));
+    }
+    out
+}
+
+fn bench(c: &mut Criterion) {
+    let robot = Robot::embedded();
+    let model = DynamicsModel::new(&robot.left);
+    let x = inputs(&robot);
+    let mut g = c.benchmark_group("dynamics");
+    let mut i = 0usize;
+    let mut next = || {
+        i = (i + 1) % SAMPLES;
+        i
+    };
+    g.bench_function("rnea", |b| {
+        b.iter(|| {
+            let k = next();
+            dynamics::rnea(black_box(&model), black_box(&x.q[k]), black_box(&x.v[k]), black_box(&x.a[k]))
+        })
+    });
+    g.bench_function("gravity", |b| {
+        b.iter(|| {
+            let k = next();
+            dynamics::gravity_torques(black_box(&model), black_box(&x.q[k]))
+        })
+    });
+    g.bench_function("crba", |b| {
+        b.iter(|| {
+            let k = next();
+            dynamics::mass_matrix(black_box(&model), black_box(&x.q[k]))
+        })
+    });
+    g.bench_function("aba", |b| {
+        b.iter(|| {
+            let k = next();
+            dynamics::aba(black_box(&model), black_box(&x.q[k]), black_box(&x.v[k]), black_box(&x.tau[k]))
+        })
+    });
+    g.bench_function("coriolis", |b| {
+        b.iter(|| {
+            let k = next();
+            dynamics::coriolis_matrix(black_box(&model), black_box(&x.q[k]), black_box(&x.v[k]))
+        })
+    });
+    g.bench_function("coriolis_torques", |b| {
+        b.iter(|| {
+            let k = next();
+            dynamics::coriolis_torques(black_box(&model), black_box(&x.q[k]), black_box(&x.v[k]))
+        })
+    });
+    g.bench_function("energies", |b| {
+        b.iter(|| {
+            let k = next();
+            dynamics::kinetic_energy(black_box(&model), black_box(&x.q[k]), black_box(&x.v[k]))
+                + dynamics::potential_energy(black_box(&model), black_box(&x.q[k]))
+        })
+    });
+    let payload = Payload { mass: 1.0, com_in_hand: Vec3::new(0.0, 0.0, 0.05), inertia_about_com: None };
+    g.bench_function("model_with_payload", |b| {
+        b.iter(|| DynamicsModel::new(black_box(&robot.left)).with_payload(black_box(&payload)))
+    });
+    let pm = PointMassModel::new(&robot.left, MassPlacement::CenterOfMass, Vec3::new(0.0, 0.0, -9.81), None)
+        .expect("no payload");
+    g.bench_function("point_mass_terms", |b| {
+        b.iter(|| {
+            let k = next();
+            pm.terms(black_box(&x.q[k]), black_box(&x.v[k]))
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
