@@ -5,6 +5,7 @@
 //! listener. Each endpoint lives in its own module; the router is assembled with utoipa-axum so
 //! that the OpenAPI document is generated from the handlers themselves.
 
+pub mod dynamics;
 pub mod error;
 pub mod extract;
 pub mod fk;
@@ -73,6 +74,7 @@ impl AppState {
     ),
     tags(
         (name = "kinematics", description = "Forward and inverse kinematics, Jacobians, velocities, workspace"),
+        (name = "dynamics", description = "Inverse and forward dynamics, mass and Coriolis matrices, energies"),
         (name = "model", description = "The robot model"),
         (name = "operations", description = "Health and readiness"),
     )
@@ -83,6 +85,7 @@ struct ApiDoc;
 fn routes() -> (Router<AppState>, utoipa::openapi::OpenApi) {
     OpenApiRouter::with_openapi(ApiDoc::openapi())
         .routes(routes!(fk::fk))
+        .routes(routes!(dynamics::dynamics))
         .routes(routes!(robot::robot))
         .routes(routes!(robot::healthz))
         .routes(routes!(robot::readyz))

@@ -187,13 +187,7 @@ impl PointMassModel {
 
     /// Inverse dynamics `τ = M q̈ + C q̇ + g` \[N·m\].
     pub fn inverse_dynamics(&self, q: &JointVector, v: &JointVector, a: &JointVector) -> JointVector {
-        let t = self.terms(q, v);
-        std::array::from_fn(|i| {
-            (0..N_JOINTS)
-                .map(|j| t.mass_matrix[(i, j)] * a[j] + t.coriolis_matrix[(i, j)] * v[j])
-                .sum::<f64>()
-                + t.gravity_torques[i]
-        })
+        self.terms(q, v).inverse_dynamics(v, a)
     }
 
     /// Forward dynamics `q̈ = M⁻¹ (τ − C q̇ − g)` \[rad/s²\]; fails where `M` is singular.
@@ -203,14 +197,48 @@ impl PointMassModel {
         v: &JointVector,
         tau: &JointVector,
     ) -> Result<JointVector, SingularMassMatrix> {
-        let t = self.terms(q, v);
-        let rhs = nalgebra::SVector::<f64, N_JOINTS>::from_fn(|i, _| {
-            tau[i]
-                - (0..N_JOINTS).map(|j| t.coriolis_matrix[(i, j)] * v[j]).sum::<f64>()
-                - t.gravity_torques[i]
-        });
-        check_definite(&t.mass_matrix)?;
-        let chol = Cholesky::new(t.mass_matrix).ok_or(SingularMassMatrix(N_JOINTS - 1))?;
+        self.terms(q, v).forward_dynamics(v, tau)
+    }
+}
+
+impl PointMassTerms {
+    /// `C q̇` \[N·m\] for the velocities `v` the terms were computed with.
+    pub fn coriolis_torques(&self, v: &JointVector) -> JointVector {
+        std::array::from_fn(|i| (0..N_JOINTS).map(|j| self.coriolis_matrix[(i, j)] * v[j]).sum())
+    }
+
+    /// Kinetic energy `½ q̇ᵀ M q̇` \[J\].
+    pub fn kinetic_energy(&self, v: &JointVector) -> f64 {
+        let mut t = 0.0;
+        for i in 0..N_JOINTS {
+            for j in 0..N_JOINTS {
+                t += v[i] * self.mass_matrix[(i, j)] * v[j];
+            }
+        }
+        0.5 * t
+    }
+
+    /// `τ = M q̈ + C q̇ + g` \[N·m\] (`v` as the terms were computed with).
+    pub fn inverse_dynamics(&self, v: &JointVector, a: &JointVector) -> JointVector {
+        let cv = self.coriolis_torques(v);
+        std::array::from_fn(|i| {
+            (0..N_JOINTS).map(|j| self.mass_matrix[(i, j)] * a[j]).sum::<f64>()
+                + cv[i]
+                + self.gravity_torques[i]
+        })
+    }
+
+    /// `q̈ = M⁻¹ (τ − C q̇ − g)` \[rad/s²\]; fails where `M` is singular.
+    pub fn forward_dynamics(
+        &self,
+        v: &JointVector,
+        tau: &JointVector,
+    ) -> Result<JointVector, SingularMassMatrix> {
+        check_definite(&self.mass_matrix)?;
+        let cv = self.coriolis_torques(v);
+        let rhs =
+            nalgebra::SVector::<f64, N_JOINTS>::from_fn(|i, _| tau[i] - cv[i] - self.gravity_torques[i]);
+        let chol = Cholesky::new(self.mass_matrix).ok_or(SingularMassMatrix(N_JOINTS - 1))?;
         let x = chol.solve(&rhs);
         Ok(std::array::from_fn(|i| x[i]))
     }

@@ -1,0 +1,647 @@
+//! `POST /dynamics`: inverse and forward dynamics, single or batch, with the rigid-body model
+//! (Featherstone's algorithms) or the seed paper's point-mass model.
+
+use axum::Json;
+use axum::extract::State;
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
+use utoipa::ToSchema;
+
+use super::error::{ApiError, Errors, FieldError, Problem};
+use super::extract::ApiJson;
+use super::types::{
+    AngleUnit, ArmName, FrameName, JointVectorSchema, JointsOut, Position, Units, join_pointer,
+    parse_joint_positions, parse_joint_values, single_or_batch,
+};
+use super::{AppState, run_blocking};
+use crate::dynamics::point_mass::PointMassTerms;
+use crate::dynamics::{self, DynamicsModel, JointMatrix, MassPlacement, Payload, PointMassModel};
+use crate::math::{Mat3, Vec3};
+use crate::model::{Arm, JOINT_NAMES, JointVector, N_JOINTS};
+
+fn yes() -> bool {
+    true
+}
+
+/// Slack on effort limits \[N·m\]: a torque this far above its limit is not reported.
+const EFFORT_SLACK: f64 = 1e-9;
+
+/// Batches at least this large are computed on the blocking pool.
+const BLOCKING_BATCH: usize = 64;
+
+/// The dynamic model.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum DynamicsModelName {
+    /// The exact rigid-body model from the URDF inertias (default): RNEA, CRBA, ABA.
+    #[default]
+    RigidBody,
+    /// The seed paper's model: massless links, one point mass per link, Euler–Lagrange.
+    PointMass,
+}
+
+/// Where the point-mass model puts each link's mass.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum MassPlacementName {
+    /// At each link's centre of mass (default).
+    #[default]
+    Com,
+    /// At the end of each link (the next joint; the hand origin for W2), as in the seed paper.
+    LinkEnd,
+}
+
+impl From<MassPlacementName> for MassPlacement {
+    fn from(m: MassPlacementName) -> MassPlacement {
+        match m {
+            MassPlacementName::Com => MassPlacement::CenterOfMass,
+            MassPlacementName::LinkEnd => MassPlacement::LinkEnd,
+        }
+    }
+}
+
+/// A quantity `include` can add to the answer.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum IncludeTerm {
+    /// `M(q)`.
+    MassMatrix,
+    /// `C(q, q̇)` (Christoffel symbols, `Ṁ = C + Cᵀ`).
+    CoriolisMatrix,
+    /// `C(q, q̇) q̇` \[N·m\].
+    CoriolisTorques,
+    /// `g(q)` \[N·m\].
+    GravityTorques,
+    /// `½ q̇ᵀ M q̇` \[J\].
+    KineticEnergy,
+    /// `−Σ mᵢ gᵀ cᵢ` \[J\] (zero with every centre of mass at the base origin).
+    PotentialEnergy,
+}
+
+/// A load rigidly held by the hand.
+#[derive(Clone, Debug, Deserialize, Serialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+#[schema(example = json!({"mass": 1.0, "center_of_mass": {"x": 0.0, "y": 0.0, "z": 0.08}}))]
+pub struct PayloadIn {
+    /// Mass \[kg\], at least zero.
+    pub mass: f64,
+    /// Centre of mass in the hand frame \[m\].
+    pub center_of_mass: Position,
+    /// Rotational inertia about the centre of mass, hand-frame axes, row-major 3×3 \[kg·m²\]:
+    /// symmetric, positive semi-definite, principal moments obeying the triangle inequality.
+    /// Left out: a point mass.
+    #[serde(default)]
+    pub inertia: Option<[[f64; 3]; 3]>,
+}
+
+/// One problem of a batch: the same fields as a single request's.
+#[derive(Debug, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct DynamicsItem {
+    /// Joint positions.
+    #[schema(value_type = JointVectorSchema)]
+    pub joints: Value,
+    /// Joint velocities (rad/s, or deg/s); zero when left out.
+    #[schema(value_type = Option<JointVectorSchema>)]
+    #[serde(default)]
+    pub joint_velocities: Option<Value>,
+    /// Inverse dynamics: joint accelerations (rad/s², or deg/s²).
+    #[schema(value_type = Option<JointVectorSchema>)]
+    #[serde(default)]
+    pub joint_accelerations: Option<Value>,
+    /// Forward dynamics: joint torques \[N·m\].
+    #[schema(value_type = Option<JointVectorSchema>)]
+    #[serde(default)]
+    pub torques: Option<Value>,
+}
+
+/// A dynamics request. Inverse: `joints`, `joint_velocities`, `joint_accelerations` →
+/// `torques`. Forward: `joints`, `joint_velocities`, `torques` → `joint_accelerations`. With
+/// neither accelerations nor torques, only the `include`d quantities are returned.
+#[derive(Debug, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+#[schema(example = json!({
+    "arm": "left",
+    "joints": {"s0": 0.0, "s1": -0.55, "e0": 0.0, "e1": 0.75, "w0": 0.0, "w1": 1.26, "w2": 0.0},
+    "joint_velocities": [0.1, 0.0, 0.0, 0.2, 0.0, 0.0, 0.0],
+    "joint_accelerations": [0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0],
+    "include": ["gravity_torques", "mass_matrix"]
+}))]
+pub struct DynamicsRequest {
+    /// Which arm (default `left`).
+    #[serde(default)]
+    pub arm: ArmName,
+    /// Frame `gravity` is given in (default `base`).
+    #[serde(default)]
+    pub frame: FrameName,
+    /// Unit of joint positions, velocities and accelerations in the request and response
+    /// (default `rad`). Torques are always N·m.
+    #[serde(default)]
+    pub angle_unit: AngleUnit,
+    /// Reject joint positions outside the URDF limits (default true).
+    #[serde(default = "yes")]
+    pub check_limits: bool,
+    /// `rigid_body` (default) or `point_mass`.
+    #[serde(default)]
+    pub dynamics_model: DynamicsModelName,
+    /// Point-mass model only: `com` (default) or `link_end`.
+    #[serde(default)]
+    pub mass_placement: Option<MassPlacementName>,
+    /// Gravitational acceleration `[gx, gy, gz]` \[m/s²\] in `frame` (default `[0, 0, -9.81]`).
+    #[serde(default)]
+    pub gravity: Option<[f64; 3]>,
+    /// A payload on the hand, added to the W2 body (the point-mass model adds it as one more
+    /// point mass and ignores its inertia).
+    #[serde(default)]
+    pub payload: Option<PayloadIn>,
+    /// Extra quantities to return.
+    #[serde(default)]
+    pub include: Vec<IncludeTerm>,
+    /// Joint positions (one problem).
+    #[schema(value_type = Option<JointVectorSchema>)]
+    #[serde(default)]
+    pub joints: Option<Value>,
+    /// Joint velocities (rad/s, or deg/s); zero when left out.
+    #[schema(value_type = Option<JointVectorSchema>)]
+    #[serde(default)]
+    pub joint_velocities: Option<Value>,
+    /// Inverse dynamics: joint accelerations (rad/s², or deg/s²).
+    #[schema(value_type = Option<JointVectorSchema>)]
+    #[serde(default)]
+    pub joint_accelerations: Option<Value>,
+    /// Forward dynamics: joint torques \[N·m\].
+    #[schema(value_type = Option<JointVectorSchema>)]
+    #[serde(default)]
+    pub torques: Option<Value>,
+    /// A batch: each item has its own `joints`, `joint_velocities` and `joint_accelerations` or
+    /// `torques`; the response has `results` in the same order.
+    #[serde(default)]
+    pub configurations: Option<Vec<DynamicsItem>>,
+}
+
+/// The dynamics of one problem.
+#[derive(Debug, Default, Serialize, Deserialize, ToSchema)]
+pub struct DynamicsResult {
+    /// Inverse dynamics: the joint torques `M q̈ + C q̇ + g` \[N·m\].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub torques: Option<JointsOut>,
+    /// Forward dynamics: the joint accelerations (rad/s², or deg/s²).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub joint_accelerations: Option<JointsOut>,
+    /// Joints whose torque (computed, or given for forward dynamics) exceeds the URDF effort
+    /// limit in magnitude; empty when all are within. Absent when no torques are involved.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub effort_limit_exceeded: Option<Vec<String>>,
+    /// `M(q)`, row-major 7×7, in N·m per rad/s² (kg·m²), or per deg/s² with `angle_unit: "deg"`,
+    /// so that `τ = M q̈ + C q̇ + g` holds in the request's units.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mass_matrix: Option<Vec<[f64; N_JOINTS]>>,
+    /// `C(q, q̇)`, row-major 7×7, in N·m per rad/s (or per deg/s); `Ṁ = C + Cᵀ`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub coriolis_matrix: Option<Vec<[f64; N_JOINTS]>>,
+    /// `C(q, q̇) q̇` \[N·m\].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub coriolis_torques: Option<JointsOut>,
+    /// `g(q)`: the torques that hold the arm still against gravity \[N·m\].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gravity_torques: Option<JointsOut>,
+    /// Kinetic energy \[J\].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub kinetic_energy: Option<f64>,
+    /// Potential energy `−Σ mᵢ gᵀ cᵢ` \[J\], zero with every centre of mass at the base origin.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub potential_energy: Option<f64>,
+}
+
+/// The answer to a dynamics request.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct DynamicsResponse {
+    /// The arm.
+    pub arm: ArmName,
+    /// The frame `gravity` is given in.
+    pub frame: FrameName,
+    /// Units of the response.
+    pub units: Units,
+    /// The dynamic model used.
+    pub dynamics_model: DynamicsModelName,
+    /// Point-mass model: where the masses sit.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mass_placement: Option<MassPlacementName>,
+    /// The gravitational acceleration used, in `frame` \[m/s²\].
+    pub gravity: [f64; 3],
+    /// Single request: its result.
+    #[serde(flatten)]
+    pub result: DynamicsResult,
+    /// Batch request: one result per item, in order.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub results: Option<Vec<DynamicsResult>>,
+}
+
+/// What is asked of one problem.
+#[derive(Clone, Copy, Debug)]
+enum Mode {
+    Inverse(JointVector),
+    Forward(JointVector),
+    TermsOnly,
+}
+
+/// One validated problem.
+#[derive(Clone, Debug)]
+struct ProblemIn {
+    pointer: String,
+    q: JointVector,
+    v: JointVector,
+    mode: Mode,
+}
+
+/// The model a request computes with (one per request, so its size does not matter).
+#[derive(Clone, Copy, Debug)]
+#[allow(clippy::large_enum_variant)]
+enum Engine {
+    Rigid(DynamicsModel),
+    PointMass(PointMassModel),
+}
+
+#[derive(Clone, Copy, Debug, Default)]
+struct Includes {
+    mass_matrix: bool,
+    coriolis_matrix: bool,
+    coriolis_torques: bool,
+    gravity_torques: bool,
+    kinetic_energy: bool,
+    potential_energy: bool,
+}
+
+impl Includes {
+    fn new(terms: &[IncludeTerm]) -> Self {
+        let mut i = Includes::default();
+        for t in terms {
+            match t {
+                IncludeTerm::MassMatrix => i.mass_matrix = true,
+                IncludeTerm::CoriolisMatrix => i.coriolis_matrix = true,
+                IncludeTerm::CoriolisTorques => i.coriolis_torques = true,
+                IncludeTerm::GravityTorques => i.gravity_torques = true,
+                IncludeTerm::KineticEnergy => i.kinetic_energy = true,
+                IncludeTerm::PotentialEnergy => i.potential_energy = true,
+            }
+        }
+        i
+    }
+
+    fn any(&self) -> bool {
+        self.mass_matrix
+            || self.coriolis_matrix
+            || self.coriolis_torques
+            || self.gravity_torques
+            || self.kinetic_energy
+            || self.potential_energy
+    }
+}
+
+/// Parses one problem's vectors, each at `<base>/<field>`.
+fn parse_problem(
+    base: &str,
+    joints: &Value,
+    velocities: Option<&Value>,
+    accelerations: Option<&Value>,
+    torques: Option<&Value>,
+    arm: &Arm,
+    unit: AngleUnit,
+    check_limits: bool,
+    terms_only_allowed: bool,
+) -> Result<ProblemIn, Vec<FieldError>> {
+    let mut errors = Errors::default();
+    let q =
+        errors.take(parse_joint_positions(joints, &join_pointer(base, "joints"), arm, unit, check_limits));
+    let vector = |v: &Value, field: &str, unit: AngleUnit| {
+        parse_joint_values(v, &join_pointer(base, field), arm.side, unit, true).map(|p| p.vector())
+    };
+    let v = match velocities {
+        Some(v) => errors.take(vector(v, "joint_velocities", unit)),
+        None => Some([0.0; N_JOINTS]),
+    };
+    let mode = match (accelerations, torques) {
+        (Some(_), Some(_)) => {
+            errors.push(
+                base.to_string(),
+                "give either joint_accelerations (inverse dynamics) or torques (forward dynamics), not both",
+            );
+            None
+        }
+        (Some(a), None) => errors.take(vector(a, "joint_accelerations", unit)).map(Mode::Inverse),
+        (None, Some(t)) => errors.take(vector(t, "torques", AngleUnit::Rad)).map(Mode::Forward),
+        (None, None) if terms_only_allowed => Some(Mode::TermsOnly),
+        (None, None) => {
+            errors.push(
+                base.to_string(),
+                "give joint_accelerations (inverse dynamics) or torques (forward dynamics), or ask for \
+                 quantities with \"include\"",
+            );
+            None
+        }
+    };
+    if !errors.is_empty() {
+        return Err(errors.0);
+    }
+    match (q, v, mode) {
+        (Some(q), Some(v), Some(mode)) => Ok(ProblemIn { pointer: base.to_string(), q, v, mode }),
+        _ => Err(vec![FieldError::new(base, "invalid problem")]),
+    }
+}
+
+/// Parses the payload at `/payload` into a validated [`Payload`].
+fn parse_payload(p: &PayloadIn) -> Result<Payload, Vec<FieldError>> {
+    let payload = Payload {
+        mass: p.mass,
+        com_in_hand: p.center_of_mass.to_vec(),
+        inertia_about_com: p.inertia.map(|r| Mat3::from_fn(|i, j| r[i][j])),
+    };
+    payload.validate().map_err(|e| {
+        use crate::dynamics::PayloadError as E;
+        let pointer = match e {
+            E::NotFinite("mass") | E::NegativeMass(_) => "/payload/mass",
+            E::NotFinite("center_of_mass") => "/payload/center_of_mass",
+            _ => "/payload/inertia",
+        };
+        vec![FieldError::new(pointer, e.to_string())]
+    })?;
+    Ok(payload)
+}
+
+fn matrix_out(m: &JointMatrix, scale: f64) -> Vec<[f64; N_JOINTS]> {
+    (0..N_JOINTS).map(|i| std::array::from_fn(|j| m[(i, j)] * scale)).collect()
+}
+
+fn exceeded(efforts: &JointVector, tau: &JointVector) -> Vec<String> {
+    (0..N_JOINTS)
+        .filter(|&k| tau[k].abs() > efforts[k] + EFFORT_SLACK)
+        .map(|k| JOINT_NAMES[k].to_string())
+        .collect()
+}
+
+/// Computes one problem; `Err` is a 422 for a problem the model cannot answer.
+fn solve(
+    engine: &Engine,
+    efforts: &JointVector,
+    inc: &Includes,
+    unit: AngleUnit,
+    p: &ProblemIn,
+) -> Result<DynamicsResult, FieldError> {
+    let (q, v) = (&p.q, &p.v);
+    let mut r = DynamicsResult::default();
+    let scale = unit.rad_per_unit();
+    let applied: Option<JointVector> = match engine {
+        Engine::Rigid(model) => {
+            let applied = match p.mode {
+                Mode::Inverse(a) => {
+                    let tau = dynamics::rnea(model, q, v, &a);
+                    r.torques = Some(JointsOut::from_array(&tau));
+                    Some(tau)
+                }
+                Mode::Forward(tau) => {
+                    let a = dynamics::aba(model, q, v, &tau);
+                    r.joint_accelerations = Some(JointsOut::from_rad(&a, unit));
+                    Some(tau)
+                }
+                Mode::TermsOnly => None,
+            };
+            if inc.mass_matrix {
+                r.mass_matrix = Some(matrix_out(&dynamics::mass_matrix(model, q), scale));
+            }
+            if inc.coriolis_matrix {
+                r.coriolis_matrix = Some(matrix_out(&dynamics::coriolis_matrix(model, q, v), scale));
+            }
+            if inc.coriolis_torques {
+                r.coriolis_torques = Some(JointsOut::from_array(&dynamics::coriolis_torques(model, q, v)));
+            }
+            if inc.gravity_torques {
+                r.gravity_torques = Some(JointsOut::from_array(&dynamics::gravity_torques(model, q)));
+            }
+            if inc.kinetic_energy {
+                r.kinetic_energy = Some(dynamics::kinetic_energy(model, q, v));
+            }
+            if inc.potential_energy {
+                r.potential_energy = Some(dynamics::potential_energy(model, q));
+            }
+            applied
+        }
+        Engine::PointMass(model) => {
+            let t: PointMassTerms = model.terms(q, v);
+            let applied = match p.mode {
+                Mode::Inverse(a) => {
+                    let tau = t.inverse_dynamics(v, &a);
+                    r.torques = Some(JointsOut::from_array(&tau));
+                    Some(tau)
+                }
+                Mode::Forward(tau) => {
+                    let a = t.forward_dynamics(v, &tau).map_err(|e| {
+                        FieldError::new(
+                            join_pointer(&p.pointer, "joints"),
+                            format!(
+                                "the point-mass model's mass matrix is singular here (no point mass moves \
+                                 with joint {}), so forward dynamics is undefined; use \"mass_placement\": \
+                                 \"com\" or \"dynamics_model\": \"rigid_body\"",
+                                JOINT_NAMES[e.0.min(N_JOINTS - 1)]
+                            ),
+                        )
+                    })?;
+                    r.joint_accelerations = Some(JointsOut::from_rad(&a, unit));
+                    Some(tau)
+                }
+                Mode::TermsOnly => None,
+            };
+            if inc.mass_matrix {
+                r.mass_matrix = Some(matrix_out(&t.mass_matrix, scale));
+            }
+            if inc.coriolis_matrix {
+                r.coriolis_matrix = Some(matrix_out(&t.coriolis_matrix, scale));
+            }
+            if inc.coriolis_torques {
+                r.coriolis_torques = Some(JointsOut::from_array(&t.coriolis_torques(v)));
+            }
+            if inc.gravity_torques {
+                r.gravity_torques = Some(JointsOut::from_array(&t.gravity_torques));
+            }
+            if inc.kinetic_energy {
+                r.kinetic_energy = Some(t.kinetic_energy(v));
+            }
+            if inc.potential_energy {
+                r.potential_energy = Some(t.potential_energy);
+            }
+            applied
+        }
+    };
+    r.effort_limit_exceeded = applied.map(|tau| exceeded(efforts, &tau));
+    if !result_is_finite(&r) {
+        return Err(FieldError::new(
+            p.pointer.clone(),
+            "the inputs are too large: the result overflows the range of double-precision numbers",
+        ));
+    }
+    Ok(r)
+}
+
+fn result_is_finite(r: &DynamicsResult) -> bool {
+    let joints =
+        |j: &Option<JointsOut>| j.as_ref().is_none_or(|j| j.to_array().iter().all(|v| v.is_finite()));
+    let matrix = |m: &Option<Vec<[f64; N_JOINTS]>>| {
+        m.as_ref().is_none_or(|m| m.iter().flatten().all(|v| v.is_finite()))
+    };
+    let scalar = |s: &Option<f64>| s.is_none_or(f64::is_finite);
+    joints(&r.torques)
+        && joints(&r.joint_accelerations)
+        && joints(&r.coriolis_torques)
+        && joints(&r.gravity_torques)
+        && matrix(&r.mass_matrix)
+        && matrix(&r.coriolis_matrix)
+        && scalar(&r.kinetic_energy)
+        && scalar(&r.potential_energy)
+}
+
+/// Inverse and forward dynamics.
+///
+/// Inverse: `joints`, `joint_velocities`, `joint_accelerations` → `torques` (RNEA). Forward:
+/// `joints`, `joint_velocities`, `torques` → `joint_accelerations` (ABA). `include` adds the
+/// mass matrix (CRBA), the Christoffel Coriolis matrix, `C q̇`, gravity torques and energies.
+/// Torques beyond the URDF effort limits are listed in `effort_limit_exceeded`. A batch gives
+/// each item of `configurations` its own vectors; every other option applies to all items.
+#[utoipa::path(
+    post,
+    path = "/dynamics",
+    tag = "dynamics",
+    request_body = DynamicsRequest,
+    responses(
+        (status = 200, description = "The dynamics (or one result per item)", body = DynamicsResponse),
+        (status = 400, description = "Malformed JSON", body = Problem, content_type = "application/problem+json"),
+        (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
+        (status = 415, description = "Not JSON", body = Problem, content_type = "application/problem+json"),
+        (status = 422, description = "Invalid request (limits, lengths, names, a non-physical payload, conflicting fields)", body = Problem, content_type = "application/problem+json"),
+    )
+)]
+pub async fn dynamics(
+    State(state): State<AppState>,
+    ApiJson(req): ApiJson<DynamicsRequest>,
+) -> Result<Json<DynamicsResponse>, ApiError> {
+    let arm = state.robot.arm(req.arm.into());
+    let unit = req.angle_unit;
+    let inc = Includes::new(&req.include);
+    let mut errors = Errors::default();
+
+    // One problem or a batch; a batch carries its vectors in its items.
+    // single_or_batch checks presence and the batch size; the items themselves are typed here.
+    let placeholders: Option<Vec<Value>> = req.configurations.as_ref().map(|c| vec![Value::Null; c.len()]);
+    let (is_batch, _) = single_or_batch(
+        req.joints.as_ref(),
+        placeholders.as_ref(),
+        "joints",
+        "configurations",
+        state.limits.max_batch,
+    )?;
+    let mut problems = Vec::new();
+    if is_batch {
+        for (name, given) in [
+            ("joint_velocities", req.joint_velocities.is_some()),
+            ("joint_accelerations", req.joint_accelerations.is_some()),
+            ("torques", req.torques.is_some()),
+        ] {
+            if given {
+                errors.push(
+                    format!("/{name}"),
+                    format!("with \"configurations\", give {name} inside each item"),
+                );
+            }
+        }
+        for (i, item) in req.configurations.iter().flatten().enumerate() {
+            let base = format!("/configurations/{i}");
+            let p = parse_problem(
+                &base,
+                &item.joints,
+                item.joint_velocities.as_ref(),
+                item.joint_accelerations.as_ref(),
+                item.torques.as_ref(),
+                arm,
+                unit,
+                req.check_limits,
+                inc.any(),
+            );
+            if let Some(p) = errors.take(p) {
+                problems.push(p);
+            }
+        }
+    } else if let Some(joints) = req.joints.as_ref() {
+        let p = parse_problem(
+            "",
+            joints,
+            req.joint_velocities.as_ref(),
+            req.joint_accelerations.as_ref(),
+            req.torques.as_ref(),
+            arm,
+            unit,
+            req.check_limits,
+            inc.any(),
+        );
+        if let Some(p) = errors.take(p) {
+            problems.push(p);
+        }
+    }
+
+    let gravity_in_frame = req.gravity.unwrap_or(dynamics::DEFAULT_GRAVITY);
+    if !gravity_in_frame.iter().all(|g| g.is_finite()) {
+        errors.push("/gravity", "gravity must be three finite numbers [gx, gy, gz] in m/s²");
+    }
+    let payload = req.payload.as_ref().and_then(|p| errors.take(parse_payload(p)));
+    if req.mass_placement.is_some() && req.dynamics_model == DynamicsModelName::RigidBody {
+        errors.push("/mass_placement", "mass_placement applies to \"dynamics_model\": \"point_mass\" only");
+    }
+    errors.finish()?;
+
+    let gravity = arm.x_base_frame(req.frame.into()).rotation * Vec3::from(gravity_in_frame);
+    let placement = req.mass_placement.unwrap_or_default();
+    let engine = match req.dynamics_model {
+        DynamicsModelName::RigidBody => {
+            let mut model = DynamicsModel::new(arm).with_gravity(gravity);
+            if let Some(p) = &payload {
+                model =
+                    model.with_payload(p).map_err(|e| ApiError::invalid_field("/payload", e.to_string()))?;
+            }
+            Engine::Rigid(model)
+        }
+        DynamicsModelName::PointMass => Engine::PointMass(
+            PointMassModel::new(arm, placement.into(), gravity, payload.as_ref())
+                .map_err(|e| ApiError::invalid_field("/payload", e.to_string()))?,
+        ),
+    };
+
+    let efforts: JointVector = std::array::from_fn(|k| arm.limits[k].effort);
+    let n = problems.len();
+    let compute = move || -> Vec<Result<DynamicsResult, FieldError>> {
+        problems.iter().map(|p| solve(&engine, &efforts, &inc, unit, p)).collect()
+    };
+    let outcomes = if n >= BLOCKING_BATCH { run_blocking(compute).await? } else { compute() };
+    let mut results = Vec::with_capacity(n);
+    let mut errors = Errors::default();
+    for o in outcomes {
+        match o {
+            Ok(r) => results.push(r),
+            Err(e) => errors.0.push(e),
+        }
+    }
+    errors.finish()?;
+
+    let mut resp = DynamicsResponse {
+        arm: req.arm,
+        frame: req.frame,
+        units: Units::new(unit),
+        dynamics_model: req.dynamics_model,
+        mass_placement: (req.dynamics_model == DynamicsModelName::PointMass).then_some(placement),
+        gravity: gravity_in_frame,
+        result: DynamicsResult::default(),
+        results: None,
+    };
+    if is_batch {
+        resp.results = Some(results);
+    } else {
+        resp.result = results.pop().ok_or_else(ApiError::internal)?;
+    }
+    Ok(Json(resp))
+}
