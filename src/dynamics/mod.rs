@@ -5,10 +5,10 @@
 //! |---|---|---|
 //! | [`spatial`] | spatial motion/force vectors, rigid and articulated inertias | ch. 2 |
 //! | [`model`] | [`DynamicsModel`]: placements, inertias, gravity, payload | §4.1, §2.13 |
-//! | [`rnea`] | inverse dynamics, `C q̇ + g`, `C q̇` (recursive Newton–Euler) | §5.3, Table 5.1 |
+//! | [`rnea`](mod@rnea) | inverse dynamics, `C q̇ + g`, `C q̇` (recursive Newton–Euler) | §5.3, Table 5.1 |
 //! | [`gravity`] | gravity torques `g(q)` | §5.3 at `q̇ = q̈ = 0` |
 //! | [`crba`] | mass matrix `M(q)` (composite rigid body) | §6.2, Table 6.2 |
-//! | [`aba`] | forward dynamics (articulated body) | §7.3, Table 7.1 |
+//! | [`aba`](mod@aba) | forward dynamics (articulated body) | §7.3, Table 7.1 |
 //! | [`coriolis`] | Christoffel Coriolis matrix `C(q, q̇)`, `Ṁ = C + Cᵀ` | ch. 2 + Echeandia & Wensing 2021 |
 //! | [`energy`] | kinetic and potential energy | §2.13 |
 //! | [`point_mass`] | massless links with point masses, Euler–Lagrange | (Spong et al. 2006, ch. 7) |
