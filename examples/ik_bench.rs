@@ -1,0 +1,192 @@
+//! The IK benchmark, after the TRAC-IK protocol (Beeson & Ames 2015): joint vectors drawn
+//! uniformly inside the limits with a fixed RNG seed → FK → target; solve from the mid-range seed
+//! with a 5 ms budget. Success: every position component within 1e-5 m, every rotation-vector
+//! component within 1e-5 rad, the solution inside the limits, the solve within 5 ms.
+//!
+//! Cases, one thread, in process, left arm, exact (URDF) model:
+//! - `pose`: full 6-D pose;
+//! - `position`: position only (success judged on position);
+//! - `e0_fixed`: targets drawn with E0 = 0, solved with E0 fixed at 0 (the paper's assumption);
+//! - `tracking`: seed = truth + N(0, 0.1 rad) per joint (clamped), counting answers more than
+//!   0.5 rad (max-norm) from the seed;
+//! - `solutions8`: 8 distinct solutions of the first 200 targets (time to get all 8).
+//!
+//!     cargo run --release --example ik_bench [-- --n 10000 --only pose]
+
+use std::time::{Duration, Instant};
+
+use baxter_kinematics::kinematics::fk::hand_pose;
+use baxter_kinematics::kinematics::ik::numeric::{NumericSettings, solve_with};
+use baxter_kinematics::kinematics::ik::{
+    IkMode, IkProblem, IkStatus, max_norm_distance, rotation_error_vector,
+};
+use baxter_kinematics::model::{JointVector, KinematicModel, N_JOINTS, Robot};
+use rand::{Rng, SeedableRng};
+
+const BUDGET: Duration = Duration::from_millis(5);
+
+struct Stats {
+    name: &'static str,
+    times_us: Vec<f64>,
+    successes: usize,
+    jumps: usize,
+    iterations: u64,
+    restarts: u64,
+}
+
+impl Stats {
+    fn print(&mut self, with_jumps: bool) {
+        let n = self.times_us.len();
+        let mut t = self.times_us.clone();
+        t.sort_by(f64::total_cmp);
+        let median = t[n / 2];
+        let p99 = t[(n * 99) / 100];
+        let mean = t.iter().sum::<f64>() / n as f64;
+        let rate = 100.0 * self.successes as f64 / n as f64;
+        print!(
+            "{:<11} n={n:<6} success={rate:7.3}%  median={median:8.1} us  mean={mean:8.1} us  p99={p99:8.1} us  iters/solve={:6.1}  starts/solve={:5.2}",
+            self.name,
+            self.iterations as f64 / n as f64,
+            self.restarts as f64 / n as f64
+        );
+        if with_jumps {
+            print!("  jumps>0.5rad={}", self.jumps);
+        }
+        println!();
+    }
+}
+
+fn main() {
+    let mut n = 10_000usize;
+    let mut only: Option<String> = None;
+    let mut args = std::env::args().skip(1);
+    while let Some(a) = args.next() {
+        match a.as_str() {
+            "--n" => n = args.next().and_then(|v| v.parse().ok()).expect("--n N"),
+            "--only" => only = args.next(),
+            _ => {}
+        }
+    }
+    let want = |name: &str| only.as_deref().is_none_or(|o| o == name);
+    let mut settings = NumericSettings::default();
+    // IK_TUNE=bias,max_iterations,stall_ratio,stall_window overrides the settings (for tuning).
+    if let Ok(v) = std::env::var("IK_TUNE") {
+        let f: Vec<f64> = v.split(',').map(|x| x.parse().unwrap()).collect();
+        settings.damping_bias = f[0];
+        settings.max_iterations_per_attempt = f[1] as u32;
+        settings.stall_ratio = f[2];
+        settings.stall_window = f[3] as u32;
+    }
+    let robot = Robot::embedded();
+    let arm = &robot.left;
+    let chain = arm.chain(KinematicModel::Urdf);
+    let limits = &arm.limits;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(20150601);
+    let truths: Vec<JointVector> = (0..n)
+        .map(|_| std::array::from_fn(|k| rng.random_range(limits[k].lower..=limits[k].upper)))
+        .collect();
+    let mid = arm.mid_range();
+    println!(
+        "# ik_bench: left arm, URDF model, {n} targets, budget 5 ms, tolerance 1e-6 (solver), 1e-5 (success)"
+    );
+
+    let run = |name: &'static str, mode: IkMode, fix_e0: bool, tracking: bool| {
+        let mut stats = Stats {
+            name,
+            times_us: Vec::with_capacity(n),
+            successes: 0,
+            jumps: 0,
+            iterations: 0,
+            restarts: 0,
+        };
+        let mut noise = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+        for (i, truth) in truths.iter().enumerate() {
+            let mut truth = *truth;
+            if fix_e0 {
+                truth[2] = 0.0;
+            }
+            let target = hand_pose(chain, &truth);
+            let mut seed = mid;
+            if tracking {
+                for k in 0..N_JOINTS {
+                    // Box–Muller normal, σ = 0.1 rad.
+                    let u1: f64 = noise.random_range(f64::EPSILON..1.0);
+                    let u2: f64 = noise.random::<f64>();
+                    let g = (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos();
+                    seed[k] = (truth[k] + 0.1 * g).clamp(limits[k].lower, limits[k].upper);
+                }
+            }
+            let t0 = Instant::now();
+            let mut problem = IkProblem::new(limits, target, t0 + BUDGET);
+            problem.mode = mode;
+            problem.seed = seed;
+            problem.rng_seed = i as u64;
+            if fix_e0 {
+                problem.fixed[2] = Some(0.0);
+            }
+            let out = solve_with(chain, limits, &problem, &settings);
+            let dt = t0.elapsed();
+            stats.iterations += out.iterations as u64;
+            stats.restarts += out.restarts as u64;
+            let ok = out.status == IkStatus::Solved && dt <= BUDGET && {
+                let q = out.solutions[0].joints;
+                let x = hand_pose(chain, &q);
+                let dp = target.translation - x.translation;
+                let w = rotation_error_vector(&target.rotation, &x.rotation);
+                let pos_ok = dp.iter().all(|c| c.abs() <= 1e-5);
+                let rot_ok = mode == IkMode::Position || w.iter().all(|c| c.abs() <= 1e-5);
+                let lim_ok = (0..N_JOINTS).all(|k| q[k] >= limits[k].lower && q[k] <= limits[k].upper);
+                let fix_ok = !fix_e0 || q[2] == 0.0;
+                if tracking && max_norm_distance(&q, &seed) > 0.5 {
+                    stats.jumps += 1;
+                }
+                pos_ok && rot_ok && lim_ok && fix_ok
+            };
+            if ok {
+                stats.successes += 1;
+                stats.times_us.push(dt.as_secs_f64() * 1e6);
+            } else {
+                stats.times_us.push(BUDGET.as_secs_f64() * 1e6);
+            }
+        }
+        stats
+    };
+
+    if want("pose") {
+        run("pose", IkMode::Pose, false, false).print(false);
+    }
+    if want("position") {
+        run("position", IkMode::Position, false, false).print(false);
+    }
+    if want("e0_fixed") {
+        run("e0_fixed", IkMode::Pose, true, false).print(false);
+    }
+    if want("tracking") {
+        run("tracking", IkMode::Pose, false, true).print(true);
+    }
+    if want("solutions8") {
+        let m = n.min(200);
+        let mut times = Vec::with_capacity(m);
+        let mut complete = 0;
+        let deadline = Duration::from_millis(50);
+        for (i, truth) in truths.iter().take(m).enumerate() {
+            let target = hand_pose(chain, truth);
+            let t0 = Instant::now();
+            let mut problem = IkProblem::new(limits, target, t0 + deadline);
+            problem.max_solutions = 8;
+            problem.rng_seed = i as u64;
+            let out = solve_with(chain, limits, &problem, &settings);
+            times.push(t0.elapsed().as_secs_f64() * 1e6);
+            if out.solutions.len() == 8 {
+                complete += 1;
+            }
+        }
+        times.sort_by(f64::total_cmp);
+        println!(
+            "solutions8  n={m:<6} all 8 found={complete}/{m}  median={:8.1} us  p99={:8.1} us  max={:8.1} us",
+            times[m / 2],
+            times[(m * 99) / 100],
+            times[m - 1]
+        );
+    }
+}

@@ -1,0 +1,416 @@
+//! Numeric inverse kinematics: damped least squares in the Levenberg–Marquardt form of
+//! Sugihara (2011, "Solvability-unconcerned inverse kinematics by the Levenberg–Marquardt
+//! method", IEEE T-RO 27(5)), with the joint limits as hard box constraints and deterministic
+//! random restarts.
+//!
+//! One iteration at joint angles `q`, with the end-effector error `e = [p* − p; log(R* Rᵀ)]`
+//! (base-frame axes; position rows only in [`IkMode::Position`]) and the Jacobian `J` of the
+//! free joints (the columns of fixed joints are zero, so they never move):
+//!
+//! ```text
+//! E  = ½ eᵀe,   λ = E + λ₀
+//! Δq = Jᵀ (J Jᵀ + λ I)⁻¹ e            (= (JᵀJ + λI)⁻¹ Jᵀ e, a 6×6 or 3×3 Cholesky solve)
+//! q ← clamp(q + Δq, lower, upper)
+//! ```
+//!
+//! The error-dependent damping makes the step a Gauss–Newton step near a solution (quadratic
+//! convergence) and a short gradient step far from one. Clamping projects every iterate into the
+//! box of joint limits, so no iterate, and no answer, is ever outside them. An attempt that has
+//! not converged after a few iterations, or that stalls, is abandoned and the search restarts
+//! from joint angles drawn uniformly inside the limits by a SplitMix64 generator seeded from the
+//! problem, so the same problem gives the same answer.
+//!
+//! The inner loop works on fixed-size arrays and never allocates.
+
+use std::time::Instant;
+
+use super::{
+    DISTINCT_SOLUTION_GAP, IkMode, IkOutcome, IkProblem, IkSolution, IkStatus, euclidean_distance,
+    max_norm_distance, pose_errors, provably_unreachable, rotation_error_vector,
+};
+use crate::kinematics::jacobian::{Jacobian, ee_pose_and_jacobian};
+use crate::math::Se3;
+use crate::model::{Chain, JointLimit, JointVector, N_JOINTS};
+
+/// Tuning of the numeric solver. The defaults are what the benchmark (`examples/ik_bench.rs`)
+/// was tuned with.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NumericSettings {
+    /// `λ₀`, the constant part of the damping (m², rad²).
+    pub damping_bias: f64,
+    /// Iterations an attempt may take before it is abandoned.
+    pub max_iterations_per_attempt: u32,
+    /// An attempt is abandoned when `E` has not fallen below this fraction of its value
+    /// `stall_window` iterations earlier.
+    pub stall_ratio: f64,
+    /// See `stall_ratio`.
+    pub stall_window: u32,
+    /// Once a solution is found and more are wanted, the search ends after this many
+    /// consecutive attempts that bring nothing new, plus `16 × max_solutions`.
+    pub fruitless_attempts: u32,
+    /// Attempts made for the closest pose when the target is provably out of reach.
+    pub unreachable_attempts: u32,
+}
+
+impl Default for NumericSettings {
+    fn default() -> Self {
+        Self {
+            damping_bias: 1e-6,
+            max_iterations_per_attempt: 60,
+            stall_ratio: 0.5,
+            stall_window: 10,
+            fruitless_attempts: 64,
+            unreachable_attempts: 8,
+        }
+    }
+}
+
+/// SplitMix64 (Steele, Lea & Flood 2014): a tiny, fast, well-mixed deterministic generator.
+#[derive(Clone, Copy, Debug)]
+pub struct SplitMix64(u64);
+
+impl SplitMix64 {
+    /// A generator from a seed.
+    pub fn new(seed: u64) -> Self {
+        Self(seed)
+    }
+
+    /// The next 64 random bits.
+    #[inline]
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    /// A uniform draw in \[0, 1).
+    #[inline]
+    pub fn next_f64(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+    }
+}
+
+/// The fixed part of one problem, shared by every attempt.
+struct Lm<'a> {
+    chain: &'a Chain,
+    tool: Option<Se3>,
+    target: Se3,
+    mode: IkMode,
+    free: [bool; N_JOINTS],
+    lower: JointVector,
+    upper: JointVector,
+    tol_p: f64,
+    tol_o: f64,
+    settings: NumericSettings,
+}
+
+/// The state at one iterate.
+#[derive(Clone, Copy)]
+struct Iterate {
+    q: JointVector,
+    x: Se3,
+    j: Jacobian,
+    e: [f64; 6],
+    /// `½ eᵀe` over the rows of the mode.
+    energy: f64,
+    ep: f64,
+    eo: f64,
+}
+
+/// How one attempt ended.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum AttemptEnd {
+    Converged,
+    GaveUp,
+    Deadline,
+}
+
+impl Lm<'_> {
+    #[inline(always)]
+    fn evaluate(&self, q: JointVector) -> Iterate {
+        let (x, j) = ee_pose_and_jacobian(self.chain, &q, self.tool.as_ref());
+        let dp = self.target.translation - x.translation;
+        let w = rotation_error_vector(&self.target.rotation, &x.rotation);
+        let e = [dp.x, dp.y, dp.z, w.x, w.y, w.z];
+        let ep2 = dp.norm_squared();
+        let eo2 = w.norm_squared();
+        let energy = match self.mode {
+            IkMode::Pose => 0.5 * (ep2 + eo2),
+            IkMode::Position => 0.5 * ep2,
+        };
+        Iterate { q, x, j, e, energy, ep: ep2.sqrt(), eo: eo2.sqrt() }
+    }
+
+    #[inline(always)]
+    fn converged(&self, it: &Iterate) -> bool {
+        it.ep <= self.tol_p && (self.mode == IkMode::Position || it.eo <= self.tol_o)
+    }
+
+    #[inline(always)]
+    fn damped(&self, it: &Iterate, free: &[bool; N_JOINTS], lambda: f64) -> Option<JointVector> {
+        match self.mode {
+            IkMode::Pose => damped_step::<6>(&it.j, &it.e, free, lambda),
+            IkMode::Position => damped_step::<3>(&it.j, &[it.e[0], it.e[1], it.e[2]], free, lambda),
+        }
+    }
+
+    /// The box-constrained step: joints already at a limit whose step points out of the box are
+    /// taken out of the problem (an active set) and the step is recomputed without them.
+    #[inline(always)]
+    fn step(&self, it: &Iterate) -> Option<JointVector> {
+        let lambda = it.energy + self.settings.damping_bias;
+        let mut free = self.free;
+        let mut dq = self.damped(it, &free, lambda)?;
+        for _ in 0..3 {
+            let mut changed = false;
+            for k in 0..N_JOINTS {
+                if free[k]
+                    && ((it.q[k] <= self.lower[k] && dq[k] < 0.0)
+                        || (it.q[k] >= self.upper[k] && dq[k] > 0.0))
+                {
+                    free[k] = false;
+                    changed = true;
+                }
+            }
+            if !changed {
+                break;
+            }
+            dq = self.damped(it, &free, lambda)?;
+        }
+        Some(dq)
+    }
+
+    /// Runs one attempt from `it`, leaving the last iterate in `it`.
+    fn descend(&self, it: &mut Iterate, iterations: &mut u32, deadline: Instant) -> AttemptEnd {
+        let s = &self.settings;
+        let mut window_energy = it.energy;
+        for n in 1..=s.max_iterations_per_attempt {
+            if self.converged(it) {
+                return AttemptEnd::Converged;
+            }
+            if n % 8 == 0 && Instant::now() >= deadline {
+                return AttemptEnd::Deadline;
+            }
+            let Some(dq) = self.step(it) else {
+                return AttemptEnd::GaveUp;
+            };
+            let mut q = it.q;
+            for k in 0..N_JOINTS {
+                q[k] = (q[k] + dq[k]).clamp(self.lower[k], self.upper[k]);
+            }
+            *it = self.evaluate(q);
+            *iterations += 1;
+            if n % s.stall_window == 0 {
+                if it.energy > s.stall_ratio * window_energy {
+                    return if self.converged(it) { AttemptEnd::Converged } else { AttemptEnd::GaveUp };
+                }
+                window_energy = it.energy;
+            }
+        }
+        if self.converged(it) { AttemptEnd::Converged } else { AttemptEnd::GaveUp }
+    }
+}
+
+/// `Δq = Jrᵀ (Jr Jrᵀ + λ I)⁻¹ e` for the first `M` rows of `j` (`M` = 6 or 3), with the columns
+/// of non-free joints zeroed. `None` if the system is not positive definite (non-finite input).
+#[inline(always)]
+fn damped_step<const M: usize>(
+    j: &Jacobian,
+    e: &[f64; M],
+    free: &[bool; N_JOINTS],
+    lambda: f64,
+) -> Option<JointVector> {
+    let mut jr = [[0.0f64; N_JOINTS]; M];
+    for k in 0..N_JOINTS {
+        if free[k] {
+            for i in 0..M {
+                jr[i][k] = j[(i, k)];
+            }
+        }
+    }
+    // A = Jr Jrᵀ + λI, lower triangle, factorised in place (Cholesky).
+    let mut a = [[0.0f64; M]; M];
+    for i in 0..M {
+        for l in 0..=i {
+            let mut s = 0.0;
+            for k in 0..N_JOINTS {
+                s += jr[i][k] * jr[l][k];
+            }
+            a[i][l] = s;
+        }
+        a[i][i] += lambda;
+    }
+    for i in 0..M {
+        for l in 0..=i {
+            let mut s = a[i][l];
+            for m in 0..l {
+                s -= a[i][m] * a[l][m];
+            }
+            if i == l {
+                if s.is_nan() || s <= 0.0 {
+                    return None;
+                }
+                a[i][i] = s.sqrt();
+            } else {
+                a[i][l] = s / a[l][l];
+            }
+        }
+    }
+    let mut y = *e;
+    for i in 0..M {
+        let mut s = y[i];
+        for m in 0..i {
+            s -= a[i][m] * y[m];
+        }
+        y[i] = s / a[i][i];
+    }
+    for i in (0..M).rev() {
+        let mut s = y[i];
+        for m in i + 1..M {
+            s -= a[m][i] * y[m];
+        }
+        y[i] = s / a[i][i];
+    }
+    let mut dq = [0.0; N_JOINTS];
+    for k in 0..N_JOINTS {
+        let mut s = 0.0;
+        for i in 0..M {
+            s += jr[i][k] * y[i];
+        }
+        dq[k] = s;
+    }
+    if dq.iter().all(|v| v.is_finite()) { Some(dq) } else { None }
+}
+
+/// Solves `problem` for the arm with `chain` and `limits` using the default settings.
+pub fn solve(chain: &Chain, limits: &[JointLimit; N_JOINTS], problem: &IkProblem) -> IkOutcome {
+    solve_with(chain, limits, problem, &NumericSettings::default())
+}
+
+/// Solves `problem` with explicit solver settings.
+///
+/// The first attempt starts at the seed (clamped into the limits, fixed joints at their
+/// values), the next ones at random joint angles. The search ends when `max_solutions` distinct
+/// solutions are found, at the deadline, when enough consecutive attempts bring nothing new, or
+/// (provably unreachable target) after a few attempts for the closest pose.
+pub fn solve_with(
+    chain: &Chain,
+    limits: &[JointLimit; N_JOINTS],
+    problem: &IkProblem,
+    settings: &NumericSettings,
+) -> IkOutcome {
+    let mut lower = [0.0; N_JOINTS];
+    let mut upper = [0.0; N_JOINTS];
+    let mut free = [true; N_JOINTS];
+    let mut fixed_outside = false;
+    for k in 0..N_JOINTS {
+        match problem.fixed[k] {
+            Some(v) => {
+                free[k] = false;
+                lower[k] = v;
+                upper[k] = v;
+                fixed_outside |= v.is_nan() || v < limits[k].lower || v > limits[k].upper;
+            }
+            None => {
+                lower[k] = limits[k].lower;
+                upper[k] = limits[k].upper;
+            }
+        }
+    }
+    let lm = Lm {
+        chain,
+        tool: problem.x_hand_tool,
+        target: problem.x_base_target,
+        mode: problem.mode,
+        free,
+        lower,
+        upper,
+        tol_p: problem.tolerance.position,
+        tol_o: problem.tolerance.orientation,
+        settings: *settings,
+    };
+    let mut seed = problem.seed;
+    for k in 0..N_JOINTS {
+        seed[k] =
+            if seed[k].is_finite() { seed[k].clamp(lower[k], upper[k]) } else { 0.5 * (lower[k] + upper[k]) };
+    }
+    let solution_of = |it: &Iterate| {
+        let (position_error, orientation_error) = pose_errors(&lm.target, &it.x);
+        IkSolution {
+            joints: it.q,
+            pose: it.x,
+            position_error,
+            orientation_error,
+            distance_from_seed: euclidean_distance(&it.q, &seed),
+        }
+    };
+    if fixed_outside {
+        let it = lm.evaluate(seed);
+        return IkOutcome {
+            status: IkStatus::NoSolution,
+            solutions: Vec::new(),
+            closest: Some(solution_of(&it)),
+            iterations: 0,
+            restarts: 0,
+        };
+    }
+
+    let unreachable =
+        provably_unreachable(chain, problem.x_hand_tool.as_ref(), &problem.x_base_target.translation);
+    let wanted = problem.max_solutions.max(1);
+    let mut rng = SplitMix64::new(problem.rng_seed ^ 0x6A09_E667_F3BC_C908);
+    let mut found: Vec<IkSolution> = Vec::new();
+    let mut best: Option<Iterate> = None;
+    let mut iterations = 0u32;
+    let mut attempts = 0u32;
+    let mut fruitless = 0u32;
+    let mut timed_out = false;
+    let mut start = seed;
+    loop {
+        attempts += 1;
+        let mut it = lm.evaluate(start);
+        iterations += 1;
+        let end = lm.descend(&mut it, &mut iterations, problem.deadline);
+        if best.as_ref().is_none_or(|b| it.energy < b.energy) {
+            best = Some(it);
+        }
+        let mut new = false;
+        if end == AttemptEnd::Converged
+            && found.iter().all(|s| max_norm_distance(&s.joints, &it.q) >= DISTINCT_SOLUTION_GAP)
+        {
+            found.push(solution_of(&it));
+            new = true;
+        }
+        if found.len() >= wanted {
+            break;
+        }
+        if end == AttemptEnd::Deadline || Instant::now() >= problem.deadline {
+            timed_out = true;
+            break;
+        }
+        if unreachable && attempts >= settings.unreachable_attempts {
+            break;
+        }
+        if !found.is_empty() {
+            fruitless = if new { 0 } else { fruitless + 1 };
+            if fruitless >= settings.fruitless_attempts + 16 * wanted as u32 {
+                break;
+            }
+        }
+        for k in 0..N_JOINTS {
+            start[k] = if free[k] { lower[k] + (upper[k] - lower[k]) * rng.next_f64() } else { lower[k] };
+        }
+    }
+    found.sort_by(|a, b| a.distance_from_seed.total_cmp(&b.distance_from_seed));
+    let status = if !found.is_empty() {
+        IkStatus::Solved
+    } else if timed_out && !unreachable {
+        IkStatus::Timeout
+    } else {
+        IkStatus::NoSolution
+    };
+    let closest = if found.is_empty() { best.as_ref().map(solution_of) } else { None };
+    IkOutcome { status, solutions: found, closest, iterations, restarts: attempts }
+}
