@@ -9,17 +9,22 @@
 //! - `e0_fixed`: targets drawn with E0 = 0, solved with E0 fixed at 0 (the paper's assumption);
 //! - `tracking`: seed = truth + N(0, 0.1 rad) per joint (clamped), counting answers more than
 //!   0.5 rad (max-norm) from the seed;
-//! - `solutions8`: 8 distinct solutions of the first 200 targets (time to get all 8).
+//! - `solutions8`: 8 distinct solutions of the first 200 targets (time to get all 8);
+//! - `geometric`: the paper's closed form on targets drawn with E0 = 0: time, the true error of
+//!   the best branch against the exact model (the size of the paper's approximation), and
+//!   `geometric+refine` (every branch polished by the numeric solver, E0 held at 0).
 //!
 //!     cargo run --release --example ik_bench [-- --n 10000 --only pose]
 
 use std::time::{Duration, Instant};
 
 use baxter_kinematics::kinematics::fk::hand_pose;
+use baxter_kinematics::kinematics::ik::geometric::{self, GeometricModel, SphericalWristArm};
 use baxter_kinematics::kinematics::ik::numeric::{NumericSettings, solve_with};
 use baxter_kinematics::kinematics::ik::{
     IkMode, IkProblem, IkStatus, max_norm_distance, rotation_error_vector,
 };
+use baxter_kinematics::model::dh::EXACT_TABLE;
 use baxter_kinematics::model::{JointVector, KinematicModel, N_JOINTS, Robot};
 use rand::{Rng, SeedableRng};
 
@@ -188,5 +193,62 @@ fn main() {
             times[(m * 99) / 100],
             times[m - 1]
         );
+    }
+    if want("geometric") {
+        let model = GeometricModel {
+            approx: SphericalWristArm::from_table(&EXACT_TABLE, &arm.x_base_shoulder()),
+            exact: chain,
+            limits,
+        };
+        for refine in [false, true] {
+            let mut times = Vec::with_capacity(n);
+            let (mut ep, mut eo, mut branches) = (Vec::with_capacity(n), Vec::with_capacity(n), 0usize);
+            let mut none = 0;
+            let mut solved = 0;
+            for (i, truth) in truths.iter().enumerate() {
+                let mut truth = *truth;
+                truth[2] = 0.0;
+                let target = hand_pose(chain, &truth);
+                let t0 = Instant::now();
+                let mut problem = IkProblem::new(limits, target, t0 + BUDGET);
+                problem.fixed[2] = Some(0.0);
+                problem.rng_seed = i as u64;
+                problem.max_solutions = 8;
+                let out = geometric::solve(&model, &problem, refine);
+                times.push(t0.elapsed().as_secs_f64() * 1e6);
+                branches += out.solutions.len();
+                if out.status == IkStatus::Solved {
+                    solved += 1;
+                }
+                match out.solutions.iter().min_by(|a, b| a.position_error.total_cmp(&b.position_error)) {
+                    Some(s) => {
+                        ep.push(s.position_error * 1e3);
+                        eo.push(s.orientation_error.to_degrees());
+                    }
+                    None => none += 1,
+                }
+            }
+            let q = |v: &mut Vec<f64>, f: f64| {
+                v.sort_by(f64::total_cmp);
+                if v.is_empty() { f64::NAN } else { v[((v.len() - 1) as f64 * f) as usize] }
+            };
+            times.sort_by(f64::total_cmp);
+            println!(
+                "{:<16} n={n:<6} solved={solved} no branch in limits={none} branches/target={:.2}  median={:8.1} us  p99={:8.1} us",
+                if refine { "geometric+refine" } else { "geometric" },
+                branches as f64 / n as f64,
+                times[n / 2],
+                times[(n * 99) / 100]
+            );
+            println!(
+                "    best-branch true error: position median={:.3} p95={:.3} max={:.3} mm; orientation median={:.3} p95={:.3} max={:.3} deg",
+                q(&mut ep, 0.5),
+                q(&mut ep, 0.95),
+                q(&mut ep, 1.0),
+                q(&mut eo, 0.5),
+                q(&mut eo, 0.95),
+                q(&mut eo, 1.0)
+            );
+        }
     }
 }

@@ -50,6 +50,8 @@ pub struct NumericSettings {
     pub fruitless_attempts: u32,
     /// Attempts made for the closest pose when the target is provably out of reach.
     pub unreachable_attempts: u32,
+    /// At most this many attempts in all (1: a local polish from the seed, no restarts).
+    pub max_attempts: u32,
 }
 
 impl Default for NumericSettings {
@@ -61,6 +63,7 @@ impl Default for NumericSettings {
             stall_window: 10,
             fruitless_attempts: 64,
             unreachable_attempts: 8,
+            max_attempts: u32::MAX,
         }
     }
 }
@@ -390,7 +393,7 @@ pub fn solve_with(
             timed_out = true;
             break;
         }
-        if unreachable && attempts >= settings.unreachable_attempts {
+        if (unreachable && attempts >= settings.unreachable_attempts) || attempts >= settings.max_attempts {
             break;
         }
         if !found.is_empty() {
