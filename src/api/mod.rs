@@ -8,6 +8,7 @@
 pub mod error;
 pub mod extract;
 pub mod fk;
+pub mod ik;
 pub mod robot;
 pub mod types;
 
@@ -83,6 +84,7 @@ struct ApiDoc;
 fn routes() -> (Router<AppState>, utoipa::openapi::OpenApi) {
     OpenApiRouter::with_openapi(ApiDoc::openapi())
         .routes(routes!(fk::fk))
+        .routes(routes!(ik::ik))
         .routes(routes!(robot::robot))
         .routes(routes!(robot::healthz))
         .routes(routes!(robot::readyz))
