@@ -9,12 +9,16 @@
 //! - `e0_fixed`: targets drawn with E0 = 0, solved with E0 fixed at 0 (the paper's assumption);
 //! - `tracking`: seed = truth + N(0, 0.1 rad) per joint (clamped), counting answers more than
 //!   0.5 rad (max-norm) from the seed;
-//! - `solutions8`: 8 distinct solutions of the first 200 targets (time to get all 8);
+//! - `solutions8`: 8 distinct solutions of a typical pose (the SDK's neutral pose, 200 RNG
+//!   seeds) and of the first 200 random targets (time to get all 8, 50 ms budget);
 //! - `geometric`: the paper's closed form on targets drawn with E0 = 0: time, the true error of
 //!   the best branch against the exact model (the size of the paper's approximation), and
 //!   `geometric+refine` (every branch polished by the numeric solver, E0 held at 0).
 //!
-//!     cargo run --release --example ik_bench [-- --n 10000 --only pose]
+//! `--budget-ms` changes the 5 ms budget (a large one shows the success rate without the time
+//! limit, e.g. on a loaded machine).
+//!
+//!     cargo run --release --example ik_bench [-- --n 10000 --only pose --budget-ms 5]
 
 use std::time::{Duration, Instant};
 
@@ -27,8 +31,6 @@ use baxter_kinematics::kinematics::ik::{
 use baxter_kinematics::model::dh::EXACT_TABLE;
 use baxter_kinematics::model::{JointVector, KinematicModel, N_JOINTS, Robot};
 use rand::{Rng, SeedableRng};
-
-const BUDGET: Duration = Duration::from_millis(5);
 
 struct Stats {
     name: &'static str,
@@ -64,14 +66,17 @@ impl Stats {
 fn main() {
     let mut n = 10_000usize;
     let mut only: Option<String> = None;
+    let mut budget_ms = 5.0f64;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         match a.as_str() {
             "--n" => n = args.next().and_then(|v| v.parse().ok()).expect("--n N"),
             "--only" => only = args.next(),
+            "--budget-ms" => budget_ms = args.next().and_then(|v| v.parse().ok()).expect("--budget-ms MS"),
             _ => {}
         }
     }
+    let budget = Duration::from_secs_f64(budget_ms / 1e3);
     let want = |name: &str| only.as_deref().is_none_or(|o| o == name);
     let mut settings = NumericSettings::default();
     // IK_TUNE=bias,max_iterations,stall_ratio,stall_window overrides the settings (for tuning).
@@ -92,7 +97,7 @@ fn main() {
         .collect();
     let mid = arm.mid_range();
     println!(
-        "# ik_bench: left arm, URDF model, {n} targets, budget 5 ms, tolerance 1e-6 (solver), 1e-5 (success)"
+        "# ik_bench: left arm, URDF model, {n} targets, budget {budget_ms} ms, tolerance 1e-6 (solver), 1e-5 (success)"
     );
 
     let run = |name: &'static str, mode: IkMode, fix_e0: bool, tracking: bool| {
@@ -122,7 +127,7 @@ fn main() {
                 }
             }
             let t0 = Instant::now();
-            let mut problem = IkProblem::new(limits, target, t0 + BUDGET);
+            let mut problem = IkProblem::new(limits, target, t0 + budget);
             problem.mode = mode;
             problem.seed = seed;
             problem.rng_seed = i as u64;
@@ -133,7 +138,7 @@ fn main() {
             let dt = t0.elapsed();
             stats.iterations += out.iterations as u64;
             stats.restarts += out.restarts as u64;
-            let ok = out.status == IkStatus::Solved && dt <= BUDGET && {
+            let ok = out.status == IkStatus::Solved && dt <= budget && {
                 let q = out.solutions[0].joints;
                 let x = hand_pose(chain, &q);
                 let dp = target.translation - x.translation;
@@ -151,7 +156,7 @@ fn main() {
                 stats.successes += 1;
                 stats.times_us.push(dt.as_secs_f64() * 1e6);
             } else {
-                stats.times_us.push(BUDGET.as_secs_f64() * 1e6);
+                stats.times_us.push(budget.as_secs_f64() * 1e6);
             }
         }
         stats
@@ -170,29 +175,33 @@ fn main() {
         run("tracking", IkMode::Pose, false, true).print(true);
     }
     if want("solutions8") {
+        // A typical pose (the Baxter SDK's neutral arm pose), 200 random seeds, and the first 200
+        // random targets.
+        let neutral: JointVector = [0.0, -0.55, 0.0, 0.75, 0.0, 1.26, 0.0];
         let m = n.min(200);
-        let mut times = Vec::with_capacity(m);
-        let mut complete = 0;
-        let deadline = Duration::from_millis(50);
-        for (i, truth) in truths.iter().take(m).enumerate() {
-            let target = hand_pose(chain, truth);
-            let t0 = Instant::now();
-            let mut problem = IkProblem::new(limits, target, t0 + deadline);
-            problem.max_solutions = 8;
-            problem.rng_seed = i as u64;
-            let out = solve_with(chain, limits, &problem, &settings);
-            times.push(t0.elapsed().as_secs_f64() * 1e6);
-            if out.solutions.len() == 8 {
-                complete += 1;
+        for (label, typical) in [("neutral pose", true), ("random targets", false)] {
+            let mut times = Vec::with_capacity(m);
+            let mut complete = 0;
+            for (i, truth) in truths.iter().take(m).enumerate() {
+                let target = hand_pose(chain, if typical { &neutral } else { truth });
+                let t0 = Instant::now();
+                let mut problem = IkProblem::new(limits, target, t0 + Duration::from_millis(50));
+                problem.max_solutions = 8;
+                problem.rng_seed = i as u64;
+                let out = solve_with(chain, limits, &problem, &settings);
+                times.push(t0.elapsed().as_secs_f64() * 1e6);
+                if out.solutions.len() == 8 {
+                    complete += 1;
+                }
             }
+            times.sort_by(f64::total_cmp);
+            println!(
+                "solutions8  {label:<14} n={m:<4} all 8 found={complete}/{m}  median={:8.1} us  p99={:8.1} us  max={:8.1} us",
+                times[m / 2],
+                times[(m * 99) / 100],
+                times[m - 1]
+            );
         }
-        times.sort_by(f64::total_cmp);
-        println!(
-            "solutions8  n={m:<6} all 8 found={complete}/{m}  median={:8.1} us  p99={:8.1} us  max={:8.1} us",
-            times[m / 2],
-            times[(m * 99) / 100],
-            times[m - 1]
-        );
     }
     if want("geometric") {
         let model = GeometricModel {
@@ -210,7 +219,7 @@ fn main() {
                 truth[2] = 0.0;
                 let target = hand_pose(chain, &truth);
                 let t0 = Instant::now();
-                let mut problem = IkProblem::new(limits, target, t0 + BUDGET);
+                let mut problem = IkProblem::new(limits, target, t0 + budget);
                 problem.fixed[2] = Some(0.0);
                 problem.rng_seed = i as u64;
                 problem.max_solutions = 8;

@@ -81,7 +81,9 @@ async fn batch_results_are_in_order_and_the_same_request_gives_the_same_answer()
     let mut far = targets[0].clone();
     far["position"]["x"] = json!(3.0);
     targets.push(far);
-    let req = json!({"targets": targets, "timeout_ms": 100, "random_seed": 7});
+    // A budget no search here comes near (debug build, loaded machine): the answer is then a pure
+    // function of the request.
+    let req = json!({"targets": targets, "timeout_ms": 1000, "random_seed": 7});
     let (status, a) = app.post("/ik", &req).await;
     assert_eq!(status, 200, "{a}");
     let results = a["results"].as_array().unwrap();

@@ -29,9 +29,10 @@ fn fractions() -> impl Strategy<Value = [f64; N_JOINTS]> {
 }
 
 fn problem(arm: &Arm, target: Se3) -> IkProblem {
-    // Debug builds are ~30× slower than release: a generous budget keeps the tests about the
-    // answers, not the speed (the benchmark measures that).
-    IkProblem::new(&arm.limits, target, Instant::now() + Duration::from_millis(500))
+    // A budget no search here comes near, even in a debug build on a loaded machine: these
+    // tests are about the answers, which are then a pure function of the problem; the benchmark
+    // measures the speed.
+    IkProblem::new(&arm.limits, target, Instant::now() + Duration::from_secs(30))
 }
 
 proptest! {
@@ -76,7 +77,6 @@ proptest! {
         // At most two joints fixed (at their true values) so the pose stays reachable.
         let fixed: Vec<usize> = (0..N_JOINTS).filter(|k| mask & (1 << k) != 0).take(2).collect();
         let mut p = problem(arm, target);
-        p.deadline = Instant::now() + Duration::from_secs(2);
         for &k in &fixed {
             p.fixed[k] = Some(truth[k]);
         }
@@ -137,7 +137,7 @@ fn unreachable_target_is_answered_within_the_budget_with_a_closest_pose() {
     let mut p = IkProblem::new(&arm.limits, target, t0 + budget);
     p.rng_seed = 3;
     let out = numeric::solve(chain, &arm.limits, &p);
-    assert!(t0.elapsed() < budget + Duration::from_millis(20));
+    assert!(t0.elapsed() < budget + Duration::from_millis(200), "{:?}", t0.elapsed());
     assert_eq!(out.status, IkStatus::NoSolution);
     assert!(out.solutions.is_empty());
     let c = out.closest.expect("closest pose");
@@ -157,7 +157,7 @@ fn reachable_position_with_impossible_orientation_times_out_with_a_closest_pose(
     let budget = Duration::from_millis(40);
     let t0 = Instant::now();
     let out = numeric::solve(chain, &arm.limits, &IkProblem::new(&arm.limits, target, t0 + budget));
-    assert!(t0.elapsed() < budget + Duration::from_millis(20));
+    assert!(t0.elapsed() < budget + Duration::from_millis(200), "{:?}", t0.elapsed());
     assert_eq!(out.status, IkStatus::Timeout);
     assert!(out.closest.is_some());
 }

@@ -238,7 +238,8 @@ pub struct GeometricModel<'a> {
 ///
 /// Without `refine`, every branch inside the limits is returned as a solution with its true
 /// error against the exact chain (the tolerance is not applied: these are the paper's answers);
-/// the status is `Solved` when there is at least one, `NoSolution` otherwise. With `refine`, each
+/// the status is `Solved` when there is at least one, `NoSolution` otherwise (with the best
+/// branch clamped into the limits as the closest pose, if there is a branch at all). With `refine`, each
 /// branch (those outside the limits clamped into them) seeds the numeric solver, E0 and the
 /// problem's other fixed joints held, and the distinct refined solutions within tolerance are
 /// returned. Either way every branch is reported (`max_solutions` does not cap them), nearest
@@ -285,14 +286,7 @@ pub fn solve(model: &GeometricModel, problem: &IkProblem, refine: bool) -> IkOut
     candidates.sort_by(|a, b| a.distance_from_seed.total_cmp(&b.distance_from_seed));
     candidates.dedup_by(|a, b| max_norm_distance(&a.joints, &b.joints) < 1e-9);
 
-    if !refine {
-        let status = if candidates.is_empty() { IkStatus::NoSolution } else { IkStatus::Solved };
-        return IkOutcome { status, solutions: candidates, closest: None, iterations: 0, restarts: 0 };
-    }
-
-    // Refine: the branches inside the limits; only if none of them polishes to a solution, the
-    // branches outside clamped into the limits.
-    let inner: Vec<JointVector> = candidates.iter().map(|c| c.joints).collect();
+    // The branches outside the limits, clamped into them.
     let outer: Vec<JointVector> = all
         .iter()
         .filter(|q| !inside(q))
@@ -303,6 +297,34 @@ pub fn solve(model: &GeometricModel, problem: &IkProblem, refine: bool) -> IkOut
             })
         })
         .collect();
+    let by_error = |a: &IkSolution, b: &IkSolution| {
+        (a.position_error + a.orientation_error).total_cmp(&(b.position_error + b.orientation_error))
+    };
+
+    if !refine {
+        if candidates.is_empty() {
+            // No branch inside the limits: the closest pose is the best clamped branch.
+            let closest = outer.iter().map(|q| evaluate(*q)).min_by(by_error);
+            return IkOutcome {
+                status: IkStatus::NoSolution,
+                solutions: candidates,
+                closest,
+                iterations: 0,
+                restarts: 0,
+            };
+        }
+        return IkOutcome {
+            status: IkStatus::Solved,
+            solutions: candidates,
+            closest: None,
+            iterations: 0,
+            restarts: 0,
+        };
+    }
+
+    // Refine: the branches inside the limits; only if none of them polishes to a solution, the
+    // branches outside clamped into the limits.
+    let inner: Vec<JointVector> = candidates.iter().map(|c| c.joints).collect();
 
     let mut fixed = problem.fixed;
     fixed[E0] = Some(e0);

@@ -57,7 +57,7 @@ pub struct NumericSettings {
 impl Default for NumericSettings {
     fn default() -> Self {
         Self {
-            damping_bias: 1e-6,
+            damping_bias: 1e-12,
             max_iterations_per_attempt: 60,
             stall_ratio: 0.5,
             stall_window: 10,
