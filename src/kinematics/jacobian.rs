@@ -6,7 +6,7 @@
 
 use nalgebra::SMatrix;
 
-use super::fk::{ChainFrames, joint_frames};
+use super::fk::{ChainFrames, hand_from_w2, walk};
 use crate::math::{Se3, Vec3};
 use crate::model::{Chain, JointVector, N_JOINTS};
 
@@ -34,14 +34,36 @@ pub fn jacobian_from_frames(frames: &ChainFrames, p_base_ee: &Vec3) -> Jacobian 
 
 /// The end-effector pose (the hand, or `x_hand_tool` past it) in the base frame and its
 /// Jacobian with base-frame axes, for joint angles `q` \[rad\].
+///
+/// Fused with forward kinematics: the recursion keeps only each joint's axis `z_k` and origin
+/// `p_k` (no joint frame is stored), and the columns are filled once the end-effector is known.
 #[inline]
 pub fn ee_pose_and_jacobian(chain: &Chain, q: &JointVector, x_hand_tool: Option<&Se3>) -> (Se3, Jacobian) {
-    let frames = joint_frames(chain, q);
+    let mut z = [[0.0; 3]; N_JOINTS];
+    let mut p = [[0.0; 3]; N_JOINTS];
+    let (r, t) = walk(chain, q, |k, r, t| {
+        z[k] = r[2];
+        p[k] = *t;
+    });
+    let x_base_hand = hand_from_w2(chain, &r, &t);
     let x_base_ee = match x_hand_tool {
-        Some(t) => frames.x_base_hand * *t,
-        None => frames.x_base_hand,
+        Some(tool) => x_base_hand * *tool,
+        None => x_base_hand,
     };
-    let j = jacobian_from_frames(&frames, &x_base_ee.translation);
+    let e = &x_base_ee.translation;
+    let mut j = Jacobian::zeros();
+    for (k, col) in j.data.0.iter_mut().enumerate() {
+        let zk = &z[k];
+        let d = [e.x - p[k][0], e.y - p[k][1], e.z - p[k][2]];
+        *col = [
+            zk[1] * d[2] - zk[2] * d[1],
+            zk[2] * d[0] - zk[0] * d[2],
+            zk[0] * d[1] - zk[1] * d[0],
+            zk[0],
+            zk[1],
+            zk[2],
+        ];
+    }
     (x_base_ee, j)
 }
 

@@ -5,3 +5,4 @@
 
 pub mod fk;
 pub mod jacobian;
+pub mod sincos;
