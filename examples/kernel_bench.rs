@@ -10,6 +10,8 @@
 use std::hint::black_box;
 use std::time::Instant;
 
+use baxter_kinematics::kinematics::analysis::JacobianSvd;
+use baxter_kinematics::kinematics::velocity::{self, InverseOptions, Twist};
 use baxter_kinematics::kinematics::{fk, jacobian};
 use baxter_kinematics::model::{JointVector, KinematicModel, N_JOINTS, Robot};
 use rand::{Rng, SeedableRng};
@@ -87,6 +89,23 @@ fn main() {
             "jacobian",
             time_kernel(reps, iters, samples, |i| {
                 black_box(jacobian::ee_pose_and_jacobian(black_box(&chain), black_box(&inputs.q[i]), None));
+            }),
+        ));
+    }
+
+    // No Pinocchio counterpart: FK + Jacobian + SVD + damped least-squares solve, the work of
+    // one inverse /velocity item (compare with Pinocchio's `jacobian` for the extra cost).
+    if want("velocity_damped") {
+        let twist = Twist::new(0.05, -0.02, 0.03, 0.1, -0.2, 0.05);
+        let opts = InverseOptions::default();
+        results.push((
+            "velocity_damped",
+            time_kernel(reps, iters / 10, samples, |i| {
+                let q = black_box(&inputs.q[i]);
+                let (_, j) = jacobian::ee_pose_and_jacobian(black_box(&chain), q, None);
+                if let Some(svd) = JacobianSvd::new(&j) {
+                    black_box(velocity::inverse(&j, &svd, black_box(&twist), q, &arm.limits, &opts));
+                }
             }),
         ));
     }

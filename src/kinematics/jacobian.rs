@@ -7,7 +7,7 @@
 use nalgebra::SMatrix;
 
 use super::fk::{ChainFrames, hand_from_w2, walk};
-use crate::math::{Se3, Vec3};
+use crate::math::{Mat3, Se3, Vec3};
 use crate::model::{Chain, JointVector, N_JOINTS};
 
 /// A 6×7 Jacobian, rows `[vx, vy, vz, wx, wy, wz]`, columns in joint order.
@@ -67,6 +67,48 @@ pub fn ee_pose_and_jacobian(chain: &Chain, q: &JointVector, x_hand_tool: Option<
     (x_base_ee, j)
 }
 
+/// Which axes the rows of a Jacobian are expressed in; the reference point is always the
+/// end-effector (Pinocchio's `ReferenceFrame`: `Frame` is `LOCAL_WORLD_ALIGNED` when the frame
+/// is the base, `EndEffector` is `LOCAL`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum ExpressedIn {
+    /// The axes of the request's frame (`base`, `arm_mount` or `shoulder`).
+    #[default]
+    Frame,
+    /// The end-effector's own axes (the hand, or the tool when one is given).
+    EndEffector,
+}
+
+/// The same Jacobian with its rows in other axes: `r_base_axes` is the orientation of the new
+/// axes in the base frame, and both 3-row blocks are turned by its transpose,
+/// `J_new = diag(Rᵀ, Rᵀ) · J_base`. Singular values do not change.
+#[inline]
+pub fn rotate_rows(j_base: &Jacobian, r_base_axes: &Mat3) -> Jacobian {
+    let rt = r_base_axes.transpose();
+    let mut j = Jacobian::zeros();
+    for k in 0..N_JOINTS {
+        let c = j_base.column(k);
+        let v = rt * Vec3::new(c[0], c[1], c[2]);
+        let w = rt * Vec3::new(c[3], c[4], c[5]);
+        j.column_mut(k).copy_from_slice(&[v.x, v.y, v.z, w.x, w.y, w.z]);
+    }
+    j
+}
+
+/// The Jacobian for joint rates in degrees: it maps q̇ \[deg/s\] to the twist with the linear
+/// part in m/s and the angular part in deg/s. The linear rows are multiplied by π/180 (they
+/// become m/deg); the angular rows are unchanged (deg/deg = rad/rad).
+#[inline]
+pub fn per_degree(j: &Jacobian) -> Jacobian {
+    let mut out = *j;
+    for k in 0..N_JOINTS {
+        for r in 0..3 {
+            out[(r, k)] *= std::f64::consts::PI / 180.0;
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -97,5 +139,64 @@ mod tests {
             }
         }
         assert_eq!(x, hand_pose(chain, &q));
+    }
+
+    #[test]
+    fn rows_in_end_effector_axes_match_body_frame_differences() {
+        let robot = Robot::embedded();
+        let chain = robot.left.chain(KinematicModel::Dh);
+        let q = [-0.4, 0.2, -1.0, 0.6, 2.0, -0.3, 0.7];
+        let (x, j) = ee_pose_and_jacobian(chain, &q, None);
+        let j_ee = rotate_rows(&j, &x.rotation);
+        let h = 1e-6;
+        for k in 0..N_JOINTS {
+            let (mut qp, mut qm) = (q, q);
+            qp[k] += h;
+            qm[k] -= h;
+            let (xp, xm) = (hand_pose(chain, &qp), hand_pose(chain, &qm));
+            // Linear velocity of the origin in the current hand axes; angular velocity from
+            // the body-frame rotation difference xᵀ·(x_p − x_m)/2h (skew part).
+            let dv = x.rotation.transpose() * (xp.translation - xm.translation) / (2.0 * h);
+            let d = x.rotation.transpose() * (xp.rotation - xm.rotation) / (2.0 * h);
+            let dw = Vec3::new(d[(2, 1)] - d[(1, 2)], d[(0, 2)] - d[(2, 0)], d[(1, 0)] - d[(0, 1)]) / 2.0;
+            for r in 0..3 {
+                assert!((j_ee[(r, k)] - dv[r]).abs() < 1e-8);
+                assert!((j_ee[(r + 3, k)] - dw[r]).abs() < 1e-8);
+            }
+        }
+    }
+
+    #[test]
+    fn per_degree_scales_only_the_linear_rows() {
+        let robot = Robot::embedded();
+        let (_, j) = ee_pose_and_jacobian(robot.right.chain(KinematicModel::Urdf), &[0.1; 7], None);
+        let d = per_degree(&j);
+        let qd_deg = nalgebra::SVector::<f64, 7>::from([10.0, -5.0, 3.0, 1.0, 0.0, 2.0, -7.0]);
+        let twist_si = j * (qd_deg * std::f64::consts::PI / 180.0);
+        let twist_deg = d * qd_deg;
+        for r in 0..3 {
+            assert!((twist_deg[r] - twist_si[r]).abs() < 1e-15);
+            assert!((twist_deg[r + 3] - twist_si[r + 3].to_degrees()).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn tool_point_jacobian_adds_the_lever_arm() {
+        let robot = Robot::embedded();
+        let chain = robot.left.chain(KinematicModel::Urdf);
+        let q = [0.5, -0.3, 0.2, 1.0, 0.4, 0.6, -0.8];
+        let tool = Se3::from_xyz_rpy([0.02, -0.01, 0.13], [0.1, 0.2, 0.3]);
+        let (x_hand, j_hand) = ee_pose_and_jacobian(chain, &q, None);
+        let (x_tool, j_tool) = ee_pose_and_jacobian(chain, &q, Some(&tool));
+        assert_eq!(x_tool, x_hand * tool);
+        let lever = x_tool.translation - x_hand.translation;
+        for k in 0..N_JOINTS {
+            let w = Vec3::new(j_hand[(3, k)], j_hand[(4, k)], j_hand[(5, k)]);
+            let v = Vec3::new(j_hand[(0, k)], j_hand[(1, k)], j_hand[(2, k)]) + w.cross(&lever);
+            for r in 0..3 {
+                assert!((j_tool[(r, k)] - v[r]).abs() < 1e-15);
+                assert_eq!(j_tool[(r + 3, k)], j_hand[(r + 3, k)]);
+            }
+        }
     }
 }

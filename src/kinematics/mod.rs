@@ -1,8 +1,11 @@
-//! Kinematics on a [`Chain`](crate::model::Chain): forward kinematics ([`fk`]) and the
-//! geometric Jacobian ([`jacobian`]).
+//! Kinematics on a [`Chain`](crate::model::Chain): forward kinematics ([`fk`]), the
+//! geometric Jacobian ([`jacobian`]), its singular value analysis ([`analysis`]) and velocity
+//! kinematics ([`velocity`]); [`sincos`] is the joint-angle sine/cosine kernel under them.
 //!
 //! Every kernel here is stateless, works on fixed-size types and never allocates.
 
+pub mod analysis;
 pub mod fk;
 pub mod jacobian;
 pub mod sincos;
+pub mod velocity;
