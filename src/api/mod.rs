@@ -8,8 +8,10 @@
 pub mod error;
 pub mod extract;
 pub mod fk;
+pub mod jacobian;
 pub mod robot;
 pub mod types;
+pub mod velocity;
 
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
@@ -83,6 +85,8 @@ struct ApiDoc;
 fn routes() -> (Router<AppState>, utoipa::openapi::OpenApi) {
     OpenApiRouter::with_openapi(ApiDoc::openapi())
         .routes(routes!(fk::fk))
+        .routes(routes!(jacobian::jacobian))
+        .routes(routes!(velocity::velocity))
         .routes(routes!(robot::robot))
         .routes(routes!(robot::healthz))
         .routes(routes!(robot::readyz))

@@ -1,0 +1,645 @@
+//! `POST /velocity`: forward (joint velocities → end-effector twist) and inverse (twist → joint
+//! velocities) velocity kinematics, single or batch.
+
+use axum::Json;
+use axum::extract::State;
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
+use utoipa::ToSchema;
+
+use super::error::{ApiError, Errors, FieldError, Problem};
+use super::extract::ApiJson;
+use super::jacobian::{Axes, ExpressedInName, positive_or_default};
+use super::types::{
+    AngleUnit, ArmName, FrameName, JointVectorSchema, JointsOut, ModelName, PoseIn, Units, join_pointer,
+    parse_joint_positions, parse_joint_values, parse_pose,
+};
+use super::{AppState, run_blocking};
+use crate::kinematics::analysis::{JacobianSvd, NEAR_SINGULAR_THRESHOLD};
+use crate::kinematics::velocity::{
+    DEFAULT_MAX_DAMPING, DampingSchedule, InverseMethod, InverseOptions, NullSpaceTask, Twist, forward,
+    inverse,
+};
+use crate::math::Se3;
+use crate::model::{Arm, Chain, JOINT_NAMES, JointLimit, JointVector, N_JOINTS};
+
+fn yes() -> bool {
+    true
+}
+
+/// A 3-vector `{x, y, z}`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Xyz {
+    /// x component.
+    pub x: f64,
+    /// y component.
+    pub y: f64,
+    /// z component.
+    pub z: f64,
+}
+
+/// An end-effector twist: the velocity of the end-effector point \[m/s\] and the angular
+/// velocity \[rad/s, or deg/s with `angle_unit: deg`\], in the axes of `frame` (or of the
+/// end-effector with `expressed_in: end_effector`).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct TwistDto {
+    /// Linear velocity \[m/s\].
+    pub linear: Xyz,
+    /// Angular velocity \[rad/s or deg/s\].
+    pub angular: Xyz,
+}
+
+impl TwistDto {
+    fn from_si(t: &Twist, unit: AngleUnit) -> Self {
+        TwistDto {
+            linear: Xyz { x: t[0], y: t[1], z: t[2] },
+            angular: Xyz { x: unit.from_rad(t[3]), y: unit.from_rad(t[4]), z: unit.from_rad(t[5]) },
+        }
+    }
+
+    fn to_si(self, pointer: &str, unit: AngleUnit) -> Result<Twist, Vec<FieldError>> {
+        let (l, a) = (self.linear, self.angular);
+        let t = Twist::new(l.x, l.y, l.z, unit.to_rad(a.x), unit.to_rad(a.y), unit.to_rad(a.z));
+        if t.iter().all(|v| v.is_finite()) {
+            Ok(t)
+        } else {
+            Err(vec![FieldError::new(pointer, "the twist must be finite")])
+        }
+    }
+}
+
+/// How the inverse problem is solved.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum MethodName {
+    /// Damped least squares, damping only near singularities (Chiaverini 1997), the default.
+    #[default]
+    Damped,
+    /// The Moore–Penrose pseudo-inverse: the minimum-norm solution (unbounded near singularities).
+    Pseudoinverse,
+}
+
+/// The damping schedule `λ² = (1 − (σ₆/threshold)²) · max²` while `σ₆ < threshold`, else 0.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct DampingIn {
+    /// `ε` (m/rad, default 0.04): damping starts below this smallest singular value.
+    #[serde(default)]
+    pub threshold: Option<f64>,
+    /// `λ_max` (m/rad, default 0.04): the damping at an exact singularity.
+    #[serde(default)]
+    pub max: Option<f64>,
+}
+
+/// A named secondary objective.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Objective {
+    /// Move away from the joint limits (descend Liégeois' distance from mid-range).
+    JointLimits,
+    /// Increase the manipulability √det(J Jᵀ).
+    Manipulability,
+}
+
+/// A secondary task projected into the null space `(I − J⁺J)`: exactly one of
+/// `joint_velocities` and `objective`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct NullSpaceIn {
+    /// Wanted joint velocities (rad/s or deg/s).
+    #[schema(value_type = Option<JointVectorSchema>)]
+    #[serde(default)]
+    pub joint_velocities: Option<Value>,
+    /// A named objective whose gradient step is projected.
+    #[serde(default)]
+    pub objective: Option<Objective>,
+    /// Step size of the objective (SI, default 1; `z = gain · ∇`).
+    #[serde(default)]
+    pub gain: Option<f64>,
+}
+
+/// One problem of a batch: a configuration with either joint velocities or a twist.
+#[derive(Clone, Debug, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct VelocityItem {
+    /// The configuration.
+    #[schema(value_type = JointVectorSchema)]
+    pub joints: Value,
+    /// Forward problem: joint velocities (rad/s or deg/s).
+    #[schema(value_type = Option<JointVectorSchema>)]
+    #[serde(default)]
+    pub joint_velocities: Option<Value>,
+    /// Inverse problem: the wanted twist.
+    #[serde(default)]
+    pub twist: Option<TwistDto>,
+    /// Secondary task of this item (overrides the request's).
+    #[serde(default)]
+    pub null_space: Option<NullSpaceIn>,
+}
+
+/// A velocity request. Single: `joints` with exactly one of `joint_velocities` (forward) and
+/// `twist` (inverse). Batch: `configurations`, a list of such objects.
+#[derive(Debug, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+#[schema(example = json!({"arm": "left", "joints": {"s0": 0.0, "s1": -0.55, "e0": 0.0, "e1": 0.75, "w0": 0.0, "w1": 1.26, "w2": 0.0}, "twist": {"linear": {"x": 0.05, "y": 0.0, "z": 0.0}, "angular": {"x": 0.0, "y": 0.0, "z": 0.0}}}))]
+pub struct VelocityRequest {
+    /// Which arm (default `left`).
+    #[serde(default)]
+    pub arm: ArmName,
+    /// Frame whose axes the twist uses (default `base`).
+    #[serde(default)]
+    pub frame: FrameName,
+    /// `frame` (default) or `end_effector`: the axes of the twist.
+    #[serde(default)]
+    pub expressed_in: ExpressedInName,
+    /// Kinematic model (default `urdf`).
+    #[serde(default)]
+    pub model: ModelName,
+    /// Unit of every angle, joint velocity (deg/s) and angular velocity (default `rad`).
+    #[serde(default)]
+    pub angle_unit: AngleUnit,
+    /// Reject joint positions outside the URDF limits (default true).
+    #[serde(default = "yes")]
+    pub check_limits: bool,
+    /// The configuration (single problem).
+    #[schema(value_type = Option<JointVectorSchema>)]
+    #[serde(default)]
+    pub joints: Option<Value>,
+    /// Forward problem: joint velocities (single problem).
+    #[schema(value_type = Option<JointVectorSchema>)]
+    #[serde(default)]
+    pub joint_velocities: Option<Value>,
+    /// Inverse problem: the wanted twist (single problem).
+    #[serde(default)]
+    pub twist: Option<TwistDto>,
+    /// A batch of problems; the response has `results` in the same order.
+    #[serde(default)]
+    pub configurations: Option<Vec<VelocityItem>>,
+    /// A tool centre point relative to the hand frame; the end-effector becomes that point.
+    #[serde(default)]
+    pub tool: Option<PoseIn>,
+    /// Inverse problem: `damped` (default) or `pseudoinverse`.
+    #[serde(default)]
+    pub method: MethodName,
+    /// Inverse problem: the damping schedule of `damped`.
+    #[serde(default)]
+    pub damping: Option<DampingIn>,
+    /// Inverse problem: a secondary task projected into the null space.
+    #[serde(default)]
+    pub null_space: Option<NullSpaceIn>,
+    /// Inverse problem: scale the joint velocities down (direction kept) to fit the URDF
+    /// velocity limits (default false).
+    #[serde(default)]
+    pub scale_to_limits: bool,
+}
+
+/// Forward or inverse.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Direction {
+    /// Joint velocities → twist.
+    Forward,
+    /// Twist → joint velocities.
+    Inverse,
+}
+
+/// Norms of the residual twist.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct ResidualNorm {
+    /// ‖linear part‖ \[m/s\].
+    pub linear: f64,
+    /// ‖angular part‖ \[rad/s or deg/s\].
+    pub angular: f64,
+}
+
+/// The answer to one velocity problem.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct VelocityResult {
+    /// Which problem this was.
+    pub direction: Direction,
+    /// Forward: the end-effector twist.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub twist: Option<TwistDto>,
+    /// Inverse: the joint velocities (the input ones for a forward problem are not repeated).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub joint_velocities: Option<JointsOut>,
+    /// Inverse: the twist the joint velocities achieve, `J q̇`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub achieved_twist: Option<TwistDto>,
+    /// Inverse: wanted minus achieved twist.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub residual: Option<TwistDto>,
+    /// Inverse: norms of `residual`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub residual_norm: Option<ResidualNorm>,
+    /// Inverse: the method used.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub method: Option<MethodName>,
+    /// Inverse: the damping λ used (m/rad; 0 away from singularities and for `pseudoinverse`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub damping: Option<f64>,
+    /// Inverse with a secondary task: the null-space term `(I − J⁺J) z` that was added.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub null_space_velocities: Option<JointsOut>,
+    /// Inverse: the factor the joint velocities were scaled by to fit the limits (1 if not).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scale: Option<f64>,
+    /// Inverse: the smallest singular value of the Jacobian (m/rad).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sigma_min: Option<f64>,
+    /// Inverse: the numerical rank of the Jacobian.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rank: Option<usize>,
+    /// Inverse: whether the smallest singular value is below the damping threshold.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub near_singular: Option<bool>,
+    /// `|q̇ᵢ| / v_max,i` of the (given or computed) joint velocities.
+    pub velocity_limit_ratio: JointsOut,
+    /// Whether any joint is over its URDF velocity limit.
+    pub exceeds_velocity_limits: bool,
+    /// The joints over their limit (short names).
+    pub joints_over_velocity_limit: Vec<String>,
+}
+
+/// What every velocity answer echoes.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct VelocityHeader {
+    /// The arm.
+    pub arm: ArmName,
+    /// The frame whose axes the twists use (unless `expressed_in` is `end_effector`).
+    pub frame: FrameName,
+    /// The axes of the twists.
+    pub expressed_in: ExpressedInName,
+    /// The kinematic model used.
+    pub model: ModelName,
+    /// Units of the response.
+    pub units: Units,
+}
+
+/// The answer to a single velocity request: the echo and the result's fields side by side.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct VelocitySingleResponse {
+    /// The echoed options.
+    #[serde(flatten)]
+    pub header: VelocityHeader,
+    /// The result.
+    #[serde(flatten)]
+    pub result: VelocityResult,
+}
+
+/// The answer to a batch velocity request.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct VelocityBatchResponse {
+    /// The echoed options.
+    #[serde(flatten)]
+    pub header: VelocityHeader,
+    /// One result per problem, in order.
+    pub results: Vec<VelocityResult>,
+}
+
+/// The answer to a velocity request: single or batch.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+#[serde(untagged)]
+pub enum VelocityResponse {
+    /// For `joints`.
+    Single(Box<VelocitySingleResponse>),
+    /// For `configurations`.
+    Batch(VelocityBatchResponse),
+}
+
+/// One validated problem.
+#[derive(Clone, Copy, Debug)]
+enum ItemProblem {
+    Forward(JointVector),
+    Inverse(Twist, NullSpaceTask),
+}
+
+/// Batches at least this large are computed on the blocking pool.
+const BLOCKING_BATCH: usize = 64;
+
+/// The raw fields of one problem, from the top level or a batch item.
+struct RawItem<'a> {
+    pointer: String,
+    joints: Option<&'a Value>,
+    joint_velocities: Option<&'a Value>,
+    twist: Option<TwistDto>,
+    null_space: Option<&'a NullSpaceIn>,
+}
+
+fn parse_null_space(
+    n: &NullSpaceIn,
+    pointer: &str,
+    arm: &Arm,
+    unit: AngleUnit,
+) -> Result<NullSpaceTask, Vec<FieldError>> {
+    let gain = match n.gain {
+        None => 1.0,
+        Some(g) if g.is_finite() => g,
+        Some(_) => return Err(vec![FieldError::new(join_pointer(pointer, "gain"), "gain must be finite")]),
+    };
+    match (&n.joint_velocities, n.objective) {
+        (Some(v), None) => {
+            if n.gain.is_some() {
+                return Err(vec![FieldError::new(
+                    join_pointer(pointer, "gain"),
+                    "gain applies to an objective, not to given joint velocities",
+                )]);
+            }
+            let p = parse_joint_values(v, &join_pointer(pointer, "joint_velocities"), arm.side, unit, true)?;
+            Ok(NullSpaceTask::JointVelocities(p.vector()))
+        }
+        (None, Some(Objective::JointLimits)) => Ok(NullSpaceTask::JointLimits { gain }),
+        (None, Some(Objective::Manipulability)) => Ok(NullSpaceTask::Manipulability { gain }),
+        _ => Err(vec![FieldError::new(
+            pointer,
+            "a null-space task needs exactly one of joint_velocities, objective",
+        )]),
+    }
+}
+
+fn parse_item(
+    raw: &RawItem<'_>,
+    default_null_space: Option<&NullSpaceIn>,
+    arm: &Arm,
+    unit: AngleUnit,
+    check_limits: bool,
+    errors: &mut Errors,
+) -> Option<(JointVector, ItemProblem)> {
+    let p = &raw.pointer;
+    let Some(joints) = raw.joints else {
+        errors.push(join_pointer(p, "joints"), "the configuration \"joints\" is missing");
+        return None;
+    };
+    let q = errors.take(parse_joint_positions(joints, &join_pointer(p, "joints"), arm, unit, check_limits));
+    let problem = match (raw.joint_velocities, raw.twist) {
+        (Some(v), None) => {
+            if raw.null_space.is_some() {
+                errors.push(
+                    join_pointer(p, "null_space"),
+                    "a null-space task applies to the inverse problem (twist)",
+                );
+                return None;
+            }
+            let qd = errors.take(parse_joint_values(
+                v,
+                &join_pointer(p, "joint_velocities"),
+                arm.side,
+                unit,
+                true,
+            ));
+            ItemProblem::Forward(qd?.vector())
+        }
+        (None, Some(t)) => {
+            let twist = errors.take(t.to_si(&join_pointer(p, "twist"), unit));
+            let ns = match raw.null_space.or(default_null_space) {
+                None => Some(NullSpaceTask::None),
+                Some(n) => {
+                    let ptr = if raw.null_space.is_some() {
+                        join_pointer(p, "null_space")
+                    } else {
+                        "/null_space".into()
+                    };
+                    errors.take(parse_null_space(n, &ptr, arm, unit))
+                }
+            };
+            ItemProblem::Inverse(twist?, ns?)
+        }
+        (Some(_), Some(_)) => {
+            errors.push(
+                p.clone(),
+                "give either \"joint_velocities\" (forward) or \"twist\" (inverse), not both",
+            );
+            return None;
+        }
+        (None, None) => {
+            errors.push(p.clone(), "the problem needs \"joint_velocities\" (forward) or \"twist\" (inverse)");
+            return None;
+        }
+    };
+    Some((q?, problem))
+}
+
+/// Velocity kinematics.
+///
+/// Forward: `joints` + `joint_velocities` → the end-effector `twist`. Inverse: `joints` +
+/// `twist` → `joint_velocities`, with the Moore–Penrose pseudo-inverse (minimum norm) or, by
+/// default, damped least squares whose damping rises smoothly only near singularities
+/// (Chiaverini 1997: `λ² = (1 − (σ₆/ε)²) λ_max²` while `σ₆ < ε`), an optional secondary task
+/// projected into the null space, and the twist actually achieved with its residual. Joint
+/// speeds are compared with the URDF velocity limits; `scale_to_limits` scales the whole vector
+/// down to fit. Neither or both of `joint_velocities` and `twist` is a 422.
+#[utoipa::path(
+    post,
+    path = "/velocity",
+    tag = "kinematics",
+    request_body = VelocityRequest,
+    responses(
+        (status = 200, description = "The twist or joint velocities (or a batch of them)", body = VelocityResponse),
+        (status = 400, description = "Malformed JSON", body = Problem, content_type = "application/problem+json"),
+        (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
+        (status = 415, description = "Not JSON", body = Problem, content_type = "application/problem+json"),
+        (status = 422, description = "Invalid request (limits, lengths, names, neither or both of joint_velocities and twist, options)", body = Problem, content_type = "application/problem+json"),
+    )
+)]
+pub async fn velocity(
+    State(state): State<AppState>,
+    ApiJson(req): ApiJson<VelocityRequest>,
+) -> Result<Json<VelocityResponse>, ApiError> {
+    let arm = state.robot.arm(req.arm.into());
+    let unit = req.angle_unit;
+    let single_given = req.joints.is_some() || req.joint_velocities.is_some() || req.twist.is_some();
+    let raw: Vec<RawItem<'_>> = match (&req.configurations, single_given) {
+        (Some(_), true) => {
+            return Err(ApiError::invalid_field(
+                "",
+                "give either \"joints\" with its velocities (one problem) or \"configurations\" (a batch), not both",
+            ));
+        }
+        (None, false) => {
+            return Err(ApiError::invalid_field(
+                "",
+                "the request needs \"joints\" (one problem) or \"configurations\" (a batch)",
+            ));
+        }
+        (None, true) => vec![RawItem {
+            pointer: String::new(),
+            joints: req.joints.as_ref(),
+            joint_velocities: req.joint_velocities.as_ref(),
+            twist: req.twist,
+            null_space: req.null_space.as_ref(),
+        }],
+        (Some(items), false) => {
+            if items.is_empty() {
+                return Err(ApiError::invalid_field("/configurations", "a batch needs at least one item"));
+            }
+            if items.len() > state.limits.max_batch {
+                return Err(ApiError::invalid_field(
+                    "/configurations",
+                    format!(
+                        "a batch holds at most {} items (the server's cap), found {}",
+                        state.limits.max_batch,
+                        items.len()
+                    ),
+                ));
+            }
+            items
+                .iter()
+                .enumerate()
+                .map(|(i, it)| RawItem {
+                    pointer: format!("/configurations/{i}"),
+                    joints: Some(&it.joints),
+                    joint_velocities: it.joint_velocities.as_ref(),
+                    twist: it.twist,
+                    null_space: it.null_space.as_ref(),
+                })
+                .collect()
+        }
+    };
+    let is_batch = req.configurations.is_some();
+
+    let mut errors = Errors::default();
+    let damping = req.damping.unwrap_or_default();
+    let threshold =
+        positive_or_default(damping.threshold, NEAR_SINGULAR_THRESHOLD, "/damping/threshold", &mut errors);
+    let max_damping = positive_or_default(damping.max, DEFAULT_MAX_DAMPING, "/damping/max", &mut errors);
+    let schedule = DampingSchedule { threshold, max_damping };
+    let method = match req.method {
+        MethodName::Damped => InverseMethod::Damped(schedule),
+        MethodName::Pseudoinverse => InverseMethod::PseudoInverse,
+    };
+    let tool = req.tool.as_ref().and_then(|t| errors.take(parse_pose(t, "/tool", unit)));
+    let problems: Vec<(JointVector, ItemProblem)> = raw
+        .iter()
+        .filter_map(|r| {
+            let default_null_space = if is_batch { req.null_space.as_ref() } else { None };
+            parse_item(r, default_null_space, arm, unit, req.check_limits, &mut errors)
+        })
+        .collect();
+    errors.finish()?;
+
+    let chain = *arm.chain(req.model.into());
+    let limits = arm.limits;
+    let axes = Axes {
+        r_base_frame: arm.x_base_frame(req.frame.into()).rotation,
+        expressed_in: req.expressed_in.into(),
+    };
+    let options =
+        InverseOptions { method, null_space: NullSpaceTask::None, scale_to_limits: req.scale_to_limits };
+    let method_name = req.method;
+    let compute = move || -> Option<Vec<VelocityResult>> {
+        problems
+            .iter()
+            .map(|(q, p)| {
+                velocity_result(
+                    &chain,
+                    &axes,
+                    &limits,
+                    q,
+                    p,
+                    tool.as_ref(),
+                    &options,
+                    method_name,
+                    threshold,
+                    unit,
+                )
+            })
+            .collect()
+    };
+    let results = if raw.len() >= BLOCKING_BATCH { run_blocking(compute).await? } else { compute() };
+    let mut results = results.ok_or_else(|| {
+        tracing::error!("the SVD of a finite Jacobian failed");
+        ApiError::internal()
+    })?;
+
+    let header = VelocityHeader {
+        arm: req.arm,
+        frame: req.frame,
+        expressed_in: req.expressed_in,
+        model: req.model,
+        units: Units::new(unit),
+    };
+    let resp = if is_batch {
+        VelocityResponse::Batch(VelocityBatchResponse { header, results })
+    } else {
+        let result = results.pop().ok_or_else(ApiError::internal)?;
+        VelocityResponse::Single(Box::new(VelocitySingleResponse { header, result }))
+    };
+    Ok(Json(resp))
+}
+
+fn limit_report(qd: &JointVector, limits: &[JointLimit; N_JOINTS]) -> (JointsOut, bool, Vec<String>) {
+    let ratio: JointVector = std::array::from_fn(|k| qd[k].abs() / limits[k].velocity);
+    // The same slack as the kernel's, so a vector scaled exactly onto its limit is not "over".
+    let over: Vec<String> =
+        (0..N_JOINTS).filter(|&k| ratio[k] > 1.0 + 1e-12).map(|k| JOINT_NAMES[k].to_string()).collect();
+    (JointsOut::from_array(&ratio), !over.is_empty(), over)
+}
+
+/// The answer to one problem at configuration `q` \[rad\]; `None` only if the SVD fails.
+fn velocity_result(
+    chain: &Chain,
+    axes: &Axes,
+    limits: &[JointLimit; N_JOINTS],
+    q: &JointVector,
+    problem: &ItemProblem,
+    tool: Option<&Se3>,
+    options: &InverseOptions,
+    method: MethodName,
+    threshold: f64,
+    unit: AngleUnit,
+) -> Option<VelocityResult> {
+    let (_, j) = axes.jacobian(chain, q, tool);
+    let empty = |direction, ratio, exceeds, over| VelocityResult {
+        direction,
+        twist: None,
+        joint_velocities: None,
+        achieved_twist: None,
+        residual: None,
+        residual_norm: None,
+        method: None,
+        damping: None,
+        null_space_velocities: None,
+        scale: None,
+        sigma_min: None,
+        rank: None,
+        near_singular: None,
+        velocity_limit_ratio: ratio,
+        exceeds_velocity_limits: exceeds,
+        joints_over_velocity_limit: over,
+    };
+    match problem {
+        ItemProblem::Forward(qd) => {
+            let (ratio, exceeds, over) = limit_report(qd, limits);
+            let mut r = empty(Direction::Forward, ratio, exceeds, over);
+            r.twist = Some(TwistDto::from_si(&forward(&j, qd), unit));
+            Some(r)
+        }
+        ItemProblem::Inverse(twist, task) => {
+            let svd = JacobianSvd::new(&j)?;
+            let opts = InverseOptions { null_space: *task, ..*options };
+            let sol = inverse(&j, &svd, twist, q, limits, &opts);
+            let (ratio, exceeds, over) = limit_report(&sol.joint_velocities, limits);
+            let mut r = empty(Direction::Inverse, ratio, exceeds, over);
+            let res = &sol.residual;
+            r.joint_velocities = Some(JointsOut::from_rad(&sol.joint_velocities, unit));
+            r.achieved_twist = Some(TwistDto::from_si(&sol.achieved_twist, unit));
+            r.residual = Some(TwistDto::from_si(res, unit));
+            r.residual_norm = Some(ResidualNorm {
+                linear: res.fixed_rows::<3>(0).norm(),
+                angular: unit.from_rad(res.fixed_rows::<3>(3).norm()),
+            });
+            r.method = Some(method);
+            r.damping = Some(sol.damping);
+            if !matches!(task, NullSpaceTask::None) {
+                r.null_space_velocities = Some(JointsOut::from_rad(&sol.null_space_velocity, unit));
+            }
+            r.scale = Some(sol.scale);
+            r.sigma_min = Some(sol.sigma_min);
+            r.rank = Some(sol.rank);
+            r.near_singular = Some(sol.sigma_min < threshold);
+            Some(r)
+        }
+    }
+}
