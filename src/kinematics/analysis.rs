@@ -1,5 +1,6 @@
 //! Analysis of a 6×7 Jacobian through its singular value decomposition `J = U Σ Vᵀ`
-//! (Golub & Van Loan 2013, §2.4 and §8.6; Yoshikawa 1985 for the manipulability measure).
+//! (Golub & Van Loan 2013, §2.4 and §8.6.3, one-sided Jacobi; Yoshikawa 1985 for the
+//! manipulability measure).
 //!
 //! - Singular values `σ₁ ≥ … ≥ σ₆ ≥ 0`. They are invariant under a rotation of the rows' axes,
 //!   so every frame a Jacobian is expressed in gives the same values. Units are mixed (the linear
@@ -18,7 +19,7 @@
 //!
 //! Everything is on fixed-size types; nothing allocates.
 
-use nalgebra::{Matrix6, SMatrix, SVD, Vector6};
+use nalgebra::{Matrix6, SMatrix, Vector6};
 
 use super::jacobian::Jacobian;
 use crate::model::{JointVector, N_JOINTS};
@@ -29,8 +30,80 @@ use crate::model::{JointVector, N_JOINTS};
 /// outstretched zero configuration (E1 = W1 = 0) has σ₆ = 0.024.
 pub const NEAR_SINGULAR_THRESHOLD: f64 = 0.04;
 
-/// Iteration cap of the SVD (it converges in far fewer for any finite 6×7 matrix).
-const SVD_MAX_ITERATIONS: usize = 1000;
+/// Sweep cap of the Jacobi SVD (it converges in 5 to 7 for the arm's Jacobians).
+const JACOBI_MAX_SWEEPS: usize = 40;
+
+/// The 15 pairs of six columns in 5 rounds of 3 disjoint pairs (a round-robin ordering;
+/// Brent & Luk 1985).
+const ROUND_ROBIN: [[(usize, usize); 3]; 5] = [
+    [(0, 1), (2, 3), (4, 5)],
+    [(0, 2), (1, 4), (3, 5)],
+    [(0, 3), (1, 5), (2, 4)],
+    [(0, 4), (1, 3), (2, 5)],
+    [(0, 5), (1, 2), (3, 4)],
+];
+
+/// `(c, s)` of the plane rotation that makes two columns with squared norms `alpha`, `beta`
+/// and dot product `gamma ≠ 0` orthogonal: `t = tan θ` is the smaller root of
+/// `t² + 2ζt − 1 = 0`, `ζ = (β − α)/(2γ)` (Rutishauser's formulas).
+#[inline(always)]
+fn jacobi_rotation(alpha: f64, beta: f64, gamma: f64) -> (f64, f64) {
+    let zeta = (beta - alpha) / (2.0 * gamma);
+    let t = if zeta.abs() > 1e150 {
+        0.5 / zeta
+    } else {
+        zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt())
+    };
+    let c = 1.0 / (1.0 + t * t).sqrt();
+    (c, c * t)
+}
+
+/// `(‖a‖², ‖b‖², a·b)`.
+#[inline(always)]
+fn dots(a: &[f64; N_JOINTS], b: &[f64; N_JOINTS]) -> (f64, f64, f64) {
+    let (mut aa, mut bb, mut ab) = (0.0, 0.0, 0.0);
+    for k in 0..N_JOINTS {
+        aa += a[k] * a[k];
+        bb += b[k] * b[k];
+        ab += a[k] * b[k];
+    }
+    (aa, bb, ab)
+}
+
+/// Columns `p`, `q` of `m` ← `(c·m_p − s·m_q, s·m_p + c·m_q)`.
+#[inline(always)]
+fn rotate<const N: usize>(m: &mut [[f64; N]; 6], p: usize, q: usize, c: f64, s: f64) {
+    let (mp, mq) = (m[p], m[q]);
+    for k in 0..N {
+        m[p][k] = c * mp[k] - s * mq[k];
+        m[q][k] = s * mp[k] + c * mq[k];
+    }
+}
+
+/// A unit vector orthogonal to the given orthonormal vectors: the longest projection of a
+/// coordinate axis onto their complement (at least 1/√7 long when fewer than 7 are given).
+fn complement(vs: &[[f64; N_JOINTS]]) -> [f64; N_JOINTS] {
+    let mut best = [0.0; N_JOINTS];
+    let mut best_norm = -1.0;
+    for e in 0..N_JOINTS {
+        let mut x = [0.0; N_JOINTS];
+        x[e] = 1.0;
+        for _pass in 0..2 {
+            for v in vs {
+                let d: f64 = (0..N_JOINTS).map(|k| v[k] * x[k]).sum();
+                for k in 0..N_JOINTS {
+                    x[k] -= d * v[k];
+                }
+            }
+        }
+        let n = x.iter().map(|a| a * a).sum::<f64>().sqrt();
+        if n > best_norm {
+            best_norm = n;
+            best = x;
+        }
+    }
+    best.map(|a| a / best_norm)
+}
 
 /// The singular value decomposition `J = U Σ Vᵀ` of a Jacobian, singular values descending.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -47,23 +120,87 @@ pub struct JacobianSvd {
 
 impl JacobianSvd {
     /// The decomposition of `j`, or `None` when `j` holds a non-finite number.
+    ///
+    /// One-sided Jacobi (Hestenes 1958; Demmel & Veselić 1992) on the seven-long columns of
+    /// `Jᵀ`: plane rotations `Jᵀ G₁ G₂ ⋯` make the six columns mutually orthogonal, so that
+    /// `Jᵀ U = W` with `U = G₁ G₂ ⋯`; then `σᵢ = ‖wᵢ‖`, `vᵢ = wᵢ/σᵢ`, and `J = U Σ Vᵀ`. A pair is
+    /// rotated while `|wₚ·w_q| > ε·‖wₚ‖‖w_q‖`, in a round-robin order, and sweeps stop when
+    /// none is (quadratic convergence: 5 or 6 sweeps here; capped at 40). The small singular
+    /// values come out with high relative accuracy, which matters near singularities.
     pub fn new(j: &Jacobian) -> Option<JacobianSvd> {
         if !j.iter().all(|x| x.is_finite()) {
             return None;
         }
-        let svd = SVD::try_new(*j, true, true, f64::EPSILON, SVD_MAX_ITERATIONS)?;
-        let mut u = svd.u?;
-        let mut v = svd.v_t?.transpose();
-        let s = svd.singular_values;
-        for i in 0..6 {
-            let col = v.column(i);
-            let big = col.iter().fold(0.0f64, |m, &x| if x.abs() > m.abs() { x } else { m });
-            if big < 0.0 {
-                v.column_mut(i).neg_mut();
-                u.column_mut(i).neg_mut();
+        // w[i] = row i of J = column i of Jᵀ; u starts as the identity (columns).
+        let mut w: [[f64; N_JOINTS]; 6] = std::array::from_fn(|i| std::array::from_fn(|k| j[(i, k)]));
+        let mut u: [[f64; 6]; 6] =
+            std::array::from_fn(|i| std::array::from_fn(|r| if r == i { 1.0 } else { 0.0 }));
+        for _sweep in 0..JACOBI_MAX_SWEEPS {
+            let mut rotated = false;
+            // A round's three pairs are disjoint: their rotations are computed side by side
+            // (independent dependency chains) and then applied.
+            for round in &ROUND_ROBIN {
+                let mut cs = [(1.0, 0.0); 3];
+                for (m, &(p, q)) in round.iter().enumerate() {
+                    let (alpha, beta, gamma) = dots(&w[p], &w[q]);
+                    // Rotate while |γ| > ε·√(αβ) (squared to spare a square root).
+                    if gamma * gamma > f64::EPSILON * f64::EPSILON * alpha * beta && gamma != 0.0 {
+                        rotated = true;
+                        cs[m] = jacobi_rotation(alpha, beta, gamma);
+                    }
+                }
+                for (m, &(p, q)) in round.iter().enumerate() {
+                    let (c, s) = cs[m];
+                    if s != 0.0 {
+                        rotate(&mut w, p, q, c, s);
+                        rotate(&mut u, p, q, c, s);
+                    }
+                }
+            }
+            if !rotated {
+                break;
             }
         }
-        Some(JacobianSvd { singular_values: [s[0], s[1], s[2], s[3], s[4], s[5]], u, v })
+        let norm = |x: &[f64; N_JOINTS]| x.iter().map(|a| a * a).sum::<f64>().sqrt();
+        let mut sigma: [f64; 6] = std::array::from_fn(|i| norm(&w[i]));
+        // Sort descending (insertion sort carrying the columns along).
+        for i in 1..6 {
+            let mut k = i;
+            while k > 0 && sigma[k - 1] < sigma[k] {
+                sigma.swap(k - 1, k);
+                w.swap(k - 1, k);
+                u.swap(k - 1, k);
+                k -= 1;
+            }
+        }
+        // Right singular vectors; those of (numerically) zero singular values are completed
+        // to an orthonormal set by Gram–Schmidt.
+        let tol = rank_tolerance(sigma[0]);
+        let mut v = [[0.0; N_JOINTS]; 6];
+        for i in 0..6 {
+            let mut x = if sigma[i] > tol { w[i].map(|a| a / sigma[i]) } else { complement(&v[..i]) };
+            for _pass in 0..2 {
+                for prev in &v[..i] {
+                    let d: f64 = (0..N_JOINTS).map(|k| prev[k] * x[k]).sum();
+                    for k in 0..N_JOINTS {
+                        x[k] -= d * prev[k];
+                    }
+                }
+            }
+            let n = norm(&x);
+            v[i] = if n > 0.0 { x.map(|a| a / n) } else { complement(&v[..i]) };
+        }
+        let mut um = Matrix6::from_fn(|r, c| u[c][r]);
+        let mut vm = SMatrix::<f64, N_JOINTS, 6>::from_fn(|r, c| v[c][r]);
+        for i in 0..6 {
+            let col = vm.column(i);
+            let big = col.iter().fold(0.0f64, |m, &x| if x.abs() > m.abs() { x } else { m });
+            if big < 0.0 {
+                vm.column_mut(i).neg_mut();
+                um.column_mut(i).neg_mut();
+            }
+        }
+        Some(JacobianSvd { singular_values: sigma, u: um, v: vm })
     }
 
     /// The largest singular value.
@@ -90,38 +227,10 @@ impl JacobianSvd {
     /// A unit joint velocity orthogonal to every right singular vector, so `J · n = 0`: the
     /// self-motion direction of the redundant arm. Its sign makes its largest component positive.
     pub fn null_direction(&self) -> JointVector {
-        // Project each unit joint vector onto the orthogonal complement of V and keep the
-        // longest projection (at least 1/√7 of a unit long, so it is well conditioned).
-        let mut best = [0.0; N_JOINTS];
-        let mut best_norm = -1.0;
-        for e in 0..N_JOINTS {
-            let mut x = [0.0; N_JOINTS];
-            x[e] = 1.0;
-            for i in 0..6 {
-                let vi = self.v.column(i);
-                let d = vi[e];
-                for k in 0..N_JOINTS {
-                    x[k] -= d * vi[k];
-                }
-            }
-            let n = x.iter().map(|a| a * a).sum::<f64>().sqrt();
-            if n > best_norm {
-                best_norm = n;
-                best = x;
-            }
-        }
-        // One more projection pass removes what rounding left of the row space.
-        for i in 0..6 {
-            let vi = self.v.column(i);
-            let d: f64 = (0..N_JOINTS).map(|k| vi[k] * best[k]).sum();
-            for k in 0..N_JOINTS {
-                best[k] -= d * vi[k];
-            }
-        }
-        let n = best.iter().map(|a| a * a).sum::<f64>().sqrt();
-        let big = best.iter().fold(0.0f64, |m, &x| if x.abs() > m.abs() { x } else { m });
-        let scale = if big < 0.0 { -1.0 / n } else { 1.0 / n };
-        best.map(|x| x * scale)
+        let vs: [[f64; N_JOINTS]; 6] = std::array::from_fn(|i| std::array::from_fn(|k| self.v[(k, i)]));
+        let n = complement(&vs);
+        let big = n.iter().fold(0.0f64, |m, &x| if x.abs() > m.abs() { x } else { m });
+        if big < 0.0 { n.map(|x| -x) } else { n }
     }
 }
 
@@ -254,5 +363,49 @@ mod tests {
         let mut j = sample_jacobian();
         j[(2, 3)] = f64::NAN;
         assert!(JacobianSvd::new(&j).is_none());
+    }
+
+    #[test]
+    fn jacobi_agrees_with_nalgebras_golub_kahan_svd() {
+        let robot = Robot::embedded();
+        for (n, arm) in [&robot.left, &robot.right].into_iter().enumerate() {
+            for model in [KinematicModel::Urdf, KinematicModel::Dh] {
+                for i in 0..100 {
+                    let q: JointVector = std::array::from_fn(|k| {
+                        let l = arm.limits[k];
+                        l.lower + (l.upper - l.lower) * (((i * 7 + k + n) as f64 * 0.618_033_988_7).fract())
+                    });
+                    let (_, j) = ee_pose_and_jacobian(arm.chain(model), &q, None);
+                    let ours = JacobianSvd::new(&j).unwrap();
+                    let mut theirs: Vec<f64> = j.svd(false, false).singular_values.iter().copied().collect();
+                    theirs.sort_by(|a, b| b.total_cmp(a));
+                    for k in 0..6 {
+                        assert!((ours.singular_values[k] - theirs[k]).abs() < 1e-13, "{i} {k}");
+                    }
+                    let sigma = Matrix6::from_diagonal(&Vector6::from(ours.singular_values));
+                    assert!((ours.u * sigma * ours.v.transpose() - j).abs().max() < 1e-14);
+                    assert!((ours.v.transpose() * ours.v - Matrix6::identity()).abs().max() < 1e-14);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn rank_deficient_decomposition_is_still_orthonormal() {
+        let mut j = sample_jacobian();
+        for r in 0..6 {
+            j[(r, 1)] = 0.0;
+            j[(r, 2)] = 0.0;
+            j[(r, 3)] = 0.0;
+        }
+        // Four independent columns left: rank 4, two zero singular values.
+        let svd = JacobianSvd::new(&j).unwrap();
+        assert_eq!(svd.rank(), 4);
+        let sigma = Matrix6::from_diagonal(&Vector6::from(svd.singular_values));
+        assert!((svd.u * sigma * svd.v.transpose() - j).abs().max() < 1e-14);
+        assert!((svd.v.transpose() * svd.v - Matrix6::identity()).abs().max() < 1e-14);
+        assert!((svd.u.transpose() * svd.u - Matrix6::identity()).abs().max() < 1e-14);
+        let n = nalgebra::SVector::<f64, 7>::from(svd.null_direction());
+        assert!((j * n).norm() < 1e-14 && (n.norm() - 1.0).abs() < 1e-14);
     }
 }
