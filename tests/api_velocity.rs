@@ -8,6 +8,7 @@ use serde_json::{Value, json};
 
 const Q: [f64; 7] = [0.3, -0.5, 0.2, 1.1, -0.4, 0.9, 0.1];
 const ZEROS: [f64; 7] = [0.0; 7];
+const HUGE: [f64; 7] = [1e300; 7];
 const NAMES: [&str; 7] = ["s0", "s1", "e0", "e1", "w0", "w1", "w2"];
 
 fn joints(v: &Value) -> Vec<f64> {
@@ -278,9 +279,54 @@ async fn other_invalid_requests_are_problems_with_pointers() {
         (json!({"joints": Q, "twist": {"linear": {"x": 0, "y": 0, "z": 0}}}), Some("/twist")),
         (json!({"joints": Q, "joint_velocities": {"s0": 1.0}}), Some("/joint_velocities/e1")),
         (json!({"joints": [0, 0, 0, 9, 0, 0, 0], "joint_velocities": Q}), Some("/joints/3")),
+        (json!({"joints": Q, "joint_velocities": [0, 0, 2e6, 0, 0, 0, 0]}), Some("/joint_velocities/2")),
+        (json!({"joints": Q, "twist": twist_json([0.0, 0.0, 0.0, 0.0, 0.0, 1e7])}), Some("/twist")),
+        (
+            json!({"joints": Q, "twist": t, "null_space": {"objective": "joint_limits", "gain": 1e7}}),
+            Some("/null_space/gain"),
+        ),
+        (json!({"joints": Q, "twist": t, "damping": {"max": 1e-12}}), Some("/damping/max")),
+        (
+            json!({"joints": Q, "twist": t, "tool": {"position": {"x": 1e4, "y": 0, "z": 0}, "rpy": {"roll": 0, "pitch": 0, "yaw": 0}}}),
+            Some("/tool/position"),
+        ),
     ];
     for (req, pointer) in cases {
         let (s, b) = app.post("/velocity", &req).await;
         assert_problem(s, &b, 422, pointer);
     }
+}
+
+#[tokio::test]
+async fn extreme_but_accepted_inputs_give_finite_answers() {
+    let app = spawn_app().await;
+    let big = twist_json([1e6, -1e6, 1e6, 1e6, -1e6, 1e6]);
+    let tool = json!({"position": {"x": 999.0, "y": 0, "z": 0}, "rpy": {"roll": 0, "pitch": 0, "yaw": 0}});
+    for (method, damping) in [
+        ("pseudoinverse", json!({})),
+        ("damped", json!({"threshold": 1e3, "max": 1e-9})),
+        ("damped", json!({"threshold": 1e-9, "max": 1e3})),
+    ] {
+        for q in [ZEROS, [1e300, -1e300, 0.0, 1e10, -3.0, 1e-300, 7.0]] {
+            let req = json!({
+                "joints": q, "check_limits": false, "twist": big, "method": method, "damping": damping,
+                "tool": tool, "null_space": {"objective": "manipulability", "gain": 1e6}, "scale_to_limits": true
+            });
+            let (status, body) = app.post("/velocity", &req).await;
+            assert_eq!(status, 200, "{body}");
+            let all = joints(&body["joint_velocities"])
+                .into_iter()
+                .chain(twist(&body["achieved_twist"]))
+                .chain(twist(&body["residual"]))
+                .chain([body["damping"].as_f64().unwrap(), body["scale"].as_f64().unwrap()]);
+            for v in all {
+                assert!(v.is_finite(), "{method} {q:?}: {body}");
+            }
+        }
+    }
+    let (status, body) =
+        app.post("/jacobian", &json!({"joints": HUGE, "check_limits": false, "tool": tool})).await;
+    assert_eq!(status, 200, "{body}");
+    assert!(body["manipulability"].as_f64().unwrap().is_finite());
+    assert!(body["condition_number"].as_f64().is_some_and(f64::is_finite));
 }

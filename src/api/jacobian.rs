@@ -106,7 +106,7 @@ pub struct JacobianRequest {
     #[serde(default)]
     pub singular_directions: bool,
     /// `near_singular` is set when the smallest singular value is below this (m/rad, default
-    /// 0.04; must be positive).
+    /// 0.04; must be positive). A `tool` offset is at most 1000 m.
     #[serde(default)]
     #[schema(example = 0.04)]
     pub near_singular_threshold: Option<f64>,
@@ -197,16 +197,36 @@ pub enum JacobianResponse {
 /// Batches at least this large are computed on the blocking pool.
 const BLOCKING_BATCH: usize = 64;
 
-/// Checks an optional positive threshold.
-pub(crate) fn positive_or_default(v: Option<f64>, default: f64, pointer: &str, errors: &mut Errors) -> f64 {
+/// Checks an optional positive number against `[lo, hi]`.
+pub(crate) fn bounded_or_default(
+    v: Option<f64>,
+    default: f64,
+    (lo, hi): (f64, f64),
+    pointer: &str,
+    errors: &mut Errors,
+) -> f64 {
     match v {
         None => default,
-        Some(x) if x.is_finite() && x > 0.0 => x,
-        Some(_) => {
-            errors.push(pointer, "must be a finite positive number");
+        Some(x) if (lo..=hi).contains(&x) => x,
+        Some(x) => {
+            errors.push(pointer, format!("must lie in [{lo:e}, {hi:e}], found {x}"));
             default
         }
     }
+}
+
+/// The longest tool offset accepted \[m\]: keeps every product of the Jacobian analysis far
+/// from overflow.
+pub(crate) const MAX_TOOL_OFFSET: f64 = 1e3;
+
+/// Parses the optional tool pose and bounds its offset.
+pub(crate) fn parse_tool(tool: Option<&PoseIn>, unit: AngleUnit, errors: &mut Errors) -> Option<Se3> {
+    let x = errors.take(parse_pose(tool?, "/tool", unit))?;
+    if x.translation.norm() > MAX_TOOL_OFFSET {
+        errors.push("/tool/position", format!("a tool offset is at most {MAX_TOOL_OFFSET} m long"));
+        return None;
+    }
+    Some(x)
 }
 
 /// The geometric Jacobian.
@@ -242,13 +262,14 @@ pub async fn jacobian(
         state.limits.max_batch,
     )?;
     let mut errors = Errors::default();
-    let threshold = positive_or_default(
+    let threshold = bounded_or_default(
         req.near_singular_threshold,
         NEAR_SINGULAR_THRESHOLD,
+        (f64::MIN_POSITIVE, f64::MAX),
         "/near_singular_threshold",
         &mut errors,
     );
-    let tool = req.tool.as_ref().and_then(|t| errors.take(parse_pose(t, "/tool", unit)));
+    let tool = parse_tool(req.tool.as_ref(), unit, &mut errors);
     let configs: Vec<JointVector> = items
         .iter()
         .filter_map(|(ptr, v)| errors.take(parse_joint_positions(v, ptr, arm, unit, req.check_limits)))

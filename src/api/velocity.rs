@@ -9,10 +9,10 @@ use utoipa::ToSchema;
 
 use super::error::{ApiError, Errors, FieldError, Problem};
 use super::extract::ApiJson;
-use super::jacobian::{Axes, ExpressedInName, positive_or_default};
+use super::jacobian::{Axes, ExpressedInName, bounded_or_default, parse_tool};
 use super::types::{
     AngleUnit, ArmName, FrameName, JointVectorSchema, JointsOut, ModelName, PoseIn, Units, join_pointer,
-    parse_joint_positions, parse_joint_values, parse_pose,
+    parse_joint_positions, parse_joint_values,
 };
 use super::{AppState, run_blocking};
 use crate::kinematics::analysis::{JacobianSvd, NEAR_SINGULAR_THRESHOLD};
@@ -25,6 +25,20 @@ use crate::model::{Arm, Chain, JOINT_NAMES, JointLimit, JointVector, N_JOINTS};
 
 fn yes() -> bool {
     true
+}
+
+/// The largest speed accepted in a twist or joint-velocity vector (m/s or rad/s) and the
+/// largest objective gain: with them every answer stays finite.
+const MAX_RATE: f64 = 1e6;
+
+/// Joint velocities \[rad/s\] from a joint vector, bounded by [`MAX_RATE`].
+fn parse_rates(v: &Value, pointer: &str, arm: &Arm, unit: AngleUnit) -> Result<JointVector, Vec<FieldError>> {
+    let p = parse_joint_values(v, pointer, arm.side, unit, true)?;
+    let errors: Vec<FieldError> = (0..N_JOINTS)
+        .filter(|&k| p.vector()[k].abs() > MAX_RATE)
+        .map(|k| FieldError::new(&p.pointers[k], format!("joint velocities are at most {MAX_RATE:e} rad/s")))
+        .collect();
+    if errors.is_empty() { Ok(p.vector()) } else { Err(errors) }
 }
 
 /// A 3-vector `{x, y, z}`.
@@ -62,10 +76,13 @@ impl TwistDto {
     fn to_si(self, pointer: &str, unit: AngleUnit) -> Result<Twist, Vec<FieldError>> {
         let (l, a) = (self.linear, self.angular);
         let t = Twist::new(l.x, l.y, l.z, unit.to_rad(a.x), unit.to_rad(a.y), unit.to_rad(a.z));
-        if t.iter().all(|v| v.is_finite()) {
+        if t.iter().all(|v| v.abs() <= MAX_RATE) {
             Ok(t)
         } else {
-            Err(vec![FieldError::new(pointer, "the twist must be finite")])
+            Err(vec![FieldError::new(
+                pointer,
+                format!("twist components are at most {MAX_RATE:e} m/s or rad/s"),
+            )])
         }
     }
 }
@@ -85,10 +102,11 @@ pub enum MethodName {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize, ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct DampingIn {
-    /// `ε` (m/rad, default 0.04): damping starts below this smallest singular value.
+    /// `ε` (m/rad, default 0.04, within [1e-9, 1e3]): damping starts below this smallest
+    /// singular value.
     #[serde(default)]
     pub threshold: Option<f64>,
-    /// `λ_max` (m/rad, default 0.04): the damping at an exact singularity.
+    /// `λ_max` (m/rad, default 0.04, within [1e-9, 1e3]): the damping at an exact singularity.
     #[serde(default)]
     pub max: Option<f64>,
 }
@@ -316,6 +334,9 @@ enum ItemProblem {
     Inverse(Twist, NullSpaceTask),
 }
 
+/// Accepted range of the damping schedule's `threshold` and `max` (m/rad).
+const DAMPING_RANGE: (f64, f64) = (1e-9, 1e3);
+
 /// Batches at least this large are computed on the blocking pool.
 const BLOCKING_BATCH: usize = 64;
 
@@ -336,8 +357,13 @@ fn parse_null_space(
 ) -> Result<NullSpaceTask, Vec<FieldError>> {
     let gain = match n.gain {
         None => 1.0,
-        Some(g) if g.is_finite() => g,
-        Some(_) => return Err(vec![FieldError::new(join_pointer(pointer, "gain"), "gain must be finite")]),
+        Some(g) if g.abs() <= MAX_RATE => g,
+        Some(_) => {
+            return Err(vec![FieldError::new(
+                join_pointer(pointer, "gain"),
+                format!("gain is at most {MAX_RATE:e} in magnitude"),
+            )]);
+        }
     };
     match (&n.joint_velocities, n.objective) {
         (Some(v), None) => {
@@ -347,8 +373,8 @@ fn parse_null_space(
                     "gain applies to an objective, not to given joint velocities",
                 )]);
             }
-            let p = parse_joint_values(v, &join_pointer(pointer, "joint_velocities"), arm.side, unit, true)?;
-            Ok(NullSpaceTask::JointVelocities(p.vector()))
+            let z = parse_rates(v, &join_pointer(pointer, "joint_velocities"), arm, unit)?;
+            Ok(NullSpaceTask::JointVelocities(z))
         }
         (None, Some(Objective::JointLimits)) => Ok(NullSpaceTask::JointLimits { gain }),
         (None, Some(Objective::Manipulability)) => Ok(NullSpaceTask::Manipulability { gain }),
@@ -382,14 +408,8 @@ fn parse_item(
                 );
                 return None;
             }
-            let qd = errors.take(parse_joint_values(
-                v,
-                &join_pointer(p, "joint_velocities"),
-                arm.side,
-                unit,
-                true,
-            ));
-            ItemProblem::Forward(qd?.vector())
+            let qd = errors.take(parse_rates(v, &join_pointer(p, "joint_velocities"), arm, unit));
+            ItemProblem::Forward(qd?)
         }
         (None, Some(t)) => {
             let twist = errors.take(t.to_si(&join_pointer(p, "twist"), unit));
@@ -501,15 +521,21 @@ pub async fn velocity(
 
     let mut errors = Errors::default();
     let damping = req.damping.unwrap_or_default();
-    let threshold =
-        positive_or_default(damping.threshold, NEAR_SINGULAR_THRESHOLD, "/damping/threshold", &mut errors);
-    let max_damping = positive_or_default(damping.max, DEFAULT_MAX_DAMPING, "/damping/max", &mut errors);
+    let threshold = bounded_or_default(
+        damping.threshold,
+        NEAR_SINGULAR_THRESHOLD,
+        DAMPING_RANGE,
+        "/damping/threshold",
+        &mut errors,
+    );
+    let max_damping =
+        bounded_or_default(damping.max, DEFAULT_MAX_DAMPING, DAMPING_RANGE, "/damping/max", &mut errors);
     let schedule = DampingSchedule { threshold, max_damping };
     let method = match req.method {
         MethodName::Damped => InverseMethod::Damped(schedule),
         MethodName::Pseudoinverse => InverseMethod::PseudoInverse,
     };
-    let tool = req.tool.as_ref().and_then(|t| errors.take(parse_pose(t, "/tool", unit)));
+    let tool = parse_tool(req.tool.as_ref(), unit, &mut errors);
     let problems: Vec<(JointVector, ItemProblem)> = raw
         .iter()
         .filter_map(|r| {
