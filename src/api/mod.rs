@@ -9,8 +9,11 @@ pub mod dynamics;
 pub mod error;
 pub mod extract;
 pub mod fk;
+pub mod ik;
+pub mod jacobian;
 pub mod robot;
 pub mod types;
+pub mod velocity;
 
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
@@ -85,6 +88,9 @@ struct ApiDoc;
 fn routes() -> (Router<AppState>, utoipa::openapi::OpenApi) {
     OpenApiRouter::with_openapi(ApiDoc::openapi())
         .routes(routes!(fk::fk))
+        .routes(routes!(jacobian::jacobian))
+        .routes(routes!(velocity::velocity))
+        .routes(routes!(ik::ik))
         .routes(routes!(dynamics::dynamics))
         .routes(routes!(robot::robot))
         .routes(routes!(robot::healthz))

@@ -14,8 +14,8 @@
 //! third column of `I_i^A` and `D_i` its (2, 2) entry.
 
 use super::model::DynamicsModel;
-use super::sincos::sin_cos;
 use super::spatial::{ArticulatedInertia, Force, Motion, Se3Ext};
+use crate::kinematics::sincos::sin_cos;
 use crate::math::{Se3, Vec3};
 use crate::model::{JointVector, N_JOINTS};
 

@@ -17,8 +17,8 @@
 use nalgebra::SMatrix;
 
 use super::model::DynamicsModel;
-use super::sincos::sin_cos;
 use super::spatial::{Force, Se3Ext};
+use crate::kinematics::sincos::sin_cos;
 use crate::math::Se3;
 use crate::model::{JointVector, N_JOINTS};
 

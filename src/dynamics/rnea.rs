@@ -13,8 +13,8 @@
 //! `a_base = (0, −g)` (§5.3). Torques in N·m, inputs in rad, rad/s, rad/s².
 
 use super::model::DynamicsModel;
-use super::sincos::sin_cos;
 use super::spatial::{Force, Motion, Se3Ext};
+use crate::kinematics::sincos::sin_cos;
 use crate::math::{Se3, Vec3};
 use crate::model::{JointVector, N_JOINTS};
 
