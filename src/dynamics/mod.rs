@@ -12,7 +12,6 @@
 //! | [`coriolis`] | Christoffel Coriolis matrix `C(q, q̇)`, `Ṁ = C + Cᵀ` | ch. 2 + Echeandia & Wensing 2021 |
 //! | [`energy`] | kinetic and potential energy | §2.13 |
 //! | [`point_mass`] | massless links with point masses, Euler–Lagrange | (Spong et al. 2006, ch. 7) |
-//! | [`sincos`] | branch-free `sin`/`cos` of the joint angles (fdlibm kernels) | — |
 //!
 //! Model and data are apart, as in Pinocchio: every algorithm reads an immutable
 //! [`DynamicsModel`] and joint vectors and returns its result by value; nothing allocates.
