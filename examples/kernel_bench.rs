@@ -84,6 +84,16 @@ fn main() {
             }),
         ));
     }
+    // All seven joint frames and the hand: the work of Pinocchio's `forwardKinematics` +
+    // `updateFramePlacement` (its `fk`), which also stores every joint placement.
+    if want("fk_frames") {
+        results.push((
+            "fk_frames",
+            time_kernel(reps, iters, samples, |i| {
+                black_box(fk::joint_frames(black_box(&chain), black_box(&inputs.q[i])));
+            }),
+        ));
+    }
     if want("jacobian") {
         results.push((
             "jacobian",
