@@ -1,6 +1,6 @@
 //! Analysis of a 6×7 Jacobian through its singular value decomposition `J = U Σ Vᵀ`
-//! (Golub & Van Loan 2013, §2.4 and §8.6.3, one-sided Jacobi; Yoshikawa 1985 for the
-//! manipulability measure).
+//! (Golub & Van Loan 2013, §2.4 and §8.6; one-sided Jacobi after Hestenes 1958; Yoshikawa
+//! 1985 for the manipulability measure).
 //!
 //! - Singular values `σ₁ ≥ … ≥ σ₆ ≥ 0`. They are invariant under a rotation of the rows' axes,
 //!   so every frame a Jacobian is expressed in gives the same values. Units are mixed (the linear

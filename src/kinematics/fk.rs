@@ -4,7 +4,7 @@
 //! `x_base_hand = x_base_joint[6] · x_w2_hand`. Poses are in the chain's base frame (the robot
 //! base frame for both models), lengths in metres, angles in radians.
 //!
-//! One recursion ([`walk`]) serves every caller, for the URDF and the DH chain alike. It is
+//! One recursion (`walk`) serves every caller, for the URDF and the DH chain alike. It is
 //! written out on rotation columns: per joint `t_k = R_{k-1}·t_p + t_{k-1}` (9 multiplications),
 //! `A = R_{k-1}·R_p` (27) and `R_k = [A₀c + A₁s, A₁c − A₀s, A₂]` (12), with all seven sines and
 //! cosines computed up front by [`sincos::joint_sin_cos`](super::sincos::joint_sin_cos). The first

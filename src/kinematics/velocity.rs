@@ -17,7 +17,7 @@
 //!   gradient step of an objective: `JointLimits` descends Liégeois' distance from the middle of
 //!   the ranges, `H(q) = (1/n) Σ ((qᵢ − q̄ᵢ)/(q_max,i − q_min,i))²`, `z = −k ∇H`;
 //!   `Manipulability` ascends `w(q) = √det(J Jᵀ)`, `z = +k ∇w`, with the analytic gradient
-//!   `∂w/∂qᵢ = w · tr(J⁺ ∂J/∂qᵢ)` (Yoshikawa 1985; Park & Kim 1998) written as
+//!   `∂w/∂qᵢ = w · tr(J⁺ ∂J/∂qᵢ)` (Yoshikawa 1985; Haviland & Corke 2020) written as
 //!   `Σₖ (Π_{l≠k} σₗ) uₖᵀ (∂J/∂qᵢ) vₖ`, which needs no division and stays finite at singularities.
 //!   `∂J/∂qᵢ` comes from the columns of `J` alone (Haviland & Corke 2020):
 //!   `∂Jⱼ/∂qᵢ = [ωᵢ × J_vⱼ; ωᵢ × ωⱼ]` for `i ≤ j`, `[ωⱼ × J_vᵢ; 0]` for `i > j`.
