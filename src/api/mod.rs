@@ -5,9 +5,11 @@
 //! listener. Each endpoint lives in its own module; the router is assembled with utoipa-axum so
 //! that the OpenAPI document is generated from the handlers themselves.
 
+pub mod dynamics;
 pub mod error;
 pub mod extract;
 pub mod fk;
+pub mod ik;
 pub mod jacobian;
 pub mod robot;
 pub mod types;
@@ -75,6 +77,7 @@ impl AppState {
     ),
     tags(
         (name = "kinematics", description = "Forward and inverse kinematics, Jacobians, velocities, workspace"),
+        (name = "dynamics", description = "Inverse and forward dynamics, mass and Coriolis matrices, energies"),
         (name = "model", description = "The robot model"),
         (name = "operations", description = "Health and readiness"),
     )
@@ -87,6 +90,8 @@ fn routes() -> (Router<AppState>, utoipa::openapi::OpenApi) {
         .routes(routes!(fk::fk))
         .routes(routes!(jacobian::jacobian))
         .routes(routes!(velocity::velocity))
+        .routes(routes!(ik::ik))
+        .routes(routes!(dynamics::dynamics))
         .routes(routes!(robot::robot))
         .routes(routes!(robot::healthz))
         .routes(routes!(robot::readyz))

@@ -1,11 +1,13 @@
 //! Kinematics on a [`Chain`](crate::model::Chain): forward kinematics ([`fk`]), the
 //! geometric Jacobian ([`jacobian`]), its singular value analysis ([`analysis`]) and velocity
-//! kinematics ([`velocity`]); [`sincos`] is the joint-angle sine/cosine kernel under them.
+//! kinematics ([`velocity`]), inverse kinematics ([`ik`]); [`sincos`] is the joint-angle
+//! sine/cosine kernel under them.
 //!
 //! Every kernel here is stateless, works on fixed-size types and never allocates.
 
 pub mod analysis;
 pub mod fk;
+pub mod ik;
 pub mod jacobian;
 pub mod sincos;
 pub mod velocity;
