@@ -10,6 +10,7 @@
 //! | [`math`] | [`math::Se3`] rigid transforms, rotation conversions |
 //! | [`model`] | the robot: arms, joints, limits, inertias, the embedded URDF, DH tables |
 //! | [`kinematics`] | forward kinematics and the kernels built on it |
+//! | [`plot`] | pictures (SVG, PNG): the reachable-workspace figure |
 //! | [`api`] | the HTTP layer: router, request and response types, validation, errors, OpenAPI |
 //!
 //! The math core ([`math`], [`model`], [`kinematics`], `dynamics`) never sees JSON or HTTP: the
@@ -37,3 +38,4 @@ pub mod api;
 pub mod kinematics;
 pub mod math;
 pub mod model;
+pub mod plot;
