@@ -35,6 +35,7 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 
+use super::sincos::joint_sin_cos;
 use crate::math::{Se3, Vec3};
 use crate::model::{Chain, JointVector, N_JOINTS};
 
@@ -47,81 +48,6 @@ pub const MAX_GRID_CELLS: u64 = 1 << 26;
 
 /// Bins along each axis of the density projections kept for pictures.
 pub const PROJECTION_BINS: usize = 256;
-
-/// Largest `|x|` \[rad\] that [`sin_cos_fast`] reduces itself; beyond it `f64::sin_cos` is used.
-pub const SIN_COS_FAST_MAX: f64 = 1e5;
-
-/// `(sin x, cos x)` to within an ulp, inlined and branch-free for `|x| <` [`SIN_COS_FAST_MAX`]
-/// (libm's `sincos` is a call that costs more than the rest of a sample): Cody–Waite reduction
-/// by π/2 in three parts, fdlibm's minimax polynomials (`__kernel_sin`, `__kernel_cos`) on
-/// `[−π/4, π/4]`, then the quadrant's swap and signs by bit masks (a random angle's quadrant is
-/// unpredictable, so branches would stall). Larger or non-finite `x` falls back to `f64::sin_cos`.
-#[inline(always)]
-pub fn sin_cos_fast(x: f64) -> (f64, f64) {
-    if x.abs() < SIN_COS_FAST_MAX { sin_cos_reduced(x) } else { x.sin_cos() }
-}
-
-/// [`sin_cos_fast`] without the range check, for `|x| <` [`SIN_COS_FAST_MAX`]. Every operation
-/// is a float or 64-bit integer lane operation, so loops over arrays vectorise.
-#[inline(always)]
-#[allow(clippy::excessive_precision)] // fdlibm's constants as published
-fn sin_cos_reduced(x: f64) -> (f64, f64) {
-    const TWO_OVER_PI: f64 = std::f64::consts::FRAC_2_PI;
-    const PIO2_1: f64 = 1.570_796_326_734_125_614_17e0;
-    const PIO2_2: f64 = 6.077_100_506_303_965_976_60e-11;
-    const PIO2_3: f64 = 2.022_266_248_711_166_455_80e-21;
-    const ROUND: f64 = 6_755_399_441_055_744.0; // 1.5 · 2^52
-    const S: [f64; 6] = [
-        -1.666_666_666_666_663_243_48e-1,
-        8.333_333_333_322_489_461_24e-3,
-        -1.984_126_982_985_794_931_34e-4,
-        2.755_731_370_707_006_767_89e-6,
-        -2.505_076_025_340_686_341_95e-8,
-        1.589_690_995_211_550_102_21e-10,
-    ];
-    const C: [f64; 6] = [
-        4.166_666_666_666_660_190_37e-2,
-        -1.388_888_888_887_410_957_49e-3,
-        2.480_158_728_947_672_941_78e-5,
-        -2.755_731_435_139_066_330_35e-7,
-        2.087_572_321_298_174_827_90e-9,
-        -1.135_964_755_778_819_482_65e-11,
-    ];
-    // `shifted` = 1.5·2^52 + round(x·2/π): its low mantissa bits are the quadrant in two's complement.
-    let shifted = x * TWO_OVER_PI + ROUND;
-    let n = shifted.to_bits();
-    let k = shifted - ROUND;
-    let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
-    let z = r * r;
-    let sin_r = r + r * z * (S[0] + z * (S[1] + z * (S[2] + z * (S[3] + z * (S[4] + z * S[5])))));
-    let hz = 0.5 * z;
-    let w = 1.0 - hz;
-    let poly_c = C[0] + z * (C[1] + z * (C[2] + z * (C[3] + z * (C[4] + z * C[5]))));
-    let cos_r = w + (((1.0 - w) - hz) + z * z * poly_c);
-    // Quadrant n: sin x = ±(sin r | cos r), cos x = ±(cos r | sin r).
-    let swap = 0u64.wrapping_sub(n & 1);
-    let (sb, cb) = (sin_r.to_bits(), cos_r.to_bits());
-    let s = (sb & !swap) | (cb & swap);
-    let c = (cb & !swap) | (sb & swap);
-    let sin_sign = (n & 2) << 62;
-    let cos_sign = (n.wrapping_add(1) & 2) << 62;
-    (f64::from_bits(s ^ sin_sign), f64::from_bits(c ^ cos_sign))
-}
-
-/// Sines and cosines of a batch of angles \[rad\] (see [`sin_cos_fast`]).
-#[inline(always)]
-fn sin_cos_batch<const B: usize>(
-    x: &[[f64; B]; N_JOINTS],
-    s: &mut [[f64; B]; N_JOINTS],
-    c: &mut [[f64; B]; N_JOINTS],
-) {
-    let in_range = x.iter().flatten().fold(true, |ok, v| ok & (v.abs() < SIN_COS_FAST_MAX));
-    for k in 0..N_JOINTS {
-        for b in 0..B {
-            (s[k][b], c[k][b]) = if in_range { sin_cos_reduced(x[k][b]) } else { x[k][b].sin_cos() };
-        }
-    }
-}
 
 /// The chain reduced to what the end-effector position needs, in the requested frame.
 ///
@@ -212,7 +138,8 @@ impl PositionChain {
     /// The end-effector position \[m\] for joint angles `q` \[rad\].
     #[inline]
     pub fn position(&self, q: &JointVector) -> [f64; 3] {
-        let sc: [(f64, f64); N_JOINTS] = std::array::from_fn(|k| sin_cos_fast(q[k]));
+        let (sin, cos) = joint_sin_cos(q);
+        let sc: [(f64, f64); N_JOINTS] = std::array::from_fn(|k| (sin[k], cos[k]));
         self.position_from_sin_cos(&sc)
     }
 
@@ -730,7 +657,12 @@ fn run_chunk(spec: &WorkspaceSpec, key: &[u8; 32], chunk: u64, count: u64, p_sh:
                 q[k][b] = lower[k] + span[k] * unit(rng.next_u64());
             }
         }
-        sin_cos_batch(&q, &mut s, &mut c);
+        for b in 0..BATCH {
+            let (sin, cos) = joint_sin_cos(&std::array::from_fn(|k| q[k][b]));
+            for k in 0..N_JOINTS {
+                (s[k][b], c[k][b]) = (sin[k], cos[k]);
+            }
+        }
         let p = spec.chain.positions_batch(&s, &c);
         for b in 0..n {
             let p = [p[0][b], p[1][b], p[2][b]];
@@ -777,34 +709,6 @@ mod tests {
             projections: false,
             deadline: None,
         }
-    }
-
-    #[test]
-    fn fast_sin_cos_matches_std() {
-        let mut worst = 0.0f64;
-        let mut check = |x: f64| {
-            let (s, c) = sin_cos_fast(x);
-            let (s0, c0) = x.sin_cos();
-            worst = worst.max((s - s0).abs()).max((c - c0).abs());
-        };
-        for i in -200_000..=200_000 {
-            check(i as f64 * 5e-5); // [-10, 10] rad
-        }
-        for i in 0..1000 {
-            check(-7e4 + 140.0 * (i as f64 * 0.618_033_988_749).fract() * 1000.0);
-        }
-        for k in -8..=8 {
-            let x = k as f64 * std::f64::consts::FRAC_PI_4;
-            check(x);
-            check(x.next_up());
-            check(x.next_down());
-        }
-        for x in [0.0, -0.0, 1e-300, 2e5, -3e7] {
-            check(x);
-        }
-        assert!(worst < 5e-16, "{worst:e}");
-        let (s, c) = sin_cos_fast(f64::NAN);
-        assert!(s.is_nan() && c.is_nan());
     }
 
     #[test]
