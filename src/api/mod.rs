@@ -12,6 +12,7 @@ pub mod jacobian;
 pub mod robot;
 pub mod types;
 pub mod velocity;
+pub mod workspace;
 
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
@@ -87,6 +88,7 @@ fn routes() -> (Router<AppState>, utoipa::openapi::OpenApi) {
         .routes(routes!(fk::fk))
         .routes(routes!(jacobian::jacobian))
         .routes(routes!(velocity::velocity))
+        .routes(routes!(workspace::workspace))
         .routes(routes!(robot::robot))
         .routes(routes!(robot::healthz))
         .routes(routes!(robot::readyz))
