@@ -8,7 +8,8 @@ use baxter_kinematics::kinematics::workspace::{PositionChain, WorkspaceSpec, sam
 use baxter_kinematics::model::{Frame, KinematicModel, Robot};
 
 fn main() {
-    let seed = std::env::args().skip_while(|a| a != "--seed").nth(1).and_then(|s| s.parse().ok()).unwrap_or(0);
+    let seed =
+        std::env::args().skip_while(|a| a != "--seed").nth(1).and_then(|s| s.parse().ok()).unwrap_or(0);
     let robot = Robot::embedded();
     let arm = &robot.left;
     let resolutions = [0.1, 0.05, 0.025, 0.01];
@@ -23,7 +24,11 @@ fn main() {
         print!("| {n} |");
         for resolution in resolutions {
             let spec = WorkspaceSpec {
-                chain: PositionChain::new(arm.chain(KinematicModel::Urdf), None, &arm.x_base_frame(Frame::Base)),
+                chain: PositionChain::new(
+                    arm.chain(KinematicModel::Urdf),
+                    None,
+                    &arm.x_base_frame(Frame::Base),
+                ),
                 lower: std::array::from_fn(|k| arm.limits[k].lower),
                 upper: std::array::from_fn(|k| arm.limits[k].upper),
                 samples: n,
