@@ -5,9 +5,11 @@
 //! listener. Each endpoint lives in its own module; the router is assembled with utoipa-axum so
 //! that the OpenAPI document is generated from the handlers themselves.
 
+pub mod dynamics;
 pub mod error;
 pub mod extract;
 pub mod fk;
+pub mod ik;
 pub mod jacobian;
 pub mod robot;
 pub mod types;
@@ -76,6 +78,7 @@ impl AppState {
     ),
     tags(
         (name = "kinematics", description = "Forward and inverse kinematics, Jacobians, velocities, workspace"),
+        (name = "dynamics", description = "Inverse and forward dynamics, mass and Coriolis matrices, energies"),
         (name = "model", description = "The robot model"),
         (name = "operations", description = "Health and readiness"),
     )
@@ -88,6 +91,8 @@ fn routes() -> (Router<AppState>, utoipa::openapi::OpenApi) {
         .routes(routes!(fk::fk))
         .routes(routes!(jacobian::jacobian))
         .routes(routes!(velocity::velocity))
+        .routes(routes!(ik::ik))
+        .routes(routes!(dynamics::dynamics))
         .routes(routes!(workspace::workspace))
         .routes(routes!(robot::robot))
         .routes(routes!(robot::healthz))
