@@ -11,6 +11,7 @@
 //! | [`model`] | the robot: arms, joints, limits, inertias, the embedded URDF, DH tables |
 //! | [`kinematics`] | forward kinematics and the kernels built on it |
 //! | [`dynamics`] | rigid-body (Featherstone) and point-mass (Euler–Lagrange) dynamics |
+//! | [`plot`] | pictures (SVG, PNG): the reachable-workspace figure |
 //! | [`api`] | the HTTP layer: router, request and response types, validation, errors, OpenAPI |
 //!
 //! The math core ([`math`], [`model`], [`kinematics`], [`dynamics`]) never sees JSON or HTTP: the
@@ -39,3 +40,4 @@ pub mod dynamics;
 pub mod kinematics;
 pub mod math;
 pub mod model;
+pub mod plot;

@@ -14,6 +14,7 @@ pub mod jacobian;
 pub mod robot;
 pub mod types;
 pub mod velocity;
+pub mod workspace;
 
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
@@ -92,6 +93,7 @@ fn routes() -> (Router<AppState>, utoipa::openapi::OpenApi) {
         .routes(routes!(velocity::velocity))
         .routes(routes!(ik::ik))
         .routes(routes!(dynamics::dynamics))
+        .routes(routes!(workspace::workspace))
         .routes(routes!(robot::robot))
         .routes(routes!(robot::healthz))
         .routes(routes!(robot::readyz))
