@@ -11,6 +11,8 @@
 //! | [`model`] | the robot: arms, joints, limits, inertias, the embedded URDF, DH tables |
 //! | [`kinematics`] | forward kinematics and the kernels built on it |
 //! | [`dynamics`] | rigid-body (Featherstone) and point-mass (Euler–Lagrange) dynamics |
+//! | [`trajectory`] | time-scaled joint trajectories through waypoints, and their plots |
+//! | [`simulate`] | forward-dynamics simulation (RK4) under joint-torque controllers |
 //! | [`api`] | the HTTP layer: router, request and response types, validation, errors, OpenAPI |
 //!
 //! The math core ([`math`], [`model`], [`kinematics`], [`dynamics`]) never sees JSON or HTTP: the
@@ -39,3 +41,5 @@ pub mod dynamics;
 pub mod kinematics;
 pub mod math;
 pub mod model;
+pub mod simulate;
+pub mod trajectory;
