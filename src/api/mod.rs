@@ -9,6 +9,8 @@ pub mod error;
 pub mod extract;
 pub mod fk;
 pub mod robot;
+pub mod simulate;
+pub mod trajectory;
 pub mod types;
 
 use std::sync::Arc;
@@ -74,6 +76,8 @@ impl AppState {
     tags(
         (name = "kinematics", description = "Forward and inverse kinematics, Jacobians, velocities, workspace"),
         (name = "model", description = "The robot model"),
+        (name = "trajectories", description = "Time-scaled joint trajectories through waypoints"),
+        (name = "dynamics", description = "Rigid-body dynamics and simulation"),
         (name = "operations", description = "Health and readiness"),
     )
 )]
@@ -84,6 +88,8 @@ fn routes() -> (Router<AppState>, utoipa::openapi::OpenApi) {
     OpenApiRouter::with_openapi(ApiDoc::openapi())
         .routes(routes!(fk::fk))
         .routes(routes!(robot::robot))
+        .routes(routes!(trajectory::trajectory))
+        .routes(routes!(simulate::simulate))
         .routes(routes!(robot::healthz))
         .routes(routes!(robot::readyz))
         .split_for_parts()

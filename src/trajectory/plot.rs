@@ -154,7 +154,7 @@ impl Figure<'_> {
             let mut chart = ChartBuilder::on(area)
                 .margin(6)
                 .caption(format!("{} {}", self.joint_names[j], col.name), ("sans-serif", 13))
-                .x_label_area_size(22)
+                .x_label_area_size(if j + 1 == N_JOINTS { 34 } else { 22 })
                 .y_label_area_size(52)
                 .build_cartesian_2d(t0..t1, ymin..ymax)
                 .map_err(err)?;

@@ -1,0 +1,509 @@
+//! `POST /simulate`: the arm moving under its rigid-body dynamics (ABA, RK4) and a controller.
+//!
+//! See [`crate::simulate`] for the integrator, the stops and the controllers.
+
+use axum::extract::State;
+use axum::http::HeaderMap;
+use axum::response::{IntoResponse, Response};
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
+use utoipa::ToSchema;
+
+use super::error::{ApiError, Errors, Problem};
+use super::extract::ApiJson;
+use super::trajectory::{
+    OutputFormat, PerJointSchema, ProfileName, WaypointSchema, image_response, negotiate_format,
+    parse_gravity, parse_per_joint, parse_plan, rate_units, resolve_and_plan, to_unit,
+};
+use super::types::{
+    AngleUnit, ArmName, FrameName, JointVectorSchema, JointsOut, ModelName, PoseIn, Units,
+    parse_joint_positions, parse_joint_values, parse_pose,
+};
+use super::{AppState, run_blocking};
+use crate::dynamics::DynamicsModel;
+use crate::model::{JOINT_NAMES, JointVector, N_JOINTS};
+use crate::simulate::control::Gains;
+use crate::simulate::{self, Control, SimSettings};
+use crate::trajectory::plot::{Column, Figure, ImageFormat};
+
+/// Longest simulated time \[s\].
+pub const MAX_DURATION: f64 = 60.0;
+/// Most integration steps (`duration / dt`).
+pub const MAX_STEPS: usize = 200_000;
+/// Most recorded samples (`duration / sample_dt + 1`).
+pub const MAX_RECORDS: usize = 20_000;
+/// Smallest integration step \[s\].
+pub const MIN_DT: f64 = 1e-5;
+/// Largest integration step \[s\].
+pub const MAX_DT: f64 = 0.05;
+/// Default integration step \[s\].
+pub const DEFAULT_DT: f64 = 1e-3;
+
+/// The controller.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum ControlName {
+    /// No torque: the arm falls under gravity (default).
+    #[default]
+    None,
+    /// `τ = g(q)`: cancels gravity.
+    GravityCompensation,
+    /// `τ = torques`, constant.
+    Torques,
+    /// PD tracking of `trajectory` plus gravity compensation:
+    /// `τ = g(q) + kp (q_d − q) + kd (q̇_d − q̇)`, gains in N·m/rad and N·m·s/rad.
+    Pd,
+    /// Computed torque: `τ = RNEA(q, q̇, q̈_d + kd (q̇_d − q̇) + kp (q_d − q))`, gains in 1/s²
+    /// and 1/s.
+    ComputedTorque,
+}
+
+/// Gains of `pd` and `computed_torque`.
+#[derive(Debug, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct GainsIn {
+    /// Position gains: one number or a joint vector (always per radian, whatever `angle_unit`).
+    #[schema(value_type = PerJointSchema)]
+    pub kp: Value,
+    /// Velocity gains: one number or a joint vector (per rad/s).
+    #[schema(value_type = PerJointSchema)]
+    pub kd: Value,
+}
+
+/// The reference of `pd` and `computed_torque`: the fields of a `/trajectory` request.
+#[derive(Debug, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct TrajectorySpecIn {
+    /// Waypoints (joint vectors or `{"pose": …}`), at least 2.
+    #[schema(value_type = Vec<WaypointSchema>)]
+    pub waypoints: Vec<Value>,
+    /// Time scaling (default `quintic`).
+    #[serde(default)]
+    pub profile: ProfileName,
+    /// Segment durations \[s\]; without them, the shortest within the limits.
+    #[serde(default)]
+    pub durations: Option<Vec<f64>>,
+    /// Acceleration cap (angle unit/s², default 4 rad/s²).
+    #[schema(value_type = Option<PerJointSchema>)]
+    #[serde(default)]
+    pub max_acceleration: Option<Value>,
+    /// Fraction of the URDF velocity limits, in (0, 1] (default 1).
+    #[serde(default)]
+    pub velocity_scale: Option<f64>,
+}
+
+fn yes() -> bool {
+    true
+}
+
+/// A simulation request.
+#[derive(Debug, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+#[schema(example = json!({
+    "joints": {"s0": 0.0, "s1": -0.55, "e0": 0.0, "e1": 0.75, "w0": 0.0, "w1": 1.26, "w2": 0.0},
+    "control": "gravity_compensation", "duration": 1.0, "dt": 0.001, "sample_dt": 0.01
+}))]
+pub struct SimulateRequest {
+    /// Which arm (default `left`).
+    #[serde(default)]
+    pub arm: ArmName,
+    /// Frame of pose waypoints of the reference trajectory (default `base`).
+    #[serde(default)]
+    pub frame: FrameName,
+    /// Kinematic model for pose waypoints (default `urdf`; the dynamics are the URDF's).
+    #[serde(default)]
+    pub model: ModelName,
+    /// Unit of every angle in the request and response (default `rad`).
+    #[serde(default)]
+    pub angle_unit: AngleUnit,
+    /// Reject start positions and joint waypoints outside the URDF limits (default true).
+    #[serde(default = "yes")]
+    pub check_limits: bool,
+    /// Start positions (default for `pd`/`computed_torque`: the first waypoint).
+    #[schema(value_type = Option<JointVectorSchema>)]
+    #[serde(default)]
+    pub joints: Option<Value>,
+    /// Start velocities (default zero).
+    #[schema(value_type = Option<JointVectorSchema>)]
+    #[serde(default)]
+    pub joint_velocities: Option<Value>,
+    /// Simulated time \[s\] (at most 60; default for a tracking controller: the trajectory's
+    /// duration).
+    #[serde(default)]
+    pub duration: Option<f64>,
+    /// Integration step \[s\], in \[1e-5, 0.05\] (default 0.001); at most 200000 steps.
+    #[serde(default)]
+    pub dt: Option<f64>,
+    /// Recording step \[s\] (rounded to a whole number of steps; default `dt`); at most 20000
+    /// samples.
+    #[serde(default)]
+    pub sample_dt: Option<f64>,
+    /// The controller (default `none`).
+    #[serde(default)]
+    pub control: ControlName,
+    /// Constant torques for `control: "torques"` \[N·m\] (joints left out are zero).
+    #[schema(value_type = Option<JointVectorSchema>)]
+    #[serde(default)]
+    pub torques: Option<Value>,
+    /// Gains for `pd` and `computed_torque`.
+    #[serde(default)]
+    pub gains: Option<GainsIn>,
+    /// The reference for `pd` and `computed_torque` (as in `/trajectory`); after its end it
+    /// holds the last waypoint.
+    #[serde(default)]
+    pub trajectory: Option<TrajectorySpecIn>,
+    /// Gravity \[m/s², base frame\] (default `[0, 0, -9.81]`).
+    #[serde(default)]
+    pub gravity: Option<[f64; 3]>,
+    /// Joint position limits act as stops (default true): a joint reaching one stays on it and
+    /// its velocity into the stop is zeroed (inelastic).
+    #[serde(default = "yes")]
+    pub stops: bool,
+    /// Clamp every control torque to the joint's URDF effort limit (default true).
+    #[serde(default = "yes")]
+    pub torque_limits: bool,
+    /// A tool centre point relative to the hand, for pose waypoints.
+    #[serde(default)]
+    pub tool: Option<PoseIn>,
+    /// `json` (default), `svg` or `png`: time against position, velocity and torque of every
+    /// joint with the limits drawn (also selected by `Accept: image/svg+xml` or `image/png`).
+    #[serde(default)]
+    pub format: Option<OutputFormat>,
+}
+
+/// Largest deviation from the reference.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct TrackingError {
+    /// Largest `|q − q_d|` of each joint over the recorded samples.
+    pub max: JointsOut,
+    /// `q − q_d` at the end.
+    #[serde(rename = "final")]
+    pub final_error: JointsOut,
+}
+
+/// The simulated motion.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct SimulateResponse {
+    /// The arm.
+    pub arm: ArmName,
+    /// Frame of pose waypoints.
+    pub frame: FrameName,
+    /// Units of the response.
+    pub units: Units,
+    /// The controller.
+    pub control: ControlName,
+    /// Always `"rk4"` (classical fourth-order Runge–Kutta, fixed step).
+    #[schema(example = "rk4")]
+    pub integrator: String,
+    /// Integration step \[s\].
+    pub dt: f64,
+    /// Simulated time \[s\].
+    pub duration: f64,
+    /// Recorded times \[s\].
+    pub times: Vec<f64>,
+    /// Positions.
+    pub positions: Vec<JointsOut>,
+    /// Velocities.
+    pub velocities: Vec<JointsOut>,
+    /// Control torques \[N·m\] (after clamping).
+    pub torques: Vec<JointsOut>,
+    /// Total mechanical energy, kinetic + potential \[J\] (potential zero with every centre of
+    /// mass at the base origin).
+    pub energy: Vec<f64>,
+    /// Kinetic energy \[J\].
+    pub kinetic_energy: Vec<f64>,
+    /// Potential energy \[J\].
+    pub potential_energy: Vec<f64>,
+    /// Whether a control torque was clamped to its effort limit.
+    pub saturated: bool,
+    /// Whether a joint hit a stop.
+    pub hit_stop: bool,
+    /// For `pd`/`computed_torque`: the deviation from the reference.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tracking_error: Option<TrackingError>,
+}
+
+/// Simulates the arm.
+///
+/// Integrates the rigid-body forward dynamics (articulated-body algorithm, URDF inertias) from
+/// `joints` and `joint_velocities` for `duration` at `dt` with the classical Runge–Kutta method,
+/// under `control`: none, gravity compensation, constant torques, PD + gravity compensation or
+/// computed-torque tracking of a trajectory. Joint limits act as inelastic stops and torques are
+/// clamped to the effort limits (both can be switched off). Returns the recorded motion, the
+/// torques and the mechanical energy, or an SVG/PNG plot.
+#[utoipa::path(
+    post,
+    path = "/simulate",
+    tag = "dynamics",
+    request_body = SimulateRequest,
+    responses(
+        (status = 200, description = "The simulated motion (JSON), or its plot (`format` svg/png)",
+         content((SimulateResponse = "application/json"), (String = "image/svg+xml"), (Vec<u8> = "image/png"))),
+        (status = 400, description = "Malformed JSON", body = Problem, content_type = "application/problem+json"),
+        (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
+        (status = 415, description = "Not JSON", body = Problem, content_type = "application/problem+json"),
+        (status = 422, description = "Invalid request (state, caps, control fields, divergence)", body = Problem, content_type = "application/problem+json"),
+    )
+)]
+pub async fn simulate(
+    State(state): State<AppState>,
+    headers: HeaderMap,
+    ApiJson(req): ApiJson<SimulateRequest>,
+) -> Result<Response, ApiError> {
+    let format = negotiate_format(req.format, &headers);
+    let arm = state.robot.arm(req.arm.into()).clone();
+    let unit = req.angle_unit;
+    let mut errors = Errors::default();
+    let tracking = matches!(req.control, ControlName::Pd | ControlName::ComputedTorque);
+
+    let q0 = match &req.joints {
+        Some(v) => errors.take(parse_joint_positions(v, "/joints", &arm, unit, req.check_limits)),
+        None if tracking => None,
+        None => {
+            errors.push("/joints", "the start positions \"joints\" are required");
+            None
+        }
+    };
+    let v0 = match &req.joint_velocities {
+        Some(v) => {
+            errors.take(parse_joint_values(v, "/joint_velocities", arm.side, unit, true).map(|p| p.vector()))
+        }
+        None => Some([0.0; N_JOINTS]),
+    };
+    let gravity = errors.take(parse_gravity(req.gravity, "/gravity"));
+    let tool = req.tool.as_ref().and_then(|t| errors.take(parse_pose(t, "/tool", unit)));
+
+    let torques = match (req.control, &req.torques) {
+        (ControlName::Torques, Some(v)) => errors.take(
+            parse_joint_values(v, "/torques", arm.side, AngleUnit::Rad, false)
+                .map(|p| p.values.map(|x| x.unwrap_or(0.0))),
+        ),
+        (ControlName::Torques, None) => {
+            errors.push("/torques", "control \"torques\" needs \"torques\"");
+            None
+        }
+        (_, Some(_)) => {
+            errors.push("/torques", "\"torques\" only goes with control \"torques\"");
+            None
+        }
+        _ => None,
+    };
+    let gains = match (tracking, &req.gains) {
+        (true, Some(g)) => {
+            let kp = errors.take(parse_per_joint(&g.kp, "/gains/kp", &arm, 1.0, "a gain"));
+            let kd = errors.take(parse_per_joint(&g.kd, "/gains/kd", &arm, 1.0, "a gain"));
+            match (kp, kd) {
+                (Some(kp), Some(kd)) => {
+                    if kp.iter().chain(kd.iter()).any(|x| *x < 0.0) {
+                        errors.push("/gains", "gains must not be negative");
+                    }
+                    Some(Gains { kp, kd })
+                }
+                _ => None,
+            }
+        }
+        (true, None) => {
+            errors.push("/gains", "a tracking controller needs \"gains\": {\"kp\", \"kd\"}");
+            None
+        }
+        (false, Some(_)) => {
+            errors.push("/gains", "\"gains\" only go with control \"pd\" or \"computed_torque\"");
+            None
+        }
+        (false, None) => None,
+    };
+    let spec = match (tracking, &req.trajectory) {
+        (true, Some(t)) => errors.take(parse_plan(
+            &arm,
+            "/trajectory",
+            req.frame,
+            unit,
+            req.check_limits,
+            &t.waypoints,
+            t.profile,
+            t.durations.as_ref(),
+            t.max_acceleration.as_ref(),
+            t.velocity_scale,
+        )),
+        (true, None) => {
+            errors.push("/trajectory", "a tracking controller needs a reference \"trajectory\"");
+            None
+        }
+        (false, Some(_)) => {
+            errors.push("/trajectory", "\"trajectory\" only goes with control \"pd\" or \"computed_torque\"");
+            None
+        }
+        (false, None) => None,
+    };
+    let dt = req.dt.unwrap_or(DEFAULT_DT);
+    if !(dt.is_finite() && (MIN_DT..=MAX_DT).contains(&dt)) {
+        errors.push("/dt", format!("dt must be in [{MIN_DT}, {MAX_DT}] s"));
+    }
+    if let Some(d) = req.duration {
+        if !(d.is_finite() && d > 0.0 && d <= MAX_DURATION) {
+            errors.push("/duration", format!("duration must be in (0, {MAX_DURATION}] s (the server's cap)"));
+        }
+    } else if !tracking {
+        errors.push("/duration", "\"duration\" is required");
+    }
+    if let Some(s) = req.sample_dt {
+        if !(s.is_finite() && s > 0.0) {
+            errors.push("/sample_dt", "sample_dt must be a positive number of seconds");
+        }
+    }
+    errors.finish()?;
+    let (Some(v0), Some(gravity)) = (v0, gravity) else { return Err(ApiError::internal()) };
+    let chain = *arm.chain(req.model.into());
+    let (arm_name, frame, control_name) = (req.arm, req.frame, req.control);
+    let (duration_req, sample_dt, stops, clamp) = (req.duration, req.sample_dt, req.stops, req.torque_limits);
+
+    run_blocking(move || -> Result<Response, ApiError> {
+        let reference = match &spec {
+            Some(spec) => Some(resolve_and_plan(&arm, &chain, tool.as_ref(), q0.unwrap_or(arm.mid_range()), spec)?),
+            None => None,
+        };
+        let q0 = match (q0, &reference) {
+            (Some(q), _) => q,
+            (None, Some(r)) => r.waypoints[0],
+            (None, None) => return Err(ApiError::internal()),
+        };
+        let duration = match (duration_req, &reference) {
+            (Some(d), _) => d,
+            (None, Some(r)) => r.duration(),
+            (None, None) => return Err(ApiError::internal()),
+        };
+        if !(duration > 0.0 && duration <= MAX_DURATION) {
+            return Err(ApiError::invalid_field(
+                "/duration",
+                format!("the reference lasts {duration:.3} s; the simulated time must be in (0, {MAX_DURATION}] s"),
+            ));
+        }
+        let steps_f = (duration / dt).round();
+        if steps_f > MAX_STEPS as f64 {
+            return Err(ApiError::invalid_field(
+                "/dt",
+                format!("{duration} s at dt = {dt} s is more than {MAX_STEPS} steps (the server's cap); use a larger dt"),
+            ));
+        }
+        let steps = (steps_f as usize).max(1);
+        let record_every = match sample_dt {
+            Some(s) => ((s / dt).round() as usize).max(1),
+            None => 1,
+        };
+        if steps / record_every + 2 > MAX_RECORDS {
+            let ptr = if sample_dt.is_some() { "/sample_dt" } else { "/dt" };
+            return Err(ApiError::invalid_field(
+                ptr,
+                format!("more than {MAX_RECORDS} recorded samples (the server's cap); set a larger sample_dt"),
+            ));
+        }
+        let control = match (control_name, &reference, gains) {
+            (ControlName::None, _, _) => Control::None,
+            (ControlName::GravityCompensation, _, _) => Control::GravityCompensation,
+            (ControlName::Torques, _, _) => Control::Torques(torques.unwrap_or([0.0; N_JOINTS])),
+            (ControlName::Pd, Some(r), Some(g)) => Control::Pd { reference: r, gains: g },
+            (ControlName::ComputedTorque, Some(r), Some(g)) => Control::ComputedTorque { reference: r, gains: g },
+            _ => return Err(ApiError::internal()),
+        };
+        let model = DynamicsModel::new(&arm).with_gravity(gravity);
+        let effort = arm.limits.map(|l| l.effort);
+        let settings = SimSettings {
+            dt,
+            steps,
+            record_every,
+            stops: stops.then_some(arm.limits),
+            torque_limits: clamp.then_some(effort),
+        };
+        let rec = simulate::simulate(&model, &control, &q0, &v0, &settings)
+            .map_err(|e| ApiError::invalid_field("/dt", e.to_string()))?;
+        let simulated = steps as f64 * dt;
+
+        if format != OutputFormat::Json {
+            let (uq, uv, _) = rate_units(unit);
+            let (qu, vu) = (to_unit(&rec.positions, unit), to_unit(&rec.velocities, unit));
+            let columns = vec![
+                Column {
+                    name: "position",
+                    unit: uq,
+                    values: &qu,
+                    limits: std::array::from_fn(|k| {
+                        (Some(unit.from_rad(arm.limits[k].lower)), Some(unit.from_rad(arm.limits[k].upper)))
+                    }),
+                },
+                Column {
+                    name: "velocity",
+                    unit: uv,
+                    values: &vu,
+                    limits: std::array::from_fn(|k| {
+                        let c = unit.from_rad(arm.limits[k].velocity);
+                        (Some(-c), Some(c))
+                    }),
+                },
+                Column {
+                    name: "torque",
+                    unit: "N·m",
+                    values: &rec.torques,
+                    limits: std::array::from_fn(|k| (Some(-effort[k]), Some(effort[k]))),
+                },
+            ];
+            let figure = Figure {
+                title: format!(
+                    "{} arm simulated for {simulated:.3} s (RK4, dt = {dt} s), control: {}",
+                    arm.side.as_str(),
+                    control_label(control_name)
+                ),
+                joint_names: JOINT_NAMES,
+                times: &rec.times,
+                columns,
+            };
+            let image = if format == OutputFormat::Png { ImageFormat::Png } else { ImageFormat::Svg };
+            return image_response(&figure, image);
+        }
+
+        let out = |v: &JointVector| JointsOut::from_rad(v, unit);
+        let tracking_error = reference.as_ref().map(|r| {
+            let mut max = [0.0f64; N_JOINTS];
+            for (t, q) in rec.times.iter().zip(&rec.positions) {
+                let d = r.sample(*t);
+                for k in 0..N_JOINTS {
+                    max[k] = max[k].max((q[k] - d.q[k]).abs());
+                }
+            }
+            let last = rec.positions.last().copied().unwrap_or(q0);
+            let d = r.sample(simulated);
+            let fin: JointVector = std::array::from_fn(|k| last[k] - d.q[k]);
+            TrackingError { max: out(&max), final_error: out(&fin) }
+        });
+        let resp = SimulateResponse {
+            arm: arm_name,
+            frame,
+            units: Units::new(unit),
+            control: control_name,
+            integrator: "rk4".to_string(),
+            dt,
+            duration: simulated,
+            energy: rec.energy(),
+            times: rec.times,
+            positions: rec.positions.iter().map(out).collect(),
+            velocities: rec.velocities.iter().map(out).collect(),
+            torques: rec.torques.iter().map(JointsOut::from_array).collect(),
+            kinetic_energy: rec.kinetic_energy,
+            potential_energy: rec.potential_energy,
+            saturated: rec.saturated,
+            hit_stop: rec.hit_stop,
+            tracking_error,
+        };
+        Ok(axum::Json(resp).into_response())
+    })
+    .await?
+}
+
+fn control_label(c: ControlName) -> &'static str {
+    match c {
+        ControlName::None => "none",
+        ControlName::GravityCompensation => "gravity compensation",
+        ControlName::Torques => "constant torques",
+        ControlName::Pd => "PD + gravity compensation",
+        ControlName::ComputedTorque => "computed torque",
+    }
+}

@@ -1,0 +1,781 @@
+//! `POST /trajectory`: a time-scaled joint trajectory through waypoints, sampled every `dt`,
+//! optionally with its inverse-dynamics torques and the hand path, or plotted.
+//!
+//! Waypoints are joint vectors or `{"pose": …}` items; a pose is solved by the numeric IK from
+//! the previous waypoint (the first from `seed`, default mid-range), so the arm takes the
+//! solution nearest to where it already is. Timing and profiles are described in
+//! [`crate::trajectory`].
+
+use std::time::{Duration, Instant};
+
+use axum::extract::State;
+use axum::http::{HeaderMap, header};
+use axum::response::{IntoResponse, Response};
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
+use utoipa::ToSchema;
+
+use super::error::{ApiError, Errors, FieldError, Problem};
+use super::extract::ApiJson;
+use super::types::{
+    AngleUnit, ArmName, FrameName, JointVectorSchema, JointsOut, ModelName, PoseIn, PoseOut, Units,
+    join_pointer, json_kind, parse_joint_positions, parse_joint_values, parse_pose,
+};
+use super::{AppState, bytes_response, run_blocking};
+use crate::dynamics::{self, DynamicsModel};
+use crate::kinematics::fk::hand_pose;
+use crate::kinematics::ik::{IkProblem, IkStatus, numeric};
+use crate::math::{Se3, Vec3};
+use crate::model::{Arm, Chain, JOINT_NAMES, JointVector, N_JOINTS};
+use crate::trajectory::plot::{Column, Figure, ImageFormat};
+use crate::trajectory::{self, PlanError, Profile, TimingLimits, Trajectory};
+
+/// Most waypoints in one trajectory.
+pub const MAX_WAYPOINTS: usize = 1000;
+/// Most `{"pose": …}` waypoints in one trajectory (each is an IK solve).
+pub const MAX_POSE_WAYPOINTS: usize = 100;
+/// Most samples in one response (`duration / dt + 1`).
+pub const MAX_SAMPLES: usize = 20_000;
+/// Smallest sampling step \[s\].
+pub const MIN_DT: f64 = 1e-4;
+/// Default sampling step \[s\].
+pub const DEFAULT_DT: f64 = 0.01;
+/// Default acceleration cap of every joint for auto-timing \[rad/s²\] (the URDF has none).
+pub const DEFAULT_MAX_ACCELERATION: f64 = 4.0;
+/// IK time budget of one pose waypoint.
+pub const IK_BUDGET_PER_WAYPOINT: Duration = Duration::from_millis(200);
+/// Largest accepted gravity magnitude \[m/s²\].
+pub const MAX_GRAVITY: f64 = 100.0;
+
+/// The time-scaling profile of every segment.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum ProfileName {
+    /// `10τ³ − 15τ⁴ + 6τ⁵`: zero velocity and acceleration at every waypoint (default).
+    #[default]
+    Quintic,
+    /// `3τ² − 2τ³`: zero velocity at every waypoint.
+    Cubic,
+    /// Constant acceleration, cruise, constant deceleration (linear segment with parabolic blends).
+    Trapezoidal,
+}
+
+impl From<ProfileName> for Profile {
+    fn from(p: ProfileName) -> Profile {
+        match p {
+            ProfileName::Quintic => Profile::Quintic,
+            ProfileName::Cubic => Profile::Cubic,
+            ProfileName::Trapezoidal => Profile::Trapezoidal,
+        }
+    }
+}
+
+/// Extra outputs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum TrajectoryInclude {
+    /// Inverse-dynamics torques along the path (RNEA, URDF inertias) and effort-limit checks.
+    Torques,
+    /// The end-effector (hand or tool) pose along the path, in `frame`.
+    Cartesian,
+}
+
+/// The representation of the answer.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum OutputFormat {
+    /// JSON (default).
+    #[default]
+    Json,
+    /// An SVG plot.
+    Svg,
+    /// A PNG plot.
+    Png,
+}
+
+/// The OpenAPI schema of a waypoint: a joint vector or `{"pose": pose}`.
+pub struct WaypointSchema;
+
+impl utoipa::PartialSchema for WaypointSchema {
+    fn schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
+        use utoipa::openapi::schema::{ObjectBuilder, OneOfBuilder, Ref};
+        OneOfBuilder::new()
+            .item(JointVectorSchema::schema())
+            .item(
+                ObjectBuilder::new()
+                    .property("pose", Ref::from_schema_name("PoseIn"))
+                    .required("pose")
+                    .description(Some(
+                        "An end-effector pose in `frame`, solved by IK nearest the previous waypoint",
+                    )),
+            )
+            .description(Some("A waypoint: a joint vector, or {\"pose\": …}"))
+            .into()
+    }
+}
+
+impl utoipa::ToSchema for WaypointSchema {}
+
+/// The OpenAPI schema of a per-joint value: one number for every joint, or a joint vector.
+pub struct PerJointSchema;
+
+impl utoipa::PartialSchema for PerJointSchema {
+    fn schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
+        use utoipa::openapi::schema::{ObjectBuilder, OneOfBuilder, Type};
+        OneOfBuilder::new()
+            .item(
+                ObjectBuilder::new().schema_type(Type::Number).description(Some("The same for every joint")),
+            )
+            .item(JointVectorSchema::schema())
+            .description(Some("One number for every joint, or a joint vector"))
+            .into()
+    }
+}
+
+impl utoipa::ToSchema for PerJointSchema {}
+
+/// A trajectory request.
+#[derive(Debug, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+#[schema(example = json!({
+    "waypoints": [[0.0, -0.55, 0.0, 0.75, 0.0, 1.26, 0.0], {"s0": 0.6, "s1": -0.3, "e0": 0.2, "e1": 1.2, "w0": -0.4, "w1": 1.0, "w2": 0.5}],
+    "profile": "quintic", "dt": 0.05, "include": ["torques"]
+}))]
+pub struct TrajectoryRequest {
+    /// Which arm (default `left`).
+    #[serde(default)]
+    pub arm: ArmName,
+    /// Frame of pose waypoints and of the hand path (default `base`).
+    #[serde(default)]
+    pub frame: FrameName,
+    /// Kinematic model for pose waypoints and the hand path (default `urdf`; the torques always
+    /// use the URDF inertias).
+    #[serde(default)]
+    pub model: ModelName,
+    /// Unit of every angle in the request and response (default `rad`; then velocities are in
+    /// deg/s and accelerations in deg/s²).
+    #[serde(default)]
+    pub angle_unit: AngleUnit,
+    /// Reject joint waypoints outside the URDF limits (default true).
+    #[serde(default = "yes")]
+    pub check_limits: bool,
+    /// The waypoints, at least 2, passed through in order (at rest).
+    #[schema(value_type = Vec<WaypointSchema>)]
+    pub waypoints: Vec<Value>,
+    /// Time scaling of every segment (default `quintic`).
+    #[serde(default)]
+    pub profile: ProfileName,
+    /// Duration of each segment \[s\], one per pair of waypoints. Without it every segment takes
+    /// the shortest time that keeps each joint within `velocity_scale` × its URDF velocity limit
+    /// and `max_acceleration`.
+    #[serde(default)]
+    pub durations: Option<Vec<f64>>,
+    /// Acceleration cap of each joint (angle unit/s²; default 4 rad/s²); it times the segments
+    /// and shapes trapezoids.
+    #[schema(value_type = Option<PerJointSchema>)]
+    #[serde(default)]
+    pub max_acceleration: Option<Value>,
+    /// Fraction of the URDF velocity limits used for timing, in (0, 1] (default 1).
+    #[serde(default)]
+    pub velocity_scale: Option<f64>,
+    /// Sampling step \[s\] (default 0.01; at least 1e-4; at most 20000 samples).
+    #[serde(default)]
+    pub dt: Option<f64>,
+    /// Extra outputs: `"torques"` (inverse dynamics along the path, effort checks),
+    /// `"cartesian"` (the end-effector path).
+    #[serde(default)]
+    pub include: Vec<TrajectoryInclude>,
+    /// Gravity for the torques \[m/s², base frame\] (default `[0, 0, -9.81]`).
+    #[serde(default)]
+    pub gravity: Option<[f64; 3]>,
+    /// A tool centre point relative to the hand: pose waypoints and the path are the tool's.
+    #[serde(default)]
+    pub tool: Option<PoseIn>,
+    /// Where the IK of a first pose waypoint starts (default: mid-range).
+    #[schema(value_type = Option<JointVectorSchema>)]
+    #[serde(default)]
+    pub seed: Option<Value>,
+    /// `json` (default), or an `svg`/`png` plot of time against position, velocity and
+    /// acceleration (and torque with `include: ["torques"]`) of every joint with its limits. An
+    /// `Accept: image/svg+xml` or `image/png` header also selects a plot.
+    #[serde(default)]
+    pub format: Option<OutputFormat>,
+}
+
+fn yes() -> bool {
+    true
+}
+
+/// One stretch of time during which a joint's torque was above its effort limit.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct EffortViolation {
+    /// Short joint name.
+    pub joint: String,
+    /// First sample time above the limit \[s\].
+    pub from: f64,
+    /// Last sample time above the limit \[s\].
+    pub to: f64,
+    /// Largest torque magnitude in that stretch \[N·m\].
+    pub peak: f64,
+    /// The effort limit \[N·m\].
+    pub limit: f64,
+}
+
+/// Torques along the path against the effort limits.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct EffortReport {
+    /// Largest torque magnitude of each joint \[N·m\].
+    pub peak: JointsOut,
+    /// The URDF effort limits \[N·m\].
+    pub limit: JointsOut,
+    /// Whether any sample is above a limit.
+    pub exceeded: bool,
+    /// Every stretch above a limit, by joint then time.
+    pub violations: Vec<EffortViolation>,
+}
+
+/// A sampled trajectory.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct TrajectoryResponse {
+    /// The arm.
+    pub arm: ArmName,
+    /// Frame of pose waypoints and of the hand path.
+    pub frame: FrameName,
+    /// Kinematic model of pose waypoints and of the hand path.
+    pub model: ModelName,
+    /// Units of the response.
+    pub units: Units,
+    /// Time scaling of every segment.
+    pub profile: ProfileName,
+    /// Total duration \[s\].
+    pub duration: f64,
+    /// Sampling step \[s\].
+    pub dt: f64,
+    /// The waypoints as joint vectors (pose waypoints solved).
+    pub waypoints: Vec<JointsOut>,
+    /// When each waypoint is reached \[s\].
+    pub waypoint_times: Vec<f64>,
+    /// Duration of each segment \[s\].
+    pub segment_durations: Vec<f64>,
+    /// The velocity caps used for timing (`velocity_scale` × URDF limits).
+    pub velocity_limits: JointsOut,
+    /// The acceleration caps.
+    pub acceleration_limits: JointsOut,
+    /// Largest speed each joint reaches (closed form, not sampled).
+    pub peak_velocity: JointsOut,
+    /// Largest acceleration magnitude each joint reaches (closed form).
+    pub peak_acceleration: JointsOut,
+    /// Whether every peak is within its cap (always true when auto-timed).
+    pub within_limits: bool,
+    /// Sample times \[s\]: `0, dt, 2dt, …` and the end.
+    pub times: Vec<f64>,
+    /// Positions at each sample.
+    pub positions: Vec<JointsOut>,
+    /// Velocities at each sample.
+    pub velocities: Vec<JointsOut>,
+    /// Accelerations at each sample.
+    pub accelerations: Vec<JointsOut>,
+    /// With `include: ["torques"]`: inverse-dynamics torques at each sample \[N·m\].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub torques: Option<Vec<JointsOut>>,
+    /// With `include: ["torques"]`: the torques against the effort limits.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub effort: Option<EffortReport>,
+    /// With `include: ["cartesian"]`: the end-effector pose at each sample, in `frame`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hand_path: Option<Vec<PoseOut>>,
+}
+
+/// A waypoint after parsing: joints, or a pose still to solve.
+#[derive(Clone, Debug)]
+pub enum WaypointIn {
+    /// Joint angles \[rad\].
+    Joints(JointVector),
+    /// An end-effector pose in the chain's base frame, and the pointer to it.
+    Pose(Se3, String),
+}
+
+/// What planning needs besides the waypoints.
+#[derive(Clone, Debug)]
+pub struct PlanSpec {
+    /// Parsed waypoints.
+    pub waypoints: Vec<WaypointIn>,
+    /// The profile.
+    pub profile: Profile,
+    /// Segment durations, if given.
+    pub durations: Option<Vec<f64>>,
+    /// Timing caps \[rad/s, rad/s²\].
+    pub limits: TimingLimits,
+    /// Pointer to the `durations` field.
+    pub durations_pointer: String,
+}
+
+/// Parses the trajectory fields (shared by `/trajectory` and `/simulate`'s `trajectory`).
+/// `base` is the pointer of the object holding them (`""` or `"/trajectory"`).
+pub fn parse_plan(
+    arm: &Arm,
+    base: &str,
+    frame: FrameName,
+    unit: AngleUnit,
+    check_limits: bool,
+    waypoints: &[Value],
+    profile: ProfileName,
+    durations: Option<&Vec<f64>>,
+    max_acceleration: Option<&Value>,
+    velocity_scale: Option<f64>,
+) -> Result<PlanSpec, Vec<FieldError>> {
+    let mut errors = Errors::default();
+    let wp_ptr = join_pointer(base, "waypoints");
+    if waypoints.len() < 2 {
+        errors.push(&wp_ptr, format!("a trajectory needs at least 2 waypoints, found {}", waypoints.len()));
+    }
+    if waypoints.len() > MAX_WAYPOINTS {
+        errors.push(
+            &wp_ptr,
+            format!("at most {MAX_WAYPOINTS} waypoints (the server's cap), found {}", waypoints.len()),
+        );
+        return Err(errors.0);
+    }
+    let n_poses = waypoints.iter().filter(|w| is_pose_waypoint(w)).count();
+    if n_poses > MAX_POSE_WAYPOINTS {
+        errors.push(
+            &wp_ptr,
+            format!("at most {MAX_POSE_WAYPOINTS} pose waypoints (the server's cap), found {n_poses}"),
+        );
+    }
+    let x_base_frame = arm.x_base_frame(frame.into());
+    let mut parsed = Vec::with_capacity(waypoints.len());
+    for (i, w) in waypoints.iter().enumerate() {
+        let ptr = join_pointer(&wp_ptr, i);
+        if is_pose_waypoint(w) {
+            let pose_ptr = join_pointer(&ptr, "pose");
+            let pose: Result<PoseIn, _> = serde_json::from_value(w["pose"].clone());
+            match pose {
+                Ok(p) => {
+                    if let Some(x_frame_target) = errors.take(parse_pose(&p, &pose_ptr, unit)) {
+                        parsed.push(WaypointIn::Pose(x_base_frame * x_frame_target, pose_ptr));
+                    }
+                }
+                Err(e) => errors.push(&pose_ptr, format!("not a pose: {e}")),
+            }
+            if w.as_object().is_some_and(|m| m.len() != 1) {
+                errors.push(&ptr, "a pose waypoint is {\"pose\": …} with no other field");
+            }
+        } else if let Some(q) = errors.take(parse_joint_positions(w, &ptr, arm, unit, check_limits)) {
+            parsed.push(WaypointIn::Joints(q));
+        }
+    }
+    let n_segments = waypoints.len().saturating_sub(1);
+    let durations_pointer = join_pointer(base, "durations");
+    if let Some(d) = durations {
+        if d.len() != n_segments {
+            errors.push(
+                &durations_pointer,
+                format!("{n_segments} durations are needed (one per pair of waypoints), found {}", d.len()),
+            );
+        }
+        for (i, t) in d.iter().enumerate() {
+            if !(t.is_finite() && *t > 0.0) {
+                errors.push(
+                    join_pointer(&durations_pointer, i),
+                    "a duration must be a positive number of seconds",
+                );
+            }
+        }
+    }
+    let scale = velocity_scale.unwrap_or(1.0);
+    if !(scale > 0.0 && scale <= 1.0) {
+        errors.push(join_pointer(base, "velocity_scale"), "velocity_scale must be in (0, 1]");
+    }
+    let acc_ptr = join_pointer(base, "max_acceleration");
+    let acceleration = match max_acceleration {
+        None => Some([DEFAULT_MAX_ACCELERATION; N_JOINTS]),
+        Some(v) => errors.take(parse_per_joint(v, &acc_ptr, arm, unit.rad_per_unit(), "an acceleration cap")),
+    };
+    if let Some(a) = &acceleration {
+        for k in 0..N_JOINTS {
+            if a[k].is_nan() || a[k] <= 0.0 {
+                errors.push(&acc_ptr, format!("the acceleration cap of {} must be positive", JOINT_NAMES[k]));
+            }
+        }
+    }
+    errors.finish().map_err(|e| e.errors)?;
+    let velocity = std::array::from_fn(|k| {
+        let v = arm.limits[k].velocity * scale;
+        if v > 0.0 { v } else { f64::INFINITY }
+    });
+    Ok(PlanSpec {
+        waypoints: parsed,
+        profile: profile.into(),
+        durations: durations.cloned(),
+        limits: TimingLimits {
+            velocity,
+            acceleration: acceleration.unwrap_or([DEFAULT_MAX_ACCELERATION; N_JOINTS]),
+        },
+        durations_pointer,
+    })
+}
+
+fn is_pose_waypoint(v: &Value) -> bool {
+    v.as_object().is_some_and(|m| m.contains_key("pose"))
+}
+
+/// A per-joint value: one number for all joints, or a joint vector (object entries left out
+/// are not allowed), multiplied by `to_si`.
+pub fn parse_per_joint(
+    v: &Value,
+    pointer: &str,
+    arm: &Arm,
+    to_si: f64,
+    what: &str,
+) -> Result<JointVector, Vec<FieldError>> {
+    match v {
+        Value::Number(n) => match n.as_f64() {
+            Some(x) if x.is_finite() => Ok([x * to_si; N_JOINTS]),
+            _ => Err(vec![FieldError::new(pointer, format!("{what} must be a finite number"))]),
+        },
+        Value::Array(_) | Value::Object(_) => {
+            let parsed = parse_joint_values(v, pointer, arm.side, AngleUnit::Rad, true)?;
+            Ok(parsed.vector().map(|x| x * to_si))
+        }
+        other => Err(vec![FieldError::new(
+            pointer,
+            format!("{what} is a number or a joint vector, found {}", json_kind(other)),
+        )]),
+    }
+}
+
+/// Parses an optional gravity vector at `pointer` \[m/s²\].
+pub fn parse_gravity(g: Option<[f64; 3]>, pointer: &str) -> Result<Vec3, Vec<FieldError>> {
+    let g = g.unwrap_or(dynamics::DEFAULT_GRAVITY);
+    let v = Vec3::new(g[0], g[1], g[2]);
+    if !v.iter().all(|x| x.is_finite()) || v.norm() > MAX_GRAVITY {
+        return Err(vec![FieldError::new(
+            pointer,
+            format!("gravity must be finite with magnitude at most {MAX_GRAVITY} m/s²"),
+        )]);
+    }
+    Ok(v)
+}
+
+/// Solves pose waypoints (each by IK from the previous waypoint; the first from `seed`) and
+/// plans the trajectory. Runs the IK, so call it off the async workers.
+pub fn resolve_and_plan(
+    arm: &Arm,
+    chain: &Chain,
+    tool: Option<&Se3>,
+    seed: JointVector,
+    spec: &PlanSpec,
+) -> Result<Trajectory, ApiError> {
+    let mut joints: Vec<JointVector> = Vec::with_capacity(spec.waypoints.len());
+    for w in &spec.waypoints {
+        match w {
+            WaypointIn::Joints(q) => joints.push(*q),
+            WaypointIn::Pose(x_base_target, ptr) => {
+                let from = joints.last().copied().unwrap_or(seed);
+                let mut problem =
+                    IkProblem::new(&arm.limits, *x_base_target, Instant::now() + IK_BUDGET_PER_WAYPOINT);
+                problem.seed = from;
+                problem.x_hand_tool = tool.copied();
+                let outcome = numeric::solve(chain, &arm.limits, &problem);
+                match (outcome.status, outcome.solutions.first()) {
+                    (IkStatus::Solved, Some(s)) => joints.push(s.joints),
+                    _ => {
+                        let detail = match outcome.closest {
+                            Some(c) => format!(
+                                "no IK solution within the joint limits (closest: {:.3e} m, {:.3e} rad away)",
+                                c.position_error, c.orientation_error
+                            ),
+                            None => "no IK solution within the joint limits".to_string(),
+                        };
+                        return Err(ApiError::invalid_field(ptr.clone(), detail));
+                    }
+                }
+            }
+        }
+    }
+    trajectory::plan(&joints, spec.profile, spec.durations.as_deref(), &spec.limits).map_err(|e| match e {
+        PlanError::TooFewWaypoints(_) => ApiError::invalid_field("/waypoints", e.to_string()),
+        PlanError::DurationCount { .. } => {
+            ApiError::invalid_field(spec.durations_pointer.clone(), e.to_string())
+        }
+        PlanError::BadDuration { index } => {
+            ApiError::invalid_field(join_pointer(&spec.durations_pointer, index), e.to_string())
+        }
+    })
+}
+
+/// The answer's format: the `format` field, else an `Accept` header asking for an image.
+pub fn negotiate_format(format: Option<OutputFormat>, headers: &HeaderMap) -> OutputFormat {
+    if let Some(f) = format {
+        return f;
+    }
+    let accept = headers.get(header::ACCEPT).and_then(|v| v.to_str().ok()).unwrap_or("");
+    for item in accept.split(',') {
+        match item.split(';').next().unwrap_or("").trim() {
+            "image/svg+xml" => return OutputFormat::Svg,
+            "image/png" => return OutputFormat::Png,
+            "application/json" | "*/*" | "application/*" => return OutputFormat::Json,
+            _ => {}
+        }
+    }
+    OutputFormat::Json
+}
+
+/// A rendered plot as a response (500 with nothing leaked if drawing fails).
+pub fn image_response(figure: &Figure<'_>, format: ImageFormat) -> Result<Response, ApiError> {
+    match figure.render(format) {
+        Ok(bytes) => Ok(bytes_response(format.content_type(), bytes)),
+        Err(e) => {
+            tracing::error!(error = %e, "plot failed");
+            Err(ApiError::internal())
+        }
+    }
+}
+
+/// Checks a sampling step and the number of samples it gives; errors point at `pointer`.
+pub fn check_sampling(duration: f64, dt: f64, pointer: &str, max_samples: usize) -> Result<usize, ApiError> {
+    if !(dt.is_finite() && dt >= MIN_DT) {
+        return Err(ApiError::invalid_field(pointer, format!("dt must be at least {MIN_DT} s")));
+    }
+    match trajectory::sample_count(duration, dt) {
+        Some(n) if n <= max_samples => Ok(n),
+        _ => Err(ApiError::invalid_field(
+            pointer,
+            format!(
+                "{duration:.3} s at dt = {dt} s gives more than {max_samples} samples (the server's cap); use a larger dt"
+            ),
+        )),
+    }
+}
+
+/// Finds every stretch of samples whose torque magnitude is above the effort limit.
+pub fn effort_report(times: &[f64], torques: &[JointVector], effort: &JointVector) -> EffortReport {
+    let mut peak = [0.0f64; N_JOINTS];
+    let mut violations = Vec::new();
+    for k in 0..N_JOINTS {
+        let mut open: Option<EffortViolation> = None;
+        for (t, tau) in times.iter().zip(torques) {
+            let m = tau[k].abs();
+            peak[k] = peak[k].max(m);
+            if m > effort[k] {
+                let v = open.get_or_insert_with(|| EffortViolation {
+                    joint: JOINT_NAMES[k].to_string(),
+                    from: *t,
+                    to: *t,
+                    peak: m,
+                    limit: effort[k],
+                });
+                v.to = *t;
+                v.peak = v.peak.max(m);
+            } else if let Some(v) = open.take() {
+                violations.push(v);
+            }
+        }
+        violations.extend(open);
+    }
+    EffortReport {
+        peak: JointsOut::from_array(&peak),
+        limit: JointsOut::from_array(effort),
+        exceeded: !violations.is_empty(),
+        violations,
+    }
+}
+
+/// The unit strings of positions, velocities and accelerations.
+pub fn rate_units(unit: AngleUnit) -> (&'static str, &'static str, &'static str) {
+    match unit {
+        AngleUnit::Rad => ("rad", "rad/s", "rad/s²"),
+        AngleUnit::Deg => ("deg", "deg/s", "deg/s²"),
+    }
+}
+
+/// Joint vectors converted from radians to `unit`.
+pub fn to_unit(values: &[JointVector], unit: AngleUnit) -> Vec<JointVector> {
+    values.iter().map(|v| v.map(|x| unit.from_rad(x))).collect()
+}
+
+/// A time-scaled trajectory through waypoints.
+///
+/// Plans straight joint-space segments through `waypoints` (joint vectors, or `{"pose": …}`
+/// solved by IK nearest the previous waypoint), each timed by a rest-to-rest quintic, cubic or
+/// trapezoidal profile: given `durations`, or the shortest that keep every joint within its
+/// velocity limit (× `velocity_scale`) and `max_acceleration`. Returns positions, velocities and
+/// accelerations every `dt`, optionally the inverse-dynamics torques (with effort-limit checks)
+/// and the end-effector path, or an SVG/PNG plot of them with the limits drawn.
+#[utoipa::path(
+    post,
+    path = "/trajectory",
+    tag = "trajectories",
+    request_body = TrajectoryRequest,
+    responses(
+        (status = 200, description = "The sampled trajectory (JSON), or its plot (`format` svg/png)",
+         content((TrajectoryResponse = "application/json"), (String = "image/svg+xml"), (Vec<u8> = "image/png"))),
+        (status = 400, description = "Malformed JSON", body = Problem, content_type = "application/problem+json"),
+        (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
+        (status = 415, description = "Not JSON", body = Problem, content_type = "application/problem+json"),
+        (status = 422, description = "Invalid request (waypoints, limits, durations, caps, unreachable pose)", body = Problem, content_type = "application/problem+json"),
+    )
+)]
+pub async fn trajectory(
+    State(state): State<AppState>,
+    headers: HeaderMap,
+    ApiJson(req): ApiJson<TrajectoryRequest>,
+) -> Result<Response, ApiError> {
+    let format = negotiate_format(req.format, &headers);
+    let arm = state.robot.arm(req.arm.into()).clone();
+    let unit = req.angle_unit;
+    let mut errors = Errors::default();
+    let spec = errors.take(parse_plan(
+        &arm,
+        "",
+        req.frame,
+        unit,
+        req.check_limits,
+        &req.waypoints,
+        req.profile,
+        req.durations.as_ref(),
+        req.max_acceleration.as_ref(),
+        req.velocity_scale,
+    ));
+    let tool = req.tool.as_ref().and_then(|t| errors.take(parse_pose(t, "/tool", unit)));
+    let seed = match &req.seed {
+        Some(v) => errors.take(parse_joint_positions(v, "/seed", &arm, unit, false)),
+        None => Some(arm.mid_range()),
+    };
+    let gravity = errors.take(parse_gravity(req.gravity, "/gravity"));
+    let dt = req.dt.unwrap_or(DEFAULT_DT);
+    if !(dt.is_finite() && dt >= MIN_DT) {
+        errors.push("/dt", format!("dt must be at least {MIN_DT} s"));
+    }
+    errors.finish()?;
+    let (Some(spec), Some(seed), Some(gravity)) = (spec, seed, gravity) else {
+        return Err(ApiError::internal());
+    };
+    let chain = *arm.chain(req.model.into());
+    let x_frame_base = arm.x_base_frame(req.frame.into()).inverse();
+    let with_torques = req.include.contains(&TrajectoryInclude::Torques);
+    let with_path = req.include.contains(&TrajectoryInclude::Cartesian);
+    let (arm_name, frame, model, profile) = (req.arm, req.frame, req.model, req.profile);
+
+    run_blocking(move || -> Result<Response, ApiError> {
+        let tr = resolve_and_plan(&arm, &chain, tool.as_ref(), seed, &spec)?;
+        let duration = tr.duration();
+        check_sampling(duration, dt, "/dt", MAX_SAMPLES)?;
+        let times = trajectory::sample_times(duration, dt);
+        let states: Vec<_> = times.iter().map(|t| tr.sample(*t)).collect();
+        let q: Vec<JointVector> = states.iter().map(|s| s.q).collect();
+        let v: Vec<JointVector> = states.iter().map(|s| s.v).collect();
+        let a: Vec<JointVector> = states.iter().map(|s| s.a).collect();
+        let effort = arm.limits.map(|l| l.effort);
+        let torques: Option<Vec<JointVector>> = with_torques.then(|| {
+            let dm = DynamicsModel::new(&arm).with_gravity(gravity);
+            states.iter().map(|s| dynamics::rnea(&dm, &s.q, &s.v, &s.a)).collect()
+        });
+        let (peak_v, peak_a) = tr.peaks();
+        let tol = 1.0 + 1e-9;
+        let within_limits = (0..N_JOINTS).all(|k| {
+            peak_v[k] <= spec.limits.velocity[k] * tol && peak_a[k] <= spec.limits.acceleration[k] * tol
+        });
+
+        if format != OutputFormat::Json {
+            let (uq, uv, ua) = rate_units(unit);
+            let (qu, vu, au) = (to_unit(&q, unit), to_unit(&v, unit), to_unit(&a, unit));
+            let lim = |f: &dyn Fn(usize) -> (Option<f64>, Option<f64>)| std::array::from_fn(f);
+            let mut columns = vec![
+                Column {
+                    name: "position",
+                    unit: uq,
+                    values: &qu,
+                    limits: lim(&|k| {
+                        (Some(unit.from_rad(arm.limits[k].lower)), Some(unit.from_rad(arm.limits[k].upper)))
+                    }),
+                },
+                Column {
+                    name: "velocity",
+                    unit: uv,
+                    values: &vu,
+                    limits: lim(&|k| {
+                        let c = unit.from_rad(spec.limits.velocity[k]);
+                        (c.is_finite().then_some(-c), c.is_finite().then_some(c))
+                    }),
+                },
+                Column {
+                    name: "acceleration",
+                    unit: ua,
+                    values: &au,
+                    limits: lim(&|k| {
+                        let c = unit.from_rad(spec.limits.acceleration[k]);
+                        (Some(-c), Some(c))
+                    }),
+                },
+            ];
+            if let Some(t) = &torques {
+                columns.push(Column {
+                    name: "torque",
+                    unit: "N·m",
+                    values: t,
+                    limits: lim(&|k| (Some(-effort[k]), Some(effort[k]))),
+                });
+            }
+            let figure = Figure {
+                title: format!(
+                    "{} arm, {} trajectory through {} waypoints ({:.3} s)",
+                    arm.side.as_str(),
+                    match profile {
+                        ProfileName::Quintic => "quintic",
+                        ProfileName::Cubic => "cubic",
+                        ProfileName::Trapezoidal => "trapezoidal",
+                    },
+                    tr.waypoints.len(),
+                    duration
+                ),
+                joint_names: JOINT_NAMES,
+                times: &times,
+                columns,
+            };
+            let image = if format == OutputFormat::Png { ImageFormat::Png } else { ImageFormat::Svg };
+            return image_response(&figure, image);
+        }
+
+        let out = |v: &JointVector| JointsOut::from_rad(v, unit);
+        let hand_path = with_path.then(|| {
+            q.iter()
+                .map(|qi| {
+                    let x_base_hand = hand_pose(&chain, qi);
+                    let x = match &tool {
+                        Some(t) => x_frame_base * x_base_hand * *t,
+                        None => x_frame_base * x_base_hand,
+                    };
+                    PoseOut::from_se3(&x, unit)
+                })
+                .collect()
+        });
+        let resp = TrajectoryResponse {
+            arm: arm_name,
+            frame,
+            model,
+            units: Units::new(unit),
+            profile,
+            duration,
+            dt,
+            waypoints: tr.waypoints.iter().map(out).collect(),
+            waypoint_times: tr.waypoint_times(),
+            segment_durations: tr.segments.iter().map(|s| s.scaling.duration).collect(),
+            velocity_limits: out(&spec.limits.velocity),
+            acceleration_limits: out(&spec.limits.acceleration),
+            peak_velocity: out(&peak_v),
+            peak_acceleration: out(&peak_a),
+            within_limits,
+            effort: torques.as_ref().map(|t| effort_report(&times, t, &effort)),
+            torques: torques.as_ref().map(|t| t.iter().map(JointsOut::from_array).collect()),
+            times,
+            positions: q.iter().map(out).collect(),
+            velocities: v.iter().map(out).collect(),
+            accelerations: a.iter().map(out).collect(),
+            hand_path,
+        };
+        Ok(axum::Json(resp).into_response())
+    })
+    .await?
+}
