@@ -8,10 +8,12 @@
 pub mod error;
 pub mod extract;
 pub mod fk;
+pub mod jacobian;
 pub mod robot;
 pub mod simulate;
 pub mod trajectory;
 pub mod types;
+pub mod velocity;
 
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
@@ -87,6 +89,8 @@ struct ApiDoc;
 fn routes() -> (Router<AppState>, utoipa::openapi::OpenApi) {
     OpenApiRouter::with_openapi(ApiDoc::openapi())
         .routes(routes!(fk::fk))
+        .routes(routes!(jacobian::jacobian))
+        .routes(routes!(velocity::velocity))
         .routes(routes!(robot::robot))
         .routes(routes!(trajectory::trajectory))
         .routes(routes!(simulate::simulate))
