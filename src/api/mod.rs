@@ -8,6 +8,7 @@
 pub mod error;
 pub mod extract;
 pub mod fk;
+pub mod ik;
 pub mod jacobian;
 pub mod robot;
 pub mod simulate;
@@ -91,6 +92,7 @@ fn routes() -> (Router<AppState>, utoipa::openapi::OpenApi) {
         .routes(routes!(fk::fk))
         .routes(routes!(jacobian::jacobian))
         .routes(routes!(velocity::velocity))
+        .routes(routes!(ik::ik))
         .routes(routes!(robot::robot))
         .routes(routes!(trajectory::trajectory))
         .routes(routes!(simulate::simulate))
