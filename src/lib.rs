@@ -10,6 +10,7 @@
 //! | [`math`] | [`math::Se3`] rigid transforms, rotation conversions |
 //! | [`model`] | the robot: arms, joints, limits, inertias, the embedded URDF, DH tables |
 //! | [`kinematics`] | forward kinematics and the kernels built on it |
+//! | [`plot`] | pictures (SVG, PNG): the reachable-workspace figure, joint time series |
 //! | [`dynamics`] | rigid-body (Featherstone) and point-mass (Euler–Lagrange) dynamics |
 //! | [`trajectory`] | time-scaled joint trajectories through waypoints, and their plots |
 //! | [`simulate`] | forward-dynamics simulation (RK4) under joint-torque controllers |
@@ -41,5 +42,6 @@ pub mod dynamics;
 pub mod kinematics;
 pub mod math;
 pub mod model;
+pub mod plot;
 pub mod simulate;
 pub mod trajectory;

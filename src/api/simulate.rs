@@ -22,9 +22,10 @@ use super::types::{
 use super::{AppState, run_blocking};
 use crate::dynamics::DynamicsModel;
 use crate::model::{JOINT_NAMES, JointVector, N_JOINTS};
+use crate::plot::ImageFormat;
+use crate::plot::timeseries::{Column, Figure};
 use crate::simulate::control::Gains;
 use crate::simulate::{self, Control, SimSettings};
-use crate::trajectory::plot::{Column, Figure, ImageFormat};
 
 /// Longest simulated time \[s\].
 pub const MAX_DURATION: f64 = 60.0;

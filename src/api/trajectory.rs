@@ -27,7 +27,8 @@ use crate::kinematics::fk::hand_pose;
 use crate::kinematics::ik::{IkProblem, IkStatus, numeric};
 use crate::math::{Se3, Vec3};
 use crate::model::{Arm, Chain, JOINT_NAMES, JointVector, N_JOINTS};
-use crate::trajectory::plot::{Column, Figure, ImageFormat};
+use crate::plot::ImageFormat;
+use crate::plot::timeseries::{Column, Figure};
 use crate::trajectory::{self, PlanError, Profile, TimingLimits, Trajectory};
 
 /// Most waypoints in one trajectory.
@@ -525,7 +526,7 @@ pub fn negotiate_format(format: Option<OutputFormat>, headers: &HeaderMap) -> Ou
 /// A rendered plot as a response (500 with nothing leaked if drawing fails).
 pub fn image_response(figure: &Figure<'_>, format: ImageFormat) -> Result<Response, ApiError> {
     match figure.render(format) {
-        Ok(bytes) => Ok(bytes_response(format.content_type(), bytes)),
+        Ok(bytes) => Ok(bytes_response(format.media_type(), bytes)),
         Err(e) => {
             tracing::error!(error = %e, "plot failed");
             Err(ApiError::internal())

@@ -16,11 +16,10 @@
 //! |---|---|
 //! | [`time_scaling`] | cubic, quintic and trapezoidal scalings, their peaks and shortest durations |
 //! | this file | [`plan`] (segments and timing), [`Trajectory::sample`], [`sample_times`] |
-//! | [`plot`] | SVG/PNG plots of joint time series with their limits |
 //!
-//! All angles are radians, times seconds.
+//! Plots of sampled trajectories are drawn by [`crate::plot::timeseries`]. All angles are
+//! radians, times seconds.
 
-pub mod plot;
 pub mod time_scaling;
 
 pub use time_scaling::{Profile, TimeScaling};

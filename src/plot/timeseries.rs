@@ -4,43 +4,19 @@
 //! The figure is a grid: one row per joint, one column per quantity (position, velocity,
 //! acceleration or torque…), each panel the joint's curve against time with its limits drawn as
 //! dashed red lines. Curves with more points than a panel can show are thinned to every n-th
-//! sample (the last one is always kept). PNG text uses the embedded DejaVu Sans font
-//! (`assets/fonts`, Bitstream Vera licence); SVG text is left to the viewer's sans-serif font.
+//! sample (the last one is always kept). Text is the crate's embedded font (see [`super`]).
 //!
 //! Nothing here is specific to trajectories: [`Figure`] takes any columns of joint vectors, so
 //! the simulator's plots use it too.
 
-use std::sync::Once;
-
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use super::{FONT, ImageFormat, PlotError, encode_png, ensure_font};
 use crate::model::{JointVector, N_JOINTS};
-
-/// The font compiled in for PNG text (DejaVu Sans, Bitstream Vera licence).
-pub const FONT_TTF: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
 
 /// Most points drawn per curve.
 pub const MAX_POINTS_PER_CURVE: usize = 1500;
-
-/// An image format.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ImageFormat {
-    /// Scalable vector graphics (`image/svg+xml`).
-    Svg,
-    /// Portable network graphics (`image/png`).
-    Png,
-}
-
-impl ImageFormat {
-    /// The media type.
-    pub fn content_type(self) -> &'static str {
-        match self {
-            ImageFormat::Svg => "image/svg+xml",
-            ImageFormat::Png => "image/png",
-        }
-    }
-}
 
 /// One quantity of every joint over time: a column of the figure.
 #[derive(Clone, Debug)]
@@ -68,27 +44,9 @@ pub struct Figure<'a> {
     pub columns: Vec<Column<'a>>,
 }
 
-/// A plot could not be drawn (an internal failure; the detail is for the log).
-#[derive(Debug, thiserror::Error)]
-#[error("plot failed: {0}")]
-pub struct PlotError(pub String);
-
-fn err<E: std::fmt::Debug>(e: E) -> PlotError {
-    PlotError(format!("{e:?}"))
-}
-
 const PANEL_W: u32 = 380;
 const PANEL_H: u32 = 150;
 const TITLE_H: u32 = 36;
-
-fn register_font() {
-    static ONCE: Once = Once::new();
-    ONCE.call_once(|| {
-        if plotters::style::register_font("sans-serif", FontStyle::Normal, FONT_TTF).is_err() {
-            tracing::error!("the embedded plot font could not be registered");
-        }
-    });
-}
 
 impl Figure<'_> {
     /// The image size in pixels.
@@ -98,7 +56,7 @@ impl Figure<'_> {
 
     /// The figure as an image of `format`.
     pub fn render(&self, format: ImageFormat) -> Result<Vec<u8>, PlotError> {
-        register_font();
+        ensure_font()?;
         let (w, h) = self.size();
         match format {
             ImageFormat::Svg => {
@@ -117,7 +75,7 @@ impl Figure<'_> {
                     self.draw(&root)?;
                     root.present().map_err(err)?;
                 }
-                encode_png(&buf, w, h)
+                encode_png(&buf, w, h, png::ColorType::Rgb)
             }
         }
     }
@@ -127,7 +85,7 @@ impl Figure<'_> {
         DB::ErrorType: 'static,
     {
         root.fill(&WHITE).map_err(err)?;
-        let body = root.titled(&self.title, ("sans-serif", 20)).map_err(err)?;
+        let body = root.titled(&self.title, (FONT, 20)).map_err(err)?;
         let ncols = self.columns.len().max(1);
         let panels = body.split_evenly((N_JOINTS, ncols));
         let n = self.times.len();
@@ -153,7 +111,7 @@ impl Figure<'_> {
             let (ymin, ymax) = y_range(points.iter().map(|p| p.1).chain(lo).chain(hi));
             let mut chart = ChartBuilder::on(area)
                 .margin(6)
-                .caption(format!("{} {}", self.joint_names[j], col.name), ("sans-serif", 13))
+                .caption(format!("{} {}", self.joint_names[j], col.name), (FONT, 13))
                 .x_label_area_size(if j + 1 == N_JOINTS { 34 } else { 22 })
                 .y_label_area_size(52)
                 .build_cartesian_2d(t0..t1, ymin..ymax)
@@ -164,8 +122,8 @@ impl Figure<'_> {
                 .y_labels(5)
                 .x_desc(if j + 1 == N_JOINTS { "t [s]" } else { "" })
                 .y_desc(col.unit)
-                .label_style(("sans-serif", 10))
-                .axis_desc_style(("sans-serif", 11))
+                .label_style((FONT, 10))
+                .axis_desc_style((FONT, 11))
                 .light_line_style(RGBColor(235, 235, 235))
                 .draw()
                 .map_err(err)?;
@@ -187,6 +145,10 @@ impl Figure<'_> {
     }
 }
 
+fn err<E: std::fmt::Debug>(e: E) -> PlotError {
+    PlotError::Draw(format!("{e:?}"))
+}
+
 /// A padded range covering every finite value (a unit range around a constant).
 fn y_range(values: impl Iterator<Item = f64>) -> (f64, f64) {
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
@@ -200,19 +162,6 @@ fn y_range(values: impl Iterator<Item = f64>) -> (f64, f64) {
     let span = hi - lo;
     let pad = if span > 1e-12 { 0.06 * span } else { 0.5 * lo.abs().max(1e-3) };
     (lo - pad, hi + pad)
-}
-
-fn encode_png(rgb: &[u8], w: u32, h: u32) -> Result<Vec<u8>, PlotError> {
-    let mut out = Vec::new();
-    {
-        let mut enc = png::Encoder::new(&mut out, w, h);
-        enc.set_color(png::ColorType::Rgb);
-        enc.set_depth(png::BitDepth::Eight);
-        let mut writer = enc.write_header().map_err(err)?;
-        writer.write_image_data(rgb).map_err(err)?;
-        writer.finish().map_err(err)?;
-    }
-    Ok(out)
 }
 
 #[cfg(test)]
