@@ -15,6 +15,8 @@ use baxter_kinematics::kinematics::analysis::JacobianSvd;
 use baxter_kinematics::kinematics::velocity::{self, InverseOptions, Twist};
 use baxter_kinematics::kinematics::{fk, jacobian};
 use baxter_kinematics::model::{JointVector, KinematicModel, N_JOINTS, Robot};
+use baxter_kinematics::simulate::{self, Control};
+use baxter_kinematics::trajectory::{self, Profile, TimingLimits};
 use rand::{Rng, SeedableRng};
 
 struct Inputs {
@@ -159,6 +161,35 @@ fn main() {
                 if let Some(svd) = JacobianSvd::new(&j) {
                     black_box(velocity::inverse(&j, &svd, black_box(&twist), q, &arm.limits, &opts));
                 }
+            }),
+        ));
+    }
+
+    // No Pinocchio counterpart: one RK4 step of the simulator under gravity compensation
+    // (4 ABA + 4 gravity evaluations), the unit of /simulate's cost.
+    if want("rk4_step") {
+        let model = DynamicsModel::new(arm);
+        results.push((
+            "rk4_step",
+            time_kernel(reps, iters / 10, samples, |i| {
+                let (q, v) = (black_box(&inputs.q[i]), black_box(&inputs.v[i]));
+                black_box(simulate::rk4_step(0.0, 1e-3, q, v, |t, q, v| {
+                    let tau = Control::GravityCompensation.torques(&model, t, q, v);
+                    dynamics::aba(&model, q, v, &tau)
+                }));
+            }),
+        ));
+    }
+
+    // No Pinocchio counterpart: one sample of a 3-waypoint quintic trajectory.
+    if want("traj_sample") {
+        let limits = TimingLimits { velocity: arm.limits.map(|l| l.velocity), acceleration: [4.0; N_JOINTS] };
+        let tr = trajectory::plan(&inputs.q[..3], Profile::Quintic, None, &limits).expect("3 waypoints");
+        let duration = tr.duration();
+        results.push((
+            "traj_sample",
+            time_kernel(reps, iters, samples, |i| {
+                black_box(tr.sample(black_box(duration * i as f64 / samples as f64)));
             }),
         ));
     }
