@@ -45,6 +45,8 @@ pub const DEFAULT_DT: f64 = 0.01;
 pub const DEFAULT_MAX_ACCELERATION: f64 = 4.0;
 /// IK time budget of one pose waypoint.
 pub const IK_BUDGET_PER_WAYPOINT: Duration = Duration::from_millis(200);
+/// IK time budget of all the pose waypoints of one request.
+pub const IK_BUDGET_TOTAL: Duration = Duration::from_secs(2);
 /// Largest accepted gravity magnitude \[m/s²\].
 pub const MAX_GRAVITY: f64 = 100.0;
 
@@ -460,7 +462,8 @@ pub fn parse_gravity(g: Option<[f64; 3]>, pointer: &str) -> Result<Vec3, Vec<Fie
 }
 
 /// Solves pose waypoints (each by IK from the previous waypoint; the first from `seed`) and
-/// plans the trajectory. Runs the IK, so call it off the async workers.
+/// plans the trajectory. Runs the IK (at most [`IK_BUDGET_PER_WAYPOINT`] per pose and
+/// [`IK_BUDGET_TOTAL`] in all), so call it off the async workers.
 pub fn resolve_and_plan(
     arm: &Arm,
     chain: &Chain,
@@ -469,25 +472,31 @@ pub fn resolve_and_plan(
     spec: &PlanSpec,
 ) -> Result<Trajectory, ApiError> {
     let mut joints: Vec<JointVector> = Vec::with_capacity(spec.waypoints.len());
+    let end_of_budget = Instant::now() + IK_BUDGET_TOTAL;
     for w in &spec.waypoints {
         match w {
             WaypointIn::Joints(q) => joints.push(*q),
             WaypointIn::Pose(x_base_target, ptr) => {
                 let from = joints.last().copied().unwrap_or(seed);
-                let mut problem =
-                    IkProblem::new(&arm.limits, *x_base_target, Instant::now() + IK_BUDGET_PER_WAYPOINT);
+                let deadline = (Instant::now() + IK_BUDGET_PER_WAYPOINT).min(end_of_budget);
+                let mut problem = IkProblem::new(&arm.limits, *x_base_target, deadline);
                 problem.seed = from;
                 problem.x_hand_tool = tool.copied();
                 let outcome = numeric::solve(chain, &arm.limits, &problem);
                 match (outcome.status, outcome.solutions.first()) {
                     (IkStatus::Solved, Some(s)) => joints.push(s.joints),
                     _ => {
+                        let why = if outcome.status == IkStatus::Timeout {
+                            "no IK solution within the joint limits found in the time budget"
+                        } else {
+                            "no IK solution within the joint limits"
+                        };
                         let detail = match outcome.closest {
                             Some(c) => format!(
-                                "no IK solution within the joint limits (closest: {:.3e} m, {:.3e} rad away)",
+                                "{why} (closest: {:.3e} m, {:.3e} rad away)",
                                 c.position_error, c.orientation_error
                             ),
-                            None => "no IK solution within the joint limits".to_string(),
+                            None => why.to_string(),
                         };
                         return Err(ApiError::invalid_field(ptr.clone(), detail));
                     }
