@@ -168,3 +168,23 @@ async fn costs_are_bounded_and_fields_checked() {
         .await;
     assert_problem(status, &problem, 422, Some("/dt"));
 }
+
+#[tokio::test]
+async fn degrees_in_and_out() {
+    let app = spawn_app().await;
+    let q_deg: Vec<f64> = Q0.iter().map(|q| q.to_degrees()).collect();
+    let (status, body) = app
+        .post(
+            "/simulate",
+            &json!({"joints": q_deg, "joint_velocities": {"w2": 90.0}, "angle_unit": "deg",
+                    "control": "gravity_compensation", "gravity": [0, 0, 0], "duration": 0.1, "sample_dt": 0.1}),
+        )
+        .await;
+    assert_eq!(status, 200, "{body}");
+    assert_eq!(body["units"]["angle"], "deg");
+    assert!(max_abs_diff(&vec7(&body["positions"][0]), &q_deg) < 1e-9);
+    assert!((vec7(&body["velocities"][0])[6] - 90.0).abs() < 1e-9);
+    // The wrist roll keeps turning at about 90 deg/s (weakly coupled to the rest).
+    let w2 = vec7(&body["positions"][1])[6] - q_deg[6];
+    assert!((w2 - 9.0).abs() < 0.5, "w2 turned {w2} deg in 0.1 s");
+}

@@ -124,7 +124,7 @@ pub struct SimulateRequest {
     #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
     pub joints: Option<Value>,
-    /// Start velocities (default zero).
+    /// Start velocities (default zero; joints left out of an object are zero).
     #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
     pub joint_velocities: Option<Value>,
@@ -267,7 +267,7 @@ pub async fn simulate(
     };
     let v0 = match &req.joint_velocities {
         Some(v) => {
-            errors.take(parse_joint_values(v, "/joint_velocities", arm.side, unit, true).map(|p| p.vector()))
+            errors.take(parse_joint_values(v, "/joint_velocities", arm.side, unit, false).map(|p| p.vector()))
         }
         None => Some([0.0; N_JOINTS]),
     };

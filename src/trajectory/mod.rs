@@ -347,4 +347,47 @@ mod tests {
         assert_eq!(sample_count(1.0, 0.0), None);
         assert_eq!(sample_times(0.0, 0.1), vec![0.0]);
     }
+
+    mod properties {
+        use super::*;
+        use proptest::prelude::*;
+
+        fn joint_vector() -> impl Strategy<Value = JointVector> {
+            proptest::array::uniform7(-3.0f64..3.0)
+        }
+
+        proptest! {
+            #![proptest_config(ProptestConfig::with_cases(64))]
+
+            /// Any waypoints, any caps, any profile: auto-timed trajectories pass through every
+            /// waypoint at rest and never exceed a cap (checked on 400 samples per segment).
+            #[test]
+            fn auto_timed_trajectories_respect_caps(
+                waypoints in proptest::collection::vec(joint_vector(), 2..5),
+                velocity in proptest::array::uniform7(0.1f64..5.0),
+                acceleration in proptest::array::uniform7(0.1f64..20.0),
+                which in 0usize..3,
+            ) {
+                let profile = PROFILES[which];
+                let lim = TimingLimits { velocity, acceleration };
+                let tr = plan(&waypoints, profile, None, &lim).unwrap();
+                for (i, t) in tr.waypoint_times().iter().enumerate() {
+                    let st = tr.sample(*t);
+                    for k in 0..N_JOINTS {
+                        prop_assert!((st.q[k] - waypoints[i][k]).abs() < 1e-9);
+                        prop_assert!(st.v[k].abs() < 1e-9);
+                    }
+                }
+                for seg in &tr.segments {
+                    for j in 0..=400 {
+                        let st = seg.eval(seg.scaling.duration * j as f64 / 400.0);
+                        for k in 0..N_JOINTS {
+                            prop_assert!(st.v[k].abs() <= velocity[k] * (1.0 + 1e-9));
+                            prop_assert!(st.a[k].abs() <= acceleration[k] * (1.0 + 1e-9));
+                        }
+                    }
+                }
+            }
+        }
+    }
 }
