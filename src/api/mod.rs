@@ -5,6 +5,7 @@
 //! listener. Each endpoint lives in its own module; the router is assembled with utoipa-axum so
 //! that the OpenAPI document is generated from the handlers themselves.
 
+pub mod dynamics;
 pub mod error;
 pub mod extract;
 pub mod fk;
@@ -78,9 +79,9 @@ impl AppState {
     ),
     tags(
         (name = "kinematics", description = "Forward and inverse kinematics, Jacobians, velocities, workspace"),
+        (name = "dynamics", description = "Inverse and forward dynamics, mass and Coriolis matrices, energies, simulation"),
         (name = "model", description = "The robot model"),
         (name = "trajectories", description = "Time-scaled joint trajectories through waypoints"),
-        (name = "dynamics", description = "Rigid-body dynamics and simulation"),
         (name = "operations", description = "Health and readiness"),
     )
 )]
@@ -93,6 +94,7 @@ fn routes() -> (Router<AppState>, utoipa::openapi::OpenApi) {
         .routes(routes!(jacobian::jacobian))
         .routes(routes!(velocity::velocity))
         .routes(routes!(ik::ik))
+        .routes(routes!(dynamics::dynamics))
         .routes(routes!(robot::robot))
         .routes(routes!(trajectory::trajectory))
         .routes(routes!(simulate::simulate))

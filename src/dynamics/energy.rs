@@ -5,8 +5,8 @@
 //! the base origin, Pinocchio's `computePotentialEnergy`).
 
 use super::model::DynamicsModel;
-use super::sincos::sin_cos;
 use super::spatial::{Motion, Se3Ext};
+use crate::kinematics::sincos::sin_cos;
 use crate::math::Se3;
 use crate::model::{JointVector, N_JOINTS};
 
