@@ -211,3 +211,30 @@ async fn invalid_requests_are_422_with_pointers() {
         assert_problem(status, &problem, 422, Some(pointer));
     }
 }
+
+#[tokio::test]
+async fn torques_agree_with_post_dynamics_with_a_payload() {
+    let app = spawn_app().await;
+    let payload = json!({"mass": 2.0, "center_of_mass": {"x": 0.0, "y": 0.0, "z": 0.1}});
+    let (status, body) = app
+        .post(
+            "/trajectory",
+            &json!({"waypoints": waypoints(), "dt": 0.1, "include": ["torques"], "payload": payload, "frame": "shoulder"}),
+        )
+        .await;
+    assert_eq!(status, 200, "{body}");
+    for i in [0, 3, 7] {
+        let (status, dynamics) = app
+            .post(
+                "/dynamics",
+                &json!({
+                    "joints": body["positions"][i], "joint_velocities": body["velocities"][i],
+                    "joint_accelerations": body["accelerations"][i], "payload": payload
+                }),
+            )
+            .await;
+        assert_eq!(status, 200, "{dynamics}");
+        let d = max_abs_diff(&vec7(&body["torques"][i]), &vec7(&dynamics["torques"]));
+        assert!(d < 1e-9, "sample {i}: /trajectory and /dynamics torques differ by {d} N·m");
+    }
+}

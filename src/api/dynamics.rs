@@ -350,7 +350,7 @@ fn parse_problem(
 }
 
 /// Parses the payload at `/payload` into a validated [`Payload`].
-fn parse_payload(p: &PayloadIn) -> Result<Payload, Vec<FieldError>> {
+pub fn parse_payload(p: &PayloadIn) -> Result<Payload, Vec<FieldError>> {
     let payload = Payload {
         mass: p.mass,
         com_in_hand: p.center_of_mass.to_vec(),

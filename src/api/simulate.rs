@@ -9,18 +9,18 @@ use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use utoipa::ToSchema;
 
+use super::dynamics::{PayloadIn, parse_payload};
 use super::error::{ApiError, Errors, Problem};
 use super::extract::ApiJson;
 use super::trajectory::{
-    OutputFormat, PerJointSchema, ProfileName, WaypointSchema, image_response, negotiate_format,
-    parse_gravity, parse_per_joint, parse_plan, rate_units, resolve_and_plan, to_unit,
+    OutputFormat, PerJointSchema, ProfileName, WaypointSchema, dynamics_model, image_response,
+    negotiate_format, parse_gravity, parse_per_joint, parse_plan, rate_units, resolve_and_plan, to_unit,
 };
 use super::types::{
     AngleUnit, ArmName, FrameName, JointVectorSchema, JointsOut, ModelName, PoseIn, Units,
     parse_joint_positions, parse_joint_values, parse_pose,
 };
 use super::{AppState, run_blocking};
-use crate::dynamics::DynamicsModel;
 use crate::model::{JOINT_NAMES, JointVector, N_JOINTS};
 use crate::plot::ImageFormat;
 use crate::plot::timeseries::{Column, Figure};
@@ -153,9 +153,13 @@ pub struct SimulateRequest {
     /// holds the last waypoint.
     #[serde(default)]
     pub trajectory: Option<TrajectorySpecIn>,
-    /// Gravity \[m/s², base frame\] (default `[0, 0, -9.81]`).
+    /// Gravity \[m/s², axes of `frame`\] (default `[0, 0, -9.81]` in the base frame).
     #[serde(default)]
     pub gravity: Option<[f64; 3]>,
+    /// A load held by the hand (as in `/dynamics`); it is part of the simulated arm and of the
+    /// controllers' model.
+    #[serde(default)]
+    pub payload: Option<PayloadIn>,
     /// Joint position limits act as stops (default true): a joint reaching one stays on it and
     /// its velocity into the stop is zeroed (inelastic).
     #[serde(default = "yes")]
@@ -271,7 +275,9 @@ pub async fn simulate(
         }
         None => Some([0.0; N_JOINTS]),
     };
-    let gravity = errors.take(parse_gravity(req.gravity, "/gravity"));
+    let r_base_frame = arm.x_base_frame(req.frame.into()).rotation;
+    let gravity = errors.take(parse_gravity(req.gravity, "/gravity", &r_base_frame));
+    let payload = req.payload.as_ref().and_then(|p| errors.take(parse_payload(p)));
     let tool = req.tool.as_ref().and_then(|t| errors.take(parse_pose(t, "/tool", unit)));
 
     let torques = match (req.control, &req.torques) {
@@ -354,6 +360,7 @@ pub async fn simulate(
     }
     errors.finish()?;
     let (Some(v0), Some(gravity)) = (v0, gravity) else { return Err(ApiError::internal()) };
+    let model = dynamics_model(&arm, gravity, payload.as_ref())?;
     let chain = *arm.chain(req.model.into());
     let (arm_name, frame, control_name) = (req.arm, req.frame, req.control);
     let (duration_req, sample_dt, stops, clamp) = (req.duration, req.sample_dt, req.stops, req.torque_limits);
@@ -406,7 +413,6 @@ pub async fn simulate(
             (ControlName::ComputedTorque, Some(r), Some(g)) => Control::ComputedTorque { reference: r, gains: g },
             _ => return Err(ApiError::internal()),
         };
-        let model = DynamicsModel::new(&arm).with_gravity(gravity);
         let effort = arm.limits.map(|l| l.effort);
         let settings = SimSettings {
             dt,

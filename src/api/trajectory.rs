@@ -15,6 +15,7 @@ use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use utoipa::ToSchema;
 
+use super::dynamics::{PayloadIn, parse_payload};
 use super::error::{ApiError, Errors, FieldError, Problem};
 use super::extract::ApiJson;
 use super::types::{
@@ -25,7 +26,7 @@ use super::{AppState, bytes_response, run_blocking};
 use crate::dynamics::{self, DynamicsModel};
 use crate::kinematics::fk::hand_pose;
 use crate::kinematics::ik::{IkProblem, IkStatus, numeric};
-use crate::math::{Se3, Vec3};
+use crate::math::{Mat3, Se3, Vec3};
 use crate::model::{Arm, Chain, JOINT_NAMES, JointVector, N_JOINTS};
 use crate::plot::ImageFormat;
 use crate::plot::timeseries::{Column, Figure};
@@ -188,9 +189,13 @@ pub struct TrajectoryRequest {
     /// `"cartesian"` (the end-effector path).
     #[serde(default)]
     pub include: Vec<TrajectoryInclude>,
-    /// Gravity for the torques \[m/s², base frame\] (default `[0, 0, -9.81]`).
+    /// Gravity for the torques \[m/s², axes of `frame`\] (default `[0, 0, -9.81]` in the base
+    /// frame).
     #[serde(default)]
     pub gravity: Option<[f64; 3]>,
+    /// A load held by the hand, for the torques (as in `/dynamics`).
+    #[serde(default)]
+    pub payload: Option<PayloadIn>,
     /// A tool centre point relative to the hand: pose waypoints and the path are the tool's.
     #[serde(default)]
     pub tool: Option<PoseIn>,
@@ -448,10 +453,15 @@ pub fn parse_per_joint(
     }
 }
 
-/// Parses an optional gravity vector at `pointer` \[m/s²\].
-pub fn parse_gravity(g: Option<[f64; 3]>, pointer: &str) -> Result<Vec3, Vec<FieldError>> {
+/// Parses an optional gravity vector at `pointer` \[m/s²\], given in the frame whose axes are
+/// `r_base_frame` (as `/dynamics` takes it), into the base frame.
+pub fn parse_gravity(
+    g: Option<[f64; 3]>,
+    pointer: &str,
+    r_base_frame: &Mat3,
+) -> Result<Vec3, Vec<FieldError>> {
     let g = g.unwrap_or(dynamics::DEFAULT_GRAVITY);
-    let v = Vec3::new(g[0], g[1], g[2]);
+    let v = r_base_frame * Vec3::new(g[0], g[1], g[2]);
     if !v.iter().all(|x| x.is_finite()) || v.norm() > MAX_GRAVITY {
         return Err(vec![FieldError::new(
             pointer,
@@ -459,6 +469,19 @@ pub fn parse_gravity(g: Option<[f64; 3]>, pointer: &str) -> Result<Vec3, Vec<Fie
         )]);
     }
     Ok(v)
+}
+
+/// The URDF dynamics model of `arm` under `gravity` \[m/s², base frame\] carrying `payload`.
+pub fn dynamics_model(
+    arm: &Arm,
+    gravity: Vec3,
+    payload: Option<&dynamics::Payload>,
+) -> Result<DynamicsModel, ApiError> {
+    let model = DynamicsModel::new(arm).with_gravity(gravity);
+    match payload {
+        Some(p) => model.with_payload(p).map_err(|e| ApiError::invalid_field("/payload", e.to_string())),
+        None => Ok(model),
+    }
 }
 
 /// Solves pose waypoints (each by IK from the previous waypoint; the first from `seed`) and
@@ -653,7 +676,9 @@ pub async fn trajectory(
         Some(v) => errors.take(parse_joint_positions(v, "/seed", &arm, unit, false)),
         None => Some(arm.mid_range()),
     };
-    let gravity = errors.take(parse_gravity(req.gravity, "/gravity"));
+    let r_base_frame = arm.x_base_frame(req.frame.into()).rotation;
+    let gravity = errors.take(parse_gravity(req.gravity, "/gravity", &r_base_frame));
+    let payload = req.payload.as_ref().and_then(|p| errors.take(parse_payload(p)));
     let dt = req.dt.unwrap_or(DEFAULT_DT);
     if !(dt.is_finite() && dt >= MIN_DT) {
         errors.push("/dt", format!("dt must be at least {MIN_DT} s"));
@@ -662,6 +687,7 @@ pub async fn trajectory(
     let (Some(spec), Some(seed), Some(gravity)) = (spec, seed, gravity) else {
         return Err(ApiError::internal());
     };
+    let dynamics_model = dynamics_model(&arm, gravity, payload.as_ref())?;
     let chain = *arm.chain(req.model.into());
     let x_frame_base = arm.x_base_frame(req.frame.into()).inverse();
     let with_torques = req.include.contains(&TrajectoryInclude::Torques);
@@ -678,10 +704,8 @@ pub async fn trajectory(
         let v: Vec<JointVector> = states.iter().map(|s| s.v).collect();
         let a: Vec<JointVector> = states.iter().map(|s| s.a).collect();
         let effort = arm.limits.map(|l| l.effort);
-        let torques: Option<Vec<JointVector>> = with_torques.then(|| {
-            let dm = DynamicsModel::new(&arm).with_gravity(gravity);
-            states.iter().map(|s| dynamics::rnea(&dm, &s.q, &s.v, &s.a)).collect()
-        });
+        let torques: Option<Vec<JointVector>> = with_torques
+            .then(|| states.iter().map(|s| dynamics::rnea(&dynamics_model, &s.q, &s.v, &s.a)).collect());
         let (peak_v, peak_a) = tr.peaks();
         let tol = 1.0 + 1e-9;
         let within_limits = (0..N_JOINTS).all(|k| {
