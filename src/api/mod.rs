@@ -12,6 +12,8 @@ pub mod fk;
 pub mod ik;
 pub mod jacobian;
 pub mod robot;
+pub mod simulate;
+pub mod trajectory;
 pub mod types;
 pub mod velocity;
 pub mod workspace;
@@ -78,8 +80,9 @@ impl AppState {
     ),
     tags(
         (name = "kinematics", description = "Forward and inverse kinematics, Jacobians, velocities, workspace"),
-        (name = "dynamics", description = "Inverse and forward dynamics, mass and Coriolis matrices, energies"),
+        (name = "dynamics", description = "Inverse and forward dynamics, mass and Coriolis matrices, energies, simulation"),
         (name = "model", description = "The robot model"),
+        (name = "trajectories", description = "Time-scaled joint trajectories through waypoints"),
         (name = "operations", description = "Health and readiness"),
     )
 )]
@@ -95,6 +98,8 @@ fn routes() -> (Router<AppState>, utoipa::openapi::OpenApi) {
         .routes(routes!(dynamics::dynamics))
         .routes(routes!(workspace::workspace))
         .routes(routes!(robot::robot))
+        .routes(routes!(trajectory::trajectory))
+        .routes(routes!(simulate::simulate))
         .routes(routes!(robot::healthz))
         .routes(routes!(robot::readyz))
         .split_for_parts()

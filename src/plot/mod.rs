@@ -5,7 +5,10 @@
 //! `DejaVuSans.LICENSE`), registered as the `sans-serif` family.
 //!
 //! - [`workspace`]: the reachable-workspace figure (three density projections).
+//! - [`timeseries`]: joint time series in a joints × quantities grid with limits (trajectories,
+//!   simulations).
 
+pub mod timeseries;
 pub mod workspace;
 
 use std::sync::OnceLock;
