@@ -15,6 +15,7 @@
 //!   the best branch against the exact model (the size of the paper's approximation), and
 //!   `geometric+refine` (every branch polished by the numeric solver, E0 held at 0).
 //!
+//! `--diag` also counts the failed solves during which the thread was preempted (Linux).
 //! `--budget-ms` changes the 5 ms budget (a large one shows the success rate without the time
 //! limit, e.g. on a loaded machine).
 //!
@@ -39,6 +40,22 @@ struct Stats {
     jumps: usize,
     iterations: u64,
     restarts: u64,
+    /// Per-solve iteration counts (deterministic: the machine's load does not change them).
+    iters: Vec<u32>,
+    /// Failed solves during which the thread was preempted (`--diag` only).
+    preempted_failures: usize,
+}
+
+/// The thread's count of involuntary context switches (Linux; 0 elsewhere).
+fn preemptions() -> u64 {
+    std::fs::read_to_string("/proc/thread-self/status")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find_map(|l| l.strip_prefix("nonvoluntary_ctxt_switches:").map(|v| v.trim().parse().ok()))
+                .flatten()
+        })
+        .unwrap_or(0)
 }
 
 impl Stats {
@@ -60,6 +77,18 @@ impl Stats {
             print!("  jumps>0.5rad={}", self.jumps);
         }
         println!();
+        let mut it = self.iters.clone();
+        it.sort_unstable();
+        println!(
+            "    iterations/solve: median={} p99={} p99.9={} p99.95={} max={}  failures preempted={}/{}",
+            it[n / 2],
+            it[(n * 99) / 100],
+            it[(n * 999) / 1000],
+            it[(n * 9995) / 10000],
+            it[n - 1],
+            self.preempted_failures,
+            n - self.successes
+        );
     }
 }
 
@@ -67,11 +96,13 @@ fn main() {
     let mut n = 10_000usize;
     let mut only: Option<String> = None;
     let mut budget_ms = 5.0f64;
+    let mut diag = false;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         match a.as_str() {
             "--n" => n = args.next().and_then(|v| v.parse().ok()).expect("--n N"),
             "--only" => only = args.next(),
+            "--diag" => diag = true,
             "--budget-ms" => budget_ms = args.next().and_then(|v| v.parse().ok()).expect("--budget-ms MS"),
             _ => {}
         }
@@ -108,6 +139,8 @@ fn main() {
             jumps: 0,
             iterations: 0,
             restarts: 0,
+            iters: Vec::with_capacity(n),
+            preempted_failures: 0,
         };
         let mut noise = rand_chacha::ChaCha8Rng::seed_from_u64(7);
         for (i, truth) in truths.iter().enumerate() {
@@ -126,6 +159,7 @@ fn main() {
                     seed[k] = (truth[k] + 0.1 * g).clamp(limits[k].lower, limits[k].upper);
                 }
             }
+            let switches = if diag { preemptions() } else { 0 };
             let t0 = Instant::now();
             let mut problem = IkProblem::new(limits, target, t0 + budget);
             problem.mode = mode;
@@ -136,27 +170,42 @@ fn main() {
             }
             let out = solve_with(chain, limits, &problem, &settings);
             let dt = t0.elapsed();
+            let preempted = diag && preemptions() > switches;
+            stats.iters.push(out.iterations);
             stats.iterations += out.iterations as u64;
             stats.restarts += out.restarts as u64;
-            let ok = out.status == IkStatus::Solved && dt <= budget && {
-                let q = out.solutions[0].joints;
-                let x = hand_pose(chain, &q);
-                let dp = target.translation - x.translation;
-                let w = rotation_error_vector(&target.rotation, &x.rotation);
-                let pos_ok = dp.iter().all(|c| c.abs() <= 1e-5);
-                let rot_ok = mode == IkMode::Position || w.iter().all(|c| c.abs() <= 1e-5);
-                let lim_ok = (0..N_JOINTS).all(|k| q[k] >= limits[k].lower && q[k] <= limits[k].upper);
-                let fix_ok = !fix_e0 || q[2] == 0.0;
-                if tracking && max_norm_distance(&q, &seed) > 0.5 {
-                    stats.jumps += 1;
-                }
-                pos_ok && rot_ok && lim_ok && fix_ok
-            };
+            let ok = out.status == IkStatus::Solved
+                && dt <= budget
+                && {
+                    let q = out.solutions[0].joints;
+                    let x = hand_pose(chain, &q);
+                    let dp = target.translation - x.translation;
+                    let w = rotation_error_vector(&target.rotation, &x.rotation);
+                    let pos_ok = dp.iter().all(|c| c.abs() <= 1e-5);
+                    let rot_ok = mode == IkMode::Position || w.iter().all(|c| c.abs() <= 1e-5);
+                    let lim_ok = (0..N_JOINTS).all(|k| q[k] >= limits[k].lower && q[k] <= limits[k].upper);
+                    let fix_ok = !fix_e0 || q[2] == 0.0;
+                    if tracking && max_norm_distance(&q, &seed) > 0.5 {
+                        stats.jumps += 1;
+                        if diag {
+                            let x0 = hand_pose(chain, &seed);
+                            println!(
+                                "    jump at target {i}: seed pose off by {:.3} m, {:.3} rad; answer {:.3} rad from the seed, truth {:.3}",
+                                (x0.translation - target.translation).norm(),
+                                rotation_error_vector(&target.rotation, &x0.rotation).norm(),
+                                max_norm_distance(&q, &seed),
+                                max_norm_distance(&truth, &seed)
+                            );
+                        }
+                    }
+                    pos_ok && rot_ok && lim_ok && fix_ok
+                };
             if ok {
                 stats.successes += 1;
                 stats.times_us.push(dt.as_secs_f64() * 1e6);
             } else {
                 stats.times_us.push(budget.as_secs_f64() * 1e6);
+                stats.preempted_failures += preempted as usize;
             }
         }
         stats
@@ -181,6 +230,7 @@ fn main() {
         let m = n.min(200);
         for (label, typical) in [("neutral pose", true), ("random targets", false)] {
             let mut times = Vec::with_capacity(m);
+            let mut iters = Vec::with_capacity(m);
             let mut complete = 0;
             for (i, truth) in truths.iter().take(m).enumerate() {
                 let target = hand_pose(chain, if typical { &neutral } else { truth });
@@ -190,16 +240,21 @@ fn main() {
                 problem.rng_seed = i as u64;
                 let out = solve_with(chain, limits, &problem, &settings);
                 times.push(t0.elapsed().as_secs_f64() * 1e6);
+                iters.push(out.iterations);
                 if out.solutions.len() == 8 {
                     complete += 1;
                 }
             }
             times.sort_by(f64::total_cmp);
+            iters.sort_unstable();
             println!(
-                "solutions8  {label:<14} n={m:<4} all 8 found={complete}/{m}  median={:8.1} us  p99={:8.1} us  max={:8.1} us",
+                "solutions8  {label:<14} n={m:<4} all 8 found={complete}/{m}  median={:8.1} us  p99={:8.1} us  max={:8.1} us  iterations median={} p99={} max={}",
                 times[m / 2],
                 times[(m * 99) / 100],
-                times[m - 1]
+                times[m - 1],
+                iters[m / 2],
+                iters[(m * 99) / 100],
+                iters[m - 1]
             );
         }
     }

@@ -163,6 +163,22 @@ fn main() {
         ));
     }
 
+    // No Pinocchio counterpart: one full-pose numeric IK solve from the mid-range seed, targets
+    // = FK of the sample configurations (the TRAC-IK protocol's problem, without a time limit).
+    if want("ik") {
+        use baxter_kinematics::kinematics::ik::{IkProblem, numeric};
+        let targets: Vec<_> = inputs.q.iter().map(|q| fk::hand_pose(&chain, q)).collect();
+        let far = Instant::now() + std::time::Duration::from_secs(3600);
+        results.push((
+            "ik",
+            time_kernel(reps, (iters / 100).max(1), samples, |i| {
+                let mut problem = IkProblem::new(&arm.limits, targets[i], far);
+                problem.rng_seed = i as u64;
+                black_box(numeric::solve(black_box(&chain), &arm.limits, black_box(&problem)));
+            }),
+        ));
+    }
+
     println!("# baxter-kinematics kernels, left arm, samples={samples} reps={reps} iters/rep={iters}");
     for (name, (median, min)) in results {
         println!("rust {name} {median:.1} {min:.1}");

@@ -60,7 +60,7 @@ impl Default for NumericSettings {
             damping_bias: 1e-12,
             max_iterations_per_attempt: 60,
             stall_ratio: 0.5,
-            stall_window: 10,
+            stall_window: 4,
             fruitless_attempts: 64,
             unreachable_attempts: 8,
             max_attempts: u32::MAX,
@@ -94,6 +94,19 @@ impl SplitMix64 {
         (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
     }
 }
+
+/// A solution farther than this from the seed (max-norm, rad) is a jump.
+const JUMP: f64 = 0.5;
+/// The seed's pose is near the target when within this distance \[m\] ...
+const NEAR_POSITION: f64 = 0.25;
+/// ... and this rotation angle \[rad\]; only then is a jump checked for.
+const NEAR_ORIENTATION: f64 = 1.0;
+/// Attempts spent looking for a solution nearer than `JUMP`.
+const NEARBY_ATTEMPTS: u32 = 6;
+/// Perturbation step \[rad\] of the nearby attempts (the n-th is uniform in ±n·σ).
+const NEARBY_SIGMA: f64 = 0.05;
+/// Step cap \[rad\] of the nearby attempts (short steps stay in the seed's basin).
+const NEARBY_STEP: f64 = 0.1;
 
 /// The fixed part of one problem, shared by every attempt.
 struct Lm<'a> {
@@ -185,8 +198,15 @@ impl Lm<'_> {
         Some(dq)
     }
 
-    /// Runs one attempt from `it`, leaving the last iterate in `it`.
-    fn descend(&self, it: &mut Iterate, iterations: &mut u32, deadline: Instant) -> AttemptEnd {
+    /// Runs one attempt from `it`, leaving the last iterate in `it`. Steps longer than
+    /// `step_cap` \[rad\] (max-norm) are shortened to it.
+    fn descend(
+        &self,
+        it: &mut Iterate,
+        iterations: &mut u32,
+        deadline: Instant,
+        step_cap: f64,
+    ) -> AttemptEnd {
         let s = &self.settings;
         let mut window_energy = it.energy;
         for n in 1..=s.max_iterations_per_attempt {
@@ -196,9 +216,14 @@ impl Lm<'_> {
             if n % 8 == 0 && Instant::now() >= deadline {
                 return AttemptEnd::Deadline;
             }
-            let Some(dq) = self.step(it) else {
+            let Some(mut dq) = self.step(it) else {
                 return AttemptEnd::GaveUp;
             };
+            let longest = dq.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            if longest > step_cap {
+                let shrink = step_cap / longest;
+                dq.iter_mut().for_each(|v| *v *= shrink);
+            }
             let mut q = it.q;
             for k in 0..N_JOINTS {
                 q[k] = (q[k] + dq[k]).clamp(self.lower[k], self.upper[k]);
@@ -218,6 +243,10 @@ impl Lm<'_> {
 
 /// `Δq = Jrᵀ (Jr Jrᵀ + λ I)⁻¹ e` for the first `M` rows of `j` (`M` = 6 or 3), with the columns
 /// of non-free joints zeroed. `None` if the system is not positive definite (non-finite input).
+///
+/// Works on the Jacobian's columns: `Jr Jrᵀ = Σₖ cₖ cₖᵀ` over the free columns `cₖ`, so every
+/// loop has a constant trip count and unrolls; the Cholesky factor overwrites the lower
+/// triangle, and `Δqₖ = cₖ · y` with `y = (Jr Jrᵀ + λI)⁻¹ e`.
 #[inline(always)]
 fn damped_step<const M: usize>(
     j: &Jacobian,
@@ -225,41 +254,43 @@ fn damped_step<const M: usize>(
     free: &[bool; N_JOINTS],
     lambda: f64,
 ) -> Option<JointVector> {
-    let mut jr = [[0.0f64; N_JOINTS]; M];
+    let cols: &[[f64; 6]; N_JOINTS] = &j.data.0;
+    let mut c = [[0.0f64; M]; N_JOINTS];
     for k in 0..N_JOINTS {
-        if free[k] {
-            for i in 0..M {
-                jr[i][k] = j[(i, k)];
-            }
+        let w = if free[k] { 1.0 } else { 0.0 };
+        for i in 0..M {
+            c[k][i] = w * cols[k][i];
         }
     }
-    // A = Jr Jrᵀ + λI, lower triangle, factorised in place (Cholesky).
+    // A = Jr Jrᵀ + λI, lower triangle.
     let mut a = [[0.0f64; M]; M];
     for i in 0..M {
-        for l in 0..=i {
-            let mut s = 0.0;
-            for k in 0..N_JOINTS {
-                s += jr[i][k] * jr[l][k];
-            }
-            a[i][l] = s;
-        }
-        a[i][i] += lambda;
+        a[i][i] = lambda;
     }
+    for ck in &c {
+        for i in 0..M {
+            for l in 0..=i {
+                a[i][l] += ck[i] * ck[l];
+            }
+        }
+    }
+    // Cholesky A = L Lᵀ in place; the diagonal keeps 1/Lᵢᵢ (one division per row).
     for i in 0..M {
-        for l in 0..=i {
+        for l in 0..i {
             let mut s = a[i][l];
             for m in 0..l {
                 s -= a[i][m] * a[l][m];
             }
-            if i == l {
-                if s.is_nan() || s <= 0.0 {
-                    return None;
-                }
-                a[i][i] = s.sqrt();
-            } else {
-                a[i][l] = s / a[l][l];
-            }
+            a[i][l] = s * a[l][l];
         }
+        let mut d = a[i][i];
+        for m in 0..i {
+            d -= a[i][m] * a[i][m];
+        }
+        if d.is_nan() || d <= 0.0 {
+            return None;
+        }
+        a[i][i] = 1.0 / d.sqrt();
     }
     let mut y = *e;
     for i in 0..M {
@@ -267,20 +298,20 @@ fn damped_step<const M: usize>(
         for m in 0..i {
             s -= a[i][m] * y[m];
         }
-        y[i] = s / a[i][i];
+        y[i] = s * a[i][i];
     }
     for i in (0..M).rev() {
         let mut s = y[i];
         for m in i + 1..M {
             s -= a[m][i] * y[m];
         }
-        y[i] = s / a[i][i];
+        y[i] = s * a[i][i];
     }
     let mut dq = [0.0; N_JOINTS];
     for k in 0..N_JOINTS {
         let mut s = 0.0;
         for i in 0..M {
-            s += jr[i][k] * y[i];
+            s += c[k][i] * y[i];
         }
         dq[k] = s;
     }
@@ -371,11 +402,22 @@ pub fn solve_with(
     let mut fruitless = 0u32;
     let mut timed_out = false;
     let mut start = seed;
+    // The jump check (one solution wanted, the seed's pose near the target): while the nearest
+    // solution found is more than `JUMP` from the seed, up to `NEARBY_ATTEMPTS` more attempts
+    // start at the seed and at small perturbations of it, with short steps.
+    let mut near_seed = false;
+    let mut nearby = 0u32;
     loop {
         attempts += 1;
         let mut it = lm.evaluate(start);
         iterations += 1;
-        let end = lm.descend(&mut it, &mut iterations, problem.deadline);
+        if attempts == 1 {
+            near_seed = wanted == 1
+                && it.ep <= NEAR_POSITION
+                && (lm.mode == IkMode::Position || it.eo <= NEAR_ORIENTATION);
+        }
+        let cap = if nearby > 0 { NEARBY_STEP } else { f64::INFINITY };
+        let end = lm.descend(&mut it, &mut iterations, problem.deadline, cap);
         if best.as_ref().is_none_or(|b| it.energy < b.energy) {
             best = Some(it);
         }
@@ -386,7 +428,10 @@ pub fn solve_with(
             found.push(solution_of(&it));
             new = true;
         }
-        if found.len() >= wanted {
+        let jumped = near_seed
+            && nearby < NEARBY_ATTEMPTS
+            && found.iter().all(|s| max_norm_distance(&s.joints, &seed) > JUMP);
+        if found.len() >= wanted && !jumped {
             break;
         }
         if end == AttemptEnd::Deadline || Instant::now() >= problem.deadline {
@@ -402,11 +447,23 @@ pub fn solve_with(
                 break;
             }
         }
+        if jumped && !found.is_empty() {
+            // Attempt 1 of the check restarts at the seed itself, the next ones at seed ± σ with
+            // σ growing from 0.05 rad.
+            let sigma = NEARBY_SIGMA * nearby as f64;
+            nearby += 1;
+            for k in 0..N_JOINTS {
+                let u = 2.0 * rng.next_f64() - 1.0;
+                start[k] = (seed[k] + sigma * u).clamp(lower[k], upper[k]);
+            }
+            continue;
+        }
         for k in 0..N_JOINTS {
             start[k] = if free[k] { lower[k] + (upper[k] - lower[k]) * rng.next_f64() } else { lower[k] };
         }
     }
     found.sort_by(|a, b| a.distance_from_seed.total_cmp(&b.distance_from_seed));
+    found.truncate(wanted);
     let status = if !found.is_empty() {
         IkStatus::Solved
     } else if timed_out && !unreachable {
