@@ -20,6 +20,12 @@
 //! from joint angles drawn uniformly inside the limits by a SplitMix64 generator seeded from the
 //! problem, so the same problem gives the same answer.
 //!
+//! The jump check: when one solution is wanted, the seed's pose is near the target (within
+//! 0.25 m and 1 rad) and the solution found is more than 0.5 rad (max-norm) from the seed, up to
+//! six more attempts start at the seed and at growing perturbations of it (±0.05 rad, ±0.1 rad,
+//! …) with steps of at most 0.1 rad, and the nearest solution wins; tracking a moving target
+//! thus does not flip to another branch where a nearby one exists.
+//!
 //! The inner loop works on fixed-size arrays and never allocates.
 
 use std::time::Instant;
@@ -198,14 +204,15 @@ impl Lm<'_> {
         Some(dq)
     }
 
-    /// Runs one attempt from `it`, leaving the last iterate in `it`. Steps longer than
-    /// `step_cap` \[rad\] (max-norm) are shortened to it.
+    /// Runs one attempt from `it`, leaving the last iterate in `it`. With an `anchor` (the
+    /// seed, in an attempt of the jump check) steps are shortened to `NEARBY_STEP` (max-norm)
+    /// and the stall test is off.
     fn descend(
         &self,
         it: &mut Iterate,
         iterations: &mut u32,
         deadline: Instant,
-        step_cap: f64,
+        anchor: Option<&JointVector>,
     ) -> AttemptEnd {
         let s = &self.settings;
         let mut window_energy = it.energy;
@@ -219,10 +226,13 @@ impl Lm<'_> {
             let Some(mut dq) = self.step(it) else {
                 return AttemptEnd::GaveUp;
             };
-            let longest = dq.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-            if longest > step_cap {
-                let shrink = step_cap / longest;
-                dq.iter_mut().for_each(|v| *v *= shrink);
+            if anchor.is_some() {
+                // Short steps stay in the seed's basin.
+                let longest = dq.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                if longest > NEARBY_STEP {
+                    let shrink = NEARBY_STEP / longest;
+                    dq.iter_mut().for_each(|v| *v *= shrink);
+                }
             }
             let mut q = it.q;
             for k in 0..N_JOINTS {
@@ -230,7 +240,7 @@ impl Lm<'_> {
             }
             *it = self.evaluate(q);
             *iterations += 1;
-            if n % s.stall_window == 0 {
+            if anchor.is_none() && n % s.stall_window == 0 {
                 if it.energy > s.stall_ratio * window_energy {
                     return if self.converged(it) { AttemptEnd::Converged } else { AttemptEnd::GaveUp };
                 }
@@ -404,7 +414,7 @@ pub fn solve_with(
     let mut start = seed;
     // The jump check (one solution wanted, the seed's pose near the target): while the nearest
     // solution found is more than `JUMP` from the seed, up to `NEARBY_ATTEMPTS` more attempts
-    // start at the seed and at small perturbations of it, with short steps.
+    // start at the seed and at small perturbations of it, with short steps and no stall test.
     let mut near_seed = false;
     let mut nearby = 0u32;
     loop {
@@ -416,8 +426,8 @@ pub fn solve_with(
                 && it.ep <= NEAR_POSITION
                 && (lm.mode == IkMode::Position || it.eo <= NEAR_ORIENTATION);
         }
-        let cap = if nearby > 0 { NEARBY_STEP } else { f64::INFINITY };
-        let end = lm.descend(&mut it, &mut iterations, problem.deadline, cap);
+        let anchor = if nearby > 0 { Some(&seed) } else { None };
+        let end = lm.descend(&mut it, &mut iterations, problem.deadline, anchor);
         if best.as_ref().is_none_or(|b| it.energy < b.energy) {
             best = Some(it);
         }
