@@ -106,6 +106,73 @@ proptest! {
     }
 }
 
+/// Tracking seeds (truth + N(0, 0.1 rad)) near a straight elbow from the benchmark, where the
+/// attempt from the seed stalls and a random restart lands on another branch (target 9419 of
+/// `ik_bench` jumped 0.76 rad before the jump check): the answer stays near the seed.
+#[test]
+fn tracking_near_a_straight_elbow_does_not_jump() {
+    let arm = &robot().left;
+    let chain = arm.chain(KinematicModel::Urdf);
+    let cases: [(JointVector, JointVector, u64); 2] = [
+        (
+            [
+                -0.01586969522635684,
+                0.7804515698608316,
+                1.3066433874508387,
+                0.13239976226948724,
+                0.6806075640171549,
+                2.0231478129701945,
+                -2.8152132696917143,
+            ],
+            [
+                0.08867114773623673,
+                0.9160164882036035,
+                1.2995609585758334,
+                0.051701142093979274,
+                0.5374194358412193,
+                1.9903232684517018,
+                -2.7640605461208874,
+            ],
+            9419,
+        ),
+        (
+            [
+                -0.6696097253583204,
+                -0.6738939267004469,
+                -2.598002695921564,
+                0.22560434851848832,
+                2.7627962758101434,
+                -0.25089421804477996,
+                -1.2123047084040148,
+            ],
+            [
+                -0.7428522855383626,
+                -0.8148087250448663,
+                -2.5817204628824064,
+                0.3319544217137602,
+                2.4261841190552675,
+                -0.2467252935538149,
+                -1.1287395291360374,
+            ],
+            2171,
+        ),
+    ];
+    for (truth, seed, rng_seed) in cases {
+        let mut p = problem(arm, hand_pose(chain, &truth));
+        p.seed = seed;
+        p.rng_seed = rng_seed;
+        // The attempt from the seed alone does not converge here.
+        let one = numeric::NumericSettings { max_attempts: 1, ..Default::default() };
+        assert_ne!(numeric::solve_with(chain, &arm.limits, &p, &one).status, IkStatus::Solved);
+        let out = numeric::solve(chain, &arm.limits, &p);
+        assert_eq!(out.status, IkStatus::Solved);
+        let d = max_norm_distance(&out.solutions[0].joints, &seed);
+        assert!(d <= 0.5, "target {rng_seed}: {d} rad from the seed");
+        let (ep, eo) = pose_errors(&p.x_base_target, &out.solutions[0].pose);
+        assert!(ep <= 1e-6 && eo <= 1e-6);
+    }
+}
+
 #[test]
 fn limits_are_never_violated_even_for_targets_out_of_reach() {
     let arm = &robot().left;

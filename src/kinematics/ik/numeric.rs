@@ -277,9 +277,10 @@ fn damped_step<const M: usize>(
     for i in 0..M {
         a[i][i] = lambda;
     }
+    // The whole square (constant trip counts vectorise; the upper triangle is not read).
     for ck in &c {
         for i in 0..M {
-            for l in 0..=i {
+            for l in 0..M {
                 a[i][l] += ck[i] * ck[l];
             }
         }
