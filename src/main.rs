@@ -1,21 +1,39 @@
 //! The `baxter-kinematics` binary: configuration, tracing, serving and graceful shutdown.
 
-use std::net::SocketAddr;
+use std::net::{Ipv4Addr, Ipv6Addr, SocketAddr};
 use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::Duration;
 
+use baxter_kinematics::api::ops::OpsConfig;
 use baxter_kinematics::api::{self, AppState, ServiceLimits};
 use baxter_kinematics::model::{Robot, urdf};
 use clap::{Parser, Subcommand};
 
 /// Kinematics and dynamics of the Baxter robot's arms over HTTP/JSON.
+///
+/// Every option can also be set by the environment variable named beside it. The log level comes
+/// from RUST_LOG (default `info`; per-request lines are at `info`, so `RUST_LOG=warn` keeps only
+/// warnings and errors).
 #[derive(Parser, Debug)]
-#[command(name = "baxter-kinematics", version, about)]
+#[command(name = "baxter-kinematics", version, about, long_about)]
 struct Cli {
     /// Load this Baxter URDF instead of the embedded model.
     #[arg(long, global = true, env = "BAXTER_URDF", value_name = "FILE")]
     urdf: Option<PathBuf>,
+    /// Log format on standard error: `human` (default) or `json` (one object a line).
+    #[arg(long, global = true, env = "BAXTER_LOG_FORMAT", value_enum, default_value_t = LogFormat::Human)]
+    log_format: LogFormat,
     #[command(subcommand)]
     command: Option<Command>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum LogFormat {
+    /// Human-readable lines.
+    Human,
+    /// One JSON object per line.
+    Json,
 }
 
 #[derive(Subcommand, Debug)]
@@ -26,19 +44,50 @@ enum Command {
     Openapi,
     /// Check a URDF (the embedded one or --urdf) and print a summary of the model.
     CheckModel,
+    /// GET /healthz of a running server (the container health check): exit 0 when it answers 200.
+    Healthcheck(HealthcheckArgs),
 }
 
-#[derive(clap::Args, Debug, Default)]
+#[derive(clap::Args, Debug)]
 struct ServeArgs {
     /// Address to listen on.
     #[arg(long, env = "BAXTER_LISTEN", default_value = "127.0.0.1:8080")]
-    listen: Option<SocketAddr>,
-    /// Largest request body in bytes.
+    listen: SocketAddr,
+    /// Largest request body [bytes].
     #[arg(long, env = "BAXTER_BODY_LIMIT", default_value_t = ServiceLimits::default().body_limit)]
     body_limit: usize,
     /// Largest batch of configurations or targets in one request.
     #[arg(long, env = "BAXTER_MAX_BATCH", default_value_t = ServiceLimits::default().max_batch)]
     max_batch: usize,
+    /// Longest time a request may take [ms]; slower ones are answered 503 with Retry-After.
+    #[arg(long, env = "BAXTER_REQUEST_TIMEOUT_MS", default_value_t = OpsConfig::default().request_timeout.as_millis() as u64)]
+    request_timeout_ms: u64,
+    /// Most requests in progress at once; more are shed with 503 and Retry-After (health,
+    /// readiness and metrics are never shed).
+    #[arg(long, env = "BAXTER_MAX_CONCURRENCY", default_value_t = OpsConfig::default().max_concurrency)]
+    max_concurrency: usize,
+    /// Retry-After of 503 answers [s].
+    #[arg(long, env = "BAXTER_RETRY_AFTER", default_value_t = OpsConfig::default().retry_after_s)]
+    retry_after: u64,
+    /// Origins allowed by CORS, comma-separated or repeated; `*` allows any. None: no CORS headers.
+    #[arg(long = "cors-origin", env = "BAXTER_CORS_ORIGINS", value_delimiter = ',', value_name = "ORIGIN")]
+    cors_origins: Vec<String>,
+    /// Require `Authorization: Bearer TOKEN` on every request but /healthz and /readyz.
+    #[arg(long, env = "BAXTER_AUTH_TOKEN", hide_env_values = true, value_name = "TOKEN")]
+    auth_token: Option<String>,
+    /// After SIGTERM or SIGINT, longest wait for in-flight requests to finish [s].
+    #[arg(long, env = "BAXTER_SHUTDOWN_TIMEOUT", default_value_t = 30)]
+    shutdown_timeout: u64,
+}
+
+#[derive(clap::Args, Debug)]
+struct HealthcheckArgs {
+    /// Address the server listens on (an unspecified address such as 0.0.0.0 means loopback).
+    #[arg(long, env = "BAXTER_LISTEN", default_value = "127.0.0.1:8080")]
+    listen: SocketAddr,
+    /// Time limit for connecting and answering [ms].
+    #[arg(long, default_value_t = 2000)]
+    timeout_ms: u64,
 }
 
 fn load_robot(path: Option<&PathBuf>) -> Result<Robot, String> {
@@ -48,15 +97,25 @@ fn load_robot(path: Option<&PathBuf>) -> Result<Robot, String> {
     }
 }
 
+fn init_tracing(format: LogFormat) {
+    let filter = tracing_subscriber::EnvFilter::try_from_default_env().unwrap_or_else(|_| "info".into());
+    let builder = tracing_subscriber::fmt().with_env_filter(filter).with_writer(std::io::stderr);
+    match format {
+        LogFormat::Human => builder.init(),
+        LogFormat::Json => builder.json().with_current_span(true).with_span_list(false).init(),
+    }
+}
+
 fn main() -> std::process::ExitCode {
-    let cli = Cli::parse();
-    tracing_subscriber::fmt()
-        .with_env_filter(
-            tracing_subscriber::EnvFilter::try_from_default_env()
-                .unwrap_or_else(|_| "info,tower_http=info".into()),
-        )
-        .with_writer(std::io::stderr)
-        .init();
+    let mut cli = Cli::parse();
+    if cli.command.is_none() {
+        // No subcommand: serve, with the options from the environment (and any global flags).
+        cli = Cli::parse_from(std::env::args_os().chain(["serve".into()]));
+    }
+    if let Some(Command::Healthcheck(args)) = &cli.command {
+        return healthcheck(args);
+    }
+    init_tracing(cli.log_format);
     let robot = match load_robot(cli.urdf.as_ref()) {
         Ok(r) => r,
         Err(e) => {
@@ -64,15 +123,12 @@ fn main() -> std::process::ExitCode {
             return std::process::ExitCode::from(2);
         }
     };
-    match cli.command.unwrap_or(Command::Serve(ServeArgs {
-        listen: None,
-        body_limit: ServiceLimits::default().body_limit,
-        max_batch: ServiceLimits::default().max_batch,
-    })) {
+    match cli.command.expect("a subcommand") {
         Command::Openapi => {
             print!("{}", api::openapi_json());
             std::process::ExitCode::SUCCESS
         }
+        Command::Healthcheck(_) => unreachable!("handled above"),
         Command::CheckModel => match robot.self_check() {
             Ok(()) => {
                 for arm in [&robot.left, &robot.right] {
@@ -95,13 +151,9 @@ fn main() -> std::process::ExitCode {
                 eprintln!("error: the model's self-check failed: {e}");
                 return std::process::ExitCode::from(2);
             }
-            let addr =
-                args.listen.or_else(|| std::env::var("BAXTER_LISTEN").ok().and_then(|s| s.parse().ok()));
-            let addr = addr.unwrap_or_else(|| SocketAddr::from(([127, 0, 0, 1], 8080)));
-            let limits = ServiceLimits { body_limit: args.body_limit, max_batch: args.max_batch };
             let runtime =
                 tokio::runtime::Builder::new_multi_thread().enable_all().build().expect("tokio runtime");
-            match runtime.block_on(serve(robot, limits, addr)) {
+            match runtime.block_on(serve(robot, args)) {
                 Ok(()) => std::process::ExitCode::SUCCESS,
                 Err(e) => {
                     eprintln!("error: {e}");
@@ -112,14 +164,91 @@ fn main() -> std::process::ExitCode {
     }
 }
 
-async fn serve(robot: Robot, limits: ServiceLimits, addr: SocketAddr) -> Result<(), String> {
+async fn serve(robot: Robot, args: ServeArgs) -> Result<(), String> {
+    let addr = args.listen;
+    let limits = ServiceLimits { body_limit: args.body_limit, max_batch: args.max_batch };
+    let ops = OpsConfig {
+        request_timeout: Duration::from_millis(args.request_timeout_ms.max(1)),
+        max_concurrency: args.max_concurrency.max(1),
+        retry_after_s: args.retry_after,
+        cors_origins: args
+            .cors_origins
+            .into_iter()
+            .map(|o| o.trim().to_string())
+            .filter(|o| !o.is_empty())
+            .collect(),
+        auth_token: args.auth_token.filter(|t| !t.is_empty()),
+    };
     let listener =
         tokio::net::TcpListener::bind(addr).await.map_err(|e| format!("cannot listen on {addr}: {e}"))?;
-    tracing::info!(%addr, source = %robot.source, "serving");
-    let app = api::app(AppState::new(robot, limits));
-    axum::serve(listener, app).with_graceful_shutdown(shutdown_signal()).await.map_err(|e| e.to_string())
+    let local = listener.local_addr().map_err(|e| e.to_string())?;
+    tracing::info!(
+        addr = %local,
+        source = %robot.source,
+        body_limit = limits.body_limit,
+        max_batch = limits.max_batch,
+        request_timeout_ms = ops.request_timeout.as_millis() as u64,
+        max_concurrency = ops.max_concurrency,
+        cors_origins = ?ops.cors_origins,
+        auth = ops.auth_token.is_some(),
+        "serving"
+    );
+    let app = api::app_with(AppState::new(robot, limits), &ops);
+    let signalled = Arc::new(tokio::sync::Notify::new());
+    let notify = signalled.clone();
+    let server = axum::serve(listener, app).with_graceful_shutdown(async move {
+        shutdown_signal().await;
+        notify.notify_one();
+    });
+    let grace = Duration::from_secs(args.shutdown_timeout);
+    tokio::select! {
+        r = server => {
+            r.map_err(|e| e.to_string())?;
+            tracing::info!("stopped");
+            Ok(())
+        }
+        _ = async { signalled.notified().await; tokio::time::sleep(grace).await } => {
+            tracing::warn!(grace_s = grace.as_secs(), "in-flight requests still running after the grace period; stopping");
+            Ok(())
+        }
+    }
 }
 
+/// `GET /healthz` over a plain TCP connection: exit 0 on a 200, 1 otherwise (message on stderr).
+fn healthcheck(args: &HealthcheckArgs) -> std::process::ExitCode {
+    use std::io::{Read, Write};
+    let mut addr = args.listen;
+    if addr.ip().is_unspecified() {
+        addr.set_ip(match addr {
+            SocketAddr::V4(_) => Ipv4Addr::LOCALHOST.into(),
+            SocketAddr::V6(_) => Ipv6Addr::LOCALHOST.into(),
+        });
+    }
+    let timeout = Duration::from_millis(args.timeout_ms.max(1));
+    let result = (|| -> std::io::Result<String> {
+        let mut stream = std::net::TcpStream::connect_timeout(&addr, timeout)?;
+        stream.set_read_timeout(Some(timeout))?;
+        stream.set_write_timeout(Some(timeout))?;
+        write!(stream, "GET /healthz HTTP/1.1\r\nHost: {addr}\r\nConnection: close\r\n\r\n")?;
+        let mut head = Vec::new();
+        stream.take(4096).read_to_end(&mut head)?;
+        Ok(String::from_utf8_lossy(&head).lines().next().unwrap_or("").to_string())
+    })();
+    match result {
+        Ok(status_line) if status_line.split_whitespace().nth(1) == Some("200") => {
+            println!("ok: {addr} answered {status_line}");
+            std::process::ExitCode::SUCCESS
+        }
+        Ok(status_line) => {
+            eprintln!("unhealthy: {addr} answered {status_line:?}");
+            std::process::ExitCode::from(1)
+        }
+        Err(e) => {
+            eprintln!("unhealthy: {addr}: {e}");
+            std::process::ExitCode::from(1)
+        }
+    }
+}
 async fn shutdown_signal() {
     let ctrl_c = async {
         let _ = tokio::signal::ctrl_c().await;

@@ -8,6 +8,8 @@
 pub mod error;
 pub mod extract;
 pub mod fk;
+pub mod metrics;
+pub mod ops;
 pub mod robot;
 pub mod types;
 
@@ -81,12 +83,15 @@ struct ApiDoc;
 
 /// The routes and the OpenAPI document they generate.
 fn routes() -> (Router<AppState>, utoipa::openapi::OpenApi) {
-    OpenApiRouter::with_openapi(ApiDoc::openapi())
+    let (router, mut doc) = OpenApiRouter::with_openapi(ApiDoc::openapi())
         .routes(routes!(fk::fk))
         .routes(routes!(robot::robot))
         .routes(routes!(robot::healthz))
         .routes(routes!(robot::readyz))
-        .split_for_parts()
+        .routes(routes!(metrics::metrics))
+        .split_for_parts();
+    ops::document(&mut doc);
+    (router, doc)
 }
 
 /// The OpenAPI 3.1 document of the service (the committed `openapi/openapi.json`).
@@ -101,12 +106,19 @@ pub fn openapi_json() -> String {
     s
 }
 
-/// The whole application.
+/// The whole application with the default operations configuration (no authentication, no
+/// CORS, the default time and concurrency limits).
 pub fn app(state: AppState) -> Router {
+    app_with(state, &ops::OpsConfig::default())
+}
+
+/// The whole application: the routes, then the operations layers of `ops` around every one.
+pub fn app_with(state: AppState, ops: &ops::OpsConfig) -> Router {
+    metrics::handle();
     let (router, doc) = routes();
     let doc_json = Arc::new(openapi_json());
     let body_limit = state.limits.body_limit;
-    router
+    let router = router
         .route(
             "/openapi.json",
             axum::routing::get(move || {
@@ -119,7 +131,8 @@ pub fn app(state: AppState) -> Router {
         .method_not_allowed_fallback(method_not_allowed)
         .layer(middleware::from_fn(problem_for_bare_errors))
         .layer(DefaultBodyLimit::max(body_limit))
-        .with_state(state)
+        .with_state(state);
+    ops::apply(router, ops)
 }
 
 async fn not_found(req: Request) -> ApiError {

@@ -103,3 +103,76 @@ pub fn assert_problem(status: u16, body: &Value, expected: u16, pointer: Option<
         assert!(errors.iter().any(|e| e["pointer"] == p), "no error at {p} in {body}");
     }
 }
+
+/// Starts the application with the given caps and operations configuration on 127.0.0.1:0.
+pub async fn spawn_app_ops(
+    limits: baxter_kinematics::api::ServiceLimits,
+    ops: baxter_kinematics::api::ops::OpsConfig,
+) -> TestApp {
+    use baxter_kinematics::api::{AppState, app_with};
+    use baxter_kinematics::model::Robot;
+    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.expect("bind");
+    let addr = listener.local_addr().unwrap();
+    let router = app_with(AppState::new(Robot::embedded(), limits), &ops);
+    tokio::spawn(async move {
+        axum::serve(listener, router).await.expect("serve");
+    });
+    TestApp { base: format!("http://{addr}"), client: reqwest::Client::new() }
+}
+
+impl TestApp {
+    /// The `host:port` the app listens on.
+    pub fn addr(&self) -> String {
+        self.base.trim_start_matches("http://").to_string()
+    }
+}
+
+/// A request sent over a raw TCP connection whose body is held back: the headers and the first
+/// `sent` bytes go out now, the rest with [`SlowRequest::finish`]. It keeps a request in flight
+/// for as long as a test needs.
+pub struct SlowRequest {
+    stream: std::net::TcpStream,
+    rest: Vec<u8>,
+}
+
+impl SlowRequest {
+    /// Starts `POST path` with a JSON `body`, sending only its first `sent` bytes.
+    pub fn start(addr: &str, path: &str, body: &[u8], sent: usize, extra_headers: &str) -> Self {
+        use std::io::Write;
+        let mut stream = std::net::TcpStream::connect(addr).expect("connect");
+        stream.set_read_timeout(Some(std::time::Duration::from_secs(60))).unwrap();
+        write!(
+            stream,
+            "POST {path} HTTP/1.1\r\nHost: {addr}\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n{extra_headers}\r\n",
+            body.len()
+        )
+        .unwrap();
+        stream.write_all(&body[..sent]).unwrap();
+        stream.flush().unwrap();
+        SlowRequest { stream, rest: body[sent..].to_vec() }
+    }
+
+    /// Sends the rest of the body and reads the whole answer: (status, head, body).
+    pub fn finish(mut self) -> (u16, String, String) {
+        use std::io::Write;
+        let _ = self.stream.write_all(&self.rest);
+        let _ = self.stream.flush();
+        read_http_response(&mut self.stream)
+    }
+
+    /// Reads the answer without sending the rest of the body (for a request the server gave up on).
+    pub fn read_answer(mut self) -> (u16, String, String) {
+        read_http_response(&mut self.stream)
+    }
+}
+
+/// Reads an HTTP/1.1 response up to the end of the connection: (status, head, body).
+pub fn read_http_response(stream: &mut std::net::TcpStream) -> (u16, String, String) {
+    use std::io::Read;
+    let mut buf = Vec::new();
+    let _ = stream.read_to_end(&mut buf);
+    let text = String::from_utf8_lossy(&buf).to_string();
+    let (head, body) = text.split_once("\r\n\r\n").unwrap_or((&text, ""));
+    let status = head.split_whitespace().nth(1).and_then(|s| s.parse().ok()).unwrap_or(0);
+    (status, head.to_string(), body.to_string())
+}
