@@ -63,15 +63,28 @@ where
 
 /// Parses a JSON body into `T`, with problem+json errors as described in the module docs.
 pub fn parse_json<T: DeserializeOwned>(bytes: &[u8]) -> Result<T, ApiError> {
+    // The fast pass tracks no path; only a body that fails is parsed again to say where.
+    if let Ok(v) = serde_json::from_slice(bytes) {
+        return Ok(v);
+    }
     let mut de = serde_json::Deserializer::from_slice(bytes);
     let value: T = match serde_path_to_error::deserialize(&mut de) {
         Ok(v) => v,
         Err(e) => {
+            // Malformed JSON anywhere in the body comes first, whatever the type error was.
+            if let Err(syntax) = serde_json::from_slice::<serde_json::Value>(bytes) {
+                return Err(ApiError::malformed_json(format!("the body is not valid JSON: {syntax}")));
+            }
             let pointer = to_pointer(e.path());
             let inner = e.into_inner();
             return Err(match inner.classify() {
                 serde_json::error::Category::Data => ApiError::invalid_field(pointer, strip_position(&inner)),
-                _ => ApiError::malformed_json(format!("the body is not valid JSON: {inner}")),
+                // serde_json reports some type mismatches (an enum given as `null` or a number) as
+                // syntax errors; in a well-formed body they are a 422 all the same.
+                _ => ApiError::invalid_field(
+                    pointer,
+                    format!("this value has the wrong type ({})", strip_position(&inner)),
+                ),
             });
         }
     };
@@ -146,6 +159,25 @@ mod tests {
         {
             let e = parse_json::<Outer>(body).unwrap_err();
             assert_eq!(e.status.as_u16(), 400, "{}", String::from_utf8_lossy(body));
+        }
+    }
+
+    #[test]
+    fn a_type_mismatch_serde_json_calls_syntax_is_422() {
+        #[derive(serde::Deserialize, Debug)]
+        #[allow(dead_code)]
+        enum E {
+            A,
+        }
+        #[derive(serde::Deserialize, Debug)]
+        #[allow(dead_code)]
+        struct S {
+            e: E,
+        }
+        for body in [&br#"{"e": null}"#[..], br#"{"e": 1}"#, br#"{"e": [1]}"#] {
+            let e = parse_json::<S>(body).unwrap_err();
+            assert_eq!(e.status.as_u16(), 422, "{}", String::from_utf8_lossy(body));
+            assert_eq!(e.errors[0].pointer, "/e");
         }
     }
 

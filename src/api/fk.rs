@@ -1,19 +1,22 @@
 //! `POST /fk`: forward kinematics, single or batch.
 
-use axum::Json;
+use axum::body::{Body, Bytes};
 use axum::extract::State;
+use axum::http::{HeaderValue, header};
+use axum::response::Response;
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
-use serde_json::Value;
 use utoipa::ToSchema;
 
 use super::error::{ApiError, Errors, Problem};
 use super::extract::ApiJson;
+use super::joints::JointsIn;
 use super::types::{
-    AngleUnit, ArmName, FrameName, JointVectorSchema, ModelName, PoseIn, PoseOut, Units,
-    parse_joint_positions, parse_pose, single_or_batch,
+    AngleUnit, ArmName, FrameName, JointVectorSchema, ModelName, PoseIn, PoseOut, Units, parse_pose,
+    single_or_batch,
 };
-use super::{AppState, run_blocking};
-use crate::kinematics::fk::joint_frames;
+use super::{AppState, bytes_response, run_blocking};
+use crate::kinematics::fk::{hand_pose, joint_frames};
 use crate::math::Se3;
 use crate::model::{JOINT_NAMES, JointVector, N_JOINTS};
 
@@ -44,11 +47,11 @@ pub struct FkRequest {
     /// One joint vector.
     #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
-    pub joints: Option<Value>,
+    pub joints: Option<JointsIn>,
     /// A batch of joint vectors; the response has `results` in the same order.
     #[schema(value_type = Option<Vec<JointVectorSchema>>)]
     #[serde(default)]
-    pub configurations: Option<Vec<Value>>,
+    pub configurations: Option<Vec<JointsIn>>,
     /// Also return every joint frame (`s0` … `w2`), the hand and the tool.
     #[serde(default)]
     pub links: bool,
@@ -101,6 +104,12 @@ pub struct FkResponse {
 /// Batches at least this large are computed on the blocking pool.
 const BLOCKING_BATCH: usize = 256;
 
+/// Configurations per parallel work item of a large batch (computed and serialised together).
+const CHUNK: usize = 512;
+
+/// Bytes reserved per serialised result (a pose is about 480 bytes of JSON).
+const RESULT_BYTES: usize = 512;
+
 /// Forward kinematics.
 ///
 /// The end-effector pose for one joint vector (`joints`) or many (`configurations`), in the
@@ -121,33 +130,35 @@ const BLOCKING_BATCH: usize = 256;
 pub async fn fk(
     State(state): State<AppState>,
     ApiJson(req): ApiJson<FkRequest>,
-) -> Result<Json<FkResponse>, ApiError> {
+) -> Result<Response, ApiError> {
     let arm = state.robot.arm(req.arm.into());
     let unit = req.angle_unit;
-    let (is_batch, items) = single_or_batch(
-        req.joints.as_ref(),
-        req.configurations.as_ref(),
-        "joints",
-        "configurations",
-        state.limits.max_batch,
-    )?;
+    let max_batch = state.limits.max_batch;
+    // The usual shapes are checked here without a pointer string per item; any other shape gets
+    // its error from `single_or_batch`.
+    let (is_batch, items): (bool, &[JointsIn]) = match (&req.joints, &req.configurations) {
+        (Some(j), None) => (false, std::slice::from_ref(j)),
+        (None, Some(c)) if !c.is_empty() && c.len() <= max_batch => (true, c.as_slice()),
+        (j, c) => {
+            single_or_batch(j.as_ref(), c.as_ref(), "joints", "configurations", max_batch)?;
+            return Err(ApiError::internal());
+        }
+    };
+    let pointer = |i: usize| if is_batch { format!("/configurations/{i}") } else { "/joints".to_string() };
     let mut errors = Errors::default();
     let tool = req.tool.as_ref().and_then(|t| errors.take(parse_pose(t, "/tool", unit)));
-    let configs: Vec<JointVector> = items
-        .iter()
-        .filter_map(|(ptr, v)| errors.take(parse_joint_positions(v, ptr, arm, unit, req.check_limits)))
-        .collect();
+    let mut configs: Vec<JointVector> = Vec::with_capacity(items.len());
+    for (i, item) in items.iter().enumerate() {
+        if let Some(q) = errors.take(item.positions(|| pointer(i), arm, unit, req.check_limits)) {
+            configs.push(q);
+        }
+    }
     errors.finish()?;
 
     let chain = *arm.chain(req.model.into());
     let x_frame_base = arm.x_base_frame(req.frame.into()).inverse();
     let links = req.links;
-    let compute = move || -> Vec<FkResult> {
-        configs.iter().map(|q| fk_result(&chain, &x_frame_base, q, tool.as_ref(), links, unit)).collect()
-    };
-    let mut results = if items.len() >= BLOCKING_BATCH { run_blocking(compute).await? } else { compute() };
-
-    let mut resp = FkResponse {
+    let head = FkResponse {
         arm: req.arm,
         frame: req.frame,
         model: req.model,
@@ -156,14 +167,70 @@ pub async fn fk(
         links: None,
         results: None,
     };
-    if is_batch {
-        resp.results = Some(results);
-    } else {
-        let r = results.pop().ok_or_else(ApiError::internal)?;
-        resp.pose = Some(r.pose);
-        resp.links = r.links;
+    if !is_batch {
+        let r = fk_result(&chain, &x_frame_base, &configs[0], tool.as_ref(), links, unit);
+        let resp = FkResponse { pose: Some(r.pose), links: r.links, ..head };
+        return json_response(&resp, RESULT_BYTES * if links { 10 } else { 1 });
     }
-    Ok(Json(resp))
+    let write_results = move |configs: &[JointVector], out: &mut Vec<u8>| -> Result<(), ApiError> {
+        for (i, q) in configs.iter().enumerate() {
+            if i > 0 {
+                out.push(b',');
+            }
+            let r = fk_result(&chain, &x_frame_base, q, tool.as_ref(), links, unit);
+            super::json_out::write_fk_result(out, &r).map_err(serialise_error)?;
+        }
+        Ok(())
+    };
+    let per_result = RESULT_BYTES * if links { 10 } else { 1 };
+    let mut out = serde_json::to_vec(&head).map_err(serialise_error)?;
+    // `results` is the last field of the response: reopen the object and append it.
+    debug_assert_eq!(out.last(), Some(&b'}'));
+    out.pop();
+    out.extend_from_slice(b",\"results\":[");
+    if configs.len() < BLOCKING_BATCH {
+        out.reserve(configs.len() * per_result + 2);
+        write_results(&configs, &mut out)?;
+    } else {
+        // Large batches: computed and serialised in parallel chunks, off the async workers.
+        let chunks = run_blocking(move || {
+            configs
+                .par_chunks(CHUNK)
+                .map(|c| {
+                    let mut buf = Vec::with_capacity(c.len() * per_result);
+                    write_results(c, &mut buf).map(|()| buf)
+                })
+                .collect::<Result<Vec<Vec<u8>>, ApiError>>()
+        })
+        .await??;
+        // The parts go out as they are, one frame each, with their total as Content-Length.
+        let mut parts = Vec::with_capacity(2 * chunks.len() + 1);
+        parts.push(Bytes::from(out));
+        for (i, c) in chunks.into_iter().enumerate() {
+            if i > 0 {
+                parts.push(Bytes::from_static(b","));
+            }
+            parts.push(Bytes::from(c));
+        }
+        parts.push(Bytes::from_static(b"]}"));
+        let mut res = Response::new(Body::new(super::body::Parts::new(parts)));
+        res.headers_mut().insert(header::CONTENT_TYPE, HeaderValue::from_static("application/json"));
+        return Ok(res);
+    }
+    out.extend_from_slice(b"]}");
+    Ok(bytes_response("application/json", out))
+}
+
+fn serialise_error(e: serde_json::Error) -> ApiError {
+    tracing::error!(error = %e, "cannot serialise a response");
+    ApiError::internal()
+}
+
+/// `value` as an `application/json` response, serialised into a buffer of `capacity` bytes.
+fn json_response<T: Serialize>(value: &T, capacity: usize) -> Result<Response, ApiError> {
+    let mut out = Vec::with_capacity(capacity);
+    serde_json::to_writer(&mut out, value).map_err(serialise_error)?;
+    Ok(bytes_response("application/json", out))
 }
 
 /// The FK answer of one configuration `q` \[rad\] with poses in the frame whose inverse pose is
@@ -176,6 +243,14 @@ pub fn fk_result(
     links: bool,
     unit: AngleUnit,
 ) -> FkResult {
+    if !links {
+        let x_frame_hand = *x_frame_base * hand_pose(chain, q);
+        let x_frame_ee = match x_hand_tool {
+            Some(t) => x_frame_hand * *t,
+            None => x_frame_hand,
+        };
+        return FkResult { pose: PoseOut::from_se3(&x_frame_ee, unit), links: None };
+    }
     let frames = joint_frames(chain, q);
     let x_frame_hand = *x_frame_base * frames.x_base_hand;
     let x_frame_ee = match x_hand_tool {

@@ -5,9 +5,12 @@
 //! listener. Each endpoint lives in its own module; the router is assembled with utoipa-axum so
 //! that the OpenAPI document is generated from the handlers themselves.
 
+pub mod body;
 pub mod error;
 pub mod extract;
 pub mod fk;
+pub mod joints;
+pub mod json_out;
 pub mod metrics;
 pub mod ops;
 pub mod robot;

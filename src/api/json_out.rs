@@ -1,0 +1,122 @@
+//! Hand-written JSON output for the hot answers (batch poses), byte for byte what serde_json
+//! writes for the same structs, without its per-token overhead.
+//!
+//! Numbers are formatted with `zmij` exactly as serde_json formats `f64` (non-finite values are
+//! `null`); keys are fixed literals. Tests compare the output with serde_json's.
+
+use super::fk::FkResult;
+use super::types::PoseOut;
+
+/// Appends `x` as serde_json would write it.
+#[inline]
+fn num(out: &mut Vec<u8>, buf: &mut zmij::Buffer, x: f64) {
+    if x.is_finite() {
+        out.extend_from_slice(buf.format_finite(x).as_bytes());
+    } else {
+        out.extend_from_slice(b"null");
+    }
+}
+
+/// Appends a pose: `{"position":{..},"orientation":{..},"rotation":[[..]],"rpy":{..}}`.
+pub fn write_pose(out: &mut Vec<u8>, p: &PoseOut) {
+    let mut b = zmij::Buffer::new();
+    let b = &mut b;
+    out.extend_from_slice(b"{\"position\":{\"x\":");
+    num(out, b, p.position.x);
+    out.extend_from_slice(b",\"y\":");
+    num(out, b, p.position.y);
+    out.extend_from_slice(b",\"z\":");
+    num(out, b, p.position.z);
+    out.extend_from_slice(b"},\"orientation\":{\"x\":");
+    num(out, b, p.orientation.x);
+    out.extend_from_slice(b",\"y\":");
+    num(out, b, p.orientation.y);
+    out.extend_from_slice(b",\"z\":");
+    num(out, b, p.orientation.z);
+    out.extend_from_slice(b",\"w\":");
+    num(out, b, p.orientation.w);
+    out.extend_from_slice(b"},\"rotation\":[");
+    for (i, row) in p.rotation.iter().enumerate() {
+        out.extend_from_slice(if i == 0 { b"[" } else { b",[" });
+        num(out, b, row[0]);
+        out.push(b',');
+        num(out, b, row[1]);
+        out.push(b',');
+        num(out, b, row[2]);
+        out.push(b']');
+    }
+    out.extend_from_slice(b"],\"rpy\":{\"roll\":");
+    num(out, b, p.rpy.roll);
+    out.extend_from_slice(b",\"pitch\":");
+    num(out, b, p.rpy.pitch);
+    out.extend_from_slice(b",\"yaw\":");
+    num(out, b, p.rpy.yaw);
+    out.extend_from_slice(b"}}");
+}
+
+/// Appends one FK result; results with links go through serde_json.
+pub fn write_fk_result(out: &mut Vec<u8>, r: &FkResult) -> Result<(), serde_json::Error> {
+    if r.links.is_some() {
+        return serde_json::to_writer(out, r);
+    }
+    out.extend_from_slice(b"{\"pose\":");
+    write_pose(out, &r.pose);
+    out.push(b'}');
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::api::types::{AngleUnit, Position, Quaternion, Rpy};
+    use crate::math::Se3;
+
+    fn pose(v: [f64; 19]) -> PoseOut {
+        PoseOut {
+            position: Position { x: v[0], y: v[1], z: v[2] },
+            orientation: Quaternion { x: v[3], y: v[4], z: v[5], w: v[6] },
+            rotation: [[v[7], v[8], v[9]], [v[10], v[11], v[12]], [v[13], v[14], v[15]]],
+            rpy: Rpy { roll: v[16], pitch: v[17], yaw: v[18] },
+        }
+    }
+
+    #[test]
+    fn the_same_bytes_as_serde_json() {
+        let specials = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.5,
+            1e-300,
+            5e-324,
+            1.7976931348623157e308,
+            0.1 + 0.2,
+            123456789.0,
+            1e21,
+            1e-7,
+        ];
+        let mut state = 0x2545f4914f6cdd1du64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            f64::from_bits(state)
+        };
+        for i in 0..2000 {
+            let v: [f64; 19] = std::array::from_fn(|k| match i % 3 {
+                0 => specials[(i + k) % specials.len()],
+                1 => next(),
+                _ => (next().to_bits() % 1_000_000) as f64 / 997.0 - 500.0,
+            });
+            let p = pose(v);
+            let r = FkResult { pose: p.clone(), links: None };
+            let mut ours = Vec::new();
+            write_fk_result(&mut ours, &r).unwrap();
+            assert_eq!(String::from_utf8(ours).unwrap(), serde_json::to_string(&r).unwrap());
+        }
+        let p = PoseOut::from_se3(&Se3::identity(), AngleUnit::Deg);
+        let mut ours = Vec::new();
+        write_pose(&mut ours, &p);
+        assert_eq!(ours, serde_json::to_vec(&p).unwrap());
+    }
+}
