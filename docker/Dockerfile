@@ -1,0 +1,43 @@
+# syntax=docker/dockerfile:1
+#
+# baxter-kinematics: a stateless HTTP/JSON service; build from the repository root:
+#   docker build -f docker/Dockerfile -t baxter-kinematics:0.1.0 .
+#
+# Stages: chef (cargo-chef) -> planner (dependency recipe) -> builder (dependencies cooked in their
+# own layer, rebuilt only when Cargo.toml or Cargo.lock change; then the crate) -> runtime
+# (distroless, glibc only, no shell, no package manager, non-root).
+
+ARG RUST_VERSION=1.95
+
+FROM rust:${RUST_VERSION}-slim-bookworm AS chef
+WORKDIR /app
+# Release builds for the image carry no debug info (the repository's profile keeps line tables
+# for profiling); the same setting for cook and build keeps the dependency layer reusable.
+ENV CARGO_PROFILE_RELEASE_DEBUG=0 \
+    CARGO_TERM_COLOR=never
+RUN cargo install cargo-chef --locked --version "^0.1"
+
+FROM chef AS planner
+COPY . .
+RUN cargo chef prepare --recipe-path recipe.json
+
+FROM chef AS builder
+COPY --from=planner /app/recipe.json recipe.json
+RUN cargo chef cook --release --locked --recipe-path recipe.json
+COPY . .
+RUN cargo build --release --locked --bin baxter-kinematics \
+    && ./target/release/baxter-kinematics check-model
+
+FROM gcr.io/distroless/cc-debian12:nonroot AS runtime
+COPY --from=builder /app/target/release/baxter-kinematics /usr/local/bin/baxter-kinematics
+# The model is compiled into the binary; nothing is written at run time (read-only root is fine).
+ENV BAXTER_LISTEN=0.0.0.0:8080 \
+    BAXTER_LOG_FORMAT=json \
+    RUST_LOG=info
+USER 65532:65532
+EXPOSE 8080
+STOPSIGNAL SIGTERM
+HEALTHCHECK --interval=10s --timeout=3s --start-period=5s --retries=3 \
+    CMD ["/usr/local/bin/baxter-kinematics", "healthcheck"]
+ENTRYPOINT ["/usr/local/bin/baxter-kinematics"]
+CMD ["serve"]
