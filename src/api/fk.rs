@@ -169,8 +169,18 @@ pub async fn fk(
     };
     if !is_batch {
         let r = fk_result(&chain, &x_frame_base, &configs[0], tool.as_ref(), links, unit);
-        let resp = FkResponse { pose: Some(r.pose), links: r.links, ..head };
-        return json_response(&resp, RESULT_BYTES * if links { 10 } else { 1 });
+        if links {
+            let resp = FkResponse { pose: Some(r.pose), links: r.links, ..head };
+            return json_response(&resp, RESULT_BYTES * 10);
+        }
+        // `pose` follows `units` in the response: reopen the object and append it.
+        let mut out = Vec::with_capacity(RESULT_BYTES + 128);
+        serde_json::to_writer(&mut out, &head).map_err(serialise_error)?;
+        out.pop();
+        out.extend_from_slice(b",\"pose\":");
+        super::json_out::write_pose(&mut out, &r.pose);
+        out.push(b'}');
+        return Ok(bytes_response("application/json", out));
     }
     let write_results = move |configs: &[JointVector], out: &mut Vec<u8>| -> Result<(), ApiError> {
         for (i, q) in configs.iter().enumerate() {
