@@ -6,15 +6,19 @@
 //! that the OpenAPI document is generated from the handlers themselves.
 
 pub mod body;
+pub mod dynamics;
 pub mod error;
 pub mod extract;
 pub mod fk;
+pub mod ik;
+pub mod jacobian;
 pub mod joints;
 pub mod json_out;
 pub mod metrics;
 pub mod ops;
 pub mod robot;
 pub mod types;
+pub mod velocity;
 
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
@@ -78,6 +82,7 @@ impl AppState {
     ),
     tags(
         (name = "kinematics", description = "Forward and inverse kinematics, Jacobians, velocities, workspace"),
+        (name = "dynamics", description = "Inverse and forward dynamics, mass and Coriolis matrices, energies"),
         (name = "model", description = "The robot model"),
         (name = "operations", description = "Health and readiness"),
     )
@@ -88,6 +93,10 @@ struct ApiDoc;
 fn routes() -> (Router<AppState>, utoipa::openapi::OpenApi) {
     let (router, mut doc) = OpenApiRouter::with_openapi(ApiDoc::openapi())
         .routes(routes!(fk::fk))
+        .routes(routes!(jacobian::jacobian))
+        .routes(routes!(velocity::velocity))
+        .routes(routes!(ik::ik))
+        .routes(routes!(dynamics::dynamics))
         .routes(routes!(robot::robot))
         .routes(routes!(robot::healthz))
         .routes(routes!(robot::readyz))
