@@ -24,6 +24,8 @@ const MAX_BATCH: usize = 50;
 struct Batch {
     /// The single-problem field the batch replaces (`joints`, `target`).
     single: &'static str,
+    /// Other single-problem fields that move into the batch items (`joint_velocities`).
+    also: &'static [&'static str],
     /// The batch field (`configurations`, `targets`).
     field: &'static str,
     /// A valid batch item (JSON).
@@ -82,14 +84,26 @@ const ENDPOINTS: &[Endpoint] = &[
         path: "/fk",
         valid: r#"{"joints": [0, -0.5, 0, 1, 0, 0.5, 0]}"#,
         joints: &["/joints"],
-        batch: Some(Batch { single: "joints", field: "configurations", item: Q, item_joints: Some("") }),
+        batch: Some(Batch {
+            single: "joints",
+            also: &[],
+            field: "configurations",
+            item: Q,
+            item_joints: Some(""),
+        }),
         bad_options: common_bad_options![("/links", "\"yes\""), ("/links", "null")],
     },
     Endpoint {
         path: "/jacobian",
         valid: r#"{"joints": [0, -0.5, 0, 1, 0, 0.5, 0]}"#,
         joints: &["/joints"],
-        batch: Some(Batch { single: "joints", field: "configurations", item: Q, item_joints: Some("") }),
+        batch: Some(Batch {
+            single: "joints",
+            also: &[],
+            field: "configurations",
+            item: Q,
+            item_joints: Some(""),
+        }),
         bad_options: common_bad_options![("/expressed_in", "\"world\""), ("/singular_directions", "1")],
     },
     Endpoint {
@@ -98,6 +112,7 @@ const ENDPOINTS: &[Endpoint] = &[
         joints: &["/joints"],
         batch: Some(Batch {
             single: "joints",
+            also: &["joint_velocities"],
             field: "configurations",
             item: r#"{"joints": [0, -0.5, 0, 1, 0, 0.5, 0], "joint_velocities": [0.1, 0, 0, 0, 0, 0, 0]}"#,
             item_joints: Some("/joints"),
@@ -122,6 +137,7 @@ const ENDPOINTS: &[Endpoint] = &[
         joints: &[],
         batch: Some(Batch {
             single: "target",
+            also: &[],
             field: "targets",
             item: r#"{"position": {"x": 0.6, "y": 0.3, "z": 0.2}, "rpy": {"roll": 3.14159, "pitch": 0, "yaw": 0}}"#,
             item_joints: None,
@@ -435,7 +451,9 @@ async fn joint_vector_cases_on_every_endpoint() {
             if let Some(inner) = b.item_joints {
                 // The same cases inside the fourth item of a batch.
                 let mut doc = valid.clone();
-                doc.as_object_mut().unwrap().remove(b.single);
+                for f in std::iter::once(&b.single).chain(b.also) {
+                    doc.as_object_mut().unwrap().remove(*f);
+                }
                 set(&mut doc, &format!("/{}", b.field), Value::Array(vec![parse(b.item); 5]));
                 sites.push((format!("/{}/3{inner}", b.field), doc));
             }
@@ -468,7 +486,9 @@ async fn batch_cases_on_every_endpoint() {
         let valid = parse(ep.valid);
         let batch_of = |n: usize| {
             let mut d = valid.clone();
-            d.as_object_mut().unwrap().remove(b.single);
+            for f in std::iter::once(&b.single).chain(b.also) {
+                d.as_object_mut().unwrap().remove(*f);
+            }
             set(&mut d, &format!("/{}", b.field), Value::Array(vec![parse(b.item); n]));
             d
         };

@@ -65,6 +65,7 @@ where
 pub fn parse_json<T: DeserializeOwned>(bytes: &[u8]) -> Result<T, ApiError> {
     // The fast pass tracks no path; only a body that fails is parsed again to say where.
     if let Ok(v) = serde_json::from_slice(bytes) {
+        reject_duplicate_keys(bytes)?;
         return Ok(v);
     }
     let mut de = serde_json::Deserializer::from_slice(bytes);
@@ -90,6 +91,112 @@ pub fn parse_json<T: DeserializeOwned>(bytes: &[u8]) -> Result<T, ApiError> {
     };
     de.end().map_err(|e| ApiError::malformed_json(format!("the body is not valid JSON: {e}")))?;
     Ok(value)
+}
+
+/// 422 when an object anywhere in `bytes` (well-formed JSON) repeats a key.
+///
+/// Struct fields are checked by serde itself, but free-form values (a joint object held as a
+/// `serde_json::Value`) would silently keep the last of the repeated keys. Only bodies with more
+/// than one object are walked, so a batch of plain joint arrays costs one `memchr` scan.
+pub fn reject_duplicate_keys(bytes: &[u8]) -> Result<(), ApiError> {
+    if memchr::memchr_iter(b'{', bytes).nth(1).is_none() {
+        return Ok(());
+    }
+    let mut de = serde_json::Deserializer::from_slice(bytes);
+    match serde_path_to_error::deserialize::<_, NoDuplicateKeys>(&mut de) {
+        Ok(_) => Ok(()),
+        Err(e) => Err(ApiError::invalid_field(to_pointer(e.path()), strip_position(e.inner()))),
+    }
+}
+
+/// Walks a JSON value, failing on the first object that repeats a key.
+struct NoDuplicateKeys;
+
+impl<'de> serde::Deserialize<'de> for NoDuplicateKeys {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_any(NoDuplicateKeys)
+    }
+}
+
+/// An object key, borrowed from the body when it has no escapes.
+struct Key<'de>(std::borrow::Cow<'de, str>);
+
+impl<'de> serde::Deserialize<'de> for Key<'de> {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> serde::de::Visitor<'de> for V {
+            type Value = Key<'de>;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a key")
+            }
+            fn visit_borrowed_str<E: serde::de::Error>(self, v: &'de str) -> Result<Key<'de>, E> {
+                Ok(Key(std::borrow::Cow::Borrowed(v)))
+            }
+            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<Key<'de>, E> {
+                Ok(Key(std::borrow::Cow::Owned(v.to_string())))
+            }
+        }
+        d.deserialize_str(V)
+    }
+}
+
+impl<'de> serde::de::Visitor<'de> for NoDuplicateKeys {
+    type Value = NoDuplicateKeys;
+
+    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str("any JSON value")
+    }
+
+    fn visit_map<A: serde::de::MapAccess<'de>>(self, mut map: A) -> Result<Self, A::Error> {
+        // A short list for the usual small objects, a set for large ones (no quadratic cost).
+        let mut few: Vec<std::borrow::Cow<'de, str>> = Vec::new();
+        let mut many: std::collections::HashSet<std::borrow::Cow<'de, str>> =
+            std::collections::HashSet::new();
+        while let Some(Key(k)) = map.next_key::<Key<'de>>()? {
+            let repeated = if many.is_empty() && few.len() < 16 {
+                let r = few.contains(&k);
+                few.push(k.clone());
+                r
+            } else {
+                many.extend(few.drain(..));
+                !many.insert(k.clone())
+            };
+            if repeated {
+                return Err(serde::de::Error::custom(format_args!("the key \"{k}\" is given twice")));
+            }
+            map.next_value::<NoDuplicateKeys>()?;
+        }
+        Ok(NoDuplicateKeys)
+    }
+
+    fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<Self, A::Error> {
+        while seq.next_element::<NoDuplicateKeys>()?.is_some() {}
+        Ok(NoDuplicateKeys)
+    }
+
+    fn visit_bool<E>(self, _: bool) -> Result<Self, E> {
+        Ok(NoDuplicateKeys)
+    }
+
+    fn visit_i64<E>(self, _: i64) -> Result<Self, E> {
+        Ok(NoDuplicateKeys)
+    }
+
+    fn visit_u64<E>(self, _: u64) -> Result<Self, E> {
+        Ok(NoDuplicateKeys)
+    }
+
+    fn visit_f64<E>(self, _: f64) -> Result<Self, E> {
+        Ok(NoDuplicateKeys)
+    }
+
+    fn visit_str<E>(self, _: &str) -> Result<Self, E> {
+        Ok(NoDuplicateKeys)
+    }
+
+    fn visit_unit<E>(self) -> Result<Self, E> {
+        Ok(NoDuplicateKeys)
+    }
 }
 
 /// serde_json's data errors end in " at line L column C"; a pointer says where more usefully.
@@ -179,6 +286,20 @@ mod tests {
             assert_eq!(e.status.as_u16(), 422, "{}", String::from_utf8_lossy(body));
             assert_eq!(e.errors[0].pointer, "/e");
         }
+    }
+
+    #[test]
+    fn repeated_keys_anywhere_are_422_with_a_pointer() {
+        let body = br#"{"items": [{"a": 1}], "x": {"y": [{"k": 1, "k": 2}]}}"#;
+        let e = parse_json::<serde_json::Value>(body).unwrap_err();
+        assert_eq!(e.status.as_u16(), 422);
+        assert!(e.errors[0].pointer.starts_with("/x/y/0"), "{:?}", e);
+        assert!(e.errors[0].detail.contains("\"k\""), "{:?}", e);
+        let many: String = (0..5000).map(|i| format!("\"k{i}\": 0, ")).collect();
+        let body = format!("{{\"a\": {{{many}\"k4999\": 1}}, \"b\": {{}}}}");
+        assert_eq!(parse_json::<serde_json::Value>(body.as_bytes()).unwrap_err().status.as_u16(), 422);
+        assert!(parse_json::<serde_json::Value>(br#"{"a": {"b": 1}, "c": {"b": 1}}"#).is_ok());
+        assert!(parse_json::<serde_json::Value>(br#"{"a": "{{", "a2": 1}"#).is_ok());
     }
 
     #[test]
