@@ -15,9 +15,9 @@ use std::sync::OnceLock;
 use std::time::{Duration, Instant};
 
 use axum::extract::{MatchedPath, Request};
-use axum::http::{Method, header};
-use axum::middleware::Next;
+use axum::http::{Method, StatusCode, header};
 use axum::response::{IntoResponse, Response};
+use metrics::SharedString;
 use metrics_exporter_prometheus::{PrometheusBuilder, PrometheusHandle};
 
 /// Upper bounds of the latency histogram's buckets \[s\].
@@ -78,38 +78,89 @@ fn method_label(m: &Method) -> &'static str {
     }
 }
 
-/// Decrements the in-flight gauge when the request ends, also when it is cancelled.
-struct InFlight;
+/// Route templates as `&'static str` labels. Their number is bounded by the router's routes
+/// (raw paths never get here), so each is leaked once and reused without allocating.
+static ROUTES: std::sync::RwLock<Vec<&'static str>> = std::sync::RwLock::new(Vec::new());
 
-impl InFlight {
-    fn start() -> Self {
-        metrics::gauge!("http_requests_in_flight").increment(1.0);
-        InFlight
+fn route_label(req: &Request) -> &'static str {
+    let Some(p) = req.extensions().get::<MatchedPath>() else { return "unmatched" };
+    let p = p.as_str();
+    if let Some(r) = ROUTES.read().ok().and_then(|routes| routes.iter().copied().find(|r| *r == p)) {
+        return r;
     }
-}
-
-impl Drop for InFlight {
-    fn drop(&mut self) {
-        metrics::gauge!("http_requests_in_flight").decrement(1.0);
-    }
-}
-
-/// Middleware recording every request's count, latency and the in-flight gauge.
-pub async fn track(req: Request, next: Next) -> Response {
-    let started = Instant::now();
-    let route = match req.extensions().get::<MatchedPath>() {
-        Some(p) => p.as_str().to_owned(),
-        None => "unmatched".to_owned(),
+    let mut routes = match ROUTES.write() {
+        Ok(r) => r,
+        Err(_) => return "unmatched",
     };
-    let method = method_label(req.method());
-    let guard = InFlight::start();
-    let res = next.run(req).await;
-    drop(guard);
-    let status = res.status().as_str().to_owned();
-    let labels = [("method", method.to_owned()), ("route", route), ("status", status)];
-    metrics::counter!("http_requests_total", &labels).increment(1);
-    metrics::histogram!("http_request_duration_seconds", &labels).record(started.elapsed().as_secs_f64());
-    res
+    if let Some(r) = routes.iter().copied().find(|r| *r == p) {
+        return r;
+    }
+    let r: &'static str = Box::leak(p.to_owned().into_boxed_str());
+    routes.push(r);
+    r
+}
+
+fn status_label(status: StatusCode) -> SharedString {
+    let s = match status.as_u16() {
+        200 => "200",
+        400 => "400",
+        401 => "401",
+        404 => "404",
+        405 => "405",
+        406 => "406",
+        408 => "408",
+        413 => "413",
+        415 => "415",
+        422 => "422",
+        500 => "500",
+        503 => "503",
+        _ => return SharedString::from(status.as_str().to_owned()),
+    };
+    SharedString::const_str(s)
+}
+
+/// One request being measured: counts it in flight until [`Tracker::finish`] (or its drop, when
+/// the request is cancelled).
+pub struct Tracker {
+    started: Instant,
+    method: &'static str,
+    route: &'static str,
+    done: bool,
+}
+
+impl Tracker {
+    /// Starts measuring `req`.
+    pub fn start(req: &Request) -> Self {
+        metrics::gauge!("http_requests_in_flight").increment(1.0);
+        Tracker {
+            started: Instant::now(),
+            method: method_label(req.method()),
+            route: route_label(req),
+            done: false,
+        }
+    }
+
+    /// Records the answer's status and latency.
+    pub fn finish(mut self, status: StatusCode) {
+        self.done = true;
+        metrics::gauge!("http_requests_in_flight").decrement(1.0);
+        let labels = [
+            ("method", SharedString::const_str(self.method)),
+            ("route", SharedString::const_str(self.route)),
+            ("status", status_label(status)),
+        ];
+        metrics::counter!("http_requests_total", &labels).increment(1);
+        metrics::histogram!("http_request_duration_seconds", &labels)
+            .record(self.started.elapsed().as_secs_f64());
+    }
+}
+
+impl Drop for Tracker {
+    fn drop(&mut self) {
+        if !self.done {
+            metrics::gauge!("http_requests_in_flight").decrement(1.0);
+        }
+    }
 }
 
 /// Metrics in the Prometheus text format.

@@ -8,12 +8,12 @@
 //! | set request id | keeps a client's `x-request-id`, else makes a UUID |
 //! | propagate request id | copies it to the response (every response has one) |
 //! | trace | one span per request (method, route, request id), one event per response |
-//! | metrics | [`super::metrics::track`] |
 //! | CORS | only with configured origins; answers preflights before authentication |
-//! | catch panic | a panic becomes a generic 500 problem (the cause goes to the log) |
+//! | metrics | [`super::metrics::Tracker`]: counts, latency, in flight (also of refused requests) |
 //! | authentication | with a token: `Authorization: Bearer <token>` or 401 (not on /healthz, /readyz) |
 //! | load shedding | over `max_concurrency` requests in progress: 503 with `Retry-After` at once |
 //! | time limit | a request not answered within `request_timeout`: 503 with `Retry-After` |
+//! | catch panic | a panic becomes a generic 500 problem (the cause goes to the log) |
 //!
 //! Health, readiness and metrics are never shed, so probes and scrapes still answer under
 //! overload. [`document`] adds the answers these layers can give to every operation of the
@@ -29,6 +29,7 @@ use axum::http::{HeaderName, HeaderValue, Method, StatusCode, header};
 use axum::middleware::{self, Next};
 use axum::response::{IntoResponse, Response};
 use tokio::sync::Semaphore;
+use tower::ServiceBuilder;
 use tower_http::catch_panic::CatchPanicLayer;
 use tower_http::cors::{AllowOrigin, CorsLayer};
 use tower_http::request_id::{MakeRequestUuid, PropagateRequestIdLayer, SetRequestIdLayer};
@@ -97,6 +98,9 @@ pub fn timed_out(limit: Duration, retry_after_s: u64) -> ApiError {
 }
 
 /// Puts the operations layers around `router` (see the module docs for the order).
+///
+/// They are one `ServiceBuilder` stack and one middleware function, so a request pays for one
+/// boxed route service rather than one per layer.
 pub fn apply(router: Router, config: &OpsConfig) -> Router {
     let shared = Arc::new(Shared {
         semaphore: Arc::new(Semaphore::new(config.max_concurrency.max(1))),
@@ -107,25 +111,62 @@ pub fn apply(router: Router, config: &OpsConfig) -> Router {
             .filter(|t| !t.is_empty())
             .map(|t| format!("Bearer {t}").into_bytes()),
     });
-    let mut router = router
-        .layer(middleware::from_fn_with_state(shared.clone(), time_limit))
-        .layer(middleware::from_fn_with_state(shared.clone(), shed_load))
-        .layer(middleware::from_fn_with_state(shared, authenticate))
-        .layer(CatchPanicLayer::custom(panic_response));
-    if let Some(cors) = cors_layer(&config.cors_origins) {
-        router = router.layer(cors);
+    router.layer(
+        ServiceBuilder::new()
+            .layer(SetRequestIdLayer::new(REQUEST_ID, MakeRequestUuid))
+            .layer(PropagateRequestIdLayer::new(REQUEST_ID))
+            .layer(
+                TraceLayer::new_for_http().make_span_with(make_span).on_response(
+                    tower_http::trace::DefaultOnResponse::new()
+                        .level(tracing::Level::INFO)
+                        .latency_unit(tower_http::LatencyUnit::Micros),
+                ),
+            )
+            .option_layer(cors_layer(&config.cors_origins))
+            .layer(middleware::from_fn_with_state(shared, operate))
+            .layer(CatchPanicLayer::custom(panic_response)),
+    )
+}
+
+/// Metrics around authentication, load shedding and the time limit, in one middleware.
+async fn operate(State(shared): State<Arc<Shared>>, req: Request, next: Next) -> Response {
+    let tracker = super::metrics::Tracker::start(&req);
+    let res = guarded(&shared, req, next).await;
+    tracker.finish(res.status());
+    res
+}
+
+async fn guarded(shared: &Shared, req: Request, next: Next) -> Response {
+    let path = req.uri().path();
+    if let Some(token) = shared.token.as_deref() {
+        if !UNAUTHENTICATED_PATHS.contains(&path) {
+            if let Some(refused) = authenticate(token, req.headers().get(header::AUTHORIZATION)) {
+                return refused;
+            }
+        }
     }
-    router
-        .layer(middleware::from_fn(super::metrics::track))
-        .layer(
-            TraceLayer::new_for_http().make_span_with(make_span).on_response(
-                tower_http::trace::DefaultOnResponse::new()
-                    .level(tracing::Level::INFO)
-                    .latency_unit(tower_http::LatencyUnit::Micros),
-            ),
-        )
-        .layer(PropagateRequestIdLayer::new(REQUEST_ID))
-        .layer(SetRequestIdLayer::new(REQUEST_ID, MakeRequestUuid))
+    let _permit = if UNSHED_PATHS.contains(&path) {
+        None
+    } else {
+        match shared.semaphore.clone().try_acquire_owned() {
+            Ok(p) => Some(p),
+            Err(_) => {
+                tracing::warn!(
+                    limit = shared.config.max_concurrency,
+                    "shedding a request: at the concurrency limit"
+                );
+                return ApiError::overloaded(shared.config.retry_after_s).into_response();
+            }
+        }
+    };
+    let limit = shared.config.request_timeout;
+    match tokio::time::timeout(limit, next.run(req)).await {
+        Ok(res) => res,
+        Err(_) => {
+            tracing::warn!(limit_ms = limit.as_millis() as u64, "request timed out");
+            timed_out(limit, shared.config.retry_after_s).into_response()
+        }
+    }
 }
 
 struct Shared {
@@ -175,16 +216,10 @@ fn constant_time_eq(a: &[u8], b: &[u8]) -> bool {
     a.len() == b.len() && a.iter().zip(b).fold(0u8, |acc, (x, y)| acc | (x ^ y)) == 0
 }
 
-async fn authenticate(State(shared): State<Arc<Shared>>, req: Request, next: Next) -> Response {
-    let Some(token) = shared.token.as_deref() else {
-        return next.run(req).await;
-    };
-    if UNAUTHENTICATED_PATHS.contains(&req.uri().path()) {
-        return next.run(req).await;
-    }
-    let given = req.headers().get(header::AUTHORIZATION).map(|v| v.as_bytes());
+/// `None` when `given` is the token, else the 401 answer.
+fn authenticate(token: &[u8], given: Option<&HeaderValue>) -> Option<Response> {
     let (error, detail) = match given {
-        Some(v) if constant_time_eq(v, token) => return next.run(req).await,
+        Some(v) if constant_time_eq(v.as_bytes(), token) => return None,
         Some(_) => ("invalid_token", "the bearer token is not valid"),
         None => ("", "this server needs an Authorization: Bearer <token> header"),
     };
@@ -197,38 +232,7 @@ async fn authenticate(State(shared): State<Arc<Shared>>, req: Request, next: Nex
     if let Ok(v) = HeaderValue::from_str(&challenge) {
         res.headers_mut().insert(header::WWW_AUTHENTICATE, v);
     }
-    res
-}
-
-async fn shed_load(State(shared): State<Arc<Shared>>, req: Request, next: Next) -> Response {
-    if UNSHED_PATHS.contains(&req.uri().path()) {
-        return next.run(req).await;
-    }
-    match shared.semaphore.clone().try_acquire_owned() {
-        Ok(permit) => {
-            let res = next.run(req).await;
-            drop(permit);
-            res
-        }
-        Err(_) => {
-            tracing::warn!(
-                limit = shared.config.max_concurrency,
-                "shedding a request: at the concurrency limit"
-            );
-            ApiError::overloaded(shared.config.retry_after_s).into_response()
-        }
-    }
-}
-
-async fn time_limit(State(shared): State<Arc<Shared>>, req: Request, next: Next) -> Response {
-    let limit = shared.config.request_timeout;
-    match tokio::time::timeout(limit, next.run(req)).await {
-        Ok(res) => res,
-        Err(_) => {
-            tracing::warn!(limit_ms = limit.as_millis() as u64, "request timed out");
-            timed_out(limit, shared.config.retry_after_s).into_response()
-        }
-    }
+    Some(res)
 }
 
 /// Adds to every operation of `doc` the answers the operations layers can give: 503 (overloaded
