@@ -17,8 +17,11 @@ pub mod json_out;
 pub mod metrics;
 pub mod ops;
 pub mod robot;
+pub mod simulate;
+pub mod trajectory;
 pub mod types;
 pub mod velocity;
+pub mod workspace;
 
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
@@ -82,8 +85,9 @@ impl AppState {
     ),
     tags(
         (name = "kinematics", description = "Forward and inverse kinematics, Jacobians, velocities, workspace"),
-        (name = "dynamics", description = "Inverse and forward dynamics, mass and Coriolis matrices, energies"),
+        (name = "dynamics", description = "Inverse and forward dynamics, mass and Coriolis matrices, energies, simulation"),
         (name = "model", description = "The robot model"),
+        (name = "trajectories", description = "Time-scaled joint trajectories through waypoints"),
         (name = "operations", description = "Health and readiness"),
     )
 )]
@@ -97,7 +101,10 @@ fn routes() -> (Router<AppState>, utoipa::openapi::OpenApi) {
         .routes(routes!(velocity::velocity))
         .routes(routes!(ik::ik))
         .routes(routes!(dynamics::dynamics))
+        .routes(routes!(workspace::workspace))
         .routes(routes!(robot::robot))
+        .routes(routes!(trajectory::trajectory))
+        .routes(routes!(simulate::simulate))
         .routes(routes!(robot::healthz))
         .routes(routes!(robot::readyz))
         .routes(routes!(metrics::metrics))

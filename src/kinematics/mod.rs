@@ -1,7 +1,7 @@
 //! Kinematics on a [`Chain`](crate::model::Chain): forward kinematics ([`fk`]), the
 //! geometric Jacobian ([`jacobian`]), its singular value analysis ([`analysis`]) and velocity
 //! kinematics ([`velocity`]), inverse kinematics ([`ik`]); [`sincos`] is the joint-angle
-//! sine/cosine kernel under them.
+//! sine/cosine kernel under them; [`workspace`] samples the reachable workspace.
 //!
 //! Every kernel here is stateless, works on fixed-size types and never allocates.
 
@@ -11,3 +11,4 @@ pub mod ik;
 pub mod jacobian;
 pub mod sincos;
 pub mod velocity;
+pub mod workspace;
