@@ -4,8 +4,8 @@
 //! - a body over the limit → 413;
 //! - malformed JSON (syntax, invalid UTF-8, numbers out of range such as `1e400`, nesting deeper
 //!   than 128) → 400;
-//! - well-formed JSON of the wrong shape (unknown or duplicate field, wrong type, missing field)
-//!   → 422 with a JSON Pointer to the value.
+//! - well-formed JSON of the wrong shape (not an object, unknown or duplicate field or key, wrong
+//!   type, missing field) → 422 with a JSON Pointer to the value.
 
 use axum::body::Bytes;
 use axum::extract::{FromRequest, Request};
@@ -57,6 +57,16 @@ where
                 ApiError::malformed_json(format!("the request body could not be read: {}", e.body_text()))
             }
         })?;
+        // Every request body is an object (serde would also take a struct from an array).
+        if bytes.iter().find(|b| !b" \t\r\n".contains(b)) != Some(&b'{') {
+            return Err(match serde_json::from_slice::<serde_json::Value>(&bytes) {
+                Err(e) => ApiError::malformed_json(format!("the body is not valid JSON: {e}")),
+                Ok(v) => ApiError::invalid_field(
+                    "",
+                    format!("the request body must be a JSON object, found {}", super::types::json_kind(&v)),
+                ),
+            });
+        }
         parse_json(&bytes).map(ApiJson)
     }
 }
