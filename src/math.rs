@@ -150,8 +150,12 @@ pub fn rotation_from_rpy(roll: f64, pitch: f64, yaw: f64) -> Mat3 {
 /// Fixed-axis XYZ angles `[roll, pitch, yaw]` \[rad\] of a rotation, the inverse of
 /// [`rotation_from_rpy`]. At gimbal lock (|pitch| = π/2) roll is set to zero.
 pub fn rpy_from_rotation(r: &Mat3) -> [f64; 3] {
-    let pitch = (-r[(2, 0)]).atan2((r[(0, 0)] * r[(0, 0)] + r[(1, 0)] * r[(1, 0)]).sqrt());
-    if (r[(0, 0)].abs() < 1e-12 && r[(1, 0)].abs() < 1e-12) || pitch.cos().abs() < 1e-12 {
+    let h = (r[(0, 0)] * r[(0, 0)] + r[(1, 0)] * r[(1, 0)]).sqrt();
+    let pitch = (-r[(2, 0)]).atan2(h);
+    // cos(pitch) = h / |(h, r20)|, tested without computing a cosine.
+    if (r[(0, 0)].abs() < 1e-12 && r[(1, 0)].abs() < 1e-12)
+        || h < 1e-12 * (h * h + r[(2, 0)] * r[(2, 0)]).sqrt()
+    {
         let yaw = (-r[(0, 1)]).atan2(r[(1, 1)]);
         [0.0, pitch, yaw]
     } else {

@@ -36,6 +36,23 @@ where
     type Rejection = ApiError;
 
     async fn from_request(req: Request, state: &S) -> Result<Self, Self::Rejection> {
+        let JsonObjectBytes(bytes) = JsonObjectBytes::from_request(req, state).await?;
+        parse_json(&bytes).map(ApiJson)
+    }
+}
+
+/// The bytes of a JSON request body whose first token is `{`, for handlers that parse it
+/// themselves (with [`parse_json`] in the end); rejected as problem+json like [`ApiJson`].
+#[derive(Debug, Clone)]
+pub struct JsonObjectBytes(pub Bytes);
+
+impl<S> FromRequest<S> for JsonObjectBytes
+where
+    S: Send + Sync,
+{
+    type Rejection = ApiError;
+
+    async fn from_request(req: Request, state: &S) -> Result<Self, Self::Rejection> {
         let content_type = req.headers().get(header::CONTENT_TYPE).map(|v| v.to_str().unwrap_or(""));
         match content_type {
             None => {
@@ -67,7 +84,7 @@ where
                 ),
             });
         }
-        parse_json(&bytes).map(ApiJson)
+        Ok(JsonObjectBytes(bytes))
     }
 }
 

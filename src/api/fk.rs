@@ -8,8 +8,9 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
+use super::batch_body::split_joint_batch;
 use super::error::{ApiError, Errors, Problem};
-use super::extract::ApiJson;
+use super::extract::{JsonObjectBytes, parse_json};
 use super::joints::JointsIn;
 use super::types::{
     AngleUnit, ArmName, FrameName, JointVectorSchema, ModelName, PoseIn, PoseOut, Units, parse_pose,
@@ -129,11 +130,13 @@ const RESULT_BYTES: usize = 512;
 )]
 pub async fn fk(
     State(state): State<AppState>,
-    ApiJson(req): ApiJson<FkRequest>,
+    JsonObjectBytes(body): JsonObjectBytes,
 ) -> Result<Response, ApiError> {
+    let max_batch = state.limits.max_batch;
+    let req = parse_fk_request(&body, max_batch)?;
+    drop(body);
     let arm = state.robot.arm(req.arm.into());
     let unit = req.angle_unit;
-    let max_batch = state.limits.max_batch;
     // The usual shapes are checked here without a pointer string per item; any other shape gets
     // its error from `single_or_batch`.
     let (is_batch, items): (bool, &[JointsIn]) = match (&req.joints, &req.configurations) {
@@ -231,6 +234,18 @@ pub async fn fk(
     Ok(bytes_response("application/json", out))
 }
 
+/// The request in `body`: a batch of plain joint arrays is read by [`split_joint_batch`], the
+/// other fields (and any other body) by serde, with the same answer either way.
+pub fn parse_fk_request(body: &[u8], max_batch: usize) -> Result<FkRequest, ApiError> {
+    if let Some(split) = split_joint_batch(body, "configurations", max_batch) {
+        if let Ok(mut req) = parse_json::<FkRequest>(&split.rest) {
+            req.configurations = Some(split.items);
+            return Ok(req);
+        }
+    }
+    parse_json(body)
+}
+
 fn serialise_error(e: serde_json::Error) -> ApiError {
     tracing::error!(error = %e, "cannot serialise a response");
     ApiError::internal()
@@ -281,4 +296,40 @@ pub fn fk_result(
         v
     });
     FkResult { pose: PoseOut::from_se3(&x_frame_ee, unit), links }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The fast batch reader and serde read every body alike: the same request, or the same error.
+    #[test]
+    fn batch_bodies_read_alike_both_ways() {
+        let q = "[0.1, -0.5, 0.25, 1.5, -0.3, 0.5, 0.002]";
+        let tool = r#"{"position": {"x": 0.01, "y": -0.02, "z": 0.1}, "rpy": {"roll": 0.1, "pitch": 0.2, "yaw": -0.3}}"#;
+        let bodies = [
+            format!(r#"{{"configurations": [{q}, {q}]}}"#),
+            format!(r#"{{"arm": "right", "configurations": [{q}], "frame": "shoulder", "tool": {tool}}}"#),
+            format!(
+                r#"{{"configurations": [{q}], "angle_unit": "deg", "check_limits": false, "links": true}}"#
+            ),
+            format!(r#"{{"configurations": [{q}], "joints": {q}}}"#),
+            format!(r#"{{"configurations": [{q}], "arm": "middle"}}"#),
+            format!(r#"{{"configurations": [{q}], "arm": "left", "arm": "right"}}"#),
+            format!(r#"{{"configurations": [{q}], "bogus": 1}}"#),
+            format!(r#"{{"configurations": [{q}], "tool": {{"position": {{"x": 1, "x": 2}}}}}}"#),
+            format!(r#"{{"configurations": [{q}], "model": null}}"#),
+            format!(r#"{{"configurations": [{q}, {q}, {q}, {q}]}}"#),
+            format!(r#"{{"configurations": [{q}, [1, 2, 3]]}}"#),
+            format!(r#"{{"configurations": [{q}, [1, 2, 3, 4, 5, 6, NaN]]}}"#),
+            format!(r#"{{"configurations": [{q}], "x": {}{}}}"#, "[".repeat(5000), "]".repeat(5000)),
+            format!(r#"{{"configurations": [{q}], "tool": {}{}}}"#, "[".repeat(5000), "]".repeat(5000)),
+        ];
+        for body in &bodies {
+            let fast = parse_fk_request(body.as_bytes(), 3);
+            let general = parse_json::<FkRequest>(body.as_bytes());
+            assert_eq!(format!("{fast:?}"), format!("{general:?}"), "{body}");
+        }
+        assert!(split_joint_batch(bodies[1].as_bytes(), "configurations", 3).is_some());
+    }
 }
