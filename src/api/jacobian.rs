@@ -7,21 +7,18 @@ use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use utoipa::ToSchema;
 
+use super::AppState;
+use super::batch::{Answers, compute_problems};
 use super::error::{ApiError, Errors, Problem};
 use super::extract::ApiJson;
 use super::types::{
     AngleUnit, ArmName, FrameName, JointVectorSchema, JointsOut, ModelName, PoseIn, Units,
-    parse_joint_positions, parse_pose, single_or_batch,
+    bounded_or_default, parse_bounded_tool, parse_joint_positions, single_or_batch, yes,
 };
-use super::{AppState, run_blocking};
 use crate::kinematics::analysis::{JacobianAnalysis, NEAR_SINGULAR_THRESHOLD};
 use crate::kinematics::jacobian::{ExpressedIn, Jacobian, ee_pose_and_jacobian, per_degree, rotate_rows};
 use crate::math::{Mat3, Se3};
-use crate::model::{Chain, JointVector};
-
-fn yes() -> bool {
-    true
-}
+use crate::model::{Arm, Chain, JointVector};
 
 /// The axes a Jacobian or twist is expressed in; the reference point is always the
 /// end-effector.
@@ -55,6 +52,11 @@ pub struct Axes {
 }
 
 impl Axes {
+    /// The axes of `frame` of `arm`, or the end-effector's.
+    pub fn new(arm: &Arm, frame: FrameName, expressed_in: ExpressedInName) -> Self {
+        Self { r_base_frame: arm.x_base_frame(frame.into()).rotation, expressed_in: expressed_in.into() }
+    }
+
     /// The end-effector pose and the SI Jacobian (m/rad, rad/rad) with rows in these axes.
     pub fn jacobian(&self, chain: &Chain, q: &JointVector, tool: Option<&Se3>) -> (Se3, Jacobian) {
         let (x_base_ee, j_base) = ee_pose_and_jacobian(chain, q, tool);
@@ -194,39 +196,12 @@ pub enum JacobianResponse {
     Batch(JacobianBatchResponse),
 }
 
-/// Batches at least this large are computed on the blocking pool.
-const BLOCKING_BATCH: usize = 64;
-
-/// Checks an optional positive number against `[lo, hi]`.
-pub(crate) fn bounded_or_default(
-    v: Option<f64>,
-    default: f64,
-    (lo, hi): (f64, f64),
-    pointer: &str,
-    errors: &mut Errors,
-) -> f64 {
-    match v {
-        None => default,
-        Some(x) if (lo..=hi).contains(&x) => x,
-        Some(x) => {
-            errors.push(pointer, format!("must lie in [{lo:e}, {hi:e}], found {x}"));
-            default
-        }
-    }
-}
-
-/// The longest tool offset accepted \[m\]: keeps every product of the Jacobian analysis far
-/// from overflow.
-pub(crate) const MAX_TOOL_OFFSET: f64 = 1e3;
-
-/// Parses the optional tool pose and bounds its offset.
-pub(crate) fn parse_tool(tool: Option<&PoseIn>, unit: AngleUnit, errors: &mut Errors) -> Option<Se3> {
-    let x = errors.take(parse_pose(tool?, "/tool", unit))?;
-    if x.translation.norm() > MAX_TOOL_OFFSET {
-        errors.push("/tool/position", format!("a tool offset is at most {MAX_TOOL_OFFSET} m long"));
-        return None;
-    }
-    Some(x)
+/// The results, or a 500 (logged) when the SVD of a Jacobian failed.
+pub(crate) fn svd_succeeded<T>(results: Option<T>) -> Result<T, ApiError> {
+    results.ok_or_else(|| {
+        tracing::error!("the SVD of a finite Jacobian failed");
+        ApiError::internal()
+    })
 }
 
 /// The geometric Jacobian.
@@ -269,7 +244,7 @@ pub async fn jacobian(
         "/near_singular_threshold",
         &mut errors,
     );
-    let tool = parse_tool(req.tool.as_ref(), unit, &mut errors);
+    let tool = parse_bounded_tool(req.tool.as_ref(), unit, &mut errors);
     let configs: Vec<JointVector> = items
         .iter()
         .filter_map(|(ptr, v)| errors.take(parse_joint_positions(v, ptr, arm, unit, req.check_limits)))
@@ -277,10 +252,7 @@ pub async fn jacobian(
     errors.finish()?;
 
     let chain = *arm.chain(req.model.into());
-    let axes = Axes {
-        r_base_frame: arm.x_base_frame(req.frame.into()).rotation,
-        expressed_in: req.expressed_in.into(),
-    };
+    let axes = Axes::new(arm, req.frame, req.expressed_in);
     let directions = req.singular_directions;
     let compute = move || -> Option<Vec<JacobianResult>> {
         configs
@@ -288,11 +260,7 @@ pub async fn jacobian(
             .map(|q| jacobian_result(&chain, &axes, q, tool.as_ref(), threshold, directions, unit))
             .collect()
     };
-    let results = if items.len() >= BLOCKING_BATCH { run_blocking(compute).await? } else { compute() };
-    let mut results = results.ok_or_else(|| {
-        tracing::error!("the SVD of a finite Jacobian failed");
-        ApiError::internal()
-    })?;
+    let results = svd_succeeded(compute_problems(items.len(), compute).await?)?;
 
     let header = JacobianHeader {
         arm: req.arm,
@@ -302,13 +270,12 @@ pub async fn jacobian(
         units: Units::new(unit),
         near_singular_threshold: threshold,
     };
-    let resp = if is_batch {
-        JacobianResponse::Batch(JacobianBatchResponse { header, results })
-    } else {
-        let result = results.pop().ok_or_else(ApiError::internal)?;
-        JacobianResponse::Single(Box::new(JacobianSingleResponse { header, result }))
-    };
-    Ok(Json(resp))
+    Ok(Json(match Answers::new(is_batch, results)? {
+        Answers::Single(result) => {
+            JacobianResponse::Single(Box::new(JacobianSingleResponse { header, result }))
+        }
+        Answers::Batch(results) => JacobianResponse::Batch(JacobianBatchResponse { header, results }),
+    }))
 }
 
 /// The Jacobian answer of one configuration `q` \[rad\]; `None` only if the SVD fails.

@@ -5,6 +5,7 @@
 //! listener. Each endpoint lives in its own module; the router is assembled with utoipa-axum so
 //! that the OpenAPI document is generated from the handlers themselves.
 
+pub mod batch;
 pub mod body;
 pub mod dynamics;
 pub mod error;

@@ -8,9 +8,14 @@ use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use utoipa::ToSchema;
 
-use super::error::{ApiError, FieldError};
+use super::error::{ApiError, Errors, FieldError};
 use crate::math::{self, Mat3, Se3, Vec3};
 use crate::model::{Arm, Frame, JOINT_NAMES, JointVector, KinematicModel, N_JOINTS, Side};
+
+/// `true`: the serde default of options that are on unless switched off (`check_limits` …).
+pub fn yes() -> bool {
+    true
+}
 
 /// Slack on joint limits \[rad\]: a value this far outside is still accepted.
 pub const LIMIT_SLACK_RAD: f64 = 1e-9;
@@ -556,8 +561,101 @@ pub fn parse_pose(p: &PoseIn, pointer: &str, unit: AngleUnit) -> Result<Se3, Vec
     }
 }
 
+/// The longest tool offset accepted where a bound is wanted \[m\]: keeps every product of the
+/// Jacobian analysis far from overflow.
+pub const MAX_TOOL_OFFSET: f64 = 1e3;
+
+/// Parses the optional tool pose at `/tool` (the tool centre point in the hand frame, rpy in
+/// `unit`); its errors go to `errors`.
+pub fn parse_tool(tool: Option<&PoseIn>, unit: AngleUnit, errors: &mut Errors) -> Option<Se3> {
+    tool.and_then(|t| errors.take(parse_pose(t, "/tool", unit)))
+}
+
+/// [`parse_tool`], with the tool offset bounded by [`MAX_TOOL_OFFSET`].
+pub fn parse_bounded_tool(tool: Option<&PoseIn>, unit: AngleUnit, errors: &mut Errors) -> Option<Se3> {
+    let x_hand_tool = parse_tool(tool, unit, errors)?;
+    if x_hand_tool.translation.norm() > MAX_TOOL_OFFSET {
+        errors.push("/tool/position", format!("a tool offset is at most {MAX_TOOL_OFFSET} m long"));
+        return None;
+    }
+    Some(x_hand_tool)
+}
+
+/// Parses the optional joint-space `seed` at `/seed` \[rad\] (checked against the limits with
+/// `check_limits`); without one, the middle of every joint range.
+pub fn parse_seed(
+    seed: Option<&Value>,
+    arm: &Arm,
+    unit: AngleUnit,
+    check_limits: bool,
+    errors: &mut Errors,
+) -> Option<JointVector> {
+    match seed {
+        Some(v) => errors.take(parse_joint_positions(v, "/seed", arm, unit, check_limits)),
+        None => Some(arm.mid_range()),
+    }
+}
+
+/// An optional number checked against `[lo, hi]`: `default` when it is left out, and also when
+/// it is out of range (then an error at `pointer` is recorded).
+pub fn bounded_or_default(
+    v: Option<f64>,
+    default: f64,
+    (lo, hi): (f64, f64),
+    pointer: &str,
+    errors: &mut Errors,
+) -> f64 {
+    match v {
+        None => default,
+        Some(x) if (lo..=hi).contains(&x) => x,
+        Some(x) => {
+            errors.push(pointer, format!("must lie in [{lo:e}, {hi:e}], found {x}"));
+            default
+        }
+    }
+}
+
 /// One problem of a request with the pointer to it (`/joints` or `/configurations/3`).
 pub type PointedItem<'a, T> = (String, &'a T);
+
+/// Decides between the single problem and the batch of a request: exactly one of the single
+/// problem (`single_given`, named `single_name`) and the batch (of `batch_len` items, named
+/// `batch_name`) must be given, and the batch size must pass [`check_batch_len`]. `Ok(true)` for
+/// a batch.
+pub fn batch_given(
+    single_given: bool,
+    batch_len: Option<usize>,
+    single_name: &str,
+    batch_name: &str,
+    max_batch: usize,
+) -> Result<bool, ApiError> {
+    match (single_given, batch_len) {
+        (true, Some(_)) => Err(ApiError::invalid_field(
+            "",
+            format!("give either \"{single_name}\" (one problem) or \"{batch_name}\" (a batch), not both"),
+        )),
+        (false, None) => Err(ApiError::invalid_field(
+            "",
+            format!("the request needs \"{single_name}\" (one problem) or \"{batch_name}\" (a batch)"),
+        )),
+        (true, None) => Ok(false),
+        (false, Some(n)) => check_batch_len(n, batch_name, max_batch).map(|()| true),
+    }
+}
+
+/// Checks that the batch `batch_name` of `len` items has between 1 and `max_batch` of them.
+pub fn check_batch_len(len: usize, batch_name: &str, max_batch: usize) -> Result<(), ApiError> {
+    if len == 0 {
+        return Err(ApiError::invalid_field(format!("/{batch_name}"), "a batch needs at least one item"));
+    }
+    if len > max_batch {
+        return Err(ApiError::invalid_field(
+            format!("/{batch_name}"),
+            format!("a batch holds at most {max_batch} items (the server's cap), found {len}"),
+        ));
+    }
+    Ok(())
+}
 
 /// Picks the single problem or the batch of a request: exactly one of `single` (named
 /// `single_name`) and `batch` (named `batch_name`) must be given, and a batch must have between
@@ -569,34 +667,11 @@ pub fn single_or_batch<'a, T>(
     batch_name: &str,
     max_batch: usize,
 ) -> Result<(bool, Vec<PointedItem<'a, T>>), ApiError> {
-    match (single, batch) {
-        (Some(_), Some(_)) => Err(ApiError::invalid_field(
-            "",
-            format!("give either \"{single_name}\" (one problem) or \"{batch_name}\" (a batch), not both"),
-        )),
-        (None, None) => Err(ApiError::invalid_field(
-            "",
-            format!("the request needs \"{single_name}\" (one problem) or \"{batch_name}\" (a batch)"),
-        )),
-        (Some(v), None) => Ok((false, vec![(format!("/{single_name}"), v)])),
-        (None, Some(items)) => {
-            if items.is_empty() {
-                return Err(ApiError::invalid_field(
-                    format!("/{batch_name}"),
-                    "a batch needs at least one item",
-                ));
-            }
-            if items.len() > max_batch {
-                return Err(ApiError::invalid_field(
-                    format!("/{batch_name}"),
-                    format!(
-                        "a batch holds at most {max_batch} items (the server's cap), found {}",
-                        items.len()
-                    ),
-                ));
-            }
-            Ok((true, items.iter().enumerate().map(|(i, v)| (format!("/{batch_name}/{i}"), v)).collect()))
-        }
+    if batch_given(single.is_some(), batch.map(Vec::len), single_name, batch_name, max_batch)? {
+        let items = batch.into_iter().flatten().enumerate();
+        Ok((true, items.map(|(i, v)| (format!("/{batch_name}/{i}"), v)).collect()))
+    } else {
+        Ok((false, single.into_iter().map(|v| (format!("/{single_name}"), v)).collect()))
     }
 }
 

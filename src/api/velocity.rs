@@ -7,14 +7,16 @@ use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use utoipa::ToSchema;
 
+use super::AppState;
+use super::batch::{Answers, compute_problems};
 use super::error::{ApiError, Errors, FieldError, Problem};
 use super::extract::ApiJson;
-use super::jacobian::{Axes, ExpressedInName, bounded_or_default, parse_tool};
+use super::jacobian::{Axes, ExpressedInName, svd_succeeded};
 use super::types::{
-    AngleUnit, ArmName, FrameName, JointVectorSchema, JointsOut, ModelName, PoseIn, Units, join_pointer,
-    parse_joint_positions, parse_joint_values,
+    AngleUnit, ArmName, FrameName, JointVectorSchema, JointsOut, ModelName, PoseIn, Units,
+    bounded_or_default, check_batch_len, join_pointer, parse_bounded_tool, parse_joint_positions,
+    parse_joint_values, yes,
 };
-use super::{AppState, run_blocking};
 use crate::kinematics::analysis::{JacobianSvd, NEAR_SINGULAR_THRESHOLD};
 use crate::kinematics::velocity::{
     DEFAULT_MAX_DAMPING, DampingSchedule, InverseMethod, InverseOptions, NullSpaceTask, Twist, forward,
@@ -22,10 +24,6 @@ use crate::kinematics::velocity::{
 };
 use crate::math::Se3;
 use crate::model::{Arm, Chain, JOINT_NAMES, JointLimit, JointVector, N_JOINTS};
-
-fn yes() -> bool {
-    true
-}
 
 /// The largest speed accepted in a twist or joint-velocity vector (m/s or rad/s) and the
 /// largest objective gain: with them every answer stays finite.
@@ -337,9 +335,6 @@ enum ItemProblem {
 /// Accepted range of the damping schedule's `threshold` and `max` (m/rad).
 const DAMPING_RANGE: (f64, f64) = (1e-9, 1e3);
 
-/// Batches at least this large are computed on the blocking pool.
-const BLOCKING_BATCH: usize = 64;
-
 /// The raw fields of one problem, from the top level or a batch item.
 struct RawItem<'a> {
     pointer: String,
@@ -491,19 +486,7 @@ pub async fn velocity(
             null_space: req.null_space.as_ref(),
         }],
         (Some(items), false) => {
-            if items.is_empty() {
-                return Err(ApiError::invalid_field("/configurations", "a batch needs at least one item"));
-            }
-            if items.len() > state.limits.max_batch {
-                return Err(ApiError::invalid_field(
-                    "/configurations",
-                    format!(
-                        "a batch holds at most {} items (the server's cap), found {}",
-                        state.limits.max_batch,
-                        items.len()
-                    ),
-                ));
-            }
+            check_batch_len(items.len(), "configurations", state.limits.max_batch)?;
             items
                 .iter()
                 .enumerate()
@@ -535,7 +518,7 @@ pub async fn velocity(
         MethodName::Damped => InverseMethod::Damped(schedule),
         MethodName::Pseudoinverse => InverseMethod::PseudoInverse,
     };
-    let tool = parse_tool(req.tool.as_ref(), unit, &mut errors);
+    let tool = parse_bounded_tool(req.tool.as_ref(), unit, &mut errors);
     let problems: Vec<(JointVector, ItemProblem)> = raw
         .iter()
         .filter_map(|r| {
@@ -547,10 +530,7 @@ pub async fn velocity(
 
     let chain = *arm.chain(req.model.into());
     let limits = arm.limits;
-    let axes = Axes {
-        r_base_frame: arm.x_base_frame(req.frame.into()).rotation,
-        expressed_in: req.expressed_in.into(),
-    };
+    let axes = Axes::new(arm, req.frame, req.expressed_in);
     let options =
         InverseOptions { method, null_space: NullSpaceTask::None, scale_to_limits: req.scale_to_limits };
     let method_name = req.method;
@@ -573,11 +553,7 @@ pub async fn velocity(
             })
             .collect()
     };
-    let results = if raw.len() >= BLOCKING_BATCH { run_blocking(compute).await? } else { compute() };
-    let mut results = results.ok_or_else(|| {
-        tracing::error!("the SVD of a finite Jacobian failed");
-        ApiError::internal()
-    })?;
+    let results = svd_succeeded(compute_problems(raw.len(), compute).await?)?;
 
     let header = VelocityHeader {
         arm: req.arm,
@@ -586,13 +562,12 @@ pub async fn velocity(
         model: req.model,
         units: Units::new(unit),
     };
-    let resp = if is_batch {
-        VelocityResponse::Batch(VelocityBatchResponse { header, results })
-    } else {
-        let result = results.pop().ok_or_else(ApiError::internal)?;
-        VelocityResponse::Single(Box::new(VelocitySingleResponse { header, result }))
-    };
-    Ok(Json(resp))
+    Ok(Json(match Answers::new(is_batch, results)? {
+        Answers::Single(result) => {
+            VelocityResponse::Single(Box::new(VelocitySingleResponse { header, result }))
+        }
+        Answers::Batch(results) => VelocityResponse::Batch(VelocityBatchResponse { header, results }),
+    }))
 }
 
 fn limit_report(qd: &JointVector, limits: &[JointLimit; N_JOINTS]) -> (JointsOut, bool, Vec<String>) {
