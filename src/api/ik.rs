@@ -14,11 +14,12 @@ use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use utoipa::ToSchema;
 
+use super::batch::Answers;
 use super::error::{ApiError, Errors, Problem};
 use super::extract::ApiJson;
 use super::types::{
     AngleUnit, ArmName, FrameName, JointVectorSchema, JointsOut, ModelName, PoseIn, PoseOut, Units,
-    limit_errors, parse_joint_positions, parse_joint_values, parse_pose, single_or_batch,
+    limit_errors, parse_joint_values, parse_pose, parse_seed, parse_tool, single_or_batch, yes,
 };
 use super::{AppState, run_blocking};
 use crate::kinematics::ik::geometric::{self, E0, GeometricModel, SphericalWristArm};
@@ -36,10 +37,6 @@ pub const MAX_SOLUTIONS: u32 = 64;
 /// Wall-clock cap of a whole batch \[s\]: targets started after it get what one attempt finds
 /// (status `timeout` unless that attempt solves them).
 pub const MAX_BATCH_SECONDS: f64 = 30.0;
-
-fn yes() -> bool {
-    true
-}
 
 /// What the end-effector must match.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
@@ -265,11 +262,8 @@ pub async fn ik(
         .filter_map(|(ptr, p)| errors.take(parse_pose(p, ptr, unit)))
         .map(|x_frame_target| x_base_frame * x_frame_target)
         .collect();
-    let tool = req.tool.as_ref().and_then(|t| errors.take(parse_pose(t, "/tool", unit)));
-    let seed = match &req.seed {
-        Some(v) => errors.take(parse_joint_positions(v, "/seed", arm, unit, req.check_limits)),
-        None => Some(arm.mid_range()),
-    };
+    let tool = parse_tool(req.tool.as_ref(), unit, &mut errors);
+    let seed = parse_seed(req.seed.as_ref(), arm, unit, req.check_limits, &mut errors);
     let mut fixed = [None; N_JOINTS];
     if let Some(v) = &req.fixed {
         if let Some(parsed) = errors.take(parse_joint_values(v, "/fixed", arm.side, unit, false)) {
@@ -377,7 +371,7 @@ pub async fn ik(
             targets.par_iter().map(solve_one).collect()
         }
     };
-    let mut results = run_blocking(compute).await?;
+    let results = run_blocking(compute).await?;
 
     let mut resp = IkResponse {
         arm: req.arm,
@@ -391,13 +385,13 @@ pub async fn ik(
         closest: None,
         results: None,
     };
-    if is_batch {
-        resp.results = Some(results);
-    } else {
-        let r = results.pop().ok_or_else(ApiError::internal)?;
-        resp.status = Some(r.status);
-        resp.solutions = Some(r.solutions);
-        resp.closest = r.closest;
+    match Answers::new(is_batch, results)? {
+        Answers::Single(r) => {
+            resp.status = Some(r.status);
+            resp.solutions = Some(r.solutions);
+            resp.closest = r.closest;
+        }
+        Answers::Batch(results) => resp.results = Some(results),
     }
     Ok(Json(resp))
 }

@@ -19,7 +19,7 @@ use super::error::{ApiError, Errors, FieldError, Problem};
 use super::extract::ApiJson;
 use super::types::{
     AngleUnit, ArmName, FrameName, ModelName, PoseIn, Position, Units, join_pointer, joint_index, json_kind,
-    parse_joint_values, parse_pose,
+    parse_joint_values, parse_tool, yes,
 };
 use super::{AppState, bytes_response, run_blocking};
 use crate::kinematics::workspace::{
@@ -49,10 +49,6 @@ pub const MAX_QUERY: usize = 100_000;
 pub const DEFAULT_TIMEOUT_MS: u64 = 10_000;
 /// Largest time budget a request may ask for \[ms\].
 pub const MAX_TIMEOUT_MS: u64 = 30_000;
-
-fn yes() -> bool {
-    true
-}
 
 /// What the answer is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
@@ -706,7 +702,7 @@ pub async fn workspace(
     if !(1..=MAX_TIMEOUT_MS).contains(&timeout_ms) {
         errors.push("/timeout_ms", format!("must be from 1 to {MAX_TIMEOUT_MS} ms (the server's cap)"));
     }
-    let tool = req.tool.as_ref().and_then(|t| errors.take(parse_pose(t, "/tool", unit)));
+    let tool = parse_tool(req.tool.as_ref(), unit, &mut errors);
     let (lower, upper) = joint_box(&req, arm, &mut errors);
     errors.finish()?;
     let (Some(samples), Some(seed)) = (samples, seed) else {
