@@ -7,27 +7,22 @@ use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use utoipa::ToSchema;
 
+use super::AppState;
+use super::batch::{Answers, compute_problems};
 use super::error::{ApiError, Errors, FieldError, Problem};
 use super::extract::ApiJson;
+use super::trajectory::dynamics_model;
 use super::types::{
-    AngleUnit, ArmName, FrameName, JointVectorSchema, JointsOut, Position, Units, join_pointer,
-    parse_joint_positions, parse_joint_values, single_or_batch,
+    AngleUnit, ArmName, FrameName, JointVectorSchema, JointsOut, Position, Units, batch_given, join_pointer,
+    parse_joint_positions, parse_joint_values, yes,
 };
-use super::{AppState, run_blocking};
 use crate::dynamics::point_mass::PointMassTerms;
 use crate::dynamics::{self, DynamicsModel, JointMatrix, MassPlacement, Payload, PointMassModel};
 use crate::math::{Mat3, Vec3};
 use crate::model::{Arm, JOINT_NAMES, JointVector, N_JOINTS};
 
-fn yes() -> bool {
-    true
-}
-
 /// Slack on effort limits \[N·m\]: a torque this far above its limit is not reported.
 const EFFORT_SLACK: f64 = 1e-9;
-
-/// Batches at least this large are computed on the blocking pool.
-const BLOCKING_BATCH: usize = 64;
 
 /// The dynamic model.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
@@ -298,29 +293,41 @@ impl Includes {
     }
 }
 
+/// The raw vectors of one problem, from the top level or a batch item.
+struct RawProblem<'a> {
+    /// Pointer of the object holding them (`""` or `/configurations/3`).
+    base: String,
+    joints: &'a Value,
+    velocities: Option<&'a Value>,
+    accelerations: Option<&'a Value>,
+    torques: Option<&'a Value>,
+}
+
 /// Parses one problem's vectors, each at `<base>/<field>`.
 fn parse_problem(
-    base: &str,
-    joints: &Value,
-    velocities: Option<&Value>,
-    accelerations: Option<&Value>,
-    torques: Option<&Value>,
+    raw: &RawProblem<'_>,
     arm: &Arm,
     unit: AngleUnit,
     check_limits: bool,
     terms_only_allowed: bool,
 ) -> Result<ProblemIn, Vec<FieldError>> {
+    let base = raw.base.as_str();
     let mut errors = Errors::default();
-    let q =
-        errors.take(parse_joint_positions(joints, &join_pointer(base, "joints"), arm, unit, check_limits));
+    let q = errors.take(parse_joint_positions(
+        raw.joints,
+        &join_pointer(base, "joints"),
+        arm,
+        unit,
+        check_limits,
+    ));
     let vector = |v: &Value, field: &str, unit: AngleUnit| {
         parse_joint_values(v, &join_pointer(base, field), arm.side, unit, true).map(|p| p.vector())
     };
-    let v = match velocities {
+    let v = match raw.velocities {
         Some(v) => errors.take(vector(v, "joint_velocities", unit)),
         None => Some([0.0; N_JOINTS]),
     };
-    let mode = match (accelerations, torques) {
+    let mode = match (raw.accelerations, raw.torques) {
         (Some(_), Some(_)) => {
             errors.push(
                 base.to_string(),
@@ -528,17 +535,14 @@ pub async fn dynamics(
     let mut errors = Errors::default();
 
     // One problem or a batch; a batch carries its vectors in its items.
-    // single_or_batch checks presence and the batch size; the items themselves are typed here.
-    let placeholders: Option<Vec<Value>> = req.configurations.as_ref().map(|c| vec![Value::Null; c.len()]);
-    let (is_batch, _) = single_or_batch(
-        req.joints.as_ref(),
-        placeholders.as_ref(),
+    let is_batch = batch_given(
+        req.joints.is_some(),
+        req.configurations.as_ref().map(Vec::len),
         "joints",
         "configurations",
         state.limits.max_batch,
     )?;
-    let mut problems = Vec::new();
-    if is_batch {
+    let raw: Vec<RawProblem<'_>> = if is_batch {
         for (name, given) in [
             ("joint_velocities", req.joint_velocities.is_some()),
             ("joint_accelerations", req.joint_accelerations.is_some()),
@@ -551,39 +555,34 @@ pub async fn dynamics(
                 );
             }
         }
-        for (i, item) in req.configurations.iter().flatten().enumerate() {
-            let base = format!("/configurations/{i}");
-            let p = parse_problem(
-                &base,
-                &item.joints,
-                item.joint_velocities.as_ref(),
-                item.joint_accelerations.as_ref(),
-                item.torques.as_ref(),
-                arm,
-                unit,
-                req.check_limits,
-                inc.any(),
-            );
-            if let Some(p) = errors.take(p) {
-                problems.push(p);
-            }
-        }
-    } else if let Some(joints) = req.joints.as_ref() {
-        let p = parse_problem(
-            "",
-            joints,
-            req.joint_velocities.as_ref(),
-            req.joint_accelerations.as_ref(),
-            req.torques.as_ref(),
-            arm,
-            unit,
-            req.check_limits,
-            inc.any(),
-        );
-        if let Some(p) = errors.take(p) {
-            problems.push(p);
-        }
-    }
+        req.configurations
+            .iter()
+            .flatten()
+            .enumerate()
+            .map(|(i, item)| RawProblem {
+                base: format!("/configurations/{i}"),
+                joints: &item.joints,
+                velocities: item.joint_velocities.as_ref(),
+                accelerations: item.joint_accelerations.as_ref(),
+                torques: item.torques.as_ref(),
+            })
+            .collect()
+    } else {
+        req.joints
+            .iter()
+            .map(|joints| RawProblem {
+                base: String::new(),
+                joints,
+                velocities: req.joint_velocities.as_ref(),
+                accelerations: req.joint_accelerations.as_ref(),
+                torques: req.torques.as_ref(),
+            })
+            .collect()
+    };
+    let problems: Vec<ProblemIn> = raw
+        .iter()
+        .filter_map(|r| errors.take(parse_problem(r, arm, unit, req.check_limits, inc.any())))
+        .collect();
 
     let gravity_in_frame = req.gravity.unwrap_or(dynamics::DEFAULT_GRAVITY);
     if !gravity_in_frame.iter().all(|g| g.is_finite()) {
@@ -598,14 +597,7 @@ pub async fn dynamics(
     let gravity = arm.x_base_frame(req.frame.into()).rotation * Vec3::from(gravity_in_frame);
     let placement = req.mass_placement.unwrap_or_default();
     let engine = match req.dynamics_model {
-        DynamicsModelName::RigidBody => {
-            let mut model = DynamicsModel::new(arm).with_gravity(gravity);
-            if let Some(p) = &payload {
-                model =
-                    model.with_payload(p).map_err(|e| ApiError::invalid_field("/payload", e.to_string()))?;
-            }
-            Engine::Rigid(model)
-        }
+        DynamicsModelName::RigidBody => Engine::Rigid(dynamics_model(arm, gravity, payload.as_ref())?),
         DynamicsModelName::PointMass => Engine::PointMass(
             PointMassModel::new(arm, placement.into(), gravity, payload.as_ref())
                 .map_err(|e| ApiError::invalid_field("/payload", e.to_string()))?,
@@ -617,7 +609,7 @@ pub async fn dynamics(
     let compute = move || -> Vec<Result<DynamicsResult, FieldError>> {
         problems.iter().map(|p| solve(&engine, &efforts, &inc, unit, p)).collect()
     };
-    let outcomes = if n >= BLOCKING_BATCH { run_blocking(compute).await? } else { compute() };
+    let outcomes = compute_problems(n, compute).await?;
     let mut results = Vec::with_capacity(n);
     let mut errors = Errors::default();
     for o in outcomes {
@@ -638,10 +630,9 @@ pub async fn dynamics(
         result: DynamicsResult::default(),
         results: None,
     };
-    if is_batch {
-        resp.results = Some(results);
-    } else {
-        resp.result = results.pop().ok_or_else(ApiError::internal)?;
+    match Answers::new(is_batch, results)? {
+        Answers::Single(result) => resp.result = result,
+        Answers::Batch(results) => resp.results = Some(results),
     }
     Ok(Json(resp))
 }
