@@ -9,20 +9,20 @@ use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use utoipa::ToSchema;
 
-use super::dynamics::{PayloadIn, parse_payload};
+use super::dynamics::PayloadIn;
 use super::error::{ApiError, Errors, Problem};
 use super::extract::ApiJson;
 use super::trajectory::{
     OutputFormat, PerJointSchema, ProfileName, WaypointSchema, dynamics_model, image_response,
-    negotiate_format, parse_gravity, parse_per_joint, parse_plan, rate_units, resolve_and_plan, to_unit,
+    negotiate_format, parse_gravity_and_payload, parse_per_joint, parse_plan, position_column, rate_units,
+    resolve_and_plan, to_unit, torque_column,
 };
 use super::types::{
     AngleUnit, ArmName, FrameName, JointVectorSchema, JointsOut, ModelName, PoseIn, Units,
-    parse_joint_positions, parse_joint_values, parse_pose,
+    parse_joint_positions, parse_joint_values, parse_tool, yes,
 };
 use super::{AppState, run_blocking};
 use crate::model::{JOINT_NAMES, JointVector, N_JOINTS};
-use crate::plot::ImageFormat;
 use crate::plot::timeseries::{Column, Figure};
 use crate::simulate::control::Gains;
 use crate::simulate::{self, Control, SimSettings};
@@ -91,10 +91,6 @@ pub struct TrajectorySpecIn {
     /// Fraction of the URDF velocity limits, in (0, 1] (default 1).
     #[serde(default)]
     pub velocity_scale: Option<f64>,
-}
-
-fn yes() -> bool {
-    true
 }
 
 /// A simulation request.
@@ -275,10 +271,9 @@ pub async fn simulate(
         }
         None => Some([0.0; N_JOINTS]),
     };
-    let r_base_frame = arm.x_base_frame(req.frame.into()).rotation;
-    let gravity = errors.take(parse_gravity(req.gravity, "/gravity", &r_base_frame));
-    let payload = req.payload.as_ref().and_then(|p| errors.take(parse_payload(p)));
-    let tool = req.tool.as_ref().and_then(|t| errors.take(parse_pose(t, "/tool", unit)));
+    let (gravity, payload) =
+        parse_gravity_and_payload(&arm, req.frame, req.gravity, req.payload.as_ref(), &mut errors);
+    let tool = parse_tool(req.tool.as_ref(), unit, &mut errors);
 
     let torques = match (req.control, &req.torques) {
         (ControlName::Torques, Some(v)) => errors.take(
@@ -426,17 +421,10 @@ pub async fn simulate(
         let simulated = steps as f64 * dt;
 
         if format != OutputFormat::Json {
-            let (uq, uv, _) = rate_units(unit);
+            let (_, uv, _) = rate_units(unit);
             let (qu, vu) = (to_unit(&rec.positions, unit), to_unit(&rec.velocities, unit));
             let columns = vec![
-                Column {
-                    name: "position",
-                    unit: uq,
-                    values: &qu,
-                    limits: std::array::from_fn(|k| {
-                        (Some(unit.from_rad(arm.limits[k].lower)), Some(unit.from_rad(arm.limits[k].upper)))
-                    }),
-                },
+                position_column(&arm, unit, &qu),
                 Column {
                     name: "velocity",
                     unit: uv,
@@ -446,12 +434,7 @@ pub async fn simulate(
                         (Some(-c), Some(c))
                     }),
                 },
-                Column {
-                    name: "torque",
-                    unit: "N·m",
-                    values: &rec.torques,
-                    limits: std::array::from_fn(|k| (Some(-effort[k]), Some(effort[k]))),
-                },
+                torque_column(&rec.torques, &effort),
             ];
             let figure = Figure {
                 title: format!(
@@ -463,8 +446,7 @@ pub async fn simulate(
                 times: &rec.times,
                 columns,
             };
-            let image = if format == OutputFormat::Png { ImageFormat::Png } else { ImageFormat::Svg };
-            return image_response(&figure, image);
+            return image_response(&figure, format);
         }
 
         let out = |v: &JointVector| JointsOut::from_rad(v, unit);

@@ -20,7 +20,8 @@ use super::error::{ApiError, Errors, FieldError, Problem};
 use super::extract::ApiJson;
 use super::types::{
     AngleUnit, ArmName, FrameName, JointVectorSchema, JointsOut, ModelName, PoseIn, PoseOut, Units,
-    join_pointer, json_kind, parse_joint_positions, parse_joint_values, parse_pose,
+    join_pointer, json_kind, parse_joint_positions, parse_joint_values, parse_pose, parse_seed, parse_tool,
+    yes,
 };
 use super::{AppState, bytes_response, run_blocking};
 use crate::dynamics::{self, DynamicsModel};
@@ -208,10 +209,6 @@ pub struct TrajectoryRequest {
     /// `Accept: image/svg+xml` or `image/png` header also selects a plot.
     #[serde(default)]
     pub format: Option<OutputFormat>,
-}
-
-fn yes() -> bool {
-    true
 }
 
 /// One stretch of time during which a joint's torque was above its effort limit.
@@ -471,6 +468,21 @@ pub fn parse_gravity(
     Ok(v)
 }
 
+/// Parses the optional `gravity` at `/gravity` \[m/s², axes of `frame`\] into the base frame,
+/// and the optional `payload` at `/payload`; their errors go to `errors`.
+pub fn parse_gravity_and_payload(
+    arm: &Arm,
+    frame: FrameName,
+    gravity: Option<[f64; 3]>,
+    payload: Option<&PayloadIn>,
+    errors: &mut Errors,
+) -> (Option<Vec3>, Option<dynamics::Payload>) {
+    let r_base_frame = arm.x_base_frame(frame.into()).rotation;
+    let gravity = errors.take(parse_gravity(gravity, "/gravity", &r_base_frame));
+    let payload = payload.and_then(|p| errors.take(parse_payload(p)));
+    (gravity, payload)
+}
+
 /// The URDF dynamics model of `arm` under `gravity` \[m/s², base frame\] carrying `payload`.
 pub fn dynamics_model(
     arm: &Arm,
@@ -555,8 +567,10 @@ pub fn negotiate_format(format: Option<OutputFormat>, headers: &HeaderMap) -> Ou
     OutputFormat::Json
 }
 
-/// A rendered plot as a response (500 with nothing leaked if drawing fails).
-pub fn image_response(figure: &Figure<'_>, format: ImageFormat) -> Result<Response, ApiError> {
+/// A rendered plot as a response: PNG for `format` png, else SVG (500 with nothing leaked if
+/// drawing fails).
+pub fn image_response(figure: &Figure<'_>, format: OutputFormat) -> Result<Response, ApiError> {
+    let format = if format == OutputFormat::Png { ImageFormat::Png } else { ImageFormat::Svg };
     match figure.render(format) {
         Ok(bytes) => Ok(bytes_response(format.media_type(), bytes)),
         Err(e) => {
@@ -623,6 +637,30 @@ pub fn rate_units(unit: AngleUnit) -> (&'static str, &'static str, &'static str)
     }
 }
 
+/// The plot column of joint positions `values` (already in `unit`) with `arm`'s position
+/// limits drawn.
+pub fn position_column<'a>(arm: &Arm, unit: AngleUnit, values: &'a [JointVector]) -> Column<'a> {
+    Column {
+        name: "position",
+        unit: rate_units(unit).0,
+        values,
+        limits: std::array::from_fn(|k| {
+            (Some(unit.from_rad(arm.limits[k].lower)), Some(unit.from_rad(arm.limits[k].upper)))
+        }),
+    }
+}
+
+/// The plot column of joint torques `values` \[N·m\] with the effort limits `effort` \[N·m\]
+/// drawn.
+pub fn torque_column<'a>(values: &'a [JointVector], effort: &JointVector) -> Column<'a> {
+    Column {
+        name: "torque",
+        unit: "N·m",
+        values,
+        limits: std::array::from_fn(|k| (Some(-effort[k]), Some(effort[k]))),
+    }
+}
+
 /// Joint vectors converted from radians to `unit`.
 pub fn to_unit(values: &[JointVector], unit: AngleUnit) -> Vec<JointVector> {
     values.iter().map(|v| v.map(|x| unit.from_rad(x))).collect()
@@ -671,14 +709,10 @@ pub async fn trajectory(
         req.max_acceleration.as_ref(),
         req.velocity_scale,
     ));
-    let tool = req.tool.as_ref().and_then(|t| errors.take(parse_pose(t, "/tool", unit)));
-    let seed = match &req.seed {
-        Some(v) => errors.take(parse_joint_positions(v, "/seed", &arm, unit, false)),
-        None => Some(arm.mid_range()),
-    };
-    let r_base_frame = arm.x_base_frame(req.frame.into()).rotation;
-    let gravity = errors.take(parse_gravity(req.gravity, "/gravity", &r_base_frame));
-    let payload = req.payload.as_ref().and_then(|p| errors.take(parse_payload(p)));
+    let tool = parse_tool(req.tool.as_ref(), unit, &mut errors);
+    let seed = parse_seed(req.seed.as_ref(), &arm, unit, false, &mut errors);
+    let (gravity, payload) =
+        parse_gravity_and_payload(&arm, req.frame, req.gravity, req.payload.as_ref(), &mut errors);
     let dt = req.dt.unwrap_or(DEFAULT_DT);
     if !(dt.is_finite() && dt >= MIN_DT) {
         errors.push("/dt", format!("dt must be at least {MIN_DT} s"));
@@ -713,18 +747,11 @@ pub async fn trajectory(
         });
 
         if format != OutputFormat::Json {
-            let (uq, uv, ua) = rate_units(unit);
+            let (_, uv, ua) = rate_units(unit);
             let (qu, vu, au) = (to_unit(&q, unit), to_unit(&v, unit), to_unit(&a, unit));
             let lim = |f: &dyn Fn(usize) -> (Option<f64>, Option<f64>)| std::array::from_fn(f);
             let mut columns = vec![
-                Column {
-                    name: "position",
-                    unit: uq,
-                    values: &qu,
-                    limits: lim(&|k| {
-                        (Some(unit.from_rad(arm.limits[k].lower)), Some(unit.from_rad(arm.limits[k].upper)))
-                    }),
-                },
+                position_column(&arm, unit, &qu),
                 Column {
                     name: "velocity",
                     unit: uv,
@@ -745,12 +772,7 @@ pub async fn trajectory(
                 },
             ];
             if let Some(t) = &torques {
-                columns.push(Column {
-                    name: "torque",
-                    unit: "N·m",
-                    values: t,
-                    limits: lim(&|k| (Some(-effort[k]), Some(effort[k]))),
-                });
+                columns.push(torque_column(t, &effort));
             }
             let figure = Figure {
                 title: format!(
@@ -768,8 +790,7 @@ pub async fn trajectory(
                 times: &times,
                 columns,
             };
-            let image = if format == OutputFormat::Png { ImageFormat::Png } else { ImageFormat::Svg };
-            return image_response(&figure, image);
+            return image_response(&figure, format);
         }
 
         let out = |v: &JointVector| JointsOut::from_rad(v, unit);
