@@ -17,6 +17,12 @@ fn rel_err(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| (x - y).abs() / y.abs().max(1.0)).fold(0.0, f64::max)
 }
 
+/// A single request, or batch item, of reference sample `s`: its `q` and `qd`, and its field `from` given as `field`
+/// (`joint_accelerations` from `qdd`, `torques` from `tau_in`).
+fn sample_item(s: &Value, field: &str, from: &str) -> Value {
+    json!({"joints": s["q"], "joint_velocities": s["qd"], field: s[from]})
+}
+
 fn flat(v: &Value) -> Vec<f64> {
     matrix(v).into_iter().flatten().collect()
 }
@@ -36,10 +42,8 @@ async fn batch_inverse_dynamics_and_every_term_match_the_reference_for_both_arms
     for side in ["left", "right"] {
         let reference = arm_reference(side);
         let samples = reference["samples"].as_array().unwrap();
-        let items: Vec<Value> = samples
-            .iter()
-            .map(|s| json!({"joints": s["q"], "joint_velocities": s["qd"], "joint_accelerations": s["qdd"]}))
-            .collect();
+        let items: Vec<Value> =
+            samples.iter().map(|s| sample_item(s, "joint_accelerations", "qdd")).collect();
         let (status, body) =
             app.post("/dynamics", &json!({"arm": side, "configurations": items, "include": ALL_TERMS})).await;
         assert_eq!(status, 200, "{body}");
@@ -75,10 +79,7 @@ async fn forward_dynamics_matches_aba_of_the_reference() {
     for side in ["left", "right"] {
         let reference = arm_reference(side);
         let samples = reference["samples"].as_array().unwrap();
-        let items: Vec<Value> = samples
-            .iter()
-            .map(|s| json!({"joints": s["q"], "joint_velocities": s["qd"], "torques": s["tau_in"]}))
-            .collect();
+        let items: Vec<Value> = samples.iter().map(|s| sample_item(s, "torques", "tau_in")).collect();
         let (status, body) = app.post("/dynamics", &json!({"arm": side, "configurations": items})).await;
         assert_eq!(status, 200, "{body}");
         for (r, s) in body["results"].as_array().unwrap().iter().zip(samples) {
@@ -88,9 +89,7 @@ async fn forward_dynamics_matches_aba_of_the_reference() {
     }
     // A single problem answers at the top level.
     let s = &arm_reference("left")["samples"][0];
-    let (status, body) = app
-        .post("/dynamics", &json!({"joints": s["q"], "joint_velocities": s["qd"], "torques": s["tau_in"]}))
-        .await;
+    let (status, body) = app.post("/dynamics", &sample_item(s, "torques", "tau_in")).await;
     assert_eq!(status, 200, "{body}");
     assert!(rel_err(&joints_out(&body["joint_accelerations"]), &floats(&s["qdd_aba"])) < 1e-9);
     assert!(body.get("results").is_none());
@@ -175,7 +174,7 @@ async fn a_payload_reaches_the_fingers_locked_variant() {
             .iter()
             .map(|v| {
                 let s = &samples[v["i"].as_u64().unwrap() as usize];
-                json!({"joints": s["q"], "joint_velocities": s["qd"], "joint_accelerations": s["qdd"]})
+                sample_item(s, "joint_accelerations", "qdd")
             })
             .collect();
         let (status, body) = app
@@ -300,10 +299,7 @@ async fn point_mass_model_through_http() {
     let app = spawn_app().await;
     let reference = arm_reference("left");
     let samples = &reference["samples"].as_array().unwrap()[..20];
-    let items: Vec<Value> = samples
-        .iter()
-        .map(|s| json!({"joints": s["q"], "joint_velocities": s["qd"], "joint_accelerations": s["qdd"]}))
-        .collect();
+    let items: Vec<Value> = samples.iter().map(|s| sample_item(s, "joint_accelerations", "qdd")).collect();
     let (status, body) = app
         .post(
             "/dynamics",

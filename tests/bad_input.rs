@@ -55,6 +55,13 @@ static DEEP_JOINTS: std::sync::LazyLock<String> =
 
 const Q: &str = "[0, -0.5, 0, 1, 0, 0.5, 0]";
 
+/// A valid request of one joint vector `Q` (as `joints`).
+const JOINTS_Q: &str = r#"{"joints": [0, -0.5, 0, 1, 0, 0.5, 0]}"#;
+
+/// A batch of joint vectors `Q` (as `configurations`) replacing `joints`.
+const CONFIGURATIONS_OF_Q: Batch =
+    Batch { single: "joints", also: &[], field: "configurations", item: Q, item_joints: Some("") };
+
 /// Options every compute endpoint shares.
 macro_rules! common_bad_options {
     ($($extra:expr),* $(,)?) => {
@@ -82,28 +89,16 @@ macro_rules! common_bad_options {
 const ENDPOINTS: &[Endpoint] = &[
     Endpoint {
         path: "/fk",
-        valid: r#"{"joints": [0, -0.5, 0, 1, 0, 0.5, 0]}"#,
+        valid: JOINTS_Q,
         joints: &["/joints"],
-        batch: Some(Batch {
-            single: "joints",
-            also: &[],
-            field: "configurations",
-            item: Q,
-            item_joints: Some(""),
-        }),
+        batch: Some(CONFIGURATIONS_OF_Q),
         bad_options: common_bad_options![("/links", "\"yes\""), ("/links", "null")],
     },
     Endpoint {
         path: "/jacobian",
-        valid: r#"{"joints": [0, -0.5, 0, 1, 0, 0.5, 0]}"#,
+        valid: JOINTS_Q,
         joints: &["/joints"],
-        batch: Some(Batch {
-            single: "joints",
-            also: &[],
-            field: "configurations",
-            item: Q,
-            item_joints: Some(""),
-        }),
+        batch: Some(CONFIGURATIONS_OF_Q),
         bad_options: common_bad_options![("/expressed_in", "\"world\""), ("/singular_directions", "1")],
     },
     Endpoint {
