@@ -7,41 +7,18 @@ use std::hint::black_box;
 
 use baxter_kinematics::dynamics::{self, DynamicsModel, MassPlacement, Payload, PointMassModel};
 use baxter_kinematics::math::Vec3;
-use baxter_kinematics::model::{JointVector, N_JOINTS, Robot};
+use baxter_kinematics::model::Robot;
 use criterion::{Criterion, criterion_group, criterion_main};
-use rand::{Rng, SeedableRng};
+
+mod support;
+use support::draw_inputs;
 
 const SAMPLES: usize = 256;
-
-struct Inputs {
-    q: Vec<JointVector>,
-    v: Vec<JointVector>,
-    a: Vec<JointVector>,
-    tau: Vec<JointVector>,
-}
-
-fn inputs(robot: &Robot) -> Inputs {
-    let arm = &robot.left;
-    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
-    let mut draw = |lo: f64, hi: f64| -> JointVector { std::array::from_fn(|_| rng.random_range(lo..hi)) };
-    let mut out = Inputs { q: vec![], v: vec![], a: vec![], tau: vec![] };
-    for _ in 0..SAMPLES {
-        let mut q = draw(0.0, 1.0);
-        for k in 0..N_JOINTS {
-            q[k] = arm.limits[k].lower + q[k] * (arm.limits[k].upper - arm.limits[k].lower);
-        }
-        out.q.push(q);
-        out.v.push(draw(-2.0, 2.0));
-        out.a.push(draw(-5.0, 5.0));
-        out.tau.push(draw(-10.0, 10.0));
-    }
-    out
-}
 
 fn bench(c: &mut Criterion) {
     let robot = Robot::embedded();
     let model = DynamicsModel::new(&robot.left);
-    let x = inputs(&robot);
+    let x = draw_inputs(&robot.left, SAMPLES, 7);
     let mut g = c.benchmark_group("dynamics");
     let mut i = 0usize;
     let mut next = || {

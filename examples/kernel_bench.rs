@@ -14,17 +14,13 @@ use baxter_kinematics::dynamics::{self, DynamicsModel};
 use baxter_kinematics::kinematics::analysis::JacobianSvd;
 use baxter_kinematics::kinematics::velocity::{self, InverseOptions, Twist};
 use baxter_kinematics::kinematics::{fk, jacobian};
-use baxter_kinematics::model::{JointVector, KinematicModel, N_JOINTS, Robot};
+use baxter_kinematics::model::{KinematicModel, N_JOINTS, Robot};
 use baxter_kinematics::simulate::{self, Control};
 use baxter_kinematics::trajectory::{self, Profile, TimingLimits};
-use rand::{Rng, SeedableRng};
 
-struct Inputs {
-    q: Vec<JointVector>,
-    v: Vec<JointVector>,
-    a: Vec<JointVector>,
-    tau: Vec<JointVector>,
-}
+#[path = "../benches/support/mod.rs"]
+mod support;
+use support::draw_inputs;
 
 fn time_kernel(reps: usize, iters: usize, samples: usize, mut body: impl FnMut(usize)) -> (f64, f64) {
     let mask = samples - 1;
@@ -60,19 +56,7 @@ fn main() {
     let arm = &robot.left;
     let chain = *arm.chain(KinematicModel::Urdf);
     let samples = 1024;
-    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(42);
-    let mut draw = |lo: f64, hi: f64| -> JointVector { std::array::from_fn(|_| rng.random_range(lo..hi)) };
-    let mut inputs = Inputs { q: vec![], v: vec![], a: vec![], tau: vec![] };
-    for _ in 0..samples {
-        let mut q = draw(0.0, 1.0);
-        for k in 0..N_JOINTS {
-            q[k] = arm.limits[k].lower + q[k] * (arm.limits[k].upper - arm.limits[k].lower);
-        }
-        inputs.q.push(q);
-        inputs.v.push(draw(-2.0, 2.0));
-        inputs.a.push(draw(-5.0, 5.0));
-        inputs.tau.push(draw(-10.0, 10.0));
-    }
+    let inputs = draw_inputs(arm, samples, 42);
     let want = |name: &str| only.as_deref().is_none_or(|o| o == name);
     let mut results: Vec<(&str, (f64, f64))> = Vec::new();
 
