@@ -9,7 +9,7 @@ use utoipa::ToSchema;
 
 use super::AppState;
 use super::batch::{Answers, compute_problems};
-use super::error::{ApiError, Errors, FieldError, Problem};
+use super::error::{ApiError, BodyErrors, Errors, FieldError, Problem};
 use super::extract::ApiJson;
 use super::trajectory::dynamics_model;
 use super::types::{
@@ -519,9 +519,7 @@ fn result_is_finite(r: &DynamicsResult) -> bool {
     request_body = DynamicsRequest,
     responses(
         (status = 200, description = "The dynamics (or one result per item)", body = DynamicsResponse),
-        (status = 400, description = "Malformed JSON", body = Problem, content_type = "application/problem+json"),
-        (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
-        (status = 415, description = "Not JSON", body = Problem, content_type = "application/problem+json"),
+        BodyErrors,
         (status = 422, description = "Invalid request (limits, lengths, names, a non-physical payload, conflicting fields)", body = Problem, content_type = "application/problem+json"),
     )
 )]

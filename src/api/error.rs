@@ -51,6 +51,21 @@ pub struct Problem {
     pub errors: Vec<FieldError>,
 }
 
+/// The OpenAPI responses of a request body that is not a JSON object within the size limit,
+/// which every JSON endpoint can give before its own validation.
+#[derive(utoipa::IntoResponses)]
+pub enum BodyErrors {
+    /// 400.
+    #[response(status = 400, description = "Malformed JSON", content_type = "application/problem+json")]
+    MalformedJson(Problem),
+    /// 413.
+    #[response(status = 413, description = "Body too large", content_type = "application/problem+json")]
+    TooLarge(Problem),
+    /// 415.
+    #[response(status = 415, description = "Not JSON", content_type = "application/problem+json")]
+    NotJson(Problem),
+}
+
 /// An error answer of the API.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ApiError {

@@ -15,7 +15,7 @@ use serde_json::Value;
 use utoipa::ToSchema;
 
 use super::batch::Answers;
-use super::error::{ApiError, Errors, Problem};
+use super::error::{ApiError, BodyErrors, Errors, Problem};
 use super::extract::ApiJson;
 use super::types::{
     AngleUnit, ArmName, FrameName, JointVectorSchema, JointsOut, ModelName, PoseIn, PoseOut, Units,
@@ -236,9 +236,7 @@ pub struct IkResponse {
     request_body = IkRequest,
     responses(
         (status = 200, description = "Solutions, or the closest pose reached", body = IkResponse),
-        (status = 400, description = "Malformed JSON", body = Problem, content_type = "application/problem+json"),
-        (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
-        (status = 415, description = "Not JSON", body = Problem, content_type = "application/problem+json"),
+        BodyErrors,
         (status = 422, description = "Invalid request (degenerate pose, limits, names, options over the server's caps)", body = Problem, content_type = "application/problem+json"),
     )
 )]

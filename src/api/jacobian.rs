@@ -9,7 +9,7 @@ use utoipa::ToSchema;
 
 use super::AppState;
 use super::batch::{Answers, compute_problems};
-use super::error::{ApiError, Errors, Problem};
+use super::error::{ApiError, BodyErrors, Errors, Problem};
 use super::extract::ApiJson;
 use super::types::{
     AngleUnit, ArmName, FrameName, JointVectorSchema, JointsOut, ModelName, PoseIn, Units,
@@ -217,9 +217,7 @@ pub(crate) fn svd_succeeded<T>(results: Option<T>) -> Result<T, ApiError> {
     request_body = JacobianRequest,
     responses(
         (status = 200, description = "The Jacobian (or Jacobians) and analysis", body = JacobianResponse),
-        (status = 400, description = "Malformed JSON", body = Problem, content_type = "application/problem+json"),
-        (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
-        (status = 415, description = "Not JSON", body = Problem, content_type = "application/problem+json"),
+        BodyErrors,
         (status = 422, description = "Invalid request (limits, lengths, names, options)", body = Problem, content_type = "application/problem+json"),
     )
 )]

@@ -10,7 +10,7 @@ use serde_json::Value;
 use utoipa::ToSchema;
 
 use super::dynamics::PayloadIn;
-use super::error::{ApiError, Errors, Problem};
+use super::error::{ApiError, BodyErrors, Errors, Problem};
 use super::extract::ApiJson;
 use super::trajectory::{
     OutputFormat, PerJointSchema, ProfileName, WaypointSchema, dynamics_model, image_response,
@@ -240,9 +240,7 @@ pub struct SimulateResponse {
     responses(
         (status = 200, description = "The simulated motion (JSON), or its plot (`format` svg/png)",
          content((SimulateResponse = "application/json"), (String = "image/svg+xml"), (Vec<u8> = "image/png"))),
-        (status = 400, description = "Malformed JSON", body = Problem, content_type = "application/problem+json"),
-        (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
-        (status = 415, description = "Not JSON", body = Problem, content_type = "application/problem+json"),
+        BodyErrors,
         (status = 422, description = "Invalid request (state, caps, control fields, divergence)", body = Problem, content_type = "application/problem+json"),
     )
 )]

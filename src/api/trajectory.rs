@@ -16,7 +16,7 @@ use serde_json::Value;
 use utoipa::ToSchema;
 
 use super::dynamics::{PayloadIn, parse_payload};
-use super::error::{ApiError, Errors, FieldError, Problem};
+use super::error::{ApiError, BodyErrors, Errors, FieldError, Problem};
 use super::extract::ApiJson;
 use super::types::{
     AngleUnit, ArmName, FrameName, JointVectorSchema, JointsOut, ModelName, PoseIn, PoseOut, Units,
@@ -682,9 +682,7 @@ pub fn to_unit(values: &[JointVector], unit: AngleUnit) -> Vec<JointVector> {
     responses(
         (status = 200, description = "The sampled trajectory (JSON), or its plot (`format` svg/png)",
          content((TrajectoryResponse = "application/json"), (String = "image/svg+xml"), (Vec<u8> = "image/png"))),
-        (status = 400, description = "Malformed JSON", body = Problem, content_type = "application/problem+json"),
-        (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
-        (status = 415, description = "Not JSON", body = Problem, content_type = "application/problem+json"),
+        BodyErrors,
         (status = 422, description = "Invalid request (waypoints, limits, durations, caps, unreachable pose)", body = Problem, content_type = "application/problem+json"),
     )
 )]

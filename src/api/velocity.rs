@@ -9,7 +9,7 @@ use utoipa::ToSchema;
 
 use super::AppState;
 use super::batch::{Answers, compute_problems};
-use super::error::{ApiError, Errors, FieldError, Problem};
+use super::error::{ApiError, BodyErrors, Errors, FieldError, Problem};
 use super::extract::ApiJson;
 use super::jacobian::{Axes, ExpressedInName, svd_succeeded};
 use super::types::{
@@ -452,9 +452,7 @@ fn parse_item(
     request_body = VelocityRequest,
     responses(
         (status = 200, description = "The twist or joint velocities (or a batch of them)", body = VelocityResponse),
-        (status = 400, description = "Malformed JSON", body = Problem, content_type = "application/problem+json"),
-        (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
-        (status = 415, description = "Not JSON", body = Problem, content_type = "application/problem+json"),
+        BodyErrors,
         (status = 422, description = "Invalid request (limits, lengths, names, neither or both of joint_velocities and twist, options)", body = Problem, content_type = "application/problem+json"),
     )
 )]

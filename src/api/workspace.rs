@@ -15,7 +15,7 @@ use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use utoipa::ToSchema;
 
-use super::error::{ApiError, Errors, FieldError, Problem};
+use super::error::{ApiError, BodyErrors, Errors, FieldError, Problem};
 use super::extract::ApiJson;
 use super::types::{
     AngleUnit, ArmName, FrameName, ModelName, PoseIn, Position, Units, join_pointer, joint_index, json_kind,
@@ -635,10 +635,8 @@ fn run_job(job: Job) -> Result<Answer, WorkspaceError> {
             (ImageBytes = "image/svg+xml"),
             (ImageBytes = "image/png"),
         )),
-        (status = 400, description = "Malformed JSON", body = Problem, content_type = "application/problem+json"),
+        BodyErrors,
         (status = 406, description = "Accept names no supported type", body = Problem, content_type = "application/problem+json"),
-        (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
-        (status = 415, description = "Not JSON", body = Problem, content_type = "application/problem+json"),
         (status = 422, description = "Invalid request (caps, ranges, limits, options)", body = Problem, content_type = "application/problem+json"),
     )
 )]
