@@ -386,6 +386,110 @@ fn exceeded(efforts: &JointVector, tau: &JointVector) -> Vec<String> {
         .collect()
 }
 
+/// The quantities `include` can ask for, of one model at one state `(q, q̇)` \[SI: rad, rad/s\].
+trait Terms {
+    /// `M(q)` \[N·m per rad/s²\].
+    fn mass_matrix(&self) -> JointMatrix;
+    /// `C(q, q̇)` \[N·m per rad/s\].
+    fn coriolis_matrix(&self) -> JointMatrix;
+    /// `C(q, q̇) q̇` \[N·m\].
+    fn coriolis_torques(&self) -> JointVector;
+    /// `g(q)` \[N·m\].
+    fn gravity_torques(&self) -> JointVector;
+    /// Kinetic energy \[J\].
+    fn kinetic_energy(&self) -> f64;
+    /// Potential energy \[J\].
+    fn potential_energy(&self) -> f64;
+}
+
+/// The rigid-body model at `(q, v)`: each term is computed when asked for.
+struct RigidBodyTerms<'a> {
+    model: &'a DynamicsModel,
+    q: &'a JointVector,
+    v: &'a JointVector,
+}
+
+impl Terms for RigidBodyTerms<'_> {
+    fn mass_matrix(&self) -> JointMatrix {
+        dynamics::mass_matrix(self.model, self.q)
+    }
+
+    fn coriolis_matrix(&self) -> JointMatrix {
+        dynamics::coriolis_matrix(self.model, self.q, self.v)
+    }
+
+    fn coriolis_torques(&self) -> JointVector {
+        dynamics::coriolis_torques(self.model, self.q, self.v)
+    }
+
+    fn gravity_torques(&self) -> JointVector {
+        dynamics::gravity_torques(self.model, self.q)
+    }
+
+    fn kinetic_energy(&self) -> f64 {
+        dynamics::kinetic_energy(self.model, self.q, self.v)
+    }
+
+    fn potential_energy(&self) -> f64 {
+        dynamics::potential_energy(self.model, self.q)
+    }
+}
+
+/// The point-mass model's terms at `(q, v)`, computed together beforehand.
+struct PointMassState<'a> {
+    terms: &'a PointMassTerms,
+    v: &'a JointVector,
+}
+
+impl Terms for PointMassState<'_> {
+    fn mass_matrix(&self) -> JointMatrix {
+        self.terms.mass_matrix
+    }
+
+    fn coriolis_matrix(&self) -> JointMatrix {
+        self.terms.coriolis_matrix
+    }
+
+    fn coriolis_torques(&self) -> JointVector {
+        self.terms.coriolis_torques(self.v)
+    }
+
+    fn gravity_torques(&self) -> JointVector {
+        self.terms.gravity_torques
+    }
+
+    fn kinetic_energy(&self) -> f64 {
+        self.terms.kinetic_energy(self.v)
+    }
+
+    fn potential_energy(&self) -> f64 {
+        self.terms.potential_energy
+    }
+}
+
+/// Sets the terms `inc` asks for in `r`; matrices are scaled by `scale` (rad per angle unit) so
+/// that they act on the request's units.
+fn add_terms(r: &mut DynamicsResult, inc: &Includes, t: &impl Terms, scale: f64) {
+    if inc.mass_matrix {
+        r.mass_matrix = Some(matrix_out(&t.mass_matrix(), scale));
+    }
+    if inc.coriolis_matrix {
+        r.coriolis_matrix = Some(matrix_out(&t.coriolis_matrix(), scale));
+    }
+    if inc.coriolis_torques {
+        r.coriolis_torques = Some(JointsOut::from_array(&t.coriolis_torques()));
+    }
+    if inc.gravity_torques {
+        r.gravity_torques = Some(JointsOut::from_array(&t.gravity_torques()));
+    }
+    if inc.kinetic_energy {
+        r.kinetic_energy = Some(t.kinetic_energy());
+    }
+    if inc.potential_energy {
+        r.potential_energy = Some(t.potential_energy());
+    }
+}
+
 /// Computes one problem; `Err` is a 422 for a problem the model cannot answer.
 fn solve(
     engine: &Engine,
@@ -412,24 +516,7 @@ fn solve(
                 }
                 Mode::TermsOnly => None,
             };
-            if inc.mass_matrix {
-                r.mass_matrix = Some(matrix_out(&dynamics::mass_matrix(model, q), scale));
-            }
-            if inc.coriolis_matrix {
-                r.coriolis_matrix = Some(matrix_out(&dynamics::coriolis_matrix(model, q, v), scale));
-            }
-            if inc.coriolis_torques {
-                r.coriolis_torques = Some(JointsOut::from_array(&dynamics::coriolis_torques(model, q, v)));
-            }
-            if inc.gravity_torques {
-                r.gravity_torques = Some(JointsOut::from_array(&dynamics::gravity_torques(model, q)));
-            }
-            if inc.kinetic_energy {
-                r.kinetic_energy = Some(dynamics::kinetic_energy(model, q, v));
-            }
-            if inc.potential_energy {
-                r.potential_energy = Some(dynamics::potential_energy(model, q));
-            }
+            add_terms(&mut r, inc, &RigidBodyTerms { model, q, v }, scale);
             applied
         }
         Engine::PointMass(model) => {
@@ -457,24 +544,7 @@ fn solve(
                 }
                 Mode::TermsOnly => None,
             };
-            if inc.mass_matrix {
-                r.mass_matrix = Some(matrix_out(&t.mass_matrix, scale));
-            }
-            if inc.coriolis_matrix {
-                r.coriolis_matrix = Some(matrix_out(&t.coriolis_matrix, scale));
-            }
-            if inc.coriolis_torques {
-                r.coriolis_torques = Some(JointsOut::from_array(&t.coriolis_torques(v)));
-            }
-            if inc.gravity_torques {
-                r.gravity_torques = Some(JointsOut::from_array(&t.gravity_torques));
-            }
-            if inc.kinetic_energy {
-                r.kinetic_energy = Some(t.kinetic_energy(v));
-            }
-            if inc.potential_energy {
-                r.potential_energy = Some(t.potential_energy);
-            }
+            add_terms(&mut r, inc, &PointMassState { terms: &t, v }, scale);
             applied
         }
     };
