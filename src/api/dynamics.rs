@@ -7,27 +7,22 @@ use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use utoipa::ToSchema;
 
-use super::error::{ApiError, Errors, FieldError, Problem};
+use super::AppState;
+use super::batch::{Answers, compute_problems};
+use super::error::{ApiError, BodyErrors, Errors, FieldError, Problem};
 use super::extract::ApiJson;
+use super::trajectory::dynamics_model;
 use super::types::{
-    AngleUnit, ArmName, FrameName, JointVectorSchema, JointsOut, Position, Units, join_pointer,
-    parse_joint_positions, parse_joint_values, single_or_batch,
+    AngleUnit, ArmName, FrameName, JointVectorSchema, JointsOut, Position, Units, batch_given, join_pointer,
+    parse_joint_positions, parse_joint_values, yes,
 };
-use super::{AppState, run_blocking};
 use crate::dynamics::point_mass::PointMassTerms;
 use crate::dynamics::{self, DynamicsModel, JointMatrix, MassPlacement, Payload, PointMassModel};
 use crate::math::{Mat3, Vec3};
 use crate::model::{Arm, JOINT_NAMES, JointVector, N_JOINTS};
 
-fn yes() -> bool {
-    true
-}
-
 /// Slack on effort limits \[N·m\]: a torque this far above its limit is not reported.
 const EFFORT_SLACK: f64 = 1e-9;
-
-/// Batches at least this large are computed on the blocking pool.
-const BLOCKING_BATCH: usize = 64;
 
 /// The dynamic model.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
@@ -298,29 +293,41 @@ impl Includes {
     }
 }
 
+/// The raw vectors of one problem, from the top level or a batch item.
+struct RawProblem<'a> {
+    /// Pointer of the object holding them (`""` or `/configurations/3`).
+    base: String,
+    joints: &'a Value,
+    velocities: Option<&'a Value>,
+    accelerations: Option<&'a Value>,
+    torques: Option<&'a Value>,
+}
+
 /// Parses one problem's vectors, each at `<base>/<field>`.
 fn parse_problem(
-    base: &str,
-    joints: &Value,
-    velocities: Option<&Value>,
-    accelerations: Option<&Value>,
-    torques: Option<&Value>,
+    raw: &RawProblem<'_>,
     arm: &Arm,
     unit: AngleUnit,
     check_limits: bool,
     terms_only_allowed: bool,
 ) -> Result<ProblemIn, Vec<FieldError>> {
+    let base = raw.base.as_str();
     let mut errors = Errors::default();
-    let q =
-        errors.take(parse_joint_positions(joints, &join_pointer(base, "joints"), arm, unit, check_limits));
+    let q = errors.take(parse_joint_positions(
+        raw.joints,
+        &join_pointer(base, "joints"),
+        arm,
+        unit,
+        check_limits,
+    ));
     let vector = |v: &Value, field: &str, unit: AngleUnit| {
         parse_joint_values(v, &join_pointer(base, field), arm.side, unit, true).map(|p| p.vector())
     };
-    let v = match velocities {
+    let v = match raw.velocities {
         Some(v) => errors.take(vector(v, "joint_velocities", unit)),
         None => Some([0.0; N_JOINTS]),
     };
-    let mode = match (accelerations, torques) {
+    let mode = match (raw.accelerations, raw.torques) {
         (Some(_), Some(_)) => {
             errors.push(
                 base.to_string(),
@@ -379,6 +386,110 @@ fn exceeded(efforts: &JointVector, tau: &JointVector) -> Vec<String> {
         .collect()
 }
 
+/// The quantities `include` can ask for, of one model at one state `(q, q̇)` \[SI: rad, rad/s\].
+trait Terms {
+    /// `M(q)` \[N·m per rad/s²\].
+    fn mass_matrix(&self) -> JointMatrix;
+    /// `C(q, q̇)` \[N·m per rad/s\].
+    fn coriolis_matrix(&self) -> JointMatrix;
+    /// `C(q, q̇) q̇` \[N·m\].
+    fn coriolis_torques(&self) -> JointVector;
+    /// `g(q)` \[N·m\].
+    fn gravity_torques(&self) -> JointVector;
+    /// Kinetic energy \[J\].
+    fn kinetic_energy(&self) -> f64;
+    /// Potential energy \[J\].
+    fn potential_energy(&self) -> f64;
+}
+
+/// The rigid-body model at `(q, v)`: each term is computed when asked for.
+struct RigidBodyTerms<'a> {
+    model: &'a DynamicsModel,
+    q: &'a JointVector,
+    v: &'a JointVector,
+}
+
+impl Terms for RigidBodyTerms<'_> {
+    fn mass_matrix(&self) -> JointMatrix {
+        dynamics::mass_matrix(self.model, self.q)
+    }
+
+    fn coriolis_matrix(&self) -> JointMatrix {
+        dynamics::coriolis_matrix(self.model, self.q, self.v)
+    }
+
+    fn coriolis_torques(&self) -> JointVector {
+        dynamics::coriolis_torques(self.model, self.q, self.v)
+    }
+
+    fn gravity_torques(&self) -> JointVector {
+        dynamics::gravity_torques(self.model, self.q)
+    }
+
+    fn kinetic_energy(&self) -> f64 {
+        dynamics::kinetic_energy(self.model, self.q, self.v)
+    }
+
+    fn potential_energy(&self) -> f64 {
+        dynamics::potential_energy(self.model, self.q)
+    }
+}
+
+/// The point-mass model's terms at `(q, v)`, computed together beforehand.
+struct PointMassState<'a> {
+    terms: &'a PointMassTerms,
+    v: &'a JointVector,
+}
+
+impl Terms for PointMassState<'_> {
+    fn mass_matrix(&self) -> JointMatrix {
+        self.terms.mass_matrix
+    }
+
+    fn coriolis_matrix(&self) -> JointMatrix {
+        self.terms.coriolis_matrix
+    }
+
+    fn coriolis_torques(&self) -> JointVector {
+        self.terms.coriolis_torques(self.v)
+    }
+
+    fn gravity_torques(&self) -> JointVector {
+        self.terms.gravity_torques
+    }
+
+    fn kinetic_energy(&self) -> f64 {
+        self.terms.kinetic_energy(self.v)
+    }
+
+    fn potential_energy(&self) -> f64 {
+        self.terms.potential_energy
+    }
+}
+
+/// Sets the terms `inc` asks for in `r`; matrices are scaled by `scale` (rad per angle unit) so
+/// that they act on the request's units.
+fn add_terms(r: &mut DynamicsResult, inc: &Includes, t: &impl Terms, scale: f64) {
+    if inc.mass_matrix {
+        r.mass_matrix = Some(matrix_out(&t.mass_matrix(), scale));
+    }
+    if inc.coriolis_matrix {
+        r.coriolis_matrix = Some(matrix_out(&t.coriolis_matrix(), scale));
+    }
+    if inc.coriolis_torques {
+        r.coriolis_torques = Some(JointsOut::from_array(&t.coriolis_torques()));
+    }
+    if inc.gravity_torques {
+        r.gravity_torques = Some(JointsOut::from_array(&t.gravity_torques()));
+    }
+    if inc.kinetic_energy {
+        r.kinetic_energy = Some(t.kinetic_energy());
+    }
+    if inc.potential_energy {
+        r.potential_energy = Some(t.potential_energy());
+    }
+}
+
 /// Computes one problem; `Err` is a 422 for a problem the model cannot answer.
 fn solve(
     engine: &Engine,
@@ -405,24 +516,7 @@ fn solve(
                 }
                 Mode::TermsOnly => None,
             };
-            if inc.mass_matrix {
-                r.mass_matrix = Some(matrix_out(&dynamics::mass_matrix(model, q), scale));
-            }
-            if inc.coriolis_matrix {
-                r.coriolis_matrix = Some(matrix_out(&dynamics::coriolis_matrix(model, q, v), scale));
-            }
-            if inc.coriolis_torques {
-                r.coriolis_torques = Some(JointsOut::from_array(&dynamics::coriolis_torques(model, q, v)));
-            }
-            if inc.gravity_torques {
-                r.gravity_torques = Some(JointsOut::from_array(&dynamics::gravity_torques(model, q)));
-            }
-            if inc.kinetic_energy {
-                r.kinetic_energy = Some(dynamics::kinetic_energy(model, q, v));
-            }
-            if inc.potential_energy {
-                r.potential_energy = Some(dynamics::potential_energy(model, q));
-            }
+            add_terms(&mut r, inc, &RigidBodyTerms { model, q, v }, scale);
             applied
         }
         Engine::PointMass(model) => {
@@ -450,24 +544,7 @@ fn solve(
                 }
                 Mode::TermsOnly => None,
             };
-            if inc.mass_matrix {
-                r.mass_matrix = Some(matrix_out(&t.mass_matrix, scale));
-            }
-            if inc.coriolis_matrix {
-                r.coriolis_matrix = Some(matrix_out(&t.coriolis_matrix, scale));
-            }
-            if inc.coriolis_torques {
-                r.coriolis_torques = Some(JointsOut::from_array(&t.coriolis_torques(v)));
-            }
-            if inc.gravity_torques {
-                r.gravity_torques = Some(JointsOut::from_array(&t.gravity_torques));
-            }
-            if inc.kinetic_energy {
-                r.kinetic_energy = Some(t.kinetic_energy(v));
-            }
-            if inc.potential_energy {
-                r.potential_energy = Some(t.potential_energy);
-            }
+            add_terms(&mut r, inc, &PointMassState { terms: &t, v }, scale);
             applied
         }
     };
@@ -512,9 +589,7 @@ fn result_is_finite(r: &DynamicsResult) -> bool {
     request_body = DynamicsRequest,
     responses(
         (status = 200, description = "The dynamics (or one result per item)", body = DynamicsResponse),
-        (status = 400, description = "Malformed JSON", body = Problem, content_type = "application/problem+json"),
-        (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
-        (status = 415, description = "Not JSON", body = Problem, content_type = "application/problem+json"),
+        BodyErrors,
         (status = 422, description = "Invalid request (limits, lengths, names, a non-physical payload, conflicting fields)", body = Problem, content_type = "application/problem+json"),
     )
 )]
@@ -528,17 +603,14 @@ pub async fn dynamics(
     let mut errors = Errors::default();
 
     // One problem or a batch; a batch carries its vectors in its items.
-    // single_or_batch checks presence and the batch size; the items themselves are typed here.
-    let placeholders: Option<Vec<Value>> = req.configurations.as_ref().map(|c| vec![Value::Null; c.len()]);
-    let (is_batch, _) = single_or_batch(
-        req.joints.as_ref(),
-        placeholders.as_ref(),
+    let is_batch = batch_given(
+        req.joints.is_some(),
+        req.configurations.as_ref().map(Vec::len),
         "joints",
         "configurations",
         state.limits.max_batch,
     )?;
-    let mut problems = Vec::new();
-    if is_batch {
+    let raw: Vec<RawProblem<'_>> = if is_batch {
         for (name, given) in [
             ("joint_velocities", req.joint_velocities.is_some()),
             ("joint_accelerations", req.joint_accelerations.is_some()),
@@ -551,39 +623,34 @@ pub async fn dynamics(
                 );
             }
         }
-        for (i, item) in req.configurations.iter().flatten().enumerate() {
-            let base = format!("/configurations/{i}");
-            let p = parse_problem(
-                &base,
-                &item.joints,
-                item.joint_velocities.as_ref(),
-                item.joint_accelerations.as_ref(),
-                item.torques.as_ref(),
-                arm,
-                unit,
-                req.check_limits,
-                inc.any(),
-            );
-            if let Some(p) = errors.take(p) {
-                problems.push(p);
-            }
-        }
-    } else if let Some(joints) = req.joints.as_ref() {
-        let p = parse_problem(
-            "",
-            joints,
-            req.joint_velocities.as_ref(),
-            req.joint_accelerations.as_ref(),
-            req.torques.as_ref(),
-            arm,
-            unit,
-            req.check_limits,
-            inc.any(),
-        );
-        if let Some(p) = errors.take(p) {
-            problems.push(p);
-        }
-    }
+        req.configurations
+            .iter()
+            .flatten()
+            .enumerate()
+            .map(|(i, item)| RawProblem {
+                base: format!("/configurations/{i}"),
+                joints: &item.joints,
+                velocities: item.joint_velocities.as_ref(),
+                accelerations: item.joint_accelerations.as_ref(),
+                torques: item.torques.as_ref(),
+            })
+            .collect()
+    } else {
+        req.joints
+            .iter()
+            .map(|joints| RawProblem {
+                base: String::new(),
+                joints,
+                velocities: req.joint_velocities.as_ref(),
+                accelerations: req.joint_accelerations.as_ref(),
+                torques: req.torques.as_ref(),
+            })
+            .collect()
+    };
+    let problems: Vec<ProblemIn> = raw
+        .iter()
+        .filter_map(|r| errors.take(parse_problem(r, arm, unit, req.check_limits, inc.any())))
+        .collect();
 
     let gravity_in_frame = req.gravity.unwrap_or(dynamics::DEFAULT_GRAVITY);
     if !gravity_in_frame.iter().all(|g| g.is_finite()) {
@@ -598,14 +665,7 @@ pub async fn dynamics(
     let gravity = arm.x_base_frame(req.frame.into()).rotation * Vec3::from(gravity_in_frame);
     let placement = req.mass_placement.unwrap_or_default();
     let engine = match req.dynamics_model {
-        DynamicsModelName::RigidBody => {
-            let mut model = DynamicsModel::new(arm).with_gravity(gravity);
-            if let Some(p) = &payload {
-                model =
-                    model.with_payload(p).map_err(|e| ApiError::invalid_field("/payload", e.to_string()))?;
-            }
-            Engine::Rigid(model)
-        }
+        DynamicsModelName::RigidBody => Engine::Rigid(dynamics_model(arm, gravity, payload.as_ref())?),
         DynamicsModelName::PointMass => Engine::PointMass(
             PointMassModel::new(arm, placement.into(), gravity, payload.as_ref())
                 .map_err(|e| ApiError::invalid_field("/payload", e.to_string()))?,
@@ -617,7 +677,7 @@ pub async fn dynamics(
     let compute = move || -> Vec<Result<DynamicsResult, FieldError>> {
         problems.iter().map(|p| solve(&engine, &efforts, &inc, unit, p)).collect()
     };
-    let outcomes = if n >= BLOCKING_BATCH { run_blocking(compute).await? } else { compute() };
+    let outcomes = compute_problems(n, compute).await?;
     let mut results = Vec::with_capacity(n);
     let mut errors = Errors::default();
     for o in outcomes {
@@ -638,10 +698,9 @@ pub async fn dynamics(
         result: DynamicsResult::default(),
         results: None,
     };
-    if is_batch {
-        resp.results = Some(results);
-    } else {
-        resp.result = results.pop().ok_or_else(ApiError::internal)?;
+    match Answers::new(is_batch, results)? {
+        Answers::Single(result) => resp.result = result,
+        Answers::Batch(results) => resp.results = Some(results),
     }
     Ok(Json(resp))
 }
