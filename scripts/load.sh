@@ -65,10 +65,21 @@ PY
 
 rss_kb() { awk '/^VmRSS/ {print $2}' "/proc/$SERVER_PID/status"; }
 
+# The server's CPU time (user + system, clock ticks) and the machine's stolen time (ticks of all
+# CPUs: time a virtual machine's CPUs waited for the host), so that a case can be judged by the
+# CPU it cost as well as by its throughput on a shared machine.
+server_ticks() { awk '{print $14 + $15}' "/proc/$SERVER_PID/stat"; }
+steal_ticks() { awk '/^cpu / {print $9}' /proc/stat; }
+all_ticks() { awk '/^cpu / {s = 0; for (i = 2; i <= NF; i++) s += $i; print s}' /proc/stat; }
+
 run() { # name path body-file connections seconds
   local name=$1 path=$2 body=$3 conns=$4 secs=$5
-  CASE=$name BODY_FILE=$body wrk -t "$THREADS" -c "$conns" -d "${secs}s" --timeout 10s \
-    -s scripts/wrk-report.lua "$URL$path" | grep '^RESULT' | tee -a "$WORK/results"
+  local cpu0 st0 all0 line
+  cpu0=$(server_ticks) st0=$(steal_ticks) all0=$(all_ticks)
+  line=$(CASE=$name BODY_FILE=$body wrk -t "$THREADS" -c "$conns" -d "${secs}s" --timeout 10s \
+    -s scripts/wrk-report.lua "$URL$path" | grep '^RESULT')
+  echo "$line $(( $(server_ticks) - cpu0 )) $(( $(steal_ticks) - st0 )) $(( $(all_ticks) - all0 ))" \
+    | tee -a "$WORK/results"
 }
 
 echo "== load: $DURATION s per case, $CONNS connections, $THREADS wrk threads, batch $BATCH; server $BIN"
@@ -90,28 +101,39 @@ SOAK1=$!
 CASE=soak_batch BODY_FILE="$WORK/fk_batch.json" wrk -t 1 -c 2 -d "${SOAK}s" --timeout 10s \
   -s scripts/wrk-report.lua "$URL/fk" | grep '^RESULT' >"$WORK/soak2"
 wait "$SOAK1"
-cat "$WORK/soak1" "$WORK/soak2" | tee -a "$WORK/results"
+# (The two soak clients share the server: no CPU split between them.)
+sed 's/$/ 0 0 0/' "$WORK/soak1" "$WORK/soak2" | tee -a "$WORK/results"
 sleep 6 # one metrics upkeep period
 RSS_AFTER=$(rss_kb)
 
 python3 - "$WORK/results" "$BATCH" "$RSS_BEFORE" "$RSS_AFTER" "$RSS_SLACK_KB" "$GOALS" <<'PY'
 import sys
 path, batch, before, after, slack, goals = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4]), int(sys.argv[5]), sys.argv[6]
+import os
+hz = os.sysconf("SC_CLK_TCK")
 rows = {}
 for line in open(path):
-    _, name, n, rps, p50, p99, errors, non2xx = line.split()
-    rows[name] = dict(n=int(n), rps=float(rps), p50=float(p50), p99=float(p99), errors=int(errors), non2xx=int(non2xx))
+    _, name, n, rps, p50, p99, errors, non2xx, cpu, steal, total = line.split()
+    rows[name] = dict(n=int(n), rps=float(rps), p50=float(p50), p99=float(p99), errors=int(errors),
+                      non2xx=int(non2xx), cpu=int(cpu) / hz, steal=int(steal) / max(int(total), 1))
 print()
-print(f"| case | requests | requests/s | configurations/s | p50 ms | p99 ms | errors | non-2xx |")
-print(f"| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+print("| case | requests | requests/s | configurations/s | p50 ms | p99 ms | errors | non-2xx | server CPU µs per configuration | CPU stolen by the host |")
+print("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
 for name, r in rows.items():
     per = batch if "batch" in name else 1
-    print(f"| {name} | {r['n']} | {r['rps']:.0f} | {r['rps'] * per:.0f} | {r['p50']:.2f} | {r['p99']:.2f} | {r['errors']} | {r['non2xx']} |")
+    cost = f"{r['cpu'] / (r['n'] * per) * 1e6:.2f}" if r["cpu"] else "-"
+    stolen = f"{100 * r['steal']:.0f} %" if r["cpu"] else "-"
+    print(f"| {name} | {r['n']} | {r['rps']:.0f} | {r['rps'] * per:.0f} | {r['p50']:.2f} | {r['p99']:.2f} | {r['errors']} | {r['non2xx']} | {cost} | {stolen} |")
 growth = after - before
 print(f"\nRSS before the soak {before} kB, after {after} kB (growth {growth:+d} kB, allowed {slack} kB)")
 ratio = rows["fk_single"]["rps"] / rows["healthz"]["rps"]
 configs = rows["fk_batch"]["rps"] * batch
 print(f"single /fk / /healthz = {ratio:.2f} (goal >= 0.80); batch FK = {configs:,.0f} configurations/s (goal >= 1,000,000)")
+b = rows["fk_batch"]
+if b["cpu"]:
+    per_core = b["n"] * batch / b["cpu"]
+    print(f"batch FK cost the server {b['cpu'] / (b['n'] * batch) * 1e6:.2f} µs of CPU per configuration "
+          f"({per_core:,.0f} configurations per CPU-second); the host stole {100 * b['steal']:.0f} % of the CPU time")
 failed = []
 if any(r["errors"] or r["non2xx"] for r in rows.values()):
     failed.append("errors or non-2xx answers")

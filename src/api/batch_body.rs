@@ -1,13 +1,14 @@
 //! A fast reader for the body of a large batch: `{"configurations": [[7 numbers], ...], ...}`.
 //!
 //! serde_json spends most of a batch request in its general number and sequence machinery. This
-//! reader takes the batch array apart itself when every item is a plain array of seven JSON
-//! numbers without an exponent (the way clients print joint angles), and leaves the other fields
-//! to serde as a small object of their own. Whatever it does not recognise (an object item, a
-//! wrong length, an exponent, 20 digits, a syntax error, an escaped key, a repeated batch key)
-//! makes it give up, and the caller parses the whole body the general way, so every error, pointer
-//! and message is the general path's. A number it reads is bit for bit the `f64` serde_json reads
-//! from the same text (see the tests).
+//! reader takes the batch array apart itself: an item that is a plain array of seven JSON numbers
+//! without an exponent (the way clients print joint angles) is read here, any other item (an
+//! object keyed by joint name, `1e-05`, 20 digits) by serde alone, and the other fields are left to
+//! serde as a small object of their own. Whatever serde refuses, or the reader does not expect
+//! around the items (a syntax error, an escaped key, a repeated batch key), makes it give up, and
+//! the caller parses the whole body the general way, so every error, pointer and message is the
+//! general path's. A number it reads is bit for bit the `f64` serde_json reads from the same text
+//! (see the tests).
 
 use serde::Deserialize;
 use serde_json::value::RawValue;
@@ -112,25 +113,27 @@ fn plain_key<'a>(b: &'a [u8], i: &mut usize) -> Option<&'a [u8]> {
     Some(key)
 }
 
-/// `[[n, n, n, n, n, n, n], ...]` with one to `max_items` items.
+/// `[item, ...]` with one to `max_items` joint vectors. A plain array of seven numbers is read
+/// here; any other item (an object, an exponent, a wrong length) by serde on its own, as the
+/// general parser would read it; `None` when serde refuses an item.
 fn joint_arrays(b: &[u8], i: &mut usize, max_items: usize) -> Option<Vec<JointsIn>> {
     expect(b, i, b'[')?;
     // About 70 bytes an item for six-decimal angles: reserve without trusting the estimate.
     let mut items = Vec::with_capacity(((b.len() - *i) / 64).min(max_items));
     loop {
         *i = skip_ws(b, *i);
-        expect(b, i, b'[')?;
-        let mut q = [0.0; N_JOINTS];
-        for (k, x) in q.iter_mut().enumerate() {
-            *i = skip_ws(b, *i);
-            *x = number(b, i)?;
-            *i = skip_ws(b, *i);
-            expect(b, i, if k + 1 < N_JOINTS { b',' } else { b']' })?;
-        }
         if items.len() == max_items {
             return None;
         }
-        items.push(JointsIn::Array(q));
+        let start = *i;
+        match plain_array(b, i) {
+            Some(q) => items.push(JointsIn::Array(q)),
+            None => {
+                let mut stream = serde_json::Deserializer::from_slice(&b[start..]).into_iter::<JointsIn>();
+                items.push(stream.next()?.ok()?);
+                *i = start + stream.byte_offset();
+            }
+        }
         *i = skip_ws(b, *i);
         match b.get(*i) {
             Some(b',') => *i += 1,
@@ -141,6 +144,20 @@ fn joint_arrays(b: &[u8], i: &mut usize, max_items: usize) -> Option<Vec<JointsI
             _ => return None,
         }
     }
+}
+
+/// `[n, n, n, n, n, n, n]` of numbers [`number`] reads.
+#[inline]
+fn plain_array(b: &[u8], i: &mut usize) -> Option<[f64; N_JOINTS]> {
+    expect(b, i, b'[')?;
+    let mut q = [0.0; N_JOINTS];
+    for (k, x) in q.iter_mut().enumerate() {
+        *i = skip_ws(b, *i);
+        *x = number(b, i)?;
+        *i = skip_ws(b, *i);
+        expect(b, i, if k + 1 < N_JOINTS { b',' } else { b']' })?;
+    }
+    Some(q)
 }
 
 /// Exact powers of ten (every one up to 1e22 is an `f64`).
@@ -377,6 +394,18 @@ mod tests {
         );
         let s = split_joint_batch(br#"{"configurations":[[1,2,3,4,5,6,7]]}"#, "configurations", 1).unwrap();
         assert_eq!(s.rest, b"{}");
+        // Items of other shapes are read by serde, as the general parser reads them.
+        let body = br#"{"configurations": [[1,2,3,4,5,6,1e-5], {"s0": 1, "w2": 2} , [1,2], [1,2,3,4,5,6,7]]}"#;
+        let s = split_joint_batch(body, "configurations", 4).unwrap();
+        let general: Vec<JointsIn> = serde_json::from_str::<serde_json::Value>(std::str::from_utf8(body).unwrap())
+            .unwrap()["configurations"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| serde_json::from_value(v.clone()).unwrap())
+            .collect();
+        assert_eq!(s.items, general);
+        assert_eq!(s.items[0], JointsIn::Array([1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 1e-5]));
     }
 
     #[test]
@@ -387,10 +416,10 @@ mod tests {
             r#"{"configurations": []}"#.to_string(),
             format!(r#"{{"configurations": [{q},{q},{q}]}}"#),
             format!(r#"{{"configurations": [{q}], "configurations": [{q}]}}"#),
-            format!(r#"{{"configurations": [{q}, {{"s0": 1}}]}}"#),
-            format!(r#"{{"configurations": [{q}, [1,2,3,4,5,6]]}}"#),
-            format!(r#"{{"configurations": [{q}, [1,2,3,4,5,6,7,8]]}}"#),
+            format!(r#"{{"configurations": [{q}, {{"s0": 1, "s0": 2}}]}}"#),
             format!(r#"{{"configurations": [{q}, [1,2,3,4,5,6,1e400]]}}"#),
+            format!(r#"{{"configurations": [{q}, [1,2,3,4,5,6,NaN]]}}"#),
+            format!(r#"{{"configurations": [{q}, [1,2,3,4,5,6,7}}]}}"#),
             format!(r#"{{"configurations": [{q},]}}"#),
             format!(r#"{{"configurations": [{q}]}} x"#),
             format!(r#"{{"configurations": [{q}], }}"#),

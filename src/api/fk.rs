@@ -210,7 +210,7 @@ pub async fn fk(
             configs
                 .par_chunks(CHUNK)
                 .map(|c| {
-                    let mut buf = Vec::with_capacity(c.len() * per_result);
+                    let mut buf = super::body::pooled_buffer(c.len() * per_result);
                     write_results(c, &mut buf).map(|()| buf)
                 })
                 .collect::<Result<Vec<Vec<u8>>, ApiError>>()
@@ -223,7 +223,7 @@ pub async fn fk(
             if i > 0 {
                 parts.push(Bytes::from_static(b","));
             }
-            parts.push(Bytes::from(c));
+            parts.push(super::body::pooled_part(c));
         }
         parts.push(Bytes::from_static(b"]}"));
         let mut res = Response::new(Body::new(super::body::Parts::new(parts)));
@@ -322,6 +322,9 @@ mod tests {
             format!(r#"{{"configurations": [{q}, {q}, {q}, {q}]}}"#),
             format!(r#"{{"configurations": [{q}, [1, 2, 3]]}}"#),
             format!(r#"{{"configurations": [{q}, [1, 2, 3, 4, 5, 6, NaN]]}}"#),
+            format!(r#"{{"configurations": [{q}, [1e-5, 2, 3, 4, 5, 6, 7], {{"s0": 1, "left_w2": 2}}]}}"#),
+            format!(r#"{{"configurations": [{q}, {{"s0": 1, "s0": 2}}]}}"#),
+            format!(r#"{{"configurations": [{q}, [1, 2, 3, 4, 5, 6, 1e400]]}}"#),
             format!(r#"{{"configurations": [{q}], "x": {}{}}}"#, "[".repeat(5000), "]".repeat(5000)),
             format!(r#"{{"configurations": [{q}], "tool": {}{}}}"#, "[".repeat(5000), "]".repeat(5000)),
         ];
