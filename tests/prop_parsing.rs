@@ -6,6 +6,8 @@
 use axum::Router;
 use axum::body::Body;
 use axum::http::Request;
+use baxter_kinematics::api::extract::parse_json;
+use baxter_kinematics::api::fk::{FkRequest, parse_fk_request};
 use baxter_kinematics::api::joints::JointsIn;
 use baxter_kinematics::api::types::{AngleUnit, parse_joint_positions};
 use baxter_kinematics::api::{AppState, ServiceLimits, app};
@@ -208,6 +210,32 @@ proptest! {
         if !ok {
             prop_assert_eq!(status, 422);
         }
+    }
+
+    #[test]
+    fn the_batch_reader_reads_bodies_as_serde_does(
+        items in prop::collection::vec(
+            prop_oneof![
+                prop::collection::vec(
+                    prop_oneof![-3.5f64..3.5, any::<f64>().prop_filter("finite", |x| x.is_finite())],
+                    7..=7,
+                ).prop_map(|q| json!(q)),
+                prop::collection::vec(-1e-3f64..1e-3, 6..=8).prop_map(|q| json!(q)),
+                (-3.0f64..3.0).prop_map(|x| json!({"s0": x, "w2": -x})),
+                Just(json!(null)),
+            ],
+            0..6,
+        ),
+        (req, _) in fk_like(),
+        spaced in any::<bool>(),
+        max_batch in 1usize..8,
+    ) {
+        let mut req = req;
+        req.as_object_mut().unwrap().insert("configurations".into(), Value::Array(items));
+        let body = if spaced { serde_json::to_vec_pretty(&req) } else { serde_json::to_vec(&req) }.unwrap();
+        let fast = parse_fk_request(&body, max_batch);
+        let general = parse_json::<FkRequest>(&body);
+        prop_assert_eq!(format!("{fast:?}"), format!("{general:?}"), "{}", String::from_utf8_lossy(&body));
     }
 
     #[test]

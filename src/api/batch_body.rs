@@ -395,10 +395,13 @@ mod tests {
         let s = split_joint_batch(br#"{"configurations":[[1,2,3,4,5,6,7]]}"#, "configurations", 1).unwrap();
         assert_eq!(s.rest, b"{}");
         // Items of other shapes are read by serde, as the general parser reads them.
-        let body = br#"{"configurations": [[1,2,3,4,5,6,1e-5], {"s0": 1, "w2": 2} , [1,2], [1,2,3,4,5,6,7]]}"#;
+        let body =
+            br#"{"configurations": [[1,2,3,4,5,6,1e-5], {"s0": 1, "w2": 2} , [1,2], [1,2,3,4,5,6,7]]}"#;
         let s = split_joint_batch(body, "configurations", 4).unwrap();
-        let general: Vec<JointsIn> = serde_json::from_str::<serde_json::Value>(std::str::from_utf8(body).unwrap())
-            .unwrap()["configurations"]
+        let general: Vec<JointsIn> = serde_json::from_str::<serde_json::Value>(
+            std::str::from_utf8(body).unwrap(),
+        )
+        .unwrap()["configurations"]
             .as_array()
             .unwrap()
             .iter()
