@@ -232,7 +232,9 @@ proptest! {
     ) {
         let mut req = req;
         req.as_object_mut().unwrap().insert("configurations".into(), Value::Array(items));
-        let body = if spaced { serde_json::to_vec_pretty(&req) } else { serde_json::to_vec(&req) }.unwrap();
+        let mut body = if spaced { serde_json::to_vec_pretty(&req) } else { serde_json::to_vec(&req) }.unwrap();
+        // Long enough for the batch reader to read it.
+        body.extend_from_slice(&[b' '; 4096]);
         let fast = parse_fk_request(&body, max_batch);
         let general = parse_json::<FkRequest>(&body);
         prop_assert_eq!(format!("{fast:?}"), format!("{general:?}"), "{}", String::from_utf8_lossy(&body));

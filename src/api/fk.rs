@@ -108,6 +108,9 @@ const BLOCKING_BATCH: usize = 256;
 /// Configurations per parallel work item of a large batch (computed and serialised together).
 const CHUNK: usize = 512;
 
+/// Bodies at least this long that name `configurations` are read by [`split_joint_batch`].
+const FAST_READ_BYTES: usize = 2048;
+
 /// Bytes reserved per serialised result (a pose is about 480 bytes of JSON).
 const RESULT_BYTES: usize = 512;
 
@@ -237,7 +240,10 @@ pub async fn fk(
 /// The request in `body`: a batch of plain joint arrays is read by [`split_joint_batch`], the
 /// other fields (and any other body) by serde, with the same answer either way.
 pub fn parse_fk_request(body: &[u8], max_batch: usize) -> Result<FkRequest, ApiError> {
-    if let Some(split) = split_joint_batch(body, "configurations", max_batch) {
+    // Small bodies (single requests, a few configurations) gain nothing from a second reader.
+    let large_batch =
+        body.len() >= FAST_READ_BYTES && memchr::memmem::find(body, b"\"configurations\"").is_some();
+    if let Some(split) = large_batch.then(|| split_joint_batch(body, "configurations", max_batch)).flatten() {
         if let Ok(mut req) = parse_json::<FkRequest>(&split.rest) {
             req.configurations = Some(split.items);
             return Ok(req);
@@ -329,6 +335,8 @@ mod tests {
             format!(r#"{{"configurations": [{q}], "tool": {}{}}}"#, "[".repeat(5000), "]".repeat(5000)),
         ];
         for body in &bodies {
+            // Padded with blanks, so that the batch reader reads them.
+            let body = &format!("{body}{}", " ".repeat(FAST_READ_BYTES));
             let fast = parse_fk_request(body.as_bytes(), 3);
             let general = parse_json::<FkRequest>(body.as_bytes());
             assert_eq!(format!("{fast:?}"), format!("{general:?}"), "{body}");
