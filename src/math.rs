@@ -151,7 +151,7 @@ pub fn rotation_from_rpy(roll: f64, pitch: f64, yaw: f64) -> Mat3 {
 /// [`rotation_from_rpy`]. At gimbal lock (|pitch| = π/2) roll is set to zero.
 pub fn rpy_from_rotation(r: &Mat3) -> [f64; 3] {
     let h = (r[(0, 0)] * r[(0, 0)] + r[(1, 0)] * r[(1, 0)]).sqrt();
-    let pitch = (-r[(2, 0)]).atan2(h);
+    let [pitch, roll, yaw] = atan2_3([-r[(2, 0)], r[(2, 1)], r[(1, 0)]], [h, r[(2, 2)], r[(0, 0)]]);
     // cos(pitch) = h / |(h, r20)|, tested without computing a cosine.
     if (r[(0, 0)].abs() < 1e-12 && r[(1, 0)].abs() < 1e-12)
         || h < 1e-12 * (h * h + r[(2, 0)] * r[(2, 0)]).sqrt()
@@ -159,10 +159,61 @@ pub fn rpy_from_rotation(r: &Mat3) -> [f64; 3] {
         let yaw = (-r[(0, 1)]).atan2(r[(1, 1)]);
         [0.0, pitch, yaw]
     } else {
-        let roll = r[(2, 1)].atan2(r[(2, 2)]);
-        let yaw = r[(1, 0)].atan2(r[(0, 0)]);
         [roll, pitch, yaw]
     }
+}
+
+// fdlibm's `atan` (Sun Microsystems 1993): its polynomial for |x| < 7/16, error below 2⁻⁵⁶, and
+// atan(1) and π/2, π in a high and a low part. The decimal literals are fdlibm's, digit for digit.
+#[allow(clippy::excessive_precision)]
+const ATAN_T: [f64; 11] = [
+    3.333_333_333_333_293_180_27e-01,
+    -1.999_999_999_987_648_324_76e-01,
+    1.428_571_427_250_346_637_11e-01,
+    -1.111_111_040_546_235_578_80e-01,
+    9.090_887_133_436_506_561_96e-02,
+    -7.691_876_205_044_829_994_95e-02,
+    6.661_073_137_387_531_206_69e-02,
+    -5.833_570_133_790_573_486_45e-02,
+    4.976_877_994_615_932_360_17e-02,
+    -3.653_157_274_421_691_552_70e-02,
+    1.628_582_011_536_578_236_23e-02,
+];
+/// atan(1) = π/4 rounded to a double (fdlibm's `atanhi[1]`).
+const ATAN_1_HI: f64 = std::f64::consts::FRAC_PI_4;
+#[allow(clippy::excessive_precision)]
+const ATAN_1_LO: f64 = 3.061_616_997_868_383_017_93e-17;
+/// π − `PI` rounded (fdlibm's `pi_lo`).
+#[allow(clippy::excessive_precision)]
+const PI_LO: f64 = 1.224_646_799_147_353_177_2e-16;
+
+/// `atan2(y[k], x[k])` \[rad\] of three pairs at once, without branches (so the compiler can
+/// vectorise it): `t = min(|x|, |y|) / max(|x|, |y|)`, then fdlibm's polynomial on `t ≤ 7/16` or
+/// on `(t − 1)/(t + 1)` about atan(1) above, then the octant from the signs and the swap. Within
+/// 2 ulp of the platform's `atan2` for finite inputs (tested), signed zeros included; a NaN
+/// input gives NaN.
+pub fn atan2_3(y: [f64; 3], x: [f64; 3]) -> [f64; 3] {
+    std::array::from_fn(|k| {
+        let (ax, ay) = (x[k].abs(), y[k].abs());
+        let swap = ay > ax;
+        let (num, den) = if swap { (ax, ay) } else { (ay, ax) };
+        let t = if den == 0.0 { 0.0 } else { num / den };
+        let above = t > 7.0 / 16.0;
+        let u = if above { (t - 1.0) / (t + 1.0) } else { t };
+        let z = u * u;
+        let w = z * z;
+        let s1 = z
+            * (ATAN_T[0]
+                + w * (ATAN_T[2] + w * (ATAN_T[4] + w * (ATAN_T[6] + w * (ATAN_T[8] + w * ATAN_T[10])))));
+        let s2 = w * (ATAN_T[1] + w * (ATAN_T[3] + w * (ATAN_T[5] + w * (ATAN_T[7] + w * ATAN_T[9]))));
+        // atan(t) in [0, π/4].
+        let a = if above { ATAN_1_HI - ((u * (s1 + s2) - ATAN_1_LO) - u) } else { u - u * (s1 + s2) };
+        // π/2 − a, then π − a, with π's low parts.
+        let a = if swap { (2.0 * ATAN_1_HI - a) + 2.0 * ATAN_1_LO } else { a };
+        let a = if x[k].is_sign_negative() { (std::f64::consts::PI - a) + PI_LO } else { a };
+        let a = if x[k].is_nan() || y[k].is_nan() { f64::NAN } else { a };
+        a.copysign(y[k])
+    })
 }
 
 /// The unit quaternion `[x, y, z, w]` (scalar last, `w >= 0`) of a rotation matrix.
@@ -187,6 +238,50 @@ pub fn rotation_vector(r: &Mat3) -> Vec3 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn atan2_3_is_the_platform_atan2_within_2_ulp() {
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        let mut worst = 0.0f64;
+        for i in 0..300_000 {
+            let scale = [1.0, 1e-3, 1e-12, 1e3][i % 4];
+            let y = [next(), next() * scale, next() * 1e-9];
+            let x = [next() * scale, next(), next()];
+            let ours = atan2_3(y, x);
+            for k in 0..3 {
+                let theirs = y[k].atan2(x[k]);
+                let ulp = (theirs.abs().max(f64::MIN_POSITIVE) * f64::EPSILON).max(f64::from_bits(1));
+                worst = worst.max((ours[k] - theirs).abs() / ulp);
+                assert!(
+                    (ours[k] - theirs).abs() <= 2.0 * ulp,
+                    "atan2({}, {}): {} vs {}",
+                    y[k],
+                    x[k],
+                    ours[k],
+                    theirs
+                );
+            }
+        }
+        assert!(worst <= 2.0, "{worst}");
+        let (z, nz) = (0.0f64, -0.0f64);
+        for (y, x) in
+            [(z, z), (nz, z), (z, nz), (nz, nz), (1.0, z), (-1.0, nz), (z, -1.0), (nz, -1.0), (1.0, 1.0)]
+        {
+            let (ours, theirs) = (atan2_3([y, y, y], [x, x, x])[0], y.atan2(x));
+            assert_eq!(ours.is_sign_negative(), theirs.is_sign_negative(), "atan2({y}, {x})");
+            assert!(
+                (ours - theirs).abs() <= theirs.abs() * f64::EPSILON,
+                "atan2({y}, {x}): {ours} vs {theirs}"
+            );
+        }
+        assert!(atan2_3([f64::NAN, 1.0, 0.0], [1.0, f64::NAN, 0.0])[..2].iter().all(|a| a.is_nan()));
+    }
 
     #[test]
     fn rpy_round_trip() {

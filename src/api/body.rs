@@ -56,8 +56,8 @@ impl http_body::Body for Parts {
     }
 }
 
-/// Buffers kept for reuse at the most (with [`POOLED_CAPACITY`], 16 MiB in all).
-const POOLED_BUFFERS: usize = 64;
+/// Buffers kept for reuse at the most (with [`POOLED_CAPACITY`], 8 MiB in all).
+const POOLED_BUFFERS: usize = 32;
 
 /// The largest buffer capacity that is kept for reuse, in bytes.
 pub const POOLED_CAPACITY: usize = 256 * 1024;
