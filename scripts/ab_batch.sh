@@ -18,21 +18,10 @@ DURATION=${DURATION:-6}
 BATCH=${BATCH:-10000}
 HZ=$(getconf CLK_TCK)
 WORK=$(mktemp -d)
-SERVER_PID=
-cleanup() {
-  if [ -n "$SERVER_PID" ] && kill -0 "$SERVER_PID" 2>/dev/null; then kill -TERM "$SERVER_PID"; wait "$SERVER_PID" || true; fi
-  rm -rf "$WORK"
-}
-trap cleanup EXIT
-
-start() {
-  RUST_LOG=warn "$1" serve --listen "127.0.0.1:$PORT" --max-batch "$BATCH" --body-limit 67108864 \
-    --max-concurrency 4096 >/dev/null 2>&1 &
-  SERVER_PID=$!
-  for _ in $(seq 1 100); do "$1" healthcheck --listen "127.0.0.1:$PORT" --timeout-ms 200 >/dev/null 2>&1 && return; sleep 0.1; done
-  echo "ab_batch.sh: $1 did not start" >&2; exit 1
-}
-stop() { kill -TERM "$SERVER_PID"; wait "$SERVER_PID" || true; SERVER_PID=; }
+# shellcheck source=scripts/lib/server.sh
+. scripts/lib/server.sh
+start() { server_start "$1" "127.0.0.1:$PORT" "$BATCH" "$WORK/server.log"; }
+stop() { server_stop; }
 
 # The batch body of scripts/load.sh: configurations inside the joint limits, fixed seed.
 start "$1"

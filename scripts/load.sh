@@ -31,19 +31,11 @@ command -v wrk >/dev/null || { echo "load.sh: wrk is not installed (apt-get inst
 [ -x "$BIN" ] || { echo "load.sh: $BIN not built (cargo build --release)" >&2; exit 2; }
 
 WORK=$(mktemp -d)
-SERVER_PID=
-cleanup() {
-  if [ -n "$SERVER_PID" ] && kill -0 "$SERVER_PID" 2>/dev/null; then kill -TERM "$SERVER_PID"; wait "$SERVER_PID" || true; fi
-  rm -rf "$WORK"
-}
-trap cleanup EXIT
+# shellcheck source=scripts/lib/server.sh
+. scripts/lib/server.sh
 
 # Request bodies: configurations inside the joint limits (from /robot), fixed seed.
-RUST_LOG=warn "$BIN" serve --listen "$ADDR" --max-batch "$BATCH" --body-limit 67108864 \
-  --max-concurrency 4096 >"$WORK/server.log" 2>&1 &
-SERVER_PID=$!
-for _ in $(seq 1 100); do "$BIN" healthcheck --listen "$ADDR" --timeout-ms 200 >/dev/null 2>&1 && break; sleep 0.1; done
-"$BIN" healthcheck --listen "$ADDR" >/dev/null
+server_start "$BIN" "$ADDR" "$BATCH" "$WORK/server.log"
 
 python3 - "$URL" "$WORK" "$BATCH" <<'PY'
 import json, random, sys, urllib.request
