@@ -56,10 +56,11 @@ impl http_body::Body for Parts {
     }
 }
 
-/// Buffers kept for reuse at the most (with [`POOLED_CAPACITY`], 8 MiB in all).
+/// Buffers kept for reuse at the most (8 to 16 MiB in all).
 const POOLED_BUFFERS: usize = 32;
 
-/// The largest buffer capacity that is kept for reuse, in bytes.
+/// The capacity of a new pooled buffer, in bytes; buffers that grew to at most twice it are kept
+/// for reuse too, larger ones are freed.
 pub const POOLED_CAPACITY: usize = 256 * 1024;
 
 static POOL: Mutex<Vec<Vec<u8>>> = Mutex::new(Vec::new());
