@@ -8,9 +8,8 @@
 use std::hint::black_box;
 
 use baxter_kinematics::api::extract::parse_json;
-use baxter_kinematics::api::fk::{FkRequest, fk_result, parse_fk_request};
-use baxter_kinematics::api::json_out::write_fk_result;
-use baxter_kinematics::api::types::AngleUnit;
+use baxter_kinematics::api::fk::{FkRequest, fk_result, parse_fk_request, write_fk_result};
+use baxter_kinematics::api::wire::AngleUnit;
 use baxter_kinematics::math::Se3;
 use baxter_kinematics::model::{JointVector, KinematicModel, Robot};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};

@@ -7,6 +7,7 @@
 mod common;
 
 use baxter_kinematics::api::fk::FkResponse;
+use baxter_kinematics::api::wire::OneOrMany;
 use common::*;
 use serde_json::{Value, json};
 
@@ -45,8 +46,10 @@ async fn fast_answers_are_byte_for_byte_serde_json() {
             let x: f64 = n.parse().unwrap();
             assert_eq!(zmij::Buffer::new().format_finite(x), n, "shortest form");
         }
-        if let Some(c) = body.get("configurations") {
-            assert_eq!(parsed.results.unwrap().len(), c.as_array().unwrap().len());
+        match (body.get("configurations"), parsed.body) {
+            (Some(c), OneOrMany::Many { results }) => assert_eq!(results.len(), c.as_array().unwrap().len()),
+            (None, OneOrMany::One(_)) => {}
+            (_, other) => panic!("the wrong form of answer: {other:?}"),
         }
     }
 }

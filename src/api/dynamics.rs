@@ -1,20 +1,21 @@
 //! `POST /dynamics`: inverse and forward dynamics, single or batch, with the rigid-body model
 //! (Featherstone's algorithms) or the seed paper's point-mass model.
 
-use axum::Json;
 use axum::extract::State;
+use axum::response::Response;
 use serde::{Deserialize, Serialize};
-use serde_json::Value;
 use utoipa::ToSchema;
 
 use super::AppState;
-use super::batch::{Answers, compute_problems};
+use super::endpoint::{BLOCKING_BATCH, Endpoint, Reply, post};
 use super::error::{ApiError, BodyErrors, Errors, FieldError, Problem};
-use super::extract::ApiJson;
+use super::extract::JsonObjectBytes;
 use super::trajectory::dynamics_model;
-use super::types::{
-    AngleUnit, ArmName, FrameName, JointVectorSchema, JointsOut, Position, Units, batch_given, join_pointer,
-    parse_joint_positions, parse_joint_values, yes,
+use super::wire::envelope::Pointer;
+use super::wire::pointer::join as join_pointer;
+use super::wire::{
+    AngleUnit, Answer, ArmName, Common, CommonOptions, FrameName, Head, JointInput, JointVectorSchema,
+    JointsOut, Names, Position, Problems, Quantity, Takes, Units,
 };
 use crate::dynamics::point_mass::PointMassTerms;
 use crate::dynamics::{self, DynamicsModel, JointMatrix, MassPlacement, Payload, PointMassModel};
@@ -95,19 +96,19 @@ pub struct PayloadIn {
 pub struct DynamicsItem {
     /// Joint positions.
     #[schema(value_type = JointVectorSchema)]
-    pub joints: Value,
+    pub joints: JointInput,
     /// Joint velocities (rad/s, or deg/s); zero when left out.
     #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
-    pub joint_velocities: Option<Value>,
+    pub joint_velocities: Option<JointInput>,
     /// Inverse dynamics: joint accelerations (rad/s², or deg/s²).
     #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
-    pub joint_accelerations: Option<Value>,
+    pub joint_accelerations: Option<JointInput>,
     /// Forward dynamics: joint torques \[N·m\].
     #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
-    pub torques: Option<Value>,
+    pub torques: Option<JointInput>,
 }
 
 /// A dynamics request. Inverse: `joints`, `joint_velocities`, `joint_accelerations` →
@@ -123,19 +124,11 @@ pub struct DynamicsItem {
     "include": ["gravity_torques", "mass_matrix"]
 }))]
 pub struct DynamicsRequest {
-    /// Which arm (default `left`).
-    #[serde(default)]
-    pub arm: ArmName,
-    /// Frame `gravity` is given in (default `base`).
-    #[serde(default)]
-    pub frame: FrameName,
-    /// Unit of joint positions, velocities and accelerations in the request and response
-    /// (default `rad`). Torques are always N·m.
-    #[serde(default)]
-    pub angle_unit: AngleUnit,
-    /// Reject joint positions outside the URDF limits (default true).
-    #[serde(default = "yes")]
-    pub check_limits: bool,
+    /// The common options: `arm`, `frame` (the frame `gravity` is given in), `angle_unit` (of joint
+    /// positions, velocities and accelerations; torques are always N·m), `check_limits`. This
+    /// endpoint takes no `model` or `tool` (422).
+    #[serde(flatten)]
+    pub common: CommonOptions,
     /// `rigid_body` (default) or `point_mass`.
     #[serde(default)]
     pub dynamics_model: DynamicsModelName,
@@ -155,19 +148,19 @@ pub struct DynamicsRequest {
     /// Joint positions (one problem).
     #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
-    pub joints: Option<Value>,
+    pub joints: Option<JointInput>,
     /// Joint velocities (rad/s, or deg/s); zero when left out.
     #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
-    pub joint_velocities: Option<Value>,
+    pub joint_velocities: Option<JointInput>,
     /// Inverse dynamics: joint accelerations (rad/s², or deg/s²).
     #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
-    pub joint_accelerations: Option<Value>,
+    pub joint_accelerations: Option<JointInput>,
     /// Forward dynamics: joint torques \[N·m\].
     #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
-    pub torques: Option<Value>,
+    pub torques: Option<JointInput>,
     /// A batch: each item has its own `joints`, `joint_velocities` and `joint_accelerations` or
     /// `torques`; the response has `results` in the same order.
     #[serde(default)]
@@ -208,9 +201,9 @@ pub struct DynamicsResult {
     pub potential_energy: Option<f64>,
 }
 
-/// The answer to a dynamics request.
+/// What every dynamics answer echoes.
 #[derive(Debug, Serialize, Deserialize, ToSchema)]
-pub struct DynamicsResponse {
+pub struct DynamicsHead {
     /// The arm.
     pub arm: ArmName,
     /// The frame `gravity` is given in.
@@ -224,13 +217,14 @@ pub struct DynamicsResponse {
     pub mass_placement: Option<MassPlacementName>,
     /// The gravitational acceleration used, in `frame` \[m/s²\].
     pub gravity: [f64; 3],
-    /// Single request: its result.
-    #[serde(flatten)]
-    pub result: DynamicsResult,
-    /// Batch request: one result per item, in order.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub results: Option<Vec<DynamicsResult>>,
 }
+
+impl Head for DynamicsHead {
+    const ANSWER: &'static str = "DynamicsResponse";
+}
+
+/// The answer to a dynamics request: the head, then one result's fields or `results`.
+pub type DynamicsResponse = Answer<DynamicsHead, DynamicsResult>;
 
 /// What is asked of one problem.
 #[derive(Clone, Copy, Debug)]
@@ -294,40 +288,34 @@ impl Includes {
 }
 
 /// The raw vectors of one problem, from the top level or a batch item.
-struct RawProblem<'a> {
-    /// Pointer of the object holding them (`""` or `/configurations/3`).
-    base: String,
-    joints: &'a Value,
-    velocities: Option<&'a Value>,
-    accelerations: Option<&'a Value>,
-    torques: Option<&'a Value>,
+struct RawProblem {
+    joints: JointInput,
+    velocities: Option<JointInput>,
+    accelerations: Option<JointInput>,
+    torques: Option<JointInput>,
 }
 
 /// Parses one problem's vectors, each at `<base>/<field>`.
 fn parse_problem(
-    raw: &RawProblem<'_>,
+    pointer: Pointer,
+    raw: RawProblem,
     arm: &Arm,
     unit: AngleUnit,
     check_limits: bool,
     terms_only_allowed: bool,
 ) -> Result<ProblemIn, Vec<FieldError>> {
-    let base = raw.base.as_str();
+    let base = &pointer.get();
     let mut errors = Errors::default();
-    let q = errors.take(parse_joint_positions(
-        raw.joints,
-        &join_pointer(base, "joints"),
-        arm,
-        unit,
-        check_limits,
-    ));
-    let vector = |v: &Value, field: &str, unit: AngleUnit| {
-        parse_joint_values(v, &join_pointer(base, field), arm.side, unit, true).map(|p| p.vector())
+    let q = errors.take(raw.joints.positions(|| pointer.field("joints"), arm, unit, check_limits));
+    let vector = |v: &JointInput, field: &str, unit: AngleUnit| {
+        let quantity = if field == "torques" { Quantity::Effort } else { Quantity::Velocity };
+        v.vector(&join_pointer(base, field), arm.side, unit, quantity)
     };
-    let v = match raw.velocities {
+    let v = match &raw.velocities {
         Some(v) => errors.take(vector(v, "joint_velocities", unit)),
         None => Some([0.0; N_JOINTS]),
     };
-    let mode = match (raw.accelerations, raw.torques) {
+    let mode = match (&raw.accelerations, &raw.torques) {
         (Some(_), Some(_)) => {
             errors.push(
                 base.to_string(),
@@ -595,112 +583,118 @@ fn result_is_finite(r: &DynamicsResult) -> bool {
 )]
 pub async fn dynamics(
     State(state): State<AppState>,
-    ApiJson(req): ApiJson<DynamicsRequest>,
-) -> Result<Json<DynamicsResponse>, ApiError> {
-    let arm = state.robot.arm(req.arm.into());
-    let unit = req.angle_unit;
-    let inc = Includes::new(&req.include);
-    let mut errors = Errors::default();
+    JsonObjectBytes(body): JsonObjectBytes,
+) -> Result<Response, ApiError> {
+    post::<DynamicsOp>(state, body, None).await
+}
 
-    // One problem or a batch; a batch carries its vectors in its items.
-    let is_batch = batch_given(
-        req.joints.is_some(),
-        req.configurations.as_ref().map(Vec::len),
-        "joints",
-        "configurations",
-        state.limits.max_batch,
-    )?;
-    let raw: Vec<RawProblem<'_>> = if is_batch {
-        for (name, given) in [
-            ("joint_velocities", req.joint_velocities.is_some()),
-            ("joint_accelerations", req.joint_accelerations.is_some()),
-            ("torques", req.torques.is_some()),
-        ] {
-            if given {
-                errors.push(
-                    format!("/{name}"),
-                    format!("with \"configurations\", give {name} inside each item"),
-                );
+/// The validated dynamics request.
+pub struct DynamicsProblems {
+    head: DynamicsHead,
+    unit: AngleUnit,
+    engine: Engine,
+    efforts: JointVector,
+    inc: Includes,
+    problems: Problems<ProblemIn>,
+}
+
+/// `POST /dynamics` as an [`Endpoint`].
+pub struct DynamicsOp;
+
+impl Endpoint for DynamicsOp {
+    type Request = DynamicsRequest;
+    type Valid = DynamicsProblems;
+
+    fn validate(
+        req: DynamicsRequest,
+        state: &AppState,
+        _accept: Option<&str>,
+    ) -> Result<DynamicsProblems, ApiError> {
+        let mut errors = Errors::default();
+        let c: Common =
+            req.common.validate(Takes { both_arms: false, model: false, tool: false }, &mut errors);
+        let arm = state.robot.arm(c.side());
+        let inc = Includes::new(&req.include);
+        // One problem or a batch; a batch carries its vectors in its items.
+        let batch = req.configurations.map(|items| {
+            items
+                .into_iter()
+                .map(|item| RawProblem {
+                    joints: item.joints,
+                    velocities: item.joint_velocities,
+                    accelerations: item.joint_accelerations,
+                    torques: item.torques,
+                })
+                .collect::<Vec<_>>()
+        });
+        if batch.is_some() {
+            for (name, given) in [
+                ("joint_velocities", req.joint_velocities.is_some()),
+                ("joint_accelerations", req.joint_accelerations.is_some()),
+                ("torques", req.torques.is_some()),
+            ] {
+                if given {
+                    errors.push(
+                        format!("/{name}"),
+                        format!("with \"configurations\", give {name} inside each item"),
+                    );
+                }
             }
         }
-        req.configurations
-            .iter()
-            .flatten()
-            .enumerate()
-            .map(|(i, item)| RawProblem {
-                base: format!("/configurations/{i}"),
-                joints: &item.joints,
-                velocities: item.joint_velocities.as_ref(),
-                accelerations: item.joint_accelerations.as_ref(),
-                torques: item.torques.as_ref(),
-            })
-            .collect()
-    } else {
-        req.joints
-            .iter()
-            .map(|joints| RawProblem {
-                base: String::new(),
-                joints,
-                velocities: req.joint_velocities.as_ref(),
-                accelerations: req.joint_accelerations.as_ref(),
-                torques: req.torques.as_ref(),
-            })
-            .collect()
-    };
-    let problems: Vec<ProblemIn> = raw
-        .iter()
-        .filter_map(|r| errors.take(parse_problem(r, arm, unit, req.check_limits, inc.any())))
-        .collect();
+        let (velocities, accelerations, torques) =
+            (req.joint_velocities, req.joint_accelerations, req.torques);
+        let single = req.joints.map(|joints| RawProblem { joints, velocities, accelerations, torques });
+        let problems = Problems::select(single, batch, Names::FIELDS, state.limits.max_batch)?;
+        let problems = problems
+            .validate(&mut errors, |p, raw| parse_problem(p, raw, arm, c.unit, c.check_limits, inc.any()));
 
-    let gravity_in_frame = req.gravity.unwrap_or(dynamics::DEFAULT_GRAVITY);
-    if !gravity_in_frame.iter().all(|g| g.is_finite()) {
-        errors.push("/gravity", "gravity must be three finite numbers [gx, gy, gz] in m/s²");
-    }
-    let payload = req.payload.as_ref().and_then(|p| errors.take(parse_payload(p)));
-    if req.mass_placement.is_some() && req.dynamics_model == DynamicsModelName::RigidBody {
-        errors.push("/mass_placement", "mass_placement applies to \"dynamics_model\": \"point_mass\" only");
-    }
-    errors.finish()?;
-
-    let gravity = arm.x_base_frame(req.frame.into()).rotation * Vec3::from(gravity_in_frame);
-    let placement = req.mass_placement.unwrap_or_default();
-    let engine = match req.dynamics_model {
-        DynamicsModelName::RigidBody => Engine::Rigid(dynamics_model(arm, gravity, payload.as_ref())?),
-        DynamicsModelName::PointMass => Engine::PointMass(
-            PointMassModel::new(arm, placement.into(), gravity, payload.as_ref())
-                .map_err(|e| ApiError::invalid_field("/payload", e.to_string()))?,
-        ),
-    };
-
-    let efforts: JointVector = std::array::from_fn(|k| arm.limits[k].effort);
-    let n = problems.len();
-    let compute = move || -> Vec<Result<DynamicsResult, FieldError>> {
-        problems.iter().map(|p| solve(&engine, &efforts, &inc, unit, p)).collect()
-    };
-    let outcomes = compute_problems(n, compute).await?;
-    let mut results = Vec::with_capacity(n);
-    let mut errors = Errors::default();
-    for o in outcomes {
-        match o {
-            Ok(r) => results.push(r),
-            Err(e) => errors.0.push(e),
+        let gravity_in_frame = req.gravity.unwrap_or(dynamics::DEFAULT_GRAVITY);
+        if !gravity_in_frame.iter().all(|g| g.is_finite()) {
+            errors.push("/gravity", "gravity must be three finite numbers [gx, gy, gz] in m/s²");
         }
-    }
-    errors.finish()?;
+        let payload = req.payload.as_ref().and_then(|p| errors.take(parse_payload(p)));
+        if req.mass_placement.is_some() && req.dynamics_model == DynamicsModelName::RigidBody {
+            errors
+                .push("/mass_placement", "mass_placement applies to \"dynamics_model\": \"point_mass\" only");
+        }
+        errors.finish()?;
 
-    let mut resp = DynamicsResponse {
-        arm: req.arm,
-        frame: req.frame,
-        units: Units::new(unit),
-        dynamics_model: req.dynamics_model,
-        mass_placement: (req.dynamics_model == DynamicsModelName::PointMass).then_some(placement),
-        gravity: gravity_in_frame,
-        result: DynamicsResult::default(),
-        results: None,
-    };
-    match Answers::new(is_batch, results)? {
-        Answers::Single(result) => resp.result = result,
-        Answers::Batch(results) => resp.results = Some(results),
+        let gravity = arm.x_base_frame(c.frame.into()).rotation * Vec3::from(gravity_in_frame);
+        let placement = req.mass_placement.unwrap_or_default();
+        let engine = match req.dynamics_model {
+            DynamicsModelName::RigidBody => Engine::Rigid(dynamics_model(arm, gravity, payload.as_ref())?),
+            DynamicsModelName::PointMass => Engine::PointMass(
+                PointMassModel::new(arm, placement.into(), gravity, payload.as_ref())
+                    .map_err(|e| ApiError::invalid_field("/payload", e.to_string()))?,
+            ),
+        };
+        let head = DynamicsHead {
+            arm: c.arm,
+            frame: c.frame,
+            units: c.units(),
+            dynamics_model: req.dynamics_model,
+            mass_placement: (req.dynamics_model == DynamicsModelName::PointMass).then_some(placement),
+            gravity: gravity_in_frame,
+        };
+        let efforts = std::array::from_fn(|k| arm.limits[k].effort);
+        Ok(DynamicsProblems { head, unit: c.unit, engine, efforts, inc, problems })
     }
-    Ok(Json(resp))
+
+    fn heavy(v: &DynamicsProblems) -> bool {
+        v.problems.len() >= BLOCKING_BATCH
+    }
+
+    fn answer(v: DynamicsProblems) -> Result<Reply, ApiError> {
+        let mut results = Vec::with_capacity(v.problems.len());
+        let mut errors = Errors::default();
+        for p in &v.problems.items {
+            match solve(&v.engine, &v.efforts, &v.inc, v.unit, p) {
+                Ok(r) => results.push(r),
+                Err(e) => errors.0.push(e),
+            }
+        }
+        errors.finish()?;
+        let body = v.problems.answer(results)?;
+        Reply::json(&DynamicsResponse { head: v.head, body })
+    }
 }

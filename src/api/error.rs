@@ -205,9 +205,16 @@ fn display_pointer(p: &str) -> &str {
     if p.is_empty() { "(body)" } else { p }
 }
 
+impl ApiError {
+    /// The problem+json body.
+    pub fn problem_bytes(&self) -> Vec<u8> {
+        serde_json::to_vec(&self.problem()).unwrap_or_else(|_| b"{}".to_vec())
+    }
+}
+
 impl IntoResponse for ApiError {
     fn into_response(self) -> Response {
-        let body = serde_json::to_vec(&self.problem()).unwrap_or_else(|_| b"{}".to_vec());
+        let body = self.problem_bytes();
         let mut res = (self.status, body).into_response();
         res.headers_mut().insert(header::CONTENT_TYPE, HeaderValue::from_static(PROBLEM_JSON));
         if let Some(s) = self.retry_after {

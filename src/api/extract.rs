@@ -12,7 +12,10 @@ use axum::extract::{FromRequest, Request};
 use axum::http::header;
 use serde::de::DeserializeOwned;
 
-use super::error::ApiError;
+use super::error::{ApiError, FieldError};
+use super::wire::joints::{NoDuplicateKeys, json_kind};
+use super::wire::options::locate_error;
+use super::wire::pointer::from_path;
 
 /// A JSON request body of type `T`, rejected as problem+json.
 #[derive(Debug, Clone)]
@@ -74,18 +77,24 @@ where
                 ApiError::malformed_json(format!("the request body could not be read: {}", e.body_text()))
             }
         })?;
-        // Every request body is an object (serde would also take a struct from an array).
-        if bytes.iter().find(|b| !b" \t\r\n".contains(b)) != Some(&b'{') {
-            return Err(match serde_json::from_slice::<serde_json::Value>(&bytes) {
-                Err(e) => ApiError::malformed_json(format!("the body is not valid JSON: {e}")),
-                Ok(v) => ApiError::invalid_field(
-                    "",
-                    format!("the request body must be a JSON object, found {}", super::types::json_kind(&v)),
-                ),
-            });
-        }
+        check_json_object(&bytes)?;
         Ok(JsonObjectBytes(bytes))
     }
+}
+
+/// 400 or 422 unless the body's first token is `{` (serde would also take a struct from an
+/// array); every request body is an object.
+pub fn check_json_object(bytes: &[u8]) -> Result<(), ApiError> {
+    if bytes.iter().find(|b| !b" \t\r\n".contains(b)) == Some(&b'{') {
+        return Ok(());
+    }
+    Err(match serde_json::from_slice::<serde_json::Value>(bytes) {
+        Err(e) => ApiError::malformed_json(format!("the body is not valid JSON: {e}")),
+        Ok(v) => ApiError::invalid_field(
+            "",
+            format!("the request body must be a JSON object, found {}", json_kind(&v)),
+        ),
+    })
 }
 
 /// Parses a JSON body into `T`, with problem+json errors as described in the module docs.
@@ -103,7 +112,16 @@ pub fn parse_json<T: DeserializeOwned>(bytes: &[u8]) -> Result<T, ApiError> {
             if let Err(syntax) = serde_json::from_slice::<serde_json::Value>(bytes) {
                 return Err(ApiError::malformed_json(format!("the body is not valid JSON: {syntax}")));
             }
-            let pointer = to_pointer(e.path());
+            let pointer = from_path(e.path());
+            // A flattened block (the common options) is read without its path: find the option.
+            if pointer.is_empty() {
+                if let Some(located) = serde_json::from_slice(bytes).ok().as_ref().and_then(locate_error) {
+                    return Err(ApiError::invalid(vec![FieldError {
+                        detail: strip_position_str(&located.detail),
+                        ..located
+                    }]));
+                }
+            }
             let inner = e.into_inner();
             return Err(match inner.classify() {
                 serde_json::error::Category::Data => ApiError::invalid_field(pointer, strip_position(&inner)),
@@ -132,127 +150,20 @@ pub fn reject_duplicate_keys(bytes: &[u8]) -> Result<(), ApiError> {
     let mut de = serde_json::Deserializer::from_slice(bytes);
     match serde_path_to_error::deserialize::<_, NoDuplicateKeys>(&mut de) {
         Ok(_) => Ok(()),
-        Err(e) => Err(ApiError::invalid_field(to_pointer(e.path()), strip_position(e.inner()))),
-    }
-}
-
-/// Walks a JSON value, failing on the first object that repeats a key.
-struct NoDuplicateKeys;
-
-impl<'de> serde::Deserialize<'de> for NoDuplicateKeys {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        d.deserialize_any(NoDuplicateKeys)
-    }
-}
-
-/// An object key, borrowed from the body when it has no escapes.
-struct Key<'de>(std::borrow::Cow<'de, str>);
-
-impl<'de> serde::Deserialize<'de> for Key<'de> {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        struct V;
-        impl<'de> serde::de::Visitor<'de> for V {
-            type Value = Key<'de>;
-            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-                f.write_str("a key")
-            }
-            fn visit_borrowed_str<E: serde::de::Error>(self, v: &'de str) -> Result<Key<'de>, E> {
-                Ok(Key(std::borrow::Cow::Borrowed(v)))
-            }
-            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<Key<'de>, E> {
-                Ok(Key(std::borrow::Cow::Owned(v.to_string())))
-            }
-        }
-        d.deserialize_str(V)
-    }
-}
-
-impl<'de> serde::de::Visitor<'de> for NoDuplicateKeys {
-    type Value = NoDuplicateKeys;
-
-    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-        f.write_str("any JSON value")
-    }
-
-    fn visit_map<A: serde::de::MapAccess<'de>>(self, mut map: A) -> Result<Self, A::Error> {
-        // A short list for the usual small objects, a set for large ones (no quadratic cost).
-        let mut few: Vec<std::borrow::Cow<'de, str>> = Vec::new();
-        let mut many: std::collections::HashSet<std::borrow::Cow<'de, str>> =
-            std::collections::HashSet::new();
-        while let Some(Key(k)) = map.next_key::<Key<'de>>()? {
-            let repeated = if many.is_empty() && few.len() < 16 {
-                let r = few.contains(&k);
-                few.push(k.clone());
-                r
-            } else {
-                many.extend(few.drain(..));
-                !many.insert(k.clone())
-            };
-            if repeated {
-                return Err(serde::de::Error::custom(format_args!("the key \"{k}\" is given twice")));
-            }
-            map.next_value::<NoDuplicateKeys>()?;
-        }
-        Ok(NoDuplicateKeys)
-    }
-
-    fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<Self, A::Error> {
-        while seq.next_element::<NoDuplicateKeys>()?.is_some() {}
-        Ok(NoDuplicateKeys)
-    }
-
-    fn visit_bool<E>(self, _: bool) -> Result<Self, E> {
-        Ok(NoDuplicateKeys)
-    }
-
-    fn visit_i64<E>(self, _: i64) -> Result<Self, E> {
-        Ok(NoDuplicateKeys)
-    }
-
-    fn visit_u64<E>(self, _: u64) -> Result<Self, E> {
-        Ok(NoDuplicateKeys)
-    }
-
-    fn visit_f64<E>(self, _: f64) -> Result<Self, E> {
-        Ok(NoDuplicateKeys)
-    }
-
-    fn visit_str<E>(self, _: &str) -> Result<Self, E> {
-        Ok(NoDuplicateKeys)
-    }
-
-    fn visit_unit<E>(self) -> Result<Self, E> {
-        Ok(NoDuplicateKeys)
+        Err(e) => Err(ApiError::invalid_field(from_path(e.path()), strip_position(e.inner()))),
     }
 }
 
 /// serde_json's data errors end in " at line L column C"; a pointer says where more usefully.
 fn strip_position(e: &serde_json::Error) -> String {
-    let s = e.to_string();
-    match s.rfind(" at line ") {
-        Some(i) => s[..i].to_string(),
-        None => s,
-    }
+    strip_position_str(&e.to_string())
 }
 
-/// A JSON Pointer (RFC 6901) from a serde path.
-fn to_pointer(path: &serde_path_to_error::Path) -> String {
-    use serde_path_to_error::Segment;
-    let mut out = String::new();
-    for seg in path.iter() {
-        match seg {
-            Segment::Seq { index } => {
-                out.push('/');
-                out.push_str(&index.to_string());
-            }
-            Segment::Map { key } => {
-                out.push('/');
-                out.push_str(&key.replace('~', "~0").replace('/', "~1"));
-            }
-            Segment::Enum { .. } | Segment::Unknown => {}
-        }
+fn strip_position_str(s: &str) -> String {
+    match s.rfind(" at line ") {
+        Some(i) => s[..i].to_string(),
+        None => s.to_string(),
     }
-    out
 }
 
 #[cfg(test)]

@@ -1,64 +1,48 @@
 //! `POST /fk`: forward kinematics, single or batch.
+//!
+//! Large batches of plain joint arrays are read and written by the fenced fast path
+//! ([`crate::api::fast_fk`]); everything else goes the general way, with the same answers.
 
-use axum::body::{Body, Bytes};
+use axum::body::Bytes;
 use axum::extract::State;
-use axum::http::{HeaderValue, header};
 use axum::response::Response;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
-use super::batch_body::split_joint_batch;
-use super::error::{ApiError, Errors, Problem};
+use super::AppState;
+use super::endpoint::{Endpoint, Reply, post, serialise_error};
+use super::error::{ApiError, BodyErrors, Errors, Problem};
 use super::extract::{JsonObjectBytes, parse_json};
-use super::joints::JointsIn;
-use super::types::{
-    AngleUnit, ArmName, FrameName, JointVectorSchema, ModelName, PoseIn, PoseOut, Units, parse_pose,
-    single_or_batch,
+use super::fast_fk::batch_body::split_joint_batch;
+use super::fast_fk::{body, json_out};
+use super::wire::{
+    Answer, ArmName, Common, CommonOptions, FrameName, Head, JointInput, JointVectorSchema, ModelName, Names,
+    OneOrMany, PoseOut, Problems, Takes, Units,
 };
-use super::{AppState, bytes_response, run_blocking};
 use crate::kinematics::fk::{hand_pose, joint_frames};
 use crate::math::Se3;
-use crate::model::{JOINT_NAMES, JointVector, N_JOINTS};
-
-fn yes() -> bool {
-    true
-}
+use crate::model::{Chain, JOINT_NAMES, JointVector, N_JOINTS};
 
 /// A forward kinematics request: `joints` (one configuration) or `configurations` (a batch).
 #[derive(Debug, Deserialize, ToSchema)]
 #[serde(deny_unknown_fields)]
 #[schema(example = json!({"arm": "left", "joints": {"s0": 0.0, "s1": -0.55, "e0": 0.0, "e1": 0.75, "w0": 0.0, "w1": 1.26, "w2": 0.0}}))]
 pub struct FkRequest {
-    /// Which arm (default `left`).
-    #[serde(default)]
-    pub arm: ArmName,
-    /// Frame of the returned poses (default `base`).
-    #[serde(default)]
-    pub frame: FrameName,
-    /// Kinematic model (default `urdf`).
-    #[serde(default)]
-    pub model: ModelName,
-    /// Unit of every angle in the request and response (default `rad`).
-    #[serde(default)]
-    pub angle_unit: AngleUnit,
-    /// Reject joint values outside the URDF limits (default true).
-    #[serde(default = "yes")]
-    pub check_limits: bool,
+    /// The common options (`arm`, `frame`, `model`, `angle_unit`, `check_limits`, `tool`).
+    #[serde(flatten)]
+    pub common: CommonOptions,
     /// One joint vector.
     #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
-    pub joints: Option<JointsIn>,
+    pub joints: Option<JointInput>,
     /// A batch of joint vectors; the response has `results` in the same order.
     #[schema(value_type = Option<Vec<JointVectorSchema>>)]
     #[serde(default)]
-    pub configurations: Option<Vec<JointsIn>>,
+    pub configurations: Option<Vec<JointInput>>,
     /// Also return every joint frame (`s0` … `w2`), the hand and the tool.
     #[serde(default)]
     pub links: bool,
-    /// A tool centre point relative to the hand frame; the returned pose is the tool's.
-    #[serde(default)]
-    pub tool: Option<PoseIn>,
 }
 
 /// A named frame's pose.
@@ -80,9 +64,9 @@ pub struct FkResult {
     pub links: Option<Vec<LinkPose>>,
 }
 
-/// The answer to a forward kinematics request.
+/// What every FK answer echoes.
 #[derive(Debug, Serialize, Deserialize, ToSchema)]
-pub struct FkResponse {
+pub struct FkHead {
     /// The arm.
     pub arm: ArmName,
     /// The frame of every pose.
@@ -91,22 +75,20 @@ pub struct FkResponse {
     pub model: ModelName,
     /// Units of the response.
     pub units: Units,
-    /// Single request: the end-effector pose.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub pose: Option<PoseOut>,
-    /// Single request with `links: true`: every frame.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub links: Option<Vec<LinkPose>>,
-    /// Batch request: one result per configuration, in order.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub results: Option<Vec<FkResult>>,
 }
 
-/// Batches at least this large are computed on the blocking pool.
-const BLOCKING_BATCH: usize = 256;
+impl Head for FkHead {
+    const ANSWER: &'static str = "FkResponse";
+}
+
+/// The answer to a forward kinematics request: the head, then `pose` (and `links`) or `results`.
+pub type FkResponse = Answer<FkHead, FkResult>;
 
 /// Configurations per parallel work item of a large batch (computed and serialised together).
 const CHUNK: usize = 512;
+
+/// Batches at least this large are computed on the blocking pool, in parallel chunks.
+const BLOCKING_BATCH: usize = 256;
 
 /// Bodies at least this long that name `configurations` are read by [`split_joint_batch`].
 const FAST_READ_BYTES: usize = 2048;
@@ -125,9 +107,7 @@ const RESULT_BYTES: usize = 512;
     request_body = FkRequest,
     responses(
         (status = 200, description = "The pose (or poses)", body = FkResponse),
-        (status = 400, description = "Malformed JSON", body = Problem, content_type = "application/problem+json"),
-        (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
-        (status = 415, description = "Not JSON", body = Problem, content_type = "application/problem+json"),
+        BodyErrors,
         (status = 422, description = "Invalid request (limits, lengths, names, options)", body = Problem, content_type = "application/problem+json"),
     )
 )]
@@ -135,106 +115,112 @@ pub async fn fk(
     State(state): State<AppState>,
     JsonObjectBytes(body): JsonObjectBytes,
 ) -> Result<Response, ApiError> {
-    let max_batch = state.limits.max_batch;
-    let req = parse_fk_request(&body, max_batch)?;
-    drop(body);
-    let arm = state.robot.arm(req.arm.into());
-    let unit = req.angle_unit;
-    // The usual shapes are checked here without a pointer string per item; any other shape gets
-    // its error from `single_or_batch`.
-    let (is_batch, items): (bool, &[JointsIn]) = match (&req.joints, &req.configurations) {
-        (Some(j), None) => (false, std::slice::from_ref(j)),
-        (None, Some(c)) if !c.is_empty() && c.len() <= max_batch => (true, c.as_slice()),
-        (j, c) => {
-            single_or_batch(j.as_ref(), c.as_ref(), "joints", "configurations", max_batch)?;
-            return Err(ApiError::internal());
-        }
-    };
-    let pointer = |i: usize| if is_batch { format!("/configurations/{i}") } else { "/joints".to_string() };
-    let mut errors = Errors::default();
-    let tool = req.tool.as_ref().and_then(|t| errors.take(parse_pose(t, "/tool", unit)));
-    let mut configs: Vec<JointVector> = Vec::with_capacity(items.len());
-    for (i, item) in items.iter().enumerate() {
-        if let Some(q) = errors.take(item.positions(|| pointer(i), arm, unit, req.check_limits)) {
-            configs.push(q);
-        }
-    }
-    errors.finish()?;
+    post::<Fk>(state, body, None).await
+}
 
-    let chain = *arm.chain(req.model.into());
-    let x_frame_base = arm.x_base_frame(req.frame.into()).inverse();
-    let links = req.links;
-    let head = FkResponse {
-        arm: req.arm,
-        frame: req.frame,
-        model: req.model,
-        units: Units::new(unit),
-        pose: None,
-        links: None,
-        results: None,
-    };
-    if !is_batch {
-        let r = fk_result(&chain, &x_frame_base, &configs[0], tool.as_ref(), links, unit);
-        if links {
-            let resp = FkResponse { pose: Some(r.pose), links: r.links, ..head };
-            return json_response(&resp, RESULT_BYTES * 10);
-        }
-        // `pose` follows `units` in the response: reopen the object and append it.
-        let mut out = Vec::with_capacity(RESULT_BYTES + 128);
-        serde_json::to_writer(&mut out, &head).map_err(serialise_error)?;
-        out.pop();
-        out.extend_from_slice(b",\"pose\":");
-        super::json_out::write_pose(&mut out, &r.pose);
-        out.push(b'}');
-        return Ok(bytes_response("application/json", out));
+/// The validated FK request.
+pub struct FkProblems {
+    common: Common,
+    chain: Chain,
+    x_frame_base: Se3,
+    links: bool,
+    configs: Problems<JointVector>,
+}
+
+/// `POST /fk` as an [`Endpoint`].
+pub struct Fk;
+
+impl Endpoint for Fk {
+    type Request = FkRequest;
+    type Valid = FkProblems;
+
+    fn parse(body: &[u8], state: &AppState) -> Result<FkRequest, ApiError> {
+        parse_fk_request(body, state.limits.max_batch)
     }
-    let write_results = move |configs: &[JointVector], out: &mut Vec<u8>| -> Result<(), ApiError> {
-        for (i, q) in configs.iter().enumerate() {
-            if i > 0 {
-                out.push(b',');
-            }
-            let r = fk_result(&chain, &x_frame_base, q, tool.as_ref(), links, unit);
-            super::json_out::write_fk_result(out, &r).map_err(serialise_error)?;
-        }
-        Ok(())
-    };
-    let per_result = RESULT_BYTES * if links { 10 } else { 1 };
-    let mut out = serde_json::to_vec(&head).map_err(serialise_error)?;
-    // `results` is the last field of the response: reopen the object and append it.
-    debug_assert_eq!(out.last(), Some(&b'}'));
-    out.pop();
-    out.extend_from_slice(b",\"results\":[");
-    if configs.len() < BLOCKING_BATCH {
-        out.reserve(configs.len() * per_result + 2);
-        write_results(&configs, &mut out)?;
-    } else {
-        // Large batches: computed and serialised in parallel chunks, off the async workers.
-        let chunks = run_blocking(move || {
-            configs
-                .par_chunks(CHUNK)
-                .map(|c| {
-                    let mut buf = super::body::pooled_buffer(c.len() * per_result);
-                    write_results(c, &mut buf).map(|()| buf)
-                })
-                .collect::<Result<Vec<Vec<u8>>, ApiError>>()
+
+    fn validate(req: FkRequest, state: &AppState, _accept: Option<&str>) -> Result<FkProblems, ApiError> {
+        let mut errors = Errors::default();
+        let common = req.common.validate(Takes::ONE_ARM, &mut errors);
+        let problems =
+            Problems::select(req.joints, req.configurations, Names::JOINTS, state.limits.max_batch)?;
+        let arm = state.robot.arm(common.side());
+        let configs = problems.validate(&mut errors, |pointer, item| {
+            item.positions(|| pointer.get(), arm, common.unit, common.check_limits)
+        });
+        errors.finish()?;
+        Ok(FkProblems {
+            common,
+            chain: *arm.chain(common.model.into()),
+            x_frame_base: arm.x_base_frame(common.frame.into()).inverse(),
+            links: req.links,
+            configs,
         })
-        .await??;
-        // The parts go out as they are, one frame each, with their total as Content-Length.
+    }
+
+    fn heavy(valid: &FkProblems) -> bool {
+        valid.configs.len() >= BLOCKING_BATCH
+    }
+
+    fn answer(v: FkProblems) -> Result<Reply, ApiError> {
+        let c = v.common;
+        let head = FkHead { arm: c.arm, frame: c.frame, model: c.model, units: c.units() };
+        let result = |q: &JointVector| {
+            fk_result(&v.chain, &v.x_frame_base, q, c.x_hand_tool.as_ref(), v.links, c.unit)
+        };
+        let per_result = RESULT_BYTES * if v.links { 10 } else { 1 };
+        if !v.configs.is_batch {
+            let r = result(&v.configs.items[0]);
+            if v.links {
+                return Reply::json(&FkResponse { head, body: OneOrMany::One(r) });
+            }
+            // `pose` follows `units` in the answer: reopen the object and append it.
+            let mut out = Vec::with_capacity(per_result + 128);
+            serde_json::to_writer(&mut out, &head).map_err(serialise_error)?;
+            out.pop();
+            out.extend_from_slice(b",\"pose\":");
+            json_out::write_pose(&mut out, &r.pose);
+            out.push(b'}');
+            return Ok(Reply::Json(out));
+        }
+        let write_results = |configs: &[JointVector], out: &mut Vec<u8>| -> Result<(), ApiError> {
+            for (i, q) in configs.iter().enumerate() {
+                if i > 0 {
+                    out.push(b',');
+                }
+                write_fk_result(out, &result(q)).map_err(serialise_error)?;
+            }
+            Ok(())
+        };
+        let configs = &v.configs.items;
+        // `results` is the last field of the answer: reopen the object and append it.
+        let mut out = serde_json::to_vec(&head).map_err(serialise_error)?;
+        out.pop();
+        out.extend_from_slice(b",\"results\":[");
+        if configs.len() < BLOCKING_BATCH {
+            out.reserve(configs.len() * per_result + 2);
+            write_results(configs, &mut out)?;
+            out.extend_from_slice(b"]}");
+            return Ok(Reply::Json(out));
+        }
+        // Large batches: computed and serialised in parallel chunks, sent as they are.
+        let chunks = configs
+            .par_chunks(CHUNK)
+            .map(|c| {
+                let mut buf = body::pooled_buffer(c.len() * per_result);
+                write_results(c, &mut buf).map(|()| buf)
+            })
+            .collect::<Result<Vec<Vec<u8>>, ApiError>>()?;
         let mut parts = Vec::with_capacity(2 * chunks.len() + 1);
         parts.push(Bytes::from(out));
         for (i, c) in chunks.into_iter().enumerate() {
             if i > 0 {
                 parts.push(Bytes::from_static(b","));
             }
-            parts.push(super::body::pooled_part(c));
+            parts.push(body::pooled_part(c));
         }
         parts.push(Bytes::from_static(b"]}"));
-        let mut res = Response::new(Body::new(super::body::Parts::new(parts)));
-        res.headers_mut().insert(header::CONTENT_TYPE, HeaderValue::from_static("application/json"));
-        return Ok(res);
+        Ok(Reply::JsonParts(parts))
     }
-    out.extend_from_slice(b"]}");
-    Ok(bytes_response("application/json", out))
 }
 
 /// The request in `body`: a batch of plain joint arrays is read by [`split_joint_batch`], the
@@ -252,27 +238,26 @@ pub fn parse_fk_request(body: &[u8], max_batch: usize) -> Result<FkRequest, ApiE
     parse_json(body)
 }
 
-fn serialise_error(e: serde_json::Error) -> ApiError {
-    tracing::error!(error = %e, "cannot serialise a response");
-    ApiError::internal()
-}
-
-/// `value` as an `application/json` response, serialised into a buffer of `capacity` bytes.
-fn json_response<T: Serialize>(value: &T, capacity: usize) -> Result<Response, ApiError> {
-    let mut out = Vec::with_capacity(capacity);
-    serde_json::to_writer(&mut out, value).map_err(serialise_error)?;
-    Ok(bytes_response("application/json", out))
+/// Appends one FK result as serde_json would write it (results with links go through serde_json).
+pub fn write_fk_result(out: &mut Vec<u8>, r: &FkResult) -> Result<(), serde_json::Error> {
+    if r.links.is_some() {
+        return serde_json::to_writer(out, r);
+    }
+    out.extend_from_slice(b"{\"pose\":");
+    json_out::write_pose(out, &r.pose);
+    out.push(b'}');
+    Ok(())
 }
 
 /// The FK answer of one configuration `q` \[rad\] with poses in the frame whose inverse pose is
 /// `x_frame_base`.
 pub fn fk_result(
-    chain: &crate::model::Chain,
+    chain: &Chain,
     x_frame_base: &Se3,
     q: &JointVector,
     x_hand_tool: Option<&Se3>,
     links: bool,
-    unit: AngleUnit,
+    unit: super::wire::AngleUnit,
 ) -> FkResult {
     if !links {
         let x_frame_hand = *x_frame_base * hand_pose(chain, q);
@@ -288,20 +273,17 @@ pub fn fk_result(
         Some(t) => x_frame_hand * *t,
         None => x_frame_hand,
     };
-    let links = links.then(|| {
-        let mut v: Vec<LinkPose> = (0..N_JOINTS)
-            .map(|k| LinkPose {
-                name: JOINT_NAMES[k].to_string(),
-                pose: PoseOut::from_se3(&(*x_frame_base * frames.x_base_joint[k]), unit),
-            })
-            .collect();
-        v.push(LinkPose { name: "hand".into(), pose: PoseOut::from_se3(&x_frame_hand, unit) });
-        if x_hand_tool.is_some() {
-            v.push(LinkPose { name: "tool".into(), pose: PoseOut::from_se3(&x_frame_ee, unit) });
-        }
-        v
-    });
-    FkResult { pose: PoseOut::from_se3(&x_frame_ee, unit), links }
+    let mut v: Vec<LinkPose> = (0..N_JOINTS)
+        .map(|k| LinkPose {
+            name: JOINT_NAMES[k].to_string(),
+            pose: PoseOut::from_se3(&(*x_frame_base * frames.x_base_joint[k]), unit),
+        })
+        .collect();
+    v.push(LinkPose { name: "hand".into(), pose: PoseOut::from_se3(&x_frame_hand, unit) });
+    if x_hand_tool.is_some() {
+        v.push(LinkPose { name: "tool".into(), pose: PoseOut::from_se3(&x_frame_ee, unit) });
+    }
+    FkResult { pose: PoseOut::from_se3(&x_frame_ee, unit), links: Some(v) }
 }
 
 #[cfg(test)]

@@ -7,26 +7,28 @@
 
 use std::time::{Duration, Instant};
 
-use axum::Json;
 use axum::extract::State;
+use axum::response::Response;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
-use serde_json::Value;
 use utoipa::ToSchema;
 
-use super::batch::Answers;
+use super::AppState;
+use super::endpoint::{Endpoint, Reply, post};
 use super::error::{ApiError, BodyErrors, Errors, Problem};
-use super::extract::ApiJson;
-use super::types::{
-    AngleUnit, ArmName, FrameName, JointVectorSchema, JointsOut, ModelName, PoseIn, PoseOut, Units,
-    limit_errors, parse_joint_values, parse_pose, parse_seed, parse_tool, single_or_batch, yes,
+use super::extract::JsonObjectBytes;
+use super::wire::joints::limit_errors;
+use super::wire::{
+    AngleUnit, Answer, ArmName, CommonOptions, FrameName, Head, JointInput, JointVectorSchema, JointsOut,
+    ModelName, Names, PoseIn, PoseOut, Problems, Quantity, Takes, Units, parse_pose,
 };
-use super::{AppState, run_blocking};
 use crate::kinematics::ik::geometric::{self, E0, GeometricModel, SphericalWristArm};
 use crate::kinematics::ik::{IkMode, IkOutcome, IkProblem, IkSolution, Tolerance, numeric};
 use crate::math::Se3;
+use crate::model::Robot;
 use crate::model::dh::{EXACT_TABLE, PAPER_TABLE};
 use crate::model::{JOINT_NAMES, JointVector, KinematicModel, N_JOINTS};
+use std::sync::Arc;
 
 /// Default time budget of one target \[ms\].
 pub const DEFAULT_TIMEOUT_MS: f64 = 50.0;
@@ -83,21 +85,11 @@ pub struct ToleranceIn {
     "solutions": 2
 }))]
 pub struct IkRequest {
-    /// Which arm (default `left`).
-    #[serde(default)]
-    pub arm: ArmName,
-    /// Frame of the target and of every returned pose (default `base`).
-    #[serde(default)]
-    pub frame: FrameName,
-    /// Kinematic model (default `urdf`).
-    #[serde(default)]
-    pub model: ModelName,
-    /// Unit of every angle in the request and response (default `rad`).
-    #[serde(default)]
-    pub angle_unit: AngleUnit,
-    /// Reject a seed or fixed value outside the URDF limits (default true).
-    #[serde(default = "yes")]
-    pub check_limits: bool,
+    /// The common options (`arm`, `frame`: of the target and of every returned pose, `model`,
+    /// `angle_unit`, `check_limits`: of `seed` and `fixed`, `tool`: the target is then the tool's
+    /// pose).
+    #[serde(flatten)]
+    pub common: CommonOptions,
     /// The end-effector pose to reach.
     #[serde(default)]
     pub target: Option<PoseIn>,
@@ -105,21 +97,18 @@ pub struct IkRequest {
     /// applies to each target.
     #[serde(default)]
     pub targets: Option<Vec<PoseIn>>,
-    /// A tool centre point relative to the hand frame; the target is the tool's pose.
-    #[serde(default)]
-    pub tool: Option<PoseIn>,
     /// Where the search starts (default: the middle of every joint range); also the reference
     /// of `distance_from_seed`.
     #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
-    pub seed: Option<Value>,
+    pub seed: Option<JointInput>,
     /// `pose` (default) or `position`.
     #[serde(default)]
     pub mode: IkModeName,
     /// Joints held at given values, keyed by name (`{"e0": 0.0}`).
     #[schema(value_type = Option<Object>, example = json!({"e0": 0.0}))]
     #[serde(default)]
-    pub fixed: Option<Value>,
+    pub fixed: Option<JointInput>,
     /// `numeric` (default) or `geometric`.
     #[serde(default)]
     pub method: IkMethod,
@@ -193,9 +182,9 @@ pub struct IkResult {
     pub closest: Option<IkClosestOut>,
 }
 
-/// The answer to an inverse kinematics request.
+/// What every IK answer echoes.
 #[derive(Debug, Serialize, Deserialize, ToSchema)]
-pub struct IkResponse {
+pub struct IkHead {
     /// The arm.
     pub arm: ArmName,
     /// The frame of every pose.
@@ -208,19 +197,14 @@ pub struct IkResponse {
     pub mode: IkModeName,
     /// Units of the response.
     pub units: Units,
-    /// Single request: how the search ended.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub status: Option<IkStatusName>,
-    /// Single request: the solutions.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub solutions: Option<Vec<IkSolutionOut>>,
-    /// Single request without a solution: the closest pose reached.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub closest: Option<IkClosestOut>,
-    /// Batch request: one result per target, in order.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub results: Option<Vec<IkResult>>,
 }
+
+impl Head for IkHead {
+    const ANSWER: &'static str = "IkResponse";
+}
+
+/// The answer to an inverse kinematics request: the head, then one target's result or `results`.
+pub type IkResponse = Answer<IkHead, IkResult>;
 
 /// Inverse kinematics.
 ///
@@ -242,99 +226,163 @@ pub struct IkResponse {
 )]
 pub async fn ik(
     State(state): State<AppState>,
-    ApiJson(req): ApiJson<IkRequest>,
-) -> Result<Json<IkResponse>, ApiError> {
-    let arm = state.robot.arm(req.arm.into());
-    let unit = req.angle_unit;
-    let (is_batch, items) = single_or_batch(
-        req.target.as_ref(),
-        req.targets.as_ref(),
-        "target",
-        "targets",
-        state.limits.max_batch,
-    )?;
-    let mut errors = Errors::default();
-    let x_base_frame = arm.x_base_frame(req.frame.into());
-    let targets: Vec<Se3> = items
-        .iter()
-        .filter_map(|(ptr, p)| errors.take(parse_pose(p, ptr, unit)))
-        .map(|x_frame_target| x_base_frame * x_frame_target)
-        .collect();
-    let tool = parse_tool(req.tool.as_ref(), unit, &mut errors);
-    let seed = parse_seed(req.seed.as_ref(), arm, unit, req.check_limits, &mut errors);
-    let mut fixed = [None; N_JOINTS];
-    if let Some(v) = &req.fixed {
-        if let Some(parsed) = errors.take(parse_joint_values(v, "/fixed", arm.side, unit, false)) {
-            if req.check_limits {
-                errors.0.extend(limit_errors(arm, &parsed.values, &parsed.pointers, unit));
+    JsonObjectBytes(body): JsonObjectBytes,
+) -> Result<Response, ApiError> {
+    post::<Ik>(state, body, None).await
+}
+
+/// The validated IK request: the targets in the base frame and the search's settings.
+pub struct IkProblems {
+    head: IkHead,
+    robot: Arc<Robot>,
+    unit: AngleUnit,
+    x_frame_base: Se3,
+    template: IkTemplate,
+    targets: Problems<Se3>,
+}
+
+/// What every target's search shares.
+#[derive(Clone, Copy)]
+struct IkTemplate {
+    side: crate::model::Side,
+    model: KinematicModel,
+    method: IkMethod,
+    refine: bool,
+    mode: IkMode,
+    tool: Option<Se3>,
+    fixed: [Option<f64>; N_JOINTS],
+    seed: JointVector,
+    tolerance: Tolerance,
+    max_solutions: usize,
+    rng_seed: u64,
+    budget: Duration,
+}
+
+/// `POST /ik` as an [`Endpoint`].
+pub struct Ik;
+
+impl Endpoint for Ik {
+    type Request = IkRequest;
+    type Valid = IkProblems;
+
+    fn validate(req: IkRequest, state: &AppState, _accept: Option<&str>) -> Result<IkProblems, ApiError> {
+        let mut errors = Errors::default();
+        let c = req.common.validate(Takes::ONE_ARM, &mut errors);
+        let (unit, check_limits) = (c.unit, c.check_limits);
+        let arm = state.robot.arm(c.side());
+        let problems = Problems::select(req.target, req.targets, Names::TARGETS, state.limits.max_batch)?;
+        let x_base_frame = arm.x_base_frame(c.frame.into());
+        let targets = problems.validate(&mut errors, |p, pose| {
+            parse_pose(&pose, &p.get(), unit).map(|x_frame_target| x_base_frame * x_frame_target)
+        });
+        let seed = match &req.seed {
+            Some(v) => errors.take(v.positions(|| "/seed".into(), arm, unit, check_limits)),
+            None => Some(arm.mid_range()),
+        };
+        let mut fixed = [None; N_JOINTS];
+        if let Some(v) = &req.fixed {
+            if let Some(parsed) = errors.take(v.values("/fixed", arm.side, unit, false, Quantity::Position)) {
+                if check_limits {
+                    errors.0.extend(limit_errors(arm, &parsed.values, &parsed.pointers, unit));
+                }
+                if req.method == IkMethod::Geometric {
+                    for k in (0..N_JOINTS).filter(|&k| k != E0 && parsed.values[k].is_some()) {
+                        errors.push(
+                            &parsed.pointers[k],
+                            format!("the geometric method holds only e0 fixed, not {}", JOINT_NAMES[k]),
+                        );
+                    }
+                }
+                fixed = parsed.values;
             }
-            if req.method == IkMethod::Geometric {
-                for k in (0..N_JOINTS).filter(|&k| k != E0 && parsed.values[k].is_some()) {
+        }
+        let max_solutions = req.solutions.unwrap_or(1);
+        if max_solutions == 0 || max_solutions > MAX_SOLUTIONS {
+            errors.push(
+                "/solutions",
+                format!("solutions must be between 1 and {MAX_SOLUTIONS} (the server's cap)"),
+            );
+        }
+        let mut tolerance = Tolerance::default();
+        if let Some(t) = &req.tolerance {
+            if let Some(p) = t.position {
+                if p.is_finite() && p > 0.0 {
+                    tolerance.position = p;
+                } else {
                     errors.push(
-                        &parsed.pointers[k],
-                        format!("the geometric method holds only e0 fixed, not {}", JOINT_NAMES[k]),
+                        "/tolerance/position",
+                        "the position tolerance must be a positive number of metres",
                     );
                 }
             }
-            fixed = parsed.values;
-        }
-    }
-    let max_solutions = req.solutions.unwrap_or(1);
-    if max_solutions == 0 || max_solutions > MAX_SOLUTIONS {
-        errors.push(
-            "/solutions",
-            format!("solutions must be between 1 and {MAX_SOLUTIONS} (the server's cap)"),
-        );
-    }
-    let mut tolerance = Tolerance::default();
-    if let Some(t) = &req.tolerance {
-        if let Some(p) = t.position {
-            if p.is_finite() && p > 0.0 {
-                tolerance.position = p;
-            } else {
-                errors.push(
-                    "/tolerance/position",
-                    "the position tolerance must be a positive number of metres",
-                );
+            if let Some(o) = t.orientation {
+                if o.is_finite() && o > 0.0 {
+                    tolerance.orientation = unit.to_rad(o);
+                } else {
+                    errors
+                        .push("/tolerance/orientation", "the orientation tolerance must be a positive angle");
+                }
             }
         }
-        if let Some(o) = t.orientation {
-            if o.is_finite() && o > 0.0 {
-                tolerance.orientation = unit.to_rad(o);
-            } else {
-                errors.push("/tolerance/orientation", "the orientation tolerance must be a positive angle");
-            }
+        let timeout_ms = req.timeout_ms.unwrap_or(DEFAULT_TIMEOUT_MS);
+        if !(timeout_ms.is_finite() && timeout_ms > 0.0 && timeout_ms <= MAX_TIMEOUT_MS) {
+            errors.push(
+                "/timeout_ms",
+                format!("timeout_ms must be above 0 and at most {MAX_TIMEOUT_MS} (the server's cap)"),
+            );
         }
+        if req.method == IkMethod::Geometric && req.mode == IkModeName::Position {
+            errors.push(
+                "/mode",
+                "the geometric method solves full poses; use method numeric for mode position",
+            );
+        }
+        errors.finish()?;
+        let seed = seed.ok_or_else(ApiError::internal)?;
+        let template = IkTemplate {
+            side: arm.side,
+            model: c.model.into(),
+            method: req.method,
+            refine: req.refine,
+            mode: match req.mode {
+                IkModeName::Pose => IkMode::Pose,
+                IkModeName::Position => IkMode::Position,
+            },
+            tool: c.x_hand_tool,
+            fixed,
+            seed,
+            tolerance,
+            max_solutions: max_solutions as usize,
+            rng_seed: req.random_seed.unwrap_or(0),
+            budget: Duration::from_secs_f64(timeout_ms / 1e3),
+        };
+        let head = IkHead {
+            arm: c.arm,
+            frame: c.frame,
+            model: c.model,
+            method: req.method,
+            mode: req.mode,
+            units: c.units(),
+        };
+        Ok(IkProblems {
+            head,
+            robot: state.robot.clone(),
+            unit,
+            x_frame_base: x_base_frame.inverse(),
+            template,
+            targets,
+        })
     }
-    let timeout_ms = req.timeout_ms.unwrap_or(DEFAULT_TIMEOUT_MS);
-    if !(timeout_ms.is_finite() && timeout_ms > 0.0 && timeout_ms <= MAX_TIMEOUT_MS) {
-        errors.push(
-            "/timeout_ms",
-            format!("timeout_ms must be above 0 and at most {MAX_TIMEOUT_MS} (the server's cap)"),
-        );
-    }
-    if req.method == IkMethod::Geometric && req.mode == IkModeName::Position {
-        errors.push("/mode", "the geometric method solves full poses; use method numeric for mode position");
-    }
-    errors.finish()?;
-    let seed = seed.ok_or_else(ApiError::internal)?;
 
-    let robot = state.robot.clone();
-    let side = arm.side;
-    let model: KinematicModel = req.model.into();
-    let method = req.method;
-    let refine = req.refine;
-    let mode = match req.mode {
-        IkModeName::Pose => IkMode::Pose,
-        IkModeName::Position => IkMode::Position,
-    };
-    let rng_seed = req.random_seed.unwrap_or(0);
-    let budget = Duration::from_secs_f64(timeout_ms / 1e3);
-    let x_frame_base = x_base_frame.inverse();
-    let compute = move || -> Vec<IkResult> {
-        let arm = robot.arm(side);
-        let chain = arm.chain(model);
-        let table = match model {
+    fn heavy(_: &IkProblems) -> bool {
+        true
+    }
+
+    fn answer(v: IkProblems) -> Result<Reply, ApiError> {
+        let t = v.template;
+        let arm = v.robot.arm(t.side);
+        let chain = arm.chain(t.model);
+        let table = match t.model {
             KinematicModel::Urdf => &EXACT_TABLE,
             KinematicModel::Dh => &PAPER_TABLE,
         };
@@ -345,53 +393,32 @@ pub async fn ik(
         };
         let batch_deadline = Instant::now() + Duration::from_secs_f64(MAX_BATCH_SECONDS);
         let solve_one = |target: &Se3| -> IkResult {
-            let deadline = (Instant::now() + budget).min(batch_deadline);
+            let deadline = (Instant::now() + t.budget).min(batch_deadline);
             let problem = IkProblem {
                 x_base_target: *target,
-                x_hand_tool: tool,
-                mode,
-                fixed,
-                seed,
-                tolerance,
+                x_hand_tool: t.tool,
+                mode: t.mode,
+                fixed: t.fixed,
+                seed: t.seed,
+                tolerance: t.tolerance,
                 deadline,
-                max_solutions: max_solutions as usize,
-                rng_seed,
+                max_solutions: t.max_solutions,
+                rng_seed: t.rng_seed,
             };
-            let outcome = match method {
+            let outcome = match t.method {
                 IkMethod::Numeric => numeric::solve(chain, &arm.limits, &problem),
-                IkMethod::Geometric => geometric::solve(&geometric_model, &problem, refine),
+                IkMethod::Geometric => geometric::solve(&geometric_model, &problem, t.refine),
             };
-            ik_result(&outcome, &x_frame_base, unit)
+            ik_result(&outcome, &v.x_frame_base, v.unit)
         };
-        if targets.len() == 1 {
+        let targets = &v.targets.items;
+        let results: Vec<IkResult> = if targets.len() == 1 {
             vec![solve_one(&targets[0])]
         } else {
             targets.par_iter().map(solve_one).collect()
-        }
-    };
-    let results = run_blocking(compute).await?;
-
-    let mut resp = IkResponse {
-        arm: req.arm,
-        frame: req.frame,
-        model: req.model,
-        method: req.method,
-        mode: req.mode,
-        units: Units::new(unit),
-        status: None,
-        solutions: None,
-        closest: None,
-        results: None,
-    };
-    match Answers::new(is_batch, results)? {
-        Answers::Single(r) => {
-            resp.status = Some(r.status);
-            resp.solutions = Some(r.solutions);
-            resp.closest = r.closest;
-        }
-        Answers::Batch(results) => resp.results = Some(results),
+        };
+        Reply::json(&IkResponse { head: v.head, body: v.targets.answer(results)? })
     }
-    Ok(Json(resp))
 }
 
 fn joints_out(q: &JointVector, unit: AngleUnit) -> JointsOut {

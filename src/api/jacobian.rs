@@ -1,24 +1,24 @@
 //! `POST /jacobian`: the end-effector's geometric Jacobian and its singular value analysis,
-//! single or batch.
+//! single or batch. The file to copy for a new endpoint: the request and answer types, an
+//! [`Endpoint`] (validation, then the answer from the core), and a thin handler.
 
-use axum::Json;
 use axum::extract::State;
+use axum::response::Response;
 use serde::{Deserialize, Serialize};
-use serde_json::Value;
 use utoipa::ToSchema;
 
 use super::AppState;
-use super::batch::{Answers, compute_problems};
+use super::endpoint::{Endpoint, Reply, post};
 use super::error::{ApiError, BodyErrors, Errors, Problem};
-use super::extract::ApiJson;
-use super::types::{
-    AngleUnit, ArmName, FrameName, JointVectorSchema, JointsOut, ModelName, PoseIn, Units,
-    bounded_or_default, parse_bounded_tool, parse_joint_positions, single_or_batch, yes,
+use super::extract::JsonObjectBytes;
+use super::wire::pose::bounded_or_default;
+use super::wire::{
+    AngleUnit, Answer, ArmName, Common, CommonOptions, FrameName, Head, JointInput, JointVectorSchema,
+    JointsOut, ModelName, Names, Problems, Takes, Units,
 };
 use crate::kinematics::analysis::{JacobianAnalysis, NEAR_SINGULAR_THRESHOLD};
-use crate::kinematics::jacobian::{ExpressedIn, Jacobian, ee_pose_and_jacobian, per_degree, rotate_rows};
-use crate::math::{Mat3, Se3};
-use crate::model::{Arm, Chain, JointVector};
+use crate::kinematics::jacobian::{Axes, ExpressedIn, per_degree};
+use crate::model::{Chain, JointVector};
 
 /// The axes a Jacobian or twist is expressed in; the reference point is always the
 /// end-effector.
@@ -41,69 +41,27 @@ impl From<ExpressedInName> for ExpressedIn {
     }
 }
 
-/// Where the rows of the answers are expressed: `frame` axes (rotation `r_base_frame`) or the
-/// end-effector's.
-#[derive(Clone, Copy, Debug)]
-pub struct Axes {
-    /// The request frame's orientation in the base frame.
-    pub r_base_frame: Mat3,
-    /// Frame or end-effector axes.
-    pub expressed_in: ExpressedIn,
-}
-
-impl Axes {
-    /// The axes of `frame` of `arm`, or the end-effector's.
-    pub fn new(arm: &Arm, frame: FrameName, expressed_in: ExpressedInName) -> Self {
-        Self { r_base_frame: arm.x_base_frame(frame.into()).rotation, expressed_in: expressed_in.into() }
-    }
-
-    /// The end-effector pose and the SI Jacobian (m/rad, rad/rad) with rows in these axes.
-    pub fn jacobian(&self, chain: &Chain, q: &JointVector, tool: Option<&Se3>) -> (Se3, Jacobian) {
-        let (x_base_ee, j_base) = ee_pose_and_jacobian(chain, q, tool);
-        let r = match self.expressed_in {
-            ExpressedIn::Frame => self.r_base_frame,
-            ExpressedIn::EndEffector => x_base_ee.rotation,
-        };
-        (x_base_ee, rotate_rows(&j_base, &r))
-    }
-}
-
 /// A Jacobian request: `joints` (one configuration) or `configurations` (a batch).
 #[derive(Debug, Deserialize, ToSchema)]
 #[serde(deny_unknown_fields)]
 #[schema(example = json!({"arm": "left", "joints": {"s0": 0.0, "s1": -0.55, "e0": 0.0, "e1": 0.75, "w0": 0.0, "w1": 1.26, "w2": 0.0}}))]
 pub struct JacobianRequest {
-    /// Which arm (default `left`).
-    #[serde(default)]
-    pub arm: ArmName,
-    /// Frame whose axes the rows are expressed in (default `base`).
-    #[serde(default)]
-    pub frame: FrameName,
+    /// The common options (`arm`, `frame`, `model`, `angle_unit`, `check_limits`, `tool`). With
+    /// `"angle_unit": "deg"` the Jacobian maps deg/s to (m/s, deg/s): its linear rows are
+    /// multiplied by π/180 and its angular rows are unchanged.
+    #[serde(flatten)]
+    pub common: CommonOptions,
     /// `frame` (default) or `end_effector`: the axes of the rows.
     #[serde(default)]
     pub expressed_in: ExpressedInName,
-    /// Kinematic model (default `urdf`).
-    #[serde(default)]
-    pub model: ModelName,
-    /// Unit of every angle in the request and response (default `rad`). With `deg` the
-    /// Jacobian maps deg/s to (m/s, deg/s): its linear rows are multiplied by π/180 and its
-    /// angular rows are unchanged.
-    #[serde(default)]
-    pub angle_unit: AngleUnit,
-    /// Reject joint values outside the URDF limits (default true).
-    #[serde(default = "yes")]
-    pub check_limits: bool,
     /// One joint vector.
     #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
-    pub joints: Option<Value>,
+    pub joints: Option<JointInput>,
     /// A batch of joint vectors; the response has `results` in the same order.
     #[schema(value_type = Option<Vec<JointVectorSchema>>)]
     #[serde(default)]
-    pub configurations: Option<Vec<Value>>,
-    /// A tool centre point relative to the hand frame; the end-effector becomes that point.
-    #[serde(default)]
-    pub tool: Option<PoseIn>,
+    pub configurations: Option<Vec<JointInput>>,
     /// Also return the singular directions (default false).
     #[serde(default)]
     pub singular_directions: bool,
@@ -165,36 +123,12 @@ pub struct JacobianHeader {
     pub near_singular_threshold: f64,
 }
 
-/// The answer to a single Jacobian request: the echo and the result's fields side by side.
-#[derive(Debug, Serialize, Deserialize, ToSchema)]
-pub struct JacobianSingleResponse {
-    /// The echoed options.
-    #[serde(flatten)]
-    pub header: JacobianHeader,
-    /// The result.
-    #[serde(flatten)]
-    pub result: JacobianResult,
+impl Head for JacobianHeader {
+    const ANSWER: &'static str = "JacobianResponse";
 }
 
-/// The answer to a batch Jacobian request.
-#[derive(Debug, Serialize, Deserialize, ToSchema)]
-pub struct JacobianBatchResponse {
-    /// The echoed options.
-    #[serde(flatten)]
-    pub header: JacobianHeader,
-    /// One result per configuration, in order.
-    pub results: Vec<JacobianResult>,
-}
-
-/// The answer to a Jacobian request: single or batch.
-#[derive(Debug, Serialize, Deserialize, ToSchema)]
-#[serde(untagged)]
-pub enum JacobianResponse {
-    /// For `joints`.
-    Single(Box<JacobianSingleResponse>),
-    /// For `configurations`.
-    Batch(JacobianBatchResponse),
-}
+/// The answer to a Jacobian request: the head, then one result's fields or `results`.
+pub type JacobianResponse = Answer<JacobianHeader, JacobianResult>;
 
 /// The results, or a 500 (logged) when the SVD of a Jacobian failed.
 pub(crate) fn svd_succeeded<T>(results: Option<T>) -> Result<T, ApiError> {
@@ -223,57 +157,83 @@ pub(crate) fn svd_succeeded<T>(results: Option<T>) -> Result<T, ApiError> {
 )]
 pub async fn jacobian(
     State(state): State<AppState>,
-    ApiJson(req): ApiJson<JacobianRequest>,
-) -> Result<Json<JacobianResponse>, ApiError> {
-    let arm = state.robot.arm(req.arm.into());
-    let unit = req.angle_unit;
-    let (is_batch, items) = single_or_batch(
-        req.joints.as_ref(),
-        req.configurations.as_ref(),
-        "joints",
-        "configurations",
-        state.limits.max_batch,
-    )?;
-    let mut errors = Errors::default();
-    let threshold = bounded_or_default(
-        req.near_singular_threshold,
-        NEAR_SINGULAR_THRESHOLD,
-        (f64::MIN_POSITIVE, f64::MAX),
-        "/near_singular_threshold",
-        &mut errors,
-    );
-    let tool = parse_bounded_tool(req.tool.as_ref(), unit, &mut errors);
-    let configs: Vec<JointVector> = items
-        .iter()
-        .filter_map(|(ptr, v)| errors.take(parse_joint_positions(v, ptr, arm, unit, req.check_limits)))
-        .collect();
-    errors.finish()?;
+    JsonObjectBytes(body): JsonObjectBytes,
+) -> Result<Response, ApiError> {
+    post::<JacobianOp>(state, body, None).await
+}
 
-    let chain = *arm.chain(req.model.into());
-    let axes = Axes::new(arm, req.frame, req.expressed_in);
-    let directions = req.singular_directions;
-    let compute = move || -> Option<Vec<JacobianResult>> {
-        configs
+/// The validated Jacobian request.
+pub struct JacobianProblems {
+    common: Common,
+    expressed_in: ExpressedInName,
+    chain: Chain,
+    axes: Axes,
+    threshold: f64,
+    directions: bool,
+    configs: Problems<JointVector>,
+}
+
+/// `POST /jacobian` as an [`Endpoint`].
+pub struct JacobianOp;
+
+impl Endpoint for JacobianOp {
+    type Request = JacobianRequest;
+    type Valid = JacobianProblems;
+
+    fn validate(
+        req: JacobianRequest,
+        state: &AppState,
+        _accept: Option<&str>,
+    ) -> Result<JacobianProblems, ApiError> {
+        let mut errors = Errors::default();
+        let common = req.common.validate(Takes::ONE_ARM, &mut errors);
+        let problems =
+            Problems::select(req.joints, req.configurations, Names::JOINTS, state.limits.max_batch)?;
+        let threshold = bounded_or_default(
+            req.near_singular_threshold,
+            NEAR_SINGULAR_THRESHOLD,
+            (f64::MIN_POSITIVE, f64::MAX),
+            "/near_singular_threshold",
+            &mut errors,
+        );
+        let arm = state.robot.arm(common.side());
+        let configs = problems
+            .validate(&mut errors, |p, q| q.positions(|| p.get(), arm, common.unit, common.check_limits));
+        errors.finish()?;
+        Ok(JacobianProblems {
+            common,
+            expressed_in: req.expressed_in,
+            chain: *arm.chain(common.model.into()),
+            axes: Axes::new(arm, common.frame.into(), req.expressed_in.into()),
+            threshold,
+            directions: req.singular_directions,
+            configs,
+        })
+    }
+
+    fn heavy(v: &JacobianProblems) -> bool {
+        v.configs.len() >= super::endpoint::BLOCKING_BATCH
+    }
+
+    fn answer(v: JacobianProblems) -> Result<Reply, ApiError> {
+        let c = v.common;
+        let tool = c.x_hand_tool.as_ref();
+        let results: Option<Vec<JacobianResult>> = v
+            .configs
+            .items
             .iter()
-            .map(|q| jacobian_result(&chain, &axes, q, tool.as_ref(), threshold, directions, unit))
-            .collect()
-    };
-    let results = svd_succeeded(compute_problems(items.len(), compute).await?)?;
-
-    let header = JacobianHeader {
-        arm: req.arm,
-        frame: req.frame,
-        expressed_in: req.expressed_in,
-        model: req.model,
-        units: Units::new(unit),
-        near_singular_threshold: threshold,
-    };
-    Ok(Json(match Answers::new(is_batch, results)? {
-        Answers::Single(result) => {
-            JacobianResponse::Single(Box::new(JacobianSingleResponse { header, result }))
-        }
-        Answers::Batch(results) => JacobianResponse::Batch(JacobianBatchResponse { header, results }),
-    }))
+            .map(|q| jacobian_result(&v.chain, &v.axes, q, tool, v.threshold, v.directions, c.unit))
+            .collect();
+        let head = JacobianHeader {
+            arm: c.arm,
+            frame: c.frame,
+            expressed_in: v.expressed_in,
+            model: c.model,
+            units: c.units(),
+            near_singular_threshold: v.threshold,
+        };
+        Reply::json(&JacobianResponse { head, body: v.configs.answer(svd_succeeded(results)?)? })
+    }
 }
 
 /// The Jacobian answer of one configuration `q` \[rad\]; `None` only if the SVD fails.
@@ -281,7 +241,7 @@ pub fn jacobian_result(
     chain: &Chain,
     axes: &Axes,
     q: &JointVector,
-    tool: Option<&Se3>,
+    tool: Option<&crate::math::Se3>,
     threshold: f64,
     directions: bool,
     unit: AngleUnit,

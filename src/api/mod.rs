@@ -4,32 +4,65 @@
 //! [`app`] builds the whole application from an [`AppState`], so tests can drive it on any
 //! listener. Each endpoint lives in its own module; the router is assembled with utoipa-axum so
 //! that the OpenAPI document is generated from the handlers themselves.
+//!
+//! ## Layout
+//!
+//! | module | what lives there |
+//! |---|---|
+//! | [`wire`] | what every endpoint shares: [`wire::JointInput`], [`wire::CommonOptions`], the envelope [`wire::Problems`] / [`wire::Answer`], poses, [`wire::format`], pointers |
+//! | [`endpoint`] | the one way from a body to an answer: [`endpoint::Endpoint`] (parse → validate → answer), [`endpoint::post`], [`endpoint::Reply`] |
+//! | [`extract`], [`error`] | the JSON body extractor and the one problem+json error |
+//! | [`fast_fk`] | the fenced FK fast path (batch reader, pose writer, body of parts) |
+//! | `fk`, `ik`, `jacobian`, `velocity`, `dynamics`, `workspace`, `trajectory`, `simulate` | one file per endpoint: its request and answer types, validation, a thin handler |
+//! | [`robot`], [`metrics`], [`ops`] | `GET /robot`, health, metrics; the operations layers |
+//!
+//! ## One way to read and answer, with or without HTTP
+//!
+//! Every compute endpoint is an [`endpoint::Endpoint`]: `parse` (serde, with pointers), `validate`
+//! (every error with its pointer, into domain values), `answer` (compute and write). The POST
+//! handler is `post::<E>(state, body, accept)`; [`dispatch`] runs the very same stages on a body
+//! of bytes without axum's extractor, for a WebSocket stream or any other transport:
+//!
+//! ```no_run
+//! # use baxter_kinematics::api::{AppState, ServiceLimits, dispatch, endpoint::Op};
+//! # use baxter_kinematics::model::Robot;
+//! let state = AppState::new(Robot::embedded(), ServiceLimits::default());
+//! let (status, body) = dispatch(&state, Op::Fk, br#"{"joints": [0, 0, 0, 0, 0, 0, 0]}"#);
+//! assert_eq!(status.as_u16(), 200); // `body`: the JSON answer, or the problem+json of the error
+//! ```
+//!
+//! `dispatch` is CPU-bound (a large batch, an IK search): call it from a blocking thread.
+//! Adding an operation: a variant of [`endpoint::Op`] and a line in [`dispatch`].
+//!
+//! ## Adding an endpoint
+//!
+//! Copy `jacobian.rs`: a request struct with `#[serde(flatten)] common: CommonOptions` and its own
+//! fields, an answer `Answer<Head, Result>`, an `impl Endpoint` (validate with
+//! `CommonOptions::validate`, `Problems::select` and `JointInput::positions`; answer), and a
+//! handler `post::<E>(state, body, None).await` with its `#[utoipa::path]`; then a `.routes(...)`
+//! line in `routes()` and a row in `tests/bad_input.rs`.
 
-pub mod batch;
-pub mod batch_body;
-pub mod body;
 pub mod dynamics;
+pub mod endpoint;
 pub mod error;
 pub mod extract;
+pub mod fast_fk;
 pub mod fk;
 pub mod ik;
 pub mod jacobian;
-pub mod joints;
-pub mod json_out;
 pub mod metrics;
 pub mod ops;
 pub mod robot;
 pub mod simulate;
 pub mod trajectory;
-pub mod types;
 pub mod velocity;
+pub mod wire;
 pub mod workspace;
 
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 
 use axum::Router;
-use axum::body::Body;
 use axum::extract::{DefaultBodyLimit, Request};
 use axum::http::{HeaderValue, StatusCode, header};
 use axum::middleware::{self, Next};
@@ -205,9 +238,27 @@ where
     })
 }
 
-/// A response body of bytes with a content type (for images and other non-JSON answers).
-pub fn bytes_response(content_type: &'static str, body: Vec<u8>) -> Response {
-    let mut res = Response::new(Body::from(body));
-    res.headers_mut().insert(header::CONTENT_TYPE, HeaderValue::from_static(content_type));
-    res
+/// Runs the compute operation `op` on `body` (the JSON request body of its endpoint, as bytes)
+/// exactly as its POST handler does: the body must be a JSON object, then parse, validate,
+/// compute, answer. Returns the HTTP status the request would have had and the answer's JSON
+/// bytes (the response, or the problem+json body of the error).
+pub fn dispatch(state: &AppState, op: endpoint::Op, body: &[u8]) -> (StatusCode, Vec<u8>) {
+    use endpoint::{Op, run};
+    let reply = extract::check_json_object(body).and_then(|()| match op {
+        Op::Fk => run::<fk::Fk>(state, body, None),
+        Op::Ik => run::<ik::Ik>(state, body, None),
+        Op::Jacobian => run::<jacobian::JacobianOp>(state, body, None),
+        Op::Velocity => run::<velocity::VelocityOp>(state, body, None),
+        Op::Dynamics => run::<dynamics::DynamicsOp>(state, body, None),
+    });
+    match reply {
+        Ok(r) => (StatusCode::OK, r.into_bytes()),
+        Err(e) => (e.status, e.problem_bytes()),
+    }
+}
+
+/// [`dispatch`] with the answer parsed into a `serde_json::Value`.
+pub fn dispatch_value(state: &AppState, op: endpoint::Op, body: &[u8]) -> (StatusCode, serde_json::Value) {
+    let (status, bytes) = dispatch(state, op, body);
+    (status, serde_json::from_slice(&bytes).unwrap_or(serde_json::Value::Null))
 }

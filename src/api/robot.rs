@@ -7,7 +7,7 @@ use utoipa::ToSchema;
 
 use super::AppState;
 use super::error::ApiError;
-use super::types::{AngleUnit, PoseOut, Position};
+use super::wire::{AngleUnit, PoseOut, Position};
 use crate::model::dh::{DhRow, EXACT_TABLE, PAPER_TABLE};
 use crate::model::{Arm, JOINT_NAMES, N_JOINTS};
 

@@ -3,25 +3,30 @@
 //! See [`crate::simulate`] for the integrator, the stops and the controllers.
 
 use axum::extract::State;
-use axum::http::HeaderMap;
-use axum::response::{IntoResponse, Response};
+use axum::http::{HeaderMap, header};
+use axum::response::Response;
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use utoipa::ToSchema;
 
+use super::AppState;
 use super::dynamics::PayloadIn;
+use super::endpoint::{Endpoint, Reply, post};
 use super::error::{ApiError, BodyErrors, Errors, Problem};
-use super::extract::ApiJson;
+use super::extract::JsonObjectBytes;
 use super::trajectory::{
-    OutputFormat, PerJointSchema, ProfileName, WaypointSchema, dynamics_model, image_response,
-    negotiate_format, parse_gravity_and_payload, parse_per_joint, parse_plan, position_column, rate_units,
-    resolve_and_plan, to_unit, torque_column,
+    PerJointSchema, PlanSpec, ProfileName, WaypointSchema, dynamics_model, image_response,
+    parse_gravity_and_payload, parse_per_joint, parse_plan, position_column, rate_units, resolve_and_plan,
+    to_unit, torque_column,
 };
-use super::types::{
-    AngleUnit, ArmName, FrameName, JointVectorSchema, JointsOut, ModelName, PoseIn, Units,
-    parse_joint_positions, parse_joint_values, parse_tool, yes,
+use super::wire::format::{JSON_OR_PICTURE, choose};
+use super::wire::{
+    AngleUnit, ArmName, CommonOptions, FrameName, JointInput, JointVectorSchema, JointsOut, OutputFormat,
+    Quantity, Takes, Units, yes,
 };
-use super::{AppState, run_blocking};
+use crate::dynamics::DynamicsModel;
+use crate::math::Se3;
+use crate::model::{Arm, Chain};
 use crate::model::{JOINT_NAMES, JointVector, N_JOINTS};
 use crate::plot::timeseries::{Column, Figure};
 use crate::simulate::control::Gains;
@@ -101,29 +106,19 @@ pub struct TrajectorySpecIn {
     "control": "gravity_compensation", "duration": 1.0, "dt": 0.001, "sample_dt": 0.01
 }))]
 pub struct SimulateRequest {
-    /// Which arm (default `left`).
-    #[serde(default)]
-    pub arm: ArmName,
-    /// Frame of pose waypoints of the reference trajectory (default `base`).
-    #[serde(default)]
-    pub frame: FrameName,
-    /// Kinematic model for pose waypoints (default `urdf`; the dynamics are the URDF's).
-    #[serde(default)]
-    pub model: ModelName,
-    /// Unit of every angle in the request and response (default `rad`).
-    #[serde(default)]
-    pub angle_unit: AngleUnit,
-    /// Reject start positions and joint waypoints outside the URDF limits (default true).
-    #[serde(default = "yes")]
-    pub check_limits: bool,
+    /// The common options (`arm`, `frame`: of pose waypoints of the reference trajectory, `model`:
+    /// for pose waypoints (the dynamics are the URDF's), `angle_unit`, `check_limits`: of start
+    /// positions and joint waypoints, `tool`: for pose waypoints).
+    #[serde(flatten)]
+    pub common: CommonOptions,
     /// Start positions (default for `pd`/`computed_torque`: the first waypoint).
     #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
-    pub joints: Option<Value>,
+    pub joints: Option<JointInput>,
     /// Start velocities (default zero; joints left out of an object are zero).
     #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
-    pub joint_velocities: Option<Value>,
+    pub joint_velocities: Option<JointInput>,
     /// Simulated time \[s\] (at most 60; default for a tracking controller: the trajectory's
     /// duration).
     #[serde(default)]
@@ -141,7 +136,7 @@ pub struct SimulateRequest {
     /// Constant torques for `control: "torques"` \[N·m\] (joints left out are zero).
     #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
-    pub torques: Option<Value>,
+    pub torques: Option<JointInput>,
     /// Gains for `pd` and `computed_torque`.
     #[serde(default)]
     pub gains: Option<GainsIn>,
@@ -163,9 +158,6 @@ pub struct SimulateRequest {
     /// Clamp every control torque to the joint's URDF effort limit (default true).
     #[serde(default = "yes")]
     pub torque_limits: bool,
-    /// A tool centre point relative to the hand, for pose waypoints.
-    #[serde(default)]
-    pub tool: Option<PoseIn>,
     /// `json` (default), `svg` or `png`: time against position, velocity and torque of every
     /// joint with the limits drawn (also selected by `Accept: image/svg+xml` or `image/png`).
     #[serde(default)]
@@ -241,126 +233,222 @@ pub struct SimulateResponse {
         (status = 200, description = "The simulated motion (JSON), or its plot (`format` svg/png)",
          content((SimulateResponse = "application/json"), (String = "image/svg+xml"), (Vec<u8> = "image/png"))),
         BodyErrors,
+        (status = 406, description = "Accept names no supported type", body = Problem, content_type = "application/problem+json"),
         (status = 422, description = "Invalid request (state, caps, control fields, divergence)", body = Problem, content_type = "application/problem+json"),
     )
 )]
 pub async fn simulate(
     State(state): State<AppState>,
     headers: HeaderMap,
-    ApiJson(req): ApiJson<SimulateRequest>,
+    JsonObjectBytes(body): JsonObjectBytes,
 ) -> Result<Response, ApiError> {
-    let format = negotiate_format(req.format, &headers);
-    let arm = state.robot.arm(req.arm.into()).clone();
-    let unit = req.angle_unit;
-    let mut errors = Errors::default();
-    let tracking = matches!(req.control, ControlName::Pd | ControlName::ComputedTorque);
+    post::<SimulateOp>(state, body, headers.get(header::ACCEPT).and_then(|v| v.to_str().ok())).await
+}
 
-    let q0 = match &req.joints {
-        Some(v) => errors.take(parse_joint_positions(v, "/joints", &arm, unit, req.check_limits)),
-        None if tracking => None,
-        None => {
-            errors.push("/joints", "the start positions \"joints\" are required");
-            None
-        }
-    };
-    let v0 = match &req.joint_velocities {
-        Some(v) => {
-            errors.take(parse_joint_values(v, "/joint_velocities", arm.side, unit, false).map(|p| p.vector()))
-        }
-        None => Some([0.0; N_JOINTS]),
-    };
-    let (gravity, payload) =
-        parse_gravity_and_payload(&arm, req.frame, req.gravity, req.payload.as_ref(), &mut errors);
-    let tool = parse_tool(req.tool.as_ref(), unit, &mut errors);
+/// The validated simulation request.
+pub struct SimulateJob {
+    format: OutputFormat,
+    arm: Arm,
+    unit: AngleUnit,
+    q0: Option<JointVector>,
+    v0: JointVector,
+    model: DynamicsModel,
+    chain: Chain,
+    tool: Option<Se3>,
+    torques: Option<JointVector>,
+    gains: Option<Gains>,
+    spec: Option<PlanSpec>,
+    dt: f64,
+    arm_name: ArmName,
+    frame: FrameName,
+    control_name: ControlName,
+    duration_req: Option<f64>,
+    sample_dt: Option<f64>,
+    stops: bool,
+    clamp: bool,
+}
 
-    let torques = match (req.control, &req.torques) {
-        (ControlName::Torques, Some(v)) => errors.take(
-            parse_joint_values(v, "/torques", arm.side, AngleUnit::Rad, false)
-                .map(|p| p.values.map(|x| x.unwrap_or(0.0))),
-        ),
-        (ControlName::Torques, None) => {
-            errors.push("/torques", "control \"torques\" needs \"torques\"");
-            None
-        }
-        (_, Some(_)) => {
-            errors.push("/torques", "\"torques\" only goes with control \"torques\"");
-            None
-        }
-        _ => None,
-    };
-    let gains = match (tracking, &req.gains) {
-        (true, Some(g)) => {
-            let kp = errors.take(parse_per_joint(&g.kp, "/gains/kp", &arm, 1.0, "a gain"));
-            let kd = errors.take(parse_per_joint(&g.kd, "/gains/kd", &arm, 1.0, "a gain"));
-            match (kp, kd) {
-                (Some(kp), Some(kd)) => {
-                    if kp.iter().chain(kd.iter()).any(|x| *x < 0.0) {
-                        errors.push("/gains", "gains must not be negative");
+/// `POST /simulate` as an [`Endpoint`].
+pub struct SimulateOp;
+
+impl Endpoint for SimulateOp {
+    type Request = SimulateRequest;
+    type Valid = SimulateJob;
+
+    fn validate(
+        req: SimulateRequest,
+        state: &AppState,
+        accept: Option<&str>,
+    ) -> Result<SimulateJob, ApiError> {
+        let format = choose(req.format, accept, JSON_OR_PICTURE)?;
+        let mut errors = Errors::default();
+        let c = req.common.validate(Takes::ONE_ARM, &mut errors);
+        let arm = state.robot.arm(c.side()).clone();
+        let unit = c.unit;
+        let tracking = matches!(req.control, ControlName::Pd | ControlName::ComputedTorque);
+
+        let q0 = match &req.joints {
+            Some(v) => errors.take(v.positions(|| "/joints".into(), &arm, unit, c.check_limits)),
+            None if tracking => None,
+            None => {
+                errors.push("/joints", "the start positions \"joints\" are required");
+                None
+            }
+        };
+        let v0 = match &req.joint_velocities {
+            Some(v) => errors.take(
+                v.values("/joint_velocities", arm.side, unit, false, Quantity::Velocity).map(|p| p.vector()),
+            ),
+            None => Some([0.0; N_JOINTS]),
+        };
+        let (gravity, payload) =
+            parse_gravity_and_payload(&arm, c.frame, req.gravity, req.payload.as_ref(), &mut errors);
+        let tool = c.x_hand_tool;
+
+        let torques = match (req.control, &req.torques) {
+            (ControlName::Torques, Some(v)) => errors.take(
+                v.values("/torques", arm.side, AngleUnit::Rad, false, Quantity::Effort)
+                    .map(|p| p.values.map(|x| x.unwrap_or(0.0))),
+            ),
+            (ControlName::Torques, None) => {
+                errors.push("/torques", "control \"torques\" needs \"torques\"");
+                None
+            }
+            (_, Some(_)) => {
+                errors.push("/torques", "\"torques\" only goes with control \"torques\"");
+                None
+            }
+            _ => None,
+        };
+        let gains = match (tracking, &req.gains) {
+            (true, Some(g)) => {
+                let kp = errors.take(parse_per_joint(&g.kp, "/gains/kp", &arm, 1.0, "a gain"));
+                let kd = errors.take(parse_per_joint(&g.kd, "/gains/kd", &arm, 1.0, "a gain"));
+                match (kp, kd) {
+                    (Some(kp), Some(kd)) => {
+                        if kp.iter().chain(kd.iter()).any(|x| *x < 0.0) {
+                            errors.push("/gains", "gains must not be negative");
+                        }
+                        Some(Gains { kp, kd })
                     }
-                    Some(Gains { kp, kd })
+                    _ => None,
                 }
-                _ => None,
+            }
+            (true, None) => {
+                errors.push("/gains", "a tracking controller needs \"gains\": {\"kp\", \"kd\"}");
+                None
+            }
+            (false, Some(_)) => {
+                errors.push("/gains", "\"gains\" only go with control \"pd\" or \"computed_torque\"");
+                None
+            }
+            (false, None) => None,
+        };
+        let spec = match (tracking, &req.trajectory) {
+            (true, Some(t)) => errors.take(parse_plan(
+                &arm,
+                "/trajectory",
+                c.frame,
+                unit,
+                c.check_limits,
+                &t.waypoints,
+                t.profile,
+                t.durations.as_ref(),
+                t.max_acceleration.as_ref(),
+                t.velocity_scale,
+            )),
+            (true, None) => {
+                errors.push("/trajectory", "a tracking controller needs a reference \"trajectory\"");
+                None
+            }
+            (false, Some(_)) => {
+                errors.push(
+                    "/trajectory",
+                    "\"trajectory\" only goes with control \"pd\" or \"computed_torque\"",
+                );
+                None
+            }
+            (false, None) => None,
+        };
+        let dt = req.dt.unwrap_or(DEFAULT_DT);
+        if !(dt.is_finite() && (MIN_DT..=MAX_DT).contains(&dt)) {
+            errors.push("/dt", format!("dt must be in [{MIN_DT}, {MAX_DT}] s"));
+        }
+        if let Some(d) = req.duration {
+            if !(d.is_finite() && d > 0.0 && d <= MAX_DURATION) {
+                errors.push(
+                    "/duration",
+                    format!("duration must be in (0, {MAX_DURATION}] s (the server's cap)"),
+                );
+            }
+        } else if !tracking {
+            errors.push("/duration", "\"duration\" is required");
+        }
+        if let Some(s) = req.sample_dt {
+            if !(s.is_finite() && s > 0.0) {
+                errors.push("/sample_dt", "sample_dt must be a positive number of seconds");
             }
         }
-        (true, None) => {
-            errors.push("/gains", "a tracking controller needs \"gains\": {\"kp\", \"kd\"}");
-            None
-        }
-        (false, Some(_)) => {
-            errors.push("/gains", "\"gains\" only go with control \"pd\" or \"computed_torque\"");
-            None
-        }
-        (false, None) => None,
-    };
-    let spec = match (tracking, &req.trajectory) {
-        (true, Some(t)) => errors.take(parse_plan(
-            &arm,
-            "/trajectory",
-            req.frame,
+        errors.finish()?;
+        let (Some(v0), Some(gravity)) = (v0, gravity) else { return Err(ApiError::internal()) };
+        let model = dynamics_model(&arm, gravity, payload.as_ref())?;
+        let chain = *arm.chain(c.model.into());
+        let (arm_name, frame, control_name) = (c.arm, c.frame, req.control);
+        let (duration_req, sample_dt, stops, clamp) =
+            (req.duration, req.sample_dt, req.stops, req.torque_limits);
+        Ok(SimulateJob {
+            format,
+            arm,
             unit,
-            req.check_limits,
-            &t.waypoints,
-            t.profile,
-            t.durations.as_ref(),
-            t.max_acceleration.as_ref(),
-            t.velocity_scale,
-        )),
-        (true, None) => {
-            errors.push("/trajectory", "a tracking controller needs a reference \"trajectory\"");
-            None
-        }
-        (false, Some(_)) => {
-            errors.push("/trajectory", "\"trajectory\" only goes with control \"pd\" or \"computed_torque\"");
-            None
-        }
-        (false, None) => None,
-    };
-    let dt = req.dt.unwrap_or(DEFAULT_DT);
-    if !(dt.is_finite() && (MIN_DT..=MAX_DT).contains(&dt)) {
-        errors.push("/dt", format!("dt must be in [{MIN_DT}, {MAX_DT}] s"));
+            q0,
+            v0,
+            model,
+            chain,
+            tool,
+            torques,
+            gains,
+            spec,
+            dt,
+            arm_name,
+            frame,
+            control_name,
+            duration_req,
+            sample_dt,
+            stops,
+            clamp,
+        })
     }
-    if let Some(d) = req.duration {
-        if !(d.is_finite() && d > 0.0 && d <= MAX_DURATION) {
-            errors.push("/duration", format!("duration must be in (0, {MAX_DURATION}] s (the server's cap)"));
-        }
-    } else if !tracking {
-        errors.push("/duration", "\"duration\" is required");
-    }
-    if let Some(s) = req.sample_dt {
-        if !(s.is_finite() && s > 0.0) {
-            errors.push("/sample_dt", "sample_dt must be a positive number of seconds");
-        }
-    }
-    errors.finish()?;
-    let (Some(v0), Some(gravity)) = (v0, gravity) else { return Err(ApiError::internal()) };
-    let model = dynamics_model(&arm, gravity, payload.as_ref())?;
-    let chain = *arm.chain(req.model.into());
-    let (arm_name, frame, control_name) = (req.arm, req.frame, req.control);
-    let (duration_req, sample_dt, stops, clamp) = (req.duration, req.sample_dt, req.stops, req.torque_limits);
 
-    run_blocking(move || -> Result<Response, ApiError> {
+    fn heavy(_: &SimulateJob) -> bool {
+        true
+    }
+
+    fn answer(job: SimulateJob) -> Result<Reply, ApiError> {
+        let SimulateJob {
+            format,
+            arm,
+            unit,
+            q0,
+            v0,
+            model,
+            chain,
+            tool,
+            torques,
+            gains,
+            spec,
+            dt,
+            arm_name,
+            frame,
+            control_name,
+            duration_req,
+            sample_dt,
+            stops,
+            clamp,
+        } = job;
         let reference = match &spec {
-            Some(spec) => Some(resolve_and_plan(&arm, &chain, tool.as_ref(), q0.unwrap_or(arm.mid_range()), spec)?),
+            Some(spec) => {
+                Some(resolve_and_plan(&arm, &chain, tool.as_ref(), q0.unwrap_or(arm.mid_range()), spec)?)
+            }
             None => None,
         };
         let q0 = match (q0, &reference) {
@@ -376,14 +464,18 @@ pub async fn simulate(
         if !(duration > 0.0 && duration <= MAX_DURATION) {
             return Err(ApiError::invalid_field(
                 "/duration",
-                format!("the reference lasts {duration:.3} s; the simulated time must be in (0, {MAX_DURATION}] s"),
+                format!(
+                    "the reference lasts {duration:.3} s; the simulated time must be in (0, {MAX_DURATION}] s"
+                ),
             ));
         }
         let steps_f = (duration / dt).round();
         if steps_f > MAX_STEPS as f64 {
             return Err(ApiError::invalid_field(
                 "/dt",
-                format!("{duration} s at dt = {dt} s is more than {MAX_STEPS} steps (the server's cap); use a larger dt"),
+                format!(
+                    "{duration} s at dt = {dt} s is more than {MAX_STEPS} steps (the server's cap); use a larger dt"
+                ),
             ));
         }
         let steps = (steps_f as usize).max(1);
@@ -395,7 +487,9 @@ pub async fn simulate(
             let ptr = if sample_dt.is_some() { "/sample_dt" } else { "/dt" };
             return Err(ApiError::invalid_field(
                 ptr,
-                format!("more than {MAX_RECORDS} recorded samples (the server's cap); set a larger sample_dt"),
+                format!(
+                    "more than {MAX_RECORDS} recorded samples (the server's cap); set a larger sample_dt"
+                ),
             ));
         }
         let control = match (control_name, &reference, gains) {
@@ -403,7 +497,9 @@ pub async fn simulate(
             (ControlName::GravityCompensation, _, _) => Control::GravityCompensation,
             (ControlName::Torques, _, _) => Control::Torques(torques.unwrap_or([0.0; N_JOINTS])),
             (ControlName::Pd, Some(r), Some(g)) => Control::Pd { reference: r, gains: g },
-            (ControlName::ComputedTorque, Some(r), Some(g)) => Control::ComputedTorque { reference: r, gains: g },
+            (ControlName::ComputedTorque, Some(r), Some(g)) => {
+                Control::ComputedTorque { reference: r, gains: g }
+            }
             _ => return Err(ApiError::internal()),
         };
         let effort = arm.limits.map(|l| l.effort);
@@ -480,9 +576,8 @@ pub async fn simulate(
             hit_stop: rec.hit_stop,
             tracking_error,
         };
-        Ok(axum::Json(resp).into_response())
-    })
-    .await?
+        Reply::json(&resp)
+    }
 }
 
 fn control_label(c: ControlName) -> &'static str {

@@ -10,20 +10,24 @@ use std::time::{Duration, Instant};
 
 use axum::extract::State;
 use axum::http::{HeaderMap, header};
-use axum::response::{IntoResponse, Response};
+use axum::response::Response;
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use utoipa::ToSchema;
 
+use super::AppState;
 use super::dynamics::{PayloadIn, parse_payload};
+use super::endpoint::{Endpoint, Reply, post};
 use super::error::{ApiError, BodyErrors, Errors, FieldError, Problem};
-use super::extract::ApiJson;
-use super::types::{
-    AngleUnit, ArmName, FrameName, JointVectorSchema, JointsOut, ModelName, PoseIn, PoseOut, Units,
-    join_pointer, json_kind, parse_joint_positions, parse_joint_values, parse_pose, parse_seed, parse_tool,
-    yes,
+use super::extract::JsonObjectBytes;
+pub use super::wire::format::OutputFormat;
+use super::wire::format::{JSON_OR_PICTURE, choose};
+use super::wire::joints::{json_kind, parse_joint_positions, parse_joint_values};
+use super::wire::pointer::join as join_pointer;
+use super::wire::{
+    AngleUnit, ArmName, CommonOptions, FrameName, JointInput, JointVectorSchema, JointsOut, ModelName,
+    PoseIn, PoseOut, Quantity, Takes, Units, parse_pose,
 };
-use super::{AppState, bytes_response, run_blocking};
 use crate::dynamics::{self, DynamicsModel};
 use crate::kinematics::fk::hand_pose;
 use crate::kinematics::ik::{IkProblem, IkStatus, numeric};
@@ -85,19 +89,6 @@ pub enum TrajectoryInclude {
     Cartesian,
 }
 
-/// The representation of the answer.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
-#[serde(rename_all = "snake_case")]
-pub enum OutputFormat {
-    /// JSON (default).
-    #[default]
-    Json,
-    /// An SVG plot.
-    Svg,
-    /// A PNG plot.
-    Png,
-}
-
 /// The OpenAPI schema of a waypoint: a joint vector or `{"pose": pose}`.
 pub struct WaypointSchema;
 
@@ -147,23 +138,12 @@ impl utoipa::ToSchema for PerJointSchema {}
     "profile": "quintic", "dt": 0.05, "include": ["torques"]
 }))]
 pub struct TrajectoryRequest {
-    /// Which arm (default `left`).
-    #[serde(default)]
-    pub arm: ArmName,
-    /// Frame of pose waypoints and of the hand path (default `base`).
-    #[serde(default)]
-    pub frame: FrameName,
-    /// Kinematic model for pose waypoints and the hand path (default `urdf`; the torques always
-    /// use the URDF inertias).
-    #[serde(default)]
-    pub model: ModelName,
-    /// Unit of every angle in the request and response (default `rad`; then velocities are in
-    /// deg/s and accelerations in deg/s²).
-    #[serde(default)]
-    pub angle_unit: AngleUnit,
-    /// Reject joint waypoints outside the URDF limits (default true).
-    #[serde(default = "yes")]
-    pub check_limits: bool,
+    /// The common options (`arm`, `frame`: of pose waypoints and the hand path, `model`: for pose
+    /// waypoints and the hand path (the torques always use the URDF inertias), `angle_unit`: then
+    /// velocities are in deg/s and accelerations in deg/s², `check_limits`: of joint waypoints,
+    /// `tool`: pose waypoints and the path are the tool's).
+    #[serde(flatten)]
+    pub common: CommonOptions,
     /// The waypoints, at least 2, passed through in order (at rest).
     #[schema(value_type = Vec<WaypointSchema>)]
     pub waypoints: Vec<Value>,
@@ -197,13 +177,10 @@ pub struct TrajectoryRequest {
     /// A load held by the hand, for the torques (as in `/dynamics`).
     #[serde(default)]
     pub payload: Option<PayloadIn>,
-    /// A tool centre point relative to the hand: pose waypoints and the path are the tool's.
-    #[serde(default)]
-    pub tool: Option<PoseIn>,
     /// Where the IK of a first pose waypoint starts (default: mid-range).
     #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
-    pub seed: Option<Value>,
+    pub seed: Option<JointInput>,
     /// `json` (default), or an `svg`/`png` plot of time against position, velocity and
     /// acceleration (and torque with `include: ["torques"]`) of every joint with its limits. An
     /// `Accept: image/svg+xml` or `image/png` header also selects a plot.
@@ -440,7 +417,7 @@ pub fn parse_per_joint(
             _ => Err(vec![FieldError::new(pointer, format!("{what} must be a finite number"))]),
         },
         Value::Array(_) | Value::Object(_) => {
-            let parsed = parse_joint_values(v, pointer, arm.side, AngleUnit::Rad, true)?;
+            let parsed = parse_joint_values(v, pointer, arm.side, AngleUnit::Rad, true, Quantity::Position)?;
             Ok(parsed.vector().map(|x| x * to_si))
         }
         other => Err(vec![FieldError::new(
@@ -550,29 +527,12 @@ pub fn resolve_and_plan(
     })
 }
 
-/// The answer's format: the `format` field, else an `Accept` header asking for an image.
-pub fn negotiate_format(format: Option<OutputFormat>, headers: &HeaderMap) -> OutputFormat {
-    if let Some(f) = format {
-        return f;
-    }
-    let accept = headers.get(header::ACCEPT).and_then(|v| v.to_str().ok()).unwrap_or("");
-    for item in accept.split(',') {
-        match item.split(';').next().unwrap_or("").trim() {
-            "image/svg+xml" => return OutputFormat::Svg,
-            "image/png" => return OutputFormat::Png,
-            "application/json" | "*/*" | "application/*" => return OutputFormat::Json,
-            _ => {}
-        }
-    }
-    OutputFormat::Json
-}
-
 /// A rendered plot as a response: PNG for `format` png, else SVG (500 with nothing leaked if
 /// drawing fails).
-pub fn image_response(figure: &Figure<'_>, format: OutputFormat) -> Result<Response, ApiError> {
-    let format = if format == OutputFormat::Png { ImageFormat::Png } else { ImageFormat::Svg };
+pub fn image_response(figure: &Figure<'_>, format: OutputFormat) -> Result<Reply, ApiError> {
+    let format = format.image().unwrap_or(ImageFormat::Svg);
     match figure.render(format) {
-        Ok(bytes) => Ok(bytes_response(format.media_type(), bytes)),
+        Ok(bytes) => Ok(Reply::Media(format.media_type(), bytes)),
         Err(e) => {
             tracing::error!(error = %e, "plot failed");
             Err(ApiError::internal())
@@ -683,50 +643,131 @@ pub fn to_unit(values: &[JointVector], unit: AngleUnit) -> Vec<JointVector> {
         (status = 200, description = "The sampled trajectory (JSON), or its plot (`format` svg/png)",
          content((TrajectoryResponse = "application/json"), (String = "image/svg+xml"), (Vec<u8> = "image/png"))),
         BodyErrors,
+        (status = 406, description = "Accept names no supported type", body = Problem, content_type = "application/problem+json"),
         (status = 422, description = "Invalid request (waypoints, limits, durations, caps, unreachable pose)", body = Problem, content_type = "application/problem+json"),
     )
 )]
 pub async fn trajectory(
     State(state): State<AppState>,
     headers: HeaderMap,
-    ApiJson(req): ApiJson<TrajectoryRequest>,
+    JsonObjectBytes(body): JsonObjectBytes,
 ) -> Result<Response, ApiError> {
-    let format = negotiate_format(req.format, &headers);
-    let arm = state.robot.arm(req.arm.into()).clone();
-    let unit = req.angle_unit;
-    let mut errors = Errors::default();
-    let spec = errors.take(parse_plan(
-        &arm,
-        "",
-        req.frame,
-        unit,
-        req.check_limits,
-        &req.waypoints,
-        req.profile,
-        req.durations.as_ref(),
-        req.max_acceleration.as_ref(),
-        req.velocity_scale,
-    ));
-    let tool = parse_tool(req.tool.as_ref(), unit, &mut errors);
-    let seed = parse_seed(req.seed.as_ref(), &arm, unit, false, &mut errors);
-    let (gravity, payload) =
-        parse_gravity_and_payload(&arm, req.frame, req.gravity, req.payload.as_ref(), &mut errors);
-    let dt = req.dt.unwrap_or(DEFAULT_DT);
-    if !(dt.is_finite() && dt >= MIN_DT) {
-        errors.push("/dt", format!("dt must be at least {MIN_DT} s"));
-    }
-    errors.finish()?;
-    let (Some(spec), Some(seed), Some(gravity)) = (spec, seed, gravity) else {
-        return Err(ApiError::internal());
-    };
-    let dynamics_model = dynamics_model(&arm, gravity, payload.as_ref())?;
-    let chain = *arm.chain(req.model.into());
-    let x_frame_base = arm.x_base_frame(req.frame.into()).inverse();
-    let with_torques = req.include.contains(&TrajectoryInclude::Torques);
-    let with_path = req.include.contains(&TrajectoryInclude::Cartesian);
-    let (arm_name, frame, model, profile) = (req.arm, req.frame, req.model, req.profile);
+    post::<TrajectoryOp>(state, body, headers.get(header::ACCEPT).and_then(|v| v.to_str().ok())).await
+}
 
-    run_blocking(move || -> Result<Response, ApiError> {
+/// The validated trajectory request.
+pub struct TrajectoryJob {
+    format: OutputFormat,
+    arm: Arm,
+    unit: AngleUnit,
+    spec: PlanSpec,
+    tool: Option<Se3>,
+    seed: JointVector,
+    dt: f64,
+    dynamics_model: DynamicsModel,
+    chain: Chain,
+    x_frame_base: Se3,
+    with_torques: bool,
+    with_path: bool,
+    arm_name: ArmName,
+    frame: FrameName,
+    model: ModelName,
+    profile: ProfileName,
+}
+
+/// `POST /trajectory` as an [`Endpoint`].
+pub struct TrajectoryOp;
+
+impl Endpoint for TrajectoryOp {
+    type Request = TrajectoryRequest;
+    type Valid = TrajectoryJob;
+
+    fn validate(
+        req: TrajectoryRequest,
+        state: &AppState,
+        accept: Option<&str>,
+    ) -> Result<TrajectoryJob, ApiError> {
+        let format = choose(req.format, accept, JSON_OR_PICTURE)?;
+        let mut errors = Errors::default();
+        let c = req.common.validate(Takes::ONE_ARM, &mut errors);
+        let arm = state.robot.arm(c.side()).clone();
+        let unit = c.unit;
+        let spec = errors.take(parse_plan(
+            &arm,
+            "",
+            c.frame,
+            unit,
+            c.check_limits,
+            &req.waypoints,
+            req.profile,
+            req.durations.as_ref(),
+            req.max_acceleration.as_ref(),
+            req.velocity_scale,
+        ));
+        let tool = c.x_hand_tool;
+        let seed = match &req.seed {
+            Some(v) => errors.take(v.positions(|| "/seed".into(), &arm, unit, false)),
+            None => Some(arm.mid_range()),
+        };
+        let (gravity, payload) =
+            parse_gravity_and_payload(&arm, c.frame, req.gravity, req.payload.as_ref(), &mut errors);
+        let dt = req.dt.unwrap_or(DEFAULT_DT);
+        if !(dt.is_finite() && dt >= MIN_DT) {
+            errors.push("/dt", format!("dt must be at least {MIN_DT} s"));
+        }
+        errors.finish()?;
+        let (Some(spec), Some(seed), Some(gravity)) = (spec, seed, gravity) else {
+            return Err(ApiError::internal());
+        };
+        let dynamics_model = dynamics_model(&arm, gravity, payload.as_ref())?;
+        let chain = *arm.chain(c.model.into());
+        let x_frame_base = arm.x_base_frame(c.frame.into()).inverse();
+        let with_torques = req.include.contains(&TrajectoryInclude::Torques);
+        let with_path = req.include.contains(&TrajectoryInclude::Cartesian);
+        let (arm_name, frame, model, profile) = (c.arm, c.frame, c.model, req.profile);
+        Ok(TrajectoryJob {
+            format,
+            arm,
+            unit,
+            spec,
+            tool,
+            seed,
+            dt,
+            dynamics_model,
+            chain,
+            x_frame_base,
+            with_torques,
+            with_path,
+            arm_name,
+            frame,
+            model,
+            profile,
+        })
+    }
+
+    fn heavy(_: &TrajectoryJob) -> bool {
+        true
+    }
+
+    fn answer(job: TrajectoryJob) -> Result<Reply, ApiError> {
+        let TrajectoryJob {
+            format,
+            arm,
+            unit,
+            spec,
+            tool,
+            seed,
+            dt,
+            dynamics_model,
+            chain,
+            x_frame_base,
+            with_torques,
+            with_path,
+            arm_name,
+            frame,
+            model,
+            profile,
+        } = job;
         let tr = resolve_and_plan(&arm, &chain, tool.as_ref(), seed, &spec)?;
         let duration = tr.duration();
         check_sampling(duration, dt, "/dt", MAX_SAMPLES)?;
@@ -828,7 +869,6 @@ pub async fn trajectory(
             accelerations: a.iter().map(out).collect(),
             hand_path,
         };
-        Ok(axum::Json(resp).into_response())
-    })
-    .await?
+        Reply::json(&resp)
+    }
 }

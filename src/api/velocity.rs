@@ -1,23 +1,25 @@
 //! `POST /velocity`: forward (joint velocities → end-effector twist) and inverse (twist → joint
 //! velocities) velocity kinematics, single or batch.
 
-use axum::Json;
 use axum::extract::State;
+use axum::response::Response;
 use serde::{Deserialize, Serialize};
-use serde_json::Value;
 use utoipa::ToSchema;
 
 use super::AppState;
-use super::batch::{Answers, compute_problems};
+use super::endpoint::{BLOCKING_BATCH, Endpoint, Reply, post};
 use super::error::{ApiError, BodyErrors, Errors, FieldError, Problem};
-use super::extract::ApiJson;
-use super::jacobian::{Axes, ExpressedInName, svd_succeeded};
-use super::types::{
-    AngleUnit, ArmName, FrameName, JointVectorSchema, JointsOut, ModelName, PoseIn, Units,
-    bounded_or_default, check_batch_len, join_pointer, parse_bounded_tool, parse_joint_positions,
-    parse_joint_values, yes,
+use super::extract::JsonObjectBytes;
+use super::jacobian::{ExpressedInName, svd_succeeded};
+use super::wire::envelope::Pointer;
+use super::wire::pointer::join as join_pointer;
+use super::wire::pose::bounded_or_default;
+use super::wire::{
+    AngleUnit, Answer, ArmName, Common, CommonOptions, FrameName, Head, JointInput, JointVectorSchema,
+    JointsOut, ModelName, Names, Problems, Quantity, Takes, Units,
 };
 use crate::kinematics::analysis::{JacobianSvd, NEAR_SINGULAR_THRESHOLD};
+use crate::kinematics::jacobian::Axes;
 use crate::kinematics::velocity::{
     DEFAULT_MAX_DAMPING, DampingSchedule, InverseMethod, InverseOptions, NullSpaceTask, Twist, forward,
     inverse,
@@ -30,8 +32,13 @@ use crate::model::{Arm, Chain, JOINT_NAMES, JointLimit, JointVector, N_JOINTS};
 const MAX_RATE: f64 = 1e6;
 
 /// Joint velocities \[rad/s\] from a joint vector, bounded by [`MAX_RATE`].
-fn parse_rates(v: &Value, pointer: &str, arm: &Arm, unit: AngleUnit) -> Result<JointVector, Vec<FieldError>> {
-    let p = parse_joint_values(v, pointer, arm.side, unit, true)?;
+fn parse_rates(
+    v: &JointInput,
+    pointer: &str,
+    arm: &Arm,
+    unit: AngleUnit,
+) -> Result<JointVector, Vec<FieldError>> {
+    let p = v.values(pointer, arm.side, unit, true, Quantity::Velocity)?;
     let errors: Vec<FieldError> = (0..N_JOINTS)
         .filter(|&k| p.vector()[k].abs() > MAX_RATE)
         .map(|k| FieldError::new(&p.pointers[k], format!("joint velocities are at most {MAX_RATE:e} rad/s")))
@@ -121,13 +128,13 @@ pub enum Objective {
 
 /// A secondary task projected into the null space `(I − J⁺J)`: exactly one of
 /// `joint_velocities` and `objective`.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+#[derive(Clone, Debug, PartialEq, Deserialize, ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct NullSpaceIn {
     /// Wanted joint velocities (rad/s or deg/s).
     #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
-    pub joint_velocities: Option<Value>,
+    pub joint_velocities: Option<JointInput>,
     /// A named objective whose gradient step is projected.
     #[serde(default)]
     pub objective: Option<Objective>,
@@ -142,11 +149,11 @@ pub struct NullSpaceIn {
 pub struct VelocityItem {
     /// The configuration.
     #[schema(value_type = JointVectorSchema)]
-    pub joints: Value,
+    pub joints: JointInput,
     /// Forward problem: joint velocities (rad/s or deg/s).
     #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
-    pub joint_velocities: Option<Value>,
+    pub joint_velocities: Option<JointInput>,
     /// Inverse problem: the wanted twist.
     #[serde(default)]
     pub twist: Option<TwistDto>,
@@ -161,41 +168,27 @@ pub struct VelocityItem {
 #[serde(deny_unknown_fields)]
 #[schema(example = json!({"arm": "left", "joints": {"s0": 0.0, "s1": -0.55, "e0": 0.0, "e1": 0.75, "w0": 0.0, "w1": 1.26, "w2": 0.0}, "twist": {"linear": {"x": 0.05, "y": 0.0, "z": 0.0}, "angular": {"x": 0.0, "y": 0.0, "z": 0.0}}}))]
 pub struct VelocityRequest {
-    /// Which arm (default `left`).
-    #[serde(default)]
-    pub arm: ArmName,
-    /// Frame whose axes the twist uses (default `base`).
-    #[serde(default)]
-    pub frame: FrameName,
+    /// The common options (`arm`, `frame`: the twist's axes, `model`, `angle_unit`: also of joint
+    /// velocities (deg/s) and angular velocities, `check_limits`, `tool`).
+    #[serde(flatten)]
+    pub common: CommonOptions,
     /// `frame` (default) or `end_effector`: the axes of the twist.
     #[serde(default)]
     pub expressed_in: ExpressedInName,
-    /// Kinematic model (default `urdf`).
-    #[serde(default)]
-    pub model: ModelName,
-    /// Unit of every angle, joint velocity (deg/s) and angular velocity (default `rad`).
-    #[serde(default)]
-    pub angle_unit: AngleUnit,
-    /// Reject joint positions outside the URDF limits (default true).
-    #[serde(default = "yes")]
-    pub check_limits: bool,
     /// The configuration (single problem).
     #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
-    pub joints: Option<Value>,
+    pub joints: Option<JointInput>,
     /// Forward problem: joint velocities (single problem).
     #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
-    pub joint_velocities: Option<Value>,
+    pub joint_velocities: Option<JointInput>,
     /// Inverse problem: the wanted twist (single problem).
     #[serde(default)]
     pub twist: Option<TwistDto>,
     /// A batch of problems; the response has `results` in the same order.
     #[serde(default)]
     pub configurations: Option<Vec<VelocityItem>>,
-    /// A tool centre point relative to the hand frame; the end-effector becomes that point.
-    #[serde(default)]
-    pub tool: Option<PoseIn>,
     /// Inverse problem: `damped` (default) or `pseudoinverse`.
     #[serde(default)]
     pub method: MethodName,
@@ -294,36 +287,12 @@ pub struct VelocityHeader {
     pub units: Units,
 }
 
-/// The answer to a single velocity request: the echo and the result's fields side by side.
-#[derive(Debug, Serialize, Deserialize, ToSchema)]
-pub struct VelocitySingleResponse {
-    /// The echoed options.
-    #[serde(flatten)]
-    pub header: VelocityHeader,
-    /// The result.
-    #[serde(flatten)]
-    pub result: VelocityResult,
+impl Head for VelocityHeader {
+    const ANSWER: &'static str = "VelocityResponse";
 }
 
-/// The answer to a batch velocity request.
-#[derive(Debug, Serialize, Deserialize, ToSchema)]
-pub struct VelocityBatchResponse {
-    /// The echoed options.
-    #[serde(flatten)]
-    pub header: VelocityHeader,
-    /// One result per problem, in order.
-    pub results: Vec<VelocityResult>,
-}
-
-/// The answer to a velocity request: single or batch.
-#[derive(Debug, Serialize, Deserialize, ToSchema)]
-#[serde(untagged)]
-pub enum VelocityResponse {
-    /// For `joints`.
-    Single(Box<VelocitySingleResponse>),
-    /// For `configurations`.
-    Batch(VelocityBatchResponse),
-}
+/// The answer to a velocity request: the head, then one result's fields or `results`.
+pub type VelocityResponse = Answer<VelocityHeader, VelocityResult>;
 
 /// One validated problem.
 #[derive(Clone, Copy, Debug)]
@@ -335,13 +304,12 @@ enum ItemProblem {
 /// Accepted range of the damping schedule's `threshold` and `max` (m/rad).
 const DAMPING_RANGE: (f64, f64) = (1e-9, 1e3);
 
-/// The raw fields of one problem, from the top level or a batch item.
-struct RawItem<'a> {
-    pointer: String,
-    joints: Option<&'a Value>,
-    joint_velocities: Option<&'a Value>,
+/// The fields of one problem, from the top level or a batch item.
+struct RawItem {
+    joints: Option<JointInput>,
+    joint_velocities: Option<JointInput>,
     twist: Option<TwistDto>,
-    null_space: Option<&'a NullSpaceIn>,
+    null_space: Option<NullSpaceIn>,
 }
 
 fn parse_null_space(
@@ -381,20 +349,35 @@ fn parse_null_space(
 }
 
 fn parse_item(
-    raw: &RawItem<'_>,
+    pointer: Pointer,
+    raw: RawItem,
     default_null_space: Option<&NullSpaceIn>,
     arm: &Arm,
-    unit: AngleUnit,
-    check_limits: bool,
+    c: &Common,
+) -> Result<(JointVector, ItemProblem), Vec<FieldError>> {
+    let mut errors = Errors::default();
+    let r = parse_item_into(&pointer.get(), raw, default_null_space, arm, c, &mut errors);
+    match r {
+        Some(v) if errors.is_empty() => Ok(v),
+        _ => Err(errors.0),
+    }
+}
+
+fn parse_item_into(
+    p: &str,
+    raw: RawItem,
+    default_null_space: Option<&NullSpaceIn>,
+    arm: &Arm,
+    c: &Common,
     errors: &mut Errors,
 ) -> Option<(JointVector, ItemProblem)> {
-    let p = &raw.pointer;
-    let Some(joints) = raw.joints else {
+    let unit = c.unit;
+    let Some(joints) = &raw.joints else {
         errors.push(join_pointer(p, "joints"), "the configuration \"joints\" is missing");
         return None;
     };
-    let q = errors.take(parse_joint_positions(joints, &join_pointer(p, "joints"), arm, unit, check_limits));
-    let problem = match (raw.joint_velocities, raw.twist) {
+    let q = errors.take(joints.positions(|| join_pointer(p, "joints"), arm, unit, c.check_limits));
+    let problem = match (&raw.joint_velocities, raw.twist) {
         (Some(v), None) => {
             if raw.null_space.is_some() {
                 errors.push(
@@ -408,7 +391,7 @@ fn parse_item(
         }
         (None, Some(t)) => {
             let twist = errors.take(t.to_si(&join_pointer(p, "twist"), unit));
-            let ns = match raw.null_space.or(default_null_space) {
+            let ns = match raw.null_space.as_ref().or(default_null_space) {
                 None => Some(NullSpaceTask::None),
                 Some(n) => {
                     let ptr = if raw.null_space.is_some() {
@@ -422,14 +405,11 @@ fn parse_item(
             ItemProblem::Inverse(twist?, ns?)
         }
         (Some(_), Some(_)) => {
-            errors.push(
-                p.clone(),
-                "give either \"joint_velocities\" (forward) or \"twist\" (inverse), not both",
-            );
+            errors.push(p, "give either \"joint_velocities\" (forward) or \"twist\" (inverse), not both");
             return None;
         }
         (None, None) => {
-            errors.push(p.clone(), "the problem needs \"joint_velocities\" (forward) or \"twist\" (inverse)");
+            errors.push(p, "the problem needs \"joint_velocities\" (forward) or \"twist\" (inverse)");
             return None;
         }
     };
@@ -458,114 +438,135 @@ fn parse_item(
 )]
 pub async fn velocity(
     State(state): State<AppState>,
-    ApiJson(req): ApiJson<VelocityRequest>,
-) -> Result<Json<VelocityResponse>, ApiError> {
-    let arm = state.robot.arm(req.arm.into());
-    let unit = req.angle_unit;
-    let single_given = req.joints.is_some() || req.joint_velocities.is_some() || req.twist.is_some();
-    let raw: Vec<RawItem<'_>> = match (&req.configurations, single_given) {
-        (Some(_), true) => {
-            return Err(ApiError::invalid_field(
-                "",
-                "give either \"joints\" with its velocities (one problem) or \"configurations\" (a batch), not both",
-            ));
-        }
-        (None, false) => {
-            return Err(ApiError::invalid_field(
-                "",
-                "the request needs \"joints\" (one problem) or \"configurations\" (a batch)",
-            ));
-        }
-        (None, true) => vec![RawItem {
-            pointer: String::new(),
-            joints: req.joints.as_ref(),
-            joint_velocities: req.joint_velocities.as_ref(),
+    JsonObjectBytes(body): JsonObjectBytes,
+) -> Result<Response, ApiError> {
+    post::<VelocityOp>(state, body, None).await
+}
+
+/// The validated velocity request.
+pub struct VelocityProblems {
+    common: Common,
+    expressed_in: ExpressedInName,
+    chain: Chain,
+    axes: Axes,
+    limits: [JointLimit; N_JOINTS],
+    options: InverseOptions,
+    method: MethodName,
+    threshold: f64,
+    problems: Problems<(JointVector, ItemProblem)>,
+}
+
+/// `POST /velocity` as an [`Endpoint`].
+pub struct VelocityOp;
+
+impl Endpoint for VelocityOp {
+    type Request = VelocityRequest;
+    type Valid = VelocityProblems;
+
+    fn validate(
+        req: VelocityRequest,
+        state: &AppState,
+        _accept: Option<&str>,
+    ) -> Result<VelocityProblems, ApiError> {
+        let mut errors = Errors::default();
+        let common = req.common.validate(Takes::ONE_ARM, &mut errors);
+        let single_given = req.joints.is_some() || req.joint_velocities.is_some() || req.twist.is_some();
+        let single = single_given.then_some(RawItem {
+            joints: req.joints,
+            joint_velocities: req.joint_velocities,
             twist: req.twist,
-            null_space: req.null_space.as_ref(),
-        }],
-        (Some(items), false) => {
-            check_batch_len(items.len(), "configurations", state.limits.max_batch)?;
+            null_space: None,
+        });
+        let batch = req.configurations.map(|items| {
             items
-                .iter()
-                .enumerate()
-                .map(|(i, it)| RawItem {
-                    pointer: format!("/configurations/{i}"),
-                    joints: Some(&it.joints),
-                    joint_velocities: it.joint_velocities.as_ref(),
+                .into_iter()
+                .map(|it| RawItem {
+                    joints: Some(it.joints),
+                    joint_velocities: it.joint_velocities,
                     twist: it.twist,
-                    null_space: it.null_space.as_ref(),
+                    null_space: it.null_space,
                 })
                 .collect()
-        }
-    };
-    let is_batch = req.configurations.is_some();
-
-    let mut errors = Errors::default();
-    let damping = req.damping.unwrap_or_default();
-    let threshold = bounded_or_default(
-        damping.threshold,
-        NEAR_SINGULAR_THRESHOLD,
-        DAMPING_RANGE,
-        "/damping/threshold",
-        &mut errors,
-    );
-    let max_damping =
-        bounded_or_default(damping.max, DEFAULT_MAX_DAMPING, DAMPING_RANGE, "/damping/max", &mut errors);
-    let schedule = DampingSchedule { threshold, max_damping };
-    let method = match req.method {
-        MethodName::Damped => InverseMethod::Damped(schedule),
-        MethodName::Pseudoinverse => InverseMethod::PseudoInverse,
-    };
-    let tool = parse_bounded_tool(req.tool.as_ref(), unit, &mut errors);
-    let problems: Vec<(JointVector, ItemProblem)> = raw
-        .iter()
-        .filter_map(|r| {
-            let default_null_space = if is_batch { req.null_space.as_ref() } else { None };
-            parse_item(r, default_null_space, arm, unit, req.check_limits, &mut errors)
+        });
+        let problems = Problems::select(single, batch, Names::FIELDS, state.limits.max_batch)?;
+        let damping = req.damping.unwrap_or_default();
+        let threshold = bounded_or_default(
+            damping.threshold,
+            NEAR_SINGULAR_THRESHOLD,
+            DAMPING_RANGE,
+            "/damping/threshold",
+            &mut errors,
+        );
+        let max_damping =
+            bounded_or_default(damping.max, DEFAULT_MAX_DAMPING, DAMPING_RANGE, "/damping/max", &mut errors);
+        let schedule = DampingSchedule { threshold, max_damping };
+        let method = match req.method {
+            MethodName::Damped => InverseMethod::Damped(schedule),
+            MethodName::Pseudoinverse => InverseMethod::PseudoInverse,
+        };
+        let arm = state.robot.arm(common.side());
+        // The request's null-space task: of the single problem, or the default of every batch item.
+        let null_space = req.null_space;
+        let is_batch = problems.is_batch;
+        let problems = problems.validate(&mut errors, |p, mut raw| {
+            if !is_batch {
+                raw.null_space = null_space.clone();
+            }
+            parse_item(p, raw, if is_batch { null_space.as_ref() } else { None }, arm, &common)
+        });
+        errors.finish()?;
+        Ok(VelocityProblems {
+            common,
+            expressed_in: req.expressed_in,
+            chain: *arm.chain(common.model.into()),
+            axes: Axes::new(arm, common.frame.into(), req.expressed_in.into()),
+            limits: arm.limits,
+            options: InverseOptions {
+                method,
+                null_space: NullSpaceTask::None,
+                scale_to_limits: req.scale_to_limits,
+            },
+            method: req.method,
+            threshold,
+            problems,
         })
-        .collect();
-    errors.finish()?;
+    }
 
-    let chain = *arm.chain(req.model.into());
-    let limits = arm.limits;
-    let axes = Axes::new(arm, req.frame, req.expressed_in);
-    let options =
-        InverseOptions { method, null_space: NullSpaceTask::None, scale_to_limits: req.scale_to_limits };
-    let method_name = req.method;
-    let compute = move || -> Option<Vec<VelocityResult>> {
-        problems
+    fn heavy(v: &VelocityProblems) -> bool {
+        v.problems.len() >= BLOCKING_BATCH
+    }
+
+    fn answer(v: VelocityProblems) -> Result<Reply, ApiError> {
+        let c = v.common;
+        let results: Option<Vec<VelocityResult>> = v
+            .problems
+            .items
             .iter()
             .map(|(q, p)| {
+                let tool = c.x_hand_tool.as_ref();
                 velocity_result(
-                    &chain,
-                    &axes,
-                    &limits,
+                    &v.chain,
+                    &v.axes,
+                    &v.limits,
                     q,
                     p,
-                    tool.as_ref(),
-                    &options,
-                    method_name,
-                    threshold,
-                    unit,
+                    tool,
+                    &v.options,
+                    v.method,
+                    v.threshold,
+                    c.unit,
                 )
             })
-            .collect()
-    };
-    let results = svd_succeeded(compute_problems(raw.len(), compute).await?)?;
-
-    let header = VelocityHeader {
-        arm: req.arm,
-        frame: req.frame,
-        expressed_in: req.expressed_in,
-        model: req.model,
-        units: Units::new(unit),
-    };
-    Ok(Json(match Answers::new(is_batch, results)? {
-        Answers::Single(result) => {
-            VelocityResponse::Single(Box::new(VelocitySingleResponse { header, result }))
-        }
-        Answers::Batch(results) => VelocityResponse::Batch(VelocityBatchResponse { header, results }),
-    }))
+            .collect();
+        let head = VelocityHeader {
+            arm: c.arm,
+            frame: c.frame,
+            expressed_in: v.expressed_in,
+            model: c.model,
+            units: c.units(),
+        };
+        Reply::json(&VelocityResponse { head, body: v.problems.answer(svd_succeeded(results)?)? })
+    }
 }
 
 fn limit_report(qd: &JointVector, limits: &[JointLimit; N_JOINTS]) -> (JointsOut, bool, Vec<String>) {

@@ -7,26 +7,28 @@
 
 use std::time::{Duration, Instant};
 
-use axum::Json;
 use axum::extract::State;
 use axum::http::{HeaderMap, header};
-use axum::response::{IntoResponse, Response};
+use axum::response::Response;
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use utoipa::ToSchema;
 
+use super::AppState;
+use super::endpoint::{Endpoint, Reply, post};
 use super::error::{ApiError, BodyErrors, Errors, FieldError, Problem};
-use super::extract::ApiJson;
-use super::types::{
-    AngleUnit, ArmName, FrameName, ModelName, PoseIn, Position, Units, join_pointer, joint_index, json_kind,
-    parse_joint_values, parse_tool, yes,
+use super::extract::JsonObjectBytes;
+use super::wire::format::{JSON_OR_PICTURE, choose};
+use super::wire::joints::{joint_index, json_kind, outside_limits};
+use super::wire::pointer::join as join_pointer;
+use super::wire::{
+    AngleUnit, ArmName, Common, CommonOptions, FrameName, JointInput, ModelName, OutputFormat, Position,
+    Quantity, Takes, Units,
 };
-use super::{AppState, bytes_response, run_blocking};
 use crate::kinematics::workspace::{
     OccupancySlice, PositionChain, Workspace, WorkspaceError, WorkspaceSpec, sample_workspace,
 };
 use crate::model::{Arm, JOINT_NAMES, JointVector, N_JOINTS};
-use crate::plot::ImageFormat;
 use crate::plot::workspace::{DEFAULT_SIZE, MAX_SIZE, MIN_SIZE, WorkspaceFigure, render};
 
 /// Largest `samples` a request may ask for.
@@ -49,18 +51,6 @@ pub const MAX_QUERY: usize = 100_000;
 pub const DEFAULT_TIMEOUT_MS: u64 = 10_000;
 /// Largest time budget a request may ask for \[ms\].
 pub const MAX_TIMEOUT_MS: u64 = 30_000;
-
-/// What the answer is.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
-#[serde(rename_all = "snake_case")]
-pub enum OutputFormat {
-    /// The numbers (the default unless `Accept` asks for an image).
-    Json,
-    /// The figure as `image/svg+xml`.
-    Svg,
-    /// The figure as `image/png`.
-    Png,
-}
 
 /// A coordinate axis of the request frame.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
@@ -108,22 +98,11 @@ pub struct SliceIn {
 #[serde(deny_unknown_fields)]
 #[schema(example = json!({"arm": "left", "samples": 1000000, "seed": 1, "fixed": {"e0": 0.0}, "query": [{"x": 0.7, "y": 0.3, "z": 0.2}]}))]
 pub struct WorkspaceRequest {
-    /// Which arm (default `left`).
-    #[serde(default)]
-    pub arm: ArmName,
-    /// Frame every position (box, points, slices, queries) is expressed in (default `base`).
-    #[serde(default)]
-    pub frame: FrameName,
-    /// Kinematic model (default `urdf`).
-    #[serde(default)]
-    pub model: ModelName,
-    /// Unit of the angles in `ranges`, `fixed`, the tool's rpy and the echoed `joint_ranges`
-    /// (default `rad`).
-    #[serde(default)]
-    pub angle_unit: AngleUnit,
-    /// Reject `ranges` and `fixed` values outside the URDF limits (default true).
-    #[serde(default = "yes")]
-    pub check_limits: bool,
+    /// The common options (`arm`, `frame`: of every position (box, points, slices, queries),
+    /// `model`, `angle_unit`: of `ranges`, `fixed`, the tool's rpy and the echoed `joint_ranges`,
+    /// `check_limits`: of `ranges` and `fixed`, `tool`: the sampled point becomes the tool's).
+    #[serde(flatten)]
+    pub common: CommonOptions,
     /// Joint vectors to draw, 1 … 10,000,000 (default 100,000).
     #[schema(value_type = Option<u64>, example = 1000000)]
     #[serde(default)]
@@ -141,10 +120,7 @@ pub struct WorkspaceRequest {
     /// Joints held at a value `{"e0": 0.0}` (or an array of 7).
     #[schema(value_type = Option<Object>, example = json!({"e0": 0.0}))]
     #[serde(default)]
-    pub fixed: Option<Value>,
-    /// A tool centre point relative to the hand frame; the sampled point becomes that point.
-    #[serde(default)]
-    pub tool: Option<PoseIn>,
+    pub fixed: Option<JointInput>,
     /// Voxel edge of the occupancy grid, 0.01 … 1 m (default 0.05).
     #[schema(example = 0.05)]
     #[serde(default)]
@@ -346,38 +322,6 @@ impl utoipa::PartialSchema for ImageBytes {
 
 impl utoipa::ToSchema for ImageBytes {}
 
-/// The answer's format: `format` if given, else the first supported type of `Accept` by
-/// preference (`q`), else JSON; `None` when `Accept` names only unsupported types.
-pub fn negotiate(format: Option<OutputFormat>, accept: Option<&str>) -> Option<OutputFormat> {
-    if let Some(f) = format {
-        return Some(f);
-    }
-    let accept = match accept.map(str::trim) {
-        None | Some("") => return Some(OutputFormat::Json),
-        Some(a) => a,
-    };
-    let mut ranges: Vec<(f64, usize, &str)> = accept
-        .split(',')
-        .enumerate()
-        .filter_map(|(i, part)| {
-            let mut pieces = part.split(';');
-            let media = pieces.next()?.trim();
-            let q = pieces
-                .filter_map(|p| p.trim().strip_prefix("q=").and_then(|v| v.trim().parse::<f64>().ok()))
-                .next()
-                .unwrap_or(1.0);
-            (q > 0.0 && !media.is_empty()).then_some((q, i, media))
-        })
-        .collect();
-    ranges.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
-    ranges.iter().find_map(|(_, _, media)| match media.to_ascii_lowercase().as_str() {
-        "application/json" | "application/*" | "*/*" => Some(OutputFormat::Json),
-        "image/svg+xml" => Some(OutputFormat::Svg),
-        "image/png" | "image/*" => Some(OutputFormat::Png),
-        _ => None,
-    })
-}
-
 /// An integer in `[min, max]` given as a JSON number (an integral float such as `1e6` too);
 /// `max` is named as the server's cap when `capped`.
 fn integer(v: &Value, pointer: &str, min: u64, max: u64, capped: bool, errors: &mut Errors) -> Option<u64> {
@@ -404,15 +348,17 @@ fn integer(v: &Value, pointer: &str, min: u64, max: u64, capped: bool, errors: &
 }
 
 /// The sampling box: the joint limits, narrowed by `ranges` and pinned by `fixed` \[rad\].
-fn joint_box(req: &WorkspaceRequest, arm: &Arm, errors: &mut Errors) -> (JointVector, JointVector) {
-    let unit = req.angle_unit;
+fn joint_box(
+    req: &WorkspaceRequest,
+    c: &Common,
+    arm: &Arm,
+    errors: &mut Errors,
+) -> (JointVector, JointVector) {
+    let unit = c.unit;
     let u = unit.as_str();
     let mut lower: JointVector = std::array::from_fn(|k| arm.limits[k].lower);
     let mut upper: JointVector = std::array::from_fn(|k| arm.limits[k].upper);
-    let slack = super::types::LIMIT_SLACK_RAD;
-    let outside = |k: usize, x: f64| {
-        req.check_limits && (x < arm.limits[k].lower - slack || x > arm.limits[k].upper + slack)
-    };
+    let outside = |k: usize, x: f64| c.check_limits && outside_limits(arm, k, x);
     let limits_text = |k: usize| {
         format!(
             "[{}, {}] {u} of {} (set \"check_limits\": false to allow it)",
@@ -470,7 +416,7 @@ fn joint_box(req: &WorkspaceRequest, arm: &Arm, errors: &mut Errors) -> (JointVe
         ),
     }
     if let Some(fixed) = &req.fixed
-        && let Some(parsed) = errors.take(parse_joint_values(fixed, "/fixed", arm.side, unit, false))
+        && let Some(parsed) = errors.take(fixed.values("/fixed", arm.side, unit, false, Quantity::Position))
     {
         for k in 0..N_JOINTS {
             let Some(x) = parsed.values[k] else { continue };
@@ -493,8 +439,8 @@ fn joint_box(req: &WorkspaceRequest, arm: &Arm, errors: &mut Errors) -> (JointVe
     (lower, upper)
 }
 
-/// Everything the blocking job needs.
-struct Job {
+/// Everything the blocking job needs: the validated workspace request.
+pub struct Job {
     spec: WorkspaceSpec,
     format: OutputFormat,
     size: (u32, u32),
@@ -505,7 +451,7 @@ struct Job {
     header: (ArmName, FrameName, ModelName, AngleUnit),
 }
 
-enum Answer {
+enum WorkspaceAnswer {
     Json(Box<WorkspaceResponse>),
     Image(&'static str, Vec<u8>),
 }
@@ -553,11 +499,10 @@ fn slice_out(req: SliceIn, slice: Option<OccupancySlice>) -> SliceOut {
     }
 }
 
-fn run_job(job: Job) -> Result<Answer, WorkspaceError> {
+fn run_job(job: Job) -> Result<WorkspaceAnswer, WorkspaceError> {
     let ws: Workspace = sample_workspace(&job.spec)?;
     let (arm, frame, model, unit) = job.header;
-    if job.format != OutputFormat::Json {
-        let format = if job.format == OutputFormat::Svg { ImageFormat::Svg } else { ImageFormat::Png };
+    if let Some(format) = job.format.image() {
         let side: crate::model::Side = arm.into();
         let frame_name = match frame {
             FrameName::Base => "base",
@@ -574,11 +519,11 @@ fn run_job(job: Job) -> Result<Answer, WorkspaceError> {
             tracing::error!(error = %e, "drawing the workspace figure failed");
             WorkspaceError::Invalid("the figure could not be drawn")
         })?;
-        return Ok(Answer::Image(format.media_type(), bytes));
+        return Ok(WorkspaceAnswer::Image(format.media_type(), bytes));
     }
     let any = ws.samples > 0;
     let grid = &ws.grid;
-    Ok(Answer::Json(Box::new(WorkspaceResponse {
+    Ok(WorkspaceAnswer::Json(Box::new(WorkspaceResponse {
         arm,
         frame,
         model,
@@ -643,124 +588,120 @@ fn run_job(job: Job) -> Result<Answer, WorkspaceError> {
 pub async fn workspace(
     State(state): State<AppState>,
     headers: HeaderMap,
-    ApiJson(req): ApiJson<WorkspaceRequest>,
+    JsonObjectBytes(body): JsonObjectBytes,
 ) -> Result<Response, ApiError> {
-    let started = Instant::now();
-    let accept = headers.get(header::ACCEPT).and_then(|v| v.to_str().ok());
-    let format = negotiate(req.format, accept).ok_or_else(|| {
-        ApiError::not_acceptable("this endpoint answers application/json, image/svg+xml or image/png")
-    })?;
-    let arm = state.robot.arm(req.arm.into());
-    let unit = req.angle_unit;
-    let mut errors = Errors::default();
-
-    let samples = match &req.samples {
-        None => Some(DEFAULT_SAMPLES),
-        Some(v) => integer(v, "/samples", 1, MAX_SAMPLES, true, &mut errors),
-    };
-    let seed = match &req.seed {
-        None => Some(0),
-        Some(v) => integer(v, "/seed", 0, u64::MAX, false, &mut errors),
-    };
-    let resolution = req.resolution.unwrap_or(DEFAULT_RESOLUTION);
-    if !(MIN_RESOLUTION..=MAX_RESOLUTION).contains(&resolution) {
-        errors.push("/resolution", format!("must be from {MIN_RESOLUTION} to {MAX_RESOLUTION} m"));
-    }
-    let max_points = req.max_points.unwrap_or(0);
-    if max_points > MAX_POINTS {
-        errors.push("/max_points", format!("at most {MAX_POINTS} (the server's cap)"));
-    }
-    let slices = req.slices.clone().unwrap_or_default();
-    if slices.len() > MAX_SLICES {
-        errors.push("/slices", format!("at most {MAX_SLICES} slices (the server's cap)"));
-    }
-    for (i, s) in slices.iter().enumerate() {
-        if !s.value.is_finite() {
-            errors.push(format!("/slices/{i}/value"), "must be a finite number");
-        }
-    }
-    let query = req.query.clone().unwrap_or_default();
-    if query.len() > MAX_QUERY {
-        errors.push("/query", format!("at most {MAX_QUERY} points (the server's cap)"));
-    }
-    for (i, p) in query.iter().enumerate() {
-        if !(p.x.is_finite() && p.y.is_finite() && p.z.is_finite()) {
-            errors.push(format!("/query/{i}"), "the coordinates must be finite");
-        }
-    }
-    let width = req.width.unwrap_or(DEFAULT_SIZE.0);
-    if !(MIN_SIZE.0..=MAX_SIZE.0).contains(&width) {
-        errors.push("/width", format!("must be from {} to {} px", MIN_SIZE.0, MAX_SIZE.0));
-    }
-    let height = req.height.unwrap_or(DEFAULT_SIZE.1);
-    if !(MIN_SIZE.1..=MAX_SIZE.1).contains(&height) {
-        errors.push("/height", format!("must be from {} to {} px", MIN_SIZE.1, MAX_SIZE.1));
-    }
-    let timeout_ms = req.timeout_ms.unwrap_or(DEFAULT_TIMEOUT_MS);
-    if !(1..=MAX_TIMEOUT_MS).contains(&timeout_ms) {
-        errors.push("/timeout_ms", format!("must be from 1 to {MAX_TIMEOUT_MS} ms (the server's cap)"));
-    }
-    let tool = parse_tool(req.tool.as_ref(), unit, &mut errors);
-    let (lower, upper) = joint_box(&req, arm, &mut errors);
-    errors.finish()?;
-    let (Some(samples), Some(seed)) = (samples, seed) else {
-        return Err(ApiError::internal());
-    };
-
-    let x_base_frame = arm.x_base_frame(req.frame.into());
-    let job = Job {
-        spec: WorkspaceSpec {
-            chain: PositionChain::new(arm.chain(req.model.into()), tool.as_ref(), &x_base_frame),
-            lower,
-            upper,
-            samples,
-            seed,
-            resolution,
-            projections: format != OutputFormat::Json,
-            deadline: Some(started + Duration::from_millis(timeout_ms)),
-        },
-        format,
-        size: (width, height),
-        max_points: max_points as usize,
-        slices,
-        query,
-        p_frame_base: {
-            let p = x_base_frame.inverse().translation;
-            [p.x, p.y, p.z]
-        },
-        header: (req.arm, req.frame, req.model, unit),
-    };
-    let answer = run_blocking(move || run_job(job)).await?.map_err(|e| match e {
-        WorkspaceError::GridTooLarge { .. } => {
-            ApiError::invalid(vec![FieldError::new("/resolution", e.to_string())])
-        }
-        WorkspaceError::Invalid(msg) => {
-            tracing::error!(error = msg, "workspace job failed");
-            ApiError::internal()
-        }
-    })?;
-    Ok(match answer {
-        Answer::Json(body) => Json(body).into_response(),
-        Answer::Image(media_type, bytes) => bytes_response(media_type, bytes),
-    })
+    post::<WorkspaceOp>(state, body, headers.get(header::ACCEPT).and_then(|v| v.to_str().ok())).await
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
+/// `POST /workspace` as an [`Endpoint`].
+pub struct WorkspaceOp;
 
-    #[test]
-    fn format_follows_the_field_then_accept() {
-        use OutputFormat::*;
-        assert_eq!(negotiate(Some(Png), Some("application/json")), Some(Png));
-        assert_eq!(negotiate(None, None), Some(Json));
-        assert_eq!(negotiate(None, Some("")), Some(Json));
-        assert_eq!(negotiate(None, Some("*/*")), Some(Json));
-        assert_eq!(negotiate(None, Some("image/svg+xml")), Some(Svg));
-        assert_eq!(negotiate(None, Some("image/png")), Some(Png));
-        assert_eq!(negotiate(None, Some("text/html, image/png;q=0.5, image/svg+xml;q=0.9")), Some(Svg));
-        assert_eq!(negotiate(None, Some("image/svg+xml;q=0, image/png")), Some(Png));
-        assert_eq!(negotiate(None, Some("text/html, application/xhtml+xml;q=0.9, */*;q=0.8")), Some(Json));
-        assert_eq!(negotiate(None, Some("text/html")), None);
+impl Endpoint for WorkspaceOp {
+    type Request = WorkspaceRequest;
+    type Valid = Job;
+
+    fn validate(req: WorkspaceRequest, state: &AppState, accept: Option<&str>) -> Result<Job, ApiError> {
+        let started = Instant::now();
+        let format = choose(req.format, accept, JSON_OR_PICTURE)?;
+        let mut errors = Errors::default();
+        let c = req.common.validate(Takes::ONE_ARM, &mut errors);
+        let arm = state.robot.arm(c.side());
+
+        let samples = match &req.samples {
+            None => Some(DEFAULT_SAMPLES),
+            Some(v) => integer(v, "/samples", 1, MAX_SAMPLES, true, &mut errors),
+        };
+        let seed = match &req.seed {
+            None => Some(0),
+            Some(v) => integer(v, "/seed", 0, u64::MAX, false, &mut errors),
+        };
+        let resolution = req.resolution.unwrap_or(DEFAULT_RESOLUTION);
+        if !(MIN_RESOLUTION..=MAX_RESOLUTION).contains(&resolution) {
+            errors.push("/resolution", format!("must be from {MIN_RESOLUTION} to {MAX_RESOLUTION} m"));
+        }
+        let max_points = req.max_points.unwrap_or(0);
+        if max_points > MAX_POINTS {
+            errors.push("/max_points", format!("at most {MAX_POINTS} (the server's cap)"));
+        }
+        let slices = req.slices.clone().unwrap_or_default();
+        if slices.len() > MAX_SLICES {
+            errors.push("/slices", format!("at most {MAX_SLICES} slices (the server's cap)"));
+        }
+        for (i, s) in slices.iter().enumerate() {
+            if !s.value.is_finite() {
+                errors.push(format!("/slices/{i}/value"), "must be a finite number");
+            }
+        }
+        let query = req.query.clone().unwrap_or_default();
+        if query.len() > MAX_QUERY {
+            errors.push("/query", format!("at most {MAX_QUERY} points (the server's cap)"));
+        }
+        for (i, p) in query.iter().enumerate() {
+            if !(p.x.is_finite() && p.y.is_finite() && p.z.is_finite()) {
+                errors.push(format!("/query/{i}"), "the coordinates must be finite");
+            }
+        }
+        let width = req.width.unwrap_or(DEFAULT_SIZE.0);
+        if !(MIN_SIZE.0..=MAX_SIZE.0).contains(&width) {
+            errors.push("/width", format!("must be from {} to {} px", MIN_SIZE.0, MAX_SIZE.0));
+        }
+        let height = req.height.unwrap_or(DEFAULT_SIZE.1);
+        if !(MIN_SIZE.1..=MAX_SIZE.1).contains(&height) {
+            errors.push("/height", format!("must be from {} to {} px", MIN_SIZE.1, MAX_SIZE.1));
+        }
+        let timeout_ms = req.timeout_ms.unwrap_or(DEFAULT_TIMEOUT_MS);
+        if !(1..=MAX_TIMEOUT_MS).contains(&timeout_ms) {
+            errors.push("/timeout_ms", format!("must be from 1 to {MAX_TIMEOUT_MS} ms (the server's cap)"));
+        }
+        let (lower, upper) = joint_box(&req, &c, arm, &mut errors);
+        errors.finish()?;
+        let (Some(samples), Some(seed)) = (samples, seed) else {
+            return Err(ApiError::internal());
+        };
+
+        let x_base_frame = arm.x_base_frame(c.frame.into());
+        let job = Job {
+            spec: WorkspaceSpec {
+                chain: PositionChain::new(arm.chain(c.model.into()), c.x_hand_tool.as_ref(), &x_base_frame),
+                lower,
+                upper,
+                samples,
+                seed,
+                resolution,
+                projections: format != OutputFormat::Json,
+                deadline: Some(started + Duration::from_millis(timeout_ms)),
+            },
+            format,
+            size: (width, height),
+            max_points: max_points as usize,
+            slices,
+            query,
+            p_frame_base: {
+                let p = x_base_frame.inverse().translation;
+                [p.x, p.y, p.z]
+            },
+            header: (c.arm, c.frame, c.model, c.unit),
+        };
+        Ok(job)
+    }
+
+    fn heavy(_: &Job) -> bool {
+        true
+    }
+
+    fn answer(job: Job) -> Result<Reply, ApiError> {
+        let answer = run_job(job).map_err(|e| match e {
+            WorkspaceError::GridTooLarge { .. } => {
+                ApiError::invalid(vec![FieldError::new("/resolution", e.to_string())])
+            }
+            WorkspaceError::Invalid(msg) => {
+                tracing::error!(error = msg, "workspace job failed");
+                ApiError::internal()
+            }
+        })?;
+        match answer {
+            WorkspaceAnswer::Json(body) => Reply::json(&body),
+            WorkspaceAnswer::Image(media_type, bytes) => Ok(Reply::Media(media_type, bytes)),
+        }
     }
 }

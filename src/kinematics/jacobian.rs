@@ -8,7 +8,7 @@ use nalgebra::SMatrix;
 
 use super::fk::{ChainFrames, hand_from_w2, walk};
 use crate::math::{Mat3, Se3, Vec3};
-use crate::model::{Chain, JointVector, N_JOINTS};
+use crate::model::{Arm, Chain, Frame, JointVector, N_JOINTS};
 
 /// A 6×7 Jacobian, rows `[vx, vy, vz, wx, wy, wz]`, columns in joint order.
 pub type Jacobian = SMatrix<f64, 6, N_JOINTS>;
@@ -107,6 +107,34 @@ pub fn per_degree(j: &Jacobian) -> Jacobian {
         }
     }
     out
+}
+
+/// Where the rows of a Jacobian or twist are expressed: the axes of a frame of the arm
+/// (rotation `r_base_frame`) or the end-effector's own; the reference point is always the
+/// end-effector.
+#[derive(Clone, Copy, Debug)]
+pub struct Axes {
+    /// The request frame's orientation in the base frame.
+    pub r_base_frame: Mat3,
+    /// Frame or end-effector axes.
+    pub expressed_in: ExpressedIn,
+}
+
+impl Axes {
+    /// The axes of `frame` of `arm`, or the end-effector's.
+    pub fn new(arm: &Arm, frame: Frame, expressed_in: ExpressedIn) -> Self {
+        Self { r_base_frame: arm.x_base_frame(frame).rotation, expressed_in }
+    }
+
+    /// The end-effector pose and the SI Jacobian (m/rad, rad/rad) with rows in these axes.
+    pub fn jacobian(&self, chain: &Chain, q: &JointVector, x_hand_tool: Option<&Se3>) -> (Se3, Jacobian) {
+        let (x_base_ee, j_base) = ee_pose_and_jacobian(chain, q, x_hand_tool);
+        let r = match self.expressed_in {
+            ExpressedIn::Frame => self.r_base_frame,
+            ExpressedIn::EndEffector => x_base_ee.rotation,
+        };
+        (x_base_ee, rotate_rows(&j_base, &r))
+    }
 }
 
 #[cfg(test)]

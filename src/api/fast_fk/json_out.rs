@@ -4,8 +4,7 @@
 //! Numbers are formatted with `zmij` exactly as serde_json formats `f64` (non-finite values are
 //! `null`); keys are fixed literals. Tests compare the output with serde_json's.
 
-use super::fk::FkResult;
-use super::types::PoseOut;
+use crate::api::wire::PoseOut;
 
 /// Appends `x` as serde_json would write it.
 #[inline]
@@ -54,21 +53,10 @@ pub fn write_pose(out: &mut Vec<u8>, p: &PoseOut) {
     out.extend_from_slice(b"}}");
 }
 
-/// Appends one FK result; results with links go through serde_json.
-pub fn write_fk_result(out: &mut Vec<u8>, r: &FkResult) -> Result<(), serde_json::Error> {
-    if r.links.is_some() {
-        return serde_json::to_writer(out, r);
-    }
-    out.extend_from_slice(b"{\"pose\":");
-    write_pose(out, &r.pose);
-    out.push(b'}');
-    Ok(())
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::api::types::{AngleUnit, Position, Quaternion, Rpy};
+    use crate::api::wire::{AngleUnit, Position, Quaternion, Rpy};
     use crate::math::Se3;
 
     fn pose(v: [f64; 19]) -> PoseOut {
@@ -109,10 +97,9 @@ mod tests {
                 _ => (next().to_bits() % 1_000_000) as f64 / 997.0 - 500.0,
             });
             let p = pose(v);
-            let r = FkResult { pose: p.clone(), links: None };
             let mut ours = Vec::new();
-            write_fk_result(&mut ours, &r).unwrap();
-            assert_eq!(String::from_utf8(ours).unwrap(), serde_json::to_string(&r).unwrap());
+            write_pose(&mut ours, &p);
+            assert_eq!(String::from_utf8(ours).unwrap(), serde_json::to_string(&p).unwrap());
         }
         let p = PoseOut::from_se3(&Se3::identity(), AngleUnit::Deg);
         let mut ours = Vec::new();

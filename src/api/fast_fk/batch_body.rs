@@ -13,7 +13,7 @@
 use serde::Deserialize;
 use serde_json::value::RawValue;
 
-use super::joints::JointsIn;
+use crate::api::wire::JointInput as JointsIn;
 use crate::model::N_JOINTS;
 
 /// A body split into its batch and everything else.

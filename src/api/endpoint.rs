@@ -1,0 +1,151 @@
+//! The one way from a JSON body to an answer: [`Endpoint`] (parse → validate → answer), run by
+//! the POST handlers ([`post`]) and, without axum's extractor, by [`crate::api::dispatch`].
+
+use axum::body::{Body, Bytes};
+use axum::http::{HeaderValue, header};
+use axum::response::{IntoResponse, Response};
+use serde::Serialize;
+use serde::de::DeserializeOwned;
+
+use crate::api::error::ApiError;
+use crate::api::extract::parse_json;
+use crate::api::{AppState, run_blocking};
+
+/// Batches at least this large are answered on the blocking pool.
+pub const BLOCKING_BATCH: usize = 64;
+
+/// An endpoint's way from a request body to its answer. The stages are separate so that the
+/// cheap ones (parsing, validation) run where the request arrived and the costly one
+/// ([`Endpoint::answer`], when [`Endpoint::heavy`]) on the blocking pool.
+pub trait Endpoint {
+    /// The request as serde reads it.
+    type Request: DeserializeOwned;
+    /// The request validated into domain values (SI units, checked limits, parsed poses).
+    type Valid: Send + 'static;
+
+    /// Reads the body (by default: [`parse_json`]).
+    fn parse(body: &[u8], _state: &AppState) -> Result<Self::Request, ApiError> {
+        parse_json(body)
+    }
+
+    /// Validates the request, collecting every error with its pointer; `accept` is the request's
+    /// `Accept` header (for endpoints with pictures).
+    fn validate(req: Self::Request, state: &AppState, accept: Option<&str>) -> Result<Self::Valid, ApiError>;
+
+    /// Whether [`Endpoint::answer`] should run off the async workers (a large batch, a search).
+    fn heavy(valid: &Self::Valid) -> bool;
+
+    /// Computes and writes the answer.
+    fn answer(valid: Self::Valid) -> Result<Reply, ApiError>;
+}
+
+/// An answer's body.
+#[derive(Debug)]
+pub enum Reply {
+    /// `application/json` bytes.
+    Json(Vec<u8>),
+    /// `application/json` in parts (a large batch serialised in parallel), sent one frame each.
+    JsonParts(Vec<Bytes>),
+    /// Bytes of another media type (a picture).
+    Media(&'static str, Vec<u8>),
+}
+
+impl Reply {
+    /// `value` serialised as JSON.
+    pub fn json<T: Serialize>(value: &T) -> Result<Reply, ApiError> {
+        serde_json::to_vec(value).map(Reply::Json).map_err(serialise_error)
+    }
+
+    /// The body's bytes, in one piece.
+    pub fn into_bytes(self) -> Vec<u8> {
+        match self {
+            Reply::Json(b) | Reply::Media(_, b) => b,
+            Reply::JsonParts(parts) => {
+                let mut out = Vec::with_capacity(parts.iter().map(Bytes::len).sum());
+                parts.iter().for_each(|p| out.extend_from_slice(p));
+                out
+            }
+        }
+    }
+
+    /// The media type of the body.
+    pub fn media_type(&self) -> &'static str {
+        match self {
+            Reply::Json(_) | Reply::JsonParts(_) => "application/json",
+            Reply::Media(t, _) => t,
+        }
+    }
+}
+
+impl IntoResponse for Reply {
+    fn into_response(self) -> Response {
+        let media = self.media_type();
+        let mut res = match self {
+            Reply::JsonParts(parts) => Response::new(Body::new(crate::api::fast_fk::body::Parts::new(parts))),
+            other => Response::new(Body::from(other.into_bytes())),
+        };
+        res.headers_mut().insert(header::CONTENT_TYPE, HeaderValue::from_static(media));
+        res
+    }
+}
+
+/// The error of a response that could not be serialised (logged; a bare 500 to the client).
+pub fn serialise_error(e: serde_json::Error) -> ApiError {
+    tracing::error!(error = %e, "cannot serialise a response");
+    ApiError::internal()
+}
+
+/// Runs `E` on a body already known to be a JSON object: parse, validate, answer.
+pub fn run<E: Endpoint>(state: &AppState, body: &[u8], accept: Option<&str>) -> Result<Reply, ApiError> {
+    let valid = E::validate(E::parse(body, state)?, state, accept)?;
+    E::answer(valid)
+}
+
+/// The POST handler of `E`: the same stages as [`run`], with a heavy answer on the blocking pool.
+pub async fn post<E: Endpoint>(
+    state: AppState,
+    body: Bytes,
+    accept: Option<&str>,
+) -> Result<Response, ApiError> {
+    let valid = E::validate(E::parse(&body, &state)?, &state, accept)?;
+    drop(body);
+    let reply =
+        if E::heavy(&valid) { run_blocking(move || E::answer(valid)).await?? } else { E::answer(valid)? };
+    Ok(reply.into_response())
+}
+
+/// The compute operations [`crate::api::dispatch`] runs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Op {
+    /// `POST /fk`.
+    Fk,
+    /// `POST /ik`.
+    Ik,
+    /// `POST /jacobian`.
+    Jacobian,
+    /// `POST /velocity`.
+    Velocity,
+    /// `POST /dynamics`.
+    Dynamics,
+}
+
+impl Op {
+    /// Every operation.
+    pub const ALL: [Op; 5] = [Op::Fk, Op::Ik, Op::Jacobian, Op::Velocity, Op::Dynamics];
+
+    /// The operation's name (its path without the slash).
+    pub fn name(self) -> &'static str {
+        match self {
+            Op::Fk => "fk",
+            Op::Ik => "ik",
+            Op::Jacobian => "jacobian",
+            Op::Velocity => "velocity",
+            Op::Dynamics => "dynamics",
+        }
+    }
+
+    /// The operation named `name`, if any.
+    pub fn from_name(name: &str) -> Option<Op> {
+        Op::ALL.into_iter().find(|op| op.name() == name)
+    }
+}

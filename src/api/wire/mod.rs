@@ -1,0 +1,27 @@
+//! The wire layer's shared parts: what every endpoint reads and answers the same way.
+//!
+//! | module | what lives there |
+//! |---|---|
+//! | [`joints`] | [`JointInput`], the one joint-vector input (array, names, JointState, both arms), the one limit check, the one duplicate-key walker |
+//! | [`options`] | [`CommonOptions`], the block of common options flattened into every request, validated once into [`Common`] |
+//! | [`envelope`] | [`Problems`] (one problem or a batch, with pointers) and [`Answer`] (head + one result or `results`) |
+//! | [`pose`] | pose inputs and outputs |
+//! | [`format`] | the answer's format: the `format` field or `Accept` with q-values, 406 |
+//! | [`pointer`] | the one JSON-pointer escaper |
+//!
+//! Nothing here imports an endpoint; every endpoint imports from here.
+
+pub mod envelope;
+pub mod format;
+pub mod joints;
+pub mod options;
+pub mod pointer;
+pub mod pose;
+
+pub use envelope::{Answer, Head, Names, OneOrMany, Problems};
+pub use format::OutputFormat;
+pub use joints::{JointInput, JointVectorSchema, JointsOut, Quantity};
+pub use options::{
+    AngleUnit, ArmName, ArmSelection, Common, CommonOptions, FrameName, ModelName, Takes, Units, yes,
+};
+pub use pose::{PoseIn, PoseOut, Position, Quaternion, Rpy, parse_pose};

@@ -1,0 +1,307 @@
+//! The one block of common options, `arm`, `frame`, `model`, `angle_unit`, `check_limits` and
+//! `tool`, flattened (`#[serde(flatten)]`) into every request type and its OpenAPI schema, and
+//! validated once into [`Common`].
+//!
+//! Adding a common option: a field in [`CommonOptions`], its validated value in [`Common`]
+//! (filled in [`CommonOptions::validate`]), its type in [`locate_error`], and a flag in
+//! [`Takes`] when some endpoints do not use it. Nothing else changes.
+
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
+use utoipa::ToSchema;
+
+use super::pointer::{from_path, join};
+use super::pose::{PoseIn, parse_pose};
+use crate::api::error::{Errors, FieldError};
+use crate::math::Se3;
+use crate::model::{Frame, KinematicModel, Side};
+
+/// `true`: the serde default of options that are on unless switched off (`check_limits` …).
+pub fn yes() -> bool {
+    true
+}
+
+/// Which arm a request is for (`both`: see [`ArmSelection`]); answers echo it.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum ArmName {
+    /// The left arm (default).
+    #[default]
+    Left,
+    /// The right arm.
+    Right,
+}
+
+impl From<ArmName> for Side {
+    fn from(a: ArmName) -> Side {
+        match a {
+            ArmName::Left => Side::Left,
+            ArmName::Right => Side::Right,
+        }
+    }
+}
+
+/// The `arm` of a request: one arm, or `both` (only where an endpoint says so; elsewhere 422).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum ArmSelection {
+    /// The left arm (default).
+    #[default]
+    Left,
+    /// The right arm.
+    Right,
+    /// Both arms: joints as 14 numbers or `{"left", "right"}` (only /fk, /ik, /collision and
+    /// /trajectory take it).
+    Both,
+}
+
+/// The frame poses are expressed in.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum FrameName {
+    /// The robot base frame (default; ROS `base`, identical to `torso`).
+    #[default]
+    Base,
+    /// The arm's `<arm>_arm_mount` link.
+    ArmMount,
+    /// DH frame 0: the S0 joint frame at S0 = 0 (the seed paper's base frame).
+    Shoulder,
+}
+
+impl From<FrameName> for Frame {
+    fn from(f: FrameName) -> Frame {
+        match f {
+            FrameName::Base => Frame::Base,
+            FrameName::ArmMount => Frame::ArmMount,
+            FrameName::Shoulder => Frame::Shoulder,
+        }
+    }
+}
+
+/// The kinematic model.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum ModelName {
+    /// The robot's exact geometry from its URDF (default).
+    #[default]
+    Urdf,
+    /// The seed paper's sign-corrected DH table with the paper's own lengths.
+    Dh,
+}
+
+impl From<ModelName> for KinematicModel {
+    fn from(m: ModelName) -> KinematicModel {
+        match m {
+            ModelName::Urdf => KinematicModel::Urdf,
+            ModelName::Dh => KinematicModel::Dh,
+        }
+    }
+}
+
+/// The unit of every angle in a request and its response.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum AngleUnit {
+    /// Radians (default).
+    #[default]
+    Rad,
+    /// Degrees (joint positions, deg/s, deg/s², rpy, angular tolerances, angular twists).
+    Deg,
+}
+
+impl AngleUnit {
+    /// Converts an angle (or angular rate) of this unit to radians.
+    #[inline]
+    pub fn to_rad(self, v: f64) -> f64 {
+        match self {
+            AngleUnit::Rad => v,
+            AngleUnit::Deg => v.to_radians(),
+        }
+    }
+
+    /// Converts radians (or a rate in rad/s…) to this unit.
+    #[inline]
+    pub fn from_rad(self, v: f64) -> f64 {
+        match self {
+            AngleUnit::Rad => v,
+            AngleUnit::Deg => v.to_degrees(),
+        }
+    }
+
+    /// Radians per one of this unit.
+    pub fn rad_per_unit(self) -> f64 {
+        self.to_rad(1.0)
+    }
+
+    /// `"rad"` or `"deg"`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            AngleUnit::Rad => "rad",
+            AngleUnit::Deg => "deg",
+        }
+    }
+}
+
+/// Units used in a response.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct Units {
+    /// Always `"m"`.
+    #[schema(example = "m")]
+    pub length: String,
+    /// `"rad"` or `"deg"`, as the request asked.
+    pub angle: AngleUnit,
+}
+
+impl Units {
+    /// Metres and the request's angle unit.
+    pub fn new(angle: AngleUnit) -> Self {
+        Self { length: "m".to_string(), angle }
+    }
+}
+
+/// The options every request shares (flattened into it). An endpoint that does not use one of
+/// them (say [`Takes::tool`]) answers 422 naming it.
+#[derive(Clone, Debug, Default, PartialEq, Deserialize, ToSchema)]
+pub struct CommonOptions {
+    /// Which arm (default `left`; `both` only where the endpoint says so).
+    #[serde(default)]
+    pub arm: ArmSelection,
+    /// Frame of every pose in the request and response (default `base`).
+    #[serde(default, deserialize_with = "present")]
+    pub frame: Option<FrameName>,
+    /// Kinematic model (default `urdf`).
+    #[serde(default, deserialize_with = "present")]
+    pub model: Option<ModelName>,
+    /// Unit of every angle in the request and response (default `rad`).
+    #[serde(default)]
+    pub angle_unit: AngleUnit,
+    /// Reject joint values outside the URDF limits (default true).
+    #[serde(default = "yes")]
+    pub check_limits: bool,
+    /// A tool centre point relative to the hand frame; the end-effector becomes the tool.
+    #[serde(default, deserialize_with = "present")]
+    pub tool: Option<PoseIn>,
+}
+
+/// An optional field that, when present, is a value (`null` is refused, as for a required type).
+pub fn present<'de, D: serde::Deserializer<'de>, T: Deserialize<'de>>(d: D) -> Result<Option<T>, D::Error> {
+    T::deserialize(d).map(Some)
+}
+
+/// Which common options an endpoint uses; a request giving another one is a 422.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Takes {
+    /// `"arm": "both"`.
+    pub both_arms: bool,
+    /// `model`.
+    pub model: bool,
+    /// `tool`.
+    pub tool: bool,
+}
+
+impl Takes {
+    /// One arm, every other option.
+    pub const ONE_ARM: Takes = Takes { both_arms: false, model: true, tool: true };
+}
+
+/// The longest tool offset accepted \[m\]: keeps every product of the Jacobian analysis far
+/// from overflow.
+pub const MAX_TOOL_OFFSET: f64 = 1e3;
+
+/// The common options, validated.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Common {
+    /// The arm (for `"arm": "both"`, see `both`).
+    pub arm: ArmName,
+    /// Whether the request is for both arms (only where [`Takes::both_arms`]).
+    pub both: bool,
+    /// The frame of poses.
+    pub frame: FrameName,
+    /// The kinematic model.
+    pub model: ModelName,
+    /// The angle unit of the request and its answer.
+    pub unit: AngleUnit,
+    /// Whether joint positions are checked against the limits.
+    pub check_limits: bool,
+    /// The tool centre point in the hand frame, if any (`x_hand_tool`).
+    pub x_hand_tool: Option<Se3>,
+}
+
+impl Common {
+    /// The arm's side.
+    pub fn side(&self) -> Side {
+        self.arm.into()
+    }
+
+    /// The `units` block of an answer.
+    pub fn units(&self) -> Units {
+        Units::new(self.unit)
+    }
+}
+
+impl CommonOptions {
+    /// Validates the options an endpoint `takes`; errors go to `errors` (the values then fall
+    /// back to their defaults so that the rest of the request is still checked).
+    pub fn validate(&self, takes: Takes, errors: &mut Errors) -> Common {
+        let (arm, both) = match self.arm {
+            ArmSelection::Left => (ArmName::Left, false),
+            ArmSelection::Right => (ArmName::Right, false),
+            ArmSelection::Both if takes.both_arms => (ArmName::Left, true),
+            ArmSelection::Both => {
+                errors
+                    .push("/arm", "this endpoint computes one arm: give \"left\" or \"right\", not \"both\"");
+                (ArmName::Left, false)
+            }
+        };
+        if self.model.is_some() && !takes.model {
+            errors.push("/model", "this endpoint has no kinematic model option (it uses the URDF)");
+        }
+        let x_hand_tool = match &self.tool {
+            Some(_) if !takes.tool => {
+                errors.push("/tool", "this endpoint takes no tool");
+                None
+            }
+            Some(t) => errors.take(parse_pose(t, "/tool", self.angle_unit)).and_then(|x: Se3| {
+                if x.translation.norm() > MAX_TOOL_OFFSET {
+                    errors
+                        .push("/tool/position", format!("a tool offset is at most {MAX_TOOL_OFFSET} m long"));
+                    return None;
+                }
+                Some(x)
+            }),
+            None => None,
+        };
+        Common {
+            arm,
+            both,
+            frame: self.frame.unwrap_or_default(),
+            model: self.model.unwrap_or_default(),
+            unit: self.angle_unit,
+            check_limits: self.check_limits,
+            x_hand_tool,
+        }
+    }
+}
+
+/// Finds which common option of a request body failed to deserialise, with the pointer into it.
+///
+/// serde reads a flattened block after the rest and loses the path, so when a body fails at its
+/// root the extractor asks here: each common option present is read alone, with its path.
+pub fn locate_error(body: &Value) -> Option<FieldError> {
+    fn check<T: serde::de::DeserializeOwned>(key: &str, v: &Value) -> Option<FieldError> {
+        serde_path_to_error::deserialize::<_, T>(v).err().map(|e| {
+            let pointer = format!("{}{}", join("", key), from_path(e.path()));
+            FieldError::new(pointer, e.into_inner().to_string())
+        })
+    }
+    let map = body.as_object()?;
+    map.iter().find_map(|(key, v)| match key.as_str() {
+        "arm" => check::<ArmSelection>(key, v),
+        "frame" => check::<FrameName>(key, v),
+        "model" => check::<ModelName>(key, v),
+        "angle_unit" => check::<AngleUnit>(key, v),
+        "check_limits" => check::<bool>(key, v),
+        "tool" => check::<PoseIn>(key, v),
+        _ => None,
+    })
+}
