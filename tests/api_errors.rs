@@ -113,7 +113,10 @@ async fn batch_cap_is_a_422_naming_it() {
     let configs = vec![[0.0; 7]; 6];
     let (status, problem) = app.post("/fk", &json!({"configurations": configs})).await;
     assert_problem(status, &problem, 422, Some("/configurations"));
-    assert!(problem["errors"][0]["detail"].as_str().unwrap().contains('5'));
+    assert_eq!(
+        problem["errors"][0]["detail"], "a batch holds at most 5 items (the server's cap), found 6",
+        "{problem}"
+    );
     let (status, body) = app.post("/fk", &json!({"configurations": vec![[0.0; 7]; 5]})).await;
     assert_eq!(status, 200, "{body}");
 }

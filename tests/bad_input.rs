@@ -227,12 +227,8 @@ async fn post_text(app: &TestApp, path: &str, body: impl Into<Vec<u8>>) -> Answe
     send(app, "POST", path, Some("application/json"), body.into()).await
 }
 
-/// Expected status meaning "a 4xx, whichever" (where 400 and 422 are both right).
-const ANY_4XX: u16 = 0;
-
 /// Asserts a problem+json answer of `expected`, with an error at or below `pointer` if given.
 fn check(case: &str, a: &Answer, expected: u16, pointer: Option<&str>) {
-    let expected = if expected == ANY_4XX && (400..500).contains(&a.status) { a.status } else { expected };
     assert_eq!(a.status, expected, "{case}: {}", a.body);
     assert_eq!(a.content_type, "application/problem+json", "{case}");
     assert_eq!(a.body["status"].as_u64(), Some(expected as u64), "{case}: {}", a.body);
@@ -359,7 +355,7 @@ async fn body_level_garbage_on_every_post_endpoint() {
         ("invalid UTF-8", Some("application/json"), invalid_utf8, 400),
         ("UTF-16 BOM", Some("application/json"), b"\xfe\xff\x00{\x00}".to_vec(), 400),
         ("nested 5,000 deep (arrays)", Some("application/json"), deep_array.into_bytes(), 400),
-        ("nested 5,000 deep (objects)", Some("application/json"), deep_object.into_bytes(), ANY_4XX),
+        ("nested 5,000 deep (objects)", Some("application/json"), deep_object.into_bytes(), 400),
         ("10 MB body", Some("application/json"), ten_mb, 413),
         ("null", Some("application/json"), b"null".to_vec(), 422),
         ("an array", Some("application/json"), b"[]".to_vec(), 422),
@@ -620,11 +616,13 @@ async fn get_endpoints_refuse_other_methods_and_ignore_garbage() {
         assert!(a.status == 404 || a.status == 405, "GET {path}: {}", a.status);
         check(&format!("GET {path}"), &a, a.status, None);
     }
-    // Header abuse: an enormous header does no harm (hyper refuses what is over its limit).
-    for size in [200_000, 2_000_000] {
-        if let Ok(r) = app.client.get(app.url("/robot")).header("x-junk", "a".repeat(size)).send().await {
-            assert!(!r.status().is_server_error(), "{size}-byte header: {}", r.status());
-        }
+    // Header abuse: a large header is served as usual; one over hyper's limit is refused with
+    // 431 (or the connection is closed while the client is still sending it), never a 5xx.
+    let r = app.client.get(app.url("/robot")).header("x-junk", "a".repeat(200_000)).send().await.unwrap();
+    assert_eq!(r.status().as_u16(), 200, "200 kB header");
+    match app.client.get(app.url("/robot")).header("x-junk", "a".repeat(2_000_000)).send().await {
+        Ok(r) => assert_eq!(r.status().as_u16(), 431, "2 MB header"),
+        Err(e) => assert!(e.is_request() || e.is_connect() || e.is_body(), "2 MB header: {e}"),
     }
     assert_eq!(app.get("/robot").await.0, 200);
 }
