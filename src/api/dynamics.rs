@@ -10,7 +10,6 @@ use super::AppState;
 use super::endpoint::{BLOCKING_BATCH, Endpoint, Reply, post};
 use super::error::{ApiError, BodyErrors, Errors, FieldError, Problem};
 use super::extract::JsonObjectBytes;
-use super::trajectory::dynamics_model;
 use super::wire::envelope::Pointer;
 use super::wire::pointer::join as join_pointer;
 use super::wire::{
@@ -341,6 +340,19 @@ fn parse_problem(
     match (q, v, mode) {
         (Some(q), Some(v), Some(mode)) => Ok(ProblemIn { pointer: base.to_string(), q, v, mode }),
         _ => Err(vec![FieldError::new(base, "invalid problem")]),
+    }
+}
+
+/// The URDF dynamics model of `arm` under `gravity` \[m/s², base frame\] carrying `payload`.
+pub fn dynamics_model(
+    arm: &Arm,
+    gravity: Vec3,
+    payload: Option<&dynamics::Payload>,
+) -> Result<DynamicsModel, ApiError> {
+    let model = DynamicsModel::new(arm).with_gravity(gravity);
+    match payload {
+        Some(p) => model.with_payload(p).map_err(|e| ApiError::invalid_field("/payload", e.to_string())),
+        None => Ok(model),
     }
 }
 

@@ -10,14 +10,13 @@ use serde_json::Value;
 use utoipa::ToSchema;
 
 use super::AppState;
-use super::dynamics::PayloadIn;
+use super::dynamics::{PayloadIn, dynamics_model};
 use super::endpoint::{Endpoint, Reply, post};
 use super::error::{ApiError, BodyErrors, Errors, Problem};
 use super::extract::JsonObjectBytes;
 use super::trajectory::{
-    PerJointSchema, PlanSpec, ProfileName, WaypointSchema, dynamics_model, image_response,
-    parse_gravity_and_payload, parse_per_joint, parse_plan, position_column, rate_units, resolve_and_plan,
-    to_unit, torque_column,
+    PerJointSchema, PlanSpec, ProfileName, WaypointSchema, image_response, parse_gravity_and_payload,
+    parse_per_joint, parse_plan, position_column, rate_units, resolve_and_plan, to_unit, torque_column,
 };
 use super::wire::format::{JSON_OR_PICTURE, choose};
 use super::wire::{

@@ -16,7 +16,7 @@ use serde_json::Value;
 use utoipa::ToSchema;
 
 use super::AppState;
-use super::dynamics::{PayloadIn, parse_payload};
+use super::dynamics::{PayloadIn, dynamics_model, parse_payload};
 use super::endpoint::{Endpoint, Reply, post};
 use super::error::{ApiError, BodyErrors, Errors, FieldError, Problem};
 use super::extract::JsonObjectBytes;
@@ -458,19 +458,6 @@ pub fn parse_gravity_and_payload(
     let gravity = errors.take(parse_gravity(gravity, "/gravity", &r_base_frame));
     let payload = payload.and_then(|p| errors.take(parse_payload(p)));
     (gravity, payload)
-}
-
-/// The URDF dynamics model of `arm` under `gravity` \[m/s², base frame\] carrying `payload`.
-pub fn dynamics_model(
-    arm: &Arm,
-    gravity: Vec3,
-    payload: Option<&dynamics::Payload>,
-) -> Result<DynamicsModel, ApiError> {
-    let model = DynamicsModel::new(arm).with_gravity(gravity);
-    match payload {
-        Some(p) => model.with_payload(p).map_err(|e| ApiError::invalid_field("/payload", e.to_string())),
-        None => Ok(model),
-    }
 }
 
 /// Solves pose waypoints (each by IK from the previous waypoint; the first from `seed`) and

@@ -20,8 +20,8 @@ use std::fmt;
 use serde::de::{self, Deserialize, Deserializer, MapAccess, SeqAccess, Visitor};
 use serde_json::{Map, Number, Value};
 
-use super::options::AngleUnit;
 use super::pointer::join;
+use super::units::AngleUnit;
 use crate::api::error::FieldError;
 use crate::model::{Arm, JOINT_NAMES, JointVector, N_JOINTS, Robot, Side};
 

@@ -8,6 +8,7 @@
 //! | [`pose`] | pose inputs and outputs |
 //! | [`format`] | the answer's format: the `format` field or `Accept` with q-values, 406 |
 //! | [`pointer`] | the one JSON-pointer escaper |
+//! | [`units`] | the angle unit and the answers' `units` block |
 //!
 //! Nothing here imports an endpoint; every endpoint imports from here.
 
@@ -17,6 +18,7 @@ pub mod joints;
 pub mod options;
 pub mod pointer;
 pub mod pose;
+pub mod units;
 
 pub use envelope::{Answer, Head, Names, OneOrMany, Problems};
 pub use format::OutputFormat;

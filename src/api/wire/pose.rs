@@ -5,8 +5,8 @@ use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
 use super::joints::fmt_num;
-use super::options::AngleUnit;
 use super::pointer::join;
+use super::units::AngleUnit;
 use crate::api::error::{Errors, FieldError};
 use crate::math::{self, Mat3, Se3, Vec3};
 
