@@ -129,7 +129,7 @@ fn main() -> std::process::ExitCode {
             std::process::ExitCode::SUCCESS
         }
         Command::Healthcheck(_) => unreachable!("handled above"),
-        Command::CheckModel => match robot.self_check() {
+        Command::CheckModel => match baxter_kinematics::kinematics::self_check::self_check(&robot) {
             Ok(()) => {
                 for arm in [&robot.left, &robot.right] {
                     println!(
@@ -147,7 +147,7 @@ fn main() -> std::process::ExitCode {
             }
         },
         Command::Serve(args) => {
-            if let Err(e) = robot.self_check() {
+            if let Err(e) = baxter_kinematics::kinematics::self_check::self_check(&robot) {
                 eprintln!("error: the model's self-check failed: {e}");
                 return std::process::ExitCode::from(2);
             }

@@ -103,7 +103,7 @@ pub struct AppState {
 impl AppState {
     /// State for `robot` with `limits`; ready once the model's self-check passes.
     pub fn new(robot: Robot, limits: ServiceLimits) -> Self {
-        let ready = robot.self_check().is_ok();
+        let ready = crate::kinematics::self_check::self_check(&robot).is_ok();
         Self { robot: Arc::new(robot), limits: Arc::new(limits), ready: Arc::new(AtomicBool::new(ready)) }
     }
 }

@@ -21,7 +21,7 @@
 use super::crba::JointMatrix;
 use super::model::DynamicsModel;
 use super::spatial::{Force, Motion, RigidInertia, skew};
-use crate::kinematics::sincos::sin_cos;
+use crate::math::sincos::sin_cos;
 use crate::math::{Mat3, Se3, Vec3};
 use crate::model::{JointVector, N_JOINTS};
 

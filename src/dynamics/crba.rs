@@ -18,8 +18,8 @@ use nalgebra::SMatrix;
 
 use super::model::DynamicsModel;
 use super::spatial::{Force, Se3Ext};
-use crate::kinematics::sincos::sin_cos;
 use crate::math::Se3;
+use crate::math::sincos::sin_cos;
 use crate::model::{JointVector, N_JOINTS};
 
 /// A 7×7 joint-space matrix (mass matrix \[kg·m²\], Coriolis matrix \[kg·m²/s\]).

@@ -6,8 +6,8 @@
 
 use super::model::DynamicsModel;
 use super::spatial::{Motion, Se3Ext};
-use crate::kinematics::sincos::sin_cos;
 use crate::math::Se3;
+use crate::math::sincos::sin_cos;
 use crate::model::{JointVector, N_JOINTS};
 
 /// Kinetic energy \[J\] at `q` \[rad\], `v` \[rad/s\].

@@ -11,7 +11,7 @@
 //! ```
 
 use super::model::DynamicsModel;
-use crate::kinematics::sincos::sin_cos;
+use crate::math::sincos::sin_cos;
 use crate::math::{Mat3, Vec3};
 use crate::model::{JointVector, N_JOINTS};
 

@@ -14,7 +14,7 @@
 
 use super::model::DynamicsModel;
 use super::spatial::{Force, Motion, Se3Ext};
-use crate::kinematics::sincos::sin_cos;
+use crate::math::sincos::sin_cos;
 use crate::math::{Se3, Vec3};
 use crate::model::{JointVector, N_JOINTS};
 

@@ -7,13 +7,13 @@
 //! One recursion (`walk`) serves every caller, for the URDF and the DH chain alike. It is
 //! written out on rotation columns: per joint `t_k = R_{k-1}·t_p + t_{k-1}` (9 multiplications),
 //! `A = R_{k-1}·R_p` (27) and `R_k = [A₀c + A₁s, A₁c − A₀s, A₂]` (12), with all seven sines and
-//! cosines computed up front by [`sincos::joint_sin_cos`](super::sincos::joint_sin_cos). The first
+//! cosines computed up front by [`sincos::joint_sin_cos`](crate::math::sincos::joint_sin_cos). The first
 //! joint starts from its placement (no product with the identity), and a hand placement whose
 //! rotation is exactly the identity (both Baxter models) costs 9 multiplications instead of 36.
 
 use nalgebra::ArrayStorage;
 
-use super::sincos::joint_sin_cos;
+use crate::math::sincos::joint_sin_cos;
 use crate::math::{Mat3, Se3, Vec3};
 use crate::model::{Chain, JointVector, N_JOINTS};
 

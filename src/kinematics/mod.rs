@@ -1,7 +1,7 @@
 //! Kinematics on a [`Chain`](crate::model::Chain): forward kinematics ([`fk`]), the
 //! geometric Jacobian ([`jacobian`]), its singular value analysis ([`analysis`]) and velocity
-//! kinematics ([`velocity`]), inverse kinematics ([`ik`]); [`sincos`] is the joint-angle
-//! sine/cosine kernel under them; [`workspace`] samples the reachable workspace.
+//! kinematics ([`velocity`]), inverse kinematics ([`ik`]); [`workspace`] samples the reachable
+//! workspace; [`self_check`] checks a loaded model. The joint-angle sine/cosine kernel under them is [`crate::math::sincos`].
 //!
 //! Every kernel here is stateless, works on fixed-size types and never allocates.
 
@@ -9,6 +9,6 @@ pub mod analysis;
 pub mod fk;
 pub mod ik;
 pub mod jacobian;
-pub mod sincos;
+pub mod self_check;
 pub mod velocity;
 pub mod workspace;

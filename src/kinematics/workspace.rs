@@ -35,7 +35,7 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 
-use super::sincos::joint_sin_cos;
+use crate::math::sincos::joint_sin_cos;
 use crate::math::{Se3, Vec3};
 use crate::model::{Chain, JointVector, N_JOINTS};
 

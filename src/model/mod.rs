@@ -196,11 +196,6 @@ impl Arm {
     pub fn total_mass(&self) -> f64 {
         self.bodies.iter().map(|b| b.mass).sum()
     }
-
-    /// Index of the first joint outside its limits by more than `slack` \[rad\], if any.
-    pub fn first_joint_outside_limits(&self, q: &JointVector, slack: f64) -> Option<usize> {
-        (0..N_JOINTS).find(|&k| q[k] < self.limits[k].lower - slack || q[k] > self.limits[k].upper + slack)
-    }
 }
 
 /// The whole robot: both arms.
@@ -223,30 +218,6 @@ impl Robot {
     /// The model of the embedded Baxter URDF.
     pub fn embedded() -> Robot {
         urdf::robot_from_urdf_str(EMBEDDED_URDF, "embedded").expect("the embedded Baxter URDF is valid")
-    }
-
-    /// Checks the loaded model before the service reports ready: every parameter finite, masses
-    /// positive, and the paper's DH chain within 1 mm of the URDF chain at the mid-range and zero
-    /// configurations (a gross URDF error shows up as a larger difference).
-    pub fn self_check(&self) -> Result<(), String> {
-        for arm in [&self.left, &self.right] {
-            let name = arm.side.as_str();
-            if !(arm.bodies.iter().all(|b| b.mass.is_finite() && b.mass > 0.0)) {
-                return Err(format!("{name} arm: every moving body needs a positive mass"));
-            }
-            for q in [arm.mid_range(), [0.0; N_JOINTS]] {
-                let a = crate::kinematics::fk::hand_pose(&arm.urdf_chain, &q);
-                let b = crate::kinematics::fk::hand_pose(&arm.dh_chain, &q);
-                if !a.translation.iter().chain(a.rotation.iter()).all(|v| v.is_finite()) {
-                    return Err(format!("{name} arm: forward kinematics is not finite"));
-                }
-                let d = (a.translation - b.translation).norm();
-                if d > 1e-3 {
-                    return Err(format!("{name} arm: the URDF and DH models differ by {d} m"));
-                }
-            }
-        }
-        Ok(())
     }
 
     /// One arm.

@@ -4,6 +4,11 @@
 //! Pinocchio's `SE3` uses): composing two costs 36 multiplications and never allocates.
 //! A value named `x_a_b` is the pose of frame `b` expressed in frame `a` (Drake's `X_AB`), so
 //! `x_a_c = x_a_b * x_b_c` is right exactly when the inner letters match.
+//!
+//! [`sincos`] is the sine/cosine kernel of joint angles under FK, the Jacobian and the dynamics;
+//! [`atan2_3`] the branch-free three-lane `atan2` under rpy.
+
+pub mod sincos;
 
 use nalgebra::{Matrix3, Matrix4, Rotation3, UnitQuaternion, Vector3};
 

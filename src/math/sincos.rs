@@ -17,7 +17,12 @@
 // against the source; each still rounds to the intended double.
 #![allow(clippy::excessive_precision)]
 
-use crate::model::{JointVector, N_JOINTS};
+/// The angles [`joint_sin_cos`] takes: one arm's seven joints (the math core knows no model, so
+/// the length is stated here: the same 7 as the model's `N_JOINTS`).
+const N_JOINTS: usize = 7;
+
+/// Seven joint angles \[rad\].
+type JointVector = [f64; N_JOINTS];
 
 /// Above this magnitude \[rad\] the angle goes to the platform `sin_cos`.
 const FAST_BOUND: f64 = 1e5;
