@@ -14,6 +14,7 @@
 //! | [`dynamics`] | rigid-body (Featherstone) and point-mass (Euler–Lagrange) dynamics |
 //! | [`trajectory`] | time-scaled joint trajectories through waypoints, and their plots |
 //! | [`simulate`] | forward-dynamics simulation (RK4) under joint-torque controllers |
+//! | [`viewer`] | the browser viewer's page and its embedded assets (three.js, the robot's meshes) |
 //! | [`api`] | the HTTP layer: router, request and response types, validation, errors, OpenAPI |
 //!
 //! The math core ([`math`], [`model`], [`kinematics`], [`dynamics`]) never sees JSON or HTTP: the
@@ -45,3 +46,4 @@ pub mod model;
 pub mod plot;
 pub mod simulate;
 pub mod trajectory;
+pub mod viewer;
