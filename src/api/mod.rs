@@ -181,6 +181,7 @@ pub fn app_with(state: AppState, ops: &ops::OpsConfig) -> Router {
             }),
         )
         .merge(utoipa_swagger_ui::SwaggerUi::new("/docs").url("/docs/openapi.json", doc))
+        .merge(crate::viewer::router())
         .fallback(not_found)
         .method_not_allowed_fallback(method_not_allowed)
         .layer(middleware::from_fn(problem_for_bare_errors))

@@ -10,7 +10,7 @@
 //! | trace | one span per request (method, route, request id), one event per response |
 //! | CORS | only with configured origins; answers preflights before authentication |
 //! | metrics | [`super::metrics::Tracker`]: counts, latency, in flight (also of refused requests) |
-//! | authentication | with a token: `Authorization: Bearer <token>` or 401 (not on /healthz, /readyz) |
+//! | authentication | with a token: `Authorization: Bearer <token>` or 401 (not on /healthz, /readyz, nor the viewer's page and assets: [`crate::viewer::is_public`]) |
 //! | load shedding | over `max_concurrency` requests in progress: 503 with `Retry-After` at once |
 //! | time limit | a request not answered within `request_timeout`: 503 with `Retry-After` |
 //! | catch panic | a panic becomes a generic 500 problem (the cause goes to the log) |
@@ -139,7 +139,7 @@ async fn operate(State(shared): State<Arc<Shared>>, req: Request, next: Next) ->
 async fn guarded(shared: &Shared, req: Request, next: Next) -> Response {
     let path = req.uri().path();
     if let Some(token) = shared.token.as_deref() {
-        if !UNAUTHENTICATED_PATHS.contains(&path) {
+        if !UNAUTHENTICATED_PATHS.contains(&path) && !crate::viewer::is_public(path) {
             if let Some(refused) = authenticate(token, req.headers().get(header::AUTHORIZATION)) {
                 return refused;
             }

@@ -72,6 +72,13 @@ pub fn asset_paths() -> impl Iterator<Item = &'static str> {
     ASSETS.iter().map(|a| a.path)
 }
 
+/// Whether `path` is the page (`/`) or one of its embedded assets (`/viewer/<path>`): static
+/// files holding no data, served without the bearer token so that a browser can load the page
+/// (which then sends the token on every API call). Any other `/viewer/...` path is not public.
+pub fn is_public(path: &str) -> bool {
+    path == "/" || path.strip_prefix("/viewer/").is_some_and(|p| asset(p).is_some())
+}
+
 /// FNV-1a, 64 bits: a content hash for ETags (not a security measure).
 fn fnv1a64(bytes: &[u8]) -> u64 {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
