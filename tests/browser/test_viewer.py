@@ -368,6 +368,7 @@ def main():
 
         # The picture for the README: an obstacle, the ellipsoid, the trajectory path.
         js(driver, "await baxterViewer.setJoints('left', [-0.08, -1.0, -1.19, 1.94, 0.67, 1.03, -0.5]);")
+        js(driver, "await baxterViewer.setJoints('right', [0.08, -1.0, 1.19, 1.94, -0.67, 1.03, 0.5]);")
         if has_collision:
             js(driver, "await baxterViewer.addObstacle({name: 'table', size: {x: 0.7, y: 1.3, z: 0.04}, pose: {position: {x: 0.95, y: 0, z: -0.25}}});")
         js(driver, "await baxterViewer.settled(); await baxterViewer.nextFrame();")
