@@ -26,8 +26,15 @@ WORK=$(mktemp -d)
 # shellcheck source=scripts/lib/server.sh
 . scripts/lib/server.sh
 server_start "$BIN" "127.0.0.1:$PORT" 10000 "$WORK/server.log"
+# A second server that wants a bearer token: the page must load and then send it.
+AUTH_PORT=$((PORT + 1))
+AUTH_TOKEN=browser-test-token
+RUST_LOG=warn "$BIN" serve --listen "127.0.0.1:$AUTH_PORT" --auth-token "$AUTH_TOKEN" >"$WORK/auth.log" 2>&1 &
+AUTH_PID=$!
+trap 'kill -TERM "$AUTH_PID" 2>/dev/null || true; cleanup' EXIT
+for _ in $(seq 1 100); do "$BIN" healthcheck --listen "127.0.0.1:$AUTH_PORT" --timeout-ms 200 >/dev/null 2>&1 && break; sleep 0.1; done
 mkdir -p target/browser
-args=(--screenshot target/browser/viewer.png)
+args=(--screenshot target/browser/viewer.png --auth-base "http://127.0.0.1:$AUTH_PORT" --auth-token "$AUTH_TOKEN")
 [ -n "${README_SCREENSHOT:-}" ] && args+=(--readme-screenshot "$README_SCREENSHOT")
 status=0
 "$VENV/bin/python" tests/browser/test_viewer.py "http://127.0.0.1:$PORT" "${args[@]}" || status=$?

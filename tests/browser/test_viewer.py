@@ -146,6 +146,8 @@ def main():
     ap.add_argument("base")
     ap.add_argument("--screenshot", default="target/browser/viewer.png")
     ap.add_argument("--readme-screenshot", default=None)
+    ap.add_argument("--auth-base", default=None, help="a server started with --auth-token")
+    ap.add_argument("--auth-token", default=None)
     ap.add_argument(
         "--goals",
         choices=["enforce", "report"],
@@ -392,6 +394,28 @@ def main():
             time.sleep(0.05)
         errors = [e for e in driver.get_log("browser") if e["level"] == "SEVERE"]
         check("the shapes view (a robot without meshes) loads without error", driver.execute_script("return !!(window.baxterViewer && baxterViewer.ready)") and not errors, "; ".join(e["message"][:200] for e in errors[:3]))
+
+        # A server with a bearer token: the page loads without it and asks for it; with
+        # /#token=... it sends it on every API call (and drops it from the address bar).
+        if args.auth_base:
+            driver.get(args.auth_base.rstrip("/") + "/")
+            deadline = time.time() + 15
+            while time.time() < deadline and "token" not in driver.find_element(By.ID, "status").text:
+                time.sleep(0.1)
+            msg = driver.find_element(By.ID, "status").text
+            driver.get_log("browser")  # the refused calls are logged as errors: expected here
+            check("with --auth-token and no token, the page says how to give one", "#token=" in msg, msg)
+            driver.get(args.auth_base.rstrip("/") + "/#token=" + urllib.parse.quote(args.auth_token))
+            deadline = time.time() + 30
+            while time.time() < deadline and not driver.execute_script("return !!(window.baxterViewer && baxterViewer.ready)"):
+                time.sleep(0.05)
+            ok = driver.execute_script("return !!(window.baxterViewer && baxterViewer.ready)")
+            errors = [e for e in driver.get_log("browser") if e["level"] == "SEVERE"]
+            check(
+                "with /#token=..., the page works against a server that wants a token",
+                ok and not errors and "token" not in driver.current_url,
+                f"url {driver.current_url}; " + "; ".join(e["message"][:160] for e in errors[:3]),
+            )
     finally:
         driver.quit()
         shutil.rmtree(profile, ignore_errors=True)

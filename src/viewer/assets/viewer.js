@@ -42,6 +42,9 @@ const token = (() => {
   return sessionStorage.getItem('baxter-token');
 })();
 
+// A token typed into the address bar of an open page (a fragment change, no reload): start over.
+window.addEventListener('hashchange', () => { if (/(?:^|[#&])token=/.test(location.hash)) location.reload(); });
+
 class ApiFailure extends Error {
   constructor(path, status, body) {
     const detail = body && (body.detail || body.title);
