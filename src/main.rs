@@ -21,6 +21,14 @@ struct Cli {
     /// Load this Baxter URDF instead of the embedded model.
     #[arg(long, global = true, env = "BAXTER_URDF", value_name = "FILE")]
     urdf: Option<PathBuf>,
+    /// Load this SRDF (its `disable_collisions` pairs) instead of the embedded one.
+    #[arg(long, global = true, env = "BAXTER_SRDF", value_name = "FILE")]
+    srdf: Option<PathBuf>,
+    /// Folder the URDF's collision meshes are resolved against (`package://pkg/a/b.DAE` tries
+    /// DIR/pkg/a/b.DAE, DIR/a/b.DAE, DIR/b.DAE); default: the URDF's folder, or the embedded
+    /// meshes for the embedded URDF.
+    #[arg(long, global = true, env = "BAXTER_MESH_DIR", value_name = "DIR")]
+    mesh_dir: Option<PathBuf>,
     /// Log format on standard error: `human` (default) or `json` (one object a line).
     #[arg(long, global = true, env = "BAXTER_LOG_FORMAT", value_enum, default_value_t = LogFormat::Human)]
     log_format: LogFormat,
@@ -123,6 +131,18 @@ fn main() -> std::process::ExitCode {
             return std::process::ExitCode::from(2);
         }
     };
+    // The collision model: a missing or unreadable mesh (or SRDF) is refused here, with its path.
+    let collision = match baxter_kinematics::collision::CollisionModel::from_files(
+        cli.urdf.as_deref(),
+        cli.srdf.as_deref(),
+        cli.mesh_dir.as_deref(),
+    ) {
+        Ok(m) => m,
+        Err(e) => {
+            eprintln!("error: the collision model cannot be built: {e}");
+            return std::process::ExitCode::from(2);
+        }
+    };
     match cli.command.expect("a subcommand") {
         Command::Openapi => {
             print!("{}", api::openapi_json());
@@ -139,6 +159,13 @@ fn main() -> std::process::ExitCode {
                         arm.total_mass()
                     );
                 }
+                println!(
+                    "collision: {} links with collision geometry, {} convex shapes, {} link pairs checked, {} never checked",
+                    collision.links.len(),
+                    collision.shapes.len(),
+                    collision.pairs.len(),
+                    collision.disabled.len()
+                );
                 std::process::ExitCode::SUCCESS
             }
             Err(e) => {
@@ -153,6 +180,12 @@ fn main() -> std::process::ExitCode {
             }
             let runtime =
                 tokio::runtime::Builder::new_multi_thread().enable_all().build().expect("tokio runtime");
+            tracing::info!(
+                links = collision.links.len(),
+                pairs = collision.pairs.len(),
+                source = %collision.source,
+                "collision model ready"
+            );
             match runtime.block_on(serve(robot, args)) {
                 Ok(()) => std::process::ExitCode::SUCCESS,
                 Err(e) => {

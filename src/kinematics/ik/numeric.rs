@@ -346,6 +346,35 @@ pub fn solve_with(
     problem: &IkProblem,
     settings: &NumericSettings,
 ) -> IkOutcome {
+    solve_filtered(chain, limits, problem, settings, |_| true).outcome
+}
+
+/// The answer of [`solve_filtered`]: the outcome over the accepted solutions, and what the
+/// filter turned down.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FilteredOutcome {
+    /// Status, solutions and closest pose, counting only accepted solutions.
+    pub outcome: IkOutcome,
+    /// Converged solutions the filter rejected.
+    pub rejected: u32,
+    /// The first rejected solution (the nearest to the seed of those seen first).
+    pub first_rejected: Option<IkSolution>,
+}
+
+/// Solves `problem`, keeping only the solutions that `accept` takes (a collision check, say).
+///
+/// A converged solution that `accept` rejects does not count: the search restarts, as after an
+/// attempt that did not converge. When no solution has been accepted after
+/// `settings.fruitless_attempts` rejections, the search ends (`NoSolution`, with the first
+/// rejected solution reported), so a target whose every solution is rejected costs a bounded
+/// number of attempts rather than the whole budget.
+pub fn solve_filtered(
+    chain: &Chain,
+    limits: &[JointLimit; N_JOINTS],
+    problem: &IkProblem,
+    settings: &NumericSettings,
+    mut accept: impl FnMut(&IkSolution) -> bool,
+) -> FilteredOutcome {
     let mut lower = [0.0; N_JOINTS];
     let mut upper = [0.0; N_JOINTS];
     let mut free = [true; N_JOINTS];
@@ -393,14 +422,17 @@ pub fn solve_with(
     };
     if fixed_outside {
         let it = lm.evaluate(seed);
-        return IkOutcome {
+        let outcome = IkOutcome {
             status: IkStatus::NoSolution,
             solutions: Vec::new(),
             closest: Some(solution_of(&it)),
             iterations: 0,
             restarts: 0,
         };
+        return FilteredOutcome { outcome, rejected: 0, first_rejected: None };
     }
+    let mut rejected = 0u32;
+    let mut first_rejected: Option<IkSolution> = None;
 
     let unreachable =
         provably_unreachable(chain, problem.x_hand_tool.as_ref(), &problem.x_base_target.translation);
@@ -436,8 +468,17 @@ pub fn solve_with(
         if end == AttemptEnd::Converged
             && found.iter().all(|s| max_norm_distance(&s.joints, &it.q) >= DISTINCT_SOLUTION_GAP)
         {
-            found.push(solution_of(&it));
-            new = true;
+            let solution = solution_of(&it);
+            if accept(&solution) {
+                found.push(solution);
+                new = true;
+            } else {
+                rejected += 1;
+                first_rejected.get_or_insert(solution);
+            }
+        }
+        if found.is_empty() && rejected >= settings.fruitless_attempts {
+            break;
         }
         let jumped = near_seed
             && nearby < NEARBY_ATTEMPTS
@@ -483,5 +524,6 @@ pub fn solve_with(
         IkStatus::NoSolution
     };
     let closest = if found.is_empty() { best.as_ref().map(solution_of) } else { None };
-    IkOutcome { status, solutions: found, closest, iterations, restarts: attempts }
+    let outcome = IkOutcome { status, solutions: found, closest, iterations, restarts: attempts };
+    FilteredOutcome { outcome, rejected, first_rejected }
 }

@@ -1,0 +1,478 @@
+//! The narrow phase: contact and signed distance of two placed convex shapes.
+//!
+//! In order of cost: (1) the outer capsules' distance, a lower bound, rejects a pair that
+//! cannot be within the margin; (2) the inner capsules' distance, an upper bound, accepts a pair
+//! that must be; (3) a sphere against a cylinder, capsule, box or sphere is solved in closed form
+//! (the point's exact distance to the other shape); (4) anything else goes to `parry3d`'s GJK
+//! (distance, or proximity within the margin) and EPA (penetration depth), with the simplex and
+//! the EPA buffers kept in [`NarrowScratch`] so that nothing is allocated per call once warm.
+
+use parry3d_f64::math::{Pose, Vector};
+use parry3d_f64::query::epa::EPA;
+use parry3d_f64::query::gjk::{self, CsoPoint, GJKResult, VoronoiSimplex};
+
+use super::shape::{Placed, Shape, ShapeInFrame};
+use parry3d_f64::query::ClosestPoints;
+use parry3d_f64::shape::TriMesh;
+
+/// A closed triangle mesh fixed in the base frame, taken as solid.
+#[derive(Clone)]
+pub struct SolidMesh {
+    /// The triangles, base frame, with pseudo-normals for the inside test.
+    pub trimesh: TriMesh,
+}
+
+impl std::fmt::Debug for SolidMesh {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("SolidMesh").field("triangles", &self.trimesh.indices().len()).finish()
+    }
+}
+
+/// The three skewed ray directions of the inside test.
+pub const RAY_DIRECTIONS: [[f64; 3]; 3] = [
+    [0.986_321, 0.121_875, 0.110_937],
+    [-0.103_117, 0.979_383, 0.173_651],
+    [0.150_217, -0.180_113, 0.972_107],
+];
+
+/// Whether a ray from `p` along `dir` crosses the mesh an odd number of times.
+pub fn ray_parity(tm: &TriMesh, p: &[f64; 3], dir: &[f64; 3]) -> bool {
+    use parry3d_f64::query::{Ray, RayCast};
+    let dir = Vector::new(dir[0], dir[1], dir[2]).normalize();
+    let mut origin = Vector::new(p[0], p[1], p[2]);
+    let mut crossings = 0u32;
+    for _ in 0..64 {
+        match tm.cast_local_ray(&Ray::new(origin, dir), f64::MAX, false) {
+            Some(t) => {
+                crossings += 1;
+                origin += dir * (t + 1e-9);
+            }
+            None => break,
+        }
+    }
+    crossings % 2 == 1
+}
+
+impl SolidMesh {
+    /// Whether a base-frame point is inside the mesh: outside its bounding box it is not;
+    /// inside, the majority of three rays in skewed directions must cross the surface an odd
+    /// number of times (each ray is cast again past each hit). The vote keeps a mesh that is not
+    /// quite watertight (the Baxter torso has open seams) from turning a ray's parity.
+    #[inline]
+    pub fn contains(&self, p: &[f64; 3]) -> bool {
+        let aabb = self.trimesh.local_aabb();
+        if (0..3).any(|i| p[i] < aabb.mins[i] || p[i] > aabb.maxs[i]) {
+            return false;
+        }
+        let votes: u32 = RAY_DIRECTIONS.iter().map(|d| ray_parity(&self.trimesh, p, d) as u32).sum();
+        votes >= 2
+    }
+}
+
+/// Reusable buffers of the narrow phase.
+#[derive(Default)]
+pub struct NarrowScratch {
+    simplex: VoronoiSimplex,
+    epa: EPA,
+    /// GJK calls made (for tests and benchmarks).
+    pub gjk_calls: u64,
+}
+
+impl std::fmt::Debug for NarrowScratch {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("NarrowScratch").field("gjk_calls", &self.gjk_calls).finish()
+    }
+}
+
+/// A signed distance with its witness points in the base frame: `distance` is positive when
+/// apart, negative (the penetration depth) when overlapping.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Witness {
+    /// Signed distance \[m\].
+    pub distance: f64,
+    /// The point of the first shape nearest the second (deepest into it when overlapping) \[m\].
+    pub point_a: [f64; 3],
+    /// The point of the second shape nearest the first \[m\].
+    pub point_b: [f64; 3],
+}
+
+impl Witness {
+    fn swapped(self) -> Witness {
+        Witness { distance: self.distance, point_a: self.point_b, point_b: self.point_a }
+    }
+}
+
+#[inline(always)]
+fn sub(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+#[inline(always)]
+fn dot(a: &[f64; 3], b: &[f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+#[inline(always)]
+fn lerp(a: &[f64; 3], d: &[f64; 3], t: f64) -> [f64; 3] {
+    [a[0] + d[0] * t, a[1] + d[1] * t, a[2] + d[2] * t]
+}
+
+/// Closest points of segments `p1 q1` and `p2 q2` (Ericson 2005, §5.1.9): `(squared distance,
+/// point on the first, point on the second)`.
+#[inline]
+pub fn segment_segment(
+    p1: &[f64; 3],
+    q1: &[f64; 3],
+    p2: &[f64; 3],
+    q2: &[f64; 3],
+) -> (f64, [f64; 3], [f64; 3]) {
+    let d1 = sub(q1, p1);
+    let d2 = sub(q2, p2);
+    let r = sub(p1, p2);
+    let a = dot(&d1, &d1);
+    let e = dot(&d2, &d2);
+    let f = dot(&d2, &r);
+    const EPS: f64 = 1e-18;
+    let (s, t);
+    if a <= EPS && e <= EPS {
+        let d = sub(p1, p2);
+        return (dot(&d, &d), *p1, *p2);
+    }
+    if a <= EPS {
+        s = 0.0;
+        t = (f / e).clamp(0.0, 1.0);
+    } else {
+        let c = dot(&d1, &r);
+        if e <= EPS {
+            t = 0.0;
+            s = (-c / a).clamp(0.0, 1.0);
+        } else {
+            let b = dot(&d1, &d2);
+            let denom = a * e - b * b;
+            let mut s0 = if denom > EPS * a * e { ((b * f - c * e) / denom).clamp(0.0, 1.0) } else { 0.0 };
+            let mut t0 = (b * s0 + f) / e;
+            if t0 < 0.0 {
+                t0 = 0.0;
+                s0 = (-c / a).clamp(0.0, 1.0);
+            } else if t0 > 1.0 {
+                t0 = 1.0;
+                s0 = ((b - c) / a).clamp(0.0, 1.0);
+            }
+            s = s0;
+            t = t0;
+        }
+    }
+    let c1 = lerp(p1, &d1, s);
+    let c2 = lerp(p2, &d2, t);
+    let d = sub(&c1, &c2);
+    (dot(&d, &d), c1, c2)
+}
+
+/// Lower bound of the distance between the two shapes (outer capsules) \[m\].
+#[inline]
+pub fn lower_bound(a: &Placed, b: &Placed) -> f64 {
+    let (d2, _, _) = segment_segment(&a.outer_a, &a.outer_b, &b.outer_a, &b.outer_b);
+    d2.sqrt() - a.outer_r - b.outer_r
+}
+
+/// Upper bound of the distance (inner capsules); `+∞` where a shape has none.
+#[inline]
+pub fn upper_bound(a: &Placed, b: &Placed) -> f64 {
+    if a.inner_r < 0.0 || b.inner_r < 0.0 {
+        return f64::INFINITY;
+    }
+    let (d2, _, _) = segment_segment(&a.inner_a, &a.inner_b, &b.inner_a, &b.inner_b);
+    d2.sqrt() - a.inner_r - b.inner_r
+}
+
+/// The exact signed distance of the point `p` (shape frame) to a sphere, capsule, cylinder or
+/// box, with the nearest surface point and the outward normal there. `None` for a convex piece.
+pub fn point_signed_distance(shape: &Shape, p: &[f64; 3]) -> Option<(f64, [f64; 3], [f64; 3])> {
+    let norm = |v: &[f64; 3]| dot(v, v).sqrt();
+    match shape {
+        Shape::Sphere { radius } => {
+            let n = norm(p);
+            let u = if n > 0.0 { p.map(|x| x / n) } else { [0.0, 0.0, 1.0] };
+            Some((n - radius, u.map(|x| x * radius), u))
+        }
+        Shape::Capsule { radius, half_length } => {
+            let c = [0.0, 0.0, p[2].clamp(-half_length, *half_length)];
+            let d = sub(p, &c);
+            let n = norm(&d);
+            let u = if n > 0.0 { d.map(|x| x / n) } else { [1.0, 0.0, 0.0] };
+            Some((n - radius, lerp(&c, &u, *radius), u))
+        }
+        Shape::Cylinder { radius, half_length } => {
+            let rho = (p[0] * p[0] + p[1] * p[1]).sqrt();
+            let (ux, uy) = if rho > 0.0 { (p[0] / rho, p[1] / rho) } else { (1.0, 0.0) };
+            let dr = rho - radius;
+            let dz = p[2].abs() - half_length;
+            let sz = if p[2] >= 0.0 { 1.0 } else { -1.0 };
+            if dr <= 0.0 && dz <= 0.0 {
+                // Inside: the nearer of the side and the cap.
+                if dr >= dz {
+                    Some((dr, [ux * radius, uy * radius, p[2]], [ux, uy, 0.0]))
+                } else {
+                    Some((dz, [p[0], p[1], sz * half_length], [0.0, 0.0, sz]))
+                }
+            } else {
+                let q = [
+                    if dr > 0.0 { ux * radius } else { p[0] },
+                    if dr > 0.0 { uy * radius } else { p[1] },
+                    if dz > 0.0 { sz * half_length } else { p[2] },
+                ];
+                let d = sub(p, &q);
+                let n = norm(&d);
+                Some((n, q, d.map(|x| x / n)))
+            }
+        }
+        Shape::Box { half } => {
+            let q: [f64; 3] = std::array::from_fn(|i| p[i].clamp(-half[i], half[i]));
+            let d = sub(p, &q);
+            let n = norm(&d);
+            if n > 0.0 {
+                return Some((n, q, d.map(|x| x / n)));
+            }
+            // Inside: the nearest face.
+            let (mut best, mut axis) = (f64::INFINITY, 0);
+            for i in 0..3 {
+                let g = half[i] - p[i].abs();
+                if g < best {
+                    best = g;
+                    axis = i;
+                }
+            }
+            let mut q = *p;
+            let s = if p[axis] >= 0.0 { 1.0 } else { -1.0 };
+            q[axis] = s * half[axis];
+            let mut u = [0.0; 3];
+            u[axis] = s;
+            Some((-best, q, u))
+        }
+        Shape::Convex(_) => None,
+    }
+}
+
+/// Sphere `a` against a primitive `b`, exactly (`None` when `b` is a convex piece).
+fn sphere_vs(a: &Shape, pa: &Placed, b: &Shape, pb: &Placed) -> Option<Witness> {
+    let Shape::Sphere { radius } = a else { return None };
+    let c_base = pa.p_base_shape;
+    let c_b = pb.dir_to_local(&sub(&c_base, &pb.p_base_shape));
+    let (d, q, n) = point_signed_distance(b, &c_b)?;
+    let point_b = pb.to_base(&q);
+    let n_base = {
+        let r = &pb.r_base_shape;
+        [0, 1, 2].map(|i| r[0][i] * n[0] + r[1][i] * n[1] + r[2][i] * n[2])
+    };
+    let point_a = lerp(&c_base, &n_base, -radius);
+    Some(Witness { distance: d - radius, point_a, point_b })
+}
+
+impl NarrowScratch {
+    /// Whether a shape is closer than `margin` to a solid mesh: it touches a triangle (within
+    /// the margin), or its centre is inside the mesh.
+    pub fn mesh_within(&mut self, a: &ShapeInFrame, pa: &Placed, m: &SolidMesh, margin: f64) -> bool {
+        self.gjk_calls += 1;
+        let pose = pa.pose() * a.x_shape_parry;
+        let touches = if margin <= 0.0 {
+            parry3d_f64::query::intersection_test(&Pose::IDENTITY, &m.trimesh, &pose, &*a.parry)
+                .map(|r| r.intersecting)
+                .unwrap_or(false)
+        } else {
+            parry3d_f64::query::distance(&Pose::IDENTITY, &m.trimesh, &pose, &*a.parry)
+                .map(|d| d.distance < margin)
+                .unwrap_or(false)
+        };
+        touches || m.contains(&pa.p_base_shape)
+    }
+
+    /// The signed distance of a shape to a solid mesh (`point_a` on the shape, `point_b` on the
+    /// mesh): positive outside; inside, minus the distance to the surface (a lower bound of the
+    /// depth); touching the surface, the deepest contact with a triangle. A pair farther than
+    /// `cutoff` may be answered with any distance ≥ `cutoff`.
+    pub fn mesh_signed_distance(
+        &mut self,
+        a: &ShapeInFrame,
+        pa: &Placed,
+        m: &SolidMesh,
+        cutoff: f64,
+    ) -> Witness {
+        self.gjk_calls += 1;
+        let pose = pa.pose() * a.x_shape_parry;
+        let inside = m.contains(&pa.p_base_shape);
+        let v = |p: Vector| [p.x, p.y, p.z];
+        // `distance` searches the tree for the nearest triangle; `closest_points` with a margin
+        // stops at the first triangle within it, so it is asked for points at that distance only.
+        let d = parry3d_f64::query::distance(&Pose::IDENTITY, &m.trimesh, &pose, &*a.parry)
+            .map_or(0.0, |d| d.distance);
+        if !inside && d >= cutoff {
+            return Witness { distance: d, point_a: pa.p_base_shape, point_b: pa.p_base_shape };
+        }
+        let reach = d * (1.0 + 1e-9) + 1e-12;
+        match parry3d_f64::query::closest_points(&Pose::IDENTITY, &m.trimesh, &pose, &*a.parry, reach) {
+            Ok(ClosestPoints::WithinMargin(pm, ps)) if d > 0.0 => {
+                Witness { distance: if inside { -d } else { d }, point_a: v(ps), point_b: v(pm) }
+            }
+            Ok(ClosestPoints::Intersecting) => {
+                match parry3d_f64::query::contact(&Pose::IDENTITY, &m.trimesh, &pose, &*a.parry, 0.0) {
+                    Ok(Some(c)) => {
+                        Witness { distance: c.dist.min(0.0), point_a: v(c.point2), point_b: v(c.point1) }
+                    }
+                    _ => Witness { distance: 0.0, point_a: pa.p_base_shape, point_b: pa.p_base_shape },
+                }
+            }
+            _ => Witness { distance: cutoff.max(0.0), point_a: pa.p_base_shape, point_b: pa.p_base_shape },
+        }
+    }
+
+    fn gjk(
+        &mut self,
+        sa: &Shape,
+        pa: &Placed,
+        sb: &Shape,
+        pb: &Placed,
+        max_dist: f64,
+        exact: bool,
+    ) -> (Pose, GJKResult) {
+        self.gjk_calls += 1;
+        let pose_a = pa.pose();
+        let pose_b = pb.pose();
+        let pos12 = pose_a.inv_mul(&pose_b);
+        let dir = pos12.translation.try_normalize().unwrap_or(Vector::X);
+        self.simplex.reset(CsoPoint::from_shapes(&pos12, sa, sb, dir));
+        let r = gjk::closest_points(&pos12, sa, sb, max_dist, exact, &mut self.simplex);
+        (pose_a, r)
+    }
+
+    /// Whether the shapes are closer than `margin` (≥ 0; 0: overlapping).
+    pub fn within(
+        &mut self,
+        a: &ShapeInFrame,
+        pa: &Placed,
+        b: &ShapeInFrame,
+        pb: &Placed,
+        margin: f64,
+    ) -> bool {
+        if lower_bound(pa, pb) >= margin {
+            return false;
+        }
+        if upper_bound(pa, pb) < margin {
+            return true;
+        }
+        if a.shape.is_capsule_exact() && b.shape.is_capsule_exact() {
+            return false; // the bounds are the shapes: the lower bound was the distance
+        }
+        if let Some(w) =
+            sphere_vs(&a.shape, pa, &b.shape, pb).or_else(|| sphere_vs(&b.shape, pb, &a.shape, pa))
+        {
+            return w.distance < margin;
+        }
+        let (_, r) = self.gjk(&a.shape, pa, &b.shape, pb, margin, false);
+        !matches!(r, GJKResult::NoIntersection(_))
+    }
+
+    /// The exact signed distance with witness points. A pair farther apart than `cutoff` may be
+    /// answered by its lower bound with the outer capsules' points (`distance ≥ cutoff` then).
+    pub fn signed_distance(
+        &mut self,
+        a: &ShapeInFrame,
+        pa: &Placed,
+        b: &ShapeInFrame,
+        pb: &Placed,
+        cutoff: f64,
+    ) -> Witness {
+        let (d2, ca, cb) = segment_segment(&pa.outer_a, &pa.outer_b, &pb.outer_a, &pb.outer_b);
+        let lo = d2.sqrt() - pa.outer_r - pb.outer_r;
+        if lo >= cutoff || (a.shape.is_capsule_exact() && b.shape.is_capsule_exact()) {
+            let d = sub(&cb, &ca);
+            let n = dot(&d, &d).sqrt();
+            let u = if n > 0.0 { d.map(|x| x / n) } else { [1.0, 0.0, 0.0] };
+            return Witness {
+                distance: lo,
+                point_a: lerp(&ca, &u, pa.outer_r),
+                point_b: lerp(&cb, &u, -pb.outer_r),
+            };
+        }
+        if let Some(w) = sphere_vs(&a.shape, pa, &b.shape, pb) {
+            return w;
+        }
+        if let Some(w) = sphere_vs(&b.shape, pb, &a.shape, pa) {
+            return w.swapped();
+        }
+        let (pose_a, r) = self.gjk(&a.shape, pa, &b.shape, pb, f64::INFINITY, true);
+        let local = match r {
+            GJKResult::ClosestPoints(p1, p2, _) => Some((p1, p2, false)),
+            GJKResult::Intersection => {
+                let pos12 = pose_a.inv_mul(&pb.pose());
+                self.epa
+                    .closest_points(&pos12, &a.shape, &b.shape, &self.simplex)
+                    .map(|(p1, p2, _)| (p1, p2, true))
+            }
+            _ => None,
+        };
+        match local {
+            Some((p1, p2, inside)) => {
+                let w1 = pose_a.transform_point(p1);
+                let w2 = pose_a.transform_point(p2);
+                let dist = (w2 - w1).length();
+                Witness {
+                    distance: if inside { -dist } else { dist },
+                    point_a: [w1.x, w1.y, w1.z],
+                    point_b: [w2.x, w2.y, w2.z],
+                }
+            }
+            // GJK and EPA failed (degenerate contact): report touching at the lower bound's points.
+            None => Witness { distance: 0.0, point_a: ca, point_b: cb },
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::{Se3, Vec3};
+
+    fn placed(shape: Shape, x: Se3) -> (ShapeInFrame, Placed) {
+        let s = ShapeInFrame::new(shape, Se3::identity());
+        let p = Placed::at(&x, &s);
+        (s, p)
+    }
+
+    #[test]
+    fn segment_distance_of_crossing_and_parallel_segments() {
+        let (d2, _, _) =
+            segment_segment(&[-1.0, 0.0, 0.0], &[1.0, 0.0, 0.0], &[0.0, -1.0, 2.0], &[0.0, 1.0, 2.0]);
+        assert!((d2 - 4.0).abs() < 1e-15);
+        let (d2, _, _) = segment_segment(&[0.0; 3], &[1.0, 0.0, 0.0], &[2.0, 1.0, 0.0], &[3.0, 1.0, 0.0]);
+        assert!((d2 - 2.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn gjk_agrees_with_the_closed_form_for_cylinders() {
+        let mut ns = NarrowScratch::default();
+        let cyl = Shape::Cylinder { radius: 0.06, half_length: 0.1 };
+        for i in 0..200 {
+            let f = i as f64;
+            let x = Se3::from_xyz_rpy(
+                [0.15 * (f * 0.37).sin(), 0.12 * (f * 0.71).cos(), 0.2 * (f * 0.13).sin()],
+                [f * 0.3, f * 0.7, f * 1.1],
+            );
+            let (a, pa) = placed(cyl.clone(), Se3::identity());
+            let (b, pb) = placed(Shape::Box { half: [0.01, 0.02, 0.03] }, x);
+            let w = ns.signed_distance(&a, &pa, &b, &pb, f64::INFINITY);
+            let hit = ns.within(&a, &pa, &b, &pb, 0.0);
+            assert_eq!(hit, w.distance < 0.0, "{i}: {w:?}");
+            // The witness points are as far apart as the distance says.
+            let gap = Vec3::from(w.point_b) - Vec3::from(w.point_a);
+            assert!((gap.norm() - w.distance.abs()).abs() < 1e-6, "{i}: {w:?}");
+            // A sphere's closed form against GJK on the same pair.
+            let (s, ps) = placed(Shape::Sphere { radius: 0.03 }, x);
+            let exact = ns.signed_distance(&a, &pa, &s, &ps, f64::INFINITY);
+            let (_, r) = ns.gjk(&cyl, &pa, &s.shape, &ps, f64::INFINITY, true);
+            if let GJKResult::ClosestPoints(p1, p2, _) = r {
+                let d = ((p2 - p1).length() - exact.distance).abs();
+                // GJK stops within some 10 µm on a cylinder's rim (a curved edge): the closed
+                // form is why spheres never go to GJK.
+                assert!(d < 5e-5, "{i}: {exact:?}, GJK off by {d}");
+            }
+        }
+    }
+}
