@@ -36,6 +36,7 @@ pub mod narrow;
 pub mod query;
 pub mod shape;
 pub mod srdf;
+pub mod sweep;
 
 use std::collections::HashMap;
 use std::sync::Arc;

@@ -535,7 +535,12 @@ impl<'m> Scene<'m> {
         let pad = self.padding;
         // 1. The model's link pairs.
         let margin = 2.0 * pad;
-        for (k, &(a, b)) in m.pairs.iter().enumerate() {
+        // Pairs with a solid mesh last: their exact test is the costly one, and by then a
+        // distance query's best distance (its reach) is small.
+        let with_mesh = |a: usize, b: usize| m.solid_meshes[a].is_some() || m.solid_meshes[b].is_some();
+        let order = m.pairs.iter().enumerate().filter(|&(_, &(a, b))| !with_mesh(a as usize, b as usize));
+        let last = m.pairs.iter().enumerate().filter(|&(_, &(a, b))| with_mesh(a as usize, b as usize));
+        for (k, &(a, b)) in order.chain(last) {
             if !self.pair_on[k] {
                 continue;
             }

@@ -1,0 +1,79 @@
+//! Criterion benchmarks of the collision queries on the whole robot, both arms drawn uniformly
+//! inside the limits (the inputs of `examples/collision_bench.rs`, which prints the same kernels
+//! for the side-by-side run with Pinocchio + coal).
+//!
+//!     cargo bench --bench collision -- --measurement-time 5
+
+use std::hint::black_box;
+
+use baxter_kinematics::collision::CollisionModel;
+use baxter_kinematics::collision::query::{DistanceReport, RobotState, Scene, Scratch};
+use baxter_kinematics::model::{JointVector, Robot};
+use criterion::{Criterion, criterion_group, criterion_main};
+use rand::{Rng, SeedableRng};
+
+fn states(robot: &Robot) -> Vec<RobotState> {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(42);
+    let mut draw = |limits: &[baxter_kinematics::model::JointLimit; 7]| -> JointVector {
+        std::array::from_fn(|k| rng.random_range(limits[k].lower..=limits[k].upper))
+    };
+    (0..256)
+        .map(|_| RobotState {
+            left: draw(&robot.left.limits),
+            right: draw(&robot.right.limits),
+            head_pan: 0.0,
+        })
+        .collect()
+}
+
+fn collision(c: &mut Criterion) {
+    let robot = Robot::embedded();
+    let model = CollisionModel::embedded();
+    let scene = Scene::new(&model);
+    let qs = states(&robot);
+    let mask = qs.len() - 1;
+    let mut scratch = Scratch::new(&model);
+    let mut i = 0usize;
+    c.bench_function("collision/update", |b| {
+        b.iter(|| {
+            i = (i + 1) & mask;
+            scene.update(&mut scratch, black_box(&qs[i]));
+        })
+    });
+    c.bench_function("collision/collision_first", |b| {
+        b.iter(|| {
+            i = (i + 1) & mask;
+            scene.update(&mut scratch, black_box(&qs[i]));
+            scene.in_collision(&mut scratch, 0.0)
+        })
+    });
+    let mut hits = Vec::with_capacity(64);
+    c.bench_function("collision/collision_all", |b| {
+        b.iter(|| {
+            i = (i + 1) & mask;
+            scene.update(&mut scratch, black_box(&qs[i]));
+            scene.colliding(&mut scratch, false, &mut hits);
+            hits.len()
+        })
+    });
+    c.bench_function("collision/collision_all_depths", |b| {
+        b.iter(|| {
+            i = (i + 1) & mask;
+            scene.update(&mut scratch, black_box(&qs[i]));
+            scene.colliding(&mut scratch, true, &mut hits);
+            hits.len()
+        })
+    });
+    let mut report = DistanceReport::default();
+    c.bench_function("collision/distance", |b| {
+        b.iter(|| {
+            i = (i + 1) & mask;
+            scene.update(&mut scratch, black_box(&qs[i]));
+            scene.distances(&mut scratch, 0.05, &mut report);
+            report.near.len()
+        })
+    });
+}
+
+criterion_group!(benches, collision);
+criterion_main!(benches);
