@@ -186,7 +186,7 @@ fn main() -> std::process::ExitCode {
                 source = %collision.source,
                 "collision model ready"
             );
-            match runtime.block_on(serve(robot, args)) {
+            match runtime.block_on(serve(robot, std::sync::Arc::new(collision), args)) {
                 Ok(()) => std::process::ExitCode::SUCCESS,
                 Err(e) => {
                     eprintln!("error: {e}");
@@ -197,7 +197,11 @@ fn main() -> std::process::ExitCode {
     }
 }
 
-async fn serve(robot: Robot, args: ServeArgs) -> Result<(), String> {
+async fn serve(
+    robot: Robot,
+    collision: Arc<baxter_kinematics::collision::CollisionModel>,
+    args: ServeArgs,
+) -> Result<(), String> {
     let addr = args.listen;
     let limits = ServiceLimits { body_limit: args.body_limit, max_batch: args.max_batch };
     let ops = OpsConfig {
@@ -226,7 +230,7 @@ async fn serve(robot: Robot, args: ServeArgs) -> Result<(), String> {
         auth = ops.auth_token.is_some(),
         "serving"
     );
-    let app = api::app_with(AppState::new(robot, limits), &ops);
+    let app = api::app_with(AppState::new(robot, limits).with_collision(collision), &ops);
     let signalled = Arc::new(tokio::sync::Notify::new());
     let notify = signalled.clone();
     let server = axum::serve(listener, app).with_graceful_shutdown(async move {

@@ -95,6 +95,28 @@ const ENDPOINTS: &[Endpoint] = &[
         bad_options: common_bad_options![("/links", "\"yes\""), ("/links", "null")],
     },
     Endpoint {
+        path: "/collision",
+        valid: r#"{"joints": {"left": [0, -0.5, 0, 1, 0, 0.5, 0]}}"#,
+        joints: &["/joints/left"],
+        batch: Some(Batch {
+            single: "joints",
+            also: &[],
+            field: "configurations",
+            item: r#"{"left": [0, -0.5, 0, 1, 0, 0.5, 0]}"#,
+            item_joints: Some("/left"),
+        }),
+        bad_options: &[
+            ("/arm", "\"left\""),
+            ("/angle_unit", "\"grad\""),
+            ("/padding", "-1"),
+            ("/distance_threshold", "\"far\""),
+            ("/head_pan", "1e300"),
+            ("/obstacles", "[{\"name\": \"x\", \"shape\": \"cone\"}]"),
+            ("/obstacles", "[{\"name\": \"x\", \"shape\": \"sphere\", \"radius\": -1}]"),
+            ("/allowed_pairs", "[[\"torso\", \"nowhere\"]]"),
+        ],
+    },
+    Endpoint {
         path: "/jacobian",
         valid: JOINTS_Q,
         joints: &["/joints"],

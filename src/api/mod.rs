@@ -42,6 +42,7 @@
 //! handler `post::<E>(state, body, None).await` with its `#[utoipa::path]`; then a `.routes(...)`
 //! line in `routes()` and a row in `tests/bad_input.rs`.
 
+pub mod collision;
 pub mod dynamics;
 pub mod endpoint;
 pub mod error;
@@ -98,13 +99,27 @@ pub struct AppState {
     pub limits: Arc<ServiceLimits>,
     /// Set once the model's self-check has passed.
     pub ready: Arc<AtomicBool>,
+    /// The collision model of the whole robot.
+    pub collision: Arc<crate::collision::CollisionModel>,
 }
 
 impl AppState {
     /// State for `robot` with `limits`; ready once the model's self-check passes.
     pub fn new(robot: Robot, limits: ServiceLimits) -> Self {
         let ready = crate::kinematics::self_check::self_check(&robot).is_ok();
-        Self { robot: Arc::new(robot), limits: Arc::new(limits), ready: Arc::new(AtomicBool::new(ready)) }
+        Self {
+            robot: Arc::new(robot),
+            limits: Arc::new(limits),
+            ready: Arc::new(AtomicBool::new(ready)),
+            collision: crate::collision::CollisionModel::embedded_shared(),
+        }
+    }
+
+    /// The same state with another collision model (one loaded with `--urdf`, `--srdf`,
+    /// `--mesh-dir`).
+    pub fn with_collision(mut self, model: Arc<crate::collision::CollisionModel>) -> Self {
+        self.collision = model;
+        self
     }
 }
 
@@ -135,6 +150,7 @@ fn routes() -> (Router<AppState>, utoipa::openapi::OpenApi) {
         .routes(routes!(jacobian::jacobian))
         .routes(routes!(velocity::velocity))
         .routes(routes!(ik::ik))
+        .routes(routes!(collision::collision))
         .routes(routes!(dynamics::dynamics))
         .routes(routes!(workspace::workspace))
         .routes(routes!(robot::robot))

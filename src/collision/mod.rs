@@ -213,6 +213,12 @@ impl CollisionModel {
             .expect("the embedded collision model is valid")
     }
 
+    /// The embedded model, built once per process and shared.
+    pub fn embedded_shared() -> Arc<CollisionModel> {
+        static MODEL: std::sync::OnceLock<Arc<CollisionModel>> = std::sync::OnceLock::new();
+        MODEL.get_or_init(|| Arc::new(Self::embedded())).clone()
+    }
+
     /// Builds the model from URDF and SRDF text; meshes come from `meshes`. A mesh that cannot be
     /// found or read is an error naming its path.
     pub fn from_urdf_srdf(

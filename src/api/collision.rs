@@ -1,0 +1,714 @@
+//! `POST /collision`: is the whole robot (both arms, head, torso, pedestal) in collision, with
+//! itself, with obstacles and with the objects its hands hold; optionally the distances. Single
+//! (`joints`) or batch (`configurations`). The checker is [`crate::collision`].
+
+use axum::extract::State;
+use axum::response::Response;
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+use utoipa::ToSchema;
+
+use super::AppState;
+use super::endpoint::{Endpoint, Reply, post};
+use super::error::{ApiError, BodyErrors, Errors, Problem};
+use super::extract::JsonObjectBytes;
+use super::wire::{AngleUnit, JointInput, JointVectorSchema, Units};
+use crate::collision::query::{
+    Attached, DistanceReport, Obstacle, ObstacleShape, PairHit, RobotState, Scene, Scratch,
+};
+use crate::collision::shape::Shape;
+use crate::collision::{CollisionModel, untucked};
+use crate::math::{Se3, Vec3};
+use crate::model::{Robot, Side};
+
+/// Most obstacles in one request.
+pub const MAX_OBSTACLES: usize = 64;
+/// Most attached objects in one request.
+pub const MAX_ATTACHED: usize = 8;
+/// Most allowed pairs in one request.
+pub const MAX_ALLOWED_PAIRS: usize = 1024;
+/// Largest padding, clearance or distance threshold \[m\].
+pub const MAX_LENGTH: f64 = 10.0;
+
+/// `{"x", "y", "z"}` \[m\] (or a direction).
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Xyz {
+    /// x.
+    pub x: f64,
+    /// y.
+    pub y: f64,
+    /// z.
+    pub z: f64,
+}
+
+/// A unit quaternion, scalar last.
+#[derive(Clone, Copy, Debug, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Quat {
+    /// x.
+    pub x: f64,
+    /// y.
+    pub y: f64,
+    /// z.
+    pub z: f64,
+    /// w (the scalar).
+    pub w: f64,
+}
+
+/// A pose: `position` \[m\] and an optional `orientation` (identity when omitted).
+#[derive(Clone, Copy, Debug, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ShapePose {
+    /// Position \[m\].
+    pub position: Xyz,
+    /// Orientation (a unit quaternion within 1e-3, normalised).
+    #[serde(default)]
+    pub orientation: Option<Quat>,
+}
+
+/// An obstacle (base frame) or an attached object (hand frame, with `arm`).
+#[derive(Clone, Debug, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+#[schema(example = json!({"name": "table", "shape": "plane", "normal": {"x": 0, "y": 0, "z": 1}, "offset": -0.2}))]
+pub struct ObjectInput {
+    /// Its name in answers (unique, and not a link's name).
+    pub name: String,
+    /// `box`, `sphere`, `cylinder`, `capsule` or `plane` (obstacles only).
+    pub shape: String,
+    /// Full side lengths of a box \[m\].
+    #[serde(default)]
+    pub size: Option<Xyz>,
+    /// Radius of a sphere, cylinder or capsule \[m\].
+    #[serde(default)]
+    pub radius: Option<f64>,
+    /// Length of a cylinder, or of a capsule's flat part, along the shape's z axis \[m\].
+    #[serde(default)]
+    pub length: Option<f64>,
+    /// A plane's outward normal (base frame): the half-space `normal · p ≤ offset` is solid.
+    #[serde(default)]
+    pub normal: Option<Xyz>,
+    /// A plane's offset \[m\] along the unit normal.
+    #[serde(default)]
+    pub offset: Option<f64>,
+    /// The shape's pose (obstacle: base frame; attached: hand frame); default the origin.
+    #[serde(default)]
+    pub pose: Option<ShapePose>,
+    /// Attached objects: the hand holding it, `left` or `right`.
+    #[serde(default)]
+    pub arm: Option<String>,
+}
+
+/// Both arms' joints; an omitted arm is at the Baxter SDK's untucked pose.
+#[derive(Clone, Debug, Default, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct BothArms {
+    /// The left arm.
+    #[schema(value_type = Option<JointVectorSchema>)]
+    #[serde(default)]
+    pub left: Option<JointInput>,
+    /// The right arm.
+    #[schema(value_type = Option<JointVectorSchema>)]
+    #[serde(default)]
+    pub right: Option<JointInput>,
+}
+
+/// A collision request.
+#[derive(Debug, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+#[schema(example = json!({"joints": {"left": [0, -0.55, 0, 0.75, 0, 1.26, 0]}, "distances": true}))]
+pub struct CollisionRequest {
+    /// Only `both` (the default): the whole robot is checked.
+    #[serde(default)]
+    pub arm: Option<String>,
+    /// `rad` (default) or `deg`, for joints and `head_pan`.
+    #[serde(default)]
+    pub angle_unit: AngleUnit,
+    /// Refuse joints outside the limits (default true).
+    #[serde(default = "yes")]
+    pub check_limits: bool,
+    /// One configuration: `{"left", "right"}` (`{}`: both arms untucked).
+    #[serde(default)]
+    pub joints: Option<BothArms>,
+    /// A batch of configurations; the answer has `results` in the same order.
+    #[serde(default)]
+    pub configurations: Option<Vec<BothArms>>,
+    /// The head's pan angle (default 0).
+    #[serde(default)]
+    pub head_pan: Option<f64>,
+    /// Obstacles (at most 64), checked against the moving links and attached objects.
+    #[serde(default)]
+    pub obstacles: Vec<ObjectInput>,
+    /// Objects held in a hand (at most 8), checked against everything but their own gripper.
+    #[serde(default)]
+    pub attached: Vec<ObjectInput>,
+    /// Growth of every robot shape \[m\] (default 0, at most 10).
+    #[serde(default)]
+    pub padding: Option<f64>,
+    /// Pairs not checked in this request: link, obstacle or attached-object names.
+    #[serde(default)]
+    pub allowed_pairs: Vec<[String; 2]>,
+    /// Also the minimum distance, the closest pair and the near pairs (default false).
+    #[serde(default)]
+    pub distances: bool,
+    /// Near pairs are those closer than this \[m\] (default 0.05).
+    #[serde(default)]
+    pub distance_threshold: Option<f64>,
+}
+
+fn yes() -> bool {
+    true
+}
+
+/// A pair in contact.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct ContactOut {
+    /// First party (link, obstacle or attached-object name).
+    pub a: String,
+    /// Second party.
+    pub b: String,
+    /// Penetration depth of the padded shapes \[m\].
+    pub depth: Option<f64>,
+}
+
+/// The closest pair.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct ClosestOut {
+    /// First party.
+    pub a: String,
+    /// Second party.
+    pub b: String,
+    /// The point of `a` nearest `b` (base frame) \[m\].
+    pub point_a: [f64; 3],
+    /// The point of `b` nearest `a` \[m\].
+    pub point_b: [f64; 3],
+    /// Signed distance of the padded shapes \[m\].
+    pub distance: f64,
+}
+
+/// A near pair.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct PairOut {
+    /// First party.
+    pub a: String,
+    /// Second party.
+    pub b: String,
+    /// Signed distance \[m\].
+    pub distance: f64,
+}
+
+/// The answer for one configuration.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct CollisionResult {
+    /// Whether any checked pair is in contact.
+    pub in_collision: bool,
+    /// Every pair in contact.
+    pub colliding: Vec<ContactOut>,
+    /// With `distances`: the minimum signed distance \[m\] (negative: a penetration depth).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub min_distance: Option<f64>,
+    /// With `distances`: the closest pair and its witness points.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub closest: Option<ClosestOut>,
+    /// With `distances`: every pair closer than `distance_threshold`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pairs: Option<Vec<PairOut>>,
+}
+
+/// The answer: the echo, then one result's fields or `results`.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct CollisionResponse {
+    /// Always `both`.
+    pub arm: String,
+    /// Units.
+    pub units: Units,
+    /// Link pairs and obstacle pairs checked.
+    pub checked_pairs: usize,
+    /// One configuration's answer (with `joints`).
+    #[serde(flatten)]
+    #[schema(inline)]
+    pub single: Option<CollisionResult>,
+    /// With `configurations`, in the same order.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub results: Option<Vec<CollisionResult>>,
+}
+
+/// Self-collision and obstacles of the whole robot.
+///
+/// Both arms (an omitted arm at the SDK's untucked pose), the head at `head_pan`, obstacles,
+/// attached objects, `padding`, `allowed_pairs`; with `distances`, the minimum distance, the
+/// closest pair with witness points and the pairs under `distance_threshold`.
+#[utoipa::path(
+    post,
+    path = "/collision",
+    tag = "collision",
+    request_body = CollisionRequest,
+    responses(
+        (status = 200, description = "Collision answer (or answers)", body = CollisionResponse),
+        BodyErrors,
+        (status = 422, description = "Invalid request (limits, shapes, sizes, names, caps)", body = Problem, content_type = "application/problem+json"),
+    )
+)]
+pub async fn collision(
+    State(state): State<AppState>,
+    JsonObjectBytes(body): JsonObjectBytes,
+) -> Result<Response, ApiError> {
+    post::<CollisionOp>(state, body, None).await
+}
+
+/// A world validated from a request (shared by every endpoint that checks collisions).
+#[derive(Clone, Debug, Default)]
+pub struct WorldInput {
+    /// Obstacles.
+    pub obstacles: Vec<Obstacle>,
+    /// Attached objects.
+    pub attached: Vec<Attached>,
+    /// Padding \[m\].
+    pub padding: f64,
+    /// Allowed pairs.
+    pub allowed: Vec<(String, String)>,
+}
+
+fn finite_len(v: Option<f64>, pointer: &str, what: &str, errors: &mut Errors) -> f64 {
+    match v {
+        Some(x) if x.is_finite() && x > 0.0 && x <= MAX_LENGTH => x,
+        Some(x) => {
+            errors.push(pointer, format!("{what} must be positive and at most {MAX_LENGTH} m (got {x})"));
+            1.0
+        }
+        None => {
+            errors.push(pointer, format!("{what} is required"));
+            1.0
+        }
+    }
+}
+
+fn pose_of(p: &Option<ShapePose>, pointer: &str, errors: &mut Errors) -> Se3 {
+    let Some(p) = p else { return Se3::identity() };
+    let t = Vec3::new(p.position.x, p.position.y, p.position.z);
+    if !t.iter().all(|v| v.is_finite() && v.abs() <= 1e3) {
+        errors.push(format!("{pointer}/position"), "a position needs finite coordinates within 1000 m");
+    }
+    let r = match p.orientation {
+        None => crate::math::Mat3::identity(),
+        Some(q) => {
+            let n = (q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w).sqrt();
+            if !n.is_finite() || (n - 1.0).abs() > 1e-3 {
+                errors.push(
+                    format!("{pointer}/orientation"),
+                    "a quaternion must be of unit length (within 1e-3)",
+                );
+                crate::math::Mat3::identity()
+            } else {
+                *nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q.w, q.x, q.y, q.z))
+                    .to_rotation_matrix()
+                    .matrix()
+            }
+        }
+    };
+    Se3::new(r, if t.iter().all(|v| v.is_finite()) { t } else { Vec3::zeros() })
+}
+
+fn shape_of(o: &ObjectInput, pointer: &str, plane_ok: bool, errors: &mut Errors) -> Option<ObstacleShape> {
+    let p = |f: &str| format!("{pointer}/{f}");
+    Some(match o.shape.as_str() {
+        "sphere" => ObstacleShape::Solid(Shape::Sphere {
+            radius: finite_len(o.radius, &p("radius"), "radius", errors),
+        }),
+        "cylinder" | "capsule" => {
+            let radius = finite_len(o.radius, &p("radius"), "radius", errors);
+            let half_length = 0.5 * finite_len(o.length, &p("length"), "length", errors);
+            ObstacleShape::Solid(if o.shape == "cylinder" {
+                Shape::Cylinder { radius, half_length }
+            } else {
+                Shape::Capsule { radius, half_length }
+            })
+        }
+        "box" => match o.size {
+            Some(s) => {
+                let half = [("x", s.x), ("y", s.y), ("z", s.z)].map(|(k, v)| {
+                    0.5 * finite_len(Some(v), &format!("{pointer}/size/{k}"), "a box side", errors)
+                });
+                ObstacleShape::Solid(Shape::Box { half })
+            }
+            None => {
+                errors.push(p("size"), "a box needs size {x, y, z}");
+                return None;
+            }
+        },
+        "plane" if plane_ok => {
+            let n = o.normal.map(|n| Vec3::new(n.x, n.y, n.z));
+            let normal = match n {
+                Some(n) if n.iter().all(|v| v.is_finite()) && n.norm() > 1e-9 => n.normalize(),
+                Some(_) => {
+                    errors.push(p("normal"), "a plane's normal must be finite and not zero");
+                    Vec3::z()
+                }
+                None => {
+                    errors.push(p("normal"), "a plane needs a normal {x, y, z}");
+                    Vec3::z()
+                }
+            };
+            let offset = match o.offset {
+                Some(v) if v.is_finite() && v.abs() <= 1e3 => v,
+                Some(_) => {
+                    errors.push(p("offset"), "a plane's offset must be finite, within 1000 m");
+                    0.0
+                }
+                None => 0.0,
+            };
+            ObstacleShape::Plane { normal, offset }
+        }
+        other => {
+            let allowed = if plane_ok {
+                "box, sphere, cylinder, capsule or plane"
+            } else {
+                "box, sphere, cylinder or capsule"
+            };
+            errors.push(p("shape"), format!("unknown shape '{other}': expected {allowed}"));
+            return None;
+        }
+    })
+}
+
+impl WorldInput {
+    /// Validates obstacles, attached objects, padding and allowed pairs; errors point below
+    /// the request's root.
+    pub fn validate(
+        model: &CollisionModel,
+        obstacles: &[ObjectInput],
+        attached: &[ObjectInput],
+        padding: Option<f64>,
+        allowed_pairs: &[[String; 2]],
+        errors: &mut Errors,
+    ) -> WorldInput {
+        let mut w = WorldInput::default();
+        if obstacles.len() > MAX_OBSTACLES {
+            errors.push("/obstacles", format!("at most {MAX_OBSTACLES} obstacles (got {})", obstacles.len()));
+        }
+        if attached.len() > MAX_ATTACHED {
+            errors.push(
+                "/attached",
+                format!("at most {MAX_ATTACHED} attached objects (got {})", attached.len()),
+            );
+        }
+        if allowed_pairs.len() > MAX_ALLOWED_PAIRS {
+            errors.push("/allowed_pairs", format!("at most {MAX_ALLOWED_PAIRS} pairs"));
+        }
+        let mut names: Vec<&str> = Vec::new();
+        let check_name = |names: &[&str], name: &'static str, i: usize, n: &str, errors: &mut Errors| {
+            let pointer = format!("/{name}/{i}/name");
+            if n.is_empty() || n.len() > 128 {
+                errors.push(pointer, "a name of 1 to 128 characters is required");
+            } else if model.link_index(n).is_some() {
+                errors.push(pointer, format!("'{n}' is a link's name"));
+            } else if names.contains(&n) {
+                errors.push(pointer, format!("the name '{n}' is used twice"));
+            }
+        };
+        for (i, o) in obstacles.iter().take(MAX_OBSTACLES).enumerate() {
+            check_name(&names, "obstacles", i, &o.name, errors);
+            names.push(&o.name);
+            let pointer = format!("/obstacles/{i}");
+            if o.arm.is_some() {
+                errors.push(
+                    format!("{pointer}/arm"),
+                    "an obstacle is fixed in the base frame; `arm` is for attached objects",
+                );
+            }
+            let x = pose_of(&o.pose, &format!("{pointer}/pose"), errors);
+            if let Some(shape) = shape_of(o, &pointer, true, errors) {
+                w.obstacles.push(Obstacle { name: o.name.clone(), shape, x_base_obstacle: x });
+            }
+        }
+        for (i, o) in attached.iter().take(MAX_ATTACHED).enumerate() {
+            check_name(&names, "attached", i, &o.name, errors);
+            names.push(&o.name);
+            let pointer = format!("/attached/{i}");
+            let side = match o.arm.as_deref() {
+                Some("left") => Side::Left,
+                Some("right") => Side::Right,
+                Some(other) => {
+                    errors.push(
+                        format!("{pointer}/arm"),
+                        format!("unknown arm '{other}': expected left or right"),
+                    );
+                    Side::Left
+                }
+                None => {
+                    errors.push(format!("{pointer}/arm"), "an attached object needs the arm holding it");
+                    Side::Left
+                }
+            };
+            let x = pose_of(&o.pose, &format!("{pointer}/pose"), errors);
+            if let Some(ObstacleShape::Solid(shape)) = shape_of(o, &pointer, false, errors) {
+                w.attached.push(Attached { name: o.name.clone(), side, shape, x_hand_object: x });
+            }
+        }
+        w.padding = match padding {
+            None => 0.0,
+            Some(p) if p.is_finite() && (0.0..=MAX_LENGTH).contains(&p) => p,
+            Some(p) => {
+                errors.push("/padding", format!("padding must be between 0 and {MAX_LENGTH} m (got {p})"));
+                0.0
+            }
+        };
+        for (i, [a, b]) in allowed_pairs.iter().take(MAX_ALLOWED_PAIRS).enumerate() {
+            for (j, n) in [a, b].into_iter().enumerate() {
+                if model.link_index(n).is_none() && !names.contains(&n.as_str()) {
+                    errors.push(
+                        format!("/allowed_pairs/{i}/{j}"),
+                        format!("'{n}' is neither a link with collision geometry nor an obstacle or attached object"),
+                    );
+                }
+            }
+            w.allowed.push((a.clone(), b.clone()));
+        }
+        w
+    }
+
+    /// The scene (names were checked by [`WorldInput::validate`]).
+    pub fn scene<'m>(&self, model: &'m CollisionModel) -> Scene<'m> {
+        Scene::with_world(model, self.padding, self.obstacles.clone(), self.attached.clone(), &self.allowed)
+            .unwrap_or_else(|_| Scene::new(model))
+    }
+}
+
+/// The validated request.
+pub struct CollisionProblems {
+    model: std::sync::Arc<CollisionModel>,
+    world: WorldInput,
+    unit: AngleUnit,
+    states: Vec<RobotState>,
+    batch: bool,
+    distances: bool,
+    threshold: f64,
+}
+
+/// `POST /collision` as an [`Endpoint`].
+pub struct CollisionOp;
+
+fn arms_state(
+    robot: &Robot,
+    both: &BothArms,
+    head_pan: f64,
+    pointer: &str,
+    unit: AngleUnit,
+    check: bool,
+    errors: &mut Errors,
+) -> RobotState {
+    let mut s = RobotState { head_pan, ..RobotState::default() };
+    for (side, q) in [(Side::Left, &both.left), (Side::Right, &both.right)] {
+        let Some(q) = q else {
+            *s.arm_mut(side) = untucked(side);
+            continue;
+        };
+        let p = format!("{pointer}/{}", side.as_str());
+        match q.positions(|| p.clone(), robot.arm(side), unit, check) {
+            Ok(v) => *s.arm_mut(side) = v,
+            Err(e) => errors.0.extend(e),
+        }
+    }
+    s
+}
+
+impl Endpoint for CollisionOp {
+    type Request = CollisionRequest;
+    type Valid = CollisionProblems;
+
+    fn validate(
+        req: CollisionRequest,
+        state: &AppState,
+        _accept: Option<&str>,
+    ) -> Result<CollisionProblems, ApiError> {
+        let mut errors = Errors::default();
+        if let Some(a) = req.arm.as_deref().filter(|a| *a != "both") {
+            errors.push("/arm", format!("/collision checks the whole robot: arm must be 'both' (got '{a}')"));
+        }
+        let model = state.collision.clone();
+        let world = WorldInput::validate(
+            &model,
+            &req.obstacles,
+            &req.attached,
+            req.padding,
+            &req.allowed_pairs,
+            &mut errors,
+        );
+        let head_pan = match req.head_pan.map(|v| req.angle_unit.to_rad(v)) {
+            None => 0.0,
+            Some(v) if v.is_finite() && v.abs() <= 10.0 => v,
+            Some(_) => {
+                errors.push("/head_pan", "head_pan must be finite, within ±10 rad");
+                0.0
+            }
+        };
+        let threshold = match req.distance_threshold {
+            None => 0.05,
+            Some(t) if t.is_finite() && (0.0..=MAX_LENGTH).contains(&t) => t,
+            Some(t) => {
+                errors.push("/distance_threshold", format!("must be between 0 and {MAX_LENGTH} m (got {t})"));
+                0.05
+            }
+        };
+        let (states, batch) = match (&req.joints, &req.configurations) {
+            (Some(_), Some(_)) => {
+                errors.push("/configurations", "give `joints` or `configurations`, not both");
+                (Vec::new(), false)
+            }
+            (None, None) => {
+                errors.push(
+                    "/joints",
+                    "give `joints` ({\"left\", \"right\"}, either may be omitted) or `configurations`",
+                );
+                (Vec::new(), false)
+            }
+            (Some(j), None) => {
+                let both = j.clone();
+                let s = arms_state(
+                    &state.robot,
+                    &both,
+                    head_pan,
+                    "/joints",
+                    req.angle_unit,
+                    req.check_limits,
+                    &mut errors,
+                );
+                (vec![s], false)
+            }
+            (None, Some(c)) => {
+                if c.is_empty() {
+                    errors.push("/configurations", "a batch needs at least one configuration");
+                } else if c.len() > state.limits.max_batch {
+                    return Err(ApiError::invalid_field(
+                        "/configurations",
+                        format!(
+                            "at most {} configurations in one request (got {})",
+                            state.limits.max_batch,
+                            c.len()
+                        ),
+                    ));
+                }
+                let s = c
+                    .iter()
+                    .enumerate()
+                    .map(|(i, b)| {
+                        arms_state(
+                            &state.robot,
+                            b,
+                            head_pan,
+                            &format!("/configurations/{i}"),
+                            req.angle_unit,
+                            req.check_limits,
+                            &mut errors,
+                        )
+                    })
+                    .collect();
+                (s, true)
+            }
+        };
+        errors.finish()?;
+        Ok(CollisionProblems {
+            model,
+            world,
+            unit: req.angle_unit,
+            states,
+            batch,
+            distances: req.distances,
+            threshold,
+        })
+    }
+
+    fn heavy(v: &CollisionProblems) -> bool {
+        v.states.len() >= super::endpoint::BLOCKING_BATCH || v.distances && v.states.len() > 4
+    }
+
+    fn answer(v: CollisionProblems) -> Result<Reply, ApiError> {
+        let scene = v.world.scene(&v.model);
+        let one =
+            |scratch: &mut Scratch, hits: &mut Vec<PairHit>, report: &mut DistanceReport, s: &RobotState| {
+                scene.update(scratch, s);
+                let name = |p| scene.name(p).to_string();
+                if v.distances {
+                    scene.distances(scratch, v.threshold, report);
+                    CollisionResult {
+                        in_collision: !report.colliding.is_empty(),
+                        colliding: report
+                            .colliding
+                            .iter()
+                            .map(|h| ContactOut { a: name(h.a), b: name(h.b), depth: h.depth })
+                            .collect(),
+                        min_distance: report.closest.map(|c| c.distance),
+                        closest: report.closest.map(|c| ClosestOut {
+                            a: name(c.a),
+                            b: name(c.b),
+                            point_a: c.point_a,
+                            point_b: c.point_b,
+                            distance: c.distance,
+                        }),
+                        pairs: Some(
+                            report
+                                .near
+                                .iter()
+                                .map(|p| PairOut { a: name(p.a), b: name(p.b), distance: p.distance })
+                                .collect(),
+                        ),
+                    }
+                } else if !v.batch {
+                    scene.colliding(scratch, true, hits);
+                    CollisionResult {
+                        in_collision: !hits.is_empty(),
+                        colliding: hits
+                            .iter()
+                            .map(|h| ContactOut { a: name(h.a), b: name(h.b), depth: h.depth })
+                            .collect(),
+                        min_distance: None,
+                        closest: None,
+                        pairs: None,
+                    }
+                } else {
+                    // A batch without distances: the yes/no answer, its first pair only is cheap;
+                    // the colliding pairs without depths.
+                    scene.colliding(scratch, false, hits);
+                    CollisionResult {
+                        in_collision: !hits.is_empty(),
+                        colliding: hits
+                            .iter()
+                            .map(|h| ContactOut { a: name(h.a), b: name(h.b), depth: None })
+                            .collect(),
+                        min_distance: None,
+                        closest: None,
+                        pairs: None,
+                    }
+                }
+            };
+        let results: Vec<CollisionResult> = v
+            .states
+            .par_chunks(256)
+            .flat_map_iter(|chunk| {
+                let mut scratch = Scratch::new(&v.model);
+                let (mut hits, mut report) = (Vec::new(), DistanceReport::default());
+                chunk.iter().map(|s| one(&mut scratch, &mut hits, &mut report, s)).collect::<Vec<_>>()
+            })
+            .collect();
+        let checked_pairs = scene.checked_pairs();
+        let units = Units::new(v.unit);
+        let answer = if v.batch {
+            CollisionResponse {
+                arm: "both".into(),
+                units,
+                checked_pairs,
+                single: None,
+                results: Some(results),
+            }
+        } else {
+            CollisionResponse {
+                arm: "both".into(),
+                units,
+                checked_pairs,
+                single: results.into_iter().next(),
+                results: None,
+            }
+        };
+        Reply::json(&answer)
+    }
+}

@@ -1,0 +1,203 @@
+//! `POST /collision` through HTTP: the reference configurations of Pinocchio + coal, obstacles,
+//! attached objects, padding, allowed pairs, distances, batches, and bad input.
+
+mod common;
+
+use common::*;
+use serde_json::{Value, json};
+
+fn pairs(v: &Value) -> Vec<(String, String)> {
+    let mut out: Vec<(String, String)> = v["colliding"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| {
+            let (a, b) = (c["a"].as_str().unwrap().to_string(), c["b"].as_str().unwrap().to_string());
+            if a < b { (a, b) } else { (b, a) }
+        })
+        .collect();
+    out.sort();
+    out
+}
+
+#[tokio::test]
+async fn the_tucked_pose_collides_with_the_head_spheres_and_allowed_pairs_free_it() {
+    let app = spawn_app().await;
+    let tucked = json!({"joints": {"left": [-1.0, -2.07, 3.0, 2.55, 0.0, 0.01, 0.0], "right": [1.0, -2.07, -3.0, 2.55, 0.0, 0.01, 0.0]}});
+    let (status, body) = app.post("/collision", &tucked).await;
+    assert_eq!(status, 200, "{body}");
+    assert_eq!(body["arm"], "both");
+    assert_eq!(body["in_collision"], true);
+    assert_eq!(
+        pairs(&body),
+        vec![
+            ("collision_head_link_1".to_string(), "right_upper_elbow_visual".to_string()),
+            ("collision_head_link_2".to_string(), "left_upper_elbow_visual".to_string())
+        ]
+    );
+    for c in body["colliding"].as_array().unwrap() {
+        assert!((c["depth"].as_f64().unwrap() - 0.026_572_378_594).abs() < 1e-6, "{c}");
+    }
+    let mut relaxed = tucked.clone();
+    relaxed["allowed_pairs"] = json!([
+        ["collision_head_link_1", "right_upper_elbow_visual"],
+        ["left_upper_elbow_visual", "collision_head_link_2"]
+    ]);
+    let (_, body) = app.post("/collision", &relaxed).await;
+    assert_eq!(body["in_collision"], false, "{body}");
+    assert_eq!(body["colliding"], json!([]));
+}
+
+#[tokio::test]
+async fn a_batch_of_reference_configurations_answers_as_coal_does() {
+    let app = spawn_app().await;
+    let r = vectors("collision.json");
+    let samples = r["samples"].as_array().unwrap();
+    let configurations: Vec<Value> =
+        samples.iter().take(40).map(|s| json!({"left": s["left"], "right": s["right"]})).collect();
+    let (status, body) = app.post("/collision", &json!({"configurations": configurations})).await;
+    assert_eq!(status, 200, "{body}");
+    let results = body["results"].as_array().unwrap();
+    assert_eq!(results.len(), 40);
+    assert!(body["checked_pairs"].as_u64().unwrap() == 385);
+    for (i, (res, s)) in results.iter().zip(samples).enumerate() {
+        // The first 40 samples have no link inside a mesh (tests/collision_reference.rs).
+        assert_eq!(res["in_collision"], s["in_collision"], "sample {i}");
+        let mut theirs: Vec<(String, String)> = s["colliding"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| {
+                let (a, b) = p.as_str().unwrap().split_once('|').unwrap();
+                if a < b { (a.to_string(), b.to_string()) } else { (b.to_string(), a.to_string()) }
+            })
+            .collect();
+        theirs.sort();
+        assert_eq!(pairs(res), theirs, "sample {i}");
+    }
+}
+
+#[tokio::test]
+async fn distances_give_the_minimum_closest_pair_and_near_pairs() {
+    let app = spawn_app().await;
+    let r = vectors("collision.json");
+    let s = &r["samples"][0]; // zero pose, free
+    let (status, body) = app
+        .post("/collision", &json!({"joints": {"left": s["left"], "right": s["right"]}, "distances": true, "distance_threshold": 0.3}))
+        .await;
+    assert_eq!(status, 200, "{body}");
+    assert_eq!(body["in_collision"], false);
+    let min = body["min_distance"].as_f64().unwrap();
+    assert!((min - s["min_distance"].as_f64().unwrap()).abs() < 1e-3, "{min}");
+    let c = &body["closest"];
+    let gap: f64 = (0..3)
+        .map(|k| (c["point_a"][k].as_f64().unwrap() - c["point_b"][k].as_f64().unwrap()).powi(2))
+        .sum::<f64>()
+        .sqrt();
+    assert!((gap - min).abs() < 1e-6, "the witness points are min_distance apart: {gap} {min}");
+    let near = body["pairs"].as_array().unwrap();
+    assert!(!near.is_empty() && near.iter().all(|p| p["distance"].as_f64().unwrap() < 0.3));
+    assert!(near.iter().any(|p| (p["distance"].as_f64().unwrap() - min).abs() < 1e-12));
+}
+
+#[tokio::test]
+async fn obstacles_attached_objects_and_padding() {
+    let app = spawn_app().await;
+    // A table 0.2 m under the base against the untucked pose: free; raised to 0.5 m above the
+    // base it cuts through the arms.
+    let table = |offset: f64| json!({"name": "table", "shape": "plane", "normal": {"x": 0, "y": 0, "z": 1}, "offset": offset});
+    let (_, body) =
+        app.post("/collision", &json!({"joints": {}, "obstacles": [table(-0.2)], "distances": true})).await;
+    assert_eq!(body["in_collision"], false, "{body}");
+    let (_, body) = app.post("/collision", &json!({"joints": {}, "obstacles": [table(0.5)]})).await;
+    assert_eq!(body["in_collision"], true, "{body}");
+    assert!(body["colliding"].as_array().unwrap().iter().all(|c| c["b"] == "table"), "{body}");
+    // A ball far away is free; the same ball with a large padding is not.
+    let ball = json!({"name": "ball", "shape": "sphere", "radius": 0.05, "pose": {"position": {"x": 1.5, "y": 0, "z": 0.3}}});
+    let (_, body) = app
+        .post(
+            "/collision",
+            &json!({"joints": {}, "obstacles": [ball.clone()], "distances": true, "distance_threshold": 2.0}),
+        )
+        .await;
+    assert_eq!(body["in_collision"], false);
+    let d = body["pairs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|p| p["b"] == "ball")
+        .map(|p| p["distance"].as_f64().unwrap())
+        .fold(f64::INFINITY, f64::min);
+    assert!(d > 0.1 && d < 1.5, "{d}");
+    let (_, body) = app
+        .post(
+            "/collision",
+            &json!({"joints": {}, "obstacles": [ball], "padding": d + 0.01, "allowed_pairs": []}),
+        )
+        .await;
+    assert_eq!(body["in_collision"], true);
+    // A rod held in the left hand reaching back through the wrist.
+    let rod = json!({"name": "rod", "arm": "left", "shape": "capsule", "radius": 0.01, "length": 0.3});
+    let (status, body) = app.post("/collision", &json!({"joints": {}, "attached": [rod]})).await;
+    assert_eq!(status, 200, "{body}");
+    assert!(
+        body["colliding"].as_array().unwrap().iter().any(|c| c["a"] == "rod" && c["b"] == "left_wrist"),
+        "{body}"
+    );
+}
+
+#[tokio::test]
+async fn bad_input_is_a_422_naming_the_field() {
+    let app = spawn_app().await;
+    for (body, pointer) in [
+        (
+            json!({"joints": {}, "obstacles": [{"name": "x", "shape": "cone", "radius": 1}]}),
+            "/obstacles/0/shape",
+        ),
+        (
+            json!({"joints": {}, "obstacles": [{"name": "x", "shape": "sphere", "radius": 0}]}),
+            "/obstacles/0/radius",
+        ),
+        (
+            json!({"joints": {}, "obstacles": [{"name": "x", "shape": "box", "size": {"x": 0.1, "y": -1, "z": 0.1}}]}),
+            "/obstacles/0/size/y",
+        ),
+        (
+            json!({"joints": {}, "obstacles": [{"name": "x", "shape": "plane", "normal": {"x": 0, "y": 0, "z": 0}}]}),
+            "/obstacles/0/normal",
+        ),
+        (
+            json!({"joints": {}, "obstacles": [{"name": "torso", "shape": "sphere", "radius": 0.1}]}),
+            "/obstacles/0/name",
+        ),
+        (
+            json!({"joints": {}, "obstacles": (0..65).map(|i| json!({"name": format!("o{i}"), "shape": "sphere", "radius": 0.1})).collect::<Vec<_>>()}),
+            "/obstacles",
+        ),
+        (json!({"joints": {}, "allowed_pairs": [["torso", "no_such_link"]]}), "/allowed_pairs/0/1"),
+        (
+            json!({"joints": {}, "attached": [{"name": "a", "shape": "plane", "arm": "left"}]}),
+            "/attached/0/shape",
+        ),
+        (
+            json!({"joints": {}, "attached": [{"name": "a", "shape": "sphere", "radius": 0.1}]}),
+            "/attached/0/arm",
+        ),
+        (json!({"joints": {}, "padding": -0.1}), "/padding"),
+        (json!({"joints": {}, "arm": "left"}), "/arm"),
+        (json!({"joints": {"left": [0, 0, 0, 0, 0, 0, 9]}}), "/joints/left/6"),
+        (
+            json!({"joints": {}, "obstacles": [{"name": "x", "shape": "sphere", "radius": 0.1, "pose": {"position": {"x": 0, "y": 0, "z": 0}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 2}}}]}),
+            "/obstacles/0/pose/orientation",
+        ),
+    ] {
+        let (status, problem) = app.post("/collision", &body).await;
+        assert_eq!(status, 422, "{body}: {problem}");
+        let pointers: Vec<&str> =
+            problem["errors"].as_array().unwrap().iter().map(|e| e["pointer"].as_str().unwrap()).collect();
+        assert!(pointers.contains(&pointer), "{body}: {pointers:?}");
+    }
+    // NaN cannot be written in JSON; a string for a number is a 422 by serde.
+    let (status, _) = app.post("/collision", &json!({"joints": {}, "head_pan": "x"})).await;
+    assert_eq!(status, 422);
+}
