@@ -186,7 +186,7 @@ pub enum SceneError {
 /// One obstacle, placed once.
 #[derive(Clone, Debug)]
 enum PlacedObstacle {
-    Solid(ShapeInFrame, Placed),
+    Solid(Box<(ShapeInFrame, Placed)>),
     Plane { normal: [f64; 3], offset: f64 },
 }
 
@@ -338,7 +338,7 @@ impl<'m> Scene<'m> {
                 ObstacleShape::Solid(shape) => {
                     let sh = ShapeInFrame::new(shape.clone(), Se3::identity());
                     let p = Placed::at(&o.x_base_obstacle, &sh);
-                    PlacedObstacle::Solid(sh, p)
+                    PlacedObstacle::Solid(Box::new((sh, p)))
                 }
                 ObstacleShape::Plane { normal, offset } => {
                     let n = normal.normalize();
@@ -587,7 +587,8 @@ impl<'m> Scene<'m> {
                             }
                         }
                     }
-                    PlacedObstacle::Solid(so, pob) => {
+                    PlacedObstacle::Solid(b) => {
+                        let (so, pob) = (&b.0, &b.1);
                         if !boxes_within(
                             &link_min[l],
                             &link_max[l],
@@ -631,7 +632,8 @@ impl<'m> Scene<'m> {
                         }
                         Ctx { a: pt, b: po, margin, what: What::Plane(w) }
                     }
-                    PlacedObstacle::Solid(so, pob) => {
+                    PlacedObstacle::Solid(b) => {
+                        let (so, pob) = (&b.0, &b.1);
                         if !boxes_within(
                             &pa.aabb_min,
                             &pa.aabb_max,

@@ -183,8 +183,7 @@ mod tests {
     #[test]
     fn a_thin_obstacle_crossed_fast_is_not_stepped_over() {
         let model = CollisionModel::embedded();
-        let mut base = RobotState::default();
-        base.left = [0.0, -0.5, 0.0, 0.5, 0.0, 1.0, 0.0];
+        let base = RobotState { left: [0.0, -0.5, 0.0, 0.5, 0.0, 1.0, 0.0], ..RobotState::default() };
         // A 5 mm ball where the hand is at s0 = 0.3 rad: the motion swings s0 from -0.6 to 0.6
         // in 0.1 s, so the hand sweeps past it in well under a millisecond.
         let mut at = base;
