@@ -313,7 +313,10 @@ fn a_plane_under_the_hand_is_at_the_closed_form_distance() {
     let robot = Robot::embedded();
     let mut scratch = Scratch::new(&model);
     // Left arm pointing the gripper straight down, the right arm untucked.
-    let state = RobotState { left: [0.0, 0.0, 0.0, 0.0, 0.0, std::f64::consts::FRAC_PI_2, 0.0], ..RobotState::default() };
+    let state = RobotState {
+        left: [0.0, 0.0, 0.0, 0.0, 0.0, std::f64::consts::FRAC_PI_2, 0.0],
+        ..RobotState::default()
+    };
     let frames = joint_frames(&robot.left.urdf_chain, &state.left);
     // The lowest point of the robot's moving shapes: every link's lowest support point.
     let lowest = |scene: &Scene, scratch: &mut Scratch| {

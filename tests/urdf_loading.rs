@@ -90,8 +90,13 @@ fn broken_incomplete_and_foreign_urdfs_are_refused_with_a_reason() {
 #[test]
 fn check_model_summarises_a_good_urdf() {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src/model/baxter.urdf");
-    let out = bin().args(["--urdf", path.to_str().unwrap(), "check-model"]).output().unwrap();
-    assert!(out.status.success());
+    // The URDF's folder holds no meshes: they are given by --mesh-dir (a missing mesh is refused).
+    let meshes = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/baxter_description");
+    let out = bin()
+        .args(["--urdf", path.to_str().unwrap(), "--mesh-dir", meshes.to_str().unwrap(), "check-model"])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(
         stdout.contains("left arm: 7 joints, hand link left_hand_link, moving mass 20.01162 kg"),
