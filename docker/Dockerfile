@@ -1,7 +1,8 @@
 # syntax=docker/dockerfile:1
 #
 # baxter-kinematics: a stateless HTTP/JSON service; build from the repository root:
-#   docker build -f docker/Dockerfile -t baxter-kinematics:0.1.0 .
+#   docker build -f docker/Dockerfile -t baxter-kinematics:0.1.0 \
+#     --build-arg REVISION="$(git rev-parse HEAD)" .
 #
 # Stages: chef (cargo-chef) -> planner (dependency recipe) -> builder (dependencies cooked in their
 # own layer, rebuilt only when Cargo.toml or Cargo.lock change; then the crate) -> runtime
@@ -11,10 +12,9 @@ ARG RUST_VERSION=1.95
 
 FROM rust:${RUST_VERSION}-slim-bookworm AS chef
 WORKDIR /app
-# Release builds for the image carry no debug info (the repository's profile keeps line tables
-# for profiling); the same setting for cook and build keeps the dependency layer reusable.
-ENV CARGO_PROFILE_RELEASE_DEBUG=0 \
-    CARGO_TERM_COLOR=never
+# The repository's release profile, as CI builds it (it keeps line tables for profiling; the
+# binary is stripped of them when it goes into the image, as scripts/image.sh does).
+ENV CARGO_TERM_COLOR=never
 RUN cargo install cargo-chef --locked --version "^0.1"
 
 FROM chef AS planner
@@ -26,9 +26,19 @@ COPY --from=planner /app/recipe.json recipe.json
 RUN cargo chef cook --release --locked --recipe-path recipe.json
 COPY . .
 RUN cargo build --release --locked --bin baxter-kinematics \
-    && ./target/release/baxter-kinematics check-model
+    && ./target/release/baxter-kinematics check-model \
+    && strip --strip-debug target/release/baxter-kinematics
 
+# scripts/image.sh builds this same stage FROM scratch with buildah (no Docker engine needed): the
+# binary, the shared libraries it links (glibc, libgcc_s: what distroless/cc has), user 65532.
 FROM gcr.io/distroless/cc-debian12:nonroot AS runtime
+ARG VERSION=0.1.0
+ARG REVISION=unknown
+LABEL org.opencontainers.image.title="baxter-kinematics" \
+      org.opencontainers.image.description="HTTP/JSON service for the kinematics and dynamics of the Baxter robot's two 7-DOF arms" \
+      org.opencontainers.image.version="${VERSION}" \
+      org.opencontainers.image.revision="${REVISION}" \
+      org.opencontainers.image.licenses="MIT OR Apache-2.0"
 COPY --from=builder /app/target/release/baxter-kinematics /usr/local/bin/baxter-kinematics
 # The model is compiled into the binary; nothing is written at run time (read-only root is fine).
 ENV BAXTER_LISTEN=0.0.0.0:8080 \
