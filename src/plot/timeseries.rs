@@ -2,15 +2,19 @@
 //! acceleration" figures), as SVG or PNG.
 //!
 //! The figure is a grid: one row per joint, one column per quantity (position, velocity,
-//! acceleration or torque…), each panel the joint's curve against time with its limits drawn as
-//! dashed red lines. Curves with more points than a panel can show are thinned to every n-th
-//! sample (the last one is always kept). Text is the crate's embedded font (see [`super`]).
+//! acceleration or torque…), each panel the joint's curve against time. Each vertical axis is
+//! scaled to the motion it shows, so a small motion is not flattened by the joint's whole range:
+//! a limit near the motion is brought into view and drawn as a dashed red line, a limit far from
+//! it is named in the panel ("limits ±1.7 off scale"). Curves with more points than a panel can
+//! show are thinned to every n-th sample (the last one is always kept). Text is the crate's
+//! embedded font (see [`super`]).
 //!
 //! Nothing here is specific to trajectories: [`Figure`] takes any columns of joint vectors, so
 //! the simulator's plots use it too.
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::{FONT, ImageFormat, PlotError, encode_png, ensure_font};
 use crate::model::{JointVector, N_JOINTS};
@@ -44,8 +48,8 @@ pub struct Figure<'a> {
     pub columns: Vec<Column<'a>>,
 }
 
-const PANEL_W: u32 = 380;
-const PANEL_H: u32 = 150;
+const PANEL_W: u32 = 400;
+const PANEL_H: u32 = 165;
 const TITLE_H: u32 = 36;
 
 impl Figure<'_> {
@@ -108,12 +112,13 @@ impl Figure<'_> {
                 .map(|(_, (t, v))| (*t, v[j]))
                 .collect();
             let (lo, hi) = col.limits[j];
-            let (ymin, ymax) = y_range(points.iter().map(|p| p.1).chain(lo).chain(hi));
+            let axis = axis_range(points.iter().map(|p| p.1), lo, hi);
+            let (ymin, ymax) = (axis.min, axis.max);
             let mut chart = ChartBuilder::on(area)
                 .margin(6)
-                .caption(format!("{} {}", self.joint_names[j], col.name), (FONT, 13))
-                .x_label_area_size(if j + 1 == N_JOINTS { 34 } else { 22 })
-                .y_label_area_size(52)
+                .caption(format!("{} {}", self.joint_names[j], col.name), (FONT, 15))
+                .x_label_area_size(if j + 1 == N_JOINTS { 38 } else { 24 })
+                .y_label_area_size(60)
                 .build_cartesian_2d(t0..t1, ymin..ymax)
                 .map_err(err)?;
             chart
@@ -122,20 +127,35 @@ impl Figure<'_> {
                 .y_labels(5)
                 .x_desc(if j + 1 == N_JOINTS { "t [s]" } else { "" })
                 .y_desc(col.unit)
-                .label_style((FONT, 10))
-                .axis_desc_style((FONT, 11))
+                .label_style((FONT, 12))
+                .axis_desc_style((FONT, 12))
+                .y_label_formatter(&|y| axis_tick(*y, ymax - ymin))
                 .light_line_style(RGBColor(235, 235, 235))
                 .draw()
                 .map_err(err)?;
-            for limit in [lo, hi].into_iter().flatten() {
+            for limit in &axis.shown {
                 chart
                     .draw_series(DashedLineSeries::new(
-                        [(t0, limit), (t1, limit)],
+                        [(t0, *limit), (t1, *limit)],
                         6,
                         4,
                         ShapeStyle::from(&RED).stroke_width(1),
                     ))
                     .map_err(err)?;
+            }
+            if !axis.off_scale.is_empty() {
+                let text = match axis.off_scale.as_slice() {
+                    [a, b] if (a + b).abs() <= 1e-12 * a.abs() => {
+                        format!("limits ±{} off scale", limit_label(b.abs()))
+                    }
+                    [a, b] => format!("limits {}, {} off scale", limit_label(*a), limit_label(*b)),
+                    [a, ..] => format!("limit {} off scale", limit_label(*a)),
+                    [] => String::new(),
+                };
+                let style = TextStyle::from((FONT, 11).into_font())
+                    .color(&RGBColor(190, 0, 0))
+                    .pos(Pos::new(HPos::Right, VPos::Top));
+                chart.draw_series(std::iter::once(Text::new(text, (t1, ymax), style))).map_err(err)?;
             }
             chart
                 .draw_series(LineSeries::new(points, ShapeStyle::from(&BLUE).stroke_width(2)))
@@ -149,19 +169,85 @@ fn err<E: std::fmt::Debug>(e: E) -> PlotError {
     PlotError::Draw(format!("{e:?}"))
 }
 
-/// A padded range covering every finite value (a unit range around a constant).
-fn y_range(values: impl Iterator<Item = f64>) -> (f64, f64) {
+/// A panel's vertical axis: its range, and which limits are drawn in it and which are off it.
+#[derive(Clone, Debug, PartialEq)]
+struct AxisRange {
+    min: f64,
+    max: f64,
+    /// Limits drawn as lines.
+    shown: Vec<f64>,
+    /// Limits far outside the motion, named in the panel instead.
+    off_scale: Vec<f64>,
+}
+
+/// The vertical axis of one panel: scaled to the motion (every finite value, padded 6 %), so a
+/// small motion fills the panel. A limit within half the motion's span of it is brought into view
+/// and drawn; a limit farther away is named in the panel ("limit 2.5 off scale") instead of
+/// flattening the curve. A motion smaller than 2 % of the limits' span (or a constant) is shown
+/// on that 2 % (at least 1e-3), centred on it.
+fn axis_range(values: impl Iterator<Item = f64>, lower: Option<f64>, upper: Option<f64>) -> AxisRange {
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
     for v in values.filter(|v| v.is_finite()) {
         lo = lo.min(v);
         hi = hi.max(v);
     }
+    let limits: Vec<f64> = [lower, upper].into_iter().flatten().filter(|l| l.is_finite()).collect();
     if !(lo.is_finite() && hi.is_finite()) {
-        return (-1.0, 1.0);
+        // Nothing to plot: show the limits, if any, else a unit range.
+        let (a, b) = match limits.as_slice() {
+            [a, b] if b > a => (*a, *b),
+            _ => (-1.0, 1.0),
+        };
+        let pad = 0.06 * (b - a);
+        return AxisRange { min: a - pad, max: b + pad, shown: limits, off_scale: Vec::new() };
     }
-    let span = hi - lo;
-    let pad = if span > 1e-12 { 0.06 * span } else { 0.5 * lo.abs().max(1e-3) };
-    (lo - pad, hi + pad)
+    let limit_span = match limits.as_slice() {
+        [a, b] => (b - a).abs(),
+        _ => 0.0,
+    };
+    let min_span = (0.02 * limit_span).max(1e-3).max(1e-9 * lo.abs().max(hi.abs()));
+    if hi - lo < min_span {
+        let mid = 0.5 * (lo + hi);
+        (lo, hi) = (mid - 0.5 * min_span, mid + 0.5 * min_span);
+    }
+    let reach = 0.5 * (hi - lo);
+    let (mut shown, mut off_scale) = (Vec::new(), Vec::new());
+    for l in limits {
+        if l >= lo - reach && l <= hi + reach {
+            shown.push(l);
+        } else {
+            off_scale.push(l);
+        }
+    }
+    for &l in &shown {
+        lo = lo.min(l);
+        hi = hi.max(l);
+    }
+    let pad = 0.06 * (hi - lo);
+    AxisRange { min: lo - pad, max: hi + pad, shown, off_scale }
+}
+
+/// A tick label with the decimals an axis of `span` needs (its ticks are at least a tenth of the
+/// span apart), never `-0`.
+fn axis_tick(v: f64, span: f64) -> String {
+    let decimals =
+        if span > 0.0 && span.is_finite() { (-(span / 10.0).log10()).ceil().clamp(0.0, 9.0) } else { 2.0 };
+    let s = format!("{v:.*}", decimals as usize);
+    if s.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
+        s.trim_start_matches('-').to_string()
+    } else {
+        s
+    }
+}
+
+/// A limit's value to three significant digits, without trailing zeros (`-0.05`, `2.62`, `50`).
+fn limit_label(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return format!("{v}");
+    }
+    let decimals = (2.0 - v.abs().log10().floor()).clamp(0.0, 9.0) as usize;
+    let s = format!("{v:.decimals$}");
+    if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s }
 }
 
 #[cfg(test)]
@@ -197,5 +283,40 @@ mod tests {
         let values = [[f64::NAN; N_JOINTS]];
         assert!(figure(&times, &values).render(ImageFormat::Png).is_ok());
         assert!(figure(&[], &[]).render(ImageFormat::Svg).is_ok());
+    }
+
+    #[test]
+    fn axes_are_scaled_to_the_motion_and_far_limits_are_named() {
+        // 0.1 rad of motion inside ±1.7 rad limits fills the panel; the limits are named.
+        let a = axis_range([0.2, 0.25, 0.3].into_iter(), Some(-1.7), Some(1.7));
+        assert!(a.max - a.min < 0.15 && a.min < 0.2 && a.max > 0.3, "{a:?}");
+        assert_eq!(a.off_scale, vec![-1.7, 1.7]);
+        assert!(a.shown.is_empty());
+        // A motion that comes near a limit shows it.
+        let a = axis_range([1.0, 1.5].into_iter(), Some(-1.7), Some(1.7));
+        assert_eq!(a.shown, vec![1.7]);
+        assert_eq!(a.off_scale, vec![-1.7]);
+        assert!(a.max > 1.7 && a.min < 1.0);
+        // A joint that does not move gets 2 % of its range, not a magnified noise.
+        let a = axis_range([0.5, 0.5].into_iter(), Some(-1.0), Some(1.0));
+        assert!((a.max - a.min - 0.04 * 1.06).abs() < 1e-3 * 0.04 + 0.04 * 0.12, "{a:?}");
+        // Nothing finite: the limits.
+        let a = axis_range([f64::NAN].into_iter(), Some(-1.0), Some(1.0));
+        assert_eq!(a.shown, vec![-1.0, 1.0]);
+        assert_eq!(axis_tick(-0.0001, 0.5), "0.00");
+        assert_eq!(axis_tick(1.05, 0.21), "1.05");
+        assert_eq!(axis_tick(4.0, 8.8), "4.0");
+        assert_eq!(limit_label(1.70167993878), "1.7");
+        assert_eq!(limit_label(-0.05), "-0.05");
+        assert_eq!(limit_label(2.618), "2.62");
+        assert_eq!(limit_label(50.0), "50");
+    }
+
+    #[test]
+    fn a_small_motion_names_its_off_scale_limits_in_the_svg() {
+        let times: Vec<f64> = (0..100).map(|i| i as f64 * 0.01).collect();
+        let values: Vec<JointVector> = times.iter().map(|t| [0.05 * t; N_JOINTS]).collect();
+        let svg = String::from_utf8(figure(&times, &values).render(ImageFormat::Svg).unwrap()).unwrap();
+        assert!(svg.contains("limits ±1 off scale"), "no off-scale note");
     }
 }

@@ -1,10 +1,12 @@
 //! The reachable-workspace figure, after the seed paper's Figure 4: the sampled end-effector
 //! positions projected onto the top (x–y), front (y–z) and side (x–z) planes of the chosen frame,
-//! each bin shaded by its sample count on a log scale, all three panels at the same scale in
-//! metres, with the robot base origin (cross) and the shoulder (circle) marked.
+//! each bin shaded by its sample count on a log scale shared by the three panels (a numbered colour
+//! bar shows it), all three panels at the same scale in metres, with the robot base origin (×)
+//! and the shoulder (○) marked and keyed by the same markers.
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::{FONT, ImageFormat, PlotError, encode_png, ensure_font};
 use crate::kinematics::workspace::{Projection, Workspace};
@@ -13,8 +15,11 @@ use crate::kinematics::workspace::{Projection, Workspace};
 pub const MIN_SIZE: (u32, u32) = (400, 200);
 /// Largest figure size \[px\].
 pub const MAX_SIZE: (u32, u32) = (4000, 3000);
-/// Default figure size \[px\].
+/// Default figure size \[px\] (SVG: the layout's size).
 pub const DEFAULT_SIZE: (u32, u32) = (1500, 600);
+/// Default size of a PNG figure \[px\]: the SVG layout at twice the resolution (text and lines
+/// scale with the height), sharp enough for print at the width of a page.
+pub const DEFAULT_PNG_SIZE: (u32, u32) = (2 * DEFAULT_SIZE.0, 2 * DEFAULT_SIZE.1);
 
 /// Shades of the density scale.
 const LEVELS: usize = 48;
@@ -68,7 +73,7 @@ pub fn render_svg(fig: &WorkspaceFigure, width: u32, height: u32) -> Result<Stri
     let projections = fig.workspace.projections.as_ref().ok_or_else(no_projections)?;
     for (i, crop) in crops.iter().enumerate() {
         let Some(crop) = crop else { continue };
-        let (w, h, rgba) = heat_image(&projections[i], crop);
+        let (w, h, rgba) = heat_image(&projections[i], crop, max_count(projections));
         let png = encode_png(&rgba, w, h, png::ColorType::Rgba)?;
         svg = replace_placeholder(&svg, placeholder_colour(i), &base64(&png))?;
     }
@@ -77,8 +82,8 @@ pub fn render_svg(fig: &WorkspaceFigure, width: u32, height: u32) -> Result<Stri
 
 /// A panel's density map as an RGBA image, one pixel per bin, top row = highest `v`, empty bins
 /// transparent: `(width, height, pixels)`.
-fn heat_image(p: &Projection, c: &Crop) -> (u32, u32, Vec<u8>) {
-    let levels = bin_levels(p);
+fn heat_image(p: &Projection, c: &Crop, max: u32) -> (u32, u32, Vec<u8>) {
+    let levels = bin_levels(p, max);
     let (w, h) = (c.iu.1 - c.iu.0, c.iv.1 - c.iv.0);
     let mut rgba = Vec::with_capacity(w * h * 4);
     for iv in (c.iv.0..c.iv.1).rev() {
@@ -172,20 +177,105 @@ fn shade(level: usize) -> RGBColor {
     RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
 }
 
-/// The shade level of every bin: 0 for an empty bin, else `1 + round(ln(1+c)/ln(1+max) · (LEVELS−1))`.
-fn bin_levels(p: &Projection) -> Vec<usize> {
-    let max = p.counts.iter().copied().max().unwrap_or(0);
+/// The largest sample count of any bin of the three projections: the top of the common scale.
+fn max_count(projections: &[Projection]) -> u32 {
+    projections.iter().flat_map(|p| p.counts.iter().copied()).max().unwrap_or(0)
+}
+
+/// Where a count sits on the colour scale, 0 (one sample) … 1 (`max`): `ln(1+c) / ln(1+max)`.
+fn scale_position(count: u32, max: u32) -> f64 {
     let log_max = (1.0 + f64::from(max)).ln().max(f64::MIN_POSITIVE);
-    p.counts
-        .iter()
-        .map(|&c| {
-            if c == 0 {
-                0
-            } else {
-                1 + ((1.0 + f64::from(c)).ln() / log_max * (LEVELS - 1) as f64).round() as usize
-            }
-        })
-        .collect()
+    ((1.0 + f64::from(count)).ln() / log_max).min(1.0)
+}
+
+/// The shade level of every bin on the scale shared by the three panels (top = `max`): 0 for an
+/// empty bin, else `1 + round(ln(1+c)/ln(1+max) · (LEVELS−1))`.
+fn bin_levels(p: &Projection, max: u32) -> Vec<usize> {
+    p.counts.iter().map(|&c| if c == 0 { 0 } else { level_of(c, max) }).collect()
+}
+
+/// The shade level of a bin holding `count` ≥ 1 samples on the scale topped by `max`.
+fn level_of(count: u32, max: u32) -> usize {
+    1 + (scale_position(count, max) * (LEVELS - 1) as f64).round() as usize
+}
+
+/// The numbered ticks of the colour bar, which runs from one sample (left end) to `max` (right
+/// end): `(position 0…1 along it, count)` for 1, 10, 100, … below `max`, and `max` itself; a
+/// power of ten too close to `max` to be read beside it is left out.
+fn colour_bar_ticks(max: u32) -> Vec<(f64, u32)> {
+    let max = max.max(1);
+    let p1 = scale_position(1, max);
+    let along = |c: u32| if max > 1 { (scale_position(c, max) - p1) / (1.0 - p1) } else { 1.0 };
+    let mut ticks = Vec::new();
+    let mut c = 1u32;
+    while c < max {
+        ticks.push((along(c), c));
+        c = match c.checked_mul(10) {
+            Some(next) => next,
+            None => break,
+        };
+    }
+    while ticks.len() > 1 && ticks.last().is_some_and(|(x, _)| 1.0 - x < 0.12) {
+        ticks.pop();
+    }
+    ticks.push((1.0, max));
+    ticks
+}
+
+/// The key under the subtitle: the markers as drawn in the panels (a black × for the base
+/// origin, a red ○ for the shoulder), then the colour bar of samples per bin with its numbers.
+fn draw_key<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, font: f64, max: u32) -> Result<(), PlotError> {
+    let (width, height) = area.dim_in_pixel();
+    let text = |size: f64, h: HPos| TextStyle::from((FONT, size).into_font()).pos(Pos::new(h, VPos::Center));
+    let label = text(font * 0.95, HPos::Left);
+    let r = (font * 0.5) as i32;
+    let gap = (font * 1.6) as i32;
+    let items = [("base origin", BLACK), ("shoulder (S0)", RGBColor(200, 0, 0))];
+    let caption = "samples per bin:";
+    let tick_style = text(font * 0.85, HPos::Center);
+    let bar_w = (font * 16.0) as i32;
+    let mut total = 0;
+    for (name, _) in &items {
+        total += 2 * r + 6 + area.estimate_text_size(name, &label).map_err(draw_error)?.0 as i32 + gap;
+    }
+    let caption_w = area.estimate_text_size(caption, &label).map_err(draw_error)?.0 as i32;
+    total += caption_w + 8 + bar_w + (font * 1.5) as i32;
+    let mut x = (width as i32 - total).max(0) / 2;
+    let y_mid = (f64::from(height) * 0.35) as i32;
+    for (k, (name, colour)) in items.into_iter().enumerate() {
+        let style = colour.stroke_width(((font / 8.0).round() as u32).max(2));
+        let at = (x + r, y_mid);
+        if k == 0 {
+            area.draw(&Cross::new(at, r, style)).map_err(draw_error)?;
+        } else {
+            area.draw(&Circle::new(at, r, style)).map_err(draw_error)?;
+        }
+        x += 2 * r + 6;
+        area.draw_text(name, &label.color(&colour), (x, y_mid)).map_err(draw_error)?;
+        x += area.estimate_text_size(name, &label).map_err(draw_error)?.0 as i32 + gap;
+    }
+    area.draw_text(caption, &label.color(&RGBColor(60, 60, 60)), (x, y_mid)).map_err(draw_error)?;
+    x += caption_w + 8;
+    let (y0, y1) = (y_mid - (font * 0.45) as i32, y_mid + (font * 0.45) as i32);
+    // The shades from one sample to `max`, one strip per level.
+    let first = level_of(1, max.max(1));
+    let strips = (LEVELS + 1 - first) as i32;
+    for (i, l) in (first..=LEVELS).enumerate() {
+        let x0 = x + bar_w * i as i32 / strips;
+        let x1 = x + bar_w * (i as i32 + 1) / strips;
+        area.draw(&Rectangle::new([(x0, y0), (x1, y1)], shade(l).filled())).map_err(draw_error)?;
+    }
+    area.draw(&Rectangle::new([(x, y0), (x + bar_w, y1)], RGBColor(90, 90, 90).stroke_width(1)))
+        .map_err(draw_error)?;
+    let y_tick = y1 + (font * 0.35) as i32;
+    let y_text = y_tick + (font * 0.65) as i32;
+    for (pos, count) in colour_bar_ticks(max) {
+        let xt = x + (pos * f64::from(bar_w)).round() as i32;
+        area.draw(&PathElement::new([(xt, y1), (xt, y_tick)], RGBColor(60, 60, 60).stroke_width(1)))
+            .map_err(draw_error)?;
+        area.draw_text(&thousands(u64::from(count)), &tick_style, (xt, y_text)).map_err(draw_error)?;
+    }
+    Ok(())
 }
 
 /// The bins of a projection that lie wholly inside a panel: `iu.0..iu.1` × `iv.0..iv.1`.
@@ -218,8 +308,8 @@ impl Crop {
 
 /// Filled rectangles `(u0, v0, u1, v1, level)` covering the non-empty bins of a crop, one per
 /// run of equally shaded bins along a row.
-fn density_runs(p: &Projection, c: &Crop) -> Vec<(f64, f64, f64, f64, usize)> {
-    let levels = bin_levels(p);
+fn density_runs(p: &Projection, c: &Crop, max: u32) -> Vec<(f64, f64, f64, f64, usize)> {
+    let levels = bin_levels(p, max);
     let mut out = Vec::new();
     for iv in c.iv.0..c.iv.1 {
         let row = &levels[iv * p.n..(iv + 1) * p.n];
@@ -267,7 +357,7 @@ fn draw<DB: DrawingBackend>(
     let projections = ws.projections.as_ref().ok_or_else(no_projections)?;
     let mut crops = [None; 3];
     let (width, height) = root.dim_in_pixel();
-    let font = (f64::from(height) / 42.0).clamp(10.0, 30.0);
+    let font = (f64::from(height) / 38.0).clamp(10.0, 64.0);
     root.fill(&WHITE).map_err(draw_error)?;
 
     // Extent of every axis: the samples, the base and the shoulder, 5 cm around.
@@ -297,54 +387,24 @@ fn draw<DB: DrawingBackend>(
         }
     );
     let subtitle = format!(
-        "frame \"{}\"; shading: samples per {:.0} mm bin, log scale; + base origin, o shoulder (S0)",
+        "frame \"{}\"; shading: samples per {:.0} mm bin, log scale, one scale for the three views",
         fig.frame,
         projections[0].bin * 1000.0
     );
     let title_h = (font * 2.4) as u32;
     let sub_h = (font * 1.6) as u32;
+    let key_h = (font * 3.0) as u32;
     let (title_area, rest) = root.split_vertically(title_h);
     let (sub_area, rest) = rest.split_vertically(sub_h);
-    let centred = |size: f64| {
-        TextStyle::from((FONT, size).into_font()).pos(plotters::style::text_anchor::Pos::new(
-            plotters::style::text_anchor::HPos::Center,
-            plotters::style::text_anchor::VPos::Center,
-        ))
-    };
+    let (key_area, rest) = rest.split_vertically(key_h);
+    let centred =
+        |size: f64| TextStyle::from((FONT, size).into_font()).pos(Pos::new(HPos::Center, VPos::Center));
     title_area
         .draw_text(&title, &centred(font * 1.35), (width as i32 / 2, title_h as i32 / 2))
         .map_err(draw_error)?;
     let sub_style = centred(font * 0.95).color(&RGBColor(80, 80, 80));
     sub_area.draw_text(&subtitle, &sub_style, (width as i32 / 2, sub_h as i32 / 2)).map_err(draw_error)?;
-    // The colour scale, right of the subtitle: "sparse" to "dense".
-    let (sub_w, _) = root.estimate_text_size(&subtitle, &sub_style).map_err(draw_error)?;
-    let (sparse_w, _) = root.estimate_text_size("sparse ", &sub_style).map_err(draw_error)?;
-    let bar_w = (font * 8.0) as i32;
-    let bar_x = width as i32 / 2 + sub_w as i32 / 2 + (font * 1.5) as i32 + sparse_w as i32;
-    let (bar_y0, bar_y1) = ((sub_h as f64 * 0.25) as i32, (sub_h as f64 * 0.75) as i32);
-    if bar_x + bar_w + 2 * sparse_w as i32 <= width as i32 {
-        for l in 1..=LEVELS {
-            let x0 = bar_x + bar_w * (l as i32 - 1) / LEVELS as i32;
-            let x1 = bar_x + bar_w * l as i32 / LEVELS as i32;
-            sub_area
-                .draw(&Rectangle::new([(x0, bar_y0), (x1, bar_y1)], shade(l).filled()))
-                .map_err(draw_error)?;
-        }
-        let side = |x: i32, text: &str| {
-            let style = sub_style.pos(plotters::style::text_anchor::Pos::new(
-                if x < bar_x {
-                    plotters::style::text_anchor::HPos::Right
-                } else {
-                    plotters::style::text_anchor::HPos::Left
-                },
-                plotters::style::text_anchor::VPos::Center,
-            ));
-            sub_area.draw_text(text, &style, (x, sub_h as i32 / 2))
-        };
-        side(bar_x - 4, "sparse").map_err(draw_error)?;
-        side(bar_x + bar_w + 4, "dense").map_err(draw_error)?;
-    }
-
+    draw_key(&key_area, font, max_count(projections))?;
     // One scale [px/m] for all panels: fit the three horizontal extents side by side and the
     // tallest vertical extent.
     let margin = (font * 0.8) as u32;
@@ -396,9 +456,9 @@ fn draw<DB: DrawingBackend>(
             match heat {
                 Heat::Cells => {
                     chart
-                        .draw_series(density_runs(p, &crop).into_iter().map(|(u0, v0, u1, v1, l)| {
-                            Rectangle::new([(u0, v0), (u1, v1)], shade(l).filled())
-                        }))
+                        .draw_series(density_runs(p, &crop, max_count(projections)).into_iter().map(
+                            |(u0, v0, u1, v1, l)| Rectangle::new([(u0, v0), (u1, v1)], shade(l).filled()),
+                        ))
                         .map(|_| ())
                 }
                 Heat::Placeholder => {
@@ -410,22 +470,23 @@ fn draw<DB: DrawingBackend>(
             }
             .map_err(draw_error)?;
         }
-        let label_font = (FONT, font * 0.85).into_font();
+        let label_font = (FONT, font * 1.0).into_font();
         chart
             .configure_mesh()
             .light_line_style(TRANSPARENT)
             .bold_line_style(RGBAColor(120, 120, 120, 0.25))
             .x_desc(format!("{} [m]", AXIS_NAMES[u]))
             .y_desc(format!("{} [m]", AXIS_NAMES[v]))
-            .axis_desc_style((FONT, font * 0.95))
+            .axis_desc_style((FONT, font * 1.05))
             .label_style(label_font)
+            .set_all_tick_mark_size((font * 0.4).max(3.0) as u32)
             .x_labels(((span(u) * scale) / (font * 4.0)).clamp(2.0, 12.0) as usize)
             .y_labels(((v1 - v0) * scale / (font * 2.5)).clamp(2.0, 12.0) as usize)
             .x_label_formatter(&|x| tick(*x))
             .y_label_formatter(&|y| tick(*y))
             .draw()
             .map_err(draw_error)?;
-        let marker_font = (FONT, font * 0.85).into_font();
+        let marker_font = (FONT, font * 0.9).into_font();
         let r = (font * 0.5) as i32;
         // The base's label goes below left of its cross, the shoulder's to the right of its circle.
         let markers = [
@@ -441,7 +502,7 @@ fn draw<DB: DrawingBackend>(
                 RGBAColor(255, 255, 255, 0.8).filled(),
             );
             let text = Text::new(name, (dx, dy), marker_font.color(&colour));
-            let style = colour.stroke_width(2);
+            let style = colour.stroke_width(((font / 8.0).round() as u32).max(2));
             if k == 0 {
                 chart.draw_series(std::iter::once(
                     EmptyElement::at(at) + Cross::new((0, 0), r, style) + label + text,
@@ -605,9 +666,86 @@ mod tests {
         let ws = figure_workspace(5_000);
         for p in ws.projections.as_ref().unwrap() {
             let all = Crop { iu: (0, p.n), iv: (0, p.n) };
-            let covered: f64 = density_runs(p, &all).iter().map(|r| ((r.2 - r.0) / p.bin).round()).sum();
+            let covered: f64 = density_runs(p, &all, max_count(ws.projections.as_ref().unwrap()))
+                .iter()
+                .map(|r| ((r.2 - r.0) / p.bin).round())
+                .sum();
             let nonempty = p.counts.iter().filter(|&&c| c > 0).count();
             assert_eq!(covered as usize, nonempty);
         }
+    }
+
+    #[test]
+    fn colour_bar_ticks_are_decades_then_the_maximum() {
+        let ticks = colour_bar_ticks(5_000);
+        let counts: Vec<u32> = ticks.iter().map(|t| t.1).collect();
+        assert_eq!(counts, vec![1, 10, 100, 1_000, 5_000]);
+        let counts: Vec<u32> = colour_bar_ticks(1_500).iter().map(|t| t.1).collect();
+        assert_eq!(counts, vec![1, 10, 100, 1_500], "1000 sits too close to 1500 to be read");
+        assert!(ticks.windows(2).all(|w| w[0].0 < w[1].0));
+        assert_eq!(ticks.last().unwrap().0, 1.0);
+        let counts: Vec<u32> = colour_bar_ticks(10).iter().map(|t| t.1).collect();
+        assert_eq!(counts, vec![1, 10]);
+        assert_eq!(ticks[0].0, 0.0, "the bar starts at one sample");
+        let p = |c: f64| (1.0 + c).ln() / 5001f64.ln();
+        assert!((ticks[1].0 - (p(10.0) - p(1.0)) / (1.0 - p(1.0))).abs() < 1e-12);
+        assert_eq!(colour_bar_ticks(1), vec![(1.0, 1)]);
+        assert_eq!(colour_bar_ticks(0).iter().map(|t| t.1).collect::<Vec<_>>(), vec![1]);
+    }
+
+    #[test]
+    fn one_shade_scale_for_the_three_panels() {
+        let projection =
+            |counts: Vec<u32>| Projection { axes: [0, 1], origin: [0.0; 2], bin: 0.1, n: 2, counts };
+        let dense = projection(vec![1, 100, 0, 0]);
+        let sparse = projection(vec![1, 10, 0, 0]);
+        let max = max_count(&[dense.clone(), sparse.clone()]);
+        assert_eq!(max, 100);
+        assert_eq!(
+            bin_levels(&dense, max),
+            vec![1 + (2f64.ln() / 101f64.ln() * 47.0).round() as usize, LEVELS, 0, 0]
+        );
+        // The sparse panel's densest bin is not drawn as dark as the dense panel's: 10 samples
+        // get the shade of 10 samples wherever they are.
+        assert_eq!(bin_levels(&sparse, max)[1], 1 + (11f64.ln() / 101f64.ln() * 47.0).round() as usize);
+        assert_eq!(bin_levels(&sparse, max)[0], bin_levels(&dense, max)[0]);
+    }
+
+    /// The key names the markers as they are drawn (× base origin, ○ shoulder), the colour bar
+    /// carries numbers (samples per bin, up to the densest bin), and tick labels are large.
+    #[test]
+    fn key_has_numbers_and_matching_markers_and_ticks_are_readable() {
+        let ws = figure_workspace(20_000);
+        let fig = WorkspaceFigure { workspace: &ws, arm: "left", frame: "base", p_frame_base: [0.0; 3] };
+        let svg = render_svg(&fig, DEFAULT_SIZE.0, DEFAULT_SIZE.1).unwrap();
+        let doc = roxmltree::Document::parse(&svg).unwrap();
+        let texts: Vec<(String, f64)> = doc
+            .descendants()
+            .filter(|n| n.has_tag_name("text"))
+            .filter_map(|n| {
+                let size = n.attribute("font-size").and_then(|v| v.trim_end_matches("px").parse().ok())?;
+                Some((n.text()?.trim().to_string(), size))
+            })
+            .collect();
+        let has = |t: &str| texts.iter().any(|(x, _)| x == t);
+        for want in ["base origin", "shoulder (S0)", "samples per bin:"] {
+            assert!(has(want), "{want:?} missing from {texts:?}");
+        }
+        let max = max_count(ws.projections.as_ref().unwrap());
+        let ticks = colour_bar_ticks(max);
+        assert!(ticks.len() >= 2 && ticks[0].1 == 1 && ticks.last().unwrap().1 == max, "{ticks:?}");
+        for (_, count) in ticks {
+            assert!(has(&thousands(u64::from(count))), "{count} is not on the colour bar");
+        }
+        assert!(!texts.iter().any(|(t, _)| t.contains("+ base")), "the legend says + for a × marker");
+        // Tick labels (one decimal, metres) a third larger than they were (9.8 px in the SVG).
+        let tick_sizes: Vec<f64> = texts
+            .iter()
+            .filter(|(t, _)| t.len() <= 5 && t.contains('.') && t.parse::<f64>().is_ok())
+            .map(|t| t.1)
+            .collect();
+        assert!(tick_sizes.len() > 10, "{texts:?}");
+        assert!(tick_sizes.iter().all(|&s| s >= 12.5), "tick label sizes {tick_sizes:?}");
+        assert_eq!(DEFAULT_PNG_SIZE, (3000, 1200));
     }
 }
