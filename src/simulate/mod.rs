@@ -19,7 +19,13 @@
 //! a joint may overshoot by `O(dt²)`. Energy is lost at every impact.
 //!
 //! **Torque limits.** With torque limits on, every control torque is clamped to the joint's
-//! effort limit, as the motor drivers would; the record says whether any was clamped.
+//! effort limit, as the motor drivers would; the record says which joints were clamped, from when
+//! to when, and how much torque the controller asked for ([`Saturation`]). [`gravity_hold`]
+//! tells beforehand whether gravity compensation within the limits can hold a pose at all.
+//!
+//! **What the model leaves out.** The URDF has no springs: the real Baxter's S1 joint carries
+//! much of the arm's weight on two springs, so a simulated arm needs more S1 torque than the
+//! real one, and some poses the real arm holds need more than S1's 50 N·m here.
 
 pub mod control;
 
@@ -98,8 +104,49 @@ pub struct SimRecord {
     pub potential_energy: Vec<f64>,
     /// Whether any control torque was clamped to its limit at any stage.
     pub saturated: bool,
+    /// Per joint, when its control torque was clamped (`None`: never).
+    pub saturation: [Option<Saturation>; N_JOINTS],
     /// Whether any joint hit a stop.
     pub hit_stop: bool,
+}
+
+/// When and how hard one joint's control torque was clamped to its effort limit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Saturation {
+    /// Time of the first clamped evaluation \[s\] (an RK4 stage time).
+    pub first: f64,
+    /// Time of the last clamped evaluation \[s\].
+    pub last: f64,
+    /// Largest torque magnitude the controller asked for \[N·m\].
+    pub peak_demand: f64,
+    /// The effort limit it was clamped to \[N·m\].
+    pub limit: f64,
+}
+
+/// Whether gravity compensation within the effort limits can hold the arm still at a pose.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HoldCheck {
+    /// The gravity torques `g(q)` the joints need \[N·m\].
+    pub needed: JointVector,
+    /// The effort limits \[N·m\].
+    pub limit: JointVector,
+}
+
+impl HoldCheck {
+    /// The joints whose needed torque exceeds their limit (indices, in joint order).
+    pub fn short(&self) -> Vec<usize> {
+        (0..N_JOINTS).filter(|&k| self.needed[k].abs() > self.limit[k]).collect()
+    }
+
+    /// Whether every joint can supply its gravity torque.
+    pub fn holds(&self) -> bool {
+        self.short().is_empty()
+    }
+}
+
+/// The gravity torques needed at `q` \[rad\] against the effort limits `effort` \[N·m\].
+pub fn gravity_hold<S: ArmDynamics>(system: &S, q: &JointVector, effort: &JointVector) -> HoldCheck {
+    HoldCheck { needed: system.gravity(q), limit: *effort }
 }
 
 /// The state left the finite numbers (the step is too large for the gains or torques).
@@ -110,12 +157,26 @@ pub struct Diverged {
     pub time: f64,
 }
 
-fn clamp_torques(tau: &mut JointVector, limits: &Option<JointVector>) -> bool {
+/// Clamps `tau` to `limits` at time `t`, noting each clamped joint in `sat`; returns whether any was.
+fn clamp_torques(
+    t: f64,
+    tau: &mut JointVector,
+    limits: &Option<JointVector>,
+    sat: &mut [Option<Saturation>; N_JOINTS],
+) -> bool {
     let mut clamped = false;
     if let Some(l) = limits {
         for k in 0..N_JOINTS {
             let c = tau[k].clamp(-l[k], l[k]);
-            clamped |= c != tau[k];
+            if c != tau[k] {
+                clamped = true;
+                let demand = tau[k].abs();
+                let s =
+                    sat[k].get_or_insert(Saturation { first: t, last: t, peak_demand: demand, limit: l[k] });
+                s.first = s.first.min(t);
+                s.last = s.last.max(t);
+                s.peak_demand = s.peak_demand.max(demand);
+            }
             tau[k] = c;
         }
     }
@@ -194,6 +255,7 @@ pub fn simulate<S: ArmDynamics>(
         kinetic_energy: Vec::with_capacity(n_records),
         potential_energy: Vec::with_capacity(n_records),
         saturated: false,
+        saturation: [None; N_JOINTS],
         hit_stop: false,
     };
     let (mut q, mut v) = (*q0, *v0);
@@ -201,9 +263,15 @@ pub fn simulate<S: ArmDynamics>(
         rec.hit_stop |= apply_stops(&mut q, &mut v, l);
     }
     let mut saturated = false;
-    let record = |rec: &mut SimRecord, t: f64, q: &JointVector, v: &JointVector, saturated: &mut bool| {
+    let mut sat = [None; N_JOINTS];
+    let record = |rec: &mut SimRecord,
+                  t: f64,
+                  q: &JointVector,
+                  v: &JointVector,
+                  saturated: &mut bool,
+                  sat: &mut [Option<Saturation>; N_JOINTS]| {
         let mut tau = control.torques(system, t, q, v);
-        *saturated |= clamp_torques(&mut tau, &settings.torque_limits);
+        *saturated |= clamp_torques(t, &mut tau, &settings.torque_limits, sat);
         rec.times.push(t);
         rec.positions.push(*q);
         rec.velocities.push(*v);
@@ -211,12 +279,12 @@ pub fn simulate<S: ArmDynamics>(
         rec.kinetic_energy.push(system.kinetic_energy(q, v));
         rec.potential_energy.push(system.potential_energy(q));
     };
-    record(&mut rec, 0.0, &q, &v, &mut saturated);
+    record(&mut rec, 0.0, &q, &v, &mut saturated, &mut sat);
     for step in 0..settings.steps {
         let t = step as f64 * dt;
         let (qn, vn) = rk4_step(t, dt, &q, &v, |t, q, v| {
             let mut tau = control.torques(system, t, q, v);
-            saturated |= clamp_torques(&mut tau, &settings.torque_limits);
+            saturated |= clamp_torques(t, &mut tau, &settings.torque_limits, &mut sat);
             system.forward(q, v, &tau)
         });
         q = qn;
@@ -229,10 +297,11 @@ pub fn simulate<S: ArmDynamics>(
             rec.hit_stop |= apply_stops(&mut q, &mut v, l);
         }
         if (step + 1) % every == 0 || step + 1 == settings.steps {
-            record(&mut rec, t_next, &q, &v, &mut saturated);
+            record(&mut rec, t_next, &q, &v, &mut saturated, &mut sat);
         }
     }
     rec.saturated = saturated;
+    rec.saturation = sat;
     Ok(rec)
 }
 
@@ -430,5 +499,61 @@ mod tests {
         eprintln!("computed torque: worst {worst:.2e} rad, final {final_err:.2e} rad");
         assert!(!saturated);
         assert!(worst < 1e-6 && final_err < 1e-6, "worst tracking error {worst} rad");
+    }
+
+    fn hold_settings(arm: &crate::model::Arm, duration: f64) -> SimSettings {
+        let mut s = settings(1e-3, duration);
+        s.record_every = 100;
+        s.stops = Some(arm.limits);
+        s.torque_limits = Some(arm.limits.map(|l| l.effort));
+        s
+    }
+
+    /// The README's former example: S1 needs 50.06 N·m against its 50 N·m, so gravity
+    /// compensation is clamped from the first instant and the arm sags; the record says which
+    /// joint and when, and the hold check says so beforehand.
+    #[test]
+    fn a_pose_beyond_s1s_effort_limit_is_named_and_timed() {
+        let robot = Robot::embedded();
+        let arm = &robot.left;
+        let model = DynamicsModel::new(arm);
+        let q0 = [0.0, -0.5, 0.0, 1.0, 0.0, 0.5, 0.0];
+        let hold = gravity_hold(&model, &q0, &arm.limits.map(|l| l.effort));
+        assert_eq!(hold.short(), vec![1], "only S1 falls short: {:?}", hold.needed);
+        assert!(!hold.holds());
+        assert!((hold.needed[1].abs() - 50.06).abs() < 0.01, "S1 needs {} N·m", hold.needed[1]);
+        let rec = simulate(&model, &Control::GravityCompensation, &q0, &[0.0; 7], &hold_settings(arm, 1.0))
+            .unwrap();
+        assert!(rec.saturated);
+        let s1 = rec.saturation[1].expect("S1 saturates");
+        assert_eq!(s1.first, 0.0);
+        assert!((s1.last - 1.0).abs() < 1e-9, "still clamped at the end: {s1:?}");
+        assert!(s1.peak_demand > 50.06 && s1.limit == 50.0, "{s1:?}");
+        for k in [0, 2, 3, 4, 5, 6] {
+            assert!(rec.saturation[k].is_none(), "joint {k} clamped: {:?}", rec.saturation[k]);
+        }
+        let q_end = rec.positions.last().unwrap();
+        assert!((q_end[3] - q0[3]).abs() > 0.1, "the arm did not sag: {q_end:?}");
+    }
+
+    /// The README's example pose, [0, -0.5, 0, 1.5, 0, 0.5, 0], is held still for a second by
+    /// torque-limited gravity compensation (S1 needs 43.7 of its 50 N·m).
+    #[test]
+    fn the_readme_gravity_compensation_pose_is_held() {
+        let robot = Robot::embedded();
+        for arm in [&robot.left, &robot.right] {
+            let model = DynamicsModel::new(arm);
+            let q0 = [0.0, -0.5, 0.0, 1.5, 0.0, 0.5, 0.0];
+            let hold = gravity_hold(&model, &q0, &arm.limits.map(|l| l.effort));
+            assert!(hold.holds(), "{:?}", hold.needed);
+            assert!(hold.needed[1].abs() < 45.0, "S1 needs {} N·m", hold.needed[1]);
+            let rec =
+                simulate(&model, &Control::GravityCompensation, &q0, &[0.0; 7], &hold_settings(arm, 1.0))
+                    .unwrap();
+            let q_end = rec.positions.last().unwrap();
+            let moved = q_end.iter().zip(&q0).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+            assert!(moved < 1e-9, "moved {moved} rad");
+            assert!(!rec.saturated && rec.saturation.iter().all(Option::is_none));
+        }
     }
 }
