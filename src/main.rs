@@ -97,9 +97,18 @@ fn load_robot(path: Option<&PathBuf>) -> Result<Robot, String> {
     }
 }
 
+/// Whether human log lines may carry ANSI colours: only on a terminal, and not with `NO_COLOR`
+/// set (<https://no-color.org>), so that logs redirected to a file or a pipe stay plain text.
+fn log_colours(stderr_is_terminal: bool, no_color: Option<std::ffi::OsString>) -> bool {
+    stderr_is_terminal && no_color.is_none_or(|v| v.is_empty())
+}
+
 fn init_tracing(format: LogFormat) {
+    use std::io::IsTerminal;
     let filter = tracing_subscriber::EnvFilter::try_from_default_env().unwrap_or_else(|_| "info".into());
-    let builder = tracing_subscriber::fmt().with_env_filter(filter).with_writer(std::io::stderr);
+    let ansi = log_colours(std::io::stderr().is_terminal(), std::env::var_os("NO_COLOR"));
+    let builder =
+        tracing_subscriber::fmt().with_env_filter(filter).with_writer(std::io::stderr).with_ansi(ansi);
     match format {
         LogFormat::Human => builder.init(),
         LogFormat::Json => builder.json().with_current_span(true).with_span_list(false).init(),
@@ -179,8 +188,7 @@ async fn serve(robot: Robot, args: ServeArgs) -> Result<(), String> {
             .collect(),
         auth_token: args.auth_token.filter(|t| !t.is_empty()),
     };
-    let listener =
-        tokio::net::TcpListener::bind(addr).await.map_err(|e| format!("cannot listen on {addr}: {e}"))?;
+    let listener = tokio::net::TcpListener::bind(addr).await.map_err(|e| bind_error(addr, &e))?;
     let local = listener.local_addr().map_err(|e| e.to_string())?;
     tracing::info!(
         addr = %local,
@@ -212,6 +220,24 @@ async fn serve(robot: Robot, args: ServeArgs) -> Result<(), String> {
             Ok(())
         }
     }
+}
+
+/// What to say when the listening socket cannot be bound: the cause, and how to pick another
+/// address.
+fn bind_error(addr: SocketAddr, e: &std::io::Error) -> String {
+    let hint = match e.kind() {
+        std::io::ErrorKind::AddrInUse => {
+            "another process (perhaps another baxter-kinematics) is listening there; stop it, or \
+             choose another address with --listen ADDR or the BAXTER_LISTEN environment variable \
+             (e.g. --listen 127.0.0.1:8081)"
+        }
+        std::io::ErrorKind::PermissionDenied => {
+            "ports below 1024 need privileges; choose another address with --listen ADDR or \
+             BAXTER_LISTEN (e.g. --listen 127.0.0.1:8080)"
+        }
+        _ => "choose another address with --listen ADDR or BAXTER_LISTEN",
+    };
+    format!("cannot listen on {addr}: {e}; {hint}")
 }
 
 /// `GET /healthz` over a plain TCP connection: exit 0 on a 200, 1 otherwise (message on stderr).
@@ -269,4 +295,25 @@ async fn shutdown_signal() {
         _ = terminate => {},
     }
     tracing::info!("shutting down: finishing in-flight requests");
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn colours_only_on_a_terminal_without_no_color() {
+        assert!(log_colours(true, None));
+        assert!(!log_colours(false, None));
+        assert!(!log_colours(true, Some("1".into())));
+        assert!(log_colours(true, Some("".into())));
+    }
+
+    #[test]
+    fn address_in_use_names_the_flag_and_the_variable() {
+        let addr: SocketAddr = "127.0.0.1:8080".parse().unwrap();
+        let msg = bind_error(addr, &std::io::Error::from(std::io::ErrorKind::AddrInUse));
+        assert!(msg.starts_with("cannot listen on 127.0.0.1:8080: "), "{msg}");
+        assert!(msg.contains("--listen") && msg.contains("BAXTER_LISTEN"), "{msg}");
+    }
 }
