@@ -671,7 +671,7 @@ impl Endpoint for DynamicsOp {
         let head = DynamicsHead {
             arm: c.arm,
             frame: c.frame,
-            units: c.units(),
+            units: c.units().with_dynamics(),
             dynamics_model: req.dynamics_model,
             mass_placement: (req.dynamics_model == DynamicsModelName::PointMass).then_some(placement),
             gravity: gravity_in_frame,

@@ -180,6 +180,21 @@ pub struct IkResult {
     /// Without a solution: the closest pose reached.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub closest: Option<IkClosestOut>,
+    /// Geometric method: how many closed-form branches the target has and how many of them the
+    /// joint limits dropped (those inside are the solutions, or the refine's seeds).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub branches: Option<BranchesOut>,
+}
+
+/// The closed-form branches of a target (at most 8).
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct BranchesOut {
+    /// Finite branches of the closed form.
+    pub found: usize,
+    /// Branches inside the joint limits.
+    pub within_limits: usize,
+    /// Branches outside the joint limits (`found − within_limits`).
+    pub dropped_by_limits: usize,
 }
 
 /// What every IK answer echoes.
@@ -409,7 +424,13 @@ impl Endpoint for Ik {
                 IkMethod::Numeric => numeric::solve(chain, &arm.limits, &problem),
                 IkMethod::Geometric => geometric::solve(&geometric_model, &problem, t.refine),
             };
-            ik_result(&outcome, &v.x_frame_base, v.unit)
+            let mut result = ik_result(&outcome, &v.x_frame_base, v.unit);
+            if t.method == IkMethod::Geometric {
+                let (found, inside) = geometric::branch_counts(&geometric_model, &problem);
+                result.branches =
+                    Some(BranchesOut { found, within_limits: inside, dropped_by_limits: found - inside });
+            }
+            result
         };
         let targets = &v.targets.items;
         let results: Vec<IkResult> = if targets.len() == 1 {
@@ -451,5 +472,6 @@ pub fn ik_result(outcome: &IkOutcome, x_frame_base: &Se3, unit: AngleUnit) -> Ik
             position_error: s.position_error,
             orientation_error: unit.from_rad(s.orientation_error),
         }),
+        branches: None,
     }
 }

@@ -106,6 +106,9 @@ pub struct JacobianResult {
     pub singular_directions: Option<SingularDirections>,
 }
 
+/// The rows of every Jacobian: linear, then angular velocity.
+pub const JACOBIAN_ROWS: [&str; 6] = ["vx", "vy", "vz", "wx", "wy", "wz"];
+
 /// What every Jacobian answer echoes.
 #[derive(Debug, Serialize, Deserialize, ToSchema)]
 pub struct JacobianHeader {
@@ -115,6 +118,9 @@ pub struct JacobianHeader {
     pub frame: FrameName,
     /// The axes of the rows.
     pub expressed_in: ExpressedInName,
+    /// What the six rows of every Jacobian are: `["vx", "vy", "vz", "wx", "wy", "wz"]` (linear
+    /// velocity of the reference point, then angular velocity); columns are `s0` … `w2`.
+    pub rows: Vec<String>,
     /// The kinematic model used.
     pub model: ModelName,
     /// Units of the response.
@@ -228,6 +234,7 @@ impl Endpoint for JacobianOp {
             arm: c.arm,
             frame: c.frame,
             expressed_in: v.expressed_in,
+            rows: JACOBIAN_ROWS.iter().map(|r| r.to_string()).collect(),
             model: c.model,
             units: c.units(),
             near_singular_threshold: v.threshold,

@@ -190,7 +190,26 @@ pub fn app_with(state: AppState, ops: &ops::OpsConfig) -> Router {
 }
 
 async fn not_found(req: Request) -> ApiError {
-    ApiError::not_found(req.uri().path())
+    let mut e = ApiError::not_found(req.uri().path());
+    e.detail = format!("{}; the endpoints are {}, /openapi.json and /docs", e.detail, endpoint_list());
+    e
+}
+
+/// Every documented endpoint as `METHOD /path`, comma-separated, from the OpenAPI document.
+fn endpoint_list() -> &'static str {
+    static LIST: std::sync::OnceLock<String> = std::sync::OnceLock::new();
+    LIST.get_or_init(|| {
+        let doc = openapi();
+        let mut out = Vec::new();
+        for (path, item) in &doc.paths.paths {
+            for (method, op) in [("GET", &item.get), ("POST", &item.post)] {
+                if op.is_some() {
+                    out.push(format!("{method} {path}"));
+                }
+            }
+        }
+        out.join(", ")
+    })
 }
 
 async fn method_not_allowed(req: Request) -> ApiError {

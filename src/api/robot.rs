@@ -102,6 +102,23 @@ pub struct Arms {
 }
 
 /// The robot model the service computes with.
+/// The units of `/robot`.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct RobotUnits {
+    /// Lengths, positions, DH `d` and `a`: `"m"`.
+    pub length: String,
+    /// Joint limits, DH angles, rpy: `"rad"`.
+    pub angle: String,
+    /// Joint velocity limits: `"rad/s"`.
+    pub velocity: String,
+    /// Effort limits: `"N·m"`.
+    pub effort: String,
+    /// Masses: `"kg"`.
+    pub mass: String,
+    /// Inertia tensors (about the centre of mass, in the joint frame): `"kg·m²"`.
+    pub inertia: String,
+}
+
 #[derive(Debug, Serialize, Deserialize, ToSchema)]
 pub struct RobotResponse {
     /// The URDF's robot name.
@@ -112,10 +129,22 @@ pub struct RobotResponse {
     pub joint_names: Vec<String>,
     /// The base frame of poses with `frame: "base"`.
     pub base_frame: String,
+    /// The units of every number below. Numbers are given to 12 significant digits, so values
+    /// read from the URDF come back with the URDF's own decimals (`0.00086`, not
+    /// `0.0008599999999999999`), and merged or derived values to far better than its precision.
+    pub units: RobotUnits,
     /// Both arms.
     pub arms: Arms,
     /// The DH tables, the same for both arms (each from its own shoulder frame).
     pub dh: DhTables,
+}
+
+/// `x` to 12 significant digits: the float noise of parsing and merging removed.
+fn tidy(x: f64) -> f64 {
+    if x == 0.0 || !x.is_finite() {
+        return x;
+    }
+    format!("{x:.11e}").parse().unwrap_or(x)
 }
 
 fn arm_info(arm: &Arm) -> ArmInfo {
@@ -125,10 +154,10 @@ fn arm_info(arm: &Arm) -> ArmInfo {
             .map(|k| JointInfo {
                 name: JOINT_NAMES[k].to_string(),
                 full_name: arm.joint_names[k].clone(),
-                lower: arm.limits[k].lower,
-                upper: arm.limits[k].upper,
-                velocity: arm.limits[k].velocity,
-                effort: arm.limits[k].effort,
+                lower: tidy(arm.limits[k].lower),
+                upper: tidy(arm.limits[k].upper),
+                velocity: tidy(arm.limits[k].velocity),
+                effort: tidy(arm.limits[k].effort),
             })
             .collect(),
         hand_link: arm.hand_link.clone(),
@@ -142,13 +171,15 @@ fn arm_info(arm: &Arm) -> ArmInfo {
                 let b = &arm.bodies[k];
                 LinkMass {
                     joint: arm.joint_names[k].clone(),
-                    mass: b.mass,
-                    center_of_mass: Position::from_vec(&b.com_in_joint),
-                    inertia: std::array::from_fn(|i| std::array::from_fn(|j| b.inertia_about_com[(i, j)])),
+                    mass: tidy(b.mass),
+                    center_of_mass: Position::from_vec(&b.com_in_joint.map(tidy)),
+                    inertia: std::array::from_fn(|i| {
+                        std::array::from_fn(|j| tidy(b.inertia_about_com[(i, j)]))
+                    }),
                 }
             })
             .collect(),
-        total_mass: arm.total_mass(),
+        total_mass: tidy(arm.total_mass()),
     }
 }
 
@@ -177,6 +208,14 @@ pub async fn robot(State(state): State<AppState>) -> Json<RobotResponse> {
         source: r.source.clone(),
         joint_names: JOINT_NAMES.iter().map(|s| s.to_string()).collect(),
         base_frame: "base".to_string(),
+        units: RobotUnits {
+            length: "m".into(),
+            angle: "rad".into(),
+            velocity: "rad/s".into(),
+            effort: "N·m".into(),
+            mass: "kg".into(),
+            inertia: "kg·m²".into(),
+        },
         arms: Arms { left: arm_info(&r.left), right: arm_info(&r.right) },
         dh: DhTables { paper: table(&PAPER_TABLE), exact: table(&EXACT_TABLE) },
     })

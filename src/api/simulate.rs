@@ -174,6 +174,35 @@ pub struct TrackingError {
     pub final_error: JointsOut,
 }
 
+/// One joint's torque clamped to its effort limit during the simulation.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct SaturationOut {
+    /// The joint (`s1`).
+    pub joint: String,
+    /// First clamped time \[s\].
+    pub from: f64,
+    /// Last clamped time \[s\].
+    pub to: f64,
+    /// Largest torque magnitude the controller asked for \[N·m\].
+    pub peak_demand: f64,
+    /// The effort limit \[N·m\].
+    pub limit: f64,
+}
+
+/// Whether torque-limited gravity compensation can hold the initial pose.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct HoldOut {
+    /// Whether every joint's gravity torque is within its effort limit.
+    pub holds: bool,
+    /// The gravity torques needed at the initial pose \[N·m\].
+    pub needed: JointsOut,
+    /// The joints that need more than their effort limit.
+    pub short: Vec<String>,
+}
+
+/// What the model leaves out, in every simulation answer.
+pub const S1_SPRINGS_NOTE: &str = "the model has no S1 springs: the real Baxter carries much of the arm's weight on two springs at S1, so S1 needs more torque here than on the robot";
+
 /// The simulated motion.
 #[derive(Debug, Serialize, Deserialize, ToSchema)]
 pub struct SimulateResponse {
@@ -209,8 +238,18 @@ pub struct SimulateResponse {
     pub potential_energy: Vec<f64>,
     /// Whether a control torque was clamped to its effort limit.
     pub saturated: bool,
+    /// The joints whose control torque was clamped, in joint order: from when to when and how
+    /// much torque the controller asked for. Empty when nothing was clamped.
+    pub saturation: Vec<SaturationOut>,
     /// Whether a joint hit a stop.
     pub hit_stop: bool,
+    /// For gravity compensation and PD (which add `g(q)`): the gravity torque each joint needs
+    /// at the start against its effort limit, and whether the arm can hold itself there.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hold: Option<HoldOut>,
+    /// What the answer should be read with: warnings (a pose the arm cannot hold) and what the
+    /// model leaves out (S1's springs).
+    pub notes: Vec<String>,
     /// For `pd`/`computed_torque`: the deviation from the reference.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tracking_error: Option<TrackingError>,
@@ -527,6 +566,7 @@ impl Endpoint for SimulateOp {
                         let c = unit.from_rad(arm.limits[k].velocity);
                         (Some(-c), Some(c))
                     }),
+                    cap: false,
                 },
                 torque_column(&rec.torques, &effort),
             ];
@@ -557,6 +597,48 @@ impl Endpoint for SimulateOp {
             let fin: JointVector = std::array::from_fn(|k| last[k] - d.q[k]);
             TrackingError { max: out(&max), final_error: out(&fin) }
         });
+        let saturation: Vec<SaturationOut> = rec
+            .saturation
+            .iter()
+            .enumerate()
+            .filter_map(|(k, s)| {
+                s.map(|s| SaturationOut {
+                    joint: JOINT_NAMES[k].to_string(),
+                    from: s.first,
+                    to: s.last,
+                    peak_demand: s.peak_demand,
+                    limit: s.limit,
+                })
+            })
+            .collect();
+        let compensates = matches!(control_name, ControlName::GravityCompensation | ControlName::Pd);
+        let check = compensates.then(|| simulate::gravity_hold(&model, &q0, &effort));
+        let mut notes = Vec::new();
+        if let Some(g) = check.as_ref().filter(|g| !g.holds()) {
+            let what: Vec<String> = g
+                .short()
+                .into_iter()
+                .map(|k| {
+                    format!(
+                        "{} needs {:.2} N·m against its {} N·m limit",
+                        JOINT_NAMES[k],
+                        g.needed[k].abs(),
+                        effort[k]
+                    )
+                })
+                .collect();
+            notes.push(format!(
+                "the arm cannot hold itself at the initial pose within the effort limits ({}){}",
+                what.join(", "),
+                if clamp { "; the torques are clamped and it sags" } else { "" }
+            ));
+        }
+        let hold = check.map(|g| HoldOut {
+            holds: g.holds(),
+            needed: JointsOut::from_array(&g.needed),
+            short: g.short().into_iter().map(|k| JOINT_NAMES[k].to_string()).collect(),
+        });
+        notes.push(S1_SPRINGS_NOTE.to_string());
         let resp = SimulateResponse {
             arm: arm_name,
             frame,
@@ -573,7 +655,10 @@ impl Endpoint for SimulateOp {
             kinetic_energy: rec.kinetic_energy,
             potential_energy: rec.potential_energy,
             saturated: rec.saturated,
+            saturation,
             hit_stop: rec.hit_stop,
+            hold,
+            notes,
             tracking_error,
         };
         Reply::json(&resp)

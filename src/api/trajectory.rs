@@ -607,6 +607,7 @@ pub fn position_column<'a>(arm: &Arm, unit: AngleUnit, values: &'a [JointVector]
         limits: std::array::from_fn(|k| {
             (Some(unit.from_rad(arm.limits[k].lower)), Some(unit.from_rad(arm.limits[k].upper)))
         }),
+        cap: false,
     }
 }
 
@@ -618,6 +619,7 @@ pub fn torque_column<'a>(values: &'a [JointVector], effort: &JointVector) -> Col
         unit: "N·m",
         values,
         limits: std::array::from_fn(|k| (Some(-effort[k]), Some(effort[k]))),
+        cap: false,
     }
 }
 
@@ -799,6 +801,8 @@ impl Endpoint for TrajectoryOp {
                         let c = unit.from_rad(spec.limits.velocity[k]);
                         (c.is_finite().then_some(-c), c.is_finite().then_some(c))
                     }),
+                    // velocity_scale × the URDF limit is a cap unless the scale is 1.
+                    cap: (0..N_JOINTS).any(|k| spec.limits.velocity[k] != arm.limits[k].velocity),
                 },
                 Column {
                     name: "acceleration",
@@ -808,6 +812,8 @@ impl Endpoint for TrajectoryOp {
                         let c = unit.from_rad(spec.limits.acceleration[k]);
                         (Some(-c), Some(c))
                     }),
+                    // The URDF has no acceleration limits: max_acceleration or its default.
+                    cap: true,
                 },
             ];
             if let Some(t) = &torques {

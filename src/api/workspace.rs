@@ -29,7 +29,7 @@ use crate::kinematics::workspace::{
     OccupancySlice, PositionChain, Workspace, WorkspaceError, WorkspaceSpec, sample_workspace,
 };
 use crate::model::{Arm, JOINT_NAMES, JointVector, N_JOINTS};
-use crate::plot::workspace::{DEFAULT_SIZE, MAX_SIZE, MIN_SIZE, WorkspaceFigure, render};
+use crate::plot::workspace::{DEFAULT_PNG_SIZE, DEFAULT_SIZE, MAX_SIZE, MIN_SIZE, WorkspaceFigure, render};
 
 /// Largest `samples` a request may ask for.
 pub const MAX_SAMPLES: u64 = 10_000_000;
@@ -138,10 +138,10 @@ pub struct WorkspaceRequest {
     /// `json`, `svg` or `png`; without it the `Accept` header decides (default JSON).
     #[serde(default)]
     pub format: Option<OutputFormat>,
-    /// Figure width, 400 … 4000 px (default 1500).
+    /// Figure width, 400 … 4000 px (default 1500 for SVG, 3000 for PNG).
     #[serde(default)]
     pub width: Option<u32>,
-    /// Figure height, 200 … 3000 px (default 600).
+    /// Figure height, 200 … 3000 px (default 600 for SVG, 1200 for PNG).
     #[serde(default)]
     pub height: Option<u32>,
     /// Time budget, 1 … 30,000 ms (default 10,000); sampling stops when it runs out and the
@@ -443,7 +443,8 @@ fn joint_box(
 pub struct Job {
     spec: WorkspaceSpec,
     format: OutputFormat,
-    size: (u32, u32),
+    /// The asked size; `None`: the format's default.
+    size: (Option<u32>, Option<u32>),
     max_points: usize,
     slices: Vec<SliceIn>,
     query: Vec<Position>,
@@ -515,7 +516,9 @@ fn run_job(job: Job) -> Result<WorkspaceAnswer, WorkspaceError> {
             frame: frame_name,
             p_frame_base: job.p_frame_base,
         };
-        let bytes = render(&fig, format, job.size.0, job.size.1).map_err(|e| {
+        let default = if format == crate::plot::ImageFormat::Png { DEFAULT_PNG_SIZE } else { DEFAULT_SIZE };
+        let (width, height) = (job.size.0.unwrap_or(default.0), job.size.1.unwrap_or(default.1));
+        let bytes = render(&fig, format, width, height).map_err(|e| {
             tracing::error!(error = %e, "drawing the workspace figure failed");
             WorkspaceError::Invalid("the figure could not be drawn")
         })?;
@@ -642,11 +645,11 @@ impl Endpoint for WorkspaceOp {
             }
         }
         let width = req.width.unwrap_or(DEFAULT_SIZE.0);
-        if !(MIN_SIZE.0..=MAX_SIZE.0).contains(&width) {
+        if req.width.is_some() && !(MIN_SIZE.0..=MAX_SIZE.0).contains(&width) {
             errors.push("/width", format!("must be from {} to {} px", MIN_SIZE.0, MAX_SIZE.0));
         }
         let height = req.height.unwrap_or(DEFAULT_SIZE.1);
-        if !(MIN_SIZE.1..=MAX_SIZE.1).contains(&height) {
+        if req.height.is_some() && !(MIN_SIZE.1..=MAX_SIZE.1).contains(&height) {
             errors.push("/height", format!("must be from {} to {} px", MIN_SIZE.1, MAX_SIZE.1));
         }
         let timeout_ms = req.timeout_ms.unwrap_or(DEFAULT_TIMEOUT_MS);
@@ -672,7 +675,7 @@ impl Endpoint for WorkspaceOp {
                 deadline: Some(started + Duration::from_millis(timeout_ms)),
             },
             format,
-            size: (width, height),
+            size: (req.width.map(|_| width), req.height.map(|_| height)),
             max_points: max_points as usize,
             slices,
             query,

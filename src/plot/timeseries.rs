@@ -19,6 +19,9 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 use super::{FONT, ImageFormat, PlotError, encode_png, ensure_font};
 use crate::model::{JointVector, N_JOINTS};
 
+/// The colour of caps (limits chosen by the request or the server, not the robot's).
+const CAP_COLOUR: RGBColor = RGBColor(225, 120, 0);
+
 /// Most points drawn per curve.
 pub const MAX_POINTS_PER_CURVE: usize = 1500;
 
@@ -33,6 +36,10 @@ pub struct Column<'a> {
     pub values: &'a [JointVector],
     /// Per joint, the `(lower, upper)` limits to draw (either may be absent).
     pub limits: [(Option<f64>, Option<f64>); N_JOINTS],
+    /// Whether these limits are caps chosen by the request or the server's defaults (such as the
+    /// planner's 4 rad/s² acceleration cap) rather than the robot's own (URDF) limits. URDF
+    /// limits are dashed red lines; caps are dotted orange lines, and the panels say "cap".
+    pub cap: bool,
 }
 
 /// A figure: columns of joint time series sharing one time axis.
@@ -116,7 +123,21 @@ impl Figure<'_> {
             let (ymin, ymax) = (axis.min, axis.max);
             let mut chart = ChartBuilder::on(area)
                 .margin(6)
-                .caption(format!("{} {}", self.joint_names[j], col.name), (FONT, 15))
+                .caption(
+                    match (col.cap, axis.shown.as_slice()) {
+                        (true, [a, b]) if (a + b).abs() <= 1e-12 * a.abs() => {
+                            format!(
+                                "{} {} (cap ±{} {})",
+                                self.joint_names[j],
+                                col.name,
+                                limit_label(b.abs()),
+                                col.unit
+                            )
+                        }
+                        _ => format!("{} {}", self.joint_names[j], col.name),
+                    },
+                    (FONT, 15),
+                )
                 .x_label_area_size(if j + 1 == N_JOINTS { 38 } else { 24 })
                 .y_label_area_size(60)
                 .build_cartesian_2d(t0..t1, ymin..ymax)
@@ -133,33 +154,36 @@ impl Figure<'_> {
                 .light_line_style(RGBColor(235, 235, 235))
                 .draw()
                 .map_err(err)?;
-            for limit in &axis.shown {
-                chart
-                    .draw_series(DashedLineSeries::new(
-                        [(t0, *limit), (t1, *limit)],
-                        6,
-                        4,
-                        ShapeStyle::from(&RED).stroke_width(1),
-                    ))
-                    .map_err(err)?;
-            }
             if !axis.off_scale.is_empty() {
+                let word = if col.cap { "cap" } else { "limit" };
                 let text = match axis.off_scale.as_slice() {
                     [a, b] if (a + b).abs() <= 1e-12 * a.abs() => {
-                        format!("limits ±{} off scale", limit_label(b.abs()))
+                        format!("{word}s ±{} off scale", limit_label(b.abs()))
                     }
-                    [a, b] => format!("limits {}, {} off scale", limit_label(*a), limit_label(*b)),
-                    [a, ..] => format!("limit {} off scale", limit_label(*a)),
+                    [a, b] => format!("{word}s {}, {} off scale", limit_label(*a), limit_label(*b)),
+                    [a, ..] => format!("{word} {} off scale", limit_label(*a)),
                     [] => String::new(),
                 };
                 let style = TextStyle::from((FONT, 11).into_font())
-                    .color(&RGBColor(190, 0, 0))
+                    .color(if col.cap { &CAP_COLOUR } else { &RGBColor(190, 0, 0) })
                     .pos(Pos::new(HPos::Right, VPos::Top));
                 chart.draw_series(std::iter::once(Text::new(text, (t1, ymax), style))).map_err(err)?;
             }
             chart
                 .draw_series(LineSeries::new(points, ShapeStyle::from(&BLUE).stroke_width(2)))
                 .map_err(err)?;
+            // Limits over the curve, so that a joint held on its limit (a clamped torque) shows it.
+            let (dash, gap, colour) = if col.cap { (2, 4, CAP_COLOUR) } else { (6, 4, RED) };
+            for limit in &axis.shown {
+                chart
+                    .draw_series(DashedLineSeries::new(
+                        [(t0, *limit), (t1, *limit)],
+                        dash,
+                        gap,
+                        ShapeStyle::from(&colour).stroke_width(if col.cap { 2 } else { 1 }),
+                    ))
+                    .map_err(err)?;
+            }
         }
         Ok(())
     }
@@ -260,8 +284,27 @@ mod tests {
             joint_names: ["s0", "s1", "e0", "e1", "w0", "w1", "w2"],
             times,
             columns: vec![
-                Column { name: "position", unit: "rad", values, limits: [(Some(-1.0), Some(1.0)); N_JOINTS] },
-                Column { name: "velocity", unit: "rad/s", values, limits: [(None, None); N_JOINTS] },
+                Column {
+                    name: "position",
+                    unit: "rad",
+                    values,
+                    limits: [(Some(-1.0), Some(1.0)); N_JOINTS],
+                    cap: false,
+                },
+                Column {
+                    name: "velocity",
+                    unit: "rad/s",
+                    values,
+                    limits: [(None, None); N_JOINTS],
+                    cap: false,
+                },
+                Column {
+                    name: "acceleration",
+                    unit: "rad/s²",
+                    values,
+                    limits: [(Some(-0.06), Some(0.06)); N_JOINTS],
+                    cap: true,
+                },
             ],
         }
     }
@@ -318,5 +361,8 @@ mod tests {
         let values: Vec<JointVector> = times.iter().map(|t| [0.05 * t; N_JOINTS]).collect();
         let svg = String::from_utf8(figure(&times, &values).render(ImageFormat::Svg).unwrap()).unwrap();
         assert!(svg.contains("limits ±1 off scale"), "no off-scale note");
+        // The acceleration column's limits are a cap: named so, in the cap's colour, dotted.
+        assert!(svg.contains("e1 acceleration (cap ±0.06 rad/s²)"), "no cap caption");
+        assert!(svg.contains("#E17800"), "the cap is not drawn in its own colour");
     }
 }

@@ -453,6 +453,16 @@ pub fn limit_errors(
     pointers: &[String; N_JOINTS],
     unit: AngleUnit,
 ) -> Vec<FieldError> {
+    // Radians that are out of the limits but would all be inside them as degrees, with one at
+    // least beyond a turn: degrees without "angle_unit": "deg".
+    let looks_like_degrees = unit == AngleUnit::Rad
+        && values.iter().flatten().any(|q| q.abs() > std::f64::consts::TAU)
+        && (0..N_JOINTS).all(|k| values[k].is_none_or(|q| !outside_limits(arm, k, q.to_radians())));
+    let advice = if looks_like_degrees {
+        "these values look like degrees: add \"angle_unit\": \"deg\" (angles are radians unless the request says so)"
+    } else {
+        "set \"check_limits\": false to allow it"
+    };
     let mut errors = Vec::new();
     for k in 0..N_JOINTS {
         let Some(q) = values[k] else { continue };
@@ -462,7 +472,7 @@ pub fn limit_errors(
             errors.push(FieldError::new(
                 &pointers[k],
                 format!(
-                    "{} = {} {u} is outside the joint limits [{}, {}] {u} of {} (set \"check_limits\": false to allow it)",
+                    "{} = {} {u} is outside the joint limits [{}, {}] {u} of {} ({advice})",
                     JOINT_NAMES[k],
                     fmt_num(unit.from_rad(q)),
                     fmt_num(unit.from_rad(l.lower)),

@@ -150,12 +150,32 @@ pub struct Units {
     pub length: String,
     /// `"rad"` or `"deg"`, as the request asked.
     pub angle: AngleUnit,
+    /// Joint torques (dynamics answers): always `"N·m"`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(example = "N·m")]
+    pub torque: Option<String>,
+    /// Energies (dynamics answers): always `"J"`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(example = "J")]
+    pub energy: Option<String>,
+    /// Masses (dynamics, `/robot`): always `"kg"`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(example = "kg")]
+    pub mass: Option<String>,
 }
 
 impl Units {
     /// Metres and the request's angle unit.
     pub fn new(angle: AngleUnit) -> Self {
-        Self { length: "m".to_string(), angle }
+        Self { length: "m".to_string(), angle, torque: None, energy: None, mass: None }
+    }
+
+    /// With the units of dynamics answers: torques in N·m, energies in J, masses in kg.
+    pub fn with_dynamics(mut self) -> Self {
+        self.torque = Some("N·m".to_string());
+        self.energy = Some("J".to_string());
+        self.mass = Some("kg".to_string());
+        self
     }
 }
 

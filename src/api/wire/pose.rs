@@ -34,9 +34,11 @@ impl Position {
     }
 }
 
-/// A unit quaternion, scalar last.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+/// A unit quaternion, scalar last, always an object `{"x", "y", "z", "w"}`: an array is refused
+/// (422 at its pointer), because its order — x, y, z, w (ROS, Eigen's coeffs) or w, x, y, z
+/// (Eigen's constructor, many papers) — cannot be told from the numbers. Positions (`[x, y, z]`)
+/// and rpy (`[roll, pitch, yaw]`) may be arrays: their order is not ambiguous.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, ToSchema)]
 pub struct Quaternion {
     /// x (i) component.
     pub x: f64,
@@ -46,6 +48,38 @@ pub struct Quaternion {
     pub z: f64,
     /// w, the scalar part.
     pub w: f64,
+}
+
+/// What a quaternion given as an array is told.
+pub const QUATERNION_ARRAY_REFUSED: &str = "a quaternion must be an object {\"x\": …, \"y\": …, \"z\": …, \"w\": …} (scalar last); an array is refused because its order (x, y, z, w or w, x, y, z) is ambiguous";
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct QuaternionFields {
+    x: f64,
+    y: f64,
+    z: f64,
+    w: f64,
+}
+
+impl<'de> Deserialize<'de> for Quaternion {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> serde::de::Visitor<'de> for V {
+            type Value = Quaternion;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a quaternion object {\"x\", \"y\", \"z\", \"w\"}")
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(self, map: A) -> Result<Quaternion, A::Error> {
+                let q = QuaternionFields::deserialize(serde::de::value::MapAccessDeserializer::new(map))?;
+                Ok(Quaternion { x: q.x, y: q.y, z: q.z, w: q.w })
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(self, _seq: A) -> Result<Quaternion, A::Error> {
+                Err(serde::de::Error::custom(QUATERNION_ARRAY_REFUSED))
+            }
+        }
+        d.deserialize_any(V)
+    }
 }
 
 /// Fixed-axis XYZ angles (roll about x, then pitch about y, then yaw about z), as ROS tf uses.
@@ -153,8 +187,19 @@ pub fn parse_pose(p: &PoseIn, pointer: &str, unit: AngleUnit) -> Result<Se3, Vec
         }
     } else if let Some(rpy) = &p.rpy {
         let a = [rpy.roll, rpy.pitch, rpy.yaw];
+        let big = (unit == AngleUnit::Rad).then(|| a.iter().position(|v| v.abs() > RPY_MAX_RAD)).flatten();
         if !a.iter().all(|v| v.is_finite()) {
             errors.push(FieldError::new(join(pointer, "rpy"), "rpy angles must be finite"));
+            None
+        } else if let Some(i) = big {
+            let name = ["roll", "pitch", "yaw"][i];
+            errors.push(FieldError::new(
+                join(&join(pointer, "rpy"), name),
+                format!(
+                    "{name} = {} rad is more than a turn; angles are in radians unless the request says \"angle_unit\": \"deg\" (which this looks like)",
+                    fmt_num(a[i])
+                ),
+            ));
             None
         } else {
             Some(math::rotation_from_rpy(unit.to_rad(a[0]), unit.to_rad(a[1]), unit.to_rad(a[2])))
@@ -167,6 +212,10 @@ pub fn parse_pose(p: &PoseIn, pointer: &str, unit: AngleUnit) -> Result<Se3, Vec
         _ => Err(errors),
     }
 }
+
+/// Largest magnitude of an rpy angle given in radians: one turn. Beyond it, the value is far
+/// more likely degrees without `"angle_unit": "deg"` (roll 180) than radians.
+pub const RPY_MAX_RAD: f64 = std::f64::consts::TAU;
 
 /// An optional number checked against `[lo, hi]`: `default` when it is left out, and also when
 /// it is out of range (then an error at `pointer` is recorded).

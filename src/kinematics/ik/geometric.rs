@@ -234,6 +234,31 @@ pub struct GeometricModel<'a> {
     pub limits: &'a [JointLimit; N_JOINTS],
 }
 
+/// How many closed-form branches a target has: `(found, inside)`, the finite branches of the
+/// closed form (at most 8) and how many of them lie inside the joint limits (and keep the
+/// problem's fixed joints); `found − inside` were dropped by the limits.
+pub fn branch_counts(model: &GeometricModel, problem: &IkProblem) -> (usize, usize) {
+    let e0 = problem.fixed[E0].unwrap_or(0.0);
+    let x_base_hand = match &problem.x_hand_tool {
+        Some(t) => problem.x_base_target * t.inverse(),
+        None => problem.x_base_target,
+    };
+    let x_shoulder_hand = model.approx.x_base_shoulder.inverse() * x_base_hand;
+    let limits = model.limits;
+    let all: Vec<JointVector> = branches(&model.approx, &x_shoulder_hand, e0)
+        .into_iter()
+        .filter(|q| q.iter().all(|v| v.is_finite()))
+        .collect();
+    let inside = all
+        .iter()
+        .filter(|q| {
+            (0..N_JOINTS).all(|k| q[k] >= limits[k].lower && q[k] <= limits[k].upper)
+                && problem.fixed.iter().enumerate().all(|(k, f)| f.is_none_or(|v| q[k] == v))
+        })
+        .count();
+    (all.len(), inside)
+}
+
 /// Solves `problem` by the closed form, with E0 at `problem.fixed[E0]` (0 when not fixed).
 ///
 /// Without `refine`, every branch inside the limits is returned as a solution with its true

@@ -1,0 +1,175 @@
+//! What tripped a new user in the first hour, through HTTP, so that it stays fixed: saturation
+//! and the S1 springs in /simulate, quaternion arrays, degrees without `angle_unit`, the
+//! geometric IK's branch counts, units and decimals, unknown routes, and the pictures' defaults.
+
+mod common;
+
+use common::*;
+use serde_json::{Value, json};
+
+fn detail_at<'a>(body: &'a Value, pointer: &str) -> &'a str {
+    body["errors"]
+        .as_array()
+        .and_then(|e| e.iter().find(|e| e["pointer"] == pointer))
+        .and_then(|e| e["detail"].as_str())
+        .unwrap_or_else(|| panic!("no error at {pointer} in {body}"))
+}
+
+#[tokio::test]
+async fn simulate_names_the_saturated_joint_and_warns_that_the_arm_cannot_hold_itself() {
+    let app = spawn_app().await;
+    let body = json!({"joints": [0, -0.5, 0, 1, 0, 0.5, 0], "duration": 1.0, "dt": 0.001,
+                      "sample_dt": 0.1, "control": "gravity_compensation"});
+    let (status, v) = app.post("/simulate", &body).await;
+    assert_eq!(status, 200, "{v}");
+    assert_eq!(v["saturated"], true);
+    let sat = v["saturation"].as_array().unwrap();
+    assert_eq!(sat.len(), 1, "{sat:?}");
+    assert_eq!(sat[0]["joint"], "s1");
+    assert_eq!(sat[0]["from"], 0.0);
+    assert!((sat[0]["to"].as_f64().unwrap() - 1.0).abs() < 1e-9);
+    assert_eq!(sat[0]["limit"], 50.0);
+    assert!(sat[0]["peak_demand"].as_f64().unwrap() > 50.06);
+    assert_eq!(v["hold"]["holds"], false);
+    assert_eq!(v["hold"]["short"], json!(["s1"]));
+    let notes: Vec<&str> = v["notes"].as_array().unwrap().iter().map(|n| n.as_str().unwrap()).collect();
+    assert!(
+        notes.iter().any(|n| n.contains("cannot hold itself") && n.contains("s1 needs 50.06 N·m")),
+        "{notes:?}"
+    );
+    assert!(notes.iter().any(|n| n.contains("no S1 springs")), "{notes:?}");
+
+    // The README's pose is held: nothing clamped, the arm still, the springs note kept.
+    let body = json!({"joints": [0, -0.5, 0, 1.5, 0, 0.5, 0], "duration": 1.0, "dt": 0.001,
+                      "sample_dt": 0.1, "control": "gravity_compensation"});
+    let (status, v) = app.post("/simulate", &body).await;
+    assert_eq!(status, 200, "{v}");
+    assert_eq!(v["saturated"], false);
+    assert_eq!(v["saturation"], json!([]));
+    assert_eq!(v["hold"]["holds"], true);
+    let last = v["positions"].as_array().unwrap().last().unwrap();
+    assert!((last["e1"].as_f64().unwrap() - 1.5).abs() < 1e-9, "{last}");
+    assert_eq!(v["notes"].as_array().unwrap().len(), 1);
+}
+
+#[tokio::test]
+async fn a_quaternion_array_is_refused_at_its_pointer_with_the_object_form() {
+    let app = spawn_app().await;
+    let (status, v) =
+        app.post("/ik", &json!({"target": {"position": [0.7, 0.4, 0.2], "orientation": [1, 0, 0, 0]}})).await;
+    assert_problem(status, &v, 422, Some("/target/orientation"));
+    let d = detail_at(&v, "/target/orientation");
+    assert!(d.contains(r#"{"x": …, "y": …, "z": …, "w": …}"#) && d.contains("ambiguous"), "{d}");
+    // The object form and the array forms kept (position, rpy) are read.
+    let (status, v) = app
+        .post("/ik", &json!({"target": {"position": [0.7, 0.4, 0.2], "orientation": {"x": 1, "y": 0, "z": 0, "w": 0}}}))
+        .await;
+    assert_eq!(status, 200, "{v}");
+    let (status, v) =
+        app.post("/ik", &json!({"target": {"position": [0.7, 0.4, 0.2], "rpy": [3.0, 0, 0]}})).await;
+    assert_eq!(status, 200, "{v}");
+}
+
+#[tokio::test]
+async fn degree_values_without_angle_unit_are_told_so() {
+    let app = spawn_app().await;
+    let (status, v) = app.post("/fk", &json!({"joints": [0, -30, 0, 60, 0, 45, 0]})).await;
+    assert_problem(status, &v, 422, Some("/joints/1"));
+    let d = detail_at(&v, "/joints/1");
+    assert!(d.contains("look like degrees") && d.contains(r#""angle_unit": "deg""#), "{d}");
+    assert!(!d.contains("check_limits"), "{d}");
+    // A real radian value out of the limits keeps the check_limits advice.
+    let (status, v) = app.post("/fk", &json!({"joints": [0, 0, 0, 3, 0, 0, 0]})).await;
+    assert_problem(status, &v, 422, Some("/joints/3"));
+    assert!(detail_at(&v, "/joints/3").contains("check_limits"));
+    // IK rpy roll 180 in radians.
+    let (status, v) = app
+        .post("/ik", &json!({"target": {"position": {"x": 0.7, "y": 0.4, "z": 0.2}, "rpy": {"roll": 180, "pitch": 0, "yaw": 0}}}))
+        .await;
+    assert_problem(status, &v, 422, Some("/target/rpy/roll"));
+    assert!(detail_at(&v, "/target/rpy/roll").contains(r#""angle_unit": "deg""#));
+    let (status, v) = app
+        .post("/ik", &json!({"angle_unit": "deg", "target": {"position": {"x": 0.7, "y": 0.4, "z": 0.2}, "rpy": {"roll": 180, "pitch": 0, "yaw": 0}}}))
+        .await;
+    assert_eq!(status, 200, "{v}");
+}
+
+#[tokio::test]
+async fn geometric_ik_says_how_many_branches_it_found_and_the_limits_dropped() {
+    let app = spawn_app().await;
+    let body = json!({"method": "geometric", "fixed": {"e0": 0.0},
+        "target": {"position": {"x": 0.7, "y": 0.4, "z": 0.2}, "rpy": {"roll": std::f64::consts::PI, "pitch": 0, "yaw": 0}}});
+    let (status, v) = app.post("/ik", &body).await;
+    assert_eq!(status, 200, "{v}");
+    let b = &v["branches"];
+    let (found, inside, dropped) = (
+        b["found"].as_u64().unwrap(),
+        b["within_limits"].as_u64().unwrap(),
+        b["dropped_by_limits"].as_u64().unwrap(),
+    );
+    assert!(found > 1 && found <= 8, "{b}");
+    assert_eq!(found, inside + dropped);
+    assert_eq!(v["solutions"].as_array().unwrap().len() as u64, inside, "{v}");
+    // The numeric method has no branches.
+    let (_, v) = app.post("/ik", &json!({"target": body["target"]})).await;
+    assert!(v.get("branches").is_none(), "{v}");
+}
+
+#[tokio::test]
+async fn answers_say_their_units_and_rows() {
+    let app = spawn_app().await;
+    let (status, v) = app.post("/jacobian", &json!({"joints": [0.3, -0.5, 0.2, 1.1, -0.4, 0.9, 0.1]})).await;
+    assert_eq!(status, 200, "{v}");
+    assert_eq!(v["rows"], json!(["vx", "vy", "vz", "wx", "wy", "wz"]));
+    let (status, v) = app
+        .post("/dynamics", &json!({"joints": [0, -0.5, 0, 1, 0, 0.5, 0], "include": ["kinetic_energy"]}))
+        .await;
+    assert_eq!(status, 200, "{v}");
+    assert_eq!(v["units"]["torque"], "N·m");
+    assert_eq!(v["units"]["energy"], "J");
+    let (status, v) = app.get("/robot").await;
+    assert_eq!(status, 200);
+    assert_eq!(v["units"]["effort"], "N·m");
+    assert_eq!(v["units"]["inertia"], "kg·m²");
+    let text = v.to_string();
+    assert!(!text.contains("99999999") && !text.contains("00000001"), "float noise in /robot");
+    let links = v["arms"]["left"]["links"].as_array().unwrap();
+    assert!(links.iter().any(|l| l["center_of_mass"]["y"] == 0.00086), "the URDF's 0.00086 is not echoed");
+}
+
+#[tokio::test]
+async fn an_unknown_route_lists_the_endpoints() {
+    let app = spawn_app().await;
+    for path in ["/kinematics", "/fk/"] {
+        let (status, v) = app.get(path).await;
+        assert_eq!(status, 404, "{v}");
+        let d = v["detail"].as_str().unwrap();
+        for e in ["POST /fk", "POST /ik", "POST /simulate", "GET /robot", "/docs"] {
+            assert!(d.contains(e), "{path}: {e} missing from {d}");
+        }
+    }
+}
+
+#[tokio::test]
+async fn pictures_default_to_print_resolution_and_draw_the_acceleration_cap_as_a_cap() {
+    let app = spawn_app().await;
+    let res = app
+        .client
+        .post(app.url("/workspace"))
+        .header("accept", "image/png")
+        .json(&json!({"samples": 2000}))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(res.status(), 200);
+    let png = res.bytes().await.unwrap();
+    let info = png::Decoder::new(std::io::Cursor::new(png)).read_info().unwrap().info().clone();
+    assert_eq!((info.width, info.height), (3000, 1200));
+    let body = json!({"format": "svg",
+        "waypoints": [[0, -0.5, 0, 1, 0, 0.5, 0], [0.5, -0.3, 0.2, 1.2, 0.1, 0.4, 0], [0, -0.5, 0, 1, 0, 0.5, 0]]});
+    let res = app.client.post(app.url("/trajectory")).json(&body).send().await.unwrap();
+    assert_eq!(res.status(), 200);
+    let svg = res.text().await.unwrap();
+    assert!(svg.contains("s0 acceleration (cap ±4 rad/s²)"), "the default cap is not named as one");
+    assert!(svg.contains("caps ±4 off scale"), "far caps are not named as caps");
+}
