@@ -49,7 +49,10 @@ async fn batch_inverse_dynamics_and_every_term_match_the_reference_for_both_arms
         assert_eq!(status, 200, "{body}");
         assert_eq!(body["arm"], side);
         assert_eq!(body["frame"], "base");
-        assert_eq!(body["units"], json!({"length": "m", "angle": "rad"}));
+        assert_eq!(
+            body["units"],
+            json!({"length": "m", "angle": "rad", "torque": "N·m", "energy": "J", "mass": "kg"})
+        );
         assert_eq!(body["dynamics_model"], "rigid_body");
         assert_eq!(body["gravity"], json!([0.0, 0.0, -9.81]));
         let results = body["results"].as_array().unwrap();

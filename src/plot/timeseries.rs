@@ -124,8 +124,8 @@ impl Figure<'_> {
             let mut chart = ChartBuilder::on(area)
                 .margin(6)
                 .caption(
-                    match (col.cap, axis.shown.as_slice()) {
-                        (true, [a, b]) if (a + b).abs() <= 1e-12 * a.abs() => {
+                    match (col.cap, [lo, hi]) {
+                        (true, [Some(a), Some(b)]) if (a + b).abs() <= 1e-12 * a.abs() => {
                             format!(
                                 "{} {} (cap ±{} {})",
                                 self.joint_names[j],
