@@ -1,0 +1,882 @@
+//! Inverse kinematics of both arms: a target pose per hand (either hand may be free), and
+//! optionally a relative pose that holds the right end-effector in the left end-effector's
+//! frame (`x_left_right`, see [the module above](super)).
+//!
+//! - **Two hands, no relative pose.** The arms do not constrain each other, so each hand with a
+//!   target is solved by the single-arm solver ([`numeric`]) with its own tool, fixed joints and
+//!   seed; a free arm stays at its seed (clamped into its limits, fixed joints at their values).
+//!   A solution is one pair; with several wanted, the pairs of the arms' distinct solutions are
+//!   taken nearest to the seeds first.
+//! - **Relative pose.** Both arms are solved together as one 14-joint problem: damped least
+//!   squares in the Levenberg–Marquardt form of the single-arm solver (Sugihara 2011) on the
+//!   stacked residual
+//!
+//!   ```text
+//!   e = [ e_rel ; e_hand ]        e_rel  = [p_T − p_R ; log(R_T R_Rᵀ)],  x_base_T = x_base_L · x_left_right
+//!                                 e_hand = [p* − p ; log(R* Rᵀ)] of the hand with a target (if any)
+//!   J = [ −J_T   J_R ]            J_T: the left arm's Jacobian of the point T rigidly attached
+//!       [  J_L    0  ]  (left)         to the left end-effector, J_R the right end-effector's
+//!    or [  0     J_R ]  (right)
+//!   Δq = Jᵀ (J Jᵀ + λ I)⁻¹ e,  λ = ½ eᵀe + λ₀,  q ← clamp(q + Δq, lower, upper)
+//!   ```
+//!
+//!   with the joint limits of both arms as hard boxes (the same active set as the single-arm
+//!   solver), the same stall test and random restarts inside the limits from a SplitMix64
+//!   generator seeded from the problem, and the same jump check (a tracking seed does not flip
+//!   to another branch where a nearby one exists). The rows are 6 (relative pose only), 9 (and a
+//!   hand's position) or 12 (and a hand's pose). A solution is one pair.
+//!
+//! A target together with a relative pose for both hands is over-determined and is refused
+//! ([`DualIkError::RelativePoseWithBothTargets`]), never silently resolved.
+//!
+//! **Collision between the arms** enters through a [`PairFilter`]: a pair it refuses is not a
+//! solution, and the search goes on (more distinct solutions per arm, or more restarts). When
+//! solutions were found but every one was refused, the status is `NoSolution` with
+//! [`DualIkOutcome::rejected`] > 0 and `closest` the first refused pair.
+//!
+//! Errors are the norm of the position difference \[m\] and the rotation angle \[rad\], as for
+//! one arm; the relative pose's errors are measured in the left end-effector's frame (the same
+//! numbers as in the base frame: a rotation keeps lengths and angles).
+
+use std::time::Instant;
+
+use super::{ArmKinematics, ArmPair, DUAL_JOINTS, DualJointVector, join, split};
+use crate::kinematics::ik::numeric::{self, NumericSettings, SplitMix64};
+use crate::kinematics::ik::{
+    DISTINCT_SOLUTION_GAP, IkMode, IkProblem, IkSolution, IkStatus, Tolerance, euclidean_distance,
+    pose_errors, provably_unreachable, rotation_error_vector,
+};
+use crate::kinematics::jacobian::ee_pose_and_jacobian;
+use crate::math::{Se3, Vec3};
+use crate::model::{JointLimit, JointVector, N_JOINTS, Side};
+
+/// What one arm brings to a both-arm problem.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ArmOptions {
+    /// Tool centre point in the hand frame, if the end-effector is a tool.
+    pub x_hand_tool: Option<Se3>,
+    /// Joints held at a given value \[rad\]; the others are free.
+    pub fixed: [Option<f64>; N_JOINTS],
+    /// Where the search starts \[rad\] (clamped into the limits; fixed joints take their value).
+    pub seed: JointVector,
+}
+
+impl ArmOptions {
+    /// No tool, nothing fixed, the mid-range seed.
+    pub fn new(limits: &[JointLimit; N_JOINTS]) -> Self {
+        Self { x_hand_tool: None, fixed: [None; N_JOINTS], seed: std::array::from_fn(|k| limits[k].mid()) }
+    }
+}
+
+/// One both-arm IK problem, validated, every pose in the base frame.
+#[derive(Clone, Copy, Debug)]
+pub struct DualIkProblem {
+    /// Target pose of each end-effector in the base frame; `None`: that hand is free.
+    pub target: ArmPair<Option<Se3>>,
+    /// The right end-effector's pose in the left end-effector's frame, to be held.
+    pub x_left_right: Option<Se3>,
+    /// Full pose or position only, for the hand targets (the relative pose is always a full
+    /// pose).
+    pub mode: IkMode,
+    /// Tool, fixed joints and seed of each arm.
+    pub arm: ArmPair<ArmOptions>,
+    /// Accepted errors, for each hand target and for the relative pose.
+    pub tolerance: Tolerance,
+    /// The search stops at this instant.
+    pub deadline: Instant,
+    /// Distinct pairs wanted (at least 1): max-norm gap over the 14 joints ≥
+    /// [`DISTINCT_SOLUTION_GAP`].
+    pub max_solutions: usize,
+    /// Seeds the random restarts.
+    pub rng_seed: u64,
+}
+
+impl DualIkProblem {
+    /// A full-pose problem with the given targets and relative pose, mid-range seeds, no tools,
+    /// the default tolerance, one solution and RNG seed 0.
+    pub fn new(
+        arms: &ArmPair<ArmKinematics<'_>>,
+        target: ArmPair<Option<Se3>>,
+        x_left_right: Option<Se3>,
+        deadline: Instant,
+    ) -> Self {
+        Self {
+            target,
+            x_left_right,
+            mode: IkMode::Pose,
+            arm: ArmPair::new(ArmOptions::new(arms.left.limits), ArmOptions::new(arms.right.limits)),
+            tolerance: Tolerance::default(),
+            deadline,
+            max_solutions: 1,
+            rng_seed: 0,
+        }
+    }
+}
+
+/// Why a both-arm problem is refused before any search.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum DualIkError {
+    /// A relative pose with targets for both hands is over-determined.
+    #[error("a relative pose goes with a target for one hand or none, not with targets for both")]
+    RelativePoseWithBothTargets,
+    /// Neither hand has a target and there is no relative pose.
+    #[error("nothing to solve: give a target for at least one hand, or a relative pose")]
+    NothingToSolve,
+}
+
+/// Decides whether a pair of joint vectors is acceptable (the hook for collision between the
+/// arms, and with the world). Any `Fn(&JointVector, &JointVector) -> bool` is one.
+pub trait PairFilter {
+    /// Whether the pair (left, right) \[rad\] may be a solution.
+    fn accept(&self, q_left: &JointVector, q_right: &JointVector) -> bool;
+}
+
+impl<F: Fn(&JointVector, &JointVector) -> bool> PairFilter for F {
+    fn accept(&self, q_left: &JointVector, q_right: &JointVector) -> bool {
+        self(q_left, q_right)
+    }
+}
+
+/// The filter that accepts every pair.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct AcceptAll;
+
+impl PairFilter for AcceptAll {
+    fn accept(&self, _: &JointVector, _: &JointVector) -> bool {
+        true
+    }
+}
+
+/// A position and an orientation error.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PoseError {
+    /// Distance \[m\].
+    pub position: f64,
+    /// Rotation angle \[rad\].
+    pub orientation: f64,
+}
+
+impl PoseError {
+    /// The errors of `x_reached` against `x_target` (both in the same frame).
+    pub fn between(x_target: &Se3, x_reached: &Se3) -> Self {
+        let (position, orientation) = pose_errors(x_target, x_reached);
+        Self { position, orientation }
+    }
+
+    /// Whether both are within `tolerance` (the orientation only when `mode` is a pose).
+    pub fn within(&self, tolerance: &Tolerance, mode: IkMode) -> bool {
+        self.position <= tolerance.position
+            && (mode == IkMode::Position || self.orientation <= tolerance.orientation)
+    }
+}
+
+/// One pair of joint vectors with the errors of its end-effector poses.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DualSolution {
+    /// Each arm's joint angles \[rad\], inside its limits.
+    pub joints: ArmPair<JointVector>,
+    /// Each end-effector's pose in the base frame.
+    pub pose: ArmPair<Se3>,
+    /// Each hand's error against its target (`None` for a free hand).
+    pub target_error: ArmPair<Option<PoseError>>,
+    /// The relative pose's error, in the left end-effector's frame (with a relative pose).
+    pub relative_error: Option<PoseError>,
+    /// Euclidean distance from the seeds over the 14 joints \[rad\].
+    pub distance_from_seed: f64,
+}
+
+/// The answer to a [`DualIkProblem`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct DualIkOutcome {
+    /// How the search ended. `NoSolution` with `rejected > 0`: solutions were found, the
+    /// filter refused every one.
+    pub status: IkStatus,
+    /// Distinct accepted pairs, nearest to the seeds first.
+    pub solutions: Vec<DualSolution>,
+    /// Without a solution: the closest pair reached, or the first refused one.
+    pub closest: Option<DualSolution>,
+    /// Pairs within tolerance that the filter refused.
+    pub rejected: u32,
+    /// Solver iterations spent (Jacobian evaluations, both arms together).
+    pub iterations: u32,
+    /// Starts tried.
+    pub restarts: u32,
+}
+
+/// Solver settings: the single-arm solver's for hands solved apart, and the coupled solver's.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DualSettings {
+    /// Each hand solved on its own (no relative pose).
+    pub single: NumericSettings,
+    /// The 14-joint problem (relative pose). `fruitless_attempts`, `unreachable_attempts` and
+    /// `max_attempts` mean what they mean for one arm.
+    pub coupled: NumericSettings,
+}
+
+impl Default for DualSettings {
+    /// The single-arm defaults for both (what `examples/dual_ik_bench.rs` measures).
+    fn default() -> Self {
+        Self { single: NumericSettings::default(), coupled: NumericSettings::default() }
+    }
+}
+
+/// Solves `problem` with the default settings.
+pub fn solve(
+    arms: &ArmPair<ArmKinematics<'_>>,
+    problem: &DualIkProblem,
+    filter: &impl PairFilter,
+) -> Result<DualIkOutcome, DualIkError> {
+    solve_with(arms, problem, filter, &DualSettings::default())
+}
+
+/// Solves `problem` with explicit settings: hands apart without a relative pose, the 14-joint
+/// problem with one.
+pub fn solve_with(
+    arms: &ArmPair<ArmKinematics<'_>>,
+    problem: &DualIkProblem,
+    filter: &impl PairFilter,
+    settings: &DualSettings,
+) -> Result<DualIkOutcome, DualIkError> {
+    let both = problem.target.left.is_some() && problem.target.right.is_some();
+    match problem.x_left_right {
+        Some(_) if both => Err(DualIkError::RelativePoseWithBothTargets),
+        Some(x_left_right) => Ok(solve_coupled(arms, problem, x_left_right, filter, &settings.coupled)),
+        None if problem.target.left.is_none() && problem.target.right.is_none() => {
+            Err(DualIkError::NothingToSolve)
+        }
+        None => Ok(solve_apart(arms, problem, filter, &settings.single)),
+    }
+}
+
+/// A seed clamped into the box, fixed joints at their values, non-finite values at mid-range.
+fn clamped_seed(limits: &[JointLimit; N_JOINTS], opts: &ArmOptions) -> JointVector {
+    std::array::from_fn(|k| match opts.fixed[k] {
+        Some(v) => v,
+        None if opts.seed[k].is_finite() => opts.seed[k].clamp(limits[k].lower, limits[k].upper),
+        None => limits[k].mid(),
+    })
+}
+
+/// Whether a fixed value lies outside its joint's limits (such a problem has no solution).
+fn fixed_outside(limits: &[JointLimit; N_JOINTS], opts: &ArmOptions) -> bool {
+    (0..N_JOINTS)
+        .any(|k| opts.fixed[k].is_some_and(|v| v.is_nan() || v < limits[k].lower || v > limits[k].upper))
+}
+
+// ---------------------------------------------------------------------------------------------
+// Hands apart.
+
+/// One arm's candidates: distinct solutions (or its seed when free), and the closest attempt.
+struct ArmCandidates {
+    solutions: Vec<IkSolution>,
+    closest: Option<IkSolution>,
+    status: IkStatus,
+    iterations: u32,
+    restarts: u32,
+}
+
+fn arm_candidates(
+    arm: &ArmKinematics<'_>,
+    side: Side,
+    problem: &DualIkProblem,
+    wanted: usize,
+    settings: &NumericSettings,
+) -> ArmCandidates {
+    let opts = problem.arm.get(side);
+    match problem.target.get(side) {
+        Some(x_base_target) => {
+            let p = IkProblem {
+                x_base_target: *x_base_target,
+                x_hand_tool: opts.x_hand_tool,
+                mode: problem.mode,
+                fixed: opts.fixed,
+                seed: opts.seed,
+                tolerance: problem.tolerance,
+                deadline: problem.deadline,
+                max_solutions: wanted,
+                rng_seed: problem.rng_seed ^ if side == Side::Left { 0 } else { 0x5851_F42D_4C95_7F2D },
+            };
+            let out = numeric::solve_with(arm.chain, arm.limits, &p, settings);
+            ArmCandidates {
+                solutions: out.solutions,
+                closest: out.closest,
+                status: out.status,
+                iterations: out.iterations,
+                restarts: out.restarts,
+            }
+        }
+        None => {
+            let q = clamped_seed(arm.limits, opts);
+            let x = super::end_effector(
+                crate::kinematics::fk::hand_pose(arm.chain, &q),
+                opts.x_hand_tool.as_ref(),
+            );
+            let s = IkSolution {
+                joints: q,
+                pose: x,
+                position_error: 0.0,
+                orientation_error: 0.0,
+                distance_from_seed: euclidean_distance(&q, &opts.seed),
+            };
+            if fixed_outside(arm.limits, opts) {
+                ArmCandidates {
+                    solutions: Vec::new(),
+                    closest: Some(s),
+                    status: IkStatus::NoSolution,
+                    iterations: 0,
+                    restarts: 0,
+                }
+            } else {
+                ArmCandidates {
+                    solutions: vec![s],
+                    closest: None,
+                    status: IkStatus::Solved,
+                    iterations: 0,
+                    restarts: 0,
+                }
+            }
+        }
+    }
+}
+
+fn pair_of(problem: &DualIkProblem, l: &IkSolution, r: &IkSolution) -> DualSolution {
+    let err = |side: Side, s: &IkSolution| {
+        problem
+            .target
+            .get(side)
+            .map(|_| PoseError { position: s.position_error, orientation: s.orientation_error })
+    };
+    DualSolution {
+        joints: ArmPair::new(l.joints, r.joints),
+        pose: ArmPair::new(l.pose, r.pose),
+        target_error: ArmPair::new(err(Side::Left, l), err(Side::Right, r)),
+        relative_error: None,
+        distance_from_seed: (l.distance_from_seed.powi(2) + r.distance_from_seed.powi(2)).sqrt(),
+    }
+}
+
+fn solve_apart(
+    arms: &ArmPair<ArmKinematics<'_>>,
+    problem: &DualIkProblem,
+    filter: &impl PairFilter,
+    settings: &NumericSettings,
+) -> DualIkOutcome {
+    let wanted = problem.max_solutions.max(1);
+    let mut per_arm = wanted;
+    let mut iterations = 0;
+    let mut restarts = 0;
+    loop {
+        let l = arm_candidates(&arms.left, Side::Left, problem, per_arm, settings);
+        let r = arm_candidates(&arms.right, Side::Right, problem, per_arm, settings);
+        iterations += l.iterations + r.iterations;
+        restarts += l.restarts + r.restarts;
+        let mut pairs: Vec<DualSolution> =
+            l.solutions.iter().flat_map(|a| r.solutions.iter().map(|b| pair_of(problem, a, b))).collect();
+        pairs.sort_by(|a, b| a.distance_from_seed.total_cmp(&b.distance_from_seed));
+        let total = pairs.len();
+        let first_refused = pairs.iter().find(|p| !filter.accept(&p.joints.left, &p.joints.right)).copied();
+        pairs.retain(|p| filter.accept(&p.joints.left, &p.joints.right));
+        let rejected = (total - pairs.len()) as u32;
+        pairs.truncate(wanted);
+        // Refused pairs, too few accepted, and an arm that may have more to give: ask each arm
+        // for more distinct solutions once.
+        let more = problem.target.left.is_some() || problem.target.right.is_some();
+        if pairs.len() < wanted
+            && rejected > 0
+            && more
+            && per_arm < 8 * wanted
+            && Instant::now() < problem.deadline
+        {
+            per_arm = 8 * wanted;
+            continue;
+        }
+        let status = if !pairs.is_empty() {
+            IkStatus::Solved
+        } else if l.status == IkStatus::Timeout || r.status == IkStatus::Timeout {
+            IkStatus::Timeout
+        } else {
+            IkStatus::NoSolution
+        };
+        let closest = if !pairs.is_empty() {
+            None
+        } else if let Some(p) = first_refused {
+            Some(p)
+        } else {
+            let best = |c: &ArmCandidates| c.solutions.first().copied().or(c.closest);
+            match (best(&l), best(&r)) {
+                (Some(a), Some(b)) => Some(pair_of(problem, &a, &b)),
+                _ => None,
+            }
+        };
+        return DualIkOutcome { status, solutions: pairs, closest, rejected, iterations, restarts };
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The 14-joint problem.
+
+/// Rows of the stacked residual: the relative pose (6), then the hand target's (0, 3 or 6).
+const ROWS: usize = 12;
+
+/// A solution farther than this from the seed (max-norm over 14 joints, rad) is a jump.
+const JUMP: f64 = 0.5;
+/// The seed is near when every residual block is within this distance \[m\] ...
+const NEAR_POSITION: f64 = 0.25;
+/// ... and this angle \[rad\].
+const NEAR_ORIENTATION: f64 = 1.0;
+/// Attempts spent looking for a solution nearer than `JUMP`.
+const NEARBY_ATTEMPTS: u32 = 6;
+/// Perturbation step \[rad\] of the nearby attempts.
+const NEARBY_SIGMA: f64 = 0.05;
+/// Step cap \[rad\] of the nearby attempts.
+const NEARBY_STEP: f64 = 0.1;
+
+/// The fixed part of one coupled problem.
+struct Coupled<'a> {
+    arms: &'a ArmPair<ArmKinematics<'a>>,
+    tool: ArmPair<Option<Se3>>,
+    x_left_right: Se3,
+    /// The hand with a target, and the target (its end-effector in the base frame).
+    hand: Option<(Side, Se3)>,
+    mode: IkMode,
+    /// Rows in use: 6, 9 or 12.
+    rows: usize,
+    free: [bool; DUAL_JOINTS],
+    lower: DualJointVector,
+    upper: DualJointVector,
+    tolerance: Tolerance,
+    settings: NumericSettings,
+}
+
+/// The state at one iterate.
+#[derive(Clone, Copy)]
+struct Iterate {
+    q: DualJointVector,
+    /// End-effector poses in the base frame.
+    x: ArmPair<Se3>,
+    /// Jacobian columns of the stacked residual (first `rows` entries used).
+    cols: [[f64; ROWS]; DUAL_JOINTS],
+    e: [f64; ROWS],
+    energy: f64,
+    /// Relative pose error: position \[m\], angle \[rad\].
+    rel: (f64, f64),
+    /// Hand target error (0 without one).
+    hand: (f64, f64),
+}
+
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum AttemptEnd {
+    Converged,
+    GaveUp,
+    Deadline,
+}
+
+impl Coupled<'_> {
+    #[inline(always)]
+    fn evaluate(&self, q: DualJointVector) -> Iterate {
+        let qs = split(&q);
+        let (xl, jl) = ee_pose_and_jacobian(self.arms.left.chain, &qs.left, self.tool.left.as_ref());
+        let (xr, jr) = ee_pose_and_jacobian(self.arms.right.chain, &qs.right, self.tool.right.as_ref());
+        // T: where the right end-effector should be, rigidly attached to the left one.
+        let xt = xl * self.x_left_right;
+        let d = xt.translation - xl.translation;
+        let dp = xt.translation - xr.translation;
+        let w = rotation_error_vector(&xt.rotation, &xr.rotation);
+        let mut e = [0.0; ROWS];
+        e[..6].copy_from_slice(&[dp.x, dp.y, dp.z, w.x, w.y, w.z]);
+        let mut cols = [[0.0; ROWS]; DUAL_JOINTS];
+        let jl_cols: &[[f64; 6]; N_JOINTS] = &jl.data.0;
+        let jr_cols: &[[f64; 6]; N_JOINTS] = &jr.data.0;
+        for k in 0..N_JOINTS {
+            let c = &jl_cols[k];
+            let om = Vec3::new(c[3], c[4], c[5]);
+            let vt = Vec3::new(c[0], c[1], c[2]) + om.cross(&d);
+            cols[k][..6].copy_from_slice(&[-vt.x, -vt.y, -vt.z, -c[3], -c[4], -c[5]]);
+            cols[N_JOINTS + k][..6].copy_from_slice(&jr_cols[k]);
+        }
+        let rel_p2 = dp.norm_squared();
+        let rel_o2 = w.norm_squared();
+        let mut energy = 0.5 * (rel_p2 + rel_o2);
+        let mut hand = (0.0, 0.0);
+        if let Some((side, target)) = &self.hand {
+            let (x, jc, off) = match side {
+                Side::Left => (&xl, jl_cols, 0),
+                Side::Right => (&xr, jr_cols, N_JOINTS),
+            };
+            let hp = target.translation - x.translation;
+            let hw = rotation_error_vector(&target.rotation, &x.rotation);
+            e[6..].copy_from_slice(&[hp.x, hp.y, hp.z, hw.x, hw.y, hw.z]);
+            for k in 0..N_JOINTS {
+                cols[off + k][6..].copy_from_slice(&jc[k]);
+            }
+            let (p2, o2) = (hp.norm_squared(), hw.norm_squared());
+            energy += match self.mode {
+                IkMode::Pose => 0.5 * (p2 + o2),
+                IkMode::Position => 0.5 * p2,
+            };
+            hand = (p2.sqrt(), o2.sqrt());
+        }
+        Iterate { q, x: ArmPair::new(xl, xr), cols, e, energy, rel: (rel_p2.sqrt(), rel_o2.sqrt()), hand }
+    }
+
+    #[inline(always)]
+    fn converged(&self, it: &Iterate) -> bool {
+        let t = &self.tolerance;
+        it.rel.0 <= t.position
+            && it.rel.1 <= t.orientation
+            && (self.hand.is_none()
+                || (it.hand.0 <= t.position && (self.mode == IkMode::Position || it.hand.1 <= t.orientation)))
+    }
+
+    #[inline(always)]
+    fn damped(&self, it: &Iterate, free: &[bool; DUAL_JOINTS], lambda: f64) -> Option<DualJointVector> {
+        match self.rows {
+            6 => damped_step::<6>(&it.cols, &it.e, free, lambda),
+            9 => damped_step::<9>(&it.cols, &it.e, free, lambda),
+            _ => damped_step::<12>(&it.cols, &it.e, free, lambda),
+        }
+    }
+
+    /// The box-constrained step (the single-arm solver's active set, over 14 joints).
+    #[inline(always)]
+    fn step(&self, it: &Iterate) -> Option<DualJointVector> {
+        let lambda = it.energy + self.settings.damping_bias;
+        let mut free = self.free;
+        let mut dq = self.damped(it, &free, lambda)?;
+        for _ in 0..3 {
+            let mut changed = false;
+            for k in 0..DUAL_JOINTS {
+                if free[k]
+                    && ((it.q[k] <= self.lower[k] && dq[k] < 0.0)
+                        || (it.q[k] >= self.upper[k] && dq[k] > 0.0))
+                {
+                    free[k] = false;
+                    changed = true;
+                }
+            }
+            if !changed {
+                break;
+            }
+            dq = self.damped(it, &free, lambda)?;
+        }
+        Some(dq)
+    }
+
+    /// One attempt from `it` (see the single-arm solver's `descend`).
+    fn descend(
+        &self,
+        it: &mut Iterate,
+        iterations: &mut u32,
+        deadline: Instant,
+        anchored: bool,
+    ) -> AttemptEnd {
+        let s = &self.settings;
+        let mut window_energy = it.energy;
+        for n in 1..=s.max_iterations_per_attempt {
+            if self.converged(it) {
+                return AttemptEnd::Converged;
+            }
+            if n % 8 == 0 && Instant::now() >= deadline {
+                return AttemptEnd::Deadline;
+            }
+            let Some(mut dq) = self.step(it) else {
+                return AttemptEnd::GaveUp;
+            };
+            if anchored {
+                let longest = dq.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                if longest > NEARBY_STEP {
+                    let shrink = NEARBY_STEP / longest;
+                    dq.iter_mut().for_each(|v| *v *= shrink);
+                }
+            }
+            let mut q = it.q;
+            for k in 0..DUAL_JOINTS {
+                q[k] = (q[k] + dq[k]).clamp(self.lower[k], self.upper[k]);
+            }
+            *it = self.evaluate(q);
+            *iterations += 1;
+            if !anchored && n % s.stall_window == 0 {
+                if it.energy > s.stall_ratio * window_energy {
+                    return if self.converged(it) { AttemptEnd::Converged } else { AttemptEnd::GaveUp };
+                }
+                window_energy = it.energy;
+            }
+        }
+        if self.converged(it) { AttemptEnd::Converged } else { AttemptEnd::GaveUp }
+    }
+
+    fn solution_of(&self, it: &Iterate, seed: &DualJointVector) -> DualSolution {
+        let xt = it.x.left * self.x_left_right;
+        let mut target_error = ArmPair::new(None, None);
+        if let Some((side, target)) = &self.hand {
+            *target_error.get_mut(*side) = Some(PoseError::between(target, it.x.get(*side)));
+        }
+        let d: f64 = (0..DUAL_JOINTS).map(|k| (it.q[k] - seed[k]).powi(2)).sum::<f64>().sqrt();
+        DualSolution {
+            joints: split(&it.q),
+            pose: it.x,
+            target_error,
+            relative_error: Some(PoseError::between(&xt, &it.x.right)),
+            distance_from_seed: d,
+        }
+    }
+}
+
+/// `Δq = Jrᵀ (Jr Jrᵀ + λ I)⁻¹ e` for the first `M` rows of the 14 columns `cols`, with the
+/// columns of non-free joints left out; the single-arm solver's kernel, over both arms.
+/// `None` if the system is not positive definite (non-finite input).
+#[inline(always)]
+fn damped_step<const M: usize>(
+    cols: &[[f64; ROWS]; DUAL_JOINTS],
+    e: &[f64; ROWS],
+    free: &[bool; DUAL_JOINTS],
+    lambda: f64,
+) -> Option<DualJointVector> {
+    let mut a = [[0.0f64; M]; M];
+    for i in 0..M {
+        a[i][i] = lambda;
+    }
+    for k in 0..DUAL_JOINTS {
+        if !free[k] {
+            continue;
+        }
+        let ck = &cols[k];
+        for i in 0..M {
+            for l in 0..M {
+                a[i][l] += ck[i] * ck[l];
+            }
+        }
+    }
+    // Cholesky A = L Lᵀ in place; the diagonal keeps 1/Lᵢᵢ.
+    for i in 0..M {
+        for l in 0..i {
+            let mut s = a[i][l];
+            for m in 0..l {
+                s -= a[i][m] * a[l][m];
+            }
+            a[i][l] = s * a[l][l];
+        }
+        let mut d = a[i][i];
+        for m in 0..i {
+            d -= a[i][m] * a[i][m];
+        }
+        if d.is_nan() || d <= 0.0 {
+            return None;
+        }
+        a[i][i] = 1.0 / d.sqrt();
+    }
+    let mut y = [0.0f64; M];
+    y.copy_from_slice(&e[..M]);
+    for i in 0..M {
+        let mut s = y[i];
+        for m in 0..i {
+            s -= a[i][m] * y[m];
+        }
+        y[i] = s * a[i][i];
+    }
+    for i in (0..M).rev() {
+        let mut s = y[i];
+        for m in i + 1..M {
+            s -= a[m][i] * y[m];
+        }
+        y[i] = s * a[i][i];
+    }
+    let mut dq = [0.0; DUAL_JOINTS];
+    for k in 0..DUAL_JOINTS {
+        if free[k] {
+            let mut s = 0.0;
+            for i in 0..M {
+                s += cols[k][i] * y[i];
+            }
+            dq[k] = s;
+        }
+    }
+    if dq.iter().all(|v| v.is_finite()) { Some(dq) } else { None }
+}
+
+fn solve_coupled(
+    arms: &ArmPair<ArmKinematics<'_>>,
+    problem: &DualIkProblem,
+    x_left_right: Se3,
+    filter: &impl PairFilter,
+    settings: &NumericSettings,
+) -> DualIkOutcome {
+    let hand = match (problem.target.left, problem.target.right) {
+        (Some(t), None) => Some((Side::Left, t)),
+        (None, Some(t)) => Some((Side::Right, t)),
+        _ => None,
+    };
+    let rows = match (hand, problem.mode) {
+        (None, _) => 6,
+        (Some(_), IkMode::Position) => 9,
+        (Some(_), IkMode::Pose) => 12,
+    };
+    let mut free = [true; DUAL_JOINTS];
+    let mut lower = [0.0; DUAL_JOINTS];
+    let mut upper = [0.0; DUAL_JOINTS];
+    for (side, off) in [(Side::Left, 0), (Side::Right, N_JOINTS)] {
+        let limits = arms.get(side).limits;
+        let opts = problem.arm.get(side);
+        for k in 0..N_JOINTS {
+            match opts.fixed[k] {
+                Some(v) => {
+                    free[off + k] = false;
+                    lower[off + k] = v;
+                    upper[off + k] = v;
+                }
+                None => {
+                    lower[off + k] = limits[k].lower;
+                    upper[off + k] = limits[k].upper;
+                }
+            }
+        }
+    }
+    let lm = Coupled {
+        arms,
+        tool: ArmPair::new(problem.arm.left.x_hand_tool, problem.arm.right.x_hand_tool),
+        x_left_right,
+        hand,
+        mode: problem.mode,
+        rows,
+        free,
+        lower,
+        upper,
+        tolerance: problem.tolerance,
+        settings: *settings,
+    };
+    let seed = join(
+        &clamped_seed(arms.left.limits, &problem.arm.left),
+        &clamped_seed(arms.right.limits, &problem.arm.right),
+    );
+    if fixed_outside(arms.left.limits, &problem.arm.left)
+        || fixed_outside(arms.right.limits, &problem.arm.right)
+    {
+        let it = lm.evaluate(seed);
+        return DualIkOutcome {
+            status: IkStatus::NoSolution,
+            solutions: Vec::new(),
+            closest: Some(lm.solution_of(&it, &seed)),
+            rejected: 0,
+            iterations: 0,
+            restarts: 0,
+        };
+    }
+    // Provably out of reach: the hand target beyond its arm's reach, or the two end-effectors
+    // held farther apart than both reaches and the shoulders' distance allow.
+    let unreachable = match hand {
+        Some((side, t)) => {
+            let arm = arms.get(side);
+            provably_unreachable(arm.chain, problem.arm.get(side).x_hand_tool.as_ref(), &t.translation)
+        }
+        None => false,
+    } || {
+        let reach = |side: Side| {
+            crate::kinematics::ik::reach_bound(
+                arms.get(side).chain,
+                problem.arm.get(side).x_hand_tool.as_ref(),
+            )
+        };
+        let shoulders = (arms.left.chain.x_parent_joint[0].translation
+            - arms.right.chain.x_parent_joint[0].translation)
+            .norm();
+        x_left_right.translation.norm() > reach(Side::Left) + reach(Side::Right) + shoulders + 1e-3
+    };
+
+    let wanted = problem.max_solutions.max(1);
+    let mut rng = SplitMix64::new(problem.rng_seed ^ 0xBB67_AE85_84CA_A73B);
+    let mut found: Vec<DualSolution> = Vec::new();
+    let mut best: Option<Iterate> = None;
+    let mut first_refused: Option<DualSolution> = None;
+    let mut rejected = 0u32;
+    let mut iterations = 0u32;
+    let mut attempts = 0u32;
+    let mut fruitless = 0u32;
+    let mut timed_out = false;
+    let mut start = seed;
+    let mut near_seed = false;
+    let mut nearby = 0u32;
+    loop {
+        attempts += 1;
+        let mut it = lm.evaluate(start);
+        iterations += 1;
+        if attempts == 1 {
+            near_seed = wanted == 1
+                && it.rel.0 <= NEAR_POSITION
+                && it.rel.1 <= NEAR_ORIENTATION
+                && it.hand.0 <= NEAR_POSITION
+                && (lm.mode == IkMode::Position || it.hand.1 <= NEAR_ORIENTATION);
+        }
+        let end = lm.descend(&mut it, &mut iterations, problem.deadline, nearby > 0);
+        if best.as_ref().is_none_or(|b| it.energy < b.energy) {
+            best = Some(it);
+        }
+        let mut new = false;
+        if end == AttemptEnd::Converged
+            && found.iter().all(|s| gap(&s.joints, &it.q) >= DISTINCT_SOLUTION_GAP)
+        {
+            let qs = split(&it.q);
+            if filter.accept(&qs.left, &qs.right) {
+                found.push(lm.solution_of(&it, &seed));
+                new = true;
+            } else {
+                rejected += 1;
+                first_refused.get_or_insert_with(|| lm.solution_of(&it, &seed));
+            }
+        }
+        let jumped = near_seed
+            && nearby < NEARBY_ATTEMPTS
+            && found.iter().all(|s| max_norm(&s.joints.joined(), &seed) > JUMP);
+        if found.len() >= wanted && !jumped {
+            break;
+        }
+        if end == AttemptEnd::Deadline || Instant::now() >= problem.deadline {
+            timed_out = true;
+            break;
+        }
+        if (unreachable && attempts >= settings.unreachable_attempts) || attempts >= settings.max_attempts {
+            break;
+        }
+        if !found.is_empty() || rejected > 0 {
+            fruitless = if new { 0 } else { fruitless + 1 };
+            if fruitless >= settings.fruitless_attempts + 16 * wanted as u32 {
+                break;
+            }
+        }
+        if jumped && !found.is_empty() {
+            let sigma = NEARBY_SIGMA * nearby as f64;
+            nearby += 1;
+            for k in 0..DUAL_JOINTS {
+                let u = 2.0 * rng.next_f64() - 1.0;
+                start[k] = (seed[k] + sigma * u).clamp(lower[k], upper[k]);
+            }
+            continue;
+        }
+        for k in 0..DUAL_JOINTS {
+            start[k] = if free[k] { lower[k] + (upper[k] - lower[k]) * rng.next_f64() } else { lower[k] };
+        }
+    }
+    found.sort_by(|a, b| a.distance_from_seed.total_cmp(&b.distance_from_seed));
+    found.truncate(wanted);
+    let status = if !found.is_empty() {
+        IkStatus::Solved
+    } else if timed_out && !unreachable && rejected == 0 {
+        IkStatus::Timeout
+    } else {
+        IkStatus::NoSolution
+    };
+    let closest = if !found.is_empty() {
+        None
+    } else {
+        first_refused.or_else(|| best.as_ref().map(|b| lm.solution_of(b, &seed)))
+    };
+    DualIkOutcome { status, solutions: found, closest, rejected, iterations, restarts: attempts }
+}
+
+/// Largest absolute joint difference over both arms \[rad\].
+fn gap(a: &ArmPair<JointVector>, q: &DualJointVector) -> f64 {
+    max_norm(&a.joined(), q)
+}
+
+fn max_norm(a: &DualJointVector, b: &DualJointVector) -> f64 {
+    (0..DUAL_JOINTS).map(|k| (a[k] - b[k]).abs()).fold(0.0, f64::max)
+}
