@@ -7,7 +7,7 @@
 use std::time::{Duration, Instant};
 
 use baxter_kinematics::kinematics::dual::carry::{
-    CarryProblem, InStepProblem, Sampling, StopReason, carry, in_step, interpolate,
+    CarryProblem, InStepProblem, Sampling, StopReason, carry, in_step, interpolate, time_path,
 };
 use baxter_kinematics::kinematics::dual::ik::{AcceptAll, DualIkError, DualIkProblem, PoseError, solve};
 use baxter_kinematics::kinematics::dual::{
@@ -17,6 +17,7 @@ use baxter_kinematics::kinematics::fk;
 use baxter_kinematics::kinematics::ik::{DISTINCT_SOLUTION_GAP, IkMode, IkStatus, Tolerance, within_limits};
 use baxter_kinematics::math::{Mat3, Se3, Vec3};
 use baxter_kinematics::model::{JointVector, KinematicModel, N_JOINTS, Robot};
+use baxter_kinematics::trajectory::Profile;
 use proptest::prelude::*;
 
 fn robot() -> &'static Robot {
@@ -454,4 +455,41 @@ fn position_mode_hand_with_a_relative_pose() {
     assert!((r.left.translation - x.left.translation).norm() <= 1e-6);
     let e = PoseError::between(&rel, &relative_pose(&r.left, &r.right));
     assert!(e.position <= 1e-6 && e.orientation <= 1e-6);
+}
+
+#[test]
+fn a_carry_is_timed_as_one_14_joint_path_within_the_limits() {
+    let (start, rel) = box_start();
+    let x0 = hand_poses(chains(), &start).left;
+    let end = [Se3::new(x0.rotation, x0.translation + Vec3::new(0.0, 0.0, 0.3))];
+    let path = carry(&kin(), &carry_problem(start, &end, Some(rel)), &AcceptAll).unwrap();
+    let a = kin();
+    let velocity: [f64; DUAL_JOINTS] = std::array::from_fn(|k| {
+        if k < N_JOINTS { a.left.limits[k].velocity } else { a.right.limits[k - N_JOINTS].velocity }
+    });
+    let acceleration = [4.0; DUAL_JOINTS];
+    for profile in [Profile::Quintic, Profile::Cubic, Profile::Trapezoidal] {
+        let joints = path.joint_path();
+        let timed = time_path(&joints, profile, &velocity, &acceleration);
+        assert_eq!(timed.times.len(), joints.len());
+        assert_eq!(timed.times[0], 0.0);
+        assert_eq!(*timed.times.last().unwrap(), timed.scaling.duration);
+        assert!(timed.scaling.duration > 0.0);
+        assert!(timed.times.windows(2).all(|w| w[1] > w[0]), "{profile:?}");
+        // The bound holds, and one joint is at one of its caps (the shortest scaling).
+        let mut at_cap = false;
+        for k in 0..DUAL_JOINTS {
+            assert!(timed.peak_velocity[k] <= velocity[k] * (1.0 + 1e-9));
+            assert!(timed.peak_acceleration[k] <= acceleration[k] * (1.0 + 1e-9));
+            at_cap |= timed.peak_velocity[k] >= velocity[k] * (1.0 - 1e-9)
+                || timed.peak_acceleration[k] >= 0.5 * acceleration[k] * (1.0 - 1e-9);
+        }
+        assert!(at_cap, "{profile:?}");
+        // Measured speeds between samples stay within the URDF limits.
+        for (w, t) in joints.windows(2).zip(timed.times.windows(2)) {
+            for k in 0..DUAL_JOINTS {
+                assert!((w[1][k] - w[0][k]).abs() / (t[1] - t[0]) <= velocity[k] * 1.01);
+            }
+        }
+    }
 }
