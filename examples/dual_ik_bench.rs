@@ -21,7 +21,9 @@
 use std::time::{Duration, Instant};
 
 use baxter_kinematics::kinematics::dual::carry::{CarryProblem, Sampling, carry};
-use baxter_kinematics::kinematics::dual::ik::{AcceptAll, DualIkProblem, PoseError, solve};
+use baxter_kinematics::kinematics::dual::ik::{
+    AcceptAll, DualIkProblem, DualSettings, PoseError, solve_with,
+};
 use baxter_kinematics::kinematics::dual::{ArmPair, arms, hand_poses, relative_pose};
 use baxter_kinematics::kinematics::ik::{IkStatus, Tolerance, within_limits};
 use baxter_kinematics::math::{Se3, Vec3};
@@ -49,6 +51,16 @@ fn main() {
     }
     let budget = Duration::from_secs_f64(budget_ms / 1e3);
     let want = |name: &str| only.as_deref().is_none_or(|o| o == name);
+    let mut settings = DualSettings::default();
+    // DUAL_TUNE=bias,max_iterations,stall_ratio,stall_window overrides the coupled solver's
+    // settings (for tuning).
+    if let Ok(v) = std::env::var("DUAL_TUNE") {
+        let f: Vec<f64> = v.split(',').map(|x| x.parse().unwrap()).collect();
+        settings.coupled.damping_bias = f[0];
+        settings.coupled.max_iterations_per_attempt = f[1] as u32;
+        settings.coupled.stall_ratio = f[2];
+        settings.coupled.stall_window = f[3] as u32;
+    }
     let robot = Robot::embedded();
     let arms = arms(&robot, KinematicModel::Urdf);
     let chains = ArmPair::new(arms.left.chain, arms.right.chain);
@@ -78,6 +90,7 @@ fn main() {
             continue;
         }
         let mut times = Vec::with_capacity(n);
+        let mut iters: Vec<u32> = Vec::with_capacity(n);
         let mut successes = 0usize;
         let (mut iterations, mut restarts) = (0u64, 0u64);
         let mut worst = PoseError { position: 0.0, orientation: 0.0 };
@@ -92,7 +105,8 @@ fn main() {
             };
             let mut problem = DualIkProblem::new(&arms, target, rel, t0 + budget);
             problem.rng_seed = i as u64;
-            let out = solve(&arms, &problem, &AcceptAll).expect("well-formed");
+            let out = solve_with(&arms, &problem, &AcceptAll, &settings).expect("well-formed");
+            iters.push(out.iterations);
             let dt = t0.elapsed();
             iterations += out.iterations as u64;
             restarts += out.restarts as u64;
@@ -139,6 +153,14 @@ fn main() {
             restarts as f64 / n as f64,
             worst.position,
             worst.orientation,
+        );
+        iters.sort_unstable();
+        println!(
+            "    iterations/solve (independent of the machine's load): median={} p99={} p99.9={} max={}",
+            iters[n / 2],
+            iters[(n * 99) / 100],
+            iters[(n * 999) / 1000],
+            iters[n - 1]
         );
     }
 

@@ -17,14 +17,21 @@
 //!   J = [ −J_T   J_R ]            J_T: the left arm's Jacobian of the point T rigidly attached
 //!       [  J_L    0  ]  (left)         to the left end-effector, J_R the right end-effector's
 //!    or [  0     J_R ]  (right)
-//!   Δq = Jᵀ (J Jᵀ + λ I)⁻¹ e,  λ = ½ eᵀe + λ₀,  q ← clamp(q + Δq, lower, upper)
+//!   Δq = Jᵀ (J Jᵀ + Λ)⁻¹ e,  Λ = diag(λ_rel I, λ_hand I),  λ_b = ½ e_bᵀe_b + λ₀,
+//!   q ← clamp(q + Δq, lower, upper)
 //!   ```
 //!
-//!   with the joint limits of both arms as hard boxes (the same active set as the single-arm
-//!   solver), the same stall test and random restarts inside the limits from a SplitMix64
-//!   generator seeded from the problem, and the same jump check (a tracking seed does not flip
-//!   to another branch where a nearby one exists). The rows are 6 (relative pose only), 9 (and a
-//!   hand's position) or 12 (and a hand's pose). A solution is one pair.
+//!   Each block of rows is damped by its own error (Sugihara's λ = E + λ₀ per block), so that
+//!   the hand converges to its target however far the relative pose still is. The joint limits
+//!   of both arms are hard boxes (the same active set as the single-arm solver); the stall test,
+//!   the random restarts inside the limits (a SplitMix64 generator seeded from the problem) and
+//!   the jump check (a tracking seed does not flip to another branch where a nearby one exists)
+//!   are the single-arm solver's. One refinement of the restarts: until the first solution, an
+//!   attempt that met the hand's target but not the relative pose holds that arm where it is
+//!   for the next attempt (its joints out of the step), and only the other arm restarts: the
+//!   other hand's goal is then a fixed pose, any of whose solutions will do. The rows are 6
+//!   (relative pose only), 9 (and a hand's position) or 12 (and a hand's pose). A solution is
+//!   one pair.
 //!
 //! A target together with a relative pose for both hands is over-determined and is refused
 //! ([`DualIkError::RelativePoseWithBothTargets`]), never silently resolved.
@@ -441,7 +448,6 @@ struct Coupled<'a> {
     mode: IkMode,
     /// Rows in use: 6, 9 or 12.
     rows: usize,
-    free: [bool; DUAL_JOINTS],
     lower: DualJointVector,
     upper: DualJointVector,
     tolerance: Tolerance,
@@ -458,6 +464,8 @@ struct Iterate {
     cols: [[f64; ROWS]; DUAL_JOINTS],
     e: [f64; ROWS],
     energy: f64,
+    /// The relative pose's part of `energy`.
+    energy_rel: f64,
     /// Relative pose error: position \[m\], angle \[rad\].
     rel: (f64, f64),
     /// Hand target error (0 without one).
@@ -496,7 +504,8 @@ impl Coupled<'_> {
         }
         let rel_p2 = dp.norm_squared();
         let rel_o2 = w.norm_squared();
-        let mut energy = 0.5 * (rel_p2 + rel_o2);
+        let energy_rel = 0.5 * (rel_p2 + rel_o2);
+        let mut energy = energy_rel;
         let mut hand = (0.0, 0.0);
         if let Some((side, target)) = &self.hand {
             let (x, jc, off) = match side {
@@ -516,20 +525,39 @@ impl Coupled<'_> {
             };
             hand = (p2.sqrt(), o2.sqrt());
         }
-        Iterate { q, x: ArmPair::new(xl, xr), cols, e, energy, rel: (rel_p2.sqrt(), rel_o2.sqrt()), hand }
+        Iterate {
+            q,
+            x: ArmPair::new(xl, xr),
+            cols,
+            e,
+            energy,
+            energy_rel,
+            rel: (rel_p2.sqrt(), rel_o2.sqrt()),
+            hand,
+        }
     }
 
     #[inline(always)]
     fn converged(&self, it: &Iterate) -> bool {
         let t = &self.tolerance;
-        it.rel.0 <= t.position
-            && it.rel.1 <= t.orientation
-            && (self.hand.is_none()
-                || (it.hand.0 <= t.position && (self.mode == IkMode::Position || it.hand.1 <= t.orientation)))
+        it.rel.0 <= t.position && it.rel.1 <= t.orientation && self.hand_converged(it)
+    }
+
+    /// Whether the hand with a target (if any) is within tolerance of it.
+    #[inline(always)]
+    fn hand_converged(&self, it: &Iterate) -> bool {
+        let t = &self.tolerance;
+        self.hand.is_none()
+            || (it.hand.0 <= t.position && (self.mode == IkMode::Position || it.hand.1 <= t.orientation))
     }
 
     #[inline(always)]
-    fn damped(&self, it: &Iterate, free: &[bool; DUAL_JOINTS], lambda: f64) -> Option<DualJointVector> {
+    fn damped(
+        &self,
+        it: &Iterate,
+        free: &[bool; DUAL_JOINTS],
+        lambda: &[f64; ROWS],
+    ) -> Option<DualJointVector> {
         match self.rows {
             6 => damped_step::<6>(&it.cols, &it.e, free, lambda),
             9 => damped_step::<9>(&it.cols, &it.e, free, lambda),
@@ -539,9 +567,14 @@ impl Coupled<'_> {
 
     /// The box-constrained step (the single-arm solver's active set, over 14 joints).
     #[inline(always)]
-    fn step(&self, it: &Iterate) -> Option<DualJointVector> {
-        let lambda = it.energy + self.settings.damping_bias;
-        let mut free = self.free;
+    fn step(&self, it: &Iterate, free: &[bool; DUAL_JOINTS]) -> Option<DualJointVector> {
+        // Each block of rows is damped by its own error: the hand with a target converges to it
+        // whatever the relative pose's error (and the other way round).
+        let b = self.settings.damping_bias;
+        let mut lambda = [it.energy_rel + b; ROWS];
+        lambda[6..].fill(it.energy - it.energy_rel + b);
+        let lambda = &lambda;
+        let mut free = *free;
         let mut dq = self.damped(it, &free, lambda)?;
         for _ in 0..3 {
             let mut changed = false;
@@ -562,13 +595,15 @@ impl Coupled<'_> {
         Some(dq)
     }
 
-    /// One attempt from `it` (see the single-arm solver's `descend`).
+    /// One attempt from `it` (see the single-arm solver's `descend`), moving the joints of
+    /// `free` only.
     fn descend(
         &self,
         it: &mut Iterate,
         iterations: &mut u32,
         deadline: Instant,
         anchored: bool,
+        free: &[bool; DUAL_JOINTS],
     ) -> AttemptEnd {
         let s = &self.settings;
         let mut window_energy = it.energy;
@@ -579,7 +614,7 @@ impl Coupled<'_> {
             if n % 8 == 0 && Instant::now() >= deadline {
                 return AttemptEnd::Deadline;
             }
-            let Some(mut dq) = self.step(it) else {
+            let Some(mut dq) = self.step(it, free) else {
                 return AttemptEnd::GaveUp;
             };
             if anchored {
@@ -630,11 +665,11 @@ fn damped_step<const M: usize>(
     cols: &[[f64; ROWS]; DUAL_JOINTS],
     e: &[f64; ROWS],
     free: &[bool; DUAL_JOINTS],
-    lambda: f64,
+    lambda: &[f64; ROWS],
 ) -> Option<DualJointVector> {
     let mut a = [[0.0f64; M]; M];
     for i in 0..M {
-        a[i][i] = lambda;
+        a[i][i] = lambda[i];
     }
     for k in 0..DUAL_JOINTS {
         if !free[k] {
@@ -738,7 +773,6 @@ fn solve_coupled(
         hand,
         mode: problem.mode,
         rows,
-        free,
         lower,
         upper,
         tolerance: problem.tolerance,
@@ -795,6 +829,7 @@ fn solve_coupled(
     let mut start = seed;
     let mut near_seed = false;
     let mut nearby = 0u32;
+    let mut frozen: Option<Side> = None;
     loop {
         attempts += 1;
         let mut it = lm.evaluate(start);
@@ -806,7 +841,12 @@ fn solve_coupled(
                 && it.hand.0 <= NEAR_POSITION
                 && (lm.mode == IkMode::Position || it.hand.1 <= NEAR_ORIENTATION);
         }
-        let end = lm.descend(&mut it, &mut iterations, problem.deadline, nearby > 0);
+        let mut moving = free;
+        if let Some(side) = frozen {
+            let off = if side == Side::Left { 0 } else { N_JOINTS };
+            moving[off..off + N_JOINTS].fill(false);
+        }
+        let end = lm.descend(&mut it, &mut iterations, problem.deadline, nearby > 0, &moving);
         if best.as_ref().is_none_or(|b| it.energy < b.energy) {
             best = Some(it);
         }
@@ -845,14 +885,30 @@ fn solve_coupled(
         if jumped && !found.is_empty() {
             let sigma = NEARBY_SIGMA * nearby as f64;
             nearby += 1;
+            frozen = None;
             for k in 0..DUAL_JOINTS {
                 let u = 2.0 * rng.next_f64() - 1.0;
                 start[k] = (seed[k] + sigma * u).clamp(lower[k], upper[k]);
             }
             continue;
         }
+        // Until the first solution: when the hand with a target reached it and only the
+        // relative pose failed, that arm is held where it is for the next attempt (its joints out
+        // of the step: the other hand's goal is then a fixed pose, any of whose solutions will
+        // do) and only the other arm restarts.
+        frozen = match lm.hand {
+            Some((side, _)) if found.is_empty() && lm.hand_converged(&it) => Some(side),
+            _ => None,
+        };
         for k in 0..DUAL_JOINTS {
-            start[k] = if free[k] { lower[k] + (upper[k] - lower[k]) * rng.next_f64() } else { lower[k] };
+            let side = if k < N_JOINTS { Side::Left } else { Side::Right };
+            start[k] = if frozen == Some(side) {
+                it.q[k]
+            } else if free[k] {
+                lower[k] + (upper[k] - lower[k]) * rng.next_f64()
+            } else {
+                lower[k]
+            };
         }
     }
     found.sort_by(|a, b| a.distance_from_seed.total_cmp(&b.distance_from_seed));
