@@ -92,14 +92,26 @@ const ENDPOINTS: &[Endpoint] = &[
         valid: JOINTS_Q,
         joints: &["/joints"],
         batch: Some(CONFIGURATIONS_OF_Q),
-        bad_options: common_bad_options![("/links", "\"yes\""), ("/links", "null")],
+        bad_options: common_bad_options![
+            ("/links", "\"yes\""),
+            ("/links", "null"),
+            // A tool keyed by arm goes with "arm": "both".
+            (
+                "/tool",
+                "{\"left\": {\"position\": {\"x\": 0.6, \"y\": 0.3, \"z\": 0.2}, \"rpy\": {\"roll\": 0, \"pitch\": 0, \"yaw\": 0}}}"
+            ),
+        ],
     },
     Endpoint {
         path: "/jacobian",
         valid: JOINTS_Q,
         joints: &["/joints"],
         batch: Some(CONFIGURATIONS_OF_Q),
-        bad_options: common_bad_options![("/expressed_in", "\"world\""), ("/singular_directions", "1")],
+        bad_options: common_bad_options![
+            ("/expressed_in", "\"world\""),
+            ("/singular_directions", "1"),
+            ("/arm", "\"both\""),
+        ],
     },
     Endpoint {
         path: "/velocity",
@@ -112,7 +124,11 @@ const ENDPOINTS: &[Endpoint] = &[
             item: r#"{"joints": [0, -0.5, 0, 1, 0, 0.5, 0], "joint_velocities": [0.1, 0, 0, 0, 0, 0, 0]}"#,
             item_joints: Some("/joints"),
         }),
-        bad_options: common_bad_options![("/method", "\"magic\""), ("/expressed_in", "\"world\"")],
+        bad_options: common_bad_options![
+            ("/method", "\"magic\""),
+            ("/expressed_in", "\"world\""),
+            ("/arm", "\"both\""),
+        ],
     },
     Endpoint {
         path: "/dynamics",
@@ -124,6 +140,7 @@ const ENDPOINTS: &[Endpoint] = &[
             ("/angle_unit", "\"grad\""),
             ("/gravity", "[0, 0]"),
             ("/gravity", "\"down\""),
+            ("/arm", "\"both\""),
         ],
     },
     Endpoint {
@@ -140,6 +157,15 @@ const ENDPOINTS: &[Endpoint] = &[
         bad_options: common_bad_options![
             ("/mode", "\"joints\""),
             ("/method", "\"magic\""),
+            // Both-arm fields on a one-arm request.
+            (
+                "/relative_pose",
+                "{\"position\": {\"x\": 0.6, \"y\": 0.3, \"z\": 0.2}, \"rpy\": {\"roll\": 0, \"pitch\": 0, \"yaw\": 0}}"
+            ),
+            (
+                "/target",
+                "{\"left\": {\"position\": {\"x\": 0.6, \"y\": 0.3, \"z\": 0.2}, \"rpy\": {\"roll\": 0, \"pitch\": 0, \"yaw\": 0}}}"
+            ),
             ("/solutions", "-1"),
             ("/solutions", "\"two\""),
             ("/timeout_ms", "\"soon\""),
@@ -183,6 +209,7 @@ const ENDPOINTS: &[Endpoint] = &[
             ("/control", "\"magic\""),
             ("/joint_velocities", "[0, 0]"),
             ("/torques", "\"strong\""),
+            ("/arm", "\"both\""),
         ],
     },
     Endpoint {
@@ -197,6 +224,7 @@ const ENDPOINTS: &[Endpoint] = &[
             ("/samples", "1e12"),
             ("/seed", "\"x\""),
             ("/format", "\"gif\""),
+            ("/arm", "\"both\""),
         ],
     },
 ];

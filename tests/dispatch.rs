@@ -105,7 +105,7 @@ async fn dispatch_answers_as_the_post_endpoints_do() {
 }
 
 #[tokio::test]
-async fn both_arms_are_refused_by_name_for_now() {
+async fn both_arms_go_only_where_they_are_taken() {
     let state = AppState::new(Robot::embedded(), ServiceLimits::default());
     for op in Op::ALL {
         let body: &[u8] = if op == Op::Ik {
@@ -115,8 +115,20 @@ async fn both_arms_are_refused_by_name_for_now() {
         };
         let (status, problem) = dispatch_value(&state, op, body);
         assert_eq!(status.as_u16(), 422, "{problem}");
-        assert_eq!(problem["errors"][0]["pointer"], "/arm", "{problem}");
+        // /fk and /ik take both arms and refuse the one-arm shape; the others refuse "both".
+        let pointer = match op {
+            Op::Fk => "/joints",
+            Op::Ik => "/target",
+            _ => "/arm",
+        };
+        assert_eq!(problem["errors"][0]["pointer"], pointer, "{op:?}: {problem}");
     }
+    // And both arms' answer, by dispatch as by POST.
+    let (status, answer) =
+        dispatch_value(&state, Op::Fk, br#"{"arm": "both", "joints": {"left": [0, 0, 0, 0, 0, 0, 0]}}"#);
+    assert_eq!(status.as_u16(), 200, "{answer}");
+    assert_eq!(answer["arm"], "both");
+    assert!(answer["left"]["pose"].is_object() && answer.get("right").is_none());
 }
 
 #[tokio::test]

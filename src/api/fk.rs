@@ -16,9 +16,10 @@ use super::error::{ApiError, BodyErrors, Errors, Problem};
 use super::extract::{JsonObjectBytes, parse_json};
 use super::fast_fk::batch_body::split_joint_batch;
 use super::fast_fk::{body, json_out};
+use super::wire::joints::BothJoints;
 use super::wire::{
-    Answer, ArmName, Common, CommonOptions, FrameName, Head, JointInput, JointVectorSchema, ModelName, Names,
-    OneOrMany, PoseOut, Problems, Takes, Units,
+    Answer, ArmName, ArmSelection, Common, CommonOptions, FrameName, Head, JointInput, JointVectorSchema,
+    ModelName, Names, OneOrMany, PoseOut, Problems, Takes, Units,
 };
 use crate::kinematics::fk::{hand_pose, joint_frames};
 use crate::math::Se3;
@@ -84,6 +85,48 @@ impl Head for FkHead {
 /// The answer to a forward kinematics request: the head, then `pose` (and `links`) or `results`.
 pub type FkResponse = Answer<FkHead, FkResult>;
 
+/// The answer of forward kinematics: one arm's, or with `"arm": "both"` each arm's part keyed by arm.
+#[derive(Debug, Serialize, ToSchema)]
+#[serde(untagged)]
+pub enum FkAnswer {
+    /// One arm (`left` or `right`).
+    One(FkResponse),
+    /// Both arms.
+    Both(FkBothResponse),
+}
+
+/// The forward kinematics of both arms' configuration (`"arm": "both"`): each arm's answer
+/// keyed by arm (only the arms the request gave).
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct FkBothResult {
+    /// The left arm's answer.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub left: Option<FkResult>,
+    /// The right arm's answer.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub right: Option<FkResult>,
+}
+
+/// What a both-arm FK answer echoes.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct FkBothHead {
+    /// `both`.
+    pub arm: ArmSelection,
+    /// The frame of every pose (`arm_mount` and `shoulder`: each arm's own).
+    pub frame: FrameName,
+    /// The kinematic model used.
+    pub model: ModelName,
+    /// Units of the response.
+    pub units: Units,
+}
+
+impl Head for FkBothHead {
+    const ANSWER: &'static str = "FkBothResponse";
+}
+
+/// The answer to a both-arm forward kinematics request (`"arm": "both"`).
+pub type FkBothResponse = Answer<FkBothHead, FkBothResult>;
+
 /// Configurations per parallel work item of a large batch (computed and serialised together).
 const CHUNK: usize = 512;
 
@@ -106,7 +149,7 @@ const RESULT_BYTES: usize = 512;
     tag = "kinematics",
     request_body = FkRequest,
     responses(
-        (status = 200, description = "The pose (or poses)", body = FkResponse),
+        (status = 200, description = "The pose (or poses); with `\"arm\": \"both\"` an FkBothResponse, each arm's part keyed by arm", body = FkAnswer),
         BodyErrors,
         (status = 422, description = "Invalid request (limits, lengths, names, options)", body = Problem, content_type = "application/problem+json"),
     )
@@ -118,8 +161,27 @@ pub async fn fk(
     post::<Fk>(state, body, None).await
 }
 
-/// The validated FK request.
-pub struct FkProblems {
+/// The validated FK request: one arm, or both.
+pub enum FkProblems {
+    /// One arm.
+    One(FkOne),
+    /// Both arms (`"arm": "both"`).
+    Both(FkBoth),
+}
+
+/// The validated both-arm FK request.
+pub struct FkBoth {
+    common: Common,
+    /// Each arm's chain, left then right.
+    chains: [Chain; 2],
+    /// Each arm's `x_frame_base`.
+    x_frame_base: [Se3; 2],
+    links: bool,
+    configs: Problems<BothJoints>,
+}
+
+/// The validated one-arm FK request.
+pub struct FkOne {
     common: Common,
     chain: Chain,
     x_frame_base: Se3,
@@ -140,28 +202,53 @@ impl Endpoint for Fk {
 
     fn validate(req: FkRequest, state: &AppState, _accept: Option<&str>) -> Result<FkProblems, ApiError> {
         let mut errors = Errors::default();
-        let common = req.common.validate(Takes::ONE_ARM, &mut errors);
+        let common = req.common.validate(Takes { both_arms: true, ..Takes::ONE_ARM }, &mut errors);
         let problems =
             Problems::select(req.joints, req.configurations, Names::JOINTS, state.limits.max_batch)?;
+        if common.both {
+            let robot = &state.robot;
+            let configs = problems.validate(&mut errors, |pointer, item| {
+                item.both_positions(&pointer.get(), robot, common.unit, common.check_limits)
+            });
+            errors.finish()?;
+            let (model, frame) = (common.model.into(), common.frame.into());
+            return Ok(FkProblems::Both(FkBoth {
+                common,
+                chains: [*robot.left.chain(model), *robot.right.chain(model)],
+                x_frame_base: [
+                    robot.left.x_base_frame(frame).inverse(),
+                    robot.right.x_base_frame(frame).inverse(),
+                ],
+                links: req.links,
+                configs,
+            }));
+        }
         let arm = state.robot.arm(common.side());
         let configs = problems.validate(&mut errors, |pointer, item| {
             item.positions(|| pointer.get(), arm, common.unit, common.check_limits)
         });
         errors.finish()?;
-        Ok(FkProblems {
+        Ok(FkProblems::One(FkOne {
             common,
             chain: *arm.chain(common.model.into()),
             x_frame_base: arm.x_base_frame(common.frame.into()).inverse(),
             links: req.links,
             configs,
-        })
+        }))
     }
 
     fn heavy(valid: &FkProblems) -> bool {
-        valid.configs.len() >= BLOCKING_BATCH
+        match valid {
+            FkProblems::One(v) => v.configs.len() >= BLOCKING_BATCH,
+            FkProblems::Both(v) => v.configs.len() >= BLOCKING_BATCH / 2,
+        }
     }
 
     fn answer(v: FkProblems) -> Result<Reply, ApiError> {
+        let v = match v {
+            FkProblems::One(v) => v,
+            FkProblems::Both(v) => return answer_both(v),
+        };
         let c = v.common;
         let head = FkHead { arm: c.arm, frame: c.frame, model: c.model, units: c.units() };
         let result = |q: &JointVector| {
@@ -221,6 +308,23 @@ impl Endpoint for Fk {
         parts.push(Bytes::from_static(b"]}"));
         Ok(Reply::JsonParts(parts))
     }
+}
+
+/// The both-arm answer: each arm's FK (the single-arm computation, bit for bit) keyed by arm.
+fn answer_both(v: FkBoth) -> Result<Reply, ApiError> {
+    let c = v.common;
+    let head = FkBothHead { arm: ArmSelection::Both, frame: c.frame, model: c.model, units: c.units() };
+    let one = |k: usize, q: &Option<JointVector>| {
+        q.as_ref()
+            .map(|q| fk_result(&v.chains[k], &v.x_frame_base[k], q, c.tools[k].as_ref(), v.links, c.unit))
+    };
+    let result = |b: &BothJoints| FkBothResult { left: one(0, &b.left), right: one(1, &b.right) };
+    let results: Vec<FkBothResult> = if v.configs.len() < BLOCKING_BATCH {
+        v.configs.items.iter().map(result).collect()
+    } else {
+        v.configs.items.par_iter().map(result).collect()
+    };
+    Reply::json(&FkBothResponse { head, body: v.configs.answer(results)? })
 }
 
 /// The request in `body`: a batch of plain joint arrays is read by [`split_joint_batch`], the

@@ -15,12 +15,13 @@ use utoipa::ToSchema;
 
 use super::AppState;
 use super::endpoint::{Endpoint, Reply, post};
-use super::error::{ApiError, BodyErrors, Errors, Problem};
+use super::error::{ApiError, BodyErrors, Errors, FieldError, Problem};
 use super::extract::JsonObjectBytes;
 use super::wire::joints::limit_errors;
 use super::wire::{
     AngleUnit, Answer, ArmName, CommonOptions, FrameName, Head, JointInput, JointVectorSchema, JointsOut,
-    ModelName, Names, PoseIn, PoseOut, Problems, Quantity, Takes, Units, parse_pose,
+    ModelName, Names, PoseIn, PoseOrPerArm, PoseOrPerArmIn, PoseOut, Problems, Quantity, Takes, Units,
+    parse_pose,
 };
 use crate::kinematics::ik::geometric::{self, E0, GeometricModel, SphericalWristArm};
 use crate::kinematics::ik::{IkMode, IkOutcome, IkProblem, IkSolution, Tolerance, numeric};
@@ -90,22 +91,30 @@ pub struct IkRequest {
     /// pose).
     #[serde(flatten)]
     pub common: CommonOptions,
-    /// The end-effector pose to reach.
+    /// The end-effector pose to reach; with `"arm": "both"`, `{"left": pose, "right": pose}`
+    /// (either may be left out: that hand is free).
     #[serde(default)]
-    pub target: Option<PoseIn>,
+    pub target: Option<PoseOrPerArmIn>,
     /// A batch of targets; the response has `results` in the same order. Every other option
     /// applies to each target.
     #[serde(default)]
-    pub targets: Option<Vec<PoseIn>>,
+    pub targets: Option<Vec<PoseOrPerArmIn>>,
+    /// `"arm": "both"` only: the right end-effector's pose in the left end-effector's frame (each
+    /// the hand, or its tool), held as when both hands carry one object. Goes with a target for
+    /// one hand or none, never both.
+    #[serde(default)]
+    pub relative_pose: Option<PoseIn>,
     /// Where the search starts (default: the middle of every joint range); also the reference
-    /// of `distance_from_seed`.
+    /// of `distance_from_seed`. With `"arm": "both"`: `{"left", "right"}`, 14 numbers or a
+    /// JointState.
     #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
     pub seed: Option<JointInput>,
     /// `pose` (default) or `position`.
     #[serde(default)]
     pub mode: IkModeName,
-    /// Joints held at given values, keyed by name (`{"e0": 0.0}`).
+    /// Joints held at given values, keyed by name (`{"e0": 0.0}`); with `"arm": "both"` keyed by
+    /// arm first (`{"left": {"e0": 0.0}}`).
     #[schema(value_type = Option<Object>, example = json!({"e0": 0.0}))]
     #[serde(default)]
     pub fixed: Option<JointInput>,
@@ -206,6 +215,16 @@ impl Head for IkHead {
 /// The answer to an inverse kinematics request: the head, then one target's result or `results`.
 pub type IkResponse = Answer<IkHead, IkResult>;
 
+/// The answer of inverse kinematics: one arm's, or with `"arm": "both"` each arm's part keyed by arm.
+#[derive(Debug, Serialize, ToSchema)]
+#[serde(untagged)]
+pub enum IkAnswer {
+    /// One arm (`left` or `right`).
+    One(IkResponse),
+    /// Both arms.
+    Both(super::ik_both::IkBothResponse),
+}
+
 /// Inverse kinematics.
 ///
 /// Joint solutions that put the end-effector (hand or tool) at `target`, or at each of
@@ -219,7 +238,7 @@ pub type IkResponse = Answer<IkHead, IkResult>;
     tag = "kinematics",
     request_body = IkRequest,
     responses(
-        (status = 200, description = "Solutions, or the closest pose reached", body = IkResponse),
+        (status = 200, description = "Solutions, or the closest pose reached", body = IkAnswer),
         BodyErrors,
         (status = 422, description = "Invalid request (degenerate pose, limits, names, options over the server's caps)", body = Problem, content_type = "application/problem+json"),
     )
@@ -231,8 +250,16 @@ pub async fn ik(
     post::<Ik>(state, body, None).await
 }
 
-/// The validated IK request: the targets in the base frame and the search's settings.
-pub struct IkProblems {
+/// The validated IK request: one arm, or both.
+pub enum IkProblems {
+    /// One arm.
+    One(IkOne),
+    /// Both arms (`"arm": "both"`).
+    Both(super::ik_both::IkBoth),
+}
+
+/// The validated one-arm IK request: the targets in the base frame and the search's settings.
+pub struct IkOne {
     head: IkHead,
     robot: Arc<Robot>,
     unit: AngleUnit,
@@ -265,15 +292,31 @@ impl Endpoint for Ik {
     type Request = IkRequest;
     type Valid = IkProblems;
 
-    fn validate(req: IkRequest, state: &AppState, _accept: Option<&str>) -> Result<IkProblems, ApiError> {
+    fn validate(mut req: IkRequest, state: &AppState, _accept: Option<&str>) -> Result<IkProblems, ApiError> {
         let mut errors = Errors::default();
-        let c = req.common.validate(Takes::ONE_ARM, &mut errors);
+        let c = req.common.validate(Takes { both_arms: true, ..Takes::ONE_ARM }, &mut errors);
+        if c.both {
+            return super::ik_both::validate(req, state, c, errors).map(IkProblems::Both);
+        }
+        if req.relative_pose.is_some() {
+            errors.push(
+                "/relative_pose",
+                "relative_pose holds two hands together: it goes with \"arm\": \"both\"",
+            );
+        }
         let (unit, check_limits) = (c.unit, c.check_limits);
         let arm = state.robot.arm(c.side());
-        let problems = Problems::select(req.target, req.targets, Names::TARGETS, state.limits.max_batch)?;
+        let problems =
+            Problems::select(req.target.take(), req.targets.take(), Names::TARGETS, state.limits.max_batch)?;
         let x_base_frame = arm.x_base_frame(c.frame.into());
-        let targets = problems.validate(&mut errors, |p, pose| {
-            parse_pose(&pose, &p.get(), unit).map(|x_frame_target| x_base_frame * x_frame_target)
+        let targets = problems.validate(&mut errors, |p, pose| match pose.read(&p.get())? {
+            PoseOrPerArm::One(pose) => {
+                parse_pose(&pose, &p.get(), unit).map(|x_frame_target| x_base_frame * x_frame_target)
+            }
+            PoseOrPerArm::PerArm(_) => Err(vec![FieldError::new(
+                p.get(),
+                "a target keyed by arm (\"left\", \"right\") goes with \"arm\": \"both\"",
+            )]),
         });
         let seed = match &req.seed {
             Some(v) => errors.take(v.positions(|| "/seed".into(), arm, unit, check_limits)),
@@ -296,41 +339,7 @@ impl Endpoint for Ik {
                 fixed = parsed.values;
             }
         }
-        let max_solutions = req.solutions.unwrap_or(1);
-        if max_solutions == 0 || max_solutions > MAX_SOLUTIONS {
-            errors.push(
-                "/solutions",
-                format!("solutions must be between 1 and {MAX_SOLUTIONS} (the server's cap)"),
-            );
-        }
-        let mut tolerance = Tolerance::default();
-        if let Some(t) = &req.tolerance {
-            if let Some(p) = t.position {
-                if p.is_finite() && p > 0.0 {
-                    tolerance.position = p;
-                } else {
-                    errors.push(
-                        "/tolerance/position",
-                        "the position tolerance must be a positive number of metres",
-                    );
-                }
-            }
-            if let Some(o) = t.orientation {
-                if o.is_finite() && o > 0.0 {
-                    tolerance.orientation = unit.to_rad(o);
-                } else {
-                    errors
-                        .push("/tolerance/orientation", "the orientation tolerance must be a positive angle");
-                }
-            }
-        }
-        let timeout_ms = req.timeout_ms.unwrap_or(DEFAULT_TIMEOUT_MS);
-        if !(timeout_ms.is_finite() && timeout_ms > 0.0 && timeout_ms <= MAX_TIMEOUT_MS) {
-            errors.push(
-                "/timeout_ms",
-                format!("timeout_ms must be above 0 and at most {MAX_TIMEOUT_MS} (the server's cap)"),
-            );
-        }
+        let (tolerance, max_solutions, timeout_ms) = search_settings(&req, unit, &mut errors);
         if req.method == IkMethod::Geometric && req.mode == IkModeName::Position {
             errors.push(
                 "/mode",
@@ -364,14 +373,14 @@ impl Endpoint for Ik {
             mode: req.mode,
             units: c.units(),
         };
-        Ok(IkProblems {
+        Ok(IkProblems::One(IkOne {
             head,
             robot: state.robot.clone(),
             unit,
             x_frame_base: x_base_frame.inverse(),
             template,
             targets,
-        })
+        }))
     }
 
     fn heavy(_: &IkProblems) -> bool {
@@ -379,6 +388,10 @@ impl Endpoint for Ik {
     }
 
     fn answer(v: IkProblems) -> Result<Reply, ApiError> {
+        let v = match v {
+            IkProblems::One(v) => v,
+            IkProblems::Both(v) => return super::ik_both::answer(v),
+        };
         let t = v.template;
         let arm = v.robot.arm(t.side);
         let chain = arm.chain(t.model);
@@ -419,6 +432,49 @@ impl Endpoint for Ik {
         };
         Reply::json(&IkResponse { head: v.head, body: v.targets.answer(results)? })
     }
+}
+
+/// The search's settings of a request, checked: tolerance, solutions wanted, time budget \[ms\].
+pub(super) fn search_settings(
+    req: &IkRequest,
+    unit: AngleUnit,
+    errors: &mut Errors,
+) -> (Tolerance, u32, f64) {
+    let max_solutions = req.solutions.unwrap_or(1);
+    if max_solutions == 0 || max_solutions > MAX_SOLUTIONS {
+        errors.push(
+            "/solutions",
+            format!("solutions must be between 1 and {MAX_SOLUTIONS} (the server's cap)"),
+        );
+    }
+    let mut tolerance = Tolerance::default();
+    if let Some(t) = &req.tolerance {
+        if let Some(p) = t.position {
+            if p.is_finite() && p > 0.0 {
+                tolerance.position = p;
+            } else {
+                errors.push(
+                    "/tolerance/position",
+                    "the position tolerance must be a positive number of metres",
+                );
+            }
+        }
+        if let Some(o) = t.orientation {
+            if o.is_finite() && o > 0.0 {
+                tolerance.orientation = unit.to_rad(o);
+            } else {
+                errors.push("/tolerance/orientation", "the orientation tolerance must be a positive angle");
+            }
+        }
+    }
+    let timeout_ms = req.timeout_ms.unwrap_or(DEFAULT_TIMEOUT_MS);
+    if !(timeout_ms.is_finite() && timeout_ms > 0.0 && timeout_ms <= MAX_TIMEOUT_MS) {
+        errors.push(
+            "/timeout_ms",
+            format!("timeout_ms must be above 0 and at most {MAX_TIMEOUT_MS} (the server's cap)"),
+        );
+    }
+    (tolerance, max_solutions, timeout_ms)
 }
 
 fn joints_out(q: &JointVector, unit: AngleUnit) -> JointsOut {

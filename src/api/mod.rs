@@ -49,6 +49,7 @@ pub mod extract;
 pub mod fast_fk;
 pub mod fk;
 pub mod ik;
+pub mod ik_both;
 pub mod jacobian;
 pub mod metrics;
 pub mod ops;

@@ -178,9 +178,86 @@ pub struct CommonOptions {
     /// Reject joint values outside the URDF limits (default true).
     #[serde(default = "yes")]
     pub check_limits: bool,
-    /// A tool centre point relative to the hand frame; the end-effector becomes the tool.
+    /// A tool centre point relative to the hand frame; the end-effector becomes the tool. With
+    /// `"arm": "both"` it may be keyed by arm (`{"left": pose, "right": pose}`); one pose is then
+    /// every hand's tool.
     #[serde(default, deserialize_with = "present")]
-    pub tool: Option<PoseIn>,
+    pub tool: Option<PoseOrPerArmIn>,
+}
+
+/// A pose input, or (with `"arm": "both"`) one per arm, as the request gave it: read by
+/// [`PoseOrPerArmIn::read`], which points at the very field of an error (serde's untagged
+/// enums would only say that no variant matched).
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(transparent)]
+pub struct PoseOrPerArmIn(pub Value);
+
+/// Documented as what it is read into, [`PoseOrPerArm`].
+impl utoipa::PartialSchema for PoseOrPerArmIn {
+    fn schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
+        <PoseOrPerArm as utoipa::PartialSchema>::schema()
+    }
+}
+
+impl ToSchema for PoseOrPerArmIn {
+    fn name() -> std::borrow::Cow<'static, str> {
+        <PoseOrPerArm as ToSchema>::name()
+    }
+
+    fn schemas(schemas: &mut Vec<(String, utoipa::openapi::RefOr<utoipa::openapi::schema::Schema>)>) {
+        <PoseOrPerArm as ToSchema>::schemas(schemas);
+    }
+}
+
+impl PoseOrPerArmIn {
+    /// The pose, or the poses per arm (an object whose keys are all `left` or `right`), with
+    /// every error's pointer below `pointer`.
+    pub fn read(&self, pointer: &str) -> Result<PoseOrPerArm, Vec<FieldError>> {
+        let pose = |v: &Value, p: &str| {
+            serde_path_to_error::deserialize::<_, PoseIn>(v).map_err(|e| {
+                vec![FieldError::new(format!("{p}{}", from_path(e.path())), e.into_inner().to_string())]
+            })
+        };
+        match &self.0 {
+            Value::Object(m) if !m.is_empty() && m.keys().all(|k| k == "left" || k == "right") => {
+                let mut errors = Vec::new();
+                let mut one = |key: &str| {
+                    m.get(key).and_then(|v| match pose(v, &join(pointer, key)) {
+                        Ok(p) => Some(p),
+                        Err(e) => {
+                            errors.extend(e);
+                            None
+                        }
+                    })
+                };
+                let out = PosePerArm { left: one("left"), right: one("right") };
+                if errors.is_empty() { Ok(PoseOrPerArm::PerArm(out)) } else { Err(errors) }
+            }
+            v => pose(v, pointer).map(PoseOrPerArm::One),
+        }
+    }
+}
+
+/// A pose input, or (with `"arm": "both"`) one per arm: a tool, an IK target.
+#[derive(Clone, Debug, PartialEq, Deserialize, ToSchema)]
+#[serde(untagged)]
+pub enum PoseOrPerArm {
+    /// One pose.
+    One(PoseIn),
+    /// Each arm's pose (an arm left out has none).
+    PerArm(PosePerArm),
+}
+
+/// A pose per arm (a tool: in each hand's frame; an IK target: in each arm's `frame`).
+#[derive(Clone, Debug, PartialEq, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct PosePerArm {
+    /// The left arm's.
+    #[serde(default)]
+    pub left: Option<PoseIn>,
+    /// The right arm's.
+    #[serde(default)]
+    pub right: Option<PoseIn>,
 }
 
 /// An optional field that, when present, is a value (`null` is refused, as for a required type).
@@ -225,6 +302,8 @@ pub struct Common {
     pub check_limits: bool,
     /// The tool centre point in the hand frame, if any (`x_hand_tool`).
     pub x_hand_tool: Option<Se3>,
+    /// With `both`: each arm's tool in its hand frame (`[left, right]`).
+    pub tools: [Option<Se3>; 2],
 }
 
 impl Common {
@@ -256,20 +335,42 @@ impl CommonOptions {
         if self.model.is_some() && !takes.model {
             errors.push("/model", "this endpoint has no kinematic model option (it uses the URDF)");
         }
-        let x_hand_tool = match &self.tool {
-            Some(_) if !takes.tool => {
-                errors.push("/tool", "this endpoint takes no tool");
-                None
-            }
-            Some(t) => errors.take(parse_pose(t, "/tool", self.angle_unit)).and_then(|x: Se3| {
+        let unit = self.angle_unit;
+        let tool = |t: &PoseIn, pointer: &str, errors: &mut Errors| {
+            errors.take(parse_pose(t, pointer, unit)).and_then(|x: Se3| {
                 if x.translation.norm() > MAX_TOOL_OFFSET {
-                    errors
-                        .push("/tool/position", format!("a tool offset is at most {MAX_TOOL_OFFSET} m long"));
+                    errors.push(
+                        join(pointer, "position"),
+                        format!("a tool offset is at most {MAX_TOOL_OFFSET} m long"),
+                    );
                     return None;
                 }
                 Some(x)
-            }),
-            None => None,
+            })
+        };
+        let tool_in = match &self.tool {
+            Some(t) if takes.tool => errors.take(t.read("/tool")),
+            _ => None,
+        };
+        let (x_hand_tool, tools) = match (&self.tool, &tool_in) {
+            (Some(_), _) if !takes.tool => {
+                errors.push("/tool", "this endpoint takes no tool");
+                (None, [None, None])
+            }
+            (_, Some(PoseOrPerArm::One(t))) => {
+                let x = tool(t, "/tool", errors);
+                (x, [x, x])
+            }
+            (_, Some(PoseOrPerArm::PerArm(_))) if !both => {
+                errors.push("/tool", "a tool keyed by arm (\"left\", \"right\") goes with \"arm\": \"both\"");
+                (None, [None, None])
+            }
+            (_, Some(PoseOrPerArm::PerArm(p))) => {
+                let l = p.left.as_ref().and_then(|t| tool(t, "/tool/left", errors));
+                let r = p.right.as_ref().and_then(|t| tool(t, "/tool/right", errors));
+                (None, [l, r])
+            }
+            _ => (None, [None, None]),
         };
         Common {
             arm,
@@ -279,6 +380,7 @@ impl CommonOptions {
             unit: self.angle_unit,
             check_limits: self.check_limits,
             x_hand_tool,
+            tools,
         }
     }
 }
@@ -301,7 +403,7 @@ pub fn locate_error(body: &Value) -> Option<FieldError> {
         "model" => check::<ModelName>(key, v),
         "angle_unit" => check::<AngleUnit>(key, v),
         "check_limits" => check::<bool>(key, v),
-        "tool" => check::<PoseIn>(key, v),
+        "tool" => check::<PoseOrPerArmIn>(key, v),
         _ => None,
     })
 }
