@@ -109,8 +109,8 @@ async fn ik_with_a_relative_pose_holds_the_right_hand_in_the_left_hands_frame() 
     let app = spawn_app().await;
     let (_, fk) = app.post("/fk", &json!({"arm": "both", "joints": fourteen()})).await;
     // The right hand 0.3 m along the left hand's z axis, facing it.
-    let relative = json!({"position": {"x": 0.0, "y": 0.0, "z": 0.3}, "rpy": {"roll": 3.141592653589793, "pitch": 0.0, "yaw": 0.0}});
-    let left_target = json!({"position": {"x": 0.75, "y": 0.15, "z": 0.05}, "rpy": {"roll": 1.5707963267948966, "pitch": 0.0, "yaw": 0.0}});
+    let relative = json!({"position": {"x": 0.0, "y": 0.0, "z": 0.3}, "rpy": {"roll": std::f64::consts::PI, "pitch": 0.0, "yaw": 0.0}});
+    let left_target = json!({"position": {"x": 0.75, "y": 0.15, "z": 0.05}, "rpy": {"roll": std::f64::consts::FRAC_PI_2, "pitch": 0.0, "yaw": 0.0}});
     let _ = fk;
     for (target, free_left) in [(json!({"left": left_target}), false), (Value::Null, true)] {
         let mut req = json!({"arm": "both", "relative_pose": relative, "random_seed": 3});
@@ -176,7 +176,7 @@ async fn per_arm_seed_fixed_and_tool_are_keyed_by_arm() {
 async fn bad_both_arm_inputs_are_422_at_the_field() {
     let app = spawn_app().await;
     let pose =
-        json!({"position": {"x": 0.7, "y": 0.2, "z": 0.1}, "rpy": {"roll": 3.14, "pitch": 0.0, "yaw": 0.0}});
+        json!({"position": {"x": 0.7, "y": 0.2, "z": 0.1}, "rpy": {"roll": 3.0, "pitch": 0.0, "yaw": 0.0}});
     let mut thirteen = fourteen();
     thirteen.pop();
     let cases = [

@@ -86,13 +86,15 @@ impl Head for FkHead {
 pub type FkResponse = Answer<FkHead, FkResult>;
 
 /// The answer of forward kinematics: one arm's, or with `"arm": "both"` each arm's part keyed by arm.
+// Only documents the answer (never built): its variants' sizes do not matter.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Serialize, ToSchema)]
 #[serde(untagged)]
 pub enum FkAnswer {
     /// One arm (`left` or `right`).
     One(FkResponse),
     /// Both arms.
-    Both(FkBothResponse),
+    Both(Box<FkBothResponse>),
 }
 
 /// The forward kinematics of both arms' configuration (`"arm": "both"`): each arm's answer
@@ -162,11 +164,13 @@ pub async fn fk(
 }
 
 /// The validated FK request: one arm, or both.
+// One per request, moved once: the size difference costs nothing.
+#[allow(clippy::large_enum_variant)]
 pub enum FkProblems {
     /// One arm.
     One(FkOne),
     /// Both arms (`"arm": "both"`).
-    Both(FkBoth),
+    Both(Box<FkBoth>),
 }
 
 /// The validated both-arm FK request.
@@ -212,7 +216,7 @@ impl Endpoint for Fk {
             });
             errors.finish()?;
             let (model, frame) = (common.model.into(), common.frame.into());
-            return Ok(FkProblems::Both(FkBoth {
+            return Ok(FkProblems::Both(Box::new(FkBoth {
                 common,
                 chains: [*robot.left.chain(model), *robot.right.chain(model)],
                 x_frame_base: [
@@ -221,7 +225,7 @@ impl Endpoint for Fk {
                 ],
                 links: req.links,
                 configs,
-            }));
+            })));
         }
         let arm = state.robot.arm(common.side());
         let configs = problems.validate(&mut errors, |pointer, item| {
@@ -247,7 +251,7 @@ impl Endpoint for Fk {
     fn answer(v: FkProblems) -> Result<Reply, ApiError> {
         let v = match v {
             FkProblems::One(v) => v,
-            FkProblems::Both(v) => return answer_both(v),
+            FkProblems::Both(v) => return answer_both(*v),
         };
         let c = v.common;
         let head = FkHead { arm: c.arm, frame: c.frame, model: c.model, units: c.units() };

@@ -216,13 +216,15 @@ impl Head for IkHead {
 pub type IkResponse = Answer<IkHead, IkResult>;
 
 /// The answer of inverse kinematics: one arm's, or with `"arm": "both"` each arm's part keyed by arm.
+// Only documents the answer (never built): its variants' sizes do not matter.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Serialize, ToSchema)]
 #[serde(untagged)]
 pub enum IkAnswer {
     /// One arm (`left` or `right`).
     One(IkResponse),
     /// Both arms.
-    Both(super::ik_both::IkBothResponse),
+    Both(Box<super::ik_both::IkBothResponse>),
 }
 
 /// Inverse kinematics.
@@ -251,11 +253,13 @@ pub async fn ik(
 }
 
 /// The validated IK request: one arm, or both.
+// One per request, moved once: the size difference costs nothing.
+#[allow(clippy::large_enum_variant)]
 pub enum IkProblems {
     /// One arm.
     One(IkOne),
     /// Both arms (`"arm": "both"`).
-    Both(super::ik_both::IkBoth),
+    Both(Box<super::ik_both::IkBoth>),
 }
 
 /// The validated one-arm IK request: the targets in the base frame and the search's settings.
@@ -296,7 +300,7 @@ impl Endpoint for Ik {
         let mut errors = Errors::default();
         let c = req.common.validate(Takes { both_arms: true, ..Takes::ONE_ARM }, &mut errors);
         if c.both {
-            return super::ik_both::validate(req, state, c, errors).map(IkProblems::Both);
+            return super::ik_both::validate(req, state, c, errors).map(|b| IkProblems::Both(Box::new(b)));
         }
         if req.relative_pose.is_some() {
             errors.push(
@@ -390,7 +394,7 @@ impl Endpoint for Ik {
     fn answer(v: IkProblems) -> Result<Reply, ApiError> {
         let v = match v {
             IkProblems::One(v) => v,
-            IkProblems::Both(v) => return super::ik_both::answer(v),
+            IkProblems::Both(v) => return super::ik_both::answer(*v),
         };
         let t = v.template;
         let arm = v.robot.arm(t.side);
