@@ -287,6 +287,7 @@ fn arm_candidates(
     side: Side,
     problem: &DualIkProblem,
     wanted: usize,
+    deadline: Instant,
     settings: &NumericSettings,
 ) -> ArmCandidates {
     let opts = problem.arm.get(side);
@@ -299,7 +300,7 @@ fn arm_candidates(
                 fixed: opts.fixed,
                 seed: opts.seed,
                 tolerance: problem.tolerance,
-                deadline: problem.deadline,
+                deadline,
                 max_solutions: wanted,
                 rng_seed: problem.rng_seed ^ if side == Side::Left { 0 } else { 0x5851_F42D_4C95_7F2D },
             };
@@ -373,8 +374,15 @@ fn solve_apart(
     let mut iterations = 0;
     let mut restarts = 0;
     loop {
-        let l = arm_candidates(&arms.left, Side::Left, problem, per_arm, settings);
-        let r = arm_candidates(&arms.right, Side::Right, problem, per_arm, settings);
+        // With two targets the left arm may take half of the time left, so that a hard (or
+        // unreachable) left target does not leave the right arm without any.
+        let now = Instant::now();
+        let left_deadline = match problem.target.right {
+            Some(_) => now + problem.deadline.saturating_duration_since(now) / 2,
+            None => problem.deadline,
+        };
+        let l = arm_candidates(&arms.left, Side::Left, problem, per_arm, left_deadline, settings);
+        let r = arm_candidates(&arms.right, Side::Right, problem, per_arm, problem.deadline, settings);
         iterations += l.iterations + r.iterations;
         restarts += l.restarts + r.restarts;
         let mut pairs: Vec<DualSolution> =
