@@ -20,6 +20,10 @@
 //! Plots of sampled trajectories are drawn by [`crate::plot::timeseries`]. All angles are
 //! radians, times seconds.
 
+pub mod kunz_stilman_path;
+pub mod kunz_stilman_timing;
+pub mod reachability;
+pub mod time_optimal;
 pub mod time_scaling;
 
 pub use time_scaling::{Profile, TimeScaling};
