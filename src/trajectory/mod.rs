@@ -20,6 +20,7 @@
 //! Plots of sampled trajectories are drawn by [`crate::plot::timeseries`]. All angles are
 //! radians, times seconds.
 
+pub mod cartesian;
 pub mod kunz_stilman_path;
 pub mod kunz_stilman_timing;
 pub mod reachability;
