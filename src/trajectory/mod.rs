@@ -23,6 +23,7 @@
 pub mod cartesian;
 pub mod kunz_stilman_path;
 pub mod kunz_stilman_timing;
+pub mod output;
 pub mod reachability;
 pub mod time_optimal;
 pub mod time_scaling;
