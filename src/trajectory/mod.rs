@@ -16,6 +16,16 @@
 //! |---|---|
 //! | [`time_scaling`] | cubic, quintic and trapezoidal scalings, their peaks and shortest durations |
 //! | this file | [`plan`] (segments and timing), [`Trajectory::sample`], [`sample_times`] |
+//! | [`kunz_stilman_path`] | the blended path through waypoints (Kunz & Stilman, RSS 2012, §III) |
+//! | [`kunz_stilman_timing`] | time-optimal timing by phase-plane integration (Kunz & Stilman, §IV–VI) |
+//! | [`reachability`] | time-optimal timing by reachability analysis (TOPP-RA, Pham & Pham, T-RO 2018) |
+//! | [`time_optimal`] | both on the blended path, for `N` joints; rigid-body torque limits |
+//! | [`cartesian`] | straight end-effector lines, tracking IK, jump detection, timing |
+//! | [`output`] | ROS 1 `JointTrajectory` shape and CSV rows of sampled trajectories |
+//!
+//! Beyond the rest-to-rest segments above, [`time_optimal`] passes the waypoints without
+//! stopping (within `max_deviation`) as fast as the velocity, acceleration and, optionally,
+//! effort limits allow, and [`cartesian`] moves the end-effector along straight lines.
 //!
 //! Plots of sampled trajectories are drawn by [`crate::plot::timeseries`]. All angles are
 //! radians, times seconds.
