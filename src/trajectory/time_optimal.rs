@@ -87,6 +87,43 @@ impl PathDynamics<N_JOINTS> for RigidBodyPath {
     }
 }
 
+/// Both arms as one 14-joint path (left s0…w2, then right s0…w2): each arm's torques from its
+/// own model.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BothArms {
+    /// The left arm.
+    pub left: RigidBodyPath,
+    /// The right arm.
+    pub right: RigidBodyPath,
+}
+
+fn halves(x: &[f64; 2 * N_JOINTS]) -> ([f64; N_JOINTS], [f64; N_JOINTS]) {
+    (std::array::from_fn(|k| x[k]), std::array::from_fn(|k| x[N_JOINTS + k]))
+}
+
+fn join(a: [f64; N_JOINTS], b: [f64; N_JOINTS]) -> [f64; 2 * N_JOINTS] {
+    std::array::from_fn(|k| if k < N_JOINTS { a[k] } else { b[k - N_JOINTS] })
+}
+
+impl PathDynamics<{ 2 * N_JOINTS }> for BothArms {
+    fn coefficients(
+        &self,
+        p: &PathPoint<{ 2 * N_JOINTS }>,
+    ) -> ([f64; 2 * N_JOINTS], [f64; 2 * N_JOINTS], [f64; 2 * N_JOINTS]) {
+        let (ql, qr) = halves(&p.q);
+        let (dl, dr) = halves(&p.dq);
+        let (ddl, ddr) = halves(&p.ddq);
+        let (al, bl, cl) = self.left.coefficients(&PathPoint { q: ql, dq: dl, ddq: ddl });
+        let (ar, br, cr) = self.right.coefficients(&PathPoint { q: qr, dq: dr, ddq: ddr });
+        (join(al, ar), join(bl, br), join(cl, cr))
+    }
+
+    fn torques(&self, q: &[f64; 2 * N_JOINTS], v: &[f64; 2 * N_JOINTS], a: &[f64; 2 * N_JOINTS]) -> [f64; 2 * N_JOINTS] {
+        let ((ql, qr), (vl, vr), (al, ar)) = (halves(q), halves(v), halves(a));
+        join(self.left.torques(&ql, &vl, &al), self.right.torques(&qr, &vr, &ar))
+    }
+}
+
 /// Effort limits and the dynamics they apply to.
 pub struct Effort<'a, const N: usize> {
     /// The torques along the path.
@@ -770,6 +807,32 @@ mod tests {
         assert!(tau > 0.99, "an effort limit should bind: {tau}");
         assert!(tr.duration() > free.duration(), "{} vs {}", tr.duration(), free.duration());
         assert!(tr.active_limits.iter().any(|l| l.kind == LimitKind::Effort));
+    }
+
+    /// Both arms as one 14-joint path: the same motion on each arm is the 7-joint path scaled by
+    /// √2 in arc length, so with `max_deviation` × √2 it takes exactly as long; with effort
+    /// limits each arm's torques stay within its own.
+    #[test]
+    fn both_arms_time_as_one_path() {
+        let robot = Robot::embedded();
+        let w7 = ten_waypoints_lowered();
+        let w14: Vec<[f64; 14]> = w7.iter().map(|q| std::array::from_fn(|k| q[k % N_JOINTS])).collect();
+        let lim7 = baxter_limits();
+        let lim14 = Limits {
+            velocity: std::array::from_fn(|k| lim7.velocity[k % N_JOINTS]),
+            acceleration: std::array::from_fn(|k| lim7.acceleration[k % N_JOINTS]),
+        };
+        let one = time_optimal(&w7, 0.1, &lim7, &Settings::default()).unwrap();
+        let both = time_optimal(&w14, 0.1 * 2f64.sqrt(), &lim14, &Settings::default()).unwrap();
+        assert!((both.duration() / one.duration() - 1.0).abs() < 1e-3, "{} vs {}", both.duration(), one.duration());
+        let dynamics = BothArms {
+            left: RigidBodyPath::new(DynamicsModel::new(&robot.left)),
+            right: RigidBodyPath::new(DynamicsModel::new(&robot.right)),
+        };
+        let effort = Effort { dynamics: &dynamics, limits: std::array::from_fn(|k| robot.left.limits[k % N_JOINTS].effort) };
+        let tr = time_optimal_reachability(&w14, 0.1, &lim14, Some(&effort), &Settings::default()).unwrap();
+        let (v, a, tau) = check_samples(&tr, &lim14, Some(&effort), 1e-3);
+        assert!(v <= 1.0 + 1e-3 && a <= 1.01 && tau <= 1.01, "{v} {a} {tau}");
     }
 
     #[test]
