@@ -352,7 +352,7 @@ impl Endpoint for SimulateOp {
                 unit,
                 c.check_limits,
                 &t.waypoints,
-                t.profile,
+                Some(t.profile),
                 t.durations.as_ref(),
                 t.max_acceleration.as_ref(),
                 t.velocity_scale,

@@ -21,7 +21,7 @@ use super::endpoint::{Endpoint, Reply, post};
 use super::error::{ApiError, BodyErrors, Errors, FieldError, Problem};
 use super::extract::JsonObjectBytes;
 pub use super::wire::format::OutputFormat;
-use super::wire::format::{JSON_OR_PICTURE, choose};
+use super::wire::format::{JSON_PICTURE_OR_CSV, choose};
 use super::wire::joints::{json_kind, parse_joint_positions, parse_joint_values};
 use super::wire::pointer::join as join_pointer;
 use super::wire::{
@@ -35,6 +35,11 @@ use crate::math::{Mat3, Se3, Vec3};
 use crate::model::{Arm, Chain, JOINT_NAMES, JointVector, N_JOINTS};
 use crate::plot::ImageFormat;
 use crate::plot::timeseries::{Column, Figure};
+use crate::trajectory::cartesian::{self, CartesianSpec, CartesianTrajectory, StopReason};
+use crate::trajectory::output;
+use crate::trajectory::time_optimal::{
+    self, Effort, LimitKind, Limits, RigidBodyPath, Settings, TimeOptimalError, TimeOptimalTrajectory,
+};
 use crate::trajectory::{self, PlanError, Profile, TimingLimits, Trajectory};
 
 /// Most waypoints in one trajectory.
@@ -55,6 +60,23 @@ pub const IK_BUDGET_PER_WAYPOINT: Duration = Duration::from_millis(200);
 pub const IK_BUDGET_TOTAL: Duration = Duration::from_secs(2);
 /// Largest accepted gravity magnitude \[m/s²\].
 pub const MAX_GRAVITY: f64 = 100.0;
+/// Default `max_deviation` of a time-optimal path \[rad\].
+pub const DEFAULT_MAX_DEVIATION: f64 = 0.1;
+/// Default end-effector linear speed cap of a Cartesian path \[m/s\].
+pub const DEFAULT_MAX_LINEAR_SPEED: f64 = 0.25;
+/// Default end-effector angular speed cap of a Cartesian path \[rad/s\].
+pub const DEFAULT_MAX_ANGULAR_SPEED: f64 = 1.0;
+/// Default linear step of a Cartesian path \[m\].
+pub const DEFAULT_RESOLUTION: f64 = 1e-3;
+/// Default angular step of a Cartesian path \[rad\] (0.5°).
+pub const DEFAULT_ANGULAR_RESOLUTION: f64 = 0.008_726_646_259_971_648;
+/// Smallest Cartesian linear step \[m\] (bounds the number of IK solves with the sample cap).
+pub const MIN_RESOLUTION: f64 = 1e-4;
+/// Time budget of a Cartesian path's tracking IK.
+pub const CARTESIAN_BUDGET: Duration = Duration::from_secs(2);
+/// What the answer says wherever effort limits are used.
+pub const S1_SPRING_NOTE: &str = "the URDF does not model the springs on Baxter's S1 joints, so s1's gravity \
+     torque here is larger than the one the real robot's motor supplies";
 
 /// The time-scaling profile of every segment.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
@@ -67,16 +89,43 @@ pub enum ProfileName {
     Cubic,
     /// Constant acceleration, cruise, constant deceleration (linear segment with parabolic blends).
     Trapezoidal,
+    /// The fastest motion along the blended path (circular blends of at most `max_deviation`,
+    /// Kunz & Stilman 2012) within the velocity, acceleration and, with `effort_limits`, effort
+    /// limits; the arm does not stop at inner waypoints. Not with `durations`.
+    TimeOptimal,
 }
 
-impl From<ProfileName> for Profile {
-    fn from(p: ProfileName) -> Profile {
-        match p {
-            ProfileName::Quintic => Profile::Quintic,
-            ProfileName::Cubic => Profile::Cubic,
-            ProfileName::Trapezoidal => Profile::Trapezoidal,
+impl ProfileName {
+    /// The rest-to-rest scaling of the profile (`None` for `time_optimal`).
+    pub fn scaling(self) -> Option<Profile> {
+        match self {
+            ProfileName::Quintic => Some(Profile::Quintic),
+            ProfileName::Cubic => Some(Profile::Cubic),
+            ProfileName::Trapezoidal => Some(Profile::Trapezoidal),
+            ProfileName::TimeOptimal => None,
         }
     }
+
+    fn as_str(self) -> &'static str {
+        match self {
+            ProfileName::Quintic => "quintic",
+            ProfileName::Cubic => "cubic",
+            ProfileName::Trapezoidal => "trapezoidal",
+            ProfileName::TimeOptimal => "time-optimal",
+        }
+    }
+}
+
+/// The kind of path.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum PathKind {
+    /// Through joint-space waypoints (default).
+    #[default]
+    Joint,
+    /// The end-effector along straight lines from `start` through pose waypoints (position
+    /// linear, orientation by slerp), followed by IK.
+    Cartesian,
 }
 
 /// Extra outputs.
@@ -87,6 +136,8 @@ pub enum TrajectoryInclude {
     Torques,
     /// The end-effector (hand or tool) pose along the path, in `frame`.
     Cartesian,
+    /// A ROS 1 `trajectory_msgs/JointTrajectory`-shaped object of the samples.
+    JointTrajectory,
 }
 
 /// The OpenAPI schema of a waypoint: a joint vector or `{"pose": pose}`.
@@ -147,9 +198,10 @@ pub struct TrajectoryRequest {
     /// The waypoints, at least 2, passed through in order (at rest).
     #[schema(value_type = Vec<WaypointSchema>)]
     pub waypoints: Vec<Value>,
-    /// Time scaling of every segment (default `quintic`).
+    /// Time scaling of every segment (default `quintic`), or `time_optimal` along the blended
+    /// path. A Cartesian path is always timed time-optimally within its caps.
     #[serde(default)]
-    pub profile: ProfileName,
+    pub profile: Option<ProfileName>,
     /// Duration of each segment \[s\], one per pair of waypoints. Without it every segment takes
     /// the shortest time that keeps each joint within `velocity_scale` × its URDF velocity limit
     /// and `max_acceleration`.
@@ -181,11 +233,42 @@ pub struct TrajectoryRequest {
     #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
     pub seed: Option<JointInput>,
-    /// `json` (default), or an `svg`/`png` plot of time against position, velocity and
-    /// acceleration (and torque with `include: ["torques"]`) of every joint with its limits. An
-    /// `Accept: image/svg+xml` or `image/png` header also selects a plot.
+    /// `json` (default), an `svg`/`png` plot of time against position, velocity and
+    /// acceleration (and torque with `include: ["torques"]`) of every joint with its limits, or
+    /// `csv` (a header, then time and each joint's position, velocity and acceleration per
+    /// sample). An `Accept: image/svg+xml`, `image/png` or `text/csv` header also selects one.
     #[serde(default)]
     pub format: Option<OutputFormat>,
+    /// `joint` (default): through joint waypoints; `cartesian`: straight end-effector lines from
+    /// `start` through pose waypoints.
+    #[serde(default)]
+    pub path: PathKind,
+    /// `time_optimal` only: the largest distance of a blend from its waypoint (angle unit,
+    /// joint-space Euclidean norm; default 0.1 rad; 0 stops at every waypoint).
+    #[serde(default, deserialize_with = "super::wire::options::present")]
+    pub max_deviation: Option<f64>,
+    /// `time_optimal` only: also keep the rigid-body torques (with `gravity` and `payload`)
+    /// within the URDF effort limits. The URDF does not model the springs on Baxter's S1 joints,
+    /// so s1's gravity torque is larger here than the real motor's.
+    #[serde(default)]
+    pub effort_limits: bool,
+    /// `cartesian` only: the joints the line starts from.
+    #[schema(value_type = Option<JointVectorSchema>)]
+    #[serde(default)]
+    pub start: Option<JointInput>,
+    /// `cartesian` only: cap on the end-effector's linear speed \[m/s\] (default 0.25).
+    #[serde(default, deserialize_with = "super::wire::options::present")]
+    pub max_linear_speed: Option<f64>,
+    /// `cartesian` only: cap on its angular speed (angle unit/s; default 1 rad/s).
+    #[serde(default, deserialize_with = "super::wire::options::present")]
+    pub max_angular_speed: Option<f64>,
+    /// `cartesian` only: the largest linear step between IK samples \[m\] (default 0.001, at
+    /// least 1e-4).
+    #[serde(default, deserialize_with = "super::wire::options::present")]
+    pub resolution: Option<f64>,
+    /// `cartesian` only: the largest angular step between IK samples (angle unit; default 0.5°).
+    #[serde(default, deserialize_with = "super::wire::options::present")]
+    pub angular_resolution: Option<f64>,
 }
 
 /// One stretch of time during which a joint's torque was above its effort limit.
@@ -216,6 +299,87 @@ pub struct EffortReport {
     pub violations: Vec<EffortViolation>,
 }
 
+/// A stretch of time during which a joint's limit bounds the timing.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct LimitStretch {
+    /// Short joint name.
+    pub joint: String,
+    /// `"effort"` or `"acceleration"`.
+    pub kind: String,
+    /// Start \[s\].
+    pub from: f64,
+    /// End \[s\].
+    pub to: f64,
+}
+
+/// Where and why a Cartesian path stops short.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct StoppedBy {
+    /// `joint_limit`, `singularity`, `jump`, `unreachable`, `collision` or `timeout`.
+    pub reason: String,
+    /// With `joint_limit`: the joint (short name).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub joint: Option<String>,
+    /// The waypoint the unfinished line leads to.
+    pub waypoint: usize,
+    /// JSON Pointer to that waypoint.
+    pub pointer: String,
+    /// The share of that line achieved, in \[0, 1).
+    pub segment_fraction: f64,
+    /// The end-effector pose the arm stops at, in `frame`.
+    pub pose: PoseOut,
+}
+
+/// ROS 1 `duration`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+pub struct RosDurationOut {
+    /// Whole seconds.
+    pub secs: i32,
+    /// Nanoseconds, below 10⁹.
+    pub nsecs: i32,
+}
+
+/// One `trajectory_msgs/JointTrajectoryPoint`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct JointTrajectoryPointOut {
+    /// Positions \[rad\], in `joint_names` order.
+    pub positions: Vec<f64>,
+    /// Velocities \[rad/s\].
+    pub velocities: Vec<f64>,
+    /// Accelerations \[rad/s²\].
+    pub accelerations: Vec<f64>,
+    /// Time from the start.
+    pub time_from_start: RosDurationOut,
+}
+
+/// A ROS 1 `trajectory_msgs/JointTrajectory`-shaped object (Baxter runs ROS 1). Its numbers are
+/// in radians whatever `angle_unit` says, as ROS messages are.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct JointTrajectoryOut {
+    /// Full joint names (`left_s0`, …).
+    pub joint_names: Vec<String>,
+    /// One point per sample.
+    pub points: Vec<JointTrajectoryPointOut>,
+}
+
+impl From<output::JointTrajectory> for JointTrajectoryOut {
+    fn from(jt: output::JointTrajectory) -> Self {
+        Self {
+            joint_names: jt.joint_names,
+            points: jt
+                .points
+                .into_iter()
+                .map(|p| JointTrajectoryPointOut {
+                    positions: p.positions,
+                    velocities: p.velocities,
+                    accelerations: p.accelerations,
+                    time_from_start: RosDurationOut { secs: p.time_from_start.secs, nsecs: p.time_from_start.nsecs },
+                })
+                .collect(),
+        }
+    }
+}
+
 /// A sampled trajectory.
 #[derive(Debug, Serialize, Deserialize, ToSchema)]
 pub struct TrajectoryResponse {
@@ -227,15 +391,38 @@ pub struct TrajectoryResponse {
     pub model: ModelName,
     /// Units of the response.
     pub units: Units,
-    /// Time scaling of every segment.
+    /// Time scaling of every segment (`time_optimal` for a Cartesian path).
     pub profile: ProfileName,
+    /// `joint` or `cartesian`.
+    pub path: PathKind,
+    /// `time_optimal`: the blends' largest deviation (angle unit).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_deviation: Option<f64>,
+    /// `time_optimal` and `cartesian`: how the timing was computed (`phase_plane`: Kunz &
+    /// Stilman 2012; `reachability`: TOPP-RA, Pham & Pham 2018).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub method: Option<String>,
+    /// `cartesian`: the share of the path's steps achieved (1 when all of it).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fraction: Option<f64>,
+    /// `cartesian`: where and why the path stops short (absent when `fraction` is 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stopped_by: Option<StoppedBy>,
+    /// With `effort_limits`: where an effort limit bounds the timing.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub limited_by: Option<Vec<LimitStretch>>,
+    /// Remarks on the answer (with `effort_limits`: the S1-spring caveat, and where s1 limits
+    /// the timing).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub notes: Vec<String>,
     /// Total duration \[s\].
     pub duration: f64,
     /// Sampling step \[s\].
     pub dt: f64,
     /// The waypoints as joint vectors (pose waypoints solved).
     pub waypoints: Vec<JointsOut>,
-    /// When each waypoint is reached \[s\].
+    /// When each waypoint is reached \[s\] (`time_optimal`: at closest approach; `cartesian`:
+    /// the start, then each waypoint reached).
     pub waypoint_times: Vec<f64>,
     /// Duration of each segment \[s\].
     pub segment_durations: Vec<f64>,
@@ -243,11 +430,13 @@ pub struct TrajectoryResponse {
     pub velocity_limits: JointsOut,
     /// The acceleration caps.
     pub acceleration_limits: JointsOut,
-    /// Largest speed each joint reaches (closed form, not sampled).
+    /// Largest speed each joint reaches (closed form for the rest-to-rest profiles; measured
+    /// over the samples for `time_optimal` and `cartesian`).
     pub peak_velocity: JointsOut,
-    /// Largest acceleration magnitude each joint reaches (closed form).
+    /// Largest acceleration magnitude each joint reaches (closed form, or measured).
     pub peak_acceleration: JointsOut,
-    /// Whether every peak is within its cap (always true when auto-timed).
+    /// Whether every peak is within its cap (always true when auto-timed; measured peaks within
+    /// 1e-3 of the velocity caps and 1 % of the acceleration and effort caps).
     pub within_limits: bool,
     /// Sample times \[s\]: `0, dt, 2dt, …` and the end.
     pub times: Vec<f64>,
@@ -266,6 +455,9 @@ pub struct TrajectoryResponse {
     /// With `include: ["cartesian"]`: the end-effector pose at each sample, in `frame`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub hand_path: Option<Vec<PoseOut>>,
+    /// With `include: ["joint_trajectory"]`: the samples as a ROS 1 JointTrajectory (radians).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub joint_trajectory: Option<JointTrajectoryOut>,
 }
 
 /// A waypoint after parsing: joints, or a pose still to solve.
@@ -301,7 +493,7 @@ pub fn parse_plan(
     unit: AngleUnit,
     check_limits: bool,
     waypoints: &[Value],
-    profile: ProfileName,
+    profile: Option<ProfileName>,
     durations: Option<&Vec<f64>>,
     max_acceleration: Option<&Value>,
     velocity_scale: Option<f64>,
@@ -365,6 +557,39 @@ pub fn parse_plan(
             }
         }
     }
+    let caps = errors.take(parse_caps(arm, base, unit, max_acceleration, velocity_scale));
+    let profile = profile.unwrap_or_default();
+    let scaling = match profile.scaling() {
+        Some(p) => p,
+        None => {
+            if !base.is_empty() {
+                errors.push(join_pointer(base, "profile"), "time_optimal is available in /trajectory only");
+            } else if durations.is_some() {
+                errors.push(&durations_pointer, "a time-optimal trajectory takes no durations (it is as fast as the limits allow)");
+            }
+            Profile::Quintic
+        }
+    };
+    errors.finish().map_err(|e| e.errors)?;
+    Ok(PlanSpec {
+        waypoints: parsed,
+        profile: scaling,
+        durations: durations.cloned(),
+        limits: caps.unwrap_or(TimingLimits { velocity: [1.0; N_JOINTS], acceleration: [1.0; N_JOINTS] }),
+        durations_pointer,
+    })
+}
+
+/// The timing caps: `velocity_scale` × the URDF velocity limits, and `max_acceleration` (one
+/// number or one per joint; default 4 rad/s²). `base` is the pointer of the object holding them.
+pub fn parse_caps(
+    arm: &Arm,
+    base: &str,
+    unit: AngleUnit,
+    max_acceleration: Option<&Value>,
+    velocity_scale: Option<f64>,
+) -> Result<TimingLimits, Vec<FieldError>> {
+    let mut errors = Errors::default();
     let scale = velocity_scale.unwrap_or(1.0);
     if !(scale > 0.0 && scale <= 1.0) {
         errors.push(join_pointer(base, "velocity_scale"), "velocity_scale must be in (0, 1]");
@@ -386,16 +611,7 @@ pub fn parse_plan(
         let v = arm.limits[k].velocity * scale;
         if v > 0.0 { v } else { f64::INFINITY }
     });
-    Ok(PlanSpec {
-        waypoints: parsed,
-        profile: profile.into(),
-        durations: durations.cloned(),
-        limits: TimingLimits {
-            velocity,
-            acceleration: acceleration.unwrap_or([DEFAULT_MAX_ACCELERATION; N_JOINTS]),
-        },
-        durations_pointer,
-    })
+    Ok(TimingLimits { velocity, acceleration: acceleration.unwrap_or([DEFAULT_MAX_ACCELERATION; N_JOINTS]) })
 }
 
 fn is_pose_waypoint(v: &Value) -> bool {
@@ -483,6 +699,27 @@ pub fn resolve_and_plan(
     seed: JointVector,
     spec: &PlanSpec,
 ) -> Result<Trajectory, ApiError> {
+    let joints = resolve_waypoints(arm, chain, tool, seed, spec)?;
+    trajectory::plan(&joints, spec.profile, spec.durations.as_deref(), &spec.limits).map_err(|e| match e {
+        PlanError::TooFewWaypoints(_) => ApiError::invalid_field("/waypoints", e.to_string()),
+        PlanError::DurationCount { .. } => {
+            ApiError::invalid_field(spec.durations_pointer.clone(), e.to_string())
+        }
+        PlanError::BadDuration { index } => {
+            ApiError::invalid_field(join_pointer(&spec.durations_pointer, index), e.to_string())
+        }
+    })
+}
+
+/// Solves pose waypoints (each by IK from the previous waypoint; the first from `seed`): the
+/// waypoints as joint vectors. Off the async workers (see [`resolve_and_plan`]).
+pub fn resolve_waypoints(
+    arm: &Arm,
+    chain: &Chain,
+    tool: Option<&Se3>,
+    seed: JointVector,
+    spec: &PlanSpec,
+) -> Result<Vec<JointVector>, ApiError> {
     let mut joints: Vec<JointVector> = Vec::with_capacity(spec.waypoints.len());
     let end_of_budget = Instant::now() + IK_BUDGET_TOTAL;
     for w in &spec.waypoints {
@@ -516,15 +753,7 @@ pub fn resolve_and_plan(
             }
         }
     }
-    trajectory::plan(&joints, spec.profile, spec.durations.as_deref(), &spec.limits).map_err(|e| match e {
-        PlanError::TooFewWaypoints(_) => ApiError::invalid_field("/waypoints", e.to_string()),
-        PlanError::DurationCount { .. } => {
-            ApiError::invalid_field(spec.durations_pointer.clone(), e.to_string())
-        }
-        PlanError::BadDuration { index } => {
-            ApiError::invalid_field(join_pointer(&spec.durations_pointer, index), e.to_string())
-        }
-    })
+    Ok(joints)
 }
 
 /// A rendered plot as a response: PNG for `format` png, else SVG (500 with nothing leaked if
@@ -640,8 +869,8 @@ pub fn to_unit(values: &[JointVector], unit: AngleUnit) -> Vec<JointVector> {
     tag = "trajectories",
     request_body = TrajectoryRequest,
     responses(
-        (status = 200, description = "The sampled trajectory (JSON), or its plot (`format` svg/png)",
-         content((TrajectoryResponse = "application/json"), (String = "image/svg+xml"), (Vec<u8> = "image/png"))),
+        (status = 200, description = "The sampled trajectory (JSON), its plot (`format` svg/png) or its samples as CSV (`format` csv)",
+         content((TrajectoryResponse = "application/json"), (String = "image/svg+xml"), (Vec<u8> = "image/png"), (String = "text/csv"))),
         BodyErrors,
         (status = 406, description = "Accept names no supported type", body = Problem, content_type = "application/problem+json"),
         (status = 422, description = "Invalid request (waypoints, limits, durations, caps, unreachable pose)", body = Problem, content_type = "application/problem+json"),
@@ -653,6 +882,16 @@ pub async fn trajectory(
     JsonObjectBytes(body): JsonObjectBytes,
 ) -> Result<Response, ApiError> {
     post::<TrajectoryOp>(state, body, headers.get(header::ACCEPT).and_then(|v| v.to_str().ok())).await
+}
+
+/// What a Cartesian request asks for, validated (poses in the chain's base frame).
+pub struct CartesianJob {
+    start: JointVector,
+    waypoints: Vec<Se3>,
+    max_linear_speed: f64,
+    max_angular_speed: f64,
+    resolution: f64,
+    angular_resolution: f64,
 }
 
 /// The validated trajectory request.
@@ -669,14 +908,94 @@ pub struct TrajectoryJob {
     x_frame_base: Se3,
     with_torques: bool,
     with_path: bool,
+    with_joint_trajectory: bool,
     arm_name: ArmName,
     frame: FrameName,
     model: ModelName,
     profile: ProfileName,
+    /// `time_optimal`: the largest blend deviation \[rad\].
+    max_deviation: Option<f64>,
+    effort_limits: bool,
+    cartesian: Option<CartesianJob>,
 }
 
 /// `POST /trajectory` as an [`Endpoint`].
 pub struct TrajectoryOp;
+
+/// A positive finite number at `pointer` (times `to_si`), or its default.
+fn positive(v: Option<f64>, default: f64, to_si: f64, pointer: &str, errors: &mut Errors) -> f64 {
+    match v {
+        None => default,
+        Some(x) if x.is_finite() && x > 0.0 => x * to_si,
+        Some(_) => {
+            errors.push(pointer, "must be a positive finite number");
+            default
+        }
+    }
+}
+
+/// The Cartesian fields: `start`, pose waypoints (a pose, or `{"pose": pose}`), caps.
+fn parse_cartesian(
+    req: &TrajectoryRequest,
+    arm: &Arm,
+    frame: FrameName,
+    unit: AngleUnit,
+    check_limits: bool,
+    errors: &mut Errors,
+) -> Option<CartesianJob> {
+    let start = match &req.start {
+        Some(v) => errors.take(v.positions(|| "/start".into(), arm, unit, check_limits)),
+        None => {
+            errors.push("/start", "a Cartesian path needs the joints it starts from, \"start\"");
+            None
+        }
+    };
+    if req.waypoints.is_empty() {
+        errors.push("/waypoints", "a Cartesian path needs at least 1 pose waypoint after start");
+    }
+    if req.waypoints.len() > MAX_POSE_WAYPOINTS {
+        errors.push(
+            "/waypoints",
+            format!("at most {MAX_POSE_WAYPOINTS} pose waypoints (the server's cap), found {}", req.waypoints.len()),
+        );
+        return None;
+    }
+    let x_base_frame = arm.x_base_frame(frame.into());
+    let mut waypoints = Vec::with_capacity(req.waypoints.len());
+    for (i, w) in req.waypoints.iter().enumerate() {
+        let ptr = join_pointer("/waypoints", i);
+        let (value, pose_ptr) = match w.as_object().and_then(|m| m.get("pose")) {
+            Some(p) => (p.clone(), join_pointer(&ptr, "pose")),
+            None => (w.clone(), ptr.clone()),
+        };
+        match serde_json::from_value::<PoseIn>(value) {
+            Ok(p) => {
+                if let Some(x) = errors.take(parse_pose(&p, &pose_ptr, unit)) {
+                    waypoints.push(x_base_frame * x);
+                }
+            }
+            Err(e) => errors.push(&pose_ptr, format!("a Cartesian waypoint is a pose: {e}")),
+        }
+    }
+    let r = unit.rad_per_unit();
+    let max_linear_speed = positive(req.max_linear_speed, DEFAULT_MAX_LINEAR_SPEED, 1.0, "/max_linear_speed", errors);
+    let max_angular_speed =
+        positive(req.max_angular_speed, DEFAULT_MAX_ANGULAR_SPEED, r, "/max_angular_speed", errors);
+    let resolution = positive(req.resolution, DEFAULT_RESOLUTION, 1.0, "/resolution", errors);
+    if resolution < MIN_RESOLUTION {
+        errors.push("/resolution", format!("resolution must be at least {MIN_RESOLUTION} m"));
+    }
+    let angular_resolution =
+        positive(req.angular_resolution, DEFAULT_ANGULAR_RESOLUTION, r, "/angular_resolution", errors);
+    Some(CartesianJob {
+        start: start?,
+        waypoints,
+        max_linear_speed,
+        max_angular_speed,
+        resolution,
+        angular_resolution,
+    })
+}
 
 impl Endpoint for TrajectoryOp {
     type Request = TrajectoryRequest;
@@ -687,23 +1006,77 @@ impl Endpoint for TrajectoryOp {
         state: &AppState,
         accept: Option<&str>,
     ) -> Result<TrajectoryJob, ApiError> {
-        let format = choose(req.format, accept, JSON_OR_PICTURE)?;
+        let format = choose(req.format, accept, JSON_PICTURE_OR_CSV)?;
         let mut errors = Errors::default();
         let c = req.common.validate(Takes::ONE_ARM, &mut errors);
         let arm = state.robot.arm(c.side()).clone();
         let unit = c.unit;
-        let spec = errors.take(parse_plan(
-            &arm,
-            "",
-            c.frame,
-            unit,
-            c.check_limits,
-            &req.waypoints,
-            req.profile,
-            req.durations.as_ref(),
-            req.max_acceleration.as_ref(),
-            req.velocity_scale,
-        ));
+        let cartesian_path = req.path == PathKind::Cartesian;
+        let profile = if cartesian_path {
+            if req.profile.is_some_and(|p| p != ProfileName::TimeOptimal) {
+                errors.push("/profile", "a Cartesian path is timed time-optimally: leave profile out or say time_optimal");
+            }
+            ProfileName::TimeOptimal
+        } else {
+            req.profile.unwrap_or_default()
+        };
+        let time_optimal = profile == ProfileName::TimeOptimal && !cartesian_path;
+        let only = |errors: &mut Errors, given: bool, pointer: &str, what: &str| {
+            if given {
+                errors.push(pointer, format!("{} applies to {what} only", &pointer[1..]));
+            }
+        };
+        if !time_optimal {
+            only(&mut errors, req.max_deviation.is_some(), "/max_deviation", "\"profile\": \"time_optimal\"");
+            only(&mut errors, req.effort_limits, "/effort_limits", "\"profile\": \"time_optimal\"");
+        }
+        if !cartesian_path {
+            only(&mut errors, req.start.is_some(), "/start", "\"path\": \"cartesian\"");
+            only(&mut errors, req.max_linear_speed.is_some(), "/max_linear_speed", "\"path\": \"cartesian\"");
+            only(&mut errors, req.max_angular_speed.is_some(), "/max_angular_speed", "\"path\": \"cartesian\"");
+            only(&mut errors, req.resolution.is_some(), "/resolution", "\"path\": \"cartesian\"");
+            only(&mut errors, req.angular_resolution.is_some(), "/angular_resolution", "\"path\": \"cartesian\"");
+        } else if req.durations.is_some() {
+            errors.push("/durations", "a Cartesian path takes no durations (it is timed within its caps)");
+        }
+        let max_deviation = time_optimal.then(|| match req.max_deviation {
+            None => DEFAULT_MAX_DEVIATION,
+            Some(d) if d.is_finite() && d >= 0.0 => d * unit.rad_per_unit(),
+            Some(_) => {
+                errors.push("/max_deviation", "max_deviation must be a finite number at least 0");
+                DEFAULT_MAX_DEVIATION
+            }
+        });
+        let cartesian = if cartesian_path {
+            parse_cartesian(&req, &arm, c.frame, unit, c.check_limits, &mut errors)
+        } else {
+            None
+        };
+        // The caps (and, for a joint path, the waypoints).
+        let spec = if cartesian_path {
+            errors.take(parse_caps(&arm, "", unit, req.max_acceleration.as_ref(), req.velocity_scale)).map(|limits| {
+                PlanSpec {
+                    waypoints: Vec::new(),
+                    profile: Profile::Quintic,
+                    durations: None,
+                    limits,
+                    durations_pointer: "/durations".into(),
+                }
+            })
+        } else {
+            errors.take(parse_plan(
+                &arm,
+                "",
+                c.frame,
+                unit,
+                c.check_limits,
+                &req.waypoints,
+                Some(profile),
+                req.durations.as_ref(),
+                req.max_acceleration.as_ref(),
+                req.velocity_scale,
+            ))
+        };
         let tool = c.x_hand_tool;
         let seed = match &req.seed {
             Some(v) => errors.take(v.positions(|| "/seed".into(), &arm, unit, false)),
@@ -719,12 +1092,12 @@ impl Endpoint for TrajectoryOp {
         let (Some(spec), Some(seed), Some(gravity)) = (spec, seed, gravity) else {
             return Err(ApiError::internal());
         };
+        if cartesian_path && cartesian.is_none() {
+            return Err(ApiError::internal());
+        }
         let dynamics_model = dynamics_model(&arm, gravity, payload.as_ref())?;
         let chain = *arm.chain(c.model.into());
         let x_frame_base = arm.x_base_frame(c.frame.into()).inverse();
-        let with_torques = req.include.contains(&TrajectoryInclude::Torques);
-        let with_path = req.include.contains(&TrajectoryInclude::Cartesian);
-        let (arm_name, frame, model, profile) = (c.arm, c.frame, c.model, req.profile);
         Ok(TrajectoryJob {
             format,
             arm,
@@ -736,12 +1109,16 @@ impl Endpoint for TrajectoryOp {
             dynamics_model,
             chain,
             x_frame_base,
-            with_torques,
-            with_path,
-            arm_name,
-            frame,
-            model,
+            with_torques: req.include.contains(&TrajectoryInclude::Torques),
+            with_path: req.include.contains(&TrajectoryInclude::Cartesian),
+            with_joint_trajectory: req.include.contains(&TrajectoryInclude::JointTrajectory),
+            arm_name: c.arm,
+            frame: c.frame,
+            model: c.model,
             profile,
+            max_deviation,
+            effort_limits: req.effort_limits,
+            cartesian,
         })
     }
 
@@ -750,41 +1127,80 @@ impl Endpoint for TrajectoryOp {
     }
 
     fn answer(job: TrajectoryJob) -> Result<Reply, ApiError> {
+        let timed = plan_job(&job)?;
         let TrajectoryJob {
             format,
             arm,
             unit,
             spec,
             tool,
-            seed,
             dt,
             dynamics_model,
             chain,
             x_frame_base,
             with_torques,
             with_path,
+            with_joint_trajectory,
             arm_name,
             frame,
             model,
             profile,
+            max_deviation,
+            effort_limits,
+            ..
         } = job;
-        let tr = resolve_and_plan(&arm, &chain, tool.as_ref(), seed, &spec)?;
-        let duration = tr.duration();
+        let duration = timed.duration();
         check_sampling(duration, dt, "/dt", MAX_SAMPLES)?;
         let times = trajectory::sample_times(duration, dt);
-        let states: Vec<_> = times.iter().map(|t| tr.sample(*t)).collect();
-        let q: Vec<JointVector> = states.iter().map(|s| s.q).collect();
-        let v: Vec<JointVector> = states.iter().map(|s| s.v).collect();
-        let a: Vec<JointVector> = states.iter().map(|s| s.a).collect();
+        let mut q = Vec::with_capacity(times.len());
+        let mut v = Vec::with_capacity(times.len());
+        let mut a = Vec::with_capacity(times.len());
+        for t in &times {
+            let (qi, vi, ai) = timed.sample(*t);
+            q.push(qi);
+            v.push(vi);
+            a.push(ai);
+        }
         let effort = arm.limits.map(|l| l.effort);
-        let torques: Option<Vec<JointVector>> = with_torques
-            .then(|| states.iter().map(|s| dynamics::rnea(&dynamics_model, &s.q, &s.v, &s.a)).collect());
-        let (peak_v, peak_a) = tr.peaks();
-        let tol = 1.0 + 1e-9;
-        let within_limits = (0..N_JOINTS).all(|k| {
-            peak_v[k] <= spec.limits.velocity[k] * tol && peak_a[k] <= spec.limits.acceleration[k] * tol
+        let torques: Option<Vec<JointVector>> = (with_torques || effort_limits).then(|| {
+            (0..times.len()).map(|i| dynamics::rnea(&dynamics_model, &q[i], &v[i], &a[i])).collect()
         });
+        let (peak_v, peak_a, within_limits) = match &timed {
+            Timed::Segments(tr) => {
+                let (peak_v, peak_a) = tr.peaks();
+                let tol = 1.0 + 1e-9;
+                let ok = (0..N_JOINTS).all(|k| {
+                    peak_v[k] <= spec.limits.velocity[k] * tol && peak_a[k] <= spec.limits.acceleration[k] * tol
+                });
+                (peak_v, peak_a, ok)
+            }
+            _ => {
+                let mut peak_v = [0.0f64; N_JOINTS];
+                let mut peak_a = [0.0f64; N_JOINTS];
+                for i in 0..times.len() {
+                    for k in 0..N_JOINTS {
+                        peak_v[k] = peak_v[k].max(v[i][k].abs());
+                        peak_a[k] = peak_a[k].max(a[i][k].abs());
+                    }
+                }
+                let torque_ok = !effort_limits
+                    || torques.as_ref().is_none_or(|t| {
+                        t.iter().all(|tau| (0..N_JOINTS).all(|k| tau[k].abs() <= effort[k] * 1.01))
+                    });
+                let ok = torque_ok
+                    && (0..N_JOINTS).all(|k| {
+                        peak_v[k] <= spec.limits.velocity[k] * (1.0 + 1e-3)
+                            && peak_a[k] <= spec.limits.acceleration[k] * 1.01
+                    });
+                (peak_v, peak_a, ok)
+            }
+        };
 
+        if format == OutputFormat::Csv {
+            let (qu, vu, au) = (to_unit(&q, unit), to_unit(&v, unit), to_unit(&a, unit));
+            let text = output::csv(&JOINT_NAMES, &times, &qu, &vu, &au);
+            return Ok(Reply::Media("text/csv", text.into_bytes()));
+        }
         if format != OutputFormat::Json {
             let (_, uv, ua) = rate_units(unit);
             let (qu, vu, au) = (to_unit(&q, unit), to_unit(&v, unit), to_unit(&a, unit));
@@ -810,19 +1226,16 @@ impl Endpoint for TrajectoryOp {
                     }),
                 },
             ];
-            if let Some(t) = &torques {
+            if let (Some(t), true) = (&torques, with_torques) {
                 columns.push(torque_column(t, &effort));
             }
             let figure = Figure {
                 title: format!(
-                    "{} arm, {} trajectory through {} waypoints ({:.3} s)",
+                    "{} arm, {} {}trajectory through {} waypoints ({:.3} s)",
                     arm.side.as_str(),
-                    match profile {
-                        ProfileName::Quintic => "quintic",
-                        ProfileName::Cubic => "cubic",
-                        ProfileName::Trapezoidal => "trapezoidal",
-                    },
-                    tr.waypoints.len(),
+                    profile.as_str(),
+                    if matches!(timed, Timed::Line(_)) { "Cartesian " } else { "" },
+                    timed.waypoints().len(),
                     duration
                 ),
                 joint_names: JOINT_NAMES,
@@ -833,42 +1246,249 @@ impl Endpoint for TrajectoryOp {
         }
 
         let out = |v: &JointVector| JointsOut::from_rad(v, unit);
+        let ee_in_frame = |x_base_ee: &Se3| x_frame_base * *x_base_ee;
         let hand_path = with_path.then(|| {
             q.iter()
                 .map(|qi| {
                     let x_base_hand = hand_pose(&chain, qi);
                     let x = match &tool {
-                        Some(t) => x_frame_base * x_base_hand * *t,
-                        None => x_frame_base * x_base_hand,
+                        Some(t) => x_base_hand * *t,
+                        None => x_base_hand,
                     };
-                    PoseOut::from_se3(&x, unit)
+                    PoseOut::from_se3(&ee_in_frame(&x), unit)
                 })
                 .collect()
         });
+        let joint_trajectory = with_joint_trajectory.then(|| {
+            let columns: Vec<usize> = (0..N_JOINTS).collect();
+            output::joint_trajectory(&arm.joint_names, &columns, &times, &q, &v, &a).into()
+        });
+        let waypoint_times = timed.waypoint_times();
+        let segment_durations = match &timed {
+            Timed::Segments(tr) => tr.segments.iter().map(|s| s.scaling.duration).collect(),
+            _ => waypoint_times.windows(2).map(|w| w[1] - w[0]).collect(),
+        };
+        let mut notes = Vec::new();
+        let mut limited_by = None;
+        let mut method = None;
+        let mut fraction = None;
+        let mut stopped_by = None;
+        match &timed {
+            Timed::Segments(_) => {}
+            Timed::Optimal(tr) => {
+                method = Some(
+                    match tr.method {
+                        time_optimal::Method::PhasePlane => "phase_plane",
+                        time_optimal::Method::Reachability => "reachability",
+                    }
+                    .to_string(),
+                );
+                if effort_limits {
+                    notes.push(format!("effort limits: {S1_SPRING_NOTE}"));
+                    let stretches: Vec<LimitStretch> = tr
+                        .active_limits
+                        .iter()
+                        .filter(|l| l.kind == LimitKind::Effort)
+                        .map(|l| LimitStretch {
+                            joint: JOINT_NAMES[l.joint].to_string(),
+                            kind: "effort".into(),
+                            from: l.from,
+                            to: l.to,
+                        })
+                        .collect();
+                    let s1: Vec<String> = stretches
+                        .iter()
+                        .filter(|l| l.joint == "s1")
+                        .map(|l| format!("{:.3}–{:.3} s", l.from, l.to))
+                        .collect();
+                    if !s1.is_empty() {
+                        notes.push(format!(
+                            "s1's effort limit bounds the timing at {}; the real arm's S1 springs carry part of \
+                             that load, so the real robot could move faster there",
+                            s1.join(", ")
+                        ));
+                    }
+                    limited_by = Some(stretches);
+                }
+            }
+            Timed::Line(tr) => {
+                method = Some("reachability".into());
+                fraction = Some(tr.fraction);
+                stopped_by = tr.stop.map(|st| StoppedBy {
+                    reason: st.reason.as_str().to_string(),
+                    joint: match st.reason {
+                        StopReason::JointLimit { joint } => Some(JOINT_NAMES[joint].to_string()),
+                        _ => None,
+                    },
+                    waypoint: st.waypoint,
+                    pointer: join_pointer("/waypoints", st.waypoint),
+                    segment_fraction: st.segment_fraction,
+                    pose: PoseOut::from_se3(&ee_in_frame(&st.reached), unit),
+                });
+            }
+        }
         let resp = TrajectoryResponse {
             arm: arm_name,
             frame,
             model,
             units: Units::new(unit),
             profile,
+            path: if matches!(timed, Timed::Line(_)) { PathKind::Cartesian } else { PathKind::Joint },
+            max_deviation: max_deviation.map(|d| unit.from_rad(d)),
+            method,
+            fraction,
+            stopped_by,
+            limited_by,
+            notes,
             duration,
             dt,
-            waypoints: tr.waypoints.iter().map(out).collect(),
-            waypoint_times: tr.waypoint_times(),
-            segment_durations: tr.segments.iter().map(|s| s.scaling.duration).collect(),
+            waypoints: timed.waypoints().iter().map(out).collect(),
+            waypoint_times,
+            segment_durations,
             velocity_limits: out(&spec.limits.velocity),
             acceleration_limits: out(&spec.limits.acceleration),
             peak_velocity: out(&peak_v),
             peak_acceleration: out(&peak_a),
             within_limits,
-            effort: torques.as_ref().map(|t| effort_report(&times, t, &effort)),
-            torques: torques.as_ref().map(|t| t.iter().map(JointsOut::from_array).collect()),
+            effort: torques.as_ref().filter(|_| with_torques).map(|t| effort_report(&times, t, &effort)),
+            torques: torques.as_ref().filter(|_| with_torques).map(|t| t.iter().map(JointsOut::from_array).collect()),
             times,
             positions: q.iter().map(out).collect(),
             velocities: v.iter().map(out).collect(),
             accelerations: a.iter().map(out).collect(),
             hand_path,
+            joint_trajectory,
         };
         Reply::json(&resp)
     }
+}
+
+/// A planned trajectory of any of the three kinds.
+enum Timed {
+    /// Rest-to-rest segments.
+    Segments(Trajectory),
+    /// Time-optimal along the blended path, with its waypoints as joints.
+    Optimal(TimeOptimalTrajectory<N_JOINTS>),
+    /// A Cartesian path.
+    Line(CartesianTrajectory),
+}
+
+impl Timed {
+    fn duration(&self) -> f64 {
+        match self {
+            Timed::Segments(t) => t.duration(),
+            Timed::Optimal(t) => t.duration(),
+            Timed::Line(t) => t.duration(),
+        }
+    }
+
+    fn sample(&self, t: f64) -> (JointVector, JointVector, JointVector) {
+        match self {
+            Timed::Segments(tr) => {
+                let s = tr.sample(t);
+                (s.q, s.v, s.a)
+            }
+            Timed::Optimal(tr) => {
+                let s = tr.sample(t);
+                (s.q, s.v, s.a)
+            }
+            Timed::Line(tr) => {
+                let s = tr.sample(t);
+                (s.q, s.v, s.a)
+            }
+        }
+    }
+
+    fn waypoint_times(&self) -> Vec<f64> {
+        match self {
+            Timed::Segments(t) => t.waypoint_times(),
+            Timed::Optimal(t) => t.waypoint_times(),
+            Timed::Line(t) => t.waypoint_times(),
+        }
+    }
+
+    fn waypoints(&self) -> Vec<JointVector> {
+        match self {
+            Timed::Segments(t) => t.waypoints.clone(),
+            Timed::Optimal(t) => t.path.waypoints.clone(),
+            Timed::Line(t) => t.waypoint_samples.iter().map(|&i| t.q[i]).collect(),
+        }
+    }
+}
+
+/// The 422 of a time-optimal planning error.
+fn time_optimal_error(e: TimeOptimalError) -> ApiError {
+    use crate::trajectory::kunz_stilman_path::PathError;
+    match e {
+        TimeOptimalError::Path(PathError::BadMaxDeviation(_)) => ApiError::invalid_field("/max_deviation", e.to_string()),
+        TimeOptimalError::Path(PathError::NotFinite(i)) => {
+            ApiError::invalid_field(join_pointer("/waypoints", i), e.to_string())
+        }
+        TimeOptimalError::Path(_) => ApiError::invalid_field("/waypoints", e.to_string()),
+        TimeOptimalError::BadLimit { kind: "acceleration", .. } => {
+            ApiError::invalid_field("/max_acceleration", e.to_string())
+        }
+        TimeOptimalError::BadLimit { .. } => ApiError::invalid_field("/velocity_scale", e.to_string()),
+        TimeOptimalError::StaticGravity { segment, joint, torque, limit } => {
+            let mut detail = format!(
+                "on the segment from waypoint {segment} to {}, {}'s gravity torque at rest reaches {torque:.2} N·m, \
+                 above its effort limit {limit:.2} N·m: no timing can hold it",
+                segment + 1,
+                JOINT_NAMES[joint]
+            );
+            if joint == 1 {
+                detail.push_str(&format!(" ({S1_SPRING_NOTE}; the real robot may hold this pose)"));
+            }
+            ApiError::invalid_field(join_pointer("/waypoints", segment), detail)
+        }
+        TimeOptimalError::Infeasible { segment } => {
+            ApiError::invalid_field(join_pointer("/waypoints", segment), e.to_string())
+        }
+        TimeOptimalError::Integration(_) => {
+            tracing::error!(error = %e, "time-optimal integration failed");
+            ApiError::invalid_field("/waypoints", "the time-optimal timing of this path failed; try another max_deviation")
+        }
+    }
+}
+
+/// Plans the job's trajectory (IK of pose waypoints, then the timing). CPU-bound.
+fn plan_job(job: &TrajectoryJob) -> Result<Timed, ApiError> {
+    if let Some(cj) = &job.cartesian {
+        let spec = CartesianSpec {
+            chain: &job.chain,
+            limits: &job.arm.limits,
+            x_hand_tool: job.tool,
+            start: cj.start,
+            waypoints: &cj.waypoints,
+            max_linear_speed: cj.max_linear_speed,
+            max_angular_speed: cj.max_angular_speed,
+            joint_velocity: job.spec.limits.velocity,
+            joint_acceleration: job.spec.limits.acceleration,
+            resolution: cj.resolution,
+            angular_resolution: cj.angular_resolution,
+            deadline: Instant::now() + CARTESIAN_BUDGET,
+        };
+        return cartesian::plan_cartesian(&spec, &mut |_| false).map(Timed::Line).map_err(|e| match e {
+            cartesian::CartesianError::TooManySamples(_) => ApiError::invalid_field("/resolution", e.to_string()),
+            cartesian::CartesianError::NoWaypoints => ApiError::invalid_field("/waypoints", e.to_string()),
+            cartesian::CartesianError::BadParameter(name) => {
+                ApiError::invalid_field(join_pointer("", name), e.to_string())
+            }
+            cartesian::CartesianError::Timing => ApiError::internal(),
+        });
+    }
+    let Some(max_deviation) = job.max_deviation else {
+        return resolve_and_plan(&job.arm, &job.chain, job.tool.as_ref(), job.seed, &job.spec).map(Timed::Segments);
+    };
+    let joints = resolve_waypoints(&job.arm, &job.chain, job.tool.as_ref(), job.seed, &job.spec)?;
+    let limits = Limits { velocity: job.spec.limits.velocity, acceleration: job.spec.limits.acceleration };
+    let settings = Settings::default();
+    let tr = if job.effort_limits {
+        let dynamics = RigidBodyPath::new(job.dynamics_model);
+        let effort = Effort { dynamics: &dynamics, limits: job.arm.limits.map(|l| l.effort) };
+        time_optimal::time_optimal_reachability(&joints, max_deviation, &limits, Some(&effort), &settings)
+    } else {
+        time_optimal::time_optimal(&joints, max_deviation, &limits, &settings)
+    };
+    tr.map(Timed::Optimal).map_err(time_optimal_error)
 }

@@ -23,10 +23,16 @@ pub enum OutputFormat {
     Svg,
     /// A figure as `image/png`.
     Png,
+    /// Rows of numbers as `text/csv` (a header, then one row per sample).
+    Csv,
 }
 
 /// JSON, SVG or PNG: what the endpoints with pictures offer.
 pub const JSON_OR_PICTURE: &[OutputFormat] = &[OutputFormat::Json, OutputFormat::Svg, OutputFormat::Png];
+
+/// JSON, SVG, PNG or CSV: what `/trajectory` offers.
+pub const JSON_PICTURE_OR_CSV: &[OutputFormat] =
+    &[OutputFormat::Json, OutputFormat::Svg, OutputFormat::Png, OutputFormat::Csv];
 
 impl OutputFormat {
     /// The media type of the answer.
@@ -35,6 +41,7 @@ impl OutputFormat {
             OutputFormat::Json => "application/json",
             OutputFormat::Svg => "image/svg+xml",
             OutputFormat::Png => "image/png",
+            OutputFormat::Csv => "text/csv",
         }
     }
 
@@ -44,6 +51,7 @@ impl OutputFormat {
             "application/json" | "application/*" | "*/*" => Some(OutputFormat::Json),
             "image/svg+xml" => Some(OutputFormat::Svg),
             "image/png" | "image/*" => Some(OutputFormat::Png),
+            "text/csv" => Some(OutputFormat::Csv),
             _ => None,
         }
     }
@@ -51,7 +59,7 @@ impl OutputFormat {
     /// The picture format of an image answer (`None` for JSON).
     pub fn image(self) -> Option<ImageFormat> {
         match self {
-            OutputFormat::Json => None,
+            OutputFormat::Json | OutputFormat::Csv => None,
             OutputFormat::Svg => Some(ImageFormat::Svg),
             OutputFormat::Png => Some(ImageFormat::Png),
         }
@@ -92,12 +100,19 @@ pub fn negotiate(
         .find_map(|(_, _, media)| OutputFormat::from_media_range(media).filter(|f| offered.contains(f)))
 }
 
-/// [`negotiate`], or the 406 problem naming what the endpoint offers.
+/// [`negotiate`], or the 406 problem naming what the endpoint offers (a 422 at `/format` when
+/// the field names a format the endpoint does not offer).
 pub fn choose(
     format: Option<OutputFormat>,
     accept: Option<&str>,
     offered: &[OutputFormat],
 ) -> Result<OutputFormat, ApiError> {
+    if let Some(f) = format
+        && !offered.contains(&f)
+    {
+        let names: Vec<String> = offered.iter().map(|o| format!("{o:?}").to_ascii_lowercase()).collect();
+        return Err(ApiError::invalid_field("/format", format!("this endpoint offers the formats {}", names.join(", "))));
+    }
     negotiate(format, accept, offered).ok_or_else(|| {
         let types: Vec<&str> = offered.iter().map(|f| f.media_type()).collect();
         ApiError::not_acceptable(format!("this endpoint answers {}", types.join(", ")))
@@ -124,5 +139,8 @@ mod tests {
         assert_eq!(n(None, Some("text/html")), None);
         assert_eq!(negotiate(None, Some("image/png"), &[Json]), None);
         assert_eq!(choose(None, Some("text/html"), JSON_OR_PICTURE).unwrap_err().status.as_u16(), 406);
+        assert_eq!(choose(Some(Csv), None, JSON_OR_PICTURE).unwrap_err().status.as_u16(), 422);
+        assert_eq!(n(None, Some("text/csv")), None);
+        assert_eq!(negotiate(None, Some("text/csv"), JSON_PICTURE_OR_CSV), Some(Csv));
     }
 }
