@@ -12,15 +12,15 @@
 use std::hint::black_box;
 
 use baxter_kinematics::dynamics::DynamicsModel;
-use baxter_kinematics::model::{JointVector, N_JOINTS, Robot};
-use baxter_kinematics::simulate::{self, Control, SimSettings, control::Gains};
-use baxter_kinematics::trajectory::{self, Profile, TimingLimits};
 use baxter_kinematics::kinematics::fk::hand_pose;
 use baxter_kinematics::math::{Se3, Vec3};
+use baxter_kinematics::model::{JointVector, N_JOINTS, Robot};
+use baxter_kinematics::simulate::{self, Control, SimSettings, control::Gains};
 use baxter_kinematics::trajectory::cartesian::{CartesianSpec, plan_cartesian};
 use baxter_kinematics::trajectory::time_optimal::{
     Effort, Limits, RigidBodyPath, Settings, time_optimal, time_optimal_reachability,
 };
+use baxter_kinematics::trajectory::{self, Profile, TimingLimits};
 use criterion::{Criterion, criterion_group, criterion_main};
 
 /// The 10 waypoints of `examples/toppra_export.rs` (the toppra comparison's path).
@@ -101,7 +101,11 @@ fn bench(c: &mut Criterion) {
     let effort = Effort { dynamics: &dynamics, limits: arm.limits.map(|l| l.effort) };
     let fast = Limits { velocity: lim.velocity, acceleration: [20.0; N_JOINTS] };
     g.bench_function("time_optimal_10_waypoints_effort_limits", |b| {
-        b.iter(|| time_optimal_reachability(black_box(&TEN), 0.1, &fast, Some(&effort), &settings).unwrap().duration())
+        b.iter(|| {
+            time_optimal_reachability(black_box(&TEN), 0.1, &fast, Some(&effort), &settings)
+                .unwrap()
+                .duration()
+        })
     });
     let start = [0.0, -0.55, 0.0, 0.75, 0.0, 1.26, 0.0];
     let x0 = hand_pose(&arm.urdf_chain, &start);
@@ -139,7 +143,10 @@ fn toppra_anchor() {
         println!("toppra anchor skipped (run scripts/toppra_compare.py's setup first)");
         return;
     }
-    match std::process::Command::new(python).args(["scripts/toppra_compare.py", "target/toppra_case.json", "--bench-only"]).output() {
+    match std::process::Command::new(python)
+        .args(["scripts/toppra_compare.py", "target/toppra_case.json", "--bench-only"])
+        .output()
+    {
         Ok(out) => print!("{}", String::from_utf8_lossy(&out.stdout)),
         Err(e) => println!("toppra anchor failed: {e}"),
     }

@@ -70,7 +70,8 @@ fn main() {
     let effort_limits = arm.limits.map(|l| l.effort);
     let effort = Effort { dynamics: &dynamics, limits: effort_limits };
     let fast = Limits { velocity: limits.velocity, acceleration: [20.0; N_JOINTS] };
-    let loaded = time_optimal_reachability(&WAYPOINTS, MAX_DEVIATION, &fast, Some(&effort), &settings).expect("timing");
+    let loaded = time_optimal_reachability(&WAYPOINTS, MAX_DEVIATION, &fast, Some(&effort), &settings)
+        .expect("timing");
 
     let bodies: Vec<Value> = model
         .bodies

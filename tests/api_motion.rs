@@ -33,7 +33,8 @@ fn waypoints() -> Value {
 #[tokio::test]
 async fn time_optimal_is_faster_than_stopping_and_within_limits() {
     let app = spawn_app().await;
-    let (s, quintic) = app.post("/trajectory", &json!({"waypoints": waypoints(), "profile": "trapezoidal"})).await;
+    let (s, quintic) =
+        app.post("/trajectory", &json!({"waypoints": waypoints(), "profile": "trapezoidal"})).await;
     assert_eq!(s, 200, "{quintic}");
     let (s, body) = app
         .post("/trajectory", &json!({"waypoints": waypoints(), "profile": "time_optimal", "dt": 0.001}))
@@ -92,7 +93,8 @@ async fn zero_deviation_stops_at_every_waypoint() {
         )
         .await;
     assert_eq!(s, 200, "{body}");
-    let (_, trap) = app.post("/trajectory", &json!({"waypoints": waypoints(), "profile": "trapezoidal"})).await;
+    let (_, trap) =
+        app.post("/trajectory", &json!({"waypoints": waypoints(), "profile": "trapezoidal"})).await;
     let (d, e) = (body["duration"].as_f64().unwrap(), trap["duration"].as_f64().unwrap());
     assert!((d / e - 1.0).abs() < 1e-3, "{d} vs the trapezoids' {e}");
 }
@@ -130,7 +132,10 @@ async fn effort_limits_hold_and_say_where_s1_binds() {
     }
     assert!(worst <= 1.01 && worst > 0.9, "largest torque at {worst} of its limit");
     let (_, free) = app
-        .post("/trajectory", &json!({"waypoints": waypoints(), "profile": "time_optimal", "max_acceleration": 20}))
+        .post(
+            "/trajectory",
+            &json!({"waypoints": waypoints(), "profile": "time_optimal", "max_acceleration": 20}),
+        )
         .await;
     assert!(body["duration"].as_f64().unwrap() > free["duration"].as_f64().unwrap());
 }
@@ -211,10 +216,10 @@ async fn cartesian_line_is_straight_and_within_the_speed_cap() {
 #[tokio::test]
 async fn an_unreachable_cartesian_waypoint_is_a_200_with_the_reason() {
     let app = spawn_app().await;
-    let target = json!({"position": {"x": 2.0, "y": 0.8, "z": 0.1}, "rpy": {"roll": 3.1, "pitch": 0, "yaw": 0}});
-    let (s, body) = app
-        .post("/trajectory", &json!({"path": "cartesian", "start": start(), "waypoints": [target]}))
-        .await;
+    let target =
+        json!({"position": {"x": 2.0, "y": 0.8, "z": 0.1}, "rpy": {"roll": 3.1, "pitch": 0, "yaw": 0}});
+    let (s, body) =
+        app.post("/trajectory", &json!({"path": "cartesian", "start": start(), "waypoints": [target]})).await;
     assert_eq!(s, 200, "{body}");
     let fraction = body["fraction"].as_f64().unwrap();
     assert!(fraction > 0.0 && fraction < 1.0, "{fraction}");
@@ -236,14 +241,16 @@ async fn joint_trajectory_and_csv_for_every_profile() {
         let (s, body) = app.post("/trajectory", &req).await;
         assert_eq!(s, 200, "{body}");
         let jt = &body["joint_trajectory"];
-        let names: Vec<&str> = jt["joint_names"].as_array().unwrap().iter().map(|n| n.as_str().unwrap()).collect();
+        let names: Vec<&str> =
+            jt["joint_names"].as_array().unwrap().iter().map(|n| n.as_str().unwrap()).collect();
         assert_eq!(names, robot.left.joint_names.iter().map(String::as_str).collect::<Vec<_>>());
         let points = jt["points"].as_array().unwrap();
         let times = floats(&body["times"]);
         assert_eq!(points.len(), times.len());
         let q = series(&body, "positions");
         for (i, p) in points.iter().enumerate() {
-            let t = p["time_from_start"]["secs"].as_f64().unwrap() + p["time_from_start"]["nsecs"].as_f64().unwrap() * 1e-9;
+            let t = p["time_from_start"]["secs"].as_f64().unwrap()
+                + p["time_from_start"]["nsecs"].as_f64().unwrap() * 1e-9;
             assert!((t - times[i]).abs() < 1e-9);
             assert_eq!(floats(&p["positions"]), q[i].to_vec());
         }

@@ -373,7 +373,10 @@ impl From<output::JointTrajectory> for JointTrajectoryOut {
                     positions: p.positions,
                     velocities: p.velocities,
                     accelerations: p.accelerations,
-                    time_from_start: RosDurationOut { secs: p.time_from_start.secs, nsecs: p.time_from_start.nsecs },
+                    time_from_start: RosDurationOut {
+                        secs: p.time_from_start.secs,
+                        nsecs: p.time_from_start.nsecs,
+                    },
                 })
                 .collect(),
         }
@@ -565,7 +568,10 @@ pub fn parse_plan(
             if !base.is_empty() {
                 errors.push(join_pointer(base, "profile"), "time_optimal is available in /trajectory only");
             } else if durations.is_some() {
-                errors.push(&durations_pointer, "a time-optimal trajectory takes no durations (it is as fast as the limits allow)");
+                errors.push(
+                    &durations_pointer,
+                    "a time-optimal trajectory takes no durations (it is as fast as the limits allow)",
+                );
             }
             Profile::Quintic
         }
@@ -956,7 +962,10 @@ fn parse_cartesian(
     if req.waypoints.len() > MAX_POSE_WAYPOINTS {
         errors.push(
             "/waypoints",
-            format!("at most {MAX_POSE_WAYPOINTS} pose waypoints (the server's cap), found {}", req.waypoints.len()),
+            format!(
+                "at most {MAX_POSE_WAYPOINTS} pose waypoints (the server's cap), found {}",
+                req.waypoints.len()
+            ),
         );
         return None;
     }
@@ -978,7 +987,8 @@ fn parse_cartesian(
         }
     }
     let r = unit.rad_per_unit();
-    let max_linear_speed = positive(req.max_linear_speed, DEFAULT_MAX_LINEAR_SPEED, 1.0, "/max_linear_speed", errors);
+    let max_linear_speed =
+        positive(req.max_linear_speed, DEFAULT_MAX_LINEAR_SPEED, 1.0, "/max_linear_speed", errors);
     let max_angular_speed =
         positive(req.max_angular_speed, DEFAULT_MAX_ANGULAR_SPEED, r, "/max_angular_speed", errors);
     let resolution = positive(req.resolution, DEFAULT_RESOLUTION, 1.0, "/resolution", errors);
@@ -1014,7 +1024,10 @@ impl Endpoint for TrajectoryOp {
         let cartesian_path = req.path == PathKind::Cartesian;
         let profile = if cartesian_path {
             if req.profile.is_some_and(|p| p != ProfileName::TimeOptimal) {
-                errors.push("/profile", "a Cartesian path is timed time-optimally: leave profile out or say time_optimal");
+                errors.push(
+                    "/profile",
+                    "a Cartesian path is timed time-optimally: leave profile out or say time_optimal",
+                );
             }
             ProfileName::TimeOptimal
         } else {
@@ -1033,9 +1046,19 @@ impl Endpoint for TrajectoryOp {
         if !cartesian_path {
             only(&mut errors, req.start.is_some(), "/start", "\"path\": \"cartesian\"");
             only(&mut errors, req.max_linear_speed.is_some(), "/max_linear_speed", "\"path\": \"cartesian\"");
-            only(&mut errors, req.max_angular_speed.is_some(), "/max_angular_speed", "\"path\": \"cartesian\"");
+            only(
+                &mut errors,
+                req.max_angular_speed.is_some(),
+                "/max_angular_speed",
+                "\"path\": \"cartesian\"",
+            );
             only(&mut errors, req.resolution.is_some(), "/resolution", "\"path\": \"cartesian\"");
-            only(&mut errors, req.angular_resolution.is_some(), "/angular_resolution", "\"path\": \"cartesian\"");
+            only(
+                &mut errors,
+                req.angular_resolution.is_some(),
+                "/angular_resolution",
+                "\"path\": \"cartesian\"",
+            );
         } else if req.durations.is_some() {
             errors.push("/durations", "a Cartesian path takes no durations (it is timed within its caps)");
         }
@@ -1054,15 +1077,15 @@ impl Endpoint for TrajectoryOp {
         };
         // The caps (and, for a joint path, the waypoints).
         let spec = if cartesian_path {
-            errors.take(parse_caps(&arm, "", unit, req.max_acceleration.as_ref(), req.velocity_scale)).map(|limits| {
-                PlanSpec {
+            errors.take(parse_caps(&arm, "", unit, req.max_acceleration.as_ref(), req.velocity_scale)).map(
+                |limits| PlanSpec {
                     waypoints: Vec::new(),
                     profile: Profile::Quintic,
                     durations: None,
                     limits,
                     durations_pointer: "/durations".into(),
-                }
-            })
+                },
+            )
         } else {
             errors.take(parse_plan(
                 &arm,
@@ -1170,7 +1193,8 @@ impl Endpoint for TrajectoryOp {
                 let (peak_v, peak_a) = tr.peaks();
                 let tol = 1.0 + 1e-9;
                 let ok = (0..N_JOINTS).all(|k| {
-                    peak_v[k] <= spec.limits.velocity[k] * tol && peak_a[k] <= spec.limits.acceleration[k] * tol
+                    peak_v[k] <= spec.limits.velocity[k] * tol
+                        && peak_a[k] <= spec.limits.acceleration[k] * tol
                 });
                 (peak_v, peak_a, ok)
             }
@@ -1351,7 +1375,10 @@ impl Endpoint for TrajectoryOp {
             peak_acceleration: out(&peak_a),
             within_limits,
             effort: torques.as_ref().filter(|_| with_torques).map(|t| effort_report(&times, t, &effort)),
-            torques: torques.as_ref().filter(|_| with_torques).map(|t| t.iter().map(JointsOut::from_array).collect()),
+            torques: torques
+                .as_ref()
+                .filter(|_| with_torques)
+                .map(|t| t.iter().map(JointsOut::from_array).collect()),
             times,
             positions: q.iter().map(out).collect(),
             velocities: v.iter().map(out).collect(),
@@ -1420,7 +1447,9 @@ impl Timed {
 fn time_optimal_error(e: TimeOptimalError) -> ApiError {
     use crate::trajectory::kunz_stilman_path::PathError;
     match e {
-        TimeOptimalError::Path(PathError::BadMaxDeviation(_)) => ApiError::invalid_field("/max_deviation", e.to_string()),
+        TimeOptimalError::Path(PathError::BadMaxDeviation(_)) => {
+            ApiError::invalid_field("/max_deviation", e.to_string())
+        }
         TimeOptimalError::Path(PathError::NotFinite(i)) => {
             ApiError::invalid_field(join_pointer("/waypoints", i), e.to_string())
         }
@@ -1446,7 +1475,10 @@ fn time_optimal_error(e: TimeOptimalError) -> ApiError {
         }
         TimeOptimalError::Integration(_) => {
             tracing::error!(error = %e, "time-optimal integration failed");
-            ApiError::invalid_field("/waypoints", "the time-optimal timing of this path failed; try another max_deviation")
+            ApiError::invalid_field(
+                "/waypoints",
+                "the time-optimal timing of this path failed; try another max_deviation",
+            )
         }
     }
 }
@@ -1469,7 +1501,9 @@ fn plan_job(job: &TrajectoryJob) -> Result<Timed, ApiError> {
             deadline: Instant::now() + CARTESIAN_BUDGET,
         };
         return cartesian::plan_cartesian(&spec, &mut |_| false).map(Timed::Line).map_err(|e| match e {
-            cartesian::CartesianError::TooManySamples(_) => ApiError::invalid_field("/resolution", e.to_string()),
+            cartesian::CartesianError::TooManySamples(_) => {
+                ApiError::invalid_field("/resolution", e.to_string())
+            }
             cartesian::CartesianError::NoWaypoints => ApiError::invalid_field("/waypoints", e.to_string()),
             cartesian::CartesianError::BadParameter(name) => {
                 ApiError::invalid_field(join_pointer("", name), e.to_string())
@@ -1478,7 +1512,8 @@ fn plan_job(job: &TrajectoryJob) -> Result<Timed, ApiError> {
         });
     }
     let Some(max_deviation) = job.max_deviation else {
-        return resolve_and_plan(&job.arm, &job.chain, job.tool.as_ref(), job.seed, &job.spec).map(Timed::Segments);
+        return resolve_and_plan(&job.arm, &job.chain, job.tool.as_ref(), job.seed, &job.spec)
+            .map(Timed::Segments);
     };
     let joints = resolve_waypoints(&job.arm, &job.chain, job.tool.as_ref(), job.seed, &job.spec)?;
     let limits = Limits { velocity: job.spec.limits.velocity, acceleration: job.spec.limits.acceleration };

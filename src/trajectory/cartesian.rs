@@ -126,7 +126,9 @@ pub enum CartesianError {
     #[error("{0} must be a positive finite number")]
     BadParameter(&'static str),
     /// More samples than [`MAX_CARTESIAN_SAMPLES`].
-    #[error("the path needs {0} samples at this resolution, more than the server's cap {MAX_CARTESIAN_SAMPLES}")]
+    #[error(
+        "the path needs {0} samples at this resolution, more than the server's cap {MAX_CARTESIAN_SAMPLES}"
+    )]
     TooManySamples(usize),
     /// The timing failed (should not happen: rest is always feasible).
     #[error("the Cartesian path could not be timed")]
@@ -466,7 +468,8 @@ fn time_samples(
         problem.x_max[c] = 0.0;
     }
     let sol = reachability::solve(&problem).map_err(|_| CartesianError::Timing)?;
-    let profile = PhaseProfile::from_points(problem.grid.iter().zip(&sol.x).map(|(s, x)| (*s, x.max(0.0).sqrt())));
+    let profile =
+        PhaseProfile::from_points(problem.grid.iter().zip(&sol.x).map(|(s, x)| (*s, x.max(0.0).sqrt())));
     Ok(CartesianTrajectory { q, targets, tangent_out, tangent_in, profile, waypoint_samples, fraction, stop })
 }
 
@@ -494,8 +497,10 @@ impl CartesianTrajectory {
         let mut st = rest([0.0; N_JOINTS]);
         for k in 0..N_JOINTS {
             let d = p1[k] - p0[k];
-            let pos = p0[k] + m0[k] * tau + (3.0 * d - 2.0 * m0[k] - m1[k]) * t2 + (-2.0 * d + m0[k] + m1[k]) * t3;
-            let d1 = m0[k] + 2.0 * (3.0 * d - 2.0 * m0[k] - m1[k]) * tau + 3.0 * (-2.0 * d + m0[k] + m1[k]) * t2;
+            let pos =
+                p0[k] + m0[k] * tau + (3.0 * d - 2.0 * m0[k] - m1[k]) * t2 + (-2.0 * d + m0[k] + m1[k]) * t3;
+            let d1 =
+                m0[k] + 2.0 * (3.0 * d - 2.0 * m0[k] - m1[k]) * tau + 3.0 * (-2.0 * d + m0[k] + m1[k]) * t2;
             let d2 = 2.0 * (3.0 * d - 2.0 * m0[k] - m1[k]) + 6.0 * (-2.0 * d + m0[k] + m1[k]) * tau;
             st.q[k] = pos;
             st.v[k] = d1 * sd;
@@ -600,7 +605,10 @@ mod tests {
         assert_eq!(stop.waypoint, 0);
         assert!((stop.segment_fraction - tr.fraction).abs() < 1e-12);
         assert!(
-            matches!(stop.reason, StopReason::JointLimit { .. } | StopReason::Singularity | StopReason::Unreachable),
+            matches!(
+                stop.reason,
+                StopReason::JointLimit { .. } | StopReason::Singularity | StopReason::Unreachable
+            ),
             "{stop:?}"
         );
         // What was achieved is timed and ends at rest at the last good sample.
@@ -631,7 +639,10 @@ mod tests {
         let q1 = [0.001, -0.55, 0.0, 0.75, 0.0, 1.26, 0.0];
         let (x1, j1) = ee_pose_and_jacobian(&arm.urdf_chain, &q1, None);
         let s1 = JacobianSvd::new(&j1).unwrap().sigma_min();
-        assert!(matches!(check_step(&sub(&q1, &START), &pose_step(&x, &x1), &j, s, &j1, s1), StepCheck::Continuous));
+        assert!(matches!(
+            check_step(&sub(&q1, &START), &pose_step(&x, &x1), &j, s, &j1, s1),
+            StepCheck::Continuous
+        ));
         // Same hand pose reached by a 0.3 rad self-motion: far more joint motion than a zero
         // Cartesian step allows.
         let svd = JacobianSvd::new(&j).unwrap();
@@ -639,6 +650,9 @@ mod tests {
         let q2: JointVector = std::array::from_fn(|k| START[k] + 1e-3 * n[k]);
         let (x2, j2) = ee_pose_and_jacobian(&arm.urdf_chain, &q2, None);
         let s2 = JacobianSvd::new(&j2).unwrap().sigma_min();
-        assert!(matches!(check_step(&sub(&q2, &START), &pose_step(&x, &x2), &j, s, &j2, s2), StepCheck::Jump));
+        assert!(matches!(
+            check_step(&sub(&q2, &START), &pose_step(&x, &x2), &j, s, &j2, s2),
+            StepCheck::Jump
+        ));
     }
 }

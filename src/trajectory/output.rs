@@ -69,7 +69,13 @@ pub fn joint_trajectory<const N: usize>(
 
 /// CSV text: a header `time,<j>_position,<j>_velocity,<j>_acceleration,…` for each name, then
 /// one row per sample (shortest round-trip decimal numbers).
-pub fn csv<const N: usize>(names: &[&str; N], times: &[f64], q: &[[f64; N]], v: &[[f64; N]], a: &[[f64; N]]) -> String {
+pub fn csv<const N: usize>(
+    names: &[&str; N],
+    times: &[f64],
+    q: &[[f64; N]],
+    v: &[[f64; N]],
+    a: &[[f64; N]],
+) -> String {
     let mut out = String::with_capacity(32 + times.len() * (1 + 3 * N) * 20);
     out.push_str("time");
     for n in names {
@@ -104,7 +110,10 @@ mod tests {
         let a = [[3.0, 0.0], [0.0, 0.125]];
         let text = csv(&["s0", "s1"], &[0.0, 0.1], &q, &v, &a);
         let lines: Vec<&str> = text.lines().collect();
-        assert_eq!(lines[0], "time,s0_position,s0_velocity,s0_acceleration,s1_position,s1_velocity,s1_acceleration");
+        assert_eq!(
+            lines[0],
+            "time,s0_position,s0_velocity,s0_acceleration,s1_position,s1_velocity,s1_acceleration"
+        );
         assert_eq!(lines[2], "0.1,0.25,1,0,2,-1,0.125");
         assert_eq!(lines.len(), 3);
         // Round trip.

@@ -118,7 +118,12 @@ impl PathDynamics<{ 2 * N_JOINTS }> for BothArms {
         (join(al, ar), join(bl, br), join(cl, cr))
     }
 
-    fn torques(&self, q: &[f64; 2 * N_JOINTS], v: &[f64; 2 * N_JOINTS], a: &[f64; 2 * N_JOINTS]) -> [f64; 2 * N_JOINTS] {
+    fn torques(
+        &self,
+        q: &[f64; 2 * N_JOINTS],
+        v: &[f64; 2 * N_JOINTS],
+        a: &[f64; 2 * N_JOINTS],
+    ) -> [f64; 2 * N_JOINTS] {
         let ((ql, qr), (vl, vr), (al, ar)) = (halves(q), halves(v), halves(a));
         join(self.left.torques(&ql, &vl, &al), self.right.torques(&qr, &vr, &ar))
     }
@@ -824,12 +829,20 @@ mod tests {
         };
         let one = time_optimal(&w7, 0.1, &lim7, &Settings::default()).unwrap();
         let both = time_optimal(&w14, 0.1 * 2f64.sqrt(), &lim14, &Settings::default()).unwrap();
-        assert!((both.duration() / one.duration() - 1.0).abs() < 1e-3, "{} vs {}", both.duration(), one.duration());
+        assert!(
+            (both.duration() / one.duration() - 1.0).abs() < 1e-3,
+            "{} vs {}",
+            both.duration(),
+            one.duration()
+        );
         let dynamics = BothArms {
             left: RigidBodyPath::new(DynamicsModel::new(&robot.left)),
             right: RigidBodyPath::new(DynamicsModel::new(&robot.right)),
         };
-        let effort = Effort { dynamics: &dynamics, limits: std::array::from_fn(|k| robot.left.limits[k % N_JOINTS].effort) };
+        let effort = Effort {
+            dynamics: &dynamics,
+            limits: std::array::from_fn(|k| robot.left.limits[k % N_JOINTS].effort),
+        };
         let tr = time_optimal_reachability(&w14, 0.1, &lim14, Some(&effort), &Settings::default()).unwrap();
         let (v, a, tau) = check_samples(&tr, &lim14, Some(&effort), 1e-3);
         assert!(v <= 1.0 + 1e-3 && a <= 1.01 && tau <= 1.01, "{v} {a} {tau}");

@@ -111,7 +111,10 @@ pub fn choose(
         && !offered.contains(&f)
     {
         let names: Vec<String> = offered.iter().map(|o| format!("{o:?}").to_ascii_lowercase()).collect();
-        return Err(ApiError::invalid_field("/format", format!("this endpoint offers the formats {}", names.join(", "))));
+        return Err(ApiError::invalid_field(
+            "/format",
+            format!("this endpoint offers the formats {}", names.join(", ")),
+        ));
     }
     negotiate(format, accept, offered).ok_or_else(|| {
         let types: Vec<&str> = offered.iter().map(|f| f.media_type()).collect();
