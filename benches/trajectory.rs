@@ -109,7 +109,7 @@ fn bench(c: &mut Criterion) {
     });
     let start = [0.0, -0.55, 0.0, 0.75, 0.0, 1.26, 0.0];
     let x0 = hand_pose(&arm.urdf_chain, &start);
-    let line = [Se3::new(x0.rotation, x0.translation + Vec3::new(-0.2, 0.4, -0.2).normalize() * 0.5)];
+    let line = [Se3::new(x0.rotation, x0.translation + Vec3::new(0.0, -0.5, 0.0))];
     g.bench_function("cartesian_line_0.5m_1mm", |b| {
         b.iter(|| {
             let spec = CartesianSpec {
