@@ -14,6 +14,7 @@
 //! | [`dynamics`] | rigid-body (Featherstone) and point-mass (Euler–Lagrange) dynamics |
 //! | [`trajectory`] | time-scaled joint trajectories through waypoints, and their plots |
 //! | [`simulate`] | forward-dynamics simulation (RK4) under joint-torque controllers |
+//! | [`sdk`] | the Baxter SDK's `SolvePositionIK` service shape: checks, seeds, answers |
 //! | [`api`] | the HTTP layer: router, request and response types, validation, errors, OpenAPI |
 //!
 //! The math core ([`math`], [`model`], [`kinematics`], [`dynamics`]) never sees JSON or HTTP: the
@@ -43,5 +44,6 @@ pub mod kinematics;
 pub mod math;
 pub mod model;
 pub mod plot;
+pub mod sdk;
 pub mod simulate;
 pub mod trajectory;
