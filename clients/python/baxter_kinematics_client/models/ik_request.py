@@ -1,0 +1,439 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any, TypeVar, cast
+
+from attrs import define as _attrs_define
+
+from ..models.angle_unit import AngleUnit
+from ..models.arm_name import ArmName
+from ..models.frame_name import FrameName
+from ..models.ik_method import IkMethod
+from ..models.ik_mode_name import IkModeName
+from ..models.model_name import ModelName
+from ..types import UNSET, Unset
+
+if TYPE_CHECKING:
+    from ..models.ik_request_fixed_type_0 import IkRequestFixedType0
+    from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1
+    from ..models.pose_in import PoseIn
+    from ..models.tolerance_in import ToleranceIn
+
+
+T = TypeVar("T", bound="IkRequest")
+
+
+@_attrs_define
+class IkRequest:
+    """An inverse kinematics request: `target` (one pose) or `targets` (a batch).
+
+    Example:
+        {'arm': 'left', 'solutions': 2, 'target': {'orientation': {'w': 0.0, 'x': 0.0, 'y': 1.0, 'z': 0.0}, 'position':
+            {'x': 0.64, 'y': 0.45, 'z': 0.16}}}
+
+    Attributes:
+        arm (ArmName | Unset): Which arm.
+        frame (FrameName | Unset): The frame poses are expressed in.
+        model (ModelName | Unset): The kinematic model.
+        angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
+        check_limits (bool | Unset): Reject a seed or fixed value outside the URDF limits (default true).
+        target (None | PoseIn | Unset):
+        targets (list[PoseIn] | None | Unset): A batch of targets; the response has `results` in the same order. Every
+            other option
+            applies to each target.
+        tool (None | PoseIn | Unset):
+        seed (JointVectorSchemaType1 | list[float] | None | Unset):
+        mode (IkModeName | Unset): What the end-effector must match.
+        fixed (IkRequestFixedType0 | None | Unset): Joints held at given values, keyed by name (`{"e0": 0.0}`).
+        method (IkMethod | Unset): The solver.
+        refine (bool | Unset): Geometric method: polish every branch to the exact model with the numeric solver.
+        solutions (int | None | Unset): Distinct solutions wanted (default 1, at most 64); at least 0.1 rad apart in the
+            max-norm.
+        tolerance (None | ToleranceIn | Unset):
+        timeout_ms (float | None | Unset): Time budget of each target \\[ms\\] (default 50, at most 1000).
+        random_seed (int | None | Unset): Seeds the random restarts (default 0): the same request always gives the same
+            answer.
+    """
+
+    arm: ArmName | Unset = UNSET
+    frame: FrameName | Unset = UNSET
+    model: ModelName | Unset = UNSET
+    angle_unit: AngleUnit | Unset = UNSET
+    check_limits: bool | Unset = UNSET
+    target: None | PoseIn | Unset = UNSET
+    targets: list[PoseIn] | None | Unset = UNSET
+    tool: None | PoseIn | Unset = UNSET
+    seed: JointVectorSchemaType1 | list[float] | None | Unset = UNSET
+    mode: IkModeName | Unset = UNSET
+    fixed: IkRequestFixedType0 | None | Unset = UNSET
+    method: IkMethod | Unset = UNSET
+    refine: bool | Unset = UNSET
+    solutions: int | None | Unset = UNSET
+    tolerance: None | ToleranceIn | Unset = UNSET
+    timeout_ms: float | None | Unset = UNSET
+    random_seed: int | None | Unset = UNSET
+
+    def to_dict(self) -> dict[str, Any]:
+        from ..models.ik_request_fixed_type_0 import IkRequestFixedType0  # noqa: PLC0415
+        from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
+        from ..models.pose_in import PoseIn  # noqa: PLC0415
+        from ..models.tolerance_in import ToleranceIn  # noqa: PLC0415
+
+        arm: str | Unset = UNSET
+        if not isinstance(self.arm, Unset):
+            arm = self.arm.value
+
+        frame: str | Unset = UNSET
+        if not isinstance(self.frame, Unset):
+            frame = self.frame.value
+
+        model: str | Unset = UNSET
+        if not isinstance(self.model, Unset):
+            model = self.model.value
+
+        angle_unit: str | Unset = UNSET
+        if not isinstance(self.angle_unit, Unset):
+            angle_unit = self.angle_unit.value
+
+        check_limits = self.check_limits
+
+        target: dict[str, Any] | None | Unset
+        if isinstance(self.target, Unset):
+            target = UNSET
+        elif isinstance(self.target, PoseIn):
+            target = self.target.to_dict()
+        else:
+            target = self.target
+
+        targets: list[dict[str, Any]] | None | Unset
+        if isinstance(self.targets, Unset):
+            targets = UNSET
+        elif isinstance(self.targets, list):
+            targets = []
+            for targets_type_0_item_data in self.targets:
+                targets_type_0_item = targets_type_0_item_data.to_dict()
+                targets.append(targets_type_0_item)
+
+        else:
+            targets = self.targets
+
+        tool: dict[str, Any] | None | Unset
+        if isinstance(self.tool, Unset):
+            tool = UNSET
+        elif isinstance(self.tool, PoseIn):
+            tool = self.tool.to_dict()
+        else:
+            tool = self.tool
+
+        seed: dict[str, Any] | list[float] | None | Unset
+        if isinstance(self.seed, Unset):
+            seed = UNSET
+        elif isinstance(self.seed, list):
+            seed = self.seed
+
+        elif isinstance(self.seed, JointVectorSchemaType1):
+            seed = self.seed.to_dict()
+        else:
+            seed = self.seed
+
+        mode: str | Unset = UNSET
+        if not isinstance(self.mode, Unset):
+            mode = self.mode.value
+
+        fixed: dict[str, Any] | None | Unset
+        if isinstance(self.fixed, Unset):
+            fixed = UNSET
+        elif isinstance(self.fixed, IkRequestFixedType0):
+            fixed = self.fixed.to_dict()
+        else:
+            fixed = self.fixed
+
+        method: str | Unset = UNSET
+        if not isinstance(self.method, Unset):
+            method = self.method.value
+
+        refine = self.refine
+
+        solutions: int | None | Unset
+        if isinstance(self.solutions, Unset):
+            solutions = UNSET
+        else:
+            solutions = self.solutions
+
+        tolerance: dict[str, Any] | None | Unset
+        if isinstance(self.tolerance, Unset):
+            tolerance = UNSET
+        elif isinstance(self.tolerance, ToleranceIn):
+            tolerance = self.tolerance.to_dict()
+        else:
+            tolerance = self.tolerance
+
+        timeout_ms: float | None | Unset
+        if isinstance(self.timeout_ms, Unset):
+            timeout_ms = UNSET
+        else:
+            timeout_ms = self.timeout_ms
+
+        random_seed: int | None | Unset
+        if isinstance(self.random_seed, Unset):
+            random_seed = UNSET
+        else:
+            random_seed = self.random_seed
+
+        field_dict: dict[str, Any] = {}
+
+        field_dict.update({})
+        if arm is not UNSET:
+            field_dict["arm"] = arm
+        if frame is not UNSET:
+            field_dict["frame"] = frame
+        if model is not UNSET:
+            field_dict["model"] = model
+        if angle_unit is not UNSET:
+            field_dict["angle_unit"] = angle_unit
+        if check_limits is not UNSET:
+            field_dict["check_limits"] = check_limits
+        if target is not UNSET:
+            field_dict["target"] = target
+        if targets is not UNSET:
+            field_dict["targets"] = targets
+        if tool is not UNSET:
+            field_dict["tool"] = tool
+        if seed is not UNSET:
+            field_dict["seed"] = seed
+        if mode is not UNSET:
+            field_dict["mode"] = mode
+        if fixed is not UNSET:
+            field_dict["fixed"] = fixed
+        if method is not UNSET:
+            field_dict["method"] = method
+        if refine is not UNSET:
+            field_dict["refine"] = refine
+        if solutions is not UNSET:
+            field_dict["solutions"] = solutions
+        if tolerance is not UNSET:
+            field_dict["tolerance"] = tolerance
+        if timeout_ms is not UNSET:
+            field_dict["timeout_ms"] = timeout_ms
+        if random_seed is not UNSET:
+            field_dict["random_seed"] = random_seed
+
+        return field_dict
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.ik_request_fixed_type_0 import IkRequestFixedType0  # noqa: PLC0415
+        from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
+        from ..models.pose_in import PoseIn  # noqa: PLC0415
+        from ..models.tolerance_in import ToleranceIn  # noqa: PLC0415
+
+        d = dict(src_dict)
+        _arm = d.pop("arm", UNSET)
+        arm: ArmName | Unset
+        if isinstance(_arm, Unset):
+            arm = UNSET
+        else:
+            arm = ArmName(_arm)
+
+        _frame = d.pop("frame", UNSET)
+        frame: FrameName | Unset
+        if isinstance(_frame, Unset):
+            frame = UNSET
+        else:
+            frame = FrameName(_frame)
+
+        _model = d.pop("model", UNSET)
+        model: ModelName | Unset
+        if isinstance(_model, Unset):
+            model = UNSET
+        else:
+            model = ModelName(_model)
+
+        _angle_unit = d.pop("angle_unit", UNSET)
+        angle_unit: AngleUnit | Unset
+        if isinstance(_angle_unit, Unset):
+            angle_unit = UNSET
+        else:
+            angle_unit = AngleUnit(_angle_unit)
+
+        check_limits = d.pop("check_limits", UNSET)
+
+        def _parse_target(data: object) -> None | PoseIn | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                target_type_0 = PoseIn.from_dict(data)
+
+                return target_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | PoseIn | Unset, data)
+
+        target = _parse_target(d.pop("target", UNSET))
+
+        def _parse_targets(data: object) -> list[PoseIn] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                targets_type_0 = []
+                _targets_type_0 = data
+                for targets_type_0_item_data in _targets_type_0:
+                    targets_type_0_item = PoseIn.from_dict(targets_type_0_item_data)
+
+                    targets_type_0.append(targets_type_0_item)
+
+                return targets_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[PoseIn] | None | Unset, data)
+
+        targets = _parse_targets(d.pop("targets", UNSET))
+
+        def _parse_tool(data: object) -> None | PoseIn | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                tool_type_0 = PoseIn.from_dict(data)
+
+                return tool_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | PoseIn | Unset, data)
+
+        tool = _parse_tool(d.pop("tool", UNSET))
+
+        def _parse_seed(data: object) -> JointVectorSchemaType1 | list[float] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_0 = cast(list[float], data)
+
+                return componentsschemas_joint_vector_schema_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_1 = JointVectorSchemaType1.from_dict(data)
+
+                return componentsschemas_joint_vector_schema_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(JointVectorSchemaType1 | list[float] | None | Unset, data)
+
+        seed = _parse_seed(d.pop("seed", UNSET))
+
+        _mode = d.pop("mode", UNSET)
+        mode: IkModeName | Unset
+        if isinstance(_mode, Unset):
+            mode = UNSET
+        else:
+            mode = IkModeName(_mode)
+
+        def _parse_fixed(data: object) -> IkRequestFixedType0 | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                fixed_type_0 = IkRequestFixedType0.from_dict(data)
+
+                return fixed_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(IkRequestFixedType0 | None | Unset, data)
+
+        fixed = _parse_fixed(d.pop("fixed", UNSET))
+
+        _method = d.pop("method", UNSET)
+        method: IkMethod | Unset
+        if isinstance(_method, Unset):
+            method = UNSET
+        else:
+            method = IkMethod(_method)
+
+        refine = d.pop("refine", UNSET)
+
+        def _parse_solutions(data: object) -> int | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(int | None | Unset, data)
+
+        solutions = _parse_solutions(d.pop("solutions", UNSET))
+
+        def _parse_tolerance(data: object) -> None | ToleranceIn | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                tolerance_type_0 = ToleranceIn.from_dict(data)
+
+                return tolerance_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | ToleranceIn | Unset, data)
+
+        tolerance = _parse_tolerance(d.pop("tolerance", UNSET))
+
+        def _parse_timeout_ms(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        timeout_ms = _parse_timeout_ms(d.pop("timeout_ms", UNSET))
+
+        def _parse_random_seed(data: object) -> int | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(int | None | Unset, data)
+
+        random_seed = _parse_random_seed(d.pop("random_seed", UNSET))
+
+        ik_request = cls(
+            arm=arm,
+            frame=frame,
+            model=model,
+            angle_unit=angle_unit,
+            check_limits=check_limits,
+            target=target,
+            targets=targets,
+            tool=tool,
+            seed=seed,
+            mode=mode,
+            fixed=fixed,
+            method=method,
+            refine=refine,
+            solutions=solutions,
+            tolerance=tolerance,
+            timeout_ms=timeout_ms,
+            random_seed=random_seed,
+        )
+
+        return ik_request

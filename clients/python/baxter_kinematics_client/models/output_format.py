@@ -1,0 +1,10 @@
+from enum import StrEnum
+
+
+class OutputFormat(StrEnum):
+    JSON = "json"
+    PNG = "png"
+    SVG = "svg"
+
+    def __str__(self) -> str:
+        return str(self.value)

@@ -1,0 +1,10 @@
+from enum import StrEnum
+
+
+class ProfileName(StrEnum):
+    CUBIC = "cubic"
+    QUINTIC = "quintic"
+    TRAPEZOIDAL = "trapezoidal"
+
+    def __str__(self) -> str:
+        return str(self.value)

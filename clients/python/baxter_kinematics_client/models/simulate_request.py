@@ -1,0 +1,541 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any, TypeVar, cast
+
+from attrs import define as _attrs_define
+
+from ..models.angle_unit import AngleUnit
+from ..models.arm_name import ArmName
+from ..models.control_name import ControlName
+from ..models.frame_name import FrameName
+from ..models.model_name import ModelName
+from ..models.output_format import OutputFormat
+from ..types import UNSET, Unset
+
+if TYPE_CHECKING:
+    from ..models.gains_in import GainsIn
+    from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1
+    from ..models.payload_in import PayloadIn
+    from ..models.pose_in import PoseIn
+    from ..models.trajectory_spec_in import TrajectorySpecIn
+
+
+T = TypeVar("T", bound="SimulateRequest")
+
+
+@_attrs_define
+class SimulateRequest:
+    """A simulation request.
+
+    Example:
+        {'control': 'gravity_compensation', 'dt': 0.001, 'duration': 1.0, 'joints': {'e0': 0.0, 'e1': 0.75, 's0': 0.0,
+            's1': -0.55, 'w0': 0.0, 'w1': 1.26, 'w2': 0.0}, 'sample_dt': 0.01}
+
+    Attributes:
+        arm (ArmName | Unset): Which arm.
+        frame (FrameName | Unset): The frame poses are expressed in.
+        model (ModelName | Unset): The kinematic model.
+        angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
+        check_limits (bool | Unset): Reject start positions and joint waypoints outside the URDF limits (default true).
+        joints (JointVectorSchemaType1 | list[float] | None | Unset):
+        joint_velocities (JointVectorSchemaType1 | list[float] | None | Unset):
+        duration (float | None | Unset): Simulated time \\[s\\] (at most 60; default for a tracking controller: the
+            trajectory's
+            duration).
+        dt (float | None | Unset): Integration step \\[s\\], in \\[1e-5, 0.05\\] (default 0.001); at most 200000 steps.
+        sample_dt (float | None | Unset): Recording step \\[s\\] (rounded to a whole number of steps; default `dt`); at
+            most 20000
+            samples.
+        control (ControlName | Unset): The controller.
+        torques (JointVectorSchemaType1 | list[float] | None | Unset):
+        gains (GainsIn | None | Unset):
+        trajectory (None | TrajectorySpecIn | Unset):
+        gravity (list[float] | None | Unset): Gravity \\[m/s², axes of `frame`\\] (default `[0, 0, -9.81]` in the base
+            frame).
+        payload (None | PayloadIn | Unset):
+        stops (bool | Unset): Joint position limits act as stops (default true): a joint reaching one stays on it and
+            its velocity into the stop is zeroed (inelastic).
+        torque_limits (bool | Unset): Clamp every control torque to the joint's URDF effort limit (default true).
+        tool (None | PoseIn | Unset):
+        format_ (None | OutputFormat | Unset):
+    """
+
+    arm: ArmName | Unset = UNSET
+    frame: FrameName | Unset = UNSET
+    model: ModelName | Unset = UNSET
+    angle_unit: AngleUnit | Unset = UNSET
+    check_limits: bool | Unset = UNSET
+    joints: JointVectorSchemaType1 | list[float] | None | Unset = UNSET
+    joint_velocities: JointVectorSchemaType1 | list[float] | None | Unset = UNSET
+    duration: float | None | Unset = UNSET
+    dt: float | None | Unset = UNSET
+    sample_dt: float | None | Unset = UNSET
+    control: ControlName | Unset = UNSET
+    torques: JointVectorSchemaType1 | list[float] | None | Unset = UNSET
+    gains: GainsIn | None | Unset = UNSET
+    trajectory: None | TrajectorySpecIn | Unset = UNSET
+    gravity: list[float] | None | Unset = UNSET
+    payload: None | PayloadIn | Unset = UNSET
+    stops: bool | Unset = UNSET
+    torque_limits: bool | Unset = UNSET
+    tool: None | PoseIn | Unset = UNSET
+    format_: None | OutputFormat | Unset = UNSET
+
+    def to_dict(self) -> dict[str, Any]:
+        from ..models.gains_in import GainsIn  # noqa: PLC0415
+        from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
+        from ..models.payload_in import PayloadIn  # noqa: PLC0415
+        from ..models.pose_in import PoseIn  # noqa: PLC0415
+        from ..models.trajectory_spec_in import TrajectorySpecIn  # noqa: PLC0415
+
+        arm: str | Unset = UNSET
+        if not isinstance(self.arm, Unset):
+            arm = self.arm.value
+
+        frame: str | Unset = UNSET
+        if not isinstance(self.frame, Unset):
+            frame = self.frame.value
+
+        model: str | Unset = UNSET
+        if not isinstance(self.model, Unset):
+            model = self.model.value
+
+        angle_unit: str | Unset = UNSET
+        if not isinstance(self.angle_unit, Unset):
+            angle_unit = self.angle_unit.value
+
+        check_limits = self.check_limits
+
+        joints: dict[str, Any] | list[float] | None | Unset
+        if isinstance(self.joints, Unset):
+            joints = UNSET
+        elif isinstance(self.joints, list):
+            joints = self.joints
+
+        elif isinstance(self.joints, JointVectorSchemaType1):
+            joints = self.joints.to_dict()
+        else:
+            joints = self.joints
+
+        joint_velocities: dict[str, Any] | list[float] | None | Unset
+        if isinstance(self.joint_velocities, Unset):
+            joint_velocities = UNSET
+        elif isinstance(self.joint_velocities, list):
+            joint_velocities = self.joint_velocities
+
+        elif isinstance(self.joint_velocities, JointVectorSchemaType1):
+            joint_velocities = self.joint_velocities.to_dict()
+        else:
+            joint_velocities = self.joint_velocities
+
+        duration: float | None | Unset
+        if isinstance(self.duration, Unset):
+            duration = UNSET
+        else:
+            duration = self.duration
+
+        dt: float | None | Unset
+        if isinstance(self.dt, Unset):
+            dt = UNSET
+        else:
+            dt = self.dt
+
+        sample_dt: float | None | Unset
+        if isinstance(self.sample_dt, Unset):
+            sample_dt = UNSET
+        else:
+            sample_dt = self.sample_dt
+
+        control: str | Unset = UNSET
+        if not isinstance(self.control, Unset):
+            control = self.control.value
+
+        torques: dict[str, Any] | list[float] | None | Unset
+        if isinstance(self.torques, Unset):
+            torques = UNSET
+        elif isinstance(self.torques, list):
+            torques = self.torques
+
+        elif isinstance(self.torques, JointVectorSchemaType1):
+            torques = self.torques.to_dict()
+        else:
+            torques = self.torques
+
+        gains: dict[str, Any] | None | Unset
+        if isinstance(self.gains, Unset):
+            gains = UNSET
+        elif isinstance(self.gains, GainsIn):
+            gains = self.gains.to_dict()
+        else:
+            gains = self.gains
+
+        trajectory: dict[str, Any] | None | Unset
+        if isinstance(self.trajectory, Unset):
+            trajectory = UNSET
+        elif isinstance(self.trajectory, TrajectorySpecIn):
+            trajectory = self.trajectory.to_dict()
+        else:
+            trajectory = self.trajectory
+
+        gravity: list[float] | None | Unset
+        if isinstance(self.gravity, Unset):
+            gravity = UNSET
+        elif isinstance(self.gravity, list):
+            gravity = self.gravity
+
+        else:
+            gravity = self.gravity
+
+        payload: dict[str, Any] | None | Unset
+        if isinstance(self.payload, Unset):
+            payload = UNSET
+        elif isinstance(self.payload, PayloadIn):
+            payload = self.payload.to_dict()
+        else:
+            payload = self.payload
+
+        stops = self.stops
+
+        torque_limits = self.torque_limits
+
+        tool: dict[str, Any] | None | Unset
+        if isinstance(self.tool, Unset):
+            tool = UNSET
+        elif isinstance(self.tool, PoseIn):
+            tool = self.tool.to_dict()
+        else:
+            tool = self.tool
+
+        format_: None | str | Unset
+        if isinstance(self.format_, Unset):
+            format_ = UNSET
+        elif isinstance(self.format_, OutputFormat):
+            format_ = self.format_.value
+        else:
+            format_ = self.format_
+
+        field_dict: dict[str, Any] = {}
+
+        field_dict.update({})
+        if arm is not UNSET:
+            field_dict["arm"] = arm
+        if frame is not UNSET:
+            field_dict["frame"] = frame
+        if model is not UNSET:
+            field_dict["model"] = model
+        if angle_unit is not UNSET:
+            field_dict["angle_unit"] = angle_unit
+        if check_limits is not UNSET:
+            field_dict["check_limits"] = check_limits
+        if joints is not UNSET:
+            field_dict["joints"] = joints
+        if joint_velocities is not UNSET:
+            field_dict["joint_velocities"] = joint_velocities
+        if duration is not UNSET:
+            field_dict["duration"] = duration
+        if dt is not UNSET:
+            field_dict["dt"] = dt
+        if sample_dt is not UNSET:
+            field_dict["sample_dt"] = sample_dt
+        if control is not UNSET:
+            field_dict["control"] = control
+        if torques is not UNSET:
+            field_dict["torques"] = torques
+        if gains is not UNSET:
+            field_dict["gains"] = gains
+        if trajectory is not UNSET:
+            field_dict["trajectory"] = trajectory
+        if gravity is not UNSET:
+            field_dict["gravity"] = gravity
+        if payload is not UNSET:
+            field_dict["payload"] = payload
+        if stops is not UNSET:
+            field_dict["stops"] = stops
+        if torque_limits is not UNSET:
+            field_dict["torque_limits"] = torque_limits
+        if tool is not UNSET:
+            field_dict["tool"] = tool
+        if format_ is not UNSET:
+            field_dict["format"] = format_
+
+        return field_dict
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.gains_in import GainsIn  # noqa: PLC0415
+        from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
+        from ..models.payload_in import PayloadIn  # noqa: PLC0415
+        from ..models.pose_in import PoseIn  # noqa: PLC0415
+        from ..models.trajectory_spec_in import TrajectorySpecIn  # noqa: PLC0415
+
+        d = dict(src_dict)
+        _arm = d.pop("arm", UNSET)
+        arm: ArmName | Unset
+        if isinstance(_arm, Unset):
+            arm = UNSET
+        else:
+            arm = ArmName(_arm)
+
+        _frame = d.pop("frame", UNSET)
+        frame: FrameName | Unset
+        if isinstance(_frame, Unset):
+            frame = UNSET
+        else:
+            frame = FrameName(_frame)
+
+        _model = d.pop("model", UNSET)
+        model: ModelName | Unset
+        if isinstance(_model, Unset):
+            model = UNSET
+        else:
+            model = ModelName(_model)
+
+        _angle_unit = d.pop("angle_unit", UNSET)
+        angle_unit: AngleUnit | Unset
+        if isinstance(_angle_unit, Unset):
+            angle_unit = UNSET
+        else:
+            angle_unit = AngleUnit(_angle_unit)
+
+        check_limits = d.pop("check_limits", UNSET)
+
+        def _parse_joints(data: object) -> JointVectorSchemaType1 | list[float] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_0 = cast(list[float], data)
+
+                return componentsschemas_joint_vector_schema_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_1 = JointVectorSchemaType1.from_dict(data)
+
+                return componentsschemas_joint_vector_schema_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(JointVectorSchemaType1 | list[float] | None | Unset, data)
+
+        joints = _parse_joints(d.pop("joints", UNSET))
+
+        def _parse_joint_velocities(data: object) -> JointVectorSchemaType1 | list[float] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_0 = cast(list[float], data)
+
+                return componentsschemas_joint_vector_schema_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_1 = JointVectorSchemaType1.from_dict(data)
+
+                return componentsschemas_joint_vector_schema_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(JointVectorSchemaType1 | list[float] | None | Unset, data)
+
+        joint_velocities = _parse_joint_velocities(d.pop("joint_velocities", UNSET))
+
+        def _parse_duration(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        duration = _parse_duration(d.pop("duration", UNSET))
+
+        def _parse_dt(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        dt = _parse_dt(d.pop("dt", UNSET))
+
+        def _parse_sample_dt(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        sample_dt = _parse_sample_dt(d.pop("sample_dt", UNSET))
+
+        _control = d.pop("control", UNSET)
+        control: ControlName | Unset
+        if isinstance(_control, Unset):
+            control = UNSET
+        else:
+            control = ControlName(_control)
+
+        def _parse_torques(data: object) -> JointVectorSchemaType1 | list[float] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_0 = cast(list[float], data)
+
+                return componentsschemas_joint_vector_schema_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_1 = JointVectorSchemaType1.from_dict(data)
+
+                return componentsschemas_joint_vector_schema_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(JointVectorSchemaType1 | list[float] | None | Unset, data)
+
+        torques = _parse_torques(d.pop("torques", UNSET))
+
+        def _parse_gains(data: object) -> GainsIn | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                gains_type_0 = GainsIn.from_dict(data)
+
+                return gains_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(GainsIn | None | Unset, data)
+
+        gains = _parse_gains(d.pop("gains", UNSET))
+
+        def _parse_trajectory(data: object) -> None | TrajectorySpecIn | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                trajectory_type_0 = TrajectorySpecIn.from_dict(data)
+
+                return trajectory_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | TrajectorySpecIn | Unset, data)
+
+        trajectory = _parse_trajectory(d.pop("trajectory", UNSET))
+
+        def _parse_gravity(data: object) -> list[float] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                gravity_type_0 = cast(list[float], data)
+
+                return gravity_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[float] | None | Unset, data)
+
+        gravity = _parse_gravity(d.pop("gravity", UNSET))
+
+        def _parse_payload(data: object) -> None | PayloadIn | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                payload_type_0 = PayloadIn.from_dict(data)
+
+                return payload_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | PayloadIn | Unset, data)
+
+        payload = _parse_payload(d.pop("payload", UNSET))
+
+        stops = d.pop("stops", UNSET)
+
+        torque_limits = d.pop("torque_limits", UNSET)
+
+        def _parse_tool(data: object) -> None | PoseIn | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                tool_type_0 = PoseIn.from_dict(data)
+
+                return tool_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | PoseIn | Unset, data)
+
+        tool = _parse_tool(d.pop("tool", UNSET))
+
+        def _parse_format_(data: object) -> None | OutputFormat | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                format_type_0 = OutputFormat(data)
+
+                return format_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | OutputFormat | Unset, data)
+
+        format_ = _parse_format_(d.pop("format", UNSET))
+
+        simulate_request = cls(
+            arm=arm,
+            frame=frame,
+            model=model,
+            angle_unit=angle_unit,
+            check_limits=check_limits,
+            joints=joints,
+            joint_velocities=joint_velocities,
+            duration=duration,
+            dt=dt,
+            sample_dt=sample_dt,
+            control=control,
+            torques=torques,
+            gains=gains,
+            trajectory=trajectory,
+            gravity=gravity,
+            payload=payload,
+            stops=stops,
+            torque_limits=torque_limits,
+            tool=tool,
+            format_=format_,
+        )
+
+        return simulate_request

@@ -1,0 +1,511 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any, TypeVar, cast
+
+from attrs import define as _attrs_define
+
+from ..models.angle_unit import AngleUnit
+from ..models.arm_name import ArmName
+from ..models.frame_name import FrameName
+from ..models.model_name import ModelName
+from ..models.output_format import OutputFormat
+from ..models.profile_name import ProfileName
+from ..models.trajectory_include import TrajectoryInclude
+from ..types import UNSET, Unset
+
+if TYPE_CHECKING:
+    from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1
+    from ..models.payload_in import PayloadIn
+    from ..models.per_joint_schema_type_1_type_1 import PerJointSchemaType1Type1
+    from ..models.pose_in import PoseIn
+    from ..models.waypoint_schema_type_0_type_1 import WaypointSchemaType0Type1
+    from ..models.waypoint_schema_type_1 import WaypointSchemaType1
+
+
+T = TypeVar("T", bound="TrajectoryRequest")
+
+
+@_attrs_define
+class TrajectoryRequest:
+    """A trajectory request.
+
+    Example:
+        {'dt': 0.05, 'include': ['torques'], 'profile': 'quintic', 'waypoints': [[0.0, -0.55, 0.0, 0.75, 0.0, 1.26,
+            0.0], {'e0': 0.2, 'e1': 1.2, 's0': 0.6, 's1': -0.3, 'w0': -0.4, 'w1': 1.0, 'w2': 0.5}]}
+
+    Attributes:
+        waypoints (list[list[float] | WaypointSchemaType0Type1 | WaypointSchemaType1]): The waypoints, at least 2,
+            passed through in order (at rest).
+        arm (ArmName | Unset): Which arm.
+        frame (FrameName | Unset): The frame poses are expressed in.
+        model (ModelName | Unset): The kinematic model.
+        angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
+        check_limits (bool | Unset): Reject joint waypoints outside the URDF limits (default true).
+        profile (ProfileName | Unset): The time-scaling profile of every segment.
+        durations (list[float] | None | Unset): Duration of each segment \\[s\\], one per pair of waypoints. Without it
+            every segment takes
+            the shortest time that keeps each joint within `velocity_scale` × its URDF velocity limit
+            and `max_acceleration`.
+        max_acceleration (float | list[float] | None | PerJointSchemaType1Type1 | Unset):
+        velocity_scale (float | None | Unset): Fraction of the URDF velocity limits used for timing, in (0, 1] (default
+            1).
+        dt (float | None | Unset): Sampling step \\[s\\] (default 0.01; at least 1e-4; at most 20000 samples).
+        include (list[TrajectoryInclude] | Unset): Extra outputs: `"torques"` (inverse dynamics along the path, effort
+            checks),
+            `"cartesian"` (the end-effector path).
+        gravity (list[float] | None | Unset): Gravity for the torques \\[m/s², axes of `frame`\\] (default `[0, 0,
+            -9.81]` in the base
+            frame).
+        payload (None | PayloadIn | Unset):
+        tool (None | PoseIn | Unset):
+        seed (JointVectorSchemaType1 | list[float] | None | Unset):
+        format_ (None | OutputFormat | Unset):
+    """
+
+    waypoints: list[list[float] | WaypointSchemaType0Type1 | WaypointSchemaType1]
+    arm: ArmName | Unset = UNSET
+    frame: FrameName | Unset = UNSET
+    model: ModelName | Unset = UNSET
+    angle_unit: AngleUnit | Unset = UNSET
+    check_limits: bool | Unset = UNSET
+    profile: ProfileName | Unset = UNSET
+    durations: list[float] | None | Unset = UNSET
+    max_acceleration: float | list[float] | None | PerJointSchemaType1Type1 | Unset = UNSET
+    velocity_scale: float | None | Unset = UNSET
+    dt: float | None | Unset = UNSET
+    include: list[TrajectoryInclude] | Unset = UNSET
+    gravity: list[float] | None | Unset = UNSET
+    payload: None | PayloadIn | Unset = UNSET
+    tool: None | PoseIn | Unset = UNSET
+    seed: JointVectorSchemaType1 | list[float] | None | Unset = UNSET
+    format_: None | OutputFormat | Unset = UNSET
+
+    def to_dict(self) -> dict[str, Any]:
+        from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
+        from ..models.payload_in import PayloadIn  # noqa: PLC0415
+        from ..models.per_joint_schema_type_1_type_1 import PerJointSchemaType1Type1  # noqa: PLC0415
+        from ..models.pose_in import PoseIn  # noqa: PLC0415
+        from ..models.waypoint_schema_type_0_type_1 import WaypointSchemaType0Type1  # noqa: PLC0415
+
+        waypoints = []
+        for waypoints_item_data in self.waypoints:
+            waypoints_item: dict[str, Any] | list[float]
+            if isinstance(waypoints_item_data, list):
+                waypoints_item = waypoints_item_data
+
+            elif isinstance(waypoints_item_data, WaypointSchemaType0Type1):
+                waypoints_item = waypoints_item_data.to_dict()
+            else:
+                waypoints_item = waypoints_item_data.to_dict()
+
+            waypoints.append(waypoints_item)
+
+        arm: str | Unset = UNSET
+        if not isinstance(self.arm, Unset):
+            arm = self.arm.value
+
+        frame: str | Unset = UNSET
+        if not isinstance(self.frame, Unset):
+            frame = self.frame.value
+
+        model: str | Unset = UNSET
+        if not isinstance(self.model, Unset):
+            model = self.model.value
+
+        angle_unit: str | Unset = UNSET
+        if not isinstance(self.angle_unit, Unset):
+            angle_unit = self.angle_unit.value
+
+        check_limits = self.check_limits
+
+        profile: str | Unset = UNSET
+        if not isinstance(self.profile, Unset):
+            profile = self.profile.value
+
+        durations: list[float] | None | Unset
+        if isinstance(self.durations, Unset):
+            durations = UNSET
+        elif isinstance(self.durations, list):
+            durations = self.durations
+
+        else:
+            durations = self.durations
+
+        max_acceleration: dict[str, Any] | float | list[float] | None | Unset
+        if isinstance(self.max_acceleration, Unset):
+            max_acceleration = UNSET
+        elif isinstance(self.max_acceleration, list):
+            max_acceleration = self.max_acceleration
+
+        elif isinstance(self.max_acceleration, PerJointSchemaType1Type1):
+            max_acceleration = self.max_acceleration.to_dict()
+        else:
+            max_acceleration = self.max_acceleration
+
+        velocity_scale: float | None | Unset
+        if isinstance(self.velocity_scale, Unset):
+            velocity_scale = UNSET
+        else:
+            velocity_scale = self.velocity_scale
+
+        dt: float | None | Unset
+        if isinstance(self.dt, Unset):
+            dt = UNSET
+        else:
+            dt = self.dt
+
+        include: list[str] | Unset = UNSET
+        if not isinstance(self.include, Unset):
+            include = []
+            for include_item_data in self.include:
+                include_item = include_item_data.value
+                include.append(include_item)
+
+        gravity: list[float] | None | Unset
+        if isinstance(self.gravity, Unset):
+            gravity = UNSET
+        elif isinstance(self.gravity, list):
+            gravity = self.gravity
+
+        else:
+            gravity = self.gravity
+
+        payload: dict[str, Any] | None | Unset
+        if isinstance(self.payload, Unset):
+            payload = UNSET
+        elif isinstance(self.payload, PayloadIn):
+            payload = self.payload.to_dict()
+        else:
+            payload = self.payload
+
+        tool: dict[str, Any] | None | Unset
+        if isinstance(self.tool, Unset):
+            tool = UNSET
+        elif isinstance(self.tool, PoseIn):
+            tool = self.tool.to_dict()
+        else:
+            tool = self.tool
+
+        seed: dict[str, Any] | list[float] | None | Unset
+        if isinstance(self.seed, Unset):
+            seed = UNSET
+        elif isinstance(self.seed, list):
+            seed = self.seed
+
+        elif isinstance(self.seed, JointVectorSchemaType1):
+            seed = self.seed.to_dict()
+        else:
+            seed = self.seed
+
+        format_: None | str | Unset
+        if isinstance(self.format_, Unset):
+            format_ = UNSET
+        elif isinstance(self.format_, OutputFormat):
+            format_ = self.format_.value
+        else:
+            format_ = self.format_
+
+        field_dict: dict[str, Any] = {}
+
+        field_dict.update(
+            {
+                "waypoints": waypoints,
+            }
+        )
+        if arm is not UNSET:
+            field_dict["arm"] = arm
+        if frame is not UNSET:
+            field_dict["frame"] = frame
+        if model is not UNSET:
+            field_dict["model"] = model
+        if angle_unit is not UNSET:
+            field_dict["angle_unit"] = angle_unit
+        if check_limits is not UNSET:
+            field_dict["check_limits"] = check_limits
+        if profile is not UNSET:
+            field_dict["profile"] = profile
+        if durations is not UNSET:
+            field_dict["durations"] = durations
+        if max_acceleration is not UNSET:
+            field_dict["max_acceleration"] = max_acceleration
+        if velocity_scale is not UNSET:
+            field_dict["velocity_scale"] = velocity_scale
+        if dt is not UNSET:
+            field_dict["dt"] = dt
+        if include is not UNSET:
+            field_dict["include"] = include
+        if gravity is not UNSET:
+            field_dict["gravity"] = gravity
+        if payload is not UNSET:
+            field_dict["payload"] = payload
+        if tool is not UNSET:
+            field_dict["tool"] = tool
+        if seed is not UNSET:
+            field_dict["seed"] = seed
+        if format_ is not UNSET:
+            field_dict["format"] = format_
+
+        return field_dict
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
+        from ..models.payload_in import PayloadIn  # noqa: PLC0415
+        from ..models.per_joint_schema_type_1_type_1 import PerJointSchemaType1Type1  # noqa: PLC0415
+        from ..models.pose_in import PoseIn  # noqa: PLC0415
+        from ..models.waypoint_schema_type_0_type_1 import WaypointSchemaType0Type1  # noqa: PLC0415
+        from ..models.waypoint_schema_type_1 import WaypointSchemaType1  # noqa: PLC0415
+
+        d = dict(src_dict)
+        waypoints = []
+        _waypoints = d.pop("waypoints")
+        for waypoints_item_data in _waypoints:
+
+            def _parse_waypoints_item(data: object) -> list[float] | WaypointSchemaType0Type1 | WaypointSchemaType1:
+                try:
+                    if not isinstance(data, list):
+                        raise TypeError()
+                    componentsschemas_waypoint_schema_type_0_type_0 = cast(list[float], data)
+
+                    return componentsschemas_waypoint_schema_type_0_type_0
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
+                try:
+                    if not isinstance(data, dict):
+                        raise TypeError()
+                    componentsschemas_waypoint_schema_type_0_type_1 = WaypointSchemaType0Type1.from_dict(data)
+
+                    return componentsschemas_waypoint_schema_type_0_type_1
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_waypoint_schema_type_1 = WaypointSchemaType1.from_dict(data)
+
+                return componentsschemas_waypoint_schema_type_1
+
+            waypoints_item = _parse_waypoints_item(waypoints_item_data)
+
+            waypoints.append(waypoints_item)
+
+        _arm = d.pop("arm", UNSET)
+        arm: ArmName | Unset
+        if isinstance(_arm, Unset):
+            arm = UNSET
+        else:
+            arm = ArmName(_arm)
+
+        _frame = d.pop("frame", UNSET)
+        frame: FrameName | Unset
+        if isinstance(_frame, Unset):
+            frame = UNSET
+        else:
+            frame = FrameName(_frame)
+
+        _model = d.pop("model", UNSET)
+        model: ModelName | Unset
+        if isinstance(_model, Unset):
+            model = UNSET
+        else:
+            model = ModelName(_model)
+
+        _angle_unit = d.pop("angle_unit", UNSET)
+        angle_unit: AngleUnit | Unset
+        if isinstance(_angle_unit, Unset):
+            angle_unit = UNSET
+        else:
+            angle_unit = AngleUnit(_angle_unit)
+
+        check_limits = d.pop("check_limits", UNSET)
+
+        _profile = d.pop("profile", UNSET)
+        profile: ProfileName | Unset
+        if isinstance(_profile, Unset):
+            profile = UNSET
+        else:
+            profile = ProfileName(_profile)
+
+        def _parse_durations(data: object) -> list[float] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                durations_type_0 = cast(list[float], data)
+
+                return durations_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[float] | None | Unset, data)
+
+        durations = _parse_durations(d.pop("durations", UNSET))
+
+        def _parse_max_acceleration(data: object) -> float | list[float] | None | PerJointSchemaType1Type1 | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                componentsschemas_per_joint_schema_type_1_type_0 = cast(list[float], data)
+
+                return componentsschemas_per_joint_schema_type_1_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_per_joint_schema_type_1_type_1 = PerJointSchemaType1Type1.from_dict(data)
+
+                return componentsschemas_per_joint_schema_type_1_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(float | list[float] | None | PerJointSchemaType1Type1 | Unset, data)
+
+        max_acceleration = _parse_max_acceleration(d.pop("max_acceleration", UNSET))
+
+        def _parse_velocity_scale(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        velocity_scale = _parse_velocity_scale(d.pop("velocity_scale", UNSET))
+
+        def _parse_dt(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        dt = _parse_dt(d.pop("dt", UNSET))
+
+        _include = d.pop("include", UNSET)
+        include: list[TrajectoryInclude] | Unset = UNSET
+        if _include is not UNSET:
+            include = []
+            for include_item_data in _include:
+                include_item = TrajectoryInclude(include_item_data)
+
+                include.append(include_item)
+
+        def _parse_gravity(data: object) -> list[float] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                gravity_type_0 = cast(list[float], data)
+
+                return gravity_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[float] | None | Unset, data)
+
+        gravity = _parse_gravity(d.pop("gravity", UNSET))
+
+        def _parse_payload(data: object) -> None | PayloadIn | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                payload_type_0 = PayloadIn.from_dict(data)
+
+                return payload_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | PayloadIn | Unset, data)
+
+        payload = _parse_payload(d.pop("payload", UNSET))
+
+        def _parse_tool(data: object) -> None | PoseIn | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                tool_type_0 = PoseIn.from_dict(data)
+
+                return tool_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | PoseIn | Unset, data)
+
+        tool = _parse_tool(d.pop("tool", UNSET))
+
+        def _parse_seed(data: object) -> JointVectorSchemaType1 | list[float] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_0 = cast(list[float], data)
+
+                return componentsschemas_joint_vector_schema_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_1 = JointVectorSchemaType1.from_dict(data)
+
+                return componentsschemas_joint_vector_schema_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(JointVectorSchemaType1 | list[float] | None | Unset, data)
+
+        seed = _parse_seed(d.pop("seed", UNSET))
+
+        def _parse_format_(data: object) -> None | OutputFormat | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                format_type_0 = OutputFormat(data)
+
+                return format_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | OutputFormat | Unset, data)
+
+        format_ = _parse_format_(d.pop("format", UNSET))
+
+        trajectory_request = cls(
+            waypoints=waypoints,
+            arm=arm,
+            frame=frame,
+            model=model,
+            angle_unit=angle_unit,
+            check_limits=check_limits,
+            profile=profile,
+            durations=durations,
+            max_acceleration=max_acceleration,
+            velocity_scale=velocity_scale,
+            dt=dt,
+            include=include,
+            gravity=gravity,
+            payload=payload,
+            tool=tool,
+            seed=seed,
+            format_=format_,
+        )
+
+        return trajectory_request

@@ -1,0 +1,124 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any, TypeVar
+
+from attrs import define as _attrs_define
+from attrs import field as _attrs_field
+
+from ..models.arm_name import ArmName
+from ..models.expressed_in_name import ExpressedInName
+from ..models.frame_name import FrameName
+from ..models.model_name import ModelName
+
+if TYPE_CHECKING:
+    from ..models.units import Units
+    from ..models.velocity_result import VelocityResult
+
+
+T = TypeVar("T", bound="VelocityBatchResponse")
+
+
+@_attrs_define
+class VelocityBatchResponse:
+    """The answer to a batch velocity request.
+
+    Attributes:
+        arm (ArmName): Which arm.
+        frame (FrameName): The frame poses are expressed in.
+        expressed_in (ExpressedInName): The axes a Jacobian or twist is expressed in; the reference point is always the
+            end-effector.
+        model (ModelName): The kinematic model.
+        units (Units): Units used in a response.
+        results (list[VelocityResult]): One result per problem, in order.
+    """
+
+    arm: ArmName
+    frame: FrameName
+    expressed_in: ExpressedInName
+    model: ModelName
+    units: Units
+    results: list[VelocityResult]
+    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
+
+    def to_dict(self) -> dict[str, Any]:
+        arm = self.arm.value
+
+        frame = self.frame.value
+
+        expressed_in = self.expressed_in.value
+
+        model = self.model.value
+
+        units = self.units.to_dict()
+
+        results = []
+        for results_item_data in self.results:
+            results_item = results_item_data.to_dict()
+            results.append(results_item)
+
+        field_dict: dict[str, Any] = {}
+        field_dict.update(self.additional_properties)
+        field_dict.update(
+            {
+                "arm": arm,
+                "frame": frame,
+                "expressed_in": expressed_in,
+                "model": model,
+                "units": units,
+                "results": results,
+            }
+        )
+
+        return field_dict
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.units import Units  # noqa: PLC0415
+        from ..models.velocity_result import VelocityResult  # noqa: PLC0415
+
+        d = dict(src_dict)
+        arm = ArmName(d.pop("arm"))
+
+        frame = FrameName(d.pop("frame"))
+
+        expressed_in = ExpressedInName(d.pop("expressed_in"))
+
+        model = ModelName(d.pop("model"))
+
+        units = Units.from_dict(d.pop("units"))
+
+        results = []
+        _results = d.pop("results")
+        for results_item_data in _results:
+            results_item = VelocityResult.from_dict(results_item_data)
+
+            results.append(results_item)
+
+        velocity_batch_response = cls(
+            arm=arm,
+            frame=frame,
+            expressed_in=expressed_in,
+            model=model,
+            units=units,
+            results=results,
+        )
+
+        velocity_batch_response.additional_properties = d
+        return velocity_batch_response
+
+    @property
+    def additional_keys(self) -> list[str]:
+        return list(self.additional_properties.keys())
+
+    def __getitem__(self, key: str) -> Any:
+        return self.additional_properties[key]
+
+    def __setitem__(self, key: str, value: Any) -> None:
+        self.additional_properties[key] = value
+
+    def __delitem__(self, key: str) -> None:
+        del self.additional_properties[key]
+
+    def __contains__(self, key: str) -> bool:
+        return key in self.additional_properties

@@ -1,0 +1,427 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any, TypeVar, cast
+
+from attrs import define as _attrs_define
+
+from ..models.angle_unit import AngleUnit
+from ..models.arm_name import ArmName
+from ..models.expressed_in_name import ExpressedInName
+from ..models.frame_name import FrameName
+from ..models.method_name import MethodName
+from ..models.model_name import ModelName
+from ..types import UNSET, Unset
+
+if TYPE_CHECKING:
+    from ..models.damping_in import DampingIn
+    from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1
+    from ..models.null_space_in import NullSpaceIn
+    from ..models.pose_in import PoseIn
+    from ..models.twist_dto import TwistDto
+    from ..models.velocity_item import VelocityItem
+
+
+T = TypeVar("T", bound="VelocityRequest")
+
+
+@_attrs_define
+class VelocityRequest:
+    """A velocity request. Single: `joints` with exactly one of `joint_velocities` (forward) and
+    `twist` (inverse). Batch: `configurations`, a list of such objects.
+
+        Example:
+            {'arm': 'left', 'joints': {'e0': 0.0, 'e1': 0.75, 's0': 0.0, 's1': -0.55, 'w0': 0.0, 'w1': 1.26, 'w2': 0.0},
+                'twist': {'angular': {'x': 0.0, 'y': 0.0, 'z': 0.0}, 'linear': {'x': 0.05, 'y': 0.0, 'z': 0.0}}}
+
+        Attributes:
+            arm (ArmName | Unset): Which arm.
+            frame (FrameName | Unset): The frame poses are expressed in.
+            expressed_in (ExpressedInName | Unset): The axes a Jacobian or twist is expressed in; the reference point is
+                always the
+                end-effector.
+            model (ModelName | Unset): The kinematic model.
+            angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
+            check_limits (bool | Unset): Reject joint positions outside the URDF limits (default true).
+            joints (JointVectorSchemaType1 | list[float] | None | Unset):
+            joint_velocities (JointVectorSchemaType1 | list[float] | None | Unset):
+            twist (None | TwistDto | Unset):
+            configurations (list[VelocityItem] | None | Unset): A batch of problems; the response has `results` in the same
+                order.
+            tool (None | PoseIn | Unset):
+            method (MethodName | Unset): How the inverse problem is solved.
+            damping (DampingIn | None | Unset):
+            null_space (None | NullSpaceIn | Unset):
+            scale_to_limits (bool | Unset): Inverse problem: scale the joint velocities down (direction kept) to fit the
+                URDF
+                velocity limits (default false).
+    """
+
+    arm: ArmName | Unset = UNSET
+    frame: FrameName | Unset = UNSET
+    expressed_in: ExpressedInName | Unset = UNSET
+    model: ModelName | Unset = UNSET
+    angle_unit: AngleUnit | Unset = UNSET
+    check_limits: bool | Unset = UNSET
+    joints: JointVectorSchemaType1 | list[float] | None | Unset = UNSET
+    joint_velocities: JointVectorSchemaType1 | list[float] | None | Unset = UNSET
+    twist: None | TwistDto | Unset = UNSET
+    configurations: list[VelocityItem] | None | Unset = UNSET
+    tool: None | PoseIn | Unset = UNSET
+    method: MethodName | Unset = UNSET
+    damping: DampingIn | None | Unset = UNSET
+    null_space: None | NullSpaceIn | Unset = UNSET
+    scale_to_limits: bool | Unset = UNSET
+
+    def to_dict(self) -> dict[str, Any]:
+        from ..models.damping_in import DampingIn  # noqa: PLC0415
+        from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
+        from ..models.null_space_in import NullSpaceIn  # noqa: PLC0415
+        from ..models.pose_in import PoseIn  # noqa: PLC0415
+        from ..models.twist_dto import TwistDto  # noqa: PLC0415
+
+        arm: str | Unset = UNSET
+        if not isinstance(self.arm, Unset):
+            arm = self.arm.value
+
+        frame: str | Unset = UNSET
+        if not isinstance(self.frame, Unset):
+            frame = self.frame.value
+
+        expressed_in: str | Unset = UNSET
+        if not isinstance(self.expressed_in, Unset):
+            expressed_in = self.expressed_in.value
+
+        model: str | Unset = UNSET
+        if not isinstance(self.model, Unset):
+            model = self.model.value
+
+        angle_unit: str | Unset = UNSET
+        if not isinstance(self.angle_unit, Unset):
+            angle_unit = self.angle_unit.value
+
+        check_limits = self.check_limits
+
+        joints: dict[str, Any] | list[float] | None | Unset
+        if isinstance(self.joints, Unset):
+            joints = UNSET
+        elif isinstance(self.joints, list):
+            joints = self.joints
+
+        elif isinstance(self.joints, JointVectorSchemaType1):
+            joints = self.joints.to_dict()
+        else:
+            joints = self.joints
+
+        joint_velocities: dict[str, Any] | list[float] | None | Unset
+        if isinstance(self.joint_velocities, Unset):
+            joint_velocities = UNSET
+        elif isinstance(self.joint_velocities, list):
+            joint_velocities = self.joint_velocities
+
+        elif isinstance(self.joint_velocities, JointVectorSchemaType1):
+            joint_velocities = self.joint_velocities.to_dict()
+        else:
+            joint_velocities = self.joint_velocities
+
+        twist: dict[str, Any] | None | Unset
+        if isinstance(self.twist, Unset):
+            twist = UNSET
+        elif isinstance(self.twist, TwistDto):
+            twist = self.twist.to_dict()
+        else:
+            twist = self.twist
+
+        configurations: list[dict[str, Any]] | None | Unset
+        if isinstance(self.configurations, Unset):
+            configurations = UNSET
+        elif isinstance(self.configurations, list):
+            configurations = []
+            for configurations_type_0_item_data in self.configurations:
+                configurations_type_0_item = configurations_type_0_item_data.to_dict()
+                configurations.append(configurations_type_0_item)
+
+        else:
+            configurations = self.configurations
+
+        tool: dict[str, Any] | None | Unset
+        if isinstance(self.tool, Unset):
+            tool = UNSET
+        elif isinstance(self.tool, PoseIn):
+            tool = self.tool.to_dict()
+        else:
+            tool = self.tool
+
+        method: str | Unset = UNSET
+        if not isinstance(self.method, Unset):
+            method = self.method.value
+
+        damping: dict[str, Any] | None | Unset
+        if isinstance(self.damping, Unset):
+            damping = UNSET
+        elif isinstance(self.damping, DampingIn):
+            damping = self.damping.to_dict()
+        else:
+            damping = self.damping
+
+        null_space: dict[str, Any] | None | Unset
+        if isinstance(self.null_space, Unset):
+            null_space = UNSET
+        elif isinstance(self.null_space, NullSpaceIn):
+            null_space = self.null_space.to_dict()
+        else:
+            null_space = self.null_space
+
+        scale_to_limits = self.scale_to_limits
+
+        field_dict: dict[str, Any] = {}
+
+        field_dict.update({})
+        if arm is not UNSET:
+            field_dict["arm"] = arm
+        if frame is not UNSET:
+            field_dict["frame"] = frame
+        if expressed_in is not UNSET:
+            field_dict["expressed_in"] = expressed_in
+        if model is not UNSET:
+            field_dict["model"] = model
+        if angle_unit is not UNSET:
+            field_dict["angle_unit"] = angle_unit
+        if check_limits is not UNSET:
+            field_dict["check_limits"] = check_limits
+        if joints is not UNSET:
+            field_dict["joints"] = joints
+        if joint_velocities is not UNSET:
+            field_dict["joint_velocities"] = joint_velocities
+        if twist is not UNSET:
+            field_dict["twist"] = twist
+        if configurations is not UNSET:
+            field_dict["configurations"] = configurations
+        if tool is not UNSET:
+            field_dict["tool"] = tool
+        if method is not UNSET:
+            field_dict["method"] = method
+        if damping is not UNSET:
+            field_dict["damping"] = damping
+        if null_space is not UNSET:
+            field_dict["null_space"] = null_space
+        if scale_to_limits is not UNSET:
+            field_dict["scale_to_limits"] = scale_to_limits
+
+        return field_dict
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.damping_in import DampingIn  # noqa: PLC0415
+        from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
+        from ..models.null_space_in import NullSpaceIn  # noqa: PLC0415
+        from ..models.pose_in import PoseIn  # noqa: PLC0415
+        from ..models.twist_dto import TwistDto  # noqa: PLC0415
+        from ..models.velocity_item import VelocityItem  # noqa: PLC0415
+
+        d = dict(src_dict)
+        _arm = d.pop("arm", UNSET)
+        arm: ArmName | Unset
+        if isinstance(_arm, Unset):
+            arm = UNSET
+        else:
+            arm = ArmName(_arm)
+
+        _frame = d.pop("frame", UNSET)
+        frame: FrameName | Unset
+        if isinstance(_frame, Unset):
+            frame = UNSET
+        else:
+            frame = FrameName(_frame)
+
+        _expressed_in = d.pop("expressed_in", UNSET)
+        expressed_in: ExpressedInName | Unset
+        if isinstance(_expressed_in, Unset):
+            expressed_in = UNSET
+        else:
+            expressed_in = ExpressedInName(_expressed_in)
+
+        _model = d.pop("model", UNSET)
+        model: ModelName | Unset
+        if isinstance(_model, Unset):
+            model = UNSET
+        else:
+            model = ModelName(_model)
+
+        _angle_unit = d.pop("angle_unit", UNSET)
+        angle_unit: AngleUnit | Unset
+        if isinstance(_angle_unit, Unset):
+            angle_unit = UNSET
+        else:
+            angle_unit = AngleUnit(_angle_unit)
+
+        check_limits = d.pop("check_limits", UNSET)
+
+        def _parse_joints(data: object) -> JointVectorSchemaType1 | list[float] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_0 = cast(list[float], data)
+
+                return componentsschemas_joint_vector_schema_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_1 = JointVectorSchemaType1.from_dict(data)
+
+                return componentsschemas_joint_vector_schema_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(JointVectorSchemaType1 | list[float] | None | Unset, data)
+
+        joints = _parse_joints(d.pop("joints", UNSET))
+
+        def _parse_joint_velocities(data: object) -> JointVectorSchemaType1 | list[float] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_0 = cast(list[float], data)
+
+                return componentsschemas_joint_vector_schema_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_1 = JointVectorSchemaType1.from_dict(data)
+
+                return componentsschemas_joint_vector_schema_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(JointVectorSchemaType1 | list[float] | None | Unset, data)
+
+        joint_velocities = _parse_joint_velocities(d.pop("joint_velocities", UNSET))
+
+        def _parse_twist(data: object) -> None | TwistDto | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                twist_type_0 = TwistDto.from_dict(data)
+
+                return twist_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | TwistDto | Unset, data)
+
+        twist = _parse_twist(d.pop("twist", UNSET))
+
+        def _parse_configurations(data: object) -> list[VelocityItem] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                configurations_type_0 = []
+                _configurations_type_0 = data
+                for configurations_type_0_item_data in _configurations_type_0:
+                    configurations_type_0_item = VelocityItem.from_dict(configurations_type_0_item_data)
+
+                    configurations_type_0.append(configurations_type_0_item)
+
+                return configurations_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[VelocityItem] | None | Unset, data)
+
+        configurations = _parse_configurations(d.pop("configurations", UNSET))
+
+        def _parse_tool(data: object) -> None | PoseIn | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                tool_type_0 = PoseIn.from_dict(data)
+
+                return tool_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | PoseIn | Unset, data)
+
+        tool = _parse_tool(d.pop("tool", UNSET))
+
+        _method = d.pop("method", UNSET)
+        method: MethodName | Unset
+        if isinstance(_method, Unset):
+            method = UNSET
+        else:
+            method = MethodName(_method)
+
+        def _parse_damping(data: object) -> DampingIn | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                damping_type_0 = DampingIn.from_dict(data)
+
+                return damping_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(DampingIn | None | Unset, data)
+
+        damping = _parse_damping(d.pop("damping", UNSET))
+
+        def _parse_null_space(data: object) -> None | NullSpaceIn | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                null_space_type_0 = NullSpaceIn.from_dict(data)
+
+                return null_space_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | NullSpaceIn | Unset, data)
+
+        null_space = _parse_null_space(d.pop("null_space", UNSET))
+
+        scale_to_limits = d.pop("scale_to_limits", UNSET)
+
+        velocity_request = cls(
+            arm=arm,
+            frame=frame,
+            expressed_in=expressed_in,
+            model=model,
+            angle_unit=angle_unit,
+            check_limits=check_limits,
+            joints=joints,
+            joint_velocities=joint_velocities,
+            twist=twist,
+            configurations=configurations,
+            tool=tool,
+            method=method,
+            damping=damping,
+            null_space=null_space,
+            scale_to_limits=scale_to_limits,
+        )
+
+        return velocity_request
