@@ -59,6 +59,22 @@ struct ServeArgs {
     /// Largest batch of configurations or targets in one request.
     #[arg(long, env = "BAXTER_MAX_BATCH", default_value_t = ServiceLimits::default().max_batch)]
     max_batch: usize,
+
+    /// GET /ws: largest message [bytes]; a larger one closes the stream (code 1009)
+    #[arg(long, env = "BAXTER_WS_MAX_MESSAGE", default_value_t = ServiceLimits::default().ws_max_message)]
+    ws_max_message: usize,
+
+    /// GET /ws: most answers held for one write (a client that does not read is not read either)
+    #[arg(long, env = "BAXTER_WS_MAX_IN_FLIGHT", default_value_t = ServiceLimits::default().ws_max_in_flight)]
+    ws_max_in_flight: usize,
+
+    /// GET /ws: close a stream idle for this long [ms]
+    #[arg(long, env = "BAXTER_WS_IDLE_TIMEOUT_MS", default_value_t = ServiceLimits::default().ws_idle_timeout_ms)]
+    ws_idle_timeout_ms: u64,
+
+    /// GET /ws: most streams open at once; the upgrade of one more is answered 503
+    #[arg(long, env = "BAXTER_WS_MAX_STREAMS", default_value_t = ServiceLimits::default().ws_max_streams)]
+    ws_max_streams: usize,
     /// Longest time a request may take [ms]; slower ones are answered 503 with Retry-After.
     #[arg(long, env = "BAXTER_REQUEST_TIMEOUT_MS", default_value_t = OpsConfig::default().request_timeout.as_millis() as u64)]
     request_timeout_ms: u64,
@@ -166,7 +182,14 @@ fn main() -> std::process::ExitCode {
 
 async fn serve(robot: Robot, args: ServeArgs) -> Result<(), String> {
     let addr = args.listen;
-    let limits = ServiceLimits { body_limit: args.body_limit, max_batch: args.max_batch };
+    let limits = ServiceLimits {
+        body_limit: args.body_limit,
+        max_batch: args.max_batch,
+        ws_max_message: args.ws_max_message.max(1024),
+        ws_max_in_flight: args.ws_max_in_flight.max(1),
+        ws_idle_timeout_ms: args.ws_idle_timeout_ms.max(1),
+        ws_max_streams: args.ws_max_streams.max(1),
+    };
     let ops = OpsConfig {
         request_timeout: Duration::from_millis(args.request_timeout_ms.max(1)),
         max_concurrency: args.max_concurrency.max(1),

@@ -186,6 +186,24 @@ const ENDPOINTS: &[Endpoint] = &[
         ],
     },
     Endpoint {
+        path: "/ExternalTools/left/PositionKinematicsNode/IKService",
+        valid: r#"{"pose_stamp": [{"header": {"frame_id": "base"}, "pose": {"position": {"x": 0.657579481614, "y": 0.851981417433, "z": 0.0388352386502}, "orientation": {"x": -0.366894936773, "y": 0.885980397775, "z": 0.108155782462, "w": 0.262162481772}}}]}"#,
+        joints: &[],
+        batch: None,
+        bad_options: &[
+            ("/pose_stamp", "[]"),
+            ("/pose_stamp", "\"pose\""),
+            ("/pose_stamp/0/header/frame_id", "\"world\""),
+            ("/pose_stamp/0/pose/orientation", "{\"x\": 0, \"y\": 0, \"z\": 0, \"w\": 2}"),
+            ("/pose_stamp/0/pose/position", "{\"x\": 0, \"y\": 0}"),
+            ("/seed_mode", "4"),
+            ("/seed_mode", "-1"),
+            ("/seed_mode", "\"auto\""),
+            ("/seed_angles", "[{\"name\": [\"left_s0\"], \"position\": [0]}]"),
+            ("/seed_angles", "[{}, {}]"),
+        ],
+    },
+    Endpoint {
         path: "/workspace",
         valid: r#"{"samples": 100, "seed": 1}"#,
         joints: &[],
@@ -301,7 +319,8 @@ fn routed_post_paths() -> Vec<String> {
         .unwrap()
         .iter()
         .filter(|(_, item)| item.get("post").is_some())
-        .map(|(p, _)| p.clone())
+        // A path parameter takes a valid value (the SDK route's limb).
+        .map(|(p, _)| p.replace("{limb}", "left"))
         .collect()
 }
 

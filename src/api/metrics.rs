@@ -44,6 +44,8 @@ pub fn handle() -> &'static PrometheusHandle {
             tracing::warn!("another metrics recorder is installed; /metrics will stay empty");
         }
         metrics::describe_counter!("http_requests_total", "HTTP requests answered");
+        metrics::describe_counter!("ws_messages_total", "WebSocket messages answered, by op and status");
+        metrics::describe_gauge!("ws_streams_open", "WebSocket streams open");
         metrics::describe_histogram!(
             "http_request_duration_seconds",
             metrics::Unit::Seconds,

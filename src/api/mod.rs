@@ -14,6 +14,8 @@
 //! | [`extract`], [`error`] | the JSON body extractor and the one problem+json error |
 //! | [`fast_fk`] | the fenced FK fast path (batch reader, pose writer, body of parts) |
 //! | `fk`, `ik`, `jacobian`, `velocity`, `dynamics`, `workspace`, `trajectory`, `simulate` | one file per endpoint: its request and answer types, validation, a thin handler |
+//! | [`ws`] | `GET /ws`: a WebSocket stream of requests run through [`dispatch`], IK tracking |
+//! | [`sdk_ik`] | the Baxter SDK's IK service route (JSON in and out; [`crate::sdk`] does the work) |
 //! | [`robot`], [`metrics`], [`ops`] | `GET /robot`, health, metrics; the operations layers |
 //!
 //! ## One way to read and answer, with or without HTTP
@@ -53,11 +55,13 @@ pub mod jacobian;
 pub mod metrics;
 pub mod ops;
 pub mod robot;
+pub mod sdk_ik;
 pub mod simulate;
 pub mod trajectory;
 pub mod velocity;
 pub mod wire;
 pub mod workspace;
+pub mod ws;
 
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
@@ -81,11 +85,27 @@ pub struct ServiceLimits {
     pub body_limit: usize,
     /// Largest batch (`configurations`, `targets`).
     pub max_batch: usize,
+    /// `GET /ws`: largest message \[bytes\]; a larger one closes the stream (code 1009).
+    pub ws_max_message: usize,
+    /// `GET /ws`: most answers held for one write; a client that does not read its answers is not
+    /// read either.
+    pub ws_max_in_flight: usize,
+    /// `GET /ws`: a stream without a message for this long is closed \[ms\].
+    pub ws_idle_timeout_ms: u64,
+    /// `GET /ws`: most streams open at once (the upgrade of one more is answered 503).
+    pub ws_max_streams: usize,
 }
 
 impl Default for ServiceLimits {
     fn default() -> Self {
-        Self { body_limit: 8 * 1024 * 1024, max_batch: 10_000 }
+        Self {
+            body_limit: 8 * 1024 * 1024,
+            max_batch: 10_000,
+            ws_max_message: 1024 * 1024,
+            ws_max_in_flight: 256,
+            ws_idle_timeout_ms: 60_000,
+            ws_max_streams: 256,
+        }
     }
 }
 
@@ -98,13 +118,21 @@ pub struct AppState {
     pub limits: Arc<ServiceLimits>,
     /// Set once the model's self-check has passed.
     pub ready: Arc<AtomicBool>,
+    /// One permit per open `GET /ws` stream (`limits.ws_max_streams`).
+    pub ws_streams: Arc<tokio::sync::Semaphore>,
 }
 
 impl AppState {
     /// State for `robot` with `limits`; ready once the model's self-check passes.
     pub fn new(robot: Robot, limits: ServiceLimits) -> Self {
         let ready = robot.self_check().is_ok();
-        Self { robot: Arc::new(robot), limits: Arc::new(limits), ready: Arc::new(AtomicBool::new(ready)) }
+        let ws_streams = Arc::new(tokio::sync::Semaphore::new(limits.ws_max_streams));
+        Self {
+            robot: Arc::new(robot),
+            limits: Arc::new(limits),
+            ready: Arc::new(AtomicBool::new(ready)),
+            ws_streams,
+        }
     }
 }
 
@@ -124,6 +152,8 @@ impl AppState {
         (name = "model", description = "The robot model"),
         (name = "trajectories", description = "Time-scaled joint trajectories through waypoints"),
         (name = "operations", description = "Health and readiness"),
+        (name = "streaming", description = "One WebSocket, many requests: every compute operation, answered in order"),
+        (name = "sdk", description = "The Baxter SDK's own service shapes (baxter_core_msgs), for lab scripts written for the robot"),
     )
 )]
 struct ApiDoc;
@@ -143,6 +173,8 @@ fn routes() -> (Router<AppState>, utoipa::openapi::OpenApi) {
         .routes(routes!(robot::healthz))
         .routes(routes!(robot::readyz))
         .routes(routes!(metrics::metrics))
+        .routes(routes!(ws::ws))
+        .routes(routes!(sdk_ik::ik_service))
         .split_for_parts();
     ops::document(&mut doc);
     (router, doc)
