@@ -99,9 +99,12 @@ type Ws = tokio_tungstenite::WebSocketStream<tokio_tungstenite::MaybeTlsStream<t
 async fn connect(o: &Options) -> Ws {
     let mut request = format!("ws://{}/ws", o.addr).into_client_request().expect("a ws:// URL");
     if let Some(token) = &o.token {
-        request.headers_mut().insert("authorization", format!("Bearer {token}").parse().expect("a header value"));
+        request
+            .headers_mut()
+            .insert("authorization", format!("Bearer {token}").parse().expect("a header value"));
     }
-    let (ws, response) = tokio_tungstenite::connect_async(request).await.unwrap_or_else(|e| panic!("GET /ws: {e}"));
+    let (ws, response) =
+        tokio_tungstenite::connect_async(request).await.unwrap_or_else(|e| panic!("GET /ws: {e}"));
     assert_eq!(response.status().as_u16(), 101, "the upgrade answer");
     ws
 }
@@ -120,7 +123,9 @@ fn configurations(robot: &Robot, n: usize) -> Vec<JointVector> {
     let arm = &robot.left;
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(16);
     (0..n)
-        .map(|_| std::array::from_fn(|k| rng.random_range(arm.limits[k].lower + 0.01..=arm.limits[k].upper - 0.01)))
+        .map(|_| {
+            std::array::from_fn(|k| rng.random_range(arm.limits[k].lower + 0.01..=arm.limits[k].upper - 0.01))
+        })
         .collect()
 }
 
@@ -175,7 +180,8 @@ async fn fk_pipelined(o: &Options, robot: &Robot) -> FkReport {
             panic!("the stream ended")
         };
         let Some(text) = text_of(msg.expect("a message")) else { continue };
-        let answer: Answer = serde_json::from_str(&text).unwrap_or_else(|e| panic!("an answer `{text}`: {e}"));
+        let answer: Answer =
+            serde_json::from_str(&text).unwrap_or_else(|e| panic!("an answer `{text}`: {e}"));
         assert_eq!(answer.id, expected, "answers come in order with the request's id");
         assert_eq!(answer.status, 200, "FK answer {}: {text}", answer.id);
         if expected % 4096 == 0 {
@@ -241,7 +247,14 @@ async fn ik_tracking(o: &Options, robot: &Robot) -> IkReport {
     let n = (o.ik_seconds * o.ik_hz).round() as usize;
     let mut ticker = tokio::time::interval(step);
     ticker.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
-    let mut report = IkReport { sent: 0, solved: 0, late_ticks: 0, rtt_us: Vec::with_capacity(n), max_step: 0.0, seconds: 0.0 };
+    let mut report = IkReport {
+        sent: 0,
+        solved: 0,
+        late_ticks: 0,
+        rtt_us: Vec::with_capacity(n),
+        max_step: 0.0,
+        seconds: 0.0,
+    };
     let mut previous: Option<JointVector> = None;
     let mut recent: VecDeque<Instant> = VecDeque::new();
     let started = Instant::now();
@@ -252,7 +265,8 @@ async fn ik_tracking(o: &Options, robot: &Robot) -> IkReport {
         }
         recent.push_back(Instant::now());
         let angle = std::f64::consts::TAU * (i as f64 / o.ik_hz) / o.period;
-        let p = x_base_centre.translation + Vec3::new(0.0, o.radius * angle.cos() - o.radius, o.radius * angle.sin());
+        let p = x_base_centre.translation
+            + Vec3::new(0.0, o.radius * angle.cos() - o.radius, o.radius * angle.sin());
         let text = json!({
             "id": i,
             "op": "ik",
@@ -280,7 +294,9 @@ async fn ik_tracking(o: &Options, robot: &Robot) -> IkReport {
         if body["status"] == "solved" {
             report.solved += 1;
             let j = &body["solutions"][0]["joints"];
-            let q: JointVector = std::array::from_fn(|k| j[baxter_kinematics::model::JOINT_NAMES[k]].as_f64().expect("a joint"));
+            let q: JointVector = std::array::from_fn(|k| {
+                j[baxter_kinematics::model::JOINT_NAMES[k]].as_f64().expect("a joint")
+            });
             if let Some(prev) = previous {
                 let jump = (0..N_JOINTS).map(|k| (q[k] - prev[k]).abs()).fold(0.0, f64::max);
                 report.max_step = report.max_step.max(jump);
@@ -306,7 +322,10 @@ async fn main() {
     let o = Options::parse();
     let robot = Robot::embedded();
 
-    println!("== ws_load: ws://{}/ws, FK window {}, {} s; IK at {} Hz, {} s", o.addr, o.window, o.fk_seconds, o.ik_hz, o.ik_seconds);
+    println!(
+        "== ws_load: ws://{}/ws, FK window {}, {} s; IK at {} Hz, {} s",
+        o.addr, o.window, o.fk_seconds, o.ik_hz, o.ik_seconds
+    );
     let fk = fk_pipelined(&o, &robot).await;
     let fk_rate = fk.answers as f64 / fk.seconds;
     let mut ik = ik_tracking(&o, &robot).await;
@@ -321,7 +340,10 @@ async fn main() {
     println!();
     println!("| case | messages | rate | p50 µs | p99 µs | p99.9 µs | max µs | notes |");
     println!("| --- | ---: | ---: | ---: | ---: | ---: | ---: | --- |");
-    println!("| fk pipelined (window {}) | {} | {:.0} msg/s | - | - | - | - | every answer in order, status 200 |", o.window, fk.answers, fk_rate);
+    println!(
+        "| fk pipelined (window {}) | {} | {:.0} msg/s | - | - | - | - | every answer in order, status 200 |",
+        o.window, fk.answers, fk_rate
+    );
     println!(
         "| ik tracking ({} Hz) | {} | {:.0} msg/s | {:.0} | {:.0} | {:.0} | {:.0} | solved {}/{}, largest joint step {:.4} rad, late ticks {} |",
         o.ik_hz,
@@ -339,8 +361,14 @@ async fn main() {
     println!();
     let fk_ok = fk_rate >= 50_000.0;
     let ik_ok = p99 <= 1000.0;
-    println!("FK pipelined: {fk_rate:.0} messages/s (goal >= 50,000): {}", if fk_ok { "met" } else { "missed" });
-    println!("IK tracking p99 round trip: {p99:.0} µs (goal <= 1,000 µs): {}", if ik_ok { "met" } else { "missed" });
+    println!(
+        "FK pipelined: {fk_rate:.0} messages/s (goal >= 50,000): {}",
+        if fk_ok { "met" } else { "missed" }
+    );
+    println!(
+        "IK tracking p99 round trip: {p99:.0} µs (goal <= 1,000 µs): {}",
+        if ik_ok { "met" } else { "missed" }
+    );
     if ik.solved != ik.sent {
         println!("FAIL: {} of {} tracking targets were not solved", ik.sent - ik.solved, ik.sent);
         std::process::exit(1);

@@ -10,10 +10,11 @@ Run by scripts/client.sh, which starts the server and sets BAXTER_URL and BAXTER
 """
 
 import json
-import math
 import os
 import pathlib
 import re
+import subprocess
+import sys
 
 import pytest
 
@@ -23,6 +24,8 @@ from baxter_kinematics_client.api.dynamics import dynamics, simulate
 from baxter_kinematics_client.api.kinematics import fk, ik, jacobian, velocity, workspace
 from baxter_kinematics_client.api.model import robot
 from baxter_kinematics_client.api.operations import healthz, metrics, readyz
+from baxter_kinematics_client.api.sdk import ik_service
+from baxter_kinematics_client.api.streaming import ws
 from baxter_kinematics_client.api.trajectories import trajectory
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
@@ -128,7 +131,7 @@ def test_metrics_count_the_requests_made(client, reference):
 
     before = fk_count(metrics.sync(client=client))
     for _ in range(3):
-        ok(fk.sync(client=client, body=m.FkRequest(joints=reference["left"][0]["q"])), m.FkResponse)
+        ok(fk.sync(client=client, body=m.FkRequest(joints=reference["left"][0]["q"])), m.FkSingleResponse)
     text = metrics.sync(client=client)
     assert isinstance(text, str) and "# TYPE http_requests_total counter" in text
     assert fk_count(text) == before + 3
@@ -164,7 +167,7 @@ def test_fk_matches_the_reference_poses(client, reference):
     for arm in ("left", "right"):
         samples = reference[arm][:5]
         for s in samples:
-            answer = ok(fk.sync(client=client, body=m.FkRequest(arm=m.ArmName(arm), joints=s["q"], links=True)), m.FkResponse)
+            answer = ok(fk.sync(client=client, body=m.FkRequest(arm=m.ArmSelection(arm), joints=s["q"], links=True)), m.FkSingleResponse)
             t = s["T_torso_hand"]
             p = answer.pose.position
             close([p.x, p.y, p.z], [t[0][3], t[1][3], t[2][3]], 1e-9, f"{arm} hand position")
@@ -174,7 +177,7 @@ def test_fk_matches_the_reference_poses(client, reference):
             hand = answer.links[-1].pose.position
             close([hand.x, hand.y, hand.z], [p.x, p.y, p.z], 1e-12, "links: hand")
         # A batch answers every configuration in order, as the single requests do.
-        batch = ok(fk.sync(client=client, body=m.FkRequest(arm=m.ArmName(arm), configurations=[s["q"] for s in samples])), m.FkResponse)
+        batch = ok(fk.sync(client=client, body=m.FkRequest(arm=m.ArmSelection(arm), configurations=[s["q"] for s in samples])), m.FkBatchResponse)
         assert len(batch.results) == len(samples)
         for s, r in zip(samples, batch.results):
             t = s["T_torso_hand"]
@@ -185,15 +188,15 @@ def test_fk_matches_the_reference_poses(client, reference):
 def test_ik_solutions_reach_the_target(client, reference):
     limits, _ = limits_of(client, "left")
     for s in reference["left"][:4]:
-        target = ok(fk.sync(client=client, body=m.FkRequest(joints=s["q"])), m.FkResponse).pose
-        answer = ok(ik.sync(client=client, body=m.IkRequest(target=pose_in(target), solutions=2)), m.IkResponse)
+        target = ok(fk.sync(client=client, body=m.FkRequest(joints=s["q"])), m.FkSingleResponse).pose
+        answer = ok(ik.sync(client=client, body=m.IkRequest(target=pose_in(target), solutions=2)), m.IkSingleResponse)
         assert answer.status == m.IkStatusName.SOLVED, answer.to_dict()
         assert 1 <= len(answer.solutions) <= 2
         for sol in answer.solutions:
             q = vec(sol.joints)
             assert all(lo - 1e-9 <= v <= hi + 1e-9 for (lo, hi), v in zip(limits, q))
             assert sol.position_error <= 1e-6 and sol.orientation_error <= 1e-6
-            reached = ok(fk.sync(client=client, body=m.FkRequest(joints=q)), m.FkResponse).pose
+            reached = ok(fk.sync(client=client, body=m.FkRequest(joints=q)), m.FkSingleResponse).pose
             close([reached.position.x, reached.position.y, reached.position.z],
                   [target.position.x, target.position.y, target.position.z], 1e-6, "FK(IK) position")
             close(rotation_of(reached), rotation_of(target), 1e-5, "FK(IK) rotation")
@@ -201,7 +204,7 @@ def test_ik_solutions_reach_the_target(client, reference):
         assert distances == sorted(distances)
     # Out of reach: HTTP 200 with no solution and the closest pose reached.
     far = m.PoseIn(position=m.Position(x=3.0, y=3.0, z=3.0), rpy=m.Rpy(roll=0.0, pitch=0.0, yaw=0.0))
-    answer = ok(ik.sync(client=client, body=m.IkRequest(target=far)), m.IkResponse)
+    answer = ok(ik.sync(client=client, body=m.IkRequest(target=far)), m.IkSingleResponse)
     assert answer.status in (m.IkStatusName.NO_SOLUTION, m.IkStatusName.TIMEOUT)
     assert answer.solutions == []
     assert answer.closest.position_error > 1.0
@@ -211,7 +214,7 @@ def test_ik_solutions_reach_the_target(client, reference):
 def test_jacobian_matches_the_reference(client, reference):
     for arm in ("left", "right"):
         for s in reference[arm][:3]:
-            answer = ok(jacobian.sync(client=client, body=m.JacobianRequest(arm=m.ArmName(arm), joints=s["q"])),
+            answer = ok(jacobian.sync(client=client, body=m.JacobianRequest(arm=m.ArmSelection(arm), joints=s["q"])),
                         m.JacobianSingleResponse)
             assert len(answer.jacobian) == 6 and all(len(row) == 7 for row in answer.jacobian)
             close([v for row in answer.jacobian for v in row], [v for row in s["J_hand_lwa"] for v in row], 1e-9,
@@ -267,12 +270,12 @@ def test_dynamics_match_the_reference(client, reference):
     for s in reference["left"][:3]:
         inverse = ok(dynamics.sync(client=client, body=m.DynamicsRequest(
             joints=s["q"], joint_velocities=s["qd"], joint_accelerations=s["qdd"],
-            include=[m.IncludeTerm.GRAVITY_TORQUES, m.IncludeTerm.MASS_MATRIX])), m.DynamicsResponse)
+            include=[m.IncludeTerm.GRAVITY_TORQUES, m.IncludeTerm.MASS_MATRIX])), m.DynamicsSingleResponse)
         close(vec(inverse.torques), s["tau_rnea"], 1e-8, "RNEA torques")
         close(vec(inverse.gravity_torques), s["g"], 1e-8, "gravity torques")
         close([v for row in inverse.mass_matrix for v in row], [v for row in s["M"] for v in row], 1e-8, "mass matrix")
         forward = ok(dynamics.sync(client=client, body=m.DynamicsRequest(
-            joints=s["q"], joint_velocities=s["qd"], torques=s["tau_in"])), m.DynamicsResponse)
+            joints=s["q"], joint_velocities=s["qd"], torques=s["tau_in"])), m.DynamicsSingleResponse)
         got, want = vec(forward.joint_accelerations), s["qdd_aba"]
         close([g / max(1.0, abs(w)) for g, w in zip(got, want)], [w / max(1.0, abs(w)) for w in want], 1e-7, "ABA")
 
@@ -310,6 +313,96 @@ def test_simulation_holds_still_under_gravity_compensation_and_falls_without(cli
     assert moved > 1e-3, "without torques the arm falls"
     # No friction and no torque: the energy is conserved by RK4 to a small drift.
     assert max(free.energy) - min(free.energy) < 1e-3 * max(1.0, abs(free.energy[0]))
+
+
+# --- streaming and the SDK's shape ------------------------------------------------------------
+
+
+@covers("GET", "/ws")
+def test_ws_stream_answers_every_op_in_order_and_tracks_ik(client, reference):
+    import websocket  # websocket-client (PyPI)
+
+    # Through the typed client, a plain GET is not an upgrade: a 400 problem.
+    plain = ws.sync_detailed(client=client)
+    assert plain.status_code == 400 and isinstance(plain.parsed, m.Problem)
+    assert "WebSocket" in plain.parsed.detail
+    url = os.environ.get("BAXTER_URL", "http://127.0.0.1:8080").replace("http://", "ws://") + "/ws"
+    token = os.environ.get("BAXTER_TOKEN", "")
+    stream = websocket.create_connection(url, header=[f"Authorization: Bearer {token}"] if token else [], timeout=30)
+    try:
+        s = reference["left"][0]
+        t = s["T_torso_hand"]
+        messages = [
+            {"id": 1, "op": "fk", "body": {"joints": s["q"]}},
+            {"id": "j", "op": "jacobian", "body": {"joints": s["q"]}},
+            {"id": 3, "op": "dynamics", "body": {"joints": s["q"], "joint_velocities": s["qd"], "joint_accelerations": s["qdd"]}},
+            {"id": 4, "op": "nope", "body": {}},
+        ]
+        for msg in messages:  # pipelined: all sent before any answer is read
+            stream.send(json.dumps(msg))
+        answers = [json.loads(stream.recv()) for _ in messages]
+        assert [a["id"] for a in answers] == [1, "j", 3, 4]
+        assert [a["status"] for a in answers] == [200, 200, 200, 422]
+        p = answers[0]["body"]["pose"]["position"]
+        close([p["x"], p["y"], p["z"]], [t[0][3], t[1][3], t[2][3]], 1e-9, "ws fk")
+        close([v for row in answers[1]["body"]["jacobian"] for v in row], [v for row in s["J_hand_lwa"] for v in row], 1e-9, "ws jacobian")
+        close([answers[2]["body"]["torques"][k] for k in JOINTS], s["tau_rnea"], 1e-8, "ws dynamics")
+        assert answers[3]["body"]["errors"][0]["pointer"] == "/op"
+        # Tracking: targets 1 mm apart, no seed given; each solution starts from the previous one.
+        stream.send(json.dumps({"id": "c", "op": "fk", "body": {"joints": [0.0, -0.55, 0.0, 0.75, 0.0, 1.26, 0.0]}}))
+        centre = json.loads(stream.recv())["body"]["pose"]
+        previous = None
+        for i in range(20):
+            target = {"position": dict(centre["position"], z=centre["position"]["z"] + 0.001 * i), "orientation": centre["orientation"]}
+            stream.send(json.dumps({"id": i, "op": "ik", "body": {"target": target}}))
+            answer = json.loads(stream.recv())
+            assert answer["id"] == i and answer["body"]["status"] == "solved", answer
+            q = [answer["body"]["solutions"][0]["joints"][k] for k in JOINTS]
+            if previous is not None:
+                assert max(abs(a - b) for a, b in zip(q, previous)) < 0.05, "tracking: no jump"
+            previous = q
+    finally:
+        stream.close()
+
+
+def endpoint_pose(client, limb, joints):
+    """FK of an SDK answer's joints at the SDK endpoint (0.1577 m past the hand)."""
+    tool = m.PoseIn(position=m.Position(x=0.0, y=0.0, z=0.1577), orientation=m.Quaternion(x=0.0, y=0.0, z=0.0, w=1.0))
+    named = dict(zip(joints.name, joints.position))
+    q = [named[f"{limb}_{k}"] for k in JOINTS]
+    return ok(fk.sync(client=client, body=m.FkRequest(arm=m.ArmSelection(limb), joints=q, tool=tool)), m.FkSingleResponse).pose
+
+
+@covers("POST", "/ExternalTools/{limb}/PositionKinematicsNode/IKService")
+def test_sdk_ik_service_solves_the_sdk_examples(client):
+    poses = {
+        "left": ((0.657579481614, 0.851981417433, 0.0388352386502), (-0.366894936773, 0.885980397775, 0.108155782462, 0.262162481772)),
+        "right": ((0.656982770038, -0.852598021641, 0.0388609422173), (0.367048116303, 0.885911751787, -0.108908281936, 0.261868353356)),
+    }
+    for limb, (p, q) in poses.items():
+        far = m.RosPoseStamped(header=m.RosHeader(frame_id="base"), pose=m.RosPose(
+            position=m.RosPoint(x=3.0, y=3.0, z=3.0), orientation=m.RosQuaternion(x=0.0, y=0.0, z=0.0, w=1.0)))
+        body = m.SolvePositionIkRequest(pose_stamp=[
+            m.RosPoseStamped(header=m.RosHeader(frame_id="base"), pose=m.RosPose(
+                position=m.RosPoint(x=p[0], y=p[1], z=p[2]), orientation=m.RosQuaternion(x=q[0], y=q[1], z=q[2], w=q[3]))),
+            far,
+        ], seed_mode=0)
+        answer = ok(ik_service.sync(m.IkServiceLimb(limb), client=client, body=body), m.SolvePositionIkResponse)
+        assert answer.is_valid == [True, False] and answer.result_type == [3, 0]
+        assert answer.joints[0].name == [f"{limb}_{k}" for k in JOINTS]
+        reached = endpoint_pose(client, limb, answer.joints[0])
+        close([reached.position.x, reached.position.y, reached.position.z], list(p), 1e-6, f"{limb}: FK of the SDK answer")
+    # The SDK example script, moved to HTTP, runs against the service as it ran against the robot.
+    url = os.environ.get("BAXTER_URL", "http://127.0.0.1:8080")
+    script = REPO / "examples" / "sdk_ik_client.py"
+    run = subprocess.run([sys.executable, str(script), "--limb", "left", "--url", url, "--token", os.environ.get("BAXTER_TOKEN", "")],
+                         capture_output=True, text=True, timeout=60)
+    assert run.returncode == 0, run.stdout + run.stderr
+    assert "SUCCESS - Valid Joint Solution Found from Seed Type: Nullspace Setpoints" in run.stdout
+    solution = json.loads(run.stdout.split("IK Joint Solution:", 1)[1].strip().splitlines()[0])
+    state = m.RosJointState(name=list(solution), position=list(solution.values()))
+    reached = endpoint_pose(client, "left", state)
+    close([reached.position.x, reached.position.y, reached.position.z], list(poses["left"][0]), 1e-6, "the example's solution")
 
 
 # --- the document ---------------------------------------------------------------------------

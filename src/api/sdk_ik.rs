@@ -185,7 +185,7 @@ pub enum Limb {
 2 and 3 act as auto here, the service being stateless). Answers `joints` (JointState list with full \
 joint names), `isValid` and `result_type` (0 invalid, 1 solved from the user seed, 3 from the \
 service's own seed). Each pose has a 50 ms budget over its seeds.",
-    params(("limb" = Limb, Path, description = "`left` or `right`")),
+    params(("limb" = inline(Limb), Path, description = "`left` or `right`")),
     request_body = SolvePositionIkRequest,
     responses(
         (status = 200, description = "One answer per pose (an unreachable pose is `isValid: false`)", body = SolvePositionIkResponse),

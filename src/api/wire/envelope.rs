@@ -186,20 +186,19 @@ pub struct Answer<H, R> {
     pub body: OneOrMany<R>,
 }
 
+/// The component names of an answer's two shapes: `FkSingleResponse` and `FkBatchResponse` for
+/// `FkResponse`. Each shape is a named component, and the answer a `oneOf` of references to them:
+/// code generators (openapi-python-client) make a typed model of each, where an inline `allOf`
+/// inside a `oneOf` is beyond them.
+fn shape_names(answer: &str) -> (String, String) {
+    let stem = answer.strip_suffix("Response").unwrap_or(answer);
+    (format!("{stem}SingleResponse"), format!("{stem}BatchResponse"))
+}
+
 impl<H: Head + ToSchema, R: ToSchema> PartialSchema for Answer<H, R> {
     fn schema() -> RefOr<Schema> {
-        let head = || Ref::from_schema_name(H::name());
-        let result = || Ref::from_schema_name(R::name());
-        let results = ObjectBuilder::new()
-            .property(
-                "results",
-                ArrayBuilder::new().items(result()).description(Some("One result per problem, in order")),
-            )
-            .required("results");
-        OneOfBuilder::new()
-            .item(AllOfBuilder::new().item(head()).item(result()).description(Some("One problem")))
-            .item(AllOfBuilder::new().item(head()).item(results).description(Some("A batch")))
-            .into()
+        let (single, batch) = shape_names(H::ANSWER);
+        OneOfBuilder::new().item(Ref::from_schema_name(single)).item(Ref::from_schema_name(batch)).into()
     }
 }
 
@@ -209,6 +208,19 @@ impl<H: Head + ToSchema, R: ToSchema> ToSchema for Answer<H, R> {
     }
 
     fn schemas(schemas: &mut Vec<(String, RefOr<Schema>)>) {
+        let head = || Ref::from_schema_name(H::name());
+        let result = || Ref::from_schema_name(R::name());
+        let results = ObjectBuilder::new()
+            .property(
+                "results",
+                ArrayBuilder::new().items(result()).description(Some("One result per problem, in order")),
+            )
+            .required("results");
+        let (single, batch) = shape_names(H::ANSWER);
+        let one = AllOfBuilder::new().item(head()).item(result()).description(Some("One problem"));
+        let many = AllOfBuilder::new().item(head()).item(results).description(Some("A batch"));
+        schemas.push((single, one.into()));
+        schemas.push((batch, many.into()));
         schemas.push((H::name().into_owned(), H::schema()));
         H::schemas(schemas);
         schemas.push((R::name().into_owned(), R::schema()));

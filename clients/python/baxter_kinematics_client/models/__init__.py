@@ -4,36 +4,45 @@ from .angle_unit import AngleUnit
 from .arm_frames import ArmFrames
 from .arm_info import ArmInfo
 from .arm_name import ArmName
+from .arm_selection import ArmSelection
 from .arms import Arms
 from .axis import Axis
 from .bounding_box import BoundingBox
+from .common_options import CommonOptions
 from .control_name import ControlName
 from .damping_in import DampingIn
 from .dh_row_info import DhRowInfo
 from .dh_tables import DhTables
 from .direction import Direction
+from .dynamics_batch_response import DynamicsBatchResponse
+from .dynamics_head import DynamicsHead
 from .dynamics_item import DynamicsItem
 from .dynamics_model_name import DynamicsModelName
 from .dynamics_request import DynamicsRequest
-from .dynamics_response import DynamicsResponse
 from .dynamics_result import DynamicsResult
+from .dynamics_single_response import DynamicsSingleResponse
 from .effort_report import EffortReport
 from .effort_violation import EffortViolation
 from .expressed_in_name import ExpressedInName
 from .field_error import FieldError
+from .fk_batch_response import FkBatchResponse
+from .fk_head import FkHead
 from .fk_request import FkRequest
-from .fk_response import FkResponse
 from .fk_result import FkResult
+from .fk_single_response import FkSingleResponse
 from .frame_name import FrameName
 from .gains_in import GainsIn
 from .health import Health
+from .ik_batch_response import IkBatchResponse
 from .ik_closest_out import IkClosestOut
+from .ik_head import IkHead
 from .ik_method import IkMethod
 from .ik_mode_name import IkModeName
 from .ik_request import IkRequest
 from .ik_request_fixed_type_0 import IkRequestFixedType0
-from .ik_response import IkResponse
 from .ik_result import IkResult
+from .ik_service_limb import IkServiceLimb
+from .ik_single_response import IkSingleResponse
 from .ik_solution_out import IkSolutionOut
 from .ik_status_name import IkStatusName
 from .include_term import IncludeTerm
@@ -45,6 +54,7 @@ from .jacobian_single_response import JacobianSingleResponse
 from .joint_info import JointInfo
 from .joint_ranges import JointRanges
 from .joint_vector_schema_type_1 import JointVectorSchemaType1
+from .joint_vector_schema_type_2 import JointVectorSchemaType2
 from .joints_out import JointsOut
 from .link_mass import LinkMass
 from .link_pose import LinkPose
@@ -56,6 +66,7 @@ from .objective import Objective
 from .output_format import OutputFormat
 from .payload_in import PayloadIn
 from .per_joint_schema_type_1_type_1 import PerJointSchemaType1Type1
+from .per_joint_schema_type_1_type_2 import PerJointSchemaType1Type2
 from .pose_in import PoseIn
 from .pose_out import PoseOut
 from .position import Position
@@ -66,12 +77,21 @@ from .query_out import QueryOut
 from .reach import Reach
 from .residual_norm import ResidualNorm
 from .robot_response import RobotResponse
+from .ros_header import RosHeader
+from .ros_joint_state import RosJointState
+from .ros_point import RosPoint
+from .ros_pose import RosPose
+from .ros_pose_stamped import RosPoseStamped
+from .ros_quaternion import RosQuaternion
+from .ros_time import RosTime
 from .rpy import Rpy
 from .simulate_request import SimulateRequest
 from .simulate_response import SimulateResponse
 from .singular_directions import SingularDirections
 from .slice_in import SliceIn
 from .slice_out import SliceOut
+from .solve_position_ik_request import SolvePositionIkRequest
+from .solve_position_ik_response import SolvePositionIkResponse
 from .tolerance_in import ToleranceIn
 from .tracking_error import TrackingError
 from .trajectory_include import TrajectoryInclude
@@ -88,6 +108,7 @@ from .velocity_result import VelocityResult
 from .velocity_single_response import VelocitySingleResponse
 from .voxels import Voxels
 from .waypoint_schema_type_0_type_1 import WaypointSchemaType0Type1
+from .waypoint_schema_type_0_type_2 import WaypointSchemaType0Type2
 from .waypoint_schema_type_1 import WaypointSchemaType1
 from .workspace_request import WorkspaceRequest
 from .workspace_request_fixed_type_0 import WorkspaceRequestFixedType0
@@ -102,35 +123,44 @@ __all__ = (
     "ArmInfo",
     "ArmName",
     "Arms",
+    "ArmSelection",
     "Axis",
     "BoundingBox",
+    "CommonOptions",
     "ControlName",
     "DampingIn",
     "DhRowInfo",
     "DhTables",
     "Direction",
+    "DynamicsBatchResponse",
+    "DynamicsHead",
     "DynamicsItem",
     "DynamicsModelName",
     "DynamicsRequest",
-    "DynamicsResponse",
     "DynamicsResult",
+    "DynamicsSingleResponse",
     "EffortReport",
     "EffortViolation",
     "ExpressedInName",
     "FieldError",
+    "FkBatchResponse",
+    "FkHead",
     "FkRequest",
-    "FkResponse",
     "FkResult",
+    "FkSingleResponse",
     "FrameName",
     "GainsIn",
     "Health",
+    "IkBatchResponse",
     "IkClosestOut",
+    "IkHead",
     "IkMethod",
     "IkModeName",
     "IkRequest",
     "IkRequestFixedType0",
-    "IkResponse",
     "IkResult",
+    "IkServiceLimb",
+    "IkSingleResponse",
     "IkSolutionOut",
     "IkStatusName",
     "IncludeTerm",
@@ -143,6 +173,7 @@ __all__ = (
     "JointRanges",
     "JointsOut",
     "JointVectorSchemaType1",
+    "JointVectorSchemaType2",
     "LinkMass",
     "LinkPose",
     "MassPlacementName",
@@ -153,6 +184,7 @@ __all__ = (
     "OutputFormat",
     "PayloadIn",
     "PerJointSchemaType1Type1",
+    "PerJointSchemaType1Type2",
     "PoseIn",
     "PoseOut",
     "Position",
@@ -163,12 +195,21 @@ __all__ = (
     "Reach",
     "ResidualNorm",
     "RobotResponse",
+    "RosHeader",
+    "RosJointState",
+    "RosPoint",
+    "RosPose",
+    "RosPoseStamped",
+    "RosQuaternion",
+    "RosTime",
     "Rpy",
     "SimulateRequest",
     "SimulateResponse",
     "SingularDirections",
     "SliceIn",
     "SliceOut",
+    "SolvePositionIkRequest",
+    "SolvePositionIkResponse",
     "ToleranceIn",
     "TrackingError",
     "TrajectoryInclude",
@@ -185,6 +226,7 @@ __all__ = (
     "VelocitySingleResponse",
     "Voxels",
     "WaypointSchemaType0Type1",
+    "WaypointSchemaType0Type2",
     "WaypointSchemaType1",
     "WorkspaceRequest",
     "WorkspaceRequestFixedType0",

@@ -4,19 +4,23 @@ from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any, TypeVar, cast
 
 from attrs import define as _attrs_define
+from attrs import field as _attrs_field
 
 from ..models.angle_unit import AngleUnit
-from ..models.arm_name import ArmName
+from ..models.arm_selection import ArmSelection
 from ..models.dynamics_model_name import DynamicsModelName
 from ..models.frame_name import FrameName
 from ..models.include_term import IncludeTerm
 from ..models.mass_placement_name import MassPlacementName
+from ..models.model_name import ModelName
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
     from ..models.dynamics_item import DynamicsItem
     from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1
+    from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2
     from ..models.payload_in import PayloadIn
+    from ..models.pose_in import PoseIn
 
 
 T = TypeVar("T", bound="DynamicsRequest")
@@ -34,57 +38,85 @@ class DynamicsRequest:
                 's1': -0.55, 'w0': 0.0, 'w1': 1.26, 'w2': 0.0}}
 
         Attributes:
-            arm (ArmName | Unset): Which arm.
-            frame (FrameName | Unset): The frame poses are expressed in.
+            arm (ArmSelection | Unset): The `arm` of a request: one arm, or `both` (only where an endpoint says so;
+                elsewhere 422).
+            frame (FrameName | None | Unset):
+            model (ModelName | None | Unset):
             angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
-            check_limits (bool | Unset): Reject joint positions outside the URDF limits (default true).
+            check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
+            tool (None | PoseIn | Unset):
             dynamics_model (DynamicsModelName | Unset): The dynamic model.
             mass_placement (MassPlacementName | None | Unset):
             gravity (list[float] | None | Unset): Gravitational acceleration `[gx, gy, gz]` \\[m/s²\\] in `frame` (default
                 `[0, 0, -9.81]`).
             payload (None | PayloadIn | Unset):
             include (list[IncludeTerm] | Unset): Extra quantities to return.
-            joints (JointVectorSchemaType1 | list[float] | None | Unset):
-            joint_velocities (JointVectorSchemaType1 | list[float] | None | Unset):
-            joint_accelerations (JointVectorSchemaType1 | list[float] | None | Unset):
-            torques (JointVectorSchemaType1 | list[float] | None | Unset):
+            joints (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
+            joint_velocities (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
+            joint_accelerations (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
+            torques (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
             configurations (list[DynamicsItem] | None | Unset): A batch: each item has its own `joints`, `joint_velocities`
                 and `joint_accelerations` or
                 `torques`; the response has `results` in the same order.
     """
 
-    arm: ArmName | Unset = UNSET
-    frame: FrameName | Unset = UNSET
+    arm: ArmSelection | Unset = UNSET
+    frame: FrameName | None | Unset = UNSET
+    model: ModelName | None | Unset = UNSET
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
+    tool: None | PoseIn | Unset = UNSET
     dynamics_model: DynamicsModelName | Unset = UNSET
     mass_placement: MassPlacementName | None | Unset = UNSET
     gravity: list[float] | None | Unset = UNSET
     payload: None | PayloadIn | Unset = UNSET
     include: list[IncludeTerm] | Unset = UNSET
-    joints: JointVectorSchemaType1 | list[float] | None | Unset = UNSET
-    joint_velocities: JointVectorSchemaType1 | list[float] | None | Unset = UNSET
-    joint_accelerations: JointVectorSchemaType1 | list[float] | None | Unset = UNSET
-    torques: JointVectorSchemaType1 | list[float] | None | Unset = UNSET
+    joints: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
+    joint_velocities: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
+    joint_accelerations: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
+    torques: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
     configurations: list[DynamicsItem] | None | Unset = UNSET
+    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
+        from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
         from ..models.payload_in import PayloadIn  # noqa: PLC0415
+        from ..models.pose_in import PoseIn  # noqa: PLC0415
 
         arm: str | Unset = UNSET
         if not isinstance(self.arm, Unset):
             arm = self.arm.value
 
-        frame: str | Unset = UNSET
-        if not isinstance(self.frame, Unset):
+        frame: None | str | Unset
+        if isinstance(self.frame, Unset):
+            frame = UNSET
+        elif isinstance(self.frame, FrameName):
             frame = self.frame.value
+        else:
+            frame = self.frame
+
+        model: None | str | Unset
+        if isinstance(self.model, Unset):
+            model = UNSET
+        elif isinstance(self.model, ModelName):
+            model = self.model.value
+        else:
+            model = self.model
 
         angle_unit: str | Unset = UNSET
         if not isinstance(self.angle_unit, Unset):
             angle_unit = self.angle_unit.value
 
         check_limits = self.check_limits
+
+        tool: dict[str, Any] | None | Unset
+        if isinstance(self.tool, Unset):
+            tool = UNSET
+        elif isinstance(self.tool, PoseIn):
+            tool = self.tool.to_dict()
+        else:
+            tool = self.tool
 
         dynamics_model: str | Unset = UNSET
         if not isinstance(self.dynamics_model, Unset):
@@ -130,6 +162,8 @@ class DynamicsRequest:
 
         elif isinstance(self.joints, JointVectorSchemaType1):
             joints = self.joints.to_dict()
+        elif isinstance(self.joints, JointVectorSchemaType2):
+            joints = self.joints.to_dict()
         else:
             joints = self.joints
 
@@ -140,6 +174,8 @@ class DynamicsRequest:
             joint_velocities = self.joint_velocities
 
         elif isinstance(self.joint_velocities, JointVectorSchemaType1):
+            joint_velocities = self.joint_velocities.to_dict()
+        elif isinstance(self.joint_velocities, JointVectorSchemaType2):
             joint_velocities = self.joint_velocities.to_dict()
         else:
             joint_velocities = self.joint_velocities
@@ -152,6 +188,8 @@ class DynamicsRequest:
 
         elif isinstance(self.joint_accelerations, JointVectorSchemaType1):
             joint_accelerations = self.joint_accelerations.to_dict()
+        elif isinstance(self.joint_accelerations, JointVectorSchemaType2):
+            joint_accelerations = self.joint_accelerations.to_dict()
         else:
             joint_accelerations = self.joint_accelerations
 
@@ -162,6 +200,8 @@ class DynamicsRequest:
             torques = self.torques
 
         elif isinstance(self.torques, JointVectorSchemaType1):
+            torques = self.torques.to_dict()
+        elif isinstance(self.torques, JointVectorSchemaType2):
             torques = self.torques.to_dict()
         else:
             torques = self.torques
@@ -179,16 +219,20 @@ class DynamicsRequest:
             configurations = self.configurations
 
         field_dict: dict[str, Any] = {}
-
+        field_dict.update(self.additional_properties)
         field_dict.update({})
         if arm is not UNSET:
             field_dict["arm"] = arm
         if frame is not UNSET:
             field_dict["frame"] = frame
+        if model is not UNSET:
+            field_dict["model"] = model
         if angle_unit is not UNSET:
             field_dict["angle_unit"] = angle_unit
         if check_limits is not UNSET:
             field_dict["check_limits"] = check_limits
+        if tool is not UNSET:
+            field_dict["tool"] = tool
         if dynamics_model is not UNSET:
             field_dict["dynamics_model"] = dynamics_model
         if mass_placement is not UNSET:
@@ -216,22 +260,51 @@ class DynamicsRequest:
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.dynamics_item import DynamicsItem  # noqa: PLC0415
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
+        from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
         from ..models.payload_in import PayloadIn  # noqa: PLC0415
+        from ..models.pose_in import PoseIn  # noqa: PLC0415
 
         d = dict(src_dict)
         _arm = d.pop("arm", UNSET)
-        arm: ArmName | Unset
+        arm: ArmSelection | Unset
         if isinstance(_arm, Unset):
             arm = UNSET
         else:
-            arm = ArmName(_arm)
+            arm = ArmSelection(_arm)
 
-        _frame = d.pop("frame", UNSET)
-        frame: FrameName | Unset
-        if isinstance(_frame, Unset):
-            frame = UNSET
-        else:
-            frame = FrameName(_frame)
+        def _parse_frame(data: object) -> FrameName | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                frame_type_0 = FrameName(data)
+
+                return frame_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(FrameName | None | Unset, data)
+
+        frame = _parse_frame(d.pop("frame", UNSET))
+
+        def _parse_model(data: object) -> ModelName | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                model_type_0 = ModelName(data)
+
+                return model_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(ModelName | None | Unset, data)
+
+        model = _parse_model(d.pop("model", UNSET))
 
         _angle_unit = d.pop("angle_unit", UNSET)
         angle_unit: AngleUnit | Unset
@@ -241,6 +314,23 @@ class DynamicsRequest:
             angle_unit = AngleUnit(_angle_unit)
 
         check_limits = d.pop("check_limits", UNSET)
+
+        def _parse_tool(data: object) -> None | PoseIn | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                tool_type_0 = PoseIn.from_dict(data)
+
+                return tool_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | PoseIn | Unset, data)
+
+        tool = _parse_tool(d.pop("tool", UNSET))
 
         _dynamics_model = d.pop("dynamics_model", UNSET)
         dynamics_model: DynamicsModelName | Unset
@@ -309,7 +399,7 @@ class DynamicsRequest:
 
                 include.append(include_item)
 
-        def _parse_joints(data: object) -> JointVectorSchemaType1 | list[float] | None | Unset:
+        def _parse_joints(data: object) -> JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -330,11 +420,21 @@ class DynamicsRequest:
                 return componentsschemas_joint_vector_schema_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(JointVectorSchemaType1 | list[float] | None | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_2 = JointVectorSchemaType2.from_dict(data)
+
+                return componentsschemas_joint_vector_schema_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset, data)
 
         joints = _parse_joints(d.pop("joints", UNSET))
 
-        def _parse_joint_velocities(data: object) -> JointVectorSchemaType1 | list[float] | None | Unset:
+        def _parse_joint_velocities(
+            data: object,
+        ) -> JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -355,11 +455,21 @@ class DynamicsRequest:
                 return componentsschemas_joint_vector_schema_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(JointVectorSchemaType1 | list[float] | None | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_2 = JointVectorSchemaType2.from_dict(data)
+
+                return componentsschemas_joint_vector_schema_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset, data)
 
         joint_velocities = _parse_joint_velocities(d.pop("joint_velocities", UNSET))
 
-        def _parse_joint_accelerations(data: object) -> JointVectorSchemaType1 | list[float] | None | Unset:
+        def _parse_joint_accelerations(
+            data: object,
+        ) -> JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -380,11 +490,21 @@ class DynamicsRequest:
                 return componentsschemas_joint_vector_schema_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(JointVectorSchemaType1 | list[float] | None | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_2 = JointVectorSchemaType2.from_dict(data)
+
+                return componentsschemas_joint_vector_schema_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset, data)
 
         joint_accelerations = _parse_joint_accelerations(d.pop("joint_accelerations", UNSET))
 
-        def _parse_torques(data: object) -> JointVectorSchemaType1 | list[float] | None | Unset:
+        def _parse_torques(
+            data: object,
+        ) -> JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -405,7 +525,15 @@ class DynamicsRequest:
                 return componentsschemas_joint_vector_schema_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(JointVectorSchemaType1 | list[float] | None | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_2 = JointVectorSchemaType2.from_dict(data)
+
+                return componentsschemas_joint_vector_schema_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset, data)
 
         torques = _parse_torques(d.pop("torques", UNSET))
 
@@ -434,8 +562,10 @@ class DynamicsRequest:
         dynamics_request = cls(
             arm=arm,
             frame=frame,
+            model=model,
             angle_unit=angle_unit,
             check_limits=check_limits,
+            tool=tool,
             dynamics_model=dynamics_model,
             mass_placement=mass_placement,
             gravity=gravity,
@@ -448,4 +578,21 @@ class DynamicsRequest:
             configurations=configurations,
         )
 
+        dynamics_request.additional_properties = d
         return dynamics_request
+
+    @property
+    def additional_keys(self) -> list[str]:
+        return list(self.additional_properties.keys())
+
+    def __getitem__(self, key: str) -> Any:
+        return self.additional_properties[key]
+
+    def __setitem__(self, key: str, value: Any) -> None:
+        self.additional_properties[key] = value
+
+    def __delitem__(self, key: str) -> None:
+        del self.additional_properties[key]
+
+    def __contains__(self, key: str) -> bool:
+        return key in self.additional_properties

@@ -4,9 +4,10 @@ from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any, TypeVar, cast
 
 from attrs import define as _attrs_define
+from attrs import field as _attrs_field
 
 from ..models.angle_unit import AngleUnit
-from ..models.arm_name import ArmName
+from ..models.arm_selection import ArmSelection
 from ..models.frame_name import FrameName
 from ..models.ik_method import IkMethod
 from ..models.ik_mode_name import IkModeName
@@ -16,6 +17,7 @@ from ..types import UNSET, Unset
 if TYPE_CHECKING:
     from ..models.ik_request_fixed_type_0 import IkRequestFixedType0
     from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1
+    from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2
     from ..models.pose_in import PoseIn
     from ..models.tolerance_in import ToleranceIn
 
@@ -32,17 +34,18 @@ class IkRequest:
             {'x': 0.64, 'y': 0.45, 'z': 0.16}}}
 
     Attributes:
-        arm (ArmName | Unset): Which arm.
-        frame (FrameName | Unset): The frame poses are expressed in.
-        model (ModelName | Unset): The kinematic model.
+        arm (ArmSelection | Unset): The `arm` of a request: one arm, or `both` (only where an endpoint says so;
+            elsewhere 422).
+        frame (FrameName | None | Unset):
+        model (ModelName | None | Unset):
         angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
-        check_limits (bool | Unset): Reject a seed or fixed value outside the URDF limits (default true).
+        check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
+        tool (None | PoseIn | Unset):
         target (None | PoseIn | Unset):
         targets (list[PoseIn] | None | Unset): A batch of targets; the response has `results` in the same order. Every
             other option
             applies to each target.
-        tool (None | PoseIn | Unset):
-        seed (JointVectorSchemaType1 | list[float] | None | Unset):
+        seed (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
         mode (IkModeName | Unset): What the end-effector must match.
         fixed (IkRequestFixedType0 | None | Unset): Joints held at given values, keyed by name (`{"e0": 0.0}`).
         method (IkMethod | Unset): The solver.
@@ -55,15 +58,15 @@ class IkRequest:
             answer.
     """
 
-    arm: ArmName | Unset = UNSET
-    frame: FrameName | Unset = UNSET
-    model: ModelName | Unset = UNSET
+    arm: ArmSelection | Unset = UNSET
+    frame: FrameName | None | Unset = UNSET
+    model: ModelName | None | Unset = UNSET
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
+    tool: None | PoseIn | Unset = UNSET
     target: None | PoseIn | Unset = UNSET
     targets: list[PoseIn] | None | Unset = UNSET
-    tool: None | PoseIn | Unset = UNSET
-    seed: JointVectorSchemaType1 | list[float] | None | Unset = UNSET
+    seed: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
     mode: IkModeName | Unset = UNSET
     fixed: IkRequestFixedType0 | None | Unset = UNSET
     method: IkMethod | Unset = UNSET
@@ -72,10 +75,12 @@ class IkRequest:
     tolerance: None | ToleranceIn | Unset = UNSET
     timeout_ms: float | None | Unset = UNSET
     random_seed: int | None | Unset = UNSET
+    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.ik_request_fixed_type_0 import IkRequestFixedType0  # noqa: PLC0415
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
+        from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
         from ..models.tolerance_in import ToleranceIn  # noqa: PLC0415
 
@@ -83,19 +88,35 @@ class IkRequest:
         if not isinstance(self.arm, Unset):
             arm = self.arm.value
 
-        frame: str | Unset = UNSET
-        if not isinstance(self.frame, Unset):
+        frame: None | str | Unset
+        if isinstance(self.frame, Unset):
+            frame = UNSET
+        elif isinstance(self.frame, FrameName):
             frame = self.frame.value
+        else:
+            frame = self.frame
 
-        model: str | Unset = UNSET
-        if not isinstance(self.model, Unset):
+        model: None | str | Unset
+        if isinstance(self.model, Unset):
+            model = UNSET
+        elif isinstance(self.model, ModelName):
             model = self.model.value
+        else:
+            model = self.model
 
         angle_unit: str | Unset = UNSET
         if not isinstance(self.angle_unit, Unset):
             angle_unit = self.angle_unit.value
 
         check_limits = self.check_limits
+
+        tool: dict[str, Any] | None | Unset
+        if isinstance(self.tool, Unset):
+            tool = UNSET
+        elif isinstance(self.tool, PoseIn):
+            tool = self.tool.to_dict()
+        else:
+            tool = self.tool
 
         target: dict[str, Any] | None | Unset
         if isinstance(self.target, Unset):
@@ -117,14 +138,6 @@ class IkRequest:
         else:
             targets = self.targets
 
-        tool: dict[str, Any] | None | Unset
-        if isinstance(self.tool, Unset):
-            tool = UNSET
-        elif isinstance(self.tool, PoseIn):
-            tool = self.tool.to_dict()
-        else:
-            tool = self.tool
-
         seed: dict[str, Any] | list[float] | None | Unset
         if isinstance(self.seed, Unset):
             seed = UNSET
@@ -132,6 +145,8 @@ class IkRequest:
             seed = self.seed
 
         elif isinstance(self.seed, JointVectorSchemaType1):
+            seed = self.seed.to_dict()
+        elif isinstance(self.seed, JointVectorSchemaType2):
             seed = self.seed.to_dict()
         else:
             seed = self.seed
@@ -181,7 +196,7 @@ class IkRequest:
             random_seed = self.random_seed
 
         field_dict: dict[str, Any] = {}
-
+        field_dict.update(self.additional_properties)
         field_dict.update({})
         if arm is not UNSET:
             field_dict["arm"] = arm
@@ -193,12 +208,12 @@ class IkRequest:
             field_dict["angle_unit"] = angle_unit
         if check_limits is not UNSET:
             field_dict["check_limits"] = check_limits
+        if tool is not UNSET:
+            field_dict["tool"] = tool
         if target is not UNSET:
             field_dict["target"] = target
         if targets is not UNSET:
             field_dict["targets"] = targets
-        if tool is not UNSET:
-            field_dict["tool"] = tool
         if seed is not UNSET:
             field_dict["seed"] = seed
         if mode is not UNSET:
@@ -224,30 +239,51 @@ class IkRequest:
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.ik_request_fixed_type_0 import IkRequestFixedType0  # noqa: PLC0415
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
+        from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
         from ..models.tolerance_in import ToleranceIn  # noqa: PLC0415
 
         d = dict(src_dict)
         _arm = d.pop("arm", UNSET)
-        arm: ArmName | Unset
+        arm: ArmSelection | Unset
         if isinstance(_arm, Unset):
             arm = UNSET
         else:
-            arm = ArmName(_arm)
+            arm = ArmSelection(_arm)
 
-        _frame = d.pop("frame", UNSET)
-        frame: FrameName | Unset
-        if isinstance(_frame, Unset):
-            frame = UNSET
-        else:
-            frame = FrameName(_frame)
+        def _parse_frame(data: object) -> FrameName | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                frame_type_0 = FrameName(data)
 
-        _model = d.pop("model", UNSET)
-        model: ModelName | Unset
-        if isinstance(_model, Unset):
-            model = UNSET
-        else:
-            model = ModelName(_model)
+                return frame_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(FrameName | None | Unset, data)
+
+        frame = _parse_frame(d.pop("frame", UNSET))
+
+        def _parse_model(data: object) -> ModelName | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                model_type_0 = ModelName(data)
+
+                return model_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(ModelName | None | Unset, data)
+
+        model = _parse_model(d.pop("model", UNSET))
 
         _angle_unit = d.pop("angle_unit", UNSET)
         angle_unit: AngleUnit | Unset
@@ -257,6 +293,23 @@ class IkRequest:
             angle_unit = AngleUnit(_angle_unit)
 
         check_limits = d.pop("check_limits", UNSET)
+
+        def _parse_tool(data: object) -> None | PoseIn | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                tool_type_0 = PoseIn.from_dict(data)
+
+                return tool_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | PoseIn | Unset, data)
+
+        tool = _parse_tool(d.pop("tool", UNSET))
 
         def _parse_target(data: object) -> None | PoseIn | Unset:
             if data is None:
@@ -297,24 +350,7 @@ class IkRequest:
 
         targets = _parse_targets(d.pop("targets", UNSET))
 
-        def _parse_tool(data: object) -> None | PoseIn | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            try:
-                if not isinstance(data, dict):
-                    raise TypeError()
-                tool_type_0 = PoseIn.from_dict(data)
-
-                return tool_type_0
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            return cast(None | PoseIn | Unset, data)
-
-        tool = _parse_tool(d.pop("tool", UNSET))
-
-        def _parse_seed(data: object) -> JointVectorSchemaType1 | list[float] | None | Unset:
+        def _parse_seed(data: object) -> JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -335,7 +371,15 @@ class IkRequest:
                 return componentsschemas_joint_vector_schema_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(JointVectorSchemaType1 | list[float] | None | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_2 = JointVectorSchemaType2.from_dict(data)
+
+                return componentsschemas_joint_vector_schema_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset, data)
 
         seed = _parse_seed(d.pop("seed", UNSET))
 
@@ -422,9 +466,9 @@ class IkRequest:
             model=model,
             angle_unit=angle_unit,
             check_limits=check_limits,
+            tool=tool,
             target=target,
             targets=targets,
-            tool=tool,
             seed=seed,
             mode=mode,
             fixed=fixed,
@@ -436,4 +480,21 @@ class IkRequest:
             random_seed=random_seed,
         )
 
+        ik_request.additional_properties = d
         return ik_request
+
+    @property
+    def additional_keys(self) -> list[str]:
+        return list(self.additional_properties.keys())
+
+    def __getitem__(self, key: str) -> Any:
+        return self.additional_properties[key]
+
+    def __setitem__(self, key: str, value: Any) -> None:
+        self.additional_properties[key] = value
+
+    def __delitem__(self, key: str) -> None:
+        del self.additional_properties[key]
+
+    def __contains__(self, key: str) -> bool:
+        return key in self.additional_properties

@@ -21,17 +21,17 @@ T = TypeVar("T", bound="JacobianBatchResponse")
 
 @_attrs_define
 class JacobianBatchResponse:
-    """The answer to a batch Jacobian request.
+    """A batch
 
     Attributes:
-        arm (ArmName): Which arm.
+        arm (ArmName): Which arm a request is for (`both`: see [`ArmSelection`]); answers echo it.
         frame (FrameName): The frame poses are expressed in.
         expressed_in (ExpressedInName): The axes a Jacobian or twist is expressed in; the reference point is always the
             end-effector.
         model (ModelName): The kinematic model.
         units (Units): Units used in a response.
         near_singular_threshold (float): The threshold `near_singular` was decided with (m/rad).
-        results (list[JacobianResult]): One result per configuration, in order.
+        results (list[JacobianResult]): One result per problem, in order
     """
 
     arm: ArmName

@@ -10,6 +10,7 @@ from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
     from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1
+    from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2
 
 
 T = TypeVar("T", bound="NullSpaceIn")
@@ -21,17 +22,18 @@ class NullSpaceIn:
     `joint_velocities` and `objective`.
 
         Attributes:
-            joint_velocities (JointVectorSchemaType1 | list[float] | None | Unset):
+            joint_velocities (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
             objective (None | Objective | Unset):
             gain (float | None | Unset): Step size of the objective (SI, default 1; `z = gain · ∇`).
     """
 
-    joint_velocities: JointVectorSchemaType1 | list[float] | None | Unset = UNSET
+    joint_velocities: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
     objective: None | Objective | Unset = UNSET
     gain: float | None | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
+        from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
 
         joint_velocities: dict[str, Any] | list[float] | None | Unset
         if isinstance(self.joint_velocities, Unset):
@@ -40,6 +42,8 @@ class NullSpaceIn:
             joint_velocities = self.joint_velocities
 
         elif isinstance(self.joint_velocities, JointVectorSchemaType1):
+            joint_velocities = self.joint_velocities.to_dict()
+        elif isinstance(self.joint_velocities, JointVectorSchemaType2):
             joint_velocities = self.joint_velocities.to_dict()
         else:
             joint_velocities = self.joint_velocities
@@ -73,10 +77,13 @@ class NullSpaceIn:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
+        from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
 
         d = dict(src_dict)
 
-        def _parse_joint_velocities(data: object) -> JointVectorSchemaType1 | list[float] | None | Unset:
+        def _parse_joint_velocities(
+            data: object,
+        ) -> JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -97,7 +104,15 @@ class NullSpaceIn:
                 return componentsschemas_joint_vector_schema_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(JointVectorSchemaType1 | list[float] | None | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_2 = JointVectorSchemaType2.from_dict(data)
+
+                return componentsschemas_joint_vector_schema_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset, data)
 
         joint_velocities = _parse_joint_velocities(d.pop("joint_velocities", UNSET))
 

@@ -4,9 +4,10 @@ from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any, TypeVar, cast
 
 from attrs import define as _attrs_define
+from attrs import field as _attrs_field
 
 from ..models.angle_unit import AngleUnit
-from ..models.arm_name import ArmName
+from ..models.arm_selection import ArmSelection
 from ..models.control_name import ControlName
 from ..models.frame_name import FrameName
 from ..models.model_name import ModelName
@@ -16,6 +17,7 @@ from ..types import UNSET, Unset
 if TYPE_CHECKING:
     from ..models.gains_in import GainsIn
     from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1
+    from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2
     from ..models.payload_in import PayloadIn
     from ..models.pose_in import PoseIn
     from ..models.trajectory_spec_in import TrajectorySpecIn
@@ -33,13 +35,15 @@ class SimulateRequest:
             's1': -0.55, 'w0': 0.0, 'w1': 1.26, 'w2': 0.0}, 'sample_dt': 0.01}
 
     Attributes:
-        arm (ArmName | Unset): Which arm.
-        frame (FrameName | Unset): The frame poses are expressed in.
-        model (ModelName | Unset): The kinematic model.
+        arm (ArmSelection | Unset): The `arm` of a request: one arm, or `both` (only where an endpoint says so;
+            elsewhere 422).
+        frame (FrameName | None | Unset):
+        model (ModelName | None | Unset):
         angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
-        check_limits (bool | Unset): Reject start positions and joint waypoints outside the URDF limits (default true).
-        joints (JointVectorSchemaType1 | list[float] | None | Unset):
-        joint_velocities (JointVectorSchemaType1 | list[float] | None | Unset):
+        check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
+        tool (None | PoseIn | Unset):
+        joints (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
+        joint_velocities (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
         duration (float | None | Unset): Simulated time \\[s\\] (at most 60; default for a tracking controller: the
             trajectory's
             duration).
@@ -48,7 +52,7 @@ class SimulateRequest:
             most 20000
             samples.
         control (ControlName | Unset): The controller.
-        torques (JointVectorSchemaType1 | list[float] | None | Unset):
+        torques (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
         gains (GainsIn | None | Unset):
         trajectory (None | TrajectorySpecIn | Unset):
         gravity (list[float] | None | Unset): Gravity \\[m/s², axes of `frame`\\] (default `[0, 0, -9.81]` in the base
@@ -57,34 +61,35 @@ class SimulateRequest:
         stops (bool | Unset): Joint position limits act as stops (default true): a joint reaching one stays on it and
             its velocity into the stop is zeroed (inelastic).
         torque_limits (bool | Unset): Clamp every control torque to the joint's URDF effort limit (default true).
-        tool (None | PoseIn | Unset):
         format_ (None | OutputFormat | Unset):
     """
 
-    arm: ArmName | Unset = UNSET
-    frame: FrameName | Unset = UNSET
-    model: ModelName | Unset = UNSET
+    arm: ArmSelection | Unset = UNSET
+    frame: FrameName | None | Unset = UNSET
+    model: ModelName | None | Unset = UNSET
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
-    joints: JointVectorSchemaType1 | list[float] | None | Unset = UNSET
-    joint_velocities: JointVectorSchemaType1 | list[float] | None | Unset = UNSET
+    tool: None | PoseIn | Unset = UNSET
+    joints: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
+    joint_velocities: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
     duration: float | None | Unset = UNSET
     dt: float | None | Unset = UNSET
     sample_dt: float | None | Unset = UNSET
     control: ControlName | Unset = UNSET
-    torques: JointVectorSchemaType1 | list[float] | None | Unset = UNSET
+    torques: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
     gains: GainsIn | None | Unset = UNSET
     trajectory: None | TrajectorySpecIn | Unset = UNSET
     gravity: list[float] | None | Unset = UNSET
     payload: None | PayloadIn | Unset = UNSET
     stops: bool | Unset = UNSET
     torque_limits: bool | Unset = UNSET
-    tool: None | PoseIn | Unset = UNSET
     format_: None | OutputFormat | Unset = UNSET
+    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.gains_in import GainsIn  # noqa: PLC0415
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
+        from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
         from ..models.payload_in import PayloadIn  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
         from ..models.trajectory_spec_in import TrajectorySpecIn  # noqa: PLC0415
@@ -93,19 +98,35 @@ class SimulateRequest:
         if not isinstance(self.arm, Unset):
             arm = self.arm.value
 
-        frame: str | Unset = UNSET
-        if not isinstance(self.frame, Unset):
+        frame: None | str | Unset
+        if isinstance(self.frame, Unset):
+            frame = UNSET
+        elif isinstance(self.frame, FrameName):
             frame = self.frame.value
+        else:
+            frame = self.frame
 
-        model: str | Unset = UNSET
-        if not isinstance(self.model, Unset):
+        model: None | str | Unset
+        if isinstance(self.model, Unset):
+            model = UNSET
+        elif isinstance(self.model, ModelName):
             model = self.model.value
+        else:
+            model = self.model
 
         angle_unit: str | Unset = UNSET
         if not isinstance(self.angle_unit, Unset):
             angle_unit = self.angle_unit.value
 
         check_limits = self.check_limits
+
+        tool: dict[str, Any] | None | Unset
+        if isinstance(self.tool, Unset):
+            tool = UNSET
+        elif isinstance(self.tool, PoseIn):
+            tool = self.tool.to_dict()
+        else:
+            tool = self.tool
 
         joints: dict[str, Any] | list[float] | None | Unset
         if isinstance(self.joints, Unset):
@@ -114,6 +135,8 @@ class SimulateRequest:
             joints = self.joints
 
         elif isinstance(self.joints, JointVectorSchemaType1):
+            joints = self.joints.to_dict()
+        elif isinstance(self.joints, JointVectorSchemaType2):
             joints = self.joints.to_dict()
         else:
             joints = self.joints
@@ -125,6 +148,8 @@ class SimulateRequest:
             joint_velocities = self.joint_velocities
 
         elif isinstance(self.joint_velocities, JointVectorSchemaType1):
+            joint_velocities = self.joint_velocities.to_dict()
+        elif isinstance(self.joint_velocities, JointVectorSchemaType2):
             joint_velocities = self.joint_velocities.to_dict()
         else:
             joint_velocities = self.joint_velocities
@@ -158,6 +183,8 @@ class SimulateRequest:
             torques = self.torques
 
         elif isinstance(self.torques, JointVectorSchemaType1):
+            torques = self.torques.to_dict()
+        elif isinstance(self.torques, JointVectorSchemaType2):
             torques = self.torques.to_dict()
         else:
             torques = self.torques
@@ -199,14 +226,6 @@ class SimulateRequest:
 
         torque_limits = self.torque_limits
 
-        tool: dict[str, Any] | None | Unset
-        if isinstance(self.tool, Unset):
-            tool = UNSET
-        elif isinstance(self.tool, PoseIn):
-            tool = self.tool.to_dict()
-        else:
-            tool = self.tool
-
         format_: None | str | Unset
         if isinstance(self.format_, Unset):
             format_ = UNSET
@@ -216,7 +235,7 @@ class SimulateRequest:
             format_ = self.format_
 
         field_dict: dict[str, Any] = {}
-
+        field_dict.update(self.additional_properties)
         field_dict.update({})
         if arm is not UNSET:
             field_dict["arm"] = arm
@@ -228,6 +247,8 @@ class SimulateRequest:
             field_dict["angle_unit"] = angle_unit
         if check_limits is not UNSET:
             field_dict["check_limits"] = check_limits
+        if tool is not UNSET:
+            field_dict["tool"] = tool
         if joints is not UNSET:
             field_dict["joints"] = joints
         if joint_velocities is not UNSET:
@@ -254,8 +275,6 @@ class SimulateRequest:
             field_dict["stops"] = stops
         if torque_limits is not UNSET:
             field_dict["torque_limits"] = torque_limits
-        if tool is not UNSET:
-            field_dict["tool"] = tool
         if format_ is not UNSET:
             field_dict["format"] = format_
 
@@ -265,31 +284,52 @@ class SimulateRequest:
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.gains_in import GainsIn  # noqa: PLC0415
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
+        from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
         from ..models.payload_in import PayloadIn  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
         from ..models.trajectory_spec_in import TrajectorySpecIn  # noqa: PLC0415
 
         d = dict(src_dict)
         _arm = d.pop("arm", UNSET)
-        arm: ArmName | Unset
+        arm: ArmSelection | Unset
         if isinstance(_arm, Unset):
             arm = UNSET
         else:
-            arm = ArmName(_arm)
+            arm = ArmSelection(_arm)
 
-        _frame = d.pop("frame", UNSET)
-        frame: FrameName | Unset
-        if isinstance(_frame, Unset):
-            frame = UNSET
-        else:
-            frame = FrameName(_frame)
+        def _parse_frame(data: object) -> FrameName | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                frame_type_0 = FrameName(data)
 
-        _model = d.pop("model", UNSET)
-        model: ModelName | Unset
-        if isinstance(_model, Unset):
-            model = UNSET
-        else:
-            model = ModelName(_model)
+                return frame_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(FrameName | None | Unset, data)
+
+        frame = _parse_frame(d.pop("frame", UNSET))
+
+        def _parse_model(data: object) -> ModelName | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                model_type_0 = ModelName(data)
+
+                return model_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(ModelName | None | Unset, data)
+
+        model = _parse_model(d.pop("model", UNSET))
 
         _angle_unit = d.pop("angle_unit", UNSET)
         angle_unit: AngleUnit | Unset
@@ -300,7 +340,24 @@ class SimulateRequest:
 
         check_limits = d.pop("check_limits", UNSET)
 
-        def _parse_joints(data: object) -> JointVectorSchemaType1 | list[float] | None | Unset:
+        def _parse_tool(data: object) -> None | PoseIn | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                tool_type_0 = PoseIn.from_dict(data)
+
+                return tool_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | PoseIn | Unset, data)
+
+        tool = _parse_tool(d.pop("tool", UNSET))
+
+        def _parse_joints(data: object) -> JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -321,11 +378,21 @@ class SimulateRequest:
                 return componentsschemas_joint_vector_schema_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(JointVectorSchemaType1 | list[float] | None | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_2 = JointVectorSchemaType2.from_dict(data)
+
+                return componentsschemas_joint_vector_schema_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset, data)
 
         joints = _parse_joints(d.pop("joints", UNSET))
 
-        def _parse_joint_velocities(data: object) -> JointVectorSchemaType1 | list[float] | None | Unset:
+        def _parse_joint_velocities(
+            data: object,
+        ) -> JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -346,7 +413,15 @@ class SimulateRequest:
                 return componentsschemas_joint_vector_schema_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(JointVectorSchemaType1 | list[float] | None | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_2 = JointVectorSchemaType2.from_dict(data)
+
+                return componentsschemas_joint_vector_schema_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset, data)
 
         joint_velocities = _parse_joint_velocities(d.pop("joint_velocities", UNSET))
 
@@ -384,7 +459,9 @@ class SimulateRequest:
         else:
             control = ControlName(_control)
 
-        def _parse_torques(data: object) -> JointVectorSchemaType1 | list[float] | None | Unset:
+        def _parse_torques(
+            data: object,
+        ) -> JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -405,7 +482,15 @@ class SimulateRequest:
                 return componentsschemas_joint_vector_schema_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(JointVectorSchemaType1 | list[float] | None | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_2 = JointVectorSchemaType2.from_dict(data)
+
+                return componentsschemas_joint_vector_schema_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset, data)
 
         torques = _parse_torques(d.pop("torques", UNSET))
 
@@ -481,23 +566,6 @@ class SimulateRequest:
 
         torque_limits = d.pop("torque_limits", UNSET)
 
-        def _parse_tool(data: object) -> None | PoseIn | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            try:
-                if not isinstance(data, dict):
-                    raise TypeError()
-                tool_type_0 = PoseIn.from_dict(data)
-
-                return tool_type_0
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            return cast(None | PoseIn | Unset, data)
-
-        tool = _parse_tool(d.pop("tool", UNSET))
-
         def _parse_format_(data: object) -> None | OutputFormat | Unset:
             if data is None:
                 return data
@@ -521,6 +589,7 @@ class SimulateRequest:
             model=model,
             angle_unit=angle_unit,
             check_limits=check_limits,
+            tool=tool,
             joints=joints,
             joint_velocities=joint_velocities,
             duration=duration,
@@ -534,8 +603,24 @@ class SimulateRequest:
             payload=payload,
             stops=stops,
             torque_limits=torque_limits,
-            tool=tool,
             format_=format_,
         )
 
+        simulate_request.additional_properties = d
         return simulate_request
+
+    @property
+    def additional_keys(self) -> list[str]:
+        return list(self.additional_properties.keys())
+
+    def __getitem__(self, key: str) -> Any:
+        return self.additional_properties[key]
+
+    def __setitem__(self, key: str, value: Any) -> None:
+        self.additional_properties[key] = value
+
+    def __delitem__(self, key: str) -> None:
+        del self.additional_properties[key]
+
+    def __contains__(self, key: str) -> bool:
+        return key in self.additional_properties

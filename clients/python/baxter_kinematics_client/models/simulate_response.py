@@ -25,7 +25,7 @@ class SimulateResponse:
     """The simulated motion.
 
     Attributes:
-        arm (ArmName): Which arm.
+        arm (ArmName): Which arm a request is for (`both`: see [`ArmSelection`]); answers echo it.
         frame (FrameName): The frame poses are expressed in.
         units (Units): Units used in a response.
         control (ControlName): The controller.

@@ -4,9 +4,10 @@ from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any, TypeVar, cast
 
 from attrs import define as _attrs_define
+from attrs import field as _attrs_field
 
 from ..models.angle_unit import AngleUnit
-from ..models.arm_name import ArmName
+from ..models.arm_selection import ArmSelection
 from ..models.frame_name import FrameName
 from ..models.model_name import ModelName
 from ..models.output_format import OutputFormat
@@ -16,10 +17,13 @@ from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
     from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1
+    from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2
     from ..models.payload_in import PayloadIn
     from ..models.per_joint_schema_type_1_type_1 import PerJointSchemaType1Type1
+    from ..models.per_joint_schema_type_1_type_2 import PerJointSchemaType1Type2
     from ..models.pose_in import PoseIn
     from ..models.waypoint_schema_type_0_type_1 import WaypointSchemaType0Type1
+    from ..models.waypoint_schema_type_0_type_2 import WaypointSchemaType0Type2
     from ..models.waypoint_schema_type_1 import WaypointSchemaType1
 
 
@@ -35,19 +39,21 @@ class TrajectoryRequest:
             0.0], {'e0': 0.2, 'e1': 1.2, 's0': 0.6, 's1': -0.3, 'w0': -0.4, 'w1': 1.0, 'w2': 0.5}]}
 
     Attributes:
-        waypoints (list[list[float] | WaypointSchemaType0Type1 | WaypointSchemaType1]): The waypoints, at least 2,
-            passed through in order (at rest).
-        arm (ArmName | Unset): Which arm.
-        frame (FrameName | Unset): The frame poses are expressed in.
-        model (ModelName | Unset): The kinematic model.
+        waypoints (list[list[float] | WaypointSchemaType0Type1 | WaypointSchemaType0Type2 | WaypointSchemaType1]): The
+            waypoints, at least 2, passed through in order (at rest).
+        arm (ArmSelection | Unset): The `arm` of a request: one arm, or `both` (only where an endpoint says so;
+            elsewhere 422).
+        frame (FrameName | None | Unset):
+        model (ModelName | None | Unset):
         angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
-        check_limits (bool | Unset): Reject joint waypoints outside the URDF limits (default true).
+        check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
+        tool (None | PoseIn | Unset):
         profile (ProfileName | Unset): The time-scaling profile of every segment.
         durations (list[float] | None | Unset): Duration of each segment \\[s\\], one per pair of waypoints. Without it
             every segment takes
             the shortest time that keeps each joint within `velocity_scale` × its URDF velocity limit
             and `max_acceleration`.
-        max_acceleration (float | list[float] | None | PerJointSchemaType1Type1 | Unset):
+        max_acceleration (float | list[float] | None | PerJointSchemaType1Type1 | PerJointSchemaType1Type2 | Unset):
         velocity_scale (float | None | Unset): Fraction of the URDF velocity limits used for timing, in (0, 1] (default
             1).
         dt (float | None | Unset): Sampling step \\[s\\] (default 0.01; at least 1e-4; at most 20000 samples).
@@ -58,35 +64,38 @@ class TrajectoryRequest:
             -9.81]` in the base
             frame).
         payload (None | PayloadIn | Unset):
-        tool (None | PoseIn | Unset):
-        seed (JointVectorSchemaType1 | list[float] | None | Unset):
+        seed (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
         format_ (None | OutputFormat | Unset):
     """
 
-    waypoints: list[list[float] | WaypointSchemaType0Type1 | WaypointSchemaType1]
-    arm: ArmName | Unset = UNSET
-    frame: FrameName | Unset = UNSET
-    model: ModelName | Unset = UNSET
+    waypoints: list[list[float] | WaypointSchemaType0Type1 | WaypointSchemaType0Type2 | WaypointSchemaType1]
+    arm: ArmSelection | Unset = UNSET
+    frame: FrameName | None | Unset = UNSET
+    model: ModelName | None | Unset = UNSET
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
+    tool: None | PoseIn | Unset = UNSET
     profile: ProfileName | Unset = UNSET
     durations: list[float] | None | Unset = UNSET
-    max_acceleration: float | list[float] | None | PerJointSchemaType1Type1 | Unset = UNSET
+    max_acceleration: float | list[float] | None | PerJointSchemaType1Type1 | PerJointSchemaType1Type2 | Unset = UNSET
     velocity_scale: float | None | Unset = UNSET
     dt: float | None | Unset = UNSET
     include: list[TrajectoryInclude] | Unset = UNSET
     gravity: list[float] | None | Unset = UNSET
     payload: None | PayloadIn | Unset = UNSET
-    tool: None | PoseIn | Unset = UNSET
-    seed: JointVectorSchemaType1 | list[float] | None | Unset = UNSET
+    seed: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
     format_: None | OutputFormat | Unset = UNSET
+    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
+        from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
         from ..models.payload_in import PayloadIn  # noqa: PLC0415
         from ..models.per_joint_schema_type_1_type_1 import PerJointSchemaType1Type1  # noqa: PLC0415
+        from ..models.per_joint_schema_type_1_type_2 import PerJointSchemaType1Type2  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
         from ..models.waypoint_schema_type_0_type_1 import WaypointSchemaType0Type1  # noqa: PLC0415
+        from ..models.waypoint_schema_type_0_type_2 import WaypointSchemaType0Type2  # noqa: PLC0415
 
         waypoints = []
         for waypoints_item_data in self.waypoints:
@@ -95,6 +104,8 @@ class TrajectoryRequest:
                 waypoints_item = waypoints_item_data
 
             elif isinstance(waypoints_item_data, WaypointSchemaType0Type1):
+                waypoints_item = waypoints_item_data.to_dict()
+            elif isinstance(waypoints_item_data, WaypointSchemaType0Type2):
                 waypoints_item = waypoints_item_data.to_dict()
             else:
                 waypoints_item = waypoints_item_data.to_dict()
@@ -105,19 +116,35 @@ class TrajectoryRequest:
         if not isinstance(self.arm, Unset):
             arm = self.arm.value
 
-        frame: str | Unset = UNSET
-        if not isinstance(self.frame, Unset):
+        frame: None | str | Unset
+        if isinstance(self.frame, Unset):
+            frame = UNSET
+        elif isinstance(self.frame, FrameName):
             frame = self.frame.value
+        else:
+            frame = self.frame
 
-        model: str | Unset = UNSET
-        if not isinstance(self.model, Unset):
+        model: None | str | Unset
+        if isinstance(self.model, Unset):
+            model = UNSET
+        elif isinstance(self.model, ModelName):
             model = self.model.value
+        else:
+            model = self.model
 
         angle_unit: str | Unset = UNSET
         if not isinstance(self.angle_unit, Unset):
             angle_unit = self.angle_unit.value
 
         check_limits = self.check_limits
+
+        tool: dict[str, Any] | None | Unset
+        if isinstance(self.tool, Unset):
+            tool = UNSET
+        elif isinstance(self.tool, PoseIn):
+            tool = self.tool.to_dict()
+        else:
+            tool = self.tool
 
         profile: str | Unset = UNSET
         if not isinstance(self.profile, Unset):
@@ -139,6 +166,8 @@ class TrajectoryRequest:
             max_acceleration = self.max_acceleration
 
         elif isinstance(self.max_acceleration, PerJointSchemaType1Type1):
+            max_acceleration = self.max_acceleration.to_dict()
+        elif isinstance(self.max_acceleration, PerJointSchemaType1Type2):
             max_acceleration = self.max_acceleration.to_dict()
         else:
             max_acceleration = self.max_acceleration
@@ -179,14 +208,6 @@ class TrajectoryRequest:
         else:
             payload = self.payload
 
-        tool: dict[str, Any] | None | Unset
-        if isinstance(self.tool, Unset):
-            tool = UNSET
-        elif isinstance(self.tool, PoseIn):
-            tool = self.tool.to_dict()
-        else:
-            tool = self.tool
-
         seed: dict[str, Any] | list[float] | None | Unset
         if isinstance(self.seed, Unset):
             seed = UNSET
@@ -194,6 +215,8 @@ class TrajectoryRequest:
             seed = self.seed
 
         elif isinstance(self.seed, JointVectorSchemaType1):
+            seed = self.seed.to_dict()
+        elif isinstance(self.seed, JointVectorSchemaType2):
             seed = self.seed.to_dict()
         else:
             seed = self.seed
@@ -207,7 +230,7 @@ class TrajectoryRequest:
             format_ = self.format_
 
         field_dict: dict[str, Any] = {}
-
+        field_dict.update(self.additional_properties)
         field_dict.update(
             {
                 "waypoints": waypoints,
@@ -223,6 +246,8 @@ class TrajectoryRequest:
             field_dict["angle_unit"] = angle_unit
         if check_limits is not UNSET:
             field_dict["check_limits"] = check_limits
+        if tool is not UNSET:
+            field_dict["tool"] = tool
         if profile is not UNSET:
             field_dict["profile"] = profile
         if durations is not UNSET:
@@ -239,8 +264,6 @@ class TrajectoryRequest:
             field_dict["gravity"] = gravity
         if payload is not UNSET:
             field_dict["payload"] = payload
-        if tool is not UNSET:
-            field_dict["tool"] = tool
         if seed is not UNSET:
             field_dict["seed"] = seed
         if format_ is not UNSET:
@@ -251,10 +274,13 @@ class TrajectoryRequest:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
+        from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
         from ..models.payload_in import PayloadIn  # noqa: PLC0415
         from ..models.per_joint_schema_type_1_type_1 import PerJointSchemaType1Type1  # noqa: PLC0415
+        from ..models.per_joint_schema_type_1_type_2 import PerJointSchemaType1Type2  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
         from ..models.waypoint_schema_type_0_type_1 import WaypointSchemaType0Type1  # noqa: PLC0415
+        from ..models.waypoint_schema_type_0_type_2 import WaypointSchemaType0Type2  # noqa: PLC0415
         from ..models.waypoint_schema_type_1 import WaypointSchemaType1  # noqa: PLC0415
 
         d = dict(src_dict)
@@ -262,7 +288,9 @@ class TrajectoryRequest:
         _waypoints = d.pop("waypoints")
         for waypoints_item_data in _waypoints:
 
-            def _parse_waypoints_item(data: object) -> list[float] | WaypointSchemaType0Type1 | WaypointSchemaType1:
+            def _parse_waypoints_item(
+                data: object,
+            ) -> list[float] | WaypointSchemaType0Type1 | WaypointSchemaType0Type2 | WaypointSchemaType1:
                 try:
                     if not isinstance(data, list):
                         raise TypeError()
@@ -279,6 +307,14 @@ class TrajectoryRequest:
                     return componentsschemas_waypoint_schema_type_0_type_1
                 except (TypeError, ValueError, AttributeError, KeyError):
                     pass
+                try:
+                    if not isinstance(data, dict):
+                        raise TypeError()
+                    componentsschemas_waypoint_schema_type_0_type_2 = WaypointSchemaType0Type2.from_dict(data)
+
+                    return componentsschemas_waypoint_schema_type_0_type_2
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
                 if not isinstance(data, dict):
                     raise TypeError()
                 componentsschemas_waypoint_schema_type_1 = WaypointSchemaType1.from_dict(data)
@@ -290,25 +326,45 @@ class TrajectoryRequest:
             waypoints.append(waypoints_item)
 
         _arm = d.pop("arm", UNSET)
-        arm: ArmName | Unset
+        arm: ArmSelection | Unset
         if isinstance(_arm, Unset):
             arm = UNSET
         else:
-            arm = ArmName(_arm)
+            arm = ArmSelection(_arm)
 
-        _frame = d.pop("frame", UNSET)
-        frame: FrameName | Unset
-        if isinstance(_frame, Unset):
-            frame = UNSET
-        else:
-            frame = FrameName(_frame)
+        def _parse_frame(data: object) -> FrameName | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                frame_type_0 = FrameName(data)
 
-        _model = d.pop("model", UNSET)
-        model: ModelName | Unset
-        if isinstance(_model, Unset):
-            model = UNSET
-        else:
-            model = ModelName(_model)
+                return frame_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(FrameName | None | Unset, data)
+
+        frame = _parse_frame(d.pop("frame", UNSET))
+
+        def _parse_model(data: object) -> ModelName | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                model_type_0 = ModelName(data)
+
+                return model_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(ModelName | None | Unset, data)
+
+        model = _parse_model(d.pop("model", UNSET))
 
         _angle_unit = d.pop("angle_unit", UNSET)
         angle_unit: AngleUnit | Unset
@@ -318,6 +374,23 @@ class TrajectoryRequest:
             angle_unit = AngleUnit(_angle_unit)
 
         check_limits = d.pop("check_limits", UNSET)
+
+        def _parse_tool(data: object) -> None | PoseIn | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                tool_type_0 = PoseIn.from_dict(data)
+
+                return tool_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | PoseIn | Unset, data)
+
+        tool = _parse_tool(d.pop("tool", UNSET))
 
         _profile = d.pop("profile", UNSET)
         profile: ProfileName | Unset
@@ -343,7 +416,9 @@ class TrajectoryRequest:
 
         durations = _parse_durations(d.pop("durations", UNSET))
 
-        def _parse_max_acceleration(data: object) -> float | list[float] | None | PerJointSchemaType1Type1 | Unset:
+        def _parse_max_acceleration(
+            data: object,
+        ) -> float | list[float] | None | PerJointSchemaType1Type1 | PerJointSchemaType1Type2 | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -364,7 +439,15 @@ class TrajectoryRequest:
                 return componentsschemas_per_joint_schema_type_1_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(float | list[float] | None | PerJointSchemaType1Type1 | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_per_joint_schema_type_1_type_2 = PerJointSchemaType1Type2.from_dict(data)
+
+                return componentsschemas_per_joint_schema_type_1_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(float | list[float] | None | PerJointSchemaType1Type1 | PerJointSchemaType1Type2 | Unset, data)
 
         max_acceleration = _parse_max_acceleration(d.pop("max_acceleration", UNSET))
 
@@ -429,24 +512,7 @@ class TrajectoryRequest:
 
         payload = _parse_payload(d.pop("payload", UNSET))
 
-        def _parse_tool(data: object) -> None | PoseIn | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            try:
-                if not isinstance(data, dict):
-                    raise TypeError()
-                tool_type_0 = PoseIn.from_dict(data)
-
-                return tool_type_0
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            return cast(None | PoseIn | Unset, data)
-
-        tool = _parse_tool(d.pop("tool", UNSET))
-
-        def _parse_seed(data: object) -> JointVectorSchemaType1 | list[float] | None | Unset:
+        def _parse_seed(data: object) -> JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -467,7 +533,15 @@ class TrajectoryRequest:
                 return componentsschemas_joint_vector_schema_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(JointVectorSchemaType1 | list[float] | None | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_2 = JointVectorSchemaType2.from_dict(data)
+
+                return componentsschemas_joint_vector_schema_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset, data)
 
         seed = _parse_seed(d.pop("seed", UNSET))
 
@@ -495,6 +569,7 @@ class TrajectoryRequest:
             model=model,
             angle_unit=angle_unit,
             check_limits=check_limits,
+            tool=tool,
             profile=profile,
             durations=durations,
             max_acceleration=max_acceleration,
@@ -503,9 +578,25 @@ class TrajectoryRequest:
             include=include,
             gravity=gravity,
             payload=payload,
-            tool=tool,
             seed=seed,
             format_=format_,
         )
 
+        trajectory_request.additional_properties = d
         return trajectory_request
+
+    @property
+    def additional_keys(self) -> list[str]:
+        return list(self.additional_properties.keys())
+
+    def __getitem__(self, key: str) -> Any:
+        return self.additional_properties[key]
+
+    def __setitem__(self, key: str, value: Any) -> None:
+        self.additional_properties[key] = value
+
+    def __delitem__(self, key: str) -> None:
+        del self.additional_properties[key]
+
+    def __contains__(self, key: str) -> bool:
+        return key in self.additional_properties

@@ -27,7 +27,7 @@ class TrajectoryResponse:
     """A sampled trajectory.
 
     Attributes:
-        arm (ArmName): Which arm.
+        arm (ArmName): Which arm a request is for (`both`: see [`ArmSelection`]); answers echo it.
         frame (FrameName): The frame poses are expressed in.
         model (ModelName): The kinematic model.
         units (Units): Units used in a response.

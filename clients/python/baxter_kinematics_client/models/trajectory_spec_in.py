@@ -10,7 +10,9 @@ from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
     from ..models.per_joint_schema_type_1_type_1 import PerJointSchemaType1Type1
+    from ..models.per_joint_schema_type_1_type_2 import PerJointSchemaType1Type2
     from ..models.waypoint_schema_type_0_type_1 import WaypointSchemaType0Type1
+    from ..models.waypoint_schema_type_0_type_2 import WaypointSchemaType0Type2
     from ..models.waypoint_schema_type_1 import WaypointSchemaType1
 
 
@@ -22,23 +24,25 @@ class TrajectorySpecIn:
     """The reference of `pd` and `computed_torque`: the fields of a `/trajectory` request.
 
     Attributes:
-        waypoints (list[list[float] | WaypointSchemaType0Type1 | WaypointSchemaType1]): Waypoints (joint vectors or
-            `{"pose": …}`), at least 2.
+        waypoints (list[list[float] | WaypointSchemaType0Type1 | WaypointSchemaType0Type2 | WaypointSchemaType1]):
+            Waypoints (joint vectors or `{"pose": …}`), at least 2.
         profile (ProfileName | Unset): The time-scaling profile of every segment.
         durations (list[float] | None | Unset): Segment durations \\[s\\]; without them, the shortest within the limits.
-        max_acceleration (float | list[float] | None | PerJointSchemaType1Type1 | Unset):
+        max_acceleration (float | list[float] | None | PerJointSchemaType1Type1 | PerJointSchemaType1Type2 | Unset):
         velocity_scale (float | None | Unset): Fraction of the URDF velocity limits, in (0, 1] (default 1).
     """
 
-    waypoints: list[list[float] | WaypointSchemaType0Type1 | WaypointSchemaType1]
+    waypoints: list[list[float] | WaypointSchemaType0Type1 | WaypointSchemaType0Type2 | WaypointSchemaType1]
     profile: ProfileName | Unset = UNSET
     durations: list[float] | None | Unset = UNSET
-    max_acceleration: float | list[float] | None | PerJointSchemaType1Type1 | Unset = UNSET
+    max_acceleration: float | list[float] | None | PerJointSchemaType1Type1 | PerJointSchemaType1Type2 | Unset = UNSET
     velocity_scale: float | None | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.per_joint_schema_type_1_type_1 import PerJointSchemaType1Type1  # noqa: PLC0415
+        from ..models.per_joint_schema_type_1_type_2 import PerJointSchemaType1Type2  # noqa: PLC0415
         from ..models.waypoint_schema_type_0_type_1 import WaypointSchemaType0Type1  # noqa: PLC0415
+        from ..models.waypoint_schema_type_0_type_2 import WaypointSchemaType0Type2  # noqa: PLC0415
 
         waypoints = []
         for waypoints_item_data in self.waypoints:
@@ -47,6 +51,8 @@ class TrajectorySpecIn:
                 waypoints_item = waypoints_item_data
 
             elif isinstance(waypoints_item_data, WaypointSchemaType0Type1):
+                waypoints_item = waypoints_item_data.to_dict()
+            elif isinstance(waypoints_item_data, WaypointSchemaType0Type2):
                 waypoints_item = waypoints_item_data.to_dict()
             else:
                 waypoints_item = waypoints_item_data.to_dict()
@@ -73,6 +79,8 @@ class TrajectorySpecIn:
             max_acceleration = self.max_acceleration
 
         elif isinstance(self.max_acceleration, PerJointSchemaType1Type1):
+            max_acceleration = self.max_acceleration.to_dict()
+        elif isinstance(self.max_acceleration, PerJointSchemaType1Type2):
             max_acceleration = self.max_acceleration.to_dict()
         else:
             max_acceleration = self.max_acceleration
@@ -104,7 +112,9 @@ class TrajectorySpecIn:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.per_joint_schema_type_1_type_1 import PerJointSchemaType1Type1  # noqa: PLC0415
+        from ..models.per_joint_schema_type_1_type_2 import PerJointSchemaType1Type2  # noqa: PLC0415
         from ..models.waypoint_schema_type_0_type_1 import WaypointSchemaType0Type1  # noqa: PLC0415
+        from ..models.waypoint_schema_type_0_type_2 import WaypointSchemaType0Type2  # noqa: PLC0415
         from ..models.waypoint_schema_type_1 import WaypointSchemaType1  # noqa: PLC0415
 
         d = dict(src_dict)
@@ -112,7 +122,9 @@ class TrajectorySpecIn:
         _waypoints = d.pop("waypoints")
         for waypoints_item_data in _waypoints:
 
-            def _parse_waypoints_item(data: object) -> list[float] | WaypointSchemaType0Type1 | WaypointSchemaType1:
+            def _parse_waypoints_item(
+                data: object,
+            ) -> list[float] | WaypointSchemaType0Type1 | WaypointSchemaType0Type2 | WaypointSchemaType1:
                 try:
                     if not isinstance(data, list):
                         raise TypeError()
@@ -127,6 +139,14 @@ class TrajectorySpecIn:
                     componentsschemas_waypoint_schema_type_0_type_1 = WaypointSchemaType0Type1.from_dict(data)
 
                     return componentsschemas_waypoint_schema_type_0_type_1
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
+                try:
+                    if not isinstance(data, dict):
+                        raise TypeError()
+                    componentsschemas_waypoint_schema_type_0_type_2 = WaypointSchemaType0Type2.from_dict(data)
+
+                    return componentsschemas_waypoint_schema_type_0_type_2
                 except (TypeError, ValueError, AttributeError, KeyError):
                     pass
                 if not isinstance(data, dict):
@@ -163,7 +183,9 @@ class TrajectorySpecIn:
 
         durations = _parse_durations(d.pop("durations", UNSET))
 
-        def _parse_max_acceleration(data: object) -> float | list[float] | None | PerJointSchemaType1Type1 | Unset:
+        def _parse_max_acceleration(
+            data: object,
+        ) -> float | list[float] | None | PerJointSchemaType1Type1 | PerJointSchemaType1Type2 | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -184,7 +206,15 @@ class TrajectorySpecIn:
                 return componentsschemas_per_joint_schema_type_1_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(float | list[float] | None | PerJointSchemaType1Type1 | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_per_joint_schema_type_1_type_2 = PerJointSchemaType1Type2.from_dict(data)
+
+                return componentsschemas_per_joint_schema_type_1_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(float | list[float] | None | PerJointSchemaType1Type1 | PerJointSchemaType1Type2 | Unset, data)
 
         max_acceleration = _parse_max_acceleration(d.pop("max_acceleration", UNSET))
 

@@ -21,16 +21,16 @@ T = TypeVar("T", bound="VelocityBatchResponse")
 
 @_attrs_define
 class VelocityBatchResponse:
-    """The answer to a batch velocity request.
+    """A batch
 
     Attributes:
-        arm (ArmName): Which arm.
+        arm (ArmName): Which arm a request is for (`both`: see [`ArmSelection`]); answers echo it.
         frame (FrameName): The frame poses are expressed in.
         expressed_in (ExpressedInName): The axes a Jacobian or twist is expressed in; the reference point is always the
             end-effector.
         model (ModelName): The kinematic model.
         units (Units): Units used in a response.
-        results (list[VelocityResult]): One result per problem, in order.
+        results (list[VelocityResult]): One result per problem, in order
     """
 
     arm: ArmName

@@ -9,6 +9,7 @@ from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
     from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1
+    from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2
     from ..models.null_space_in import NullSpaceIn
     from ..models.twist_dto import TwistDto
 
@@ -21,19 +22,21 @@ class VelocityItem:
     """One problem of a batch: a configuration with either joint velocities or a twist.
 
     Attributes:
-        joints (JointVectorSchemaType1 | list[float]): A joint vector (rad, or deg with angle_unit deg)
-        joint_velocities (JointVectorSchemaType1 | list[float] | None | Unset):
+        joints (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float]): A joint vector (rad, or deg with
+            angle_unit deg)
+        joint_velocities (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
         twist (None | TwistDto | Unset):
         null_space (None | NullSpaceIn | Unset):
     """
 
-    joints: JointVectorSchemaType1 | list[float]
-    joint_velocities: JointVectorSchemaType1 | list[float] | None | Unset = UNSET
+    joints: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float]
+    joint_velocities: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
     twist: None | TwistDto | Unset = UNSET
     null_space: None | NullSpaceIn | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
+        from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
         from ..models.null_space_in import NullSpaceIn  # noqa: PLC0415
         from ..models.twist_dto import TwistDto  # noqa: PLC0415
 
@@ -41,6 +44,8 @@ class VelocityItem:
         if isinstance(self.joints, list):
             joints = self.joints
 
+        elif isinstance(self.joints, JointVectorSchemaType1):
+            joints = self.joints.to_dict()
         else:
             joints = self.joints.to_dict()
 
@@ -51,6 +56,8 @@ class VelocityItem:
             joint_velocities = self.joint_velocities
 
         elif isinstance(self.joint_velocities, JointVectorSchemaType1):
+            joint_velocities = self.joint_velocities.to_dict()
+        elif isinstance(self.joint_velocities, JointVectorSchemaType2):
             joint_velocities = self.joint_velocities.to_dict()
         else:
             joint_velocities = self.joint_velocities
@@ -90,12 +97,13 @@ class VelocityItem:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
+        from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
         from ..models.null_space_in import NullSpaceIn  # noqa: PLC0415
         from ..models.twist_dto import TwistDto  # noqa: PLC0415
 
         d = dict(src_dict)
 
-        def _parse_joints(data: object) -> JointVectorSchemaType1 | list[float]:
+        def _parse_joints(data: object) -> JointVectorSchemaType1 | JointVectorSchemaType2 | list[float]:
             try:
                 if not isinstance(data, list):
                     raise TypeError()
@@ -104,15 +112,25 @@ class VelocityItem:
                 return componentsschemas_joint_vector_schema_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_1 = JointVectorSchemaType1.from_dict(data)
+
+                return componentsschemas_joint_vector_schema_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
             if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_joint_vector_schema_type_1 = JointVectorSchemaType1.from_dict(data)
+            componentsschemas_joint_vector_schema_type_2 = JointVectorSchemaType2.from_dict(data)
 
-            return componentsschemas_joint_vector_schema_type_1
+            return componentsschemas_joint_vector_schema_type_2
 
         joints = _parse_joints(d.pop("joints"))
 
-        def _parse_joint_velocities(data: object) -> JointVectorSchemaType1 | list[float] | None | Unset:
+        def _parse_joint_velocities(
+            data: object,
+        ) -> JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -133,7 +151,15 @@ class VelocityItem:
                 return componentsschemas_joint_vector_schema_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(JointVectorSchemaType1 | list[float] | None | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_2 = JointVectorSchemaType2.from_dict(data)
+
+                return componentsschemas_joint_vector_schema_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset, data)
 
         joint_velocities = _parse_joint_velocities(d.pop("joint_velocities", UNSET))
 

@@ -4,9 +4,10 @@ from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any, TypeVar, cast
 
 from attrs import define as _attrs_define
+from attrs import field as _attrs_field
 
 from ..models.angle_unit import AngleUnit
-from ..models.arm_name import ArmName
+from ..models.arm_selection import ArmSelection
 from ..models.expressed_in_name import ExpressedInName
 from ..models.frame_name import FrameName
 from ..models.method_name import MethodName
@@ -16,6 +17,7 @@ from ..types import UNSET, Unset
 if TYPE_CHECKING:
     from ..models.damping_in import DampingIn
     from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1
+    from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2
     from ..models.null_space_in import NullSpaceIn
     from ..models.pose_in import PoseIn
     from ..models.twist_dto import TwistDto
@@ -35,20 +37,21 @@ class VelocityRequest:
                 'twist': {'angular': {'x': 0.0, 'y': 0.0, 'z': 0.0}, 'linear': {'x': 0.05, 'y': 0.0, 'z': 0.0}}}
 
         Attributes:
-            arm (ArmName | Unset): Which arm.
-            frame (FrameName | Unset): The frame poses are expressed in.
+            arm (ArmSelection | Unset): The `arm` of a request: one arm, or `both` (only where an endpoint says so;
+                elsewhere 422).
+            frame (FrameName | None | Unset):
+            model (ModelName | None | Unset):
+            angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
+            check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
+            tool (None | PoseIn | Unset):
             expressed_in (ExpressedInName | Unset): The axes a Jacobian or twist is expressed in; the reference point is
                 always the
                 end-effector.
-            model (ModelName | Unset): The kinematic model.
-            angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
-            check_limits (bool | Unset): Reject joint positions outside the URDF limits (default true).
-            joints (JointVectorSchemaType1 | list[float] | None | Unset):
-            joint_velocities (JointVectorSchemaType1 | list[float] | None | Unset):
+            joints (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
+            joint_velocities (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
             twist (None | TwistDto | Unset):
             configurations (list[VelocityItem] | None | Unset): A batch of problems; the response has `results` in the same
                 order.
-            tool (None | PoseIn | Unset):
             method (MethodName | Unset): How the inverse problem is solved.
             damping (DampingIn | None | Unset):
             null_space (None | NullSpaceIn | Unset):
@@ -57,25 +60,27 @@ class VelocityRequest:
                 velocity limits (default false).
     """
 
-    arm: ArmName | Unset = UNSET
-    frame: FrameName | Unset = UNSET
-    expressed_in: ExpressedInName | Unset = UNSET
-    model: ModelName | Unset = UNSET
+    arm: ArmSelection | Unset = UNSET
+    frame: FrameName | None | Unset = UNSET
+    model: ModelName | None | Unset = UNSET
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
-    joints: JointVectorSchemaType1 | list[float] | None | Unset = UNSET
-    joint_velocities: JointVectorSchemaType1 | list[float] | None | Unset = UNSET
+    tool: None | PoseIn | Unset = UNSET
+    expressed_in: ExpressedInName | Unset = UNSET
+    joints: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
+    joint_velocities: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
     twist: None | TwistDto | Unset = UNSET
     configurations: list[VelocityItem] | None | Unset = UNSET
-    tool: None | PoseIn | Unset = UNSET
     method: MethodName | Unset = UNSET
     damping: DampingIn | None | Unset = UNSET
     null_space: None | NullSpaceIn | Unset = UNSET
     scale_to_limits: bool | Unset = UNSET
+    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.damping_in import DampingIn  # noqa: PLC0415
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
+        from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
         from ..models.null_space_in import NullSpaceIn  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
         from ..models.twist_dto import TwistDto  # noqa: PLC0415
@@ -84,23 +89,39 @@ class VelocityRequest:
         if not isinstance(self.arm, Unset):
             arm = self.arm.value
 
-        frame: str | Unset = UNSET
-        if not isinstance(self.frame, Unset):
+        frame: None | str | Unset
+        if isinstance(self.frame, Unset):
+            frame = UNSET
+        elif isinstance(self.frame, FrameName):
             frame = self.frame.value
+        else:
+            frame = self.frame
 
-        expressed_in: str | Unset = UNSET
-        if not isinstance(self.expressed_in, Unset):
-            expressed_in = self.expressed_in.value
-
-        model: str | Unset = UNSET
-        if not isinstance(self.model, Unset):
+        model: None | str | Unset
+        if isinstance(self.model, Unset):
+            model = UNSET
+        elif isinstance(self.model, ModelName):
             model = self.model.value
+        else:
+            model = self.model
 
         angle_unit: str | Unset = UNSET
         if not isinstance(self.angle_unit, Unset):
             angle_unit = self.angle_unit.value
 
         check_limits = self.check_limits
+
+        tool: dict[str, Any] | None | Unset
+        if isinstance(self.tool, Unset):
+            tool = UNSET
+        elif isinstance(self.tool, PoseIn):
+            tool = self.tool.to_dict()
+        else:
+            tool = self.tool
+
+        expressed_in: str | Unset = UNSET
+        if not isinstance(self.expressed_in, Unset):
+            expressed_in = self.expressed_in.value
 
         joints: dict[str, Any] | list[float] | None | Unset
         if isinstance(self.joints, Unset):
@@ -109,6 +130,8 @@ class VelocityRequest:
             joints = self.joints
 
         elif isinstance(self.joints, JointVectorSchemaType1):
+            joints = self.joints.to_dict()
+        elif isinstance(self.joints, JointVectorSchemaType2):
             joints = self.joints.to_dict()
         else:
             joints = self.joints
@@ -120,6 +143,8 @@ class VelocityRequest:
             joint_velocities = self.joint_velocities
 
         elif isinstance(self.joint_velocities, JointVectorSchemaType1):
+            joint_velocities = self.joint_velocities.to_dict()
+        elif isinstance(self.joint_velocities, JointVectorSchemaType2):
             joint_velocities = self.joint_velocities.to_dict()
         else:
             joint_velocities = self.joint_velocities
@@ -144,14 +169,6 @@ class VelocityRequest:
         else:
             configurations = self.configurations
 
-        tool: dict[str, Any] | None | Unset
-        if isinstance(self.tool, Unset):
-            tool = UNSET
-        elif isinstance(self.tool, PoseIn):
-            tool = self.tool.to_dict()
-        else:
-            tool = self.tool
-
         method: str | Unset = UNSET
         if not isinstance(self.method, Unset):
             method = self.method.value
@@ -175,20 +192,22 @@ class VelocityRequest:
         scale_to_limits = self.scale_to_limits
 
         field_dict: dict[str, Any] = {}
-
+        field_dict.update(self.additional_properties)
         field_dict.update({})
         if arm is not UNSET:
             field_dict["arm"] = arm
         if frame is not UNSET:
             field_dict["frame"] = frame
-        if expressed_in is not UNSET:
-            field_dict["expressed_in"] = expressed_in
         if model is not UNSET:
             field_dict["model"] = model
         if angle_unit is not UNSET:
             field_dict["angle_unit"] = angle_unit
         if check_limits is not UNSET:
             field_dict["check_limits"] = check_limits
+        if tool is not UNSET:
+            field_dict["tool"] = tool
+        if expressed_in is not UNSET:
+            field_dict["expressed_in"] = expressed_in
         if joints is not UNSET:
             field_dict["joints"] = joints
         if joint_velocities is not UNSET:
@@ -197,8 +216,6 @@ class VelocityRequest:
             field_dict["twist"] = twist
         if configurations is not UNSET:
             field_dict["configurations"] = configurations
-        if tool is not UNSET:
-            field_dict["tool"] = tool
         if method is not UNSET:
             field_dict["method"] = method
         if damping is not UNSET:
@@ -214,6 +231,7 @@ class VelocityRequest:
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.damping_in import DampingIn  # noqa: PLC0415
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
+        from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
         from ..models.null_space_in import NullSpaceIn  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
         from ..models.twist_dto import TwistDto  # noqa: PLC0415
@@ -221,32 +239,45 @@ class VelocityRequest:
 
         d = dict(src_dict)
         _arm = d.pop("arm", UNSET)
-        arm: ArmName | Unset
+        arm: ArmSelection | Unset
         if isinstance(_arm, Unset):
             arm = UNSET
         else:
-            arm = ArmName(_arm)
+            arm = ArmSelection(_arm)
 
-        _frame = d.pop("frame", UNSET)
-        frame: FrameName | Unset
-        if isinstance(_frame, Unset):
-            frame = UNSET
-        else:
-            frame = FrameName(_frame)
+        def _parse_frame(data: object) -> FrameName | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                frame_type_0 = FrameName(data)
 
-        _expressed_in = d.pop("expressed_in", UNSET)
-        expressed_in: ExpressedInName | Unset
-        if isinstance(_expressed_in, Unset):
-            expressed_in = UNSET
-        else:
-            expressed_in = ExpressedInName(_expressed_in)
+                return frame_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(FrameName | None | Unset, data)
 
-        _model = d.pop("model", UNSET)
-        model: ModelName | Unset
-        if isinstance(_model, Unset):
-            model = UNSET
-        else:
-            model = ModelName(_model)
+        frame = _parse_frame(d.pop("frame", UNSET))
+
+        def _parse_model(data: object) -> ModelName | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                model_type_0 = ModelName(data)
+
+                return model_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(ModelName | None | Unset, data)
+
+        model = _parse_model(d.pop("model", UNSET))
 
         _angle_unit = d.pop("angle_unit", UNSET)
         angle_unit: AngleUnit | Unset
@@ -257,7 +288,31 @@ class VelocityRequest:
 
         check_limits = d.pop("check_limits", UNSET)
 
-        def _parse_joints(data: object) -> JointVectorSchemaType1 | list[float] | None | Unset:
+        def _parse_tool(data: object) -> None | PoseIn | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                tool_type_0 = PoseIn.from_dict(data)
+
+                return tool_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | PoseIn | Unset, data)
+
+        tool = _parse_tool(d.pop("tool", UNSET))
+
+        _expressed_in = d.pop("expressed_in", UNSET)
+        expressed_in: ExpressedInName | Unset
+        if isinstance(_expressed_in, Unset):
+            expressed_in = UNSET
+        else:
+            expressed_in = ExpressedInName(_expressed_in)
+
+        def _parse_joints(data: object) -> JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -278,11 +333,21 @@ class VelocityRequest:
                 return componentsschemas_joint_vector_schema_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(JointVectorSchemaType1 | list[float] | None | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_2 = JointVectorSchemaType2.from_dict(data)
+
+                return componentsschemas_joint_vector_schema_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset, data)
 
         joints = _parse_joints(d.pop("joints", UNSET))
 
-        def _parse_joint_velocities(data: object) -> JointVectorSchemaType1 | list[float] | None | Unset:
+        def _parse_joint_velocities(
+            data: object,
+        ) -> JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -303,7 +368,15 @@ class VelocityRequest:
                 return componentsschemas_joint_vector_schema_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(JointVectorSchemaType1 | list[float] | None | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_2 = JointVectorSchemaType2.from_dict(data)
+
+                return componentsschemas_joint_vector_schema_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset, data)
 
         joint_velocities = _parse_joint_velocities(d.pop("joint_velocities", UNSET))
 
@@ -345,23 +418,6 @@ class VelocityRequest:
             return cast(list[VelocityItem] | None | Unset, data)
 
         configurations = _parse_configurations(d.pop("configurations", UNSET))
-
-        def _parse_tool(data: object) -> None | PoseIn | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            try:
-                if not isinstance(data, dict):
-                    raise TypeError()
-                tool_type_0 = PoseIn.from_dict(data)
-
-                return tool_type_0
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            return cast(None | PoseIn | Unset, data)
-
-        tool = _parse_tool(d.pop("tool", UNSET))
 
         _method = d.pop("method", UNSET)
         method: MethodName | Unset
@@ -409,19 +465,36 @@ class VelocityRequest:
         velocity_request = cls(
             arm=arm,
             frame=frame,
-            expressed_in=expressed_in,
             model=model,
             angle_unit=angle_unit,
             check_limits=check_limits,
+            tool=tool,
+            expressed_in=expressed_in,
             joints=joints,
             joint_velocities=joint_velocities,
             twist=twist,
             configurations=configurations,
-            tool=tool,
             method=method,
             damping=damping,
             null_space=null_space,
             scale_to_limits=scale_to_limits,
         )
 
+        velocity_request.additional_properties = d
         return velocity_request
+
+    @property
+    def additional_keys(self) -> list[str]:
+        return list(self.additional_properties.keys())
+
+    def __getitem__(self, key: str) -> Any:
+        return self.additional_properties[key]
+
+    def __setitem__(self, key: str, value: Any) -> None:
+        self.additional_properties[key] = value
+
+    def __delitem__(self, key: str) -> None:
+        del self.additional_properties[key]
+
+    def __contains__(self, key: str) -> bool:
+        return key in self.additional_properties

@@ -26,10 +26,10 @@ T = TypeVar("T", bound="VelocitySingleResponse")
 
 @_attrs_define
 class VelocitySingleResponse:
-    """The answer to a single velocity request: the echo and the result's fields side by side.
+    """One problem
 
     Attributes:
-        arm (ArmName): Which arm.
+        arm (ArmName): Which arm a request is for (`both`: see [`ArmSelection`]); answers echo it.
         frame (FrameName): The frame poses are expressed in.
         expressed_in (ExpressedInName): The axes a Jacobian or twist is expressed in; the reference point is always the
             end-effector.

@@ -4,9 +4,10 @@ from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any, TypeVar, cast
 
 from attrs import define as _attrs_define
+from attrs import field as _attrs_field
 
 from ..models.angle_unit import AngleUnit
-from ..models.arm_name import ArmName
+from ..models.arm_selection import ArmSelection
 from ..models.frame_name import FrameName
 from ..models.model_name import ModelName
 from ..models.output_format import OutputFormat
@@ -31,11 +32,13 @@ class WorkspaceRequest:
         {'arm': 'left', 'fixed': {'e0': 0.0}, 'query': [{'x': 0.7, 'y': 0.3, 'z': 0.2}], 'samples': 1000000, 'seed': 1}
 
     Attributes:
-        arm (ArmName | Unset): Which arm.
-        frame (FrameName | Unset): The frame poses are expressed in.
-        model (ModelName | Unset): The kinematic model.
+        arm (ArmSelection | Unset): The `arm` of a request: one arm, or `both` (only where an endpoint says so;
+            elsewhere 422).
+        frame (FrameName | None | Unset):
+        model (ModelName | None | Unset):
         angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
-        check_limits (bool | Unset): Reject `ranges` and `fixed` values outside the URDF limits (default true).
+        check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
+        tool (None | PoseIn | Unset):
         samples (int | None | Unset): Joint vectors to draw, 1 … 10,000,000 (default 100,000). Example: 1000000.
         seed (int | None | Unset): Seed of the random streams, 0 … 2⁶⁴−1 (default 0): the same request gives the same
             answer, whatever the number of threads. Example: 1.
@@ -43,7 +46,6 @@ class WorkspaceRequest:
             joints not named span their
             whole limits.
         fixed (None | Unset | WorkspaceRequestFixedType0): Joints held at a value `{"e0": 0.0}` (or an array of 7).
-        tool (None | PoseIn | Unset):
         resolution (float | None | Unset): Voxel edge of the occupancy grid, 0.01 … 1 m (default 0.05). Example: 0.05.
         max_points (int | None | Unset): Return up to this many occupied voxel centres, spread evenly over the occupied
             voxels
@@ -59,16 +61,16 @@ class WorkspaceRequest:
             answer says so (`"status": "timeout"`).
     """
 
-    arm: ArmName | Unset = UNSET
-    frame: FrameName | Unset = UNSET
-    model: ModelName | Unset = UNSET
+    arm: ArmSelection | Unset = UNSET
+    frame: FrameName | None | Unset = UNSET
+    model: ModelName | None | Unset = UNSET
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
+    tool: None | PoseIn | Unset = UNSET
     samples: int | None | Unset = UNSET
     seed: int | None | Unset = UNSET
     ranges: None | Unset | WorkspaceRequestRangesType0 = UNSET
     fixed: None | Unset | WorkspaceRequestFixedType0 = UNSET
-    tool: None | PoseIn | Unset = UNSET
     resolution: float | None | Unset = UNSET
     max_points: int | None | Unset = UNSET
     slices: list[SliceIn] | None | Unset = UNSET
@@ -77,6 +79,7 @@ class WorkspaceRequest:
     width: int | None | Unset = UNSET
     height: int | None | Unset = UNSET
     timeout_ms: int | None | Unset = UNSET
+    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.pose_in import PoseIn  # noqa: PLC0415
@@ -87,19 +90,35 @@ class WorkspaceRequest:
         if not isinstance(self.arm, Unset):
             arm = self.arm.value
 
-        frame: str | Unset = UNSET
-        if not isinstance(self.frame, Unset):
+        frame: None | str | Unset
+        if isinstance(self.frame, Unset):
+            frame = UNSET
+        elif isinstance(self.frame, FrameName):
             frame = self.frame.value
+        else:
+            frame = self.frame
 
-        model: str | Unset = UNSET
-        if not isinstance(self.model, Unset):
+        model: None | str | Unset
+        if isinstance(self.model, Unset):
+            model = UNSET
+        elif isinstance(self.model, ModelName):
             model = self.model.value
+        else:
+            model = self.model
 
         angle_unit: str | Unset = UNSET
         if not isinstance(self.angle_unit, Unset):
             angle_unit = self.angle_unit.value
 
         check_limits = self.check_limits
+
+        tool: dict[str, Any] | None | Unset
+        if isinstance(self.tool, Unset):
+            tool = UNSET
+        elif isinstance(self.tool, PoseIn):
+            tool = self.tool.to_dict()
+        else:
+            tool = self.tool
 
         samples: int | None | Unset
         if isinstance(self.samples, Unset):
@@ -128,14 +147,6 @@ class WorkspaceRequest:
             fixed = self.fixed.to_dict()
         else:
             fixed = self.fixed
-
-        tool: dict[str, Any] | None | Unset
-        if isinstance(self.tool, Unset):
-            tool = UNSET
-        elif isinstance(self.tool, PoseIn):
-            tool = self.tool.to_dict()
-        else:
-            tool = self.tool
 
         resolution: float | None | Unset
         if isinstance(self.resolution, Unset):
@@ -200,7 +211,7 @@ class WorkspaceRequest:
             timeout_ms = self.timeout_ms
 
         field_dict: dict[str, Any] = {}
-
+        field_dict.update(self.additional_properties)
         field_dict.update({})
         if arm is not UNSET:
             field_dict["arm"] = arm
@@ -212,6 +223,8 @@ class WorkspaceRequest:
             field_dict["angle_unit"] = angle_unit
         if check_limits is not UNSET:
             field_dict["check_limits"] = check_limits
+        if tool is not UNSET:
+            field_dict["tool"] = tool
         if samples is not UNSET:
             field_dict["samples"] = samples
         if seed is not UNSET:
@@ -220,8 +233,6 @@ class WorkspaceRequest:
             field_dict["ranges"] = ranges
         if fixed is not UNSET:
             field_dict["fixed"] = fixed
-        if tool is not UNSET:
-            field_dict["tool"] = tool
         if resolution is not UNSET:
             field_dict["resolution"] = resolution
         if max_points is not UNSET:
@@ -251,25 +262,45 @@ class WorkspaceRequest:
 
         d = dict(src_dict)
         _arm = d.pop("arm", UNSET)
-        arm: ArmName | Unset
+        arm: ArmSelection | Unset
         if isinstance(_arm, Unset):
             arm = UNSET
         else:
-            arm = ArmName(_arm)
+            arm = ArmSelection(_arm)
 
-        _frame = d.pop("frame", UNSET)
-        frame: FrameName | Unset
-        if isinstance(_frame, Unset):
-            frame = UNSET
-        else:
-            frame = FrameName(_frame)
+        def _parse_frame(data: object) -> FrameName | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                frame_type_0 = FrameName(data)
 
-        _model = d.pop("model", UNSET)
-        model: ModelName | Unset
-        if isinstance(_model, Unset):
-            model = UNSET
-        else:
-            model = ModelName(_model)
+                return frame_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(FrameName | None | Unset, data)
+
+        frame = _parse_frame(d.pop("frame", UNSET))
+
+        def _parse_model(data: object) -> ModelName | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                model_type_0 = ModelName(data)
+
+                return model_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(ModelName | None | Unset, data)
+
+        model = _parse_model(d.pop("model", UNSET))
 
         _angle_unit = d.pop("angle_unit", UNSET)
         angle_unit: AngleUnit | Unset
@@ -279,6 +310,23 @@ class WorkspaceRequest:
             angle_unit = AngleUnit(_angle_unit)
 
         check_limits = d.pop("check_limits", UNSET)
+
+        def _parse_tool(data: object) -> None | PoseIn | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                tool_type_0 = PoseIn.from_dict(data)
+
+                return tool_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | PoseIn | Unset, data)
+
+        tool = _parse_tool(d.pop("tool", UNSET))
 
         def _parse_samples(data: object) -> int | None | Unset:
             if data is None:
@@ -331,23 +379,6 @@ class WorkspaceRequest:
             return cast(None | Unset | WorkspaceRequestFixedType0, data)
 
         fixed = _parse_fixed(d.pop("fixed", UNSET))
-
-        def _parse_tool(data: object) -> None | PoseIn | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            try:
-                if not isinstance(data, dict):
-                    raise TypeError()
-                tool_type_0 = PoseIn.from_dict(data)
-
-                return tool_type_0
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            return cast(None | PoseIn | Unset, data)
-
-        tool = _parse_tool(d.pop("tool", UNSET))
 
         def _parse_resolution(data: object) -> float | None | Unset:
             if data is None:
@@ -461,11 +492,11 @@ class WorkspaceRequest:
             model=model,
             angle_unit=angle_unit,
             check_limits=check_limits,
+            tool=tool,
             samples=samples,
             seed=seed,
             ranges=ranges,
             fixed=fixed,
-            tool=tool,
             resolution=resolution,
             max_points=max_points,
             slices=slices,
@@ -476,4 +507,21 @@ class WorkspaceRequest:
             timeout_ms=timeout_ms,
         )
 
+        workspace_request.additional_properties = d
         return workspace_request
+
+    @property
+    def additional_keys(self) -> list[str]:
+        return list(self.additional_properties.keys())
+
+    def __getitem__(self, key: str) -> Any:
+        return self.additional_properties[key]
+
+    def __setitem__(self, key: str, value: Any) -> None:
+        self.additional_properties[key] = value
+
+    def __delitem__(self, key: str) -> None:
+        del self.additional_properties[key]
+
+    def __contains__(self, key: str) -> bool:
+        return key in self.additional_properties

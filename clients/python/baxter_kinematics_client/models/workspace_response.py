@@ -31,7 +31,7 @@ class WorkspaceResponse:
     """The sampled workspace. Every position is in `frame`.
 
     Attributes:
-        arm (ArmName): Which arm.
+        arm (ArmName): Which arm a request is for (`both`: see [`ArmSelection`]); answers echo it.
         frame (FrameName): The frame poses are expressed in.
         model (ModelName): The kinematic model.
         units (Units): Units used in a response.

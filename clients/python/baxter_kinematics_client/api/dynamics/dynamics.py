@@ -5,8 +5,9 @@ import httpx
 
 from ... import errors
 from ...client import AuthenticatedClient, Client
+from ...models.dynamics_batch_response import DynamicsBatchResponse
 from ...models.dynamics_request import DynamicsRequest
-from ...models.dynamics_response import DynamicsResponse
+from ...models.dynamics_single_response import DynamicsSingleResponse
 from ...models.problem import Problem
 from ...types import Response
 
@@ -32,9 +33,25 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> DynamicsResponse | Problem | None:
+) -> DynamicsBatchResponse | DynamicsSingleResponse | Problem | None:
     if response.status_code == 200:
-        response_200 = DynamicsResponse.from_dict(response.json())
+
+        def _parse_response_200(data: object) -> DynamicsBatchResponse | DynamicsSingleResponse:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_dynamics_response_type_0 = DynamicsSingleResponse.from_dict(data)
+
+                return componentsschemas_dynamics_response_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_dynamics_response_type_1 = DynamicsBatchResponse.from_dict(data)
+
+            return componentsschemas_dynamics_response_type_1
+
+        response_200 = _parse_response_200(response.json())
 
         return response_200
 
@@ -76,7 +93,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[DynamicsResponse | Problem]:
+) -> Response[DynamicsBatchResponse | DynamicsSingleResponse | Problem]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -89,7 +106,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
     body: DynamicsRequest,
-) -> Response[DynamicsResponse | Problem]:
+) -> Response[DynamicsBatchResponse | DynamicsSingleResponse | Problem]:
     """Inverse and forward dynamics.
 
      Inverse: `joints`, `joint_velocities`, `joint_accelerations` → `torques` (RNEA). Forward:
@@ -113,7 +130,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[DynamicsResponse | Problem]
+        Response[DynamicsBatchResponse | DynamicsSingleResponse | Problem]
     """
 
     kwargs = _get_kwargs(
@@ -131,7 +148,7 @@ def sync(
     *,
     client: AuthenticatedClient,
     body: DynamicsRequest,
-) -> DynamicsResponse | Problem | None:
+) -> DynamicsBatchResponse | DynamicsSingleResponse | Problem | None:
     """Inverse and forward dynamics.
 
      Inverse: `joints`, `joint_velocities`, `joint_accelerations` → `torques` (RNEA). Forward:
@@ -155,7 +172,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        DynamicsResponse | Problem
+        DynamicsBatchResponse | DynamicsSingleResponse | Problem
     """
 
     return sync_detailed(
@@ -168,7 +185,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     body: DynamicsRequest,
-) -> Response[DynamicsResponse | Problem]:
+) -> Response[DynamicsBatchResponse | DynamicsSingleResponse | Problem]:
     """Inverse and forward dynamics.
 
      Inverse: `joints`, `joint_velocities`, `joint_accelerations` → `torques` (RNEA). Forward:
@@ -192,7 +209,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[DynamicsResponse | Problem]
+        Response[DynamicsBatchResponse | DynamicsSingleResponse | Problem]
     """
 
     kwargs = _get_kwargs(
@@ -208,7 +225,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
     body: DynamicsRequest,
-) -> DynamicsResponse | Problem | None:
+) -> DynamicsBatchResponse | DynamicsSingleResponse | Problem | None:
     """Inverse and forward dynamics.
 
      Inverse: `joints`, `joint_velocities`, `joint_accelerations` → `torques` (RNEA). Forward:
@@ -232,7 +249,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        DynamicsResponse | Problem
+        DynamicsBatchResponse | DynamicsSingleResponse | Problem
     """
 
     return (

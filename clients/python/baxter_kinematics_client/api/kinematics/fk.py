@@ -5,8 +5,9 @@ import httpx
 
 from ... import errors
 from ...client import AuthenticatedClient, Client
+from ...models.fk_batch_response import FkBatchResponse
 from ...models.fk_request import FkRequest
-from ...models.fk_response import FkResponse
+from ...models.fk_single_response import FkSingleResponse
 from ...models.problem import Problem
 from ...types import Response
 
@@ -30,9 +31,27 @@ def _get_kwargs(
     return _kwargs
 
 
-def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> FkResponse | Problem | None:
+def _parse_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> FkBatchResponse | FkSingleResponse | Problem | None:
     if response.status_code == 200:
-        response_200 = FkResponse.from_dict(response.json())
+
+        def _parse_response_200(data: object) -> FkBatchResponse | FkSingleResponse:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_fk_response_type_0 = FkSingleResponse.from_dict(data)
+
+                return componentsschemas_fk_response_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_fk_response_type_1 = FkBatchResponse.from_dict(data)
+
+            return componentsschemas_fk_response_type_1
+
+        response_200 = _parse_response_200(response.json())
 
         return response_200
 
@@ -74,7 +93,7 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[FkResponse | Problem]:
+) -> Response[FkBatchResponse | FkSingleResponse | Problem]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -87,7 +106,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
     body: FkRequest,
-) -> Response[FkResponse | Problem]:
+) -> Response[FkBatchResponse | FkSingleResponse | Problem]:
     """Forward kinematics.
 
      The end-effector pose for one joint vector (`joints`) or many (`configurations`), in the
@@ -103,7 +122,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[FkResponse | Problem]
+        Response[FkBatchResponse | FkSingleResponse | Problem]
     """
 
     kwargs = _get_kwargs(
@@ -121,7 +140,7 @@ def sync(
     *,
     client: AuthenticatedClient,
     body: FkRequest,
-) -> FkResponse | Problem | None:
+) -> FkBatchResponse | FkSingleResponse | Problem | None:
     """Forward kinematics.
 
      The end-effector pose for one joint vector (`joints`) or many (`configurations`), in the
@@ -137,7 +156,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        FkResponse | Problem
+        FkBatchResponse | FkSingleResponse | Problem
     """
 
     return sync_detailed(
@@ -150,7 +169,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     body: FkRequest,
-) -> Response[FkResponse | Problem]:
+) -> Response[FkBatchResponse | FkSingleResponse | Problem]:
     """Forward kinematics.
 
      The end-effector pose for one joint vector (`joints`) or many (`configurations`), in the
@@ -166,7 +185,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[FkResponse | Problem]
+        Response[FkBatchResponse | FkSingleResponse | Problem]
     """
 
     kwargs = _get_kwargs(
@@ -182,7 +201,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
     body: FkRequest,
-) -> FkResponse | Problem | None:
+) -> FkBatchResponse | FkSingleResponse | Problem | None:
     """Forward kinematics.
 
      The end-effector pose for one joint vector (`joints`) or many (`configurations`), in the
@@ -198,7 +217,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        FkResponse | Problem
+        FkBatchResponse | FkSingleResponse | Problem
     """
 
     return (

@@ -5,8 +5,9 @@ import httpx
 
 from ... import errors
 from ...client import AuthenticatedClient, Client
+from ...models.ik_batch_response import IkBatchResponse
 from ...models.ik_request import IkRequest
-from ...models.ik_response import IkResponse
+from ...models.ik_single_response import IkSingleResponse
 from ...models.problem import Problem
 from ...types import Response
 
@@ -30,9 +31,27 @@ def _get_kwargs(
     return _kwargs
 
 
-def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> IkResponse | Problem | None:
+def _parse_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> IkBatchResponse | IkSingleResponse | Problem | None:
     if response.status_code == 200:
-        response_200 = IkResponse.from_dict(response.json())
+
+        def _parse_response_200(data: object) -> IkBatchResponse | IkSingleResponse:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_ik_response_type_0 = IkSingleResponse.from_dict(data)
+
+                return componentsschemas_ik_response_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_ik_response_type_1 = IkBatchResponse.from_dict(data)
+
+            return componentsschemas_ik_response_type_1
+
+        response_200 = _parse_response_200(response.json())
 
         return response_200
 
@@ -74,7 +93,7 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[IkResponse | Problem]:
+) -> Response[IkBatchResponse | IkSingleResponse | Problem]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -87,7 +106,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
     body: IkRequest,
-) -> Response[IkResponse | Problem]:
+) -> Response[IkBatchResponse | IkSingleResponse | Problem]:
     """Inverse kinematics.
 
      Joint solutions that put the end-effector (hand or tool) at `target`, or at each of
@@ -106,7 +125,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[IkResponse | Problem]
+        Response[IkBatchResponse | IkSingleResponse | Problem]
     """
 
     kwargs = _get_kwargs(
@@ -124,7 +143,7 @@ def sync(
     *,
     client: AuthenticatedClient,
     body: IkRequest,
-) -> IkResponse | Problem | None:
+) -> IkBatchResponse | IkSingleResponse | Problem | None:
     """Inverse kinematics.
 
      Joint solutions that put the end-effector (hand or tool) at `target`, or at each of
@@ -143,7 +162,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        IkResponse | Problem
+        IkBatchResponse | IkSingleResponse | Problem
     """
 
     return sync_detailed(
@@ -156,7 +175,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     body: IkRequest,
-) -> Response[IkResponse | Problem]:
+) -> Response[IkBatchResponse | IkSingleResponse | Problem]:
     """Inverse kinematics.
 
      Joint solutions that put the end-effector (hand or tool) at `target`, or at each of
@@ -175,7 +194,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[IkResponse | Problem]
+        Response[IkBatchResponse | IkSingleResponse | Problem]
     """
 
     kwargs = _get_kwargs(
@@ -191,7 +210,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
     body: IkRequest,
-) -> IkResponse | Problem | None:
+) -> IkBatchResponse | IkSingleResponse | Problem | None:
     """Inverse kinematics.
 
      Joint solutions that put the end-effector (hand or tool) at `target`, or at each of
@@ -210,7 +229,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        IkResponse | Problem
+        IkBatchResponse | IkSingleResponse | Problem
     """
 
     return (

@@ -13,24 +13,24 @@ from ..models.mass_placement_name import MassPlacementName
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
-    from ..models.dynamics_result import DynamicsResult
     from ..models.joints_out import JointsOut
     from ..models.units import Units
 
 
-T = TypeVar("T", bound="DynamicsResponse")
+T = TypeVar("T", bound="DynamicsSingleResponse")
 
 
 @_attrs_define
-class DynamicsResponse:
-    """The answer to a dynamics request.
+class DynamicsSingleResponse:
+    """One problem
 
     Attributes:
-        arm (ArmName): Which arm.
+        arm (ArmName): Which arm a request is for (`both`: see [`ArmSelection`]); answers echo it.
         frame (FrameName): The frame poses are expressed in.
         units (Units): Units used in a response.
         dynamics_model (DynamicsModelName): The dynamic model.
         gravity (list[float]): The gravitational acceleration used, in `frame` \\[m/s²\\].
+        mass_placement (MassPlacementName | None | Unset):
         torques (JointsOut | None | Unset):
         joint_accelerations (JointsOut | None | Unset):
         effort_limit_exceeded (list[str] | None | Unset): Joints whose torque (computed, or given for forward dynamics)
@@ -46,8 +46,6 @@ class DynamicsResponse:
         kinetic_energy (float | None | Unset): Kinetic energy \\[J\\].
         potential_energy (float | None | Unset): Potential energy `−Σ mᵢ gᵀ cᵢ` \\[J\\], zero with every centre of mass
             at the base origin.
-        mass_placement (MassPlacementName | None | Unset):
-        results (list[DynamicsResult] | None | Unset): Batch request: one result per item, in order.
     """
 
     arm: ArmName
@@ -55,6 +53,7 @@ class DynamicsResponse:
     units: Units
     dynamics_model: DynamicsModelName
     gravity: list[float]
+    mass_placement: MassPlacementName | None | Unset = UNSET
     torques: JointsOut | None | Unset = UNSET
     joint_accelerations: JointsOut | None | Unset = UNSET
     effort_limit_exceeded: list[str] | None | Unset = UNSET
@@ -64,8 +63,6 @@ class DynamicsResponse:
     gravity_torques: JointsOut | None | Unset = UNSET
     kinetic_energy: float | None | Unset = UNSET
     potential_energy: float | None | Unset = UNSET
-    mass_placement: MassPlacementName | None | Unset = UNSET
-    results: list[DynamicsResult] | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -80,6 +77,14 @@ class DynamicsResponse:
         dynamics_model = self.dynamics_model.value
 
         gravity = self.gravity
+
+        mass_placement: None | str | Unset
+        if isinstance(self.mass_placement, Unset):
+            mass_placement = UNSET
+        elif isinstance(self.mass_placement, MassPlacementName):
+            mass_placement = self.mass_placement.value
+        else:
+            mass_placement = self.mass_placement
 
         torques: dict[str, Any] | None | Unset
         if isinstance(self.torques, Unset):
@@ -160,26 +165,6 @@ class DynamicsResponse:
         else:
             potential_energy = self.potential_energy
 
-        mass_placement: None | str | Unset
-        if isinstance(self.mass_placement, Unset):
-            mass_placement = UNSET
-        elif isinstance(self.mass_placement, MassPlacementName):
-            mass_placement = self.mass_placement.value
-        else:
-            mass_placement = self.mass_placement
-
-        results: list[dict[str, Any]] | None | Unset
-        if isinstance(self.results, Unset):
-            results = UNSET
-        elif isinstance(self.results, list):
-            results = []
-            for results_type_0_item_data in self.results:
-                results_type_0_item = results_type_0_item_data.to_dict()
-                results.append(results_type_0_item)
-
-        else:
-            results = self.results
-
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -191,6 +176,8 @@ class DynamicsResponse:
                 "gravity": gravity,
             }
         )
+        if mass_placement is not UNSET:
+            field_dict["mass_placement"] = mass_placement
         if torques is not UNSET:
             field_dict["torques"] = torques
         if joint_accelerations is not UNSET:
@@ -209,16 +196,11 @@ class DynamicsResponse:
             field_dict["kinetic_energy"] = kinetic_energy
         if potential_energy is not UNSET:
             field_dict["potential_energy"] = potential_energy
-        if mass_placement is not UNSET:
-            field_dict["mass_placement"] = mass_placement
-        if results is not UNSET:
-            field_dict["results"] = results
 
         return field_dict
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.dynamics_result import DynamicsResult  # noqa: PLC0415
         from ..models.joints_out import JointsOut  # noqa: PLC0415
         from ..models.units import Units  # noqa: PLC0415
 
@@ -232,6 +214,23 @@ class DynamicsResponse:
         dynamics_model = DynamicsModelName(d.pop("dynamics_model"))
 
         gravity = cast(list[float], d.pop("gravity"))
+
+        def _parse_mass_placement(data: object) -> MassPlacementName | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                mass_placement_type_0 = MassPlacementName(data)
+
+                return mass_placement_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(MassPlacementName | None | Unset, data)
+
+        mass_placement = _parse_mass_placement(d.pop("mass_placement", UNSET))
 
         def _parse_torques(data: object) -> JointsOut | None | Unset:
             if data is None:
@@ -380,51 +379,13 @@ class DynamicsResponse:
 
         potential_energy = _parse_potential_energy(d.pop("potential_energy", UNSET))
 
-        def _parse_mass_placement(data: object) -> MassPlacementName | None | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            try:
-                if not isinstance(data, str):
-                    raise TypeError()
-                mass_placement_type_0 = MassPlacementName(data)
-
-                return mass_placement_type_0
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            return cast(MassPlacementName | None | Unset, data)
-
-        mass_placement = _parse_mass_placement(d.pop("mass_placement", UNSET))
-
-        def _parse_results(data: object) -> list[DynamicsResult] | None | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            try:
-                if not isinstance(data, list):
-                    raise TypeError()
-                results_type_0 = []
-                _results_type_0 = data
-                for results_type_0_item_data in _results_type_0:
-                    results_type_0_item = DynamicsResult.from_dict(results_type_0_item_data)
-
-                    results_type_0.append(results_type_0_item)
-
-                return results_type_0
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            return cast(list[DynamicsResult] | None | Unset, data)
-
-        results = _parse_results(d.pop("results", UNSET))
-
-        dynamics_response = cls(
+        dynamics_single_response = cls(
             arm=arm,
             frame=frame,
             units=units,
             dynamics_model=dynamics_model,
             gravity=gravity,
+            mass_placement=mass_placement,
             torques=torques,
             joint_accelerations=joint_accelerations,
             effort_limit_exceeded=effort_limit_exceeded,
@@ -434,12 +395,10 @@ class DynamicsResponse:
             gravity_torques=gravity_torques,
             kinetic_energy=kinetic_energy,
             potential_energy=potential_energy,
-            mass_placement=mass_placement,
-            results=results,
         )
 
-        dynamics_response.additional_properties = d
-        return dynamics_response
+        dynamics_single_response.additional_properties = d
+        return dynamics_single_response
 
     @property
     def additional_keys(self) -> list[str]:

@@ -12,41 +12,36 @@ from ..models.model_name import ModelName
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
-    from ..models.fk_result import FkResult
     from ..models.link_pose import LinkPose
     from ..models.pose_out import PoseOut
     from ..models.units import Units
 
 
-T = TypeVar("T", bound="FkResponse")
+T = TypeVar("T", bound="FkSingleResponse")
 
 
 @_attrs_define
-class FkResponse:
-    """The answer to a forward kinematics request.
+class FkSingleResponse:
+    """One problem
 
     Attributes:
-        arm (ArmName): Which arm.
+        arm (ArmName): Which arm a request is for (`both`: see [`ArmSelection`]); answers echo it.
         frame (FrameName): The frame poses are expressed in.
         model (ModelName): The kinematic model.
         units (Units): Units used in a response.
-        pose (None | PoseOut | Unset):
-        links (list[LinkPose] | None | Unset): Single request with `links: true`: every frame.
-        results (list[FkResult] | None | Unset): Batch request: one result per configuration, in order.
+        pose (PoseOut): A pose in a response, in every common form.
+        links (list[LinkPose] | None | Unset): With `links: true`: every joint frame, then `hand` (and `tool`).
     """
 
     arm: ArmName
     frame: FrameName
     model: ModelName
     units: Units
-    pose: None | PoseOut | Unset = UNSET
+    pose: PoseOut
     links: list[LinkPose] | None | Unset = UNSET
-    results: list[FkResult] | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
-        from ..models.pose_out import PoseOut  # noqa: PLC0415
-
         arm = self.arm.value
 
         frame = self.frame.value
@@ -55,13 +50,7 @@ class FkResponse:
 
         units = self.units.to_dict()
 
-        pose: dict[str, Any] | None | Unset
-        if isinstance(self.pose, Unset):
-            pose = UNSET
-        elif isinstance(self.pose, PoseOut):
-            pose = self.pose.to_dict()
-        else:
-            pose = self.pose
+        pose = self.pose.to_dict()
 
         links: list[dict[str, Any]] | None | Unset
         if isinstance(self.links, Unset):
@@ -75,18 +64,6 @@ class FkResponse:
         else:
             links = self.links
 
-        results: list[dict[str, Any]] | None | Unset
-        if isinstance(self.results, Unset):
-            results = UNSET
-        elif isinstance(self.results, list):
-            results = []
-            for results_type_0_item_data in self.results:
-                results_type_0_item = results_type_0_item_data.to_dict()
-                results.append(results_type_0_item)
-
-        else:
-            results = self.results
-
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -95,20 +72,16 @@ class FkResponse:
                 "frame": frame,
                 "model": model,
                 "units": units,
+                "pose": pose,
             }
         )
-        if pose is not UNSET:
-            field_dict["pose"] = pose
         if links is not UNSET:
             field_dict["links"] = links
-        if results is not UNSET:
-            field_dict["results"] = results
 
         return field_dict
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.fk_result import FkResult  # noqa: PLC0415
         from ..models.link_pose import LinkPose  # noqa: PLC0415
         from ..models.pose_out import PoseOut  # noqa: PLC0415
         from ..models.units import Units  # noqa: PLC0415
@@ -122,22 +95,7 @@ class FkResponse:
 
         units = Units.from_dict(d.pop("units"))
 
-        def _parse_pose(data: object) -> None | PoseOut | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            try:
-                if not isinstance(data, dict):
-                    raise TypeError()
-                pose_type_0 = PoseOut.from_dict(data)
-
-                return pose_type_0
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            return cast(None | PoseOut | Unset, data)
-
-        pose = _parse_pose(d.pop("pose", UNSET))
+        pose = PoseOut.from_dict(d.pop("pose"))
 
         def _parse_links(data: object) -> list[LinkPose] | None | Unset:
             if data is None:
@@ -161,40 +119,17 @@ class FkResponse:
 
         links = _parse_links(d.pop("links", UNSET))
 
-        def _parse_results(data: object) -> list[FkResult] | None | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            try:
-                if not isinstance(data, list):
-                    raise TypeError()
-                results_type_0 = []
-                _results_type_0 = data
-                for results_type_0_item_data in _results_type_0:
-                    results_type_0_item = FkResult.from_dict(results_type_0_item_data)
-
-                    results_type_0.append(results_type_0_item)
-
-                return results_type_0
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            return cast(list[FkResult] | None | Unset, data)
-
-        results = _parse_results(d.pop("results", UNSET))
-
-        fk_response = cls(
+        fk_single_response = cls(
             arm=arm,
             frame=frame,
             model=model,
             units=units,
             pose=pose,
             links=links,
-            results=results,
         )
 
-        fk_response.additional_properties = d
-        return fk_response
+        fk_single_response.additional_properties = d
+        return fk_single_response
 
     @property
     def additional_keys(self) -> list[str]:

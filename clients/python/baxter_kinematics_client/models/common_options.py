@@ -1,0 +1,198 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any, TypeVar, cast
+
+from attrs import define as _attrs_define
+from attrs import field as _attrs_field
+
+from ..models.angle_unit import AngleUnit
+from ..models.arm_selection import ArmSelection
+from ..models.frame_name import FrameName
+from ..models.model_name import ModelName
+from ..types import UNSET, Unset
+
+if TYPE_CHECKING:
+    from ..models.pose_in import PoseIn
+
+
+T = TypeVar("T", bound="CommonOptions")
+
+
+@_attrs_define
+class CommonOptions:
+    """The options every request shares (flattened into it). An endpoint that does not use one of
+    them (say [`Takes::tool`]) answers 422 naming it.
+
+        Attributes:
+            arm (ArmSelection | Unset): The `arm` of a request: one arm, or `both` (only where an endpoint says so;
+                elsewhere 422).
+            frame (FrameName | None | Unset):
+            model (ModelName | None | Unset):
+            angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
+            check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
+            tool (None | PoseIn | Unset):
+    """
+
+    arm: ArmSelection | Unset = UNSET
+    frame: FrameName | None | Unset = UNSET
+    model: ModelName | None | Unset = UNSET
+    angle_unit: AngleUnit | Unset = UNSET
+    check_limits: bool | Unset = UNSET
+    tool: None | PoseIn | Unset = UNSET
+    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
+
+    def to_dict(self) -> dict[str, Any]:
+        from ..models.pose_in import PoseIn  # noqa: PLC0415
+
+        arm: str | Unset = UNSET
+        if not isinstance(self.arm, Unset):
+            arm = self.arm.value
+
+        frame: None | str | Unset
+        if isinstance(self.frame, Unset):
+            frame = UNSET
+        elif isinstance(self.frame, FrameName):
+            frame = self.frame.value
+        else:
+            frame = self.frame
+
+        model: None | str | Unset
+        if isinstance(self.model, Unset):
+            model = UNSET
+        elif isinstance(self.model, ModelName):
+            model = self.model.value
+        else:
+            model = self.model
+
+        angle_unit: str | Unset = UNSET
+        if not isinstance(self.angle_unit, Unset):
+            angle_unit = self.angle_unit.value
+
+        check_limits = self.check_limits
+
+        tool: dict[str, Any] | None | Unset
+        if isinstance(self.tool, Unset):
+            tool = UNSET
+        elif isinstance(self.tool, PoseIn):
+            tool = self.tool.to_dict()
+        else:
+            tool = self.tool
+
+        field_dict: dict[str, Any] = {}
+        field_dict.update(self.additional_properties)
+        field_dict.update({})
+        if arm is not UNSET:
+            field_dict["arm"] = arm
+        if frame is not UNSET:
+            field_dict["frame"] = frame
+        if model is not UNSET:
+            field_dict["model"] = model
+        if angle_unit is not UNSET:
+            field_dict["angle_unit"] = angle_unit
+        if check_limits is not UNSET:
+            field_dict["check_limits"] = check_limits
+        if tool is not UNSET:
+            field_dict["tool"] = tool
+
+        return field_dict
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.pose_in import PoseIn  # noqa: PLC0415
+
+        d = dict(src_dict)
+        _arm = d.pop("arm", UNSET)
+        arm: ArmSelection | Unset
+        if isinstance(_arm, Unset):
+            arm = UNSET
+        else:
+            arm = ArmSelection(_arm)
+
+        def _parse_frame(data: object) -> FrameName | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                frame_type_0 = FrameName(data)
+
+                return frame_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(FrameName | None | Unset, data)
+
+        frame = _parse_frame(d.pop("frame", UNSET))
+
+        def _parse_model(data: object) -> ModelName | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                model_type_0 = ModelName(data)
+
+                return model_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(ModelName | None | Unset, data)
+
+        model = _parse_model(d.pop("model", UNSET))
+
+        _angle_unit = d.pop("angle_unit", UNSET)
+        angle_unit: AngleUnit | Unset
+        if isinstance(_angle_unit, Unset):
+            angle_unit = UNSET
+        else:
+            angle_unit = AngleUnit(_angle_unit)
+
+        check_limits = d.pop("check_limits", UNSET)
+
+        def _parse_tool(data: object) -> None | PoseIn | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                tool_type_0 = PoseIn.from_dict(data)
+
+                return tool_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | PoseIn | Unset, data)
+
+        tool = _parse_tool(d.pop("tool", UNSET))
+
+        common_options = cls(
+            arm=arm,
+            frame=frame,
+            model=model,
+            angle_unit=angle_unit,
+            check_limits=check_limits,
+            tool=tool,
+        )
+
+        common_options.additional_properties = d
+        return common_options
+
+    @property
+    def additional_keys(self) -> list[str]:
+        return list(self.additional_properties.keys())
+
+    def __getitem__(self, key: str) -> Any:
+        return self.additional_properties[key]
+
+    def __setitem__(self, key: str, value: Any) -> None:
+        self.additional_properties[key] = value
+
+    def __delitem__(self, key: str) -> None:
+        del self.additional_properties[key]
+
+    def __contains__(self, key: str) -> bool:
+        return key in self.additional_properties

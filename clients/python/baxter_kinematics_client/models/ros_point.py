@@ -1,0 +1,59 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any, TypeVar
+
+from attrs import define as _attrs_define
+
+T = TypeVar("T", bound="RosPoint")
+
+
+@_attrs_define
+class RosPoint:
+    """`geometry_msgs/Point` \\[m\\].
+
+    Attributes:
+        x (float): x \\[m\\].
+        y (float): y \\[m\\].
+        z (float): z \\[m\\].
+    """
+
+    x: float
+    y: float
+    z: float
+
+    def to_dict(self) -> dict[str, Any]:
+        x = self.x
+
+        y = self.y
+
+        z = self.z
+
+        field_dict: dict[str, Any] = {}
+
+        field_dict.update(
+            {
+                "x": x,
+                "y": y,
+                "z": z,
+            }
+        )
+
+        return field_dict
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        d = dict(src_dict)
+        x = d.pop("x")
+
+        y = d.pop("y")
+
+        z = d.pop("z")
+
+        ros_point = cls(
+            x=x,
+            y=y,
+            z=z,
+        )
+
+        return ros_point
