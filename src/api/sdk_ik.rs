@@ -194,7 +194,6 @@ service's own seed). Each pose has a 50 ms budget over its seeds.",
         (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
         (status = 415, description = "Not JSON", body = Problem, content_type = "application/problem+json"),
         (status = 422, description = "Invalid request (frame, quaternion, seeds, seed_mode, batch cap)", body = Problem, content_type = "application/problem+json"),
-        (status = 503, description = "Overloaded or timed out; retry after the given seconds", body = Problem, content_type = "application/problem+json"),
     ),
 )]
 pub async fn ik_service(
