@@ -42,7 +42,8 @@ fn post_paths() -> &'static [String] {
             .unwrap()
             .iter()
             .filter(|(_, i)| i.get("post").is_some())
-            .map(|(p, _)| p.clone())
+            // A path parameter takes a valid value (the SDK route's limb).
+            .map(|(p, _)| p.replace("{limb}", "left"))
             .collect()
     })
 }
