@@ -16,6 +16,7 @@
 //! | [`trajectory`] | time-scaled joint trajectories through waypoints, and their plots |
 //! | [`simulate`] | forward-dynamics simulation (RK4) under joint-torque controllers |
 //! | [`viewer`] | the browser viewer's page and its embedded assets (three.js, the robot's meshes) |
+//! | [`sdk`] | the Baxter SDK's `SolvePositionIK` service shape: checks, seeds, answers |
 //! | [`api`] | the HTTP layer: router, request and response types, validation, errors, OpenAPI |
 //!
 //! The math core ([`math`], [`model`], [`kinematics`], [`dynamics`]) never sees JSON or HTTP: the
@@ -46,6 +47,7 @@ pub mod kinematics;
 pub mod math;
 pub mod model;
 pub mod plot;
+pub mod sdk;
 pub mod simulate;
 pub mod trajectory;
 pub mod viewer;

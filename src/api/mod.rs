@@ -14,6 +14,8 @@
 //! | [`extract`], [`error`] | the JSON body extractor and the one problem+json error |
 //! | [`fast_fk`] | the fenced FK fast path (batch reader, pose writer, body of parts) |
 //! | `fk`, `ik`, `jacobian`, `velocity`, `dynamics`, `workspace`, `trajectory`, `simulate` | one file per endpoint: its request and answer types, validation, a thin handler |
+//! | [`ws`] | `GET /ws`: a WebSocket stream of requests run through [`dispatch`], IK tracking |
+//! | [`sdk_ik`] | the Baxter SDK's IK service route (JSON in and out; [`crate::sdk`] does the work) |
 //! | [`robot`], [`metrics`], [`ops`] | `GET /robot`, health, metrics; the operations layers |
 //!
 //! ## One way to read and answer, with or without HTTP
@@ -55,11 +57,13 @@ pub mod jacobian;
 pub mod metrics;
 pub mod ops;
 pub mod robot;
+pub mod sdk_ik;
 pub mod simulate;
 pub mod trajectory;
 pub mod velocity;
 pub mod wire;
 pub mod workspace;
+pub mod ws;
 
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
@@ -83,11 +87,27 @@ pub struct ServiceLimits {
     pub body_limit: usize,
     /// Largest batch (`configurations`, `targets`).
     pub max_batch: usize,
+    /// `GET /ws`: largest message \[bytes\]; a larger one closes the stream (code 1009).
+    pub ws_max_message: usize,
+    /// `GET /ws`: most answers held for one write; a client that does not read its answers is not
+    /// read either.
+    pub ws_max_in_flight: usize,
+    /// `GET /ws`: a stream without a message for this long is closed \[ms\].
+    pub ws_idle_timeout_ms: u64,
+    /// `GET /ws`: most streams open at once (the upgrade of one more is answered 503).
+    pub ws_max_streams: usize,
 }
 
 impl Default for ServiceLimits {
     fn default() -> Self {
-        Self { body_limit: 8 * 1024 * 1024, max_batch: 10_000 }
+        Self {
+            body_limit: 8 * 1024 * 1024,
+            max_batch: 10_000,
+            ws_max_message: 1024 * 1024,
+            ws_max_in_flight: 256,
+            ws_idle_timeout_ms: 60_000,
+            ws_max_streams: 256,
+        }
     }
 }
 
@@ -102,17 +122,21 @@ pub struct AppState {
     pub ready: Arc<AtomicBool>,
     /// The collision model of the whole robot.
     pub collision: Arc<crate::collision::CollisionModel>,
+    /// One permit per open `GET /ws` stream (`limits.ws_max_streams`).
+    pub ws_streams: Arc<tokio::sync::Semaphore>,
 }
 
 impl AppState {
     /// State for `robot` with `limits`; ready once the model's self-check passes.
     pub fn new(robot: Robot, limits: ServiceLimits) -> Self {
         let ready = crate::kinematics::self_check::self_check(&robot).is_ok();
+        let ws_streams = Arc::new(tokio::sync::Semaphore::new(limits.ws_max_streams));
         Self {
             robot: Arc::new(robot),
             limits: Arc::new(limits),
             ready: Arc::new(AtomicBool::new(ready)),
             collision: crate::collision::CollisionModel::embedded_shared(),
+            ws_streams,
         }
     }
 
@@ -140,6 +164,8 @@ impl AppState {
         (name = "model", description = "The robot model"),
         (name = "trajectories", description = "Time-scaled joint trajectories through waypoints"),
         (name = "operations", description = "Health and readiness"),
+        (name = "streaming", description = "One WebSocket, many requests: every compute operation, answered in order"),
+        (name = "sdk", description = "The Baxter SDK's own service shapes (baxter_core_msgs), for lab scripts written for the robot"),
     )
 )]
 struct ApiDoc;
@@ -160,6 +186,8 @@ fn routes() -> (Router<AppState>, utoipa::openapi::OpenApi) {
         .routes(routes!(robot::healthz))
         .routes(routes!(robot::readyz))
         .routes(routes!(metrics::metrics))
+        .routes(routes!(ws::ws))
+        .routes(routes!(sdk_ik::ik_service))
         .split_for_parts();
     ops::document(&mut doc);
     (router, doc)
