@@ -22,6 +22,12 @@ fn bodies(op: Op) -> Vec<Value> {
         json!({"joints": q, "frame": "nowhere"}),
     ];
     let own = match op {
+        Op::Collision => vec![
+            json!({"joints": {"left": q}}),
+            json!({"joints": {"left": q, "right": q}, "distances": true}),
+            json!({"configurations": [{"left": q}, {}], "padding": 0.01}),
+            json!({"joints": {"left": q}, "obstacles": [{"name": "b", "shape": "box", "size": {"x": 0, "y": 1, "z": 1}}]}),
+        ],
         Op::Fk => vec![
             json!({"joints": q}),
             json!({"joints": named, "links": true, "angle_unit": "deg"}),
@@ -115,9 +121,10 @@ async fn both_arms_go_only_where_they_are_taken() {
         };
         let (status, problem) = dispatch_value(&state, op, body);
         assert_eq!(status.as_u16(), 422, "{problem}");
-        // /fk and /ik take both arms and refuse the one-arm shape; the others refuse "both".
+        // /fk, /ik and /collision take both arms and refuse the one-arm shape; the others refuse
+        // "both".
         let pointer = match op {
-            Op::Fk => "/joints",
+            Op::Fk | Op::Collision => "/joints",
             Op::Ik => "/target",
             _ => "/arm",
         };

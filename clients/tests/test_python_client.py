@@ -20,6 +20,7 @@ import pytest
 
 from baxter_kinematics_client import AuthenticatedClient
 from baxter_kinematics_client import models as m
+from baxter_kinematics_client.api.collision import collision
 from baxter_kinematics_client.api.dynamics import dynamics, simulate
 from baxter_kinematics_client.api.kinematics import fk, ik, jacobian, velocity, workspace
 from baxter_kinematics_client.api.model import robot
@@ -157,6 +158,31 @@ def test_robot_describes_both_arms(client, reference):
     assert len(answer.dh.exact) == 7
     # The seed paper's table: 270.35 mm from the shoulder to S1 and 69 mm offsets (its lengths).
     assert answer.dh.paper[0].d == pytest.approx(0.27035) and answer.dh.paper[0].a == pytest.approx(0.069)
+
+
+# --- collision ------------------------------------------------------------------------------
+
+
+@covers("POST", "/collision")
+def test_collision_agrees_with_the_reference(client):
+    """The whole robot's self-collision against Pinocchio + coal (tests/fixtures/vectors/collision.json)."""
+    samples = json.loads((VECTORS / "collision.json").read_text())["samples"]
+    for s in samples[3:13]:
+        body = m.CollisionRequest.from_dict({"joints": {"left": s["left"], "right": s["right"]}, "distances": True})
+        answer = collision.sync(client=client, body=body)
+        assert not isinstance(answer, m.Problem), answer.to_dict()
+        got = answer.to_dict()
+        assert got["in_collision"] == s["in_collision"], (s, got)
+        pairs = {"|".join(sorted((c["a"], c["b"]))) for c in got["colliding"]}
+        assert pairs == {"|".join(sorted(p.split("|"))) for p in s["colliding"]}, (pairs, s["colliding"])
+        if not s["in_collision"]:
+            assert abs(got["min_distance"] - s["min_distance"]) <= 1e-3, (got["min_distance"], s["min_distance"])
+    # The SDK's tucked pose collides on the URDF's collision geometry; a batch answers in order.
+    tucked = {"left": [-1.0, -2.07, 3.0, 2.55, 0.0, 0.01, 0.0], "right": [1.0, -2.07, -3.0, 2.55, -0.0, 0.01, 0.0]}
+    batch = collision.sync(client=client, body=m.CollisionRequest.from_dict({"configurations": [tucked, {}]}))
+    assert not isinstance(batch, m.Problem), batch.to_dict()
+    results = batch.to_dict()["results"]
+    assert [r["in_collision"] for r in results] == [True, False], results
 
 
 # --- kinematics -----------------------------------------------------------------------------

@@ -127,11 +127,13 @@ pub enum Op {
     Velocity,
     /// `POST /dynamics`.
     Dynamics,
+    /// `POST /collision`.
+    Collision,
 }
 
 impl Op {
     /// Every operation.
-    pub const ALL: [Op; 5] = [Op::Fk, Op::Ik, Op::Jacobian, Op::Velocity, Op::Dynamics];
+    pub const ALL: [Op; 6] = [Op::Fk, Op::Ik, Op::Jacobian, Op::Velocity, Op::Dynamics, Op::Collision];
 
     /// The operation's name (its path without the slash).
     pub fn name(self) -> &'static str {
@@ -141,6 +143,7 @@ impl Op {
             Op::Jacobian => "jacobian",
             Op::Velocity => "velocity",
             Op::Dynamics => "dynamics",
+            Op::Collision => "collision",
         }
     }
 

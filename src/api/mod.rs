@@ -315,6 +315,7 @@ pub fn dispatch(state: &AppState, op: endpoint::Op, body: &[u8]) -> (StatusCode,
         Op::Jacobian => run::<jacobian::JacobianOp>(state, body, None),
         Op::Velocity => run::<velocity::VelocityOp>(state, body, None),
         Op::Dynamics => run::<dynamics::DynamicsOp>(state, body, None),
+        Op::Collision => run::<collision::CollisionOp>(state, body, None),
     });
     match reply {
         Ok(r) => (StatusCode::OK, r.into_bytes()),

@@ -1,7 +1,7 @@
 //! `GET /ws`: one WebSocket, many requests.
 //!
 //! Each text message is one request `{"id": any, "op": "fk" | "ik" | "jacobian" | "velocity" |
-//! "dynamics", "body": {...}}`, `body` exactly the POST body of that endpoint; each is answered,
+//! "dynamics" | "collision", "body": {...}}`, `body` exactly the POST body of that endpoint; each is answered,
 //! in order, by one text message `{"id", "status", "body"}`: the request's `id` (verbatim; `null`
 //! when it could not be read), the HTTP status the POST would have had, and its answer or
 //! problem+json. The body runs through [`crate::api::dispatch`], the very path of the POST
@@ -57,7 +57,7 @@ const CLOSE_NORMAL: u16 = 1000;
     tag = "streaming",
     summary = "A WebSocket stream of compute requests.",
     description = "Upgrades to a WebSocket. Each text message is one request \
-`{\"id\": any, \"op\": \"fk\" | \"ik\" | \"jacobian\" | \"velocity\" | \"dynamics\", \"body\": {...}}` with \
+`{\"id\": any, \"op\": \"fk\" | \"ik\" | \"jacobian\" | \"velocity\" | \"dynamics\" | \"collision\", \"body\": {...}}` with \
 `body` the POST body of that endpoint; answers come in order as `{\"id\", \"status\", \"body\"}` (the \
 HTTP status and the answer or problem+json the POST would have had). An `ik` request without `seed` \
 is seeded by the stream's previous solution for the same arm (its `closest` after a failure). A \

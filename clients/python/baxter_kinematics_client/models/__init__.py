@@ -7,8 +7,15 @@ from .arm_name import ArmName
 from .arm_selection import ArmSelection
 from .arms import Arms
 from .axis import Axis
+from .both_arms import BothArms
 from .bounding_box import BoundingBox
+from .branches_out import BranchesOut
+from .closest_out import ClosestOut
+from .collision_request import CollisionRequest
+from .collision_response import CollisionResponse
+from .collision_result import CollisionResult
 from .common_options import CommonOptions
+from .contact_out import ContactOut
 from .control_name import ControlName
 from .damping_in import DampingIn
 from .dh_row_info import DhRowInfo
@@ -23,9 +30,14 @@ from .dynamics_result import DynamicsResult
 from .dynamics_single_response import DynamicsSingleResponse
 from .effort_report import EffortReport
 from .effort_violation import EffortViolation
+from .errors_per_arm import ErrorsPerArm
 from .expressed_in_name import ExpressedInName
 from .field_error import FieldError
 from .fk_batch_response import FkBatchResponse
+from .fk_both_batch_response import FkBothBatchResponse
+from .fk_both_head import FkBothHead
+from .fk_both_result import FkBothResult
+from .fk_both_single_response import FkBothSingleResponse
 from .fk_head import FkHead
 from .fk_request import FkRequest
 from .fk_result import FkResult
@@ -33,7 +45,13 @@ from .fk_single_response import FkSingleResponse
 from .frame_name import FrameName
 from .gains_in import GainsIn
 from .health import Health
+from .hold_out import HoldOut
 from .ik_batch_response import IkBatchResponse
+from .ik_both_batch_response import IkBothBatchResponse
+from .ik_both_head import IkBothHead
+from .ik_both_result import IkBothResult
+from .ik_both_single_response import IkBothSingleResponse
+from .ik_both_solution_out import IkBothSolutionOut
 from .ik_closest_out import IkClosestOut
 from .ik_head import IkHead
 from .ik_method import IkMethod
@@ -53,30 +71,43 @@ from .jacobian_result import JacobianResult
 from .jacobian_single_response import JacobianSingleResponse
 from .joint_info import JointInfo
 from .joint_ranges import JointRanges
+from .joint_trajectory_out import JointTrajectoryOut
+from .joint_trajectory_point_out import JointTrajectoryPointOut
 from .joint_vector_schema_type_1 import JointVectorSchemaType1
 from .joint_vector_schema_type_2 import JointVectorSchemaType2
 from .joints_out import JointsOut
+from .joints_per_arm import JointsPerArm
+from .limit_stretch import LimitStretch
 from .link_mass import LinkMass
 from .link_pose import LinkPose
 from .mass_placement_name import MassPlacementName
 from .method_name import MethodName
 from .model_name import ModelName
 from .null_space_in import NullSpaceIn
+from .object_input import ObjectInput
 from .objective import Objective
 from .output_format import OutputFormat
+from .pair_out import PairOut
+from .path_kind import PathKind
 from .payload_in import PayloadIn
 from .per_joint_schema_type_1_type_1 import PerJointSchemaType1Type1
 from .per_joint_schema_type_1_type_2 import PerJointSchemaType1Type2
+from .pose_error_out import PoseErrorOut
 from .pose_in import PoseIn
 from .pose_out import PoseOut
+from .pose_per_arm import PosePerArm
+from .poses_per_arm import PosesPerArm
 from .position import Position
 from .problem import Problem
 from .profile_name import ProfileName
+from .quat import Quat
 from .quaternion import Quaternion
 from .query_out import QueryOut
 from .reach import Reach
 from .residual_norm import ResidualNorm
 from .robot_response import RobotResponse
+from .robot_units import RobotUnits
+from .ros_duration_out import RosDurationOut
 from .ros_header import RosHeader
 from .ros_joint_state import RosJointState
 from .ros_point import RosPoint
@@ -85,6 +116,8 @@ from .ros_pose_stamped import RosPoseStamped
 from .ros_quaternion import RosQuaternion
 from .ros_time import RosTime
 from .rpy import Rpy
+from .saturation_out import SaturationOut
+from .shape_pose import ShapePose
 from .simulate_request import SimulateRequest
 from .simulate_response import SimulateResponse
 from .singular_directions import SingularDirections
@@ -92,6 +125,7 @@ from .slice_in import SliceIn
 from .slice_out import SliceOut
 from .solve_position_ik_request import SolvePositionIkRequest
 from .solve_position_ik_response import SolvePositionIkResponse
+from .stopped_by import StoppedBy
 from .tolerance_in import ToleranceIn
 from .tracking_error import TrackingError
 from .trajectory_include import TrajectoryInclude
@@ -125,8 +159,15 @@ __all__ = (
     "Arms",
     "ArmSelection",
     "Axis",
+    "BothArms",
     "BoundingBox",
+    "BranchesOut",
+    "ClosestOut",
+    "CollisionRequest",
+    "CollisionResponse",
+    "CollisionResult",
     "CommonOptions",
+    "ContactOut",
     "ControlName",
     "DampingIn",
     "DhRowInfo",
@@ -141,9 +182,14 @@ __all__ = (
     "DynamicsSingleResponse",
     "EffortReport",
     "EffortViolation",
+    "ErrorsPerArm",
     "ExpressedInName",
     "FieldError",
     "FkBatchResponse",
+    "FkBothBatchResponse",
+    "FkBothHead",
+    "FkBothResult",
+    "FkBothSingleResponse",
     "FkHead",
     "FkRequest",
     "FkResult",
@@ -151,7 +197,13 @@ __all__ = (
     "FrameName",
     "GainsIn",
     "Health",
+    "HoldOut",
     "IkBatchResponse",
+    "IkBothBatchResponse",
+    "IkBothHead",
+    "IkBothResult",
+    "IkBothSingleResponse",
+    "IkBothSolutionOut",
     "IkClosestOut",
     "IkHead",
     "IkMethod",
@@ -172,29 +224,42 @@ __all__ = (
     "JointInfo",
     "JointRanges",
     "JointsOut",
+    "JointsPerArm",
+    "JointTrajectoryOut",
+    "JointTrajectoryPointOut",
     "JointVectorSchemaType1",
     "JointVectorSchemaType2",
+    "LimitStretch",
     "LinkMass",
     "LinkPose",
     "MassPlacementName",
     "MethodName",
     "ModelName",
     "NullSpaceIn",
+    "ObjectInput",
     "Objective",
     "OutputFormat",
+    "PairOut",
+    "PathKind",
     "PayloadIn",
     "PerJointSchemaType1Type1",
     "PerJointSchemaType1Type2",
+    "PoseErrorOut",
     "PoseIn",
     "PoseOut",
+    "PosePerArm",
+    "PosesPerArm",
     "Position",
     "Problem",
     "ProfileName",
+    "Quat",
     "Quaternion",
     "QueryOut",
     "Reach",
     "ResidualNorm",
     "RobotResponse",
+    "RobotUnits",
+    "RosDurationOut",
     "RosHeader",
     "RosJointState",
     "RosPoint",
@@ -203,6 +268,8 @@ __all__ = (
     "RosQuaternion",
     "RosTime",
     "Rpy",
+    "SaturationOut",
+    "ShapePose",
     "SimulateRequest",
     "SimulateResponse",
     "SingularDirections",
@@ -210,6 +277,7 @@ __all__ = (
     "SliceOut",
     "SolvePositionIkRequest",
     "SolvePositionIkResponse",
+    "StoppedBy",
     "ToleranceIn",
     "TrackingError",
     "TrajectoryInclude",

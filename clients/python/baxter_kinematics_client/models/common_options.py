@@ -14,6 +14,7 @@ from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
     from ..models.pose_in import PoseIn
+    from ..models.pose_per_arm import PosePerArm
 
 
 T = TypeVar("T", bound="CommonOptions")
@@ -31,7 +32,7 @@ class CommonOptions:
             model (ModelName | None | Unset):
             angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
             check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
-            tool (None | PoseIn | Unset):
+            tool (None | PoseIn | PosePerArm | Unset):
     """
 
     arm: ArmSelection | Unset = UNSET
@@ -39,11 +40,12 @@ class CommonOptions:
     model: ModelName | None | Unset = UNSET
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
-    tool: None | PoseIn | Unset = UNSET
+    tool: None | PoseIn | PosePerArm | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.pose_in import PoseIn  # noqa: PLC0415
+        from ..models.pose_per_arm import PosePerArm  # noqa: PLC0415
 
         arm: str | Unset = UNSET
         if not isinstance(self.arm, Unset):
@@ -76,6 +78,8 @@ class CommonOptions:
             tool = UNSET
         elif isinstance(self.tool, PoseIn):
             tool = self.tool.to_dict()
+        elif isinstance(self.tool, PosePerArm):
+            tool = self.tool.to_dict()
         else:
             tool = self.tool
 
@@ -100,6 +104,7 @@ class CommonOptions:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.pose_in import PoseIn  # noqa: PLC0415
+        from ..models.pose_per_arm import PosePerArm  # noqa: PLC0415
 
         d = dict(src_dict)
         _arm = d.pop("arm", UNSET)
@@ -152,7 +157,7 @@ class CommonOptions:
 
         check_limits = d.pop("check_limits", UNSET)
 
-        def _parse_tool(data: object) -> None | PoseIn | Unset:
+        def _parse_tool(data: object) -> None | PoseIn | PosePerArm | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -160,12 +165,20 @@ class CommonOptions:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                tool_type_0 = PoseIn.from_dict(data)
+                componentsschemas_pose_or_per_arm_type_0 = PoseIn.from_dict(data)
 
-                return tool_type_0
+                return componentsschemas_pose_or_per_arm_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(None | PoseIn | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_pose_or_per_arm_type_1 = PosePerArm.from_dict(data)
+
+                return componentsschemas_pose_or_per_arm_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | PoseIn | PosePerArm | Unset, data)
 
         tool = _parse_tool(d.pop("tool", UNSET))
 

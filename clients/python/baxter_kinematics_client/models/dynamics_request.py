@@ -21,6 +21,7 @@ if TYPE_CHECKING:
     from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2
     from ..models.payload_in import PayloadIn
     from ..models.pose_in import PoseIn
+    from ..models.pose_per_arm import PosePerArm
 
 
 T = TypeVar("T", bound="DynamicsRequest")
@@ -44,7 +45,7 @@ class DynamicsRequest:
             model (ModelName | None | Unset):
             angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
             check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
-            tool (None | PoseIn | Unset):
+            tool (None | PoseIn | PosePerArm | Unset):
             dynamics_model (DynamicsModelName | Unset): The dynamic model.
             mass_placement (MassPlacementName | None | Unset):
             gravity (list[float] | None | Unset): Gravitational acceleration `[gx, gy, gz]` \\[m/s²\\] in `frame` (default
@@ -65,7 +66,7 @@ class DynamicsRequest:
     model: ModelName | None | Unset = UNSET
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
-    tool: None | PoseIn | Unset = UNSET
+    tool: None | PoseIn | PosePerArm | Unset = UNSET
     dynamics_model: DynamicsModelName | Unset = UNSET
     mass_placement: MassPlacementName | None | Unset = UNSET
     gravity: list[float] | None | Unset = UNSET
@@ -83,6 +84,7 @@ class DynamicsRequest:
         from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
         from ..models.payload_in import PayloadIn  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
+        from ..models.pose_per_arm import PosePerArm  # noqa: PLC0415
 
         arm: str | Unset = UNSET
         if not isinstance(self.arm, Unset):
@@ -114,6 +116,8 @@ class DynamicsRequest:
         if isinstance(self.tool, Unset):
             tool = UNSET
         elif isinstance(self.tool, PoseIn):
+            tool = self.tool.to_dict()
+        elif isinstance(self.tool, PosePerArm):
             tool = self.tool.to_dict()
         else:
             tool = self.tool
@@ -263,6 +267,7 @@ class DynamicsRequest:
         from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
         from ..models.payload_in import PayloadIn  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
+        from ..models.pose_per_arm import PosePerArm  # noqa: PLC0415
 
         d = dict(src_dict)
         _arm = d.pop("arm", UNSET)
@@ -315,7 +320,7 @@ class DynamicsRequest:
 
         check_limits = d.pop("check_limits", UNSET)
 
-        def _parse_tool(data: object) -> None | PoseIn | Unset:
+        def _parse_tool(data: object) -> None | PoseIn | PosePerArm | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -323,12 +328,20 @@ class DynamicsRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                tool_type_0 = PoseIn.from_dict(data)
+                componentsschemas_pose_or_per_arm_type_0 = PoseIn.from_dict(data)
 
-                return tool_type_0
+                return componentsschemas_pose_or_per_arm_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(None | PoseIn | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_pose_or_per_arm_type_1 = PosePerArm.from_dict(data)
+
+                return componentsschemas_pose_or_per_arm_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | PoseIn | PosePerArm | Unset, data)
 
         tool = _parse_tool(d.pop("tool", UNSET))
 

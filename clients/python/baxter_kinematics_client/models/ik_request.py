@@ -19,6 +19,7 @@ if TYPE_CHECKING:
     from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1
     from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2
     from ..models.pose_in import PoseIn
+    from ..models.pose_per_arm import PosePerArm
     from ..models.tolerance_in import ToleranceIn
 
 
@@ -40,14 +41,17 @@ class IkRequest:
         model (ModelName | None | Unset):
         angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
         check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
-        tool (None | PoseIn | Unset):
-        target (None | PoseIn | Unset):
-        targets (list[PoseIn] | None | Unset): A batch of targets; the response has `results` in the same order. Every
-            other option
+        tool (None | PoseIn | PosePerArm | Unset):
+        target (None | PoseIn | PosePerArm | Unset):
+        targets (list[PoseIn | PosePerArm] | None | Unset): A batch of targets; the response has `results` in the same
+            order. Every other option
             applies to each target.
+        relative_pose (None | PoseIn | Unset):
         seed (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
         mode (IkModeName | Unset): What the end-effector must match.
-        fixed (IkRequestFixedType0 | None | Unset): Joints held at given values, keyed by name (`{"e0": 0.0}`).
+        fixed (IkRequestFixedType0 | None | Unset): Joints held at given values, keyed by name (`{"e0": 0.0}`); with
+            `"arm": "both"` keyed by
+            arm first (`{"left": {"e0": 0.0}}`).
         method (IkMethod | Unset): The solver.
         refine (bool | Unset): Geometric method: polish every branch to the exact model with the numeric solver.
         solutions (int | None | Unset): Distinct solutions wanted (default 1, at most 64); at least 0.1 rad apart in the
@@ -63,9 +67,10 @@ class IkRequest:
     model: ModelName | None | Unset = UNSET
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
-    tool: None | PoseIn | Unset = UNSET
-    target: None | PoseIn | Unset = UNSET
-    targets: list[PoseIn] | None | Unset = UNSET
+    tool: None | PoseIn | PosePerArm | Unset = UNSET
+    target: None | PoseIn | PosePerArm | Unset = UNSET
+    targets: list[PoseIn | PosePerArm] | None | Unset = UNSET
+    relative_pose: None | PoseIn | Unset = UNSET
     seed: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
     mode: IkModeName | Unset = UNSET
     fixed: IkRequestFixedType0 | None | Unset = UNSET
@@ -82,6 +87,7 @@ class IkRequest:
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
         from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
+        from ..models.pose_per_arm import PosePerArm  # noqa: PLC0415
         from ..models.tolerance_in import ToleranceIn  # noqa: PLC0415
 
         arm: str | Unset = UNSET
@@ -115,6 +121,8 @@ class IkRequest:
             tool = UNSET
         elif isinstance(self.tool, PoseIn):
             tool = self.tool.to_dict()
+        elif isinstance(self.tool, PosePerArm):
+            tool = self.tool.to_dict()
         else:
             tool = self.tool
 
@@ -122,6 +130,8 @@ class IkRequest:
         if isinstance(self.target, Unset):
             target = UNSET
         elif isinstance(self.target, PoseIn):
+            target = self.target.to_dict()
+        elif isinstance(self.target, PosePerArm):
             target = self.target.to_dict()
         else:
             target = self.target
@@ -132,11 +142,24 @@ class IkRequest:
         elif isinstance(self.targets, list):
             targets = []
             for targets_type_0_item_data in self.targets:
-                targets_type_0_item = targets_type_0_item_data.to_dict()
+                targets_type_0_item: dict[str, Any]
+                if isinstance(targets_type_0_item_data, PoseIn):
+                    targets_type_0_item = targets_type_0_item_data.to_dict()
+                else:
+                    targets_type_0_item = targets_type_0_item_data.to_dict()
+
                 targets.append(targets_type_0_item)
 
         else:
             targets = self.targets
+
+        relative_pose: dict[str, Any] | None | Unset
+        if isinstance(self.relative_pose, Unset):
+            relative_pose = UNSET
+        elif isinstance(self.relative_pose, PoseIn):
+            relative_pose = self.relative_pose.to_dict()
+        else:
+            relative_pose = self.relative_pose
 
         seed: dict[str, Any] | list[float] | None | Unset
         if isinstance(self.seed, Unset):
@@ -214,6 +237,8 @@ class IkRequest:
             field_dict["target"] = target
         if targets is not UNSET:
             field_dict["targets"] = targets
+        if relative_pose is not UNSET:
+            field_dict["relative_pose"] = relative_pose
         if seed is not UNSET:
             field_dict["seed"] = seed
         if mode is not UNSET:
@@ -241,6 +266,7 @@ class IkRequest:
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
         from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
+        from ..models.pose_per_arm import PosePerArm  # noqa: PLC0415
         from ..models.tolerance_in import ToleranceIn  # noqa: PLC0415
 
         d = dict(src_dict)
@@ -294,7 +320,7 @@ class IkRequest:
 
         check_limits = d.pop("check_limits", UNSET)
 
-        def _parse_tool(data: object) -> None | PoseIn | Unset:
+        def _parse_tool(data: object) -> None | PoseIn | PosePerArm | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -302,16 +328,24 @@ class IkRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                tool_type_0 = PoseIn.from_dict(data)
+                componentsschemas_pose_or_per_arm_type_0 = PoseIn.from_dict(data)
 
-                return tool_type_0
+                return componentsschemas_pose_or_per_arm_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(None | PoseIn | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_pose_or_per_arm_type_1 = PosePerArm.from_dict(data)
+
+                return componentsschemas_pose_or_per_arm_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | PoseIn | PosePerArm | Unset, data)
 
         tool = _parse_tool(d.pop("tool", UNSET))
 
-        def _parse_target(data: object) -> None | PoseIn | Unset:
+        def _parse_target(data: object) -> None | PoseIn | PosePerArm | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -319,16 +353,24 @@ class IkRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                target_type_0 = PoseIn.from_dict(data)
+                componentsschemas_pose_or_per_arm_type_0 = PoseIn.from_dict(data)
 
-                return target_type_0
+                return componentsschemas_pose_or_per_arm_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(None | PoseIn | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_pose_or_per_arm_type_1 = PosePerArm.from_dict(data)
+
+                return componentsschemas_pose_or_per_arm_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | PoseIn | PosePerArm | Unset, data)
 
         target = _parse_target(d.pop("target", UNSET))
 
-        def _parse_targets(data: object) -> list[PoseIn] | None | Unset:
+        def _parse_targets(data: object) -> list[PoseIn | PosePerArm] | None | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -339,16 +381,49 @@ class IkRequest:
                 targets_type_0 = []
                 _targets_type_0 = data
                 for targets_type_0_item_data in _targets_type_0:
-                    targets_type_0_item = PoseIn.from_dict(targets_type_0_item_data)
+
+                    def _parse_targets_type_0_item(data: object) -> PoseIn | PosePerArm:
+                        try:
+                            if not isinstance(data, dict):
+                                raise TypeError()
+                            componentsschemas_pose_or_per_arm_type_0 = PoseIn.from_dict(data)
+
+                            return componentsschemas_pose_or_per_arm_type_0
+                        except (TypeError, ValueError, AttributeError, KeyError):
+                            pass
+                        if not isinstance(data, dict):
+                            raise TypeError()
+                        componentsschemas_pose_or_per_arm_type_1 = PosePerArm.from_dict(data)
+
+                        return componentsschemas_pose_or_per_arm_type_1
+
+                    targets_type_0_item = _parse_targets_type_0_item(targets_type_0_item_data)
 
                     targets_type_0.append(targets_type_0_item)
 
                 return targets_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(list[PoseIn] | None | Unset, data)
+            return cast(list[PoseIn | PosePerArm] | None | Unset, data)
 
         targets = _parse_targets(d.pop("targets", UNSET))
+
+        def _parse_relative_pose(data: object) -> None | PoseIn | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                relative_pose_type_0 = PoseIn.from_dict(data)
+
+                return relative_pose_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | PoseIn | Unset, data)
+
+        relative_pose = _parse_relative_pose(d.pop("relative_pose", UNSET))
 
         def _parse_seed(data: object) -> JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset:
             if data is None:
@@ -469,6 +544,7 @@ class IkRequest:
             tool=tool,
             target=target,
             targets=targets,
+            relative_pose=relative_pose,
             seed=seed,
             mode=mode,
             fixed=fixed,

@@ -11,7 +11,10 @@ T = TypeVar("T", bound="IkRequestFixedType0")
 
 @_attrs_define
 class IkRequestFixedType0:
-    """Joints held at given values, keyed by name (`{"e0": 0.0}`)."""
+    """Joints held at given values, keyed by name (`{"e0": 0.0}`); with `"arm": "both"` keyed by
+    arm first (`{"left": {"e0": 0.0}}`).
+
+    """
 
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 

@@ -10,6 +10,7 @@ from ..models.ik_status_name import IkStatusName
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
+    from ..models.branches_out import BranchesOut
     from ..models.ik_closest_out import IkClosestOut
     from ..models.ik_solution_out import IkSolutionOut
 
@@ -27,14 +28,17 @@ class IkResult:
             inside the
             limits, with its true error).
         closest (IkClosestOut | None | Unset):
+        branches (BranchesOut | None | Unset):
     """
 
     status: IkStatusName
     solutions: list[IkSolutionOut]
     closest: IkClosestOut | None | Unset = UNSET
+    branches: BranchesOut | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.branches_out import BranchesOut  # noqa: PLC0415
         from ..models.ik_closest_out import IkClosestOut  # noqa: PLC0415
 
         status = self.status.value
@@ -52,6 +56,14 @@ class IkResult:
         else:
             closest = self.closest
 
+        branches: dict[str, Any] | None | Unset
+        if isinstance(self.branches, Unset):
+            branches = UNSET
+        elif isinstance(self.branches, BranchesOut):
+            branches = self.branches.to_dict()
+        else:
+            branches = self.branches
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -62,11 +74,14 @@ class IkResult:
         )
         if closest is not UNSET:
             field_dict["closest"] = closest
+        if branches is not UNSET:
+            field_dict["branches"] = branches
 
         return field_dict
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.branches_out import BranchesOut  # noqa: PLC0415
         from ..models.ik_closest_out import IkClosestOut  # noqa: PLC0415
         from ..models.ik_solution_out import IkSolutionOut  # noqa: PLC0415
 
@@ -97,10 +112,28 @@ class IkResult:
 
         closest = _parse_closest(d.pop("closest", UNSET))
 
+        def _parse_branches(data: object) -> BranchesOut | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                branches_type_0 = BranchesOut.from_dict(data)
+
+                return branches_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(BranchesOut | None | Unset, data)
+
+        branches = _parse_branches(d.pop("branches", UNSET))
+
         ik_result = cls(
             status=status,
             solutions=solutions,
             closest=closest,
+            branches=branches,
         )
 
         ik_result.additional_properties = d

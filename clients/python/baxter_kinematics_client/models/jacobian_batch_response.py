@@ -1,7 +1,7 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any, TypeVar
+from typing import TYPE_CHECKING, Any, TypeVar, cast
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
@@ -28,6 +28,8 @@ class JacobianBatchResponse:
         frame (FrameName): The frame poses are expressed in.
         expressed_in (ExpressedInName): The axes a Jacobian or twist is expressed in; the reference point is always the
             end-effector.
+        rows (list[str]): What the six rows of every Jacobian are: `["vx", "vy", "vz", "wx", "wy", "wz"]` (linear
+            velocity of the reference point, then angular velocity); columns are `s0` … `w2`.
         model (ModelName): The kinematic model.
         units (Units): Units used in a response.
         near_singular_threshold (float): The threshold `near_singular` was decided with (m/rad).
@@ -37,6 +39,7 @@ class JacobianBatchResponse:
     arm: ArmName
     frame: FrameName
     expressed_in: ExpressedInName
+    rows: list[str]
     model: ModelName
     units: Units
     near_singular_threshold: float
@@ -49,6 +52,8 @@ class JacobianBatchResponse:
         frame = self.frame.value
 
         expressed_in = self.expressed_in.value
+
+        rows = self.rows
 
         model = self.model.value
 
@@ -68,6 +73,7 @@ class JacobianBatchResponse:
                 "arm": arm,
                 "frame": frame,
                 "expressed_in": expressed_in,
+                "rows": rows,
                 "model": model,
                 "units": units,
                 "near_singular_threshold": near_singular_threshold,
@@ -89,6 +95,8 @@ class JacobianBatchResponse:
 
         expressed_in = ExpressedInName(d.pop("expressed_in"))
 
+        rows = cast(list[str], d.pop("rows"))
+
         model = ModelName(d.pop("model"))
 
         units = Units.from_dict(d.pop("units"))
@@ -106,6 +114,7 @@ class JacobianBatchResponse:
             arm=arm,
             frame=frame,
             expressed_in=expressed_in,
+            rows=rows,
             model=model,
             units=units,
             near_singular_threshold=near_singular_threshold,

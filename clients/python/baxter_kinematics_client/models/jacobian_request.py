@@ -17,6 +17,7 @@ if TYPE_CHECKING:
     from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1
     from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2
     from ..models.pose_in import PoseIn
+    from ..models.pose_per_arm import PosePerArm
 
 
 T = TypeVar("T", bound="JacobianRequest")
@@ -36,7 +37,7 @@ class JacobianRequest:
         model (ModelName | None | Unset):
         angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
         check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
-        tool (None | PoseIn | Unset):
+        tool (None | PoseIn | PosePerArm | Unset):
         expressed_in (ExpressedInName | Unset): The axes a Jacobian or twist is expressed in; the reference point is
             always the
             end-effector.
@@ -54,7 +55,7 @@ class JacobianRequest:
     model: ModelName | None | Unset = UNSET
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
-    tool: None | PoseIn | Unset = UNSET
+    tool: None | PoseIn | PosePerArm | Unset = UNSET
     expressed_in: ExpressedInName | Unset = UNSET
     joints: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
     configurations: list[JointVectorSchemaType1 | JointVectorSchemaType2 | list[float]] | None | Unset = UNSET
@@ -66,6 +67,7 @@ class JacobianRequest:
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
         from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
+        from ..models.pose_per_arm import PosePerArm  # noqa: PLC0415
 
         arm: str | Unset = UNSET
         if not isinstance(self.arm, Unset):
@@ -97,6 +99,8 @@ class JacobianRequest:
         if isinstance(self.tool, Unset):
             tool = UNSET
         elif isinstance(self.tool, PoseIn):
+            tool = self.tool.to_dict()
+        elif isinstance(self.tool, PosePerArm):
             tool = self.tool.to_dict()
         else:
             tool = self.tool
@@ -179,6 +183,7 @@ class JacobianRequest:
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
         from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
+        from ..models.pose_per_arm import PosePerArm  # noqa: PLC0415
 
         d = dict(src_dict)
         _arm = d.pop("arm", UNSET)
@@ -231,7 +236,7 @@ class JacobianRequest:
 
         check_limits = d.pop("check_limits", UNSET)
 
-        def _parse_tool(data: object) -> None | PoseIn | Unset:
+        def _parse_tool(data: object) -> None | PoseIn | PosePerArm | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -239,12 +244,20 @@ class JacobianRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                tool_type_0 = PoseIn.from_dict(data)
+                componentsschemas_pose_or_per_arm_type_0 = PoseIn.from_dict(data)
 
-                return tool_type_0
+                return componentsschemas_pose_or_per_arm_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(None | PoseIn | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_pose_or_per_arm_type_1 = PosePerArm.from_dict(data)
+
+                return componentsschemas_pose_or_per_arm_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | PoseIn | PosePerArm | Unset, data)
 
         tool = _parse_tool(d.pop("tool", UNSET))
 

@@ -29,6 +29,8 @@ class JacobianSingleResponse:
         frame (FrameName): The frame poses are expressed in.
         expressed_in (ExpressedInName): The axes a Jacobian or twist is expressed in; the reference point is always the
             end-effector.
+        rows (list[str]): What the six rows of every Jacobian are: `["vx", "vy", "vz", "wx", "wy", "wz"]` (linear
+            velocity of the reference point, then angular velocity); columns are `s0` … `w2`.
         model (ModelName): The kinematic model.
         units (Units): Units used in a response.
         near_singular_threshold (float): The threshold `near_singular` was decided with (m/rad).
@@ -46,6 +48,7 @@ class JacobianSingleResponse:
     arm: ArmName
     frame: FrameName
     expressed_in: ExpressedInName
+    rows: list[str]
     model: ModelName
     units: Units
     near_singular_threshold: float
@@ -67,6 +70,8 @@ class JacobianSingleResponse:
         frame = self.frame.value
 
         expressed_in = self.expressed_in.value
+
+        rows = self.rows
 
         model = self.model.value
 
@@ -111,6 +116,7 @@ class JacobianSingleResponse:
                 "arm": arm,
                 "frame": frame,
                 "expressed_in": expressed_in,
+                "rows": rows,
                 "model": model,
                 "units": units,
                 "near_singular_threshold": near_singular_threshold,
@@ -140,6 +146,8 @@ class JacobianSingleResponse:
         frame = FrameName(d.pop("frame"))
 
         expressed_in = ExpressedInName(d.pop("expressed_in"))
+
+        rows = cast(list[str], d.pop("rows"))
 
         model = ModelName(d.pop("model"))
 
@@ -194,6 +202,7 @@ class JacobianSingleResponse:
             arm=arm,
             frame=frame,
             expressed_in=expressed_in,
+            rows=rows,
             model=model,
             units=units,
             near_singular_threshold=near_singular_threshold,

@@ -2,6 +2,7 @@ from enum import StrEnum
 
 
 class OutputFormat(StrEnum):
+    CSV = "csv"
     JSON = "json"
     PNG = "png"
     SVG = "svg"

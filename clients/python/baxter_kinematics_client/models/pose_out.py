@@ -21,7 +21,11 @@ class PoseOut:
 
     Attributes:
         position (Position): A position \\[m\\].
-        orientation (Quaternion): A unit quaternion, scalar last.
+        orientation (Quaternion): A unit quaternion, scalar last, always an object `{"x", "y", "z", "w"}`: an array is
+            refused
+            (422 at its pointer), because its order — x, y, z, w (ROS, Eigen's coeffs) or w, x, y, z
+            (Eigen's constructor, many papers) — cannot be told from the numbers. Positions (`[x, y, z]`)
+            and rpy (`[roll, pitch, yaw]`) may be arrays: their order is not ambiguous.
         rotation (list[list[float]]): Rotation matrix, row-major.
         rpy (Rpy): Fixed-axis XYZ angles (roll about x, then pitch about y, then yaw about z), as ROS tf uses.
     """

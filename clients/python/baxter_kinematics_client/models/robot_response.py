@@ -9,6 +9,7 @@ from attrs import field as _attrs_field
 if TYPE_CHECKING:
     from ..models.arms import Arms
     from ..models.dh_tables import DhTables
+    from ..models.robot_units import RobotUnits
 
 
 T = TypeVar("T", bound="RobotResponse")
@@ -16,13 +17,14 @@ T = TypeVar("T", bound="RobotResponse")
 
 @_attrs_define
 class RobotResponse:
-    """The robot model the service computes with.
-
+    """
     Attributes:
         name (str): The URDF's robot name.
         source (str): `embedded` or the file name given with `--urdf`.
         joint_names (list[str]): Joint names in chain order.
         base_frame (str): The base frame of poses with `frame: "base"`.
+        units (RobotUnits): The robot model the service computes with.
+            The units of `/robot`.
         arms (Arms): Both arms.
         dh (DhTables): The DH tables (frame 0 = the shoulder frame, frame 7 = the hand).
     """
@@ -31,6 +33,7 @@ class RobotResponse:
     source: str
     joint_names: list[str]
     base_frame: str
+    units: RobotUnits
     arms: Arms
     dh: DhTables
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
@@ -44,6 +47,8 @@ class RobotResponse:
 
         base_frame = self.base_frame
 
+        units = self.units.to_dict()
+
         arms = self.arms.to_dict()
 
         dh = self.dh.to_dict()
@@ -56,6 +61,7 @@ class RobotResponse:
                 "source": source,
                 "joint_names": joint_names,
                 "base_frame": base_frame,
+                "units": units,
                 "arms": arms,
                 "dh": dh,
             }
@@ -67,6 +73,7 @@ class RobotResponse:
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.arms import Arms  # noqa: PLC0415
         from ..models.dh_tables import DhTables  # noqa: PLC0415
+        from ..models.robot_units import RobotUnits  # noqa: PLC0415
 
         d = dict(src_dict)
         name = d.pop("name")
@@ -77,6 +84,8 @@ class RobotResponse:
 
         base_frame = d.pop("base_frame")
 
+        units = RobotUnits.from_dict(d.pop("units"))
+
         arms = Arms.from_dict(d.pop("arms"))
 
         dh = DhTables.from_dict(d.pop("dh"))
@@ -86,6 +95,7 @@ class RobotResponse:
             source=source,
             joint_names=joint_names,
             base_frame=base_frame,
+            units=units,
             arms=arms,
             dh=dh,
         )

@@ -20,6 +20,7 @@ if TYPE_CHECKING:
     from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2
     from ..models.payload_in import PayloadIn
     from ..models.pose_in import PoseIn
+    from ..models.pose_per_arm import PosePerArm
     from ..models.trajectory_spec_in import TrajectorySpecIn
 
 
@@ -41,7 +42,7 @@ class SimulateRequest:
         model (ModelName | None | Unset):
         angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
         check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
-        tool (None | PoseIn | Unset):
+        tool (None | PoseIn | PosePerArm | Unset):
         joints (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
         joint_velocities (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
         duration (float | None | Unset): Simulated time \\[s\\] (at most 60; default for a tracking controller: the
@@ -69,7 +70,7 @@ class SimulateRequest:
     model: ModelName | None | Unset = UNSET
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
-    tool: None | PoseIn | Unset = UNSET
+    tool: None | PoseIn | PosePerArm | Unset = UNSET
     joints: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
     joint_velocities: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
     duration: float | None | Unset = UNSET
@@ -92,6 +93,7 @@ class SimulateRequest:
         from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
         from ..models.payload_in import PayloadIn  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
+        from ..models.pose_per_arm import PosePerArm  # noqa: PLC0415
         from ..models.trajectory_spec_in import TrajectorySpecIn  # noqa: PLC0415
 
         arm: str | Unset = UNSET
@@ -124,6 +126,8 @@ class SimulateRequest:
         if isinstance(self.tool, Unset):
             tool = UNSET
         elif isinstance(self.tool, PoseIn):
+            tool = self.tool.to_dict()
+        elif isinstance(self.tool, PosePerArm):
             tool = self.tool.to_dict()
         else:
             tool = self.tool
@@ -287,6 +291,7 @@ class SimulateRequest:
         from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
         from ..models.payload_in import PayloadIn  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
+        from ..models.pose_per_arm import PosePerArm  # noqa: PLC0415
         from ..models.trajectory_spec_in import TrajectorySpecIn  # noqa: PLC0415
 
         d = dict(src_dict)
@@ -340,7 +345,7 @@ class SimulateRequest:
 
         check_limits = d.pop("check_limits", UNSET)
 
-        def _parse_tool(data: object) -> None | PoseIn | Unset:
+        def _parse_tool(data: object) -> None | PoseIn | PosePerArm | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -348,12 +353,20 @@ class SimulateRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                tool_type_0 = PoseIn.from_dict(data)
+                componentsschemas_pose_or_per_arm_type_0 = PoseIn.from_dict(data)
 
-                return tool_type_0
+                return componentsschemas_pose_or_per_arm_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(None | PoseIn | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_pose_or_per_arm_type_1 = PosePerArm.from_dict(data)
+
+                return componentsschemas_pose_or_per_arm_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | PoseIn | PosePerArm | Unset, data)
 
         tool = _parse_tool(d.pop("tool", UNSET))
 

@@ -12,7 +12,9 @@ from ..models.frame_name import FrameName
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
+    from ..models.hold_out import HoldOut
     from ..models.joints_out import JointsOut
+    from ..models.saturation_out import SaturationOut
     from ..models.tracking_error import TrackingError
     from ..models.units import Units
 
@@ -41,7 +43,13 @@ class SimulateResponse:
         kinetic_energy (list[float]): Kinetic energy \\[J\\].
         potential_energy (list[float]): Potential energy \\[J\\].
         saturated (bool): Whether a control torque was clamped to its effort limit.
+        saturation (list[SaturationOut]): The joints whose control torque was clamped, in joint order: from when to when
+            and how
+            much torque the controller asked for. Empty when nothing was clamped.
         hit_stop (bool): Whether a joint hit a stop.
+        notes (list[str]): What the answer should be read with: warnings (a pose the arm cannot hold) and what the
+            model leaves out (S1's springs).
+        hold (HoldOut | None | Unset):
         tracking_error (None | TrackingError | Unset):
     """
 
@@ -60,11 +68,15 @@ class SimulateResponse:
     kinetic_energy: list[float]
     potential_energy: list[float]
     saturated: bool
+    saturation: list[SaturationOut]
     hit_stop: bool
+    notes: list[str]
+    hold: HoldOut | None | Unset = UNSET
     tracking_error: None | TrackingError | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.hold_out import HoldOut  # noqa: PLC0415
         from ..models.tracking_error import TrackingError  # noqa: PLC0415
 
         arm = self.arm.value
@@ -106,7 +118,22 @@ class SimulateResponse:
 
         saturated = self.saturated
 
+        saturation = []
+        for saturation_item_data in self.saturation:
+            saturation_item = saturation_item_data.to_dict()
+            saturation.append(saturation_item)
+
         hit_stop = self.hit_stop
+
+        notes = self.notes
+
+        hold: dict[str, Any] | None | Unset
+        if isinstance(self.hold, Unset):
+            hold = UNSET
+        elif isinstance(self.hold, HoldOut):
+            hold = self.hold.to_dict()
+        else:
+            hold = self.hold
 
         tracking_error: dict[str, Any] | None | Unset
         if isinstance(self.tracking_error, Unset):
@@ -135,9 +162,13 @@ class SimulateResponse:
                 "kinetic_energy": kinetic_energy,
                 "potential_energy": potential_energy,
                 "saturated": saturated,
+                "saturation": saturation,
                 "hit_stop": hit_stop,
+                "notes": notes,
             }
         )
+        if hold is not UNSET:
+            field_dict["hold"] = hold
         if tracking_error is not UNSET:
             field_dict["tracking_error"] = tracking_error
 
@@ -145,7 +176,9 @@ class SimulateResponse:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.hold_out import HoldOut  # noqa: PLC0415
         from ..models.joints_out import JointsOut  # noqa: PLC0415
+        from ..models.saturation_out import SaturationOut  # noqa: PLC0415
         from ..models.tracking_error import TrackingError  # noqa: PLC0415
         from ..models.units import Units  # noqa: PLC0415
 
@@ -195,7 +228,33 @@ class SimulateResponse:
 
         saturated = d.pop("saturated")
 
+        saturation = []
+        _saturation = d.pop("saturation")
+        for saturation_item_data in _saturation:
+            saturation_item = SaturationOut.from_dict(saturation_item_data)
+
+            saturation.append(saturation_item)
+
         hit_stop = d.pop("hit_stop")
+
+        notes = cast(list[str], d.pop("notes"))
+
+        def _parse_hold(data: object) -> HoldOut | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                hold_type_0 = HoldOut.from_dict(data)
+
+                return hold_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(HoldOut | None | Unset, data)
+
+        hold = _parse_hold(d.pop("hold", UNSET))
 
         def _parse_tracking_error(data: object) -> None | TrackingError | Unset:
             if data is None:
@@ -230,7 +289,10 @@ class SimulateResponse:
             kinetic_energy=kinetic_energy,
             potential_energy=potential_energy,
             saturated=saturated,
+            saturation=saturation,
             hit_stop=hit_stop,
+            notes=notes,
+            hold=hold,
             tracking_error=tracking_error,
         )
 

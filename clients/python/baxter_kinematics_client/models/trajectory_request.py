@@ -11,6 +11,7 @@ from ..models.arm_selection import ArmSelection
 from ..models.frame_name import FrameName
 from ..models.model_name import ModelName
 from ..models.output_format import OutputFormat
+from ..models.path_kind import PathKind
 from ..models.profile_name import ProfileName
 from ..models.trajectory_include import TrajectoryInclude
 from ..types import UNSET, Unset
@@ -22,6 +23,7 @@ if TYPE_CHECKING:
     from ..models.per_joint_schema_type_1_type_1 import PerJointSchemaType1Type1
     from ..models.per_joint_schema_type_1_type_2 import PerJointSchemaType1Type2
     from ..models.pose_in import PoseIn
+    from ..models.pose_per_arm import PosePerArm
     from ..models.waypoint_schema_type_0_type_1 import WaypointSchemaType0Type1
     from ..models.waypoint_schema_type_0_type_2 import WaypointSchemaType0Type2
     from ..models.waypoint_schema_type_1 import WaypointSchemaType1
@@ -47,8 +49,8 @@ class TrajectoryRequest:
         model (ModelName | None | Unset):
         angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
         check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
-        tool (None | PoseIn | Unset):
-        profile (ProfileName | Unset): The time-scaling profile of every segment.
+        tool (None | PoseIn | PosePerArm | Unset):
+        profile (None | ProfileName | Unset):
         durations (list[float] | None | Unset): Duration of each segment \\[s\\], one per pair of waypoints. Without it
             every segment takes
             the shortest time that keeps each joint within `velocity_scale` × its URDF velocity limit
@@ -66,6 +68,24 @@ class TrajectoryRequest:
         payload (None | PayloadIn | Unset):
         seed (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
         format_ (None | OutputFormat | Unset):
+        path (PathKind | Unset): The kind of path.
+        max_deviation (float | None | Unset): `time_optimal` only: the largest distance of a blend from its waypoint
+            (angle unit,
+            joint-space Euclidean norm; default 0.1 rad; 0 stops at every waypoint).
+        effort_limits (bool | Unset): `time_optimal` only: also keep the rigid-body torques (with `gravity` and
+            `payload`)
+            within the URDF effort limits. The URDF does not model the springs on Baxter's S1 joints,
+            so s1's gravity torque is larger here than the real motor's.
+        start (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
+        max_linear_speed (float | None | Unset): `cartesian` only: cap on the end-effector's linear speed \\[m/s\\]
+            (default 0.25).
+        max_angular_speed (float | None | Unset): `cartesian` only: cap on its angular speed (angle unit/s; default 1
+            rad/s).
+        resolution (float | None | Unset): `cartesian` only: the largest linear step between IK samples \\[m\\] (default
+            0.001, at
+            least 1e-4).
+        angular_resolution (float | None | Unset): `cartesian` only: the largest angular step between IK samples (angle
+            unit; default 0.5°).
     """
 
     waypoints: list[list[float] | WaypointSchemaType0Type1 | WaypointSchemaType0Type2 | WaypointSchemaType1]
@@ -74,8 +94,8 @@ class TrajectoryRequest:
     model: ModelName | None | Unset = UNSET
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
-    tool: None | PoseIn | Unset = UNSET
-    profile: ProfileName | Unset = UNSET
+    tool: None | PoseIn | PosePerArm | Unset = UNSET
+    profile: None | ProfileName | Unset = UNSET
     durations: list[float] | None | Unset = UNSET
     max_acceleration: float | list[float] | None | PerJointSchemaType1Type1 | PerJointSchemaType1Type2 | Unset = UNSET
     velocity_scale: float | None | Unset = UNSET
@@ -85,6 +105,14 @@ class TrajectoryRequest:
     payload: None | PayloadIn | Unset = UNSET
     seed: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
     format_: None | OutputFormat | Unset = UNSET
+    path: PathKind | Unset = UNSET
+    max_deviation: float | None | Unset = UNSET
+    effort_limits: bool | Unset = UNSET
+    start: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
+    max_linear_speed: float | None | Unset = UNSET
+    max_angular_speed: float | None | Unset = UNSET
+    resolution: float | None | Unset = UNSET
+    angular_resolution: float | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -94,6 +122,7 @@ class TrajectoryRequest:
         from ..models.per_joint_schema_type_1_type_1 import PerJointSchemaType1Type1  # noqa: PLC0415
         from ..models.per_joint_schema_type_1_type_2 import PerJointSchemaType1Type2  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
+        from ..models.pose_per_arm import PosePerArm  # noqa: PLC0415
         from ..models.waypoint_schema_type_0_type_1 import WaypointSchemaType0Type1  # noqa: PLC0415
         from ..models.waypoint_schema_type_0_type_2 import WaypointSchemaType0Type2  # noqa: PLC0415
 
@@ -143,12 +172,18 @@ class TrajectoryRequest:
             tool = UNSET
         elif isinstance(self.tool, PoseIn):
             tool = self.tool.to_dict()
+        elif isinstance(self.tool, PosePerArm):
+            tool = self.tool.to_dict()
         else:
             tool = self.tool
 
-        profile: str | Unset = UNSET
-        if not isinstance(self.profile, Unset):
+        profile: None | str | Unset
+        if isinstance(self.profile, Unset):
+            profile = UNSET
+        elif isinstance(self.profile, ProfileName):
             profile = self.profile.value
+        else:
+            profile = self.profile
 
         durations: list[float] | None | Unset
         if isinstance(self.durations, Unset):
@@ -229,6 +264,55 @@ class TrajectoryRequest:
         else:
             format_ = self.format_
 
+        path: str | Unset = UNSET
+        if not isinstance(self.path, Unset):
+            path = self.path.value
+
+        max_deviation: float | None | Unset
+        if isinstance(self.max_deviation, Unset):
+            max_deviation = UNSET
+        else:
+            max_deviation = self.max_deviation
+
+        effort_limits = self.effort_limits
+
+        start: dict[str, Any] | list[float] | None | Unset
+        if isinstance(self.start, Unset):
+            start = UNSET
+        elif isinstance(self.start, list):
+            start = self.start
+
+        elif isinstance(self.start, JointVectorSchemaType1):
+            start = self.start.to_dict()
+        elif isinstance(self.start, JointVectorSchemaType2):
+            start = self.start.to_dict()
+        else:
+            start = self.start
+
+        max_linear_speed: float | None | Unset
+        if isinstance(self.max_linear_speed, Unset):
+            max_linear_speed = UNSET
+        else:
+            max_linear_speed = self.max_linear_speed
+
+        max_angular_speed: float | None | Unset
+        if isinstance(self.max_angular_speed, Unset):
+            max_angular_speed = UNSET
+        else:
+            max_angular_speed = self.max_angular_speed
+
+        resolution: float | None | Unset
+        if isinstance(self.resolution, Unset):
+            resolution = UNSET
+        else:
+            resolution = self.resolution
+
+        angular_resolution: float | None | Unset
+        if isinstance(self.angular_resolution, Unset):
+            angular_resolution = UNSET
+        else:
+            angular_resolution = self.angular_resolution
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -268,6 +352,22 @@ class TrajectoryRequest:
             field_dict["seed"] = seed
         if format_ is not UNSET:
             field_dict["format"] = format_
+        if path is not UNSET:
+            field_dict["path"] = path
+        if max_deviation is not UNSET:
+            field_dict["max_deviation"] = max_deviation
+        if effort_limits is not UNSET:
+            field_dict["effort_limits"] = effort_limits
+        if start is not UNSET:
+            field_dict["start"] = start
+        if max_linear_speed is not UNSET:
+            field_dict["max_linear_speed"] = max_linear_speed
+        if max_angular_speed is not UNSET:
+            field_dict["max_angular_speed"] = max_angular_speed
+        if resolution is not UNSET:
+            field_dict["resolution"] = resolution
+        if angular_resolution is not UNSET:
+            field_dict["angular_resolution"] = angular_resolution
 
         return field_dict
 
@@ -279,6 +379,7 @@ class TrajectoryRequest:
         from ..models.per_joint_schema_type_1_type_1 import PerJointSchemaType1Type1  # noqa: PLC0415
         from ..models.per_joint_schema_type_1_type_2 import PerJointSchemaType1Type2  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
+        from ..models.pose_per_arm import PosePerArm  # noqa: PLC0415
         from ..models.waypoint_schema_type_0_type_1 import WaypointSchemaType0Type1  # noqa: PLC0415
         from ..models.waypoint_schema_type_0_type_2 import WaypointSchemaType0Type2  # noqa: PLC0415
         from ..models.waypoint_schema_type_1 import WaypointSchemaType1  # noqa: PLC0415
@@ -375,7 +476,7 @@ class TrajectoryRequest:
 
         check_limits = d.pop("check_limits", UNSET)
 
-        def _parse_tool(data: object) -> None | PoseIn | Unset:
+        def _parse_tool(data: object) -> None | PoseIn | PosePerArm | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -383,21 +484,39 @@ class TrajectoryRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                tool_type_0 = PoseIn.from_dict(data)
+                componentsschemas_pose_or_per_arm_type_0 = PoseIn.from_dict(data)
 
-                return tool_type_0
+                return componentsschemas_pose_or_per_arm_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(None | PoseIn | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_pose_or_per_arm_type_1 = PosePerArm.from_dict(data)
+
+                return componentsschemas_pose_or_per_arm_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | PoseIn | PosePerArm | Unset, data)
 
         tool = _parse_tool(d.pop("tool", UNSET))
 
-        _profile = d.pop("profile", UNSET)
-        profile: ProfileName | Unset
-        if isinstance(_profile, Unset):
-            profile = UNSET
-        else:
-            profile = ProfileName(_profile)
+        def _parse_profile(data: object) -> None | ProfileName | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                profile_type_0 = ProfileName(data)
+
+                return profile_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | ProfileName | Unset, data)
+
+        profile = _parse_profile(d.pop("profile", UNSET))
 
         def _parse_durations(data: object) -> list[float] | None | Unset:
             if data is None:
@@ -562,6 +681,93 @@ class TrajectoryRequest:
 
         format_ = _parse_format_(d.pop("format", UNSET))
 
+        _path = d.pop("path", UNSET)
+        path: PathKind | Unset
+        if isinstance(_path, Unset):
+            path = UNSET
+        else:
+            path = PathKind(_path)
+
+        def _parse_max_deviation(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        max_deviation = _parse_max_deviation(d.pop("max_deviation", UNSET))
+
+        effort_limits = d.pop("effort_limits", UNSET)
+
+        def _parse_start(data: object) -> JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_0 = cast(list[float], data)
+
+                return componentsschemas_joint_vector_schema_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_1 = JointVectorSchemaType1.from_dict(data)
+
+                return componentsschemas_joint_vector_schema_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_2 = JointVectorSchemaType2.from_dict(data)
+
+                return componentsschemas_joint_vector_schema_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset, data)
+
+        start = _parse_start(d.pop("start", UNSET))
+
+        def _parse_max_linear_speed(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        max_linear_speed = _parse_max_linear_speed(d.pop("max_linear_speed", UNSET))
+
+        def _parse_max_angular_speed(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        max_angular_speed = _parse_max_angular_speed(d.pop("max_angular_speed", UNSET))
+
+        def _parse_resolution(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        resolution = _parse_resolution(d.pop("resolution", UNSET))
+
+        def _parse_angular_resolution(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        angular_resolution = _parse_angular_resolution(d.pop("angular_resolution", UNSET))
+
         trajectory_request = cls(
             waypoints=waypoints,
             arm=arm,
@@ -580,6 +786,14 @@ class TrajectoryRequest:
             payload=payload,
             seed=seed,
             format_=format_,
+            path=path,
+            max_deviation=max_deviation,
+            effort_limits=effort_limits,
+            start=start,
+            max_linear_speed=max_linear_speed,
+            max_angular_speed=max_angular_speed,
+            resolution=resolution,
+            angular_resolution=angular_resolution,
         )
 
         trajectory_request.additional_properties = d

@@ -9,13 +9,17 @@ from attrs import field as _attrs_field
 from ..models.arm_name import ArmName
 from ..models.frame_name import FrameName
 from ..models.model_name import ModelName
+from ..models.path_kind import PathKind
 from ..models.profile_name import ProfileName
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
     from ..models.effort_report import EffortReport
+    from ..models.joint_trajectory_out import JointTrajectoryOut
     from ..models.joints_out import JointsOut
+    from ..models.limit_stretch import LimitStretch
     from ..models.pose_out import PoseOut
+    from ..models.stopped_by import StoppedBy
     from ..models.units import Units
 
 
@@ -32,25 +36,39 @@ class TrajectoryResponse:
         model (ModelName): The kinematic model.
         units (Units): Units used in a response.
         profile (ProfileName): The time-scaling profile of every segment.
+        path (PathKind): The kind of path.
         duration (float): Total duration \\[s\\].
         dt (float): Sampling step \\[s\\].
         waypoints (list[JointsOut]): The waypoints as joint vectors (pose waypoints solved).
-        waypoint_times (list[float]): When each waypoint is reached \\[s\\].
+        waypoint_times (list[float]): When each waypoint is reached \\[s\\] (`time_optimal`: at closest approach;
+            `cartesian`:
+            the start, then each waypoint reached).
         segment_durations (list[float]): Duration of each segment \\[s\\].
         velocity_limits (JointsOut): A joint vector in a response: keyed by short name, in chain order.
         acceleration_limits (JointsOut): A joint vector in a response: keyed by short name, in chain order.
         peak_velocity (JointsOut): A joint vector in a response: keyed by short name, in chain order.
         peak_acceleration (JointsOut): A joint vector in a response: keyed by short name, in chain order.
-        within_limits (bool): Whether every peak is within its cap (always true when auto-timed).
+        within_limits (bool): Whether every peak is within its cap (always true when auto-timed; measured peaks within
+            1e-3 of the velocity caps and 1 % of the acceleration and effort caps).
         times (list[float]): Sample times \\[s\\]: `0, dt, 2dt, …` and the end.
         positions (list[JointsOut]): Positions at each sample.
         velocities (list[JointsOut]): Velocities at each sample.
         accelerations (list[JointsOut]): Accelerations at each sample.
+        max_deviation (float | None | Unset): `time_optimal`: the blends' largest deviation (angle unit).
+        method (None | str | Unset): `time_optimal` and `cartesian`: how the timing was computed (`phase_plane`: Kunz &
+            Stilman 2012; `reachability`: TOPP-RA, Pham & Pham 2018).
+        fraction (float | None | Unset): `cartesian`: the share of the path's steps achieved (1 when all of it).
+        stopped_by (None | StoppedBy | Unset):
+        limited_by (list[LimitStretch] | None | Unset): With `effort_limits`: where an effort limit bounds the timing.
+        notes (list[str] | Unset): Remarks on the answer (with `effort_limits`: the S1-spring caveat, and where s1
+            limits
+            the timing).
         torques (list[JointsOut] | None | Unset): With `include: ["torques"]`: inverse-dynamics torques at each sample
             \\[N·m\\].
         effort (EffortReport | None | Unset):
         hand_path (list[PoseOut] | None | Unset): With `include: ["cartesian"]`: the end-effector pose at each sample,
             in `frame`.
+        joint_trajectory (JointTrajectoryOut | None | Unset):
     """
 
     arm: ArmName
@@ -58,6 +76,7 @@ class TrajectoryResponse:
     model: ModelName
     units: Units
     profile: ProfileName
+    path: PathKind
     duration: float
     dt: float
     waypoints: list[JointsOut]
@@ -72,13 +91,22 @@ class TrajectoryResponse:
     positions: list[JointsOut]
     velocities: list[JointsOut]
     accelerations: list[JointsOut]
+    max_deviation: float | None | Unset = UNSET
+    method: None | str | Unset = UNSET
+    fraction: float | None | Unset = UNSET
+    stopped_by: None | StoppedBy | Unset = UNSET
+    limited_by: list[LimitStretch] | None | Unset = UNSET
+    notes: list[str] | Unset = UNSET
     torques: list[JointsOut] | None | Unset = UNSET
     effort: EffortReport | None | Unset = UNSET
     hand_path: list[PoseOut] | None | Unset = UNSET
+    joint_trajectory: JointTrajectoryOut | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.effort_report import EffortReport  # noqa: PLC0415
+        from ..models.joint_trajectory_out import JointTrajectoryOut  # noqa: PLC0415
+        from ..models.stopped_by import StoppedBy  # noqa: PLC0415
 
         arm = self.arm.value
 
@@ -89,6 +117,8 @@ class TrajectoryResponse:
         units = self.units.to_dict()
 
         profile = self.profile.value
+
+        path = self.path.value
 
         duration = self.duration
 
@@ -130,6 +160,48 @@ class TrajectoryResponse:
             accelerations_item = accelerations_item_data.to_dict()
             accelerations.append(accelerations_item)
 
+        max_deviation: float | None | Unset
+        if isinstance(self.max_deviation, Unset):
+            max_deviation = UNSET
+        else:
+            max_deviation = self.max_deviation
+
+        method: None | str | Unset
+        if isinstance(self.method, Unset):
+            method = UNSET
+        else:
+            method = self.method
+
+        fraction: float | None | Unset
+        if isinstance(self.fraction, Unset):
+            fraction = UNSET
+        else:
+            fraction = self.fraction
+
+        stopped_by: dict[str, Any] | None | Unset
+        if isinstance(self.stopped_by, Unset):
+            stopped_by = UNSET
+        elif isinstance(self.stopped_by, StoppedBy):
+            stopped_by = self.stopped_by.to_dict()
+        else:
+            stopped_by = self.stopped_by
+
+        limited_by: list[dict[str, Any]] | None | Unset
+        if isinstance(self.limited_by, Unset):
+            limited_by = UNSET
+        elif isinstance(self.limited_by, list):
+            limited_by = []
+            for limited_by_type_0_item_data in self.limited_by:
+                limited_by_type_0_item = limited_by_type_0_item_data.to_dict()
+                limited_by.append(limited_by_type_0_item)
+
+        else:
+            limited_by = self.limited_by
+
+        notes: list[str] | Unset = UNSET
+        if not isinstance(self.notes, Unset):
+            notes = self.notes
+
         torques: list[dict[str, Any]] | None | Unset
         if isinstance(self.torques, Unset):
             torques = UNSET
@@ -162,6 +234,14 @@ class TrajectoryResponse:
         else:
             hand_path = self.hand_path
 
+        joint_trajectory: dict[str, Any] | None | Unset
+        if isinstance(self.joint_trajectory, Unset):
+            joint_trajectory = UNSET
+        elif isinstance(self.joint_trajectory, JointTrajectoryOut):
+            joint_trajectory = self.joint_trajectory.to_dict()
+        else:
+            joint_trajectory = self.joint_trajectory
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -171,6 +251,7 @@ class TrajectoryResponse:
                 "model": model,
                 "units": units,
                 "profile": profile,
+                "path": path,
                 "duration": duration,
                 "dt": dt,
                 "waypoints": waypoints,
@@ -187,20 +268,37 @@ class TrajectoryResponse:
                 "accelerations": accelerations,
             }
         )
+        if max_deviation is not UNSET:
+            field_dict["max_deviation"] = max_deviation
+        if method is not UNSET:
+            field_dict["method"] = method
+        if fraction is not UNSET:
+            field_dict["fraction"] = fraction
+        if stopped_by is not UNSET:
+            field_dict["stopped_by"] = stopped_by
+        if limited_by is not UNSET:
+            field_dict["limited_by"] = limited_by
+        if notes is not UNSET:
+            field_dict["notes"] = notes
         if torques is not UNSET:
             field_dict["torques"] = torques
         if effort is not UNSET:
             field_dict["effort"] = effort
         if hand_path is not UNSET:
             field_dict["hand_path"] = hand_path
+        if joint_trajectory is not UNSET:
+            field_dict["joint_trajectory"] = joint_trajectory
 
         return field_dict
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.effort_report import EffortReport  # noqa: PLC0415
+        from ..models.joint_trajectory_out import JointTrajectoryOut  # noqa: PLC0415
         from ..models.joints_out import JointsOut  # noqa: PLC0415
+        from ..models.limit_stretch import LimitStretch  # noqa: PLC0415
         from ..models.pose_out import PoseOut  # noqa: PLC0415
+        from ..models.stopped_by import StoppedBy  # noqa: PLC0415
         from ..models.units import Units  # noqa: PLC0415
 
         d = dict(src_dict)
@@ -213,6 +311,8 @@ class TrajectoryResponse:
         units = Units.from_dict(d.pop("units"))
 
         profile = ProfileName(d.pop("profile"))
+
+        path = PathKind(d.pop("path"))
 
         duration = d.pop("duration")
 
@@ -261,6 +361,74 @@ class TrajectoryResponse:
             accelerations_item = JointsOut.from_dict(accelerations_item_data)
 
             accelerations.append(accelerations_item)
+
+        def _parse_max_deviation(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        max_deviation = _parse_max_deviation(d.pop("max_deviation", UNSET))
+
+        def _parse_method(data: object) -> None | str | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(None | str | Unset, data)
+
+        method = _parse_method(d.pop("method", UNSET))
+
+        def _parse_fraction(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        fraction = _parse_fraction(d.pop("fraction", UNSET))
+
+        def _parse_stopped_by(data: object) -> None | StoppedBy | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                stopped_by_type_0 = StoppedBy.from_dict(data)
+
+                return stopped_by_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | StoppedBy | Unset, data)
+
+        stopped_by = _parse_stopped_by(d.pop("stopped_by", UNSET))
+
+        def _parse_limited_by(data: object) -> list[LimitStretch] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                limited_by_type_0 = []
+                _limited_by_type_0 = data
+                for limited_by_type_0_item_data in _limited_by_type_0:
+                    limited_by_type_0_item = LimitStretch.from_dict(limited_by_type_0_item_data)
+
+                    limited_by_type_0.append(limited_by_type_0_item)
+
+                return limited_by_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[LimitStretch] | None | Unset, data)
+
+        limited_by = _parse_limited_by(d.pop("limited_by", UNSET))
+
+        notes = cast(list[str], d.pop("notes", UNSET))
 
         def _parse_torques(data: object) -> list[JointsOut] | None | Unset:
             if data is None:
@@ -323,12 +491,30 @@ class TrajectoryResponse:
 
         hand_path = _parse_hand_path(d.pop("hand_path", UNSET))
 
+        def _parse_joint_trajectory(data: object) -> JointTrajectoryOut | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                joint_trajectory_type_0 = JointTrajectoryOut.from_dict(data)
+
+                return joint_trajectory_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(JointTrajectoryOut | None | Unset, data)
+
+        joint_trajectory = _parse_joint_trajectory(d.pop("joint_trajectory", UNSET))
+
         trajectory_response = cls(
             arm=arm,
             frame=frame,
             model=model,
             units=units,
             profile=profile,
+            path=path,
             duration=duration,
             dt=dt,
             waypoints=waypoints,
@@ -343,9 +529,16 @@ class TrajectoryResponse:
             positions=positions,
             velocities=velocities,
             accelerations=accelerations,
+            max_deviation=max_deviation,
+            method=method,
+            fraction=fraction,
+            stopped_by=stopped_by,
+            limited_by=limited_by,
+            notes=notes,
             torques=torques,
             effort=effort,
             hand_path=hand_path,
+            joint_trajectory=joint_trajectory,
         )
 
         trajectory_response.additional_properties = d

@@ -19,8 +19,8 @@ class TwistDto:
     end-effector with `expressed_in: end_effector`).
 
         Attributes:
-            linear (Xyz): A 3-vector `{x, y, z}`.
-            angular (Xyz): A 3-vector `{x, y, z}`.
+            linear (Xyz): `{"x", "y", "z"}` \\[m\\] (or a direction).
+            angular (Xyz): `{"x", "y", "z"}` \\[m\\] (or a direction).
     """
 
     linear: Xyz

@@ -20,6 +20,7 @@ if TYPE_CHECKING:
     from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2
     from ..models.null_space_in import NullSpaceIn
     from ..models.pose_in import PoseIn
+    from ..models.pose_per_arm import PosePerArm
     from ..models.twist_dto import TwistDto
     from ..models.velocity_item import VelocityItem
 
@@ -43,7 +44,7 @@ class VelocityRequest:
             model (ModelName | None | Unset):
             angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
             check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
-            tool (None | PoseIn | Unset):
+            tool (None | PoseIn | PosePerArm | Unset):
             expressed_in (ExpressedInName | Unset): The axes a Jacobian or twist is expressed in; the reference point is
                 always the
                 end-effector.
@@ -65,7 +66,7 @@ class VelocityRequest:
     model: ModelName | None | Unset = UNSET
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
-    tool: None | PoseIn | Unset = UNSET
+    tool: None | PoseIn | PosePerArm | Unset = UNSET
     expressed_in: ExpressedInName | Unset = UNSET
     joints: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
     joint_velocities: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
@@ -83,6 +84,7 @@ class VelocityRequest:
         from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
         from ..models.null_space_in import NullSpaceIn  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
+        from ..models.pose_per_arm import PosePerArm  # noqa: PLC0415
         from ..models.twist_dto import TwistDto  # noqa: PLC0415
 
         arm: str | Unset = UNSET
@@ -115,6 +117,8 @@ class VelocityRequest:
         if isinstance(self.tool, Unset):
             tool = UNSET
         elif isinstance(self.tool, PoseIn):
+            tool = self.tool.to_dict()
+        elif isinstance(self.tool, PosePerArm):
             tool = self.tool.to_dict()
         else:
             tool = self.tool
@@ -234,6 +238,7 @@ class VelocityRequest:
         from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
         from ..models.null_space_in import NullSpaceIn  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
+        from ..models.pose_per_arm import PosePerArm  # noqa: PLC0415
         from ..models.twist_dto import TwistDto  # noqa: PLC0415
         from ..models.velocity_item import VelocityItem  # noqa: PLC0415
 
@@ -288,7 +293,7 @@ class VelocityRequest:
 
         check_limits = d.pop("check_limits", UNSET)
 
-        def _parse_tool(data: object) -> None | PoseIn | Unset:
+        def _parse_tool(data: object) -> None | PoseIn | PosePerArm | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -296,12 +301,20 @@ class VelocityRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                tool_type_0 = PoseIn.from_dict(data)
+                componentsschemas_pose_or_per_arm_type_0 = PoseIn.from_dict(data)
 
-                return tool_type_0
+                return componentsschemas_pose_or_per_arm_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(None | PoseIn | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_pose_or_per_arm_type_1 = PosePerArm.from_dict(data)
+
+                return componentsschemas_pose_or_per_arm_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | PoseIn | PosePerArm | Unset, data)
 
         tool = _parse_tool(d.pop("tool", UNSET))
 

@@ -15,6 +15,7 @@ from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
     from ..models.pose_in import PoseIn
+    from ..models.pose_per_arm import PosePerArm
     from ..models.position import Position
     from ..models.slice_in import SliceIn
     from ..models.workspace_request_fixed_type_0 import WorkspaceRequestFixedType0
@@ -38,7 +39,7 @@ class WorkspaceRequest:
         model (ModelName | None | Unset):
         angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
         check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
-        tool (None | PoseIn | Unset):
+        tool (None | PoseIn | PosePerArm | Unset):
         samples (int | None | Unset): Joint vectors to draw, 1 … 10,000,000 (default 100,000). Example: 1000000.
         seed (int | None | Unset): Seed of the random streams, 0 … 2⁶⁴−1 (default 0): the same request gives the same
             answer, whatever the number of threads. Example: 1.
@@ -54,8 +55,8 @@ class WorkspaceRequest:
         query (list[Position] | None | Unset): Points \\[m\\] to test: each is reachable when its voxel was hit (at most
             100,000).
         format_ (None | OutputFormat | Unset):
-        width (int | None | Unset): Figure width, 400 … 4000 px (default 1500).
-        height (int | None | Unset): Figure height, 200 … 3000 px (default 600).
+        width (int | None | Unset): Figure width, 400 … 4000 px (default 1500 for SVG, 3000 for PNG).
+        height (int | None | Unset): Figure height, 200 … 3000 px (default 600 for SVG, 1200 for PNG).
         timeout_ms (int | None | Unset): Time budget, 1 … 30,000 ms (default 10,000); sampling stops when it runs out
             and the
             answer says so (`"status": "timeout"`).
@@ -66,7 +67,7 @@ class WorkspaceRequest:
     model: ModelName | None | Unset = UNSET
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
-    tool: None | PoseIn | Unset = UNSET
+    tool: None | PoseIn | PosePerArm | Unset = UNSET
     samples: int | None | Unset = UNSET
     seed: int | None | Unset = UNSET
     ranges: None | Unset | WorkspaceRequestRangesType0 = UNSET
@@ -83,6 +84,7 @@ class WorkspaceRequest:
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.pose_in import PoseIn  # noqa: PLC0415
+        from ..models.pose_per_arm import PosePerArm  # noqa: PLC0415
         from ..models.workspace_request_fixed_type_0 import WorkspaceRequestFixedType0  # noqa: PLC0415
         from ..models.workspace_request_ranges_type_0 import WorkspaceRequestRangesType0  # noqa: PLC0415
 
@@ -116,6 +118,8 @@ class WorkspaceRequest:
         if isinstance(self.tool, Unset):
             tool = UNSET
         elif isinstance(self.tool, PoseIn):
+            tool = self.tool.to_dict()
+        elif isinstance(self.tool, PosePerArm):
             tool = self.tool.to_dict()
         else:
             tool = self.tool
@@ -255,6 +259,7 @@ class WorkspaceRequest:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.pose_in import PoseIn  # noqa: PLC0415
+        from ..models.pose_per_arm import PosePerArm  # noqa: PLC0415
         from ..models.position import Position  # noqa: PLC0415
         from ..models.slice_in import SliceIn  # noqa: PLC0415
         from ..models.workspace_request_fixed_type_0 import WorkspaceRequestFixedType0  # noqa: PLC0415
@@ -311,7 +316,7 @@ class WorkspaceRequest:
 
         check_limits = d.pop("check_limits", UNSET)
 
-        def _parse_tool(data: object) -> None | PoseIn | Unset:
+        def _parse_tool(data: object) -> None | PoseIn | PosePerArm | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -319,12 +324,20 @@ class WorkspaceRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                tool_type_0 = PoseIn.from_dict(data)
+                componentsschemas_pose_or_per_arm_type_0 = PoseIn.from_dict(data)
 
-                return tool_type_0
+                return componentsschemas_pose_or_per_arm_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(None | PoseIn | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_pose_or_per_arm_type_1 = PosePerArm.from_dict(data)
+
+                return componentsschemas_pose_or_per_arm_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | PoseIn | PosePerArm | Unset, data)
 
         tool = _parse_tool(d.pop("tool", UNSET))
 

@@ -10,12 +10,12 @@ T = TypeVar("T", bound="Xyz")
 
 @_attrs_define
 class Xyz:
-    """A 3-vector `{x, y, z}`.
+    """`{"x", "y", "z"}` \\[m\\] (or a direction).
 
     Attributes:
-        x (float): x component.
-        y (float): y component.
-        z (float): z component.
+        x (float): x.
+        y (float): y.
+        z (float): z.
     """
 
     x: float

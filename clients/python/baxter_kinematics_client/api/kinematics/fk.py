@@ -6,6 +6,8 @@ import httpx
 from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.fk_batch_response import FkBatchResponse
+from ...models.fk_both_batch_response import FkBothBatchResponse
+from ...models.fk_both_single_response import FkBothSingleResponse
 from ...models.fk_request import FkRequest
 from ...models.fk_single_response import FkSingleResponse
 from ...models.problem import Problem
@@ -33,10 +35,12 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> FkBatchResponse | FkSingleResponse | Problem | None:
+) -> FkBatchResponse | FkBothBatchResponse | FkBothSingleResponse | FkSingleResponse | Problem | None:
     if response.status_code == 200:
 
-        def _parse_response_200(data: object) -> FkBatchResponse | FkSingleResponse:
+        def _parse_response_200(
+            data: object,
+        ) -> FkBatchResponse | FkBothBatchResponse | FkBothSingleResponse | FkSingleResponse:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
@@ -45,11 +49,27 @@ def _parse_response(
                 return componentsschemas_fk_response_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_fk_response_type_1 = FkBatchResponse.from_dict(data)
+
+                return componentsschemas_fk_response_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_fk_both_response_type_0 = FkBothSingleResponse.from_dict(data)
+
+                return componentsschemas_fk_both_response_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
             if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_fk_response_type_1 = FkBatchResponse.from_dict(data)
+            componentsschemas_fk_both_response_type_1 = FkBothBatchResponse.from_dict(data)
 
-            return componentsschemas_fk_response_type_1
+            return componentsschemas_fk_both_response_type_1
 
         response_200 = _parse_response_200(response.json())
 
@@ -93,7 +113,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[FkBatchResponse | FkSingleResponse | Problem]:
+) -> Response[FkBatchResponse | FkBothBatchResponse | FkBothSingleResponse | FkSingleResponse | Problem]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -106,7 +126,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
     body: FkRequest,
-) -> Response[FkBatchResponse | FkSingleResponse | Problem]:
+) -> Response[FkBatchResponse | FkBothBatchResponse | FkBothSingleResponse | FkSingleResponse | Problem]:
     """Forward kinematics.
 
      The end-effector pose for one joint vector (`joints`) or many (`configurations`), in the
@@ -122,7 +142,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[FkBatchResponse | FkSingleResponse | Problem]
+        Response[FkBatchResponse | FkBothBatchResponse | FkBothSingleResponse | FkSingleResponse | Problem]
     """
 
     kwargs = _get_kwargs(
@@ -140,7 +160,7 @@ def sync(
     *,
     client: AuthenticatedClient,
     body: FkRequest,
-) -> FkBatchResponse | FkSingleResponse | Problem | None:
+) -> FkBatchResponse | FkBothBatchResponse | FkBothSingleResponse | FkSingleResponse | Problem | None:
     """Forward kinematics.
 
      The end-effector pose for one joint vector (`joints`) or many (`configurations`), in the
@@ -156,7 +176,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        FkBatchResponse | FkSingleResponse | Problem
+        FkBatchResponse | FkBothBatchResponse | FkBothSingleResponse | FkSingleResponse | Problem
     """
 
     return sync_detailed(
@@ -169,7 +189,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     body: FkRequest,
-) -> Response[FkBatchResponse | FkSingleResponse | Problem]:
+) -> Response[FkBatchResponse | FkBothBatchResponse | FkBothSingleResponse | FkSingleResponse | Problem]:
     """Forward kinematics.
 
      The end-effector pose for one joint vector (`joints`) or many (`configurations`), in the
@@ -185,7 +205,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[FkBatchResponse | FkSingleResponse | Problem]
+        Response[FkBatchResponse | FkBothBatchResponse | FkBothSingleResponse | FkSingleResponse | Problem]
     """
 
     kwargs = _get_kwargs(
@@ -201,7 +221,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
     body: FkRequest,
-) -> FkBatchResponse | FkSingleResponse | Problem | None:
+) -> FkBatchResponse | FkBothBatchResponse | FkBothSingleResponse | FkSingleResponse | Problem | None:
     """Forward kinematics.
 
      The end-effector pose for one joint vector (`joints`) or many (`configurations`), in the
@@ -217,7 +237,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        FkBatchResponse | FkSingleResponse | Problem
+        FkBatchResponse | FkBothBatchResponse | FkBothSingleResponse | FkSingleResponse | Problem
     """
 
     return (

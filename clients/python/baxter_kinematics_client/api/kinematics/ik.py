@@ -6,6 +6,8 @@ import httpx
 from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.ik_batch_response import IkBatchResponse
+from ...models.ik_both_batch_response import IkBothBatchResponse
+from ...models.ik_both_single_response import IkBothSingleResponse
 from ...models.ik_request import IkRequest
 from ...models.ik_single_response import IkSingleResponse
 from ...models.problem import Problem
@@ -33,10 +35,12 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> IkBatchResponse | IkSingleResponse | Problem | None:
+) -> IkBatchResponse | IkBothBatchResponse | IkBothSingleResponse | IkSingleResponse | Problem | None:
     if response.status_code == 200:
 
-        def _parse_response_200(data: object) -> IkBatchResponse | IkSingleResponse:
+        def _parse_response_200(
+            data: object,
+        ) -> IkBatchResponse | IkBothBatchResponse | IkBothSingleResponse | IkSingleResponse:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
@@ -45,11 +49,27 @@ def _parse_response(
                 return componentsschemas_ik_response_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_ik_response_type_1 = IkBatchResponse.from_dict(data)
+
+                return componentsschemas_ik_response_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_ik_both_response_type_0 = IkBothSingleResponse.from_dict(data)
+
+                return componentsschemas_ik_both_response_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
             if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_ik_response_type_1 = IkBatchResponse.from_dict(data)
+            componentsschemas_ik_both_response_type_1 = IkBothBatchResponse.from_dict(data)
 
-            return componentsschemas_ik_response_type_1
+            return componentsschemas_ik_both_response_type_1
 
         response_200 = _parse_response_200(response.json())
 
@@ -93,7 +113,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[IkBatchResponse | IkSingleResponse | Problem]:
+) -> Response[IkBatchResponse | IkBothBatchResponse | IkBothSingleResponse | IkSingleResponse | Problem]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -106,7 +126,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
     body: IkRequest,
-) -> Response[IkBatchResponse | IkSingleResponse | Problem]:
+) -> Response[IkBatchResponse | IkBothBatchResponse | IkBothSingleResponse | IkSingleResponse | Problem]:
     """Inverse kinematics.
 
      Joint solutions that put the end-effector (hand or tool) at `target`, or at each of
@@ -125,7 +145,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[IkBatchResponse | IkSingleResponse | Problem]
+        Response[IkBatchResponse | IkBothBatchResponse | IkBothSingleResponse | IkSingleResponse | Problem]
     """
 
     kwargs = _get_kwargs(
@@ -143,7 +163,7 @@ def sync(
     *,
     client: AuthenticatedClient,
     body: IkRequest,
-) -> IkBatchResponse | IkSingleResponse | Problem | None:
+) -> IkBatchResponse | IkBothBatchResponse | IkBothSingleResponse | IkSingleResponse | Problem | None:
     """Inverse kinematics.
 
      Joint solutions that put the end-effector (hand or tool) at `target`, or at each of
@@ -162,7 +182,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        IkBatchResponse | IkSingleResponse | Problem
+        IkBatchResponse | IkBothBatchResponse | IkBothSingleResponse | IkSingleResponse | Problem
     """
 
     return sync_detailed(
@@ -175,7 +195,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     body: IkRequest,
-) -> Response[IkBatchResponse | IkSingleResponse | Problem]:
+) -> Response[IkBatchResponse | IkBothBatchResponse | IkBothSingleResponse | IkSingleResponse | Problem]:
     """Inverse kinematics.
 
      Joint solutions that put the end-effector (hand or tool) at `target`, or at each of
@@ -194,7 +214,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[IkBatchResponse | IkSingleResponse | Problem]
+        Response[IkBatchResponse | IkBothBatchResponse | IkBothSingleResponse | IkSingleResponse | Problem]
     """
 
     kwargs = _get_kwargs(
@@ -210,7 +230,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
     body: IkRequest,
-) -> IkBatchResponse | IkSingleResponse | Problem | None:
+) -> IkBatchResponse | IkBothBatchResponse | IkBothSingleResponse | IkSingleResponse | Problem | None:
     """Inverse kinematics.
 
      Joint solutions that put the end-effector (hand or tool) at `target`, or at each of
@@ -229,7 +249,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        IkBatchResponse | IkSingleResponse | Problem
+        IkBatchResponse | IkBothBatchResponse | IkBothSingleResponse | IkSingleResponse | Problem
     """
 
     return (

@@ -1,0 +1,300 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any, TypeVar, cast
+
+from attrs import define as _attrs_define
+
+from ..models.angle_unit import AngleUnit
+from ..types import UNSET, Unset
+
+if TYPE_CHECKING:
+    from ..models.both_arms import BothArms
+    from ..models.object_input import ObjectInput
+
+
+T = TypeVar("T", bound="CollisionRequest")
+
+
+@_attrs_define
+class CollisionRequest:
+    """A collision request.
+
+    Example:
+        {'distances': True, 'joints': {'left': [0, -0.55, 0, 0.75, 0, 1.26, 0]}}
+
+    Attributes:
+        arm (None | str | Unset): Only `both` (the default): the whole robot is checked.
+        angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
+        check_limits (bool | Unset): Refuse joints outside the limits (default true).
+        joints (BothArms | None | Unset):
+        configurations (list[BothArms] | None | Unset): A batch of configurations; the answer has `results` in the same
+            order.
+        head_pan (float | None | Unset): The head's pan angle (default 0).
+        obstacles (list[ObjectInput] | Unset): Obstacles (at most 64), checked against the moving links and attached
+            objects.
+        attached (list[ObjectInput] | Unset): Objects held in a hand (at most 8), checked against everything but their
+            own gripper.
+        padding (float | None | Unset): Growth of every robot shape \\[m\\] (default 0, at most 10).
+        allowed_pairs (list[list[str]] | Unset): Pairs not checked in this request: link, obstacle or attached-object
+            names.
+        distances (bool | Unset): Also the minimum distance, the closest pair and the near pairs (default false).
+        distance_threshold (float | None | Unset): Near pairs are those closer than this \\[m\\] (default 0.05).
+    """
+
+    arm: None | str | Unset = UNSET
+    angle_unit: AngleUnit | Unset = UNSET
+    check_limits: bool | Unset = UNSET
+    joints: BothArms | None | Unset = UNSET
+    configurations: list[BothArms] | None | Unset = UNSET
+    head_pan: float | None | Unset = UNSET
+    obstacles: list[ObjectInput] | Unset = UNSET
+    attached: list[ObjectInput] | Unset = UNSET
+    padding: float | None | Unset = UNSET
+    allowed_pairs: list[list[str]] | Unset = UNSET
+    distances: bool | Unset = UNSET
+    distance_threshold: float | None | Unset = UNSET
+
+    def to_dict(self) -> dict[str, Any]:
+        from ..models.both_arms import BothArms  # noqa: PLC0415
+
+        arm: None | str | Unset
+        if isinstance(self.arm, Unset):
+            arm = UNSET
+        else:
+            arm = self.arm
+
+        angle_unit: str | Unset = UNSET
+        if not isinstance(self.angle_unit, Unset):
+            angle_unit = self.angle_unit.value
+
+        check_limits = self.check_limits
+
+        joints: dict[str, Any] | None | Unset
+        if isinstance(self.joints, Unset):
+            joints = UNSET
+        elif isinstance(self.joints, BothArms):
+            joints = self.joints.to_dict()
+        else:
+            joints = self.joints
+
+        configurations: list[dict[str, Any]] | None | Unset
+        if isinstance(self.configurations, Unset):
+            configurations = UNSET
+        elif isinstance(self.configurations, list):
+            configurations = []
+            for configurations_type_0_item_data in self.configurations:
+                configurations_type_0_item = configurations_type_0_item_data.to_dict()
+                configurations.append(configurations_type_0_item)
+
+        else:
+            configurations = self.configurations
+
+        head_pan: float | None | Unset
+        if isinstance(self.head_pan, Unset):
+            head_pan = UNSET
+        else:
+            head_pan = self.head_pan
+
+        obstacles: list[dict[str, Any]] | Unset = UNSET
+        if not isinstance(self.obstacles, Unset):
+            obstacles = []
+            for obstacles_item_data in self.obstacles:
+                obstacles_item = obstacles_item_data.to_dict()
+                obstacles.append(obstacles_item)
+
+        attached: list[dict[str, Any]] | Unset = UNSET
+        if not isinstance(self.attached, Unset):
+            attached = []
+            for attached_item_data in self.attached:
+                attached_item = attached_item_data.to_dict()
+                attached.append(attached_item)
+
+        padding: float | None | Unset
+        if isinstance(self.padding, Unset):
+            padding = UNSET
+        else:
+            padding = self.padding
+
+        allowed_pairs: list[list[str]] | Unset = UNSET
+        if not isinstance(self.allowed_pairs, Unset):
+            allowed_pairs = []
+            for allowed_pairs_item_data in self.allowed_pairs:
+                allowed_pairs_item = allowed_pairs_item_data
+
+                allowed_pairs.append(allowed_pairs_item)
+
+        distances = self.distances
+
+        distance_threshold: float | None | Unset
+        if isinstance(self.distance_threshold, Unset):
+            distance_threshold = UNSET
+        else:
+            distance_threshold = self.distance_threshold
+
+        field_dict: dict[str, Any] = {}
+
+        field_dict.update({})
+        if arm is not UNSET:
+            field_dict["arm"] = arm
+        if angle_unit is not UNSET:
+            field_dict["angle_unit"] = angle_unit
+        if check_limits is not UNSET:
+            field_dict["check_limits"] = check_limits
+        if joints is not UNSET:
+            field_dict["joints"] = joints
+        if configurations is not UNSET:
+            field_dict["configurations"] = configurations
+        if head_pan is not UNSET:
+            field_dict["head_pan"] = head_pan
+        if obstacles is not UNSET:
+            field_dict["obstacles"] = obstacles
+        if attached is not UNSET:
+            field_dict["attached"] = attached
+        if padding is not UNSET:
+            field_dict["padding"] = padding
+        if allowed_pairs is not UNSET:
+            field_dict["allowed_pairs"] = allowed_pairs
+        if distances is not UNSET:
+            field_dict["distances"] = distances
+        if distance_threshold is not UNSET:
+            field_dict["distance_threshold"] = distance_threshold
+
+        return field_dict
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.both_arms import BothArms  # noqa: PLC0415
+        from ..models.object_input import ObjectInput  # noqa: PLC0415
+
+        d = dict(src_dict)
+
+        def _parse_arm(data: object) -> None | str | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(None | str | Unset, data)
+
+        arm = _parse_arm(d.pop("arm", UNSET))
+
+        _angle_unit = d.pop("angle_unit", UNSET)
+        angle_unit: AngleUnit | Unset
+        if isinstance(_angle_unit, Unset):
+            angle_unit = UNSET
+        else:
+            angle_unit = AngleUnit(_angle_unit)
+
+        check_limits = d.pop("check_limits", UNSET)
+
+        def _parse_joints(data: object) -> BothArms | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                joints_type_0 = BothArms.from_dict(data)
+
+                return joints_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(BothArms | None | Unset, data)
+
+        joints = _parse_joints(d.pop("joints", UNSET))
+
+        def _parse_configurations(data: object) -> list[BothArms] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                configurations_type_0 = []
+                _configurations_type_0 = data
+                for configurations_type_0_item_data in _configurations_type_0:
+                    configurations_type_0_item = BothArms.from_dict(configurations_type_0_item_data)
+
+                    configurations_type_0.append(configurations_type_0_item)
+
+                return configurations_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[BothArms] | None | Unset, data)
+
+        configurations = _parse_configurations(d.pop("configurations", UNSET))
+
+        def _parse_head_pan(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        head_pan = _parse_head_pan(d.pop("head_pan", UNSET))
+
+        _obstacles = d.pop("obstacles", UNSET)
+        obstacles: list[ObjectInput] | Unset = UNSET
+        if _obstacles is not UNSET:
+            obstacles = []
+            for obstacles_item_data in _obstacles:
+                obstacles_item = ObjectInput.from_dict(obstacles_item_data)
+
+                obstacles.append(obstacles_item)
+
+        _attached = d.pop("attached", UNSET)
+        attached: list[ObjectInput] | Unset = UNSET
+        if _attached is not UNSET:
+            attached = []
+            for attached_item_data in _attached:
+                attached_item = ObjectInput.from_dict(attached_item_data)
+
+                attached.append(attached_item)
+
+        def _parse_padding(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        padding = _parse_padding(d.pop("padding", UNSET))
+
+        _allowed_pairs = d.pop("allowed_pairs", UNSET)
+        allowed_pairs: list[list[str]] | Unset = UNSET
+        if _allowed_pairs is not UNSET:
+            allowed_pairs = []
+            for allowed_pairs_item_data in _allowed_pairs:
+                allowed_pairs_item = cast(list[str], allowed_pairs_item_data)
+
+                allowed_pairs.append(allowed_pairs_item)
+
+        distances = d.pop("distances", UNSET)
+
+        def _parse_distance_threshold(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        distance_threshold = _parse_distance_threshold(d.pop("distance_threshold", UNSET))
+
+        collision_request = cls(
+            arm=arm,
+            angle_unit=angle_unit,
+            check_limits=check_limits,
+            joints=joints,
+            configurations=configurations,
+            head_pan=head_pan,
+            obstacles=obstacles,
+            attached=attached,
+            padding=padding,
+            allowed_pairs=allowed_pairs,
+            distances=distances,
+            distance_threshold=distance_threshold,
+        )
+
+        return collision_request

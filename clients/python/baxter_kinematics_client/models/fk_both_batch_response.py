@@ -1,0 +1,114 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any, TypeVar
+
+from attrs import define as _attrs_define
+from attrs import field as _attrs_field
+
+from ..models.arm_selection import ArmSelection
+from ..models.frame_name import FrameName
+from ..models.model_name import ModelName
+
+if TYPE_CHECKING:
+    from ..models.fk_both_result import FkBothResult
+    from ..models.units import Units
+
+
+T = TypeVar("T", bound="FkBothBatchResponse")
+
+
+@_attrs_define
+class FkBothBatchResponse:
+    """A batch
+
+    Attributes:
+        arm (ArmSelection): The `arm` of a request: one arm, or `both` (only where an endpoint says so; elsewhere 422).
+        frame (FrameName): The frame poses are expressed in.
+        model (ModelName): The kinematic model.
+        units (Units): Units used in a response.
+        results (list[FkBothResult]): One result per problem, in order
+    """
+
+    arm: ArmSelection
+    frame: FrameName
+    model: ModelName
+    units: Units
+    results: list[FkBothResult]
+    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
+
+    def to_dict(self) -> dict[str, Any]:
+        arm = self.arm.value
+
+        frame = self.frame.value
+
+        model = self.model.value
+
+        units = self.units.to_dict()
+
+        results = []
+        for results_item_data in self.results:
+            results_item = results_item_data.to_dict()
+            results.append(results_item)
+
+        field_dict: dict[str, Any] = {}
+        field_dict.update(self.additional_properties)
+        field_dict.update(
+            {
+                "arm": arm,
+                "frame": frame,
+                "model": model,
+                "units": units,
+                "results": results,
+            }
+        )
+
+        return field_dict
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.fk_both_result import FkBothResult  # noqa: PLC0415
+        from ..models.units import Units  # noqa: PLC0415
+
+        d = dict(src_dict)
+        arm = ArmSelection(d.pop("arm"))
+
+        frame = FrameName(d.pop("frame"))
+
+        model = ModelName(d.pop("model"))
+
+        units = Units.from_dict(d.pop("units"))
+
+        results = []
+        _results = d.pop("results")
+        for results_item_data in _results:
+            results_item = FkBothResult.from_dict(results_item_data)
+
+            results.append(results_item)
+
+        fk_both_batch_response = cls(
+            arm=arm,
+            frame=frame,
+            model=model,
+            units=units,
+            results=results,
+        )
+
+        fk_both_batch_response.additional_properties = d
+        return fk_both_batch_response
+
+    @property
+    def additional_keys(self) -> list[str]:
+        return list(self.additional_properties.keys())
+
+    def __getitem__(self, key: str) -> Any:
+        return self.additional_properties[key]
+
+    def __setitem__(self, key: str, value: Any) -> None:
+        self.additional_properties[key] = value
+
+    def __delitem__(self, key: str) -> None:
+        del self.additional_properties[key]
+
+    def __contains__(self, key: str) -> bool:
+        return key in self.additional_properties

@@ -1,0 +1,174 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any, TypeVar, cast
+
+from attrs import define as _attrs_define
+from attrs import field as _attrs_field
+
+from ..models.arm_selection import ArmSelection
+from ..models.frame_name import FrameName
+from ..models.ik_method import IkMethod
+from ..models.ik_mode_name import IkModeName
+from ..models.ik_status_name import IkStatusName
+from ..models.model_name import ModelName
+from ..types import UNSET, Unset
+
+if TYPE_CHECKING:
+    from ..models.ik_both_solution_out import IkBothSolutionOut
+    from ..models.units import Units
+
+
+T = TypeVar("T", bound="IkBothSingleResponse")
+
+
+@_attrs_define
+class IkBothSingleResponse:
+    """One problem
+
+    Attributes:
+        arm (ArmSelection): The `arm` of a request: one arm, or `both` (only where an endpoint says so; elsewhere 422).
+        frame (FrameName): The frame poses are expressed in.
+        model (ModelName): The kinematic model.
+        method (IkMethod): The solver.
+        mode (IkModeName): What the end-effector must match.
+        units (Units): Units used in a response.
+        status (IkStatusName): How the search for one target ended.
+        solutions (list[IkBothSolutionOut]): Pairs, nearest to the seeds first.
+        closest (IkBothSolutionOut | None | Unset):
+    """
+
+    arm: ArmSelection
+    frame: FrameName
+    model: ModelName
+    method: IkMethod
+    mode: IkModeName
+    units: Units
+    status: IkStatusName
+    solutions: list[IkBothSolutionOut]
+    closest: IkBothSolutionOut | None | Unset = UNSET
+    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
+
+    def to_dict(self) -> dict[str, Any]:
+        from ..models.ik_both_solution_out import IkBothSolutionOut  # noqa: PLC0415
+
+        arm = self.arm.value
+
+        frame = self.frame.value
+
+        model = self.model.value
+
+        method = self.method.value
+
+        mode = self.mode.value
+
+        units = self.units.to_dict()
+
+        status = self.status.value
+
+        solutions = []
+        for solutions_item_data in self.solutions:
+            solutions_item = solutions_item_data.to_dict()
+            solutions.append(solutions_item)
+
+        closest: dict[str, Any] | None | Unset
+        if isinstance(self.closest, Unset):
+            closest = UNSET
+        elif isinstance(self.closest, IkBothSolutionOut):
+            closest = self.closest.to_dict()
+        else:
+            closest = self.closest
+
+        field_dict: dict[str, Any] = {}
+        field_dict.update(self.additional_properties)
+        field_dict.update(
+            {
+                "arm": arm,
+                "frame": frame,
+                "model": model,
+                "method": method,
+                "mode": mode,
+                "units": units,
+                "status": status,
+                "solutions": solutions,
+            }
+        )
+        if closest is not UNSET:
+            field_dict["closest"] = closest
+
+        return field_dict
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.ik_both_solution_out import IkBothSolutionOut  # noqa: PLC0415
+        from ..models.units import Units  # noqa: PLC0415
+
+        d = dict(src_dict)
+        arm = ArmSelection(d.pop("arm"))
+
+        frame = FrameName(d.pop("frame"))
+
+        model = ModelName(d.pop("model"))
+
+        method = IkMethod(d.pop("method"))
+
+        mode = IkModeName(d.pop("mode"))
+
+        units = Units.from_dict(d.pop("units"))
+
+        status = IkStatusName(d.pop("status"))
+
+        solutions = []
+        _solutions = d.pop("solutions")
+        for solutions_item_data in _solutions:
+            solutions_item = IkBothSolutionOut.from_dict(solutions_item_data)
+
+            solutions.append(solutions_item)
+
+        def _parse_closest(data: object) -> IkBothSolutionOut | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                closest_type_0 = IkBothSolutionOut.from_dict(data)
+
+                return closest_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(IkBothSolutionOut | None | Unset, data)
+
+        closest = _parse_closest(d.pop("closest", UNSET))
+
+        ik_both_single_response = cls(
+            arm=arm,
+            frame=frame,
+            model=model,
+            method=method,
+            mode=mode,
+            units=units,
+            status=status,
+            solutions=solutions,
+            closest=closest,
+        )
+
+        ik_both_single_response.additional_properties = d
+        return ik_both_single_response
+
+    @property
+    def additional_keys(self) -> list[str]:
+        return list(self.additional_properties.keys())
+
+    def __getitem__(self, key: str) -> Any:
+        return self.additional_properties[key]
+
+    def __setitem__(self, key: str, value: Any) -> None:
+        self.additional_properties[key] = value
+
+    def __delitem__(self, key: str) -> None:
+        del self.additional_properties[key]
+
+    def __contains__(self, key: str) -> bool:
+        return key in self.additional_properties

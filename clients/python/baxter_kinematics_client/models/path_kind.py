@@ -1,0 +1,9 @@
+from enum import StrEnum
+
+
+class PathKind(StrEnum):
+    CARTESIAN = "cartesian"
+    JOINT = "joint"
+
+    def __str__(self) -> str:
+        return str(self.value)

@@ -1,0 +1,70 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any, TypeVar
+
+from attrs import define as _attrs_define
+from attrs import field as _attrs_field
+
+T = TypeVar("T", bound="RosDurationOut")
+
+
+@_attrs_define
+class RosDurationOut:
+    """ROS 1 `duration`.
+
+    Attributes:
+        secs (int): Whole seconds.
+        nsecs (int): Nanoseconds, below 10⁹.
+    """
+
+    secs: int
+    nsecs: int
+    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
+
+    def to_dict(self) -> dict[str, Any]:
+        secs = self.secs
+
+        nsecs = self.nsecs
+
+        field_dict: dict[str, Any] = {}
+        field_dict.update(self.additional_properties)
+        field_dict.update(
+            {
+                "secs": secs,
+                "nsecs": nsecs,
+            }
+        )
+
+        return field_dict
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        d = dict(src_dict)
+        secs = d.pop("secs")
+
+        nsecs = d.pop("nsecs")
+
+        ros_duration_out = cls(
+            secs=secs,
+            nsecs=nsecs,
+        )
+
+        ros_duration_out.additional_properties = d
+        return ros_duration_out
+
+    @property
+    def additional_keys(self) -> list[str]:
+        return list(self.additional_properties.keys())
+
+    def __getitem__(self, key: str) -> Any:
+        return self.additional_properties[key]
+
+    def __setitem__(self, key: str, value: Any) -> None:
+        self.additional_properties[key] = value
+
+    def __delitem__(self, key: str) -> None:
+        del self.additional_properties[key]
+
+    def __contains__(self, key: str) -> bool:
+        return key in self.additional_properties
