@@ -74,8 +74,7 @@ const stream = {
   waiting: new Map(),
   async open() {
     const url = `${location.protocol === 'https:' ? 'wss' : 'ws'}://${location.host}/ws`;
-    const protocols = token ? ['bearer', token] : undefined;
-    const socket = new WebSocket(url, protocols);
+    const socket = new WebSocket(url);
     await new Promise((resolve, reject) => {
       socket.onopen = resolve;
       socket.onerror = () => reject(new Error('the WebSocket did not open'));
@@ -719,9 +718,11 @@ function showCollisions() {
   info.style.whiteSpace = 'pre';
   const cl = res.closest;
   if (cl && cl.point_a && cl.point_b) {
+    // Witness points in the base frame, [x, y, z] in metres.
+    const [a, b] = [cl.point_a, cl.point_b].map((p) => (Array.isArray(p) ? p : [p.x, p.y, p.z]));
     const pos = closestLine.geometry.attributes.position;
-    pos.setXYZ(0, cl.point_a.x, cl.point_a.y, cl.point_a.z);
-    pos.setXYZ(1, cl.point_b.x, cl.point_b.y, cl.point_b.z);
+    pos.setXYZ(0, a[0], a[1], a[2]);
+    pos.setXYZ(1, b[0], b[1], b[2]);
     pos.needsUpdate = true;
     closestLine.geometry.computeBoundingSphere();
     closestLine.visible = true;
@@ -1004,6 +1005,9 @@ async function start() {
     jacobian: '/jacobian' in paths,
     ikAvoid: text.includes('"avoid_collisions"'),
   };
+  // A browser cannot put the bearer token in a WebSocket upgrade's Authorization header, and the
+  // server takes it only there: with a token the page stays on POST.
+  if (token) S.features.ws = false;
   if (S.features.ws) await stream.open().catch(() => { S.features.ws = false; });
   buildPanel();
   wire();
