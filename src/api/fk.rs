@@ -18,7 +18,7 @@ use super::fast_fk::batch_body::split_joint_batch;
 use super::fast_fk::{body, json_out};
 use super::wire::joints::BothJoints;
 use super::wire::{
-    Answer, ArmName, ArmSelection, Common, CommonOptions, FrameName, Head, JointInput, JointVectorSchema,
+    Answer, ArmName, BothArmsName, Common, CommonOptions, FrameName, Head, JointInput, JointVectorSchema,
     ModelName, Names, OneOrMany, PoseOut, Problems, Takes, Units,
 };
 use crate::kinematics::fk::{hand_pose, joint_frames};
@@ -113,7 +113,7 @@ pub struct FkBothResult {
 #[derive(Debug, Serialize, Deserialize, ToSchema)]
 pub struct FkBothHead {
     /// `both`.
-    pub arm: ArmSelection,
+    pub arm: BothArmsName,
     /// The frame of every pose (`arm_mount` and `shoulder`: each arm's own).
     pub frame: FrameName,
     /// The kinematic model used.
@@ -317,7 +317,7 @@ impl Endpoint for Fk {
 /// The both-arm answer: each arm's FK (the single-arm computation, bit for bit) keyed by arm.
 fn answer_both(v: FkBoth) -> Result<Reply, ApiError> {
     let c = v.common;
-    let head = FkBothHead { arm: ArmSelection::Both, frame: c.frame, model: c.model, units: c.units() };
+    let head = FkBothHead { arm: BothArmsName::Both, frame: c.frame, model: c.model, units: c.units() };
     let one = |k: usize, q: &Option<JointVector>| {
         q.as_ref()
             .map(|q| fk_result(&v.chains[k], &v.x_frame_base[k], q, c.tools[k].as_ref(), v.links, c.unit))

@@ -19,7 +19,7 @@ use super::endpoint::Reply;
 use super::error::{ApiError, Errors, FieldError};
 use super::ik::{IkMethod, IkModeName, IkRequest, IkStatusName, MAX_BATCH_SECONDS, search_settings};
 use super::wire::{
-    AngleUnit, Answer, ArmSelection, Common, FrameName, Head, JointInput, JointsOut, ModelName, Names,
+    AngleUnit, Answer, BothArmsName, Common, FrameName, Head, JointInput, JointsOut, ModelName, Names,
     PoseOrPerArm, PoseOrPerArmIn, PoseOut, PosePerArm, Problems, Quantity, Units, parse_pose,
 };
 use crate::api::AppState;
@@ -100,7 +100,7 @@ pub struct IkBothResult {
 #[derive(Debug, Serialize, Deserialize, ToSchema)]
 pub struct IkBothHead {
     /// `both`.
-    pub arm: ArmSelection,
+    pub arm: BothArmsName,
     /// The frame of every pose (`arm_mount` and `shoulder`: each arm's own).
     pub frame: FrameName,
     /// The kinematic model used.
@@ -273,7 +273,7 @@ pub fn validate(
     };
     Ok(IkBoth {
         head: IkBothHead {
-            arm: ArmSelection::Both,
+            arm: BothArmsName::Both,
             frame: c.frame,
             model: c.model,
             method: IkMethod::Numeric,

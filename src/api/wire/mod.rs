@@ -24,7 +24,7 @@ pub use envelope::{Answer, Head, Names, OneOrMany, Problems};
 pub use format::OutputFormat;
 pub use joints::{JointInput, JointVectorSchema, JointsOut, Quantity};
 pub use options::{
-    AngleUnit, ArmName, ArmSelection, Common, CommonOptions, FrameName, ModelName, PoseOrPerArm,
-    PoseOrPerArmIn, PosePerArm, Takes, Units, yes,
+    AngleUnit, ArmName, ArmSelection, BothArmsName, Common, CommonOptions, FrameName, ModelName,
+    PoseOrPerArm, PoseOrPerArmIn, PosePerArm, Takes, Units, yes,
 };
 pub use pose::{PoseIn, PoseOut, Position, Quaternion, Rpy, parse_pose};

@@ -56,6 +56,16 @@ pub enum ArmSelection {
     Both,
 }
 
+/// The `arm` a both-arm answer echoes: always `both` (its own type, so that the OpenAPI document
+/// tells a both-arm answer from a one-arm one).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum BothArmsName {
+    /// Both arms.
+    #[default]
+    Both,
+}
+
 /// The frame poses are expressed in.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
 #[serde(rename_all = "snake_case")]

@@ -8,6 +8,7 @@ from .arm_selection import ArmSelection
 from .arms import Arms
 from .axis import Axis
 from .both_arms import BothArms
+from .both_arms_name import BothArmsName
 from .bounding_box import BoundingBox
 from .branches_out import BranchesOut
 from .closest_out import ClosestOut
@@ -160,6 +161,7 @@ __all__ = (
     "ArmSelection",
     "Axis",
     "BothArms",
+    "BothArmsName",
     "BoundingBox",
     "BranchesOut",
     "ClosestOut",

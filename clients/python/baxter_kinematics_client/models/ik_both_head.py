@@ -6,7 +6,7 @@ from typing import TYPE_CHECKING, Any, TypeVar
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-from ..models.arm_selection import ArmSelection
+from ..models.both_arms_name import BothArmsName
 from ..models.frame_name import FrameName
 from ..models.ik_method import IkMethod
 from ..models.ik_mode_name import IkModeName
@@ -24,7 +24,9 @@ class IkBothHead:
     """What a both-arm IK answer echoes.
 
     Attributes:
-        arm (ArmSelection): The `arm` of a request: one arm, or `both` (only where an endpoint says so; elsewhere 422).
+        arm (BothArmsName): The `arm` a both-arm answer echoes: always `both` (its own type, so that the OpenAPI
+            document
+            tells a both-arm answer from a one-arm one).
         frame (FrameName): The frame poses are expressed in.
         model (ModelName): The kinematic model.
         method (IkMethod): The solver.
@@ -32,7 +34,7 @@ class IkBothHead:
         units (Units): Units used in a response.
     """
 
-    arm: ArmSelection
+    arm: BothArmsName
     frame: FrameName
     model: ModelName
     method: IkMethod
@@ -73,7 +75,7 @@ class IkBothHead:
         from ..models.units import Units  # noqa: PLC0415
 
         d = dict(src_dict)
-        arm = ArmSelection(d.pop("arm"))
+        arm = BothArmsName(d.pop("arm"))
 
         frame = FrameName(d.pop("frame"))
 
