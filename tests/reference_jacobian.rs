@@ -218,9 +218,12 @@ proptest! {
             let opts = InverseOptions { method, null_space: task, ..Default::default() };
             let with = inverse(&j, &svd, &twist, &q, &arm.limits, &opts);
             let dq = Qd::from(with.joint_velocities) - Qd::from(plain.joint_velocities);
-            prop_assert!((dq - Qd::from(with.null_space_velocity)).norm() < 1e-14 * (1.0 + dq.norm()));
-            prop_assert!((with.achieved_twist - plain.achieved_twist).norm() < 1e-12 * (1.0 + dq.norm()));
-            prop_assert!((j * dq).norm() < 1e-12 * (1.0 + dq.norm()));
+            // Rounding scales with the velocities subtracted (large near a singularity), not
+            // with their difference.
+            let scale = 1.0 + Qd::from(with.joint_velocities).norm() + Qd::from(plain.joint_velocities).norm();
+            prop_assert!((dq - Qd::from(with.null_space_velocity)).norm() < 1e-14 * scale);
+            prop_assert!((with.achieved_twist - plain.achieved_twist).norm() < 1e-12 * scale);
+            prop_assert!((j * dq).norm() < 1e-12 * scale);
         }
     }
 }
