@@ -2,16 +2,13 @@
 //! itself, with obstacles and with the objects its hands hold; optionally the distances. Single
 //! (`joints`) or batch (`configurations`). The checker is [`crate::collision`].
 
-use axum::extract::State;
-use axum::response::Response;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
 use super::AppState;
-use super::endpoint::{Endpoint, Reply, post};
-use super::error::{ApiError, BodyErrors, Errors, Problem};
-use super::extract::JsonObjectBytes;
+use super::endpoint::{Endpoint, Reply};
+use super::error::{ApiError, Errors};
 use super::wire::{AngleUnit, JointInput, JointVectorSchema, Units};
 use crate::collision::query::{
     Attached, DistanceReport, Obstacle, ObstacleShape, PairHit, RobotState, Scene, Scratch,
@@ -233,27 +230,15 @@ pub struct CollisionResponse {
     pub results: Option<Vec<CollisionResult>>,
 }
 
-/// Self-collision and obstacles of the whole robot.
-///
-/// Both arms (an omitted arm at the SDK's untucked pose), the head at `head_pan`, obstacles,
-/// attached objects, `padding`, `allowed_pairs`; with `distances`, the minimum distance, the
-/// closest pair with witness points and the pairs under `distance_threshold`.
-#[utoipa::path(
-    post,
-    path = "/collision",
-    tag = "collision",
-    request_body = CollisionRequest,
-    responses(
-        (status = 200, description = "Collision answer (or answers)", body = CollisionResponse),
-        BodyErrors,
-        (status = 422, description = "Invalid request (limits, shapes, sizes, names, caps)", body = Problem, content_type = "application/problem+json"),
-    )
-)]
-pub async fn collision(
-    State(state): State<AppState>,
-    JsonObjectBytes(body): JsonObjectBytes,
-) -> Result<Response, ApiError> {
-    post::<CollisionOp>(state, body, None).await
+super::endpoint::post_handler! {
+    /// Self-collision and obstacles of the whole robot.
+    ///
+    /// Both arms (an omitted arm at the SDK's untucked pose), the head at `head_pan`, obstacles,
+    /// attached objects, `padding`, `allowed_pairs`; with `distances`, the minimum distance, the
+    /// closest pair with witness points and the pairs under `distance_threshold`.
+    collision: CollisionOp, "/collision", tag "collision", body CollisionRequest,
+    ok (status = 200, description = "Collision answer (or answers)", body = CollisionResponse),
+    invalid "Invalid request (limits, shapes, sizes, names, caps)"
 }
 
 /// A world validated from a request (shared by every endpoint that checks collisions).

@@ -1,15 +1,12 @@
 //! `POST /dynamics`: inverse and forward dynamics, single or batch, with the rigid-body model
 //! (Featherstone's algorithms) or the seed paper's point-mass model.
 
-use axum::extract::State;
-use axum::response::Response;
 use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
 use super::AppState;
-use super::endpoint::{BLOCKING_BATCH, Endpoint, Reply, post};
-use super::error::{ApiError, BodyErrors, Errors, FieldError, Problem};
-use super::extract::JsonObjectBytes;
+use super::endpoint::{BLOCKING_BATCH, Endpoint, Reply};
+use super::error::{ApiError, Errors, FieldError};
 use super::wire::envelope::Pointer;
 use super::wire::pointer::join as join_pointer;
 use super::wire::{
@@ -575,29 +572,17 @@ fn result_is_finite(r: &DynamicsResult) -> bool {
         && scalar(&r.potential_energy)
 }
 
-/// Inverse and forward dynamics.
-///
-/// Inverse: `joints`, `joint_velocities`, `joint_accelerations` → `torques` (RNEA). Forward:
-/// `joints`, `joint_velocities`, `torques` → `joint_accelerations` (ABA). `include` adds the
-/// mass matrix (CRBA), the Christoffel Coriolis matrix, `C q̇`, gravity torques and energies.
-/// Torques beyond the URDF effort limits are listed in `effort_limit_exceeded`. A batch gives
-/// each item of `configurations` its own vectors; every other option applies to all items.
-#[utoipa::path(
-    post,
-    path = "/dynamics",
-    tag = "dynamics",
-    request_body = DynamicsRequest,
-    responses(
-        (status = 200, description = "The dynamics (or one result per item)", body = DynamicsResponse),
-        BodyErrors,
-        (status = 422, description = "Invalid request (limits, lengths, names, a non-physical payload, conflicting fields)", body = Problem, content_type = "application/problem+json"),
-    )
-)]
-pub async fn dynamics(
-    State(state): State<AppState>,
-    JsonObjectBytes(body): JsonObjectBytes,
-) -> Result<Response, ApiError> {
-    post::<DynamicsOp>(state, body, None).await
+super::endpoint::post_handler! {
+    /// Inverse and forward dynamics.
+    ///
+    /// Inverse: `joints`, `joint_velocities`, `joint_accelerations` → `torques` (RNEA). Forward:
+    /// `joints`, `joint_velocities`, `torques` → `joint_accelerations` (ABA). `include` adds the
+    /// mass matrix (CRBA), the Christoffel Coriolis matrix, `C q̇`, gravity torques and energies.
+    /// Torques beyond the URDF effort limits are listed in `effort_limit_exceeded`. A batch gives
+    /// each item of `configurations` its own vectors; every other option applies to all items.
+    dynamics: DynamicsOp, "/dynamics", tag "dynamics", body DynamicsRequest,
+    ok (status = 200, description = "The dynamics (or one result per item)", body = DynamicsResponse),
+    invalid "Invalid request (limits, lengths, names, a non-physical payload, conflicting fields)"
 }
 
 /// The validated dynamics request.

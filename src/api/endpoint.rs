@@ -152,3 +152,59 @@ impl Op {
         Op::ALL.into_iter().find(|op| op.name() == name)
     }
 }
+
+/// Declares the POST handler of an [`Endpoint`] and its OpenAPI operation: the 200 answer, the
+/// body errors ([`crate::api::error::BodyErrors`]) and a 422 described by `invalid`. With
+/// `negotiated`, the handler passes the `Accept` header to [`Endpoint::validate`] (pictures,
+/// CSV) and the document lists the 406 it may answer.
+///
+/// ```ignore
+/// post_handler! {
+///     /// The geometric Jacobian.
+///     jacobian: JacobianOp, "/jacobian", tag "kinematics", body JacobianRequest,
+///     ok (status = 200, description = "The Jacobian", body = JacobianResponse),
+///     invalid "Invalid request (limits, lengths, names, options)"
+/// }
+/// ```
+macro_rules! post_handler {
+    (
+        $(#[doc = $doc:literal])*
+        $name:ident: $op:ty, $path:literal, tag $tag:literal, body $req:ident,
+        ok ($($ok:tt)*), invalid $invalid:literal
+    ) => {
+        $(#[doc = $doc])*
+        #[utoipa::path(post, path = $path, tag = $tag, request_body = $req, responses(
+            ($($ok)*),
+            $crate::api::error::BodyErrors,
+            (status = 422, description = $invalid, body = $crate::api::error::Problem, content_type = "application/problem+json"),
+        ))]
+        pub async fn $name(
+            axum::extract::State(state): axum::extract::State<$crate::api::AppState>,
+            $crate::api::extract::JsonObjectBytes(body): $crate::api::extract::JsonObjectBytes,
+        ) -> Result<axum::response::Response, $crate::api::error::ApiError> {
+            $crate::api::endpoint::post::<$op>(state, body, None).await
+        }
+    };
+    (
+        $(#[doc = $doc:literal])*
+        negotiated $name:ident: $op:ty, $path:literal, tag $tag:literal, body $req:ident,
+        ok ($($ok:tt)*), invalid $invalid:literal
+    ) => {
+        $(#[doc = $doc])*
+        #[utoipa::path(post, path = $path, tag = $tag, request_body = $req, responses(
+            ($($ok)*),
+            $crate::api::error::BodyErrors,
+            (status = 406, description = "Accept names no supported type", body = $crate::api::error::Problem, content_type = "application/problem+json"),
+            (status = 422, description = $invalid, body = $crate::api::error::Problem, content_type = "application/problem+json"),
+        ))]
+        pub async fn $name(
+            axum::extract::State(state): axum::extract::State<$crate::api::AppState>,
+            headers: axum::http::HeaderMap,
+            $crate::api::extract::JsonObjectBytes(body): $crate::api::extract::JsonObjectBytes,
+        ) -> Result<axum::response::Response, $crate::api::error::ApiError> {
+            let accept = headers.get(axum::http::header::ACCEPT).and_then(|v| v.to_str().ok());
+            $crate::api::endpoint::post::<$op>(state, body, accept).await
+        }
+    };
+}
+pub(crate) use post_handler;

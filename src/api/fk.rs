@@ -4,16 +4,14 @@
 //! ([`crate::api::fast_fk`]); everything else goes the general way, with the same answers.
 
 use axum::body::Bytes;
-use axum::extract::State;
-use axum::response::Response;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
 use super::AppState;
-use super::endpoint::{Endpoint, Reply, post, serialise_error};
-use super::error::{ApiError, BodyErrors, Errors, Problem};
-use super::extract::{JsonObjectBytes, parse_json};
+use super::endpoint::{Endpoint, Reply, serialise_error};
+use super::error::{ApiError, Errors};
+use super::extract::parse_json;
 use super::fast_fk::batch_body::split_joint_batch;
 use super::fast_fk::{body, json_out};
 use super::wire::joints::BothJoints;
@@ -141,26 +139,14 @@ const FAST_READ_BYTES: usize = 2048;
 /// Bytes reserved per serialised result (a pose is about 480 bytes of JSON).
 const RESULT_BYTES: usize = 512;
 
-/// Forward kinematics.
-///
-/// The end-effector pose for one joint vector (`joints`) or many (`configurations`), in the
-/// base, arm-mount or shoulder frame, with the exact URDF model or the paper's DH table.
-#[utoipa::path(
-    post,
-    path = "/fk",
-    tag = "kinematics",
-    request_body = FkRequest,
-    responses(
-        (status = 200, description = "The pose (or poses); with `\"arm\": \"both\"` an FkBothResponse, each arm's part keyed by arm", body = FkAnswer),
-        BodyErrors,
-        (status = 422, description = "Invalid request (limits, lengths, names, options)", body = Problem, content_type = "application/problem+json"),
-    )
-)]
-pub async fn fk(
-    State(state): State<AppState>,
-    JsonObjectBytes(body): JsonObjectBytes,
-) -> Result<Response, ApiError> {
-    post::<Fk>(state, body, None).await
+super::endpoint::post_handler! {
+    /// Forward kinematics.
+    ///
+    /// The end-effector pose for one joint vector (`joints`) or many (`configurations`), in the
+    /// base, arm-mount or shoulder frame, with the exact URDF model or the paper's DH table.
+    fk: Fk, "/fk", tag "kinematics", body FkRequest,
+    ok (status = 200, description = "The pose (or poses); with `\"arm\": \"both\"` an FkBothResponse, each arm's part keyed by arm", body = FkAnswer),
+    invalid "Invalid request (limits, lengths, names, options)"
 }
 
 /// The validated FK request: one arm, or both.

@@ -7,16 +7,13 @@
 
 use std::time::{Duration, Instant};
 
-use axum::extract::State;
-use axum::response::Response;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
 use super::AppState;
-use super::endpoint::{Endpoint, Reply, post};
-use super::error::{ApiError, BodyErrors, Errors, FieldError, Problem};
-use super::extract::JsonObjectBytes;
+use super::endpoint::{Endpoint, Reply};
+use super::error::{ApiError, Errors, FieldError};
 use super::wire::joints::limit_errors;
 use super::wire::{
     AngleUnit, Answer, ArmName, CommonOptions, FrameName, Head, JointInput, JointVectorSchema, JointsOut,
@@ -242,29 +239,17 @@ pub enum IkAnswer {
     Both(Box<super::ik_both::IkBothResponse>),
 }
 
-/// Inverse kinematics.
-///
-/// Joint solutions that put the end-effector (hand or tool) at `target`, or at each of
-/// `targets`. The numeric solver handles full poses and positions, any fixed joints and several
-/// distinct solutions; the geometric one is the seed paper's closed form with its true error.
-/// Unreachable targets are answered with HTTP 200, `status` `no_solution` or `timeout`, and the
-/// closest pose reached.
-#[utoipa::path(
-    post,
-    path = "/ik",
-    tag = "kinematics",
-    request_body = IkRequest,
-    responses(
-        (status = 200, description = "Solutions, or the closest pose reached", body = IkAnswer),
-        BodyErrors,
-        (status = 422, description = "Invalid request (degenerate pose, limits, names, options over the server's caps)", body = Problem, content_type = "application/problem+json"),
-    )
-)]
-pub async fn ik(
-    State(state): State<AppState>,
-    JsonObjectBytes(body): JsonObjectBytes,
-) -> Result<Response, ApiError> {
-    post::<Ik>(state, body, None).await
+super::endpoint::post_handler! {
+    /// Inverse kinematics.
+    ///
+    /// Joint solutions that put the end-effector (hand or tool) at `target`, or at each of
+    /// `targets`. The numeric solver handles full poses and positions, any fixed joints and several
+    /// distinct solutions; the geometric one is the seed paper's closed form with its true error.
+    /// Unreachable targets are answered with HTTP 200, `status` `no_solution` or `timeout`, and the
+    /// closest pose reached.
+    ik: Ik, "/ik", tag "kinematics", body IkRequest,
+    ok (status = 200, description = "Solutions, or the closest pose reached", body = IkAnswer),
+    invalid "Invalid request (degenerate pose, limits, names, options over the server's caps)"
 }
 
 /// The validated IK request: one arm, or both.

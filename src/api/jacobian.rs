@@ -2,15 +2,12 @@
 //! single or batch. The file to copy for a new endpoint: the request and answer types, an
 //! [`Endpoint`] (validation, then the answer from the core), and a thin handler.
 
-use axum::extract::State;
-use axum::response::Response;
 use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
 use super::AppState;
-use super::endpoint::{Endpoint, Reply, post};
-use super::error::{ApiError, BodyErrors, Errors, Problem};
-use super::extract::JsonObjectBytes;
+use super::endpoint::{Endpoint, Reply};
+use super::error::{ApiError, Errors};
 use super::wire::pose::bounded_or_default;
 use super::wire::{
     AngleUnit, Answer, ArmName, Common, CommonOptions, FrameName, Head, JointInput, JointVectorSchema,
@@ -144,28 +141,16 @@ pub(crate) fn svd_succeeded<T>(results: Option<T>) -> Result<T, ApiError> {
     })
 }
 
-/// The geometric Jacobian.
-///
-/// The 6×7 Jacobian of the end-effector (the hand, or the tool point), rows `[vx, vy, vz, wx,
-/// wy, wz]`, with its singular values, manipulability, condition number and numerical rank.
-/// Near a singularity these are reported, finite, and flagged (`near_singular`); the condition
-/// number is `null` when the rank drops below 6.
-#[utoipa::path(
-    post,
-    path = "/jacobian",
-    tag = "kinematics",
-    request_body = JacobianRequest,
-    responses(
-        (status = 200, description = "The Jacobian (or Jacobians) and analysis", body = JacobianResponse),
-        BodyErrors,
-        (status = 422, description = "Invalid request (limits, lengths, names, options)", body = Problem, content_type = "application/problem+json"),
-    )
-)]
-pub async fn jacobian(
-    State(state): State<AppState>,
-    JsonObjectBytes(body): JsonObjectBytes,
-) -> Result<Response, ApiError> {
-    post::<JacobianOp>(state, body, None).await
+super::endpoint::post_handler! {
+    /// The geometric Jacobian.
+    ///
+    /// The 6×7 Jacobian of the end-effector (the hand, or the tool point), rows `[vx, vy, vz, wx,
+    /// wy, wz]`, with its singular values, manipulability, condition number and numerical rank.
+    /// Near a singularity these are reported, finite, and flagged (`near_singular`); the condition
+    /// number is `null` when the rank drops below 6.
+    jacobian: JacobianOp, "/jacobian", tag "kinematics", body JacobianRequest,
+    ok (status = 200, description = "The Jacobian (or Jacobians) and analysis", body = JacobianResponse),
+    invalid "Invalid request (limits, lengths, names, options)"
 }
 
 /// The validated Jacobian request.

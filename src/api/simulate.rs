@@ -2,18 +2,14 @@
 //!
 //! See [`crate::simulate`] for the integrator, the stops and the controllers.
 
-use axum::extract::State;
-use axum::http::{HeaderMap, header};
-use axum::response::Response;
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use utoipa::ToSchema;
 
 use super::AppState;
 use super::dynamics::{PayloadIn, dynamics_model};
-use super::endpoint::{Endpoint, Reply, post};
-use super::error::{ApiError, BodyErrors, Errors, Problem};
-use super::extract::JsonObjectBytes;
+use super::endpoint::{Endpoint, Reply};
+use super::error::{ApiError, Errors};
 use super::trajectory::{
     PerJointSchema, PlanSpec, ProfileName, WaypointSchema, image_response, parse_gravity_and_payload,
     parse_per_joint, parse_plan, position_column, rate_units, resolve_and_plan, to_unit, torque_column,
@@ -254,33 +250,18 @@ pub struct SimulateResponse {
     pub tracking_error: Option<TrackingError>,
 }
 
-/// Simulates the arm.
-///
-/// Integrates the rigid-body forward dynamics (articulated-body algorithm, URDF inertias) from
-/// `joints` and `joint_velocities` for `duration` at `dt` with the classical Runge–Kutta method,
-/// under `control`: none, gravity compensation, constant torques, PD + gravity compensation or
-/// computed-torque tracking of a trajectory. Joint limits act as inelastic stops and torques are
-/// clamped to the effort limits (both can be switched off). Returns the recorded motion, the
-/// torques and the mechanical energy, or an SVG/PNG plot.
-#[utoipa::path(
-    post,
-    path = "/simulate",
-    tag = "dynamics",
-    request_body = SimulateRequest,
-    responses(
-        (status = 200, description = "The simulated motion (JSON), or its plot (`format` svg/png)",
-         content((SimulateResponse = "application/json"), (String = "image/svg+xml"), (Vec<u8> = "image/png"))),
-        BodyErrors,
-        (status = 406, description = "Accept names no supported type", body = Problem, content_type = "application/problem+json"),
-        (status = 422, description = "Invalid request (state, caps, control fields, divergence)", body = Problem, content_type = "application/problem+json"),
-    )
-)]
-pub async fn simulate(
-    State(state): State<AppState>,
-    headers: HeaderMap,
-    JsonObjectBytes(body): JsonObjectBytes,
-) -> Result<Response, ApiError> {
-    post::<SimulateOp>(state, body, headers.get(header::ACCEPT).and_then(|v| v.to_str().ok())).await
+super::endpoint::post_handler! {
+    /// Simulates the arm.
+    ///
+    /// Integrates the rigid-body forward dynamics (articulated-body algorithm, URDF inertias) from
+    /// `joints` and `joint_velocities` for `duration` at `dt` with the classical Runge–Kutta method,
+    /// under `control`: none, gravity compensation, constant torques, PD + gravity compensation or
+    /// computed-torque tracking of a trajectory. Joint limits act as inelastic stops and torques are
+    /// clamped to the effort limits (both can be switched off). Returns the recorded motion, the
+    /// torques and the mechanical energy, or an SVG/PNG plot.
+    negotiated simulate: SimulateOp, "/simulate", tag "dynamics", body SimulateRequest,
+    ok (status = 200, description = "The simulated motion (JSON), or its plot (`format` svg/png)", content((SimulateResponse = "application/json"), (String = "image/svg+xml"), (Vec<u8> = "image/png"))),
+    invalid "Invalid request (state, caps, control fields, divergence)"
 }
 
 /// The validated simulation request.

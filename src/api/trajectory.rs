@@ -8,18 +8,14 @@
 
 use std::time::{Duration, Instant};
 
-use axum::extract::State;
-use axum::http::{HeaderMap, header};
-use axum::response::Response;
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use utoipa::ToSchema;
 
 use super::AppState;
 use super::dynamics::{PayloadIn, dynamics_model, parse_payload};
-use super::endpoint::{Endpoint, Reply, post};
-use super::error::{ApiError, BodyErrors, Errors, FieldError, Problem};
-use super::extract::JsonObjectBytes;
+use super::endpoint::{Endpoint, Reply};
+use super::error::{ApiError, Errors, FieldError};
 pub use super::wire::format::OutputFormat;
 use super::wire::format::{JSON_PICTURE_OR_CSV, choose};
 use super::wire::joints::{json_kind, parse_joint_positions, parse_joint_values};
@@ -850,33 +846,18 @@ pub fn to_unit(values: &[JointVector], unit: AngleUnit) -> Vec<JointVector> {
     values.iter().map(|v| v.map(|x| unit.from_rad(x))).collect()
 }
 
-/// A time-scaled trajectory through waypoints.
-///
-/// Plans straight joint-space segments through `waypoints` (joint vectors, or `{"pose": …}`
-/// solved by IK nearest the previous waypoint), each timed by a rest-to-rest quintic, cubic or
-/// trapezoidal profile: given `durations`, or the shortest that keep every joint within its
-/// velocity limit (× `velocity_scale`) and `max_acceleration`. Returns positions, velocities and
-/// accelerations every `dt`, optionally the inverse-dynamics torques (with effort-limit checks)
-/// and the end-effector path, or an SVG/PNG plot of them with the limits drawn.
-#[utoipa::path(
-    post,
-    path = "/trajectory",
-    tag = "trajectories",
-    request_body = TrajectoryRequest,
-    responses(
-        (status = 200, description = "The sampled trajectory (JSON), its plot (`format` svg/png) or its samples as CSV (`format` csv)",
-         content((TrajectoryResponse = "application/json"), (String = "image/svg+xml"), (Vec<u8> = "image/png"), (String = "text/csv"))),
-        BodyErrors,
-        (status = 406, description = "Accept names no supported type", body = Problem, content_type = "application/problem+json"),
-        (status = 422, description = "Invalid request (waypoints, limits, durations, caps, unreachable pose)", body = Problem, content_type = "application/problem+json"),
-    )
-)]
-pub async fn trajectory(
-    State(state): State<AppState>,
-    headers: HeaderMap,
-    JsonObjectBytes(body): JsonObjectBytes,
-) -> Result<Response, ApiError> {
-    post::<TrajectoryOp>(state, body, headers.get(header::ACCEPT).and_then(|v| v.to_str().ok())).await
+super::endpoint::post_handler! {
+    /// A time-scaled trajectory through waypoints.
+    ///
+    /// Plans straight joint-space segments through `waypoints` (joint vectors, or `{"pose": …}`
+    /// solved by IK nearest the previous waypoint), each timed by a rest-to-rest quintic, cubic or
+    /// trapezoidal profile: given `durations`, or the shortest that keep every joint within its
+    /// velocity limit (× `velocity_scale`) and `max_acceleration`. Returns positions, velocities and
+    /// accelerations every `dt`, optionally the inverse-dynamics torques (with effort-limit checks)
+    /// and the end-effector path, or an SVG/PNG plot of them with the limits drawn.
+    negotiated trajectory: TrajectoryOp, "/trajectory", tag "trajectories", body TrajectoryRequest,
+    ok (status = 200, description = "The sampled trajectory (JSON), its plot (`format` svg/png) or its samples as CSV (`format` csv)", content((TrajectoryResponse = "application/json"), (String = "image/svg+xml"), (Vec<u8> = "image/png"), (String = "text/csv"))),
+    invalid "Invalid request (waypoints, limits, durations, caps, unreachable pose)"
 }
 
 /// What a Cartesian request asks for, validated (poses in the chain's base frame).

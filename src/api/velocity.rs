@@ -1,15 +1,12 @@
 //! `POST /velocity`: forward (joint velocities → end-effector twist) and inverse (twist → joint
 //! velocities) velocity kinematics, single or batch.
 
-use axum::extract::State;
-use axum::response::Response;
 use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
 use super::AppState;
-use super::endpoint::{BLOCKING_BATCH, Endpoint, Reply, post};
-use super::error::{ApiError, BodyErrors, Errors, FieldError, Problem};
-use super::extract::JsonObjectBytes;
+use super::endpoint::{BLOCKING_BATCH, Endpoint, Reply};
+use super::error::{ApiError, Errors, FieldError};
 use super::jacobian::{ExpressedInName, svd_succeeded};
 use super::wire::envelope::Pointer;
 use super::wire::pointer::join as join_pointer;
@@ -416,31 +413,19 @@ fn parse_item_into(
     Some((q?, problem))
 }
 
-/// Velocity kinematics.
-///
-/// Forward: `joints` + `joint_velocities` → the end-effector `twist`. Inverse: `joints` +
-/// `twist` → `joint_velocities`, with the Moore–Penrose pseudo-inverse (minimum norm) or, by
-/// default, damped least squares whose damping rises smoothly only near singularities
-/// (Chiaverini 1997: `λ² = (1 − (σ₆/ε)²) λ_max²` while `σ₆ < ε`), an optional secondary task
-/// projected into the null space, and the twist actually achieved with its residual. Joint
-/// speeds are compared with the URDF velocity limits; `scale_to_limits` scales the whole vector
-/// down to fit. Neither or both of `joint_velocities` and `twist` is a 422.
-#[utoipa::path(
-    post,
-    path = "/velocity",
-    tag = "kinematics",
-    request_body = VelocityRequest,
-    responses(
-        (status = 200, description = "The twist or joint velocities (or a batch of them)", body = VelocityResponse),
-        BodyErrors,
-        (status = 422, description = "Invalid request (limits, lengths, names, neither or both of joint_velocities and twist, options)", body = Problem, content_type = "application/problem+json"),
-    )
-)]
-pub async fn velocity(
-    State(state): State<AppState>,
-    JsonObjectBytes(body): JsonObjectBytes,
-) -> Result<Response, ApiError> {
-    post::<VelocityOp>(state, body, None).await
+super::endpoint::post_handler! {
+    /// Velocity kinematics.
+    ///
+    /// Forward: `joints` + `joint_velocities` → the end-effector `twist`. Inverse: `joints` +
+    /// `twist` → `joint_velocities`, with the Moore–Penrose pseudo-inverse (minimum norm) or, by
+    /// default, damped least squares whose damping rises smoothly only near singularities
+    /// (Chiaverini 1997: `λ² = (1 − (σ₆/ε)²) λ_max²` while `σ₆ < ε`), an optional secondary task
+    /// projected into the null space, and the twist actually achieved with its residual. Joint
+    /// speeds are compared with the URDF velocity limits; `scale_to_limits` scales the whole vector
+    /// down to fit. Neither or both of `joint_velocities` and `twist` is a 422.
+    velocity: VelocityOp, "/velocity", tag "kinematics", body VelocityRequest,
+    ok (status = 200, description = "The twist or joint velocities (or a batch of them)", body = VelocityResponse),
+    invalid "Invalid request (limits, lengths, names, neither or both of joint_velocities and twist, options)"
 }
 
 /// The validated velocity request.

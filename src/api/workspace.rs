@@ -7,17 +7,13 @@
 
 use std::time::{Duration, Instant};
 
-use axum::extract::State;
-use axum::http::{HeaderMap, header};
-use axum::response::Response;
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use utoipa::ToSchema;
 
 use super::AppState;
-use super::endpoint::{Endpoint, Reply, post};
-use super::error::{ApiError, BodyErrors, Errors, FieldError, Problem};
-use super::extract::JsonObjectBytes;
+use super::endpoint::{Endpoint, Reply};
+use super::error::{ApiError, Errors, FieldError};
 use super::wire::format::{JSON_OR_PICTURE, choose};
 use super::wire::joints::{joint_index, json_kind, outside_limits};
 use super::wire::pointer::join as join_pointer;
@@ -563,37 +559,19 @@ fn run_job(job: Job) -> Result<WorkspaceAnswer, WorkspaceError> {
     })))
 }
 
-/// Samples the reachable workspace.
-///
-/// Joint vectors are drawn uniformly from the joint box (the limits, or `ranges`, with `fixed`
-/// joints held), from ChaCha8 streams keyed by `seed`, so the same request always gives the
-/// same answer. Each sample's end-effector position (hand, or `tool`) marks a voxel of a grid
-/// of edge `resolution` aligned with `frame`; `volume` is the occupied voxels × resolution³.
-/// Self-collisions are not checked. With `"format": "svg"` or `"png"` (or an `Accept:
-/// image/svg+xml` / `image/png` header) the answer is a figure: the top, front and side
-/// projections of the samples, shaded by density, with the base and shoulder marked.
-#[utoipa::path(
-    post,
-    path = "/workspace",
-    tag = "kinematics",
-    request_body = WorkspaceRequest,
-    responses(
-        (status = 200, description = "The workspace, as numbers or as a figure", content(
-            (WorkspaceResponse = "application/json"),
-            (ImageBytes = "image/svg+xml"),
-            (ImageBytes = "image/png"),
-        )),
-        BodyErrors,
-        (status = 406, description = "Accept names no supported type", body = Problem, content_type = "application/problem+json"),
-        (status = 422, description = "Invalid request (caps, ranges, limits, options)", body = Problem, content_type = "application/problem+json"),
-    )
-)]
-pub async fn workspace(
-    State(state): State<AppState>,
-    headers: HeaderMap,
-    JsonObjectBytes(body): JsonObjectBytes,
-) -> Result<Response, ApiError> {
-    post::<WorkspaceOp>(state, body, headers.get(header::ACCEPT).and_then(|v| v.to_str().ok())).await
+super::endpoint::post_handler! {
+    /// Samples the reachable workspace.
+    ///
+    /// Joint vectors are drawn uniformly from the joint box (the limits, or `ranges`, with `fixed`
+    /// joints held), from ChaCha8 streams keyed by `seed`, so the same request always gives the
+    /// same answer. Each sample's end-effector position (hand, or `tool`) marks a voxel of a grid
+    /// of edge `resolution` aligned with `frame`; `volume` is the occupied voxels × resolution³.
+    /// Self-collisions are not checked. With `"format": "svg"` or `"png"` (or an `Accept:
+    /// image/svg+xml` / `image/png` header) the answer is a figure: the top, front and side
+    /// projections of the samples, shaded by density, with the base and shoulder marked.
+    negotiated workspace: WorkspaceOp, "/workspace", tag "kinematics", body WorkspaceRequest,
+    ok (status = 200, description = "The workspace, as numbers or as a figure", content( (WorkspaceResponse = "application/json"), (ImageBytes = "image/svg+xml"), (ImageBytes = "image/png"), )),
+    invalid "Invalid request (caps, ranges, limits, options)"
 }
 
 /// `POST /workspace` as an [`Endpoint`].
