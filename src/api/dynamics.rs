@@ -13,13 +13,10 @@ use super::wire::{
     AngleUnit, Answer, ArmName, Common, CommonOptions, FrameName, Head, JointInput, JointVectorSchema,
     JointsOut, Names, Position, Problems, Quantity, Takes, Units,
 };
-use crate::dynamics::point_mass::PointMassTerms;
+use crate::dynamics::evaluate::{Engine, Mode, SingularMassMatrix, TermSet, evaluate, joints_over_effort};
 use crate::dynamics::{self, DynamicsModel, JointMatrix, MassPlacement, Payload, PointMassModel};
 use crate::math::{Mat3, Vec3};
 use crate::model::{Arm, JOINT_NAMES, JointVector, N_JOINTS};
-
-/// Slack on effort limits \[N·m\]: a torque this far above its limit is not reported.
-const EFFORT_SLACK: f64 = 1e-9;
 
 /// The dynamic model.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
@@ -222,14 +219,6 @@ impl Head for DynamicsHead {
 /// The answer to a dynamics request: the head, then one result's fields or `results`.
 pub type DynamicsResponse = Answer<DynamicsHead, DynamicsResult>;
 
-/// What is asked of one problem.
-#[derive(Clone, Copy, Debug)]
-enum Mode {
-    Inverse(JointVector),
-    Forward(JointVector),
-    TermsOnly,
-}
-
 /// One validated problem.
 #[derive(Clone, Debug)]
 struct ProblemIn {
@@ -239,48 +228,20 @@ struct ProblemIn {
     mode: Mode,
 }
 
-/// The model a request computes with (one per request, so its size does not matter).
-#[derive(Clone, Copy, Debug)]
-#[allow(clippy::large_enum_variant)]
-enum Engine {
-    Rigid(DynamicsModel),
-    PointMass(PointMassModel),
-}
-
-#[derive(Clone, Copy, Debug, Default)]
-struct Includes {
-    mass_matrix: bool,
-    coriolis_matrix: bool,
-    coriolis_torques: bool,
-    gravity_torques: bool,
-    kinetic_energy: bool,
-    potential_energy: bool,
-}
-
-impl Includes {
-    fn new(terms: &[IncludeTerm]) -> Self {
-        let mut i = Includes::default();
-        for t in terms {
-            match t {
-                IncludeTerm::MassMatrix => i.mass_matrix = true,
-                IncludeTerm::CoriolisMatrix => i.coriolis_matrix = true,
-                IncludeTerm::CoriolisTorques => i.coriolis_torques = true,
-                IncludeTerm::GravityTorques => i.gravity_torques = true,
-                IncludeTerm::KineticEnergy => i.kinetic_energy = true,
-                IncludeTerm::PotentialEnergy => i.potential_energy = true,
-            }
+/// The terms `include` asks for.
+fn term_set(terms: &[IncludeTerm]) -> TermSet {
+    let mut set = TermSet::default();
+    for t in terms {
+        match t {
+            IncludeTerm::MassMatrix => set.mass_matrix = true,
+            IncludeTerm::CoriolisMatrix => set.coriolis_matrix = true,
+            IncludeTerm::CoriolisTorques => set.coriolis_torques = true,
+            IncludeTerm::GravityTorques => set.gravity_torques = true,
+            IncludeTerm::KineticEnergy => set.kinetic_energy = true,
+            IncludeTerm::PotentialEnergy => set.potential_energy = true,
         }
-        i
     }
-
-    fn any(&self) -> bool {
-        self.mass_matrix
-            || self.coriolis_matrix
-            || self.coriolis_torques
-            || self.gravity_torques
-            || self.kinetic_energy
-            || self.potential_energy
-    }
+    set
 }
 
 /// The raw vectors of one problem, from the top level or a batch item.
@@ -376,200 +337,48 @@ fn matrix_out(m: &JointMatrix, scale: f64) -> Vec<[f64; N_JOINTS]> {
     (0..N_JOINTS).map(|i| std::array::from_fn(|j| m[(i, j)] * scale)).collect()
 }
 
-fn exceeded(efforts: &JointVector, tau: &JointVector) -> Vec<String> {
-    (0..N_JOINTS)
-        .filter(|&k| tau[k].abs() > efforts[k] + EFFORT_SLACK)
-        .map(|k| JOINT_NAMES[k].to_string())
-        .collect()
-}
-
-/// The quantities `include` can ask for, of one model at one state `(q, q̇)` \[SI: rad, rad/s\].
-trait Terms {
-    /// `M(q)` \[N·m per rad/s²\].
-    fn mass_matrix(&self) -> JointMatrix;
-    /// `C(q, q̇)` \[N·m per rad/s\].
-    fn coriolis_matrix(&self) -> JointMatrix;
-    /// `C(q, q̇) q̇` \[N·m\].
-    fn coriolis_torques(&self) -> JointVector;
-    /// `g(q)` \[N·m\].
-    fn gravity_torques(&self) -> JointVector;
-    /// Kinetic energy \[J\].
-    fn kinetic_energy(&self) -> f64;
-    /// Potential energy \[J\].
-    fn potential_energy(&self) -> f64;
-}
-
-/// The rigid-body model at `(q, v)`: each term is computed when asked for.
-struct RigidBodyTerms<'a> {
-    model: &'a DynamicsModel,
-    q: &'a JointVector,
-    v: &'a JointVector,
-}
-
-impl Terms for RigidBodyTerms<'_> {
-    fn mass_matrix(&self) -> JointMatrix {
-        dynamics::mass_matrix(self.model, self.q)
-    }
-
-    fn coriolis_matrix(&self) -> JointMatrix {
-        dynamics::coriolis_matrix(self.model, self.q, self.v)
-    }
-
-    fn coriolis_torques(&self) -> JointVector {
-        dynamics::coriolis_torques(self.model, self.q, self.v)
-    }
-
-    fn gravity_torques(&self) -> JointVector {
-        dynamics::gravity_torques(self.model, self.q)
-    }
-
-    fn kinetic_energy(&self) -> f64 {
-        dynamics::kinetic_energy(self.model, self.q, self.v)
-    }
-
-    fn potential_energy(&self) -> f64 {
-        dynamics::potential_energy(self.model, self.q)
-    }
-}
-
-/// The point-mass model's terms at `(q, v)`, computed together beforehand.
-struct PointMassState<'a> {
-    terms: &'a PointMassTerms,
-    v: &'a JointVector,
-}
-
-impl Terms for PointMassState<'_> {
-    fn mass_matrix(&self) -> JointMatrix {
-        self.terms.mass_matrix
-    }
-
-    fn coriolis_matrix(&self) -> JointMatrix {
-        self.terms.coriolis_matrix
-    }
-
-    fn coriolis_torques(&self) -> JointVector {
-        self.terms.coriolis_torques(self.v)
-    }
-
-    fn gravity_torques(&self) -> JointVector {
-        self.terms.gravity_torques
-    }
-
-    fn kinetic_energy(&self) -> f64 {
-        self.terms.kinetic_energy(self.v)
-    }
-
-    fn potential_energy(&self) -> f64 {
-        self.terms.potential_energy
-    }
-}
-
-/// Sets the terms `inc` asks for in `r`; matrices are scaled by `scale` (rad per angle unit) so
-/// that they act on the request's units.
-fn add_terms(r: &mut DynamicsResult, inc: &Includes, t: &impl Terms, scale: f64) {
-    if inc.mass_matrix {
-        r.mass_matrix = Some(matrix_out(&t.mass_matrix(), scale));
-    }
-    if inc.coriolis_matrix {
-        r.coriolis_matrix = Some(matrix_out(&t.coriolis_matrix(), scale));
-    }
-    if inc.coriolis_torques {
-        r.coriolis_torques = Some(JointsOut::from_array(&t.coriolis_torques()));
-    }
-    if inc.gravity_torques {
-        r.gravity_torques = Some(JointsOut::from_array(&t.gravity_torques()));
-    }
-    if inc.kinetic_energy {
-        r.kinetic_energy = Some(t.kinetic_energy());
-    }
-    if inc.potential_energy {
-        r.potential_energy = Some(t.potential_energy());
-    }
-}
-
-/// Computes one problem; `Err` is a 422 for a problem the model cannot answer.
+/// Answers one problem with the core ([`evaluate`]) in the request's units; `Err` is a 422 for
+/// a problem the model cannot answer.
 fn solve(
     engine: &Engine,
     efforts: &JointVector,
-    inc: &Includes,
+    set: &TermSet,
     unit: AngleUnit,
     p: &ProblemIn,
 ) -> Result<DynamicsResult, FieldError> {
-    let (q, v) = (&p.q, &p.v);
-    let mut r = DynamicsResult::default();
-    let scale = unit.rad_per_unit();
-    let applied: Option<JointVector> = match engine {
-        Engine::Rigid(model) => {
-            let applied = match p.mode {
-                Mode::Inverse(a) => {
-                    let tau = dynamics::rnea(model, q, v, &a);
-                    r.torques = Some(JointsOut::from_array(&tau));
-                    Some(tau)
-                }
-                Mode::Forward(tau) => {
-                    let a = dynamics::aba(model, q, v, &tau);
-                    r.joint_accelerations = Some(JointsOut::from_rad(&a, unit));
-                    Some(tau)
-                }
-                Mode::TermsOnly => None,
-            };
-            add_terms(&mut r, inc, &RigidBodyTerms { model, q, v }, scale);
-            applied
-        }
-        Engine::PointMass(model) => {
-            let t: PointMassTerms = model.terms(q, v);
-            let applied = match p.mode {
-                Mode::Inverse(a) => {
-                    let tau = t.inverse_dynamics(v, &a);
-                    r.torques = Some(JointsOut::from_array(&tau));
-                    Some(tau)
-                }
-                Mode::Forward(tau) => {
-                    let a = t.forward_dynamics(v, &tau).map_err(|e| {
-                        FieldError::new(
-                            join_pointer(&p.pointer, "joints"),
-                            format!(
-                                "the point-mass model's mass matrix is singular here (no point mass moves \
-                                 with joint {}), so forward dynamics is undefined; use \"mass_placement\": \
-                                 \"com\" or \"dynamics_model\": \"rigid_body\"",
-                                JOINT_NAMES[e.0.min(N_JOINTS - 1)]
-                            ),
-                        )
-                    })?;
-                    r.joint_accelerations = Some(JointsOut::from_rad(&a, unit));
-                    Some(tau)
-                }
-                Mode::TermsOnly => None,
-            };
-            add_terms(&mut r, inc, &PointMassState { terms: &t, v }, scale);
-            applied
-        }
-    };
-    r.effort_limit_exceeded = applied.map(|tau| exceeded(efforts, &tau));
-    if !result_is_finite(&r) {
+    let e = evaluate(engine, &p.q, &p.v, p.mode, set).map_err(|SingularMassMatrix(k)| {
+        FieldError::new(
+            join_pointer(&p.pointer, "joints"),
+            format!(
+                "the point-mass model's mass matrix is singular here (no point mass moves with joint {}), \
+                 so forward dynamics is undefined; use \"mass_placement\": \"com\" or \"dynamics_model\": \
+                 \"rigid_body\"",
+                JOINT_NAMES[k.min(N_JOINTS - 1)]
+            ),
+        )
+    })?;
+    if !e.is_finite() {
         return Err(FieldError::new(
             p.pointer.clone(),
             "the inputs are too large: the result overflows the range of double-precision numbers",
         ));
     }
-    Ok(r)
-}
-
-fn result_is_finite(r: &DynamicsResult) -> bool {
-    let joints =
-        |j: &Option<JointsOut>| j.as_ref().is_none_or(|j| j.to_array().iter().all(|v| v.is_finite()));
-    let matrix = |m: &Option<Vec<[f64; N_JOINTS]>>| {
-        m.as_ref().is_none_or(|m| m.iter().flatten().all(|v| v.is_finite()))
-    };
-    let scalar = |s: &Option<f64>| s.is_none_or(f64::is_finite);
-    joints(&r.torques)
-        && joints(&r.joint_accelerations)
-        && joints(&r.coriolis_torques)
-        && joints(&r.gravity_torques)
-        && matrix(&r.mass_matrix)
-        && matrix(&r.coriolis_matrix)
-        && scalar(&r.kinetic_energy)
-        && scalar(&r.potential_energy)
+    // Matrices act on the request's angle unit (N·m per unit/s²): scaled by rad per unit.
+    let scale = unit.rad_per_unit();
+    let joints = |v: Option<JointVector>| v.map(|v| JointsOut::from_array(&v));
+    Ok(DynamicsResult {
+        torques: joints(e.torques),
+        joint_accelerations: e.joint_accelerations.map(|a| JointsOut::from_rad(&a, unit)),
+        mass_matrix: e.mass_matrix.map(|m| matrix_out(&m, scale)),
+        coriolis_matrix: e.coriolis_matrix.map(|m| matrix_out(&m, scale)),
+        coriolis_torques: joints(e.coriolis_torques),
+        gravity_torques: joints(e.gravity_torques),
+        kinetic_energy: e.kinetic_energy,
+        potential_energy: e.potential_energy,
+        effort_limit_exceeded: e
+            .applied
+            .map(|tau| joints_over_effort(efforts, &tau).map(|k| JOINT_NAMES[k].to_string()).collect()),
+    })
 }
 
 super::endpoint::post_handler! {
@@ -591,7 +400,7 @@ pub struct DynamicsProblems {
     unit: AngleUnit,
     engine: Engine,
     efforts: JointVector,
-    inc: Includes,
+    inc: TermSet,
     problems: Problems<ProblemIn>,
 }
 
@@ -611,7 +420,7 @@ impl Endpoint for DynamicsOp {
         let c: Common =
             req.common.validate(Takes { both_arms: false, model: false, tool: false }, &mut errors);
         let arm = state.robot.arm(c.side());
-        let inc = Includes::new(&req.include);
+        let inc = term_set(&req.include);
         // One problem or a batch; a batch carries its vectors in its items.
         let batch = req.configurations.map(|items| {
             items

@@ -11,6 +11,7 @@
 //! | [`aba`](mod@aba) | forward dynamics (articulated body) | §7.3, Table 7.1 |
 //! | [`coriolis`] | Christoffel Coriolis matrix `C(q, q̇)`, `Ṁ = C + Cᵀ` | ch. 2 + Echeandia & Wensing 2021 |
 //! | [`energy`] | kinetic and potential energy | §2.13 |
+//! | [`evaluate`] | one question of either model: inverse, forward or terms; the effort check | |
 //! | [`point_mass`] | massless links with point masses, Euler–Lagrange | (Spong et al. 2006, ch. 7) |
 //!
 //! Model and data are apart, as in Pinocchio: every algorithm reads an immutable
@@ -21,6 +22,7 @@ pub mod aba;
 pub mod coriolis;
 pub mod crba;
 pub mod energy;
+pub mod evaluate;
 pub mod gravity;
 pub mod model;
 pub mod point_mass;
