@@ -565,17 +565,8 @@ impl Endpoint for SimulateOp {
 
         let out = |v: &JointVector| JointsOut::from_rad(v, unit);
         let tracking_error = reference.as_ref().map(|r| {
-            let mut max = [0.0f64; N_JOINTS];
-            for (t, q) in rec.times.iter().zip(&rec.positions) {
-                let d = r.sample(*t);
-                for k in 0..N_JOINTS {
-                    max[k] = max[k].max((q[k] - d.q[k]).abs());
-                }
-            }
-            let last = rec.positions.last().copied().unwrap_or(q0);
-            let d = r.sample(simulated);
-            let fin: JointVector = std::array::from_fn(|k| last[k] - d.q[k]);
-            TrackingError { max: out(&max), final_error: out(&fin) }
+            let e = rec.tracking_error(r, simulated, &q0);
+            TrackingError { max: out(&e.max), final_error: out(&e.final_error) }
         });
         let saturation: Vec<SaturationOut> = rec
             .saturation

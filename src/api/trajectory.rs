@@ -26,16 +26,17 @@ use super::wire::{
 };
 use crate::dynamics::{self, DynamicsModel};
 use crate::kinematics::fk::hand_pose;
-use crate::kinematics::ik::{IkProblem, IkStatus, numeric};
 use crate::math::{Mat3, Se3, Vec3};
 use crate::model::{Arm, Chain, JOINT_NAMES, JointVector, N_JOINTS};
 use crate::plot::ImageFormat;
 use crate::plot::timeseries::{Column, Figure};
 use crate::trajectory::cartesian::{self, CartesianSpec, CartesianTrajectory, StopReason};
+use crate::trajectory::effort;
 use crate::trajectory::output;
 use crate::trajectory::time_optimal::{
     self, Effort, LimitKind, Limits, RigidBodyPath, Settings, TimeOptimalError, TimeOptimalTrajectory,
 };
+use crate::trajectory::waypoints::{Waypoint, solve_waypoints};
 use crate::trajectory::{self, PlanError, Profile, TimingLimits, Trajectory};
 
 /// Most waypoints in one trajectory.
@@ -50,10 +51,6 @@ pub const MIN_DT: f64 = 1e-4;
 pub const DEFAULT_DT: f64 = 0.01;
 /// Default acceleration cap of every joint for auto-timing \[rad/s²\] (the URDF has none).
 pub const DEFAULT_MAX_ACCELERATION: f64 = 4.0;
-/// IK time budget of one pose waypoint.
-pub const IK_BUDGET_PER_WAYPOINT: Duration = Duration::from_millis(200);
-/// IK time budget of all the pose waypoints of one request.
-pub const IK_BUDGET_TOTAL: Duration = Duration::from_secs(2);
 /// Largest accepted gravity magnitude \[m/s²\].
 pub const MAX_GRAVITY: f64 = 100.0;
 /// Default `max_deviation` of a time-optimal path \[rad\].
@@ -459,20 +456,13 @@ pub struct TrajectoryResponse {
     pub joint_trajectory: Option<JointTrajectoryOut>,
 }
 
-/// A waypoint after parsing: joints, or a pose still to solve.
-#[derive(Clone, Debug)]
-pub enum WaypointIn {
-    /// Joint angles \[rad\].
-    Joints(JointVector),
-    /// An end-effector pose in the chain's base frame, and the pointer to it.
-    Pose(Se3, String),
-}
-
 /// What planning needs besides the waypoints.
 #[derive(Clone, Debug)]
 pub struct PlanSpec {
-    /// Parsed waypoints.
-    pub waypoints: Vec<WaypointIn>,
+    /// Parsed waypoints (poses in the chain's base frame).
+    pub waypoints: Vec<Waypoint>,
+    /// Pointer to the `waypoints` field.
+    pub waypoints_pointer: String,
     /// The profile.
     pub profile: Profile,
     /// Segment durations, if given.
@@ -526,7 +516,7 @@ pub fn parse_plan(
             match pose {
                 Ok(p) => {
                     if let Some(x_frame_target) = errors.take(parse_pose(&p, &pose_ptr, unit)) {
-                        parsed.push(WaypointIn::Pose(x_base_frame * x_frame_target, pose_ptr));
+                        parsed.push(Waypoint::Pose(x_base_frame * x_frame_target));
                     }
                 }
                 Err(e) => errors.push(&pose_ptr, format!("not a pose: {e}")),
@@ -535,7 +525,7 @@ pub fn parse_plan(
                 errors.push(&ptr, "a pose waypoint is {\"pose\": …} with no other field");
             }
         } else if let Some(q) = errors.take(parse_joint_positions(w, &ptr, arm, unit, check_limits)) {
-            parsed.push(WaypointIn::Joints(q));
+            parsed.push(Waypoint::Joints(q));
         }
     }
     let n_segments = waypoints.len().saturating_sub(1);
@@ -575,6 +565,7 @@ pub fn parse_plan(
     errors.finish().map_err(|e| e.errors)?;
     Ok(PlanSpec {
         waypoints: parsed,
+        waypoints_pointer: wp_ptr,
         profile: scaling,
         durations: durations.cloned(),
         limits: caps.unwrap_or(TimingLimits { velocity: [1.0; N_JOINTS], acceleration: [1.0; N_JOINTS] }),
@@ -679,8 +670,8 @@ pub fn parse_gravity_and_payload(
 }
 
 /// Solves pose waypoints (each by IK from the previous waypoint; the first from `seed`) and
-/// plans the trajectory. Runs the IK (at most [`IK_BUDGET_PER_WAYPOINT`] per pose and
-/// [`IK_BUDGET_TOTAL`] in all), so call it off the async workers.
+/// plans the trajectory. Runs the IK (within the budgets of [`crate::trajectory::waypoints`]),
+/// so call it off the async workers.
 pub fn resolve_and_plan(
     arm: &Arm,
     chain: &Chain,
@@ -700,8 +691,8 @@ pub fn resolve_and_plan(
     })
 }
 
-/// Solves pose waypoints (each by IK from the previous waypoint; the first from `seed`): the
-/// waypoints as joint vectors. Off the async workers (see [`resolve_and_plan`]).
+/// Solves pose waypoints ([`solve_waypoints`]): the waypoints as joint vectors, or a 422 at the
+/// unreachable pose. Off the async workers (see [`resolve_and_plan`]).
 pub fn resolve_waypoints(
     arm: &Arm,
     chain: &Chain,
@@ -709,40 +700,10 @@ pub fn resolve_waypoints(
     seed: JointVector,
     spec: &PlanSpec,
 ) -> Result<Vec<JointVector>, ApiError> {
-    let mut joints: Vec<JointVector> = Vec::with_capacity(spec.waypoints.len());
-    let end_of_budget = Instant::now() + IK_BUDGET_TOTAL;
-    for w in &spec.waypoints {
-        match w {
-            WaypointIn::Joints(q) => joints.push(*q),
-            WaypointIn::Pose(x_base_target, ptr) => {
-                let from = joints.last().copied().unwrap_or(seed);
-                let deadline = (Instant::now() + IK_BUDGET_PER_WAYPOINT).min(end_of_budget);
-                let mut problem = IkProblem::new(&arm.limits, *x_base_target, deadline);
-                problem.seed = from;
-                problem.x_hand_tool = tool.copied();
-                let outcome = numeric::solve(chain, &arm.limits, &problem);
-                match (outcome.status, outcome.solutions.first()) {
-                    (IkStatus::Solved, Some(s)) => joints.push(s.joints),
-                    _ => {
-                        let why = if outcome.status == IkStatus::Timeout {
-                            "no IK solution within the joint limits found in the time budget"
-                        } else {
-                            "no IK solution within the joint limits"
-                        };
-                        let detail = match outcome.closest {
-                            Some(c) => format!(
-                                "{why} (closest: {:.3e} m, {:.3e} rad away)",
-                                c.position_error, c.orientation_error
-                            ),
-                            None => why.to_string(),
-                        };
-                        return Err(ApiError::invalid_field(ptr.clone(), detail));
-                    }
-                }
-            }
-        }
-    }
-    Ok(joints)
+    solve_waypoints(chain, &arm.limits, tool, seed, &spec.waypoints).map_err(|e| {
+        let pointer = join_pointer(&join_pointer(&spec.waypoints_pointer, e.index), "pose");
+        ApiError::invalid_field(pointer, e.to_string())
+    })
 }
 
 /// A rendered plot as a response: PNG for `format` png, else SVG (500 with nothing leaked if
@@ -774,34 +735,23 @@ pub fn check_sampling(duration: f64, dt: f64, pointer: &str, max_samples: usize)
     }
 }
 
-/// Finds every stretch of samples whose torque magnitude is above the effort limit.
-pub fn effort_report(times: &[f64], torques: &[JointVector], effort: &JointVector) -> EffortReport {
-    let mut peak = [0.0f64; N_JOINTS];
-    let mut violations = Vec::new();
-    for k in 0..N_JOINTS {
-        let mut open: Option<EffortViolation> = None;
-        for (t, tau) in times.iter().zip(torques) {
-            let m = tau[k].abs();
-            peak[k] = peak[k].max(m);
-            if m > effort[k] {
-                let v = open.get_or_insert_with(|| EffortViolation {
-                    joint: JOINT_NAMES[k].to_string(),
-                    from: *t,
-                    to: *t,
-                    peak: m,
-                    limit: effort[k],
-                });
-                v.to = *t;
-                v.peak = v.peak.max(m);
-            } else if let Some(v) = open.take() {
-                violations.push(v);
-            }
-        }
-        violations.extend(open);
-    }
+/// The effort report of the core ([`effort::effort_report`]) as the answer shows it.
+pub fn effort_report(times: &[f64], torques: &[JointVector], limit: &JointVector) -> EffortReport {
+    let r = effort::effort_report(times, torques, limit);
+    let violations: Vec<EffortViolation> = r
+        .stretches
+        .iter()
+        .map(|s| EffortViolation {
+            joint: JOINT_NAMES[s.joint].to_string(),
+            from: s.from,
+            to: s.to,
+            peak: s.peak,
+            limit: limit[s.joint],
+        })
+        .collect();
     EffortReport {
-        peak: JointsOut::from_array(&peak),
-        limit: JointsOut::from_array(effort),
+        peak: JointsOut::from_array(&r.peak),
+        limit: JointsOut::from_array(limit),
         exceeded: !violations.is_empty(),
         violations,
     }
@@ -1050,6 +1000,7 @@ impl Endpoint for TrajectoryOp {
             errors.take(parse_caps(&arm, "", unit, req.max_acceleration.as_ref(), req.velocity_scale)).map(
                 |limits| PlanSpec {
                     waypoints: Vec::new(),
+                    waypoints_pointer: "/waypoints".into(),
                     profile: Profile::Quintic,
                     durations: None,
                     limits,

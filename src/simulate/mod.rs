@@ -135,7 +135,9 @@ pub struct HoldCheck {
 impl HoldCheck {
     /// The joints whose needed torque exceeds their limit (indices, in joint order).
     pub fn short(&self) -> Vec<usize> {
-        (0..N_JOINTS).filter(|&k| self.needed[k].abs() > self.limit[k]).collect()
+        (0..N_JOINTS)
+            .filter(|&k| crate::dynamics::evaluate::exceeds_effort(self.needed[k], self.limit[k]))
+            .collect()
     }
 
     /// Whether every joint can supply its gravity torque.
@@ -305,10 +307,39 @@ pub fn simulate<S: ArmDynamics>(
     Ok(rec)
 }
 
+/// The deviation of a recorded motion from its reference \[rad\].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TrackingError {
+    /// Largest `|q − q_d|` of each joint over the recorded samples.
+    pub max: JointVector,
+    /// `q − q_d` at the end of the simulated time.
+    pub final_error: JointVector,
+}
+
 impl SimRecord {
     /// Total mechanical energy (kinetic + potential) at each recorded instant \[J\].
     pub fn energy(&self) -> Vec<f64> {
         self.kinetic_energy.iter().zip(&self.potential_energy).map(|(t, u)| t + u).collect()
+    }
+
+    /// The deviation from `reference` (sampled at each recorded time) and at `end` \[s\]; `q0`
+    /// stands for the last position of an empty record.
+    pub fn tracking_error(
+        &self,
+        reference: &crate::trajectory::Trajectory,
+        end: f64,
+        q0: &JointVector,
+    ) -> TrackingError {
+        let mut max = [0.0f64; N_JOINTS];
+        for (t, q) in self.times.iter().zip(&self.positions) {
+            let d = reference.sample(*t);
+            for k in 0..N_JOINTS {
+                max[k] = max[k].max((q[k] - d.q[k]).abs());
+            }
+        }
+        let last = self.positions.last().unwrap_or(q0);
+        let d = reference.sample(end);
+        TrackingError { max, final_error: std::array::from_fn(|k| last[k] - d.q[k]) }
     }
 }
 

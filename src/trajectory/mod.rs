@@ -21,6 +21,8 @@
 //! | [`reachability`] | time-optimal timing by reachability analysis (TOPP-RA, Pham & Pham, T-RO 2018) |
 //! | [`time_optimal`] | both on the blended path, for `N` joints; rigid-body torque limits |
 //! | [`cartesian`] | straight end-effector lines, tracking IK, jump detection, timing |
+//! | [`waypoints`] | joint or pose waypoints, the poses solved by IK from the previous one |
+//! | [`effort`] | torques along a sampled path against the effort limits |
 //! | [`output`] | ROS 1 `JointTrajectory` shape and CSV rows of sampled trajectories |
 //!
 //! Beyond the rest-to-rest segments above, [`time_optimal`] passes the waypoints without
@@ -31,12 +33,14 @@
 //! radians, times seconds.
 
 pub mod cartesian;
+pub mod effort;
 pub mod kunz_stilman_path;
 pub mod kunz_stilman_timing;
 pub mod output;
 pub mod reachability;
 pub mod time_optimal;
 pub mod time_scaling;
+pub mod waypoints;
 
 pub use time_scaling::{Profile, TimeScaling};
 
