@@ -38,3 +38,77 @@ async fn health_and_readiness() {
     assert_eq!(app.get("/healthz").await, (200, json!({"status": "ok"})));
     assert_eq!(app.get("/readyz").await, (200, json!({"status": "ok"})));
 }
+
+/// `GET /robot` lists the collision model: every URDF `<collision>` element at its URDF origin,
+/// and the pairs never checked, which with the checked ones make up every pair of links.
+#[tokio::test]
+async fn robot_lists_each_links_collision_shapes_and_the_pairs_never_checked() {
+    let app = spawn_app().await;
+    let (status, body) = app.get("/robot").await;
+    assert_eq!(status, 200);
+    let c = &body["collision"];
+    let links = c["links"].as_array().unwrap();
+    let urdf = urdf_rs::read_from_string(baxter_kinematics::model::EMBEDDED_URDF).unwrap();
+    let with_geometry: Vec<&urdf_rs::Link> = urdf.links.iter().filter(|l| !l.collision.is_empty()).collect();
+    assert_eq!(links.len(), with_geometry.len());
+    let mut placed_at_origin = 0;
+    for (out, link) in links.iter().zip(&with_geometry) {
+        assert_eq!(out["name"], link.name.as_str());
+        let shapes = out["shapes"].as_array().unwrap();
+        assert_eq!(shapes.len(), link.collision.len(), "{}", link.name);
+        for (s, c) in shapes.iter().zip(&link.collision) {
+            match &c.geometry {
+                urdf_rs::Geometry::Cylinder { radius, length } => {
+                    assert_eq!(
+                        (s["shape"].as_str(), s["radius"].as_f64(), s["length"].as_f64()),
+                        (Some("cylinder"), Some(*radius), Some(*length))
+                    )
+                }
+                urdf_rs::Geometry::Sphere { radius } => {
+                    assert_eq!((s["shape"].as_str(), s["radius"].as_f64()), (Some("sphere"), Some(*radius)))
+                }
+                urdf_rs::Geometry::Box { size } => {
+                    assert_eq!(s["shape"], "box");
+                    assert_eq!(
+                        [&s["size"]["x"], &s["size"]["y"], &s["size"]["z"]].map(|v| v.as_f64().unwrap()),
+                        size.0
+                    );
+                }
+                urdf_rs::Geometry::Mesh { filename, .. } => {
+                    assert_eq!(
+                        (s["shape"].as_str(), s["mesh"].as_str()),
+                        (Some("mesh"), Some(filename.as_str()))
+                    );
+                    assert!(s["pieces"].as_u64().unwrap() >= 1);
+                }
+                other => panic!("unexpected geometry {other:?}"),
+            }
+        }
+        // An arm link's frame is its joint's child-link frame, so its shapes sit at the URDF
+        // origins exactly.
+        let frame = out["frame"].as_str().unwrap();
+        assert!(frame == "base" || frame == "head" || body["joint_names"].as_array().is_some());
+        if frame == format!("{}", link.name).as_str()
+            || frame.ends_with("_s0") && link.name.ends_with("upper_shoulder")
+        {
+            let p = &shapes[0]["pose"]["position"];
+            let xyz = link.collision[0].origin.xyz.0;
+            for (k, axis) in ["x", "y", "z"].iter().enumerate() {
+                assert!((p[axis].as_f64().unwrap() - xyz[k]).abs() < 1e-12, "{} {axis}", link.name);
+            }
+        }
+    }
+    let frames: Vec<&str> = links.iter().map(|l| l["frame"].as_str().unwrap()).collect();
+    assert!(frames.contains(&"left_w2") && frames.contains(&"right_s0") && frames.contains(&"head"));
+    let n = links.len();
+    let disabled = c["disabled_pairs"].as_array().unwrap();
+    assert_eq!(c["checked_pairs"], 385);
+    let names: std::collections::HashSet<&str> = links.iter().map(|l| l["name"].as_str().unwrap()).collect();
+    let among: Vec<&serde_json::Value> = disabled
+        .iter()
+        .filter(|d| names.contains(d["a"].as_str().unwrap()) && names.contains(d["b"].as_str().unwrap()))
+        .collect();
+    assert_eq!(385 + among.len(), n * (n - 1) / 2, "checked + disabled = every pair of links");
+    assert!(disabled.iter().any(|d| d["reason"] == "rigid"));
+    assert!(disabled.iter().any(|d| d["reason"] == "Adjacent"));
+}

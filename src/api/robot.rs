@@ -137,6 +137,135 @@ pub struct RobotResponse {
     pub arms: Arms,
     /// The DH tables, the same for both arms (each from its own shoulder frame).
     pub dh: DhTables,
+    /// The collision model: each link's shapes, and the pairs never checked.
+    pub collision: CollisionInfo,
+}
+
+/// One collision shape of a link, as the URDF gives it.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct ShapeInfo {
+    /// `sphere`, `cylinder` (along the shape's z), `capsule`, `box` or `mesh`.
+    pub shape: String,
+    /// Sphere, cylinder, capsule \[m\].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub radius: Option<f64>,
+    /// Cylinder: full length; capsule: length of its flat part \[m\].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub length: Option<f64>,
+    /// Box: full side lengths \[m\].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub size: Option<Position>,
+    /// Mesh: the URDF's file name (checked as its triangles, inside solid, with its convex
+    /// pieces as the broad phase).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mesh: Option<String>,
+    /// Mesh: number of convex pieces.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pieces: Option<usize>,
+    /// The shape in its link's `frame`.
+    pub pose: PoseOut,
+}
+
+/// A link with collision geometry.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct CollisionLinkInfo {
+    /// The URDF link name.
+    pub name: String,
+    /// The frame its shapes are placed in: `base` (fixed), `head` (the head link, turned by
+    /// `head_pan`), or an arm joint's full name (`left_s0` … `right_w2`: that joint's child-link
+    /// frame, as `POST /fk` with `"links": true` answers it).
+    pub frame: String,
+    /// Its shapes.
+    pub shapes: Vec<ShapeInfo>,
+}
+
+/// A link pair never checked.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct DisabledPair {
+    /// Link name.
+    pub a: String,
+    /// Link name.
+    pub b: String,
+    /// `rigid` (they move together) or the SRDF's reason (`Adjacent`, `Never`, …).
+    pub reason: String,
+}
+
+/// The collision model of the whole robot.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct CollisionInfo {
+    /// `embedded` or the files it was read from.
+    pub source: String,
+    /// Every link with collision geometry, in URDF order.
+    pub links: Vec<CollisionLinkInfo>,
+    /// Number of link pairs checked.
+    pub checked_pairs: usize,
+    /// The pairs never checked (SRDF `disable_collisions`, and pairs that cannot move
+    /// relative to each other).
+    pub disabled_pairs: Vec<DisabledPair>,
+}
+
+fn collision_info(model: &crate::collision::CollisionModel, robot: &crate::model::Robot) -> CollisionInfo {
+    use crate::collision::{Body, DisabledReason, Geometry};
+    let rad = AngleUnit::Rad;
+    let links = model
+        .links
+        .iter()
+        .map(|l| {
+            let frame = match l.body {
+                Body::Static => "base".to_string(),
+                Body::Head => "head".to_string(),
+                Body::Arm(side, k) => robot.arm(side).joint_names[k].clone(),
+            };
+            let shapes = l
+                .info
+                .iter()
+                .map(|i| {
+                    let pose = PoseOut::from_se3(&(l.x_body_link * i.x_link_shape), rad);
+                    let mut s = ShapeInfo {
+                        shape: String::new(),
+                        radius: None,
+                        length: None,
+                        size: None,
+                        mesh: None,
+                        pieces: None,
+                        pose,
+                    };
+                    match &i.geometry {
+                        Geometry::Sphere { radius } => (s.shape, s.radius) = ("sphere".into(), Some(*radius)),
+                        Geometry::Cylinder { radius, length } => {
+                            (s.shape, s.radius, s.length) = ("cylinder".into(), Some(*radius), Some(*length))
+                        }
+                        Geometry::Capsule { radius, length } => {
+                            (s.shape, s.radius, s.length) = ("capsule".into(), Some(*radius), Some(*length))
+                        }
+                        Geometry::Box { size } => {
+                            (s.shape, s.size) =
+                                ("box".into(), Some(Position { x: size[0], y: size[1], z: size[2] }))
+                        }
+                        Geometry::Mesh { filename, pieces, .. } => {
+                            (s.shape, s.mesh, s.pieces) =
+                                ("mesh".into(), Some(filename.clone()), Some(*pieces))
+                        }
+                    }
+                    s
+                })
+                .collect();
+            CollisionLinkInfo { name: l.name.clone(), frame, shapes }
+        })
+        .collect();
+    let disabled_pairs = model
+        .disabled
+        .iter()
+        .map(|(a, b, why)| DisabledPair {
+            a: a.clone(),
+            b: b.clone(),
+            reason: match why {
+                DisabledReason::Srdf(r) => r.clone(),
+                DisabledReason::Rigid => "rigid".into(),
+            },
+        })
+        .collect();
+    CollisionInfo { source: model.source.clone(), links, checked_pairs: model.pairs.len(), disabled_pairs }
 }
 
 /// `x` to 12 significant digits: the float noise of parsing and merging removed.
@@ -199,7 +328,7 @@ fn table(rows: &[DhRow; N_JOINTS]) -> Vec<DhRowInfo> {
 /// The robot model.
 ///
 /// Joint names and limits (position, velocity, effort), fixed frames, link masses and inertias,
-/// and both DH tables.
+/// both DH tables, and the collision model (each link's shapes, the pairs never checked).
 #[utoipa::path(get, path = "/robot", tag = "model", responses((status = 200, description = "The model", body = RobotResponse)))]
 pub async fn robot(State(state): State<AppState>) -> Json<RobotResponse> {
     let r = &state.robot;
@@ -218,6 +347,7 @@ pub async fn robot(State(state): State<AppState>) -> Json<RobotResponse> {
         },
         arms: Arms { left: arm_info(&r.left), right: arm_info(&r.right) },
         dh: DhTables { paper: table(&PAPER_TABLE), exact: table(&EXACT_TABLE) },
+        collision: collision_info(&state.collision, r),
     })
 }
 

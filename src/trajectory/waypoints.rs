@@ -96,7 +96,7 @@ mod tests {
     fn a_pose_waypoint_is_solved_to_that_pose_and_an_unreachable_one_is_named() {
         let robot = Robot::embedded();
         let arm = robot.arm(Side::Left);
-        let chain = arm.urdf_chain.clone();
+        let chain = arm.urdf_chain;
         let q_goal = [0.3, -0.4, 0.1, 1.1, -0.2, 0.9, 0.3];
         let x_goal = hand_pose(&chain, &q_goal);
         let start = arm.mid_range();
