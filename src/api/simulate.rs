@@ -65,10 +65,10 @@ pub enum ControlName {
 pub struct GainsIn {
     /// Position gains: one number or a joint vector (always per radian, whatever `angle_unit`).
     #[schema(value_type = PerJointSchema)]
-    pub kp: Value,
+    pub kp: JointInput,
     /// Velocity gains: one number or a joint vector (per rad/s).
     #[schema(value_type = PerJointSchema)]
-    pub kd: Value,
+    pub kd: JointInput,
 }
 
 /// The reference of `pd` and `computed_torque`: the fields of a `/trajectory` request.
@@ -87,7 +87,7 @@ pub struct TrajectorySpecIn {
     /// Acceleration cap (angle unit/s², default 4 rad/s²).
     #[schema(value_type = Option<PerJointSchema>)]
     #[serde(default)]
-    pub max_acceleration: Option<Value>,
+    pub max_acceleration: Option<JointInput>,
     /// Fraction of the URDF velocity limits, in (0, 1] (default 1).
     #[serde(default)]
     pub velocity_scale: Option<f64>,

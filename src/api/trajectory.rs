@@ -18,7 +18,7 @@ use super::endpoint::{Endpoint, Reply};
 use super::error::{ApiError, Errors, FieldError};
 pub use super::wire::format::OutputFormat;
 use super::wire::format::{JSON_PICTURE_OR_CSV, choose};
-use super::wire::joints::{json_kind, parse_joint_positions, parse_joint_values};
+use super::wire::joints::{json_kind, parse_joint_positions};
 use super::wire::pointer::join as join_pointer;
 use super::wire::{
     AngleUnit, ArmName, CommonOptions, FrameName, JointInput, JointVectorSchema, JointsOut, ModelName,
@@ -204,7 +204,7 @@ pub struct TrajectoryRequest {
     /// and shapes trapezoids.
     #[schema(value_type = Option<PerJointSchema>)]
     #[serde(default)]
-    pub max_acceleration: Option<Value>,
+    pub max_acceleration: Option<JointInput>,
     /// Fraction of the URDF velocity limits used for timing, in (0, 1] (default 1).
     #[serde(default)]
     pub velocity_scale: Option<f64>,
@@ -484,7 +484,7 @@ pub fn parse_plan(
     waypoints: &[Value],
     profile: Option<ProfileName>,
     durations: Option<&Vec<f64>>,
-    max_acceleration: Option<&Value>,
+    max_acceleration: Option<&JointInput>,
     velocity_scale: Option<f64>,
 ) -> Result<PlanSpec, Vec<FieldError>> {
     let mut errors = Errors::default();
@@ -579,7 +579,7 @@ pub fn parse_caps(
     arm: &Arm,
     base: &str,
     unit: AngleUnit,
-    max_acceleration: Option<&Value>,
+    max_acceleration: Option<&JointInput>,
     velocity_scale: Option<f64>,
 ) -> Result<TimingLimits, Vec<FieldError>> {
     let mut errors = Errors::default();
@@ -614,22 +614,22 @@ fn is_pose_waypoint(v: &Value) -> bool {
 /// A per-joint value: one number for all joints, or a joint vector (object entries left out
 /// are not allowed), multiplied by `to_si`.
 pub fn parse_per_joint(
-    v: &Value,
+    v: &JointInput,
     pointer: &str,
     arm: &Arm,
     to_si: f64,
     what: &str,
 ) -> Result<JointVector, Vec<FieldError>> {
     match v {
-        Value::Number(n) => match n.as_f64() {
+        JointInput::Json(Value::Number(n)) => match n.as_f64() {
             Some(x) if x.is_finite() => Ok([x * to_si; N_JOINTS]),
             _ => Err(vec![FieldError::new(pointer, format!("{what} must be a finite number"))]),
         },
-        Value::Array(_) | Value::Object(_) => {
-            let parsed = parse_joint_values(v, pointer, arm.side, AngleUnit::Rad, true, Quantity::Position)?;
+        JointInput::Array(_) | JointInput::Json(Value::Array(_) | Value::Object(_)) => {
+            let parsed = v.values(pointer, arm.side, AngleUnit::Rad, true, Quantity::Position)?;
             Ok(parsed.vector().map(|x| x * to_si))
         }
-        other => Err(vec![FieldError::new(
+        JointInput::Json(other) => Err(vec![FieldError::new(
             pointer,
             format!("{what} is a number or a joint vector, found {}", json_kind(other)),
         )]),

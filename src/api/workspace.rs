@@ -102,12 +102,12 @@ pub struct WorkspaceRequest {
     /// Joint vectors to draw, 1 … 10,000,000 (default 100,000).
     #[schema(value_type = Option<u64>, example = 1000000)]
     #[serde(default)]
-    pub samples: Option<Value>,
+    pub samples: Option<serde_json::Number>,
     /// Seed of the random streams, 0 … 2⁶⁴−1 (default 0): the same request gives the same
     /// answer, whatever the number of threads.
     #[schema(value_type = Option<u64>, example = 1)]
     #[serde(default)]
-    pub seed: Option<Value>,
+    pub seed: Option<serde_json::Number>,
     /// Sampling sub-ranges `{"e1": [lower, upper]}` by joint name; joints not named span their
     /// whole limits.
     #[schema(value_type = Option<Object>, example = json!({"s0": [-0.5, 0.5]}))]
@@ -320,15 +320,19 @@ impl utoipa::ToSchema for ImageBytes {}
 
 /// An integer in `[min, max]` given as a JSON number (an integral float such as `1e6` too);
 /// `max` is named as the server's cap when `capped`.
-fn integer(v: &Value, pointer: &str, min: u64, max: u64, capped: bool, errors: &mut Errors) -> Option<u64> {
-    let n = match v {
-        Value::Number(n) => n.as_u64().or_else(|| {
-            n.as_f64()
-                .filter(|x| x.fract() == 0.0 && *x >= 0.0 && *x < 18_446_744_073_709_551_616.0)
-                .map(|x| x as u64)
-        }),
-        _ => None,
-    };
+fn integer(
+    v: &serde_json::Number,
+    pointer: &str,
+    min: u64,
+    max: u64,
+    capped: bool,
+    errors: &mut Errors,
+) -> Option<u64> {
+    let n = v.as_u64().or_else(|| {
+        v.as_f64()
+            .filter(|x| x.fract() == 0.0 && *x >= 0.0 && *x < 18_446_744_073_709_551_616.0)
+            .map(|x| x as u64)
+    });
     match n {
         Some(n) if (min..=max).contains(&n) => Some(n),
         Some(n) if n > max && capped => {
@@ -336,8 +340,7 @@ fn integer(v: &Value, pointer: &str, min: u64, max: u64, capped: bool, errors: &
             None
         }
         _ => {
-            let found = if v.is_number() { v.to_string() } else { json_kind(v).to_string() };
-            errors.push(pointer, format!("must be an integer from {min} to {max}, found {found}"));
+            errors.push(pointer, format!("must be an integer from {min} to {max}, found {v}"));
             None
         }
     }
