@@ -84,20 +84,19 @@ async fn robot_lists_each_links_collision_shapes_and_the_pairs_never_checked() {
                 other => panic!("unexpected geometry {other:?}"),
             }
         }
-        // An arm link's frame is its joint's child-link frame, so its shapes sit at the URDF
+        // An arm joint's child link is placed in that joint's frame: its shapes sit at the URDF
         // origins exactly.
-        let frame = out["frame"].as_str().unwrap();
-        assert!(frame == "base" || frame == "head" || body["joint_names"].as_array().is_some());
-        if frame == format!("{}", link.name).as_str()
-            || frame.ends_with("_s0") && link.name.ends_with("upper_shoulder")
-        {
+        let child_of = urdf.joints.iter().find(|j| j.child.link == link.name).map(|j| j.name.as_str());
+        if child_of == out["frame"].as_str() {
             let p = &shapes[0]["pose"]["position"];
             let xyz = link.collision[0].origin.xyz.0;
             for (k, axis) in ["x", "y", "z"].iter().enumerate() {
                 assert!((p[axis].as_f64().unwrap() - xyz[k]).abs() < 1e-12, "{} {axis}", link.name);
             }
+            placed_at_origin += 1;
         }
     }
+    assert!(placed_at_origin >= 14, "both arms' joint links: {placed_at_origin}");
     let frames: Vec<&str> = links.iter().map(|l| l["frame"].as_str().unwrap()).collect();
     assert!(frames.contains(&"left_w2") && frames.contains(&"right_s0") && frames.contains(&"head"));
     let n = links.len();

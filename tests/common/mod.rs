@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use serde_json::Value;
+use serde_json::{Value, json};
 
 /// Path of a file under `tests/fixtures`.
 pub fn fixture_path(name: &str) -> PathBuf {
@@ -175,4 +175,103 @@ pub fn read_http_response(stream: &mut std::net::TcpStream) -> (u16, String, Str
     let (head, body) = text.split_once("\r\n\r\n").unwrap_or((&text, ""));
     let status = head.split_whitespace().nth(1).and_then(|s| s.parse().ok()).unwrap_or(0);
     (status, head.to_string(), body.to_string())
+}
+
+// ---------------------------------------------------------------------------------------------
+// Raw requests and strict problem+json checks (the bad-input catalogue and others)
+
+/// An answer as a client sees it: status, media type and body (JSON, or the text as a string).
+pub struct Answer {
+    pub status: u16,
+    pub content_type: String,
+    pub body: Value,
+}
+
+/// Sends `body` as it is (any bytes, any content type) and reads the answer.
+pub async fn send(
+    app: &TestApp,
+    method: &str,
+    path: &str,
+    content_type: Option<&str>,
+    body: Vec<u8>,
+) -> Answer {
+    let mut req = app.client.request(method.parse().unwrap(), app.url(path)).body(body);
+    if let Some(ct) = content_type {
+        req = req.header("content-type", ct);
+    }
+    let res = req.send().await.unwrap_or_else(|e| panic!("{method} {path}: the server did not answer: {e}"));
+    let status = res.status().as_u16();
+    let content_type =
+        res.headers().get("content-type").map(|v| v.to_str().unwrap_or("").to_string()).unwrap_or_default();
+    let text = res.text().await.unwrap_or_default();
+    Answer { status, content_type, body: serde_json::from_str(&text).unwrap_or(Value::String(text)) }
+}
+
+/// POSTs `body` (JSON text, or any bytes) as `application/json`.
+pub async fn post_text(app: &TestApp, path: &str, body: impl Into<Vec<u8>>) -> Answer {
+    send(app, "POST", path, Some("application/json"), body.into()).await
+}
+
+/// Asserts a problem+json answer of `expected` (status, media type, body), with an error at or
+/// below `pointer` if given.
+pub fn check(case: &str, a: &Answer, expected: u16, pointer: Option<&str>) {
+    assert_eq!(a.status, expected, "{case}: {}", a.body);
+    assert_eq!(a.content_type, "application/problem+json", "{case}");
+    assert_eq!(a.body["status"].as_u64(), Some(expected as u64), "{case}: {}", a.body);
+    assert!(
+        a.body["type"].is_string() && a.body["title"].is_string() && a.body["detail"].is_string(),
+        "{case}"
+    );
+    if let Some(p) = pointer {
+        let errors = a.body["errors"].as_array().unwrap_or_else(|| panic!("{case}: no errors in {}", a.body));
+        assert!(
+            errors
+                .iter()
+                .any(|e| e["pointer"].as_str().is_some_and(|ep| ep == p || ep.starts_with(&format!("{p}/")))),
+            "{case}: no error at {p} in {}",
+            a.body
+        );
+    }
+}
+
+/// Sets the value at a JSON Pointer, creating objects on the way.
+pub fn set(doc: &mut Value, pointer: &str, v: Value) {
+    if pointer.is_empty() {
+        *doc = v;
+        return;
+    }
+    let mut cur = doc;
+    let parts: Vec<&str> = pointer[1..].split('/').collect();
+    for (i, part) in parts.iter().enumerate() {
+        let last = i + 1 == parts.len();
+        cur = match cur {
+            Value::Array(a) => {
+                let k: usize = part.parse().unwrap();
+                if last {
+                    a[k] = v;
+                    return;
+                }
+                &mut a[k]
+            }
+            other => {
+                if !other.is_object() {
+                    *other = json!({});
+                }
+                let m = other.as_object_mut().unwrap();
+                if last {
+                    m.insert(part.to_string(), v);
+                    return;
+                }
+                m.entry(part.to_string()).or_insert(json!({}))
+            }
+        };
+    }
+}
+
+/// A body with `raw` JSON text put at `pointer` of `doc` (for literals that are not JSON values).
+pub fn with_raw(doc: &Value, pointer: &str, raw: &str) -> String {
+    const MARK: &str = "\"@@RAW@@\"";
+    let mut d = doc.clone();
+    set(&mut d, pointer, Value::String("@@RAW@@".into()));
+    serde_json::to_string(&d).unwrap().replacen(MARK, raw, 1)
 }
