@@ -66,10 +66,12 @@ pub enum IkMethod {
 #[serde(deny_unknown_fields)]
 pub struct ToleranceIn {
     /// Largest position error \[m\] (default 1e-6).
+    #[schema(exclusive_minimum = 0)]
     #[serde(default)]
     pub position: Option<f64>,
     /// Largest orientation error, the rotation angle (rad, or deg with `angle_unit: "deg"`;
     /// default 1e-6 rad).
+    #[schema(exclusive_minimum = 0)]
     #[serde(default)]
     pub orientation: Option<f64>,
 }
@@ -92,8 +94,9 @@ pub struct IkRequest {
     /// (either may be left out: that hand is free).
     #[serde(default)]
     pub target: Option<PoseOrPerArmIn>,
-    /// A batch of targets; the response has `results` in the same order. Every other option
-    /// applies to each target.
+    /// A batch of targets (1 … 10,000: the server's default cap); the response has `results`
+    /// in the same order. Every other option applies to each target.
+    #[schema(min_items = 1, max_items = 10000)]
     #[serde(default)]
     pub targets: Option<Vec<PoseOrPerArmIn>>,
     /// `"arm": "both"` only: the right end-effector's pose in the left end-effector's frame (each
@@ -122,12 +125,14 @@ pub struct IkRequest {
     #[serde(default)]
     pub refine: bool,
     /// Distinct solutions wanted (default 1, at most 64); at least 0.1 rad apart in the max-norm.
+    #[schema(minimum = 1, maximum = 64)]
     #[serde(default)]
     pub solutions: Option<u32>,
     /// Accepted errors (default 1e-6 m and 1e-6 rad).
     #[serde(default)]
     pub tolerance: Option<ToleranceIn>,
     /// Time budget of each target \[ms\] (default 50, at most 1000).
+    #[schema(exclusive_minimum = 0, maximum = 1000)]
     #[serde(default)]
     pub timeout_ms: Option<f64>,
     /// Seeds the random restarts (default 0): the same request always gives the same answer.
@@ -519,4 +524,15 @@ pub fn ik_result(outcome: &IkOutcome, x_frame_base: &Se3, unit: AngleUnit) -> Ik
         }),
         branches: None,
     }
+}
+
+/// What the request schema cannot say field by field, added to the OpenAPI document: exactly one
+/// of `target` (or, with both arms, only a `relative_pose`) and `targets`.
+pub(super) fn document(components: &mut utoipa::openapi::Components) {
+    use super::wire::schema::{any_of, one_of, required, with_all_of};
+    let exactly_one = one_of(vec![
+        required(&["targets"]),
+        any_of(vec![required(&["target"]), required(&["relative_pose"])]),
+    ]);
+    with_all_of(components, "IkRequest", exactly_one);
 }

@@ -190,6 +190,9 @@ fn routes() -> (Router<AppState>, utoipa::openapi::OpenApi) {
         .routes(routes!(sdk_ik::ik_service))
         .split_for_parts();
     ops::document(&mut doc);
+    let components = doc.components.get_or_insert_with(Default::default);
+    wire::pose::document(components);
+    ik::document(components);
     (router, doc)
 }
 

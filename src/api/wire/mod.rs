@@ -8,6 +8,7 @@
 //! | [`pose`] | pose inputs and outputs |
 //! | [`format`] | the answer's format: the `format` field or `Accept` with q-values, 406 |
 //! | [`pointer`] | the one JSON-pointer escaper |
+//! | [`schema`] | cross-field constraints added to the OpenAPI document (exactly one of, at most one of) |
 //! | [`units`] | the angle unit and the answers' `units` block |
 //!
 //! Nothing here imports an endpoint; every endpoint imports from here.
@@ -18,6 +19,7 @@ pub mod joints;
 pub mod options;
 pub mod pointer;
 pub mod pose;
+pub mod schema;
 pub mod units;
 
 pub use envelope::{Answer, Head, Names, OneOrMany, Problems};

@@ -1,0 +1,63 @@
+//! Constraints between fields that a request's derived OpenAPI schema cannot express field by
+//! field ("exactly one of", "at most one of"), added to the document by each endpoint's
+//! `document` function. Only what the server enforces with a 422 goes here, so that generated
+//! clients and contract fuzzers see the same rules as the validation.
+
+use utoipa::openapi::schema::{AllOfBuilder, AnyOfBuilder, ObjectBuilder, OneOfBuilder, Schema};
+use utoipa::openapi::{Components, RefOr};
+
+/// An object schema that only requires `fields`.
+pub fn required(fields: &[&str]) -> RefOr<Schema> {
+    let mut b = ObjectBuilder::new();
+    for f in fields {
+        b = b.required(*f);
+    }
+    RefOr::T(Schema::Object(b.build()))
+}
+
+/// An object schema of at most `n` properties.
+pub fn at_most_properties(n: usize) -> RefOr<Schema> {
+    RefOr::T(Schema::Object(ObjectBuilder::new().max_properties(Some(n)).build()))
+}
+
+/// Exactly one of `items`.
+pub fn one_of(items: Vec<RefOr<Schema>>) -> RefOr<Schema> {
+    let mut b = OneOfBuilder::new();
+    for i in items {
+        b = b.item(i);
+    }
+    RefOr::T(Schema::OneOf(b.build()))
+}
+
+/// At least one of `items`.
+pub fn any_of(items: Vec<RefOr<Schema>>) -> RefOr<Schema> {
+    let mut b = AnyOfBuilder::new();
+    for i in items {
+        b = b.item(i);
+    }
+    RefOr::T(Schema::AnyOf(b.build()))
+}
+
+/// Adds `constraint` to the component schema `name`: into its `allOf`, or by wrapping it in one.
+pub fn with_all_of(components: &mut Components, name: &str, constraint: RefOr<Schema>) {
+    let Some(RefOr::T(schema)) = components.schemas.get_mut(name) else {
+        panic!("the OpenAPI document has no schema {name}");
+    };
+    match schema {
+        Schema::AllOf(all) => all.items.push(constraint),
+        other => {
+            let original = std::mem::replace(other, Schema::Object(ObjectBuilder::new().build()));
+            let description = match &original {
+                Schema::Object(o) => o.description.clone(),
+                _ => None,
+            };
+            *other = Schema::AllOf(
+                AllOfBuilder::new()
+                    .item(RefOr::T(original))
+                    .item(constraint)
+                    .description(description)
+                    .build(),
+            );
+        }
+    }
+}
