@@ -3,6 +3,8 @@
 //! `scripts/load.sh` sends): JSON parse (the batch reader, and serde alone), validation, FK and pose conversion, JSON output, and all
 //! of them in a row. Throughput is in configurations.
 //!
+//! `single_fk`: one configuration, parse and the whole request (as `api::dispatch` runs it).
+//!
 //!     cargo bench --bench batch_fk
 
 use std::hint::black_box;
@@ -88,5 +90,17 @@ fn batch_fk(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, batch_fk);
+/// One configuration, the request most clients send: the whole request as `POST /fk` runs it
+/// (parse, validate, answer) without the HTTP stack, and its parse alone.
+fn single_fk(c: &mut Criterion) {
+    use baxter_kinematics::api::{AppState, ServiceLimits, dispatch, endpoint::Op};
+    let state = AppState::new(Robot::embedded(), ServiceLimits::default());
+    let body = br#"{"joints": [0.1, -0.5, 0.2, 1.2, -0.3, 0.8, 0.4]}"#;
+    let mut g = c.benchmark_group("single_fk");
+    g.bench_function("parse", |b| b.iter(|| black_box(parse_fk_request(black_box(body), BATCH).unwrap())));
+    g.bench_function("request", |b| b.iter(|| black_box(dispatch(&state, Op::Fk, black_box(body)))));
+    g.finish();
+}
+
+criterion_group!(benches, batch_fk, single_fk);
 criterion_main!(benches);
