@@ -3,7 +3,8 @@
 //! `scripts/load.sh` sends): JSON parse (the batch reader, and serde alone), validation, FK and pose conversion, JSON output, and all
 //! of them in a row. Throughput is in configurations.
 //!
-//! `single_fk`: one configuration, parse and the whole request (as `api::dispatch` runs it).
+//! `single_fk`: one configuration, parse (the plain reader, and serde alone) and the whole request
+//! (as `api::dispatch` runs it; `request_serde` with an option, so serde reads it).
 //!
 //!     cargo bench --bench batch_fk
 
@@ -98,7 +99,13 @@ fn single_fk(c: &mut Criterion) {
     let body = br#"{"joints": [0.1, -0.5, 0.2, 1.2, -0.3, 0.8, 0.4]}"#;
     let mut g = c.benchmark_group("single_fk");
     g.bench_function("parse", |b| b.iter(|| black_box(parse_fk_request(black_box(body), BATCH).unwrap())));
+    g.bench_function("parse_serde", |b| {
+        b.iter(|| black_box(parse_json::<FkRequest>(black_box(body)).unwrap()))
+    });
     g.bench_function("request", |b| b.iter(|| black_box(dispatch(&state, Op::Fk, black_box(body)))));
+    // The same request with an option, which the plain reader leaves to serde.
+    let framed = br#"{"joints": [0.1, -0.5, 0.2, 1.2, -0.3, 0.8, 0.4], "frame": "base"}"#;
+    g.bench_function("request_serde", |b| b.iter(|| black_box(dispatch(&state, Op::Fk, black_box(framed)))));
     g.finish();
 }
 

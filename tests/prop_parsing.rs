@@ -243,6 +243,26 @@ proptest! {
     }
 
     #[test]
+    fn the_single_reader_reads_bodies_as_serde_does(
+        q in prop::collection::vec(
+            prop_oneof![-3.5f64..3.5, any::<f64>().prop_filter("finite", |x| x.is_finite()), Just(-0.0), Just(0.0)],
+            6..=8,
+        ),
+        key in prop_oneof![Just("joints"), Just("configurations"), Just("joint")],
+        spaced in any::<bool>(),
+        extra in any::<bool>(),
+    ) {
+        let mut req = json!({key: q});
+        if extra {
+            req.as_object_mut().unwrap().insert("frame".into(), json!("shoulder"));
+        }
+        let body = if spaced { serde_json::to_vec_pretty(&req) } else { serde_json::to_vec(&req) }.unwrap();
+        let fast = parse_fk_request(&body, 8);
+        let general = parse_json::<FkRequest>(&body);
+        prop_assert_eq!(format!("{fast:?}"), format!("{general:?}"), "{}", String::from_utf8_lossy(&body));
+    }
+
+    #[test]
     fn the_fast_joint_path_agrees_with_the_general_validator(
         q in prop::collection::vec(prop_oneof![-3.5f64..3.5, any::<f64>().prop_filter("finite", |x| x.is_finite())], 0..10),
         deg in any::<bool>(),

@@ -12,7 +12,7 @@ use super::AppState;
 use super::endpoint::{Endpoint, Reply, serialise_error};
 use super::error::{ApiError, Errors};
 use super::extract::parse_json;
-use super::fast_fk::batch_body::split_joint_batch;
+use super::fast_fk::batch_body::{single_joint_array, split_joint_batch};
 use super::fast_fk::{body, json_out};
 use super::wire::joints::BothJoints;
 use super::wire::{
@@ -135,6 +135,8 @@ const BLOCKING_BATCH: usize = 256;
 
 /// Bodies at least this long that name `configurations` are read by [`split_joint_batch`].
 const FAST_READ_BYTES: usize = 2048;
+/// Bodies shorter than this may be a single plain request (`{"joints": [7 numbers]}`).
+const SINGLE_READ_BYTES: usize = 512;
 
 /// Bytes reserved per serialised result (a pose is about 480 bytes of JSON).
 const RESULT_BYTES: usize = 512;
@@ -320,6 +322,22 @@ fn answer_both(v: FkBoth) -> Result<Reply, ApiError> {
 /// The request in `body`: a batch of plain joint arrays is read by [`split_joint_batch`], the
 /// other fields (and any other body) by serde, with the same answer either way.
 pub fn parse_fk_request(body: &[u8], max_batch: usize) -> Result<FkRequest, ApiError> {
+    // The most common request of all, one plain joint array and no option: no serde at all.
+    if body.len() < SINGLE_READ_BYTES
+        && let Some(q) = single_joint_array(body, "joints")
+    {
+        // Every option at its serde default, as serde reads `{}`.
+        static DEFAULTS: std::sync::LazyLock<CommonOptions> = std::sync::LazyLock::new(|| {
+            serde_json::from_str("{}").expect("every common option has a default")
+        });
+        let common = DEFAULTS.clone();
+        return Ok(FkRequest {
+            common,
+            joints: Some(JointInput::Array(q)),
+            configurations: None,
+            links: false,
+        });
+    }
     // Small bodies (single requests, a few configurations) gain nothing from a second reader.
     let large_batch =
         body.len() >= FAST_READ_BYTES && memchr::memmem::find(body, b"\"configurations\"").is_some();

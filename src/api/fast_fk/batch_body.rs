@@ -1,4 +1,5 @@
-//! A fast reader for the body of a large batch: `{"configurations": [[7 numbers], ...], ...}`.
+//! A fast reader for the body of a large batch: `{"configurations": [[7 numbers], ...], ...}`,
+//! and for the most common single request, `{"joints": [7 numbers]}`.
 //!
 //! serde_json spends most of a batch request in its general number and sequence machinery. This
 //! reader takes the batch array apart itself: an item that is a plain array of seven JSON numbers
@@ -76,6 +77,25 @@ pub fn split_joint_batch(body: &[u8], key: &str, max_items: usize) -> Option<Spl
     }
     rest.push(b'}');
     Some(SplitBody { rest, items: items? })
+}
+
+/// The seven numbers of a body that is exactly `{"<key>": [7 plain numbers]}` (blanks allowed
+/// around every token), read as serde reads them; `None` for any other body (the general parser
+/// reads it).
+pub fn single_joint_array(body: &[u8], key: &str) -> Option<[f64; N_JOINTS]> {
+    let mut i = skip_ws(body, 0);
+    expect(body, &mut i, b'{')?;
+    i = skip_ws(body, i);
+    if plain_key(body, &mut i)? != key.as_bytes() {
+        return None;
+    }
+    i = skip_ws(body, i);
+    expect(body, &mut i, b':')?;
+    i = skip_ws(body, i);
+    let q = plain_array(body, &mut i)?;
+    i = skip_ws(body, i);
+    expect(body, &mut i, b'}')?;
+    (skip_ws(body, i) == body.len()).then_some(q)
 }
 
 #[inline]
