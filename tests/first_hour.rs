@@ -131,8 +131,21 @@ async fn answers_say_their_units_and_rows() {
     assert_eq!(status, 200);
     assert_eq!(v["units"]["effort"], "N·m");
     assert_eq!(v["units"]["inertia"], "kg·m²");
-    let text = v.to_string();
+    // Values read from the URDF come back with its decimals. The collision shapes' poses are
+    // composed transforms (the URDF's rpy of 1.5708 is not π/2), given to 12 significant digits:
+    // only their sizes are URDF values.
+    let mut model = v.clone();
+    let collision = model.as_object_mut().unwrap().remove("collision").expect("the collision model");
+    let text = model.to_string();
     assert!(!text.contains("99999999") && !text.contains("00000001"), "float noise in /robot");
+    for link in collision["links"].as_array().unwrap() {
+        for shape in link["shapes"].as_array().unwrap() {
+            let mut size = shape.clone();
+            size.as_object_mut().unwrap().remove("pose");
+            let t = size.to_string();
+            assert!(!t.contains("99999999") && !t.contains("00000001"), "float noise in {t}");
+        }
+    }
     let links = v["arms"]["left"]["links"].as_array().unwrap();
     assert!(links.iter().any(|l| l["center_of_mass"]["y"] == 0.00086), "the URDF's 0.00086 is not echoed");
 }

@@ -204,6 +204,27 @@ pub struct CollisionInfo {
     pub disabled_pairs: Vec<DisabledPair>,
 }
 
+/// A pose with every number to 12 significant digits (see [`tidy`]), and below 1e-12 (rounding
+/// of composed transforms) as 0.
+fn tidy_pose(mut p: PoseOut) -> PoseOut {
+    let tidy = |x: f64| if x.abs() < 1e-12 { 0.0 } else { tidy(x) };
+    for v in [&mut p.position.x, &mut p.position.y, &mut p.position.z] {
+        *v = tidy(*v);
+    }
+    for v in [&mut p.orientation.x, &mut p.orientation.y, &mut p.orientation.z, &mut p.orientation.w] {
+        *v = tidy(*v);
+    }
+    for row in p.rotation.iter_mut() {
+        for v in row.iter_mut() {
+            *v = tidy(*v);
+        }
+    }
+    for v in [&mut p.rpy.roll, &mut p.rpy.pitch, &mut p.rpy.yaw] {
+        *v = tidy(*v);
+    }
+    p
+}
+
 fn collision_info(model: &crate::collision::CollisionModel, robot: &crate::model::Robot) -> CollisionInfo {
     use crate::collision::{Body, DisabledReason, Geometry};
     let rad = AngleUnit::Rad;
@@ -220,7 +241,7 @@ fn collision_info(model: &crate::collision::CollisionModel, robot: &crate::model
                 .info
                 .iter()
                 .map(|i| {
-                    let pose = PoseOut::from_se3(&(l.x_body_link * i.x_link_shape), rad);
+                    let pose = tidy_pose(PoseOut::from_se3(&(l.x_body_link * i.x_link_shape), rad));
                     let mut s = ShapeInfo {
                         shape: String::new(),
                         radius: None,
@@ -231,16 +252,22 @@ fn collision_info(model: &crate::collision::CollisionModel, robot: &crate::model
                         pose,
                     };
                     match &i.geometry {
-                        Geometry::Sphere { radius } => (s.shape, s.radius) = ("sphere".into(), Some(*radius)),
+                        Geometry::Sphere { radius } => {
+                            (s.shape, s.radius) = ("sphere".into(), Some(tidy(*radius)))
+                        }
                         Geometry::Cylinder { radius, length } => {
-                            (s.shape, s.radius, s.length) = ("cylinder".into(), Some(*radius), Some(*length))
+                            (s.shape, s.radius, s.length) =
+                                ("cylinder".into(), Some(tidy(*radius)), Some(tidy(*length)))
                         }
                         Geometry::Capsule { radius, length } => {
-                            (s.shape, s.radius, s.length) = ("capsule".into(), Some(*radius), Some(*length))
+                            (s.shape, s.radius, s.length) =
+                                ("capsule".into(), Some(tidy(*radius)), Some(tidy(*length)))
                         }
                         Geometry::Box { size } => {
-                            (s.shape, s.size) =
-                                ("box".into(), Some(Position { x: size[0], y: size[1], z: size[2] }))
+                            (s.shape, s.size) = (
+                                "box".into(),
+                                Some(Position { x: tidy(size[0]), y: tidy(size[1]), z: tidy(size[2]) }),
+                            )
                         }
                         Geometry::Mesh { filename, pieces, .. } => {
                             (s.shape, s.mesh, s.pieces) =
@@ -318,8 +345,8 @@ fn table(rows: &[DhRow; N_JOINTS]) -> Vec<DhRowInfo> {
         .map(|(r, j)| DhRowInfo {
             joint: j.to_string(),
             theta_offset: r.theta_offset,
-            d: r.d,
-            a: r.a,
+            d: tidy(r.d),
+            a: tidy(r.a),
             alpha: r.alpha,
         })
         .collect()

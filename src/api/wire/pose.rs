@@ -236,6 +236,19 @@ pub fn bounded_or_default(
     }
 }
 
+/// Adds to the document what `PoseIn`'s fields cannot say: at most one of `orientation`,
+/// `rotation` and `rpy` (none: a position target).
+pub(crate) fn document(components: &mut utoipa::openapi::Components) {
+    use super::schema::{at_most_properties, one_of, required, with_all_of};
+    let forms = one_of(vec![
+        required(&["orientation"]),
+        required(&["rotation"]),
+        required(&["rpy"]),
+        at_most_properties(1),
+    ]);
+    with_all_of(components, "PoseIn", forms);
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -269,17 +282,4 @@ mod tests {
         let y = parse_pose(&rpy, "/target", AngleUnit::Deg).unwrap();
         assert!((x.rotation - y.rotation).abs().max() < 1e-12);
     }
-}
-
-/// Adds to the document what `PoseIn`'s fields cannot say: at most one of `orientation`,
-/// `rotation` and `rpy` (none: a position target).
-pub(crate) fn document(components: &mut utoipa::openapi::Components) {
-    use super::schema::{at_most_properties, one_of, required, with_all_of};
-    let forms = one_of(vec![
-        required(&["orientation"]),
-        required(&["rotation"]),
-        required(&["rpy"]),
-        at_most_properties(1),
-    ]);
-    with_all_of(components, "PoseIn", forms);
 }
