@@ -825,30 +825,37 @@ fn solve_coupled(
     };
 
     let wanted = problem.max_solutions.max(1);
+    let mut iterations = 0u32;
+    // The decoupled start: with a target for one hand, the first attempt starts from that arm
+    // solved alone and the other arm solved alone for the pose the relative pose gives it.
+    let decoupled = match hand {
+        Some((side, target)) if !unreachable => {
+            decoupled_start(arms, problem, side, &target, &x_left_right, settings, &mut iterations)
+        }
+        _ => None,
+    };
     let mut rng = SplitMix64::new(problem.rng_seed ^ 0xBB67_AE85_84CA_A73B);
     let mut found: Vec<DualSolution> = Vec::new();
     let mut best: Option<Iterate> = None;
     let mut first_refused: Option<DualSolution> = None;
     let mut rejected = 0u32;
-    let mut iterations = 0u32;
     let mut attempts = 0u32;
     let mut fruitless = 0u32;
     let mut timed_out = false;
-    let mut start = seed;
-    let mut near_seed = false;
+    let near_seed = wanted == 1 && {
+        let it = lm.evaluate(seed);
+        it.rel.0 <= NEAR_POSITION
+            && it.rel.1 <= NEAR_ORIENTATION
+            && it.hand.0 <= NEAR_POSITION
+            && (lm.mode == IkMode::Position || it.hand.1 <= NEAR_ORIENTATION)
+    };
+    let mut start = decoupled.unwrap_or(seed);
     let mut nearby = 0u32;
     let mut frozen: Option<Side> = None;
     loop {
         attempts += 1;
         let mut it = lm.evaluate(start);
         iterations += 1;
-        if attempts == 1 {
-            near_seed = wanted == 1
-                && it.rel.0 <= NEAR_POSITION
-                && it.rel.1 <= NEAR_ORIENTATION
-                && it.hand.0 <= NEAR_POSITION
-                && (lm.mode == IkMode::Position || it.hand.1 <= NEAR_ORIENTATION);
-        }
         let mut moving = free;
         if let Some(side) = frozen {
             let off = if side == Side::Left { 0 } else { N_JOINTS };
@@ -934,6 +941,63 @@ fn solve_coupled(
         first_refused.or_else(|| best.as_ref().map(|b| lm.solution_of(b, &seed)))
     };
     DualIkOutcome { status, solutions: found, closest, rejected, iterations, restarts: attempts }
+}
+
+/// Attempts each arm's single-arm solve of the decoupled start may take.
+const DECOUPLED_ATTEMPTS: u32 = 32;
+
+/// The decoupled start of a relative-pose problem with a target for the hand `side`: that arm
+/// solved alone for its target, then the other arm solved alone for the end-effector pose the
+/// relative pose then asks of it (`x_base_right = x_base_left · x_left_right`, or
+/// `x_base_left = x_base_right · x_left_right⁻¹`), each by the single-arm solver from its own
+/// seed with at most [`DECOUPLED_ATTEMPTS`] attempts. With a full-pose target this is the
+/// whole problem: the other hand's pose does not depend on which solution the first arm took,
+/// so the pair meets the relative pose up to the two arms' residuals, and the 14-joint descent
+/// that starts from it only polishes. `None` when either arm finds no solution (the coupled
+/// search then starts from the seeds).
+fn decoupled_start(
+    arms: &ArmPair<ArmKinematics<'_>>,
+    problem: &DualIkProblem,
+    side: Side,
+    x_base_target: &Se3,
+    x_left_right: &Se3,
+    settings: &NumericSettings,
+    iterations: &mut u32,
+) -> Option<DualJointVector> {
+    let mut settings = *settings;
+    settings.max_attempts = DECOUPLED_ATTEMPTS;
+    let mut one = |side: Side, x_base_target: Se3, mode: IkMode| {
+        let opts = problem.arm.get(side);
+        let p = IkProblem {
+            x_base_target,
+            x_hand_tool: opts.x_hand_tool,
+            mode,
+            fixed: opts.fixed,
+            seed: opts.seed,
+            tolerance: problem.tolerance,
+            deadline: problem.deadline,
+            max_solutions: 1,
+            rng_seed: problem.rng_seed ^ if side == Side::Left { 0 } else { 0x5851_F42D_4C95_7F2D },
+        };
+        let arm = arms.get(side);
+        let out = numeric::solve_with(arm.chain, arm.limits, &p, &settings);
+        *iterations += out.iterations;
+        out.solutions.first().map(|s| (s.joints, s.pose))
+    };
+    let (q_first, x_base_first) = one(side, *x_base_target, problem.mode)?;
+    let other = match side {
+        Side::Left => Side::Right,
+        Side::Right => Side::Left,
+    };
+    let x_base_other = match side {
+        Side::Left => x_base_first * *x_left_right,
+        Side::Right => x_base_first * x_left_right.inverse(),
+    };
+    let (q_other, _) = one(other, x_base_other, IkMode::Pose)?;
+    Some(match side {
+        Side::Left => join(&q_first, &q_other),
+        Side::Right => join(&q_other, &q_first),
+    })
 }
 
 /// Largest absolute joint difference over both arms \[rad\].
