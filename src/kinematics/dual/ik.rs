@@ -48,7 +48,10 @@
 use std::time::Instant;
 
 use super::{ArmKinematics, ArmPair, DUAL_JOINTS, DualJointVector, join, split};
-use crate::kinematics::ik::numeric::{self, NumericSettings, SplitMix64};
+use crate::kinematics::ik::lm::{AttemptEnd, Descent, box_step, damped_step, descend};
+use crate::kinematics::ik::numeric::{
+    self, JUMP, NEAR_ORIENTATION, NEAR_POSITION, NEARBY_ATTEMPTS, NEARBY_SIGMA, NumericSettings, SplitMix64,
+};
 use crate::kinematics::ik::{
     DISTINCT_SOLUTION_GAP, IkMode, IkProblem, IkSolution, IkStatus, Tolerance, euclidean_distance,
     pose_errors, provably_unreachable, rotation_error_vector,
@@ -433,18 +436,7 @@ fn solve_apart(
 /// Rows of the stacked residual: the relative pose (6), then the hand target's (0, 3 or 6).
 const ROWS: usize = 12;
 
-/// A solution farther than this from the seed (max-norm over 14 joints, rad) is a jump.
-const JUMP: f64 = 0.5;
-/// The seed is near when every residual block is within this distance \[m\] ...
-const NEAR_POSITION: f64 = 0.25;
-/// ... and this angle \[rad\].
-const NEAR_ORIENTATION: f64 = 1.0;
-/// Attempts spent looking for a solution nearer than `JUMP`.
-const NEARBY_ATTEMPTS: u32 = 6;
-/// Perturbation step \[rad\] of the nearby attempts.
-const NEARBY_SIGMA: f64 = 0.05;
-/// Step cap \[rad\] of the nearby attempts.
-const NEARBY_STEP: f64 = 0.1;
+// The jump check's constants are the single-arm solver's (max-norms over the 14 joints here).
 
 /// The fixed part of one coupled problem.
 struct Coupled<'a> {
@@ -480,14 +472,29 @@ struct Iterate {
     hand: (f64, f64),
 }
 
-#[derive(Clone, Copy, PartialEq, Eq)]
-enum AttemptEnd {
-    Converged,
-    GaveUp,
-    Deadline,
-}
+impl Descent<DUAL_JOINTS> for Coupled<'_> {
+    type Iterate = Iterate;
 
-impl Coupled<'_> {
+    #[inline(always)]
+    fn joints(it: &Iterate) -> &DualJointVector {
+        &it.q
+    }
+
+    #[inline(always)]
+    fn energy(it: &Iterate) -> f64 {
+        it.energy
+    }
+
+    #[inline(always)]
+    fn bounds(&self) -> (&DualJointVector, &DualJointVector) {
+        (&self.lower, &self.upper)
+    }
+
+    #[inline(always)]
+    fn settings(&self) -> &NumericSettings {
+        &self.settings
+    }
+
     #[inline(always)]
     fn evaluate(&self, q: DualJointVector) -> Iterate {
         let qs = split(&q);
@@ -551,101 +558,30 @@ impl Coupled<'_> {
         it.rel.0 <= t.position && it.rel.1 <= t.orientation && self.hand_converged(it)
     }
 
+    /// The box-constrained step ([`box_step`], the single-arm solver's active set, over 14
+    /// joints).
+    #[inline(always)]
+    fn step(&self, it: &Iterate, free: &[bool; DUAL_JOINTS]) -> Option<DualJointVector> {
+        // Each block of rows is damped by its own error: the hand with a target converges to it
+        // whatever the relative pose's error (and the other way round).
+        let b = self.settings.damping_bias;
+        let (rel, hand) = (it.energy_rel + b, it.energy - it.energy_rel + b);
+        let lambda: [f64; ROWS] = std::array::from_fn(|i| if i < 6 { rel } else { hand });
+        box_step(&it.q, &self.lower, &self.upper, free, |free| match self.rows {
+            6 => damped_step::<6, DUAL_JOINTS, ROWS>(&it.cols, &it.e, free, &[rel; 6]),
+            9 => damped_step::<9, DUAL_JOINTS, ROWS>(&it.cols, &it.e, free, &first(&lambda)),
+            _ => damped_step::<12, DUAL_JOINTS, ROWS>(&it.cols, &it.e, free, &lambda),
+        })
+    }
+}
+
+impl Coupled<'_> {
     /// Whether the hand with a target (if any) is within tolerance of it.
     #[inline(always)]
     fn hand_converged(&self, it: &Iterate) -> bool {
         let t = &self.tolerance;
         self.hand.is_none()
             || (it.hand.0 <= t.position && (self.mode == IkMode::Position || it.hand.1 <= t.orientation))
-    }
-
-    #[inline(always)]
-    fn damped(
-        &self,
-        it: &Iterate,
-        free: &[bool; DUAL_JOINTS],
-        lambda: &[f64; ROWS],
-    ) -> Option<DualJointVector> {
-        match self.rows {
-            6 => damped_step::<6>(&it.cols, &it.e, free, lambda),
-            9 => damped_step::<9>(&it.cols, &it.e, free, lambda),
-            _ => damped_step::<12>(&it.cols, &it.e, free, lambda),
-        }
-    }
-
-    /// The box-constrained step (the single-arm solver's active set, over 14 joints).
-    #[inline(always)]
-    fn step(&self, it: &Iterate, free: &[bool; DUAL_JOINTS]) -> Option<DualJointVector> {
-        // Each block of rows is damped by its own error: the hand with a target converges to it
-        // whatever the relative pose's error (and the other way round).
-        let b = self.settings.damping_bias;
-        let mut lambda = [it.energy_rel + b; ROWS];
-        lambda[6..].fill(it.energy - it.energy_rel + b);
-        let lambda = &lambda;
-        let mut free = *free;
-        let mut dq = self.damped(it, &free, lambda)?;
-        for _ in 0..3 {
-            let mut changed = false;
-            for k in 0..DUAL_JOINTS {
-                if free[k]
-                    && ((it.q[k] <= self.lower[k] && dq[k] < 0.0)
-                        || (it.q[k] >= self.upper[k] && dq[k] > 0.0))
-                {
-                    free[k] = false;
-                    changed = true;
-                }
-            }
-            if !changed {
-                break;
-            }
-            dq = self.damped(it, &free, lambda)?;
-        }
-        Some(dq)
-    }
-
-    /// One attempt from `it` (see the single-arm solver's `descend`), moving the joints of
-    /// `free` only.
-    fn descend(
-        &self,
-        it: &mut Iterate,
-        iterations: &mut u32,
-        deadline: Instant,
-        anchored: bool,
-        free: &[bool; DUAL_JOINTS],
-    ) -> AttemptEnd {
-        let s = &self.settings;
-        let mut window_energy = it.energy;
-        for n in 1..=s.max_iterations_per_attempt {
-            if self.converged(it) {
-                return AttemptEnd::Converged;
-            }
-            if n % 8 == 0 && Instant::now() >= deadline {
-                return AttemptEnd::Deadline;
-            }
-            let Some(mut dq) = self.step(it, free) else {
-                return AttemptEnd::GaveUp;
-            };
-            if anchored {
-                let longest = dq.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-                if longest > NEARBY_STEP {
-                    let shrink = NEARBY_STEP / longest;
-                    dq.iter_mut().for_each(|v| *v *= shrink);
-                }
-            }
-            let mut q = it.q;
-            for k in 0..DUAL_JOINTS {
-                q[k] = (q[k] + dq[k]).clamp(self.lower[k], self.upper[k]);
-            }
-            *it = self.evaluate(q);
-            *iterations += 1;
-            if !anchored && n % s.stall_window == 0 {
-                if it.energy > s.stall_ratio * window_energy {
-                    return if self.converged(it) { AttemptEnd::Converged } else { AttemptEnd::GaveUp };
-                }
-                window_energy = it.energy;
-            }
-        }
-        if self.converged(it) { AttemptEnd::Converged } else { AttemptEnd::GaveUp }
     }
 
     fn solution_of(&self, it: &Iterate, seed: &DualJointVector) -> DualSolution {
@@ -665,76 +601,10 @@ impl Coupled<'_> {
     }
 }
 
-/// `Δq = Jrᵀ (Jr Jrᵀ + λ I)⁻¹ e` for the first `M` rows of the 14 columns `cols`, with the
-/// columns of non-free joints left out; the single-arm solver's kernel, over both arms.
-/// `None` if the system is not positive definite (non-finite input).
+/// The first `M` entries of `v`.
 #[inline(always)]
-fn damped_step<const M: usize>(
-    cols: &[[f64; ROWS]; DUAL_JOINTS],
-    e: &[f64; ROWS],
-    free: &[bool; DUAL_JOINTS],
-    lambda: &[f64; ROWS],
-) -> Option<DualJointVector> {
-    let mut a = [[0.0f64; M]; M];
-    for i in 0..M {
-        a[i][i] = lambda[i];
-    }
-    for k in 0..DUAL_JOINTS {
-        if !free[k] {
-            continue;
-        }
-        let ck = &cols[k];
-        for i in 0..M {
-            for l in 0..M {
-                a[i][l] += ck[i] * ck[l];
-            }
-        }
-    }
-    // Cholesky A = L Lᵀ in place; the diagonal keeps 1/Lᵢᵢ.
-    for i in 0..M {
-        for l in 0..i {
-            let mut s = a[i][l];
-            for m in 0..l {
-                s -= a[i][m] * a[l][m];
-            }
-            a[i][l] = s * a[l][l];
-        }
-        let mut d = a[i][i];
-        for m in 0..i {
-            d -= a[i][m] * a[i][m];
-        }
-        if d.is_nan() || d <= 0.0 {
-            return None;
-        }
-        a[i][i] = 1.0 / d.sqrt();
-    }
-    let mut y = [0.0f64; M];
-    y.copy_from_slice(&e[..M]);
-    for i in 0..M {
-        let mut s = y[i];
-        for m in 0..i {
-            s -= a[i][m] * y[m];
-        }
-        y[i] = s * a[i][i];
-    }
-    for i in (0..M).rev() {
-        let mut s = y[i];
-        for m in i + 1..M {
-            s -= a[m][i] * y[m];
-        }
-        y[i] = s * a[i][i];
-    }
-    let mut dq = [0.0; DUAL_JOINTS];
-    for k in 0..DUAL_JOINTS {
-        if free[k] {
-            let mut s = 0.0;
-            for i in 0..M {
-                s += cols[k][i] * y[i];
-            }
-            dq[k] = s;
-        }
-    }
-    if dq.iter().all(|v| v.is_finite()) { Some(dq) } else { None }
+fn first<const M: usize>(v: &[f64; ROWS]) -> [f64; M] {
+    std::array::from_fn(|i| v[i])
 }
 
 fn solve_coupled(
@@ -861,7 +731,7 @@ fn solve_coupled(
             let off = if side == Side::Left { 0 } else { N_JOINTS };
             moving[off..off + N_JOINTS].fill(false);
         }
-        let end = lm.descend(&mut it, &mut iterations, problem.deadline, nearby > 0, &moving);
+        let end = descend(&lm, &mut it, &mut iterations, problem.deadline, nearby > 0, &moving);
         if best.as_ref().is_none_or(|b| it.energy < b.energy) {
             best = Some(it);
         }

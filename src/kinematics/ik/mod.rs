@@ -4,6 +4,8 @@
 //! - [`numeric`]: damped least squares / Levenberg–Marquardt (Sugihara 2011) with the joint
 //!   limits as hard box constraints and deterministic random restarts. Any mode, any subset of
 //!   fixed joints; the default method.
+//! - `lm`: the Levenberg–Marquardt step and attempt that both numeric solvers (this one and the
+//!   both-arm one of [`crate::kinematics::dual::ik`]) share, generic over the joint count.
 //! - [`geometric`]: the seed paper's decoupled closed form (E0 fixed, the 10 mm W0–W1 offset
 //!   taken as zero so the wrist is spherical), every branch, with its true error against the exact
 //!   chain.
@@ -18,6 +20,7 @@
 //! rotation vector is too).
 
 pub mod geometric;
+pub(crate) mod lm;
 pub mod numeric;
 
 use std::time::Instant;

@@ -26,10 +26,12 @@
 //! …) with steps of at most 0.1 rad, and the nearest solution wins; tracking a moving target
 //! thus does not flip to another branch where a nearby one exists.
 //!
-//! The inner loop works on fixed-size arrays and never allocates.
+//! The step itself is [`super::lm`]'s (shared with the both-arm solver). The inner loop works
+//! on fixed-size arrays and never allocates.
 
 use std::time::Instant;
 
+use super::lm::{AttemptEnd, Descent, box_step, damped_step, descend};
 use super::{
     DISTINCT_SOLUTION_GAP, IkMode, IkOutcome, IkProblem, IkSolution, IkStatus, euclidean_distance,
     max_norm_distance, pose_errors, provably_unreachable, rotation_error_vector,
@@ -102,17 +104,17 @@ impl SplitMix64 {
 }
 
 /// A solution farther than this from the seed (max-norm, rad) is a jump.
-const JUMP: f64 = 0.5;
+pub(crate) const JUMP: f64 = 0.5;
 /// The seed's pose is near the target when within this distance \[m\] ...
-const NEAR_POSITION: f64 = 0.25;
+pub(crate) const NEAR_POSITION: f64 = 0.25;
 /// ... and this rotation angle \[rad\]; only then is a jump checked for.
-const NEAR_ORIENTATION: f64 = 1.0;
+pub(crate) const NEAR_ORIENTATION: f64 = 1.0;
 /// Attempts spent looking for a solution nearer than `JUMP`.
-const NEARBY_ATTEMPTS: u32 = 6;
+pub(crate) const NEARBY_ATTEMPTS: u32 = 6;
 /// Perturbation step \[rad\] of the nearby attempts (the n-th is uniform in ±n·σ).
-const NEARBY_SIGMA: f64 = 0.05;
+pub(crate) const NEARBY_SIGMA: f64 = 0.05;
 /// Step cap \[rad\] of the nearby attempts (short steps stay in the seed's basin).
-const NEARBY_STEP: f64 = 0.1;
+pub(crate) const NEARBY_STEP: f64 = 0.1;
 
 /// The fixed part of one problem, shared by every attempt.
 struct Lm<'a> {
@@ -141,15 +143,29 @@ struct Iterate {
     eo: f64,
 }
 
-/// How one attempt ended.
-#[derive(Clone, Copy, PartialEq, Eq)]
-enum AttemptEnd {
-    Converged,
-    GaveUp,
-    Deadline,
-}
+impl Descent<N_JOINTS> for Lm<'_> {
+    type Iterate = Iterate;
 
-impl Lm<'_> {
+    #[inline(always)]
+    fn joints(it: &Iterate) -> &JointVector {
+        &it.q
+    }
+
+    #[inline(always)]
+    fn energy(it: &Iterate) -> f64 {
+        it.energy
+    }
+
+    #[inline(always)]
+    fn bounds(&self) -> (&JointVector, &JointVector) {
+        (&self.lower, &self.upper)
+    }
+
+    #[inline(always)]
+    fn settings(&self) -> &NumericSettings {
+        &self.settings
+    }
+
     #[inline(always)]
     fn evaluate(&self, q: JointVector) -> Iterate {
         let (x, j) = ee_pose_and_jacobian(self.chain, &q, self.tool.as_ref());
@@ -170,163 +186,16 @@ impl Lm<'_> {
         it.ep <= self.tol_p && (self.mode == IkMode::Position || it.eo <= self.tol_o)
     }
 
+    /// The box-constrained step (see [`box_step`]) with `λ = E + λ₀` on every row.
     #[inline(always)]
-    fn damped(&self, it: &Iterate, free: &[bool; N_JOINTS], lambda: f64) -> Option<JointVector> {
-        match self.mode {
-            IkMode::Pose => damped_step::<6>(&it.j, &it.e, free, lambda),
-            IkMode::Position => damped_step::<3>(&it.j, &[it.e[0], it.e[1], it.e[2]], free, lambda),
-        }
-    }
-
-    /// The box-constrained step: joints already at a limit whose step points out of the box are
-    /// taken out of the problem (an active set) and the step is recomputed without them.
-    #[inline(always)]
-    fn step(&self, it: &Iterate) -> Option<JointVector> {
+    fn step(&self, it: &Iterate, free: &[bool; N_JOINTS]) -> Option<JointVector> {
         let lambda = it.energy + self.settings.damping_bias;
-        let mut free = self.free;
-        let mut dq = self.damped(it, &free, lambda)?;
-        for _ in 0..3 {
-            let mut changed = false;
-            for k in 0..N_JOINTS {
-                if free[k]
-                    && ((it.q[k] <= self.lower[k] && dq[k] < 0.0)
-                        || (it.q[k] >= self.upper[k] && dq[k] > 0.0))
-                {
-                    free[k] = false;
-                    changed = true;
-                }
-            }
-            if !changed {
-                break;
-            }
-            dq = self.damped(it, &free, lambda)?;
-        }
-        Some(dq)
+        let cols: &[[f64; 6]; N_JOINTS] = &it.j.data.0;
+        box_step(&it.q, &self.lower, &self.upper, free, |free| match self.mode {
+            IkMode::Pose => damped_step::<6, N_JOINTS, 6>(cols, &it.e, free, &[lambda; 6]),
+            IkMode::Position => damped_step::<3, N_JOINTS, 6>(cols, &it.e, free, &[lambda; 3]),
+        })
     }
-
-    /// Runs one attempt from `it`, leaving the last iterate in `it`. With an `anchor` (the
-    /// seed, in an attempt of the jump check) steps are shortened to `NEARBY_STEP` (max-norm)
-    /// and the stall test is off.
-    fn descend(
-        &self,
-        it: &mut Iterate,
-        iterations: &mut u32,
-        deadline: Instant,
-        anchor: Option<&JointVector>,
-    ) -> AttemptEnd {
-        let s = &self.settings;
-        let mut window_energy = it.energy;
-        for n in 1..=s.max_iterations_per_attempt {
-            if self.converged(it) {
-                return AttemptEnd::Converged;
-            }
-            if n % 8 == 0 && Instant::now() >= deadline {
-                return AttemptEnd::Deadline;
-            }
-            let Some(mut dq) = self.step(it) else {
-                return AttemptEnd::GaveUp;
-            };
-            if anchor.is_some() {
-                // Short steps stay in the seed's basin.
-                let longest = dq.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-                if longest > NEARBY_STEP {
-                    let shrink = NEARBY_STEP / longest;
-                    dq.iter_mut().for_each(|v| *v *= shrink);
-                }
-            }
-            let mut q = it.q;
-            for k in 0..N_JOINTS {
-                q[k] = (q[k] + dq[k]).clamp(self.lower[k], self.upper[k]);
-            }
-            *it = self.evaluate(q);
-            *iterations += 1;
-            if anchor.is_none() && n % s.stall_window == 0 {
-                if it.energy > s.stall_ratio * window_energy {
-                    return if self.converged(it) { AttemptEnd::Converged } else { AttemptEnd::GaveUp };
-                }
-                window_energy = it.energy;
-            }
-        }
-        if self.converged(it) { AttemptEnd::Converged } else { AttemptEnd::GaveUp }
-    }
-}
-
-/// `Δq = Jrᵀ (Jr Jrᵀ + λ I)⁻¹ e` for the first `M` rows of `j` (`M` = 6 or 3), with the columns
-/// of non-free joints zeroed. `None` if the system is not positive definite (non-finite input).
-///
-/// Works on the Jacobian's columns: `Jr Jrᵀ = Σₖ cₖ cₖᵀ` over the free columns `cₖ`, so every
-/// loop has a constant trip count and unrolls; the Cholesky factor overwrites the lower
-/// triangle, and `Δqₖ = cₖ · y` with `y = (Jr Jrᵀ + λI)⁻¹ e`.
-#[inline(always)]
-fn damped_step<const M: usize>(
-    j: &Jacobian,
-    e: &[f64; M],
-    free: &[bool; N_JOINTS],
-    lambda: f64,
-) -> Option<JointVector> {
-    let cols: &[[f64; 6]; N_JOINTS] = &j.data.0;
-    let mut c = [[0.0f64; M]; N_JOINTS];
-    for k in 0..N_JOINTS {
-        let w = if free[k] { 1.0 } else { 0.0 };
-        for i in 0..M {
-            c[k][i] = w * cols[k][i];
-        }
-    }
-    // A = Jr Jrᵀ + λI, lower triangle.
-    let mut a = [[0.0f64; M]; M];
-    for i in 0..M {
-        a[i][i] = lambda;
-    }
-    // The whole square (constant trip counts vectorise; the upper triangle is not read).
-    for ck in &c {
-        for i in 0..M {
-            for l in 0..M {
-                a[i][l] += ck[i] * ck[l];
-            }
-        }
-    }
-    // Cholesky A = L Lᵀ in place; the diagonal keeps 1/Lᵢᵢ (one division per row).
-    for i in 0..M {
-        for l in 0..i {
-            let mut s = a[i][l];
-            for m in 0..l {
-                s -= a[i][m] * a[l][m];
-            }
-            a[i][l] = s * a[l][l];
-        }
-        let mut d = a[i][i];
-        for m in 0..i {
-            d -= a[i][m] * a[i][m];
-        }
-        if d.is_nan() || d <= 0.0 {
-            return None;
-        }
-        a[i][i] = 1.0 / d.sqrt();
-    }
-    let mut y = *e;
-    for i in 0..M {
-        let mut s = y[i];
-        for m in 0..i {
-            s -= a[i][m] * y[m];
-        }
-        y[i] = s * a[i][i];
-    }
-    for i in (0..M).rev() {
-        let mut s = y[i];
-        for m in i + 1..M {
-            s -= a[m][i] * y[m];
-        }
-        y[i] = s * a[i][i];
-    }
-    let mut dq = [0.0; N_JOINTS];
-    for k in 0..N_JOINTS {
-        let mut s = 0.0;
-        for i in 0..M {
-            s += c[k][i] * y[i];
-        }
-        dq[k] = s;
-    }
-    if dq.iter().all(|v| v.is_finite()) { Some(dq) } else { None }
 }
 
 /// Solves `problem` for the arm with `chain` and `limits` using the default settings.
@@ -460,7 +329,7 @@ pub fn solve_filtered(
                 && (lm.mode == IkMode::Position || it.eo <= NEAR_ORIENTATION);
         }
         let anchor = if nearby > 0 { Some(&seed) } else { None };
-        let end = lm.descend(&mut it, &mut iterations, problem.deadline, anchor);
+        let end = descend(&lm, &mut it, &mut iterations, problem.deadline, anchor.is_some(), &lm.free);
         if best.as_ref().is_none_or(|b| it.energy < b.energy) {
             best = Some(it);
         }
