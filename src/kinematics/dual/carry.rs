@@ -5,7 +5,7 @@
 //! pose, each hand along its own line, in step ([`in_step`]).
 //!
 //! Each segment is cut into `n` equal steps, `n` the smallest count with every step at most
-//! `max_step` \[m\] and `max_angle_step` \[rad\]. Each sample is solved from the previous one,
+//! `max_step` \[m\] and `max_angle_step` \[rad\] (up to rounding: 0.3 m of 1 mm steps is 300). Each sample is solved from the previous one,
 //! one local Levenberg–Marquardt descent and no random restart (a restart would be a jump), so
 //! the joint path is continuous where the motion is. The carry stops short, with
 //! [`CarryPath::stopped_by`], where a sample does not converge (a joint limit, a singularity or
@@ -214,7 +214,9 @@ pub fn interpolate(a: &Se3, b: &Se3, f: f64) -> Se3 {
 fn steps(a: &Se3, b: &Se3, sampling: &Sampling) -> (usize, f64, f64) {
     let len = (b.translation - a.translation).norm();
     let angle = log_so3(&(a.rotation.transpose() * b.rotation)).norm();
-    let n = (len / sampling.max_step).ceil().max((angle / sampling.max_angle_step).ceil()).max(1.0);
+    // A whole number of steps up to rounding (0.3 m of 1 mm steps) takes that many, not one more.
+    let whole = |x: f64| (x * (1.0 - 1e-12)).ceil();
+    let n = whole(len / sampling.max_step).max(whole(angle / sampling.max_angle_step)).max(1.0);
     (if n.is_finite() && n < 1e12 { n as usize } else { usize::MAX }, len, angle)
 }
 
@@ -236,6 +238,35 @@ fn ee_poses(
         end_effector(hand_pose(arms.left.chain, &q.left), opts.left.x_hand_tool.as_ref()),
         end_effector(hand_pose(arms.right.chain, &q.right), opts.right.x_hand_tool.as_ref()),
     )
+}
+
+/// The samples a plan needs (the start included), or the error when more than allowed.
+fn samples_needed(plan: &[(usize, f64, f64)], sampling: &Sampling) -> Result<usize, CarryError> {
+    let needed = plan.iter().fold(1usize, |a, p| a.saturating_add(p.0));
+    if needed > sampling.max_samples {
+        return Err(CarryError::TooManySamples { needed, max: sampling.max_samples });
+    }
+    Ok(needed)
+}
+
+/// The IK problem of one sample (full poses, one solution); the walk sets targets and seeds.
+fn sample_problem(
+    target: ArmPair<Option<Se3>>,
+    x_left_right: Option<Se3>,
+    arm: ArmPair<ArmOptions>,
+    tolerance: Tolerance,
+    deadline: Instant,
+) -> DualIkProblem {
+    DualIkProblem {
+        target,
+        x_left_right,
+        mode: IkMode::Pose,
+        arm,
+        tolerance,
+        deadline,
+        max_solutions: 1,
+        rng_seed: 0,
+    }
 }
 
 /// Settings of a local descent: one attempt from the seed, no restart.
@@ -295,16 +326,13 @@ pub fn carry(
     let mut q = problem.start;
     let mut x = ee_poses(arms, &problem.arm, &q);
     let x_left_right = problem.x_left_right.unwrap_or_else(|| relative_pose(&x.left, &x.right));
-    let mut ik = DualIkProblem {
-        target: ArmPair::new(Some(x.left), None),
-        x_left_right: Some(x_left_right),
-        mode: IkMode::Pose,
-        arm: problem.arm,
-        tolerance: problem.tolerance,
-        deadline: problem.deadline,
-        max_solutions: 1,
-        rng_seed: 0,
-    };
+    let mut ik = sample_problem(
+        ArmPair::new(Some(x.left), None),
+        Some(x_left_right),
+        problem.arm,
+        problem.tolerance,
+        problem.deadline,
+    );
     let rel_error = |x: &ArmPair<Se3>| PoseError::between(&x_left_right, &relative_pose(&x.left, &x.right));
     let e0 = rel_error(&x);
     if !e0.within(&problem.tolerance, IkMode::Pose) {
@@ -330,55 +358,24 @@ pub fn carry(
     corners.extend_from_slice(problem.waypoints);
     let plan: Vec<(usize, f64, f64)> =
         corners.windows(2).map(|w| steps(&w[0], &w[1], &problem.sampling)).collect();
-    let needed = plan.iter().fold(1usize, |a, p| a.saturating_add(p.0));
-    if needed > problem.sampling.max_samples {
-        return Err(CarryError::TooManySamples { needed, max: problem.sampling.max_samples });
-    }
-    let mut samples = Vec::with_capacity(needed);
+    let needed = samples_needed(&plan, &problem.sampling)?;
     let mut max_rel = rel_error(&x);
-    samples.push(CarrySample { joints: q.joined(), pose: x, segment: 0, distance: 0.0, angle: 0.0 });
-    let (mut distance, mut angle) = (0.0, 0.0);
-    let mut done = 0usize;
-    let mut stopped_by = None;
-    'segments: for (i, &(n, len, ang)) in plan.iter().enumerate() {
-        for j in 1..=n {
-            let f = j as f64 / n as f64;
-            ik.target.left = Some(interpolate(&corners[i], &corners[i + 1], f));
-            ik.arm.left.seed = q.left;
-            ik.arm.right.seed = q.right;
-            let reason = if Instant::now() >= problem.deadline {
-                Err(StopReason::Deadline)
-            } else {
-                track(arms, &ik, filter, &q.joined(), problem.sampling.max_joint_step)
-            };
-            match reason {
-                Ok(qn) => {
-                    q = qn;
-                    x = ee_poses(arms, &problem.arm, &q);
-                    let e = rel_error(&x);
-                    max_rel.position = max_rel.position.max(e.position);
-                    max_rel.orientation = max_rel.orientation.max(e.orientation);
-                    distance += len / n as f64;
-                    angle += ang / n as f64;
-                    done += 1;
-                    samples.push(CarrySample { joints: q.joined(), pose: x, segment: i, distance, angle });
-                }
-                Err(reason) => {
-                    stopped_by =
-                        Some(Stop { reason, segment: i, segment_fraction: (j - 1) as f64 / n as f64 });
-                    break 'segments;
-                }
-            }
-        }
-    }
-    let total = needed - 1;
-    Ok(CarryPath {
-        samples,
-        x_left_right: Some(x_left_right),
-        fraction: if stopped_by.is_none() || total == 0 { 1.0 } else { done as f64 / total as f64 },
-        stopped_by,
-        max_relative_error: Some(max_rel),
-    })
+    let walk = walk(
+        arms,
+        &mut ik,
+        filter,
+        problem.sampling.max_joint_step,
+        problem.deadline,
+        q,
+        &plan,
+        |ik, i, f| ik.target.left = Some(interpolate(&corners[i], &corners[i + 1], f)),
+        |x| {
+            let e = rel_error(x);
+            max_rel.position = max_rel.position.max(e.position);
+            max_rel.orientation = max_rel.orientation.max(e.orientation);
+        },
+    );
+    Ok(walk.path(needed, Some(x_left_right), Some(max_rel)))
 }
 
 /// Each end-effector along its own straight lines through its waypoints, in step: segment `i`
@@ -389,8 +386,8 @@ pub fn in_step(
     filter: &impl PairFilter,
 ) -> Result<CarryPath, CarryError> {
     check_sampling(&problem.sampling)?;
-    let mut q = problem.start;
-    let mut x = ee_poses(arms, &problem.arm, &q);
+    let q = problem.start;
+    let x = ee_poses(arms, &problem.arm, &q);
     let mut corners = Vec::with_capacity(problem.waypoints.len() + 1);
     corners.push(x);
     corners.extend_from_slice(problem.waypoints);
@@ -402,65 +399,108 @@ pub fn in_step(
             (l.0.max(r.0), l.1.max(r.1), l.2.max(r.2))
         })
         .collect();
-    let needed = plan.iter().fold(1usize, |a, p| a.saturating_add(p.0));
-    if needed > problem.sampling.max_samples {
-        return Err(CarryError::TooManySamples { needed, max: problem.sampling.max_samples });
-    }
-    let mut ik = DualIkProblem {
-        target: ArmPair::new(None, None),
-        x_left_right: None,
-        mode: IkMode::Pose,
-        arm: problem.arm,
-        tolerance: problem.tolerance,
-        deadline: problem.deadline,
-        max_solutions: 1,
-        rng_seed: 0,
-    };
-    let mut samples = Vec::with_capacity(needed);
-    samples.push(CarrySample { joints: q.joined(), pose: x, segment: 0, distance: 0.0, angle: 0.0 });
-    let (mut distance, mut angle) = (0.0, 0.0);
-    let mut done = 0usize;
-    let mut stopped_by = None;
-    'segments: for (i, &(n, len, ang)) in plan.iter().enumerate() {
-        for j in 1..=n {
-            let f = j as f64 / n as f64;
+    let needed = samples_needed(&plan, &problem.sampling)?;
+    let mut ik =
+        sample_problem(ArmPair::new(None, None), None, problem.arm, problem.tolerance, problem.deadline);
+    let walk = walk(
+        arms,
+        &mut ik,
+        filter,
+        problem.sampling.max_joint_step,
+        problem.deadline,
+        q,
+        &plan,
+        |ik, i, f| {
             let (a, b) = (&corners[i], &corners[i + 1]);
             ik.target = ArmPair::new(
                 Some(interpolate(&a.left, &b.left, f)),
                 Some(interpolate(&a.right, &b.right, f)),
             );
+        },
+        |_| {},
+    );
+    Ok(walk.path(needed, None, None))
+}
+
+/// The samples of a walk along planned segments, and where it stopped.
+struct Walk {
+    samples: Vec<CarrySample>,
+    /// Steps taken.
+    done: usize,
+    stopped_by: Option<Stop>,
+}
+
+impl Walk {
+    /// The path of a walk whose plan had `needed` samples (the start included).
+    fn path(
+        self,
+        needed: usize,
+        x_left_right: Option<Se3>,
+        max_relative_error: Option<PoseError>,
+    ) -> CarryPath {
+        let total = needed - 1;
+        let fraction =
+            if self.stopped_by.is_none() || total == 0 { 1.0 } else { self.done as f64 / total as f64 };
+        CarryPath {
+            samples: self.samples,
+            x_left_right,
+            fraction,
+            stopped_by: self.stopped_by,
+            max_relative_error,
+        }
+    }
+}
+
+/// Walks the steps of `plan` (per segment: steps, length \[m\], angle \[rad\]) from `q`: step
+/// `j` of `n` of segment `i` sets the targets of `ik` by `set_targets(ik, i, j/n)` and is solved
+/// by one local descent from the previous sample ([`track`]); `reached` sees each new sample's
+/// end-effector poses. The walk stops at the first sample that fails, or at the deadline.
+#[allow(clippy::too_many_arguments)]
+fn walk(
+    arms: &ArmPair<ArmKinematics<'_>>,
+    ik: &mut DualIkProblem,
+    filter: &impl PairFilter,
+    max_joint_step: f64,
+    deadline: Instant,
+    mut q: ArmPair<JointVector>,
+    plan: &[(usize, f64, f64)],
+    mut set_targets: impl FnMut(&mut DualIkProblem, usize, f64),
+    mut reached: impl FnMut(&ArmPair<Se3>),
+) -> Walk {
+    let needed = plan.iter().fold(1usize, |a, p| a.saturating_add(p.0));
+    let mut samples = Vec::with_capacity(needed);
+    let x = ee_poses(arms, &ik.arm, &q);
+    samples.push(CarrySample { joints: q.joined(), pose: x, segment: 0, distance: 0.0, angle: 0.0 });
+    let (mut distance, mut angle) = (0.0, 0.0);
+    let mut done = 0usize;
+    for (i, &(n, len, ang)) in plan.iter().enumerate() {
+        for j in 1..=n {
+            set_targets(ik, i, j as f64 / n as f64);
             ik.arm.left.seed = q.left;
             ik.arm.right.seed = q.right;
-            let reason = if Instant::now() >= problem.deadline {
+            let step = if Instant::now() >= deadline {
                 Err(StopReason::Deadline)
             } else {
-                track(arms, &ik, filter, &q.joined(), problem.sampling.max_joint_step)
+                track(arms, ik, filter, &q.joined(), max_joint_step)
             };
-            match reason {
+            match step {
                 Ok(qn) => {
                     q = qn;
-                    x = ee_poses(arms, &problem.arm, &q);
+                    let x = ee_poses(arms, &ik.arm, &q);
+                    reached(&x);
                     distance += len / n as f64;
                     angle += ang / n as f64;
                     done += 1;
                     samples.push(CarrySample { joints: q.joined(), pose: x, segment: i, distance, angle });
                 }
                 Err(reason) => {
-                    stopped_by =
-                        Some(Stop { reason, segment: i, segment_fraction: (j - 1) as f64 / n as f64 });
-                    break 'segments;
+                    let stop = Stop { reason, segment: i, segment_fraction: (j - 1) as f64 / n as f64 };
+                    return Walk { samples, done, stopped_by: Some(stop) };
                 }
             }
         }
     }
-    let total = needed - 1;
-    Ok(CarryPath {
-        samples,
-        x_left_right: None,
-        fraction: if stopped_by.is_none() || total == 0 { 1.0 } else { done as f64 / total as f64 },
-        stopped_by,
-        max_relative_error: None,
-    })
+    Walk { samples, done, stopped_by: None }
 }
 
 /// A both-arm path timed by one rest-to-rest scaling of its path parameter.
