@@ -5,8 +5,9 @@
 //! pose, each hand along its own line, in step ([`in_step`]).
 //!
 //! Each segment is cut into `n` equal steps, `n` the smallest count with every step at most
-//! `max_step` \[m\] and `max_angle_step` \[rad\] (up to rounding: 0.3 m of 1 mm steps is 300). Each sample is solved from the previous one,
-//! one local Levenberg–Marquardt descent and no random restart (a restart would be a jump), so
+//! `max_step` \[m\] and `max_angle_step` \[rad\] (up to rounding: 0.3 m of 1 mm steps is 300).
+//! Each sample is solved from the previous one, one local Levenberg–Marquardt descent and no
+//! random restart (a restart would be a jump), so
 //! the joint path is continuous where the motion is. The carry stops short, with
 //! [`CarryPath::stopped_by`], where a sample does not converge (a joint limit, a singularity or
 //! the edge of the workspace), where consecutive samples differ by more than `max_joint_step`
