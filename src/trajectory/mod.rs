@@ -15,7 +15,8 @@
 //! | file | what |
 //! |---|---|
 //! | [`time_scaling`] | cubic, quintic and trapezoidal scalings, their peaks and shortest durations |
-//! | this file | [`plan`] (segments and timing), [`Trajectory::sample`], [`sample_times`] |
+//! | this file | [`plan`] (segments and timing), [`Trajectory::sample`], [`sample_times`], for `N` joints (one arm: 7, the default; both arms as one path: 14) |
+//! | [`both_arms`] | both arms as one 14-joint path: every profile, the carry, a JointTrajectory per limb |
 //! | [`kunz_stilman_path`] | the blended path through waypoints (Kunz & Stilman, RSS 2012, §III) |
 //! | [`kunz_stilman_timing`] | time-optimal timing by phase-plane integration (Kunz & Stilman, §IV–VI) |
 //! | [`reachability`] | time-optimal timing by reachability analysis (TOPP-RA, Pham & Pham, T-RO 2018) |
@@ -30,6 +31,7 @@
 //! Plots of sampled trajectories are drawn by [`crate::plot::timeseries`]. All angles are
 //! radians, times seconds.
 
+pub mod both_arms;
 pub mod cartesian;
 pub mod kunz_stilman_path;
 pub mod kunz_stilman_timing;
@@ -40,45 +42,45 @@ pub mod time_scaling;
 
 pub use time_scaling::{Profile, TimeScaling};
 
-use crate::model::{JointVector, N_JOINTS};
+use crate::model::N_JOINTS;
 
 /// Position, velocity and acceleration of every joint at one instant.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct JointState {
+pub struct JointState<const N: usize = N_JOINTS> {
     /// Positions \[rad\].
-    pub q: JointVector,
+    pub q: [f64; N],
     /// Velocities \[rad/s\].
-    pub v: JointVector,
+    pub v: [f64; N],
     /// Accelerations \[rad/s²\].
-    pub a: JointVector,
+    pub a: [f64; N],
 }
 
 /// Per-joint caps for timing (and shaping trapezoids). `f64::INFINITY` means no cap.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct TimingLimits {
+pub struct TimingLimits<const N: usize = N_JOINTS> {
     /// Largest speed of each joint \[rad/s\].
-    pub velocity: JointVector,
+    pub velocity: [f64; N],
     /// Largest acceleration of each joint \[rad/s²\].
-    pub acceleration: JointVector,
+    pub acceleration: [f64; N],
 }
 
 /// One straight segment between two waypoints.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Segment {
+pub struct Segment<const N: usize = N_JOINTS> {
     /// The waypoint it starts at \[rad\].
-    pub start: JointVector,
+    pub start: [f64; N],
     /// The travel to the next waypoint, `q_{i+1} − q_i` \[rad\].
-    pub delta: JointVector,
+    pub delta: [f64; N],
     /// Time at which it starts \[s\].
     pub t0: f64,
     /// Its time scaling.
     pub scaling: TimeScaling,
 }
 
-impl Segment {
+impl<const N: usize> Segment<N> {
     /// The state at time `t` \[s\] from the segment start (clamped to the segment).
     #[inline]
-    pub fn eval(&self, t: f64) -> JointState {
+    pub fn eval(&self, t: f64) -> JointState<N> {
         let (s, sd, sdd) = self.scaling.eval(t);
         JointState {
             q: std::array::from_fn(|k| self.start[k] + s * self.delta[k]),
@@ -90,11 +92,11 @@ impl Segment {
 
 /// A planned trajectory.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Trajectory {
+pub struct Trajectory<const N: usize = N_JOINTS> {
     /// The waypoints it passes through, in order \[rad\].
-    pub waypoints: Vec<JointVector>,
+    pub waypoints: Vec<[f64; N]>,
     /// One segment per consecutive pair of waypoints.
-    pub segments: Vec<Segment>,
+    pub segments: Vec<Segment<N>>,
 }
 
 /// Why a trajectory cannot be planned.
@@ -120,10 +122,10 @@ pub enum PlanError {
 }
 
 /// The caps on `ṡ` \[1/s\] and `|s̈|` \[1/s²\] of a segment with travel `delta` under `limits`.
-pub fn scaling_caps(delta: &JointVector, limits: &TimingLimits) -> (f64, f64) {
+pub fn scaling_caps<const N: usize>(delta: &[f64; N], limits: &TimingLimits<N>) -> (f64, f64) {
     let mut rate = f64::INFINITY;
     let mut accel = f64::INFINITY;
-    for k in 0..N_JOINTS {
+    for k in 0..N {
         let d = delta[k].abs();
         if d > 0.0 {
             rate = rate.min(limits.velocity[k] / d);
@@ -137,12 +139,12 @@ pub fn scaling_caps(delta: &JointVector, limits: &TimingLimits) -> (f64, f64) {
 /// each segment takes that long; without, each takes the shortest time that keeps every joint
 /// within `limits` (a segment that does not move takes zero time). `limits.acceleration` also
 /// shapes trapezoids of given duration (see [`TimeScaling::trapezoidal`]).
-pub fn plan(
-    waypoints: &[JointVector],
+pub fn plan<const N: usize>(
+    waypoints: &[[f64; N]],
     profile: Profile,
     durations: Option<&[f64]>,
-    limits: &TimingLimits,
-) -> Result<Trajectory, PlanError> {
+    limits: &TimingLimits<N>,
+) -> Result<Trajectory<N>, PlanError> {
     if waypoints.len() < 2 {
         return Err(PlanError::TooFewWaypoints(waypoints.len()));
     }
@@ -159,7 +161,7 @@ pub fn plan(
     let mut t0 = 0.0;
     for i in 0..n {
         let start = waypoints[i];
-        let delta: JointVector = std::array::from_fn(|k| waypoints[i + 1][k] - start[k]);
+        let delta: [f64; N] = std::array::from_fn(|k| waypoints[i + 1][k] - start[k]);
         let (rate_cap, accel_cap) = scaling_caps(&delta, limits);
         let scaling = match durations {
             Some(d) => TimeScaling::with_duration(profile, d[i], accel_cap),
@@ -171,7 +173,7 @@ pub fn plan(
     Ok(Trajectory { waypoints: waypoints.to_vec(), segments })
 }
 
-impl Trajectory {
+impl<const N: usize> Trajectory<N> {
     /// Total duration \[s\].
     pub fn duration(&self) -> f64 {
         self.segments.last().map_or(0.0, |s| s.t0 + s.scaling.duration)
@@ -186,13 +188,13 @@ impl Trajectory {
 
     /// The state at time `t` \[s\]; before the start it is the first waypoint at rest, after the
     /// end the last one at rest. At a waypoint's time the segment starting there is used.
-    pub fn sample(&self, t: f64) -> JointState {
-        let rest = |q: JointVector| JointState { q, v: [0.0; N_JOINTS], a: [0.0; N_JOINTS] };
+    pub fn sample(&self, t: f64) -> JointState<N> {
+        let rest = |q: [f64; N]| JointState { q, v: [0.0; N], a: [0.0; N] };
         if self.segments.is_empty() || t.is_nan() {
-            return rest(self.waypoints.first().copied().unwrap_or([0.0; N_JOINTS]));
+            return rest(self.waypoints.first().copied().unwrap_or([0.0; N]));
         }
         if t >= self.duration() {
-            return rest(*self.waypoints.last().unwrap_or(&[0.0; N_JOINTS]));
+            return rest(*self.waypoints.last().unwrap_or(&[0.0; N]));
         }
         if t <= 0.0 {
             return rest(self.waypoints[0]);
@@ -205,11 +207,11 @@ impl Trajectory {
 
     /// The largest speed \[rad/s\] and acceleration \[rad/s²\] each joint reaches, from the
     /// scalings' closed-form peaks.
-    pub fn peaks(&self) -> (JointVector, JointVector) {
-        let mut v = [0.0; N_JOINTS];
-        let mut a = [0.0; N_JOINTS];
+    pub fn peaks(&self) -> ([f64; N], [f64; N]) {
+        let mut v = [0.0; N];
+        let mut a = [0.0; N];
         for s in &self.segments {
-            for k in 0..N_JOINTS {
+            for k in 0..N {
                 let d = s.delta[k].abs();
                 if d > 0.0 {
                     v[k] = f64::max(v[k], d * s.scaling.peak_rate());
@@ -250,6 +252,7 @@ pub fn sample_times(duration: f64, dt: f64) -> Vec<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::JointVector;
 
     const PROFILES: [Profile; 3] = [Profile::Quintic, Profile::Cubic, Profile::Trapezoidal];
 
