@@ -535,6 +535,18 @@ pub fn time_path(
     velocity: &DualJointVector,
     acceleration: &DualJointVector,
 ) -> TimedPath {
+    time_path_capped(path, profile, velocity, acceleration, f64::INFINITY)
+}
+
+/// [`time_path`] with `σ̇` also at most `rate_cap` \[1/s\] (a Cartesian speed cap: a hand that
+/// travels `d` metres over the path moves at most `d · rate_cap` m/s).
+pub fn time_path_capped(
+    path: &[DualJointVector],
+    profile: Profile,
+    velocity: &DualJointVector,
+    acceleration: &DualJointVector,
+    rate_cap: f64,
+) -> TimedPath {
     let n = path.len().saturating_sub(1);
     let mut d1 = [0.0f64; DUAL_JOINTS];
     let mut d2 = [0.0f64; DUAL_JOINTS];
@@ -550,7 +562,7 @@ pub fn time_path(
             }
         }
     }
-    let (mut rate_cap, mut accel_cap) = (f64::INFINITY, f64::INFINITY);
+    let (mut rate_cap, mut accel_cap) = (rate_cap, f64::INFINITY);
     for k in 0..DUAL_JOINTS {
         if d1[k] > 0.0 {
             rate_cap = rate_cap.min(velocity[k] / d1[k]);

@@ -1,0 +1,507 @@
+//! Both arms as one 14-joint path (left s0…w2, then right s0…w2), so that they start and arrive
+//! together: every profile of `/trajectory` on the 14-vector, and the both-arm Cartesian paths
+//! of [`crate::kinematics::dual::carry`] timed as one path; sampled at a fixed step into a
+//! `JointTrajectory` per limb (what Baxter's two joint trajectory action servers take) and one
+//! CSV with both arms' columns.
+//!
+//! | kind | how it is timed |
+//! |---|---|
+//! | [`joint_space`] | the rest-to-rest segments of [`super::plan`] with `N = 14`: every joint of both arms on one scaling per segment |
+//! | [`time_optimal`] | [`super::time_optimal`] with `N = 14` (effort limits through [`BothArms`]) |
+//! | [`carry`] | the left end-effector along straight lines, the right one held at the relative pose ([`dual::carry::carry`]) |
+//! | [`in_step`] | each hand along its own lines, in step ([`dual::carry::in_step`]) |
+//!
+//! The two Cartesian kinds are joint samples `q_i` of the path parameter `σ_i = i/N`, timed by
+//! one rest-to-rest scaling `σ(t)` ([`dual::carry::time_path_capped`]); between samples the
+//! joints follow the cubic Hermite curve through them with central-difference tangents
+//! (Catmull–Rom), so positions pass through every sample and velocities are continuous:
+//! `q̇ = q_σ σ̇`, `q̈ = q_σσ σ̇² + q_σ σ̈`.
+//!
+//! Joint angles in rad, times in s, Cartesian speeds in m/s and rad/s; no HTTP or JSON here.
+
+use super::output::{self, JointTrajectory};
+use super::time_optimal::{
+    self as optimal, BothArms, Effort, Limits, Settings, TimeOptimalError, TimeOptimalTrajectory,
+};
+use super::{JointState, PlanError, Profile, TimingLimits, Trajectory, plan, sample_count, sample_times};
+use crate::kinematics::dual::carry::{
+    self as dual_carry, CarryError, CarryPath, CarryProblem, InStepProblem, TimedPath, time_path_capped,
+};
+use crate::kinematics::dual::ik::PairFilter;
+use crate::kinematics::dual::{ArmKinematics, ArmPair, DUAL_JOINTS, DualJointVector};
+use crate::model::{JOINT_NAMES, N_JOINTS, Side};
+
+/// A both-arm trajectory of any kind.
+#[derive(Clone, Debug, PartialEq)]
+pub enum BothArmsTrajectory {
+    /// Rest-to-rest segments through joint waypoints.
+    Segments(Trajectory<DUAL_JOINTS>),
+    /// Time-optimal along the blended path through joint waypoints.
+    Optimal(TimeOptimalTrajectory<DUAL_JOINTS>),
+    /// A timed both-arm Cartesian path (a carry, or both hands in step).
+    Path(Box<TimedCarry>),
+}
+
+/// A both-arm Cartesian path with its timing.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TimedCarry {
+    /// The joint samples, the relative pose held, where it stopped short.
+    pub path: CarryPath,
+    /// The scaling and the time of each sample.
+    pub timed: TimedPath,
+}
+
+/// Cartesian speed caps of a both-arm path (each hand's; `f64::INFINITY`: none).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CartesianCaps {
+    /// Largest speed of an end-effector \[m/s\].
+    pub linear_speed: f64,
+    /// Largest rotation rate of an end-effector \[rad/s\].
+    pub angular_speed: f64,
+}
+
+impl TimedCarry {
+    /// Times `path` with `profile` under the joint `limits` and the Cartesian `caps` (measured
+    /// on the samples' end-effector poses, both hands).
+    pub fn new(
+        path: CarryPath,
+        profile: Profile,
+        limits: &TimingLimits<DUAL_JOINTS>,
+        caps: &CartesianCaps,
+    ) -> Self {
+        let n = path.samples.len().saturating_sub(1);
+        // The largest distance and rotation of a hand between consecutive samples.
+        let (mut step, mut turn) = (0.0f64, 0.0f64);
+        for w in path.samples.windows(2) {
+            for side in [Side::Left, Side::Right] {
+                let (a, b) = (w[0].pose.get(side), w[1].pose.get(side));
+                step = step.max((b.translation - a.translation).norm());
+                turn =
+                    turn.max(crate::kinematics::ik::log_so3(&(a.rotation.transpose() * b.rotation)).norm());
+            }
+        }
+        // A hand moves `step` per 1/N of σ: speed = step · N · σ̇.
+        let cap = |limit: f64, per_sample: f64| {
+            if per_sample > 0.0 && n > 0 { limit / (per_sample * n as f64) } else { f64::INFINITY }
+        };
+        let rate_cap = cap(caps.linear_speed, step).min(cap(caps.angular_speed, turn));
+        let timed =
+            time_path_capped(&path.joint_path(), profile, &limits.velocity, &limits.acceleration, rate_cap);
+        Self { path, timed }
+    }
+
+    /// Total duration \[s\].
+    pub fn duration(&self) -> f64 {
+        self.timed.scaling.duration
+    }
+
+    /// The state at `t` \[s\] (at rest at the first sample before the start and at the last one
+    /// after the end).
+    pub fn sample(&self, t: f64) -> JointState<DUAL_JOINTS> {
+        let q = &self.path.samples;
+        let n = q.len().saturating_sub(1);
+        let rest = |i: usize| JointState { q: q[i].joints, v: [0.0; DUAL_JOINTS], a: [0.0; DUAL_JOINTS] };
+        if n == 0 || t.is_nan() || t <= 0.0 {
+            return rest(0);
+        }
+        if t >= self.duration() {
+            return rest(n);
+        }
+        let (sigma, sd, sdd) = self.timed.scaling.eval(t);
+        let u = (sigma * n as f64).clamp(0.0, n as f64);
+        let i = (u.floor() as usize).min(n - 1);
+        let tau = u - i as f64;
+        let at = |k: usize| &q[k.min(n)].joints;
+        // Catmull–Rom tangents in u (one-sided at the ends).
+        let tangent = |k: usize, j: usize| -> f64 {
+            let (a, b) = (k.saturating_sub(1), (k + 1).min(n));
+            (at(b)[j] - at(a)[j]) / (b - a) as f64
+        };
+        let (h00, h10, h01, h11) = (
+            2.0 * tau.powi(3) - 3.0 * tau * tau + 1.0,
+            tau.powi(3) - 2.0 * tau * tau + tau,
+            -2.0 * tau.powi(3) + 3.0 * tau * tau,
+            tau.powi(3) - tau * tau,
+        );
+        let (d00, d10, d01, d11) = (
+            6.0 * tau * tau - 6.0 * tau,
+            3.0 * tau * tau - 4.0 * tau + 1.0,
+            -6.0 * tau * tau + 6.0 * tau,
+            3.0 * tau * tau - 2.0 * tau,
+        );
+        let (s00, s10, s01, s11) = (12.0 * tau - 6.0, 6.0 * tau - 4.0, -12.0 * tau + 6.0, 6.0 * tau - 2.0);
+        let nf = n as f64;
+        let mut st = JointState { q: [0.0; DUAL_JOINTS], v: [0.0; DUAL_JOINTS], a: [0.0; DUAL_JOINTS] };
+        for j in 0..DUAL_JOINTS {
+            let (p0, p1, m0, m1) = (at(i)[j], at(i + 1)[j], tangent(i, j), tangent(i + 1, j));
+            st.q[j] = h00 * p0 + h10 * m0 + h01 * p1 + h11 * m1;
+            // d/dσ = N d/du.
+            let q_s = nf * (d00 * p0 + d10 * m0 + d01 * p1 + d11 * m1);
+            let q_ss = nf * nf * (s00 * p0 + s10 * m0 + s01 * p1 + s11 * m1);
+            st.v[j] = q_s * sd;
+            st.a[j] = q_ss * sd * sd + q_s * sdd;
+        }
+        st
+    }
+
+    /// The time at which each segment's last sample is reached \[s\] (the waypoints reached;
+    /// fewer than the waypoints when the path stopped short).
+    pub fn waypoint_times(&self) -> Vec<f64> {
+        let s = &self.path.samples;
+        (1..s.len())
+            .filter(|&i| i + 1 == s.len() || s[i + 1].segment != s[i].segment)
+            .map(|i| self.timed.times[i])
+            .collect()
+    }
+}
+
+impl BothArmsTrajectory {
+    /// Total duration \[s\].
+    pub fn duration(&self) -> f64 {
+        match self {
+            Self::Segments(t) => t.duration(),
+            Self::Optimal(t) => t.duration(),
+            Self::Path(t) => t.duration(),
+        }
+    }
+
+    /// Both arms' state at `t` \[s\].
+    pub fn sample(&self, t: f64) -> JointState<DUAL_JOINTS> {
+        match self {
+            Self::Segments(tr) => tr.sample(t),
+            Self::Optimal(tr) => {
+                let s = tr.sample(t);
+                JointState { q: s.q, v: s.v, a: s.a }
+            }
+            Self::Path(tr) => tr.sample(t),
+        }
+    }
+
+    /// When each waypoint is reached \[s\].
+    pub fn waypoint_times(&self) -> Vec<f64> {
+        match self {
+            Self::Segments(t) => t.waypoint_times(),
+            Self::Optimal(t) => t.waypoint_times(),
+            Self::Path(t) => t.waypoint_times(),
+        }
+    }
+}
+
+/// Rest-to-rest segments through both arms' joint waypoints (one scaling per segment for all 14
+/// joints; `durations` one per segment, or the shortest within `limits`).
+pub fn joint_space(
+    waypoints: &[DualJointVector],
+    profile: Profile,
+    durations: Option<&[f64]>,
+    limits: &TimingLimits<DUAL_JOINTS>,
+) -> Result<BothArmsTrajectory, PlanError> {
+    plan(waypoints, profile, durations, limits).map(BothArmsTrajectory::Segments)
+}
+
+/// The time-optimal trajectory through both arms' joint waypoints, blends of at most
+/// `max_deviation` \[rad\] (14-joint max-norm), within `limits`; with `effort`, each arm's
+/// torques (its own rigid-body model) within `effort_limits` \[N·m\] too.
+pub fn time_optimal(
+    waypoints: &[DualJointVector],
+    max_deviation: f64,
+    limits: &TimingLimits<DUAL_JOINTS>,
+    effort: Option<(&BothArms, DualJointVector)>,
+    settings: &Settings,
+) -> Result<BothArmsTrajectory, TimeOptimalError> {
+    let limits = Limits { velocity: limits.velocity, acceleration: limits.acceleration };
+    match effort {
+        Some((dynamics, effort_limits)) => {
+            let effort = Effort { dynamics, limits: effort_limits };
+            optimal::time_optimal_reachability(waypoints, max_deviation, &limits, Some(&effort), settings)
+        }
+        None => optimal::time_optimal(waypoints, max_deviation, &limits, settings),
+    }
+    .map(BothArmsTrajectory::Optimal)
+}
+
+/// The carry: the left end-effector through `problem.waypoints`, the right one at the relative
+/// pose, timed with `profile` within the joint `limits` and the Cartesian `caps`. A carry that
+/// stops short is timed to where it stopped (`path.stopped_by` says why).
+pub fn carry(
+    arms: &ArmPair<ArmKinematics<'_>>,
+    problem: &CarryProblem<'_>,
+    filter: &impl PairFilter,
+    profile: Profile,
+    limits: &TimingLimits<DUAL_JOINTS>,
+    caps: &CartesianCaps,
+) -> Result<BothArmsTrajectory, CarryError> {
+    let path = dual_carry::carry(arms, problem, filter)?;
+    Ok(BothArmsTrajectory::Path(Box::new(TimedCarry::new(path, profile, limits, caps))))
+}
+
+/// Both hands along their own lines, in step, timed as [`carry`].
+pub fn in_step(
+    arms: &ArmPair<ArmKinematics<'_>>,
+    problem: &InStepProblem<'_>,
+    filter: &impl PairFilter,
+    profile: Profile,
+    limits: &TimingLimits<DUAL_JOINTS>,
+    caps: &CartesianCaps,
+) -> Result<BothArmsTrajectory, CarryError> {
+    let path = dual_carry::in_step(arms, problem, filter)?;
+    Ok(BothArmsTrajectory::Path(Box::new(TimedCarry::new(path, profile, limits, caps))))
+}
+
+/// A both-arm trajectory sampled at a fixed step.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sampled {
+    /// Sample times \[s\], `0, dt, …`, the last exactly the duration.
+    pub times: Vec<f64>,
+    /// Positions \[rad\].
+    pub q: Vec<DualJointVector>,
+    /// Velocities \[rad/s\].
+    pub v: Vec<DualJointVector>,
+    /// Accelerations \[rad/s²\].
+    pub a: Vec<DualJointVector>,
+}
+
+/// Samples `trajectory` every `dt` \[s\], at most `max_samples` (`None` beyond, or for a `dt`
+/// that is not positive).
+pub fn sample(trajectory: &BothArmsTrajectory, dt: f64, max_samples: usize) -> Option<Sampled> {
+    let duration = trajectory.duration();
+    if sample_count(duration, dt)? > max_samples {
+        return None;
+    }
+    let times = sample_times(duration, dt);
+    let (mut q, mut v, mut a) =
+        (Vec::with_capacity(times.len()), Vec::with_capacity(times.len()), Vec::with_capacity(times.len()));
+    for &t in &times {
+        let s = trajectory.sample(t);
+        q.push(s.q);
+        v.push(s.v);
+        a.push(s.a);
+    }
+    Some(Sampled { times, q, v, a })
+}
+
+/// The full joint names of both arms in 14-vector order: `left_s0` … `left_w2`, `right_s0` …
+/// `right_w2`.
+pub fn joint_names() -> [String; DUAL_JOINTS] {
+    std::array::from_fn(|k| {
+        let side = if k < N_JOINTS { Side::Left } else { Side::Right };
+        format!("{}_{}", side.as_str(), JOINT_NAMES[k % N_JOINTS])
+    })
+}
+
+impl Sampled {
+    /// One `JointTrajectory` per limb, on the same times.
+    pub fn joint_trajectories(&self) -> ArmPair<JointTrajectory> {
+        let names = joint_names();
+        let limb = |side: Side| {
+            let off = if side == Side::Left { 0 } else { N_JOINTS };
+            let columns: Vec<usize> = (off..off + N_JOINTS).collect();
+            output::joint_trajectory(
+                &names[off..off + N_JOINTS],
+                &columns,
+                &self.times,
+                &self.q,
+                &self.v,
+                &self.a,
+            )
+        };
+        ArmPair::new(limb(Side::Left), limb(Side::Right))
+    }
+
+    /// CSV text with both arms' columns (`time,left_s0_position,…,right_w2_acceleration`).
+    pub fn csv(&self) -> String {
+        let names = joint_names();
+        let names: [&str; DUAL_JOINTS] = std::array::from_fn(|k| names[k].as_str());
+        output::csv(&names, &self.times, &self.q, &self.v, &self.a)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::time::{Duration, Instant};
+
+    use super::*;
+    use crate::kinematics::dual::carry::Sampling;
+    use crate::kinematics::dual::ik::{AcceptAll, ArmOptions, DualIkProblem, PoseError, solve};
+    use crate::kinematics::dual::{arms, hand_poses, relative_pose, split};
+    use crate::kinematics::ik::{IkStatus, Tolerance};
+    use crate::math::{Mat3, Se3, Vec3};
+    use crate::model::{KinematicModel, Robot};
+
+    fn robot() -> &'static Robot {
+        static ROBOT: std::sync::OnceLock<Robot> = std::sync::OnceLock::new();
+        ROBOT.get_or_init(Robot::embedded)
+    }
+
+    fn kin() -> ArmPair<ArmKinematics<'static>> {
+        arms(robot(), KinematicModel::Urdf)
+    }
+
+    fn limits() -> TimingLimits<DUAL_JOINTS> {
+        let a = kin();
+        TimingLimits {
+            velocity: std::array::from_fn(|k| {
+                if k < N_JOINTS { a.left.limits[k].velocity } else { a.right.limits[k - N_JOINTS].velocity }
+            }),
+            acceleration: [4.0; DUAL_JOINTS],
+        }
+    }
+
+    const UNTUCKED: DualJointVector =
+        [-0.08, -1.0, -1.19, 1.94, 0.67, 1.03, -0.5, 0.08, -1.0, 1.19, 1.94, -0.67, 1.03, 0.5];
+
+    fn waypoints() -> Vec<DualJointVector> {
+        let mut b = UNTUCKED;
+        b[0] += 0.6; // the left arm swings far
+        b[N_JOINTS + 3] -= 0.2; // the right one moves a little
+        let mut c = b;
+        c[N_JOINTS] -= 0.5;
+        c[2] += 0.3;
+        vec![UNTUCKED, b, c]
+    }
+
+    /// Every sample within the caps (a small margin for the sampled derivatives), both arms at
+    /// rest at the start and at the end, at the first and last waypoints.
+    fn check_start_and_arrival(
+        s: &Sampled,
+        first: &DualJointVector,
+        last: &DualJointVector,
+        lim: &TimingLimits<DUAL_JOINTS>,
+        margin: f64,
+    ) {
+        let n = s.times.len() - 1;
+        for k in 0..DUAL_JOINTS {
+            assert!((s.q[0][k] - first[k]).abs() < 1e-9 && (s.q[n][k] - last[k]).abs() < 1e-9, "joint {k}");
+            assert!(s.v[0][k].abs() < 1e-9 && s.v[n][k].abs() < 1e-9, "joint {k} at rest at both ends");
+        }
+        for i in 0..=n {
+            for k in 0..DUAL_JOINTS {
+                assert!(s.v[i][k].abs() <= lim.velocity[k] * margin, "sample {i} joint {k}: {}", s.v[i][k]);
+                assert!(
+                    s.a[i][k].abs() <= lim.acceleration[k] * margin,
+                    "sample {i} joint {k}: {}",
+                    s.a[i][k]
+                );
+            }
+        }
+    }
+
+    /// Both arms start moving together and arrive together: within a segment every one of the
+    /// 14 joints has covered the same fraction of its travel.
+    #[test]
+    fn joint_space_profiles_move_both_arms_as_one_path() {
+        let w = waypoints();
+        let lim = limits();
+        for profile in [Profile::Quintic, Profile::Cubic, Profile::Trapezoidal] {
+            let tr = joint_space(&w, profile, None, &lim).unwrap();
+            let BothArmsTrajectory::Segments(seg) = &tr else { panic!() };
+            for s in &seg.segments {
+                for f in [0.1, 0.5, 0.9] {
+                    let st = s.eval(s.scaling.duration * f);
+                    let moving: Vec<f64> = (0..DUAL_JOINTS)
+                        .filter(|&k| s.delta[k].abs() > 1e-12)
+                        .map(|k| (st.q[k] - s.start[k]) / s.delta[k])
+                        .collect();
+                    assert!(moving.len() >= 2);
+                    assert!(moving.iter().all(|x| (x - moving[0]).abs() < 1e-12), "{profile:?}");
+                }
+            }
+            let times = tr.waypoint_times();
+            for (i, t) in times.iter().enumerate() {
+                let st = tr.sample(*t);
+                assert!((0..DUAL_JOINTS).all(|k| (st.q[k] - w[i][k]).abs() < 1e-12));
+            }
+            let s = sample(&tr, 0.01, 100_000).unwrap();
+            check_start_and_arrival(&s, &w[0], &w[2], &lim, 1.0 + 1e-9);
+        }
+    }
+
+    #[test]
+    fn time_optimal_times_the_14_joints_together() {
+        let w = waypoints();
+        let lim = limits();
+        let tr = time_optimal(&w, 0.05, &lim, None, &Settings::default()).unwrap();
+        let s = sample(&tr, 0.005, 100_000).unwrap();
+        // The phase-plane integration's 1 ms steps: accelerations within 1 %.
+        check_start_and_arrival(&s, &w[0], &w[2], &lim, 1.01);
+        // Faster than stopping at the middle waypoint.
+        let rest = joint_space(&w, Profile::Trapezoidal, None, &lim).unwrap();
+        assert!(tr.duration() < rest.duration());
+    }
+
+    #[test]
+    fn a_joint_trajectory_per_limb_and_both_arms_in_the_csv() {
+        let tr = joint_space(&waypoints(), Profile::Quintic, None, &limits()).unwrap();
+        let s = sample(&tr, 0.05, 100_000).unwrap();
+        let jt = s.joint_trajectories();
+        assert_eq!(jt.left.joint_names[0], "left_s0");
+        assert_eq!(jt.right.joint_names[6], "right_w2");
+        assert_eq!(jt.left.points.len(), s.times.len());
+        assert_eq!(jt.right.points.len(), s.times.len());
+        let last = s.times.len() - 1;
+        assert_eq!(jt.left.points[last].time_from_start, jt.right.points[last].time_from_start);
+        assert_eq!(jt.left.points[last].positions, s.q[last][..N_JOINTS].to_vec());
+        assert_eq!(jt.right.points[last].positions, s.q[last][N_JOINTS..].to_vec());
+        let csv = s.csv();
+        let header = csv.lines().next().unwrap();
+        assert_eq!(header.split(',').count(), 1 + 3 * DUAL_JOINTS);
+        assert!(header.starts_with("time,left_s0_position,left_s0_velocity"));
+        assert!(header.ends_with("right_w2_velocity,right_w2_acceleration"));
+        assert_eq!(csv.lines().count(), 1 + s.times.len());
+        assert!(sample(&tr, 1e-9, 1000).is_none(), "the sample cap holds");
+    }
+
+    fn rot_x(a: f64) -> Mat3 {
+        Mat3::new(1.0, 0.0, 0.0, 0.0, a.cos(), -a.sin(), 0.0, a.sin(), a.cos())
+    }
+
+    /// A 0.3 m carry timed as one path: at every time sample (between the IK samples too) the
+    /// relative pose holds within 0.1 mm and 0.1°, the joints stay within their caps, and both
+    /// arms arrive together.
+    #[test]
+    fn a_timed_carry_holds_the_relative_pose_between_samples_too() {
+        let a = kin();
+        let x_base_left = Se3::new(rot_x(std::f64::consts::FRAC_PI_2), Vec3::new(0.75, 0.15, 0.05));
+        let rel = Se3::new(rot_x(std::f64::consts::PI), Vec3::new(0.0, 0.0, 0.3));
+        let far = Instant::now() + Duration::from_secs(60);
+        let mut p = DualIkProblem::new(&a, ArmPair::new(Some(x_base_left), None), Some(rel), far);
+        p.rng_seed = 1;
+        let out = solve(&a, &p, &AcceptAll).unwrap();
+        assert_eq!(out.status, IkStatus::Solved);
+        let start = out.solutions[0].joints;
+        let end = [Se3::new(x_base_left.rotation, x_base_left.translation + Vec3::new(0.0, 0.0, 0.3))];
+        let opts = ArmPair::new(ArmOptions::new(a.left.limits), ArmOptions::new(a.right.limits));
+        let problem = CarryProblem {
+            start,
+            waypoints: &end,
+            x_left_right: Some(rel),
+            arm: opts,
+            sampling: Sampling::default(),
+            tolerance: Tolerance::default(),
+            deadline: far,
+        };
+        let lim = limits();
+        let caps = CartesianCaps { linear_speed: 0.2, angular_speed: 1.0 };
+        let tr = carry(&a, &problem, &AcceptAll, Profile::Quintic, &lim, &caps).unwrap();
+        let BothArmsTrajectory::Path(path) = &tr else { panic!() };
+        assert_eq!(path.path.stopped_by, None);
+        assert_eq!(path.waypoint_times(), vec![tr.duration()]);
+        let s = sample(&tr, 0.002, 100_000).unwrap();
+        check_start_and_arrival(&s, &start.joined(), &path.path.samples.last().unwrap().joints, &lim, 1.02);
+        let chains = ArmPair::new(a.left.chain, a.right.chain);
+        let mut fastest = 0.0f64;
+        for i in 0..s.times.len() {
+            let x = hand_poses(chains, &split(&s.q[i]));
+            let e = PoseError::between(&rel, &relative_pose(&x.left, &x.right));
+            assert!(e.position <= 1e-4 && e.orientation <= 0.1f64.to_radians(), "t = {}: {e:?}", s.times[i]);
+            if i > 0 {
+                let prev = hand_poses(chains, &split(&s.q[i - 1]));
+                let speed =
+                    (x.left.translation - prev.left.translation).norm() / (s.times[i] - s.times[i - 1]);
+                fastest = fastest.max(speed);
+            }
+        }
+        assert!(fastest <= 0.2 * 1.02, "the hand's speed cap: {fastest} m/s");
+        let x_end = hand_poses(chains, &split(s.q.last().unwrap())).left;
+        assert!((x_end.translation - end[0].translation).norm() < 1e-5);
+    }
+}
