@@ -8,21 +8,17 @@
 
 use std::time::{Duration, Instant};
 
-use axum::extract::State;
-use axum::http::{HeaderMap, header};
-use axum::response::Response;
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use utoipa::ToSchema;
 
 use super::AppState;
 use super::dynamics::{PayloadIn, dynamics_model, parse_payload};
-use super::endpoint::{Endpoint, Reply, post};
-use super::error::{ApiError, BodyErrors, Errors, FieldError, Problem};
-use super::extract::JsonObjectBytes;
+use super::endpoint::{Endpoint, Reply};
+use super::error::{ApiError, Errors, FieldError};
 pub use super::wire::format::OutputFormat;
 use super::wire::format::{JSON_PICTURE_OR_CSV, choose};
-use super::wire::joints::{json_kind, parse_joint_positions, parse_joint_values};
+use super::wire::joints::{json_kind, parse_joint_positions};
 use super::wire::pointer::join as join_pointer;
 use super::wire::{
     AngleUnit, ArmName, CommonOptions, FrameName, JointInput, JointVectorSchema, JointsOut, ModelName,
@@ -30,16 +26,17 @@ use super::wire::{
 };
 use crate::dynamics::{self, DynamicsModel};
 use crate::kinematics::fk::hand_pose;
-use crate::kinematics::ik::{IkProblem, IkStatus, numeric};
 use crate::math::{Mat3, Se3, Vec3};
 use crate::model::{Arm, Chain, JOINT_NAMES, JointVector, N_JOINTS};
 use crate::plot::ImageFormat;
 use crate::plot::timeseries::{Column, Figure};
 use crate::trajectory::cartesian::{self, CartesianSpec, CartesianTrajectory, StopReason};
+use crate::trajectory::effort;
 use crate::trajectory::output;
 use crate::trajectory::time_optimal::{
     self, Effort, LimitKind, Limits, RigidBodyPath, Settings, TimeOptimalError, TimeOptimalTrajectory,
 };
+use crate::trajectory::waypoints::{Waypoint, solve_waypoints};
 use crate::trajectory::{self, PlanError, Profile, TimingLimits, Trajectory};
 
 /// Most waypoints in one trajectory.
@@ -54,10 +51,6 @@ pub const MIN_DT: f64 = 1e-4;
 pub const DEFAULT_DT: f64 = 0.01;
 /// Default acceleration cap of every joint for auto-timing \[rad/s²\] (the URDF has none).
 pub const DEFAULT_MAX_ACCELERATION: f64 = 4.0;
-/// IK time budget of one pose waypoint.
-pub const IK_BUDGET_PER_WAYPOINT: Duration = Duration::from_millis(200);
-/// IK time budget of all the pose waypoints of one request.
-pub const IK_BUDGET_TOTAL: Duration = Duration::from_secs(2);
 /// Largest accepted gravity magnitude \[m/s²\].
 pub const MAX_GRAVITY: f64 = 100.0;
 /// Default `max_deviation` of a time-optimal path \[rad\].
@@ -211,7 +204,7 @@ pub struct TrajectoryRequest {
     /// and shapes trapezoids.
     #[schema(value_type = Option<PerJointSchema>)]
     #[serde(default)]
-    pub max_acceleration: Option<Value>,
+    pub max_acceleration: Option<JointInput>,
     /// Fraction of the URDF velocity limits used for timing, in (0, 1] (default 1).
     #[serde(default)]
     pub velocity_scale: Option<f64>,
@@ -463,20 +456,13 @@ pub struct TrajectoryResponse {
     pub joint_trajectory: Option<JointTrajectoryOut>,
 }
 
-/// A waypoint after parsing: joints, or a pose still to solve.
-#[derive(Clone, Debug)]
-pub enum WaypointIn {
-    /// Joint angles \[rad\].
-    Joints(JointVector),
-    /// An end-effector pose in the chain's base frame, and the pointer to it.
-    Pose(Se3, String),
-}
-
 /// What planning needs besides the waypoints.
 #[derive(Clone, Debug)]
 pub struct PlanSpec {
-    /// Parsed waypoints.
-    pub waypoints: Vec<WaypointIn>,
+    /// Parsed waypoints (poses in the chain's base frame).
+    pub waypoints: Vec<Waypoint>,
+    /// Pointer to the `waypoints` field.
+    pub waypoints_pointer: String,
     /// The profile.
     pub profile: Profile,
     /// Segment durations, if given.
@@ -498,7 +484,7 @@ pub fn parse_plan(
     waypoints: &[Value],
     profile: Option<ProfileName>,
     durations: Option<&Vec<f64>>,
-    max_acceleration: Option<&Value>,
+    max_acceleration: Option<&JointInput>,
     velocity_scale: Option<f64>,
 ) -> Result<PlanSpec, Vec<FieldError>> {
     let mut errors = Errors::default();
@@ -530,7 +516,7 @@ pub fn parse_plan(
             match pose {
                 Ok(p) => {
                     if let Some(x_frame_target) = errors.take(parse_pose(&p, &pose_ptr, unit)) {
-                        parsed.push(WaypointIn::Pose(x_base_frame * x_frame_target, pose_ptr));
+                        parsed.push(Waypoint::Pose(x_base_frame * x_frame_target));
                     }
                 }
                 Err(e) => errors.push(&pose_ptr, format!("not a pose: {e}")),
@@ -539,7 +525,7 @@ pub fn parse_plan(
                 errors.push(&ptr, "a pose waypoint is {\"pose\": …} with no other field");
             }
         } else if let Some(q) = errors.take(parse_joint_positions(w, &ptr, arm, unit, check_limits)) {
-            parsed.push(WaypointIn::Joints(q));
+            parsed.push(Waypoint::Joints(q));
         }
     }
     let n_segments = waypoints.len().saturating_sub(1);
@@ -579,6 +565,7 @@ pub fn parse_plan(
     errors.finish().map_err(|e| e.errors)?;
     Ok(PlanSpec {
         waypoints: parsed,
+        waypoints_pointer: wp_ptr,
         profile: scaling,
         durations: durations.cloned(),
         limits: caps.unwrap_or(TimingLimits { velocity: [1.0; N_JOINTS], acceleration: [1.0; N_JOINTS] }),
@@ -592,7 +579,7 @@ pub fn parse_caps(
     arm: &Arm,
     base: &str,
     unit: AngleUnit,
-    max_acceleration: Option<&Value>,
+    max_acceleration: Option<&JointInput>,
     velocity_scale: Option<f64>,
 ) -> Result<TimingLimits, Vec<FieldError>> {
     let mut errors = Errors::default();
@@ -627,22 +614,22 @@ fn is_pose_waypoint(v: &Value) -> bool {
 /// A per-joint value: one number for all joints, or a joint vector (object entries left out
 /// are not allowed), multiplied by `to_si`.
 pub fn parse_per_joint(
-    v: &Value,
+    v: &JointInput,
     pointer: &str,
     arm: &Arm,
     to_si: f64,
     what: &str,
 ) -> Result<JointVector, Vec<FieldError>> {
     match v {
-        Value::Number(n) => match n.as_f64() {
+        JointInput::Json(Value::Number(n)) => match n.as_f64() {
             Some(x) if x.is_finite() => Ok([x * to_si; N_JOINTS]),
             _ => Err(vec![FieldError::new(pointer, format!("{what} must be a finite number"))]),
         },
-        Value::Array(_) | Value::Object(_) => {
-            let parsed = parse_joint_values(v, pointer, arm.side, AngleUnit::Rad, true, Quantity::Position)?;
+        JointInput::Array(_) | JointInput::Json(Value::Array(_) | Value::Object(_)) => {
+            let parsed = v.values(pointer, arm.side, AngleUnit::Rad, true, Quantity::Position)?;
             Ok(parsed.vector().map(|x| x * to_si))
         }
-        other => Err(vec![FieldError::new(
+        JointInput::Json(other) => Err(vec![FieldError::new(
             pointer,
             format!("{what} is a number or a joint vector, found {}", json_kind(other)),
         )]),
@@ -683,8 +670,8 @@ pub fn parse_gravity_and_payload(
 }
 
 /// Solves pose waypoints (each by IK from the previous waypoint; the first from `seed`) and
-/// plans the trajectory. Runs the IK (at most [`IK_BUDGET_PER_WAYPOINT`] per pose and
-/// [`IK_BUDGET_TOTAL`] in all), so call it off the async workers.
+/// plans the trajectory. Runs the IK (within the budgets of [`crate::trajectory::waypoints`]),
+/// so call it off the async workers.
 pub fn resolve_and_plan(
     arm: &Arm,
     chain: &Chain,
@@ -704,8 +691,8 @@ pub fn resolve_and_plan(
     })
 }
 
-/// Solves pose waypoints (each by IK from the previous waypoint; the first from `seed`): the
-/// waypoints as joint vectors. Off the async workers (see [`resolve_and_plan`]).
+/// Solves pose waypoints ([`solve_waypoints`]): the waypoints as joint vectors, or a 422 at the
+/// unreachable pose. Off the async workers (see [`resolve_and_plan`]).
 pub fn resolve_waypoints(
     arm: &Arm,
     chain: &Chain,
@@ -713,40 +700,10 @@ pub fn resolve_waypoints(
     seed: JointVector,
     spec: &PlanSpec,
 ) -> Result<Vec<JointVector>, ApiError> {
-    let mut joints: Vec<JointVector> = Vec::with_capacity(spec.waypoints.len());
-    let end_of_budget = Instant::now() + IK_BUDGET_TOTAL;
-    for w in &spec.waypoints {
-        match w {
-            WaypointIn::Joints(q) => joints.push(*q),
-            WaypointIn::Pose(x_base_target, ptr) => {
-                let from = joints.last().copied().unwrap_or(seed);
-                let deadline = (Instant::now() + IK_BUDGET_PER_WAYPOINT).min(end_of_budget);
-                let mut problem = IkProblem::new(&arm.limits, *x_base_target, deadline);
-                problem.seed = from;
-                problem.x_hand_tool = tool.copied();
-                let outcome = numeric::solve(chain, &arm.limits, &problem);
-                match (outcome.status, outcome.solutions.first()) {
-                    (IkStatus::Solved, Some(s)) => joints.push(s.joints),
-                    _ => {
-                        let why = if outcome.status == IkStatus::Timeout {
-                            "no IK solution within the joint limits found in the time budget"
-                        } else {
-                            "no IK solution within the joint limits"
-                        };
-                        let detail = match outcome.closest {
-                            Some(c) => format!(
-                                "{why} (closest: {:.3e} m, {:.3e} rad away)",
-                                c.position_error, c.orientation_error
-                            ),
-                            None => why.to_string(),
-                        };
-                        return Err(ApiError::invalid_field(ptr.clone(), detail));
-                    }
-                }
-            }
-        }
-    }
-    Ok(joints)
+    solve_waypoints(chain, &arm.limits, tool, seed, &spec.waypoints).map_err(|e| {
+        let pointer = join_pointer(&join_pointer(&spec.waypoints_pointer, e.index), "pose");
+        ApiError::invalid_field(pointer, e.to_string())
+    })
 }
 
 /// A rendered plot as a response: PNG for `format` png, else SVG (500 with nothing leaked if
@@ -778,34 +735,23 @@ pub fn check_sampling(duration: f64, dt: f64, pointer: &str, max_samples: usize)
     }
 }
 
-/// Finds every stretch of samples whose torque magnitude is above the effort limit.
-pub fn effort_report(times: &[f64], torques: &[JointVector], effort: &JointVector) -> EffortReport {
-    let mut peak = [0.0f64; N_JOINTS];
-    let mut violations = Vec::new();
-    for k in 0..N_JOINTS {
-        let mut open: Option<EffortViolation> = None;
-        for (t, tau) in times.iter().zip(torques) {
-            let m = tau[k].abs();
-            peak[k] = peak[k].max(m);
-            if m > effort[k] {
-                let v = open.get_or_insert_with(|| EffortViolation {
-                    joint: JOINT_NAMES[k].to_string(),
-                    from: *t,
-                    to: *t,
-                    peak: m,
-                    limit: effort[k],
-                });
-                v.to = *t;
-                v.peak = v.peak.max(m);
-            } else if let Some(v) = open.take() {
-                violations.push(v);
-            }
-        }
-        violations.extend(open);
-    }
+/// The effort report of the core ([`effort::effort_report`]) as the answer shows it.
+pub fn effort_report(times: &[f64], torques: &[JointVector], limit: &JointVector) -> EffortReport {
+    let r = effort::effort_report(times, torques, limit);
+    let violations: Vec<EffortViolation> = r
+        .stretches
+        .iter()
+        .map(|s| EffortViolation {
+            joint: JOINT_NAMES[s.joint].to_string(),
+            from: s.from,
+            to: s.to,
+            peak: s.peak,
+            limit: limit[s.joint],
+        })
+        .collect();
     EffortReport {
-        peak: JointsOut::from_array(&peak),
-        limit: JointsOut::from_array(effort),
+        peak: JointsOut::from_array(&r.peak),
+        limit: JointsOut::from_array(limit),
         exceeded: !violations.is_empty(),
         violations,
     }
@@ -850,33 +796,18 @@ pub fn to_unit(values: &[JointVector], unit: AngleUnit) -> Vec<JointVector> {
     values.iter().map(|v| v.map(|x| unit.from_rad(x))).collect()
 }
 
-/// A time-scaled trajectory through waypoints.
-///
-/// Plans straight joint-space segments through `waypoints` (joint vectors, or `{"pose": …}`
-/// solved by IK nearest the previous waypoint), each timed by a rest-to-rest quintic, cubic or
-/// trapezoidal profile: given `durations`, or the shortest that keep every joint within its
-/// velocity limit (× `velocity_scale`) and `max_acceleration`. Returns positions, velocities and
-/// accelerations every `dt`, optionally the inverse-dynamics torques (with effort-limit checks)
-/// and the end-effector path, or an SVG/PNG plot of them with the limits drawn.
-#[utoipa::path(
-    post,
-    path = "/trajectory",
-    tag = "trajectories",
-    request_body = TrajectoryRequest,
-    responses(
-        (status = 200, description = "The sampled trajectory (JSON), its plot (`format` svg/png) or its samples as CSV (`format` csv)",
-         content((TrajectoryResponse = "application/json"), (String = "image/svg+xml"), (Vec<u8> = "image/png"), (String = "text/csv"))),
-        BodyErrors,
-        (status = 406, description = "Accept names no supported type", body = Problem, content_type = "application/problem+json"),
-        (status = 422, description = "Invalid request (waypoints, limits, durations, caps, unreachable pose)", body = Problem, content_type = "application/problem+json"),
-    )
-)]
-pub async fn trajectory(
-    State(state): State<AppState>,
-    headers: HeaderMap,
-    JsonObjectBytes(body): JsonObjectBytes,
-) -> Result<Response, ApiError> {
-    post::<TrajectoryOp>(state, body, headers.get(header::ACCEPT).and_then(|v| v.to_str().ok())).await
+super::endpoint::post_handler! {
+    /// A time-scaled trajectory through waypoints.
+    ///
+    /// Plans straight joint-space segments through `waypoints` (joint vectors, or `{"pose": …}`
+    /// solved by IK nearest the previous waypoint), each timed by a rest-to-rest quintic, cubic or
+    /// trapezoidal profile: given `durations`, or the shortest that keep every joint within its
+    /// velocity limit (× `velocity_scale`) and `max_acceleration`. Returns positions, velocities and
+    /// accelerations every `dt`, optionally the inverse-dynamics torques (with effort-limit checks)
+    /// and the end-effector path, or an SVG/PNG plot of them with the limits drawn.
+    negotiated trajectory: TrajectoryOp, "/trajectory", tag "trajectories", body TrajectoryRequest,
+    ok (status = 200, description = "The sampled trajectory (JSON), its plot (`format` svg/png) or its samples as CSV (`format` csv)", content((TrajectoryResponse = "application/json"), (String = "image/svg+xml"), (Vec<u8> = "image/png"), (String = "text/csv"))),
+    invalid "Invalid request (waypoints, limits, durations, caps, unreachable pose)"
 }
 
 /// What a Cartesian request asks for, validated (poses in the chain's base frame).
@@ -1069,6 +1000,7 @@ impl Endpoint for TrajectoryOp {
             errors.take(parse_caps(&arm, "", unit, req.max_acceleration.as_ref(), req.velocity_scale)).map(
                 |limits| PlanSpec {
                     waypoints: Vec::new(),
+                    waypoints_pointer: "/waypoints".into(),
                     profile: Profile::Quintic,
                     durations: None,
                     limits,
