@@ -138,6 +138,25 @@ pub struct IkRequest {
     /// Seeds the random restarts (default 0): the same request always gives the same answer.
     #[serde(default)]
     pub random_seed: Option<u64>,
+    /// `"arm": "both"`: return only pairs free of collision: the arms against each other, the
+    /// body, the head at `head_pan`, `obstacles`, with `padding` and `clearance`. When pairs were
+    /// found but every one collides, the status is `no_solution` with `"reason": "collision"` and
+    /// the colliding pairs of the closest one.
+    #[serde(default)]
+    pub avoid_collisions: bool,
+    /// With `avoid_collisions`: at least this distance \[m\] between every checked pair of the
+    /// padded geometry (default 0).
+    #[serde(default)]
+    pub clearance: Option<f64>,
+    /// With `avoid_collisions`: the head's pan angle (angle unit, default 0).
+    #[serde(default)]
+    pub head_pan: Option<f64>,
+    /// With `avoid_collisions`: obstacles fixed in the base frame, as in `/collision`.
+    #[serde(default)]
+    pub obstacles: Vec<super::collision::ObjectInput>,
+    /// With `avoid_collisions`: grows every robot shape by this distance \[m\] (default 0).
+    #[serde(default)]
+    pub padding: Option<f64>,
 }
 
 /// One joint solution.
@@ -313,6 +332,11 @@ impl Endpoint for Ik {
                 "relative_pose holds two hands together: it goes with \"arm\": \"both\"",
             );
         }
+        super::ik_both::refuse_collision_options(
+            &req,
+            "with one arm it is not available here yet",
+            &mut errors,
+        );
         let (unit, check_limits) = (c.unit, c.check_limits);
         let arm = state.robot.arm(c.side());
         let problems =

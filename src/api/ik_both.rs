@@ -15,6 +15,7 @@ use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use utoipa::ToSchema;
 
+use super::collision::{ContactOut, WorldInput};
 use super::endpoint::Reply;
 use super::error::{ApiError, Errors, FieldError};
 use super::ik::{IkMethod, IkModeName, IkRequest, IkStatusName, MAX_BATCH_SECONDS, search_settings};
@@ -24,7 +25,12 @@ use super::wire::{
 };
 use crate::api::AppState;
 use crate::api::wire::joints::limit_errors;
-use crate::kinematics::dual::ik::{AcceptAll, DualIkOutcome, DualIkProblem, DualSolution, PoseError};
+use crate::collision::CollisionModel;
+use crate::collision::ik::solve_dual_collision_free;
+use crate::collision::query::{RobotState, Scratch};
+use crate::kinematics::dual::ik::{
+    AcceptAll, DualIkOutcome, DualIkProblem, DualSettings, DualSolution, PoseError,
+};
 use crate::kinematics::dual::{ArmPair, arms};
 use crate::kinematics::ik::{IkMode, IkStatus};
 use crate::math::Se3;
@@ -91,9 +97,42 @@ pub struct IkBothResult {
     pub status: IkStatusName,
     /// Pairs, nearest to the seeds first.
     pub solutions: Vec<IkBothSolutionOut>,
-    /// Without a solution: the closest pair reached.
+    /// Without a solution: the closest pair reached (with `reason` `collision`: the first pair
+    /// found, which collides).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub closest: Option<IkBothSolutionOut>,
+    /// With `avoid_collisions`, `no_solution` because every pair found collides: `collision`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reason: Option<String>,
+    /// With `reason` `collision`: the pairs in contact at `closest`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub colliding: Option<Vec<ContactOut>>,
+}
+
+/// What `avoid_collisions` checks against.
+struct CollisionSetup {
+    model: Arc<CollisionModel>,
+    world: WorldInput,
+    /// \[rad\]
+    head_pan: f64,
+    /// \[m\]
+    clearance: f64,
+}
+
+/// Refuses the collision options (`avoid_collisions` and what goes with it) where they do not
+/// apply, saying `why`.
+pub fn refuse_collision_options(req: &IkRequest, why: &str, errors: &mut Errors) {
+    for (given, pointer) in [
+        (req.avoid_collisions, "/avoid_collisions"),
+        (req.clearance.is_some(), "/clearance"),
+        (req.head_pan.is_some(), "/head_pan"),
+        (!req.obstacles.is_empty(), "/obstacles"),
+        (req.padding.is_some(), "/padding"),
+    ] {
+        if given {
+            errors.push(pointer, format!("{}: {why}", &pointer[1..]));
+        }
+    }
 }
 
 /// What a both-arm IK answer echoes.
@@ -134,6 +173,7 @@ pub struct IkBoth {
     template: DualIkProblem,
     budget: Duration,
     targets: Problems<Targets>,
+    collision: Option<CollisionSetup>,
 }
 
 /// The per-arm form of a joint input `{"left": …, "right": …}`, each part parsed by `f`.
@@ -263,6 +303,30 @@ pub fn validate(
         template.arm.right.fixed = fixed.right.unwrap_or([None; N_JOINTS]);
     }
     let (tolerance, max_solutions, timeout_ms) = search_settings(&req, unit, &mut errors);
+    let collision = if req.avoid_collisions {
+        let world =
+            WorldInput::validate(&state.collision, &req.obstacles, &[], req.padding, &[], &mut errors);
+        let clearance = match req.clearance {
+            None => 0.0,
+            Some(c) if c.is_finite() && (0.0..=1.0).contains(&c) => c,
+            Some(_) => {
+                errors.push("/clearance", "clearance must be between 0 and 1 m");
+                0.0
+            }
+        };
+        let head_pan = match req.head_pan {
+            None => 0.0,
+            Some(h) if h.is_finite() => unit.to_rad(h),
+            Some(_) => {
+                errors.push("/head_pan", "head_pan must be a finite angle");
+                0.0
+            }
+        };
+        Some(CollisionSetup { model: state.collision.clone(), world, head_pan, clearance })
+    } else {
+        refuse_collision_options(&req, "it applies with \"avoid_collisions\": true", &mut errors);
+        None
+    };
     errors.finish()?;
     template.tolerance = tolerance;
     template.max_solutions = max_solutions as usize;
@@ -287,6 +351,7 @@ pub fn validate(
         template,
         budget: Duration::from_secs_f64(timeout_ms / 1e3),
         targets,
+        collision,
     })
 }
 
@@ -299,11 +364,47 @@ pub fn answer(v: IkBoth) -> Result<Reply, ApiError> {
         problem.target = *target;
         problem.deadline = (Instant::now() + v.budget).min(batch_deadline);
         // Validation refused the over-determined and the empty problem: an error here is a bug.
-        let out = crate::kinematics::dual::ik::solve(&kin, &problem, &AcceptAll).map_err(|e| {
+        let refused = |e: crate::kinematics::dual::ik::DualIkError| {
             tracing::error!(error = %e, "a validated both-arm IK problem was refused");
             ApiError::internal()
-        })?;
-        Ok(result(&out, &v.x_frame_base, v.unit))
+        };
+        let Some(cs) = &v.collision else {
+            let out = crate::kinematics::dual::ik::solve(&kin, &problem, &AcceptAll).map_err(refused)?;
+            return Ok(result(&out, &v.x_frame_base, v.unit));
+        };
+        let scene = cs.world.scene(&cs.model);
+        let mut scratch = Scratch::new(&cs.model);
+        let settings = DualSettings::default();
+        let out = solve_dual_collision_free(
+            &scene,
+            &mut scratch,
+            cs.head_pan,
+            &kin,
+            &problem,
+            &settings,
+            cs.clearance,
+        )
+        .map_err(refused)?;
+        let mut r = result(&out, &v.x_frame_base, v.unit);
+        if out.status == IkStatus::NoSolution && out.rejected > 0 {
+            r.reason = Some("collision".into());
+            if let Some(c) = &out.closest {
+                let state = RobotState { left: c.joints.left, right: c.joints.right, head_pan: cs.head_pan };
+                scene.update(&mut scratch, &state);
+                let mut hits = Vec::new();
+                scene.colliding(&mut scratch, true, &mut hits);
+                r.colliding = Some(
+                    hits.iter()
+                        .map(|h| ContactOut {
+                            a: scene.name(h.a).to_string(),
+                            b: scene.name(h.b).to_string(),
+                            depth: h.depth,
+                        })
+                        .collect(),
+                );
+            }
+        }
+        Ok(r)
     };
     let targets = &v.targets.items;
     let results = if targets.len() == 1 {
@@ -347,5 +448,7 @@ pub fn result(out: &DualIkOutcome, x_frame_base: &ArmPair<Se3>, unit: AngleUnit)
         },
         solutions: out.solutions.iter().map(|s| solution_out(s, x_frame_base, unit)).collect(),
         closest: out.closest.as_ref().map(|s| solution_out(s, x_frame_base, unit)),
+        reason: None,
+        colliding: None,
     }
 }
