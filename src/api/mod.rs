@@ -60,6 +60,7 @@ pub mod robot;
 pub mod sdk_ik;
 pub mod simulate;
 pub mod trajectory;
+pub mod trajectory_both;
 pub mod velocity;
 pub mod wire;
 pub mod workspace;

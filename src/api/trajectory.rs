@@ -245,6 +245,11 @@ pub struct TrajectoryRequest {
     /// so s1's gravity torque is larger here than the real motor's.
     #[serde(default)]
     pub effort_limits: bool,
+    /// `"arm": "both"` with `"path": "cartesian"` only: the right end-effector's pose in the left
+    /// end-effector's frame (each the hand, or its tool), held along the path as when both hands
+    /// carry one object; the waypoints are then poses of the left end-effector.
+    #[serde(default)]
+    pub relative_pose: Option<PoseIn>,
     /// `cartesian` only: the joints the line starts from.
     #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
@@ -806,7 +811,7 @@ super::endpoint::post_handler! {
     /// accelerations every `dt`, optionally the inverse-dynamics torques (with effort-limit checks)
     /// and the end-effector path, or an SVG/PNG plot of them with the limits drawn.
     negotiated trajectory: TrajectoryOp, "/trajectory", tag "trajectories", body TrajectoryRequest,
-    ok (status = 200, description = "The sampled trajectory (JSON), its plot (`format` svg/png) or its samples as CSV (`format` csv)", content((TrajectoryResponse = "application/json"), (String = "image/svg+xml"), (Vec<u8> = "image/png"), (String = "text/csv"))),
+    ok (status = 200, description = "The sampled trajectory (JSON), its plot (`format` svg/png) or its samples as CSV (`format` csv)", content((super::trajectory_both::TrajectoryAnswer = "application/json"), (String = "image/svg+xml"), (Vec<u8> = "image/png"), (String = "text/csv"))),
     invalid "Invalid request (waypoints, limits, durations, caps, unreachable pose)"
 }
 
@@ -847,6 +852,15 @@ pub struct TrajectoryJob {
 
 /// `POST /trajectory` as an [`Endpoint`].
 pub struct TrajectoryOp;
+
+/// The validated trajectory request: one arm, or both (`"arm": "both"`,
+/// [`super::trajectory_both`]).
+pub enum TrajectoryValid {
+    /// One arm.
+    One(Box<TrajectoryJob>),
+    /// Both arms as one 14-joint path.
+    Both(Box<super::trajectory_both::TrajectoryBothJob>),
+}
 
 /// A positive finite number at `pointer` (times `to_si`), or its default.
 fn positive(v: Option<f64>, default: f64, to_si: f64, pointer: &str, errors: &mut Errors) -> f64 {
@@ -929,16 +943,26 @@ fn parse_cartesian(
 
 impl Endpoint for TrajectoryOp {
     type Request = TrajectoryRequest;
-    type Valid = TrajectoryJob;
+    type Valid = TrajectoryValid;
 
     fn validate(
         req: TrajectoryRequest,
         state: &AppState,
         accept: Option<&str>,
-    ) -> Result<TrajectoryJob, ApiError> {
+    ) -> Result<TrajectoryValid, ApiError> {
         let format = choose(req.format, accept, JSON_PICTURE_OR_CSV)?;
         let mut errors = Errors::default();
-        let c = req.common.validate(Takes::ONE_ARM, &mut errors);
+        let c = req.common.validate(Takes { both_arms: true, ..Takes::ONE_ARM }, &mut errors);
+        if c.both {
+            return super::trajectory_both::validate(req, state, c, format, errors)
+                .map(|b| TrajectoryValid::Both(Box::new(b)));
+        }
+        if req.relative_pose.is_some() {
+            errors.push(
+                "/relative_pose",
+                "relative_pose holds two hands together: it goes with \"arm\": \"both\"",
+            );
+        }
         let arm = state.robot.arm(c.side()).clone();
         let unit = c.unit;
         let cartesian_path = req.path == PathKind::Cartesian;
@@ -1042,7 +1066,7 @@ impl Endpoint for TrajectoryOp {
         let dynamics_model = dynamics_model(&arm, gravity, payload.as_ref())?;
         let chain = *arm.chain(c.model.into());
         let x_frame_base = arm.x_base_frame(c.frame.into()).inverse();
-        Ok(TrajectoryJob {
+        Ok(TrajectoryValid::One(Box::new(TrajectoryJob {
             format,
             arm,
             unit,
@@ -1063,14 +1087,18 @@ impl Endpoint for TrajectoryOp {
             max_deviation,
             effort_limits: req.effort_limits,
             cartesian,
-        })
+        })))
     }
 
-    fn heavy(_: &TrajectoryJob) -> bool {
+    fn heavy(_: &TrajectoryValid) -> bool {
         true
     }
 
-    fn answer(job: TrajectoryJob) -> Result<Reply, ApiError> {
+    fn answer(job: TrajectoryValid) -> Result<Reply, ApiError> {
+        let job = match job {
+            TrajectoryValid::One(job) => *job,
+            TrajectoryValid::Both(b) => return super::trajectory_both::answer(*b),
+        };
         let timed = plan_job(&job)?;
         let TrajectoryJob {
             format,

@@ -1,0 +1,703 @@
+//! `POST /trajectory` with `"arm": "both"`: both arms timed as one 14-joint path, so they start
+//! and arrive together. Joint waypoints are both arms' joints (14 numbers, `{"left", "right"}`
+//! or a JointState); every profile applies (`quintic`, `cubic`, `trapezoidal`, `time_optimal`).
+//! `"path": "cartesian"` from `start` (both arms' joints): with `relative_pose` (the right
+//! end-effector in the left one's frame) the waypoints are poses of the left end-effector, the
+//! carried object's frame, and the right one follows at the relative pose; without it the
+//! waypoints are `{"left": pose, "right": pose}` and each hand follows its own line, in step. A
+//! Cartesian path is timed by one rest-to-rest scaling (`profile`, default quintic) within the
+//! joint and Cartesian caps. The answer keys each arm's part by arm; `joint_trajectory` is one
+//! JointTrajectory per limb, CSV has both arms' columns.
+//!
+//! The core is [`crate::trajectory::both_arms`]; this file reads the request into it and writes
+//! its answer.
+
+use std::time::Instant;
+
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
+use utoipa::ToSchema;
+
+use super::AppState;
+use super::endpoint::Reply;
+use super::error::{ApiError, Errors};
+use super::ik_both::{JointsPerArm, PoseErrorOut, PosesPerArm};
+use super::trajectory::{
+    CARTESIAN_BUDGET, DEFAULT_ANGULAR_RESOLUTION, DEFAULT_MAX_ANGULAR_SPEED, DEFAULT_MAX_DEVIATION,
+    DEFAULT_MAX_LINEAR_SPEED, DEFAULT_RESOLUTION, JointTrajectoryOut, MAX_POSE_WAYPOINTS, MAX_SAMPLES,
+    MAX_WAYPOINTS, MIN_DT, MIN_RESOLUTION, OutputFormat, PathKind, ProfileName, TrajectoryInclude,
+    TrajectoryRequest, check_sampling, parse_caps,
+};
+use super::wire::pointer::join as join_pointer;
+use super::wire::{
+    AngleUnit, BothArmsName, Common, FrameName, JointInput, JointsOut, ModelName, PoseIn, PoseOut, Units,
+    parse_pose,
+};
+use crate::kinematics::dual::carry::{CarryProblem, InStepProblem, Sampling};
+use crate::kinematics::dual::ik::{AcceptAll, ArmOptions};
+use crate::kinematics::dual::{ArmPair, DUAL_JOINTS, DualJointVector, arms, end_effector, join, split};
+use crate::kinematics::fk::hand_pose;
+use crate::kinematics::ik::Tolerance;
+use crate::math::Se3;
+use crate::model::{KinematicModel, Robot, Side};
+use crate::trajectory::both_arms::{self, BothArmsTrajectory, CartesianCaps};
+use crate::trajectory::time_optimal::Settings;
+use crate::trajectory::{Profile, TimingLimits};
+
+/// The answer of `/trajectory` as JSON: one arm's, or with `"arm": "both"` each arm's part keyed
+/// by arm.
+// Only documents the answer (never built): its variants' sizes do not matter.
+#[allow(clippy::large_enum_variant)]
+#[derive(Debug, Serialize, ToSchema)]
+#[serde(untagged)]
+pub enum TrajectoryAnswer {
+    /// One arm (`left` or `right`).
+    One(super::trajectory::TrajectoryResponse),
+    /// Both arms.
+    Both(Box<TrajectoryBothResponse>),
+}
+
+/// Where and why a both-arm Cartesian path stops short.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct BothStoppedBy {
+    /// `joint_limit`, `singularity`, `jump`, `collision` or `deadline`.
+    pub reason: String,
+    /// The waypoint the unfinished line leads to.
+    pub waypoint: usize,
+    /// JSON Pointer to that waypoint.
+    pub pointer: String,
+    /// The share of that line achieved, in \[0, 1).
+    pub segment_fraction: f64,
+}
+
+/// One JointTrajectory per limb (Baxter's action servers take one each).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct JointTrajectoryPerArm {
+    /// The left limb's (`left_s0` …).
+    pub left: JointTrajectoryOut,
+    /// The right limb's (`right_s0` …).
+    pub right: JointTrajectoryOut,
+}
+
+/// A both-arm trajectory, each arm's part keyed by arm.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct TrajectoryBothResponse {
+    /// `both`.
+    pub arm: BothArmsName,
+    /// Frame of Cartesian waypoints and of the hand paths (each arm's own for `arm_mount`,
+    /// `shoulder`).
+    pub frame: FrameName,
+    /// Kinematic model of the Cartesian path and the hand paths.
+    pub model: ModelName,
+    /// Units of the response.
+    pub units: Units,
+    /// The timing: a rest-to-rest profile, or `time_optimal` (joint paths only).
+    pub profile: ProfileName,
+    /// `joint` or `cartesian`.
+    pub path: PathKind,
+    /// `time_optimal`: the blends' largest deviation (angle unit).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_deviation: Option<f64>,
+    /// `cartesian`: the share of the path's steps achieved (1 when all of it).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fraction: Option<f64>,
+    /// `cartesian`: where and why the path stops short (absent when `fraction` is 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stopped_by: Option<BothStoppedBy>,
+    /// `cartesian` with `relative_pose`: the largest error of the relative pose over the IK
+    /// samples, in the left end-effector's frame.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_relative_error: Option<PoseErrorOut>,
+    /// Total duration \[s\]: both arms start at 0 and arrive at this time.
+    pub duration: f64,
+    /// Sampling step \[s\].
+    pub dt: f64,
+    /// The joint waypoints (a Cartesian path: the start, then each waypoint reached).
+    pub waypoints: Vec<JointsPerArm>,
+    /// When each waypoint is reached \[s\].
+    pub waypoint_times: Vec<f64>,
+    /// The velocity caps used for timing.
+    pub velocity_limits: JointsPerArm,
+    /// The acceleration caps.
+    pub acceleration_limits: JointsPerArm,
+    /// Largest speed each joint reaches (measured over the samples).
+    pub peak_velocity: JointsPerArm,
+    /// Largest acceleration magnitude each joint reaches (measured over the samples).
+    pub peak_acceleration: JointsPerArm,
+    /// Whether every measured peak is within its cap (velocities within 1e-3 and accelerations
+    /// within 1 %, relative; the rest-to-rest profiles are exact).
+    pub within_limits: bool,
+    /// Sample times \[s\].
+    pub times: Vec<f64>,
+    /// Both arms' positions at each sample.
+    pub positions: Vec<JointsPerArm>,
+    /// Both arms' velocities at each sample.
+    pub velocities: Vec<JointsPerArm>,
+    /// Both arms' accelerations at each sample.
+    pub accelerations: Vec<JointsPerArm>,
+    /// With `include: ["cartesian"]`: both end-effector poses at each sample, each in its arm's
+    /// `frame`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hand_path: Option<Vec<PosesPerArm>>,
+    /// With `include: ["joint_trajectory"]`: one ROS 1 JointTrajectory per limb (radians).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub joint_trajectory: Option<JointTrajectoryPerArm>,
+}
+
+/// What a both-arm path is.
+enum BothPath {
+    /// Through joint waypoints, rest to rest (`Some(profile)`) or time-optimal (`None`).
+    Joint {
+        waypoints: Vec<DualJointVector>,
+        profile: Option<Profile>,
+        durations: Option<Vec<f64>>,
+        max_deviation: f64,
+    },
+    /// The carry: the left end-effector's poses (base frame), the right one at `x_left_right`.
+    Carry { start: ArmPair<crate::model::JointVector>, waypoints: Vec<Se3>, x_left_right: Se3 },
+    /// Each hand along its own lines (base frame).
+    InStep { start: ArmPair<crate::model::JointVector>, waypoints: Vec<ArmPair<Se3>> },
+}
+
+/// The validated both-arm trajectory request.
+pub struct TrajectoryBothJob {
+    format: OutputFormat,
+    robot: std::sync::Arc<Robot>,
+    model: KinematicModel,
+    unit: AngleUnit,
+    common: Common,
+    profile_name: ProfileName,
+    path: BothPath,
+    limits: TimingLimits<DUAL_JOINTS>,
+    caps: CartesianCaps,
+    sampling: Sampling,
+    tools: ArmPair<Option<Se3>>,
+    dt: f64,
+    with_path: bool,
+    with_joint_trajectory: bool,
+}
+
+/// Both arms' values of a 14-vector, in `unit`.
+fn per_arm(v: &DualJointVector, unit: AngleUnit) -> JointsPerArm {
+    let q = split(v);
+    JointsPerArm { left: JointsOut::from_rad(&q.left, unit), right: JointsOut::from_rad(&q.right, unit) }
+}
+
+/// Both arms' joints at `pointer`: both must be given.
+fn both_joints(
+    v: &Value,
+    pointer: &str,
+    robot: &Robot,
+    unit: AngleUnit,
+    check_limits: bool,
+    errors: &mut Errors,
+) -> Option<DualJointVector> {
+    if let Some(map) = v
+        .as_object()
+        .filter(|m| !m.contains_key("name") && (m.contains_key("left") || m.contains_key("right")))
+    {
+        let unknown: Vec<&String> = map.keys().filter(|k| *k != "left" && *k != "right").collect();
+        for k in &unknown {
+            errors.push(
+                join_pointer(pointer, k.as_str()),
+                format!("both arms' joints are keyed by arm (\"left\", \"right\"), not \"{k}\""),
+            );
+        }
+        if !unknown.is_empty() {
+            return None;
+        }
+    }
+    let b = errors.take(JointInput::Json(v.clone()).both_positions(pointer, robot, unit, check_limits))?;
+    match (b.left, b.right) {
+        (Some(l), Some(r)) => Some(join(&l, &r)),
+        (l, _) => {
+            let missing = if l.is_none() { "left" } else { "right" };
+            errors.push(
+                pointer,
+                format!("a both-arm trajectory needs both arms' joints here: \"{missing}\" is missing"),
+            );
+            None
+        }
+    }
+}
+
+/// A pose input at `pointer` (a pose, or `{"pose": pose}`), in the base frame via `x_base_frame`.
+fn pose_at(
+    v: &Value,
+    pointer: &str,
+    x_base_frame: &Se3,
+    unit: AngleUnit,
+    errors: &mut Errors,
+) -> Option<Se3> {
+    let (value, ptr) = match v.as_object().and_then(|m| m.get("pose")) {
+        Some(p) => (p.clone(), join_pointer(pointer, "pose")),
+        None => (v.clone(), pointer.to_string()),
+    };
+    match serde_json::from_value::<PoseIn>(value) {
+        Ok(p) => errors.take(parse_pose(&p, &ptr, unit)).map(|x| *x_base_frame * x),
+        Err(e) => {
+            errors.push(ptr, format!("a Cartesian waypoint is a pose: {e}"));
+            None
+        }
+    }
+}
+
+/// The joint caps of both arms: `max_acceleration` one number, one joint vector for both arms,
+/// or `{"left", "right"}`.
+fn caps(
+    req: &TrajectoryRequest,
+    robot: &Robot,
+    unit: AngleUnit,
+    errors: &mut Errors,
+) -> Option<TimingLimits<DUAL_JOINTS>> {
+    let keyed = req.max_acceleration.as_ref().map(|m| m.to_value()).and_then(|v| match v {
+        Value::Object(map) if !map.is_empty() && map.keys().all(|k| k == "left" || k == "right") => Some(map),
+        _ => None,
+    });
+    let mut one = |side: Side| {
+        let key = if side == Side::Left { "left" } else { "right" };
+        let (input, base) = match &keyed {
+            Some(map) => {
+                (map.get(key).map(|v| JointInput::Json(v.clone())), format!("/max_acceleration/{key}"))
+            }
+            None => (req.max_acceleration.clone(), "/max_acceleration".to_string()),
+        };
+        let r = parse_caps(robot.arm(side), "", unit, input.as_ref(), req.velocity_scale).map_err(|e| {
+            e.into_iter()
+                .map(|mut f| {
+                    if let Some(rest) = f.pointer.strip_prefix("/max_acceleration") {
+                        f.pointer = format!("{base}{rest}");
+                    }
+                    f
+                })
+                .collect()
+        });
+        errors.take(r)
+    };
+    let (l, r) = (one(Side::Left)?, one(Side::Right)?);
+    Some(TimingLimits {
+        velocity: join(&l.velocity, &r.velocity),
+        acceleration: join(&l.acceleration, &r.acceleration),
+    })
+}
+
+/// Validates a both-arm `/trajectory` request (the common options already read into `c`).
+pub fn validate(
+    req: TrajectoryRequest,
+    state: &AppState,
+    c: Common,
+    format: OutputFormat,
+    mut errors: Errors,
+) -> Result<TrajectoryBothJob, ApiError> {
+    let robot = &state.robot;
+    let unit = c.unit;
+    let not_both = |errors: &mut Errors, given: bool, pointer: &str, why: &str| {
+        if given {
+            errors.push(pointer, format!("{} does not apply with \"arm\": \"both\": {why}", &pointer[1..]));
+        }
+    };
+    not_both(
+        &mut errors,
+        req.seed.is_some(),
+        "/seed",
+        "joint waypoints are joints of both arms (Cartesian paths start from start)",
+    );
+    not_both(&mut errors, req.payload.is_some(), "/payload", "both-arm trajectories compute no torques");
+    not_both(&mut errors, req.gravity.is_some(), "/gravity", "both-arm trajectories compute no torques");
+    not_both(
+        &mut errors,
+        req.effort_limits,
+        "/effort_limits",
+        "both-arm trajectories are timed within velocity and acceleration caps",
+    );
+    if req.include.contains(&TrajectoryInclude::Torques) {
+        errors.push(
+            "/include",
+            "torques are not computed for \"arm\": \"both\"; include cartesian or joint_trajectory",
+        );
+    }
+    if matches!(format, OutputFormat::Svg | OutputFormat::Png) {
+        errors.push("/format", "a plot shows one arm; with \"arm\": \"both\" ask for json or csv");
+    }
+    let cartesian = req.path == PathKind::Cartesian;
+    let profile_name = req.profile.unwrap_or_default();
+    if cartesian && profile_name == ProfileName::TimeOptimal {
+        errors.push(
+            "/profile",
+            "a both-arm Cartesian path is timed by one rest-to-rest scaling: quintic, cubic or trapezoidal",
+        );
+    }
+    if profile_name != ProfileName::TimeOptimal && req.max_deviation.is_some() {
+        errors.push("/max_deviation", "max_deviation applies to \"profile\": \"time_optimal\" only");
+    }
+    if !cartesian {
+        for (given, pointer) in [
+            (req.start.is_some(), "/start"),
+            (req.relative_pose.is_some(), "/relative_pose"),
+            (req.max_linear_speed.is_some(), "/max_linear_speed"),
+            (req.max_angular_speed.is_some(), "/max_angular_speed"),
+            (req.resolution.is_some(), "/resolution"),
+            (req.angular_resolution.is_some(), "/angular_resolution"),
+        ] {
+            if given {
+                errors.push(pointer, format!("{} applies to \"path\": \"cartesian\" only", &pointer[1..]));
+            }
+        }
+    } else if req.durations.is_some() {
+        errors.push("/durations", "a Cartesian path takes no durations (it is timed within its caps)");
+    }
+    let max_pointer_waypoints = if cartesian { MAX_POSE_WAYPOINTS } else { MAX_WAYPOINTS };
+    if req.waypoints.len() > max_pointer_waypoints {
+        errors.push(
+            "/waypoints",
+            format!(
+                "at most {max_pointer_waypoints} waypoints (the server's cap), found {}",
+                req.waypoints.len()
+            ),
+        );
+        return Err(ApiError::invalid(errors.0));
+    }
+    let frame = c.frame.into();
+    let x_base_frame = ArmPair::new(robot.left.x_base_frame(frame), robot.right.x_base_frame(frame));
+    let r = unit.rad_per_unit();
+    let positive = |v: Option<f64>, default: f64, to_si: f64, pointer: &str, errors: &mut Errors| match v {
+        None => default,
+        Some(x) if x.is_finite() && x > 0.0 => x * to_si,
+        Some(_) => {
+            errors.push(pointer, "must be a positive finite number");
+            default
+        }
+    };
+    let caps_cartesian = CartesianCaps {
+        linear_speed: positive(
+            req.max_linear_speed,
+            DEFAULT_MAX_LINEAR_SPEED,
+            1.0,
+            "/max_linear_speed",
+            &mut errors,
+        ),
+        angular_speed: positive(
+            req.max_angular_speed,
+            DEFAULT_MAX_ANGULAR_SPEED,
+            r,
+            "/max_angular_speed",
+            &mut errors,
+        ),
+    };
+    let resolution = positive(req.resolution, DEFAULT_RESOLUTION, 1.0, "/resolution", &mut errors);
+    if resolution < MIN_RESOLUTION {
+        errors.push("/resolution", format!("resolution must be at least {MIN_RESOLUTION} m"));
+    }
+    let sampling = Sampling {
+        max_step: resolution,
+        max_angle_step: positive(
+            req.angular_resolution,
+            DEFAULT_ANGULAR_RESOLUTION,
+            r,
+            "/angular_resolution",
+            &mut errors,
+        ),
+        max_samples: MAX_SAMPLES,
+        ..Sampling::default()
+    };
+    let path = if cartesian {
+        let start = match &req.start {
+            Some(v) => both_joints(&v.to_value(), "/start", robot, unit, c.check_limits, &mut errors),
+            None => {
+                errors.push("/start", "a Cartesian path needs the joints both arms start from, \"start\"");
+                None
+            }
+        };
+        if req.waypoints.is_empty() {
+            errors.push("/waypoints", "a Cartesian path needs at least 1 waypoint after start");
+        }
+        let relative =
+            req.relative_pose.as_ref().and_then(|p| errors.take(parse_pose(p, "/relative_pose", unit)));
+        if req.relative_pose.is_some() {
+            let mut waypoints = Vec::with_capacity(req.waypoints.len());
+            for (i, w) in req.waypoints.iter().enumerate() {
+                let ptr = join_pointer("/waypoints", i);
+                let keyed = w.as_object().is_some_and(|m| m.contains_key("left") || m.contains_key("right"));
+                if keyed {
+                    errors.push(&ptr, "with relative_pose a waypoint is the left end-effector's pose (the right hand follows at relative_pose), not a pose per hand");
+                } else if let Some(x) = pose_at(w, &ptr, &x_base_frame.left, unit, &mut errors) {
+                    waypoints.push(x);
+                }
+            }
+            match (start, relative) {
+                (Some(q), Some(x_left_right)) => {
+                    Some(BothPath::Carry { start: split(&q), waypoints, x_left_right })
+                }
+                _ => None,
+            }
+        } else {
+            let mut waypoints = Vec::with_capacity(req.waypoints.len());
+            for (i, w) in req.waypoints.iter().enumerate() {
+                let ptr = join_pointer("/waypoints", i);
+                let Some(map) = w.as_object().filter(|m| m.contains_key("left") && m.contains_key("right"))
+                else {
+                    errors.push(&ptr, "without relative_pose a both-arm Cartesian waypoint is {\"left\": pose, \"right\": pose}");
+                    continue;
+                };
+                for k in map.keys().filter(|k| *k != "left" && *k != "right") {
+                    errors.push(
+                        join_pointer(&ptr, k.as_str()),
+                        format!("a waypoint is keyed by arm (\"left\", \"right\"), not \"{k}\""),
+                    );
+                }
+                let l =
+                    pose_at(&map["left"], &join_pointer(&ptr, "left"), &x_base_frame.left, unit, &mut errors);
+                let r = pose_at(
+                    &map["right"],
+                    &join_pointer(&ptr, "right"),
+                    &x_base_frame.right,
+                    unit,
+                    &mut errors,
+                );
+                if let (Some(l), Some(r)) = (l, r) {
+                    waypoints.push(ArmPair::new(l, r));
+                }
+            }
+            start.map(|q| BothPath::InStep { start: split(&q), waypoints })
+        }
+    } else {
+        if req.waypoints.len() < 2 {
+            errors.push(
+                "/waypoints",
+                format!("a trajectory needs at least 2 waypoints, found {}", req.waypoints.len()),
+            );
+        }
+        let mut waypoints = Vec::with_capacity(req.waypoints.len());
+        for (i, w) in req.waypoints.iter().enumerate() {
+            let ptr = join_pointer("/waypoints", i);
+            if w.as_object().is_some_and(|m| m.contains_key("pose")) {
+                errors.push(&ptr, "with \"arm\": \"both\" a joint waypoint is both arms' joints; poses go with \"path\": \"cartesian\"");
+            } else if let Some(q) = both_joints(w, &ptr, robot, unit, c.check_limits, &mut errors) {
+                waypoints.push(q);
+            }
+        }
+        let max_deviation = match req.max_deviation {
+            None => DEFAULT_MAX_DEVIATION,
+            Some(d) if d.is_finite() && d >= 0.0 => d * r,
+            Some(_) => {
+                errors.push("/max_deviation", "max_deviation must be a finite number at least 0");
+                DEFAULT_MAX_DEVIATION
+            }
+        };
+        if let Some(d) = &req.durations {
+            let n = req.waypoints.len().saturating_sub(1);
+            if profile_name == ProfileName::TimeOptimal {
+                errors.push("/durations", "time_optimal takes no durations");
+            } else if d.len() != n {
+                errors.push(
+                    "/durations",
+                    format!(
+                        "{n} segment durations are needed (one per pair of waypoints), found {}",
+                        d.len()
+                    ),
+                );
+            } else if let Some(i) = d.iter().position(|t| !(t.is_finite() && *t > 0.0)) {
+                errors.push(
+                    join_pointer("/durations", i),
+                    "a segment duration must be a positive finite number of seconds",
+                );
+            }
+        }
+        Some(BothPath::Joint {
+            waypoints,
+            profile: profile_name.scaling(),
+            durations: req.durations.clone(),
+            max_deviation,
+        })
+    };
+    let limits = caps(&req, robot, unit, &mut errors);
+    let dt = req.dt.unwrap_or(super::trajectory::DEFAULT_DT);
+    if !(dt.is_finite() && dt >= MIN_DT) {
+        errors.push("/dt", format!("dt must be at least {MIN_DT} s"));
+    }
+    errors.finish()?;
+    let (Some(path), Some(limits)) = (path, limits) else { return Err(ApiError::internal()) };
+    Ok(TrajectoryBothJob {
+        format,
+        robot: robot.clone(),
+        model: c.model.into(),
+        unit,
+        common: c,
+        profile_name,
+        path,
+        limits,
+        caps: caps_cartesian,
+        sampling,
+        tools: ArmPair::new(c.tools[0], c.tools[1]),
+        dt,
+        with_path: req.include.contains(&TrajectoryInclude::Cartesian),
+        with_joint_trajectory: req.include.contains(&TrajectoryInclude::JointTrajectory),
+    })
+}
+
+/// Plans, samples and writes the answer.
+pub fn answer(job: TrajectoryBothJob) -> Result<Reply, ApiError> {
+    let kin = arms(&job.robot, job.model);
+    let mut opts = ArmPair::new(ArmOptions::new(kin.left.limits), ArmOptions::new(kin.right.limits));
+    opts.left.x_hand_tool = job.tools.left;
+    opts.right.x_hand_tool = job.tools.right;
+    let deadline = Instant::now() + CARTESIAN_BUDGET;
+    let carry_error = |e: crate::kinematics::dual::carry::CarryError| {
+        use crate::kinematics::dual::carry::CarryError;
+        match e {
+            CarryError::TooManySamples { .. } => ApiError::invalid_field("/resolution", e.to_string()),
+            CarryError::StartOffRelativePose { .. } => ApiError::invalid_field("/start", e.to_string()),
+            CarryError::BadSampling => ApiError::invalid_field("/resolution", e.to_string()),
+        }
+    };
+    let profile = job.profile_name.scaling().unwrap_or(Profile::Quintic);
+    let (tr, max_deviation) = match &job.path {
+        BothPath::Joint { waypoints, profile: Some(p), durations, .. } => (
+            both_arms::joint_space(waypoints, *p, durations.as_deref(), &job.limits)
+                .map_err(|e| ApiError::invalid_field("/durations", e.to_string()))?,
+            None,
+        ),
+        BothPath::Joint { waypoints, profile: None, max_deviation, .. } => (
+            both_arms::time_optimal(waypoints, *max_deviation, &job.limits, None, &Settings::default())
+                .map_err(|e| ApiError::invalid_field("/waypoints", e.to_string()))?,
+            Some(*max_deviation),
+        ),
+        BothPath::Carry { start, waypoints, x_left_right } => {
+            let problem = CarryProblem {
+                start: *start,
+                waypoints,
+                x_left_right: Some(*x_left_right),
+                arm: opts,
+                sampling: job.sampling,
+                tolerance: Tolerance::default(),
+                deadline,
+            };
+            (
+                both_arms::carry(&kin, &problem, &AcceptAll, profile, &job.limits, &job.caps)
+                    .map_err(carry_error)?,
+                None,
+            )
+        }
+        BothPath::InStep { start, waypoints } => {
+            let problem = InStepProblem {
+                start: *start,
+                waypoints,
+                arm: opts,
+                sampling: job.sampling,
+                tolerance: Tolerance::default(),
+                deadline,
+            };
+            (
+                both_arms::in_step(&kin, &problem, &AcceptAll, profile, &job.limits, &job.caps)
+                    .map_err(carry_error)?,
+                None,
+            )
+        }
+    };
+    let duration = tr.duration();
+    check_sampling(duration, job.dt, "/dt", MAX_SAMPLES)?;
+    let s = both_arms::sample(&tr, job.dt, MAX_SAMPLES).ok_or_else(ApiError::internal)?;
+    let unit = job.unit;
+    if job.format == OutputFormat::Csv {
+        let to_unit = |x: &[DualJointVector]| -> Vec<DualJointVector> {
+            x.iter().map(|v| std::array::from_fn(|k| unit.from_rad(v[k]))).collect()
+        };
+        let su = both_arms::Sampled {
+            times: s.times.clone(),
+            q: to_unit(&s.q),
+            v: to_unit(&s.v),
+            a: to_unit(&s.a),
+        };
+        return Ok(Reply::Media("text/csv", su.csv().into_bytes()));
+    }
+    let (mut peak_v, mut peak_a) = ([0.0f64; DUAL_JOINTS], [0.0f64; DUAL_JOINTS]);
+    for i in 0..s.times.len() {
+        for k in 0..DUAL_JOINTS {
+            peak_v[k] = peak_v[k].max(s.v[i][k].abs());
+            peak_a[k] = peak_a[k].max(s.a[i][k].abs());
+        }
+    }
+    let within_limits = (0..DUAL_JOINTS).all(|k| {
+        peak_v[k] <= job.limits.velocity[k] * (1.0 + 1e-3) && peak_a[k] <= job.limits.acceleration[k] * 1.01
+    });
+    let frame = job.common.frame.into();
+    let x_frame_base = ArmPair::new(
+        job.robot.left.x_base_frame(frame).inverse(),
+        job.robot.right.x_base_frame(frame).inverse(),
+    );
+    let hand_path = job.with_path.then(|| {
+        s.q.iter()
+            .map(|q| {
+                let qs = split(q);
+                let x = ArmPair::new(
+                    end_effector(hand_pose(kin.left.chain, &qs.left), job.tools.left.as_ref()),
+                    end_effector(hand_pose(kin.right.chain, &qs.right), job.tools.right.as_ref()),
+                );
+                PosesPerArm {
+                    left: PoseOut::from_se3(&(x_frame_base.left * x.left), unit),
+                    right: PoseOut::from_se3(&(x_frame_base.right * x.right), unit),
+                }
+            })
+            .collect()
+    });
+    let joint_trajectory = job.with_joint_trajectory.then(|| {
+        let jt = s.joint_trajectories();
+        JointTrajectoryPerArm { left: jt.left.into(), right: jt.right.into() }
+    });
+    let (waypoints, fraction, stopped_by, max_relative_error) = match &tr {
+        BothArmsTrajectory::Segments(t) => (t.waypoints.clone(), None, None, None),
+        BothArmsTrajectory::Optimal(t) => (t.path.waypoints.clone(), None, None, None),
+        BothArmsTrajectory::Path(t) => {
+            let samples = &t.path.samples;
+            let mut w = vec![samples[0].joints];
+            w.extend(
+                (1..samples.len())
+                    .filter(|&i| i + 1 == samples.len() || samples[i + 1].segment != samples[i].segment)
+                    .map(|i| samples[i].joints),
+            );
+            let stop = t.path.stopped_by.map(|st| BothStoppedBy {
+                reason: st.reason.as_str().to_string(),
+                waypoint: st.segment,
+                pointer: join_pointer("/waypoints", st.segment),
+                segment_fraction: st.segment_fraction,
+            });
+            let rel = t
+                .path
+                .max_relative_error
+                .map(|e| PoseErrorOut { position: e.position, orientation: unit.from_rad(e.orientation) });
+            (w, Some(t.path.fraction), stop, rel)
+        }
+    };
+    let mut waypoint_times = tr.waypoint_times();
+    if matches!(tr, BothArmsTrajectory::Path(_)) {
+        waypoint_times.insert(0, 0.0);
+    }
+    let resp = TrajectoryBothResponse {
+        arm: BothArmsName::Both,
+        frame: job.common.frame,
+        model: job.common.model,
+        units: Units::new(unit),
+        profile: job.profile_name,
+        path: if matches!(tr, BothArmsTrajectory::Path(_)) { PathKind::Cartesian } else { PathKind::Joint },
+        max_deviation: max_deviation.map(|d| unit.from_rad(d)),
+        fraction,
+        stopped_by,
+        max_relative_error,
+        duration,
+        dt: job.dt,
+        waypoints: waypoints.iter().map(|w| per_arm(w, unit)).collect(),
+        waypoint_times,
+        velocity_limits: per_arm(&job.limits.velocity, unit),
+        acceleration_limits: per_arm(&job.limits.acceleration, unit),
+        peak_velocity: per_arm(&peak_v, unit),
+        peak_acceleration: per_arm(&peak_a, unit),
+        within_limits,
+        positions: s.q.iter().map(|v| per_arm(v, unit)).collect(),
+        velocities: s.v.iter().map(|v| per_arm(v, unit)).collect(),
+        accelerations: s.a.iter().map(|v| per_arm(v, unit)).collect(),
+        times: s.times,
+        hand_path,
+        joint_trajectory,
+    };
+    Reply::json(&resp)
+}

@@ -1,0 +1,254 @@
+//! `POST /trajectory` with `"arm": "both"` through HTTP: both arms timed as one 14-joint path
+//! with every profile (they start and arrive together), a JointTrajectory per limb, CSV with both
+//! arms' columns, the Cartesian carry with `relative_pose` (the relative pose checked again by FK
+//! at every sample), both hands in step, and the bad inputs of both arms.
+
+mod common;
+
+use baxter_kinematics::kinematics::dual::ik::PoseError;
+use baxter_kinematics::kinematics::dual::{ArmPair, arms, hand_poses, relative_pose};
+use baxter_kinematics::math::{Mat3, Se3, Vec3};
+use baxter_kinematics::model::{JointVector, KinematicModel, Robot};
+use common::*;
+use serde_json::{Value, json};
+
+const QL: [f64; 7] = [-0.08, -1.0, -1.19, 1.94, 0.67, 1.03, -0.5];
+const QR: [f64; 7] = [0.08, -1.0, 1.19, 1.94, -0.67, 1.03, 0.5];
+const NAMES: [&str; 7] = ["s0", "s1", "e0", "e1", "w0", "w1", "w2"];
+
+fn joints_of(v: &Value) -> JointVector {
+    std::array::from_fn(|k| v[NAMES[k]].as_f64().unwrap_or_else(|| panic!("{v}")))
+}
+
+fn pair_of(v: &Value) -> ArmPair<JointVector> {
+    ArmPair::new(joints_of(&v["left"]), joints_of(&v["right"]))
+}
+
+/// Three waypoints that move both arms, the left one farther.
+fn waypoints() -> Vec<ArmPair<JointVector>> {
+    let a = ArmPair::new(QL, QR);
+    let mut b = a;
+    b.left[0] += 0.6;
+    b.right[3] -= 0.2;
+    let mut c = b;
+    c.right[0] -= 0.5;
+    c.left[2] += 0.3;
+    vec![a, b, c]
+}
+
+fn close(a: &JointVector, b: &JointVector, tol: f64) -> bool {
+    (0..7).all(|k| (a[k] - b[k]).abs() <= tol)
+}
+
+/// The first and last sample at which any joint of `side`'s part moves.
+fn moving_span(body: &Value, side: &str) -> (usize, usize) {
+    let v = body["velocities"].as_array().unwrap();
+    let moving: Vec<usize> =
+        (0..v.len()).filter(|&i| joints_of(&v[i][side]).iter().any(|x| x.abs() > 1e-9)).collect();
+    (*moving.first().unwrap(), *moving.last().unwrap())
+}
+
+#[tokio::test]
+async fn every_profile_moves_both_arms_as_one_path() {
+    let app = spawn_app().await;
+    let w = waypoints();
+    let wire: Vec<Value> = w.iter().map(|p| json!({"left": p.left, "right": p.right})).collect();
+    for profile in ["quintic", "cubic", "trapezoidal", "time_optimal"] {
+        let req = json!({"arm": "both", "waypoints": wire, "profile": profile, "dt": 0.01,
+                         "include": ["joint_trajectory"]});
+        let (status, body) = app.post("/trajectory", &req).await;
+        assert_eq!(status, 200, "{profile}: {body}");
+        assert_eq!(body["arm"], "both");
+        let times = body["times"].as_array().unwrap();
+        let n = times.len() - 1;
+        let duration = body["duration"].as_f64().unwrap();
+        assert!(duration > 0.5, "{profile}: {duration}");
+        assert_eq!(times[n].as_f64().unwrap(), duration);
+        // Both arms start at the first waypoint and arrive at the last one, together.
+        let positions = body["positions"].as_array().unwrap();
+        let first = pair_of(&positions[0]);
+        let last = pair_of(&positions[n]);
+        assert!(close(&first.left, &w[0].left, 1e-9) && close(&first.right, &w[0].right, 1e-9), "{profile}");
+        assert!(close(&last.left, &w[2].left, 1e-9) && close(&last.right, &w[2].right, 1e-9), "{profile}");
+        let (l0, l1) = moving_span(&body, "left");
+        let (r0, r1) = moving_span(&body, "right");
+        assert!(l0 == r0 && l0 <= 1, "{profile}: the arms start together ({l0}, {r0})");
+        assert!(l1 == r1 && l1 >= n - 1, "{profile}: the arms arrive together ({l1}, {r1} of {n})");
+        assert_eq!(body["within_limits"], true, "{profile}");
+        let wt = body["waypoint_times"].as_array().unwrap();
+        assert_eq!(wt.len(), 3);
+        // One JointTrajectory per limb, on the same clock, each with its own joints.
+        let jt = &body["joint_trajectory"];
+        for (side, q_end) in [("left", w[2].left), ("right", w[2].right)] {
+            let names: Vec<&str> =
+                jt[side]["joint_names"].as_array().unwrap().iter().map(|v| v.as_str().unwrap()).collect();
+            let expected: Vec<String> = NAMES.iter().map(|j| format!("{side}_{j}")).collect();
+            assert_eq!(names, expected);
+            let points = jt[side]["points"].as_array().unwrap();
+            assert_eq!(points.len(), n + 1);
+            let end: Vec<f64> =
+                points[n]["positions"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+            assert!(close(&std::array::from_fn(|k| end[k]), &q_end, 1e-9), "{profile} {side}");
+        }
+        assert_eq!(jt["left"]["points"][n]["time_from_start"], jt["right"]["points"][n]["time_from_start"]);
+    }
+}
+
+#[tokio::test]
+async fn csv_has_both_arms_columns_and_one_row_per_sample() {
+    let app = spawn_app().await;
+    let wire: Vec<Value> = waypoints().iter().map(|p| json!({"left": p.left, "right": p.right})).collect();
+    let req = json!({"arm": "both", "waypoints": wire, "dt": 0.05});
+    let (_, body) = app.post("/trajectory", &req).await;
+    let mut csv_req = req.clone();
+    csv_req["format"] = json!("csv");
+    let resp = app.client.post(app.url("/trajectory")).json(&csv_req).send().await.unwrap();
+    assert_eq!(resp.status().as_u16(), 200);
+    assert!(resp.headers()["content-type"].to_str().unwrap().starts_with("text/csv"));
+    let text = resp.text().await.unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    let header: Vec<&str> = lines[0].split(',').collect();
+    assert_eq!(header.len(), 1 + 3 * 14);
+    assert_eq!(header[1], "left_s0_position");
+    assert_eq!(header[3 * 7 + 1], "right_s0_position");
+    assert_eq!(lines.len() - 1, body["times"].as_array().unwrap().len());
+    // The last row's positions are the JSON answer's.
+    let row: Vec<f64> = lines.last().unwrap().split(',').map(|x| x.parse().unwrap()).collect();
+    let last = pair_of(body["positions"].as_array().unwrap().last().unwrap());
+    for k in 0..7 {
+        assert_eq!(row[1 + 3 * k], last.left[k]);
+        assert_eq!(row[1 + 3 * (7 + k)], last.right[k]);
+    }
+}
+
+fn rot_x(a: f64) -> Mat3 {
+    Mat3::new(1.0, 0.0, 0.0, 0.0, a.cos(), -a.sin(), 0.0, a.sin(), a.cos())
+}
+
+fn pose_json(p: [f64; 3], roll: f64) -> Value {
+    json!({"position": {"x": p[0], "y": p[1], "z": p[2]}, "rpy": {"roll": roll, "pitch": 0.0, "yaw": 0.0}})
+}
+
+/// Both hands on a box 0.3 m long, the left hand placed, the right one held across it; the
+/// start found by the both-arm IK.
+async fn box_start(app: &TestApp) -> (Value, Value, Value) {
+    let left = pose_json([0.75, 0.15, 0.05], std::f64::consts::FRAC_PI_2);
+    let rel = pose_json([0.0, 0.0, 0.3], std::f64::consts::PI);
+    let (status, body) = app
+        .post(
+            "/ik",
+            &json!({"arm": "both", "target": {"left": left}, "relative_pose": rel, "random_seed": 1}),
+        )
+        .await;
+    assert_eq!(status, 200, "{body}");
+    assert_eq!(body["status"], "solved", "{body}");
+    (body["solutions"][0]["joints"].clone(), left, rel)
+}
+
+#[tokio::test]
+async fn a_carry_of_0_3_m_holds_the_relative_pose_at_every_sample() {
+    let app = spawn_app().await;
+    let (start, left, rel) = box_start(&app).await;
+    let robot = Robot::embedded();
+    let kin = arms(&robot, KinematicModel::Urdf);
+    let chains = ArmPair::new(kin.left.chain, kin.right.chain);
+    let x_left_right = Se3::new(rot_x(std::f64::consts::PI), Vec3::new(0.0, 0.0, 0.3));
+    for d in [[0.0, 0.0, 0.3], [-0.3, 0.0, 0.0]] {
+        let end = [0.75 + d[0], 0.15 + d[1], 0.05 + d[2]];
+        let req = json!({"arm": "both", "path": "cartesian", "start": start, "relative_pose": rel,
+                         "waypoints": [pose_json(end, std::f64::consts::FRAC_PI_2)], "dt": 0.01,
+                         "max_linear_speed": 0.2});
+        let (status, body) = app.post("/trajectory", &req).await;
+        assert_eq!(status, 200, "{body}");
+        assert_eq!(body["path"], "cartesian");
+        assert_eq!(body["fraction"], 1.0, "{body:?}");
+        assert!(body.get("stopped_by").is_none());
+        let positions = body["positions"].as_array().unwrap();
+        assert!(positions.len() > 100);
+        let mut worst = (0.0f64, 0.0f64);
+        for (i, p) in positions.iter().enumerate() {
+            let x = hand_poses(chains, &pair_of(p));
+            let e = PoseError::between(&x_left_right, &relative_pose(&x.left, &x.right));
+            worst = (worst.0.max(e.position), worst.1.max(e.orientation));
+            assert!(e.position <= 1e-4 && e.orientation <= 0.1f64.to_radians(), "{d:?} sample {i}: {e:?}");
+        }
+        // The carried frame arrives where asked, both arms at rest.
+        let x_end = hand_poses(chains, &pair_of(positions.last().unwrap())).left;
+        assert!((x_end.translation - Vec3::new(end[0], end[1], end[2])).norm() < 1e-5, "{d:?}");
+        let v_end = body["velocities"].as_array().unwrap().last().unwrap().clone();
+        let v = pair_of(&v_end);
+        assert!(v.left.iter().chain(v.right.iter()).all(|x| x.abs() < 1e-9));
+        // The hand's speed stays within the cap (0.2 m/s), measured between samples.
+        let times = body["times"].as_array().unwrap();
+        for i in 1..positions.len() {
+            let a = hand_poses(chains, &pair_of(&positions[i - 1])).left.translation;
+            let b = hand_poses(chains, &pair_of(&positions[i])).left.translation;
+            let dt = times[i].as_f64().unwrap() - times[i - 1].as_f64().unwrap();
+            assert!((b - a).norm() / dt <= 0.2 * 1.02, "{d:?} sample {i}");
+        }
+        let reported = body["max_relative_error"]["position"].as_f64().unwrap();
+        assert!(reported <= 1e-6, "the IK samples hold it to the IK tolerance: {reported}");
+        let _ = (&left, worst);
+    }
+}
+
+#[tokio::test]
+async fn without_relative_pose_each_hand_follows_its_own_line_in_step() {
+    let app = spawn_app().await;
+    let robot = Robot::embedded();
+    let kin = arms(&robot, KinematicModel::Urdf);
+    let chains = ArmPair::new(kin.left.chain, kin.right.chain);
+    let x0 = hand_poses(chains, &ArmPair::new(QL, QR));
+    let target = |x: &Se3, dz: f64| {
+        let q = nalgebra::UnitQuaternion::from_matrix(&x.rotation);
+        json!({"position": {"x": x.translation.x, "y": x.translation.y, "z": x.translation.z + dz},
+               "orientation": {"w": q.w, "x": q.i, "y": q.j, "z": q.k}})
+    };
+    let req = json!({"arm": "both", "path": "cartesian", "start": {"left": QL, "right": QR},
+                     "waypoints": [{"left": target(&x0.left, 0.1), "right": target(&x0.right, -0.05)}],
+                     "dt": 0.01});
+    let (status, body) = app.post("/trajectory", &req).await;
+    assert_eq!(status, 200, "{body}");
+    assert_eq!(body["fraction"], 1.0, "{body}");
+    let positions = body["positions"].as_array().unwrap();
+    let n = positions.len() - 1;
+    let end = hand_poses(chains, &pair_of(&positions[n]));
+    assert!((end.left.translation.z - (x0.left.translation.z + 0.1)).abs() < 1e-5);
+    assert!((end.right.translation.z - (x0.right.translation.z - 0.05)).abs() < 1e-5);
+    // In step: halfway in time, each hand is halfway along its own line (the same scaling).
+    let mid = hand_poses(chains, &pair_of(&positions[n / 2]));
+    let fl = (mid.left.translation.z - x0.left.translation.z) / 0.1;
+    let fr = (mid.right.translation.z - x0.right.translation.z) / -0.05;
+    assert!((fl - fr).abs() < 0.02, "left {fl}, right {fr}");
+    assert!(fl > 0.2 && fl < 0.8);
+}
+
+#[tokio::test]
+async fn bad_both_arm_trajectories_are_422_at_the_field() {
+    let app = spawn_app().await;
+    let (start, left, rel) = box_start(&app).await;
+    let thirteen: Vec<f64> = QL.iter().chain(QR[..6].iter()).copied().collect();
+    let fourteen: Vec<f64> = QL.iter().chain(QR.iter()).copied().collect();
+    let cases = [
+        (json!({"arm": "both", "waypoints": [thirteen, fourteen]}), "/waypoints/0"),
+        (json!({"arm": "both", "waypoints": [{"left": QL, "middle": QR}, fourteen]}), "/waypoints/0/middle"),
+        (json!({"arm": "both", "waypoints": [{"left": QL}, fourteen]}), "/waypoints/0"),
+        (
+            json!({"arm": "both", "path": "cartesian", "start": start, "relative_pose": rel,
+                   "waypoints": [{"left": left, "right": left}]}),
+            "/waypoints/0",
+        ),
+        (json!({"arm": "left", "waypoints": [QL, QR], "relative_pose": rel}), "/relative_pose"),
+        (
+            json!({"arm": "both", "path": "cartesian", "start": start, "relative_pose": rel,
+                   "waypoints": [left], "profile": "time_optimal"}),
+            "/profile",
+        ),
+        (json!({"arm": "both", "waypoints": [fourteen, fourteen], "relative_pose": rel}), "/relative_pose"),
+        (json!({"arm": "both", "waypoints": [fourteen, fourteen], "format": "svg"}), "/format"),
+    ];
+    for (body, pointer) in cases {
+        let (status, answer) = app.post("/trajectory", &body).await;
+        assert_problem(status, &answer, 422, Some(pointer));
+    }
+}
