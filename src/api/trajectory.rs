@@ -863,7 +863,7 @@ pub enum TrajectoryValid {
 }
 
 /// A positive finite number at `pointer` (times `to_si`), or its default.
-fn positive(v: Option<f64>, default: f64, to_si: f64, pointer: &str, errors: &mut Errors) -> f64 {
+pub(super) fn positive(v: Option<f64>, default: f64, to_si: f64, pointer: &str, errors: &mut Errors) -> f64 {
     match v {
         None => default,
         Some(x) if x.is_finite() && x > 0.0 => x * to_si,

@@ -26,7 +26,7 @@ use super::trajectory::{
     CARTESIAN_BUDGET, DEFAULT_ANGULAR_RESOLUTION, DEFAULT_MAX_ANGULAR_SPEED, DEFAULT_MAX_DEVIATION,
     DEFAULT_MAX_LINEAR_SPEED, DEFAULT_RESOLUTION, JointTrajectoryOut, MAX_POSE_WAYPOINTS, MAX_SAMPLES,
     MAX_WAYPOINTS, MIN_DT, MIN_RESOLUTION, OutputFormat, PathKind, ProfileName, TrajectoryInclude,
-    TrajectoryRequest, check_sampling, parse_caps,
+    TrajectoryRequest, check_sampling, parse_caps, positive,
 };
 use super::wire::pointer::join as join_pointer;
 use super::wire::{
@@ -360,14 +360,6 @@ pub fn validate(
     let frame = c.frame.into();
     let x_base_frame = ArmPair::new(robot.left.x_base_frame(frame), robot.right.x_base_frame(frame));
     let r = unit.rad_per_unit();
-    let positive = |v: Option<f64>, default: f64, to_si: f64, pointer: &str, errors: &mut Errors| match v {
-        None => default,
-        Some(x) if x.is_finite() && x > 0.0 => x * to_si,
-        Some(_) => {
-            errors.push(pointer, "must be a positive finite number");
-            default
-        }
-    };
     let caps_cartesian = CartesianCaps {
         linear_speed: positive(
             req.max_linear_speed,
