@@ -14,8 +14,9 @@ baxter_description directory (BSD; the one this project was given sits at
   src/viewer/assets/robot/LICENSE     the description's licence
 
 The frames are the API's: "<arm>:<joint>" is the joint's child link frame that POST /fk with
-"links": true answers (named s0 ... w2, then hand). Joints that the API does not move (head_pan,
-the gripper fingers) are taken at 0.
+"links": true answers (named s0 ... w2, then hand), and "head" the head_pan joint's child link
+frame (the head and screen turn in it; robot.json gives that joint's origin and axis, so that the
+page places the frame at any head_pan). The gripper fingers are taken at 0.
 
 The triangle budget (--budget, default 40,000; the issue's ceiling is 100,000) counts triangles
 as drawn: a mesh used by both arms counts twice. 40,000 because software rendering (SwiftShader)
@@ -79,6 +80,9 @@ def anchors(root):
         hand = root.find(f"joint[@name='{arm}_hand_joint']")
         if hand is not None:
             out[hand.find("child").get("link")] = f"{arm}:hand"
+    head = root.find("joint[@name='head_pan']")
+    if head is not None:
+        out[head.find("child").get("link")] = "head"
     return out
 
 
@@ -234,12 +238,26 @@ def main():
             aliases[name] = cur
     manifest = {
         "source": "baxter_description (Rethink Robotics, BSD; see LICENSE)",
-        "frames": "base, <arm>:s0 ... <arm>:w2 (the joint's child link frame), <arm>:hand",
+        "frames": "base, <arm>:s0 ... <arm>:w2 (the joint's child link frame), <arm>:hand, head",
         "matrix_layout": "row-major 4x4, x_frame_visual: the visual's pose in its frame, metres",
         "triangles_drawn": drawn,
         "visuals": visuals,
         "aliases": aliases,
     }
+    head = root.find("joint[@name='head_pan']")
+    if head is not None:
+        # The head frame in the base frame is x_base_parent · x_parent_joint · Rot(axis, head_pan).
+        parent_frame, x_base_parent = placements[head.find("parent").get("link")]
+        x_base_joint = x_base_parent @ origin_matrix(head.find("origin"))
+        limit = head.find("limit")
+        manifest["head"] = {
+            "joint": "head_pan",
+            "frame": parent_frame,
+            "x_frame_joint": [round(float(v), 9) for v in x_base_joint.flatten()],
+            "axis": [float(v) for v in head.find("axis").get("xyz").split()],
+            "lower": float(limit.get("lower")),
+            "upper": float(limit.get("upper")),
+        }
     with open(os.path.join(args.out, "robot.json"), "w") as f:
         json.dump(manifest, f, indent=1)
         f.write("\n")
