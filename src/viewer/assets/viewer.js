@@ -26,7 +26,9 @@ const $ = (id) => document.getElementById(id);
 const other = (arm) => (arm === 'left' ? 'right' : 'left');
 
 // Times are performance.now() [ms since navigation start]; marks break down the start.
-const metrics = { t_ready_ms: null, marks: { script: performance.now() }, slider_ms: [], ik_updates: [], frames: 0, requests: 0 };
+// slider_ms: a slider's input event to the first frame drawn with the arm at the new joints;
+// slider_fk_ms: the same event to the readout showing /fk's answer for them.
+const metrics = { t_ready_ms: null, marks: { script: performance.now() }, slider_ms: [], slider_fk_ms: [], ik_updates: [], frames: 0, requests: 0 };
 const viewer = { ready: false, metrics };
 window.baxterViewer = viewer;
 
@@ -264,6 +266,9 @@ const S = {
   waypoints: [],
   trajectory: null,
   driver: { left: 'joints', right: 'joints' }, // what moved the arm last: 'joints' or 'target'
+  headPan: 0, // head_pan [rad]: draws the head and goes to /collision
+  head: null, // the head_pan joint: {x_base_joint, axis, lower, upper}, from robot.json
+  kin: { left: null, right: null }, // each arm's local FK, learned from /fk (see learnKinematics)
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -329,14 +334,42 @@ function addLinkMesh(link, mesh) {
   mesh.userData.baseColor = mesh.material.color.clone();
 }
 
+// The robot's material: flat facets lit by a key light and a headlight fixed to the camera (both
+// in view space), in one short fragment shader. Software rasterisers spend most of a frame in
+// fragment shading: this costs about a third less per frame than MeshLambertMaterial with its
+// three scene lights, and needs no vertex normals (the facet normal comes from screen-space
+// derivatives of the view-space position). `color` is a THREE.Color (linear), as on three's own
+// materials, so that collision colouring can set it.
+class FacetMaterial extends THREE.ShaderMaterial {
+  constructor(color, opacity = 1) {
+    super({
+      uniforms: { color: { value: color }, opacity: { value: opacity } },
+      vertexShader: `varying vec3 vViewPosition;
+void main() {
+  vec4 mv = modelViewMatrix * vec4(position, 1.0);
+  vViewPosition = mv.xyz;
+  gl_Position = projectionMatrix * mv;
+}`,
+      fragmentShader: `uniform vec3 color;
+uniform float opacity;
+varying vec3 vViewPosition;
+const vec3 KEY = vec3(0.40, 0.75, 0.53); // view space, unit: above, right of and behind the camera
+void main() {
+  vec3 n = normalize(cross(dFdx(vViewPosition), dFdy(vViewPosition)));
+  float light = 0.30 + 0.45 * abs(n.z) + 0.55 * max(dot(n, KEY), 0.0);
+  gl_FragColor = vec4(color * light, opacity);
+  #include <colorspace_fragment>
+}`,
+      transparent: opacity < 1,
+    });
+  }
+
+  get color() { return this.uniforms.color.value; }
+}
+
 function material(rgba) {
   const [r, g, b, a] = rgba;
-  return new THREE.MeshLambertMaterial({
-    color: new THREE.Color().setRGB(r, g, b, THREE.SRGBColorSpace),
-    flatShading: true,
-    transparent: a < 1,
-    opacity: a,
-  });
+  return new FacetMaterial(new THREE.Color().setRGB(r, g, b, THREE.SRGBColorSpace), a);
 }
 
 function primitive(g) {
@@ -351,8 +384,22 @@ function primitive(g) {
   return null;
 }
 
-function loadMeshes() {
-  return Promise.all([http('GET', '/viewer/robot/robot.json'), new GLTFLoader().loadAsync('/viewer/robot/robot.glb')]);
+function loadMeshes(manifest) {
+  return Promise.all([manifest, new GLTFLoader().loadAsync('/viewer/robot/robot.glb')]);
+}
+
+// The head_pan joint of robot.json (the description's; the API does not move it): the head frame
+// in the base frame is x_base_joint · Rot(axis, head_pan).
+function readHead(manifest) {
+  const h = manifest && manifest.head;
+  if (!h || h.frame !== 'base') return null;
+  return { x_base_joint: rowMajor(h.x_frame_joint), axis: new THREE.Vector3(...h.axis).normalize(), lower: h.lower, upper: h.upper };
+}
+
+function placeHead() {
+  if (!S.head) return;
+  frameGroup('head').matrix.copy(S.head.x_base_joint).multiply(new THREE.Matrix4().makeRotationAxis(S.head.axis, S.headPan));
+  requestRender();
 }
 
 async function buildFromMeshes(loading) {
@@ -376,29 +423,46 @@ async function buildFromMeshes(loading) {
   frameGroup('base').matrix.identity();
 }
 
-// Shapes listed by GET /robot (the collision model), when it has them: for a robot loaded from
-// another URDF, whose meshes this page does not have.
+// The frame group of a frame named by GET /robot's collision model: "base", "head", a joint's full
+// name ("left_s0": that joint's child link frame, as POST /fk "links" answers it) or
+// "left_hand"/"right_hand"; null for a name this page does not know.
+function shapeFrame(name) {
+  if (name === 'base' || name === 'head') return name;
+  const m = /^(left|right)_(s0|s1|e0|e1|w0|w1|w2|hand)$/.exec(String(name));
+  return m ? `${m[1]}:${m[2]}` : null;
+}
+
+// The shapes of GET /robot's collision model, when it lists them ("collision": {"links": [{"name",
+// "frame", "shapes": [{"shape", "size", "radius", "length", "pose"}]}], ...}; base frame z up,
+// metres): for a robot loaded from another URDF, whose meshes this page does not have.
 function robotShapes(robot) {
+  const links = robot.collision && Array.isArray(robot.collision.links) ? robot.collision.links : [];
   const out = [];
-  const links = robot.links || (robot.collision && robot.collision.links) || [];
-  for (const l of Array.isArray(links) ? links : []) {
-    for (const s of l.shapes || []) out.push({ link: l.name, frame: l.frame, shape: s });
+  for (const l of links) {
+    for (const s of l.shapes || []) out.push({ link: l.name, frame: shapeFrame(l.frame), shape: s });
   }
   return out;
 }
 
+// A box (full lengths x, y, z), sphere or cylinder (along z) in its own frame; null for a mesh (its
+// vertices are not in GET /robot) or an unknown shape.
 function shapeGeometry(s) {
-  const size = s.size && !Array.isArray(s.size) ? [s.size.x, s.size.y, s.size.z] : s.size;
-  return primitive({ type: s.shape || s.type, size, radius: s.radius, length: s.length });
+  if (s.shape === 'box' && s.size) return primitive({ type: 'box', size: [s.size.x, s.size.y, s.size.z] });
+  if (s.shape === 'sphere' || s.shape === 'cylinder') return primitive({ type: s.shape, radius: s.radius, length: s.length });
+  return null;
 }
 
 // Collision shapes from /robot, or (when it lists none) a stick figure along the joint frames.
 function buildFromShapes(firstLinks) {
   const shapes = robotShapes(S.robot);
   let drawn = 0;
+  S.shapes = { listed: shapes.length, drawn: 0, skipped: [] };
   for (const { link, frame, shape } of shapes) {
     const geo = shapeGeometry(shape);
-    if (!geo || !frame) continue;
+    if (!geo || !frame) {
+      S.shapes.skipped.push(`${link} (${shape.shape}${frame ? '' : ', unknown frame'})`);
+      continue;
+    }
     const mesh = new THREE.Mesh(geo, material([0.55, 0.6, 0.68, 1]));
     mesh.matrixAutoUpdate = false;
     if (shape.pose) mesh.matrix.copy(poseMatrix(shape.pose));
@@ -407,6 +471,7 @@ function buildFromShapes(firstLinks) {
     addLinkMesh(link, mesh);
     drawn++;
   }
+  S.shapes.drawn = drawn;
   if (drawn > 0) return;
   // A stick figure: a sphere at each joint frame, a cylinder to the next (the next frame's origin
   // is fixed in this one: a revolute joint turns about its own origin).
@@ -484,9 +549,17 @@ let workspaceCloud = null;
 let handPath = null;
 
 // Rendering on demand: a frame is drawn when something changed; waiters learn when it is drawn.
+// A lazy request (a change that may wait: the closest-distance line moving a little) rides on the
+// next frame drawn for any other reason, or gets its own after LAZY_MS: a software rasteriser
+// takes tens of ms per frame, and a frame drawn for it alone would delay the next slider move's.
+const LAZY_MS = 100;
 let needsRender = true;
+let lazySince = 0;
 let frameWaiters = [];
-function requestRender() { needsRender = true; }
+function requestRender(lazy = false) {
+  if (!lazy) needsRender = true;
+  else if (!lazySince) lazySince = performance.now();
+}
 function nextFrame() {
   requestRender();
   return new Promise((resolve) => frameWaiters.push(resolve));
@@ -503,8 +576,9 @@ function resize() {
 }
 function loop() {
   resize();
-  if (needsRender) {
+  if (needsRender || (lazySince && performance.now() - lazySince >= LAZY_MS)) {
     needsRender = false;
+    lazySince = 0;
     renderer.render(scene, camera);
     metrics.frames++;
     const t = performance.now();
@@ -546,7 +620,10 @@ function buildPanel() {
         S.joints[arm][k] = Number(range.value);
         S.driver[arm] = 'joints';
         showJointValues(arm);
-        updateArm(arm).then(nextFrame).then((t) => metrics.slider_ms.push(t - t0));
+        const predicted = drawPredicted(arm);
+        const confirmed = updateArm(arm);
+        confirmed.then(() => metrics.slider_fk_ms.push(performance.now() - t0));
+        (predicted ? nextFrame() : confirmed.then(nextFrame)).then((t) => metrics.slider_ms.push(t - t0));
       });
       num.addEventListener('change', () => {
         const v = fromUnit(Number(num.value));
@@ -554,13 +631,57 @@ function buildPanel() {
         S.joints[arm][k] = Math.min(j.upper, Math.max(j.lower, v));
         S.driver[arm] = 'joints';
         showJointValues(arm);
-        updateArm(arm);
+        moveArm(arm);
       });
       row.append(label, range, num);
       box.append(row);
     });
     showJointValues(arm);
   }
+  buildHeadControl();
+}
+
+// head_pan: a slider and a numeric field like an arm joint's; it turns the head and screen and
+// goes to /collision.
+function buildHeadControl() {
+  const box = $('joints-head');
+  box.textContent = '';
+  $('head-section').hidden = !S.head;
+  if (!S.head) return;
+  const { lower, upper } = S.head;
+  const row = document.createElement('div');
+  row.className = 'joint';
+  const label = document.createElement('span');
+  label.textContent = 'pan';
+  label.title = `head_pan: [${lower.toFixed(4)}, ${upper.toFixed(4)}] rad`;
+  const range = document.createElement('input');
+  Object.assign(range, { type: 'range', name: 'head_pan', min: lower, max: upper, step: 'any', value: S.headPan });
+  const num = document.createElement('input');
+  Object.assign(num, { type: 'number', name: 'head_pan_value', step: 'any' });
+  range.addEventListener('input', () => setHeadPan(Number(range.value)));
+  num.addEventListener('change', () => {
+    const v = fromUnit(Number(num.value));
+    if (Number.isFinite(v)) setHeadPan(Math.min(upper, Math.max(lower, v)));
+    else showHeadValue();
+  });
+  row.append(label, range, num);
+  box.append(row);
+  showHeadValue();
+}
+
+function showHeadValue() {
+  const row = $('joints-head').querySelector('.joint');
+  if (!row) return;
+  const [range, num] = row.querySelectorAll('input');
+  if (Number(range.value) !== S.headPan) range.value = S.headPan;
+  if (document.activeElement !== num) num.value = fmt(unitAngle(S.headPan), S.unit === 'deg' ? 2 : 4);
+}
+
+function setHeadPan(v) {
+  S.headPan = v;
+  showHeadValue();
+  placeHead();
+  return checkCollisions();
 }
 
 function showJointValues(arm) {
@@ -594,24 +715,92 @@ function showPose(arm) {
 // ---------------------------------------------------------------------------------------------
 // Updates
 
+// Local FK of one arm, to draw a move at once while POST /fk answers. Every arm joint turns about
+// its child link frame's z axis (as in the Baxter URDF), so the frame of joint k in the base frame
+// is x_base_k(q) = x_base_(k-1)(q) · x_(k-1)_k · Rz(q_k), with x_base_(-1) the identity; the fixed
+// parts x_(k-1)_k, and x_w2_hand, are read off one /fk answer with "links": true at joints q0:
+// x_(k-1)_k = x_base_(k-1)(q0)⁻¹ · x_base_k(q0) · Rz(-q0_k). Each later answer is compared with the
+// prediction for its joints: past 1e-9 (a model whose axes are not z) the prediction is off for
+// that arm for good. The readout and the frame at rest are always /fk's.
+const rotZ = (angle) => new THREE.Matrix4().makeRotationZ(angle);
+function learnKinematics(joints, links) {
+  const byName = new Map(links.map((l) => [l.name, poseMatrix(l.pose)]));
+  const x = JOINTS.map((j) => byName.get(j));
+  const hand = byName.get('hand');
+  if (x.some((m) => !m) || !hand) return null;
+  const fixed = x.map((m, k) => (k === 0 ? m.clone() : x[k - 1].clone().invert().multiply(m)).multiply(rotZ(-joints[k])));
+  return { fixed, x_w2_hand: x[6].clone().invert().multiply(hand), ok: true, error: 0 };
+}
+function predictLinks(kin, joints) {
+  const out = {};
+  let m = new THREE.Matrix4();
+  JOINTS.forEach((j, k) => {
+    m = m.clone().multiply(kin.fixed[k]).multiply(rotZ(joints[k]));
+    out[j] = m;
+  });
+  out.hand = m.clone().multiply(kin.x_w2_hand);
+  return out;
+}
+function matrixDiff(a, b) {
+  let d = 0;
+  for (let i = 0; i < 16; i++) d = Math.max(d, Math.abs(a.elements[i] - b.elements[i]));
+  return d;
+}
+
+// Draws the arm at S.joints[arm] from the local FK, when it has one; true if it did.
+function drawPredicted(arm) {
+  const kin = S.kin[arm];
+  if (!kin || !kin.ok) return false;
+  const links = predictLinks(kin, S.joints[arm]);
+  for (const [name, m] of Object.entries(links)) frameGroup(`${arm}:${name}`).matrix.copy(m);
+  if (S.driver[arm] === 'joints') placeTarget(arm, links.hand, true);
+  requestRender();
+  return true;
+}
+
+// A move of the arm's joints (S.joints[arm] already set): drawn at once when the local FK can,
+// confirmed by /fk (the promise resolves when its answer is shown).
+function moveArm(arm) {
+  drawPredicted(arm);
+  return updateArm(arm);
+}
+
 // FK of one arm: every joint frame in the base frame (to draw), and the hand in S.frame.
 function armUpdater(arm) {
   return coalesced(`fk-${arm}`, async () => {
     const joints = S.joints[arm].slice();
     const frame = S.frame;
+    // The collision check needs only the joints: it goes out with /fk, not after it.
+    checkCollisions();
     const [base, chosen] = await Promise.all([
       call('fk', { arm, joints, links: true }),
       frame === 'base' ? null : call('fk', { arm, joints, frame }),
     ]);
-    for (const l of base.links) frameGroup(`${arm}:${l.name}`).matrix.copy(poseMatrix(l.pose));
+    const kin = S.kin[arm];
+    const answer = base.links.map((l) => [l.name, poseMatrix(l.pose)]);
+    if (!kin) S.kin[arm] = learnKinematics(joints, base.links);
+    else if (kin.ok) {
+      const predicted = predictLinks(kin, joints);
+      const error = Math.max(...answer.map(([name, m]) => (predicted[name] ? matrixDiff(predicted[name], m) : Infinity)));
+      if (error > 1e-9) Object.assign(kin, { ok: false, error });
+    }
+    // Joints moved on since this request: the newer prediction stays on screen, a newer /fk is queued.
+    const current = S.joints[arm].every((v, k) => v === joints[k]);
+    if (current || !(S.kin[arm] && S.kin[arm].ok)) {
+      let moved = false;
+      for (const [name, m] of answer) {
+        const g = frameGroup(`${arm}:${name}`);
+        if (matrixDiff(g.matrix, m) > 1e-9) moved = true;
+        g.matrix.copy(m);
+      }
+      if (moved) requestRender();
+    }
     S.handBase[arm] = poseMatrix(base.pose);
     S.pose[arm] = (chosen || base).pose;
     S.poseJoints = S.poseJoints || {};
     S.poseJoints[arm] = joints;
-    if (S.driver[arm] === 'joints') placeTarget(arm, S.handBase[arm], true);
+    if (S.driver[arm] === 'joints' && current) placeTarget(arm, S.handBase[arm], true);
     showPose(arm);
-    requestRender();
-    checkCollisions();
     if ($('show-ellipsoid').checked && $('overlay-arm').value === arm) updateEllipsoid();
   });
 }
@@ -666,7 +855,7 @@ function ikTracker(arm) {
     if (joints) {
       S.joints[arm] = joints;
       showJointValues(arm);
-      await updateArm(arm);
+      await moveArm(arm);
       metrics.ik_updates.push(performance.now());
     }
   });
@@ -679,9 +868,10 @@ const checkCollisions = coalesced('collision', async () => {
   if (!S.features.collision) return;
   const joints = { left: S.joints.left.slice(), right: S.joints.right.slice() };
   const body = { arm: 'both', joints, distances: true };
+  if (S.head) body.head_pan = S.headPan;
   if (S.obstacles.length) body.obstacles = obstacleSpecs();
   const res = await call('collision', body);
-  S.collision = { ...res, joints };
+  S.collision = { ...res, joints, head_pan: body.head_pan };
   showCollisions();
 });
 
@@ -691,21 +881,26 @@ function linkFor(name) {
   return null;
 }
 
+let shownRed = '';
 function showCollisions() {
   const res = S.collision;
-  for (const meshes of linkMeshes.values()) for (const m of meshes) m.material.color.copy(m.userData.baseColor);
-  for (const o of S.obstacles) o.mesh.material.color.set(0x8899aa);
   const colliding = (res && res.colliding) || [];
+  const red = new Set();
   for (const c of colliding) {
     for (const n of [c.a, c.b]) {
       const link = linkFor(n);
-      if (link) for (const m of linkMeshes.get(link)) m.material.color.copy(RED);
-      const o = S.obstacles.find((x) => x.name === n);
-      if (o) o.mesh.material.color.copy(RED);
+      if (link) red.add(`link:${link}`);
+      if (S.obstacles.some((x) => x.name === n)) red.add(`obstacle:${n}`);
     }
   }
+  for (const [link, meshes] of linkMeshes) for (const m of meshes) m.material.color.copy(red.has(`link:${link}`) ? RED : m.userData.baseColor);
+  for (const o of S.obstacles) o.mesh.material.color.set(red.has(`obstacle:${o.name}`) ? RED : 0x8899aa);
+  // Colours that changed are drawn at once; the closest-distance line alone may wait (lazy).
+  const key = [...red].sort().join(',') + '|' + S.obstacles.map((o) => o.name).join(',');
+  const recoloured = key !== shownRed;
+  shownRed = key;
   const info = $('collision-info');
-  if (!res) { info.textContent = S.features.collision ? '…' : 'this server has no POST /collision'; return; }
+  if (!res) { info.textContent = S.features.collision ? '…' : 'this server has no POST /collision'; requestRender(); return; }
   const lines = [];
   lines.push(colliding.length ? `IN COLLISION: ${colliding.length} pair(s)` : 'no collision');
   for (const c of colliding.slice(0, 8)) lines.push(`  ${c.a} – ${c.b}${c.depth != null ? ` (${(c.depth * 1000).toFixed(1)} mm deep)` : ''}`);
@@ -729,7 +924,7 @@ function showCollisions() {
   } else {
     closestLine.visible = false;
   }
-  requestRender();
+  requestRender(!recoloured);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -883,7 +1078,7 @@ function setArmFromTrajectory(t) {
   S.joints[arm] = q.slice();
   S.driver[arm] = 'joints';
   showJointValues(arm);
-  updateArm(arm);
+  moveArm(arm);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -904,6 +1099,7 @@ viewer.state = () => ({
   joints: { left: jointsObject(S.joints.left), right: jointsObject(S.joints.right) },
   pose: { left: S.pose.left, right: S.pose.right },
   frame: S.frame,
+  head_pan: S.headPan,
   collisions: (S.collision && S.collision.colliding) || [],
   in_collision: S.collision ? Boolean(S.collision.in_collision) : null,
   min_distance: S.collision && S.collision.min_distance != null ? S.collision.min_distance : null,
@@ -911,6 +1107,8 @@ viewer.state = () => ({
   obstacles: S.obstacles.map((o) => o.name),
   features: { ...S.features },
   triangles: S.triangles || null,
+  shapes: S.shapes || null,
+  local_fk: { left: S.kin.left ? S.kin.left.ok : null, right: S.kin.right ? S.kin.right.ok : null },
 });
 
 viewer.setJoints = async (arm, array) => {
@@ -918,7 +1116,7 @@ viewer.setJoints = async (arm, array) => {
   S.joints[arm] = q.slice();
   S.driver[arm] = 'joints';
   showJointValues(arm);
-  await updateArm(arm);
+  await moveArm(arm);
   await settled();
   await nextFrame();
   return viewer.state();
@@ -935,6 +1133,14 @@ viewer.setTarget = async (arm, pose) => {
   return viewer.state();
 };
 
+viewer.setHeadPan = async (rad) => {
+  if (!S.head) throw new Error('setHeadPan: this robot has no head_pan joint');
+  if (!Number.isFinite(rad) || rad < S.head.lower - 1e-9 || rad > S.head.upper + 1e-9) throw new Error(`head_pan = ${rad} is outside [${S.head.lower}, ${S.head.upper}]`);
+  await setHeadPan(rad);
+  await settled();
+  await nextFrame();
+  return viewer.state();
+};
 viewer.addObstacle = async (spec) => { await addObstacle(spec || {}); await settled(); return viewer.state(); };
 viewer.clearObstacles = async () => { await clearObstacles(); await settled(); return viewer.state(); };
 viewer.settled = settled;
@@ -952,7 +1158,7 @@ viewer._overlays = () => ({ ellipsoid: ellipsoid.visible, workspace: Boolean(wor
 
 function wire() {
   $('frame').addEventListener('change', () => { S.frame = $('frame').value; ARMS.forEach(updateArm); });
-  $('unit').addEventListener('change', () => { S.unit = $('unit').value; ARMS.forEach((a) => { showJointValues(a); showPose(a); }); });
+  $('unit').addEventListener('change', () => { S.unit = $('unit').value; ARMS.forEach((a) => { showJointValues(a); showPose(a); }); showHeadValue(); });
   $('gizmos').addEventListener('change', () => {
     const on = $('gizmos').checked;
     for (const arm of ARMS) { gizmos[arm].enabled = on; gizmos[arm].getHelper().visible = on; targets[arm].visible = on; }
@@ -964,7 +1170,7 @@ function wire() {
         S.joints[arm] = POSES[name][arm].map((v, k) => Math.min(S.limits[arm][k][1], Math.max(S.limits[arm][k][0], v)));
         S.driver[arm] = 'joints';
         showJointValues(arm);
-        updateArm(arm);
+        moveArm(arm);
       }
     });
   }
@@ -990,11 +1196,13 @@ async function start() {
   // The meshes load while the model and the API description arrive; they are used only for the
   // embedded robot (a --urdf robot is drawn from its collision shapes).
   const shapesOnly = /[?&]shapes=collision/.test(location.search);
-  const meshes = shapesOnly ? null : loadMeshes();
+  const manifest = http('GET', '/viewer/robot/robot.json');
+  const meshes = shapesOnly ? null : loadMeshes(manifest);
   if (meshes) meshes.catch(() => {});
-  const [robot, doc] = await Promise.all([http('GET', '/robot'), http('GET', '/openapi.json')]);
+  const [robot, doc, description] = await Promise.all([http('GET', '/robot'), http('GET', '/openapi.json'), manifest]);
   metrics.marks.model = performance.now();
   S.robot = robot;
+  S.head = readHead(description);
   const paths = doc.paths || {};
   const text = JSON.stringify(doc);
   S.features = {
@@ -1018,6 +1226,7 @@ async function start() {
   }
   const useMeshes = robot.source === 'embedded' && !shapesOnly;
   if (useMeshes) await buildFromMeshes(meshes);
+  placeHead();
   metrics.marks.meshes = performance.now();
   await Promise.all(ARMS.map(updateArm));
   metrics.marks.fk = performance.now();
@@ -1034,7 +1243,12 @@ async function start() {
   await nextFrame();
   metrics.t_ready_ms = performance.now();
   viewer.ready = true;
-  setStatus(`${robot.name} (${robot.source}) · ${S.triangles ? `${S.triangles} triangles` : 'collision shapes'} · ${S.features.ws ? 'WebSocket' : 'HTTP'}${S.features.collision ? ' · collisions' : ''}`);
+  let drawnAs = `${S.triangles} triangles`;
+  if (!useMeshes) {
+    const sh = S.shapes;
+    drawnAs = sh && sh.drawn ? `${sh.drawn} collision shapes${sh.skipped.length ? ` (${sh.skipped.length} not drawn: meshes, whose vertices GET /robot does not list)` : ''}` : 'stick figure (GET /robot lists no collision shapes)';
+  }
+  setStatus(`${robot.name} (${robot.source}) · ${drawnAs} · ${S.features.ws ? 'WebSocket' : 'HTTP'}${S.features.collision ? ' · collisions' : ''}`);
   $('hud').textContent = 'drag: orbit · gizmo: move a hand target (t translate, r rotate)';
 }
 
