@@ -356,7 +356,7 @@ varying vec3 vViewPosition;
 const vec3 KEY = vec3(0.40, 0.75, 0.53); // view space, unit: above, right of and behind the camera
 void main() {
   vec3 n = normalize(cross(dFdx(vViewPosition), dFdy(vViewPosition)));
-  float light = 0.30 + 0.45 * abs(n.z) + 0.55 * max(dot(n, KEY), 0.0);
+  float light = 0.30 + 0.25 * abs(n.z) + 0.95 * max(dot(n, KEY), 0.0);
   gl_FragColor = vec4(color * light, opacity);
   #include <colorspace_fragment>
 }`,
@@ -748,7 +748,10 @@ function matrixDiff(a, b) {
 }
 
 // Draws the arm at S.joints[arm] from the local FK, when it has one; true if it did.
+// `/?predict=0` turns the prediction off (to compare).
+const PREDICT = !/[?&]predict=0/.test(location.search);
 function drawPredicted(arm) {
+  if (!PREDICT) return false;
   const kin = S.kin[arm];
   if (!kin || !kin.ok) return false;
   const links = predictLinks(kin, S.joints[arm]);
@@ -771,10 +774,12 @@ function armUpdater(arm) {
     const joints = S.joints[arm].slice();
     const frame = S.frame;
     // The collision check needs only the joints: it goes out with /fk, not after it.
-    checkCollisions();
+    const collided = checkCollisions();
+    // Without the local prediction, the frame waits for both answers: one frame per move.
     const [base, chosen] = await Promise.all([
       call('fk', { arm, joints, links: true }),
       frame === 'base' ? null : call('fk', { arm, joints, frame }),
+      PREDICT ? null : collided,
     ]);
     const kin = S.kin[arm];
     const answer = base.links.map((l) => [l.name, poseMatrix(l.pose)]);
@@ -910,7 +915,7 @@ function showCollisions() {
   }
   info.textContent = lines.join('\n');
   info.className = colliding.length ? 'bad' : 'ok';
-  info.style.whiteSpace = 'pre';
+  info.style.whiteSpace = 'pre-wrap';
   const cl = res.closest;
   if (cl && cl.point_a && cl.point_b) {
     // Witness points in the base frame, [x, y, z] in metres.
