@@ -2,9 +2,10 @@
 # The viewer in a real browser: installs Debian's chromium and chromium-driver when missing and
 # selenium (PyPI) into a venv under target/, starts the release binary on loopback and runs
 # tests/browser/test_viewer.py against it (checks, performance numbers, a screenshot in
-# target/browser/viewer.png). README_SCREENSHOT=docs/viewer.png also refreshes the README's
+# target/browser/viewer.png), then tests/browser/test_viewer_head_shapes.py (head_pan, the
+# collision-shape view). README_SCREENSHOT=docs/viewer.png also refreshes the README's
 # picture. GOALS=report prints a missed performance goal instead of failing (a busy host).
-# Exit status: the test's.
+# Exit status: non-zero if either test failed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -38,6 +39,8 @@ args=(--screenshot target/browser/viewer.png --auth-base "http://127.0.0.1:$AUTH
 [ -n "${README_SCREENSHOT:-}" ] && args+=(--readme-screenshot "$README_SCREENSHOT")
 status=0
 "$VENV/bin/python" tests/browser/test_viewer.py "http://127.0.0.1:$PORT" "${args[@]}" || status=$?
+# The head (head_pan) and the collision-shape view; the slider's frame and readout latencies.
+"$VENV/bin/python" tests/browser/test_viewer_head_shapes.py "http://127.0.0.1:$PORT" || status=$?
 if [ "$status" != 0 ]; then
   echo "browser: server log (last lines):" >&2
   tail -n 20 "$WORK/server.log" >&2 || true
