@@ -574,8 +574,28 @@ function resize() {
     needsRender = true;
   }
 }
+// Readouts written at the next animation frame, in the same task as the frame drawn then: every
+// change of the page costs a compositor frame (tens of ms with a software rasteriser), so an
+// answer's text joins the next move's picture instead of taking a frame of its own. Keyed: a
+// newer write of the same readout replaces an older one still waiting.
+const panelWrites = new Map();
+let panelWaiters = [];
+function writeLater(key, write) { panelWrites.set(key, write); }
+// Resolves once the writes waiting now (if any) are on the page [performance.now() ms].
+function panelWritten() { return new Promise((resolve) => panelWaiters.push(resolve)); }
+function flushPanel() {
+  const writes = [...panelWrites.values()];
+  panelWrites.clear();
+  writes.forEach((w) => w());
+  const t = performance.now();
+  const w = panelWaiters;
+  panelWaiters = [];
+  w.forEach((f) => f(t));
+}
+
 function loop() {
   resize();
+  flushPanel();
   if (needsRender || (lazySince && performance.now() - lazySince >= LAZY_MS)) {
     needsRender = false;
     lazySince = 0;
@@ -622,7 +642,7 @@ function buildPanel() {
         showJointValues(arm);
         const predicted = drawPredicted(arm);
         const confirmed = updateArm(arm);
-        confirmed.then(() => metrics.slider_fk_ms.push(performance.now() - t0));
+        confirmed.then(panelWritten).then((t) => metrics.slider_fk_ms.push(t - t0));
         (predicted ? nextFrame() : confirmed.then(nextFrame)).then((t) => metrics.slider_ms.push(t - t0));
       });
       num.addEventListener('change', () => {
@@ -805,7 +825,7 @@ function armUpdater(arm) {
     S.poseJoints = S.poseJoints || {};
     S.poseJoints[arm] = joints;
     if (S.driver[arm] === 'joints' && current) placeTarget(arm, S.handBase[arm], true);
-    showPose(arm);
+    writeLater(`pose-${arm}`, () => showPose(arm));
     if ($('show-ellipsoid').checked && $('overlay-arm').value === arm) updateEllipsoid();
   });
 }
@@ -906,16 +926,7 @@ function showCollisions() {
   shownRed = key;
   const info = $('collision-info');
   if (!res) { info.textContent = S.features.collision ? '…' : 'this server has no POST /collision'; requestRender(); return; }
-  const lines = [];
-  lines.push(colliding.length ? `IN COLLISION: ${colliding.length} pair(s)` : 'no collision');
-  for (const c of colliding.slice(0, 8)) lines.push(`  ${c.a} – ${c.b}${c.depth != null ? ` (${(c.depth * 1000).toFixed(1)} mm deep)` : ''}`);
-  if (res.min_distance != null) {
-    const cl = res.closest;
-    lines.push(`min distance ${(res.min_distance * 1000).toFixed(1)} mm${cl ? ` (${cl.a} – ${cl.b})` : ''}`);
-  }
-  info.textContent = lines.join('\n');
-  info.className = colliding.length ? 'bad' : 'ok';
-  info.style.whiteSpace = 'pre-wrap';
+  writeLater('collision', () => showCollisionText(res, colliding));
   const cl = res.closest;
   if (cl && cl.point_a && cl.point_b) {
     // Witness points in the base frame, [x, y, z] in metres.
@@ -930,6 +941,20 @@ function showCollisions() {
     closestLine.visible = false;
   }
   requestRender(!recoloured);
+}
+
+function showCollisionText(res, colliding) {
+  const info = $('collision-info');
+  const lines = [];
+  lines.push(colliding.length ? `IN COLLISION: ${colliding.length} pair(s)` : 'no collision');
+  for (const c of colliding.slice(0, 8)) lines.push(`  ${c.a} – ${c.b}${c.depth != null ? ` (${(c.depth * 1000).toFixed(1)} mm deep)` : ''}`);
+  if (res.min_distance != null) {
+    const cl = res.closest;
+    lines.push(`min distance ${(res.min_distance * 1000).toFixed(1)} mm${cl ? ` (${cl.a} – ${cl.b})` : ''}`);
+  }
+  info.textContent = lines.join('\n');
+  info.className = colliding.length ? 'bad' : 'ok';
+  info.style.whiteSpace = 'pre-wrap';
 }
 
 // ---------------------------------------------------------------------------------------------
