@@ -18,9 +18,11 @@ The frames are the API's: "<arm>:<joint>" is the joint's child link frame that P
 frame (the head and screen turn in it; robot.json gives that joint's origin and axis, so that the
 page places the frame at any head_pan). The gripper fingers are taken at 0.
 
-The triangle budget (--budget, default 40,000; the issue's ceiling is 100,000) counts triangles
-as drawn: a mesh used by both arms counts twice. 40,000 because software rendering (SwiftShader)
-is bound by triangles: a frame of the 95,000-triangle set took about twice as long. Offline; needs numpy, trimesh, pycollada and fast-simplification
+The triangle budget (--budget, default 30,000; the issue's ceiling is 100,000) counts triangles
+as drawn: a mesh used by both arms counts twice. 30,000 because software rendering (SwiftShader)
+is bound by triangles, not pixels: a frame of the 95,000-triangle set took about twice as long as
+one of 40,000, and 30,000 took about 7 ms less per slider move than 40,000 (halving the pixels
+changed little); below that the torso's facets turn spiky. Offline; needs numpy, trimesh, pycollada and fast-simplification
 (scripts/viewer_assets.requirements.txt). Run from the repository root:
 
   python3 scripts/viewer_assets.py --description ../shared/reference/baxter_description
@@ -145,7 +147,7 @@ def main():
     ap.add_argument("--description", required=True, help="baxter_description directory (meshes/, LICENSE)")
     ap.add_argument("--urdf", default="src/model/baxter.urdf")
     ap.add_argument("--out", default="src/viewer/assets/robot")
-    ap.add_argument("--budget", type=int, default=40_000, help="triangles drawn in all")
+    ap.add_argument("--budget", type=int, default=30_000, help="triangles drawn in all")
     args = ap.parse_args()
 
     root = ET.parse(args.urdf).getroot()
