@@ -246,6 +246,11 @@ def main():
         lat = driver.execute_script("return baxterViewer.metrics.slider_ms")
         numbers["slider_p50_ms"] = statistics.median(lat)
         numbers["slider_p95_ms"] = percentile(lat, 0.95)
+        js(driver, "await baxterViewer.settled(); await baxterViewer.nextFrame();")
+        readout = driver.execute_script("return baxterViewer.metrics.slider_fk_ms || []")
+        if readout:
+            numbers["slider_readout_p50_ms"] = statistics.median(readout)
+            numbers["slider_readout_p95_ms"] = percentile(readout, 0.95)
 
         # setTarget to a reachable pose (the hand pose of another configuration).
         js(driver, "await baxterViewer.setJoints('left', [-0.08, -1.0, -1.19, 1.94, 0.67, 1.03, -0.5]);")
@@ -425,6 +430,8 @@ def main():
         ("ready", "ready_ms", "ms", "<=", GOALS["ready_ms"]),
         ("slider move to drawn frame, p50", "slider_p50_ms", "ms", None, None),
         ("slider move to drawn frame, p95", "slider_p95_ms", "ms", "<=", GOALS["slider_p95_ms"]),
+        ("slider move to /fk's readout on the page, p50", "slider_readout_p50_ms", "ms", None, None),
+        ("slider move to /fk's readout on the page, p95", "slider_readout_p95_ms", "ms", None, None),
         ("drag-IK loop", "drag_ik_per_s", "updates/s", ">=", GOALS["drag_ik_per_s"]),
         ("total transfer of the page load", "transfer_bytes", "bytes", "<=", GOALS["transfer_bytes"]),
         ("transfer of the whole session (two page loads, workspace cloud)", "session_transfer_bytes", "bytes", None, None),

@@ -7,10 +7,11 @@ Checks what a user sees: a head_pan slider within the URDF's limits turns the he
 the head_pan joint and goes to POST /collision (the screen hits a raised arm at one pan and not
 at another, as /collision answers directly); a slider move is drawn from the page's local FK,
 which agrees with every /fk answer; the slider's readout latency (input to /fk's answer shown)
-is printed beside the frame latency. For a robot drawn from its collision shapes (/?shapes=collision),
-every box, sphere and cylinder that GET /robot lists is drawn in the frame it names, at the pose it
-gives (checked against POST /fk "links"); without a "collision" field the stick figure is checked
-instead, and the skip is said. Ends with "browser: N passed, M failed".
+is printed beside the frame latency. For a robot drawn from its collision shapes
+(/?shapes=collision), every box, sphere, cylinder and capsule that GET /robot lists is drawn in
+the frame it names, at the pose it gives (checked against POST /fk "links"); without a
+"collision" field the stick figure is checked instead, and the skip is said. Ends with
+"browser: N passed, M failed".
 """
 
 import json
@@ -157,12 +158,12 @@ def shapes_checks(driver, base):
         (link["name"], link["frame"], s)
         for link in robot["collision"]["links"]
         for s in link["shapes"]
-        if s["shape"] in ("box", "sphere", "cylinder")
+        if s["shape"] in ("box", "sphere", "cylinder", "capsule")
     ]
     shapes = st.get("shapes") or {}
     unknown = [x for x in shapes.get("skipped", []) if "unknown frame" in x]
     check(
-        "every box, sphere and cylinder of GET /robot is drawn, in a frame the page knows",
+        "every box, sphere, cylinder and capsule of GET /robot is drawn, in a frame the page knows",
         ok and not errors and shapes.get("drawn") == len(drawable) and not unknown,
         f"drawn {shapes.get('drawn')} of {len(drawable)}; unknown frames {unknown[:3]}; errors {[e['message'][:120] for e in errors[:2]]}",
     )

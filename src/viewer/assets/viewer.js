@@ -433,8 +433,9 @@ function shapeFrame(name) {
 }
 
 // The shapes of GET /robot's collision model, when it lists them ("collision": {"links": [{"name",
-// "frame", "shapes": [{"shape", "size", "radius", "length", "pose"}]}], ...}; base frame z up,
-// metres): for a robot loaded from another URDF, whose meshes this page does not have.
+// "frame", "shapes": [{"shape", "size", "radius", "length", "pose"}]}], "checked_pairs",
+// "disabled_pairs"}; base frame z up, metres): for a robot loaded from another URDF, whose meshes
+// this page does not have.
 function robotShapes(robot) {
   const links = robot.collision && Array.isArray(robot.collision.links) ? robot.collision.links : [];
   const out = [];
@@ -444,11 +445,12 @@ function robotShapes(robot) {
   return out;
 }
 
-// A box (full lengths x, y, z), sphere or cylinder (along z) in its own frame; null for a mesh (its
-// vertices are not in GET /robot) or an unknown shape.
+// A box (full lengths x, y, z), sphere, cylinder (along z, full length) or capsule (along z, the
+// length of its flat part) in its own frame; null for a mesh (its vertices are not in GET /robot)
+// or an unknown shape.
 function shapeGeometry(s) {
   if (s.shape === 'box' && s.size) return primitive({ type: 'box', size: [s.size.x, s.size.y, s.size.z] });
-  if (s.shape === 'sphere' || s.shape === 'cylinder') return primitive({ type: s.shape, radius: s.radius, length: s.length });
+  if (['sphere', 'cylinder', 'capsule'].includes(s.shape)) return primitive({ type: s.shape, radius: s.radius, length: s.length });
   return null;
 }
 
