@@ -176,6 +176,10 @@ def shapes_checks(driver, base):
         for link in answer["links"]:
             fk[f"{arm}_{link['name']}"] = pose_matrix(link["pose"])
     fk["base"] = [[1 if i == j else 0 for j in range(4)] for i in range(4)]
+    # The head frame at the page's head_pan (0 here): the head_pan joint's origin.
+    origin = [float(v) for v in ET.parse(URDF).getroot().find("joint[@name='head_pan']/origin").get("xyz").split()]
+    if st.get("head_pan") == 0:
+        fk["head"] = [[1, 0, 0, origin[0]], [0, 1, 0, origin[1]], [0, 0, 1, origin[2]], [0, 0, 0, 1]]
     worst, compared = 0.0, 0
     drawn = driver.execute_script(
         "const {scene} = baxterViewer._debug(); scene.updateMatrixWorld(true); const out = [];"
