@@ -1252,6 +1252,12 @@ async function start() {
   buildPanel();
   wire();
   showWaypoints();
+  if (!S.features.ikAvoid) {
+    // This server's /ik takes no avoid_collisions: say so rather than offer a switch that does nothing.
+    $('avoid').checked = false;
+    $('avoid').disabled = true;
+    $('avoid').parentElement.title = "this server's POST /ik has no avoid_collisions";
+  }
   if (!S.features.collision) {
     $('avoid').disabled = true;
     $('collision-info').textContent = 'this server has no POST /collision';
