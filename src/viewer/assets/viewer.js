@@ -335,10 +335,9 @@ function addLinkMesh(link, mesh) {
 }
 
 // The robot's material: flat facets lit by a key light and a headlight fixed to the camera (both
-// in view space), in one short fragment shader. Software rasterisers spend most of a frame in
-// fragment shading: this costs about a third less per frame than MeshLambertMaterial with its
-// three scene lights, and needs no vertex normals (the facet normal comes from screen-space
-// derivatives of the view-space position). `color` is a THREE.Color (linear), as on three's own
+// in view space), in one short fragment shader: with SwiftShader a frame cost about 20 ms less
+// than with MeshLambertMaterial and its three scene lights (flat shaded too). It needs no vertex
+// normals: the facet normal comes from screen-space derivatives of the view-space position. `color` is a THREE.Color (linear), as on three's own
 // materials, so that collision colouring can set it.
 class FacetMaterial extends THREE.ShaderMaterial {
   constructor(color, opacity = 1) {
@@ -784,7 +783,8 @@ function drawPredicted(arm) {
 }
 
 // A move of the arm's joints (S.joints[arm] already set): drawn at once when the local FK can,
-// confirmed by /fk (the promise resolves when its answer is shown).
+// confirmed by /fk (the promise resolves when its answer is applied; its readout is written at the
+// next animation frame).
 function moveArm(arm) {
   drawPredicted(arm);
   return updateArm(arm);
