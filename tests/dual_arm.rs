@@ -7,7 +7,7 @@
 use std::time::{Duration, Instant};
 
 use baxter_kinematics::kinematics::dual::carry::{
-    CarryProblem, InStepProblem, Sampling, StopReason, carry, in_step, interpolate, time_path,
+    CarryProblem, InStepProblem, Sampling, StopReason, carry, in_step, interpolate,
 };
 use baxter_kinematics::kinematics::dual::ik::{AcceptAll, DualIkError, DualIkProblem, PoseError, solve};
 use baxter_kinematics::kinematics::dual::{
@@ -18,6 +18,7 @@ use baxter_kinematics::kinematics::ik::{DISTINCT_SOLUTION_GAP, IkMode, IkStatus,
 use baxter_kinematics::math::{Mat3, Se3, Vec3};
 use baxter_kinematics::model::{JointVector, KinematicModel, N_JOINTS, Robot};
 use baxter_kinematics::trajectory::Profile;
+use baxter_kinematics::trajectory::both_arms::time_path;
 use proptest::prelude::*;
 
 fn robot() -> &'static Robot {

@@ -12,7 +12,7 @@
 //! | [`in_step`] | each hand along its own lines, in step ([`dual::carry::in_step`]) |
 //!
 //! The two Cartesian kinds are joint samples `q_i` of the path parameter `σ_i = i/N`, timed by
-//! one rest-to-rest scaling `σ(t)` ([`dual::carry::time_path_capped`]); between samples the
+//! one rest-to-rest scaling `σ(t)` ([`time_path_capped`]); between samples the
 //! joints follow the cubic Hermite curve through them with central-difference tangents
 //! (Catmull–Rom), so positions pass through every sample and velocities are continuous:
 //! `q̇ = q_σ σ̇`, `q̈ = q_σσ σ̇² + q_σ σ̈`.
@@ -23,9 +23,11 @@ use super::output::{self, JointTrajectory};
 use super::time_optimal::{
     self as optimal, BothArms, Effort, Limits, Settings, TimeOptimalError, TimeOptimalTrajectory,
 };
-use super::{JointState, PlanError, Profile, TimingLimits, Trajectory, plan, sample_count, sample_times};
+use super::{
+    JointState, PlanError, Profile, TimeScaling, TimingLimits, Trajectory, plan, sample_count, sample_times,
+};
 use crate::kinematics::dual::carry::{
-    self as dual_carry, CarryError, CarryPath, CarryProblem, InStepProblem, TimedPath, time_path_capped,
+    self as dual_carry, CarryError, CarryPath, CarryProblem, InStepProblem,
 };
 use crate::kinematics::dual::ik::PairFilter;
 use crate::kinematics::dual::{ArmKinematics, ArmPair, DUAL_JOINTS, DualJointVector};
@@ -312,6 +314,103 @@ impl Sampled {
         let names = joint_names();
         let names: [&str; DUAL_JOINTS] = std::array::from_fn(|k| names[k].as_str());
         output::csv(&names, &self.times, &self.q, &self.v, &self.a)
+    }
+}
+
+/// A both-arm path timed by one rest-to-rest scaling of its path parameter.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TimedPath {
+    /// The scaling of the path parameter `σ ∈ [0, 1]` (sample `i` of `N + 1` at `σ = i/N`).
+    pub scaling: TimeScaling,
+    /// The time of each sample \[s\].
+    pub times: Vec<f64>,
+    /// Bounds on each joint's speed and acceleration over the path \[rad/s, rad/s²\]: from the
+    /// path's finite differences and the scaling's peaks.
+    pub peak_velocity: DualJointVector,
+    /// See `peak_velocity`.
+    pub peak_acceleration: DualJointVector,
+}
+
+/// Times a sampled both-arm path (equally spaced in its parameter, as [`dual_carry::carry`] and [`dual_carry::in_step`]
+/// give it within a segment) with one rest-to-rest scaling `σ(t)` of the existing
+/// [`crate::trajectory`] timing, so that both arms start and arrive together.
+///
+/// With `q'` and `q''` the path's first and second central differences in `σ`, the joint
+/// velocity is `q' σ̇` and the acceleration `q'' σ̇² + q' σ̈`; the caps
+/// `σ̇ ≤ min_k V_k / max|q'_k|`, `σ̇² ≤ min_k A_k / (2 max|q''_k|)` and
+/// `|σ̈| ≤ min_k A_k / (2 max|q'_k|)` keep every joint within `velocity` and `acceleration`
+/// (on the sampled derivatives). The shortest scaling of `profile` within them is taken; each
+/// sample's time is where `σ(t) = i/N`. Conservative where the time-optimal timing is not: a
+/// path that is slow only in places is slow everywhere.
+pub fn time_path(
+    path: &[DualJointVector],
+    profile: Profile,
+    velocity: &DualJointVector,
+    acceleration: &DualJointVector,
+) -> TimedPath {
+    time_path_capped(path, profile, velocity, acceleration, f64::INFINITY)
+}
+
+/// [`time_path`] with `σ̇` also at most `rate_cap` \[1/s\] (a Cartesian speed cap: a hand that
+/// travels `d` metres over the path moves at most `d · rate_cap` m/s).
+pub fn time_path_capped(
+    path: &[DualJointVector],
+    profile: Profile,
+    velocity: &DualJointVector,
+    acceleration: &DualJointVector,
+    rate_cap: f64,
+) -> TimedPath {
+    let n = path.len().saturating_sub(1);
+    let mut d1 = [0.0f64; DUAL_JOINTS];
+    let mut d2 = [0.0f64; DUAL_JOINTS];
+    if n >= 1 {
+        let h = 1.0 / n as f64;
+        for i in 0..=n {
+            let (a, b) = (i.saturating_sub(1), (i + 1).min(n));
+            for k in 0..DUAL_JOINTS {
+                d1[k] = d1[k].max(((path[b][k] - path[a][k]) / ((b - a) as f64 * h)).abs());
+                if i > 0 && i < n {
+                    d2[k] = d2[k].max(((path[i + 1][k] - 2.0 * path[i][k] + path[i - 1][k]) / (h * h)).abs());
+                }
+            }
+        }
+    }
+    let (mut rate_cap, mut accel_cap) = (rate_cap, f64::INFINITY);
+    for k in 0..DUAL_JOINTS {
+        if d1[k] > 0.0 {
+            rate_cap = rate_cap.min(velocity[k] / d1[k]);
+            accel_cap = accel_cap.min(acceleration[k] / (2.0 * d1[k]));
+        }
+        if d2[k] > 0.0 {
+            rate_cap = rate_cap.min((acceleration[k] / (2.0 * d2[k])).sqrt());
+        }
+    }
+    let scaling = TimeScaling::shortest(profile, rate_cap, accel_cap);
+    let big_t = scaling.duration;
+    let times = (0..=n)
+        .map(|i| {
+            if i == 0 {
+                return 0.0;
+            }
+            if i == n {
+                return big_t;
+            }
+            // σ(t) is monotone: bisection to 1e-12 of the duration.
+            let target = i as f64 / n as f64;
+            let (mut lo, mut hi) = (0.0, big_t);
+            while hi - lo > 1e-12 * big_t.max(1e-300) {
+                let mid = 0.5 * (lo + hi);
+                if scaling.eval(mid).0 < target { lo = mid } else { hi = mid }
+            }
+            0.5 * (lo + hi)
+        })
+        .collect();
+    let (rate, accel) = if big_t > 0.0 { (scaling.peak_rate(), scaling.peak_accel()) } else { (0.0, 0.0) };
+    TimedPath {
+        scaling,
+        times,
+        peak_velocity: std::array::from_fn(|k| d1[k] * rate),
+        peak_acceleration: std::array::from_fn(|k| d2[k] * rate * rate + d1[k] * accel),
     }
 }
 

@@ -15,20 +15,19 @@
 //! deadline.
 //!
 //! The answer is a path, not a trajectory: joint samples of both arms ([`DualJointVector`]) with
-//! the distance and angle travelled, ready to be timed as one 14-joint path; [`time_path`] times
-//! it with one rest-to-rest scaling of the existing trajectory timing.
+//! the distance and angle travelled, ready to be timed as one 14-joint path (`trajectory::both_arms::time_path` times it with one
+//! rest-to-rest scaling of the existing trajectory timing).
 
 use std::time::Instant;
 
 use nalgebra::Rotation3;
 
 use super::ik::{ArmOptions, DualIkProblem, DualSettings, PairFilter, PoseError, solve_with};
-use super::{ArmKinematics, ArmPair, DUAL_JOINTS, DualJointVector, end_effector, relative_pose};
+use super::{ArmKinematics, ArmPair, DualJointVector, end_effector, relative_pose};
 use crate::kinematics::fk::hand_pose;
 use crate::kinematics::ik::{IkMode, IkStatus, Tolerance, log_so3};
 use crate::math::Se3;
 use crate::model::{JointVector, N_JOINTS, Side};
-use crate::trajectory::{Profile, TimeScaling};
 
 /// Default largest step between samples \[m\] (1 mm).
 pub const DEFAULT_MAX_STEP: f64 = 1e-3;
@@ -502,101 +501,4 @@ fn walk(
         }
     }
     Walk { samples, done, stopped_by: None }
-}
-
-/// A both-arm path timed by one rest-to-rest scaling of its path parameter.
-#[derive(Clone, Debug, PartialEq)]
-pub struct TimedPath {
-    /// The scaling of the path parameter `σ ∈ [0, 1]` (sample `i` of `N + 1` at `σ = i/N`).
-    pub scaling: TimeScaling,
-    /// The time of each sample \[s\].
-    pub times: Vec<f64>,
-    /// Bounds on each joint's speed and acceleration over the path \[rad/s, rad/s²\]: from the
-    /// path's finite differences and the scaling's peaks.
-    pub peak_velocity: DualJointVector,
-    /// See `peak_velocity`.
-    pub peak_acceleration: DualJointVector,
-}
-
-/// Times a sampled both-arm path (equally spaced in its parameter, as [`carry`] and [`in_step`]
-/// give it within a segment) with one rest-to-rest scaling `σ(t)` of the existing
-/// [`crate::trajectory`] timing, so that both arms start and arrive together.
-///
-/// With `q'` and `q''` the path's first and second central differences in `σ`, the joint
-/// velocity is `q' σ̇` and the acceleration `q'' σ̇² + q' σ̈`; the caps
-/// `σ̇ ≤ min_k V_k / max|q'_k|`, `σ̇² ≤ min_k A_k / (2 max|q''_k|)` and
-/// `|σ̈| ≤ min_k A_k / (2 max|q'_k|)` keep every joint within `velocity` and `acceleration`
-/// (on the sampled derivatives). The shortest scaling of `profile` within them is taken; each
-/// sample's time is where `σ(t) = i/N`. Conservative where the time-optimal timing is not: a
-/// path that is slow only in places is slow everywhere.
-pub fn time_path(
-    path: &[DualJointVector],
-    profile: Profile,
-    velocity: &DualJointVector,
-    acceleration: &DualJointVector,
-) -> TimedPath {
-    time_path_capped(path, profile, velocity, acceleration, f64::INFINITY)
-}
-
-/// [`time_path`] with `σ̇` also at most `rate_cap` \[1/s\] (a Cartesian speed cap: a hand that
-/// travels `d` metres over the path moves at most `d · rate_cap` m/s).
-pub fn time_path_capped(
-    path: &[DualJointVector],
-    profile: Profile,
-    velocity: &DualJointVector,
-    acceleration: &DualJointVector,
-    rate_cap: f64,
-) -> TimedPath {
-    let n = path.len().saturating_sub(1);
-    let mut d1 = [0.0f64; DUAL_JOINTS];
-    let mut d2 = [0.0f64; DUAL_JOINTS];
-    if n >= 1 {
-        let h = 1.0 / n as f64;
-        for i in 0..=n {
-            let (a, b) = (i.saturating_sub(1), (i + 1).min(n));
-            for k in 0..DUAL_JOINTS {
-                d1[k] = d1[k].max(((path[b][k] - path[a][k]) / ((b - a) as f64 * h)).abs());
-                if i > 0 && i < n {
-                    d2[k] = d2[k].max(((path[i + 1][k] - 2.0 * path[i][k] + path[i - 1][k]) / (h * h)).abs());
-                }
-            }
-        }
-    }
-    let (mut rate_cap, mut accel_cap) = (rate_cap, f64::INFINITY);
-    for k in 0..DUAL_JOINTS {
-        if d1[k] > 0.0 {
-            rate_cap = rate_cap.min(velocity[k] / d1[k]);
-            accel_cap = accel_cap.min(acceleration[k] / (2.0 * d1[k]));
-        }
-        if d2[k] > 0.0 {
-            rate_cap = rate_cap.min((acceleration[k] / (2.0 * d2[k])).sqrt());
-        }
-    }
-    let scaling = TimeScaling::shortest(profile, rate_cap, accel_cap);
-    let big_t = scaling.duration;
-    let times = (0..=n)
-        .map(|i| {
-            if i == 0 {
-                return 0.0;
-            }
-            if i == n {
-                return big_t;
-            }
-            // σ(t) is monotone: bisection to 1e-12 of the duration.
-            let target = i as f64 / n as f64;
-            let (mut lo, mut hi) = (0.0, big_t);
-            while hi - lo > 1e-12 * big_t.max(1e-300) {
-                let mid = 0.5 * (lo + hi);
-                if scaling.eval(mid).0 < target { lo = mid } else { hi = mid }
-            }
-            0.5 * (lo + hi)
-        })
-        .collect();
-    let (rate, accel) = if big_t > 0.0 { (scaling.peak_rate(), scaling.peak_accel()) } else { (0.0, 0.0) };
-    TimedPath {
-        scaling,
-        times,
-        peak_velocity: std::array::from_fn(|k| d1[k] * rate),
-        peak_acceleration: std::array::from_fn(|k| d2[k] * rate * rate + d1[k] * accel),
-    }
 }
