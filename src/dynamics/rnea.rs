@@ -76,3 +76,96 @@ fn rnea_with_gravity(
     }
     tau
 }
+
+/// The torques along a path `q = f(s)` as `τ = a(s) s̈ + b(s) ṡ² + c(s)` \[N·m\], from one
+/// pass over the joint frames (Pham & Pham 2018, §VI-B; the three RNEA calls
+/// `a = RNEA₀(q, 0, f′)`, `b = RNEA₀(q, f′, f″)` without gravity and `c = g(q)`, sharing the
+/// transforms `X_i`): `q` \[rad\], `dq = f′(s)` \[rad/rad\], `ddq = f″(s)` \[1/rad\].
+///
+/// Returns `[a, b, c]`. By linearity of Table 5.1 in `q̈` and in the base acceleration, `a`
+/// and `c` are RNEA's at zero velocity with accelerations `S f′_i` and `−g` respectively;
+/// `b` is RNEA's at velocity `f′` and acceleration `f″` without gravity.
+#[inline]
+pub fn path_coefficients(
+    model: &DynamicsModel,
+    q: &JointVector,
+    dq: &JointVector,
+    ddq: &JointVector,
+) -> [JointVector; 3] {
+    let mut x = [Se3::identity(); N_JOINTS];
+    let mut f_a = [Force::default(); N_JOINTS];
+    let mut f_b = [Force::default(); N_JOINTS];
+    let mut f_c = [Force::default(); N_JOINTS];
+    let mut acc_a = Motion::zero();
+    let mut vel_b = Motion::zero();
+    let mut acc_b = Motion::zero();
+    let mut acc_c = Motion { angular: Vec3::zeros(), linear: -model.gravity };
+    for i in 0..N_JOINTS {
+        let (s, c) = sin_cos(q[i]);
+        x[i] = model.x_parent_joint[i].then_rot_z(s, c);
+        let inertia = &model.inertias[i];
+        // a: zero velocity, acceleration S f′.
+        acc_a = x[i].motion_to_child(&acc_a);
+        acc_a.angular.z += dq[i];
+        f_a[i] = inertia.mul_motion(&acc_a);
+        // b: velocity f′, acceleration f″, no gravity.
+        vel_b = x[i].motion_to_child(&vel_b);
+        vel_b.angular.z += dq[i];
+        acc_b = x[i].motion_to_child(&acc_b) + vel_b.cross_z(dq[i]);
+        acc_b.angular.z += ddq[i];
+        f_b[i] = inertia.mul_motion(&acc_b) + vel_b.cross_force(&inertia.mul_motion(&vel_b));
+        // c: at rest under gravity (a fictitious base acceleration −g).
+        acc_c = x[i].motion_to_child(&acc_c);
+        f_c[i] = inertia.mul_motion(&acc_c);
+    }
+    let mut out = [[0.0; N_JOINTS]; 3];
+    for i in (0..N_JOINTS).rev() {
+        out[0][i] = f_a[i].angular.z;
+        out[1][i] = f_b[i].angular.z;
+        out[2][i] = f_c[i].angular.z;
+        if i > 0 {
+            let (ua, ub, uc) =
+                (x[i].force_to_parent(&f_a[i]), x[i].force_to_parent(&f_b[i]), x[i].force_to_parent(&f_c[i]));
+            f_a[i - 1] += ua;
+            f_b[i - 1] += ub;
+            f_c[i - 1] += uc;
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::gravity_torques;
+    use crate::model::Robot;
+
+    /// One pass gives the three RNEA calls it replaces.
+    #[test]
+    fn path_coefficients_match_three_rnea_calls() {
+        let arm = Robot::embedded().left;
+        let model = DynamicsModel::new(&arm);
+        let free = model.with_gravity(Vec3::zeros());
+        let q = [0.3, -0.4, 0.2, 1.1, -0.7, 0.9, 0.5];
+        let dq = [0.2, -0.5, 0.1, 0.6, 0.3, -0.4, 0.25];
+        let ddq = [-0.3, 0.1, 0.7, -0.2, 0.05, 0.4, -0.6];
+        let [a, b, c] = path_coefficients(&model, &q, &dq, &ddq);
+        let a_ref = rnea(&free, &q, &[0.0; N_JOINTS], &dq);
+        let b_ref = rnea(&free, &q, &dq, &ddq);
+        let c_ref = gravity_torques(&model, &q);
+        for k in 0..N_JOINTS {
+            assert!((a[k] - a_ref[k]).abs() < 1e-12, "a[{k}]: {} vs {}", a[k], a_ref[k]);
+            assert!((b[k] - b_ref[k]).abs() < 1e-12, "b[{k}]: {} vs {}", b[k], b_ref[k]);
+            assert!((c[k] - c_ref[k]).abs() < 1e-10, "c[{k}]: {} vs {}", c[k], c_ref[k]);
+        }
+        // And τ = a s̈ + b ṡ² + c is the full RNEA along the path.
+        let (sd, sdd) = (0.8, -1.3);
+        let v: JointVector = std::array::from_fn(|k| dq[k] * sd);
+        let acc: JointVector = std::array::from_fn(|k| dq[k] * sdd + ddq[k] * sd * sd);
+        let tau = rnea(&model, &q, &v, &acc);
+        for k in 0..N_JOINTS {
+            let t = a[k] * sdd + b[k] * sd * sd + c[k];
+            assert!((t - tau[k]).abs() < 1e-10, "τ[{k}]: {t} vs {}", tau[k]);
+        }
+    }
+}
