@@ -22,17 +22,39 @@
 //! is the binding one, the forward integration follows it (§V-B).
 //!
 //! This is written from the paper and mirrors the reference implementation's structure (its
-//! 1e-6 tolerance `EPS`, the 1e-3 scan step of the velocity switching-point search, bisection
-//! at the limit curves), so that the tests reproduce MoveIt's published numbers. The result is a
-//! list of phase-plane points `(s, ṡ)` joined by constant path accelerations: timing them gives
-//! `t`, and any `t` is sampled exactly ([`super::time_optimal::PhaseProfile`]).
+//! 1e-6 tolerance `EPS`, bisection at the limit curves), so that the tests reproduce MoveIt's
+//! published numbers. The result is a list of phase-plane points `(s, ṡ)` joined by constant
+//! path accelerations: timing them gives `t`, and any `t` is sampled exactly
+//! ([`super::time_optimal::PhaseProfile`]).
+//!
+//! ## Where it departs from the reference implementation, for speed
+//! - **Straight segments in closed form.** On a line `f′` is constant and `f″ = 0`, so
+//!   `s̈_max = −s̈_min = min_k A_k/|f′_k|` and `ṡ_max^vel` are constants and the acceleration
+//!   limit curve is infinite: a forward or backward profile there is `ṡ² = ṡ_0² ± 2 s̈ (s − s_0)`
+//!   up to the velocity limit and flat along it, taken in one step instead of one per
+//!   millisecond. Arcs are integrated at `time_step` as in the paper.
+//! - **Profiles meet in `(s, ṡ²)`.** A constant path acceleration is a straight line in
+//!   `(s, ṡ²)` (`d(ṡ²)/ds = 2 s̈`), so a backward profile meets the forward one exactly there,
+//!   however long the steps (the reference intersects chords in `(s, ṡ)`; at 1 ms steps the
+//!   two agree to rounding).
+//! - **Each switching point is computed once.** The candidates on the acceleration limit curve
+//!   (eq. 38–41) and the switching points of each arc on the velocity limit curve (eq. 42–43:
+//!   a scan of the arc at [`SCAN_ANGLE`] of its turn, at most [`SCAN_STEP`] of arc length,
+//!   then bisection to `EPS`) are memoised per piece, where the reference scans the rest of the
+//!   path again after every stop of the forward integration. The velocity scan stops at the next
+//!   acceleration switching point (a later one cannot be chosen).
+//! - **One evaluation of the path per step**, and the test "above the acceleration limit curve"
+//!   (eq. 31, `O(N²)` pairs) as the equivalent `s̈_min(s, ṡ) > s̈_max(s, ṡ)` (`O(N)`).
 
-use super::kunz_stilman_path::{PathPiece, PathPoint};
+use super::kunz_stilman_path::{PathPiece, PathPoint, Shape};
 
 /// The reference implementation's tolerance on `s` \[rad\].
 const EPS: f64 = 1e-6;
-/// The scan step of the velocity switching-point search \[rad of arc length\].
-const SCAN_STEP: f64 = 1e-3;
+/// The scan step of the velocity switching-point search on an arc, as an angle of its turn
+/// \[rad\] (the functions scanned are trigonometric in that angle).
+const SCAN_ANGLE: f64 = 4e-3;
+/// The scan step's largest arc length \[rad\] (on arcs of radius above 1).
+const SCAN_STEP: f64 = 4e-3;
 
 /// One point of the phase-plane profile.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -57,6 +79,17 @@ pub enum IntegrationError {
     TooManySteps(usize),
 }
 
+/// A switching point with the path accelerations before and after it.
+type Switch = (PhaseStep, f64, f64);
+
+/// The constants of a straight segment: its velocity limit `min_k V_k/|f′_k|` \[rad/s\] and
+/// its path acceleration bound `s̈_max = −s̈_min = min_k A_k/|f′_k|` \[rad/s²\].
+#[derive(Clone, Copy, Debug)]
+struct Line {
+    velocity: f64,
+    acceleration: f64,
+}
+
 /// The limits the integrator reads, with `f′`, `f″` from the piece.
 struct Limits<'a, const N: usize> {
     path: &'a PathPiece<N>,
@@ -70,9 +103,9 @@ impl<const N: usize> Limits<'_, N> {
         self.path.eval(s)
     }
 
-    /// `s̈_max` (`max`) or `s̈_min` at `(s, ṡ)`, eq. 22.
-    fn min_max_path_acceleration(&self, s: f64, sd: f64, max: bool) -> f64 {
-        let p = self.at(s);
+    /// `s̈_max` (`max`) or `s̈_min` at the path point `p` and speed `ṡ`, eq. 22.
+    #[inline]
+    fn path_acceleration(&self, p: &PathPoint<N>, sd: f64, max: bool) -> f64 {
         let factor = if max { 1.0 } else { -1.0 };
         let mut best = f64::MAX;
         for k in 0..N {
@@ -81,6 +114,59 @@ impl<const N: usize> Limits<'_, N> {
             }
         }
         factor * best
+    }
+
+    /// Whether `ṡ` is at or below the acceleration limit curve at `p` (eq. 31 is the speed where
+    /// `s̈_min = s̈_max`): `s̈_min ≤ s̈_max`, and `|f″_k| ṡ² ≤ A_k` for a joint with `f′_k = 0`.
+    #[inline]
+    fn below_acceleration_curve(&self, p: &PathPoint<N>, sd: f64) -> bool {
+        let x = sd * sd;
+        let (mut lo, mut hi) = (f64::MIN, f64::MAX);
+        for k in 0..N {
+            if p.dq[k] != 0.0 {
+                let a = self.amax[k] / p.dq[k].abs();
+                let r = p.ddq[k] * x / p.dq[k];
+                hi = hi.min(a - r);
+                lo = lo.max(-a - r);
+            } else if p.ddq[k].abs() * x > self.amax[k] {
+                return false;
+            }
+        }
+        lo <= hi
+    }
+
+    /// The velocity limit curve `ṡ_max^vel` at `p`, eq. 36.
+    #[inline]
+    fn velocity_limit(&self, p: &PathPoint<N>) -> f64 {
+        (0..N).map(|k| self.vmax[k] / p.dq[k].abs()).fold(f64::INFINITY, f64::min)
+    }
+
+    /// `d ṡ_max^vel / ds` of the active joint at `p`, `−V_k f″_k / (f′_k |f′_k|)`, eq. 42.
+    #[inline]
+    fn velocity_limit_deriv(&self, p: &PathPoint<N>) -> f64 {
+        let mut best = f64::INFINITY;
+        let mut active = 0;
+        for k in 0..N {
+            let v = self.vmax[k] / p.dq[k].abs();
+            if v < best {
+                best = v;
+                active = k;
+            }
+        }
+        -(self.vmax[active] * p.ddq[active]) / (p.dq[active] * p.dq[active].abs())
+    }
+
+    /// Whether a profile leaving the velocity limit curve at `p` at `s̈_min` turns below it
+    /// no more steeply than the curve (eq. 42–43: the curve can be followed there).
+    #[inline]
+    fn can_follow_velocity_curve(&self, p: &PathPoint<N>) -> bool {
+        let v = self.velocity_limit(p);
+        self.path_acceleration(p, v, false) / v <= self.velocity_limit_deriv(p)
+    }
+
+    /// `s̈_max` or `s̈_min` at `(s, ṡ)`.
+    fn min_max_path_acceleration(&self, s: f64, sd: f64, max: bool) -> f64 {
+        self.path_acceleration(&self.at(s), sd, max)
     }
 
     /// The slope `s̈/ṡ` of a profile leaving `(s, ṡ)` at `s̈_max` or `s̈_min`.
@@ -114,8 +200,7 @@ impl<const N: usize> Limits<'_, N> {
 
     /// The velocity limit curve `ṡ_max^vel(s)`, eq. 36.
     fn velocity_max_path_velocity(&self, s: f64) -> f64 {
-        let p = self.at(s);
-        (0..N).map(|k| self.vmax[k] / p.dq[k].abs()).fold(f64::INFINITY, f64::min)
+        self.velocity_limit(&self.at(s))
     }
 
     /// `d ṡ_max^acc / ds` by central differences.
@@ -123,31 +208,52 @@ impl<const N: usize> Limits<'_, N> {
         (self.acceleration_max_path_velocity(s + EPS) - self.acceleration_max_path_velocity(s - EPS))
             / (2.0 * EPS)
     }
-
-    /// `d ṡ_max^vel / ds` of the active joint, `−V_k f″_k / (f′_k |f′_k|)`, eq. 42.
-    fn velocity_max_path_velocity_deriv(&self, s: f64) -> f64 {
-        let p = self.at(s);
-        let mut best = f64::INFINITY;
-        let mut active = 0;
-        for k in 0..N {
-            let v = self.vmax[k] / p.dq[k].abs();
-            if v < best {
-                best = v;
-                active = k;
-            }
-        }
-        -(self.vmax[active] * p.ddq[active]) / (p.dq[active] * p.dq[active].abs())
-    }
 }
 
-/// The integrator's state: the profile so far and its budget.
+/// The integrator's state: the budget and the memoised switching points.
 struct Integrator<'a, const N: usize> {
     lim: Limits<'a, N>,
     time_step: f64,
     steps_left: usize,
+    /// The constants of each straight segment (`None` for an arc).
+    lines: Vec<Option<Line>>,
+    /// The outcome of each acceleration switching-point candidate
+    /// (`path.switching_points[i]`), once computed.
+    acc_memo: Vec<Option<Option<Switch>>>,
+    /// The velocity switching points of each arc, once scanned.
+    vel_memo: Vec<Option<Vec<Switch>>>,
 }
 
-impl<const N: usize> Integrator<'_, N> {
+impl<'a, const N: usize> Integrator<'a, N> {
+    fn new(lim: Limits<'a, N>, time_step: f64, steps_left: usize) -> Self {
+        let path = lim.path;
+        let lines = path
+            .segments
+            .iter()
+            .map(|seg| match &seg.shape {
+                Shape::Linear { unit, .. } => {
+                    let (mut velocity, mut acceleration) = (f64::INFINITY, f64::MAX);
+                    for k in 0..N {
+                        velocity = velocity.min(lim.vmax[k] / unit[k].abs());
+                        if unit[k] != 0.0 {
+                            acceleration = acceleration.min(lim.amax[k] / unit[k].abs());
+                        }
+                    }
+                    Some(Line { velocity, acceleration })
+                }
+                Shape::Circular { .. } => None,
+            })
+            .collect();
+        Self {
+            lim,
+            time_step,
+            steps_left,
+            lines,
+            acc_memo: vec![None; path.switching_points.len()],
+            vel_memo: vec![None; path.segments.len()],
+        }
+    }
+
     fn spend(&mut self) -> Result<(), IntegrationError> {
         if self.steps_left == 0 {
             return Err(IntegrationError::TooManySteps(0));
@@ -158,35 +264,29 @@ impl<const N: usize> Integrator<'_, N> {
 
     /// The next switching point after `s` on either limit curve (§VI), with the path
     /// accelerations before and after it; `None` at the end of the path.
-    fn next_switching_point(&mut self, s: f64) -> Result<Option<(PhaseStep, f64, f64)>, IntegrationError> {
-        let mut acc = PhaseStep { s, sd: 0.0 };
-        let mut acc_result;
-        loop {
-            acc_result = self.next_acceleration_switching_point(acc.s);
-            match acc_result {
-                Some((p, _, _)) => {
-                    acc = p;
-                    if acc.sd <= self.lim.velocity_max_path_velocity(acc.s) {
-                        break;
-                    }
-                }
-                None => break,
+    fn next_switching_point(&mut self, s: f64) -> Result<Option<Switch>, IntegrationError> {
+        // The first acceleration switching point below the velocity curve; `acc_s` is the last
+        // candidate looked at (the reference compares velocity switching points with it).
+        let mut acc_s = s;
+        let mut acc_result = None;
+        while let Some(r) = self.next_acceleration_switching_point(acc_s) {
+            acc_s = r.0.s;
+            if r.0.sd <= self.lim.velocity_max_path_velocity(r.0.s) {
+                acc_result = Some(r);
+                break;
             }
         }
-        let mut vel = PhaseStep { s, sd: 0.0 };
-        let mut vel_result;
-        loop {
-            vel_result = self.next_velocity_switching_point(vel.s)?;
-            match vel_result {
-                Some((p, _, _)) => {
-                    vel = p;
-                    let over = vel.sd > self.lim.acceleration_max_path_velocity(vel.s - EPS)
-                        || vel.sd > self.lim.acceleration_max_path_velocity(vel.s + EPS);
-                    if !(vel.s <= acc.s && over) {
-                        break;
-                    }
-                }
-                None => break,
+        // A velocity switching point after an acceleration one that is chosen cannot win.
+        let horizon = if acc_result.is_some() { acc_s } else { f64::INFINITY };
+        let mut vel_s = s;
+        let mut vel_result = None;
+        while let Some(r) = self.next_velocity_switching_point(vel_s, horizon)? {
+            vel_s = r.0.s;
+            let over = r.0.sd > self.lim.acceleration_max_path_velocity(r.0.s - EPS)
+                || r.0.sd > self.lim.acceleration_max_path_velocity(r.0.s + EPS);
+            if !(r.0.s <= acc_s && over) {
+                vel_result = Some(r);
+                break;
             }
         }
         Ok(match (acc_result, vel_result) {
@@ -200,100 +300,131 @@ impl<const N: usize> Integrator<'_, N> {
     /// The next switching point on the acceleration limit curve after `s` (eq. 38–41): at a
     /// discontinuity of the curvature, or where the curve's slope changes sign at a joint's zero
     /// tangent.
-    fn next_acceleration_switching_point(&self, s: f64) -> Option<(PhaseStep, f64, f64)> {
-        let lim = &self.lim;
-        let mut sw = s;
-        loop {
-            let (p, discontinuity) = lim.path.next_switching_point(sw);
-            sw = p;
-            if sw > lim.path.length - EPS {
+    fn next_acceleration_switching_point(&mut self, s: f64) -> Option<Switch> {
+        let path = self.lim.path;
+        let first = path.switching_points.partition_point(|p| p.0 <= s);
+        for i in first..path.switching_points.len() {
+            if path.switching_points[i].0 > path.length - EPS {
                 return None;
             }
-            if discontinuity {
-                let before = lim.acceleration_max_path_velocity(sw - EPS);
-                let after = lim.acceleration_max_path_velocity(sw + EPS);
-                let sd = before.min(after);
-                let before_acc = lim.min_max_path_acceleration(sw - EPS, sd, false);
-                let after_acc = lim.min_max_path_acceleration(sw + EPS, sd, true);
-                if (before > after
-                    || lim.min_max_phase_slope(sw - EPS, sd, false)
-                        > lim.acceleration_max_path_velocity_deriv(sw - 2.0 * EPS))
-                    && (before < after
-                        || lim.min_max_phase_slope(sw + EPS, sd, true)
-                            < lim.acceleration_max_path_velocity_deriv(sw + 2.0 * EPS))
-                {
-                    return Some((PhaseStep { s: sw, sd }, before_acc, after_acc));
+            let outcome = match self.acc_memo[i] {
+                Some(o) => o,
+                None => {
+                    let o = self.acceleration_candidate(path.switching_points[i]);
+                    self.acc_memo[i] = Some(o);
+                    o
                 }
-            } else {
-                let sd = lim.acceleration_max_path_velocity(sw);
-                if lim.acceleration_max_path_velocity_deriv(sw - EPS) < 0.0
-                    && lim.acceleration_max_path_velocity_deriv(sw + EPS) > 0.0
-                {
-                    return Some((PhaseStep { s: sw, sd }, 0.0, 0.0));
-                }
+            };
+            if outcome.is_some() {
+                return outcome;
             }
+        }
+        None
+    }
+
+    /// Whether the candidate `(sw, discontinuity)` is a switching point (eq. 38–41).
+    fn acceleration_candidate(&self, (sw, discontinuity): (f64, bool)) -> Option<Switch> {
+        let lim = &self.lim;
+        if discontinuity {
+            let before = lim.acceleration_max_path_velocity(sw - EPS);
+            let after = lim.acceleration_max_path_velocity(sw + EPS);
+            let sd = before.min(after);
+            let before_acc = lim.min_max_path_acceleration(sw - EPS, sd, false);
+            let after_acc = lim.min_max_path_acceleration(sw + EPS, sd, true);
+            ((before > after
+                || lim.min_max_phase_slope(sw - EPS, sd, false)
+                    > lim.acceleration_max_path_velocity_deriv(sw - 2.0 * EPS))
+                && (before < after
+                    || lim.min_max_phase_slope(sw + EPS, sd, true)
+                        < lim.acceleration_max_path_velocity_deriv(sw + 2.0 * EPS)))
+            .then_some((PhaseStep { s: sw, sd }, before_acc, after_acc))
+        } else {
+            let sd = lim.acceleration_max_path_velocity(sw);
+            (lim.acceleration_max_path_velocity_deriv(sw - EPS) < 0.0
+                && lim.acceleration_max_path_velocity_deriv(sw + EPS) > 0.0)
+                .then_some((PhaseStep { s: sw, sd }, 0.0, 0.0))
         }
     }
 
-    /// The next switching point on the velocity limit curve after `s` (eq. 42–43): where the
-    /// slowest deceleration's slope crosses the curve's slope from below, found by a scan at
-    /// [`SCAN_STEP`] and bisection to [`EPS`]. Straight segments (zero curvature, so constant
-    /// curve and negative slope) hold none and are skipped.
+    /// The next switching point on the velocity limit curve after `s` and not after `horizon`
+    /// (eq. 42–43): where the slowest deceleration's slope crosses the curve's slope from
+    /// below. Straight segments hold none (zero curvature: a constant curve and a negative
+    /// slope), so only arcs are scanned, each once.
     fn next_velocity_switching_point(
         &mut self,
         s: f64,
-    ) -> Result<Option<(PhaseStep, f64, f64)>, IntegrationError> {
-        let lim = &self.lim;
-        let path = lim.path;
-        let crosses = |s: f64| {
-            lim.min_max_phase_slope(s, lim.velocity_max_path_velocity(s), false)
-                >= lim.velocity_max_path_velocity_deriv(s)
-        };
-        let above = |s: f64| {
-            lim.min_max_phase_slope(s, lim.velocity_max_path_velocity(s), false)
-                > lim.velocity_max_path_velocity_deriv(s)
-        };
-        let mut start = false;
-        let mut pos = s - SCAN_STEP;
-        loop {
-            pos += SCAN_STEP;
-            if !start {
-                // Skip straight segments: nothing starts there.
-                let seg = &path.segments[path.segment_index(pos)];
-                if matches!(seg.shape, super::kunz_stilman_path::Shape::Linear { .. }) && pos < path.length {
-                    let next = seg.start + seg.length;
-                    if next > pos {
-                        pos += ((next - pos) / SCAN_STEP).floor() * SCAN_STEP;
-                    }
-                }
-            }
-            if self.steps_left == 0 {
-                return Err(IntegrationError::TooManySteps(0));
-            }
-            self.steps_left -= 1;
-            if crosses(pos) {
-                start = true;
-            }
-            if !((!start || above(pos)) && pos < path.length) {
+        horizon: f64,
+    ) -> Result<Option<Switch>, IntegrationError> {
+        let path = self.lim.path;
+        for j in path.segment_index(s)..path.segments.len() {
+            if path.segments[j].start > horizon {
                 break;
             }
-        }
-        if pos >= path.length {
-            return Ok(None);
-        }
-        let mut before = pos - SCAN_STEP;
-        let mut after = pos;
-        while after - before > EPS {
-            let mid = 0.5 * (before + after);
-            if above(mid) {
-                before = mid;
-            } else {
-                after = mid;
+            if self.lines[j].is_some() {
+                continue;
+            }
+            if self.vel_memo[j].is_none() {
+                let found = self.scan_arc(j)?;
+                self.vel_memo[j] = Some(found);
+            }
+            if let Some(r) = self.vel_memo[j].as_ref().and_then(|v| v.iter().find(|r| r.0.s > s)) {
+                return Ok((r.0.s <= horizon).then_some(*r));
             }
         }
-        let before_acc = lim.min_max_path_acceleration(before, lim.velocity_max_path_velocity(before), false);
-        let after_acc = lim.min_max_path_acceleration(after, lim.velocity_max_path_velocity(after), true);
-        Ok(Some((PhaseStep { s: after, sd: lim.velocity_max_path_velocity(after) }, before_acc, after_acc)))
+        Ok(None)
+    }
+
+    /// The velocity switching points of arc `j`: a scan at [`SCAN_ANGLE`] of its turn for the
+    /// ends of the stretches where `s̈_min/ṡ` is above the curve's slope, each bisected to `EPS`.
+    /// The scan's last point is the arc's end (on the next segment), so a stretch ending there
+    /// ends at the junction; none is reported at the end of the piece.
+    fn scan_arc(&mut self, j: usize) -> Result<Vec<Switch>, IntegrationError> {
+        let path = self.lim.path;
+        let seg = &path.segments[j];
+        let Shape::Circular { radius, .. } = seg.shape else { return Ok(Vec::new()) };
+        let end = seg.start + seg.length;
+        let h = (SCAN_ANGLE * radius).min(SCAN_STEP);
+        let n = (seg.length / h).ceil().max(1.0) as usize;
+        let mut out = Vec::new();
+        let above = |lim: &Limits<'_, N>, s: f64| {
+            let p = lim.at(s);
+            let v = lim.velocity_limit(&p);
+            lim.path_acceleration(&p, v, false) / v > lim.velocity_limit_deriv(&p)
+        };
+        let mut prev = seg.start;
+        let mut prev_above = above(&self.lim, prev);
+        for k in 1..=n {
+            self.spend()?;
+            let pos = if k == n { end } else { seg.start + seg.length * k as f64 / n as f64 };
+            if pos >= path.length {
+                break;
+            }
+            let now_above = above(&self.lim, pos);
+            if prev_above && !now_above {
+                let (mut before, mut after) = (prev, pos);
+                while after - before > EPS {
+                    let mid = 0.5 * (before + after);
+                    if above(&self.lim, mid) {
+                        before = mid;
+                    } else {
+                        after = mid;
+                    }
+                }
+                let lim = &self.lim;
+                let before_acc =
+                    lim.min_max_path_acceleration(before, lim.velocity_max_path_velocity(before), false);
+                let after_acc =
+                    lim.min_max_path_acceleration(after, lim.velocity_max_path_velocity(after), true);
+                out.push((
+                    PhaseStep { s: after, sd: lim.velocity_max_path_velocity(after) },
+                    before_acc,
+                    after_acc,
+                ));
+            }
+            prev = pos;
+            prev_above = now_above;
+        }
+        Ok(out)
     }
 
     /// Forward integration at `s̈_max` from the profile's last point (§V). Returns `true` at the
@@ -306,76 +437,102 @@ impl<const N: usize> Integrator<'_, N> {
         let last = *traj.last().unwrap_or(&PhaseStep { s: 0.0, sd: 0.0 });
         let (mut s, mut sd) = (last.s, last.sd);
         let dt = self.time_step;
+        let path = self.lim.path;
         loop {
             self.spend()?;
+            let j = path.segment_index(s);
+            // The next discontinuity after s: the end of its segment.
+            let next_disc = path.segments.get(j + 1).map(|seg| seg.start);
+            let seg_end = next_disc.unwrap_or(path.length);
             let lim = &self.lim;
-            let path = lim.path;
-            // The next discontinuity after s.
-            let first = path.switching_points.partition_point(|p| p.0 <= s);
-            let next_disc = path.switching_points[first..].iter().find(|p| p.1).map(|p| p.0);
-            let (old_s, old_sd) = (s, sd);
-            sd += dt * acceleration;
-            s += dt * 0.5 * (old_sd + sd);
-            if let Some(d) = next_disc
-                && s > d
+            if let Some(line) = self.lines[j]
+                && seg_end - s > EPS
             {
-                // A step landing just past a discontinuity is merged with the next one (a
-                // near-duplicate point would follow otherwise).
-                if s - d < EPS {
-                    continue;
+                // A straight segment in closed form: ṡ² grows by 2 s̈_max Δs up to the velocity
+                // limit, then the profile follows the (constant) limit.
+                let v = line.velocity;
+                let sd0 = sd.min(v);
+                let x_end = sd0 * sd0 + 2.0 * line.acceleration * (seg_end - s);
+                if x_end > v * v {
+                    let s_v = s + (v * v - sd0 * sd0) / (2.0 * line.acceleration);
+                    if s_v - s > EPS && seg_end - s_v > EPS {
+                        traj.push(PhaseStep { s: s_v, sd: v });
+                    }
+                    sd = v;
+                } else {
+                    sd = x_end.sqrt();
                 }
-                sd = old_sd + (d - old_s) * (sd - old_sd) / (s - old_s);
-                s = d;
-            }
-            if s > path.length {
-                traj.push(PhaseStep { s, sd });
-                return Ok(true);
-            } else if sd < 0.0 {
-                return Err(IntegrationError::NegativeVelocity(s));
-            }
-            if sd > lim.velocity_max_path_velocity(s)
-                && lim.min_max_phase_slope(old_s, lim.velocity_max_path_velocity(old_s), false)
-                    <= lim.velocity_max_path_velocity_deriv(old_s)
-            {
-                sd = lim.velocity_max_path_velocity(s);
+                s = seg_end;
+                if next_disc.is_none() {
+                    traj.push(PhaseStep { s, sd });
+                    return Ok(true);
+                }
+            } else {
+                let (old_s, old_sd) = (s, sd);
+                sd += dt * acceleration;
+                s += dt * 0.5 * (old_sd + sd);
+                if let Some(d) = next_disc
+                    && s > d
+                {
+                    // A step landing just past a discontinuity is merged with the next one (a
+                    // near-duplicate point would follow otherwise).
+                    if s - d < EPS {
+                        continue;
+                    }
+                    sd = old_sd + (d - old_s) * (sd - old_sd) / (s - old_s);
+                    s = d;
+                }
+                if s > path.length {
+                    traj.push(PhaseStep { s, sd });
+                    return Ok(true);
+                } else if sd < 0.0 {
+                    return Err(IntegrationError::NegativeVelocity(s));
+                }
+                let v = lim.velocity_max_path_velocity(s);
+                if sd > v && lim.can_follow_velocity_curve(&lim.at(old_s)) {
+                    sd = v;
+                }
             }
             traj.push(PhaseStep { s, sd });
-            acceleration = lim.min_max_path_acceleration(s, sd, true);
-            if sd > lim.acceleration_max_path_velocity(s) || sd > lim.velocity_max_path_velocity(s) {
+            let p = lim.at(s);
+            acceleration = lim.path_acceleration(&p, sd, true);
+            if !lim.below_acceleration_curve(&p, sd) || sd > lim.velocity_limit(&p) {
                 // Find the crossing of the limit curve more accurately by bisection.
                 let overshoot = traj.pop().unwrap_or(PhaseStep { s, sd });
                 let back = *traj.last().unwrap_or(&overshoot);
                 let (mut before, mut before_sd) = (back.s, back.sd);
                 let (mut after, mut after_sd) = (overshoot.s, overshoot.sd);
+                let mut follow = lim.can_follow_velocity_curve(&lim.at(before));
                 while after - before > EPS {
                     let mid = 0.5 * (before + after);
                     let mut mid_sd = 0.5 * (before_sd + after_sd);
-                    if mid_sd > lim.velocity_max_path_velocity(mid)
-                        && lim.min_max_phase_slope(before, lim.velocity_max_path_velocity(before), false)
-                            <= lim.velocity_max_path_velocity_deriv(before)
-                    {
-                        mid_sd = lim.velocity_max_path_velocity(mid);
+                    let pm = lim.at(mid);
+                    let vm = lim.velocity_limit(&pm);
+                    if mid_sd > vm && follow {
+                        mid_sd = vm;
                     }
-                    if mid_sd > lim.acceleration_max_path_velocity(mid)
-                        || mid_sd > lim.velocity_max_path_velocity(mid)
-                    {
+                    if !lim.below_acceleration_curve(&pm, mid_sd) || mid_sd > vm {
                         after = mid;
                         after_sd = mid_sd;
                     } else {
                         before = mid;
                         before_sd = mid_sd;
+                        follow = lim.can_follow_velocity_curve(&pm);
                     }
                 }
                 traj.push(PhaseStep { s: before, sd: before_sd });
-                if lim.acceleration_max_path_velocity(after) < lim.velocity_max_path_velocity(after) {
+                let pa = lim.at(after);
+                let pb = lim.at(before);
+                if !lim.below_acceleration_curve(&pa, lim.velocity_limit(&pa)) {
+                    // The acceleration limit curve is the lower one at `after`.
                     if next_disc.is_some_and(|d| after > d)
-                        || lim.min_max_phase_slope(before, before_sd, true)
+                        || lim.path_acceleration(&pb, before_sd, true) / before_sd
                             > lim.acceleration_max_path_velocity_deriv(before)
                     {
                         return Ok(false);
                     }
-                } else if lim.min_max_phase_slope(before, before_sd, false)
-                    > lim.velocity_max_path_velocity_deriv(before)
+                } else if lim.path_acceleration(&pb, before_sd, false) / before_sd
+                    > lim.velocity_limit_deriv(&pb)
                 {
                     return Ok(false);
                 }
@@ -384,7 +541,9 @@ impl<const N: usize> Integrator<'_, N> {
     }
 
     /// Backward integration at `s̈_min` from `(s, ṡ)` until it meets the forward profile
-    /// `traj`, which is then cut there and continued by the backward profile (§V).
+    /// `traj`, which is then cut there and continued by the backward profile (§V). The two
+    /// meet where their chords cross in `(s, ṡ²)`, where a constant path acceleration is a
+    /// straight line.
     fn integrate_backward(
         &mut self,
         traj: &mut Vec<PhaseStep>,
@@ -394,6 +553,7 @@ impl<const N: usize> Integrator<'_, N> {
     ) -> Result<(), IntegrationError> {
         let dt = self.time_step;
         let start_s = s;
+        let path = self.lim.path;
         let mut back: Vec<PhaseStep> = Vec::new(); // reversed: back[0] is the latest point
         if traj.len() < 2 {
             return Err(IntegrationError::NoIntersection(start_s));
@@ -401,7 +561,7 @@ impl<const N: usize> Integrator<'_, N> {
         // `traj[i2 − 1]`, `traj[i2]`: the forward profile's step that the backward one is
         // checked against (the reference's `start1`, `start2`).
         let mut i2 = traj.len() - 1;
-        let mut slope = 0.0;
+        let mut slope = 0.0; // d(ṡ²)/ds of the latest backward step
         loop {
             let i1 = i2 - 1;
             if i1 == 0 && s < 0.0 {
@@ -410,31 +570,36 @@ impl<const N: usize> Integrator<'_, N> {
             if traj[i1].s <= s {
                 self.spend()?;
                 back.push(PhaseStep { s, sd });
-                let front = *back.last().unwrap_or(&PhaseStep { s, sd });
-                sd -= dt * acceleration;
-                s -= dt * 0.5 * (sd + front.sd);
-                // A step is cut where it crosses a discontinuity of the curvature, as the forward
-                // integration's are: the deceleration of one segment must not be applied on the
-                // next (the reference implementation does not cut here, and overshoots the
-                // acceleration limits by up to 2× for one step before a blend).
-                let path = self.lim.path;
-                let first = path.switching_points.partition_point(|p| p.0 <= s);
-                let crossed = path.switching_points[first..]
-                    .iter()
-                    .take_while(|p| p.0 < front.s - EPS)
-                    .filter(|p| p.1)
-                    .last()
-                    .map(|p| p.0);
-                match crossed {
-                    Some(d) => {
-                        sd = front.sd + (d - front.s) * (sd - front.sd) / (s - front.s);
-                        s = d;
-                        acceleration = self.lim.min_max_path_acceleration(d - EPS, sd, false);
+                let front = PhaseStep { s, sd };
+                // The segment the step runs on: the one ending at or after `s`.
+                let j = path.segments.partition_point(|seg| seg.start < front.s).saturating_sub(1);
+                let seg_start = path.segments[j].start;
+                if let Some(line) = self.lines[j]
+                    && front.s - seg_start > EPS
+                {
+                    // A straight segment in closed form, back to its start.
+                    s = seg_start;
+                    sd = (front.sd * front.sd + 2.0 * line.acceleration * (front.s - seg_start)).sqrt();
+                    acceleration = self.lim.min_max_path_acceleration(s - EPS, sd, false);
+                } else {
+                    sd -= dt * acceleration;
+                    s -= dt * 0.5 * (sd + front.sd);
+                    // A step is cut where it crosses a discontinuity of the curvature, as the
+                    // forward integration's are: the deceleration of one segment must not be
+                    // applied on the next (the reference implementation does not cut here, and
+                    // overshoots the acceleration limits by up to 2× for one step before a blend).
+                    let k = path.segments.partition_point(|seg| seg.start < front.s - EPS).saturating_sub(1);
+                    let b = path.segments[k].start;
+                    if k > 0 && b > s {
+                        sd = front.sd + (b - front.s) * (sd - front.sd) / (s - front.s);
+                        s = b;
+                        acceleration = self.lim.min_max_path_acceleration(b - EPS, sd, false);
+                    } else {
+                        acceleration = self.lim.min_max_path_acceleration(s, sd, false);
                     }
-                    None => acceleration = self.lim.min_max_path_acceleration(s, sd, false),
                 }
-                slope = (front.sd - sd) / (front.s - s);
-                if sd < 0.0 {
+                slope = (front.sd * front.sd - sd * sd) / (front.s - s);
+                if sd < 0.0 || sd.is_nan() {
                     return Err(IntegrationError::NegativeVelocity(s));
                 }
             } else {
@@ -445,12 +610,13 @@ impl<const N: usize> Integrator<'_, N> {
             }
             let (p1, p2) = (traj[i2 - 1], traj[i2]);
             let front = *back.last().unwrap_or(&PhaseStep { s, sd });
-            let start_slope = (p2.sd - p1.sd) / (p2.s - p1.s);
-            let x = (p1.sd - sd + slope * s - start_slope * p1.s) / (slope - start_slope);
-            if p1.s.max(s) - EPS <= x && x <= EPS + p2.s.min(front.s) {
-                let x_sd = p1.sd + start_slope * (x - p1.s);
+            let (x1, x2, x) = (p1.sd * p1.sd, p2.sd * p2.sd, sd * sd);
+            let start_slope = (x2 - x1) / (p2.s - p1.s);
+            let sigma = (x1 - x + slope * s - start_slope * p1.s) / (slope - start_slope);
+            if p1.s.max(s) - EPS <= sigma && sigma <= EPS + p2.s.min(front.s) {
+                let x_sigma = (x1 + start_slope * (sigma - p1.s)).max(0.0);
                 traj.truncate(i2);
-                traj.push(PhaseStep { s: x, sd: x_sd });
+                traj.push(PhaseStep { s: sigma, sd: x_sigma.sqrt() });
                 traj.extend(back.iter().rev());
                 return Ok(());
             }
@@ -459,9 +625,9 @@ impl<const N: usize> Integrator<'_, N> {
 }
 
 /// The time-optimal phase-plane profile of `piece` from rest to rest under `vmax` \[rad/s\] and
-/// `amax` \[rad/s²\] (every entry positive), integrated at `time_step` \[s\], with at most
-/// `max_steps` integration and scan steps. The profile starts at `(0, 0)` and ends at
-/// `(length, 0)`.
+/// `amax` \[rad/s²\] (every entry positive), integrated at `time_step` \[s\] on arcs (straight
+/// segments in closed form), with at most `max_steps` integration and scan steps. The profile
+/// starts at `(0, 0)` and ends at `(length, 0)`.
 pub fn time_piece<const N: usize>(
     piece: &PathPiece<N>,
     vmax: &[f64; N],
@@ -472,7 +638,7 @@ pub fn time_piece<const N: usize>(
     if piece.length <= 0.0 {
         return Ok(vec![PhaseStep { s: 0.0, sd: 0.0 }]);
     }
-    let mut it = Integrator { lim: Limits { path: piece, vmax, amax }, time_step, steps_left: max_steps };
+    let mut it = Integrator::new(Limits { path: piece, vmax, amax }, time_step, max_steps);
     let over = |e: IntegrationError| match e {
         IntegrationError::TooManySteps(_) => IntegrationError::TooManySteps(max_steps),
         other => other,

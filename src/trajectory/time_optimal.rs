@@ -17,8 +17,8 @@
 use super::kunz_stilman_path::{BlendedPath, PathError, PathPiece, PathPoint, Shape};
 use super::kunz_stilman_timing::{IntegrationError, time_piece};
 use super::reachability::{self, ReachabilityError, Row};
-use crate::dynamics::{DynamicsModel, gravity_torques, rnea};
-use crate::math::Vec3;
+use crate::dynamics::rnea::path_coefficients;
+use crate::dynamics::{DynamicsModel, rnea};
 use crate::model::N_JOINTS;
 
 /// Velocity and acceleration caps of each joint.
@@ -61,24 +61,21 @@ pub trait PathDynamics<const N: usize> {
 pub struct RigidBodyPath {
     /// The model with its gravity.
     pub model: DynamicsModel,
-    /// The same without gravity (for `a` and `b`).
-    without_gravity: DynamicsModel,
 }
 
 impl RigidBodyPath {
     /// Wraps `model`.
     pub fn new(model: DynamicsModel) -> Self {
-        Self { model, without_gravity: model.with_gravity(Vec3::zeros()) }
+        Self { model }
     }
 }
 
 impl PathDynamics<N_JOINTS> for RigidBodyPath {
-    /// `a = RNEA₀(q, 0, f′)`, `b = RNEA₀(q, f′, f″)` (no gravity), `c = g(q)`.
+    /// `a = RNEA₀(q, 0, f′)`, `b = RNEA₀(q, f′, f″)` (no gravity), `c = g(q)`, in one pass over
+    /// the joint frames ([`path_coefficients`]).
     #[inline]
     fn coefficients(&self, p: &PathPoint<N_JOINTS>) -> ([f64; N_JOINTS], [f64; N_JOINTS], [f64; N_JOINTS]) {
-        let a = rnea(&self.without_gravity, &p.q, &[0.0; N_JOINTS], &p.dq);
-        let b = rnea(&self.without_gravity, &p.q, &p.dq, &p.ddq);
-        let c = gravity_torques(&self.model, &p.q);
+        let [a, b, c] = path_coefficients(&self.model, &p.q, &p.dq, &p.ddq);
         (a, b, c)
     }
 
@@ -337,6 +334,32 @@ impl<const N: usize> TimeOptimalTrajectory<N> {
             v: std::array::from_fn(|j| p.dq[j] * sd),
             a: std::array::from_fn(|j| p.dq[j] * sdd + p.ddq[j] * sd * sd),
         }
+    }
+
+    /// The state of piece `k` at `t` \[s\] from that piece's start (at rest at its ends before
+    /// and after it).
+    pub fn sample_piece(&self, k: usize, t: f64) -> State<N> {
+        let piece = &self.path.pieces[k];
+        let (s, sd, sdd) = self.profiles[k].at(t);
+        let mut p = piece.eval(s);
+        if t >= self.profiles[k].duration() {
+            p.q = piece.end;
+        }
+        State {
+            q: p.q,
+            v: std::array::from_fn(|j| p.dq[j] * sd),
+            a: std::array::from_fn(|j| p.dq[j] * sdd + p.ddq[j] * sd * sd),
+        }
+    }
+
+    /// The polyline segment (waypoint `i` to `i + 1`) that the trajectory is on at `t` \[s\].
+    pub fn segment_at(&self, t: f64) -> usize {
+        if t.is_nan() || t <= 0.0 {
+            return self.path.pieces[0].polyline_segment(0.0);
+        }
+        let k = self.offsets.partition_point(|o| *o <= t).saturating_sub(1);
+        let (s, _, _) = self.profiles[k].at(t - self.offsets[k]);
+        self.path.pieces[k].polyline_segment(s)
     }
 
     /// When the trajectory passes closest to each waypoint \[s\].
@@ -626,6 +649,8 @@ pub fn time_optimal_reachability<const N: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::dynamics::gravity_torques;
+    use crate::math::Vec3;
     use crate::model::Robot;
     use crate::trajectory::kunz_stilman_path::distance_to_polyline;
 
@@ -720,7 +745,8 @@ mod tests {
         let lim = baxter_limits();
         let tr = time_optimal(&w, 0.0, &lim, &Settings::default()).unwrap();
         let expect = stop_at_every_waypoint(&w, &lim);
-        assert!((tr.duration() / expect - 1.0).abs() < 1e-4, "{} vs {expect}", tr.duration());
+        // Straight segments are timed in closed form: equal to rounding.
+        assert!((tr.duration() / expect - 1.0).abs() < 1e-12, "{} vs {expect}", tr.duration());
         // It stops at every waypoint: at rest at each waypoint time.
         for (i, t) in tr.waypoint_times().iter().enumerate() {
             let st = tr.sample(*t);
