@@ -20,6 +20,7 @@
 //! | [`kunz_stilman_timing`] | time-optimal timing by phase-plane integration (Kunz & Stilman, §IV–VI) |
 //! | [`reachability`] | time-optimal timing by reachability analysis (TOPP-RA, Pham & Pham, T-RO 2018) |
 //! | [`time_optimal`] | both on the blended path, for `N` joints; rigid-body torque limits |
+//! | [`smoothing`] | jerk-limited smoothing of a time-optimal trajectory (a moving average in time) |
 //! | [`cartesian`] | straight end-effector lines, tracking IK, jump detection, timing |
 //! | [`output`] | ROS 1 `JointTrajectory` shape and CSV rows of sampled trajectories |
 //!
@@ -35,6 +36,7 @@ pub mod kunz_stilman_path;
 pub mod kunz_stilman_timing;
 pub mod output;
 pub mod reachability;
+pub mod smoothing;
 pub mod time_optimal;
 pub mod time_scaling;
 
