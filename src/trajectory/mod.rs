@@ -21,6 +21,7 @@
 //! | [`reachability`] | time-optimal timing by reachability analysis (TOPP-RA, Pham & Pham, T-RO 2018) |
 //! | [`time_optimal`] | both on the blended path, for `N` joints; rigid-body torque limits |
 //! | [`smoothing`] | jerk-limited smoothing of a time-optimal trajectory (a moving average in time) |
+//! | [`collisions`] | collision checking of timed motions and of Cartesian paths' chords (conservative advancement) |
 //! | [`cartesian`] | straight end-effector lines, tracking IK, jump detection, timing |
 //! | [`output`] | ROS 1 `JointTrajectory` shape and CSV rows of sampled trajectories |
 //!
@@ -32,6 +33,7 @@
 //! radians, times seconds.
 
 pub mod cartesian;
+pub mod collisions;
 pub mod kunz_stilman_path;
 pub mod kunz_stilman_timing;
 pub mod output;
