@@ -21,7 +21,7 @@
 //!   pieces at 1 mm resolution); the clearance left over from the last configuration checked
 //!   carries from chord to chord, so most samples need no query at all.
 
-use crate::collision::query::{DistanceReport, PairHit, Party, RobotState, Scene, Scratch};
+use crate::collision::query::{Attached, DistanceReport, PairHit, Party, RobotState, Scene, Scratch};
 use crate::collision::sweep::{SweepBounds, SweepSettings, first_contacts};
 use crate::model::{JointVector, N_JOINTS, Side};
 
@@ -66,6 +66,20 @@ impl MotionReport {
     pub fn first(&self) -> Option<&Contact> {
         self.contacts.first()
     }
+}
+
+/// The farthest point \[m\] of the objects held in `side`'s hand from its hand frame (the
+/// shapes' outer capsules; 0 when it holds nothing).
+pub fn attached_reach(attached: &[Attached], side: Side) -> f64 {
+    attached
+        .iter()
+        .filter(|a| a.side == side)
+        .map(|a| {
+            let c = a.shape.outer_capsule();
+            let centre = (c.center[0].powi(2) + c.center[1].powi(2) + c.center[2].powi(2)).sqrt();
+            a.x_hand_object.translation.norm() + centre + c.half_length + c.radius.max(0.0)
+        })
+        .fold(0.0, f64::max)
 }
 
 /// The scene a motion of one arm is checked in.
@@ -299,6 +313,15 @@ mod tests {
             shape: ObstacleShape::Solid(Shape::Sphere { radius: 0.01 }),
             x_base_obstacle: Se3::from_translation(p),
         };
+        // What a hand holds adds its farthest point to the reach.
+        let held = Attached {
+            name: "rod".into(),
+            side: Side::Left,
+            shape: Shape::Capsule { radius: 0.02, half_length: 0.1 },
+            x_hand_object: Se3::from_translation(crate::math::Vec3::new(0.0, 0.0, 0.05)),
+        };
+        assert!((attached_reach(std::slice::from_ref(&held), Side::Left) - 0.17).abs() < 1e-12);
+        assert_eq!(attached_reach(&[held], Side::Right), 0.0);
         let lim = left_limits();
         let tr = time_optimal(&w, 0.05, &lim, &Settings::default()).unwrap();
         let speed = lim.velocity.map(|v| 1.01 * v);

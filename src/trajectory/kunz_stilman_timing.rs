@@ -116,23 +116,47 @@ impl<const N: usize> Limits<'_, N> {
         factor * best
     }
 
-    /// Whether `ṡ` is at or below the acceleration limit curve at `p` (eq. 31 is the speed where
-    /// `s̈_min = s̈_max`): `s̈_min ≤ s̈_max`, and `|f″_k| ṡ² ≤ A_k` for a joint with `f′_k = 0`.
+    /// `s̈_max` at `(p, ṡ)` (eq. 22), and whether `ṡ` is at or below the acceleration limit
+    /// curve there (eq. 31 is the speed where `s̈_min = s̈_max`): `s̈_min ≤ s̈_max`, and
+    /// `|f″_k| ṡ² ≤ A_k` for a joint with `f′_k = 0`. One pass for both.
     #[inline]
-    fn below_acceleration_curve(&self, p: &PathPoint<N>, sd: f64) -> bool {
-        let x = sd * sd;
+    fn max_acceleration_and_below(&self, p: &PathPoint<N>, sd: f64) -> (f64, bool) {
         let (mut lo, mut hi) = (f64::MIN, f64::MAX);
+        let mut zero_ok = true;
         for k in 0..N {
             if p.dq[k] != 0.0 {
                 let a = self.amax[k] / p.dq[k].abs();
-                let r = p.ddq[k] * x / p.dq[k];
+                let r = p.ddq[k] * sd * sd / p.dq[k];
                 hi = hi.min(a - r);
                 lo = lo.max(-a - r);
-            } else if p.ddq[k].abs() * x > self.amax[k] {
-                return false;
+            } else if p.ddq[k].abs() * sd * sd > self.amax[k] {
+                zero_ok = false;
             }
         }
-        lo <= hi
+        (hi, zero_ok && lo <= hi)
+    }
+
+    /// Whether `ṡ` is at or below the acceleration limit curve at `p`.
+    #[inline]
+    fn below_acceleration_curve(&self, p: &PathPoint<N>, sd: f64) -> bool {
+        self.max_acceleration_and_below(p, sd).1
+    }
+
+    /// The velocity limit curve at `p` and the slope `s̈_min/ṡ` of a profile leaving it there
+    /// at `s̈_min`, against the curve's own slope (eq. 42–43): `(ṡ_max^vel, slope, curve slope)`.
+    #[inline]
+    fn velocity_curve(&self, p: &PathPoint<N>) -> (f64, f64, f64) {
+        let mut v = f64::INFINITY;
+        let mut active = 0;
+        for k in 0..N {
+            let vk = self.vmax[k] / p.dq[k].abs();
+            if vk < v {
+                v = vk;
+                active = k;
+            }
+        }
+        let deriv = -(self.vmax[active] * p.ddq[active]) / (p.dq[active] * p.dq[active].abs());
+        (v, self.path_acceleration(p, v, false) / v, deriv)
     }
 
     /// The velocity limit curve `ṡ_max^vel` at `p`, eq. 36.
@@ -160,8 +184,8 @@ impl<const N: usize> Limits<'_, N> {
     /// no more steeply than the curve (eq. 42–43: the curve can be followed there).
     #[inline]
     fn can_follow_velocity_curve(&self, p: &PathPoint<N>) -> bool {
-        let v = self.velocity_limit(p);
-        self.path_acceleration(p, v, false) / v <= self.velocity_limit_deriv(p)
+        let (_, slope, deriv) = self.velocity_curve(p);
+        slope <= deriv
     }
 
     /// `s̈_max` or `s̈_min` at `(s, ṡ)`.
@@ -387,9 +411,8 @@ impl<'a, const N: usize> Integrator<'a, N> {
         let n = (seg.length / h).ceil().max(1.0) as usize;
         let mut out = Vec::new();
         let above = |lim: &Limits<'_, N>, s: f64| {
-            let p = lim.at(s);
-            let v = lim.velocity_limit(&p);
-            lim.path_acceleration(&p, v, false) / v > lim.velocity_limit_deriv(&p)
+            let (_, slope, deriv) = lim.velocity_curve(&lim.at(s));
+            slope > deriv
         };
         let mut prev = seg.start;
         let mut prev_above = above(&self.lim, prev);
@@ -438,6 +461,8 @@ impl<'a, const N: usize> Integrator<'a, N> {
         let (mut s, mut sd) = (last.s, last.sd);
         let dt = self.time_step;
         let path = self.lim.path;
+        // The path at `s` (the start of the next step), evaluated once per step.
+        let mut here = self.lim.at(s);
         loop {
             self.spend()?;
             let j = path.segment_index(s);
@@ -463,6 +488,7 @@ impl<'a, const N: usize> Integrator<'a, N> {
                     sd = x_end.sqrt();
                 }
                 s = seg_end;
+                here = lim.at(s);
                 if next_disc.is_none() {
                     traj.push(PhaseStep { s, sd });
                     return Ok(true);
@@ -477,6 +503,7 @@ impl<'a, const N: usize> Integrator<'a, N> {
                     // A step landing just past a discontinuity is merged with the next one (a
                     // near-duplicate point would follow otherwise).
                     if s - d < EPS {
+                        here = lim.at(s);
                         continue;
                     }
                     sd = old_sd + (d - old_s) * (sd - old_sd) / (s - old_s);
@@ -488,15 +515,18 @@ impl<'a, const N: usize> Integrator<'a, N> {
                 } else if sd < 0.0 {
                     return Err(IntegrationError::NegativeVelocity(s));
                 }
-                let v = lim.velocity_max_path_velocity(s);
-                if sd > v && lim.can_follow_velocity_curve(&lim.at(old_s)) {
+                let old = here;
+                here = lim.at(s);
+                let v = lim.velocity_limit(&here);
+                if sd > v && lim.can_follow_velocity_curve(&old) {
                     sd = v;
                 }
             }
             traj.push(PhaseStep { s, sd });
-            let p = lim.at(s);
-            acceleration = lim.path_acceleration(&p, sd, true);
-            if !lim.below_acceleration_curve(&p, sd) || sd > lim.velocity_limit(&p) {
+            let p = here;
+            let below;
+            (acceleration, below) = lim.max_acceleration_and_below(&p, sd);
+            if !below || sd > lim.velocity_limit(&p) {
                 // Find the crossing of the limit curve more accurately by bisection.
                 let overshoot = traj.pop().unwrap_or(PhaseStep { s, sd });
                 let back = *traj.last().unwrap_or(&overshoot);
