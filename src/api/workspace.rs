@@ -7,17 +7,13 @@
 
 use std::time::{Duration, Instant};
 
-use axum::extract::State;
-use axum::http::{HeaderMap, header};
-use axum::response::Response;
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use utoipa::ToSchema;
 
 use super::AppState;
-use super::endpoint::{Endpoint, Reply, post};
-use super::error::{ApiError, BodyErrors, Errors, FieldError, Problem};
-use super::extract::JsonObjectBytes;
+use super::endpoint::{Endpoint, Reply};
+use super::error::{ApiError, Errors, FieldError};
 use super::wire::format::{JSON_OR_PICTURE, choose};
 use super::wire::joints::{joint_index, json_kind, outside_limits};
 use super::wire::pointer::join as join_pointer;
@@ -106,12 +102,12 @@ pub struct WorkspaceRequest {
     /// Joint vectors to draw, 1 … 10,000,000 (default 100,000).
     #[schema(value_type = Option<u64>, example = 1000000)]
     #[serde(default)]
-    pub samples: Option<Value>,
+    pub samples: Option<serde_json::Number>,
     /// Seed of the random streams, 0 … 2⁶⁴−1 (default 0): the same request gives the same
     /// answer, whatever the number of threads.
     #[schema(value_type = Option<u64>, example = 1)]
     #[serde(default)]
-    pub seed: Option<Value>,
+    pub seed: Option<serde_json::Number>,
     /// Sampling sub-ranges `{"e1": [lower, upper]}` by joint name; joints not named span their
     /// whole limits.
     #[schema(value_type = Option<Object>, example = json!({"s0": [-0.5, 0.5]}))]
@@ -324,15 +320,19 @@ impl utoipa::ToSchema for ImageBytes {}
 
 /// An integer in `[min, max]` given as a JSON number (an integral float such as `1e6` too);
 /// `max` is named as the server's cap when `capped`.
-fn integer(v: &Value, pointer: &str, min: u64, max: u64, capped: bool, errors: &mut Errors) -> Option<u64> {
-    let n = match v {
-        Value::Number(n) => n.as_u64().or_else(|| {
-            n.as_f64()
-                .filter(|x| x.fract() == 0.0 && *x >= 0.0 && *x < 18_446_744_073_709_551_616.0)
-                .map(|x| x as u64)
-        }),
-        _ => None,
-    };
+fn integer(
+    v: &serde_json::Number,
+    pointer: &str,
+    min: u64,
+    max: u64,
+    capped: bool,
+    errors: &mut Errors,
+) -> Option<u64> {
+    let n = v.as_u64().or_else(|| {
+        v.as_f64()
+            .filter(|x| x.fract() == 0.0 && *x >= 0.0 && *x < 18_446_744_073_709_551_616.0)
+            .map(|x| x as u64)
+    });
     match n {
         Some(n) if (min..=max).contains(&n) => Some(n),
         Some(n) if n > max && capped => {
@@ -340,8 +340,7 @@ fn integer(v: &Value, pointer: &str, min: u64, max: u64, capped: bool, errors: &
             None
         }
         _ => {
-            let found = if v.is_number() { v.to_string() } else { json_kind(v).to_string() };
-            errors.push(pointer, format!("must be an integer from {min} to {max}, found {found}"));
+            errors.push(pointer, format!("must be an integer from {min} to {max}, found {v}"));
             None
         }
     }
@@ -563,37 +562,19 @@ fn run_job(job: Job) -> Result<WorkspaceAnswer, WorkspaceError> {
     })))
 }
 
-/// Samples the reachable workspace.
-///
-/// Joint vectors are drawn uniformly from the joint box (the limits, or `ranges`, with `fixed`
-/// joints held), from ChaCha8 streams keyed by `seed`, so the same request always gives the
-/// same answer. Each sample's end-effector position (hand, or `tool`) marks a voxel of a grid
-/// of edge `resolution` aligned with `frame`; `volume` is the occupied voxels × resolution³.
-/// Self-collisions are not checked. With `"format": "svg"` or `"png"` (or an `Accept:
-/// image/svg+xml` / `image/png` header) the answer is a figure: the top, front and side
-/// projections of the samples, shaded by density, with the base and shoulder marked.
-#[utoipa::path(
-    post,
-    path = "/workspace",
-    tag = "kinematics",
-    request_body = WorkspaceRequest,
-    responses(
-        (status = 200, description = "The workspace, as numbers or as a figure", content(
-            (WorkspaceResponse = "application/json"),
-            (ImageBytes = "image/svg+xml"),
-            (ImageBytes = "image/png"),
-        )),
-        BodyErrors,
-        (status = 406, description = "Accept names no supported type", body = Problem, content_type = "application/problem+json"),
-        (status = 422, description = "Invalid request (caps, ranges, limits, options)", body = Problem, content_type = "application/problem+json"),
-    )
-)]
-pub async fn workspace(
-    State(state): State<AppState>,
-    headers: HeaderMap,
-    JsonObjectBytes(body): JsonObjectBytes,
-) -> Result<Response, ApiError> {
-    post::<WorkspaceOp>(state, body, headers.get(header::ACCEPT).and_then(|v| v.to_str().ok())).await
+super::endpoint::post_handler! {
+    /// Samples the reachable workspace.
+    ///
+    /// Joint vectors are drawn uniformly from the joint box (the limits, or `ranges`, with `fixed`
+    /// joints held), from ChaCha8 streams keyed by `seed`, so the same request always gives the
+    /// same answer. Each sample's end-effector position (hand, or `tool`) marks a voxel of a grid
+    /// of edge `resolution` aligned with `frame`; `volume` is the occupied voxels × resolution³.
+    /// Self-collisions are not checked. With `"format": "svg"` or `"png"` (or an `Accept:
+    /// image/svg+xml` / `image/png` header) the answer is a figure: the top, front and side
+    /// projections of the samples, shaded by density, with the base and shoulder marked.
+    negotiated workspace: WorkspaceOp, "/workspace", tag "kinematics", body WorkspaceRequest,
+    ok (status = 200, description = "The workspace, as numbers or as a figure", content( (WorkspaceResponse = "application/json"), (ImageBytes = "image/svg+xml"), (ImageBytes = "image/png"), )),
+    invalid "Invalid request (caps, ranges, limits, options)"
 }
 
 /// `POST /workspace` as an [`Endpoint`].

@@ -23,6 +23,8 @@
 //! | [`smoothing`] | jerk-limited smoothing of a time-optimal trajectory (a moving average in time) |
 //! | [`collisions`] | collision checking of timed motions and of Cartesian paths' chords (conservative advancement) |
 //! | [`cartesian`] | straight end-effector lines, tracking IK, jump detection, timing |
+//! | [`waypoints`] | joint or pose waypoints, the poses solved by IK from the previous one |
+//! | [`effort`] | torques along a sampled path against the effort limits |
 //! | [`output`] | ROS 1 `JointTrajectory` shape and CSV rows of sampled trajectories |
 //!
 //! Beyond the rest-to-rest segments above, [`time_optimal`] passes the waypoints without
@@ -34,6 +36,7 @@
 
 pub mod cartesian;
 pub mod collisions;
+pub mod effort;
 pub mod kunz_stilman_path;
 pub mod kunz_stilman_timing;
 pub mod output;
@@ -41,6 +44,7 @@ pub mod reachability;
 pub mod smoothing;
 pub mod time_optimal;
 pub mod time_scaling;
+pub mod waypoints;
 
 pub use time_scaling::{Profile, TimeScaling};
 
