@@ -1,7 +1,8 @@
 //! Criterion benchmarks of trajectories and simulation on the left arm: planning and sampling a
 //! trajectory (the work of one /trajectory request), simulating 1 s at dt = 1 ms (one
 //! /simulate request), time-optimal timing of a 10-waypoint path (velocity and acceleration;
-//! with effort limits) and a 0.5 m Cartesian line at 1 mm resolution.
+//! with effort limits; smoothed for a jerk limit and sampled) and a 0.5 m Cartesian line at 1 mm
+//! resolution.
 //!
 //! When `target/toppra-venv` and `target/toppra_case.json` exist (see
 //! `scripts/toppra_compare.py`), toppra is timed on the same path in the same run, after the
@@ -17,6 +18,7 @@ use baxter_kinematics::math::{Se3, Vec3};
 use baxter_kinematics::model::{JointVector, N_JOINTS, Robot};
 use baxter_kinematics::simulate::{self, Control, SimSettings, control::Gains};
 use baxter_kinematics::trajectory::cartesian::{CartesianSpec, plan_cartesian};
+use baxter_kinematics::trajectory::smoothing::{Smoothed, window_for};
 use baxter_kinematics::trajectory::time_optimal::{
     Effort, Limits, RigidBodyPath, Settings, time_optimal, time_optimal_reachability,
 };
@@ -96,6 +98,18 @@ fn bench(c: &mut Criterion) {
     });
     g.bench_function("time_optimal_10_waypoints_reachability", |b| {
         b.iter(|| time_optimal_reachability(black_box(&TEN), 0.1, &lim, None, &settings).unwrap().duration())
+    });
+    // The same, smoothed for a jerk limit of 100 rad/s³ (window 0.08 s), sampled at 1 ms as
+    // the API does.
+    g.bench_function("time_optimal_10_waypoints_jerk_limited_sampled_1ms", |b| {
+        b.iter(|| {
+            let tr = time_optimal(black_box(&TEN), 0.1, &lim, &settings).unwrap();
+            let tau = window_for(&lim.acceleration, &[100.0; N_JOINTS]).unwrap();
+            let sm = Smoothed::new(tr, tau, &lim.acceleration);
+            let d = sm.duration();
+            let n = (d / 1e-3).ceil() as usize;
+            (0..=n).map(|i| sm.sample((i as f64 * 1e-3).min(d)).q[0]).sum::<f64>()
+        })
     });
     let dynamics = RigidBodyPath::new(model);
     let effort = Effort { dynamics: &dynamics, limits: arm.limits.map(|l| l.effort) };

@@ -22,7 +22,7 @@
 //!   carries from chord to chord, so most samples need no query at all.
 
 use crate::collision::query::{Attached, DistanceReport, PairHit, Party, RobotState, Scene, Scratch};
-use crate::collision::sweep::{SweepBounds, SweepSettings, first_contacts};
+use crate::collision::sweep::SweepBounds;
 use crate::model::{JointVector, N_JOINTS, Side};
 
 /// Shortest step, as a distance travelled \[m\].
@@ -94,6 +94,11 @@ pub struct MotionScene<'s, 'm> {
     pub side: Side,
     /// Most configurations checked ([`MAX_CHECKS`] by default).
     pub max_checks: usize,
+    /// The pairs `scene` was built not to check (names), kept when pairs already reported are
+    /// set aside.
+    pub allowed: Vec<(String, String)>,
+    /// A wall-clock limit on the check (`None`: only `max_checks`).
+    pub deadline: Option<std::time::Instant>,
 }
 
 impl<'s, 'm> MotionScene<'s, 'm> {
@@ -106,6 +111,8 @@ impl<'s, 'm> MotionScene<'s, 'm> {
             rest,
             side,
             max_checks: MAX_CHECKS,
+            allowed: Vec::new(),
+            deadline: None,
         }
     }
 
@@ -125,6 +132,11 @@ impl<'s, 'm> MotionScene<'s, 'm> {
 
     /// The first contact of every pair along `q_at(t)`, `t ∈ [0, duration]` \[s\], whose joint
     /// speeds never exceed `joint_speed` \[rad/s\]; `segment_at(t)` names the polyline segment.
+    /// With `first_only` it stops at the first configuration in contact.
+    ///
+    /// The advancement of [`crate::collision::sweep::first_contacts`], with one change: a pair
+    /// is set aside once reported (the scene is rebuilt with it allowed), so the step is sized by
+    /// the pairs whose first contact is still to be found, not by a pair that stays in contact.
     pub fn check(
         &self,
         scratch: &mut Scratch,
@@ -132,21 +144,63 @@ impl<'s, 'm> MotionScene<'s, 'm> {
         joint_speed: &JointVector,
         mut q_at: impl FnMut(f64) -> JointVector,
         mut segment_at: impl FnMut(f64) -> usize,
+        first_only: bool,
     ) -> MotionReport {
-        let point_speed = self.point_speed(joint_speed);
-        let settings = SweepSettings { point_speed, min_gap: MIN_GAP, max_checks: self.max_checks };
-        let sweep =
-            first_contacts(self.scene, scratch, duration.max(0.0), &settings, |t| self.state(&q_at(t)));
-        MotionReport {
-            contacts: sweep
-                .contacts
-                .iter()
-                .map(|c| Contact { time: c.time, a: c.a, b: c.b, segment: segment_at(c.time) })
-                .collect(),
-            checks: sweep.checks,
-            truncated: sweep.truncated,
-            point_speed,
+        let point_speed = self.point_speed(joint_speed).max(1e-9);
+        let min_step = MIN_GAP / point_speed;
+        let duration = duration.max(0.0);
+        let mut report = MotionReport { point_speed, ..MotionReport::default() };
+        let mut allowed = self.allowed.clone();
+        let mut rebuilt: Option<Scene<'m>> = None;
+        let mut hits = Vec::new();
+        let mut distances = DistanceReport::default();
+        let mut t: f64 = 0.0;
+        loop {
+            if report.checks >= self.max_checks
+                || self.deadline.is_some_and(|d| std::time::Instant::now() >= d)
+            {
+                report.truncated = true;
+                break;
+            }
+            let state = self.state(&q_at(t.min(duration)));
+            let scene = rebuilt.as_ref().unwrap_or(self.scene);
+            scene.update(scratch, &state);
+            report.checks += 1;
+            scene.colliding(scratch, false, &mut hits);
+            if !hits.is_empty() {
+                for h in &hits {
+                    report.contacts.push(Contact {
+                        time: t.min(duration),
+                        a: h.a,
+                        b: h.b,
+                        segment: segment_at(t),
+                    });
+                    allowed.push((self.scene.name(h.a).to_string(), self.scene.name(h.b).to_string()));
+                }
+                if first_only {
+                    break;
+                }
+                let s = self.scene;
+                rebuilt =
+                    Scene::with_world(s.model, s.padding, s.obstacles.clone(), s.attached.clone(), &allowed)
+                        .ok();
+                if let Some(r) = &rebuilt {
+                    r.update(scratch, &state);
+                }
+            }
+            if t >= duration {
+                break;
+            }
+            rebuilt.as_ref().unwrap_or(self.scene).distances(scratch, 0.0, &mut distances);
+            let gap = distances.min_distance();
+            if gap == f64::INFINITY {
+                // No pair is left to check.
+                break;
+            }
+            let step = (gap.max(0.0) / point_speed).max(min_step);
+            t = if t + step >= duration { duration } else { t + step };
         }
+        report
     }
 
     /// The first contact of every pair along the piecewise-linear motion through samples
@@ -177,7 +231,7 @@ impl<'s, 'm> MotionScene<'s, 'm> {
             let u = if dt > 0.0 { ((t - times[i]) / dt).clamp(0.0, 1.0) } else { 1.0 };
             std::array::from_fn(|k| q[i][k] + u * (q[i + 1][k] - q[i][k]))
         };
-        let mut report = self.check(scratch, duration, &speed, at, |_| 0);
+        let mut report = self.check(scratch, duration, &speed, at, |_| 0, false);
         for c in &mut report.contacts {
             c.time += t0;
         }
@@ -330,14 +384,20 @@ mod tests {
         let mut scratch = Scratch::new(&model);
         let free = MotionScene::new(&free_scene, Side::Left, rest, 0.0);
         let report =
-            free.check(&mut scratch, tr.duration(), &speed, |t| tr.sample(t).q, |t| tr.segment_at(t));
+            free.check(&mut scratch, tr.duration(), &speed, |t| tr.sample(t).q, |t| tr.segment_at(t), false);
         assert!(report.collision_free(), "{:?}", report.contacts);
         assert!(report.checks > 2 && report.checks < 5000, "{}", report.checks);
 
         let scene = Scene::with_world(&model, 0.0, vec![ball], vec![], &[]).unwrap();
         let motion = MotionScene::new(&scene, Side::Left, rest, 0.0);
-        let report =
-            motion.check(&mut scratch, tr.duration(), &speed, |t| tr.sample(t).q, |t| tr.segment_at(t));
+        let report = motion.check(
+            &mut scratch,
+            tr.duration(),
+            &speed,
+            |t| tr.sample(t).q,
+            |t| tr.segment_at(t),
+            false,
+        );
         let ball = scene.party("ball").unwrap();
         let hits: Vec<_> = report.contacts.iter().filter(|c| c.b == ball || c.a == ball).collect();
         // Each link of the hand that touches it is its own pair, each reported once.

@@ -53,6 +53,9 @@ pub enum SmoothingError {
     WindowTooLong(f64),
 }
 
+/// `(∫₀^{t_i} q dt, q(t_i))` at the cell ends of one piece.
+type CellTable<const N: usize> = Vec<([f64; N], [f64; N])>;
+
 /// A time-optimal trajectory averaged over a window of `τ` seconds, piece by piece.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Smoothed<const N: usize> {
@@ -62,8 +65,9 @@ pub struct Smoothed<const N: usize> {
     pub window: f64,
     /// Start time of each smoothed piece \[s\] (each lasts its piece's duration plus `τ`).
     pub offsets: Vec<f64>,
-    /// Per piece: the cell width \[s\] and `∫₀^{t_i} q dt` at the cell ends \[rad·s\].
-    tables: Vec<(f64, Vec<[f64; N]>)>,
+    /// Per piece: the cell width \[s\] and, at the cell ends `t_i`, `∫₀^{t_i} q dt` \[rad·s\]
+    /// and `q(t_i)` \[rad\].
+    tables: Vec<(f64, CellTable<N>)>,
     /// `‖A‖ τ²/24` \[rad\].
     deviation: f64,
 }
@@ -110,8 +114,8 @@ impl<const N: usize> Smoothed<N> {
             let h = duration / cells;
             let mut table = Vec::with_capacity(cells as usize + 1);
             let mut acc = [0.0; N];
-            table.push(acc);
             let mut left = base.sample_piece(k, 0.0).q;
+            table.push((acc, left));
             for i in 0..cells as usize {
                 let t = i as f64 * h;
                 let mid = base.sample_piece(k, t + 0.5 * h).q;
@@ -120,7 +124,7 @@ impl<const N: usize> Smoothed<N> {
                 for j in 0..N {
                     acc[j] += cell[j];
                 }
-                table.push(acc);
+                table.push((acc, right));
                 left = right;
             }
             tables.push((h, table));
@@ -141,26 +145,23 @@ impl<const N: usize> Smoothed<N> {
         self.deviation
     }
 
-    /// `∫₀^t q dt` of piece `k` \[rad·s\], with `q` held at the piece's ends outside `[0, T]`.
-    fn integral(&self, k: usize, t: f64) -> [f64; N] {
+    /// `∫₀^t q dt` of piece `k` \[rad·s\], with `q` held at the piece's ends outside `[0, T]`;
+    /// `q_t` is `q(t)`.
+    fn integral(&self, k: usize, t: f64, q_t: &[f64; N]) -> [f64; N] {
         let duration = self.base.profiles[k].duration();
         let (h, table) = &self.tables[k];
+        let (Some(first), Some(last)) = (table.first(), table.last()) else { return [0.0; N] };
         if t <= 0.0 {
-            let q0 = self.base.sample_piece(k, 0.0).q;
-            return q0.map(|v| v * t);
+            return first.1.map(|v| v * t);
         }
         if t >= duration {
-            let q1 = self.base.sample_piece(k, duration).q;
-            let last = table.last().copied().unwrap_or([0.0; N]);
-            return std::array::from_fn(|j| last[j] + q1[j] * (t - duration));
+            return std::array::from_fn(|j| last.0[j] + last.1[j] * (t - duration));
         }
         let i = ((t / h).floor() as usize).min(table.len().saturating_sub(2));
         let ti = i as f64 * h;
-        let a = self.base.sample_piece(k, ti).q;
         let m = self.base.sample_piece(k, 0.5 * (ti + t)).q;
-        let b = self.base.sample_piece(k, t).q;
-        let part = simpson(t - ti, &a, &m, &b);
-        std::array::from_fn(|j| table[i][j] + part[j])
+        let part = simpson(t - ti, &table[i].1, &m, q_t);
+        std::array::from_fn(|j| table[i].0[j] + part[j])
     }
 
     /// The state at `t` \[s\] (at rest at the first waypoint before the start and at the last
@@ -183,7 +184,7 @@ impl<const N: usize> Smoothed<N> {
             return self.base.sample_piece(k, f64::INFINITY);
         }
         let (now, then) = (self.base.sample_piece(k, local), self.base.sample_piece(k, local - tau));
-        let (q1, q0) = (self.integral(k, local), self.integral(k, local - tau));
+        let (q1, q0) = (self.integral(k, local, &now.q), self.integral(k, local - tau, &then.q));
         State {
             q: std::array::from_fn(|j| (q1[j] - q0[j]) / tau),
             v: std::array::from_fn(|j| (now.q[j] - then.q[j]) / tau),

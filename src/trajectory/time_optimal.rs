@@ -352,6 +352,31 @@ impl<const N: usize> TimeOptimalTrajectory<N> {
         }
     }
 
+    /// A bound on each joint's speed over the whole trajectory \[rad/s\]: per segment of the
+    /// path, the largest path speed `ṡ` there (between profile points `ṡ` is monotone, so the
+    /// points inside and the two around it bound it) times the largest `|f′_k|` on it (`|u_k|`
+    /// on a line, `√(x_k² + y_k²)` on an arc).
+    pub fn joint_speed_bound(&self) -> [f64; N] {
+        let mut out = [0.0f64; N];
+        for (piece, profile) in self.path.pieces.iter().zip(&self.profiles) {
+            let n = profile.s.len();
+            for seg in &piece.segments {
+                let (a, b) = (seg.start, seg.start + seg.length);
+                let lo = profile.s.partition_point(|x| *x < a).saturating_sub(1);
+                let hi = (profile.s.partition_point(|x| *x <= b) + 1).min(n);
+                let sd = profile.sd[lo.min(hi)..hi].iter().copied().fold(0.0, f64::max);
+                for k in 0..N {
+                    let tangent = match &seg.shape {
+                        Shape::Linear { unit, .. } => unit[k].abs(),
+                        Shape::Circular { x, y, .. } => x[k].hypot(y[k]),
+                    };
+                    out[k] = out[k].max(sd * tangent * (1.0 + 1e-9));
+                }
+            }
+        }
+        out
+    }
+
     /// The polyline segment (waypoint `i` to `i + 1`) that the trajectory is on at `t` \[s\].
     pub fn segment_at(&self, t: f64) -> usize {
         if t.is_nan() || t <= 0.0 {
@@ -910,6 +935,32 @@ mod tests {
             time_optimal(&w[..1], 0.1, &baxter_limits(), &Settings::default()),
             Err(TimeOptimalError::Path(PathError::TooFewWaypoints(1)))
         ));
+    }
+
+    /// The joint speed bound holds on 1 ms samples.
+    #[test]
+    fn joint_speed_bound_holds() {
+        let w = ten_waypoints();
+        let lim = baxter_limits();
+        for tr in [
+            time_optimal(&w, 0.1, &lim, &Settings::default()).unwrap(),
+            time_optimal_reachability(&w, 0.0, &lim, None, &Settings::default()).unwrap(),
+        ] {
+            let bound = tr.joint_speed_bound();
+            let mut peak = [0.0f64; N_JOINTS];
+            let n = (tr.duration() / 1e-3).ceil() as usize;
+            for i in 0..=n {
+                let st = tr.sample((i as f64 * 1e-3).min(tr.duration()));
+                for k in 0..N_JOINTS {
+                    peak[k] = peak[k].max(st.v[k].abs());
+                }
+            }
+            for k in 0..N_JOINTS {
+                assert!(peak[k] <= bound[k], "joint {k}: {} over {}", peak[k], bound[k]);
+                // Not absurdly loose (an arc's largest tangent is bounded by its whole circle's).
+                assert!(bound[k] <= 2.0 * lim.velocity[k], "joint {k}: {} vs {}", bound[k], lim.velocity[k]);
+            }
+        }
     }
 
     #[test]
