@@ -55,6 +55,7 @@ pub mod ik;
 pub mod ik_both;
 pub mod jacobian;
 pub mod metrics;
+pub mod motion_collisions;
 pub mod ops;
 pub mod robot;
 pub mod sdk_ik;

@@ -10,6 +10,7 @@ use super::AppState;
 use super::dynamics::{PayloadIn, dynamics_model};
 use super::endpoint::{Endpoint, Reply};
 use super::error::{ApiError, Errors};
+use super::motion_collisions::{CollisionOut, MotionCollisionOptions, MotionCollisions};
 use super::trajectory::{
     PerJointSchema, PlanSpec, ProfileName, WaypointSchema, image_response, parse_gravity_and_payload,
     parse_per_joint, parse_plan, position_column, rate_units, resolve_and_plan, to_unit, torque_column,
@@ -157,6 +158,11 @@ pub struct SimulateRequest {
     /// joint with the limits drawn (also selected by `Accept: image/svg+xml` or `image/png`).
     #[serde(default)]
     pub format: Option<OutputFormat>,
+    /// Collision checking of the simulated motion, along the joint-space chords between the
+    /// recorded samples (`check_collisions`, `other_arm`, `head_pan`, `obstacles`, `attached`,
+    /// `padding`, `allowed_pairs`; `on_collision` is `report` only here).
+    #[serde(flatten)]
+    pub collisions: MotionCollisionOptions,
 }
 
 /// Largest deviation from the reference.
@@ -248,6 +254,12 @@ pub struct SimulateResponse {
     /// For `pd`/`computed_torque`: the deviation from the reference.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tracking_error: Option<TrackingError>,
+    /// With `check_collisions`: the first contact of each pair along the recorded motion.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub collisions: Option<Vec<CollisionOut>>,
+    /// With `check_collisions`: no contact along the whole recorded motion.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub collision_free: Option<bool>,
 }
 
 super::endpoint::post_handler! {
@@ -285,6 +297,7 @@ pub struct SimulateJob {
     sample_dt: Option<f64>,
     stops: bool,
     clamp: bool,
+    collisions: Option<MotionCollisions>,
 }
 
 /// `POST /simulate` as an [`Endpoint`].
@@ -408,6 +421,7 @@ impl Endpoint for SimulateOp {
                 errors.push("/sample_dt", "sample_dt must be a positive number of seconds");
             }
         }
+        let collisions = req.collisions.validate(state, c.side(), c.unit, c.check_limits, false, &mut errors);
         errors.finish()?;
         let (Some(v0), Some(gravity)) = (v0, gravity) else { return Err(ApiError::internal()) };
         let model = dynamics_model(&arm, gravity, payload.as_ref())?;
@@ -435,6 +449,7 @@ impl Endpoint for SimulateOp {
             sample_dt,
             stops,
             clamp,
+            collisions,
         })
     }
 
@@ -463,6 +478,7 @@ impl Endpoint for SimulateOp {
             sample_dt,
             stops,
             clamp,
+            collisions,
         } = job;
         let reference = match &spec {
             Some(spec) => {
@@ -610,6 +626,14 @@ impl Endpoint for SimulateOp {
             short: g.short().into_iter().map(|k| JOINT_NAMES[k].to_string()).collect(),
         });
         notes.push(S1_SPRINGS_NOTE.to_string());
+        let collision = collisions.as_ref().map(|c| c.check_samples(&rec.times, &rec.positions));
+        if let Some(note) = collision.as_ref().and_then(|c| c.note.clone()) {
+            notes.push(note);
+        }
+        let (collisions, collision_free) = match collision {
+            Some(c) => (Some(c.collisions), Some(c.collision_free)),
+            None => (None, None),
+        };
         let resp = SimulateResponse {
             arm: arm_name,
             frame,
@@ -631,6 +655,8 @@ impl Endpoint for SimulateOp {
             hold,
             notes,
             tracking_error,
+            collisions,
+            collision_free,
         };
         Reply::json(&resp)
     }

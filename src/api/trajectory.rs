@@ -16,6 +16,9 @@ use super::AppState;
 use super::dynamics::{PayloadIn, dynamics_model, parse_payload};
 use super::endpoint::{Endpoint, Reply};
 use super::error::{ApiError, Errors, FieldError};
+use super::motion_collisions::{
+    ChordOutcome, CollisionAnswer, CollisionOut, MotionCollisionOptions, MotionCollisions,
+};
 pub use super::wire::format::OutputFormat;
 use super::wire::format::{JSON_PICTURE_OR_CSV, choose};
 use super::wire::joints::{json_kind, parse_joint_positions};
@@ -33,6 +36,7 @@ use crate::plot::timeseries::{Column, Figure};
 use crate::trajectory::cartesian::{self, CartesianSpec, CartesianTrajectory, StopReason};
 use crate::trajectory::effort;
 use crate::trajectory::output;
+use crate::trajectory::smoothing::{self, Smoothed};
 use crate::trajectory::time_optimal::{
     self, Effort, LimitKind, Limits, RigidBodyPath, Settings, TimeOptimalError, TimeOptimalTrajectory,
 };
@@ -262,6 +266,32 @@ pub struct TrajectoryRequest {
     /// `cartesian` only: the largest angular step between IK samples (angle unit; default 0.5°).
     #[serde(default, deserialize_with = "super::wire::options::present")]
     pub angular_resolution: Option<f64>,
+    /// `time_optimal` only: a jerk limit (angle unit/s³; one number or one per joint). The
+    /// time-optimal trajectory is then averaged over a window `τ = max_k 2 A_k / J_k` piece by
+    /// piece: velocities and accelerations stay within their caps, each joint's jerk within its
+    /// limit, each piece lasts `τ` longer and the path leaves the blended one by at most
+    /// `‖A‖ τ² / 24` (the answer's `smoothing`).
+    #[schema(value_type = Option<PerJointSchema>)]
+    #[serde(default)]
+    pub jerk_limit: Option<JointInput>,
+    /// Collision checking of the motion (`check_collisions`, `on_collision`, `other_arm`,
+    /// `head_pan`, `obstacles`, `attached`, `padding`, `allowed_pairs`).
+    #[serde(flatten)]
+    pub collisions: MotionCollisionOptions,
+}
+
+/// The smoothing of a jerk-limited time-optimal trajectory.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct SmoothingOut {
+    /// The jerk limits (angle unit/s³).
+    pub jerk_limit: JointsOut,
+    /// The averaging window `τ` \[s\].
+    pub window: f64,
+    /// Duration added to the time-optimal one \[s\] (`τ` per rest-to-rest piece).
+    pub added_duration: f64,
+    /// Bound on the distance of every sample from the blended path (angle unit, joint-space
+    /// Euclidean norm).
+    pub max_path_deviation: f64,
 }
 
 /// One stretch of time during which a joint's torque was above its effort limit.
@@ -321,6 +351,9 @@ pub struct StoppedBy {
     pub segment_fraction: f64,
     /// The end-effector pose the arm stops at, in `frame`.
     pub pose: PoseOut,
+    /// With `collision`: the two parties that would meet on the next step.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pair: Option<[String; 2]>,
 }
 
 /// ROS 1 `duration`.
@@ -454,6 +487,15 @@ pub struct TrajectoryResponse {
     /// With `include: ["joint_trajectory"]`: the samples as a ROS 1 JointTrajectory (radians).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub joint_trajectory: Option<JointTrajectoryOut>,
+    /// With `jerk_limit`: the smoothing applied.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub smoothing: Option<SmoothingOut>,
+    /// With `check_collisions`: the first contact of each pair along the motion, by time.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub collisions: Option<Vec<CollisionOut>>,
+    /// With `check_collisions`: no contact along the whole motion.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub collision_free: Option<bool>,
 }
 
 /// What planning needs besides the waypoints.
@@ -843,6 +885,10 @@ pub struct TrajectoryJob {
     max_deviation: Option<f64>,
     effort_limits: bool,
     cartesian: Option<CartesianJob>,
+    /// `time_optimal` with `jerk_limit`: the limits \[rad/s³\].
+    jerk_limit: Option<JointVector>,
+    /// With `check_collisions`.
+    collisions: Option<MotionCollisions>,
 }
 
 /// `POST /trajectory` as an [`Endpoint`].
@@ -1032,6 +1078,22 @@ impl Endpoint for TrajectoryOp {
         if !(dt.is_finite() && dt >= MIN_DT) {
             errors.push("/dt", format!("dt must be at least {MIN_DT} s"));
         }
+        let jerk_limit = match &req.jerk_limit {
+            None => None,
+            Some(_) if !time_optimal => {
+                errors.push("/jerk_limit", "jerk_limit applies to \"profile\": \"time_optimal\" only");
+                None
+            }
+            Some(j) => {
+                errors.take(parse_per_joint(j, "/jerk_limit", &arm, unit.rad_per_unit(), "a jerk limit"))
+            }
+        };
+        if let (Some(j), Some(spec)) = (&jerk_limit, &spec)
+            && let Err(e) = smoothing::window_for(&spec.limits.acceleration, j)
+        {
+            errors.push("/jerk_limit", e.to_string());
+        }
+        let collisions = req.collisions.validate(state, c.side(), unit, c.check_limits, true, &mut errors);
         errors.finish()?;
         let (Some(spec), Some(seed), Some(gravity)) = (spec, seed, gravity) else {
             return Err(ApiError::internal());
@@ -1063,6 +1125,8 @@ impl Endpoint for TrajectoryOp {
             max_deviation,
             effort_limits: req.effort_limits,
             cartesian,
+            jerk_limit,
+            collisions,
         })
     }
 
@@ -1071,7 +1135,11 @@ impl Endpoint for TrajectoryOp {
     }
 
     fn answer(job: TrajectoryJob) -> Result<Reply, ApiError> {
-        let timed = plan_job(&job)?;
+        let (timed, stop_pair) = plan_job(&job)?;
+        let collision = match &job.collisions {
+            Some(c) => Some(check_collisions(c, &timed, &job.spec.limits, stop_pair.as_ref())?),
+            None => None,
+        };
         let TrajectoryJob {
             format,
             arm,
@@ -1091,6 +1159,7 @@ impl Endpoint for TrajectoryOp {
             profile,
             max_deviation,
             effort_limits,
+            jerk_limit: job_jerk,
             ..
         } = job;
         let duration = timed.duration();
@@ -1224,7 +1293,7 @@ impl Endpoint for TrajectoryOp {
         let mut stopped_by = None;
         match &timed {
             Timed::Segments(_) => {}
-            Timed::Optimal(tr) => {
+            Timed::Optimal(tr) | Timed::Smoothed(Smoothed { base: tr, .. }) => {
                 method = Some(
                     match tr.method {
                         time_optimal::Method::PhasePlane => "phase_plane",
@@ -1273,9 +1342,41 @@ impl Endpoint for TrajectoryOp {
                     pointer: join_pointer("/waypoints", st.waypoint),
                     segment_fraction: st.segment_fraction,
                     pose: PoseOut::from_se3(&ee_in_frame(&st.reached), unit),
+                    pair: match &stop_pair {
+                        Some(ChordOutcome::Contact(p)) if st.reason == StopReason::Collision => {
+                            Some(p.clone())
+                        }
+                        _ => None,
+                    },
                 });
             }
         }
+        let smoothing = match (&timed, &job_jerk) {
+            (Timed::Smoothed(sm), Some(j)) => {
+                if effort_limits {
+                    notes.push(
+                        "jerk_limit: the smoothing keeps velocities and accelerations within their caps; torques \
+                         stay near the time-optimal ones but are not guaranteed within the effort limits (see \
+                         within_limits)"
+                            .into(),
+                    );
+                }
+                Some(SmoothingOut {
+                    jerk_limit: out(j),
+                    window: sm.window,
+                    added_duration: sm.window * sm.base.profiles.len() as f64,
+                    max_path_deviation: unit.from_rad(sm.deviation_bound()),
+                })
+            }
+            _ => None,
+        };
+        if let Some(note) = collision.as_ref().and_then(|c| c.note.clone()) {
+            notes.push(note);
+        }
+        let (collisions, collision_free) = match collision {
+            Some(c) => (Some(c.collisions), Some(c.collision_free)),
+            None => (None, None),
+        };
         let resp = TrajectoryResponse {
             arm: arm_name,
             frame,
@@ -1310,6 +1411,9 @@ impl Endpoint for TrajectoryOp {
             accelerations: a.iter().map(out).collect(),
             hand_path,
             joint_trajectory,
+            smoothing,
+            collisions,
+            collision_free,
         };
         Reply::json(&resp)
     }
@@ -1323,6 +1427,8 @@ enum Timed {
     Optimal(TimeOptimalTrajectory<N_JOINTS>),
     /// A Cartesian path.
     Line(CartesianTrajectory),
+    /// Time-optimal, smoothed for a jerk limit.
+    Smoothed(Smoothed<N_JOINTS>),
 }
 
 impl Timed {
@@ -1331,6 +1437,7 @@ impl Timed {
             Timed::Segments(t) => t.duration(),
             Timed::Optimal(t) => t.duration(),
             Timed::Line(t) => t.duration(),
+            Timed::Smoothed(t) => t.duration(),
         }
     }
 
@@ -1348,6 +1455,10 @@ impl Timed {
                 let s = tr.sample(t);
                 (s.q, s.v, s.a)
             }
+            Timed::Smoothed(tr) => {
+                let s = tr.sample(t);
+                (s.q, s.v, s.a)
+            }
         }
     }
 
@@ -1356,6 +1467,7 @@ impl Timed {
             Timed::Segments(t) => t.waypoint_times(),
             Timed::Optimal(t) => t.waypoint_times(),
             Timed::Line(t) => t.waypoint_times(),
+            Timed::Smoothed(t) => t.waypoint_times(),
         }
     }
 
@@ -1364,7 +1476,75 @@ impl Timed {
             Timed::Segments(t) => t.waypoints.clone(),
             Timed::Optimal(t) => t.path.waypoints.clone(),
             Timed::Line(t) => t.waypoint_samples.iter().map(|&i| t.q[i]).collect(),
+            Timed::Smoothed(t) => t.base.path.waypoints.clone(),
         }
+    }
+
+    /// The polyline segment (waypoint `i` to `i + 1`) at `t` \[s\].
+    fn segment_at(&self, t: f64) -> usize {
+        match self {
+            Timed::Segments(tr) => tr.segments.partition_point(|s| s.t0 <= t).saturating_sub(1),
+            Timed::Optimal(tr) => tr.segment_at(t),
+            Timed::Smoothed(tr) => tr.segment_at(t),
+            Timed::Line(tr) => tr.waypoint_times().partition_point(|w| *w <= t).saturating_sub(1),
+        }
+    }
+}
+
+/// The collision check of a planned trajectory, or the 422 of `on_collision: reject`. A
+/// Cartesian path was checked chord by chord while it was planned (`stop_pair`: the pair that
+/// stopped it); any other motion is checked at its own joint-speed bound (the closed-form peaks
+/// of rest-to-rest scalings; the time-optimal profile's own bound, the smoothing's being no
+/// larger).
+fn check_collisions(
+    c: &MotionCollisions,
+    timed: &Timed,
+    limits: &TimingLimits,
+    stop_pair: Option<&ChordOutcome>,
+) -> Result<CollisionAnswer, ApiError> {
+    if let Timed::Line(tr) = timed {
+        let budget = stop_pair == Some(&ChordOutcome::Cap);
+        if let (Some(stop), Some(ChordOutcome::Contact(pair)), true) = (&tr.stop, stop_pair, c.reject)
+            && stop.reason == StopReason::Collision
+        {
+            return Err(ApiError::invalid_field(
+                join_pointer("/waypoints", stop.waypoint),
+                format!(
+                    "the line to waypoint {} meets a collision ({} with {}) after {:.1} % of it",
+                    stop.waypoint,
+                    pair[0],
+                    pair[1],
+                    100.0 * stop.segment_fraction
+                ),
+            ));
+        }
+        return Ok(CollisionAnswer {
+            collisions: Vec::new(),
+            collision_free: !budget,
+            note: budget.then(|| {
+                "the collision check reached its cap: the path stops there, not certified free".into()
+            }),
+            first_segment: None,
+        });
+    }
+    let speed: JointVector = match timed {
+        Timed::Segments(tr) => tr.peaks().0,
+        Timed::Optimal(tr) | Timed::Smoothed(Smoothed { base: tr, .. }) => {
+            let bound = tr.joint_speed_bound();
+            std::array::from_fn(|k| bound[k].min(1.01 * limits.velocity[k]))
+        }
+        Timed::Line(_) => std::array::from_fn(|k| 1.01 * limits.velocity[k]),
+    };
+    if !speed.iter().all(|v| v.is_finite()) {
+        return Err(ApiError::invalid_field(
+            "/check_collisions",
+            "a joint without a velocity limit has no speed bound: a collision check needs one",
+        ));
+    }
+    let answer = c.check(timed.duration(), &speed, |t| timed.sample(t).0, |t| timed.segment_at(t));
+    match c.rejection(&answer) {
+        Some(e) => Err(e),
+        None => Ok(answer),
     }
 }
 
@@ -1409,7 +1589,7 @@ fn time_optimal_error(e: TimeOptimalError) -> ApiError {
 }
 
 /// Plans the job's trajectory (IK of pose waypoints, then the timing). CPU-bound.
-fn plan_job(job: &TrajectoryJob) -> Result<Timed, ApiError> {
+fn plan_job(job: &TrajectoryJob) -> Result<(Timed, Option<ChordOutcome>), ApiError> {
     if let Some(cj) = &job.cartesian {
         let spec = CartesianSpec {
             chain: &job.chain,
@@ -1425,7 +1605,11 @@ fn plan_job(job: &TrajectoryJob) -> Result<Timed, ApiError> {
             angular_resolution: cj.angular_resolution,
             deadline: Instant::now() + CARTESIAN_BUDGET,
         };
-        return cartesian::plan_cartesian(&spec, &mut |_| false).map(Timed::Line).map_err(|e| match e {
+        let (planned, stop) = match &job.collisions {
+            Some(c) => c.with_chords(&cj.start, |hook| cartesian::plan_cartesian(&spec, hook)),
+            None => (cartesian::plan_cartesian(&spec, &mut |_| false), None),
+        };
+        return planned.map(|t| (Timed::Line(t), stop)).map_err(|e| match e {
             cartesian::CartesianError::TooManySamples(_) => {
                 ApiError::invalid_field("/resolution", e.to_string())
             }
@@ -1438,7 +1622,7 @@ fn plan_job(job: &TrajectoryJob) -> Result<Timed, ApiError> {
     }
     let Some(max_deviation) = job.max_deviation else {
         return resolve_and_plan(&job.arm, &job.chain, job.tool.as_ref(), job.seed, &job.spec)
-            .map(Timed::Segments);
+            .map(|t| (Timed::Segments(t), None));
     };
     let joints = resolve_waypoints(&job.arm, &job.chain, job.tool.as_ref(), job.seed, &job.spec)?;
     let limits = Limits { velocity: job.spec.limits.velocity, acceleration: job.spec.limits.acceleration };
@@ -1450,5 +1634,16 @@ fn plan_job(job: &TrajectoryJob) -> Result<Timed, ApiError> {
     } else {
         time_optimal::time_optimal(&joints, max_deviation, &limits, &settings)
     };
-    tr.map(Timed::Optimal).map_err(time_optimal_error)
+    let tr = tr.map_err(time_optimal_error)?;
+    Ok((
+        match &job.jerk_limit {
+            Some(j) => {
+                let window = smoothing::window_for(&limits.acceleration, j)
+                    .map_err(|e| ApiError::invalid_field("/jerk_limit", e.to_string()))?;
+                Timed::Smoothed(Smoothed::new(tr, window, &limits.acceleration))
+            }
+            None => Timed::Optimal(tr),
+        },
+        None,
+    ))
 }

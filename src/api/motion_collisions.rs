@@ -1,0 +1,302 @@
+//! The collision options of the motion endpoints (`/trajectory`, `/simulate`), flattened into
+//! their requests: `check_collisions`, `on_collision`, and the world of `/collision`
+//! (`other_arm`, `head_pan`, `obstacles`, `attached`, `padding`, `allowed_pairs`). The motion is
+//! checked by [`crate::trajectory::collisions`] (conservative advancement: no contact deeper than
+//! 0.1 mm is stepped over); the answer gains `collisions` (the first contact of each pair) and
+//! `collision_free`.
+
+use serde::{Deserialize, Serialize};
+use utoipa::ToSchema;
+
+use super::AppState;
+use super::collision::{ObjectInput, WorldInput};
+use super::error::{ApiError, Errors};
+use super::wire::{AngleUnit, JointInput, JointVectorSchema};
+use crate::collision::query::{Party, RobotState, Scene, Scratch};
+use crate::collision::{CollisionModel, untucked};
+use crate::model::{JointVector, Side};
+use crate::trajectory::collisions::{ChordStop, MotionReport, MotionScene, attached_reach};
+
+/// What to do when the motion collides.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize, Serialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum OnCollision {
+    /// Answer the motion with its `collisions` (default).
+    #[default]
+    Report,
+    /// `/trajectory` only: refuse it, 422 at `/waypoints/<i>` of the segment where the first
+    /// contact begins.
+    Reject,
+}
+
+/// Collision checking of the motion (flattened into the request).
+#[derive(Clone, Debug, Default, Deserialize, ToSchema)]
+pub struct MotionCollisionOptions {
+    /// Check the whole motion for collisions (default false): against the robot's own body,
+    /// `other_arm`, the head at `head_pan`, `obstacles` and `attached` objects, with `padding`.
+    /// The answer then has `collisions` and `collision_free`; a Cartesian path stops before a
+    /// collision (`stopped_by.reason` `collision`).
+    #[serde(default)]
+    pub check_collisions: bool,
+    /// `report` (default) or `reject` (`/trajectory`: a 422 at `/waypoints/<i>` of the segment
+    /// where the first contact begins).
+    #[schema(value_type = Option<OnCollision>)]
+    #[serde(default)]
+    pub on_collision: Option<String>,
+    /// The other arm's joints (default: the Baxter SDK's untucked pose).
+    #[schema(value_type = Option<JointVectorSchema>)]
+    #[serde(default)]
+    pub other_arm: Option<JointInput>,
+    /// The head's pan angle (angle unit; default 0).
+    #[serde(default)]
+    pub head_pan: Option<f64>,
+    /// Obstacles (at most 64, as in `/collision`).
+    #[serde(default)]
+    pub obstacles: Vec<ObjectInput>,
+    /// Objects held in a hand (at most 8, as in `/collision`).
+    #[serde(default)]
+    pub attached: Vec<ObjectInput>,
+    /// Growth of every robot shape \[m\] (default 0).
+    #[serde(default)]
+    pub padding: Option<f64>,
+    /// Pairs not checked: link, obstacle or attached-object names.
+    #[serde(default)]
+    pub allowed_pairs: Vec<[String; 2]>,
+}
+
+/// The first contact of a pair along the motion.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct CollisionOut {
+    /// Time of the first configuration found in contact \[s\].
+    pub time: f64,
+    /// First party (link, obstacle or attached-object name).
+    pub a: String,
+    /// Second party.
+    pub b: String,
+    /// `/trajectory`: the segment (waypoint `segment` to `segment + 1`) the motion is on then.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub segment: Option<usize>,
+}
+
+/// What stopped a Cartesian path's chord check.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ChordOutcome {
+    /// The pair that would meet on the next chord.
+    Contact([String; 2]),
+    /// The check's cap on configurations was reached (not certified free beyond).
+    Cap,
+}
+
+/// The validated collision options.
+pub struct MotionCollisions {
+    model: std::sync::Arc<CollisionModel>,
+    world: WorldInput,
+    rest: RobotState,
+    side: Side,
+    /// `on_collision` is `reject`.
+    pub reject: bool,
+}
+
+impl MotionCollisionOptions {
+    /// Validates the options for a motion of `side` (errors point at the request's root); `None`
+    /// when `check_collisions` is off (then no other option may be given). `reject_ok`: the
+    /// endpoint takes `"on_collision": "reject"`.
+    pub fn validate(
+        &self,
+        state: &AppState,
+        side: Side,
+        unit: AngleUnit,
+        check_limits: bool,
+        reject_ok: bool,
+        errors: &mut Errors,
+    ) -> Option<MotionCollisions> {
+        if !self.check_collisions {
+            let given = [
+                ("/on_collision", self.on_collision.is_some()),
+                ("/other_arm", self.other_arm.is_some()),
+                ("/head_pan", self.head_pan.is_some()),
+                ("/obstacles", !self.obstacles.is_empty()),
+                ("/attached", !self.attached.is_empty()),
+                ("/padding", self.padding.is_some()),
+                ("/allowed_pairs", !self.allowed_pairs.is_empty()),
+            ];
+            for (pointer, _) in given.iter().filter(|g| g.1) {
+                errors.push(
+                    *pointer,
+                    format!("{} applies with \"check_collisions\": true only", &pointer[1..]),
+                );
+            }
+            return None;
+        }
+        let reject = match self.on_collision.as_deref() {
+            None | Some("report") => false,
+            Some("reject") => true,
+            Some(other) => {
+                errors.push(
+                    "/on_collision",
+                    format!("unknown on_collision '{other}': expected report or reject"),
+                );
+                false
+            }
+        };
+        if reject && !reject_ok {
+            errors
+                .push("/on_collision", "this endpoint reports collisions only: on_collision must be report");
+        }
+        let model = state.collision.clone();
+        let world = WorldInput::validate(
+            &model,
+            &self.obstacles,
+            &self.attached,
+            self.padding,
+            &self.allowed_pairs,
+            errors,
+        );
+        let other = match side {
+            Side::Left => Side::Right,
+            Side::Right => Side::Left,
+        };
+        let mut rest = RobotState::default();
+        *rest.arm_mut(other) = match &self.other_arm {
+            Some(v) => errors
+                .take(v.positions(|| "/other_arm".into(), state.robot.arm(other), unit, check_limits))
+                .unwrap_or(untucked(other)),
+            None => untucked(other),
+        };
+        rest.head_pan = match self.head_pan.map(|v| unit.to_rad(v)) {
+            None => 0.0,
+            Some(v) if v.is_finite() && v.abs() <= 10.0 => v,
+            Some(_) => {
+                errors.push("/head_pan", "head_pan must be finite, within ±10 rad");
+                0.0
+            }
+        };
+        Some(MotionCollisions { model, world, rest, side, reject })
+    }
+}
+
+/// What the check found, ready for the answer.
+pub struct CollisionAnswer {
+    /// The first contact of every pair, by time.
+    pub collisions: Vec<CollisionOut>,
+    /// No contact, and the whole motion checked.
+    pub collision_free: bool,
+    /// A note when the check's cap ended it early.
+    pub note: Option<String>,
+    /// The earliest contact's segment (for `reject`).
+    pub first_segment: Option<usize>,
+}
+
+/// The wall-clock budget of one motion's collision check (the answer says when it ran out).
+pub const CHECK_BUDGET: std::time::Duration = std::time::Duration::from_secs(10);
+
+impl MotionCollisions {
+    fn scene(&self) -> Scene<'_> {
+        self.world.scene(&self.model)
+    }
+
+    fn motion<'s, 'm>(&self, scene: &'s Scene<'m>) -> MotionScene<'s, 'm> {
+        let mut motion =
+            MotionScene::new(scene, self.side, self.rest, attached_reach(&self.world.attached, self.side));
+        motion.allowed = self.world.allowed.clone();
+        motion.deadline = Some(std::time::Instant::now() + CHECK_BUDGET);
+        motion
+    }
+
+    fn answer(&self, scene: &Scene<'_>, report: &MotionReport, with_segments: bool) -> CollisionAnswer {
+        let name = |p: Party| scene.name(p).to_string();
+        CollisionAnswer {
+            collisions: report
+                .contacts
+                .iter()
+                .map(|c| CollisionOut {
+                    time: c.time,
+                    a: name(c.a),
+                    b: name(c.b),
+                    segment: with_segments.then_some(c.segment),
+                })
+                .collect(),
+            collision_free: report.collision_free(),
+            note: report.truncated.then(|| {
+                format!(
+                    "the collision check stopped after {} configurations (the server's cap on checks or time): \
+                     the motion is not certified free",
+                    report.checks
+                )
+            }),
+            first_segment: report.first().map(|c| c.segment),
+        }
+    }
+
+    /// Checks `q_at(t)`, `t ∈ [0, duration]` \[s\], whose joint speeds stay within
+    /// `joint_speed` \[rad/s\]; `segment_at(t)` names the polyline segment.
+    pub fn check(
+        &self,
+        duration: f64,
+        joint_speed: &JointVector,
+        q_at: impl FnMut(f64) -> JointVector,
+        segment_at: impl FnMut(f64) -> usize,
+    ) -> CollisionAnswer {
+        let scene = self.scene();
+        let motion = self.motion(&scene);
+        let mut scratch = Scratch::new(&self.model);
+        let report = motion.check(&mut scratch, duration, joint_speed, q_at, segment_at, self.reject);
+        self.answer(&scene, &report, true)
+    }
+
+    /// Checks the motion through samples `q` at `times` (joined by joint-space chords).
+    pub fn check_samples(&self, times: &[f64], q: &[JointVector]) -> CollisionAnswer {
+        let scene = self.scene();
+        let motion = self.motion(&scene);
+        let mut scratch = Scratch::new(&self.model);
+        let report = motion.check_samples(&mut scratch, times, q);
+        self.answer(&scene, &report, false)
+    }
+
+    /// Runs `plan` with a hook that says whether the chord from the previous sample (from
+    /// `start`) to the next one meets a contact; returns its result and what stopped it.
+    pub fn with_chords<T>(
+        &self,
+        start: &JointVector,
+        plan: impl FnOnce(&mut dyn FnMut(&JointVector) -> bool) -> T,
+    ) -> (T, Option<ChordOutcome>) {
+        let scene = self.scene();
+        let motion = self.motion(&scene);
+        let mut scratch = Scratch::new(&self.model);
+        let mut chords = motion.chords(start);
+        let mut stop = None;
+        let out = plan(&mut |q: &JointVector| match chords.advance(&mut scratch, q) {
+            Ok(()) => false,
+            Err(e) => {
+                stop = Some(e);
+                true
+            }
+        });
+        let outcome = stop.map(|e| match e {
+            ChordStop::Contact { a, b, .. } => {
+                ChordOutcome::Contact([scene.name(a).to_string(), scene.name(b).to_string()])
+            }
+            ChordStop::Budget => ChordOutcome::Cap,
+        });
+        (out, outcome)
+    }
+
+    /// The 422 of `on_collision: reject` when the motion collides.
+    pub fn rejection(&self, answer: &CollisionAnswer) -> Option<ApiError> {
+        if !self.reject {
+            return None;
+        }
+        let first = answer.collisions.first()?;
+        let segment = answer.first_segment.unwrap_or(0);
+        Some(ApiError::invalid_field(
+            format!("/waypoints/{segment}"),
+            format!(
+                "the motion collides: {} meets {} at {:.3} s, on the segment from waypoint {segment} to {}",
+                first.a,
+                first.b,
+                first.time,
+                segment + 1
+            ),
+        ))
+    }
+}
