@@ -274,6 +274,7 @@ async fn jerk_limited_smoothing_over_http() {
 async fn bad_collision_and_smoothing_options_are_422_with_pointers() {
     let app = spawn_app().await;
     let w = free_path();
+    let w14 = json!([vec![0.0f64; 14], vec![0.1f64; 14]]);
     let cases = [
         (json!({"waypoints": w, "on_collision": "reject"}), "/on_collision"),
         (
@@ -296,6 +297,11 @@ async fn bad_collision_and_smoothing_options_are_422_with_pointers() {
         (json!({"waypoints": w, "profile": "time_optimal", "jerk_limit": 0}), "/jerk_limit"),
         (json!({"waypoints": w, "profile": "time_optimal", "jerk_limit": 1}), "/jerk_limit"),
         (json!({"waypoints": w, "profile": "time_optimal", "jerk_limit": [1, 2]}), "/jerk_limit"),
+        (json!({"arm": "both", "waypoints": w14, "check_collisions": true}), "/check_collisions"),
+        (
+            json!({"arm": "both", "waypoints": w14, "profile": "time_optimal", "jerk_limit": 100}),
+            "/jerk_limit",
+        ),
     ];
     for (req, pointer) in cases {
         let (s, body) = app.post("/trajectory", &req).await;

@@ -98,6 +98,30 @@ pub struct MotionCollisions {
 }
 
 impl MotionCollisionOptions {
+    /// The options given, by pointer.
+    fn given(&self) -> Vec<&'static str> {
+        [
+            ("/check_collisions", self.check_collisions),
+            ("/on_collision", self.on_collision.is_some()),
+            ("/other_arm", self.other_arm.is_some()),
+            ("/head_pan", self.head_pan.is_some()),
+            ("/obstacles", !self.obstacles.is_empty()),
+            ("/attached", !self.attached.is_empty()),
+            ("/padding", self.padding.is_some()),
+            ("/allowed_pairs", !self.allowed_pairs.is_empty()),
+        ]
+        .into_iter()
+        .filter_map(|(p, g)| g.then_some(p))
+        .collect()
+    }
+
+    /// Refuses every option given, saying `why`.
+    pub fn refuse(&self, why: &str, errors: &mut Errors) {
+        for pointer in self.given() {
+            errors.push(pointer, format!("{} {why}", &pointer[1..]));
+        }
+    }
+
     /// Validates the options for a motion of `side` (errors point at the request's root); `None`
     /// when `check_collisions` is off (then no other option may be given). `reject_ok`: the
     /// endpoint takes `"on_collision": "reject"`.
@@ -111,21 +135,7 @@ impl MotionCollisionOptions {
         errors: &mut Errors,
     ) -> Option<MotionCollisions> {
         if !self.check_collisions {
-            let given = [
-                ("/on_collision", self.on_collision.is_some()),
-                ("/other_arm", self.other_arm.is_some()),
-                ("/head_pan", self.head_pan.is_some()),
-                ("/obstacles", !self.obstacles.is_empty()),
-                ("/attached", !self.attached.is_empty()),
-                ("/padding", self.padding.is_some()),
-                ("/allowed_pairs", !self.allowed_pairs.is_empty()),
-            ];
-            for (pointer, _) in given.iter().filter(|g| g.1) {
-                errors.push(
-                    *pointer,
-                    format!("{} applies with \"check_collisions\": true only", &pointer[1..]),
-                );
-            }
+            self.refuse("applies with \"check_collisions\": true only", errors);
             return None;
         }
         let reject = match self.on_collision.as_deref() {
