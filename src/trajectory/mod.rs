@@ -21,6 +21,8 @@
 //! | [`kunz_stilman_timing`] | time-optimal timing by phase-plane integration (Kunz & Stilman, §IV–VI) |
 //! | [`reachability`] | time-optimal timing by reachability analysis (TOPP-RA, Pham & Pham, T-RO 2018) |
 //! | [`time_optimal`] | both on the blended path, for `N` joints; rigid-body torque limits |
+//! | [`smoothing`] | jerk-limited smoothing of a time-optimal trajectory (a moving average in time) |
+//! | [`collisions`] | collision checking of timed motions and of Cartesian paths' chords (conservative advancement) |
 //! | [`cartesian`] | straight end-effector lines, tracking IK, jump detection, timing |
 //! | [`waypoints`] | joint or pose waypoints, the poses solved by IK from the previous one |
 //! | [`effort`] | torques along a sampled path against the effort limits |
@@ -35,11 +37,13 @@
 
 pub mod both_arms;
 pub mod cartesian;
+pub mod collisions;
 pub mod effort;
 pub mod kunz_stilman_path;
 pub mod kunz_stilman_timing;
 pub mod output;
 pub mod reachability;
+pub mod smoothing;
 pub mod time_optimal;
 pub mod time_scaling;
 pub mod waypoints;

@@ -17,8 +17,8 @@
 use super::kunz_stilman_path::{BlendedPath, PathError, PathPiece, PathPoint, Shape};
 use super::kunz_stilman_timing::{IntegrationError, time_piece};
 use super::reachability::{self, ReachabilityError, Row};
-use crate::dynamics::{DynamicsModel, gravity_torques, rnea};
-use crate::math::Vec3;
+use crate::dynamics::rnea::path_coefficients;
+use crate::dynamics::{DynamicsModel, rnea};
 use crate::model::N_JOINTS;
 
 /// Velocity and acceleration caps of each joint.
@@ -61,24 +61,21 @@ pub trait PathDynamics<const N: usize> {
 pub struct RigidBodyPath {
     /// The model with its gravity.
     pub model: DynamicsModel,
-    /// The same without gravity (for `a` and `b`).
-    without_gravity: DynamicsModel,
 }
 
 impl RigidBodyPath {
     /// Wraps `model`.
     pub fn new(model: DynamicsModel) -> Self {
-        Self { model, without_gravity: model.with_gravity(Vec3::zeros()) }
+        Self { model }
     }
 }
 
 impl PathDynamics<N_JOINTS> for RigidBodyPath {
-    /// `a = RNEA₀(q, 0, f′)`, `b = RNEA₀(q, f′, f″)` (no gravity), `c = g(q)`.
+    /// `a = RNEA₀(q, 0, f′)`, `b = RNEA₀(q, f′, f″)` (no gravity), `c = g(q)`, in one pass over
+    /// the joint frames ([`path_coefficients`]).
     #[inline]
     fn coefficients(&self, p: &PathPoint<N_JOINTS>) -> ([f64; N_JOINTS], [f64; N_JOINTS], [f64; N_JOINTS]) {
-        let a = rnea(&self.without_gravity, &p.q, &[0.0; N_JOINTS], &p.dq);
-        let b = rnea(&self.without_gravity, &p.q, &p.dq, &p.ddq);
-        let c = gravity_torques(&self.model, &p.q);
+        let [a, b, c] = path_coefficients(&self.model, &p.q, &p.dq, &p.ddq);
         (a, b, c)
     }
 
@@ -337,6 +334,57 @@ impl<const N: usize> TimeOptimalTrajectory<N> {
             v: std::array::from_fn(|j| p.dq[j] * sd),
             a: std::array::from_fn(|j| p.dq[j] * sdd + p.ddq[j] * sd * sd),
         }
+    }
+
+    /// The state of piece `k` at `t` \[s\] from that piece's start (at rest at its ends before
+    /// and after it).
+    pub fn sample_piece(&self, k: usize, t: f64) -> State<N> {
+        let piece = &self.path.pieces[k];
+        let (s, sd, sdd) = self.profiles[k].at(t);
+        let mut p = piece.eval(s);
+        if t >= self.profiles[k].duration() {
+            p.q = piece.end;
+        }
+        State {
+            q: p.q,
+            v: std::array::from_fn(|j| p.dq[j] * sd),
+            a: std::array::from_fn(|j| p.dq[j] * sdd + p.ddq[j] * sd * sd),
+        }
+    }
+
+    /// A bound on each joint's speed over the whole trajectory \[rad/s\]: per segment of the
+    /// path, the largest path speed `ṡ` there (between profile points `ṡ` is monotone, so the
+    /// points inside and the two around it bound it) times the largest `|f′_k|` on it (`|u_k|`
+    /// on a line, `√(x_k² + y_k²)` on an arc).
+    pub fn joint_speed_bound(&self) -> [f64; N] {
+        let mut out = [0.0f64; N];
+        for (piece, profile) in self.path.pieces.iter().zip(&self.profiles) {
+            let n = profile.s.len();
+            for seg in &piece.segments {
+                let (a, b) = (seg.start, seg.start + seg.length);
+                let lo = profile.s.partition_point(|x| *x < a).saturating_sub(1);
+                let hi = (profile.s.partition_point(|x| *x <= b) + 1).min(n);
+                let sd = profile.sd[lo.min(hi)..hi].iter().copied().fold(0.0, f64::max);
+                for k in 0..N {
+                    let tangent = match &seg.shape {
+                        Shape::Linear { unit, .. } => unit[k].abs(),
+                        Shape::Circular { x, y, .. } => x[k].hypot(y[k]),
+                    };
+                    out[k] = out[k].max(sd * tangent * (1.0 + 1e-9));
+                }
+            }
+        }
+        out
+    }
+
+    /// The polyline segment (waypoint `i` to `i + 1`) that the trajectory is on at `t` \[s\].
+    pub fn segment_at(&self, t: f64) -> usize {
+        if t.is_nan() || t <= 0.0 {
+            return self.path.pieces[0].polyline_segment(0.0);
+        }
+        let k = self.offsets.partition_point(|o| *o <= t).saturating_sub(1);
+        let (s, _, _) = self.profiles[k].at(t - self.offsets[k]);
+        self.path.pieces[k].polyline_segment(s)
     }
 
     /// When the trajectory passes closest to each waypoint \[s\].
@@ -626,6 +674,8 @@ pub fn time_optimal_reachability<const N: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::dynamics::gravity_torques;
+    use crate::math::Vec3;
     use crate::model::Robot;
     use crate::trajectory::kunz_stilman_path::distance_to_polyline;
 
@@ -720,7 +770,8 @@ mod tests {
         let lim = baxter_limits();
         let tr = time_optimal(&w, 0.0, &lim, &Settings::default()).unwrap();
         let expect = stop_at_every_waypoint(&w, &lim);
-        assert!((tr.duration() / expect - 1.0).abs() < 1e-4, "{} vs {expect}", tr.duration());
+        // Straight segments are timed in closed form: equal to rounding.
+        assert!((tr.duration() / expect - 1.0).abs() < 1e-12, "{} vs {expect}", tr.duration());
         // It stops at every waypoint: at rest at each waypoint time.
         for (i, t) in tr.waypoint_times().iter().enumerate() {
             let st = tr.sample(*t);
@@ -884,6 +935,32 @@ mod tests {
             time_optimal(&w[..1], 0.1, &baxter_limits(), &Settings::default()),
             Err(TimeOptimalError::Path(PathError::TooFewWaypoints(1)))
         ));
+    }
+
+    /// The joint speed bound holds on 1 ms samples.
+    #[test]
+    fn joint_speed_bound_holds() {
+        let w = ten_waypoints();
+        let lim = baxter_limits();
+        for tr in [
+            time_optimal(&w, 0.1, &lim, &Settings::default()).unwrap(),
+            time_optimal_reachability(&w, 0.0, &lim, None, &Settings::default()).unwrap(),
+        ] {
+            let bound = tr.joint_speed_bound();
+            let mut peak = [0.0f64; N_JOINTS];
+            let n = (tr.duration() / 1e-3).ceil() as usize;
+            for i in 0..=n {
+                let st = tr.sample((i as f64 * 1e-3).min(tr.duration()));
+                for k in 0..N_JOINTS {
+                    peak[k] = peak[k].max(st.v[k].abs());
+                }
+            }
+            for k in 0..N_JOINTS {
+                assert!(peak[k] <= bound[k], "joint {k}: {} over {}", peak[k], bound[k]);
+                // Not absurdly loose (an arc's largest tangent is bounded by its whole circle's).
+                assert!(bound[k] <= 2.0 * lim.velocity[k], "joint {k}: {} vs {}", bound[k], lim.velocity[k]);
+            }
+        }
     }
 
     #[test]
