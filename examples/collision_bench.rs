@@ -12,7 +12,7 @@
 //! Placement of the shapes (forward kinematics of both arms) is included in every kernel.
 //! Output: `#` context lines, then `rust <kernel> <median_ns> <min_ns>` (what `sweep.sh` reads).
 //!
-//!     cargo run --release --example collision_bench [-- --samples 200 --reps 5 --seed 42]
+//!     cargo run --release --example collision_bench [-- --samples 200 --reps 5 --seed 42 --only KERNEL]
 
 use std::time::Instant;
 
@@ -23,6 +23,7 @@ use rand::{Rng, SeedableRng};
 
 fn main() {
     let (mut samples, mut reps, mut seed) = (200usize, 5usize, 42u64);
+    let mut only: Option<String> = None;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let mut num = || args.next().and_then(|v| v.parse::<u64>().ok()).expect("a number");
@@ -30,6 +31,7 @@ fn main() {
             "--samples" => samples = num() as usize,
             "--reps" => reps = num() as usize,
             "--seed" => seed = num(),
+            "--only" => only = args.next(),
             _ => {}
         }
     }
@@ -66,6 +68,9 @@ fn main() {
     );
     let mut sink = 0usize;
     let mut time = |name: &str, f: &mut dyn FnMut(&RobotState) -> usize| {
+        if only.as_ref().is_some_and(|o| o != name) {
+            return;
+        }
         // One warm-up pass, then the timed ones.
         for s in &states {
             sink += f(s);

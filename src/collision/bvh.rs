@@ -101,6 +101,64 @@ impl Bvh {
         }
         false
     }
+
+    /// Best-first search: visits the items whose box is within `cutoff` of the query box
+    /// (overlapping it when `cutoff <= 0`), the nearer child of each node first; `visit(item,
+    /// cutoff)` returns the cutoff from then on (the distance it found, when smaller, so farther
+    /// boxes are skipped; a negative value ends the search). Returns the last cutoff.
+    #[inline]
+    pub fn nearest(
+        &self,
+        min: &[f64; 3],
+        max: &[f64; 3],
+        mut cutoff: f64,
+        mut visit: impl FnMut(u32, f64) -> f64,
+    ) -> f64 {
+        if self.nodes.is_empty() {
+            return cutoff;
+        }
+        let within = |d2: f64, cutoff: f64| {
+            if cutoff <= 0.0 { d2 == 0.0 && cutoff == 0.0 } else { d2 <= cutoff * cutoff }
+        };
+        let mut stack = [(0u32, 0.0f64); 64];
+        let mut top = 0;
+        let d2 = box_distance_sq(&self.nodes[0].min, &self.nodes[0].max, min, max);
+        if within(d2, cutoff) {
+            stack[0] = (0, d2);
+            top = 1;
+        }
+        while top > 0 {
+            top -= 1;
+            let (at, d2) = stack[top];
+            if !within(d2, cutoff) {
+                continue;
+            }
+            let n = &self.nodes[at as usize];
+            if n.item != u32::MAX {
+                cutoff = visit(n.item, cutoff);
+                if cutoff < 0.0 {
+                    return cutoff;
+                }
+                continue;
+            }
+            let (l, r) = (at + 1, n.right);
+            let dl = box_distance_sq(&self.nodes[l as usize].min, &self.nodes[l as usize].max, min, max);
+            let dr = box_distance_sq(&self.nodes[r as usize].min, &self.nodes[r as usize].max, min, max);
+            // The farther child below the nearer one on the stack.
+            let (near, far) = if dl <= dr { ((l, dl), (r, dr)) } else { ((r, dr), (l, dl)) };
+            if top + 2 <= stack.len() {
+                if within(far.1, cutoff) {
+                    stack[top] = far;
+                    top += 1;
+                }
+                if within(near.1, cutoff) {
+                    stack[top] = near;
+                    top += 1;
+                }
+            }
+        }
+        cutoff
+    }
 }
 
 #[cfg(test)]
@@ -133,6 +191,36 @@ mod tests {
                 .map(|(i, _, _)| *i)
                 .collect();
             assert_eq!(got, want, "{q} {margin}");
+        }
+    }
+
+    #[test]
+    fn nearest_finds_the_nearest_box_and_prunes_by_the_shrinking_cutoff() {
+        let items: Vec<_> = (0..200)
+            .map(|i| {
+                let f = i as f64;
+                let c = [(f * 0.37).sin(), (f * 0.71).cos(), (f * 0.13).sin() * 2.0];
+                (i, c, c.map(|v| v + 0.01))
+            })
+            .collect();
+        let t = Bvh::build(items.clone());
+        for q in [[0.0, 0.0, 0.0], [0.5, -0.2, 1.0], [3.0, 3.0, 3.0]] {
+            let dist = |i: u32| box_distance_sq(&items[i as usize].1, &items[i as usize].2, &q, &q).sqrt();
+            let want = (0..200).map(dist).fold(f64::INFINITY, f64::min);
+            let mut visits = 0;
+            let got = t.nearest(&q, &q, f64::INFINITY, |i, c| {
+                visits += 1;
+                dist(i).min(c)
+            });
+            assert_eq!(got, want);
+            assert!(visits < 60, "{visits} visits of 200");
+            // Nothing within a cutoff below the nearest distance is visited.
+            let mut none = true;
+            t.nearest(&q, &q, 0.5 * want, |_, c| {
+                none = false;
+                c
+            });
+            assert!(none || want == 0.0);
         }
     }
 }

@@ -29,6 +29,7 @@
 //! ([`bvh`]). Pairs that pass go to the narrow phase ([`narrow`]): capsule bounds first, closed
 //! forms for spheres, `parry3d`'s GJK/EPA for the rest.
 
+pub mod batch;
 pub mod bvh;
 pub mod ik;
 pub mod mesh;
@@ -48,6 +49,8 @@ use crate::math::{Se3, Vec3};
 use crate::model::{Chain, JOINT_NAMES, JointVector, N_JOINTS, Side};
 use mesh::MeshSource;
 use shape::{Shape, ShapeInFrame};
+
+pub use batch::{batch_in_collision, free_sample_filter};
 
 /// The SRDF compiled into the binary (MoveIt's `baxter_manipulation.srdf`, BSD licence).
 pub const EMBEDDED_SRDF: &str = include_str!("../../assets/baxter_description/srdf/baxter_manipulation.srdf");
@@ -377,7 +380,7 @@ impl CollisionModel {
                 let tm = TriMesh::with_flags(tri_v, tri_i, flags).map_err(|e| {
                     err(format!("link '{}': the mesh cannot be used as a solid: {e:?}", l.name))
                 })?;
-                Some(Arc::new(narrow::SolidMesh { trimesh: tm }))
+                Some(Arc::new(narrow::SolidMesh::new(tm)))
             });
             trees.push(if body == Body::Static && range.len() > 4 {
                 Some(bvh::Bvh::build(range.clone().map(|i| {

@@ -11,15 +11,21 @@ use parry3d_f64::math::{Pose, Vector};
 use parry3d_f64::query::epa::EPA;
 use parry3d_f64::query::gjk::{self, CsoPoint, GJKResult, VoronoiSimplex};
 
+use super::bvh::Bvh;
 use super::shape::{Placed, Shape, ShapeInFrame};
-use parry3d_f64::query::ClosestPoints;
-use parry3d_f64::shape::TriMesh;
+use parry3d_f64::shape::{TriMesh, Triangle};
 
 /// A closed triangle mesh fixed in the base frame, taken as solid.
 #[derive(Clone)]
 pub struct SolidMesh {
-    /// The triangles, base frame, with pseudo-normals for the inside test.
+    /// The triangles, base frame (`parry3d`'s mesh: ray casts of the inside test).
     pub trimesh: TriMesh,
+    /// The same triangles (base frame) ...
+    triangles: Vec<Triangle>,
+    /// ... their unit normals (zero for a degenerate triangle) ...
+    normals: Vec<[f64; 3]>,
+    /// ... and a tree of their boxes, for the contact, distance and depth queries.
+    tree: Bvh,
 }
 
 impl std::fmt::Debug for SolidMesh {
@@ -54,6 +60,52 @@ pub fn ray_parity(tm: &TriMesh, p: &[f64; 3], dir: &[f64; 3]) -> bool {
 }
 
 impl SolidMesh {
+    /// The solid of a closed mesh (base frame).
+    pub fn new(trimesh: TriMesh) -> SolidMesh {
+        let triangles: Vec<Triangle> =
+            (0..trimesh.indices().len() as u32).map(|i| trimesh.triangle(i)).collect();
+        let normals = triangles
+            .iter()
+            .map(|t| {
+                let n = (t.b - t.a).cross(t.c - t.a);
+                let l = n.length();
+                if l > 1e-300 { [n.x / l, n.y / l, n.z / l] } else { [0.0; 3] }
+            })
+            .collect();
+        let tree = Bvh::build(triangles.iter().enumerate().map(|(i, t)| {
+            let lo = t.a.min(t.b).min(t.c);
+            let hi = t.a.max(t.b).max(t.c);
+            (i as u32, [lo.x, lo.y, lo.z], [hi.x, hi.y, hi.z])
+        }));
+        SolidMesh { trimesh, triangles, normals, tree }
+    }
+
+    /// Bounds of the penetration depth of a shape and triangle `t` \[m\]: below, how deep a
+    /// vertex or the centroid of the triangle is inside the shape (a translation shorter than
+    /// that leaves the point inside; 0 for a convex piece); above, how far the shape reaches past
+    /// the triangle's plane on its shallower side (a translation along the normal by that much
+    /// separates them; `+∞` for a degenerate triangle).
+    #[inline]
+    fn depth_bounds(&self, t: usize, shape: &Shape, p: &Placed) -> (f64, f64) {
+        let tri = &self.triangles[t];
+        let centroid = (tri.a + tri.b + tri.c) / 3.0;
+        let mut lo = 0.0f64;
+        for v in [tri.a, tri.b, tri.c, centroid] {
+            let local = p.dir_to_local(&sub(&[v.x, v.y, v.z], &p.p_base_shape));
+            if let Some((d, _, _)) = point_signed_distance(shape, &local) {
+                lo = lo.max(-d);
+            }
+        }
+        let n = self.normals[t];
+        if n == [0.0; 3] {
+            return (lo, f64::INFINITY);
+        }
+        let c = n[0] * tri.a.x + n[1] * tri.a.y + n[2] * tri.a.z;
+        let hi = p.to_base(&shape.support(p.dir_to_local(&n)));
+        let low = p.to_base(&shape.support(p.dir_to_local(&n.map(|v| -v))));
+        (lo, (dot(&n, &hi) - c).min(c - dot(&n, &low)).max(lo))
+    }
+
     /// Whether a base-frame point is inside the mesh: outside its bounding box it is not;
     /// inside, the majority of three rays in skewed directions must cross the surface an odd
     /// number of times (each ray is cast again past each hit). The vote keeps a mesh that is not
@@ -74,6 +126,8 @@ impl SolidMesh {
 pub struct NarrowScratch {
     simplex: VoronoiSimplex,
     epa: EPA,
+    /// Triangles a shape overlaps, with their depth bounds (the depth query's buffer).
+    candidates: Vec<(f64, f64, u32)>,
     /// GJK calls made (for tests and benchmarks).
     pub gjk_calls: u64,
 }
@@ -266,21 +320,37 @@ fn sphere_vs(a: &Shape, pa: &Placed, b: &Shape, pb: &Placed) -> Option<Witness> 
     Some(Witness { distance: d - radius, point_a, point_b })
 }
 
+/// GJK between a base-frame triangle and a shape at `pose` (shape frame in the base frame):
+/// [`GJKResult::NoIntersection`] as soon as the pair is proven farther than `max_dist`; with
+/// `exact`, the closest points (base frame, triangle first) of a pair within it.
+#[inline]
+fn triangle_gjk(
+    simplex: &mut VoronoiSimplex,
+    tri: &Triangle,
+    shape: &Shape,
+    pose: &Pose,
+    max_dist: f64,
+    exact: bool,
+) -> GJKResult {
+    let centroid = (tri.a + tri.b + tri.c) / 3.0;
+    let dir = (pose.translation - centroid).try_normalize().unwrap_or(Vector::X);
+    simplex.reset(CsoPoint::from_shapes(pose, tri, shape, dir));
+    gjk::closest_points(pose, tri, shape, max_dist, exact, simplex)
+}
+
 impl NarrowScratch {
     /// Whether a shape is closer than `margin` to a solid mesh: it touches a triangle (within
     /// the margin), or its centre is inside the mesh.
     pub fn mesh_within(&mut self, a: &ShapeInFrame, pa: &Placed, m: &SolidMesh, margin: f64) -> bool {
         self.gjk_calls += 1;
-        let pose = pa.pose() * a.x_shape_parry;
-        let touches = if margin <= 0.0 {
-            parry3d_f64::query::intersection_test(&Pose::IDENTITY, &m.trimesh, &pose, &*a.parry)
-                .map(|r| r.intersecting)
-                .unwrap_or(false)
-        } else {
-            parry3d_f64::query::distance(&Pose::IDENTITY, &m.trimesh, &pose, &*a.parry)
-                .map(|d| d.distance < margin)
-                .unwrap_or(false)
-        };
+        let pose = pa.pose();
+        let simplex = &mut self.simplex;
+        let touches = m.tree.query(&pa.aabb_min, &pa.aabb_max, margin, |t| {
+            !matches!(
+                triangle_gjk(simplex, &m.triangles[t as usize], &a.shape, &pose, margin.max(0.0), false),
+                GJKResult::NoIntersection(_)
+            )
+        });
         touches || m.contains(&pa.p_base_shape)
     }
 
@@ -288,6 +358,11 @@ impl NarrowScratch {
     /// mesh): positive outside; inside, minus the distance to the surface (a lower bound of the
     /// depth); touching the surface, the deepest contact with a triangle. A pair farther than
     /// `cutoff` may be answered with any distance ≥ `cutoff`.
+    ///
+    /// One best-first descent of the triangles' tree: a triangle whose box is farther than the
+    /// best distance so far is skipped, and GJK gives up on a triangle as soon as it is proven
+    /// farther ([`triangle_gjk`]'s `max_dist`). The inside test runs only when no triangle is
+    /// touched.
     pub fn mesh_signed_distance(
         &mut self,
         a: &ShapeInFrame,
@@ -296,31 +371,106 @@ impl NarrowScratch {
         cutoff: f64,
     ) -> Witness {
         self.gjk_calls += 1;
-        let pose = pa.pose() * a.x_shape_parry;
-        let inside = m.contains(&pa.p_base_shape);
+        let pose = pa.pose();
         let v = |p: Vector| [p.x, p.y, p.z];
-        // `distance` searches the tree for the nearest triangle; `closest_points` with a margin
-        // stops at the first triangle within it, so it is asked for points at that distance only.
-        let d = parry3d_f64::query::distance(&Pose::IDENTITY, &m.trimesh, &pose, &*a.parry)
-            .map_or(0.0, |d| d.distance);
-        if !inside && d >= cutoff {
-            return Witness { distance: d, point_a: pa.p_base_shape, point_b: pa.p_base_shape };
-        }
-        let reach = d * (1.0 + 1e-9) + 1e-12;
-        match parry3d_f64::query::closest_points(&Pose::IDENTITY, &m.trimesh, &pose, &*a.parry, reach) {
-            Ok(ClosestPoints::WithinMargin(pm, ps)) if d > 0.0 => {
-                Witness { distance: if inside { -d } else { d }, point_a: v(ps), point_b: v(pm) }
-            }
-            Ok(ClosestPoints::Intersecting) => {
-                match parry3d_f64::query::contact(&Pose::IDENTITY, &m.trimesh, &pose, &*a.parry, 0.0) {
-                    Ok(Some(c)) => {
-                        Witness { distance: c.dist.min(0.0), point_a: v(c.point2), point_b: v(c.point1) }
+        let far = Witness { distance: cutoff.max(0.0), point_a: pa.p_base_shape, point_b: pa.p_base_shape };
+        let nearest = |simplex: &mut VoronoiSimplex, cutoff: f64| {
+            let mut best: Option<(f64, Vector, Vector)> = None;
+            let mut touched = false;
+            m.tree.nearest(&pa.aabb_min, &pa.aabb_max, cutoff, |t, c| {
+                match triangle_gjk(simplex, &m.triangles[t as usize], &a.shape, &pose, c, true) {
+                    GJKResult::ClosestPoints(p1, p2, _) => {
+                        let d = (p2 - p1).length();
+                        if d <= 0.0 {
+                            touched = true;
+                            return -1.0;
+                        }
+                        if d < c || best.is_none() && d <= c {
+                            best = Some((d, p1, p2));
+                            return d;
+                        }
+                        c
                     }
-                    _ => Witness { distance: 0.0, point_a: pa.p_base_shape, point_b: pa.p_base_shape },
+                    GJKResult::Intersection => {
+                        touched = true;
+                        -1.0
+                    }
+                    _ => c,
+                }
+            });
+            (best, touched)
+        };
+        let (best, touched) = nearest(&mut self.simplex, cutoff.max(0.0));
+        if touched {
+            return self.mesh_contact(a, pa, &pose, m).unwrap_or(Witness { distance: 0.0, ..far });
+        }
+        let inside = m.contains(&pa.p_base_shape);
+        let best = match best {
+            Some(b) => Some(b),
+            // Deep inside: the nearest triangle at any distance.
+            None if inside => nearest(&mut self.simplex, f64::INFINITY).0,
+            None => return far,
+        };
+        match best {
+            Some((d, p_mesh, p_shape)) => {
+                Witness { distance: if inside { -d } else { d }, point_a: v(p_shape), point_b: v(p_mesh) }
+            }
+            None => far,
+        }
+    }
+
+    /// The deepest contact of a shape with the triangles it overlaps (`point_a` on the shape,
+    /// `point_b` on the mesh; distance ≤ 0): EPA on each overlapping triangle, deepest bound
+    /// first, skipping the triangles whose depth bound ([`SolidMesh::depth_bound`]) cannot beat
+    /// the deepest found.
+    fn mesh_contact(&mut self, a: &ShapeInFrame, pa: &Placed, pose: &Pose, m: &SolidMesh) -> Option<Witness> {
+        let v = |p: Vector| [p.x, p.y, p.z];
+        let mut candidates = std::mem::take(&mut self.candidates);
+        candidates.clear();
+        let mut best: Option<Witness> = None;
+        let mut deepest_lower = 0.0f64;
+        {
+            let simplex = &mut self.simplex;
+            m.tree.query(&pa.aabb_min, &pa.aabb_max, 0.0, |t| {
+                match triangle_gjk(simplex, &m.triangles[t as usize], &a.shape, pose, 0.0, true) {
+                    GJKResult::Intersection => {
+                        let (lo, hi) = m.depth_bounds(t as usize, &a.shape, pa);
+                        deepest_lower = deepest_lower.max(lo);
+                        candidates.push((hi, lo, t));
+                    }
+                    GJKResult::ClosestPoints(p1, p2, _) if best.is_none() => {
+                        best = Some(Witness { distance: 0.0, point_a: v(p2), point_b: v(p1) });
+                    }
+                    _ => {}
+                }
+                false
+            });
+        }
+        // A triangle whose upper bound is below another's lower bound is not the deepest. The
+        // rest in order of their lower bounds (the likely deepest first), each skipped when the
+        // deepest found already reaches its upper bound.
+        candidates.retain(|c| c.0 >= deepest_lower);
+        candidates.sort_unstable_by(|x, y| y.1.total_cmp(&x.1));
+        for &(upper, _, t) in &candidates {
+            if best.is_some_and(|b| upper <= -b.distance) {
+                continue;
+            }
+            let tri = &m.triangles[t as usize];
+            if !matches!(
+                triangle_gjk(&mut self.simplex, tri, &a.shape, pose, 0.0, true),
+                GJKResult::Intersection
+            ) {
+                continue;
+            }
+            if let Some((p1, p2, n)) = self.epa.closest_points(pose, tri, &a.shape, &self.simplex) {
+                let dist = (p2 - p1).dot(n).min(0.0);
+                if best.is_none_or(|b| dist < b.distance) {
+                    best = Some(Witness { distance: dist, point_a: v(p2), point_b: v(p1) });
                 }
             }
-            _ => Witness { distance: cutoff.max(0.0), point_a: pa.p_base_shape, point_b: pa.p_base_shape },
         }
+        self.candidates = candidates;
+        best
     }
 
     fn gjk(

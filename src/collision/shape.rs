@@ -251,6 +251,8 @@ pub struct Placed {
     pub aabb_min: [f64; 3],
     /// See `aabb_min`.
     pub aabb_max: [f64; 3],
+    /// The shape frame in the base frame as `parry3d`'s type (for GJK and EPA).
+    pub pose: Pose,
 }
 
 #[inline(always)]
@@ -310,18 +312,19 @@ impl Placed {
             inner_r: s.inner.radius,
             aabb_min,
             aabb_max,
+            // Columns of the rotation matrix; Shepperd's closed form (no iteration).
+            pose: Pose::from_parts(
+                Vector::new(t[0], t[1], t[2]),
+                parry3d_f64::math::Rotation::from_mat3(&parry3d_f64::math::Matrix::from_cols_array_2d(&r))
+                    .normalize(),
+            ),
         }
     }
 
     /// The pose as `parry3d`'s type.
+    #[inline]
     pub fn pose(&self) -> Pose {
-        let r = Mat3::from_data(nalgebra::ArrayStorage(self.r_base_shape));
-        let q = nalgebra::UnitQuaternion::from_matrix(&r);
-        let c = q.coords; // [i, j, k, w]
-        Pose::from_parts(
-            Vector::new(self.p_base_shape[0], self.p_base_shape[1], self.p_base_shape[2]),
-            parry3d_f64::math::Rotation::from_xyzw(c[0], c[1], c[2], c[3]).normalize(),
-        )
+        self.pose
     }
 
     /// Maps a point of the shape frame to the base frame.

@@ -27,6 +27,15 @@
 //!
 //! Reach is measured from the shoulder (the S0 joint frame origin), the bounding box is that of
 //! the sampled positions. All lengths are in metres, angles in radians.
+//!
+//! # Keeping only some samples
+//!
+//! [`sample_workspace_filtered`] takes a [`SampleFilter`]: a factory, called once per chunk on
+//! the worker that runs it, of a predicate that says whether a sample's joint vector is kept (a
+//! collision checker, which needs its own mutable buffers per worker, is the use). A rejected
+//! sample still draws its random numbers, so every kept sample is the one the unfiltered run
+//! would have drawn at that index; it counts in [`Workspace::rejected`] and nowhere else. This
+//! module knows nothing of what the predicate checks.
 
 use std::time::Instant;
 
@@ -38,6 +47,10 @@ use rayon::prelude::*;
 use crate::math::sincos::joint_sin_cos;
 use crate::math::{Se3, Vec3};
 use crate::model::{Chain, JointVector, N_JOINTS};
+
+/// A factory of per-worker predicates: `filter()` returns a predicate that answers `true` for a
+/// joint vector \[rad\] whose sample is kept. Called once per chunk of [`CHUNK_SAMPLES`].
+pub type SampleFilter<'a> = dyn Fn() -> Box<dyn FnMut(&JointVector) -> bool + 'a> + Sync + 'a;
 
 /// Samples per chunk: each chunk has its own random stream, and the deadline is checked between
 /// chunks.
@@ -471,8 +484,11 @@ impl Projection {
 pub struct Workspace {
     /// Samples asked for.
     pub samples_requested: u64,
-    /// Samples drawn (fewer than asked when the deadline passed).
+    /// Samples drawn (fewer than asked when the deadline passed), kept or rejected.
     pub samples: u64,
+    /// Samples drawn that the filter rejected (0 without one); every summary below is of the
+    /// `samples - rejected` kept ones.
+    pub rejected: u64,
     /// True when the deadline stopped the sampling early.
     pub timed_out: bool,
     /// Lowest x, y, z of the sampled positions \[m\] (`+∞` with no samples).
@@ -500,6 +516,7 @@ pub struct Workspace {
 /// The per-worker partial result.
 struct Partial {
     samples: u64,
+    rejected: u64,
     timed_out: bool,
     bbox_min: [f64; 3],
     bbox_max: [f64; 3],
@@ -512,6 +529,7 @@ struct Partial {
 impl Partial {
     fn merge(mut self, other: Partial) -> Partial {
         self.samples += other.samples;
+        self.rejected += other.rejected;
         self.timed_out |= other.timed_out;
         for a in 0..3 {
             self.bbox_min[a] = self.bbox_min[a].min(other.bbox_min[a]);
@@ -567,6 +585,15 @@ pub fn sample_joints(spec: &WorkspaceSpec, index: u64) -> JointVector {
 
 /// Samples the workspace described by `spec` on the current rayon pool.
 pub fn sample_workspace(spec: &WorkspaceSpec) -> Result<Workspace, WorkspaceError> {
+    sample_workspace_filtered(spec, None)
+}
+
+/// Samples the workspace, keeping only the samples `filter`'s predicates accept (all without
+/// one); the rejected ones are counted in [`Workspace::rejected`].
+pub fn sample_workspace_filtered(
+    spec: &WorkspaceSpec,
+    filter: Option<&SampleFilter<'_>>,
+) -> Result<Workspace, WorkspaceError> {
     for k in 0..N_JOINTS {
         let (lo, hi) = (spec.lower[k], spec.upper[k]);
         if !(lo.is_finite() && hi.is_finite() && lo <= hi) {
@@ -584,6 +611,7 @@ pub fn sample_workspace(spec: &WorkspaceSpec) -> Result<Workspace, WorkspaceErro
     let min_len = (n_chunks / (4 * rayon::current_num_threads())).max(1);
     let new_partial = || Partial {
         samples: 0,
+        rejected: 0,
         timed_out: false,
         bbox_min: [f64::INFINITY; 3],
         bbox_max: [f64::NEG_INFINITY; 3],
@@ -609,7 +637,8 @@ pub fn sample_workspace(spec: &WorkspaceSpec) -> Result<Workspace, WorkspaceErro
             }
             let start = chunk * CHUNK_SAMPLES;
             let count = CHUNK_SAMPLES.min(spec.samples - start);
-            run_chunk(spec, &key, chunk, count, p_shoulder, &mut acc);
+            let mut keep = filter.map(|f| f());
+            run_chunk(spec, &key, chunk, count, p_shoulder, keep.as_deref_mut(), &mut acc);
             acc
         })
         .reduce(new_partial, Partial::merge);
@@ -620,6 +649,7 @@ pub fn sample_workspace(spec: &WorkspaceSpec) -> Result<Workspace, WorkspaceErro
     Ok(Workspace {
         samples_requested: spec.samples,
         samples: total.samples,
+        rejected: total.rejected,
         timed_out: total.timed_out,
         bbox_min: total.bbox_min,
         bbox_max: total.bbox_max,
@@ -637,8 +667,17 @@ pub fn sample_workspace(spec: &WorkspaceSpec) -> Result<Workspace, WorkspaceErro
 /// Samples handled together in the hot loop.
 const BATCH: usize = 4;
 
-/// The hot loop: `count` samples of chunk `chunk` into `acc`, [`BATCH`] at a time.
-fn run_chunk(spec: &WorkspaceSpec, key: &[u8; 32], chunk: u64, count: u64, p_sh: Vec3, acc: &mut Partial) {
+/// The hot loop: `count` samples of chunk `chunk` into `acc`, [`BATCH`] at a time; with `keep`,
+/// only the samples it accepts.
+fn run_chunk(
+    spec: &WorkspaceSpec,
+    key: &[u8; 32],
+    chunk: u64,
+    count: u64,
+    p_sh: Vec3,
+    mut keep: Option<&mut (dyn FnMut(&JointVector) -> bool + '_)>,
+    acc: &mut Partial,
+) {
     let mut rng = chunk_rng(key, chunk);
     let lower = spec.lower;
     // A fixed joint has span 0, so its angle is exactly `lower`.
@@ -665,6 +704,12 @@ fn run_chunk(spec: &WorkspaceSpec, key: &[u8; 32], chunk: u64, count: u64, p_sh:
         }
         let p = spec.chain.positions_batch(&s, &c);
         for b in 0..n {
+            if let Some(keep) = keep.as_mut()
+                && !keep(&std::array::from_fn(|k| q[k][b]))
+            {
+                acc.rejected += 1;
+                continue;
+            }
             let p = [p[0][b], p[1][b], p[2][b]];
             for a in 0..3 {
                 bmin[a] = bmin[a].min(p[a]);
@@ -830,6 +875,64 @@ mod tests {
         assert!((ws.volume - ws.occupied_voxels as f64 * 0.05f64.powi(3)).abs() < 1e-15);
         // A Baxter arm reaches about 1.1 m from its shoulder with the hand.
         assert!(ws.reach_max > 0.9 && ws.reach_max < 1.3, "{}", ws.reach_max);
+    }
+
+    #[test]
+    fn a_filter_keeps_exactly_the_samples_it_accepts() {
+        let robot = Robot::embedded();
+        let mut spec = spec_for(&robot, CHUNK_SAMPLES + 777, Frame::Base);
+        spec.projections = true;
+        let plain = sample_workspace(&spec).unwrap();
+        // Accepting everything changes nothing.
+        let all = |q: &JointVector| q.len() == N_JOINTS;
+        let make_all = || Box::new(all) as Box<dyn FnMut(&JointVector) -> bool>;
+        assert_eq!(sample_workspace_filtered(&spec, Some(&make_all)).unwrap(), plain);
+        // Keep the samples with S0 below 0.3 rad: the kept ones are those of the plain run.
+        let made = std::sync::atomic::AtomicUsize::new(0);
+        let half = || {
+            made.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            Box::new(|q: &JointVector| q[0] < 0.3) as Box<dyn FnMut(&JointVector) -> bool>
+        };
+        let run = |threads| {
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+            pool.install(|| sample_workspace_filtered(&spec, Some(&half)).unwrap())
+        };
+        let ws = run(2);
+        assert_eq!(ws, run(1), "the filtered result does not depend on the threads either");
+        assert_eq!(made.load(std::sync::atomic::Ordering::Relaxed), 4, "one predicate per chunk");
+        let mut grid = ws.grid.empty_like();
+        let mut rejected = 0;
+        let mut reach_max = 0.0f64;
+        // The samples in order, each chunk's stream read once (sample_joints replays it).
+        let key = chacha_key(spec.seed);
+        let mut rng = chunk_rng(&key, 0);
+        for i in 0..spec.samples {
+            if i % CHUNK_SAMPLES == 0 {
+                rng = chunk_rng(&key, i / CHUNK_SAMPLES);
+            }
+            let q: JointVector = std::array::from_fn(|k| {
+                spec.lower[k] + (spec.upper[k] - spec.lower[k]) * unit(rng.next_u64())
+            });
+            if i % 5000 == 0 {
+                assert_eq!(q, sample_joints(&spec, i));
+            }
+            if q[0] >= 0.3 {
+                rejected += 1;
+                continue;
+            }
+            let p = spec.chain.position(&q);
+            grid.mark(p);
+            reach_max = reach_max.max((Vec3::from(p) - spec.chain.p_frame_joint0()).norm());
+        }
+        assert!(rejected > 1000 && rejected < spec.samples - 1000, "{rejected}");
+        assert_eq!(ws.samples, spec.samples);
+        assert_eq!(ws.rejected, rejected);
+        assert_eq!(ws.grid, grid);
+        assert!((ws.reach_max - reach_max).abs() < 1e-12);
+        assert!(ws.occupied_voxels < plain.occupied_voxels);
+        let kept: u64 = ws.projections.as_ref().unwrap()[0].counts.iter().map(|&c| c as u64).sum();
+        assert_eq!(kept, spec.samples - rejected, "the pictures are drawn from the kept samples");
+        assert_eq!(plain.rejected, 0);
     }
 
     #[test]
