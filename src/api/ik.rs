@@ -7,16 +7,13 @@
 
 use std::time::{Duration, Instant};
 
-use axum::extract::State;
-use axum::response::Response;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
 use super::AppState;
-use super::endpoint::{Endpoint, Reply, post};
-use super::error::{ApiError, BodyErrors, Errors, FieldError, Problem};
-use super::extract::JsonObjectBytes;
+use super::endpoint::{Endpoint, Reply};
+use super::error::{ApiError, Errors, FieldError};
 use super::wire::joints::limit_errors;
 use super::wire::{
     AngleUnit, Answer, ArmName, CommonOptions, FrameName, Head, JointInput, JointVectorSchema, JointsOut,
@@ -69,10 +66,12 @@ pub enum IkMethod {
 #[serde(deny_unknown_fields)]
 pub struct ToleranceIn {
     /// Largest position error \[m\] (default 1e-6).
+    #[schema(exclusive_minimum = 0)]
     #[serde(default)]
     pub position: Option<f64>,
     /// Largest orientation error, the rotation angle (rad, or deg with `angle_unit: "deg"`;
     /// default 1e-6 rad).
+    #[schema(exclusive_minimum = 0)]
     #[serde(default)]
     pub orientation: Option<f64>,
 }
@@ -95,8 +94,9 @@ pub struct IkRequest {
     /// (either may be left out: that hand is free).
     #[serde(default)]
     pub target: Option<PoseOrPerArmIn>,
-    /// A batch of targets; the response has `results` in the same order. Every other option
-    /// applies to each target.
+    /// A batch of targets (1 … 10,000: the server's default cap); the response has `results`
+    /// in the same order. Every other option applies to each target.
+    #[schema(min_items = 1, max_items = 10000)]
     #[serde(default)]
     pub targets: Option<Vec<PoseOrPerArmIn>>,
     /// `"arm": "both"` only: the right end-effector's pose in the left end-effector's frame (each
@@ -125,12 +125,14 @@ pub struct IkRequest {
     #[serde(default)]
     pub refine: bool,
     /// Distinct solutions wanted (default 1, at most 64); at least 0.1 rad apart in the max-norm.
+    #[schema(minimum = 1, maximum = 64)]
     #[serde(default)]
     pub solutions: Option<u32>,
     /// Accepted errors (default 1e-6 m and 1e-6 rad).
     #[serde(default)]
     pub tolerance: Option<ToleranceIn>,
     /// Time budget of each target \[ms\] (default 50, at most 1000).
+    #[schema(exclusive_minimum = 0, maximum = 1000)]
     #[serde(default)]
     pub timeout_ms: Option<f64>,
     /// Seeds the random restarts (default 0): the same request always gives the same answer.
@@ -242,29 +244,17 @@ pub enum IkAnswer {
     Both(Box<super::ik_both::IkBothResponse>),
 }
 
-/// Inverse kinematics.
-///
-/// Joint solutions that put the end-effector (hand or tool) at `target`, or at each of
-/// `targets`. The numeric solver handles full poses and positions, any fixed joints and several
-/// distinct solutions; the geometric one is the seed paper's closed form with its true error.
-/// Unreachable targets are answered with HTTP 200, `status` `no_solution` or `timeout`, and the
-/// closest pose reached.
-#[utoipa::path(
-    post,
-    path = "/ik",
-    tag = "kinematics",
-    request_body = IkRequest,
-    responses(
-        (status = 200, description = "Solutions, or the closest pose reached", body = IkAnswer),
-        BodyErrors,
-        (status = 422, description = "Invalid request (degenerate pose, limits, names, options over the server's caps)", body = Problem, content_type = "application/problem+json"),
-    )
-)]
-pub async fn ik(
-    State(state): State<AppState>,
-    JsonObjectBytes(body): JsonObjectBytes,
-) -> Result<Response, ApiError> {
-    post::<Ik>(state, body, None).await
+super::endpoint::post_handler! {
+    /// Inverse kinematics.
+    ///
+    /// Joint solutions that put the end-effector (hand or tool) at `target`, or at each of
+    /// `targets`. The numeric solver handles full poses and positions, any fixed joints and several
+    /// distinct solutions; the geometric one is the seed paper's closed form with its true error.
+    /// Unreachable targets are answered with HTTP 200, `status` `no_solution` or `timeout`, and the
+    /// closest pose reached.
+    ik: Ik, "/ik", tag "kinematics", body IkRequest,
+    ok (status = 200, description = "Solutions, or the closest pose reached", body = IkAnswer),
+    invalid "Invalid request (degenerate pose, limits, names, options over the server's caps)"
 }
 
 /// The validated IK request: one arm, or both.
@@ -534,4 +524,15 @@ pub fn ik_result(outcome: &IkOutcome, x_frame_base: &Se3, unit: AngleUnit) -> Ik
         }),
         branches: None,
     }
+}
+
+/// What the request schema cannot say field by field, added to the OpenAPI document: exactly one
+/// of `target` (or, with both arms, only a `relative_pose`) and `targets`.
+pub(super) fn document(components: &mut utoipa::openapi::Components) {
+    use super::wire::schema::{any_of, one_of, required, with_all_of};
+    let exactly_one = one_of(vec![
+        required(&["targets"]),
+        any_of(vec![required(&["target"]), required(&["relative_pose"])]),
+    ]);
+    with_all_of(components, "IkRequest", exactly_one);
 }
