@@ -151,6 +151,10 @@ pub struct CollisionRequest {
     /// Near pairs are those closer than this \[m\] (default 0.05).
     #[serde(default)]
     pub distance_threshold: Option<f64>,
+    /// Yes/no answers only (default false): each configuration's check stops at its first
+    /// contact, `colliding` is left empty, and a batch runs on every core. Not with `distances`.
+    #[serde(default)]
+    pub first_contact_only: bool,
 }
 
 fn yes() -> bool {
@@ -468,6 +472,7 @@ pub struct CollisionProblems {
     batch: bool,
     distances: bool,
     threshold: f64,
+    first_contact_only: bool,
 }
 
 /// `POST /collision` as an [`Endpoint`].
@@ -591,6 +596,9 @@ impl Endpoint for CollisionOp {
                 (s, true)
             }
         };
+        if req.first_contact_only && req.distances {
+            errors.push("/first_contact_only", "first_contact_only answers yes or no: not with distances");
+        }
         errors.finish()?;
         Ok(CollisionProblems {
             model,
@@ -600,6 +608,7 @@ impl Endpoint for CollisionOp {
             batch,
             distances: req.distances,
             threshold,
+            first_contact_only: req.first_contact_only,
         })
     }
 
@@ -609,6 +618,18 @@ impl Endpoint for CollisionOp {
 
     fn answer(v: CollisionProblems) -> Result<Reply, ApiError> {
         let scene = v.world.scene(&v.model);
+        if v.first_contact_only {
+            // The broad phase and the first contact end each check; both cores share the batch.
+            let hits = crate::collision::batch_in_collision(&scene, &v.states, 0.0);
+            let results = hits.into_iter().map(|in_collision| CollisionResult {
+                in_collision,
+                colliding: Vec::new(),
+                min_distance: None,
+                closest: None,
+                pairs: None,
+            });
+            return Self::reply(&v, &scene, results.collect());
+        }
         let one =
             |scratch: &mut Scratch, hits: &mut Vec<PairHit>, report: &mut DistanceReport, s: &RobotState| {
                 scene.update(scratch, s);
@@ -675,6 +696,12 @@ impl Endpoint for CollisionOp {
                 chunk.iter().map(|s| one(&mut scratch, &mut hits, &mut report, s)).collect::<Vec<_>>()
             })
             .collect();
+        Self::reply(&v, &scene, results)
+    }
+}
+
+impl CollisionOp {
+    fn reply(v: &CollisionProblems, scene: &Scene, results: Vec<CollisionResult>) -> Result<Reply, ApiError> {
         let checked_pairs = scene.checked_pairs();
         let units = Units::new(v.unit);
         let answer = if v.batch {
