@@ -83,3 +83,91 @@ async fn first_contact_only_with_distances_is_refused_at_its_pointer() {
     assert_eq!(status, 422, "{body}");
     assert!(body.to_string().contains("first_contact_only"), "{body}");
 }
+
+#[tokio::test]
+async fn a_collision_free_workspace_rejects_samples_and_loses_what_is_under_a_table() {
+    let app = spawn_app().await;
+    let base = json!({"arm": "left", "samples": 20000, "seed": 3, "max_points": 100000});
+    let (status, plain) = app.post("/workspace", &base).await;
+    assert_eq!(status, 200, "{plain}");
+    assert!(plain.get("rejected_samples").is_none());
+    // The lowest point the hand reaches in empty space.
+    let lowest = plain["points"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .min_by(|a, b| a["z"].as_f64().unwrap().total_cmp(&b["z"].as_f64().unwrap()))
+        .unwrap()
+        .clone();
+    let z_low = lowest["z"].as_f64().unwrap();
+    // A table 0.3 m above that point: every sample with the hand (and so the gripper) below it
+    // collides.
+    let offset = z_low + 0.3;
+    let mut body = base.clone();
+    body["collision_free"] = json!(true);
+    body["query"] = json!([lowest]);
+    body["obstacles"] = json!([{"name": "table", "shape": "plane", "normal": {"x": 0, "y": 0, "z": 1}, "offset": offset}]);
+    let (status, free) = app.post("/workspace", &body).await;
+    assert_eq!(status, 200, "{free}");
+    let rejected = free["rejected_samples"].as_u64().unwrap();
+    assert!(rejected > 1000 && rejected < 20000, "{rejected}");
+    assert_eq!(free["samples"], 20000, "the drawn samples, kept or not");
+    assert!(free["volume"].as_f64().unwrap() < plain["volume"].as_f64().unwrap());
+    assert_eq!(free["query"][0]["reachable"], false, "under the table: {}", free["query"]);
+    // No kept voxel is wholly under the table (a voxel centre is within half an edge of a kept
+    // hand position, and a kept hand is above the table).
+    for p in free["points"].as_array().unwrap() {
+        assert!(p["z"].as_f64().unwrap() > offset - 0.026, "{p} under the table at {offset}");
+    }
+    // Without the table, the robot's own body rejects samples too.
+    let (status, body_only) = app
+        .post("/workspace", &json!({"arm": "left", "samples": 20000, "seed": 3, "collision_free": true}))
+        .await;
+    assert_eq!(status, 200, "{body_only}");
+    let own = body_only["rejected_samples"].as_u64().unwrap();
+    assert!(own > 100 && own < rejected, "{own} rejected by the robot alone, {rejected} with the table");
+    // The figure is drawn from the kept samples: a different picture.
+    let mut svg = json!({"arm": "left", "samples": 20000, "seed": 3, "format": "svg"});
+    let plain_svg = post_text(&app, "/workspace", svg.to_string()).await;
+    svg["collision_free"] = json!(true);
+    let free_svg = post_text(&app, "/workspace", svg.to_string()).await;
+    assert_eq!((plain_svg.status, free_svg.status), (200, 200));
+    assert_eq!(free_svg.content_type, "image/svg+xml");
+    assert!(free_svg.body.as_str().unwrap().contains("<svg"));
+    assert_ne!(plain_svg.body, free_svg.body);
+}
+
+#[tokio::test]
+async fn bad_collision_options_of_the_workspace_are_a_422_naming_the_field() {
+    let app = spawn_app().await;
+    let on = |extra: Value| {
+        let mut b = json!({"arm": "left", "samples": 100, "collision_free": true});
+        for (k, v) in extra.as_object().unwrap() {
+            b[k] = v.clone();
+        }
+        b
+    };
+    for (body, pointer) in [
+        (on(json!({"obstacles": [{"name": "x", "shape": "cone", "radius": 1}]})), "/obstacles/0/shape"),
+        (on(json!({"obstacles": [{"name": "x", "shape": "sphere", "radius": 0}]})), "/obstacles/0/radius"),
+        (
+            on(json!({"obstacles": [{"name": "x", "shape": "box", "size": {"x": 0.1, "y": 0, "z": 0.1}}]})),
+            "/obstacles/0/size/y",
+        ),
+        (
+            on(json!({"obstacles": [{"name": "x", "shape": "plane", "normal": {"x": 0, "y": 0, "z": 0}}]})),
+            "/obstacles/0/normal",
+        ),
+        (
+            on(json!({"obstacles": (0..65).map(|i| json!({"name": format!("o{i}"), "shape": "sphere", "radius": 0.1})).collect::<Vec<_>>()})),
+            "/obstacles",
+        ),
+        (on(json!({"padding": -1})), "/padding"),
+        (on(json!({"other_arm": [0, 0, 0, 0, 0, 0, 9]})), "/other_arm/6"),
+        (json!({"arm": "left", "samples": 100, "obstacles": [{"name": "x", "shape": "sphere", "radius": 0.1}]}), "/obstacles"),
+        (json!({"arm": "left", "samples": 100, "padding": 0.01}), "/padding"),
+    ] {
+        let (status, problem) = app.post("/workspace", &body).await;
+        assert_problem(status, &problem, 422, Some(pointer));
+    }
+}

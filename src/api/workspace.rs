@@ -21,8 +21,11 @@ use super::wire::{
     AngleUnit, ArmName, Common, CommonOptions, FrameName, JointInput, ModelName, OutputFormat, Position,
     Quantity, Takes, Units,
 };
+use super::collision::{ObjectInput, WorldInput};
+use crate::collision::query::RobotState;
 use crate::kinematics::workspace::{
     OccupancySlice, PositionChain, Workspace, WorkspaceError, WorkspaceSpec, sample_workspace,
+    sample_workspace_filtered,
 };
 use crate::model::{Arm, JOINT_NAMES, JointVector, N_JOINTS};
 use crate::plot::workspace::{DEFAULT_PNG_SIZE, DEFAULT_SIZE, MAX_SIZE, MIN_SIZE, WorkspaceFigure, render};
@@ -144,6 +147,28 @@ pub struct WorkspaceRequest {
     /// answer says so (`"status": "timeout"`).
     #[serde(default)]
     pub timeout_ms: Option<u64>,
+    /// Keep only the samples free of collision (default false): the whole robot, this arm at
+    /// the sample, the other arm at `other_arm`, the head at `head_pan`, with `obstacles`,
+    /// `attached` and `padding` as in `POST /collision`. The answer's `rejected_samples` counts
+    /// the others; every number and the figure are of the kept samples only.
+    #[serde(default)]
+    pub collision_free: bool,
+    /// With `collision_free`: the other arm's joints (default the SDK's untucked pose).
+    #[schema(value_type = Option<super::wire::JointVectorSchema>)]
+    #[serde(default)]
+    pub other_arm: Option<JointInput>,
+    /// With `collision_free`: the head's pan angle in `angle_unit` (default 0).
+    #[serde(default)]
+    pub head_pan: Option<f64>,
+    /// With `collision_free`: obstacles (at most 64), as in `POST /collision`.
+    #[serde(default)]
+    pub obstacles: Vec<ObjectInput>,
+    /// With `collision_free`: objects held in a hand (at most 8), as in `POST /collision`.
+    #[serde(default)]
+    pub attached: Vec<ObjectInput>,
+    /// With `collision_free`: growth of every robot shape \[m\] (default 0).
+    #[serde(default)]
+    pub padding: Option<f64>,
 }
 
 /// An axis-aligned box \[m\].
@@ -274,6 +299,9 @@ pub struct WorkspaceResponse {
     /// The query points, in order, with their answers.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub query: Option<Vec<QueryOut>>,
+    /// With `collision_free`: samples drawn but in collision, left out of everything else.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rejected_samples: Option<u64>,
 }
 
 /// A `[lower, upper]` range per joint, keyed by short name.
@@ -449,6 +477,8 @@ pub struct Job {
     query: Vec<Position>,
     p_frame_base: [f64; 3],
     header: (ArmName, FrameName, ModelName, AngleUnit),
+    /// With `collision_free`: the model, the world and the rest of the robot.
+    collision: Option<(std::sync::Arc<crate::collision::CollisionModel>, WorldInput, RobotState)>,
 }
 
 enum WorkspaceAnswer {
@@ -500,8 +530,15 @@ fn slice_out(req: SliceIn, slice: Option<OccupancySlice>) -> SliceOut {
 }
 
 fn run_job(job: Job) -> Result<WorkspaceAnswer, WorkspaceError> {
-    let ws: Workspace = sample_workspace(&job.spec)?;
     let (arm, frame, model, unit) = job.header;
+    let ws: Workspace = match &job.collision {
+        None => sample_workspace(&job.spec)?,
+        Some((collision, world, state)) => {
+            let scene = world.scene(collision);
+            let keep = crate::collision::free_sample_filter(&scene, *state, arm.into(), 0.0);
+            sample_workspace_filtered(&job.spec, Some(&keep))?
+        }
+    };
     if let Some(format) = job.format.image() {
         let side: crate::model::Side = arm.into();
         let frame_name = match frame {
@@ -559,6 +596,7 @@ fn run_job(job: Job) -> Result<WorkspaceAnswer, WorkspaceError> {
                 .map(|p| QueryOut { x: p.x, y: p.y, z: p.z, reachable: grid.contains([p.x, p.y, p.z]) })
                 .collect()
         }),
+        rejected_samples: job.collision.is_some().then_some(ws.rejected),
     })))
 }
 
@@ -569,7 +607,8 @@ super::endpoint::post_handler! {
     /// joints held), from ChaCha8 streams keyed by `seed`, so the same request always gives the
     /// same answer. Each sample's end-effector position (hand, or `tool`) marks a voxel of a grid
     /// of edge `resolution` aligned with `frame`; `volume` is the occupied voxels × resolution³.
-    /// Self-collisions are not checked. With `"format": "svg"` or `"png"` (or an `Accept:
+    /// With `"collision_free": true` only the samples free of collision are kept (the whole
+    /// robot, obstacles, attached objects, padding) and `rejected_samples` counts the others. With `"format": "svg"` or `"png"` (or an `Accept:
     /// image/svg+xml` / `image/png` header) the answer is a figure: the top, front and side
     /// projections of the samples, shaded by density, with the base and shoulder marked.
     negotiated workspace: WorkspaceOp, "/workspace", tag "kinematics", body WorkspaceRequest,
@@ -638,6 +677,41 @@ impl Endpoint for WorkspaceOp {
             errors.push("/timeout_ms", format!("must be from 1 to {MAX_TIMEOUT_MS} ms (the server's cap)"));
         }
         let (lower, upper) = joint_box(&req, &c, arm, &mut errors);
+        let collision = if req.collision_free {
+            let model = state.collision.clone();
+            let world =
+                WorldInput::validate(&model, &req.obstacles, &req.attached, req.padding, &[], &mut errors);
+            let side: crate::model::Side = c.side();
+            let other = match side {
+                crate::model::Side::Left => crate::model::Side::Right,
+                crate::model::Side::Right => crate::model::Side::Left,
+            };
+            let mut robot_state = RobotState::default();
+            if let Some(q) = &req.other_arm {
+                match q.positions(|| "/other_arm".to_string(), state.robot.arm(other), c.unit, c.check_limits) {
+                    Ok(v) => *robot_state.arm_mut(other) = v,
+                    Err(e) => errors.0.extend(e),
+                }
+            }
+            match req.head_pan.map(|v| c.unit.to_rad(v)) {
+                None => {}
+                Some(v) if v.is_finite() && v.abs() <= 10.0 => robot_state.head_pan = v,
+                Some(_) => errors.push("/head_pan", "head_pan must be finite, within ±10 rad"),
+            }
+            Some((model, world, robot_state))
+        } else {
+            let given = [
+                ("/other_arm", req.other_arm.is_some()),
+                ("/head_pan", req.head_pan.is_some()),
+                ("/obstacles", !req.obstacles.is_empty()),
+                ("/attached", !req.attached.is_empty()),
+                ("/padding", req.padding.is_some()),
+            ];
+            for (pointer, _) in given.iter().filter(|g| g.1) {
+                errors.push(*pointer, "only with \"collision_free\": true");
+            }
+            None
+        };
         errors.finish()?;
         let (Some(samples), Some(seed)) = (samples, seed) else {
             return Err(ApiError::internal());
@@ -665,6 +739,7 @@ impl Endpoint for WorkspaceOp {
                 [p.x, p.y, p.z]
             },
             header: (c.arm, c.frame, c.model, c.unit),
+            collision,
         };
         Ok(job)
     }
