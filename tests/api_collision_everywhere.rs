@@ -22,7 +22,9 @@ fn configurations(robot: &Value, n: usize) -> Vec<Value> {
             let q = |l: &[(f64, f64)], o: usize| -> Vec<f64> {
                 l.iter()
                     .enumerate()
-                    .map(|(k, (lo, hi))| lo + (hi - lo) * (((i * 7 + k + o) as f64 * 0.754_877_666_2).fract()))
+                    .map(|(k, (lo, hi))| {
+                        lo + (hi - lo) * (((i * 7 + k + o) as f64 * 0.754_877_666_2).fract())
+                    })
                     .collect()
             };
             json!({"left": q(&left, 0), "right": q(&right, 3)})
@@ -106,7 +108,8 @@ async fn a_collision_free_workspace_rejects_samples_and_loses_what_is_under_a_ta
     let mut body = base.clone();
     body["collision_free"] = json!(true);
     body["query"] = json!([lowest]);
-    body["obstacles"] = json!([{"name": "table", "shape": "plane", "normal": {"x": 0, "y": 0, "z": 1}, "offset": offset}]);
+    body["obstacles"] =
+        json!([{"name": "table", "shape": "plane", "normal": {"x": 0, "y": 0, "z": 1}, "offset": offset}]);
     let (status, free) = app.post("/workspace", &body).await;
     assert_eq!(status, 200, "{free}");
     let rejected = free["rejected_samples"].as_u64().unwrap();
@@ -159,15 +162,136 @@ async fn bad_collision_options_of_the_workspace_are_a_422_naming_the_field() {
             "/obstacles/0/normal",
         ),
         (
-            on(json!({"obstacles": (0..65).map(|i| json!({"name": format!("o{i}"), "shape": "sphere", "radius": 0.1})).collect::<Vec<_>>()})),
+            on(
+                json!({"obstacles": (0..65).map(|i| json!({"name": format!("o{i}"), "shape": "sphere", "radius": 0.1})).collect::<Vec<_>>()}),
+            ),
             "/obstacles",
         ),
         (on(json!({"padding": -1})), "/padding"),
         (on(json!({"other_arm": [0, 0, 0, 0, 0, 0, 9]})), "/other_arm/6"),
-        (json!({"arm": "left", "samples": 100, "obstacles": [{"name": "x", "shape": "sphere", "radius": 0.1}]}), "/obstacles"),
+        (
+            json!({"arm": "left", "samples": 100, "obstacles": [{"name": "x", "shape": "sphere", "radius": 0.1}]}),
+            "/obstacles",
+        ),
         (json!({"arm": "left", "samples": 100, "padding": 0.01}), "/padding"),
     ] {
         let (status, problem) = app.post("/workspace", &body).await;
+        assert_problem(status, &problem, 422, Some(pointer));
+    }
+}
+
+const TUCKED_LEFT: [f64; 7] = [-1.0, -2.07, 3.0, 2.55, 0.0, 0.01, 0.0];
+const UNTUCKED_LEFT: [f64; 7] = [-0.08, -1.0, -1.19, 1.94, 0.67, 1.03, -0.50];
+
+async fn hand_target(app: &TestApp, q: &[f64; 7]) -> Value {
+    let (status, fk) = app.post("/fk", &json!({"arm": "left", "joints": q})).await;
+    assert_eq!(status, 200, "{fk}");
+    json!({"position": fk["pose"]["position"], "orientation": fk["pose"]["orientation"]})
+}
+
+async fn collides(app: &TestApp, left: &Value, obstacles: &Value) -> bool {
+    let (status, c) =
+        app.post("/collision", &json!({"joints": {"left": left}, "obstacles": obstacles})).await;
+    assert_eq!(status, 200, "{c}");
+    c["in_collision"].as_bool().unwrap()
+}
+
+fn joints_of(solution: &Value) -> Value {
+    solution["joints"].clone()
+}
+
+#[tokio::test]
+async fn ik_avoiding_collisions_returns_a_free_solution_where_the_unaware_one_collides() {
+    let app = spawn_app().await;
+    // The tucked hand's position, seeded at the tucked pose: the unaware solver stays there, in
+    // collision with the head spheres.
+    let target = hand_target(&app, &TUCKED_LEFT).await;
+    let base =
+        json!({"arm": "left", "target": target, "mode": "position", "seed": TUCKED_LEFT, "timeout_ms": 1000});
+    let (status, unaware) = app.post("/ik", &base).await;
+    assert_eq!(status, 200, "{unaware}");
+    assert_eq!(unaware["status"], "solved", "{unaware}");
+    assert!(collides(&app, &joints_of(&unaware["solutions"][0]), &json!([])).await);
+    let mut aware = base.clone();
+    aware["avoid_collisions"] = json!(true);
+    let (status, free) = app.post("/ik", &aware).await;
+    assert_eq!(status, 200, "{free}");
+    assert_eq!(free["status"], "solved", "{free}");
+    assert!(free["rejected_solutions"].as_u64().unwrap() >= 1, "{free}");
+    let q = joints_of(&free["solutions"][0]);
+    assert!(!collides(&app, &q, &json!([])).await, "the returned solution is free: {q}");
+    assert!(free["solutions"][0]["position_error"].as_f64().unwrap() < 1e-5);
+    // A clearance keeps every pair at least that far apart.
+    aware["clearance"] = json!(0.02);
+    let (_, clear) = app.post("/ik", &aware).await;
+    assert_eq!(clear["status"], "solved", "{clear}");
+    let (_, d) = app
+        .post(
+            "/collision",
+            &json!({"joints": {"left": joints_of(&clear["solutions"][0])}, "distances": true}),
+        )
+        .await;
+    assert!(d["min_distance"].as_f64().unwrap() >= 0.02 - 1e-9, "{}", d["min_distance"]);
+}
+
+#[tokio::test]
+async fn ik_whose_every_solution_collides_says_collision_with_the_pairs() {
+    let app = spawn_app().await;
+    let target = hand_target(&app, &UNTUCKED_LEFT).await;
+    // A ball around the target: every hand there is inside it.
+    let ball = json!([{"name": "ball", "shape": "sphere", "radius": 0.15, "pose": {"position": target["position"]}}]);
+    let body = json!({"arm": "left", "target": target, "avoid_collisions": true, "obstacles": ball, "timeout_ms": 1000});
+    let (status, r) = app.post("/ik", &body).await;
+    assert_eq!(status, 200, "{r}");
+    assert_eq!(r["status"], "no_solution", "{r}");
+    assert_eq!(r["reason"], "collision", "{r}");
+    assert_eq!(r["solutions"], json!([]));
+    let pairs = r["colliding"].as_array().unwrap();
+    assert!(pairs.iter().any(|p| p["a"] == "ball" || p["b"] == "ball"), "{r}");
+    assert!(collides(&app, &r["closest"]["joints"], &ball).await, "the closest one reported collides");
+    // Without the ball the same request is solved.
+    let (_, ok) = app.post("/ik", &json!({"arm": "left", "target": target, "avoid_collisions": true})).await;
+    assert_eq!(ok["status"], "solved", "{ok}");
+    assert!(ok.get("reason").is_none());
+}
+
+#[tokio::test]
+async fn bad_collision_options_of_ik_are_a_422_naming_the_field() {
+    let app = spawn_app().await;
+    let target = hand_target(&app, &UNTUCKED_LEFT).await;
+    let on = |extra: Value| {
+        let mut b = json!({"arm": "left", "target": target, "avoid_collisions": true});
+        for (k, v) in extra.as_object().unwrap() {
+            b[k] = v.clone();
+        }
+        b
+    };
+    for (body, pointer) in [
+        (on(json!({"obstacles": [{"name": "x", "shape": "cone", "radius": 1}]})), "/obstacles/0/shape"),
+        (
+            on(json!({"obstacles": [{"name": "x", "shape": "capsule", "radius": 0.1, "length": -1}]})),
+            "/obstacles/0/length",
+        ),
+        (
+            on(json!({"obstacles": [{"name": "x", "shape": "plane", "normal": {"x": 0, "y": 0, "z": 0}}]})),
+            "/obstacles/0/normal",
+        ),
+        (
+            on(
+                json!({"obstacles": (0..65).map(|i| json!({"name": format!("o{i}"), "shape": "sphere", "radius": 0.1})).collect::<Vec<_>>()}),
+            ),
+            "/obstacles",
+        ),
+        (on(json!({"clearance": -0.1})), "/clearance"),
+        (on(json!({"other_arm": [0, 0, 0, 0, 0, 0, 9]})), "/other_arm/6"),
+        (on(json!({"method": "geometric"})), "/avoid_collisions"),
+        (json!({"arm": "left", "target": target, "clearance": 0.01}), "/clearance"),
+        (
+            json!({"arm": "left", "target": target, "obstacles": [{"name": "x", "shape": "sphere", "radius": 0.1}]}),
+            "/obstacles",
+        ),
+    ] {
+        let (status, problem) = app.post("/ik", &body).await;
         assert_problem(status, &problem, 422, Some(pointer));
     }
 }

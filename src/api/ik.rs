@@ -20,6 +20,7 @@ use super::wire::{
     ModelName, Names, PoseIn, PoseOrPerArm, PoseOrPerArmIn, PoseOut, Problems, Quantity, Takes, Units,
     parse_pose,
 };
+use crate::collision::query::RobotState;
 use crate::kinematics::ik::geometric::{self, E0, GeometricModel, SphericalWristArm};
 use crate::kinematics::ik::{IkMode, IkOutcome, IkProblem, IkSolution, Tolerance, numeric};
 use crate::math::Se3;
@@ -138,6 +139,33 @@ pub struct IkRequest {
     /// Seeds the random restarts (default 0): the same request always gives the same answer.
     #[serde(default)]
     pub random_seed: Option<u64>,
+    /// Only solutions free of collision (default false; numeric method, one arm): the whole
+    /// robot with the other arm at `other_arm`, the head at `head_pan`, `obstacles`,
+    /// `attached` and `padding` as in `POST /collision`. When solutions were found but every
+    /// one collides, the status is `no_solution` with `"reason": "collision"` and the colliding
+    /// pairs of the first one rejected.
+    #[serde(default)]
+    pub avoid_collisions: bool,
+    /// With `avoid_collisions`: the distance every checked pair must keep on the padded
+    /// geometry \[m\] (default 0, at most 10).
+    #[serde(default)]
+    pub clearance: Option<f64>,
+    /// With `avoid_collisions`: the other arm's joints (default the SDK's untucked pose).
+    #[schema(value_type = Option<super::wire::JointVectorSchema>)]
+    #[serde(default)]
+    pub other_arm: Option<JointInput>,
+    /// With `avoid_collisions`: the head's pan angle in `angle_unit` (default 0).
+    #[serde(default)]
+    pub head_pan: Option<f64>,
+    /// With `avoid_collisions`: obstacles (at most 64), as in `POST /collision`.
+    #[serde(default)]
+    pub obstacles: Vec<super::collision::ObjectInput>,
+    /// With `avoid_collisions`: objects held in a hand (at most 8), as in `POST /collision`.
+    #[serde(default)]
+    pub attached: Vec<super::collision::ObjectInput>,
+    /// With `avoid_collisions`: growth of every robot shape \[m\] (default 0).
+    #[serde(default)]
+    pub padding: Option<f64>,
 }
 
 /// One joint solution.
@@ -195,6 +223,16 @@ pub struct IkResult {
     /// joint limits dropped (those inside are the solutions, or the refine's seeds).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub branches: Option<BranchesOut>,
+    /// With `avoid_collisions` and no solution: `collision` when solutions were found but every
+    /// one collides.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reason: Option<String>,
+    /// With `"reason": "collision"`: the pairs in contact of the first solution rejected.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub colliding: Option<Vec<super::collision::ContactOut>>,
+    /// With `avoid_collisions`: converged solutions rejected because they collide.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rejected_solutions: Option<u32>,
 }
 
 /// The closed-form branches of a target (at most 8).
@@ -275,6 +313,8 @@ pub struct IkOne {
     x_frame_base: Se3,
     template: IkTemplate,
     targets: Problems<Se3>,
+    /// With `avoid_collisions`: the model, the world, the rest of the robot and the clearance.
+    collision: Option<(Arc<crate::collision::CollisionModel>, super::collision::WorldInput, RobotState, f64)>,
 }
 
 /// What every target's search shares.
@@ -304,6 +344,9 @@ impl Endpoint for Ik {
     fn validate(mut req: IkRequest, state: &AppState, _accept: Option<&str>) -> Result<IkProblems, ApiError> {
         let mut errors = Errors::default();
         let c = req.common.validate(Takes { both_arms: true, ..Takes::ONE_ARM }, &mut errors);
+        if c.both && req.avoid_collisions {
+            errors.push("/avoid_collisions", "avoid_collisions solves one arm: not with \"arm\": \"both\"");
+        }
         if c.both {
             return super::ik_both::validate(req, state, c, errors).map(|b| IkProblems::Both(Box::new(b)));
         }
@@ -349,6 +392,7 @@ impl Endpoint for Ik {
             }
         }
         let (tolerance, max_solutions, timeout_ms) = search_settings(&req, unit, &mut errors);
+        let collision = collision_options(&req, state, arm.side, unit, check_limits, &mut errors);
         if req.method == IkMethod::Geometric && req.mode == IkModeName::Position {
             errors.push(
                 "/mode",
@@ -389,6 +433,7 @@ impl Endpoint for Ik {
             x_frame_base: x_base_frame.inverse(),
             template,
             targets,
+            collision,
         }))
     }
 
@@ -414,6 +459,7 @@ impl Endpoint for Ik {
             limits: &arm.limits,
         };
         let batch_deadline = Instant::now() + Duration::from_secs_f64(MAX_BATCH_SECONDS);
+        let scene = v.collision.as_ref().map(|(model, world, _, _)| world.scene(model));
         let solve_one = |target: &Se3| -> IkResult {
             let deadline = (Instant::now() + t.budget).min(batch_deadline);
             let problem = IkProblem {
@@ -427,6 +473,18 @@ impl Endpoint for Ik {
                 max_solutions: t.max_solutions,
                 rng_seed: t.rng_seed,
             };
+            if let (Some(scene), Some((_, _, state, clearance))) = (&scene, &v.collision) {
+                return collision_free_result(
+                    scene,
+                    state,
+                    *clearance,
+                    t.side,
+                    chain,
+                    &arm.limits,
+                    &problem,
+                    &v,
+                );
+            }
             let outcome = match t.method {
                 IkMethod::Numeric => numeric::solve(chain, &arm.limits, &problem),
                 IkMethod::Geometric => geometric::solve(&geometric_model, &problem, t.refine),
@@ -447,6 +505,127 @@ impl Endpoint for Ik {
         };
         Reply::json(&IkResponse { head: v.head, body: v.targets.answer(results)? })
     }
+}
+
+/// The collision options of a one-arm request, checked (`None` without `avoid_collisions`; the
+/// options without it are errors).
+fn collision_options(
+    req: &IkRequest,
+    state: &AppState,
+    side: crate::model::Side,
+    unit: AngleUnit,
+    check_limits: bool,
+    errors: &mut Errors,
+) -> Option<(Arc<crate::collision::CollisionModel>, super::collision::WorldInput, RobotState, f64)> {
+    if !req.avoid_collisions {
+        let given = [
+            ("/clearance", req.clearance.is_some()),
+            ("/other_arm", req.other_arm.is_some()),
+            ("/head_pan", req.head_pan.is_some()),
+            ("/obstacles", !req.obstacles.is_empty()),
+            ("/attached", !req.attached.is_empty()),
+            ("/padding", req.padding.is_some()),
+        ];
+        for (pointer, _) in given.iter().filter(|g| g.1) {
+            errors.push(*pointer, "only with \"avoid_collisions\": true");
+        }
+        return None;
+    }
+    if req.method == IkMethod::Geometric {
+        errors.push("/avoid_collisions", "avoid_collisions goes with the numeric method");
+    }
+    let model = state.collision.clone();
+    let world = super::collision::WorldInput::validate(
+        &model,
+        &req.obstacles,
+        &req.attached,
+        req.padding,
+        &[],
+        errors,
+    );
+    let other = match side {
+        crate::model::Side::Left => crate::model::Side::Right,
+        crate::model::Side::Right => crate::model::Side::Left,
+    };
+    let mut robot_state = RobotState::default();
+    if let Some(q) = &req.other_arm {
+        match q.positions(|| "/other_arm".to_string(), state.robot.arm(other), unit, check_limits) {
+            Ok(v) => *robot_state.arm_mut(other) = v,
+            Err(e) => errors.0.extend(e),
+        }
+    }
+    match req.head_pan.map(|v| unit.to_rad(v)) {
+        None => {}
+        Some(v) if v.is_finite() && v.abs() <= 10.0 => robot_state.head_pan = v,
+        Some(_) => errors.push("/head_pan", "head_pan must be finite, within ±10 rad"),
+    }
+    let clearance = match req.clearance {
+        None => 0.0,
+        Some(c) if c.is_finite() && (0.0..=super::collision::MAX_LENGTH).contains(&c) => c,
+        Some(_) => {
+            errors.push("/clearance", format!("must be between 0 and {} m", super::collision::MAX_LENGTH));
+            0.0
+        }
+    };
+    Some((model, world, robot_state, clearance))
+}
+
+/// One target solved by the collision-free solver: the solutions free of collision; with none
+/// but some rejected, `no_solution`, `"reason": "collision"` and the first rejected one's pairs.
+fn collision_free_result(
+    scene: &crate::collision::query::Scene,
+    state: &RobotState,
+    clearance: f64,
+    side: crate::model::Side,
+    chain: &crate::model::Chain,
+    limits: &[crate::model::JointLimit; N_JOINTS],
+    problem: &IkProblem,
+    v: &IkOne,
+) -> IkResult {
+    let mut scratch = crate::collision::query::Scratch::new(scene.model);
+    let f = crate::collision::ik::solve_collision_free(
+        scene,
+        &mut scratch,
+        state,
+        side,
+        chain,
+        limits,
+        problem,
+        &numeric::NumericSettings::default(),
+        clearance,
+    );
+    let mut result = ik_result(&f.outcome, &v.x_frame_base, v.unit);
+    result.rejected_solutions = Some(f.rejected);
+    if f.outcome.solutions.is_empty()
+        && let Some(first) = &f.first_rejected
+    {
+        let mut s = *state;
+        *s.arm_mut(side) = first.joints;
+        scene.update(&mut scratch, &s);
+        let mut hits = Vec::new();
+        scene.colliding(&mut scratch, true, &mut hits);
+        if !hits.is_empty() || clearance > 0.0 {
+            result.status = IkStatusName::NoSolution;
+            result.reason = Some("collision".into());
+            result.colliding = Some(
+                hits.iter()
+                    .map(|h| super::collision::ContactOut {
+                        a: scene.name(h.a).to_string(),
+                        b: scene.name(h.b).to_string(),
+                        depth: h.depth,
+                    })
+                    .collect(),
+            );
+            let pose = PoseOut::from_se3(&(v.x_frame_base * first.pose), v.unit);
+            result.closest = Some(IkClosestOut {
+                joints: joints_out(&first.joints, v.unit),
+                pose,
+                position_error: first.position_error,
+                orientation_error: v.unit.from_rad(first.orientation_error),
+            });
+        }
+    }
+    result
 }
 
 /// The search's settings of a request, checked: tolerance, solutions wanted, time budget \[ms\].
@@ -523,6 +702,9 @@ pub fn ik_result(outcome: &IkOutcome, x_frame_base: &Se3, unit: AngleUnit) -> Ik
             orientation_error: unit.from_rad(s.orientation_error),
         }),
         branches: None,
+        reason: None,
+        colliding: None,
+        rejected_solutions: None,
     }
 }
 
