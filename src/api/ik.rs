@@ -139,31 +139,32 @@ pub struct IkRequest {
     /// Seeds the random restarts (default 0): the same request always gives the same answer.
     #[serde(default)]
     pub random_seed: Option<u64>,
-    /// Only solutions free of collision (default false; numeric method, one arm): the whole
-    /// robot with the other arm at `other_arm`, the head at `head_pan`, `obstacles`,
-    /// `attached` and `padding` as in `POST /collision`. When solutions were found but every
-    /// one collides, the status is `no_solution` with `"reason": "collision"` and the colliding
-    /// pairs of the first one rejected.
+    /// Only solutions free of collision (default false). One arm (numeric method): the whole
+    /// robot with the other arm at `other_arm`, the head at `head_pan`, `obstacles`, `attached`
+    /// and `padding` as in `POST /collision`. `"arm": "both"`: only pairs free of collision (the
+    /// arms against each other, the body, the head, `obstacles`, with `padding`). When solutions
+    /// were found but every one collides, the status is `no_solution` with `"reason":
+    /// "collision"` and the colliding pairs of the closest one (one arm: the first rejected).
     #[serde(default)]
     pub avoid_collisions: bool,
-    /// With `avoid_collisions`: the distance every checked pair must keep on the padded
-    /// geometry \[m\] (default 0, at most 10).
+    /// With `avoid_collisions`: at least this distance \[m\] between every checked pair of the
+    /// padded geometry (default 0, at most 10).
     #[serde(default)]
     pub clearance: Option<f64>,
-    /// With `avoid_collisions`: the other arm's joints (default the SDK's untucked pose).
+    /// With `avoid_collisions`, one arm: the other arm's joints (default the SDK's untucked pose).
     #[schema(value_type = Option<super::wire::JointVectorSchema>)]
     #[serde(default)]
     pub other_arm: Option<JointInput>,
     /// With `avoid_collisions`: the head's pan angle in `angle_unit` (default 0).
     #[serde(default)]
     pub head_pan: Option<f64>,
-    /// With `avoid_collisions`: obstacles (at most 64), as in `POST /collision`.
+    /// With `avoid_collisions`: obstacles fixed in the base frame (at most 64), as in `POST /collision`.
     #[serde(default)]
     pub obstacles: Vec<super::collision::ObjectInput>,
-    /// With `avoid_collisions`: objects held in a hand (at most 8), as in `POST /collision`.
+    /// With `avoid_collisions`, one arm: objects held in a hand (at most 8), as in `POST /collision`.
     #[serde(default)]
     pub attached: Vec<super::collision::ObjectInput>,
-    /// With `avoid_collisions`: growth of every robot shape \[m\] (default 0).
+    /// With `avoid_collisions`: grows every robot shape by this distance \[m\] (default 0).
     #[serde(default)]
     pub padding: Option<f64>,
 }
@@ -344,8 +345,10 @@ impl Endpoint for Ik {
     fn validate(mut req: IkRequest, state: &AppState, _accept: Option<&str>) -> Result<IkProblems, ApiError> {
         let mut errors = Errors::default();
         let c = req.common.validate(Takes { both_arms: true, ..Takes::ONE_ARM }, &mut errors);
-        if c.both && req.avoid_collisions {
-            errors.push("/avoid_collisions", "avoid_collisions solves one arm: not with \"arm\": \"both\"");
+        if c.both && (req.other_arm.is_some() || !req.attached.is_empty()) {
+            let at = if req.other_arm.is_some() { "/other_arm" } else { "/attached" };
+            errors
+                .push(at, "with \"arm\": \"both\" both arms are solved: no other_arm, and nothing attached");
         }
         if c.both {
             return super::ik_both::validate(req, state, c, errors).map(|b| IkProblems::Both(Box::new(b)));

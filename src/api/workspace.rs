@@ -12,6 +12,7 @@ use serde_json::Value;
 use utoipa::ToSchema;
 
 use super::AppState;
+use super::collision::{ObjectInput, WorldInput};
 use super::endpoint::{Endpoint, Reply};
 use super::error::{ApiError, Errors, FieldError};
 use super::wire::format::{JSON_OR_PICTURE, choose};
@@ -21,7 +22,6 @@ use super::wire::{
     AngleUnit, ArmName, Common, CommonOptions, FrameName, JointInput, ModelName, OutputFormat, Position,
     Quantity, Takes, Units,
 };
-use super::collision::{ObjectInput, WorldInput};
 use crate::collision::query::RobotState;
 use crate::kinematics::workspace::{
     OccupancySlice, PositionChain, Workspace, WorkspaceError, WorkspaceSpec, sample_workspace,
@@ -688,7 +688,8 @@ impl Endpoint for WorkspaceOp {
             };
             let mut robot_state = RobotState::default();
             if let Some(q) = &req.other_arm {
-                match q.positions(|| "/other_arm".to_string(), state.robot.arm(other), c.unit, c.check_limits) {
+                match q.positions(|| "/other_arm".to_string(), state.robot.arm(other), c.unit, c.check_limits)
+                {
                     Ok(v) => *robot_state.arm_mut(other) = v,
                     Err(e) => errors.0.extend(e),
                 }
