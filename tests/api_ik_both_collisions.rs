@@ -72,7 +72,16 @@ async fn collision_options_are_refused_where_they_do_not_apply() {
     let app = spawn_app().await;
     let p = pose_json([0.7, 0.3, 0.2], 0.0);
     let cases = [
-        (json!({"arm": "left", "target": p, "avoid_collisions": true}), "/avoid_collisions"),
+        // One arm takes avoid_collisions too (tests/api_collision_everywhere.rs), but not with
+        // the geometric method.
+        (
+            json!({"arm": "left", "target": p, "avoid_collisions": true, "method": "geometric"}),
+            "/avoid_collisions",
+        ),
+        (
+            json!({"arm": "both", "target": {"left": p}, "avoid_collisions": true, "other_arm": [0, 0, 0, 0, 0, 0, 0]}),
+            "/other_arm",
+        ),
         (json!({"arm": "both", "target": {"left": p}, "clearance": 0.01}), "/clearance"),
         (
             json!({"arm": "both", "target": {"left": p}, "avoid_collisions": true, "clearance": -1.0}),
