@@ -22,12 +22,17 @@
 //! (every pair in contact, with depths) and [`query::Scene::distances`] (minimum distance, the
 //! closest pair with witness points in the base frame, the pairs under a threshold).
 //!
+//! Many configurations at once ([`batch`]): [`batch_in_collision`] answers yes/no for a batch on
+//! the rayon pool (one scratch per chunk), and [`free_sample_filter`] is the workspace sampler's
+//! collision-free filter.
+//!
 //! ## Broad phase
 //! Each configuration places every moving shape and its axis-aligned bounding box; a link pair is
 //! tested only when the links' boxes (grown by the margin) overlap, and a shape pair only when
 //! the shapes' boxes do. The static links' convex pieces sit in a bounding-volume tree built once
 //! ([`bvh`]). Pairs that pass go to the narrow phase ([`narrow`]): capsule bounds first, closed
-//! forms for spheres, `parry3d`'s GJK/EPA for the rest.
+//! forms for spheres, `parry3d`'s GJK/EPA for the rest. A static mesh's exact test runs on a tree
+//! of its own triangles ([`narrow::SolidMesh`]), pruned by the best distance found so far.
 
 pub mod batch;
 pub mod bvh;
