@@ -361,7 +361,7 @@ impl NarrowScratch {
     ///
     /// One best-first descent of the triangles' tree: a triangle whose box is farther than the
     /// best distance so far is skipped, and GJK gives up on a triangle as soon as it is proven
-    /// farther ([`triangle_gjk`]'s `max_dist`). The inside test runs only when no triangle is
+    /// farther (`triangle_gjk`'s `max_dist`). The inside test runs only when no triangle is
     /// touched.
     pub fn mesh_signed_distance(
         &mut self,
