@@ -22,13 +22,19 @@
 //! (every pair in contact, with depths) and [`query::Scene::distances`] (minimum distance, the
 //! closest pair with witness points in the base frame, the pairs under a threshold).
 //!
+//! Many configurations at once ([`batch`]): [`batch_in_collision`] answers yes/no for a batch on
+//! the rayon pool (one scratch per chunk), and [`free_sample_filter`] is the workspace sampler's
+//! collision-free filter.
+//!
 //! ## Broad phase
 //! Each configuration places every moving shape and its axis-aligned bounding box; a link pair is
 //! tested only when the links' boxes (grown by the margin) overlap, and a shape pair only when
 //! the shapes' boxes do. The static links' convex pieces sit in a bounding-volume tree built once
 //! ([`bvh`]). Pairs that pass go to the narrow phase ([`narrow`]): capsule bounds first, closed
-//! forms for spheres, `parry3d`'s GJK/EPA for the rest.
+//! forms for spheres, `parry3d`'s GJK/EPA for the rest. A static mesh's exact test runs on a tree
+//! of its own triangles ([`narrow::SolidMesh`]), pruned by the best distance found so far.
 
+pub mod batch;
 pub mod bvh;
 pub mod ik;
 pub mod mesh;
@@ -48,6 +54,8 @@ use crate::math::{Se3, Vec3};
 use crate::model::{Chain, JOINT_NAMES, JointVector, N_JOINTS, Side};
 use mesh::MeshSource;
 use shape::{Shape, ShapeInFrame};
+
+pub use batch::{batch_in_collision, free_sample_filter};
 
 /// The SRDF compiled into the binary (MoveIt's `baxter_manipulation.srdf`, BSD licence).
 pub const EMBEDDED_SRDF: &str = include_str!("../../assets/baxter_description/srdf/baxter_manipulation.srdf");
@@ -377,7 +385,7 @@ impl CollisionModel {
                 let tm = TriMesh::with_flags(tri_v, tri_i, flags).map_err(|e| {
                     err(format!("link '{}': the mesh cannot be used as a solid: {e:?}", l.name))
                 })?;
-                Some(Arc::new(narrow::SolidMesh { trimesh: tm }))
+                Some(Arc::new(narrow::SolidMesh::new(tm)))
             });
             trees.push(if body == Body::Static && range.len() > 4 {
                 Some(bvh::Bvh::build(range.clone().map(|i| {
