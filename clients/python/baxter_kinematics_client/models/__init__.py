@@ -9,9 +9,13 @@ from .arms import Arms
 from .axis import Axis
 from .both_arms import BothArms
 from .both_arms_name import BothArmsName
+from .both_stopped_by import BothStoppedBy
 from .bounding_box import BoundingBox
 from .branches_out import BranchesOut
 from .closest_out import ClosestOut
+from .collision_info import CollisionInfo
+from .collision_link_info import CollisionLinkInfo
+from .collision_out import CollisionOut
 from .collision_request import CollisionRequest
 from .collision_response import CollisionResponse
 from .collision_result import CollisionResult
@@ -22,6 +26,7 @@ from .damping_in import DampingIn
 from .dh_row_info import DhRowInfo
 from .dh_tables import DhTables
 from .direction import Direction
+from .disabled_pair import DisabledPair
 from .dynamics_batch_response import DynamicsBatchResponse
 from .dynamics_head import DynamicsHead
 from .dynamics_item import DynamicsItem
@@ -73,6 +78,7 @@ from .jacobian_single_response import JacobianSingleResponse
 from .joint_info import JointInfo
 from .joint_ranges import JointRanges
 from .joint_trajectory_out import JointTrajectoryOut
+from .joint_trajectory_per_arm import JointTrajectoryPerArm
 from .joint_trajectory_point_out import JointTrajectoryPointOut
 from .joint_vector_schema_type_1 import JointVectorSchemaType1
 from .joint_vector_schema_type_2 import JointVectorSchemaType2
@@ -84,9 +90,11 @@ from .link_pose import LinkPose
 from .mass_placement_name import MassPlacementName
 from .method_name import MethodName
 from .model_name import ModelName
+from .motion_collision_options import MotionCollisionOptions
 from .null_space_in import NullSpaceIn
 from .object_input import ObjectInput
 from .objective import Objective
+from .on_collision import OnCollision
 from .output_format import OutputFormat
 from .pair_out import PairOut
 from .path_kind import PathKind
@@ -118,17 +126,20 @@ from .ros_quaternion import RosQuaternion
 from .ros_time import RosTime
 from .rpy import Rpy
 from .saturation_out import SaturationOut
+from .shape_info import ShapeInfo
 from .shape_pose import ShapePose
 from .simulate_request import SimulateRequest
 from .simulate_response import SimulateResponse
 from .singular_directions import SingularDirections
 from .slice_in import SliceIn
 from .slice_out import SliceOut
+from .smoothing_out import SmoothingOut
 from .solve_position_ik_request import SolvePositionIkRequest
 from .solve_position_ik_response import SolvePositionIkResponse
 from .stopped_by import StoppedBy
 from .tolerance_in import ToleranceIn
 from .tracking_error import TrackingError
+from .trajectory_both_response import TrajectoryBothResponse
 from .trajectory_include import TrajectoryInclude
 from .trajectory_request import TrajectoryRequest
 from .trajectory_response import TrajectoryResponse
@@ -162,9 +173,13 @@ __all__ = (
     "Axis",
     "BothArms",
     "BothArmsName",
+    "BothStoppedBy",
     "BoundingBox",
     "BranchesOut",
     "ClosestOut",
+    "CollisionInfo",
+    "CollisionLinkInfo",
+    "CollisionOut",
     "CollisionRequest",
     "CollisionResponse",
     "CollisionResult",
@@ -175,6 +190,7 @@ __all__ = (
     "DhRowInfo",
     "DhTables",
     "Direction",
+    "DisabledPair",
     "DynamicsBatchResponse",
     "DynamicsHead",
     "DynamicsItem",
@@ -228,6 +244,7 @@ __all__ = (
     "JointsOut",
     "JointsPerArm",
     "JointTrajectoryOut",
+    "JointTrajectoryPerArm",
     "JointTrajectoryPointOut",
     "JointVectorSchemaType1",
     "JointVectorSchemaType2",
@@ -237,9 +254,11 @@ __all__ = (
     "MassPlacementName",
     "MethodName",
     "ModelName",
+    "MotionCollisionOptions",
     "NullSpaceIn",
     "ObjectInput",
     "Objective",
+    "OnCollision",
     "OutputFormat",
     "PairOut",
     "PathKind",
@@ -271,17 +290,20 @@ __all__ = (
     "RosTime",
     "Rpy",
     "SaturationOut",
+    "ShapeInfo",
     "ShapePose",
     "SimulateRequest",
     "SimulateResponse",
     "SingularDirections",
     "SliceIn",
     "SliceOut",
+    "SmoothingOut",
     "SolvePositionIkRequest",
     "SolvePositionIkResponse",
     "StoppedBy",
     "ToleranceIn",
     "TrackingError",
+    "TrajectoryBothResponse",
     "TrajectoryInclude",
     "TrajectoryRequest",
     "TrajectoryResponse",

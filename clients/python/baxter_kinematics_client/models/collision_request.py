@@ -40,6 +40,9 @@ class CollisionRequest:
             names.
         distances (bool | Unset): Also the minimum distance, the closest pair and the near pairs (default false).
         distance_threshold (float | None | Unset): Near pairs are those closer than this \\[m\\] (default 0.05).
+        first_contact_only (bool | Unset): Yes/no answers only (default false): each configuration's check stops at its
+            first
+            contact, `colliding` is left empty, and a batch runs on every core. Not with `distances`.
     """
 
     arm: None | str | Unset = UNSET
@@ -54,6 +57,7 @@ class CollisionRequest:
     allowed_pairs: list[list[str]] | Unset = UNSET
     distances: bool | Unset = UNSET
     distance_threshold: float | None | Unset = UNSET
+    first_contact_only: bool | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.both_arms import BothArms  # noqa: PLC0415
@@ -132,6 +136,8 @@ class CollisionRequest:
         else:
             distance_threshold = self.distance_threshold
 
+        first_contact_only = self.first_contact_only
+
         field_dict: dict[str, Any] = {}
 
         field_dict.update({})
@@ -159,6 +165,8 @@ class CollisionRequest:
             field_dict["distances"] = distances
         if distance_threshold is not UNSET:
             field_dict["distance_threshold"] = distance_threshold
+        if first_contact_only is not UNSET:
+            field_dict["first_contact_only"] = first_contact_only
 
         return field_dict
 
@@ -282,6 +290,8 @@ class CollisionRequest:
 
         distance_threshold = _parse_distance_threshold(d.pop("distance_threshold", UNSET))
 
+        first_contact_only = d.pop("first_contact_only", UNSET)
+
         collision_request = cls(
             arm=arm,
             angle_unit=angle_unit,
@@ -295,6 +305,7 @@ class CollisionRequest:
             allowed_pairs=allowed_pairs,
             distances=distances,
             distance_threshold=distance_threshold,
+            first_contact_only=first_contact_only,
         )
 
         return collision_request

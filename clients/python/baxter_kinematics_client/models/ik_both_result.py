@@ -10,6 +10,7 @@ from ..models.ik_status_name import IkStatusName
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
+    from ..models.contact_out import ContactOut
     from ..models.ik_both_solution_out import IkBothSolutionOut
 
 
@@ -24,11 +25,16 @@ class IkBothResult:
         status (IkStatusName): How the search for one target ended.
         solutions (list[IkBothSolutionOut]): Pairs, nearest to the seeds first.
         closest (IkBothSolutionOut | None | Unset):
+        reason (None | str | Unset): With `avoid_collisions`, `no_solution` because every pair found collides:
+            `collision`.
+        colliding (list[ContactOut] | None | Unset): With `reason` `collision`: the pairs in contact at `closest`.
     """
 
     status: IkStatusName
     solutions: list[IkBothSolutionOut]
     closest: IkBothSolutionOut | None | Unset = UNSET
+    reason: None | str | Unset = UNSET
+    colliding: list[ContactOut] | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -49,6 +55,24 @@ class IkBothResult:
         else:
             closest = self.closest
 
+        reason: None | str | Unset
+        if isinstance(self.reason, Unset):
+            reason = UNSET
+        else:
+            reason = self.reason
+
+        colliding: list[dict[str, Any]] | None | Unset
+        if isinstance(self.colliding, Unset):
+            colliding = UNSET
+        elif isinstance(self.colliding, list):
+            colliding = []
+            for colliding_type_0_item_data in self.colliding:
+                colliding_type_0_item = colliding_type_0_item_data.to_dict()
+                colliding.append(colliding_type_0_item)
+
+        else:
+            colliding = self.colliding
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -59,11 +83,16 @@ class IkBothResult:
         )
         if closest is not UNSET:
             field_dict["closest"] = closest
+        if reason is not UNSET:
+            field_dict["reason"] = reason
+        if colliding is not UNSET:
+            field_dict["colliding"] = colliding
 
         return field_dict
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.contact_out import ContactOut  # noqa: PLC0415
         from ..models.ik_both_solution_out import IkBothSolutionOut  # noqa: PLC0415
 
         d = dict(src_dict)
@@ -93,10 +122,43 @@ class IkBothResult:
 
         closest = _parse_closest(d.pop("closest", UNSET))
 
+        def _parse_reason(data: object) -> None | str | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(None | str | Unset, data)
+
+        reason = _parse_reason(d.pop("reason", UNSET))
+
+        def _parse_colliding(data: object) -> list[ContactOut] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                colliding_type_0 = []
+                _colliding_type_0 = data
+                for colliding_type_0_item_data in _colliding_type_0:
+                    colliding_type_0_item = ContactOut.from_dict(colliding_type_0_item_data)
+
+                    colliding_type_0.append(colliding_type_0_item)
+
+                return colliding_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[ContactOut] | None | Unset, data)
+
+        colliding = _parse_colliding(d.pop("colliding", UNSET))
+
         ik_both_result = cls(
             status=status,
             solutions=solutions,
             closest=closest,
+            reason=reason,
+            colliding=colliding,
         )
 
         ik_both_result.additional_properties = d

@@ -18,6 +18,7 @@ if TYPE_CHECKING:
     from ..models.ik_request_fixed_type_0 import IkRequestFixedType0
     from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1
     from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2
+    from ..models.object_input import ObjectInput
     from ..models.pose_in import PoseIn
     from ..models.pose_per_arm import PosePerArm
     from ..models.tolerance_in import ToleranceIn
@@ -43,9 +44,9 @@ class IkRequest:
         check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
         tool (None | PoseIn | PosePerArm | Unset):
         target (None | PoseIn | PosePerArm | Unset):
-        targets (list[PoseIn | PosePerArm] | None | Unset): A batch of targets; the response has `results` in the same
-            order. Every other option
-            applies to each target.
+        targets (list[PoseIn | PosePerArm] | None | Unset): A batch of targets (1 … 10,000: the server's default cap);
+            the response has `results`
+            in the same order. Every other option applies to each target.
         relative_pose (None | PoseIn | Unset):
         seed (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
         mode (IkModeName | Unset): What the end-effector must match.
@@ -60,6 +61,24 @@ class IkRequest:
         timeout_ms (float | None | Unset): Time budget of each target \\[ms\\] (default 50, at most 1000).
         random_seed (int | None | Unset): Seeds the random restarts (default 0): the same request always gives the same
             answer.
+        avoid_collisions (bool | Unset): Only solutions free of collision (default false). One arm (numeric method): the
+            whole
+            robot with the other arm at `other_arm`, the head at `head_pan`, `obstacles`, `attached`
+            and `padding` as in `POST /collision`. `"arm": "both"`: only pairs free of collision (the
+            arms against each other, the body, the head, `obstacles`, with `padding`). When solutions
+            were found but every one collides, the status is `no_solution` with `"reason":
+            "collision"` and the colliding pairs of the closest one (one arm: the first rejected).
+        clearance (float | None | Unset): With `avoid_collisions`: at least this distance \\[m\\] between every checked
+            pair of the
+            padded geometry (default 0, at most 10).
+        other_arm (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
+        head_pan (float | None | Unset): With `avoid_collisions`: the head's pan angle in `angle_unit` (default 0).
+        obstacles (list[ObjectInput] | Unset): With `avoid_collisions`: obstacles fixed in the base frame (at most 64),
+            as in `POST /collision`.
+        attached (list[ObjectInput] | Unset): With `avoid_collisions`, one arm: objects held in a hand (at most 8), as
+            in `POST /collision`.
+        padding (float | None | Unset): With `avoid_collisions`: grows every robot shape by this distance \\[m\\]
+            (default 0).
     """
 
     arm: ArmSelection | Unset = UNSET
@@ -80,6 +99,13 @@ class IkRequest:
     tolerance: None | ToleranceIn | Unset = UNSET
     timeout_ms: float | None | Unset = UNSET
     random_seed: int | None | Unset = UNSET
+    avoid_collisions: bool | Unset = UNSET
+    clearance: float | None | Unset = UNSET
+    other_arm: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
+    head_pan: float | None | Unset = UNSET
+    obstacles: list[ObjectInput] | Unset = UNSET
+    attached: list[ObjectInput] | Unset = UNSET
+    padding: float | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -218,6 +244,53 @@ class IkRequest:
         else:
             random_seed = self.random_seed
 
+        avoid_collisions = self.avoid_collisions
+
+        clearance: float | None | Unset
+        if isinstance(self.clearance, Unset):
+            clearance = UNSET
+        else:
+            clearance = self.clearance
+
+        other_arm: dict[str, Any] | list[float] | None | Unset
+        if isinstance(self.other_arm, Unset):
+            other_arm = UNSET
+        elif isinstance(self.other_arm, list):
+            other_arm = self.other_arm
+
+        elif isinstance(self.other_arm, JointVectorSchemaType1):
+            other_arm = self.other_arm.to_dict()
+        elif isinstance(self.other_arm, JointVectorSchemaType2):
+            other_arm = self.other_arm.to_dict()
+        else:
+            other_arm = self.other_arm
+
+        head_pan: float | None | Unset
+        if isinstance(self.head_pan, Unset):
+            head_pan = UNSET
+        else:
+            head_pan = self.head_pan
+
+        obstacles: list[dict[str, Any]] | Unset = UNSET
+        if not isinstance(self.obstacles, Unset):
+            obstacles = []
+            for obstacles_item_data in self.obstacles:
+                obstacles_item = obstacles_item_data.to_dict()
+                obstacles.append(obstacles_item)
+
+        attached: list[dict[str, Any]] | Unset = UNSET
+        if not isinstance(self.attached, Unset):
+            attached = []
+            for attached_item_data in self.attached:
+                attached_item = attached_item_data.to_dict()
+                attached.append(attached_item)
+
+        padding: float | None | Unset
+        if isinstance(self.padding, Unset):
+            padding = UNSET
+        else:
+            padding = self.padding
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update({})
@@ -257,6 +330,20 @@ class IkRequest:
             field_dict["timeout_ms"] = timeout_ms
         if random_seed is not UNSET:
             field_dict["random_seed"] = random_seed
+        if avoid_collisions is not UNSET:
+            field_dict["avoid_collisions"] = avoid_collisions
+        if clearance is not UNSET:
+            field_dict["clearance"] = clearance
+        if other_arm is not UNSET:
+            field_dict["other_arm"] = other_arm
+        if head_pan is not UNSET:
+            field_dict["head_pan"] = head_pan
+        if obstacles is not UNSET:
+            field_dict["obstacles"] = obstacles
+        if attached is not UNSET:
+            field_dict["attached"] = attached
+        if padding is not UNSET:
+            field_dict["padding"] = padding
 
         return field_dict
 
@@ -265,6 +352,7 @@ class IkRequest:
         from ..models.ik_request_fixed_type_0 import IkRequestFixedType0  # noqa: PLC0415
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
         from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
+        from ..models.object_input import ObjectInput  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
         from ..models.pose_per_arm import PosePerArm  # noqa: PLC0415
         from ..models.tolerance_in import ToleranceIn  # noqa: PLC0415
@@ -535,6 +623,88 @@ class IkRequest:
 
         random_seed = _parse_random_seed(d.pop("random_seed", UNSET))
 
+        avoid_collisions = d.pop("avoid_collisions", UNSET)
+
+        def _parse_clearance(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        clearance = _parse_clearance(d.pop("clearance", UNSET))
+
+        def _parse_other_arm(
+            data: object,
+        ) -> JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_0 = cast(list[float], data)
+
+                return componentsschemas_joint_vector_schema_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_1 = JointVectorSchemaType1.from_dict(data)
+
+                return componentsschemas_joint_vector_schema_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_2 = JointVectorSchemaType2.from_dict(data)
+
+                return componentsschemas_joint_vector_schema_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset, data)
+
+        other_arm = _parse_other_arm(d.pop("other_arm", UNSET))
+
+        def _parse_head_pan(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        head_pan = _parse_head_pan(d.pop("head_pan", UNSET))
+
+        _obstacles = d.pop("obstacles", UNSET)
+        obstacles: list[ObjectInput] | Unset = UNSET
+        if _obstacles is not UNSET:
+            obstacles = []
+            for obstacles_item_data in _obstacles:
+                obstacles_item = ObjectInput.from_dict(obstacles_item_data)
+
+                obstacles.append(obstacles_item)
+
+        _attached = d.pop("attached", UNSET)
+        attached: list[ObjectInput] | Unset = UNSET
+        if _attached is not UNSET:
+            attached = []
+            for attached_item_data in _attached:
+                attached_item = ObjectInput.from_dict(attached_item_data)
+
+                attached.append(attached_item)
+
+        def _parse_padding(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        padding = _parse_padding(d.pop("padding", UNSET))
+
         ik_request = cls(
             arm=arm,
             frame=frame,
@@ -554,6 +724,13 @@ class IkRequest:
             tolerance=tolerance,
             timeout_ms=timeout_ms,
             random_seed=random_seed,
+            avoid_collisions=avoid_collisions,
+            clearance=clearance,
+            other_arm=other_arm,
+            head_pan=head_pan,
+            obstacles=obstacles,
+            attached=attached,
+            padding=padding,
         )
 
         ik_request.additional_properties = d

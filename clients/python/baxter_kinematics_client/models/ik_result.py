@@ -11,6 +11,7 @@ from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
     from ..models.branches_out import BranchesOut
+    from ..models.contact_out import ContactOut
     from ..models.ik_closest_out import IkClosestOut
     from ..models.ik_solution_out import IkSolutionOut
 
@@ -29,12 +30,22 @@ class IkResult:
             limits, with its true error).
         closest (IkClosestOut | None | Unset):
         branches (BranchesOut | None | Unset):
+        reason (None | str | Unset): With `avoid_collisions` and no solution: `collision` when solutions were found but
+            every
+            one collides.
+        colliding (list[ContactOut] | None | Unset): With `"reason": "collision"`: the pairs in contact of the first
+            solution rejected.
+        rejected_solutions (int | None | Unset): With `avoid_collisions`: converged solutions rejected because they
+            collide.
     """
 
     status: IkStatusName
     solutions: list[IkSolutionOut]
     closest: IkClosestOut | None | Unset = UNSET
     branches: BranchesOut | None | Unset = UNSET
+    reason: None | str | Unset = UNSET
+    colliding: list[ContactOut] | None | Unset = UNSET
+    rejected_solutions: int | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -64,6 +75,30 @@ class IkResult:
         else:
             branches = self.branches
 
+        reason: None | str | Unset
+        if isinstance(self.reason, Unset):
+            reason = UNSET
+        else:
+            reason = self.reason
+
+        colliding: list[dict[str, Any]] | None | Unset
+        if isinstance(self.colliding, Unset):
+            colliding = UNSET
+        elif isinstance(self.colliding, list):
+            colliding = []
+            for colliding_type_0_item_data in self.colliding:
+                colliding_type_0_item = colliding_type_0_item_data.to_dict()
+                colliding.append(colliding_type_0_item)
+
+        else:
+            colliding = self.colliding
+
+        rejected_solutions: int | None | Unset
+        if isinstance(self.rejected_solutions, Unset):
+            rejected_solutions = UNSET
+        else:
+            rejected_solutions = self.rejected_solutions
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -76,12 +111,19 @@ class IkResult:
             field_dict["closest"] = closest
         if branches is not UNSET:
             field_dict["branches"] = branches
+        if reason is not UNSET:
+            field_dict["reason"] = reason
+        if colliding is not UNSET:
+            field_dict["colliding"] = colliding
+        if rejected_solutions is not UNSET:
+            field_dict["rejected_solutions"] = rejected_solutions
 
         return field_dict
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.branches_out import BranchesOut  # noqa: PLC0415
+        from ..models.contact_out import ContactOut  # noqa: PLC0415
         from ..models.ik_closest_out import IkClosestOut  # noqa: PLC0415
         from ..models.ik_solution_out import IkSolutionOut  # noqa: PLC0415
 
@@ -129,11 +171,54 @@ class IkResult:
 
         branches = _parse_branches(d.pop("branches", UNSET))
 
+        def _parse_reason(data: object) -> None | str | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(None | str | Unset, data)
+
+        reason = _parse_reason(d.pop("reason", UNSET))
+
+        def _parse_colliding(data: object) -> list[ContactOut] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                colliding_type_0 = []
+                _colliding_type_0 = data
+                for colliding_type_0_item_data in _colliding_type_0:
+                    colliding_type_0_item = ContactOut.from_dict(colliding_type_0_item_data)
+
+                    colliding_type_0.append(colliding_type_0_item)
+
+                return colliding_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[ContactOut] | None | Unset, data)
+
+        colliding = _parse_colliding(d.pop("colliding", UNSET))
+
+        def _parse_rejected_solutions(data: object) -> int | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(int | None | Unset, data)
+
+        rejected_solutions = _parse_rejected_solutions(d.pop("rejected_solutions", UNSET))
+
         ik_result = cls(
             status=status,
             solutions=solutions,
             closest=closest,
             branches=branches,
+            reason=reason,
+            colliding=colliding,
+            rejected_solutions=rejected_solutions,
         )
 
         ik_result.additional_properties = d

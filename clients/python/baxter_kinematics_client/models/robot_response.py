@@ -8,6 +8,7 @@ from attrs import field as _attrs_field
 
 if TYPE_CHECKING:
     from ..models.arms import Arms
+    from ..models.collision_info import CollisionInfo
     from ..models.dh_tables import DhTables
     from ..models.robot_units import RobotUnits
 
@@ -27,6 +28,7 @@ class RobotResponse:
             The units of `/robot`.
         arms (Arms): Both arms.
         dh (DhTables): The DH tables (frame 0 = the shoulder frame, frame 7 = the hand).
+        collision (CollisionInfo): The collision model of the whole robot.
     """
 
     name: str
@@ -36,6 +38,7 @@ class RobotResponse:
     units: RobotUnits
     arms: Arms
     dh: DhTables
+    collision: CollisionInfo
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -53,6 +56,8 @@ class RobotResponse:
 
         dh = self.dh.to_dict()
 
+        collision = self.collision.to_dict()
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -64,6 +69,7 @@ class RobotResponse:
                 "units": units,
                 "arms": arms,
                 "dh": dh,
+                "collision": collision,
             }
         )
 
@@ -72,6 +78,7 @@ class RobotResponse:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.arms import Arms  # noqa: PLC0415
+        from ..models.collision_info import CollisionInfo  # noqa: PLC0415
         from ..models.dh_tables import DhTables  # noqa: PLC0415
         from ..models.robot_units import RobotUnits  # noqa: PLC0415
 
@@ -90,6 +97,8 @@ class RobotResponse:
 
         dh = DhTables.from_dict(d.pop("dh"))
 
+        collision = CollisionInfo.from_dict(d.pop("collision"))
+
         robot_response = cls(
             name=name,
             source=source,
@@ -98,6 +107,7 @@ class RobotResponse:
             units=units,
             arms=arms,
             dh=dh,
+            collision=collision,
         )
 
         robot_response.additional_properties = d

@@ -11,6 +11,7 @@ from ..models.arm_selection import ArmSelection
 from ..models.control_name import ControlName
 from ..models.frame_name import FrameName
 from ..models.model_name import ModelName
+from ..models.on_collision import OnCollision
 from ..models.output_format import OutputFormat
 from ..types import UNSET, Unset
 
@@ -18,6 +19,7 @@ if TYPE_CHECKING:
     from ..models.gains_in import GainsIn
     from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1
     from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2
+    from ..models.object_input import ObjectInput
     from ..models.payload_in import PayloadIn
     from ..models.pose_in import PoseIn
     from ..models.pose_per_arm import PosePerArm
@@ -43,6 +45,18 @@ class SimulateRequest:
         angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
         check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
         tool (None | PoseIn | PosePerArm | Unset):
+        check_collisions (bool | Unset): Check the whole motion for collisions (default false): against the robot's own
+            body,
+            `other_arm`, the head at `head_pan`, `obstacles` and `attached` objects, with `padding`.
+            The answer then has `collisions` and `collision_free`; a Cartesian path stops before a
+            collision (`stopped_by.reason` `collision`).
+        on_collision (None | OnCollision | Unset):
+        other_arm (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
+        head_pan (float | None | Unset): The head's pan angle (angle unit; default 0).
+        obstacles (list[ObjectInput] | Unset): Obstacles (at most 64, as in `/collision`).
+        attached (list[ObjectInput] | Unset): Objects held in a hand (at most 8, as in `/collision`).
+        padding (float | None | Unset): Growth of every robot shape \\[m\\] (default 0).
+        allowed_pairs (list[list[str]] | Unset): Pairs not checked: link, obstacle or attached-object names.
         joints (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
         joint_velocities (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
         duration (float | None | Unset): Simulated time \\[s\\] (at most 60; default for a tracking controller: the
@@ -71,6 +85,14 @@ class SimulateRequest:
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
     tool: None | PoseIn | PosePerArm | Unset = UNSET
+    check_collisions: bool | Unset = UNSET
+    on_collision: None | OnCollision | Unset = UNSET
+    other_arm: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
+    head_pan: float | None | Unset = UNSET
+    obstacles: list[ObjectInput] | Unset = UNSET
+    attached: list[ObjectInput] | Unset = UNSET
+    padding: float | None | Unset = UNSET
+    allowed_pairs: list[list[str]] | Unset = UNSET
     joints: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
     joint_velocities: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
     duration: float | None | Unset = UNSET
@@ -131,6 +153,63 @@ class SimulateRequest:
             tool = self.tool.to_dict()
         else:
             tool = self.tool
+
+        check_collisions = self.check_collisions
+
+        on_collision: None | str | Unset
+        if isinstance(self.on_collision, Unset):
+            on_collision = UNSET
+        elif isinstance(self.on_collision, OnCollision):
+            on_collision = self.on_collision.value
+        else:
+            on_collision = self.on_collision
+
+        other_arm: dict[str, Any] | list[float] | None | Unset
+        if isinstance(self.other_arm, Unset):
+            other_arm = UNSET
+        elif isinstance(self.other_arm, list):
+            other_arm = self.other_arm
+
+        elif isinstance(self.other_arm, JointVectorSchemaType1):
+            other_arm = self.other_arm.to_dict()
+        elif isinstance(self.other_arm, JointVectorSchemaType2):
+            other_arm = self.other_arm.to_dict()
+        else:
+            other_arm = self.other_arm
+
+        head_pan: float | None | Unset
+        if isinstance(self.head_pan, Unset):
+            head_pan = UNSET
+        else:
+            head_pan = self.head_pan
+
+        obstacles: list[dict[str, Any]] | Unset = UNSET
+        if not isinstance(self.obstacles, Unset):
+            obstacles = []
+            for obstacles_item_data in self.obstacles:
+                obstacles_item = obstacles_item_data.to_dict()
+                obstacles.append(obstacles_item)
+
+        attached: list[dict[str, Any]] | Unset = UNSET
+        if not isinstance(self.attached, Unset):
+            attached = []
+            for attached_item_data in self.attached:
+                attached_item = attached_item_data.to_dict()
+                attached.append(attached_item)
+
+        padding: float | None | Unset
+        if isinstance(self.padding, Unset):
+            padding = UNSET
+        else:
+            padding = self.padding
+
+        allowed_pairs: list[list[str]] | Unset = UNSET
+        if not isinstance(self.allowed_pairs, Unset):
+            allowed_pairs = []
+            for allowed_pairs_item_data in self.allowed_pairs:
+                allowed_pairs_item = allowed_pairs_item_data
+
+                allowed_pairs.append(allowed_pairs_item)
 
         joints: dict[str, Any] | list[float] | None | Unset
         if isinstance(self.joints, Unset):
@@ -253,6 +332,22 @@ class SimulateRequest:
             field_dict["check_limits"] = check_limits
         if tool is not UNSET:
             field_dict["tool"] = tool
+        if check_collisions is not UNSET:
+            field_dict["check_collisions"] = check_collisions
+        if on_collision is not UNSET:
+            field_dict["on_collision"] = on_collision
+        if other_arm is not UNSET:
+            field_dict["other_arm"] = other_arm
+        if head_pan is not UNSET:
+            field_dict["head_pan"] = head_pan
+        if obstacles is not UNSET:
+            field_dict["obstacles"] = obstacles
+        if attached is not UNSET:
+            field_dict["attached"] = attached
+        if padding is not UNSET:
+            field_dict["padding"] = padding
+        if allowed_pairs is not UNSET:
+            field_dict["allowed_pairs"] = allowed_pairs
         if joints is not UNSET:
             field_dict["joints"] = joints
         if joint_velocities is not UNSET:
@@ -289,6 +384,7 @@ class SimulateRequest:
         from ..models.gains_in import GainsIn  # noqa: PLC0415
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
         from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
+        from ..models.object_input import ObjectInput  # noqa: PLC0415
         from ..models.payload_in import PayloadIn  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
         from ..models.pose_per_arm import PosePerArm  # noqa: PLC0415
@@ -369,6 +465,105 @@ class SimulateRequest:
             return cast(None | PoseIn | PosePerArm | Unset, data)
 
         tool = _parse_tool(d.pop("tool", UNSET))
+
+        check_collisions = d.pop("check_collisions", UNSET)
+
+        def _parse_on_collision(data: object) -> None | OnCollision | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                on_collision_type_0 = OnCollision(data)
+
+                return on_collision_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | OnCollision | Unset, data)
+
+        on_collision = _parse_on_collision(d.pop("on_collision", UNSET))
+
+        def _parse_other_arm(
+            data: object,
+        ) -> JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_0 = cast(list[float], data)
+
+                return componentsschemas_joint_vector_schema_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_1 = JointVectorSchemaType1.from_dict(data)
+
+                return componentsschemas_joint_vector_schema_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_2 = JointVectorSchemaType2.from_dict(data)
+
+                return componentsschemas_joint_vector_schema_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset, data)
+
+        other_arm = _parse_other_arm(d.pop("other_arm", UNSET))
+
+        def _parse_head_pan(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        head_pan = _parse_head_pan(d.pop("head_pan", UNSET))
+
+        _obstacles = d.pop("obstacles", UNSET)
+        obstacles: list[ObjectInput] | Unset = UNSET
+        if _obstacles is not UNSET:
+            obstacles = []
+            for obstacles_item_data in _obstacles:
+                obstacles_item = ObjectInput.from_dict(obstacles_item_data)
+
+                obstacles.append(obstacles_item)
+
+        _attached = d.pop("attached", UNSET)
+        attached: list[ObjectInput] | Unset = UNSET
+        if _attached is not UNSET:
+            attached = []
+            for attached_item_data in _attached:
+                attached_item = ObjectInput.from_dict(attached_item_data)
+
+                attached.append(attached_item)
+
+        def _parse_padding(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        padding = _parse_padding(d.pop("padding", UNSET))
+
+        _allowed_pairs = d.pop("allowed_pairs", UNSET)
+        allowed_pairs: list[list[str]] | Unset = UNSET
+        if _allowed_pairs is not UNSET:
+            allowed_pairs = []
+            for allowed_pairs_item_data in _allowed_pairs:
+                allowed_pairs_item = cast(list[str], allowed_pairs_item_data)
+
+                allowed_pairs.append(allowed_pairs_item)
 
         def _parse_joints(data: object) -> JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset:
             if data is None:
@@ -603,6 +798,14 @@ class SimulateRequest:
             angle_unit=angle_unit,
             check_limits=check_limits,
             tool=tool,
+            check_collisions=check_collisions,
+            on_collision=on_collision,
+            other_arm=other_arm,
+            head_pan=head_pan,
+            obstacles=obstacles,
+            attached=attached,
+            padding=padding,
+            allowed_pairs=allowed_pairs,
             joints=joints,
             joint_velocities=joint_velocities,
             duration=duration,

@@ -12,6 +12,7 @@ from ..models.frame_name import FrameName
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
+    from ..models.collision_out import CollisionOut
     from ..models.hold_out import HoldOut
     from ..models.joints_out import JointsOut
     from ..models.saturation_out import SaturationOut
@@ -51,6 +52,9 @@ class SimulateResponse:
             model leaves out (S1's springs).
         hold (HoldOut | None | Unset):
         tracking_error (None | TrackingError | Unset):
+        collisions (list[CollisionOut] | None | Unset): With `check_collisions`: the first contact of each pair along
+            the recorded motion.
+        collision_free (bool | None | Unset): With `check_collisions`: no contact along the whole recorded motion.
     """
 
     arm: ArmName
@@ -73,6 +77,8 @@ class SimulateResponse:
     notes: list[str]
     hold: HoldOut | None | Unset = UNSET
     tracking_error: None | TrackingError | Unset = UNSET
+    collisions: list[CollisionOut] | None | Unset = UNSET
+    collision_free: bool | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -143,6 +149,24 @@ class SimulateResponse:
         else:
             tracking_error = self.tracking_error
 
+        collisions: list[dict[str, Any]] | None | Unset
+        if isinstance(self.collisions, Unset):
+            collisions = UNSET
+        elif isinstance(self.collisions, list):
+            collisions = []
+            for collisions_type_0_item_data in self.collisions:
+                collisions_type_0_item = collisions_type_0_item_data.to_dict()
+                collisions.append(collisions_type_0_item)
+
+        else:
+            collisions = self.collisions
+
+        collision_free: bool | None | Unset
+        if isinstance(self.collision_free, Unset):
+            collision_free = UNSET
+        else:
+            collision_free = self.collision_free
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -171,11 +195,16 @@ class SimulateResponse:
             field_dict["hold"] = hold
         if tracking_error is not UNSET:
             field_dict["tracking_error"] = tracking_error
+        if collisions is not UNSET:
+            field_dict["collisions"] = collisions
+        if collision_free is not UNSET:
+            field_dict["collision_free"] = collision_free
 
         return field_dict
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.collision_out import CollisionOut  # noqa: PLC0415
         from ..models.hold_out import HoldOut  # noqa: PLC0415
         from ..models.joints_out import JointsOut  # noqa: PLC0415
         from ..models.saturation_out import SaturationOut  # noqa: PLC0415
@@ -273,6 +302,37 @@ class SimulateResponse:
 
         tracking_error = _parse_tracking_error(d.pop("tracking_error", UNSET))
 
+        def _parse_collisions(data: object) -> list[CollisionOut] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                collisions_type_0 = []
+                _collisions_type_0 = data
+                for collisions_type_0_item_data in _collisions_type_0:
+                    collisions_type_0_item = CollisionOut.from_dict(collisions_type_0_item_data)
+
+                    collisions_type_0.append(collisions_type_0_item)
+
+                return collisions_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[CollisionOut] | None | Unset, data)
+
+        collisions = _parse_collisions(d.pop("collisions", UNSET))
+
+        def _parse_collision_free(data: object) -> bool | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(bool | None | Unset, data)
+
+        collision_free = _parse_collision_free(d.pop("collision_free", UNSET))
+
         simulate_response = cls(
             arm=arm,
             frame=frame,
@@ -294,6 +354,8 @@ class SimulateResponse:
             notes=notes,
             hold=hold,
             tracking_error=tracking_error,
+            collisions=collisions,
+            collision_free=collision_free,
         )
 
         simulate_response.additional_properties = d

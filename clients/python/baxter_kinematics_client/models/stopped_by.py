@@ -26,6 +26,7 @@ class StoppedBy:
         segment_fraction (float): The share of that line achieved, in \\[0, 1).
         pose (PoseOut): A pose in a response, in every common form.
         joint (None | str | Unset): With `joint_limit`: the joint (short name).
+        pair (list[str] | None | Unset): With `collision`: the two parties that would meet on the next step.
     """
 
     reason: str
@@ -34,6 +35,7 @@ class StoppedBy:
     segment_fraction: float
     pose: PoseOut
     joint: None | str | Unset = UNSET
+    pair: list[str] | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -53,6 +55,15 @@ class StoppedBy:
         else:
             joint = self.joint
 
+        pair: list[str] | None | Unset
+        if isinstance(self.pair, Unset):
+            pair = UNSET
+        elif isinstance(self.pair, list):
+            pair = self.pair
+
+        else:
+            pair = self.pair
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -66,6 +77,8 @@ class StoppedBy:
         )
         if joint is not UNSET:
             field_dict["joint"] = joint
+        if pair is not UNSET:
+            field_dict["pair"] = pair
 
         return field_dict
 
@@ -93,6 +106,23 @@ class StoppedBy:
 
         joint = _parse_joint(d.pop("joint", UNSET))
 
+        def _parse_pair(data: object) -> list[str] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                pair_type_0 = cast(list[str], data)
+
+                return pair_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[str] | None | Unset, data)
+
+        pair = _parse_pair(d.pop("pair", UNSET))
+
         stopped_by = cls(
             reason=reason,
             waypoint=waypoint,
@@ -100,6 +130,7 @@ class StoppedBy:
             segment_fraction=segment_fraction,
             pose=pose,
             joint=joint,
+            pair=pair,
         )
 
         stopped_by.additional_properties = d

@@ -10,6 +10,7 @@ from ..models.angle_unit import AngleUnit
 from ..models.arm_selection import ArmSelection
 from ..models.frame_name import FrameName
 from ..models.model_name import ModelName
+from ..models.on_collision import OnCollision
 from ..models.output_format import OutputFormat
 from ..models.path_kind import PathKind
 from ..models.profile_name import ProfileName
@@ -19,6 +20,7 @@ from ..types import UNSET, Unset
 if TYPE_CHECKING:
     from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1
     from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2
+    from ..models.object_input import ObjectInput
     from ..models.payload_in import PayloadIn
     from ..models.per_joint_schema_type_1_type_1 import PerJointSchemaType1Type1
     from ..models.per_joint_schema_type_1_type_2 import PerJointSchemaType1Type2
@@ -50,6 +52,18 @@ class TrajectoryRequest:
         angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
         check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
         tool (None | PoseIn | PosePerArm | Unset):
+        check_collisions (bool | Unset): Check the whole motion for collisions (default false): against the robot's own
+            body,
+            `other_arm`, the head at `head_pan`, `obstacles` and `attached` objects, with `padding`.
+            The answer then has `collisions` and `collision_free`; a Cartesian path stops before a
+            collision (`stopped_by.reason` `collision`).
+        on_collision (None | OnCollision | Unset):
+        other_arm (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
+        head_pan (float | None | Unset): The head's pan angle (angle unit; default 0).
+        obstacles (list[ObjectInput] | Unset): Obstacles (at most 64, as in `/collision`).
+        attached (list[ObjectInput] | Unset): Objects held in a hand (at most 8, as in `/collision`).
+        padding (float | None | Unset): Growth of every robot shape \\[m\\] (default 0).
+        allowed_pairs (list[list[str]] | Unset): Pairs not checked: link, obstacle or attached-object names.
         profile (None | ProfileName | Unset):
         durations (list[float] | None | Unset): Duration of each segment \\[s\\], one per pair of waypoints. Without it
             every segment takes
@@ -76,6 +90,7 @@ class TrajectoryRequest:
             `payload`)
             within the URDF effort limits. The URDF does not model the springs on Baxter's S1 joints,
             so s1's gravity torque is larger here than the real motor's.
+        relative_pose (None | PoseIn | Unset):
         start (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
         max_linear_speed (float | None | Unset): `cartesian` only: cap on the end-effector's linear speed \\[m/s\\]
             (default 0.25).
@@ -86,6 +101,7 @@ class TrajectoryRequest:
             least 1e-4).
         angular_resolution (float | None | Unset): `cartesian` only: the largest angular step between IK samples (angle
             unit; default 0.5°).
+        jerk_limit (float | list[float] | None | PerJointSchemaType1Type1 | PerJointSchemaType1Type2 | Unset):
     """
 
     waypoints: list[list[float] | WaypointSchemaType0Type1 | WaypointSchemaType0Type2 | WaypointSchemaType1]
@@ -95,6 +111,14 @@ class TrajectoryRequest:
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
     tool: None | PoseIn | PosePerArm | Unset = UNSET
+    check_collisions: bool | Unset = UNSET
+    on_collision: None | OnCollision | Unset = UNSET
+    other_arm: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
+    head_pan: float | None | Unset = UNSET
+    obstacles: list[ObjectInput] | Unset = UNSET
+    attached: list[ObjectInput] | Unset = UNSET
+    padding: float | None | Unset = UNSET
+    allowed_pairs: list[list[str]] | Unset = UNSET
     profile: None | ProfileName | Unset = UNSET
     durations: list[float] | None | Unset = UNSET
     max_acceleration: float | list[float] | None | PerJointSchemaType1Type1 | PerJointSchemaType1Type2 | Unset = UNSET
@@ -108,11 +132,13 @@ class TrajectoryRequest:
     path: PathKind | Unset = UNSET
     max_deviation: float | None | Unset = UNSET
     effort_limits: bool | Unset = UNSET
+    relative_pose: None | PoseIn | Unset = UNSET
     start: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
     max_linear_speed: float | None | Unset = UNSET
     max_angular_speed: float | None | Unset = UNSET
     resolution: float | None | Unset = UNSET
     angular_resolution: float | None | Unset = UNSET
+    jerk_limit: float | list[float] | None | PerJointSchemaType1Type1 | PerJointSchemaType1Type2 | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -176,6 +202,63 @@ class TrajectoryRequest:
             tool = self.tool.to_dict()
         else:
             tool = self.tool
+
+        check_collisions = self.check_collisions
+
+        on_collision: None | str | Unset
+        if isinstance(self.on_collision, Unset):
+            on_collision = UNSET
+        elif isinstance(self.on_collision, OnCollision):
+            on_collision = self.on_collision.value
+        else:
+            on_collision = self.on_collision
+
+        other_arm: dict[str, Any] | list[float] | None | Unset
+        if isinstance(self.other_arm, Unset):
+            other_arm = UNSET
+        elif isinstance(self.other_arm, list):
+            other_arm = self.other_arm
+
+        elif isinstance(self.other_arm, JointVectorSchemaType1):
+            other_arm = self.other_arm.to_dict()
+        elif isinstance(self.other_arm, JointVectorSchemaType2):
+            other_arm = self.other_arm.to_dict()
+        else:
+            other_arm = self.other_arm
+
+        head_pan: float | None | Unset
+        if isinstance(self.head_pan, Unset):
+            head_pan = UNSET
+        else:
+            head_pan = self.head_pan
+
+        obstacles: list[dict[str, Any]] | Unset = UNSET
+        if not isinstance(self.obstacles, Unset):
+            obstacles = []
+            for obstacles_item_data in self.obstacles:
+                obstacles_item = obstacles_item_data.to_dict()
+                obstacles.append(obstacles_item)
+
+        attached: list[dict[str, Any]] | Unset = UNSET
+        if not isinstance(self.attached, Unset):
+            attached = []
+            for attached_item_data in self.attached:
+                attached_item = attached_item_data.to_dict()
+                attached.append(attached_item)
+
+        padding: float | None | Unset
+        if isinstance(self.padding, Unset):
+            padding = UNSET
+        else:
+            padding = self.padding
+
+        allowed_pairs: list[list[str]] | Unset = UNSET
+        if not isinstance(self.allowed_pairs, Unset):
+            allowed_pairs = []
+            for allowed_pairs_item_data in self.allowed_pairs:
+                allowed_pairs_item = allowed_pairs_item_data
+
+                allowed_pairs.append(allowed_pairs_item)
 
         profile: None | str | Unset
         if isinstance(self.profile, Unset):
@@ -276,6 +359,14 @@ class TrajectoryRequest:
 
         effort_limits = self.effort_limits
 
+        relative_pose: dict[str, Any] | None | Unset
+        if isinstance(self.relative_pose, Unset):
+            relative_pose = UNSET
+        elif isinstance(self.relative_pose, PoseIn):
+            relative_pose = self.relative_pose.to_dict()
+        else:
+            relative_pose = self.relative_pose
+
         start: dict[str, Any] | list[float] | None | Unset
         if isinstance(self.start, Unset):
             start = UNSET
@@ -313,6 +404,19 @@ class TrajectoryRequest:
         else:
             angular_resolution = self.angular_resolution
 
+        jerk_limit: dict[str, Any] | float | list[float] | None | Unset
+        if isinstance(self.jerk_limit, Unset):
+            jerk_limit = UNSET
+        elif isinstance(self.jerk_limit, list):
+            jerk_limit = self.jerk_limit
+
+        elif isinstance(self.jerk_limit, PerJointSchemaType1Type1):
+            jerk_limit = self.jerk_limit.to_dict()
+        elif isinstance(self.jerk_limit, PerJointSchemaType1Type2):
+            jerk_limit = self.jerk_limit.to_dict()
+        else:
+            jerk_limit = self.jerk_limit
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -332,6 +436,22 @@ class TrajectoryRequest:
             field_dict["check_limits"] = check_limits
         if tool is not UNSET:
             field_dict["tool"] = tool
+        if check_collisions is not UNSET:
+            field_dict["check_collisions"] = check_collisions
+        if on_collision is not UNSET:
+            field_dict["on_collision"] = on_collision
+        if other_arm is not UNSET:
+            field_dict["other_arm"] = other_arm
+        if head_pan is not UNSET:
+            field_dict["head_pan"] = head_pan
+        if obstacles is not UNSET:
+            field_dict["obstacles"] = obstacles
+        if attached is not UNSET:
+            field_dict["attached"] = attached
+        if padding is not UNSET:
+            field_dict["padding"] = padding
+        if allowed_pairs is not UNSET:
+            field_dict["allowed_pairs"] = allowed_pairs
         if profile is not UNSET:
             field_dict["profile"] = profile
         if durations is not UNSET:
@@ -358,6 +478,8 @@ class TrajectoryRequest:
             field_dict["max_deviation"] = max_deviation
         if effort_limits is not UNSET:
             field_dict["effort_limits"] = effort_limits
+        if relative_pose is not UNSET:
+            field_dict["relative_pose"] = relative_pose
         if start is not UNSET:
             field_dict["start"] = start
         if max_linear_speed is not UNSET:
@@ -368,6 +490,8 @@ class TrajectoryRequest:
             field_dict["resolution"] = resolution
         if angular_resolution is not UNSET:
             field_dict["angular_resolution"] = angular_resolution
+        if jerk_limit is not UNSET:
+            field_dict["jerk_limit"] = jerk_limit
 
         return field_dict
 
@@ -375,6 +499,7 @@ class TrajectoryRequest:
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
         from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
+        from ..models.object_input import ObjectInput  # noqa: PLC0415
         from ..models.payload_in import PayloadIn  # noqa: PLC0415
         from ..models.per_joint_schema_type_1_type_1 import PerJointSchemaType1Type1  # noqa: PLC0415
         from ..models.per_joint_schema_type_1_type_2 import PerJointSchemaType1Type2  # noqa: PLC0415
@@ -500,6 +625,105 @@ class TrajectoryRequest:
             return cast(None | PoseIn | PosePerArm | Unset, data)
 
         tool = _parse_tool(d.pop("tool", UNSET))
+
+        check_collisions = d.pop("check_collisions", UNSET)
+
+        def _parse_on_collision(data: object) -> None | OnCollision | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                on_collision_type_0 = OnCollision(data)
+
+                return on_collision_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | OnCollision | Unset, data)
+
+        on_collision = _parse_on_collision(d.pop("on_collision", UNSET))
+
+        def _parse_other_arm(
+            data: object,
+        ) -> JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_0 = cast(list[float], data)
+
+                return componentsschemas_joint_vector_schema_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_1 = JointVectorSchemaType1.from_dict(data)
+
+                return componentsschemas_joint_vector_schema_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_2 = JointVectorSchemaType2.from_dict(data)
+
+                return componentsschemas_joint_vector_schema_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset, data)
+
+        other_arm = _parse_other_arm(d.pop("other_arm", UNSET))
+
+        def _parse_head_pan(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        head_pan = _parse_head_pan(d.pop("head_pan", UNSET))
+
+        _obstacles = d.pop("obstacles", UNSET)
+        obstacles: list[ObjectInput] | Unset = UNSET
+        if _obstacles is not UNSET:
+            obstacles = []
+            for obstacles_item_data in _obstacles:
+                obstacles_item = ObjectInput.from_dict(obstacles_item_data)
+
+                obstacles.append(obstacles_item)
+
+        _attached = d.pop("attached", UNSET)
+        attached: list[ObjectInput] | Unset = UNSET
+        if _attached is not UNSET:
+            attached = []
+            for attached_item_data in _attached:
+                attached_item = ObjectInput.from_dict(attached_item_data)
+
+                attached.append(attached_item)
+
+        def _parse_padding(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        padding = _parse_padding(d.pop("padding", UNSET))
+
+        _allowed_pairs = d.pop("allowed_pairs", UNSET)
+        allowed_pairs: list[list[str]] | Unset = UNSET
+        if _allowed_pairs is not UNSET:
+            allowed_pairs = []
+            for allowed_pairs_item_data in _allowed_pairs:
+                allowed_pairs_item = cast(list[str], allowed_pairs_item_data)
+
+                allowed_pairs.append(allowed_pairs_item)
 
         def _parse_profile(data: object) -> None | ProfileName | Unset:
             if data is None:
@@ -699,6 +923,23 @@ class TrajectoryRequest:
 
         effort_limits = d.pop("effort_limits", UNSET)
 
+        def _parse_relative_pose(data: object) -> None | PoseIn | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                relative_pose_type_0 = PoseIn.from_dict(data)
+
+                return relative_pose_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | PoseIn | Unset, data)
+
+        relative_pose = _parse_relative_pose(d.pop("relative_pose", UNSET))
+
         def _parse_start(data: object) -> JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset:
             if data is None:
                 return data
@@ -768,6 +1009,41 @@ class TrajectoryRequest:
 
         angular_resolution = _parse_angular_resolution(d.pop("angular_resolution", UNSET))
 
+        def _parse_jerk_limit(
+            data: object,
+        ) -> float | list[float] | None | PerJointSchemaType1Type1 | PerJointSchemaType1Type2 | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                componentsschemas_per_joint_schema_type_1_type_0 = cast(list[float], data)
+
+                return componentsschemas_per_joint_schema_type_1_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_per_joint_schema_type_1_type_1 = PerJointSchemaType1Type1.from_dict(data)
+
+                return componentsschemas_per_joint_schema_type_1_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_per_joint_schema_type_1_type_2 = PerJointSchemaType1Type2.from_dict(data)
+
+                return componentsschemas_per_joint_schema_type_1_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(float | list[float] | None | PerJointSchemaType1Type1 | PerJointSchemaType1Type2 | Unset, data)
+
+        jerk_limit = _parse_jerk_limit(d.pop("jerk_limit", UNSET))
+
         trajectory_request = cls(
             waypoints=waypoints,
             arm=arm,
@@ -776,6 +1052,14 @@ class TrajectoryRequest:
             angle_unit=angle_unit,
             check_limits=check_limits,
             tool=tool,
+            check_collisions=check_collisions,
+            on_collision=on_collision,
+            other_arm=other_arm,
+            head_pan=head_pan,
+            obstacles=obstacles,
+            attached=attached,
+            padding=padding,
+            allowed_pairs=allowed_pairs,
             profile=profile,
             durations=durations,
             max_acceleration=max_acceleration,
@@ -789,11 +1073,13 @@ class TrajectoryRequest:
             path=path,
             max_deviation=max_deviation,
             effort_limits=effort_limits,
+            relative_pose=relative_pose,
             start=start,
             max_linear_speed=max_linear_speed,
             max_angular_speed=max_angular_speed,
             resolution=resolution,
             angular_resolution=angular_resolution,
+            jerk_limit=jerk_limit,
         )
 
         trajectory_request.additional_properties = d

@@ -14,11 +14,13 @@ from ..models.profile_name import ProfileName
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
+    from ..models.collision_out import CollisionOut
     from ..models.effort_report import EffortReport
     from ..models.joint_trajectory_out import JointTrajectoryOut
     from ..models.joints_out import JointsOut
     from ..models.limit_stretch import LimitStretch
     from ..models.pose_out import PoseOut
+    from ..models.smoothing_out import SmoothingOut
     from ..models.stopped_by import StoppedBy
     from ..models.units import Units
 
@@ -69,6 +71,10 @@ class TrajectoryResponse:
         hand_path (list[PoseOut] | None | Unset): With `include: ["cartesian"]`: the end-effector pose at each sample,
             in `frame`.
         joint_trajectory (JointTrajectoryOut | None | Unset):
+        smoothing (None | SmoothingOut | Unset):
+        collisions (list[CollisionOut] | None | Unset): With `check_collisions`: the first contact of each pair along
+            the motion, by time.
+        collision_free (bool | None | Unset): With `check_collisions`: no contact along the whole motion.
     """
 
     arm: ArmName
@@ -101,11 +107,15 @@ class TrajectoryResponse:
     effort: EffortReport | None | Unset = UNSET
     hand_path: list[PoseOut] | None | Unset = UNSET
     joint_trajectory: JointTrajectoryOut | None | Unset = UNSET
+    smoothing: None | SmoothingOut | Unset = UNSET
+    collisions: list[CollisionOut] | None | Unset = UNSET
+    collision_free: bool | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.effort_report import EffortReport  # noqa: PLC0415
         from ..models.joint_trajectory_out import JointTrajectoryOut  # noqa: PLC0415
+        from ..models.smoothing_out import SmoothingOut  # noqa: PLC0415
         from ..models.stopped_by import StoppedBy  # noqa: PLC0415
 
         arm = self.arm.value
@@ -242,6 +252,32 @@ class TrajectoryResponse:
         else:
             joint_trajectory = self.joint_trajectory
 
+        smoothing: dict[str, Any] | None | Unset
+        if isinstance(self.smoothing, Unset):
+            smoothing = UNSET
+        elif isinstance(self.smoothing, SmoothingOut):
+            smoothing = self.smoothing.to_dict()
+        else:
+            smoothing = self.smoothing
+
+        collisions: list[dict[str, Any]] | None | Unset
+        if isinstance(self.collisions, Unset):
+            collisions = UNSET
+        elif isinstance(self.collisions, list):
+            collisions = []
+            for collisions_type_0_item_data in self.collisions:
+                collisions_type_0_item = collisions_type_0_item_data.to_dict()
+                collisions.append(collisions_type_0_item)
+
+        else:
+            collisions = self.collisions
+
+        collision_free: bool | None | Unset
+        if isinstance(self.collision_free, Unset):
+            collision_free = UNSET
+        else:
+            collision_free = self.collision_free
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -288,16 +324,24 @@ class TrajectoryResponse:
             field_dict["hand_path"] = hand_path
         if joint_trajectory is not UNSET:
             field_dict["joint_trajectory"] = joint_trajectory
+        if smoothing is not UNSET:
+            field_dict["smoothing"] = smoothing
+        if collisions is not UNSET:
+            field_dict["collisions"] = collisions
+        if collision_free is not UNSET:
+            field_dict["collision_free"] = collision_free
 
         return field_dict
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.collision_out import CollisionOut  # noqa: PLC0415
         from ..models.effort_report import EffortReport  # noqa: PLC0415
         from ..models.joint_trajectory_out import JointTrajectoryOut  # noqa: PLC0415
         from ..models.joints_out import JointsOut  # noqa: PLC0415
         from ..models.limit_stretch import LimitStretch  # noqa: PLC0415
         from ..models.pose_out import PoseOut  # noqa: PLC0415
+        from ..models.smoothing_out import SmoothingOut  # noqa: PLC0415
         from ..models.stopped_by import StoppedBy  # noqa: PLC0415
         from ..models.units import Units  # noqa: PLC0415
 
@@ -508,6 +552,54 @@ class TrajectoryResponse:
 
         joint_trajectory = _parse_joint_trajectory(d.pop("joint_trajectory", UNSET))
 
+        def _parse_smoothing(data: object) -> None | SmoothingOut | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                smoothing_type_0 = SmoothingOut.from_dict(data)
+
+                return smoothing_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | SmoothingOut | Unset, data)
+
+        smoothing = _parse_smoothing(d.pop("smoothing", UNSET))
+
+        def _parse_collisions(data: object) -> list[CollisionOut] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                collisions_type_0 = []
+                _collisions_type_0 = data
+                for collisions_type_0_item_data in _collisions_type_0:
+                    collisions_type_0_item = CollisionOut.from_dict(collisions_type_0_item_data)
+
+                    collisions_type_0.append(collisions_type_0_item)
+
+                return collisions_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[CollisionOut] | None | Unset, data)
+
+        collisions = _parse_collisions(d.pop("collisions", UNSET))
+
+        def _parse_collision_free(data: object) -> bool | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(bool | None | Unset, data)
+
+        collision_free = _parse_collision_free(d.pop("collision_free", UNSET))
+
         trajectory_response = cls(
             arm=arm,
             frame=frame,
@@ -539,6 +631,9 @@ class TrajectoryResponse:
             effort=effort,
             hand_path=hand_path,
             joint_trajectory=joint_trajectory,
+            smoothing=smoothing,
+            collisions=collisions,
+            collision_free=collision_free,
         )
 
         trajectory_response.additional_properties = d

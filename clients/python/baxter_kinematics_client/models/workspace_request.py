@@ -14,6 +14,9 @@ from ..models.output_format import OutputFormat
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
+    from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1
+    from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2
+    from ..models.object_input import ObjectInput
     from ..models.pose_in import PoseIn
     from ..models.pose_per_arm import PosePerArm
     from ..models.position import Position
@@ -60,6 +63,17 @@ class WorkspaceRequest:
         timeout_ms (int | None | Unset): Time budget, 1 … 30,000 ms (default 10,000); sampling stops when it runs out
             and the
             answer says so (`"status": "timeout"`).
+        collision_free (bool | Unset): Keep only the samples free of collision (default false): the whole robot, this
+            arm at
+            the sample, the other arm at `other_arm`, the head at `head_pan`, with `obstacles`,
+            `attached` and `padding` as in `POST /collision`. The answer's `rejected_samples` counts
+            the others; every number and the figure are of the kept samples only.
+        other_arm (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
+        head_pan (float | None | Unset): With `collision_free`: the head's pan angle in `angle_unit` (default 0).
+        obstacles (list[ObjectInput] | Unset): With `collision_free`: obstacles (at most 64), as in `POST /collision`.
+        attached (list[ObjectInput] | Unset): With `collision_free`: objects held in a hand (at most 8), as in `POST
+            /collision`.
+        padding (float | None | Unset): With `collision_free`: growth of every robot shape \\[m\\] (default 0).
     """
 
     arm: ArmSelection | Unset = UNSET
@@ -80,9 +94,17 @@ class WorkspaceRequest:
     width: int | None | Unset = UNSET
     height: int | None | Unset = UNSET
     timeout_ms: int | None | Unset = UNSET
+    collision_free: bool | Unset = UNSET
+    other_arm: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
+    head_pan: float | None | Unset = UNSET
+    obstacles: list[ObjectInput] | Unset = UNSET
+    attached: list[ObjectInput] | Unset = UNSET
+    padding: float | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
+        from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
         from ..models.pose_per_arm import PosePerArm  # noqa: PLC0415
         from ..models.workspace_request_fixed_type_0 import WorkspaceRequestFixedType0  # noqa: PLC0415
@@ -214,6 +236,47 @@ class WorkspaceRequest:
         else:
             timeout_ms = self.timeout_ms
 
+        collision_free = self.collision_free
+
+        other_arm: dict[str, Any] | list[float] | None | Unset
+        if isinstance(self.other_arm, Unset):
+            other_arm = UNSET
+        elif isinstance(self.other_arm, list):
+            other_arm = self.other_arm
+
+        elif isinstance(self.other_arm, JointVectorSchemaType1):
+            other_arm = self.other_arm.to_dict()
+        elif isinstance(self.other_arm, JointVectorSchemaType2):
+            other_arm = self.other_arm.to_dict()
+        else:
+            other_arm = self.other_arm
+
+        head_pan: float | None | Unset
+        if isinstance(self.head_pan, Unset):
+            head_pan = UNSET
+        else:
+            head_pan = self.head_pan
+
+        obstacles: list[dict[str, Any]] | Unset = UNSET
+        if not isinstance(self.obstacles, Unset):
+            obstacles = []
+            for obstacles_item_data in self.obstacles:
+                obstacles_item = obstacles_item_data.to_dict()
+                obstacles.append(obstacles_item)
+
+        attached: list[dict[str, Any]] | Unset = UNSET
+        if not isinstance(self.attached, Unset):
+            attached = []
+            for attached_item_data in self.attached:
+                attached_item = attached_item_data.to_dict()
+                attached.append(attached_item)
+
+        padding: float | None | Unset
+        if isinstance(self.padding, Unset):
+            padding = UNSET
+        else:
+            padding = self.padding
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update({})
@@ -253,11 +316,26 @@ class WorkspaceRequest:
             field_dict["height"] = height
         if timeout_ms is not UNSET:
             field_dict["timeout_ms"] = timeout_ms
+        if collision_free is not UNSET:
+            field_dict["collision_free"] = collision_free
+        if other_arm is not UNSET:
+            field_dict["other_arm"] = other_arm
+        if head_pan is not UNSET:
+            field_dict["head_pan"] = head_pan
+        if obstacles is not UNSET:
+            field_dict["obstacles"] = obstacles
+        if attached is not UNSET:
+            field_dict["attached"] = attached
+        if padding is not UNSET:
+            field_dict["padding"] = padding
 
         return field_dict
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
+        from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
+        from ..models.object_input import ObjectInput  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
         from ..models.pose_per_arm import PosePerArm  # noqa: PLC0415
         from ..models.position import Position  # noqa: PLC0415
@@ -499,6 +577,79 @@ class WorkspaceRequest:
 
         timeout_ms = _parse_timeout_ms(d.pop("timeout_ms", UNSET))
 
+        collision_free = d.pop("collision_free", UNSET)
+
+        def _parse_other_arm(
+            data: object,
+        ) -> JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_0 = cast(list[float], data)
+
+                return componentsschemas_joint_vector_schema_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_1 = JointVectorSchemaType1.from_dict(data)
+
+                return componentsschemas_joint_vector_schema_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_joint_vector_schema_type_2 = JointVectorSchemaType2.from_dict(data)
+
+                return componentsschemas_joint_vector_schema_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset, data)
+
+        other_arm = _parse_other_arm(d.pop("other_arm", UNSET))
+
+        def _parse_head_pan(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        head_pan = _parse_head_pan(d.pop("head_pan", UNSET))
+
+        _obstacles = d.pop("obstacles", UNSET)
+        obstacles: list[ObjectInput] | Unset = UNSET
+        if _obstacles is not UNSET:
+            obstacles = []
+            for obstacles_item_data in _obstacles:
+                obstacles_item = ObjectInput.from_dict(obstacles_item_data)
+
+                obstacles.append(obstacles_item)
+
+        _attached = d.pop("attached", UNSET)
+        attached: list[ObjectInput] | Unset = UNSET
+        if _attached is not UNSET:
+            attached = []
+            for attached_item_data in _attached:
+                attached_item = ObjectInput.from_dict(attached_item_data)
+
+                attached.append(attached_item)
+
+        def _parse_padding(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        padding = _parse_padding(d.pop("padding", UNSET))
+
         workspace_request = cls(
             arm=arm,
             frame=frame,
@@ -518,6 +669,12 @@ class WorkspaceRequest:
             width=width,
             height=height,
             timeout_ms=timeout_ms,
+            collision_free=collision_free,
+            other_arm=other_arm,
+            head_pan=head_pan,
+            obstacles=obstacles,
+            attached=attached,
+            padding=padding,
         )
 
         workspace_request.additional_properties = d

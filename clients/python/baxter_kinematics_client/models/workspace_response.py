@@ -49,6 +49,8 @@ class WorkspaceResponse:
         points (list[Position] | None | Unset): Up to `max_points` occupied voxel centres (with `max_points` > 0).
         slices (list[SliceOut] | None | Unset): The slices asked for, in order.
         query (list[QueryOut] | None | Unset): The query points, in order, with their answers.
+        rejected_samples (int | None | Unset): With `collision_free`: samples drawn but in collision, left out of
+            everything else.
     """
 
     arm: ArmName
@@ -67,6 +69,7 @@ class WorkspaceResponse:
     points: list[Position] | None | Unset = UNSET
     slices: list[SliceOut] | None | Unset = UNSET
     query: list[QueryOut] | None | Unset = UNSET
+    rejected_samples: int | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -147,6 +150,12 @@ class WorkspaceResponse:
         else:
             query = self.query
 
+        rejected_samples: int | None | Unset
+        if isinstance(self.rejected_samples, Unset):
+            rejected_samples = UNSET
+        else:
+            rejected_samples = self.rejected_samples
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -174,6 +183,8 @@ class WorkspaceResponse:
             field_dict["slices"] = slices
         if query is not UNSET:
             field_dict["query"] = query
+        if rejected_samples is not UNSET:
+            field_dict["rejected_samples"] = rejected_samples
 
         return field_dict
 
@@ -311,6 +322,15 @@ class WorkspaceResponse:
 
         query = _parse_query(d.pop("query", UNSET))
 
+        def _parse_rejected_samples(data: object) -> int | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(int | None | Unset, data)
+
+        rejected_samples = _parse_rejected_samples(d.pop("rejected_samples", UNSET))
+
         workspace_response = cls(
             arm=arm,
             frame=frame,
@@ -328,6 +348,7 @@ class WorkspaceResponse:
             points=points,
             slices=slices,
             query=query,
+            rejected_samples=rejected_samples,
         )
 
         workspace_response.additional_properties = d

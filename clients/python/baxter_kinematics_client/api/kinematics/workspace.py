@@ -101,7 +101,9 @@ def sync_detailed(
     joints held), from ChaCha8 streams keyed by `seed`, so the same request always gives the
     same answer. Each sample's end-effector position (hand, or `tool`) marks a voxel of a grid
     of edge `resolution` aligned with `frame`; `volume` is the occupied voxels × resolution³.
-    Self-collisions are not checked. With `"format": "svg"` or `"png"` (or an `Accept:
+    With `"collision_free": true` only the samples free of collision are kept (the whole
+    robot, obstacles, attached objects, padding) and `rejected_samples` counts the others. With
+    `"format": "svg"` or `"png"` (or an `Accept:
     image/svg+xml` / `image/png` header) the answer is a figure: the top, front and side
     projections of the samples, shaded by density, with the base and shoulder marked.
 
@@ -140,7 +142,9 @@ def sync(
     joints held), from ChaCha8 streams keyed by `seed`, so the same request always gives the
     same answer. Each sample's end-effector position (hand, or `tool`) marks a voxel of a grid
     of edge `resolution` aligned with `frame`; `volume` is the occupied voxels × resolution³.
-    Self-collisions are not checked. With `"format": "svg"` or `"png"` (or an `Accept:
+    With `"collision_free": true` only the samples free of collision are kept (the whole
+    robot, obstacles, attached objects, padding) and `rejected_samples` counts the others. With
+    `"format": "svg"` or `"png"` (or an `Accept:
     image/svg+xml` / `image/png` header) the answer is a figure: the top, front and side
     projections of the samples, shaded by density, with the base and shoulder marked.
 
@@ -174,7 +178,9 @@ async def asyncio_detailed(
     joints held), from ChaCha8 streams keyed by `seed`, so the same request always gives the
     same answer. Each sample's end-effector position (hand, or `tool`) marks a voxel of a grid
     of edge `resolution` aligned with `frame`; `volume` is the occupied voxels × resolution³.
-    Self-collisions are not checked. With `"format": "svg"` or `"png"` (or an `Accept:
+    With `"collision_free": true` only the samples free of collision are kept (the whole
+    robot, obstacles, attached objects, padding) and `rejected_samples` counts the others. With
+    `"format": "svg"` or `"png"` (or an `Accept:
     image/svg+xml` / `image/png` header) the answer is a figure: the top, front and side
     projections of the samples, shaded by density, with the base and shoulder marked.
 
@@ -211,7 +217,9 @@ async def asyncio(
     joints held), from ChaCha8 streams keyed by `seed`, so the same request always gives the
     same answer. Each sample's end-effector position (hand, or `tool`) marks a voxel of a grid
     of edge `resolution` aligned with `frame`; `volume` is the occupied voxels × resolution³.
-    Self-collisions are not checked. With `"format": "svg"` or `"png"` (or an `Accept:
+    With `"collision_free": true` only the samples free of collision are kept (the whole
+    robot, obstacles, attached objects, padding) and `rejected_samples` counts the others. With
+    `"format": "svg"` or `"png"` (or an `Accept:
     image/svg+xml` / `image/png` header) the answer is a figure: the top, front and side
     projections of the samples, shaded by density, with the base and shoulder marked.
 

@@ -62,7 +62,7 @@ def sync_detailed(
     """The robot model.
 
      Joint names and limits (position, velocity, effort), fixed frames, link masses and inertias,
-    and both DH tables.
+    both DH tables, and the collision model (each link's shapes, the pairs never checked).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -88,7 +88,7 @@ def sync(
     """The robot model.
 
      Joint names and limits (position, velocity, effort), fixed frames, link masses and inertias,
-    and both DH tables.
+    both DH tables, and the collision model (each link's shapes, the pairs never checked).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -110,7 +110,7 @@ async def asyncio_detailed(
     """The robot model.
 
      Joint names and limits (position, velocity, effort), fixed frames, link masses and inertias,
-    and both DH tables.
+    both DH tables, and the collision model (each link's shapes, the pairs never checked).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -134,7 +134,7 @@ async def asyncio(
     """The robot model.
 
      Joint names and limits (position, velocity, effort), fixed frames, link masses and inertias,
-    and both DH tables.
+    both DH tables, and the collision model (each link's shapes, the pairs never checked).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.

@@ -6,6 +6,7 @@ import httpx
 from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.problem import Problem
+from ...models.trajectory_both_response import TrajectoryBothResponse
 from ...models.trajectory_request import TrajectoryRequest
 from ...models.trajectory_response import TrajectoryResponse
 from ...types import Response
@@ -32,9 +33,25 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Problem | TrajectoryResponse | None:
+) -> Problem | TrajectoryBothResponse | TrajectoryResponse | None:
     if response.status_code == 200:
-        response_200 = TrajectoryResponse.from_dict(response.json())
+
+        def _parse_response_200(data: object) -> TrajectoryBothResponse | TrajectoryResponse:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_trajectory_answer_type_0 = TrajectoryResponse.from_dict(data)
+
+                return componentsschemas_trajectory_answer_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_trajectory_answer_type_1 = TrajectoryBothResponse.from_dict(data)
+
+            return componentsschemas_trajectory_answer_type_1
+
+        response_200 = _parse_response_200(response.json())
 
         return response_200
 
@@ -81,7 +98,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[Problem | TrajectoryResponse]:
+) -> Response[Problem | TrajectoryBothResponse | TrajectoryResponse]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -94,7 +111,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
     body: TrajectoryRequest,
-) -> Response[Problem | TrajectoryResponse]:
+) -> Response[Problem | TrajectoryBothResponse | TrajectoryResponse]:
     """A time-scaled trajectory through waypoints.
 
      Plans straight joint-space segments through `waypoints` (joint vectors, or `{"pose": …}`
@@ -114,7 +131,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Problem | TrajectoryResponse]
+        Response[Problem | TrajectoryBothResponse | TrajectoryResponse]
     """
 
     kwargs = _get_kwargs(
@@ -132,7 +149,7 @@ def sync(
     *,
     client: AuthenticatedClient,
     body: TrajectoryRequest,
-) -> Problem | TrajectoryResponse | None:
+) -> Problem | TrajectoryBothResponse | TrajectoryResponse | None:
     """A time-scaled trajectory through waypoints.
 
      Plans straight joint-space segments through `waypoints` (joint vectors, or `{"pose": …}`
@@ -152,7 +169,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Problem | TrajectoryResponse
+        Problem | TrajectoryBothResponse | TrajectoryResponse
     """
 
     return sync_detailed(
@@ -165,7 +182,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     body: TrajectoryRequest,
-) -> Response[Problem | TrajectoryResponse]:
+) -> Response[Problem | TrajectoryBothResponse | TrajectoryResponse]:
     """A time-scaled trajectory through waypoints.
 
      Plans straight joint-space segments through `waypoints` (joint vectors, or `{"pose": …}`
@@ -185,7 +202,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Problem | TrajectoryResponse]
+        Response[Problem | TrajectoryBothResponse | TrajectoryResponse]
     """
 
     kwargs = _get_kwargs(
@@ -201,7 +218,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
     body: TrajectoryRequest,
-) -> Problem | TrajectoryResponse | None:
+) -> Problem | TrajectoryBothResponse | TrajectoryResponse | None:
     """A time-scaled trajectory through waypoints.
 
      Plans straight joint-space segments through `waypoints` (joint vectors, or `{"pose": …}`
@@ -221,7 +238,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Problem | TrajectoryResponse
+        Problem | TrajectoryBothResponse | TrajectoryResponse
     """
 
     return (

@@ -1,0 +1,439 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any, TypeVar, cast
+
+from attrs import define as _attrs_define
+from attrs import field as _attrs_field
+
+from ..models.both_arms_name import BothArmsName
+from ..models.frame_name import FrameName
+from ..models.model_name import ModelName
+from ..models.path_kind import PathKind
+from ..models.profile_name import ProfileName
+from ..types import UNSET, Unset
+
+if TYPE_CHECKING:
+    from ..models.both_stopped_by import BothStoppedBy
+    from ..models.joint_trajectory_per_arm import JointTrajectoryPerArm
+    from ..models.joints_per_arm import JointsPerArm
+    from ..models.pose_error_out import PoseErrorOut
+    from ..models.poses_per_arm import PosesPerArm
+    from ..models.units import Units
+
+
+T = TypeVar("T", bound="TrajectoryBothResponse")
+
+
+@_attrs_define
+class TrajectoryBothResponse:
+    """A both-arm trajectory, each arm's part keyed by arm.
+
+    Attributes:
+        arm (BothArmsName): The `arm` a both-arm answer echoes: always `both` (its own type, so that the OpenAPI
+            document
+            tells a both-arm answer from a one-arm one).
+        frame (FrameName): The frame poses are expressed in.
+        model (ModelName): The kinematic model.
+        units (Units): Units used in a response.
+        profile (ProfileName): The time-scaling profile of every segment.
+        path (PathKind): The kind of path.
+        duration (float): Total duration \\[s\\]: both arms start at 0 and arrive at this time.
+        dt (float): Sampling step \\[s\\].
+        waypoints (list[JointsPerArm]): The joint waypoints (a Cartesian path: the start, then each waypoint reached).
+        waypoint_times (list[float]): When each waypoint is reached \\[s\\].
+        velocity_limits (JointsPerArm): A joint vector per arm.
+        acceleration_limits (JointsPerArm): A joint vector per arm.
+        peak_velocity (JointsPerArm): A joint vector per arm.
+        peak_acceleration (JointsPerArm): A joint vector per arm.
+        within_limits (bool): Whether every measured peak is within its cap (velocities within 1e-3 and accelerations
+            within 1 %, relative; the rest-to-rest profiles are exact).
+        times (list[float]): Sample times \\[s\\].
+        positions (list[JointsPerArm]): Both arms' positions at each sample.
+        velocities (list[JointsPerArm]): Both arms' velocities at each sample.
+        accelerations (list[JointsPerArm]): Both arms' accelerations at each sample.
+        max_deviation (float | None | Unset): `time_optimal`: the blends' largest deviation (angle unit).
+        fraction (float | None | Unset): `cartesian`: the share of the path's steps achieved (1 when all of it).
+        stopped_by (BothStoppedBy | None | Unset):
+        max_relative_error (None | PoseErrorOut | Unset):
+        hand_path (list[PosesPerArm] | None | Unset): With `include: ["cartesian"]`: both end-effector poses at each
+            sample, each in its arm's
+            `frame`.
+        joint_trajectory (JointTrajectoryPerArm | None | Unset):
+    """
+
+    arm: BothArmsName
+    frame: FrameName
+    model: ModelName
+    units: Units
+    profile: ProfileName
+    path: PathKind
+    duration: float
+    dt: float
+    waypoints: list[JointsPerArm]
+    waypoint_times: list[float]
+    velocity_limits: JointsPerArm
+    acceleration_limits: JointsPerArm
+    peak_velocity: JointsPerArm
+    peak_acceleration: JointsPerArm
+    within_limits: bool
+    times: list[float]
+    positions: list[JointsPerArm]
+    velocities: list[JointsPerArm]
+    accelerations: list[JointsPerArm]
+    max_deviation: float | None | Unset = UNSET
+    fraction: float | None | Unset = UNSET
+    stopped_by: BothStoppedBy | None | Unset = UNSET
+    max_relative_error: None | PoseErrorOut | Unset = UNSET
+    hand_path: list[PosesPerArm] | None | Unset = UNSET
+    joint_trajectory: JointTrajectoryPerArm | None | Unset = UNSET
+    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
+
+    def to_dict(self) -> dict[str, Any]:
+        from ..models.both_stopped_by import BothStoppedBy  # noqa: PLC0415
+        from ..models.joint_trajectory_per_arm import JointTrajectoryPerArm  # noqa: PLC0415
+        from ..models.pose_error_out import PoseErrorOut  # noqa: PLC0415
+
+        arm = self.arm.value
+
+        frame = self.frame.value
+
+        model = self.model.value
+
+        units = self.units.to_dict()
+
+        profile = self.profile.value
+
+        path = self.path.value
+
+        duration = self.duration
+
+        dt = self.dt
+
+        waypoints = []
+        for waypoints_item_data in self.waypoints:
+            waypoints_item = waypoints_item_data.to_dict()
+            waypoints.append(waypoints_item)
+
+        waypoint_times = self.waypoint_times
+
+        velocity_limits = self.velocity_limits.to_dict()
+
+        acceleration_limits = self.acceleration_limits.to_dict()
+
+        peak_velocity = self.peak_velocity.to_dict()
+
+        peak_acceleration = self.peak_acceleration.to_dict()
+
+        within_limits = self.within_limits
+
+        times = self.times
+
+        positions = []
+        for positions_item_data in self.positions:
+            positions_item = positions_item_data.to_dict()
+            positions.append(positions_item)
+
+        velocities = []
+        for velocities_item_data in self.velocities:
+            velocities_item = velocities_item_data.to_dict()
+            velocities.append(velocities_item)
+
+        accelerations = []
+        for accelerations_item_data in self.accelerations:
+            accelerations_item = accelerations_item_data.to_dict()
+            accelerations.append(accelerations_item)
+
+        max_deviation: float | None | Unset
+        if isinstance(self.max_deviation, Unset):
+            max_deviation = UNSET
+        else:
+            max_deviation = self.max_deviation
+
+        fraction: float | None | Unset
+        if isinstance(self.fraction, Unset):
+            fraction = UNSET
+        else:
+            fraction = self.fraction
+
+        stopped_by: dict[str, Any] | None | Unset
+        if isinstance(self.stopped_by, Unset):
+            stopped_by = UNSET
+        elif isinstance(self.stopped_by, BothStoppedBy):
+            stopped_by = self.stopped_by.to_dict()
+        else:
+            stopped_by = self.stopped_by
+
+        max_relative_error: dict[str, Any] | None | Unset
+        if isinstance(self.max_relative_error, Unset):
+            max_relative_error = UNSET
+        elif isinstance(self.max_relative_error, PoseErrorOut):
+            max_relative_error = self.max_relative_error.to_dict()
+        else:
+            max_relative_error = self.max_relative_error
+
+        hand_path: list[dict[str, Any]] | None | Unset
+        if isinstance(self.hand_path, Unset):
+            hand_path = UNSET
+        elif isinstance(self.hand_path, list):
+            hand_path = []
+            for hand_path_type_0_item_data in self.hand_path:
+                hand_path_type_0_item = hand_path_type_0_item_data.to_dict()
+                hand_path.append(hand_path_type_0_item)
+
+        else:
+            hand_path = self.hand_path
+
+        joint_trajectory: dict[str, Any] | None | Unset
+        if isinstance(self.joint_trajectory, Unset):
+            joint_trajectory = UNSET
+        elif isinstance(self.joint_trajectory, JointTrajectoryPerArm):
+            joint_trajectory = self.joint_trajectory.to_dict()
+        else:
+            joint_trajectory = self.joint_trajectory
+
+        field_dict: dict[str, Any] = {}
+        field_dict.update(self.additional_properties)
+        field_dict.update(
+            {
+                "arm": arm,
+                "frame": frame,
+                "model": model,
+                "units": units,
+                "profile": profile,
+                "path": path,
+                "duration": duration,
+                "dt": dt,
+                "waypoints": waypoints,
+                "waypoint_times": waypoint_times,
+                "velocity_limits": velocity_limits,
+                "acceleration_limits": acceleration_limits,
+                "peak_velocity": peak_velocity,
+                "peak_acceleration": peak_acceleration,
+                "within_limits": within_limits,
+                "times": times,
+                "positions": positions,
+                "velocities": velocities,
+                "accelerations": accelerations,
+            }
+        )
+        if max_deviation is not UNSET:
+            field_dict["max_deviation"] = max_deviation
+        if fraction is not UNSET:
+            field_dict["fraction"] = fraction
+        if stopped_by is not UNSET:
+            field_dict["stopped_by"] = stopped_by
+        if max_relative_error is not UNSET:
+            field_dict["max_relative_error"] = max_relative_error
+        if hand_path is not UNSET:
+            field_dict["hand_path"] = hand_path
+        if joint_trajectory is not UNSET:
+            field_dict["joint_trajectory"] = joint_trajectory
+
+        return field_dict
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.both_stopped_by import BothStoppedBy  # noqa: PLC0415
+        from ..models.joint_trajectory_per_arm import JointTrajectoryPerArm  # noqa: PLC0415
+        from ..models.joints_per_arm import JointsPerArm  # noqa: PLC0415
+        from ..models.pose_error_out import PoseErrorOut  # noqa: PLC0415
+        from ..models.poses_per_arm import PosesPerArm  # noqa: PLC0415
+        from ..models.units import Units  # noqa: PLC0415
+
+        d = dict(src_dict)
+        arm = BothArmsName(d.pop("arm"))
+
+        frame = FrameName(d.pop("frame"))
+
+        model = ModelName(d.pop("model"))
+
+        units = Units.from_dict(d.pop("units"))
+
+        profile = ProfileName(d.pop("profile"))
+
+        path = PathKind(d.pop("path"))
+
+        duration = d.pop("duration")
+
+        dt = d.pop("dt")
+
+        waypoints = []
+        _waypoints = d.pop("waypoints")
+        for waypoints_item_data in _waypoints:
+            waypoints_item = JointsPerArm.from_dict(waypoints_item_data)
+
+            waypoints.append(waypoints_item)
+
+        waypoint_times = cast(list[float], d.pop("waypoint_times"))
+
+        velocity_limits = JointsPerArm.from_dict(d.pop("velocity_limits"))
+
+        acceleration_limits = JointsPerArm.from_dict(d.pop("acceleration_limits"))
+
+        peak_velocity = JointsPerArm.from_dict(d.pop("peak_velocity"))
+
+        peak_acceleration = JointsPerArm.from_dict(d.pop("peak_acceleration"))
+
+        within_limits = d.pop("within_limits")
+
+        times = cast(list[float], d.pop("times"))
+
+        positions = []
+        _positions = d.pop("positions")
+        for positions_item_data in _positions:
+            positions_item = JointsPerArm.from_dict(positions_item_data)
+
+            positions.append(positions_item)
+
+        velocities = []
+        _velocities = d.pop("velocities")
+        for velocities_item_data in _velocities:
+            velocities_item = JointsPerArm.from_dict(velocities_item_data)
+
+            velocities.append(velocities_item)
+
+        accelerations = []
+        _accelerations = d.pop("accelerations")
+        for accelerations_item_data in _accelerations:
+            accelerations_item = JointsPerArm.from_dict(accelerations_item_data)
+
+            accelerations.append(accelerations_item)
+
+        def _parse_max_deviation(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        max_deviation = _parse_max_deviation(d.pop("max_deviation", UNSET))
+
+        def _parse_fraction(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        fraction = _parse_fraction(d.pop("fraction", UNSET))
+
+        def _parse_stopped_by(data: object) -> BothStoppedBy | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                stopped_by_type_0 = BothStoppedBy.from_dict(data)
+
+                return stopped_by_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(BothStoppedBy | None | Unset, data)
+
+        stopped_by = _parse_stopped_by(d.pop("stopped_by", UNSET))
+
+        def _parse_max_relative_error(data: object) -> None | PoseErrorOut | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                max_relative_error_type_0 = PoseErrorOut.from_dict(data)
+
+                return max_relative_error_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | PoseErrorOut | Unset, data)
+
+        max_relative_error = _parse_max_relative_error(d.pop("max_relative_error", UNSET))
+
+        def _parse_hand_path(data: object) -> list[PosesPerArm] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                hand_path_type_0 = []
+                _hand_path_type_0 = data
+                for hand_path_type_0_item_data in _hand_path_type_0:
+                    hand_path_type_0_item = PosesPerArm.from_dict(hand_path_type_0_item_data)
+
+                    hand_path_type_0.append(hand_path_type_0_item)
+
+                return hand_path_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[PosesPerArm] | None | Unset, data)
+
+        hand_path = _parse_hand_path(d.pop("hand_path", UNSET))
+
+        def _parse_joint_trajectory(data: object) -> JointTrajectoryPerArm | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                joint_trajectory_type_0 = JointTrajectoryPerArm.from_dict(data)
+
+                return joint_trajectory_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(JointTrajectoryPerArm | None | Unset, data)
+
+        joint_trajectory = _parse_joint_trajectory(d.pop("joint_trajectory", UNSET))
+
+        trajectory_both_response = cls(
+            arm=arm,
+            frame=frame,
+            model=model,
+            units=units,
+            profile=profile,
+            path=path,
+            duration=duration,
+            dt=dt,
+            waypoints=waypoints,
+            waypoint_times=waypoint_times,
+            velocity_limits=velocity_limits,
+            acceleration_limits=acceleration_limits,
+            peak_velocity=peak_velocity,
+            peak_acceleration=peak_acceleration,
+            within_limits=within_limits,
+            times=times,
+            positions=positions,
+            velocities=velocities,
+            accelerations=accelerations,
+            max_deviation=max_deviation,
+            fraction=fraction,
+            stopped_by=stopped_by,
+            max_relative_error=max_relative_error,
+            hand_path=hand_path,
+            joint_trajectory=joint_trajectory,
+        )
+
+        trajectory_both_response.additional_properties = d
+        return trajectory_both_response
+
+    @property
+    def additional_keys(self) -> list[str]:
+        return list(self.additional_properties.keys())
+
+    def __getitem__(self, key: str) -> Any:
+        return self.additional_properties[key]
+
+    def __setitem__(self, key: str, value: Any) -> None:
+        self.additional_properties[key] = value
+
+    def __delitem__(self, key: str) -> None:
+        del self.additional_properties[key]
+
+    def __contains__(self, key: str) -> bool:
+        return key in self.additional_properties
