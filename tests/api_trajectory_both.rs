@@ -252,3 +252,132 @@ async fn bad_both_arm_trajectories_are_422_at_the_field() {
         assert_problem(status, &answer, 422, Some(pointer));
     }
 }
+
+/// Five waypoints of both arms for the effort tests: the left arm's S1 low enough for its static
+/// torque to stay under 50 N·m, the right arm its mirror image (s0, e0, w0, w2 negated).
+fn effort_waypoints() -> Vec<Value> {
+    let left = [
+        [0.0, 0.05, 0.0, 0.75, 0.0, 1.26, 0.0],
+        [0.4, 0.3, 0.3, 1.0, -0.5, 1.0, 0.8],
+        [0.8, 0.0, 0.5, 1.6, -0.2, 0.4, 1.5],
+        [0.5, -0.3, 0.0, 2.0, 0.6, 0.2, 0.5],
+        [0.0, 0.2, -0.5, 1.4, 1.0, 0.9, -0.4],
+    ];
+    let mirror = |q: &[f64; 7]| [-q[0], q[1], -q[2], q[3], -q[4], q[5], -q[6]];
+    left.iter().map(|q| json!({"left": q, "right": mirror(q)})).collect()
+}
+
+fn per_arm_series(body: &Value, field: &str) -> Vec<ArmPair<JointVector>> {
+    body[field].as_array().unwrap_or_else(|| panic!("{field} in {body}")).iter().map(pair_of).collect()
+}
+
+#[tokio::test]
+async fn both_arm_torques_come_from_each_arms_model_and_effort_limits_hold_them() {
+    use baxter_kinematics::dynamics::{DynamicsModel, Payload, rnea};
+    let app = spawn_app().await;
+    let req = json!({
+        "arm": "both", "waypoints": effort_waypoints(), "profile": "time_optimal", "effort_limits": true,
+        "max_acceleration": 20, "dt": 0.002, "include": ["torques"],
+        "payload": {"right": {"mass": 0.5, "center_of_mass": {"x": 0, "y": 0, "z": 0.05}}}
+    });
+    let (status, body) = app.post("/trajectory", &req).await;
+    assert_eq!(status, 200, "{body}");
+    assert_eq!(body["within_limits"], true, "{}", body["effort"]);
+    let notes = body["notes"].as_array().unwrap();
+    assert!(notes.iter().any(|n| n.as_str().unwrap().contains("S1")), "{notes:?}");
+    let limited = &body["limited_by"];
+    let stretches = limited["left"].as_array().unwrap().len() + limited["right"].as_array().unwrap().len();
+    assert!(stretches > 0, "no effort limit bounds the timing: {limited}");
+
+    // The answer's torques are each arm's RNEA at the answer's samples, the right one with the
+    // payload, and every one is within 1 % of its effort limit.
+    let robot = Robot::embedded();
+    let payload = Payload { mass: 0.5, com_in_hand: Vec3::new(0.0, 0.0, 0.05), inertia_about_com: None };
+    let models = ArmPair::new(
+        DynamicsModel::new(&robot.left),
+        DynamicsModel::new(&robot.right).with_payload(&payload).unwrap(),
+    );
+    let (q, v, a) = (
+        per_arm_series(&body, "positions"),
+        per_arm_series(&body, "velocities"),
+        per_arm_series(&body, "accelerations"),
+    );
+    let tau = per_arm_series(&body, "torques");
+    assert_eq!(tau.len(), q.len());
+    let mut worst = ArmPair::new(0.0f64, 0.0f64);
+    for i in 0..q.len() {
+        let want = ArmPair::new(
+            rnea(&models.left, &q[i].left, &v[i].left, &a[i].left),
+            rnea(&models.right, &q[i].right, &v[i].right, &a[i].right),
+        );
+        assert!(
+            close(&tau[i].left, &want.left, 1e-6) && close(&tau[i].right, &want.right, 1e-6),
+            "sample {i}"
+        );
+        for k in 0..7 {
+            worst.left = worst.left.max(want.left[k].abs() / robot.left.limits[k].effort);
+            worst.right = worst.right.max(want.right[k].abs() / robot.right.limits[k].effort);
+        }
+    }
+    assert!(worst.left.max(worst.right) <= 1.01 && worst.left.max(worst.right) > 0.9, "{worst:?}");
+    // Any stretch the report lists above a limit is a rounding of the timing's grid (within 1 %).
+    for arm in ["left", "right"] {
+        for v in body["effort"][arm]["violations"].as_array().unwrap() {
+            assert!(v["peak"].as_f64().unwrap() <= 1.01 * v["limit"].as_f64().unwrap(), "{v}");
+        }
+    }
+    let (pl, pr) = (joints_of(&body["effort"]["left"]["peak"]), joints_of(&body["effort"]["right"]["peak"]));
+    assert!(!close(&pl, &pr, 1e-3), "the right hand's payload changes its torques: {pl:?} {pr:?}");
+    let limit = joints_of(&body["effort"]["left"]["limit"]);
+    assert!(close(&limit, &robot.left.limits.map(|l| l.effort), 0.0), "{limit:?}");
+
+    let (_, free) = app
+        .post(
+            "/trajectory",
+            &json!({"arm": "both", "waypoints": effort_waypoints(), "profile": "time_optimal", "max_acceleration": 20}),
+        )
+        .await;
+    assert!(
+        body["duration"].as_f64().unwrap() > free["duration"].as_f64().unwrap(),
+        "{} vs {}",
+        body["duration"],
+        free["duration"]
+    );
+    assert!(free.get("torques").is_none() && free.get("notes").is_none(), "{free}");
+}
+
+#[tokio::test]
+async fn bad_both_arm_torque_options_are_422_at_the_field() {
+    let app = spawn_app().await;
+    let w = effort_waypoints();
+    let point = json!({"mass": 0.5, "center_of_mass": {"x": 0, "y": 0, "z": 0.05}});
+    let cases = [
+        (json!({"arm": "left", "waypoints": [QL, QL], "payload": {"right": point}}), "/payload"),
+        (
+            json!({"arm": "both", "waypoints": w, "include": ["torques"],
+                   "payload": {"right": {"mass": -1, "center_of_mass": {"x": 0, "y": 0, "z": 0}}}}),
+            "/payload/right/mass",
+        ),
+        (
+            json!({"arm": "both", "waypoints": w, "include": ["torques"], "payload": {"left": {"mass": 1}}}),
+            "/payload/left",
+        ),
+        (
+            json!({"arm": "both", "waypoints": w, "effort_limits": true, "profile": "quintic"}),
+            "/effort_limits",
+        ),
+        (json!({"arm": "both", "waypoints": w, "include": ["torques"], "gravity": [0, 0, 1e9]}), "/gravity"),
+    ];
+    for (body, pointer) in cases {
+        let (status, answer) = app.post("/trajectory", &body).await;
+        assert_problem(status, &answer, 422, Some(pointer));
+    }
+    // A load no arm can hold still: 422 at the first segment, naming a right-arm joint by its
+    // full name.
+    let heavy = json!({"arm": "both", "waypoints": w, "profile": "time_optimal", "effort_limits": true,
+                       "payload": {"right": {"mass": 25, "center_of_mass": {"x": 0, "y": 0, "z": 0.05}}}});
+    let (status, answer) = app.post("/trajectory", &heavy).await;
+    assert_problem(status, &answer, 422, Some("/waypoints/0"));
+    let detail = answer["errors"][0]["detail"].as_str().unwrap();
+    assert!(detail.contains("right_") && detail.contains("waypoint 0 to 1"), "{detail}");
+}

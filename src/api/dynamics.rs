@@ -83,6 +83,86 @@ pub struct PayloadIn {
     pub inertia: Option<[[f64; 3]; 3]>,
 }
 
+/// A payload, or (`/trajectory` with `"arm": "both"`) one per arm, as the request gave it: read
+/// by [`PayloadOrPerArmIn::read`] with the pointer of every error.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(transparent)]
+pub struct PayloadOrPerArmIn(pub serde_json::Value);
+
+/// Documented as what it is read into, [`PayloadOrPerArm`].
+impl utoipa::PartialSchema for PayloadOrPerArmIn {
+    fn schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
+        <PayloadOrPerArm as utoipa::PartialSchema>::schema()
+    }
+}
+
+impl ToSchema for PayloadOrPerArmIn {
+    fn name() -> std::borrow::Cow<'static, str> {
+        <PayloadOrPerArm as ToSchema>::name()
+    }
+
+    fn schemas(schemas: &mut Vec<(String, utoipa::openapi::RefOr<utoipa::openapi::schema::Schema>)>) {
+        <PayloadOrPerArm as ToSchema>::schemas(schemas);
+    }
+}
+
+/// A load held by the hand, or (with `"arm": "both"`) by each hand: one payload is held by
+/// both hands, `{"left", "right"}` gives each its own (an arm left out holds none).
+#[allow(dead_code)] // documents the wire shape; requests are read by `PayloadOrPerArmIn::read`
+#[derive(Clone, Debug, Deserialize, ToSchema)]
+#[serde(untagged)]
+pub enum PayloadOrPerArm {
+    /// One payload.
+    One(PayloadIn),
+    /// Each hand's payload.
+    PerArm(PayloadPerArm),
+}
+
+/// A payload per hand.
+#[allow(dead_code)] // documents the wire shape
+#[derive(Clone, Debug, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct PayloadPerArm {
+    /// The left hand's.
+    #[serde(default)]
+    pub left: Option<PayloadIn>,
+    /// The right hand's.
+    #[serde(default)]
+    pub right: Option<PayloadIn>,
+}
+
+impl PayloadOrPerArmIn {
+    /// The validated payload of each arm (`[left, right]`), for a request whose arm is `both`
+    /// (`both`) or one arm (its payload in both places); errors point below `/payload`.
+    pub fn read(&self, both: bool) -> Result<[Option<Payload>; 2], Vec<FieldError>> {
+        use super::wire::options::{OneOrPair, read_one_or_per_arm};
+        match read_one_or_per_arm::<PayloadIn>(&self.0, "/payload")? {
+            OneOrPair::One(one) => {
+                let p = parse_payload_at(&one, "/payload")?;
+                Ok([Some(p), Some(p)])
+            }
+            OneOrPair::PerArm(_) if !both => Err(vec![FieldError::new(
+                "/payload",
+                "a payload keyed by arm (\"left\", \"right\") goes with \"arm\": \"both\"",
+            )]),
+            OneOrPair::PerArm([l, r]) => {
+                let mut errors = Vec::new();
+                let mut one = |p: Option<PayloadIn>, key: &str| {
+                    p.and_then(|p| match parse_payload_at(&p, &join_pointer("/payload", key)) {
+                        Ok(x) => Some(x),
+                        Err(e) => {
+                            errors.extend(e);
+                            None
+                        }
+                    })
+                };
+                let out = [one(l, "left"), one(r, "right")];
+                if errors.is_empty() { Ok(out) } else { Err(errors) }
+            }
+        }
+    }
+}
+
 /// One problem of a batch: the same fields as a single request's.
 #[derive(Debug, Deserialize, ToSchema)]
 #[serde(deny_unknown_fields)]
@@ -316,6 +396,11 @@ pub fn dynamics_model(
 
 /// Parses the payload at `/payload` into a validated [`Payload`].
 pub fn parse_payload(p: &PayloadIn) -> Result<Payload, Vec<FieldError>> {
+    parse_payload_at(p, "/payload")
+}
+
+/// Parses the payload at `pointer` into a validated [`Payload`].
+pub fn parse_payload_at(p: &PayloadIn, pointer: &str) -> Result<Payload, Vec<FieldError>> {
     let payload = Payload {
         mass: p.mass,
         com_in_hand: p.center_of_mass.to_vec(),
@@ -323,12 +408,12 @@ pub fn parse_payload(p: &PayloadIn) -> Result<Payload, Vec<FieldError>> {
     };
     payload.validate().map_err(|e| {
         use crate::dynamics::PayloadError as E;
-        let pointer = match e {
-            E::NotFinite("mass") | E::NegativeMass(_) => "/payload/mass",
-            E::NotFinite("center_of_mass") => "/payload/center_of_mass",
-            _ => "/payload/inertia",
+        let field = match e {
+            E::NotFinite("mass") | E::NegativeMass(_) => "mass",
+            E::NotFinite("center_of_mass") => "center_of_mass",
+            _ => "inertia",
         };
-        vec![FieldError::new(pointer, e.to_string())]
+        vec![FieldError::new(join_pointer(pointer, field), e.to_string())]
     })?;
     Ok(payload)
 }

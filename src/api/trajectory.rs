@@ -13,7 +13,7 @@ use serde_json::Value;
 use utoipa::ToSchema;
 
 use super::AppState;
-use super::dynamics::{PayloadIn, dynamics_model, parse_payload};
+use super::dynamics::{PayloadIn, PayloadOrPerArmIn, dynamics_model, parse_payload};
 use super::endpoint::{Endpoint, Reply};
 use super::error::{ApiError, Errors, FieldError};
 use super::motion_collisions::{
@@ -223,9 +223,10 @@ pub struct TrajectoryRequest {
     /// frame).
     #[serde(default)]
     pub gravity: Option<[f64; 3]>,
-    /// A load held by the hand, for the torques (as in `/dynamics`).
+    /// A load held by the hand, for the torques (as in `/dynamics`); with `"arm": "both"` one
+    /// held by each hand, or `{"left", "right"}`, each hand's own.
     #[serde(default)]
-    pub payload: Option<PayloadIn>,
+    pub payload: Option<PayloadOrPerArmIn>,
     /// Where the IK of a first pose waypoint starts (default: mid-range).
     #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
@@ -1101,8 +1102,8 @@ impl Endpoint for TrajectoryOp {
             Some(v) => errors.take(v.positions(|| "/seed".into(), &arm, unit, false)),
             None => Some(arm.mid_range()),
         };
-        let (gravity, payload) =
-            parse_gravity_and_payload(&arm, c.frame, req.gravity, req.payload.as_ref(), &mut errors);
+        let (gravity, _) = parse_gravity_and_payload(&arm, c.frame, req.gravity, None, &mut errors);
+        let payload = req.payload.as_ref().and_then(|p| errors.take(p.read(false))).and_then(|[one, _]| one);
         let dt = req.dt.unwrap_or(DEFAULT_DT);
         if !(dt.is_finite() && dt >= MIN_DT) {
             errors.push("/dt", format!("dt must be at least {MIN_DT} s"));
@@ -1582,7 +1583,12 @@ fn check_collisions(
 }
 
 /// The 422 of a time-optimal planning error.
-fn time_optimal_error(e: TimeOptimalError) -> ApiError {
+fn time_optimal_error_one_arm(e: TimeOptimalError) -> ApiError {
+    time_optimal_error(e, &|k| JOINT_NAMES[k].to_string())
+}
+
+/// The 422 of a time-optimal timing that failed; `name` names joint `k` of the path.
+pub fn time_optimal_error(e: TimeOptimalError, name: &dyn Fn(usize) -> String) -> ApiError {
     use crate::trajectory::kunz_stilman_path::PathError;
     match e {
         TimeOptimalError::Path(PathError::BadMaxDeviation(_)) => {
@@ -1601,9 +1607,9 @@ fn time_optimal_error(e: TimeOptimalError) -> ApiError {
                 "on the segment from waypoint {segment} to {}, {}'s gravity torque at rest reaches {torque:.2} N·m, \
                  above its effort limit {limit:.2} N·m: no timing can hold it",
                 segment + 1,
-                JOINT_NAMES[joint]
+                name(joint)
             );
-            if joint == 1 {
+            if joint % N_JOINTS == 1 {
                 detail.push_str(&format!(" ({S1_SPRING_NOTE}; the real robot may hold this pose)"));
             }
             ApiError::invalid_field(join_pointer("/waypoints", segment), detail)
@@ -1667,7 +1673,7 @@ fn plan_job(job: &TrajectoryJob) -> Result<(Timed, Option<ChordOutcome>), ApiErr
     } else {
         time_optimal::time_optimal(&joints, max_deviation, &limits, &settings)
     };
-    let tr = tr.map_err(time_optimal_error)?;
+    let tr = tr.map_err(time_optimal_error_one_arm)?;
     Ok((
         match &job.jerk_limit {
             Some(j) => {

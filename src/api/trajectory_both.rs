@@ -6,8 +6,10 @@
 //! carried object's frame, and the right one follows at the relative pose; without it the
 //! waypoints are `{"left": pose, "right": pose}` and each hand follows its own line, in step. A
 //! Cartesian path is timed by one rest-to-rest scaling (`profile`, default quintic) within the
-//! joint and Cartesian caps. The answer keys each arm's part by arm; `joint_trajectory` is one
-//! JointTrajectory per limb, CSV has both arms' columns.
+//! joint and Cartesian caps. `include: ["torques"]` adds each arm's inverse-dynamics torques
+//! (its own rigid-body model, `gravity`, its hand's `payload`); `effort_limits` keeps them within
+//! the URDF effort limits in the time-optimal timing. The answer keys each arm's part by arm;
+//! `joint_trajectory` is one JointTrajectory per limb, CSV has both arms' columns.
 //!
 //! The core is [`crate::trajectory::both_arms`]; this file reads the request into it and writes
 //! its answer.
@@ -19,14 +21,16 @@ use serde_json::Value;
 use utoipa::ToSchema;
 
 use super::AppState;
+use super::dynamics::dynamics_model;
 use super::endpoint::Reply;
 use super::error::{ApiError, Errors};
 use super::ik_both::{JointsPerArm, PoseErrorOut, PosesPerArm};
 use super::trajectory::{
     CARTESIAN_BUDGET, DEFAULT_ANGULAR_RESOLUTION, DEFAULT_MAX_ANGULAR_SPEED, DEFAULT_MAX_DEVIATION,
-    DEFAULT_MAX_LINEAR_SPEED, DEFAULT_RESOLUTION, JointTrajectoryOut, MAX_POSE_WAYPOINTS, MAX_SAMPLES,
-    MAX_WAYPOINTS, MIN_DT, MIN_RESOLUTION, OutputFormat, PathKind, ProfileName, TrajectoryInclude,
-    TrajectoryRequest, check_sampling, parse_caps, positive,
+    DEFAULT_MAX_LINEAR_SPEED, DEFAULT_RESOLUTION, EffortReport, JointTrajectoryOut, LimitStretch,
+    MAX_POSE_WAYPOINTS, MAX_SAMPLES, MAX_WAYPOINTS, MIN_DT, MIN_RESOLUTION, OutputFormat, PathKind,
+    ProfileName, S1_SPRING_NOTE, TrajectoryInclude, TrajectoryRequest, check_sampling, effort_report,
+    parse_caps, parse_gravity, positive, time_optimal_error,
 };
 use super::wire::pointer::join as join_pointer;
 use super::wire::{
@@ -39,9 +43,10 @@ use crate::kinematics::dual::{ArmPair, DUAL_JOINTS, DualJointVector, arms, end_e
 use crate::kinematics::fk::hand_pose;
 use crate::kinematics::ik::Tolerance;
 use crate::math::Se3;
+use crate::model::{JOINT_NAMES, JointVector, N_JOINTS};
 use crate::model::{KinematicModel, Robot, Side};
 use crate::trajectory::both_arms::{self, BothArmsTrajectory, CartesianCaps};
-use crate::trajectory::time_optimal::Settings;
+use crate::trajectory::time_optimal::{BothArms, LimitKind, PathDynamics, RigidBodyPath, Settings};
 use crate::trajectory::{Profile, TimingLimits};
 
 /// The answer of `/trajectory` as JSON: one arm's, or with `"arm": "both"` each arm's part keyed
@@ -142,6 +147,38 @@ pub struct TrajectoryBothResponse {
     /// With `include: ["joint_trajectory"]`: one ROS 1 JointTrajectory per limb (radians).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub joint_trajectory: Option<JointTrajectoryPerArm>,
+    /// With `include: ["torques"]`: each arm's inverse-dynamics torques at each sample (its own
+    /// rigid-body model, `gravity` and its hand's `payload`) \[N·m\].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub torques: Option<Vec<JointsPerArm>>,
+    /// With `include: ["torques"]`: each arm's torques against its effort limits.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub effort: Option<EffortPerArm>,
+    /// With `effort_limits`: where an effort limit bounds the timing, per arm.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub limited_by: Option<LimitStretchesPerArm>,
+    /// Remarks on the answer (with `effort_limits`: the S1-spring caveat, and where s1 limits
+    /// the timing).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub notes: Vec<String>,
+}
+
+/// Each arm's torques against its effort limits.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct EffortPerArm {
+    /// The left arm's.
+    pub left: EffortReport,
+    /// The right arm's.
+    pub right: EffortReport,
+}
+
+/// Each arm's stretches of time during which one of its joints' limits bounds the timing.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct LimitStretchesPerArm {
+    /// The left arm's (short joint names).
+    pub left: Vec<LimitStretch>,
+    /// The right arm's.
+    pub right: Vec<LimitStretch>,
 }
 
 /// What a both-arm path is.
@@ -175,6 +212,12 @@ pub struct TrajectoryBothJob {
     dt: f64,
     with_path: bool,
     with_joint_trajectory: bool,
+    /// `include: ["torques"]`.
+    with_torques: bool,
+    /// `effort_limits`: the time-optimal timing keeps each arm's torques within its URDF limits.
+    effort_limits: bool,
+    /// Each arm's rigid-body model, with torques or effort limits.
+    dynamics: Option<BothArms>,
 }
 
 /// Both arms' values of a 14-vector, in `unit`.
@@ -302,20 +345,6 @@ pub fn validate(
         "/seed",
         "joint waypoints are joints of both arms (Cartesian paths start from start)",
     );
-    not_both(&mut errors, req.payload.is_some(), "/payload", "both-arm trajectories compute no torques");
-    not_both(&mut errors, req.gravity.is_some(), "/gravity", "both-arm trajectories compute no torques");
-    not_both(
-        &mut errors,
-        req.effort_limits,
-        "/effort_limits",
-        "both-arm trajectories are timed within velocity and acceleration caps",
-    );
-    if req.include.contains(&TrajectoryInclude::Torques) {
-        errors.push(
-            "/include",
-            "torques are not computed for \"arm\": \"both\"; include cartesian or joint_trajectory",
-        );
-    }
     if matches!(format, OutputFormat::Svg | OutputFormat::Png) {
         errors.push("/format", "a plot shows one arm; with \"arm\": \"both\" ask for json or csv");
     }
@@ -330,6 +359,28 @@ pub fn validate(
     if profile_name != ProfileName::TimeOptimal && req.max_deviation.is_some() {
         errors.push("/max_deviation", "max_deviation applies to \"profile\": \"time_optimal\" only");
     }
+    if req.effort_limits && (cartesian || profile_name != ProfileName::TimeOptimal) {
+        errors.push(
+            "/effort_limits",
+            "effort_limits applies to \"profile\": \"time_optimal\" on a joint path only",
+        );
+    }
+    let with_torques = req.include.contains(&TrajectoryInclude::Torques);
+    // Each arm's rigid-body model (gravity in the axes of its `frame`, its hand's payload), for
+    // the torques and the effort limits.
+    let gravity = ArmPair::new(
+        errors.take(parse_gravity(
+            req.gravity,
+            "/gravity",
+            &robot.left.x_base_frame(c.frame.into()).rotation,
+        )),
+        // The same vector turned into the other arm's axes: its errors are the left one's.
+        parse_gravity(req.gravity, "/gravity", &robot.right.x_base_frame(c.frame.into()).rotation).ok(),
+    );
+    let payload = match &req.payload {
+        Some(p) => errors.take(p.read(true)),
+        None => Some([None, None]),
+    };
     if !cartesian {
         for (given, pointer) in [
             (req.start.is_some(), "/start"),
@@ -508,7 +559,19 @@ pub fn validate(
         errors.push("/dt", format!("dt must be at least {MIN_DT} s"));
     }
     errors.finish()?;
-    let (Some(path), Some(limits)) = (path, limits) else { return Err(ApiError::internal()) };
+    let (Some(path), Some(limits), Some(gl), Some(gr), Some([pl, pr])) =
+        (path, limits, gravity.left, gravity.right, payload)
+    else {
+        return Err(ApiError::internal());
+    };
+    let dynamics = (with_torques || req.effort_limits)
+        .then(|| -> Result<BothArms, ApiError> {
+            Ok(BothArms {
+                left: RigidBodyPath::new(dynamics_model(&robot.left, gl, pl.as_ref())?),
+                right: RigidBodyPath::new(dynamics_model(&robot.right, gr, pr.as_ref())?),
+            })
+        })
+        .transpose()?;
     Ok(TrajectoryBothJob {
         format,
         robot: robot.clone(),
@@ -524,6 +587,9 @@ pub fn validate(
         dt,
         with_path: req.include.contains(&TrajectoryInclude::Cartesian),
         with_joint_trajectory: req.include.contains(&TrajectoryInclude::JointTrajectory),
+        with_torques,
+        effort_limits: req.effort_limits,
+        dynamics,
     })
 }
 
@@ -543,17 +609,25 @@ pub fn answer(job: TrajectoryBothJob) -> Result<Reply, ApiError> {
         }
     };
     let profile = job.profile_name.scaling().unwrap_or(Profile::Quintic);
+    // Each arm's URDF effort limits \[N·m\] (left s0…w2, then right).
+    let effort: DualJointVector =
+        join(&job.robot.left.limits.map(|l| l.effort), &job.robot.right.limits.map(|l| l.effort));
+    let names = both_arms::joint_names();
+    let full_name = |k: usize| names[k].as_str();
     let (tr, max_deviation) = match &job.path {
         BothPath::Joint { waypoints, profile: Some(p), durations, .. } => (
             both_arms::joint_space(waypoints, *p, durations.as_deref(), &job.limits)
                 .map_err(|e| ApiError::invalid_field("/durations", e.to_string()))?,
             None,
         ),
-        BothPath::Joint { waypoints, profile: None, max_deviation, .. } => (
-            both_arms::time_optimal(waypoints, *max_deviation, &job.limits, None, &Settings::default())
-                .map_err(|e| ApiError::invalid_field("/waypoints", e.to_string()))?,
-            Some(*max_deviation),
-        ),
+        BothPath::Joint { waypoints, profile: None, max_deviation, .. } => {
+            let effort = job.dynamics.as_ref().filter(|_| job.effort_limits).map(|d| (d, effort));
+            (
+                both_arms::time_optimal(waypoints, *max_deviation, &job.limits, effort, &Settings::default())
+                    .map_err(|e| time_optimal_error(e, &|k| full_name(k).to_string()))?,
+                Some(*max_deviation),
+            )
+        }
         BothPath::Carry { start, waypoints, x_left_right } => {
             let problem = CarryProblem {
                 start: *start,
@@ -609,9 +683,20 @@ pub fn answer(job: TrajectoryBothJob) -> Result<Reply, ApiError> {
             peak_a[k] = peak_a[k].max(s.a[i][k].abs());
         }
     }
-    let within_limits = (0..DUAL_JOINTS).all(|k| {
-        peak_v[k] <= job.limits.velocity[k] * (1.0 + 1e-3) && peak_a[k] <= job.limits.acceleration[k] * 1.01
-    });
+    // Each sample's torques, each arm's from its own model \[N·m\].
+    let torques: Option<Vec<DualJointVector>> = job
+        .dynamics
+        .as_ref()
+        .map(|d| (0..s.times.len()).map(|i| d.torques(&s.q[i], &s.v[i], &s.a[i])).collect());
+    let torque_ok = !job.effort_limits
+        || torques
+            .as_ref()
+            .is_none_or(|t| t.iter().all(|tau| (0..DUAL_JOINTS).all(|k| tau[k].abs() <= effort[k] * 1.01)));
+    let within_limits = torque_ok
+        && (0..DUAL_JOINTS).all(|k| {
+            peak_v[k] <= job.limits.velocity[k] * (1.0 + 1e-3)
+                && peak_a[k] <= job.limits.acceleration[k] * 1.01
+        });
     let frame = job.common.frame.into();
     let x_frame_base = ArmPair::new(
         job.robot.left.x_base_frame(frame).inverse(),
@@ -660,6 +745,52 @@ pub fn answer(job: TrajectoryBothJob) -> Result<Reply, ApiError> {
             (w, Some(t.path.fraction), stop, rel)
         }
     };
+    let mut notes = Vec::new();
+    let mut limited_by = None;
+    if let (true, BothArmsTrajectory::Optimal(t)) = (job.effort_limits, &tr) {
+        notes.push(format!("effort limits: {S1_SPRING_NOTE}"));
+        let mut per_arm = LimitStretchesPerArm { left: Vec::new(), right: Vec::new() };
+        for l in t.active_limits.iter().filter(|l| l.kind == LimitKind::Effort) {
+            let stretch = LimitStretch {
+                joint: JOINT_NAMES[l.joint % N_JOINTS].to_string(),
+                kind: "effort".into(),
+                from: l.from,
+                to: l.to,
+            };
+            if l.joint < N_JOINTS { per_arm.left.push(stretch) } else { per_arm.right.push(stretch) }
+        }
+        let s1: Vec<String> = t
+            .active_limits
+            .iter()
+            .filter(|l| l.kind == LimitKind::Effort && l.joint % N_JOINTS == 1)
+            .map(|l| format!("{} {:.3}–{:.3} s", full_name(l.joint), l.from, l.to))
+            .collect();
+        if !s1.is_empty() {
+            notes.push(format!(
+                "s1's effort limit bounds the timing at {}; the real arm's S1 springs carry part of that \
+                 load, so the real robot could move faster there",
+                s1.join(", ")
+            ));
+        }
+        limited_by = Some(per_arm);
+    }
+    let effort_out = torques.as_ref().filter(|_| job.with_torques).map(|t| {
+        let (l, r): (Vec<JointVector>, Vec<JointVector>) =
+            t.iter().map(|tau| (split(tau).left, split(tau).right)).unzip();
+        let e = split(&effort);
+        EffortPerArm {
+            left: effort_report(&s.times, &l, &e.left),
+            right: effort_report(&s.times, &r, &e.right),
+        }
+    });
+    let torques_out = torques.as_ref().filter(|_| job.with_torques).map(|t| {
+        t.iter()
+            .map(|tau| {
+                let q = split(tau);
+                JointsPerArm { left: JointsOut::from_array(&q.left), right: JointsOut::from_array(&q.right) }
+            })
+            .collect()
+    });
     let mut waypoint_times = tr.waypoint_times();
     if matches!(tr, BothArmsTrajectory::Path(_)) {
         waypoint_times.insert(0, 0.0);
@@ -688,6 +819,10 @@ pub fn answer(job: TrajectoryBothJob) -> Result<Reply, ApiError> {
         velocities: s.v.iter().map(|v| per_arm(v, unit)).collect(),
         accelerations: s.a.iter().map(|v| per_arm(v, unit)).collect(),
         times: s.times,
+        torques: torques_out,
+        effort: effort_out,
+        limited_by,
+        notes,
         hand_path,
         joint_trajectory,
     };

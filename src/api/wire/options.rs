@@ -163,28 +163,49 @@ impl PoseOrPerArmIn {
     /// The pose, or the poses per arm (an object whose keys are all `left` or `right`), with
     /// every error's pointer below `pointer`.
     pub fn read(&self, pointer: &str) -> Result<PoseOrPerArm, Vec<FieldError>> {
-        let pose = |v: &Value, p: &str| {
-            serde_path_to_error::deserialize::<_, PoseIn>(v).map_err(|e| {
-                vec![FieldError::new(format!("{p}{}", from_path(e.path())), e.into_inner().to_string())]
-            })
-        };
-        match &self.0 {
-            Value::Object(m) if !m.is_empty() && m.keys().all(|k| k == "left" || k == "right") => {
-                let mut errors = Vec::new();
-                let mut one = |key: &str| {
-                    m.get(key).and_then(|v| match pose(v, &join(pointer, key)) {
-                        Ok(p) => Some(p),
-                        Err(e) => {
-                            errors.extend(e);
-                            None
-                        }
-                    })
-                };
-                let out = PosePerArm { left: one("left"), right: one("right") };
-                if errors.is_empty() { Ok(PoseOrPerArm::PerArm(out)) } else { Err(errors) }
-            }
-            v => pose(v, pointer).map(PoseOrPerArm::One),
+        Ok(match read_one_or_per_arm::<PoseIn>(&self.0, pointer)? {
+            OneOrPair::One(one) => PoseOrPerArm::One(one),
+            OneOrPair::PerArm([left, right]) => PoseOrPerArm::PerArm(PosePerArm { left, right }),
+        })
+    }
+}
+
+/// One value, or one per arm (`[left, right]`, an arm left out `None`).
+pub enum OneOrPair<T> {
+    /// One value.
+    One(T),
+    /// Each arm's.
+    PerArm([Option<T>; 2]),
+}
+
+/// Reads `v` as one `T`, or (an object whose keys are all `left` or `right`) one `T` per arm
+/// (`[left, right]`, an arm left out `None`), with every error's pointer below `pointer`: serde's
+/// untagged enums would only say that no variant matched.
+pub fn read_one_or_per_arm<T: serde::de::DeserializeOwned>(
+    v: &Value,
+    pointer: &str,
+) -> Result<OneOrPair<T>, Vec<FieldError>> {
+    let one = |v: &Value, p: &str| {
+        serde_path_to_error::deserialize::<_, T>(v).map_err(|e| {
+            vec![FieldError::new(format!("{p}{}", from_path(e.path())), e.into_inner().to_string())]
+        })
+    };
+    match v {
+        Value::Object(m) if !m.is_empty() && m.keys().all(|k| k == "left" || k == "right") => {
+            let mut errors = Vec::new();
+            let mut arm = |key: &str| {
+                m.get(key).and_then(|v| match one(v, &join(pointer, key)) {
+                    Ok(x) => Some(x),
+                    Err(e) => {
+                        errors.extend(e);
+                        None
+                    }
+                })
+            };
+            let pair = [arm("left"), arm("right")];
+            if errors.is_empty() { Ok(OneOrPair::PerArm(pair)) } else { Err(errors) }
         }
+        v => one(v, pointer).map(OneOrPair::One),
     }
 }
 
