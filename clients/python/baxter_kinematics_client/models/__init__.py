@@ -34,6 +34,7 @@ from .dynamics_model_name import DynamicsModelName
 from .dynamics_request import DynamicsRequest
 from .dynamics_result import DynamicsResult
 from .dynamics_single_response import DynamicsSingleResponse
+from .effort_per_arm import EffortPerArm
 from .effort_report import EffortReport
 from .effort_violation import EffortViolation
 from .errors_per_arm import ErrorsPerArm
@@ -85,6 +86,7 @@ from .joint_vector_schema_type_2 import JointVectorSchemaType2
 from .joints_out import JointsOut
 from .joints_per_arm import JointsPerArm
 from .limit_stretch import LimitStretch
+from .limit_stretches_per_arm import LimitStretchesPerArm
 from .link_mass import LinkMass
 from .link_pose import LinkPose
 from .mass_placement_name import MassPlacementName
@@ -99,6 +101,7 @@ from .output_format import OutputFormat
 from .pair_out import PairOut
 from .path_kind import PathKind
 from .payload_in import PayloadIn
+from .payload_per_arm import PayloadPerArm
 from .per_joint_schema_type_1_type_1 import PerJointSchemaType1Type1
 from .per_joint_schema_type_1_type_2 import PerJointSchemaType1Type2
 from .pose_error_out import PoseErrorOut
@@ -198,6 +201,7 @@ __all__ = (
     "DynamicsRequest",
     "DynamicsResult",
     "DynamicsSingleResponse",
+    "EffortPerArm",
     "EffortReport",
     "EffortViolation",
     "ErrorsPerArm",
@@ -249,6 +253,7 @@ __all__ = (
     "JointVectorSchemaType1",
     "JointVectorSchemaType2",
     "LimitStretch",
+    "LimitStretchesPerArm",
     "LinkMass",
     "LinkPose",
     "MassPlacementName",
@@ -263,6 +268,7 @@ __all__ = (
     "PairOut",
     "PathKind",
     "PayloadIn",
+    "PayloadPerArm",
     "PerJointSchemaType1Type1",
     "PerJointSchemaType1Type2",
     "PoseErrorOut",

@@ -15,8 +15,10 @@ from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
     from ..models.both_stopped_by import BothStoppedBy
+    from ..models.effort_per_arm import EffortPerArm
     from ..models.joint_trajectory_per_arm import JointTrajectoryPerArm
     from ..models.joints_per_arm import JointsPerArm
+    from ..models.limit_stretches_per_arm import LimitStretchesPerArm
     from ..models.pose_error_out import PoseErrorOut
     from ..models.poses_per_arm import PosesPerArm
     from ..models.units import Units
@@ -60,6 +62,14 @@ class TrajectoryBothResponse:
             sample, each in its arm's
             `frame`.
         joint_trajectory (JointTrajectoryPerArm | None | Unset):
+        torques (list[JointsPerArm] | None | Unset): With `include: ["torques"]`: each arm's inverse-dynamics torques at
+            each sample (its own
+            rigid-body model, `gravity` and its hand's `payload`) \\[N·m\\].
+        effort (EffortPerArm | None | Unset):
+        limited_by (LimitStretchesPerArm | None | Unset):
+        notes (list[str] | Unset): Remarks on the answer (with `effort_limits`: the S1-spring caveat, and where s1
+            limits
+            the timing).
     """
 
     arm: BothArmsName
@@ -87,11 +97,17 @@ class TrajectoryBothResponse:
     max_relative_error: None | PoseErrorOut | Unset = UNSET
     hand_path: list[PosesPerArm] | None | Unset = UNSET
     joint_trajectory: JointTrajectoryPerArm | None | Unset = UNSET
+    torques: list[JointsPerArm] | None | Unset = UNSET
+    effort: EffortPerArm | None | Unset = UNSET
+    limited_by: LimitStretchesPerArm | None | Unset = UNSET
+    notes: list[str] | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.both_stopped_by import BothStoppedBy  # noqa: PLC0415
+        from ..models.effort_per_arm import EffortPerArm  # noqa: PLC0415
         from ..models.joint_trajectory_per_arm import JointTrajectoryPerArm  # noqa: PLC0415
+        from ..models.limit_stretches_per_arm import LimitStretchesPerArm  # noqa: PLC0415
         from ..models.pose_error_out import PoseErrorOut  # noqa: PLC0415
 
         arm = self.arm.value
@@ -192,6 +208,38 @@ class TrajectoryBothResponse:
         else:
             joint_trajectory = self.joint_trajectory
 
+        torques: list[dict[str, Any]] | None | Unset
+        if isinstance(self.torques, Unset):
+            torques = UNSET
+        elif isinstance(self.torques, list):
+            torques = []
+            for torques_type_0_item_data in self.torques:
+                torques_type_0_item = torques_type_0_item_data.to_dict()
+                torques.append(torques_type_0_item)
+
+        else:
+            torques = self.torques
+
+        effort: dict[str, Any] | None | Unset
+        if isinstance(self.effort, Unset):
+            effort = UNSET
+        elif isinstance(self.effort, EffortPerArm):
+            effort = self.effort.to_dict()
+        else:
+            effort = self.effort
+
+        limited_by: dict[str, Any] | None | Unset
+        if isinstance(self.limited_by, Unset):
+            limited_by = UNSET
+        elif isinstance(self.limited_by, LimitStretchesPerArm):
+            limited_by = self.limited_by.to_dict()
+        else:
+            limited_by = self.limited_by
+
+        notes: list[str] | Unset = UNSET
+        if not isinstance(self.notes, Unset):
+            notes = self.notes
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -229,14 +277,24 @@ class TrajectoryBothResponse:
             field_dict["hand_path"] = hand_path
         if joint_trajectory is not UNSET:
             field_dict["joint_trajectory"] = joint_trajectory
+        if torques is not UNSET:
+            field_dict["torques"] = torques
+        if effort is not UNSET:
+            field_dict["effort"] = effort
+        if limited_by is not UNSET:
+            field_dict["limited_by"] = limited_by
+        if notes is not UNSET:
+            field_dict["notes"] = notes
 
         return field_dict
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.both_stopped_by import BothStoppedBy  # noqa: PLC0415
+        from ..models.effort_per_arm import EffortPerArm  # noqa: PLC0415
         from ..models.joint_trajectory_per_arm import JointTrajectoryPerArm  # noqa: PLC0415
         from ..models.joints_per_arm import JointsPerArm  # noqa: PLC0415
+        from ..models.limit_stretches_per_arm import LimitStretchesPerArm  # noqa: PLC0415
         from ..models.pose_error_out import PoseErrorOut  # noqa: PLC0415
         from ..models.poses_per_arm import PosesPerArm  # noqa: PLC0415
         from ..models.units import Units  # noqa: PLC0415
@@ -391,6 +449,64 @@ class TrajectoryBothResponse:
 
         joint_trajectory = _parse_joint_trajectory(d.pop("joint_trajectory", UNSET))
 
+        def _parse_torques(data: object) -> list[JointsPerArm] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                torques_type_0 = []
+                _torques_type_0 = data
+                for torques_type_0_item_data in _torques_type_0:
+                    torques_type_0_item = JointsPerArm.from_dict(torques_type_0_item_data)
+
+                    torques_type_0.append(torques_type_0_item)
+
+                return torques_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[JointsPerArm] | None | Unset, data)
+
+        torques = _parse_torques(d.pop("torques", UNSET))
+
+        def _parse_effort(data: object) -> EffortPerArm | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                effort_type_0 = EffortPerArm.from_dict(data)
+
+                return effort_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(EffortPerArm | None | Unset, data)
+
+        effort = _parse_effort(d.pop("effort", UNSET))
+
+        def _parse_limited_by(data: object) -> LimitStretchesPerArm | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                limited_by_type_0 = LimitStretchesPerArm.from_dict(data)
+
+                return limited_by_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(LimitStretchesPerArm | None | Unset, data)
+
+        limited_by = _parse_limited_by(d.pop("limited_by", UNSET))
+
+        notes = cast(list[str], d.pop("notes", UNSET))
+
         trajectory_both_response = cls(
             arm=arm,
             frame=frame,
@@ -417,6 +533,10 @@ class TrajectoryBothResponse:
             max_relative_error=max_relative_error,
             hand_path=hand_path,
             joint_trajectory=joint_trajectory,
+            torques=torques,
+            effort=effort,
+            limited_by=limited_by,
+            notes=notes,
         )
 
         trajectory_both_response.additional_properties = d

@@ -22,6 +22,7 @@ if TYPE_CHECKING:
     from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2
     from ..models.object_input import ObjectInput
     from ..models.payload_in import PayloadIn
+    from ..models.payload_per_arm import PayloadPerArm
     from ..models.per_joint_schema_type_1_type_1 import PerJointSchemaType1Type1
     from ..models.per_joint_schema_type_1_type_2 import PerJointSchemaType1Type2
     from ..models.pose_in import PoseIn
@@ -79,7 +80,7 @@ class TrajectoryRequest:
         gravity (list[float] | None | Unset): Gravity for the torques \\[m/s², axes of `frame`\\] (default `[0, 0,
             -9.81]` in the base
             frame).
-        payload (None | PayloadIn | Unset):
+        payload (None | PayloadIn | PayloadPerArm | Unset):
         seed (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
         format_ (None | OutputFormat | Unset):
         path (PathKind | Unset): The kind of path.
@@ -126,7 +127,7 @@ class TrajectoryRequest:
     dt: float | None | Unset = UNSET
     include: list[TrajectoryInclude] | Unset = UNSET
     gravity: list[float] | None | Unset = UNSET
-    payload: None | PayloadIn | Unset = UNSET
+    payload: None | PayloadIn | PayloadPerArm | Unset = UNSET
     seed: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
     format_: None | OutputFormat | Unset = UNSET
     path: PathKind | Unset = UNSET
@@ -145,6 +146,7 @@ class TrajectoryRequest:
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
         from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
         from ..models.payload_in import PayloadIn  # noqa: PLC0415
+        from ..models.payload_per_arm import PayloadPerArm  # noqa: PLC0415
         from ..models.per_joint_schema_type_1_type_1 import PerJointSchemaType1Type1  # noqa: PLC0415
         from ..models.per_joint_schema_type_1_type_2 import PerJointSchemaType1Type2  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
@@ -322,6 +324,8 @@ class TrajectoryRequest:
         if isinstance(self.payload, Unset):
             payload = UNSET
         elif isinstance(self.payload, PayloadIn):
+            payload = self.payload.to_dict()
+        elif isinstance(self.payload, PayloadPerArm):
             payload = self.payload.to_dict()
         else:
             payload = self.payload
@@ -501,6 +505,7 @@ class TrajectoryRequest:
         from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
         from ..models.object_input import ObjectInput  # noqa: PLC0415
         from ..models.payload_in import PayloadIn  # noqa: PLC0415
+        from ..models.payload_per_arm import PayloadPerArm  # noqa: PLC0415
         from ..models.per_joint_schema_type_1_type_1 import PerJointSchemaType1Type1  # noqa: PLC0415
         from ..models.per_joint_schema_type_1_type_2 import PerJointSchemaType1Type2  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
@@ -838,7 +843,7 @@ class TrajectoryRequest:
 
         gravity = _parse_gravity(d.pop("gravity", UNSET))
 
-        def _parse_payload(data: object) -> None | PayloadIn | Unset:
+        def _parse_payload(data: object) -> None | PayloadIn | PayloadPerArm | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -846,12 +851,20 @@ class TrajectoryRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                payload_type_0 = PayloadIn.from_dict(data)
+                componentsschemas_payload_or_per_arm_type_0 = PayloadIn.from_dict(data)
 
-                return payload_type_0
+                return componentsschemas_payload_or_per_arm_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(None | PayloadIn | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_payload_or_per_arm_type_1 = PayloadPerArm.from_dict(data)
+
+                return componentsschemas_payload_or_per_arm_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | PayloadIn | PayloadPerArm | Unset, data)
 
         payload = _parse_payload(d.pop("payload", UNSET))
 
