@@ -89,22 +89,7 @@ pub struct PayloadIn {
 #[serde(transparent)]
 pub struct PayloadOrPerArmIn(pub serde_json::Value);
 
-/// Documented as what it is read into, [`PayloadOrPerArm`].
-impl utoipa::PartialSchema for PayloadOrPerArmIn {
-    fn schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
-        <PayloadOrPerArm as utoipa::PartialSchema>::schema()
-    }
-}
-
-impl ToSchema for PayloadOrPerArmIn {
-    fn name() -> std::borrow::Cow<'static, str> {
-        <PayloadOrPerArm as ToSchema>::name()
-    }
-
-    fn schemas(schemas: &mut Vec<(String, utoipa::openapi::RefOr<utoipa::openapi::schema::Schema>)>) {
-        <PayloadOrPerArm as ToSchema>::schemas(schemas);
-    }
-}
+super::wire::options::documented_as!(PayloadOrPerArmIn => PayloadOrPerArm);
 
 /// A load held by the hand, or (with `"arm": "both"`) by each hand: one payload is held by
 /// both hands, `{"left", "right"}` gives each its own (an arm left out holds none).

@@ -142,22 +142,30 @@ pub struct CommonOptions {
 #[serde(transparent)]
 pub struct PoseOrPerArmIn(pub Value);
 
-/// Documented as what it is read into, [`PoseOrPerArm`].
-impl utoipa::PartialSchema for PoseOrPerArmIn {
-    fn schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
-        <PoseOrPerArm as utoipa::PartialSchema>::schema()
-    }
-}
+/// Documents a request field kept as it came (`$raw`, read later with pointers) as the type it
+/// is read into (`$read`).
+macro_rules! documented_as {
+    ($raw:ty => $read:ty) => {
+        impl utoipa::PartialSchema for $raw {
+            fn schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
+                <$read as utoipa::PartialSchema>::schema()
+            }
+        }
 
-impl ToSchema for PoseOrPerArmIn {
-    fn name() -> std::borrow::Cow<'static, str> {
-        <PoseOrPerArm as ToSchema>::name()
-    }
+        impl utoipa::ToSchema for $raw {
+            fn name() -> std::borrow::Cow<'static, str> {
+                <$read as utoipa::ToSchema>::name()
+            }
 
-    fn schemas(schemas: &mut Vec<(String, utoipa::openapi::RefOr<utoipa::openapi::schema::Schema>)>) {
-        <PoseOrPerArm as ToSchema>::schemas(schemas);
-    }
+            fn schemas(schemas: &mut Vec<(String, utoipa::openapi::RefOr<utoipa::openapi::schema::Schema>)>) {
+                <$read as utoipa::ToSchema>::schemas(schemas);
+            }
+        }
+    };
 }
+pub(crate) use documented_as;
+
+documented_as!(PoseOrPerArmIn => PoseOrPerArm);
 
 impl PoseOrPerArmIn {
     /// The pose, or the poses per arm (an object whose keys are all `left` or `right`), with
