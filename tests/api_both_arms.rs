@@ -216,3 +216,20 @@ async fn bad_both_arm_inputs_are_422_at_the_field() {
         );
     }
 }
+
+#[tokio::test]
+async fn a_null_per_arm_value_is_that_arm_left_out() {
+    let app = spawn_app().await;
+    let tool = json!({"position": {"x": 0, "y": 0, "z": 0.1}, "rpy": [0, 0, 0]});
+    let joints = json!({"left": QL, "right": QR});
+    let (s1, with_null) = app
+        .post("/fk", &json!({"arm": "both", "joints": joints, "tool": {"left": tool, "right": null}}))
+        .await;
+    let (s2, left_out) =
+        app.post("/fk", &json!({"arm": "both", "joints": joints, "tool": {"left": tool}})).await;
+    let (s3, no_tool) = app.post("/fk", &json!({"arm": "both", "joints": joints})).await;
+    assert_eq!((s1, s2, s3), (200, 200, 200), "{with_null} {left_out} {no_tool}");
+    assert_eq!(with_null, left_out);
+    assert_eq!(with_null["right"], no_tool["right"]);
+    assert_ne!(with_null["left"], no_tool["left"], "the left tool moves the left pose");
+}

@@ -714,10 +714,13 @@ pub fn ik_result(outcome: &IkOutcome, x_frame_base: &Se3, unit: AngleUnit) -> Ik
 /// What the request schema cannot say field by field, added to the OpenAPI document: exactly one
 /// of `target` (or, with both arms, only a `relative_pose`) and `targets`.
 pub(super) fn document(components: &mut utoipa::openapi::Components) {
-    use super::wire::schema::{any_of, one_of, required, with_all_of};
+    use super::wire::schema::{any_of, one_of, required_without, with_all_of};
     let exactly_one = one_of(vec![
-        required(&["targets"]),
-        any_of(vec![required(&["target"]), required(&["relative_pose"])]),
+        required_without(&["targets"], &["target", "relative_pose"]),
+        any_of(vec![
+            required_without(&["target"], &["targets"]),
+            required_without(&["relative_pose"], &["targets"]),
+        ]),
     ]);
     with_all_of(components, "IkRequest", exactly_one);
 }

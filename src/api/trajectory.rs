@@ -243,6 +243,7 @@ pub struct TrajectoryRequest {
     pub path: PathKind,
     /// `time_optimal` only: the largest distance of a blend from its waypoint (angle unit,
     /// joint-space Euclidean norm; default 0.1 rad; 0 stops at every waypoint).
+    #[schema(nullable = false)]
     #[serde(default, deserialize_with = "super::wire::options::present")]
     pub max_deviation: Option<f64>,
     /// `time_optimal` only: also keep the rigid-body torques (with `gravity` and `payload`)
@@ -260,16 +261,20 @@ pub struct TrajectoryRequest {
     #[serde(default)]
     pub start: Option<JointInput>,
     /// `cartesian` only: cap on the end-effector's linear speed \[m/s\] (default 0.25).
+    #[schema(nullable = false)]
     #[serde(default, deserialize_with = "super::wire::options::present")]
     pub max_linear_speed: Option<f64>,
     /// `cartesian` only: cap on its angular speed (angle unit/s; default 1 rad/s).
+    #[schema(nullable = false)]
     #[serde(default, deserialize_with = "super::wire::options::present")]
     pub max_angular_speed: Option<f64>,
     /// `cartesian` only: the largest linear step between IK samples \[m\] (default 0.001, at
     /// least 1e-4).
+    #[schema(nullable = false)]
     #[serde(default, deserialize_with = "super::wire::options::present")]
     pub resolution: Option<f64>,
     /// `cartesian` only: the largest angular step between IK samples (angle unit; default 0.5°).
+    #[schema(nullable = false)]
     #[serde(default, deserialize_with = "super::wire::options::present")]
     pub angular_resolution: Option<f64>,
     /// `time_optimal` only: a jerk limit (angle unit/s³; one number or one per joint). The

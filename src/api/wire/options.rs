@@ -117,9 +117,11 @@ pub struct CommonOptions {
     #[serde(default)]
     pub arm: ArmSelection,
     /// Frame of every pose in the request and response (default `base`).
+    #[schema(nullable = false)]
     #[serde(default, deserialize_with = "present")]
     pub frame: Option<FrameName>,
     /// Kinematic model (default `urdf`).
+    #[schema(nullable = false)]
     #[serde(default, deserialize_with = "present")]
     pub model: Option<ModelName>,
     /// Unit of every angle in the request and response (default `rad`).
@@ -131,6 +133,7 @@ pub struct CommonOptions {
     /// A tool centre point relative to the hand frame; the end-effector becomes the tool. With
     /// `"arm": "both"` it may be keyed by arm (`{"left": pose, "right": pose}`); one pose is then
     /// every hand's tool.
+    #[schema(nullable = false)]
     #[serde(default, deserialize_with = "present")]
     pub tool: Option<PoseOrPerArmIn>,
 }
@@ -202,7 +205,7 @@ pub fn read_one_or_per_arm<T: serde::de::DeserializeOwned>(
         Value::Object(m) if !m.is_empty() && m.keys().all(|k| k == "left" || k == "right") => {
             let mut errors = Vec::new();
             let mut arm = |key: &str| {
-                m.get(key).and_then(|v| match one(v, &join(pointer, key)) {
+                m.get(key).filter(|v| !v.is_null()).and_then(|v| match one(v, &join(pointer, key)) {
                     Ok(x) => Some(x),
                     Err(e) => {
                         errors.extend(e);

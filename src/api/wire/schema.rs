@@ -15,6 +15,21 @@ pub fn required(fields: &[&str]) -> RefOr<Schema> {
     RefOr::T(Schema::Object(b.build()))
 }
 
+/// An object schema that requires `fields` and allows each of `absent` only as `null` (the server
+/// reads a `null` optional field as left out): an "exactly one of" branch that a generator of
+/// examples cannot combine with another branch.
+pub fn required_without(fields: &[&str], absent: &[&str]) -> RefOr<Schema> {
+    use utoipa::openapi::schema::{SchemaType, Type};
+    let mut b = ObjectBuilder::new();
+    for f in fields {
+        b = b.required(*f);
+    }
+    for a in absent {
+        b = b.property(*a, ObjectBuilder::new().schema_type(SchemaType::Type(Type::Null)));
+    }
+    RefOr::T(Schema::Object(b.build()))
+}
+
 /// An object schema of at most `n` properties.
 pub fn at_most_properties(n: usize) -> RefOr<Schema> {
     RefOr::T(Schema::Object(ObjectBuilder::new().max_properties(Some(n)).build()))
