@@ -11,6 +11,13 @@ release binary, and runs the browser test's slider measurement (60 moves of righ
 the frame that shows it) on each page in turn, alternating: both see the same host load. Prints
 per run the p50/p95 of slider move to drawn frame and the CPU time Chromium's processes spent
 per move (from /proc), then the medians. Loopback only.
+
+  target/browser-venv/bin/python scripts/viewer_ab.py --tests
+
+runs the browser checks (tests/browser/test_viewer.py, with a second server that wants a token,
+and tests/browser/test_viewer_head_shapes.py) on the working tree's page the same way, through
+proxies to the release binary: the binary embeds the page it was built with, so this tests an
+edited page without a rebuild. Exit status: non-zero if a check failed.
 """
 
 import argparse
@@ -165,12 +172,58 @@ def run(url):
         shutil.rmtree(profile, ignore_errors=True)
 
 
+def healthy(port):
+    for _ in range(100):
+        try:
+            urllib.request.urlopen(f"http://127.0.0.1:{port}/healthz", timeout=1)
+            return
+        except OSError:
+            time.sleep(0.1)
+
+
+def tests(port):
+    """The browser checks on the working tree's page; returns the exit status."""
+    token = "browser-test-token"
+    servers = [
+        subprocess.Popen(["target/release/baxter-kinematics", "serve", "--listen", f"127.0.0.1:{port}"], env={**os.environ, "RUST_LOG": "warn"}),
+        subprocess.Popen(
+            ["target/release/baxter-kinematics", "serve", "--listen", f"127.0.0.1:{port + 1}", "--auth-token", token],
+            env={**os.environ, "RUST_LOG": "warn"},
+        ),
+    ]
+    try:
+        healthy(port)
+        healthy(port + 1)
+        plain = proxy(port + 2, ("127.0.0.1", port), "src/viewer/assets")
+        auth = proxy(port + 3, ("127.0.0.1", port + 1), "src/viewer/assets")
+        base = f"http://127.0.0.1:{plain.server_address[1]}"
+        os.makedirs("target/browser", exist_ok=True)
+        here = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "browser")
+        status = 0
+        for cmd in (
+            [os.path.join(here, "test_viewer.py"), base, "--screenshot", "target/browser/viewer.png",
+             "--auth-base", f"http://127.0.0.1:{auth.server_address[1]}", "--auth-token", token],
+            [os.path.join(here, "test_viewer_head_shapes.py"), base],
+        ):
+            status = subprocess.run([sys.executable, *cmd]).returncode or status
+        return status
+    finally:
+        for s in servers:
+            s.terminate()
+            s.wait()
+
+
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("rev", help="the git revision to compare the working tree's page with")
+    ap.add_argument("rev", nargs="?", help="the git revision to compare the working tree's page with")
     ap.add_argument("--pairs", type=int, default=3)
     ap.add_argument("--port", type=int, default=18490)
+    ap.add_argument("--tests", action="store_true", help="run the browser checks on the working tree's page instead")
     args = ap.parse_args()
+    if args.tests:
+        sys.exit(tests(args.port))
+    if not args.rev:
+        ap.error("a revision to compare with, or --tests")
     work = tempfile.mkdtemp(prefix="viewer-ab-")
     archive = subprocess.run(["git", "archive", args.rev, "src/viewer/assets"], check=True, capture_output=True).stdout
     with open(os.path.join(work, "a.tar"), "wb") as f:
@@ -182,12 +235,7 @@ def main():
         env={**os.environ, "RUST_LOG": "warn"},
     )
     try:
-        for _ in range(100):
-            try:
-                urllib.request.urlopen(f"http://127.0.0.1:{args.port}/healthz", timeout=1)
-                break
-            except OSError:
-                time.sleep(0.1)
+        healthy(args.port)
         pages = {args.rev: os.path.join(work, "src", "viewer", "assets"), "working tree": "src/viewer/assets"}
         proxies = {name: proxy(args.port + 1 + i, ("127.0.0.1", args.port), d) for i, (name, d) in enumerate(pages.items())}
         results = {name: [] for name in pages}

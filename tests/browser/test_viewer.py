@@ -247,6 +247,18 @@ def main():
         numbers["slider_p50_ms"] = statistics.median(lat)
         numbers["slider_p95_ms"] = percentile(lat, 0.95)
         js(driver, "await baxterViewer.settled(); await baxterViewer.nextFrame();")
+        # Dynamic resolution: once the moves stop, a frame at the full pixel ratio follows.
+        rest = js(
+            driver,
+            "const M = baxterViewer.metrics; const n = M.rest_frames; const t0 = performance.now();"
+            "await baxterViewer.rested(); const c = document.getElementById('canvas');"
+            "return {ms: performance.now() - t0, ratio: baxterViewer.pixelRatio(), width: c.width, css: c.clientWidth, dpr: devicePixelRatio, rest: M.rest_frames - n};",
+        )
+        check(
+            "after the slider moves stop, a frame is drawn at full resolution",
+            rest["ratio"] == min(rest["dpr"], 2) and rest["width"] == int(rest["css"] * rest["ratio"]) and (rest["rest"] == 1 or rest["ms"] < 1),
+            f"{rest}",
+        )
         readout = driver.execute_script("return baxterViewer.metrics.slider_fk_ms || []")
         if readout:
             numbers["slider_readout_p50_ms"] = statistics.median(readout)

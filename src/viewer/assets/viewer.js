@@ -6,7 +6,7 @@
 // placed in those frames by the matrices of robot.json (made by scripts/viewer_assets.py).
 //
 // Automation: window.baxterViewer = {ready, state(), setJoints(arm, array), setTarget(arm, pose),
-// addObstacle(spec), clearObstacles(), settled(), metrics}.
+// addObstacle(spec), clearObstacles(), settled(), rested(), metrics}.
 
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
@@ -28,7 +28,7 @@ const other = (arm) => (arm === 'left' ? 'right' : 'left');
 // Times are performance.now() [ms since navigation start]; marks break down the start.
 // slider_ms: a slider's input event to the first frame drawn with the arm at the new joints;
 // slider_fk_ms: the same event to the readout showing /fk's answer for them.
-const metrics = { t_ready_ms: null, marks: { script: performance.now() }, slider_ms: [], slider_fk_ms: [], ik_updates: [], frames: 0, requests: 0 };
+const metrics = { t_ready_ms: null, marks: { script: performance.now() }, slider_ms: [], slider_fk_ms: [], ik_updates: [], frames: 0, rest_frames: 0, requests: 0 };
 const viewer = { ready: false, metrics };
 window.baxterViewer = viewer;
 
@@ -293,7 +293,7 @@ camera.position.set(2.1, -1.3, 1.05);
 const orbit = new OrbitControls(camera, canvas);
 orbit.target.set(0.3, 0, 0.2);
 orbit.update();
-orbit.addEventListener('change', () => requestRender());
+orbit.addEventListener('change', () => { interacting(); requestRender(); });
 
 scene.add(new THREE.HemisphereLight(0xdde6f0, 0x3a3530, 2.2));
 {
@@ -520,6 +520,7 @@ for (const arm of ARMS) {
   tc.addEventListener('dragging-changed', (e) => { orbit.enabled = !e.value; });
   tc.addEventListener('change', () => requestRender());
   tc.addEventListener('objectChange', () => {
+    interacting();
     S.driver[arm] = 'target';
     trackTarget(arm);
   });
@@ -530,7 +531,7 @@ const obstacleGizmo = new TransformControls(camera, canvas);
 obstacleGizmo.setSize(0.45);
 obstacleGizmo.addEventListener('dragging-changed', (e) => { orbit.enabled = !e.value; });
 obstacleGizmo.addEventListener('change', () => requestRender());
-obstacleGizmo.addEventListener('objectChange', () => checkCollisions());
+obstacleGizmo.addEventListener('objectChange', () => { interacting(); checkCollisions(); });
 scene.add(obstacleGizmo.getHelper());
 window.addEventListener('keydown', (e) => {
   if (e.target instanceof HTMLInputElement) return;
@@ -575,6 +576,44 @@ function resize() {
     needsRender = true;
   }
 }
+// Dynamic resolution: while the user interacts (a slider, an orbit, a gizmo drag) frames are drawn
+// at INTERACTIVE_SCALE of the pixel ratio (a quarter of the pixels; the compositor scales the
+// canvas up to its size on the page), and REST_MS after the last interaction one frame is drawn at
+// the full ratio, so the picture at rest is always at full resolution. With SwiftShader a frame of
+// this scene at 920×800 costs about 10–15 ms more than at 460×400 (the rest goes to its 31,000
+// triangles and to compositing the page). Only on software GL: a GPU draws the full frame in well
+// under a frame's time. `/?dynres=0` turns it off (to compare).
+const FULL_RATIO = renderer.getPixelRatio();
+const INTERACTIVE_SCALE = 0.5;
+const REST_MS = 200;
+const DYNAMIC_RESOLUTION = softwareGl && !/[?&]dynres=0/.test(location.search);
+let lastInteraction = 0;
+let reduced = false; // drawing at the reduced ratio
+let restPending = false; // back at the full ratio, its first frame not drawn yet
+let restWaiters = [];
+function interacting() {
+  if (!DYNAMIC_RESOLUTION) return;
+  lastInteraction = performance.now();
+  if (!reduced) {
+    reduced = true;
+    renderer.setPixelRatio(FULL_RATIO * INTERACTIVE_SCALE);
+    needsRender = true;
+  }
+}
+// At rest again: back to the full ratio, and a frame drawn with it (metrics.rest_frames counts them).
+function restIfIdle() {
+  if (!reduced || performance.now() - lastInteraction < REST_MS) return;
+  reduced = false;
+  renderer.setPixelRatio(FULL_RATIO);
+  needsRender = true;
+  restPending = true;
+}
+// Resolves once no interaction is going on and the frame at full resolution is drawn.
+function rested() {
+  if (!reduced && !restPending) return Promise.resolve(performance.now());
+  return new Promise((resolve) => restWaiters.push(resolve));
+}
+
 // Readouts written at the next animation frame, in the same task as the frame drawn then: every
 // change of the page costs a compositor frame (tens of ms with a software rasteriser), so an
 // answer's text joins the next move's picture instead of taking a frame of its own. Keyed: a
@@ -595,6 +634,7 @@ function flushPanel() {
 }
 
 function loop() {
+  restIfIdle();
   resize();
   flushPanel();
   if (needsRender || (lazySince && performance.now() - lazySince >= LAZY_MS)) {
@@ -603,6 +643,13 @@ function loop() {
     renderer.render(scene, camera);
     metrics.frames++;
     const t = performance.now();
+    if (restPending && !reduced) {
+      restPending = false;
+      metrics.rest_frames++;
+      const rw = restWaiters;
+      restWaiters = [];
+      rw.forEach((f) => f(t));
+    }
     const w = frameWaiters;
     frameWaiters = [];
     w.forEach((f) => f(t));
@@ -638,6 +685,7 @@ function buildPanel() {
       num.step = 'any';
       range.addEventListener('input', () => {
         const t0 = performance.now();
+        interacting();
         S.joints[arm][k] = Number(range.value);
         S.driver[arm] = 'joints';
         showJointValues(arm);
@@ -679,7 +727,7 @@ function buildHeadControl() {
   Object.assign(range, { type: 'range', name: 'head_pan', min: lower, max: upper, step: 'any', value: S.headPan });
   const num = document.createElement('input');
   Object.assign(num, { type: 'number', name: 'head_pan_value', step: 'any' });
-  range.addEventListener('input', () => setHeadPan(Number(range.value)));
+  range.addEventListener('input', () => { interacting(); setHeadPan(Number(range.value)); });
   num.addEventListener('change', () => {
     const v = fromUnit(Number(num.value));
     if (Number.isFinite(v)) setHeadPan(Math.min(upper, Math.max(lower, v)));
@@ -1177,6 +1225,8 @@ viewer.addObstacle = async (spec) => { await addObstacle(spec || {}); await sett
 viewer.clearObstacles = async () => { await clearObstacles(); await settled(); return viewer.state(); };
 viewer.settled = settled;
 viewer.nextFrame = nextFrame;
+viewer.rested = rested;
+viewer.pixelRatio = () => renderer.getPixelRatio();
 // For tests: where a hand target is on the canvas [CSS px from its top left], and which overlays show.
 viewer._project = (arm) => {
   const v = new THREE.Vector3().setFromMatrixPosition(targets[arm].matrixWorld).project(camera);
@@ -1221,7 +1271,7 @@ function wire() {
   $('wp-clear').addEventListener('click', () => { S.waypoints = []; S.trajectory = null; $('traj-time').disabled = true; if (handPath) { scene.remove(handPath); handPath = null; } showWaypoints(); requestRender(); });
   $('traj-plan').addEventListener('click', () => planTrajectory().catch(showError));
   $('traj-play').addEventListener('click', play);
-  $('traj-time').addEventListener('input', () => setArmFromTrajectory(Number($('traj-time').value)));
+  $('traj-time').addEventListener('input', () => { interacting(); setArmFromTrajectory(Number($('traj-time').value)); });
 }
 
 async function start() {
