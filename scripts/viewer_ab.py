@@ -8,9 +8,9 @@ Usage (from the repository root, after `cargo build --release` and scripts/brows
 Serves the page and assets of git revision REV (`git archive REV src/viewer/assets`) and those of
 the working tree, each through its own loopback proxy that forwards the API (and GET /ws) to one
 release binary, and runs the browser test's slider measurement (60 moves of right_s0, each to
-the frame that shows it) on each page in turn, alternating: both see the same host load. Prints
-per run the p50/p95 of slider move to drawn frame and the CPU time Chromium's processes spent
-per move (from /proc), then the medians. Loopback only.
+the frame that shows it) on each page in turn, alternating (A B, B A, ...): both see the same host
+load. Prints per run the p50/p95 of slider move to drawn frame and the CPU time Chromium's
+processes spent per move (from /proc), then the medians. Loopback only.
 
   target/browser-venv/bin/python scripts/viewer_ab.py --tests
 
@@ -239,8 +239,9 @@ def main():
         pages = {args.rev: os.path.join(work, "src", "viewer", "assets"), "working tree": "src/viewer/assets"}
         proxies = {name: proxy(args.port + 1 + i, ("127.0.0.1", args.port), d) for i, (name, d) in enumerate(pages.items())}
         results = {name: [] for name in pages}
-        for _ in range(args.pairs):
-            for name, p in proxies.items():
+        for i in range(args.pairs):
+            # ABBA: the order flips every pair (the run that goes first in a pair tends to be faster).
+            for name, p in list(proxies.items())[:: 1 if i % 2 == 0 else -1]:
                 r = run(f"http://127.0.0.1:{p.server_address[1]}/")
                 results[name].append(r)
                 print(f"{name:14s} load {os.getloadavg()[0]:4.1f}: slider move to drawn frame p50 {r[0]:6.1f} / p95 {r[1]:6.1f} ms; browser CPU {r[2]:5.1f} ms per move", flush=True)

@@ -264,6 +264,39 @@ def main():
             numbers["slider_readout_p50_ms"] = statistics.median(readout)
             numbers["slider_readout_p95_ms"] = percentile(readout, 0.95)
 
+        # Partial redraw (software GL): each frame drawn after a slider move, as it is in the drawing
+        # buffer, against a full redraw of the scene at that moment, pixel for pixel.
+        cmp = js(
+            driver,
+            """
+            await baxterViewer.settled();
+            const before = baxterViewer.state();
+            const names = ['right_s0', 'right_s1', 'right_e1', 'left_s0', 'left_s1', 'left_w1', 'head_pan', 'right_w2'];
+            const r = {compared: 0, partial: 0, differing: 0, worst: null};
+            const one = () => {
+              const c = baxterViewer._compareFullRedraw();
+              r.compared++; if (c.partial) r.partial++;
+              if (c.differing) { r.differing++; r.worst = c; }
+            };
+            for (let i = 0; i < 24; i++) {
+              const el = document.querySelector(`input[name=${names[i % names.length]}]`);
+              if (!el) continue;
+              const lo = Number(el.min), hi = Number(el.max);
+              el.value = String(lo + (hi - lo) * ((i * 0.37) % 1)); el.dispatchEvent(new Event('input', {bubbles: true}));
+              await baxterViewer.nextFrame(); one();
+              if (i % 3 === 0) { await baxterViewer.settled(); await baxterViewer.nextFrame(); one(); }
+            }
+            await baxterViewer.settled();
+            for (const arm of ['left', 'right']) await baxterViewer.setJoints(arm, before.joints[arm]);
+            if (document.querySelector('input[name=head_pan]')) await baxterViewer.setHeadPan(before.head_pan);
+            return r;
+            """,
+        )
+        if cmp["partial"]:
+            check("a partial redraw equals a full redraw, pixel for pixel", cmp["differing"] == 0, f"{cmp}")
+        else:
+            print(f"     no partial redraw on this GL (a full redraw every frame): {cmp}")
+
         # setTarget to a reachable pose (the hand pose of another configuration).
         js(driver, "await baxterViewer.setJoints('left', [-0.08, -1.0, -1.19, 1.94, 0.67, 1.03, -0.5]);")
         q_goal = [0.2, -0.8, -1.0, 1.7, 0.5, 1.2, -0.3]

@@ -28,7 +28,7 @@ const other = (arm) => (arm === 'left' ? 'right' : 'left');
 // Times are performance.now() [ms since navigation start]; marks break down the start.
 // slider_ms: a slider's input event to the first frame drawn with the arm at the new joints;
 // slider_fk_ms: the same event to the readout showing /fk's answer for them.
-const metrics = { t_ready_ms: null, marks: { script: performance.now() }, slider_ms: [], slider_fk_ms: [], ik_updates: [], frames: 0, rest_frames: 0, requests: 0 };
+const metrics = { t_ready_ms: null, marks: { script: performance.now() }, slider_ms: [], slider_fk_ms: [], ik_updates: [], frames: 0, rest_frames: 0, partial_frames: 0, requests: 0 };
 const viewer = { ready: false, metrics };
 window.baxterViewer = viewer;
 
@@ -283,7 +283,9 @@ const softwareGl = (() => {
   if (gl) gl.getExtension('WEBGL_lose_context')?.loseContext();
   return /swiftshader|llvmpipe|software/i.test(name);
 })();
-const renderer = new THREE.WebGLRenderer({ canvas, antialias: !softwareGl });
+// Partial redraw (see drawFrame) keeps the last frame in the drawing buffer: only on software GL.
+const PARTIAL = softwareGl && !/[?&]partial=0/.test(location.search);
+const renderer = new THREE.WebGLRenderer({ canvas, antialias: !softwareGl, preserveDrawingBuffer: PARTIAL });
 renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
 renderer.setClearColor(0x2b2f36);
 const scene = new THREE.Scene();
@@ -556,6 +558,9 @@ let handPath = null;
 // takes tens of ms per frame, and a frame drawn for it alone would delay the next slider move's.
 const LAZY_MS = 100;
 let needsRender = true;
+// The drawing buffer was reallocated (a new size or pixel ratio; a lost context): nothing to keep.
+let bufferLost = true;
+canvas.addEventListener('webglcontextrestored', () => { bufferLost = true; });
 let lazySince = 0;
 let frameWaiters = [];
 function requestRender(lazy = false) {
@@ -571,6 +576,7 @@ function resize() {
   const h = canvas.clientHeight;
   if (canvas.width !== Math.floor(w * renderer.getPixelRatio()) || canvas.height !== Math.floor(h * renderer.getPixelRatio())) {
     renderer.setSize(w, h, false);
+    bufferLost = true;
     camera.aspect = w / Math.max(h, 1);
     camera.updateProjectionMatrix();
     needsRender = true;
@@ -597,6 +603,7 @@ function interacting() {
   if (!reduced) {
     reduced = true;
     renderer.setPixelRatio(FULL_RATIO * INTERACTIVE_SCALE);
+    bufferLost = true;
     needsRender = true;
   }
 }
@@ -605,6 +612,7 @@ function restIfIdle() {
   if (!reduced || performance.now() - lastInteraction < REST_MS) return;
   reduced = false;
   renderer.setPixelRatio(FULL_RATIO);
+  bufferLost = true;
   needsRender = true;
   restPending = true;
 }
@@ -633,6 +641,124 @@ function flushPanel() {
   w.forEach((f) => f(t));
 }
 
+// Partial redraw ("dirty rectangles"): a slider move changes one arm, its hand target and little
+// else, while SwiftShader's cost follows the triangles drawn. With the drawing buffer preserved
+// between frames (colour and depth), a frame redraws only the screen rectangle that changed: the
+// union of the old and the new screen rectangles of every drawable (mesh, line, points) whose world
+// matrix, visibility, colour, opacity or geometry changed; it clears that rectangle (scissor) and
+// draws in it every drawable whose screen rectangle meets it, in three's usual order, the others
+// skipped for that frame (moved to layer 31). Outside the rectangle nothing changed; inside it
+// every drawable that covers a pixel of it is drawn: the picture equals a full redraw. A drawable's
+// rectangle is its bounding box projected (conservative, plus a pixel); points and any box reaching
+// behind the camera count as the whole canvas. A full redraw when the camera, the canvas size or
+// the pixel ratio changed (the buffer is reallocated), on the first frame, and when the rectangle
+// would cover most of the canvas. Lights and the clear colour never change on this page. Measured
+// (scripts/viewer_ab.py, SwiftShader): about 6–9 ms off a slider move's p50, 5–10 % less Chromium
+// CPU; tests/browser/test_viewer.py compares partial frames with full redraws pixel for pixel.
+// `/?partial=0` turns it off; metrics.partial_frames counts the partial frames.
+const SKIP_LAYER = 31;
+let lastPartial = false; // the last frame drawn was a partial one
+const drawn = new Map(); // drawable -> {sig, rect} as last drawn
+const boxVersion = new WeakMap(); // geometry -> its position attribute's version at computeBoundingBox
+let lastView = null;
+const corner = new THREE.Vector3();
+const viewProj = new THREE.Matrix4();
+function signature(o, visible) {
+  const m = o.material;
+  const parts = [visible ? 1 : 0, ...o.matrixWorld.elements, o.geometry.id];
+  for (const a of Object.values(o.geometry.attributes)) parts.push(a.version);
+  if (o.geometry.index) parts.push(o.geometry.index.version);
+  parts.push(o.geometry.drawRange.start, o.geometry.drawRange.count);
+  for (const mm of Array.isArray(m) ? m : [m]) {
+    parts.push(mm.id, mm.version, mm.visible ? 1 : 0, mm.opacity);
+    const c = mm.color;
+    if (c) parts.push(c.r, c.g, c.b);
+  }
+  return parts.join(',');
+}
+// [x0, y0, x1, y1] in drawing-buffer pixels (origin bottom left), or null for the whole canvas.
+function screenRect(o, w, h) {
+  if (o.isPoints || o.isSprite) return null;
+  const g = o.geometry;
+  // Recomputed when the positions changed (the closest-distance line's do).
+  const version = g.attributes.position ? g.attributes.position.version : 0;
+  if (!g.boundingBox || boxVersion.get(g) !== version) { g.computeBoundingBox(); boxVersion.set(g, version); }
+  const b = g.boundingBox;
+  if (b.isEmpty()) return [0, 0, 0, 0];
+  let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+  for (let i = 0; i < 8; i++) {
+    corner.set(i & 1 ? b.max.x : b.min.x, i & 2 ? b.max.y : b.min.y, i & 4 ? b.max.z : b.min.z).applyMatrix4(o.matrixWorld);
+    const e = viewProj.elements;
+    const cw = e[3] * corner.x + e[7] * corner.y + e[11] * corner.z + e[15];
+    if (cw <= camera.near * 0.5) return null;
+    corner.applyMatrix4(viewProj);
+    const x = ((corner.x + 1) / 2) * w;
+    const y = ((corner.y + 1) / 2) * h;
+    x0 = Math.min(x0, x); y0 = Math.min(y0, y); x1 = Math.max(x1, x); y1 = Math.max(y1, y);
+  }
+  return [Math.floor(x0) - 1, Math.floor(y0) - 1, Math.ceil(x1) + 1, Math.ceil(y1) + 1];
+}
+const meets = (a, b) => a === null || b === null || (a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3]);
+function drawFrame() {
+  const w = canvas.width;
+  const h = canvas.height;
+  scene.updateMatrixWorld();
+  camera.updateMatrixWorld();
+  viewProj.multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse);
+  const view = [w, h, ...viewProj.elements].join(',');
+  const now = new Map();
+  scene.traverseVisible((o) => {
+    if (!(o.isMesh || o.isLine || o.isPoints || o.isSprite)) return;
+    const shown = [].concat(o.material).some((mm) => mm.visible);
+    now.set(o, { sig: signature(o, shown), rect: shown ? screenRect(o, w, h) : [0, 0, 0, 0] });
+  });
+  let dirty = [Infinity, Infinity, -Infinity, -Infinity];
+  let full = !PARTIAL || bufferLost || view !== lastView;
+  bufferLost = false;
+  const grow = (r) => {
+    if (r === null) { full = true; return; }
+    if (r[2] <= r[0] || r[3] <= r[1]) return;
+    dirty = [Math.min(dirty[0], r[0]), Math.min(dirty[1], r[1]), Math.max(dirty[2], r[2]), Math.max(dirty[3], r[3])];
+  };
+  if (!full) {
+    for (const [o, d] of now) {
+      const before = drawn.get(o);
+      if (!before) grow(d.rect);
+      else if (before.sig !== d.sig) { grow(before.rect); grow(d.rect); }
+    }
+    for (const [o, before] of drawn) if (!now.has(o)) grow(before.rect);
+  }
+  drawn.clear();
+  for (const [o, d] of now) drawn.set(o, d);
+  lastView = view;
+  if (!full) {
+    dirty = [Math.max(0, dirty[0]), Math.max(0, dirty[1]), Math.min(w, dirty[2]), Math.min(h, dirty[3])];
+    if (dirty[2] <= dirty[0] || dirty[3] <= dirty[1]) return; // nothing changed: the last frame stands
+    if ((dirty[2] - dirty[0]) * (dirty[3] - dirty[1]) > 0.7 * w * h) full = true;
+  }
+  lastPartial = !full;
+  if (full) {
+    renderer.render(scene, camera);
+    return;
+  }
+  const skipped = [];
+  for (const [o, d] of now) {
+    if (meets(d.rect, dirty)) continue;
+    skipped.push([o, o.layers.mask]);
+    o.layers.set(SKIP_LAYER);
+  }
+  const r = renderer.getPixelRatio();
+  renderer.setScissor(dirty[0] / r, dirty[1] / r, (dirty[2] - dirty[0]) / r, (dirty[3] - dirty[1]) / r);
+  renderer.setScissorTest(true);
+  try {
+    renderer.render(scene, camera);
+  } finally {
+    renderer.setScissorTest(false);
+    for (const [o, mask] of skipped) o.layers.mask = mask;
+  }
+  metrics.partial_frames++;
+}
+
 function loop() {
   restIfIdle();
   resize();
@@ -640,7 +766,7 @@ function loop() {
   if (needsRender || (lazySince && performance.now() - lazySince >= LAZY_MS)) {
     needsRender = false;
     lazySince = 0;
-    renderer.render(scene, camera);
+    drawFrame();
     metrics.frames++;
     const t = performance.now();
     if (restPending && !reduced) {
@@ -1233,6 +1359,25 @@ viewer._project = (arm) => {
   return [((v.x + 1) / 2) * canvas.clientWidth, ((1 - v.y) / 2) * canvas.clientHeight];
 };
 viewer._debug = () => ({ scene, renderer, camera, THREE, gizmos, targets });
+// For tests: the drawing buffer as it is (the last frame) against a full redraw of the scene now.
+viewer._compareFullRedraw = () => {
+  const gl = renderer.getContext();
+  const w = canvas.width;
+  const h = canvas.height;
+  const read = () => { const px = new Uint8Array(w * h * 4); gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px); return px; };
+  const before = read();
+  const partial = lastPartial;
+  renderer.render(scene, camera);
+  lastPartial = false;
+  const after = read();
+  let differing = 0;
+  let max = 0;
+  for (let i = 0; i < before.length; i += 4) {
+    const d = Math.max(Math.abs(before[i] - after[i]), Math.abs(before[i + 1] - after[i + 1]), Math.abs(before[i + 2] - after[i + 2]));
+    if (d) { differing++; max = Math.max(max, d); }
+  }
+  return { partial, width: w, height: h, differing, max };
+};
 viewer._overlays = () => ({ ellipsoid: ellipsoid.visible, workspace: Boolean(workspaceCloud), path: Boolean(handPath) });
 
 // ---------------------------------------------------------------------------------------------
