@@ -700,6 +700,10 @@ function screenRect(o, w, h) {
 }
 const meets = (a, b) => a === null || b === null || (a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3]);
 function drawFrame() {
+  if (!PARTIAL) {
+    renderer.render(scene, camera);
+    return;
+  }
   const w = canvas.width;
   const h = canvas.height;
   scene.updateMatrixWorld();
@@ -713,7 +717,7 @@ function drawFrame() {
     now.set(o, { sig: signature(o, shown), rect: shown ? screenRect(o, w, h) : [0, 0, 0, 0] });
   });
   let dirty = [Infinity, Infinity, -Infinity, -Infinity];
-  let full = !PARTIAL || bufferLost || view !== lastView;
+  let full = bufferLost || view !== lastView;
   bufferLost = false;
   const grow = (r) => {
     if (r === null) { full = true; return; }
