@@ -48,11 +48,11 @@ class TrajectoryRequest:
             waypoints, at least 2, passed through in order (at rest).
         arm (ArmSelection | Unset): The `arm` of a request: one arm, or `both` (only where an endpoint says so;
             elsewhere 422).
-        frame (FrameName | None | Unset):
-        model (ModelName | None | Unset):
+        frame (FrameName | Unset): The frame poses are expressed in.
+        model (ModelName | Unset): The kinematic model.
         angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
         check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
-        tool (None | PoseIn | PosePerArm | Unset):
+        tool (PoseIn | PosePerArm | Unset): A pose input, or (with `"arm": "both"`) one per arm: a tool, an IK target.
         check_collisions (bool | Unset): Check the whole motion for collisions (default false): against the robot's own
             body,
             `other_arm`, the head at `head_pan`, `obstacles` and `attached` objects, with `padding`.
@@ -84,8 +84,8 @@ class TrajectoryRequest:
         seed (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
         format_ (None | OutputFormat | Unset):
         path (PathKind | Unset): The kind of path.
-        max_deviation (float | None | Unset): `time_optimal` only: the largest distance of a blend from its waypoint
-            (angle unit,
+        max_deviation (float | Unset): `time_optimal` only: the largest distance of a blend from its waypoint (angle
+            unit,
             joint-space Euclidean norm; default 0.1 rad; 0 stops at every waypoint).
         effort_limits (bool | Unset): `time_optimal` only: also keep the rigid-body torques (with `gravity` and
             `payload`)
@@ -93,25 +93,24 @@ class TrajectoryRequest:
             so s1's gravity torque is larger here than the real motor's.
         relative_pose (None | PoseIn | Unset):
         start (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
-        max_linear_speed (float | None | Unset): `cartesian` only: cap on the end-effector's linear speed \\[m/s\\]
-            (default 0.25).
-        max_angular_speed (float | None | Unset): `cartesian` only: cap on its angular speed (angle unit/s; default 1
-            rad/s).
-        resolution (float | None | Unset): `cartesian` only: the largest linear step between IK samples \\[m\\] (default
-            0.001, at
+        max_linear_speed (float | Unset): `cartesian` only: cap on the end-effector's linear speed \\[m/s\\] (default
+            0.25).
+        max_angular_speed (float | Unset): `cartesian` only: cap on its angular speed (angle unit/s; default 1 rad/s).
+        resolution (float | Unset): `cartesian` only: the largest linear step between IK samples \\[m\\] (default 0.001,
+            at
             least 1e-4).
-        angular_resolution (float | None | Unset): `cartesian` only: the largest angular step between IK samples (angle
-            unit; default 0.5°).
+        angular_resolution (float | Unset): `cartesian` only: the largest angular step between IK samples (angle unit;
+            default 0.5°).
         jerk_limit (float | list[float] | None | PerJointSchemaType1Type1 | PerJointSchemaType1Type2 | Unset):
     """
 
     waypoints: list[list[float] | WaypointSchemaType0Type1 | WaypointSchemaType0Type2 | WaypointSchemaType1]
     arm: ArmSelection | Unset = UNSET
-    frame: FrameName | None | Unset = UNSET
-    model: ModelName | None | Unset = UNSET
+    frame: FrameName | Unset = UNSET
+    model: ModelName | Unset = UNSET
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
-    tool: None | PoseIn | PosePerArm | Unset = UNSET
+    tool: PoseIn | PosePerArm | Unset = UNSET
     check_collisions: bool | Unset = UNSET
     on_collision: None | OnCollision | Unset = UNSET
     other_arm: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
@@ -131,14 +130,14 @@ class TrajectoryRequest:
     seed: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
     format_: None | OutputFormat | Unset = UNSET
     path: PathKind | Unset = UNSET
-    max_deviation: float | None | Unset = UNSET
+    max_deviation: float | Unset = UNSET
     effort_limits: bool | Unset = UNSET
     relative_pose: None | PoseIn | Unset = UNSET
     start: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
-    max_linear_speed: float | None | Unset = UNSET
-    max_angular_speed: float | None | Unset = UNSET
-    resolution: float | None | Unset = UNSET
-    angular_resolution: float | None | Unset = UNSET
+    max_linear_speed: float | Unset = UNSET
+    max_angular_speed: float | Unset = UNSET
+    resolution: float | Unset = UNSET
+    angular_resolution: float | Unset = UNSET
     jerk_limit: float | list[float] | None | PerJointSchemaType1Type1 | PerJointSchemaType1Type2 | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
@@ -150,7 +149,6 @@ class TrajectoryRequest:
         from ..models.per_joint_schema_type_1_type_1 import PerJointSchemaType1Type1  # noqa: PLC0415
         from ..models.per_joint_schema_type_1_type_2 import PerJointSchemaType1Type2  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
-        from ..models.pose_per_arm import PosePerArm  # noqa: PLC0415
         from ..models.waypoint_schema_type_0_type_1 import WaypointSchemaType0Type1  # noqa: PLC0415
         from ..models.waypoint_schema_type_0_type_2 import WaypointSchemaType0Type2  # noqa: PLC0415
 
@@ -173,21 +171,13 @@ class TrajectoryRequest:
         if not isinstance(self.arm, Unset):
             arm = self.arm.value
 
-        frame: None | str | Unset
-        if isinstance(self.frame, Unset):
-            frame = UNSET
-        elif isinstance(self.frame, FrameName):
+        frame: str | Unset = UNSET
+        if not isinstance(self.frame, Unset):
             frame = self.frame.value
-        else:
-            frame = self.frame
 
-        model: None | str | Unset
-        if isinstance(self.model, Unset):
-            model = UNSET
-        elif isinstance(self.model, ModelName):
+        model: str | Unset = UNSET
+        if not isinstance(self.model, Unset):
             model = self.model.value
-        else:
-            model = self.model
 
         angle_unit: str | Unset = UNSET
         if not isinstance(self.angle_unit, Unset):
@@ -195,15 +185,13 @@ class TrajectoryRequest:
 
         check_limits = self.check_limits
 
-        tool: dict[str, Any] | None | Unset
+        tool: dict[str, Any] | Unset
         if isinstance(self.tool, Unset):
             tool = UNSET
         elif isinstance(self.tool, PoseIn):
             tool = self.tool.to_dict()
-        elif isinstance(self.tool, PosePerArm):
-            tool = self.tool.to_dict()
         else:
-            tool = self.tool
+            tool = self.tool.to_dict()
 
         check_collisions = self.check_collisions
 
@@ -355,11 +343,7 @@ class TrajectoryRequest:
         if not isinstance(self.path, Unset):
             path = self.path.value
 
-        max_deviation: float | None | Unset
-        if isinstance(self.max_deviation, Unset):
-            max_deviation = UNSET
-        else:
-            max_deviation = self.max_deviation
+        max_deviation = self.max_deviation
 
         effort_limits = self.effort_limits
 
@@ -384,29 +368,13 @@ class TrajectoryRequest:
         else:
             start = self.start
 
-        max_linear_speed: float | None | Unset
-        if isinstance(self.max_linear_speed, Unset):
-            max_linear_speed = UNSET
-        else:
-            max_linear_speed = self.max_linear_speed
+        max_linear_speed = self.max_linear_speed
 
-        max_angular_speed: float | None | Unset
-        if isinstance(self.max_angular_speed, Unset):
-            max_angular_speed = UNSET
-        else:
-            max_angular_speed = self.max_angular_speed
+        max_angular_speed = self.max_angular_speed
 
-        resolution: float | None | Unset
-        if isinstance(self.resolution, Unset):
-            resolution = UNSET
-        else:
-            resolution = self.resolution
+        resolution = self.resolution
 
-        angular_resolution: float | None | Unset
-        if isinstance(self.angular_resolution, Unset):
-            angular_resolution = UNSET
-        else:
-            angular_resolution = self.angular_resolution
+        angular_resolution = self.angular_resolution
 
         jerk_limit: dict[str, Any] | float | list[float] | None | Unset
         if isinstance(self.jerk_limit, Unset):
@@ -563,39 +531,19 @@ class TrajectoryRequest:
         else:
             arm = ArmSelection(_arm)
 
-        def _parse_frame(data: object) -> FrameName | None | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            try:
-                if not isinstance(data, str):
-                    raise TypeError()
-                frame_type_0 = FrameName(data)
+        _frame = d.pop("frame", UNSET)
+        frame: FrameName | Unset
+        if isinstance(_frame, Unset):
+            frame = UNSET
+        else:
+            frame = FrameName(_frame)
 
-                return frame_type_0
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            return cast(FrameName | None | Unset, data)
-
-        frame = _parse_frame(d.pop("frame", UNSET))
-
-        def _parse_model(data: object) -> ModelName | None | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            try:
-                if not isinstance(data, str):
-                    raise TypeError()
-                model_type_0 = ModelName(data)
-
-                return model_type_0
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            return cast(ModelName | None | Unset, data)
-
-        model = _parse_model(d.pop("model", UNSET))
+        _model = d.pop("model", UNSET)
+        model: ModelName | Unset
+        if isinstance(_model, Unset):
+            model = UNSET
+        else:
+            model = ModelName(_model)
 
         _angle_unit = d.pop("angle_unit", UNSET)
         angle_unit: AngleUnit | Unset
@@ -606,9 +554,7 @@ class TrajectoryRequest:
 
         check_limits = d.pop("check_limits", UNSET)
 
-        def _parse_tool(data: object) -> None | PoseIn | PosePerArm | Unset:
-            if data is None:
-                return data
+        def _parse_tool(data: object) -> PoseIn | PosePerArm | Unset:
             if isinstance(data, Unset):
                 return data
             try:
@@ -619,15 +565,11 @@ class TrajectoryRequest:
                 return componentsschemas_pose_or_per_arm_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            try:
-                if not isinstance(data, dict):
-                    raise TypeError()
-                componentsschemas_pose_or_per_arm_type_1 = PosePerArm.from_dict(data)
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_pose_or_per_arm_type_1 = PosePerArm.from_dict(data)
 
-                return componentsschemas_pose_or_per_arm_type_1
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            return cast(None | PoseIn | PosePerArm | Unset, data)
+            return componentsschemas_pose_or_per_arm_type_1
 
         tool = _parse_tool(d.pop("tool", UNSET))
 
@@ -925,14 +867,7 @@ class TrajectoryRequest:
         else:
             path = PathKind(_path)
 
-        def _parse_max_deviation(data: object) -> float | None | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            return cast(float | None | Unset, data)
-
-        max_deviation = _parse_max_deviation(d.pop("max_deviation", UNSET))
+        max_deviation = d.pop("max_deviation", UNSET)
 
         effort_limits = d.pop("effort_limits", UNSET)
 
@@ -986,41 +921,13 @@ class TrajectoryRequest:
 
         start = _parse_start(d.pop("start", UNSET))
 
-        def _parse_max_linear_speed(data: object) -> float | None | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            return cast(float | None | Unset, data)
+        max_linear_speed = d.pop("max_linear_speed", UNSET)
 
-        max_linear_speed = _parse_max_linear_speed(d.pop("max_linear_speed", UNSET))
+        max_angular_speed = d.pop("max_angular_speed", UNSET)
 
-        def _parse_max_angular_speed(data: object) -> float | None | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            return cast(float | None | Unset, data)
+        resolution = d.pop("resolution", UNSET)
 
-        max_angular_speed = _parse_max_angular_speed(d.pop("max_angular_speed", UNSET))
-
-        def _parse_resolution(data: object) -> float | None | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            return cast(float | None | Unset, data)
-
-        resolution = _parse_resolution(d.pop("resolution", UNSET))
-
-        def _parse_angular_resolution(data: object) -> float | None | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            return cast(float | None | Unset, data)
-
-        angular_resolution = _parse_angular_resolution(d.pop("angular_resolution", UNSET))
+        angular_resolution = d.pop("angular_resolution", UNSET)
 
         def _parse_jerk_limit(
             data: object,

@@ -40,11 +40,11 @@ class VelocityRequest:
         Attributes:
             arm (ArmSelection | Unset): The `arm` of a request: one arm, or `both` (only where an endpoint says so;
                 elsewhere 422).
-            frame (FrameName | None | Unset):
-            model (ModelName | None | Unset):
+            frame (FrameName | Unset): The frame poses are expressed in.
+            model (ModelName | Unset): The kinematic model.
             angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
             check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
-            tool (None | PoseIn | PosePerArm | Unset):
+            tool (PoseIn | PosePerArm | Unset): A pose input, or (with `"arm": "both"`) one per arm: a tool, an IK target.
             expressed_in (ExpressedInName | Unset): The axes a Jacobian or twist is expressed in; the reference point is
                 always the
                 end-effector.
@@ -62,11 +62,11 @@ class VelocityRequest:
     """
 
     arm: ArmSelection | Unset = UNSET
-    frame: FrameName | None | Unset = UNSET
-    model: ModelName | None | Unset = UNSET
+    frame: FrameName | Unset = UNSET
+    model: ModelName | Unset = UNSET
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
-    tool: None | PoseIn | PosePerArm | Unset = UNSET
+    tool: PoseIn | PosePerArm | Unset = UNSET
     expressed_in: ExpressedInName | Unset = UNSET
     joints: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
     joint_velocities: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
@@ -84,28 +84,19 @@ class VelocityRequest:
         from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
         from ..models.null_space_in import NullSpaceIn  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
-        from ..models.pose_per_arm import PosePerArm  # noqa: PLC0415
         from ..models.twist_dto import TwistDto  # noqa: PLC0415
 
         arm: str | Unset = UNSET
         if not isinstance(self.arm, Unset):
             arm = self.arm.value
 
-        frame: None | str | Unset
-        if isinstance(self.frame, Unset):
-            frame = UNSET
-        elif isinstance(self.frame, FrameName):
+        frame: str | Unset = UNSET
+        if not isinstance(self.frame, Unset):
             frame = self.frame.value
-        else:
-            frame = self.frame
 
-        model: None | str | Unset
-        if isinstance(self.model, Unset):
-            model = UNSET
-        elif isinstance(self.model, ModelName):
+        model: str | Unset = UNSET
+        if not isinstance(self.model, Unset):
             model = self.model.value
-        else:
-            model = self.model
 
         angle_unit: str | Unset = UNSET
         if not isinstance(self.angle_unit, Unset):
@@ -113,15 +104,13 @@ class VelocityRequest:
 
         check_limits = self.check_limits
 
-        tool: dict[str, Any] | None | Unset
+        tool: dict[str, Any] | Unset
         if isinstance(self.tool, Unset):
             tool = UNSET
         elif isinstance(self.tool, PoseIn):
             tool = self.tool.to_dict()
-        elif isinstance(self.tool, PosePerArm):
-            tool = self.tool.to_dict()
         else:
-            tool = self.tool
+            tool = self.tool.to_dict()
 
         expressed_in: str | Unset = UNSET
         if not isinstance(self.expressed_in, Unset):
@@ -250,39 +239,19 @@ class VelocityRequest:
         else:
             arm = ArmSelection(_arm)
 
-        def _parse_frame(data: object) -> FrameName | None | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            try:
-                if not isinstance(data, str):
-                    raise TypeError()
-                frame_type_0 = FrameName(data)
+        _frame = d.pop("frame", UNSET)
+        frame: FrameName | Unset
+        if isinstance(_frame, Unset):
+            frame = UNSET
+        else:
+            frame = FrameName(_frame)
 
-                return frame_type_0
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            return cast(FrameName | None | Unset, data)
-
-        frame = _parse_frame(d.pop("frame", UNSET))
-
-        def _parse_model(data: object) -> ModelName | None | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            try:
-                if not isinstance(data, str):
-                    raise TypeError()
-                model_type_0 = ModelName(data)
-
-                return model_type_0
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            return cast(ModelName | None | Unset, data)
-
-        model = _parse_model(d.pop("model", UNSET))
+        _model = d.pop("model", UNSET)
+        model: ModelName | Unset
+        if isinstance(_model, Unset):
+            model = UNSET
+        else:
+            model = ModelName(_model)
 
         _angle_unit = d.pop("angle_unit", UNSET)
         angle_unit: AngleUnit | Unset
@@ -293,9 +262,7 @@ class VelocityRequest:
 
         check_limits = d.pop("check_limits", UNSET)
 
-        def _parse_tool(data: object) -> None | PoseIn | PosePerArm | Unset:
-            if data is None:
-                return data
+        def _parse_tool(data: object) -> PoseIn | PosePerArm | Unset:
             if isinstance(data, Unset):
                 return data
             try:
@@ -306,15 +273,11 @@ class VelocityRequest:
                 return componentsschemas_pose_or_per_arm_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            try:
-                if not isinstance(data, dict):
-                    raise TypeError()
-                componentsschemas_pose_or_per_arm_type_1 = PosePerArm.from_dict(data)
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_pose_or_per_arm_type_1 = PosePerArm.from_dict(data)
 
-                return componentsschemas_pose_or_per_arm_type_1
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            return cast(None | PoseIn | PosePerArm | Unset, data)
+            return componentsschemas_pose_or_per_arm_type_1
 
         tool = _parse_tool(d.pop("tool", UNSET))
 
