@@ -381,3 +381,140 @@ async fn bad_both_arm_torque_options_are_422_at_the_field() {
     let detail = answer["errors"][0]["detail"].as_str().unwrap();
     assert!(detail.contains("right_") && detail.contains("waypoint 0 to 1"), "{detail}");
 }
+
+const TUCKED_L: [f64; 7] = [-1.0, -2.07, 3.0, 2.55, 0.0, 0.01, 0.0];
+const TUCKED_R: [f64; 7] = [1.0, -2.07, -3.0, 2.55, 0.0, 0.01, 0.0];
+
+/// The pairs POST /collision finds in contact at `joints` (`{"left", "right"}`), sorted.
+async fn colliding_pairs(app: &TestApp, joints: &Value) -> Vec<(String, String)> {
+    let (status, body) = app.post("/collision", &json!({"joints": joints})).await;
+    assert_eq!(status, 200, "{body}");
+    let mut out: Vec<(String, String)> = body["colliding"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| {
+            let (a, b) = (c["a"].as_str().unwrap().to_string(), c["b"].as_str().unwrap().to_string());
+            if a <= b { (a, b) } else { (b, a) }
+        })
+        .collect();
+    out.sort();
+    out
+}
+
+#[tokio::test]
+async fn both_arm_motions_are_checked_for_collisions_of_the_whole_robot() {
+    let app = spawn_app().await;
+    // A small motion near the untucked pose is free, with every profile.
+    let w = waypoints();
+    let wire: Vec<Value> = w.iter().map(|p| json!({"left": p.left, "right": p.right})).collect();
+    for profile in ["quintic", "time_optimal"] {
+        let (status, body) = app
+            .post(
+                "/trajectory",
+                &json!({"arm": "both", "waypoints": wire, "profile": profile, "check_collisions": true}),
+            )
+            .await;
+        assert_eq!(status, 200, "{profile}: {body}");
+        assert_eq!(body["collision_free"], true, "{profile}: {body}");
+        assert_eq!(body["collisions"], json!([]), "{profile}");
+    }
+    // Untucked to the SDK's tucked pose: the elbows end inside the head spheres. Every pair in
+    // contact at the end has its first contact listed, no later than the end, on segment 0.
+    let tuck = json!([{"left": QL, "right": QR}, {"left": TUCKED_L, "right": TUCKED_R}]);
+    let (status, body) = app
+        .post(
+            "/trajectory",
+            &json!({"arm": "both", "waypoints": tuck, "profile": "quintic", "check_collisions": true}),
+        )
+        .await;
+    assert_eq!(status, 200, "{body}");
+    assert_eq!(body["collision_free"], false, "{body}");
+    let duration = body["duration"].as_f64().unwrap();
+    let listed: Vec<(String, String, f64)> = body["collisions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| {
+            assert_eq!(c["segment"], 0, "{c}");
+            let (a, b) = (c["a"].as_str().unwrap().to_string(), c["b"].as_str().unwrap().to_string());
+            let (a, b) = if a <= b { (a, b) } else { (b, a) };
+            (a, b, c["time"].as_f64().unwrap())
+        })
+        .collect();
+    let at_end = colliding_pairs(&app, &json!({"left": TUCKED_L, "right": TUCKED_R})).await;
+    assert!(at_end.len() >= 2, "{at_end:?}");
+    for (a, b) in &at_end {
+        let hit = listed.iter().find(|(x, y, _)| x == a && y == b);
+        assert!(hit.is_some_and(|h| h.2 <= duration + 1e-9), "{a}–{b} not listed: {listed:?}");
+    }
+    let times: Vec<f64> = listed.iter().map(|l| l.2).collect();
+    assert!(times.windows(2).all(|p| p[0] <= p[1]), "by time: {times:?}");
+    // Those first contacts are contacts: the pose sampled (every 1 ms) just after each one's
+    // time has the pair in contact by POST /collision, and 20 ms before it does not.
+    let (status, fine) = app
+        .post("/trajectory", &json!({"arm": "both", "waypoints": tuck, "profile": "quintic", "dt": 0.001}))
+        .await;
+    assert_eq!(status, 200, "{fine}");
+    let positions = fine["positions"].as_array().unwrap();
+    for (a, b) in &at_end {
+        let t = listed.iter().find(|(x, y, _)| x == a && y == b).unwrap().2;
+        let after = ((t / 0.001).ceil() as usize).min(positions.len() - 1);
+        let now = colliding_pairs(&app, &positions[after]).await;
+        assert!(now.contains(&(a.clone(), b.clone())), "{a}–{b} at {t} s: {now:?}");
+        let before = colliding_pairs(&app, &positions[after.saturating_sub(20)]).await;
+        assert!(!before.contains(&(a.clone(), b.clone())), "{a}–{b} 20 ms before {t} s: {before:?}");
+    }
+    // with on_collision reject: a 422 at the segment of the first contact
+    let (status, answer) = app
+        .post(
+            "/trajectory",
+            &json!({"arm": "both", "waypoints": tuck, "check_collisions": true, "on_collision": "reject"}),
+        )
+        .await;
+    assert_problem(status, &answer, 422, Some("/waypoints/0"));
+    // A carry with the hands 0.4 m apart (at box_start's 0.3 m the fingers touch, and the
+    // check says so): free as it is, and a ball where the left hand ends its line meets it.
+    let (_, _, tight) = box_start(&app).await;
+    let touching = json!({"arm": "both", "path": "cartesian", "start": box_start(&app).await.0,
+                          "relative_pose": tight, "check_collisions": true,
+                          "waypoints": [pose_json([0.75, 0.15, 0.1], std::f64::consts::FRAC_PI_2)]});
+    let (status, body) = app.post("/trajectory", &touching).await;
+    assert_eq!(status, 200, "{body}");
+    assert_eq!(body["collision_free"], false, "{body}");
+    assert!(body["collisions"][0]["a"].as_str().unwrap().contains("finger"), "{}", body["collisions"]);
+    let left = pose_json([0.75, 0.15, 0.05], std::f64::consts::FRAC_PI_2);
+    let rel = pose_json([0.0, 0.0, 0.4], std::f64::consts::PI);
+    let (status, ik) = app
+        .post(
+            "/ik",
+            &json!({"arm": "both", "target": {"left": left}, "relative_pose": rel, "random_seed": 1,
+                    "avoid_collisions": true, "timeout_ms": 1000}),
+        )
+        .await;
+    assert_eq!(status, 200, "{ik}");
+    assert_eq!(ik["status"], "solved", "{ik}");
+    let start = ik["solutions"][0]["joints"].clone();
+    let end = [0.75, 0.15, 0.35];
+    let carry = json!({"arm": "both", "path": "cartesian", "start": start, "relative_pose": rel,
+                       "waypoints": [pose_json(end, std::f64::consts::FRAC_PI_2)], "check_collisions": true});
+    let (status, free) = app.post("/trajectory", &carry).await;
+    assert_eq!(status, 200, "{free}");
+    assert_eq!(free["collision_free"], true, "{}", free["collisions"]);
+    let mut blocked = carry.clone();
+    blocked["obstacles"] = json!([{"name": "ball", "shape": "sphere", "radius": 0.04,
+                                   "pose": {"position": {"x": end[0], "y": end[1], "z": end[2]}}}]);
+    let (status, hit) = app.post("/trajectory", &blocked).await;
+    assert_eq!(status, 200, "{hit}");
+    assert_eq!(hit["collision_free"], false, "{hit}");
+    let first = &hit["collisions"][0];
+    assert!(first["a"] == "ball" || first["b"] == "ball", "{first}");
+    // other_arm has no meaning when both arms move
+    let (status, answer) = app
+        .post(
+            "/trajectory",
+            &json!({"arm": "both", "waypoints": wire, "check_collisions": true, "other_arm": QR}),
+        )
+        .await;
+    assert_problem(status, &answer, 422, Some("/other_arm"));
+}

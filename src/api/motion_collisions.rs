@@ -14,7 +14,7 @@ use super::error::{ApiError, Errors};
 use super::wire::{AngleUnit, JointInput, JointVectorSchema};
 use crate::collision::query::{Party, RobotState, Scene, Scratch};
 use crate::collision::{CollisionModel, untucked};
-use crate::model::{JointVector, Side};
+use crate::model::{JointVector, N_JOINTS, Side};
 use crate::trajectory::collisions::{ChordStop, MotionReport, MotionScene, attached_reach};
 
 /// What to do when the motion collides.
@@ -92,7 +92,8 @@ pub struct MotionCollisions {
     model: std::sync::Arc<CollisionModel>,
     world: WorldInput,
     rest: RobotState,
-    side: Side,
+    /// The arm that moves (`None`: both).
+    side: Option<Side>,
     /// `on_collision` is `reject`.
     pub reject: bool,
 }
@@ -122,13 +123,14 @@ impl MotionCollisionOptions {
         }
     }
 
-    /// Validates the options for a motion of `side` (errors point at the request's root); `None`
-    /// when `check_collisions` is off (then no other option may be given). `reject_ok`: the
-    /// endpoint takes `"on_collision": "reject"`.
+    /// Validates the options for a motion of `side` (`None`: both arms, which take no
+    /// `other_arm`; errors point at the request's root); `None` when `check_collisions` is off
+    /// (then no other option may be given). `reject_ok`: the endpoint takes
+    /// `"on_collision": "reject"`.
     pub fn validate(
         &self,
         state: &AppState,
-        side: Side,
+        side: Option<Side>,
         unit: AngleUnit,
         check_limits: bool,
         reject_ok: bool,
@@ -162,17 +164,25 @@ impl MotionCollisionOptions {
             &self.allowed_pairs,
             errors,
         );
-        let other = match side {
-            Side::Left => Side::Right,
-            Side::Right => Side::Left,
-        };
         let mut rest = RobotState::default();
-        *rest.arm_mut(other) = match &self.other_arm {
-            Some(v) => errors
-                .take(v.positions(|| "/other_arm".into(), state.robot.arm(other), unit, check_limits))
-                .unwrap_or(untucked(other)),
-            None => untucked(other),
-        };
+        match side {
+            Some(side) => {
+                let other = match side {
+                    Side::Left => Side::Right,
+                    Side::Right => Side::Left,
+                };
+                *rest.arm_mut(other) = match &self.other_arm {
+                    Some(v) => errors
+                        .take(v.positions(|| "/other_arm".into(), state.robot.arm(other), unit, check_limits))
+                        .unwrap_or(untucked(other)),
+                    None => untucked(other),
+                };
+            }
+            None if self.other_arm.is_some() => {
+                errors.push("/other_arm", "with \"arm\": \"both\" both arms move: there is no other arm");
+            }
+            None => {}
+        }
         rest.head_pan = match self.head_pan.map(|v| unit.to_rad(v)) {
             None => 0.0,
             Some(v) if v.is_finite() && v.abs() <= 10.0 => v,
@@ -206,8 +216,14 @@ impl MotionCollisions {
     }
 
     fn motion<'s, 'm>(&self, scene: &'s Scene<'m>) -> MotionScene<'s, 'm> {
-        let mut motion =
-            MotionScene::new(scene, self.side, self.rest, attached_reach(&self.world.attached, self.side));
+        // With both arms moving, the side only names the arm of `check`; the reach covers both hands.
+        let side = self.side.unwrap_or(Side::Left);
+        let reach = match self.side {
+            Some(side) => attached_reach(&self.world.attached, side),
+            None => attached_reach(&self.world.attached, Side::Left)
+                .max(attached_reach(&self.world.attached, Side::Right)),
+        };
+        let mut motion = MotionScene::new(scene, side, self.rest, reach);
         motion.allowed = self.world.allowed.clone();
         motion.deadline = Some(std::time::Instant::now() + CHECK_BUDGET);
         motion
@@ -255,6 +271,35 @@ impl MotionCollisions {
     }
 
     /// Checks the motion through samples `q` at `times` (joined by joint-space chords).
+    /// Both arms' motion `q_at(t)` (left s0…w2, then right), `t ∈ [0, duration]` \[s\], whose
+    /// joint speeds never exceed `joint_speed` \[rad/s\], left then right.
+    pub fn check_both(
+        &self,
+        duration: f64,
+        joint_speed: &[f64; 2 * N_JOINTS],
+        mut q_at: impl FnMut(f64) -> [f64; 2 * N_JOINTS],
+        segment_at: impl FnMut(f64) -> usize,
+    ) -> CollisionAnswer {
+        let scene = self.scene();
+        let motion = self.motion(&scene);
+        let mut scratch = Scratch::new(&self.model);
+        let speed: [JointVector; 2] =
+            [std::array::from_fn(|k| joint_speed[k]), std::array::from_fn(|k| joint_speed[N_JOINTS + k])];
+        let point_speed = motion.bounds.point_speed(&speed, 0.0);
+        let head_pan = self.rest.head_pan;
+        let state_at = |t: f64| {
+            let q = q_at(t);
+            RobotState {
+                left: std::array::from_fn(|k| q[k]),
+                right: std::array::from_fn(|k| q[N_JOINTS + k]),
+                head_pan,
+            }
+        };
+        let report =
+            motion.check_states(&mut scratch, duration, point_speed, state_at, segment_at, self.reject);
+        self.answer(&scene, &report, true)
+    }
+
     pub fn check_samples(&self, times: &[f64], q: &[JointVector]) -> CollisionAnswer {
         let scene = self.scene();
         let motion = self.motion(&scene);

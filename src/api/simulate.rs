@@ -421,7 +421,8 @@ impl Endpoint for SimulateOp {
                 errors.push("/sample_dt", "sample_dt must be a positive number of seconds");
             }
         }
-        let collisions = req.collisions.validate(state, c.side(), c.unit, c.check_limits, false, &mut errors);
+        let collisions =
+            req.collisions.validate(state, Some(c.side()), c.unit, c.check_limits, false, &mut errors);
         errors.finish()?;
         let (Some(v0), Some(gravity)) = (v0, gravity) else { return Err(ApiError::internal()) };
         let model = dynamics_model(&arm, gravity, payload.as_ref())?;

@@ -1006,8 +1006,7 @@ impl Endpoint for TrajectoryOp {
         let mut errors = Errors::default();
         let c = req.common.validate(Takes { both_arms: true, ..Takes::ONE_ARM }, &mut errors);
         if c.both {
-            // Collision checks and smoothing are for one arm (not yet for both as one path).
-            req.collisions.refuse("is for one arm: not yet with \"arm\": \"both\"", &mut errors);
+            // Smoothing is for one arm (not yet for both as one path).
             if req.jerk_limit.is_some() {
                 errors.push("/jerk_limit", "jerk_limit is for one arm: not yet with \"arm\": \"both\"");
             }
@@ -1128,7 +1127,8 @@ impl Endpoint for TrajectoryOp {
         {
             errors.push("/jerk_limit", e.to_string());
         }
-        let collisions = req.collisions.validate(state, c.side(), unit, c.check_limits, true, &mut errors);
+        let collisions =
+            req.collisions.validate(state, Some(c.side()), unit, c.check_limits, true, &mut errors);
         errors.finish()?;
         let (Some(spec), Some(seed), Some(gravity)) = (spec, seed, gravity) else {
             return Err(ApiError::internal());

@@ -25,6 +25,7 @@ use super::dynamics::dynamics_model;
 use super::endpoint::Reply;
 use super::error::{ApiError, Errors};
 use super::ik_both::{JointsPerArm, PoseErrorOut, PosesPerArm};
+use super::motion_collisions::{CollisionAnswer, CollisionOut, MotionCollisions};
 use super::trajectory::{
     CARTESIAN_BUDGET, DEFAULT_ANGULAR_RESOLUTION, DEFAULT_MAX_ANGULAR_SPEED, DEFAULT_MAX_DEVIATION,
     DEFAULT_MAX_LINEAR_SPEED, DEFAULT_RESOLUTION, EffortReport, JointTrajectoryOut, LimitStretch,
@@ -161,6 +162,13 @@ pub struct TrajectoryBothResponse {
     /// the timing).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub notes: Vec<String>,
+    /// With `check_collisions`: the first contact of each pair along the motion of both arms
+    /// (against each other, the body, the head, `obstacles`, `attached`), by time.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub collisions: Option<Vec<CollisionOut>>,
+    /// With `check_collisions`: no contact along the whole motion.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub collision_free: Option<bool>,
 }
 
 /// Each arm's torques against its effort limits.
@@ -218,6 +226,8 @@ pub struct TrajectoryBothJob {
     effort_limits: bool,
     /// Each arm's rigid-body model, with torques or effort limits.
     dynamics: Option<BothArms>,
+    /// With `check_collisions`.
+    collisions: Option<MotionCollisions>,
 }
 
 /// Both arms' values of a 14-vector, in `unit`.
@@ -554,6 +564,7 @@ pub fn validate(
         })
     };
     let limits = caps(&req, robot, unit, &mut errors);
+    let collisions = req.collisions.validate(state, None, unit, c.check_limits, true, &mut errors);
     let dt = req.dt.unwrap_or(super::trajectory::DEFAULT_DT);
     if !(dt.is_finite() && dt >= MIN_DT) {
         errors.push("/dt", format!("dt must be at least {MIN_DT} s"));
@@ -590,7 +601,46 @@ pub fn validate(
         with_torques,
         effort_limits: req.effort_limits,
         dynamics,
+        collisions,
     })
+}
+
+/// The collision check of a planned both-arm trajectory at its joint-speed bound (the closed-form
+/// peaks of rest-to-rest scalings, the time-optimal profile's own bound, the joint caps of a
+/// Cartesian path), or the 422 of `on_collision: reject` at the segment of the first contact.
+fn check_collisions(
+    c: &MotionCollisions,
+    tr: &BothArmsTrajectory,
+    limits: &TimingLimits<DUAL_JOINTS>,
+) -> Result<CollisionAnswer, ApiError> {
+    let speed: DualJointVector = match tr {
+        BothArmsTrajectory::Segments(t) => t.peaks().0,
+        BothArmsTrajectory::Optimal(t) => {
+            let bound = t.joint_speed_bound();
+            std::array::from_fn(|k| bound[k].min(1.01 * limits.velocity[k]))
+        }
+        BothArmsTrajectory::Path(_) => std::array::from_fn(|k| 1.01 * limits.velocity[k]),
+    };
+    if !speed.iter().all(|v| v.is_finite()) {
+        return Err(ApiError::invalid_field(
+            "/check_collisions",
+            "a joint without a velocity limit has no speed bound: a collision check needs one",
+        ));
+    }
+    // The polyline segment at `t`: the time-optimal path knows it; otherwise the waypoint times.
+    let mut times = tr.waypoint_times();
+    if !matches!(tr, BothArmsTrajectory::Path(_)) {
+        times.remove(0);
+    }
+    let segment_at = |t: f64| match tr {
+        BothArmsTrajectory::Optimal(o) => o.segment_at(t),
+        _ => times.partition_point(|w| *w < t).min(times.len().saturating_sub(1)),
+    };
+    let answer = c.check_both(tr.duration(), &speed, |t| tr.sample(t).q, segment_at);
+    match c.rejection(&answer) {
+        Some(e) => Err(e),
+        None => Ok(answer),
+    }
 }
 
 /// Plans, samples and writes the answer.
@@ -662,6 +712,10 @@ pub fn answer(job: TrajectoryBothJob) -> Result<Reply, ApiError> {
     };
     let duration = tr.duration();
     check_sampling(duration, job.dt, "/dt", MAX_SAMPLES)?;
+    let collision = match &job.collisions {
+        Some(c) => Some(check_collisions(c, &tr, &job.limits)?),
+        None => None,
+    };
     let s = both_arms::sample(&tr, job.dt, MAX_SAMPLES).ok_or_else(ApiError::internal)?;
     let unit = job.unit;
     if job.format == OutputFormat::Csv {
@@ -746,6 +800,13 @@ pub fn answer(job: TrajectoryBothJob) -> Result<Reply, ApiError> {
         }
     };
     let mut notes = Vec::new();
+    let (collisions, collision_free) = match collision {
+        Some(c) => {
+            notes.extend(c.note);
+            (Some(c.collisions), Some(c.collision_free))
+        }
+        None => (None, None),
+    };
     let mut limited_by = None;
     if let (true, BothArmsTrajectory::Optimal(t)) = (job.effort_limits, &tr) {
         notes.push(format!("effort limits: {S1_SPRING_NOTE}"));
@@ -823,6 +884,8 @@ pub fn answer(job: TrajectoryBothJob) -> Result<Reply, ApiError> {
         effort: effort_out,
         limited_by,
         notes,
+        collisions,
+        collision_free,
         hand_path,
         joint_trajectory,
     };

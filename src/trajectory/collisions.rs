@@ -143,10 +143,26 @@ impl<'s, 'm> MotionScene<'s, 'm> {
         duration: f64,
         joint_speed: &JointVector,
         mut q_at: impl FnMut(f64) -> JointVector,
+        segment_at: impl FnMut(f64) -> usize,
+        first_only: bool,
+    ) -> MotionReport {
+        let point_speed = self.point_speed(joint_speed);
+        self.check_states(scratch, duration, point_speed, |t| self.state(&q_at(t)), segment_at, first_only)
+    }
+
+    /// [`Self::check`] for a motion of the whole robot, `state_at(t)` (both arms and the head),
+    /// no point of which moves faster than `point_speed` \[m/s\] (see
+    /// [`SweepBounds::point_speed`]).
+    pub fn check_states(
+        &self,
+        scratch: &mut Scratch,
+        duration: f64,
+        point_speed: f64,
+        mut state_at: impl FnMut(f64) -> RobotState,
         mut segment_at: impl FnMut(f64) -> usize,
         first_only: bool,
     ) -> MotionReport {
-        let point_speed = self.point_speed(joint_speed).max(1e-9);
+        let point_speed = point_speed.max(1e-9);
         let min_step = MIN_GAP / point_speed;
         let duration = duration.max(0.0);
         let mut report = MotionReport { point_speed, ..MotionReport::default() };
@@ -162,7 +178,7 @@ impl<'s, 'm> MotionScene<'s, 'm> {
                 report.truncated = true;
                 break;
             }
-            let state = self.state(&q_at(t.min(duration)));
+            let state = state_at(t.min(duration));
             let scene = rebuilt.as_ref().unwrap_or(self.scene);
             scene.update(scratch, &state);
             report.checks += 1;
