@@ -15,6 +15,7 @@ from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
     from ..models.both_stopped_by import BothStoppedBy
+    from ..models.collision_out import CollisionOut
     from ..models.effort_per_arm import EffortPerArm
     from ..models.joint_trajectory_per_arm import JointTrajectoryPerArm
     from ..models.joints_per_arm import JointsPerArm
@@ -70,6 +71,10 @@ class TrajectoryBothResponse:
         notes (list[str] | Unset): Remarks on the answer (with `effort_limits`: the S1-spring caveat, and where s1
             limits
             the timing).
+        collisions (list[CollisionOut] | None | Unset): With `check_collisions`: the first contact of each pair along
+            the motion of both arms
+            (against each other, the body, the head, `obstacles`, `attached`), by time.
+        collision_free (bool | None | Unset): With `check_collisions`: no contact along the whole motion.
     """
 
     arm: BothArmsName
@@ -101,6 +106,8 @@ class TrajectoryBothResponse:
     effort: EffortPerArm | None | Unset = UNSET
     limited_by: LimitStretchesPerArm | None | Unset = UNSET
     notes: list[str] | Unset = UNSET
+    collisions: list[CollisionOut] | None | Unset = UNSET
+    collision_free: bool | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -240,6 +247,24 @@ class TrajectoryBothResponse:
         if not isinstance(self.notes, Unset):
             notes = self.notes
 
+        collisions: list[dict[str, Any]] | None | Unset
+        if isinstance(self.collisions, Unset):
+            collisions = UNSET
+        elif isinstance(self.collisions, list):
+            collisions = []
+            for collisions_type_0_item_data in self.collisions:
+                collisions_type_0_item = collisions_type_0_item_data.to_dict()
+                collisions.append(collisions_type_0_item)
+
+        else:
+            collisions = self.collisions
+
+        collision_free: bool | None | Unset
+        if isinstance(self.collision_free, Unset):
+            collision_free = UNSET
+        else:
+            collision_free = self.collision_free
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -285,12 +310,17 @@ class TrajectoryBothResponse:
             field_dict["limited_by"] = limited_by
         if notes is not UNSET:
             field_dict["notes"] = notes
+        if collisions is not UNSET:
+            field_dict["collisions"] = collisions
+        if collision_free is not UNSET:
+            field_dict["collision_free"] = collision_free
 
         return field_dict
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.both_stopped_by import BothStoppedBy  # noqa: PLC0415
+        from ..models.collision_out import CollisionOut  # noqa: PLC0415
         from ..models.effort_per_arm import EffortPerArm  # noqa: PLC0415
         from ..models.joint_trajectory_per_arm import JointTrajectoryPerArm  # noqa: PLC0415
         from ..models.joints_per_arm import JointsPerArm  # noqa: PLC0415
@@ -507,6 +537,37 @@ class TrajectoryBothResponse:
 
         notes = cast(list[str], d.pop("notes", UNSET))
 
+        def _parse_collisions(data: object) -> list[CollisionOut] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                collisions_type_0 = []
+                _collisions_type_0 = data
+                for collisions_type_0_item_data in _collisions_type_0:
+                    collisions_type_0_item = CollisionOut.from_dict(collisions_type_0_item_data)
+
+                    collisions_type_0.append(collisions_type_0_item)
+
+                return collisions_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[CollisionOut] | None | Unset, data)
+
+        collisions = _parse_collisions(d.pop("collisions", UNSET))
+
+        def _parse_collision_free(data: object) -> bool | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(bool | None | Unset, data)
+
+        collision_free = _parse_collision_free(d.pop("collision_free", UNSET))
+
         trajectory_both_response = cls(
             arm=arm,
             frame=frame,
@@ -537,6 +598,8 @@ class TrajectoryBothResponse:
             effort=effort,
             limited_by=limited_by,
             notes=notes,
+            collisions=collisions,
+            collision_free=collision_free,
         )
 
         trajectory_both_response.additional_properties = d
