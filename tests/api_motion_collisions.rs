@@ -297,7 +297,10 @@ async fn bad_collision_and_smoothing_options_are_422_with_pointers() {
         (json!({"waypoints": w, "profile": "time_optimal", "jerk_limit": 0}), "/jerk_limit"),
         (json!({"waypoints": w, "profile": "time_optimal", "jerk_limit": 1}), "/jerk_limit"),
         (json!({"waypoints": w, "profile": "time_optimal", "jerk_limit": [1, 2]}), "/jerk_limit"),
-        (json!({"arm": "both", "waypoints": w14, "check_collisions": true}), "/check_collisions"),
+        (
+            json!({"arm": "both", "waypoints": w14, "check_collisions": true, "other_arm": [0, 0, 0, 0, 0, 0, 0]}),
+            "/other_arm",
+        ),
         (
             json!({"arm": "both", "waypoints": w14, "profile": "time_optimal", "jerk_limit": 100}),
             "/jerk_limit",
