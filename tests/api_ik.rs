@@ -247,3 +247,22 @@ async fn degenerate_and_invalid_requests_are_rejected() {
         .unwrap();
     assert_eq!(res.status().as_u16(), 400);
 }
+
+#[tokio::test]
+async fn a_target_at_the_edge_of_f64_gets_a_finite_error_not_null() {
+    // Found by schemathesis: the squares of a 1.8e308 m offset overflowed, and the closest
+    // pose's position_error was written as null.
+    let app = spawn_app().await;
+    let far = json!({"position": {"x": -1.7976931348623157e308, "y": 0.0, "z": 1.0e15}, "rpy": [0, 0, 0]});
+    for body in [json!({"target": far, "refine": true}), json!({"arm": "both", "target": {"left": far}})] {
+        let (status, answer) = app.post("/ik", &body).await;
+        assert_eq!(status, 200, "{answer}");
+        assert_eq!(answer["status"], "no_solution", "{answer}");
+        let closest = &answer["closest"];
+        let e = closest["position_error"]
+            .as_f64()
+            .or_else(|| closest["target_error"]["left"]["position"].as_f64())
+            .unwrap_or_else(|| panic!("no finite position error: {closest}"));
+        assert!(e.is_finite() && e >= 1.7976931348623157e308 * 0.999_999, "{e}");
+    }
+}

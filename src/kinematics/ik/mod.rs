@@ -156,7 +156,13 @@ pub struct IkOutcome {
 /// Position and orientation error of `x_base_ee` against `x_base_target`: `(|Δp|, angle)`,
 /// \[m\] and \[rad\].
 pub fn pose_errors(x_base_target: &Se3, x_base_ee: &Se3) -> (f64, f64) {
-    let dp = (x_base_target.translation - x_base_ee.translation).norm();
+    let d = x_base_target.translation - x_base_ee.translation;
+    let mut dp = d.norm();
+    if dp.is_infinite() {
+        // A target so far away that the squares overflow: scale by the largest component.
+        let m = d.amax();
+        dp = m * (d / m).norm();
+    }
     let w = rotation_error_vector(&x_base_target.rotation, &x_base_ee.rotation);
     (dp, w.norm())
 }
