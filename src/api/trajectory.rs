@@ -788,6 +788,18 @@ pub fn check_sampling(duration: f64, dt: f64, pointer: &str, max_samples: usize)
     }
 }
 
+/// The note saying where s1's effort limit bounds the timing (`stretches`: each as its text),
+/// if it does anywhere.
+pub fn s1_bound_note(stretches: &[String]) -> Option<String> {
+    (!stretches.is_empty()).then(|| {
+        format!(
+            "s1's effort limit bounds the timing at {}; the real arm's S1 springs carry part of that load, \
+             so the real robot could move faster there",
+            stretches.join(", ")
+        )
+    })
+}
+
 /// The effort report of the core ([`effort::effort_report`]) as the answer shows it.
 pub fn effort_report(times: &[f64], torques: &[JointVector], limit: &JointVector) -> EffortReport {
     let r = effort::effort_report(times, torques, limit);
@@ -1358,13 +1370,7 @@ impl Endpoint for TrajectoryOp {
                         .filter(|l| l.joint == "s1")
                         .map(|l| format!("{:.3}–{:.3} s", l.from, l.to))
                         .collect();
-                    if !s1.is_empty() {
-                        notes.push(format!(
-                            "s1's effort limit bounds the timing at {}; the real arm's S1 springs carry part of \
-                             that load, so the real robot could move faster there",
-                            s1.join(", ")
-                        ));
-                    }
+                    notes.extend(s1_bound_note(&s1));
                     limited_by = Some(stretches);
                 }
             }

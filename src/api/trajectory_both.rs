@@ -31,7 +31,7 @@ use super::trajectory::{
     DEFAULT_MAX_LINEAR_SPEED, DEFAULT_RESOLUTION, EffortReport, JointTrajectoryOut, LimitStretch,
     MAX_POSE_WAYPOINTS, MAX_SAMPLES, MAX_WAYPOINTS, MIN_DT, MIN_RESOLUTION, OutputFormat, PathKind,
     ProfileName, S1_SPRING_NOTE, TrajectoryInclude, TrajectoryRequest, check_sampling, effort_report,
-    parse_caps, parse_gravity, positive, time_optimal_error,
+    parse_caps, parse_gravity, positive, s1_bound_note, time_optimal_error,
 };
 use super::wire::pointer::join as join_pointer;
 use super::wire::{
@@ -826,18 +826,12 @@ pub fn answer(job: TrajectoryBothJob) -> Result<Reply, ApiError> {
             .filter(|l| l.kind == LimitKind::Effort && l.joint % N_JOINTS == 1)
             .map(|l| format!("{} {:.3}–{:.3} s", full_name(l.joint), l.from, l.to))
             .collect();
-        if !s1.is_empty() {
-            notes.push(format!(
-                "s1's effort limit bounds the timing at {}; the real arm's S1 springs carry part of that \
-                 load, so the real robot could move faster there",
-                s1.join(", ")
-            ));
-        }
+        notes.extend(s1_bound_note(&s1));
         limited_by = Some(per_arm);
     }
     let effort_out = torques.as_ref().filter(|_| job.with_torques).map(|t| {
         let (l, r): (Vec<JointVector>, Vec<JointVector>) =
-            t.iter().map(|tau| (split(tau).left, split(tau).right)).unzip();
+            t.iter().map(split).map(|p| (p.left, p.right)).unzip();
         let e = split(&effort);
         EffortPerArm {
             left: effort_report(&s.times, &l, &e.left),
