@@ -36,6 +36,7 @@
 
 pub mod batch;
 pub mod bvh;
+pub mod grid;
 pub mod ik;
 pub mod mesh;
 pub mod narrow;

@@ -12,6 +12,7 @@ use parry3d_f64::query::epa::EPA;
 use parry3d_f64::query::gjk::{self, CsoPoint, GJKResult, VoronoiSimplex};
 
 use super::bvh::Bvh;
+use super::grid::DistanceGrid;
 use super::shape::{Placed, Shape, ShapeInFrame};
 use parry3d_f64::shape::{TriMesh, Triangle};
 
@@ -26,6 +27,8 @@ pub struct SolidMesh {
     normals: Vec<[f64; 3]>,
     /// ... and a tree of their boxes, for the contact, distance and depth queries.
     tree: Bvh,
+    /// The sampled signed distance: bounds that settle the clear cases first.
+    pub grid: Option<DistanceGrid>,
 }
 
 impl std::fmt::Debug for SolidMesh {
@@ -77,7 +80,9 @@ impl SolidMesh {
             let hi = t.a.max(t.b).max(t.c);
             (i as u32, [lo.x, lo.y, lo.z], [hi.x, hi.y, hi.z])
         }));
-        SolidMesh { trimesh, triangles, normals, tree }
+        let mut mesh = SolidMesh { trimesh, triangles, normals, tree, grid: None };
+        mesh.grid = super::grid::stored(&mesh);
+        mesh
     }
 
     /// Bounds of the penetration depth of a shape and triangle `t` \[m\]: below, how deep a
@@ -104,6 +109,108 @@ impl SolidMesh {
         let hi = p.to_base(&shape.support(p.dir_to_local(&n)));
         let low = p.to_base(&shape.support(p.dir_to_local(&n.map(|v| -v))));
         (lo, (dot(&n, &hi) - c).min(c - dot(&n, &low)).max(lo))
+    }
+
+    /// The signed distance of a base-frame point to the solid (negative inside) and the nearest
+    /// surface point \[m\]: the nearest triangle by the mesh's tree; the side from the distance
+    /// grid where its bounds tell, else from [`SolidMesh::contains`].
+    pub fn point_signed_distance(&self, p: &[f64; 3]) -> (f64, [f64; 3]) {
+        use parry3d_f64::query::PointQuery;
+        let v = Vector::new(p[0], p[1], p[2]);
+        let q = self.trimesh.project_local_point(v, false).point;
+        let d = (q - v).length();
+        let inside = match &self.grid {
+            Some(g) if g.lower(p) > 0.0 => false,
+            Some(g) if g.upper(p).0 < 0.0 => true,
+            _ => self.contains(p),
+        };
+        (if inside { -d } else { d }, [q.x, q.y, q.z])
+    }
+
+    /// The deepest ball of a shape inside the solid: among the balls of the shape's inner capsule
+    /// (radius `r` about each point `y` of its axis, all inside the shape), the one with the
+    /// largest `r − φ(y)`, `φ` the signed distance of the point to the solid. `None` when no
+    /// such ball reaches into the solid (or the shape has no inner capsule).
+    ///
+    /// The minimum translation that separates the shape from the solid separates each of its
+    /// balls, so this depth is a lower bound of the shape's penetration depth. The axis is sampled
+    /// at most [`grid::SPACING`] apart; samples whose grid bounds cannot beat the best are
+    /// skipped, and a golden-section search refines the best one between its neighbours.
+    pub fn deepest_ball(&self, pa: &Placed) -> Option<Witness> {
+        let g = self.grid.as_ref()?;
+        if pa.inner_r < 0.0 {
+            return None;
+        }
+        let (a, b, r) = (pa.inner_a, pa.inner_b, pa.inner_r);
+        let d = sub(&b, &a);
+        let len = dot(&d, &d).sqrt();
+        let steps = (len / super::grid::SPACING).ceil().max(1.0) as usize;
+        let at = |t: f64| lerp(&a, &d, t);
+        // Grid bounds of r − φ at each sample: the best is at least the largest lower bound.
+        let mut floor = f64::NEG_INFINITY;
+        for k in 0..=steps {
+            let y = at(k as f64 / steps as f64);
+            floor = floor.max(r - g.upper(&y).0);
+        }
+        let mut best: Option<(f64, f64, [f64; 3])> = None;
+        for k in 0..=steps {
+            let t = k as f64 / steps as f64;
+            let y = at(t);
+            if r - g.lower(&y) < floor || best.is_some_and(|(depth, _, _)| r - g.lower(&y) <= depth) {
+                continue;
+            }
+            let (phi, q) = self.point_signed_distance(&y);
+            if best.is_none_or(|(depth, _, _)| r - phi > depth) {
+                best = Some((r - phi, t, q));
+            }
+        }
+        let (mut depth, t_best, mut q) = best?;
+        let mut t_at = t_best;
+        if steps > 1 || len > 0.0 {
+            // Golden-section search for the largest r − φ between the neighbouring samples.
+            let h = 1.0 / steps as f64;
+            let (mut lo, mut hi) = ((t_best - h).max(0.0), (t_best + h).min(1.0));
+            const G: f64 = 0.618_033_988_749_894_8;
+            let eval = |t: f64| {
+                let (phi, q) = self.point_signed_distance(&at(t));
+                (r - phi, q)
+            };
+            let (mut x1, mut x2) = (hi - G * (hi - lo), lo + G * (hi - lo));
+            let (mut f1, mut f2) = (eval(x1), eval(x2));
+            for _ in 0..10 {
+                if f1.0 >= f2.0 {
+                    hi = x2;
+                    (x2, f2) = (x1, f1);
+                    x1 = hi - G * (hi - lo);
+                    f1 = eval(x1);
+                } else {
+                    lo = x1;
+                    (x1, f1) = (x2, f2);
+                    x2 = lo + G * (hi - lo);
+                    f2 = eval(x2);
+                }
+            }
+            for (t, f) in [(x1, f1), (x2, f2)] {
+                if f.0 > depth {
+                    (depth, q, t_at) = (f.0, f.1, t);
+                }
+            }
+        }
+        if depth <= 0.0 {
+            return None;
+        }
+        let y = at(t_at);
+        // The ball's point deepest below the surface: from y away from q if y is inside (φ < 0,
+        // depth > r), toward q if outside.
+        let (phi, u) = {
+            let e = sub(&q, &y);
+            let n = dot(&e, &e).sqrt();
+            let u = if n > 0.0 { e.map(|v| v / n) } else { [0.0, 0.0, 1.0] };
+            (r - depth, u)
+        };
+        let s = if phi < 0.0 { -r } else { r };
+        let point_a = std::array::from_fn(|i| y[i] + s * u[i]);
+        Some(Witness { distance: -depth, point_a, point_b: q })
     }
 
     /// Whether a base-frame point is inside the mesh: outside its bounding box it is not;
@@ -342,6 +449,17 @@ impl NarrowScratch {
     /// Whether a shape is closer than `margin` to a solid mesh: it touches a triangle (within
     /// the margin), or its centre is inside the mesh.
     pub fn mesh_within(&mut self, a: &ShapeInFrame, pa: &Placed, m: &SolidMesh, margin: f64) -> bool {
+        let centre = &pa.p_base_shape;
+        if let Some(g) = &m.grid {
+            if g.segment_clear(&pa.outer_a, &pa.outer_b, pa.outer_r + margin) {
+                return false;
+            }
+            if g.upper(centre).0 < 0.0
+                || pa.inner_r >= 0.0 && g.capsule_touches(&pa.inner_a, &pa.inner_b, pa.inner_r, margin)
+            {
+                return true;
+            }
+        }
         self.gjk_calls += 1;
         let pose = pa.pose();
         let simplex = &mut self.simplex;
@@ -351,7 +469,8 @@ impl NarrowScratch {
                 GJKResult::NoIntersection(_)
             )
         });
-        touches || m.contains(&pa.p_base_shape)
+        // The inside test only where the grid cannot tell that the centre is outside.
+        touches || !m.grid.as_ref().is_some_and(|g| g.lower(centre) > 0.0) && m.contains(centre)
     }
 
     /// The signed distance of a shape to a solid mesh (`point_a` on the shape, `point_b` on the
@@ -370,10 +489,16 @@ impl NarrowScratch {
         m: &SolidMesh,
         cutoff: f64,
     ) -> Witness {
+        let far = Witness { distance: cutoff.max(0.0), point_a: pa.p_base_shape, point_b: pa.p_base_shape };
+        if m.grid
+            .as_ref()
+            .is_some_and(|g| g.segment_clear(&pa.outer_a, &pa.outer_b, pa.outer_r + cutoff.max(0.0)))
+        {
+            return far;
+        }
         self.gjk_calls += 1;
         let pose = pa.pose();
         let v = |p: Vector| [p.x, p.y, p.z];
-        let far = Witness { distance: cutoff.max(0.0), point_a: pa.p_base_shape, point_b: pa.p_base_shape };
         let nearest = |simplex: &mut VoronoiSimplex, cutoff: f64| {
             let mut best: Option<(f64, Vector, Vector)> = None;
             let mut touched = false;
@@ -400,9 +525,20 @@ impl NarrowScratch {
             });
             (best, touched)
         };
-        let (best, touched) = nearest(&mut self.simplex, cutoff.max(0.0));
+        // A contact the grid proves needs no search for the nearest triangle.
+        let proven = m.grid.as_ref().is_some_and(|g| {
+            g.upper(&pa.p_base_shape).0 < 0.0
+                || pa.inner_r >= 0.0 && g.capsule_touches(&pa.inner_a, &pa.inner_b, pa.inner_r, 0.0)
+        });
+        let (best, touched) = if proven { (None, true) } else { nearest(&mut self.simplex, cutoff.max(0.0)) };
         if touched {
-            return self.mesh_contact(a, pa, &pose, m).unwrap_or(Witness { distance: 0.0, ..far });
+            if let Some(w) = m.deepest_ball(pa).or_else(|| self.mesh_contact(a, pa, &pose, m)) {
+                return w;
+            }
+            if !proven {
+                return Witness { distance: 0.0, ..far };
+            }
+            // Proven by the grid with no triangle touched: wholly inside, below.
         }
         let inside = m.contains(&pa.p_base_shape);
         let best = match best {

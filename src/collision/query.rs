@@ -205,6 +205,10 @@ pub struct Scene<'m> {
     attached_shapes: Vec<ShapeInFrame>,
     /// Per model pair: checked in this scene.
     pair_on: Vec<bool>,
+    /// The checked pairs (indices into the model's pairs) in checking order: pairs with a solid
+    /// mesh last (their exact test is the costly one, and by then a distance query's best
+    /// distance, its reach, is small).
+    pair_order: Vec<u32>,
     /// Extra allowed pairs involving obstacles or attached objects.
     allowed_extra: Vec<(Party, Party)>,
     left: Chain,
@@ -217,6 +221,15 @@ pub struct Scratch {
     placed: Vec<Placed>,
     link_min: Vec<[f64; 3]>,
     link_max: Vec<[f64; 3]>,
+    /// Per link: its shapes are placed for the current configuration (an arm's links are placed
+    /// only when a pair needs them).
+    link_placed: Vec<bool>,
+    /// Per link: a ball holding its shapes, centre in its body frame and radius \[m\] ...
+    sphere_local: Vec<([f64; 3], f64)>,
+    /// ... and its centre in the base frame for the current configuration \[m\].
+    sphere_center: Vec<[f64; 3]>,
+    /// Each arm's joint frames for the current configuration (the bodies of its links).
+    arm_frames: [[Se3; crate::model::N_JOINTS]; 2],
     attached: Vec<Placed>,
     narrow: NarrowScratch,
     ready: bool,
@@ -237,10 +250,42 @@ impl Scratch {
         self.placed = model.shapes.iter().map(|sh| Placed::at(&sh.x_frame_shape, sh)).collect();
         self.link_min = vec![[0.0; 3]; model.links.len()];
         self.link_max = vec![[0.0; 3]; model.links.len()];
+        self.link_placed = vec![true; model.links.len()];
+        self.sphere_local = Vec::with_capacity(model.links.len());
         for (l, link) in model.links.iter().enumerate() {
+            // The placements at the body frame's identity: the link's box in its body frame.
             self.refresh_link_box(l, link.shapes.clone());
+            let (lo, hi) = (self.link_min[l], self.link_max[l]);
+            let c: [f64; 3] = std::array::from_fn(|i| 0.5 * (lo[i] + hi[i]));
+            let r = self.placed[link.shapes.clone()]
+                .iter()
+                .flat_map(|p| [(p.outer_a, p.outer_r), (p.outer_b, p.outer_r)])
+                .map(|(e, r)| {
+                    ((e[0] - c[0]).powi(2) + (e[1] - c[1]).powi(2) + (e[2] - c[2]).powi(2)).sqrt() + r
+                })
+                .fold(0.0, f64::max);
+            self.sphere_local.push((c, r));
         }
+        self.sphere_center = self.sphere_local.iter().map(|s| s.0).collect();
+        self.arm_frames = [[Se3::identity(); crate::model::N_JOINTS]; 2];
         self.ready = true;
+    }
+
+    /// Places link `l`'s shapes if they are not placed for the current configuration.
+    #[inline]
+    fn ensure_link(&mut self, m: &CollisionModel, l: usize) {
+        if self.link_placed[l] {
+            return;
+        }
+        let link = &m.links[l];
+        if let Body::Arm(side, k) = link.body {
+            let x = self.arm_frames[side as usize][k];
+            for i in link.shapes.clone() {
+                self.placed[i] = Placed::place(&x, &m.shapes[i]);
+            }
+        }
+        self.refresh_link_box(l, link.shapes.clone());
+        self.link_placed[l] = true;
     }
 
     #[inline]
@@ -306,7 +351,7 @@ impl<'m> Scene<'m> {
     /// A scene with no obstacles, nothing attached, no padding and the model's pairs.
     pub fn new(model: &'m CollisionModel) -> Scene<'m> {
         let robot = &model.chains;
-        Scene {
+        let mut scene = Scene {
             model,
             padding: 0.0,
             obstacles: Vec::new(),
@@ -314,10 +359,13 @@ impl<'m> Scene<'m> {
             placed_obstacles: Vec::new(),
             attached_shapes: Vec::new(),
             pair_on: vec![true; model.pairs.len()],
+            pair_order: Vec::new(),
             allowed_extra: Vec::new(),
             left: robot[0],
             right: robot[1],
-        }
+        };
+        scene.order_pairs();
+        scene
     }
 
     /// A scene with a world. `allowed` names pairs (links, obstacles or attached objects) that
@@ -357,6 +405,7 @@ impl<'m> Scene<'m> {
                 (Party::Link(x), Party::Link(y)) => {
                     if let Some(k) = model.pair_index(x as usize, y as usize) {
                         s.pair_on[k] = false;
+                        s.order_pairs();
                     }
                 }
                 _ => {
@@ -366,6 +415,17 @@ impl<'m> Scene<'m> {
             }
         }
         Ok(s)
+    }
+
+    fn order_pairs(&mut self) {
+        let m = self.model;
+        let with_mesh = |&(a, b): &(u16, u16)| {
+            m.solid_meshes[a as usize].is_some() || m.solid_meshes[b as usize].is_some()
+        };
+        let on = |k: &usize| self.pair_on[*k];
+        let plain = (0..m.pairs.len()).filter(on).filter(|&k| !with_mesh(&m.pairs[k]));
+        let last = (0..m.pairs.len()).filter(on).filter(|&k| with_mesh(&m.pairs[k]));
+        self.pair_order = plain.chain(last).map(|k| k as u32).collect();
     }
 
     /// The party a name refers to: an obstacle, an attached object, then a link.
@@ -425,6 +485,13 @@ impl<'m> Scene<'m> {
                     s.placed[i] = Placed::place(&x_base_head, &m.shapes[i]);
                 }
                 s.refresh_link_box(l, link.shapes.clone());
+                let c = s.sphere_local[l].0;
+                s.sphere_center[l] = std::array::from_fn(|i| {
+                    x_base_head.rotation[(i, 0)] * c[0]
+                        + x_base_head.rotation[(i, 1)] * c[1]
+                        + x_base_head.rotation[(i, 2)] * c[2]
+                        + x_base_head.translation[i]
+                });
             }
         }
     }
@@ -438,14 +505,19 @@ impl<'m> Scene<'m> {
             Side::Right => &self.right,
         };
         let frames = joint_frames(chain, q);
+        s.arm_frames[side as usize] = frames.x_base_joint;
         for &l in &m.arm_links[side as usize] {
-            let link = &m.links[l as usize];
-            let Body::Arm(_, k) = link.body else { continue };
+            let l = l as usize;
+            let Body::Arm(_, k) = m.links[l].body else { continue };
             let x = &frames.x_base_joint[k];
-            for i in link.shapes.clone() {
-                s.placed[i] = Placed::place(x, &m.shapes[i]);
-            }
-            s.refresh_link_box(l as usize, link.shapes.clone());
+            let c = s.sphere_local[l].0;
+            s.sphere_center[l] = std::array::from_fn(|i| {
+                x.rotation[(i, 0)] * c[0]
+                    + x.rotation[(i, 1)] * c[1]
+                    + x.rotation[(i, 2)] * c[2]
+                    + x.translation[i]
+            });
+            s.link_placed[l] = false;
         }
         if s.attached.len() != self.attached.len() {
             s.attached.resize(self.attached.len(), Placed::default());
@@ -486,13 +558,15 @@ impl<'m> Scene<'m> {
             v.visit(n, &c)
         };
         if let (Some(tree), Some(mesh)) = (&m.trees[lb], &m.solid_meshes[lb]) {
-            // The pieces cover the mesh: one within reach means the mesh may be.
-            let near = tree.query(&pa.aabb_min, &pa.aabb_max, v.reach(margin), |j| {
-                let j = j as usize;
-                let pb = &placed[j];
-                boxes_within(&pa.aabb_min, &pa.aabb_max, &pb.aabb_min, &pb.aabb_max, v.reach(margin))
-                    && n.within(sa, pa, &m.shapes[j], pb, v.reach(margin))
-            });
+            // The pieces cover the mesh: one within reach means the mesh may be. With a distance
+            // grid, the mesh query's own bounds are cheaper than this.
+            let near = mesh.grid.is_some()
+                || tree.query(&pa.aabb_min, &pa.aabb_max, v.reach(margin), |j| {
+                    let j = j as usize;
+                    let pb = &placed[j];
+                    boxes_within(&pa.aabb_min, &pa.aabb_max, &pb.aabb_min, &pb.aabb_max, v.reach(margin))
+                        && n.within(sa, pa, &m.shapes[j], pb, v.reach(margin))
+                });
             if !near {
                 return false;
             }
@@ -530,21 +604,24 @@ impl<'m> Scene<'m> {
     /// The traversal shared by every query. Returns `true` when the visitor stopped it.
     fn walk<V: Visitor>(&self, s: &mut Scratch, v: &mut V) -> bool {
         let m = self.model;
-        let Scratch { placed, link_min, link_max, attached: att_placed, narrow, .. } = s;
-        let (placed, n) = (&placed[..], narrow);
         let pad = self.padding;
         // 1. The model's link pairs.
         let margin = 2.0 * pad;
-        // Pairs with a solid mesh last: their exact test is the costly one, and by then a
-        // distance query's best distance (its reach) is small.
-        let with_mesh = |a: usize, b: usize| m.solid_meshes[a].is_some() || m.solid_meshes[b].is_some();
-        let order = m.pairs.iter().enumerate().filter(|&(_, &(a, b))| !with_mesh(a as usize, b as usize));
-        let last = m.pairs.iter().enumerate().filter(|&(_, &(a, b))| with_mesh(a as usize, b as usize));
-        for (k, &(a, b)) in order.chain(last) {
-            if !self.pair_on[k] {
+        for &k in &self.pair_order {
+            let (a, b) = m.pairs[k as usize];
+            let (a, b) = (a as usize, b as usize);
+            // The links' balls first: no shape needs placing for a pair far apart.
+            let (ca, cb) = (&s.sphere_center[a], &s.sphere_center[b]);
+            let gap = ((ca[0] - cb[0]).powi(2) + (ca[1] - cb[1]).powi(2) + (ca[2] - cb[2]).powi(2)).sqrt()
+                - s.sphere_local[a].1
+                - s.sphere_local[b].1;
+            if gap > v.reach(margin) {
                 continue;
             }
-            let (a, b) = (a as usize, b as usize);
+            s.ensure_link(m, a);
+            s.ensure_link(m, b);
+            let Scratch { placed, link_min, link_max, narrow: n, .. } = &mut *s;
+            let placed = &placed[..];
             if !boxes_within(&link_min[a], &link_max[a], &link_min[b], &link_max[b], v.reach(margin)) {
                 continue;
             }
@@ -568,6 +645,13 @@ impl<'m> Scene<'m> {
             }
         }
         // 2. Obstacles against the moving links and the attached objects.
+        if !self.placed_obstacles.is_empty() || !self.attached_shapes.is_empty() {
+            for l in 0..m.links.len() {
+                s.ensure_link(m, l);
+            }
+        }
+        let Scratch { placed, link_min, link_max, attached: att_placed, narrow: n, .. } = s;
+        let placed = &placed[..];
         for (o, ob) in self.placed_obstacles.iter().enumerate() {
             let po = Party::Obstacle(o as u16);
             let margin = pad;
