@@ -8,7 +8,8 @@ use utoipa::ToSchema;
 
 use super::AppState;
 use super::endpoint::{Endpoint, Reply};
-use super::error::{ApiError, Errors};
+use super::error::{ApiError, Errors, FieldError};
+use super::wire::options::check;
 use super::wire::{AngleUnit, JointInput, JointVectorSchema, Units};
 use crate::collision::query::{
     Attached, DistanceReport, Obstacle, ObstacleShape, PairHit, RobotState, Scene, Scratch,
@@ -130,18 +131,9 @@ pub struct CollisionRequest {
     /// A batch of configurations; the answer has `results` in the same order.
     #[serde(default)]
     pub configurations: Option<Vec<BothArms>>,
-    /// The head's pan angle (default 0).
-    #[serde(default)]
-    pub head_pan: Option<f64>,
-    /// Obstacles (at most 64), checked against the moving links and attached objects.
-    #[serde(default)]
-    pub obstacles: Vec<ObjectInput>,
-    /// Objects held in a hand (at most 8), checked against everything but their own gripper.
-    #[serde(default)]
-    pub attached: Vec<ObjectInput>,
-    /// Growth of every robot shape \[m\] (default 0, at most 10).
-    #[serde(default)]
-    pub padding: Option<f64>,
+    /// The world: `head_pan`, `obstacles`, `attached`, `padding`.
+    #[serde(flatten)]
+    pub world: WorldOptions,
     /// Pairs not checked in this request: link, obstacle or attached-object names.
     #[serde(default)]
     pub allowed_pairs: Vec<[String; 2]>,
@@ -159,6 +151,98 @@ pub struct CollisionRequest {
 
 fn yes() -> bool {
     true
+}
+
+/// The world around the arms, flattened into every request that checks collisions
+/// (`/collision`, `/ik`, `/workspace`, `/trajectory`, `/simulate`); `other_arm` and
+/// `allowed_pairs` stay in the requests that take them.
+#[derive(Clone, Debug, Default, Deserialize, ToSchema)]
+pub struct WorldOptions {
+    /// The head's pan angle (angle unit; default 0).
+    #[serde(default)]
+    pub head_pan: Option<f64>,
+    /// Obstacles fixed in the base frame (at most 64), checked against the moving links and
+    /// attached objects.
+    #[serde(default)]
+    pub obstacles: Vec<ObjectInput>,
+    /// Objects held in a hand (at most 8), checked against everything but their own gripper.
+    #[serde(default)]
+    pub attached: Vec<ObjectInput>,
+    /// Growth of every robot shape \[m\] (default 0, at most 10).
+    #[serde(default)]
+    pub padding: Option<f64>,
+}
+
+impl WorldOptions {
+    /// Finds which option of the world (or of a motion's collision check) failed to
+    /// deserialise in a body that failed at its root, as [`locate_error`] does for the common
+    /// options: a flattened block is read without its path.
+    ///
+    /// [`locate_error`]: super::wire::options::locate_error
+    pub fn locate_error(body: &serde_json::Value) -> Option<FieldError> {
+        body.as_object()?.iter().find_map(|(key, v)| match key.as_str() {
+            "head_pan" | "padding" => check::<Option<f64>>(key, v),
+            "obstacles" | "attached" => check::<Vec<ObjectInput>>(key, v),
+            "other_arm" => check::<Option<JointInput>>(key, v),
+            "allowed_pairs" => check::<Vec<[String; 2]>>(key, v),
+            "check_collisions" => check::<bool>(key, v),
+            "on_collision" => check::<Option<String>>(key, v),
+            _ => None,
+        })
+    }
+
+    /// The options given, by pointer.
+    pub fn given(&self) -> impl Iterator<Item = &'static str> {
+        [
+            ("/head_pan", self.head_pan.is_some()),
+            ("/obstacles", !self.obstacles.is_empty()),
+            ("/attached", !self.attached.is_empty()),
+            ("/padding", self.padding.is_some()),
+        ]
+        .into_iter()
+        .filter_map(|(p, g)| g.then_some(p))
+    }
+
+    /// Validates the world (with the request's `allowed_pairs`) and the rest of the robot: with
+    /// `moving: Some((side, other_arm))` the other arm at `other_arm` (default, and both arms
+    /// without it: the SDK's untucked pose), the head at `head_pan`. Errors point below the
+    /// request's root.
+    pub fn validate(
+        &self,
+        state: &AppState,
+        moving: Option<(Side, Option<&JointInput>)>,
+        allowed_pairs: &[[String; 2]],
+        unit: AngleUnit,
+        check_limits: bool,
+        errors: &mut Errors,
+    ) -> (WorldInput, RobotState) {
+        let world = WorldInput::validate(
+            &state.collision,
+            &self.obstacles,
+            &self.attached,
+            self.padding,
+            allowed_pairs,
+            errors,
+        );
+        let mut rest = RobotState::default();
+        if let Some((side, Some(q))) = moving {
+            let other = match side {
+                Side::Left => Side::Right,
+                Side::Right => Side::Left,
+            };
+            if let Some(v) =
+                errors.take(q.positions(|| "/other_arm".into(), state.robot.arm(other), unit, check_limits))
+            {
+                *rest.arm_mut(other) = v;
+            }
+        }
+        match self.head_pan.map(|v| unit.to_rad(v)) {
+            None => {}
+            Some(v) if v.is_finite() && v.abs() <= 10.0 => rest.head_pan = v,
+            Some(_) => errors.push("/head_pan", "head_pan must be finite, within ±10 rad"),
+        }
+        (world, rest)
+    }
 }
 
 /// A pair in contact.
@@ -516,22 +600,15 @@ impl Endpoint for CollisionOp {
             errors.push("/arm", format!("/collision checks the whole robot: arm must be 'both' (got '{a}')"));
         }
         let model = state.collision.clone();
-        let world = WorldInput::validate(
-            &model,
-            &req.obstacles,
-            &req.attached,
-            req.padding,
+        let (world, rest) = req.world.validate(
+            state,
+            None,
             &req.allowed_pairs,
+            req.angle_unit,
+            req.check_limits,
             &mut errors,
         );
-        let head_pan = match req.head_pan.map(|v| req.angle_unit.to_rad(v)) {
-            None => 0.0,
-            Some(v) if v.is_finite() && v.abs() <= 10.0 => v,
-            Some(_) => {
-                errors.push("/head_pan", "head_pan must be finite, within ±10 rad");
-                0.0
-            }
-        };
+        let head_pan = rest.head_pan;
         let threshold = match req.distance_threshold {
             None => 0.05,
             Some(t) if t.is_finite() && (0.0..=MAX_LENGTH).contains(&t) => t,

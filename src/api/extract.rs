@@ -12,6 +12,7 @@ use axum::extract::{FromRequest, Request};
 use axum::http::header;
 use serde::de::DeserializeOwned;
 
+use super::collision::WorldOptions;
 use super::error::{ApiError, FieldError};
 use super::wire::joints::{NoDuplicateKeys, json_kind};
 use super::wire::options::locate_error;
@@ -115,7 +116,10 @@ pub fn parse_json<T: DeserializeOwned>(bytes: &[u8]) -> Result<T, ApiError> {
             let pointer = from_path(e.path());
             // A flattened block (the common options) is read without its path: find the option.
             if pointer.is_empty() {
-                if let Some(located) = serde_json::from_slice(bytes).ok().as_ref().and_then(locate_error) {
+                let body: Option<serde_json::Value> = serde_json::from_slice(bytes).ok();
+                let located =
+                    body.as_ref().and_then(|b| locate_error(b).or_else(|| WorldOptions::locate_error(b)));
+                if let Some(located) = located {
                     return Err(ApiError::invalid(vec![FieldError {
                         detail: strip_position_str(&located.detail),
                         ..located

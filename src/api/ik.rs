@@ -155,18 +155,10 @@ pub struct IkRequest {
     #[schema(value_type = Option<super::wire::JointVectorSchema>)]
     #[serde(default)]
     pub other_arm: Option<JointInput>,
-    /// With `avoid_collisions`: the head's pan angle in `angle_unit` (default 0).
-    #[serde(default)]
-    pub head_pan: Option<f64>,
-    /// With `avoid_collisions`: obstacles fixed in the base frame (at most 64), as in `POST /collision`.
-    #[serde(default)]
-    pub obstacles: Vec<super::collision::ObjectInput>,
-    /// With `avoid_collisions`, one arm: objects held in a hand (at most 8), as in `POST /collision`.
-    #[serde(default)]
-    pub attached: Vec<super::collision::ObjectInput>,
-    /// With `avoid_collisions`: grows every robot shape by this distance \[m\] (default 0).
-    #[serde(default)]
-    pub padding: Option<f64>,
+    /// With `avoid_collisions`: the world as in `POST /collision` (`head_pan`, `obstacles`,
+    /// `attached`: one arm only, `padding`).
+    #[serde(flatten)]
+    pub world: super::collision::WorldOptions,
 }
 
 /// One joint solution.
@@ -345,7 +337,7 @@ impl Endpoint for Ik {
     fn validate(mut req: IkRequest, state: &AppState, _accept: Option<&str>) -> Result<IkProblems, ApiError> {
         let mut errors = Errors::default();
         let c = req.common.validate(Takes { both_arms: true, ..Takes::ONE_ARM }, &mut errors);
-        if c.both && (req.other_arm.is_some() || !req.attached.is_empty()) {
+        if c.both && (req.other_arm.is_some() || !req.world.attached.is_empty()) {
             let at = if req.other_arm.is_some() { "/other_arm" } else { "/attached" };
             errors
                 .push(at, "with \"arm\": \"both\" both arms are solved: no other_arm, and nothing attached");
@@ -521,47 +513,18 @@ fn collision_options(
     errors: &mut Errors,
 ) -> Option<(Arc<crate::collision::CollisionModel>, super::collision::WorldInput, RobotState, f64)> {
     if !req.avoid_collisions {
-        let given = [
-            ("/clearance", req.clearance.is_some()),
-            ("/other_arm", req.other_arm.is_some()),
-            ("/head_pan", req.head_pan.is_some()),
-            ("/obstacles", !req.obstacles.is_empty()),
-            ("/attached", !req.attached.is_empty()),
-            ("/padding", req.padding.is_some()),
-        ];
-        for (pointer, _) in given.iter().filter(|g| g.1) {
-            errors.push(*pointer, "only with \"avoid_collisions\": true");
+        let given = [("/clearance", req.clearance.is_some()), ("/other_arm", req.other_arm.is_some())];
+        let given = given.into_iter().filter_map(|(p, g)| g.then_some(p)).chain(req.world.given());
+        for pointer in given {
+            errors.push(pointer, "only with \"avoid_collisions\": true");
         }
         return None;
     }
     if req.method == IkMethod::Geometric {
         errors.push("/avoid_collisions", "avoid_collisions goes with the numeric method");
     }
-    let model = state.collision.clone();
-    let world = super::collision::WorldInput::validate(
-        &model,
-        &req.obstacles,
-        &req.attached,
-        req.padding,
-        &[],
-        errors,
-    );
-    let other = match side {
-        crate::model::Side::Left => crate::model::Side::Right,
-        crate::model::Side::Right => crate::model::Side::Left,
-    };
-    let mut robot_state = RobotState::default();
-    if let Some(q) = &req.other_arm {
-        match q.positions(|| "/other_arm".to_string(), state.robot.arm(other), unit, check_limits) {
-            Ok(v) => *robot_state.arm_mut(other) = v,
-            Err(e) => errors.0.extend(e),
-        }
-    }
-    match req.head_pan.map(|v| unit.to_rad(v)) {
-        None => {}
-        Some(v) if v.is_finite() && v.abs() <= 10.0 => robot_state.head_pan = v,
-        Some(_) => errors.push("/head_pan", "head_pan must be finite, within ±10 rad"),
-    }
+    let (world, robot_state) =
+        req.world.validate(state, Some((side, req.other_arm.as_ref())), &[], unit, check_limits, errors);
     let clearance = match req.clearance {
         None => 0.0,
         Some(c) if c.is_finite() && (0.0..=super::collision::MAX_LENGTH).contains(&c) => c,
@@ -570,7 +533,7 @@ fn collision_options(
             0.0
         }
     };
-    Some((model, world, robot_state, clearance))
+    Some((state.collision.clone(), world, robot_state, clearance))
 }
 
 /// One target solved by the collision-free solver: the solutions free of collision; with none

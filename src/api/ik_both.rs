@@ -125,9 +125,9 @@ pub fn refuse_collision_options(req: &IkRequest, why: &str, errors: &mut Errors)
     for (given, pointer) in [
         (req.avoid_collisions, "/avoid_collisions"),
         (req.clearance.is_some(), "/clearance"),
-        (req.head_pan.is_some(), "/head_pan"),
-        (!req.obstacles.is_empty(), "/obstacles"),
-        (req.padding.is_some(), "/padding"),
+        (req.world.head_pan.is_some(), "/head_pan"),
+        (!req.world.obstacles.is_empty(), "/obstacles"),
+        (req.world.padding.is_some(), "/padding"),
     ] {
         if given {
             errors.push(pointer, format!("{}: {why}", &pointer[1..]));
@@ -304,8 +304,14 @@ pub fn validate(
     }
     let (tolerance, max_solutions, timeout_ms) = search_settings(&req, unit, &mut errors);
     let collision = if req.avoid_collisions {
-        let world =
-            WorldInput::validate(&state.collision, &req.obstacles, &[], req.padding, &[], &mut errors);
+        let world = WorldInput::validate(
+            &state.collision,
+            &req.world.obstacles,
+            &[],
+            req.world.padding,
+            &[],
+            &mut errors,
+        );
         let clearance = match req.clearance {
             None => 0.0,
             Some(c) if c.is_finite() && (0.0..=1.0).contains(&c) => c,
@@ -314,7 +320,7 @@ pub fn validate(
                 0.0
             }
         };
-        let head_pan = match req.head_pan {
+        let head_pan = match req.world.head_pan {
             None => 0.0,
             Some(h) if h.is_finite() => unit.to_rad(h),
             Some(_) => {

@@ -9,11 +9,11 @@ use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
 use super::AppState;
-use super::collision::{ObjectInput, WorldInput};
+use super::collision::{WorldInput, WorldOptions};
 use super::error::{ApiError, Errors};
 use super::wire::{AngleUnit, JointInput, JointVectorSchema};
+use crate::collision::CollisionModel;
 use crate::collision::query::{Party, RobotState, Scene, Scratch};
-use crate::collision::{CollisionModel, untucked};
 use crate::model::{JointVector, N_JOINTS, Side};
 use crate::trajectory::collisions::{ChordStop, MotionReport, MotionScene, attached_reach};
 
@@ -47,18 +47,6 @@ pub struct MotionCollisionOptions {
     #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
     pub other_arm: Option<JointInput>,
-    /// The head's pan angle (angle unit; default 0).
-    #[serde(default)]
-    pub head_pan: Option<f64>,
-    /// Obstacles (at most 64, as in `/collision`).
-    #[serde(default)]
-    pub obstacles: Vec<ObjectInput>,
-    /// Objects held in a hand (at most 8, as in `/collision`).
-    #[serde(default)]
-    pub attached: Vec<ObjectInput>,
-    /// Growth of every robot shape \[m\] (default 0).
-    #[serde(default)]
-    pub padding: Option<f64>,
     /// Pairs not checked: link, obstacle or attached-object names.
     #[serde(default)]
     pub allowed_pairs: Vec<[String; 2]>,
@@ -99,36 +87,34 @@ pub struct MotionCollisions {
 }
 
 impl MotionCollisionOptions {
-    /// The options given, by pointer.
-    fn given(&self) -> Vec<&'static str> {
+    /// The options given (with the request's `world`), by pointer.
+    fn given(&self, world: &WorldOptions) -> Vec<&'static str> {
         [
             ("/check_collisions", self.check_collisions),
             ("/on_collision", self.on_collision.is_some()),
             ("/other_arm", self.other_arm.is_some()),
-            ("/head_pan", self.head_pan.is_some()),
-            ("/obstacles", !self.obstacles.is_empty()),
-            ("/attached", !self.attached.is_empty()),
-            ("/padding", self.padding.is_some()),
-            ("/allowed_pairs", !self.allowed_pairs.is_empty()),
         ]
         .into_iter()
         .filter_map(|(p, g)| g.then_some(p))
+        .chain(world.given())
+        .chain((!self.allowed_pairs.is_empty()).then_some("/allowed_pairs"))
         .collect()
     }
 
-    /// Refuses every option given, saying `why`.
-    pub fn refuse(&self, why: &str, errors: &mut Errors) {
-        for pointer in self.given() {
+    /// Refuses every option given (with the request's `world`), saying `why`.
+    pub fn refuse(&self, world: &WorldOptions, why: &str, errors: &mut Errors) {
+        for pointer in self.given(world) {
             errors.push(pointer, format!("{} {why}", &pointer[1..]));
         }
     }
 
-    /// Validates the options for a motion of `side` (`None`: both arms, which take no
-    /// `other_arm`; errors point at the request's root); `None` when `check_collisions` is off
+    /// Validates the options, with the request's `world`, for a motion of `side` (`None`: both
+    /// arms, which take no `other_arm`; errors point at the request's root); `None` when `check_collisions` is off
     /// (then no other option may be given). `reject_ok`: the endpoint takes
     /// `"on_collision": "reject"`.
     pub fn validate(
         &self,
+        world: &WorldOptions,
         state: &AppState,
         side: Option<Side>,
         unit: AngleUnit,
@@ -137,7 +123,7 @@ impl MotionCollisionOptions {
         errors: &mut Errors,
     ) -> Option<MotionCollisions> {
         if !self.check_collisions {
-            self.refuse("applies with \"check_collisions\": true only", errors);
+            self.refuse(world, "applies with \"check_collisions\": true only", errors);
             return None;
         }
         let reject = match self.on_collision.as_deref() {
@@ -155,42 +141,12 @@ impl MotionCollisionOptions {
             errors
                 .push("/on_collision", "this endpoint reports collisions only: on_collision must be report");
         }
-        let model = state.collision.clone();
-        let world = WorldInput::validate(
-            &model,
-            &self.obstacles,
-            &self.attached,
-            self.padding,
-            &self.allowed_pairs,
-            errors,
-        );
-        let mut rest = RobotState::default();
-        match side {
-            Some(side) => {
-                let other = match side {
-                    Side::Left => Side::Right,
-                    Side::Right => Side::Left,
-                };
-                *rest.arm_mut(other) = match &self.other_arm {
-                    Some(v) => errors
-                        .take(v.positions(|| "/other_arm".into(), state.robot.arm(other), unit, check_limits))
-                        .unwrap_or(untucked(other)),
-                    None => untucked(other),
-                };
-            }
-            None if self.other_arm.is_some() => {
-                errors.push("/other_arm", "with \"arm\": \"both\" both arms move: there is no other arm");
-            }
-            None => {}
+        if side.is_none() && self.other_arm.is_some() {
+            errors.push("/other_arm", "with \"arm\": \"both\" both arms move: there is no other arm");
         }
-        rest.head_pan = match self.head_pan.map(|v| unit.to_rad(v)) {
-            None => 0.0,
-            Some(v) if v.is_finite() && v.abs() <= 10.0 => v,
-            Some(_) => {
-                errors.push("/head_pan", "head_pan must be finite, within ±10 rad");
-                0.0
-            }
-        };
+        let moving = side.map(|s| (s, self.other_arm.as_ref()));
+        let (world, rest) = world.validate(state, moving, &self.allowed_pairs, unit, check_limits, errors);
+        let model = state.collision.clone();
         Some(MotionCollisions { model, world, rest, side, reject })
     }
 }

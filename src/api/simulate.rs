@@ -7,6 +7,7 @@ use serde_json::Value;
 use utoipa::ToSchema;
 
 use super::AppState;
+use super::collision::WorldOptions;
 use super::dynamics::{PayloadIn, dynamics_model};
 use super::endpoint::{Endpoint, Reply};
 use super::error::{ApiError, Errors};
@@ -159,10 +160,13 @@ pub struct SimulateRequest {
     #[serde(default)]
     pub format: Option<OutputFormat>,
     /// Collision checking of the simulated motion, along the joint-space chords between the
-    /// recorded samples (`check_collisions`, `other_arm`, `head_pan`, `obstacles`, `attached`,
-    /// `padding`, `allowed_pairs`; `on_collision` is `report` only here).
+    /// recorded samples (`check_collisions`, `other_arm`, `allowed_pairs`; `on_collision` is
+    /// `report` only here).
     #[serde(flatten)]
     pub collisions: MotionCollisionOptions,
+    /// With `check_collisions`: the world as in `/collision`.
+    #[serde(flatten)]
+    pub world: WorldOptions,
 }
 
 /// Largest deviation from the reference.
@@ -421,8 +425,15 @@ impl Endpoint for SimulateOp {
                 errors.push("/sample_dt", "sample_dt must be a positive number of seconds");
             }
         }
-        let collisions =
-            req.collisions.validate(state, Some(c.side()), c.unit, c.check_limits, false, &mut errors);
+        let collisions = req.collisions.validate(
+            &req.world,
+            state,
+            Some(c.side()),
+            c.unit,
+            c.check_limits,
+            false,
+            &mut errors,
+        );
         errors.finish()?;
         let (Some(v0), Some(gravity)) = (v0, gravity) else { return Err(ApiError::internal()) };
         let model = dynamics_model(&arm, gravity, payload.as_ref())?;

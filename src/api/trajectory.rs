@@ -13,6 +13,7 @@ use serde_json::Value;
 use utoipa::ToSchema;
 
 use super::AppState;
+use super::collision::WorldOptions;
 use super::dynamics::{PayloadIn, PayloadOrPerArmIn, dynamics_model, parse_payload};
 use super::endpoint::{Endpoint, Reply};
 use super::error::{ApiError, Errors, FieldError};
@@ -286,9 +287,12 @@ pub struct TrajectoryRequest {
     #[serde(default)]
     pub jerk_limit: Option<JointInput>,
     /// Collision checking of the motion (`check_collisions`, `on_collision`, `other_arm`,
-    /// `head_pan`, `obstacles`, `attached`, `padding`, `allowed_pairs`).
+    /// `allowed_pairs`).
     #[serde(flatten)]
     pub collisions: MotionCollisionOptions,
+    /// With `check_collisions`: the world as in `/collision`.
+    #[serde(flatten)]
+    pub world: WorldOptions,
 }
 
 /// The smoothing of a jerk-limited time-optimal trajectory.
@@ -1139,8 +1143,15 @@ impl Endpoint for TrajectoryOp {
         {
             errors.push("/jerk_limit", e.to_string());
         }
-        let collisions =
-            req.collisions.validate(state, Some(c.side()), unit, c.check_limits, true, &mut errors);
+        let collisions = req.collisions.validate(
+            &req.world,
+            state,
+            Some(c.side()),
+            unit,
+            c.check_limits,
+            true,
+            &mut errors,
+        );
         errors.finish()?;
         let (Some(spec), Some(seed), Some(gravity)) = (spec, seed, gravity) else {
             return Err(ApiError::internal());

@@ -564,7 +564,8 @@ pub fn validate(
         })
     };
     let limits = caps(&req, robot, unit, &mut errors);
-    let collisions = req.collisions.validate(state, None, unit, c.check_limits, true, &mut errors);
+    let collisions =
+        req.collisions.validate(&req.world, state, None, unit, c.check_limits, true, &mut errors);
     let dt = req.dt.unwrap_or(super::trajectory::DEFAULT_DT);
     if !(dt.is_finite() && dt >= MIN_DT) {
         errors.push("/dt", format!("dt must be at least {MIN_DT} s"));

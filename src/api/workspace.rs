@@ -12,7 +12,7 @@ use serde_json::Value;
 use utoipa::ToSchema;
 
 use super::AppState;
-use super::collision::{ObjectInput, WorldInput};
+use super::collision::{WorldInput, WorldOptions};
 use super::endpoint::{Endpoint, Reply};
 use super::error::{ApiError, Errors, FieldError};
 use super::wire::format::{JSON_OR_PICTURE, choose};
@@ -157,18 +157,10 @@ pub struct WorkspaceRequest {
     #[schema(value_type = Option<super::wire::JointVectorSchema>)]
     #[serde(default)]
     pub other_arm: Option<JointInput>,
-    /// With `collision_free`: the head's pan angle in `angle_unit` (default 0).
-    #[serde(default)]
-    pub head_pan: Option<f64>,
-    /// With `collision_free`: obstacles (at most 64), as in `POST /collision`.
-    #[serde(default)]
-    pub obstacles: Vec<ObjectInput>,
-    /// With `collision_free`: objects held in a hand (at most 8), as in `POST /collision`.
-    #[serde(default)]
-    pub attached: Vec<ObjectInput>,
-    /// With `collision_free`: growth of every robot shape \[m\] (default 0).
-    #[serde(default)]
-    pub padding: Option<f64>,
+    /// With `collision_free`: the world as in `POST /collision` (`head_pan`, `obstacles`,
+    /// `attached`, `padding`).
+    #[serde(flatten)]
+    pub world: WorldOptions,
 }
 
 /// An axis-aligned box \[m\].
@@ -678,38 +670,13 @@ impl Endpoint for WorkspaceOp {
         }
         let (lower, upper) = joint_box(&req, &c, arm, &mut errors);
         let collision = if req.collision_free {
-            let model = state.collision.clone();
-            let world =
-                WorldInput::validate(&model, &req.obstacles, &req.attached, req.padding, &[], &mut errors);
-            let side: crate::model::Side = c.side();
-            let other = match side {
-                crate::model::Side::Left => crate::model::Side::Right,
-                crate::model::Side::Right => crate::model::Side::Left,
-            };
-            let mut robot_state = RobotState::default();
-            if let Some(q) = &req.other_arm {
-                match q.positions(|| "/other_arm".to_string(), state.robot.arm(other), c.unit, c.check_limits)
-                {
-                    Ok(v) => *robot_state.arm_mut(other) = v,
-                    Err(e) => errors.0.extend(e),
-                }
-            }
-            match req.head_pan.map(|v| c.unit.to_rad(v)) {
-                None => {}
-                Some(v) if v.is_finite() && v.abs() <= 10.0 => robot_state.head_pan = v,
-                Some(_) => errors.push("/head_pan", "head_pan must be finite, within ±10 rad"),
-            }
-            Some((model, world, robot_state))
+            let moving = Some((c.side(), req.other_arm.as_ref()));
+            let (world, rest) = req.world.validate(state, moving, &[], c.unit, c.check_limits, &mut errors);
+            Some((state.collision.clone(), world, rest))
         } else {
-            let given = [
-                ("/other_arm", req.other_arm.is_some()),
-                ("/head_pan", req.head_pan.is_some()),
-                ("/obstacles", !req.obstacles.is_empty()),
-                ("/attached", !req.attached.is_empty()),
-                ("/padding", req.padding.is_some()),
-            ];
-            for (pointer, _) in given.iter().filter(|g| g.1) {
-                errors.push(*pointer, "only with \"collision_free\": true");
+            let other_arm = req.other_arm.is_some().then_some("/other_arm");
+            for pointer in other_arm.into_iter().chain(req.world.given()) {
+                errors.push(pointer, "only with \"collision_free\": true");
             }
             None
         };

@@ -372,12 +372,6 @@ impl CommonOptions {
 /// serde reads a flattened block after the rest and loses the path, so when a body fails at its
 /// root the extractor asks here: each common option present is read alone, with its path.
 pub fn locate_error(body: &Value) -> Option<FieldError> {
-    fn check<T: serde::de::DeserializeOwned>(key: &str, v: &Value) -> Option<FieldError> {
-        serde_path_to_error::deserialize::<_, T>(v).err().map(|e| {
-            let pointer = format!("{}{}", join("", key), from_path(e.path()));
-            FieldError::new(pointer, e.into_inner().to_string())
-        })
-    }
     let map = body.as_object()?;
     map.iter().find_map(|(key, v)| match key.as_str() {
         "arm" => check::<ArmSelection>(key, v),
@@ -387,5 +381,13 @@ pub fn locate_error(body: &Value) -> Option<FieldError> {
         "check_limits" => check::<bool>(key, v),
         "tool" => check::<PoseOrPerArmIn>(key, v),
         _ => None,
+    })
+}
+
+/// The error of reading `v`, the value of the root field `key`, as a `T`, with its pointer.
+pub fn check<T: serde::de::DeserializeOwned>(key: &str, v: &Value) -> Option<FieldError> {
+    serde_path_to_error::deserialize::<_, T>(v).err().map(|e| {
+        let pointer = format!("{}{}", join("", key), from_path(e.path()));
+        FieldError::new(pointer, e.into_inner().to_string())
     })
 }
