@@ -424,50 +424,71 @@ impl From<output::JointTrajectory> for JointTrajectoryOut {
     }
 }
 
-/// A sampled trajectory.
+/// The fields of every trajectory answer, one arm's or both arms' (flattened into it).
 #[derive(Debug, Serialize, Deserialize, ToSchema)]
-pub struct TrajectoryResponse {
-    /// The arm.
-    pub arm: ArmName,
-    /// Frame of pose waypoints and of the hand path.
+pub struct TrajectoryCommon {
+    /// Frame of pose waypoints and of the hand path (with both arms each arm's own for
+    /// `arm_mount`, `shoulder`).
     pub frame: FrameName,
     /// Kinematic model of pose waypoints and of the hand path.
     pub model: ModelName,
     /// Units of the response.
     pub units: Units,
-    /// Time scaling of every segment (`time_optimal` for a Cartesian path).
+    /// Time scaling of every segment: a rest-to-rest profile, or `time_optimal` (one arm: also
+    /// every Cartesian path; both arms: joint paths only).
     pub profile: ProfileName,
     /// `joint` or `cartesian`.
     pub path: PathKind,
     /// `time_optimal`: the blends' largest deviation (angle unit).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub max_deviation: Option<f64>,
+    /// `cartesian`: the share of the path's steps achieved (1 when all of it).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fraction: Option<f64>,
+    /// Remarks on the answer (with `effort_limits`: the S1-spring caveat, and where s1 limits
+    /// the timing).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub notes: Vec<String>,
+    /// Total duration \[s\] (both arms start at 0 and arrive at this time).
+    pub duration: f64,
+    /// Sampling step \[s\].
+    pub dt: f64,
+    /// When each waypoint is reached \[s\] (`time_optimal`: at closest approach; `cartesian`:
+    /// the start, then each waypoint reached).
+    pub waypoint_times: Vec<f64>,
+    /// Whether every peak is within its cap (always true when auto-timed; measured peaks within
+    /// 1e-3 of the velocity caps and 1 % of the acceleration and effort caps).
+    pub within_limits: bool,
+    /// Sample times \[s\]: `0, dt, 2dt, …` and the end.
+    pub times: Vec<f64>,
+    /// With `check_collisions`: the first contact of each pair along the motion, by time.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub collisions: Option<Vec<CollisionOut>>,
+    /// With `check_collisions`: no contact along the whole motion.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub collision_free: Option<bool>,
+}
+
+/// A sampled trajectory.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct TrajectoryResponse {
+    /// The arm.
+    pub arm: ArmName,
+    /// Frame, model, units, the timing, the sample times, collisions.
+    #[serde(flatten)]
+    pub common: TrajectoryCommon,
     /// `time_optimal` and `cartesian`: how the timing was computed (`phase_plane`: Kunz &
     /// Stilman 2012; `reachability`: TOPP-RA, Pham & Pham 2018).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub method: Option<String>,
-    /// `cartesian`: the share of the path's steps achieved (1 when all of it).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub fraction: Option<f64>,
     /// `cartesian`: where and why the path stops short (absent when `fraction` is 1).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub stopped_by: Option<StoppedBy>,
     /// With `effort_limits`: where an effort limit bounds the timing.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub limited_by: Option<Vec<LimitStretch>>,
-    /// Remarks on the answer (with `effort_limits`: the S1-spring caveat, and where s1 limits
-    /// the timing).
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub notes: Vec<String>,
-    /// Total duration \[s\].
-    pub duration: f64,
-    /// Sampling step \[s\].
-    pub dt: f64,
     /// The waypoints as joint vectors (pose waypoints solved).
     pub waypoints: Vec<JointsOut>,
-    /// When each waypoint is reached \[s\] (`time_optimal`: at closest approach; `cartesian`:
-    /// the start, then each waypoint reached).
-    pub waypoint_times: Vec<f64>,
     /// Duration of each segment \[s\].
     pub segment_durations: Vec<f64>,
     /// The velocity caps used for timing (`velocity_scale` × URDF limits).
@@ -479,11 +500,6 @@ pub struct TrajectoryResponse {
     pub peak_velocity: JointsOut,
     /// Largest acceleration magnitude each joint reaches (closed form, or measured).
     pub peak_acceleration: JointsOut,
-    /// Whether every peak is within its cap (always true when auto-timed; measured peaks within
-    /// 1e-3 of the velocity caps and 1 % of the acceleration and effort caps).
-    pub within_limits: bool,
-    /// Sample times \[s\]: `0, dt, 2dt, …` and the end.
-    pub times: Vec<f64>,
     /// Positions at each sample.
     pub positions: Vec<JointsOut>,
     /// Velocities at each sample.
@@ -505,12 +521,6 @@ pub struct TrajectoryResponse {
     /// With `jerk_limit`: the smoothing applied.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub smoothing: Option<SmoothingOut>,
-    /// With `check_collisions`: the first contact of each pair along the motion, by time.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub collisions: Option<Vec<CollisionOut>>,
-    /// With `check_collisions`: no contact along the whole motion.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub collision_free: Option<bool>,
 }
 
 /// What planning needs besides the waypoints.
@@ -1251,24 +1261,8 @@ impl Endpoint for TrajectoryOp {
                 (peak_v, peak_a, ok)
             }
             _ => {
-                let mut peak_v = [0.0f64; N_JOINTS];
-                let mut peak_a = [0.0f64; N_JOINTS];
-                for i in 0..times.len() {
-                    for k in 0..N_JOINTS {
-                        peak_v[k] = peak_v[k].max(v[i][k].abs());
-                        peak_a[k] = peak_a[k].max(a[i][k].abs());
-                    }
-                }
-                let torque_ok = !effort_limits
-                    || torques.as_ref().is_none_or(|t| {
-                        t.iter().all(|tau| (0..N_JOINTS).all(|k| tau[k].abs() <= effort[k] * 1.01))
-                    });
-                let ok = torque_ok
-                    && (0..N_JOINTS).all(|k| {
-                        peak_v[k] <= spec.limits.velocity[k] * (1.0 + 1e-3)
-                            && peak_a[k] <= spec.limits.acceleration[k] * 1.01
-                    });
-                (peak_v, peak_a, ok)
+                let checked = torques.as_deref().filter(|_| effort_limits).map(|t| (t, &effort));
+                spec.limits.measured_peaks(&v, &a, checked)
             }
         };
 
@@ -1433,43 +1427,46 @@ impl Endpoint for TrajectoryOp {
             Some(c) => (Some(c.collisions), Some(c.collision_free)),
             None => (None, None),
         };
+        let effort_out = torques.as_ref().filter(|_| with_torques).map(|t| effort_report(&times, t, &effort));
         let resp = TrajectoryResponse {
             arm: arm_name,
-            frame,
-            model,
-            units: Units::new(unit),
-            profile,
-            path: if matches!(timed, Timed::Line(_)) { PathKind::Cartesian } else { PathKind::Joint },
-            max_deviation: max_deviation.map(|d| unit.from_rad(d)),
+            common: TrajectoryCommon {
+                frame,
+                model,
+                units: Units::new(unit),
+                profile,
+                path: if matches!(timed, Timed::Line(_)) { PathKind::Cartesian } else { PathKind::Joint },
+                max_deviation: max_deviation.map(|d| unit.from_rad(d)),
+                fraction,
+                notes,
+                duration,
+                dt,
+                waypoint_times,
+                within_limits,
+                times,
+                collisions,
+                collision_free,
+            },
             method,
-            fraction,
             stopped_by,
             limited_by,
-            notes,
-            duration,
-            dt,
             waypoints: timed.waypoints().iter().map(out).collect(),
-            waypoint_times,
             segment_durations,
             velocity_limits: out(&spec.limits.velocity),
             acceleration_limits: out(&spec.limits.acceleration),
             peak_velocity: out(&peak_v),
             peak_acceleration: out(&peak_a),
-            within_limits,
-            effort: torques.as_ref().filter(|_| with_torques).map(|t| effort_report(&times, t, &effort)),
+            effort: effort_out,
             torques: torques
                 .as_ref()
                 .filter(|_| with_torques)
                 .map(|t| t.iter().map(JointsOut::from_array).collect()),
-            times,
             positions: q.iter().map(out).collect(),
             velocities: v.iter().map(out).collect(),
             accelerations: a.iter().map(out).collect(),
             hand_path,
             joint_trajectory,
             smoothing,
-            collisions,
-            collision_free,
         };
         Reply::json(&resp)
     }

@@ -25,18 +25,17 @@ use super::dynamics::dynamics_model;
 use super::endpoint::Reply;
 use super::error::{ApiError, Errors};
 use super::ik_both::{JointsPerArm, PoseErrorOut, PosesPerArm};
-use super::motion_collisions::{CollisionAnswer, CollisionOut, MotionCollisions};
+use super::motion_collisions::{CollisionAnswer, MotionCollisions};
 use super::trajectory::{
     CARTESIAN_BUDGET, DEFAULT_ANGULAR_RESOLUTION, DEFAULT_MAX_ANGULAR_SPEED, DEFAULT_MAX_DEVIATION,
     DEFAULT_MAX_LINEAR_SPEED, DEFAULT_RESOLUTION, EffortReport, JointTrajectoryOut, LimitStretch,
     MAX_POSE_WAYPOINTS, MAX_SAMPLES, MAX_WAYPOINTS, MIN_DT, MIN_RESOLUTION, OutputFormat, PathKind,
-    ProfileName, S1_SPRING_NOTE, TrajectoryInclude, TrajectoryRequest, check_sampling, effort_report,
-    parse_caps, parse_gravity, positive, s1_bound_note, time_optimal_error,
+    ProfileName, S1_SPRING_NOTE, TrajectoryCommon, TrajectoryInclude, TrajectoryRequest, check_sampling,
+    effort_report, parse_caps, parse_gravity, positive, s1_bound_note, time_optimal_error,
 };
 use super::wire::pointer::join as join_pointer;
 use super::wire::{
-    AngleUnit, BothArmsName, Common, FrameName, JointInput, JointsOut, ModelName, PoseIn, PoseOut, Units,
-    parse_pose,
+    AngleUnit, BothArmsName, Common, JointInput, JointsOut, PoseIn, PoseOut, Units, parse_pose,
 };
 use crate::kinematics::dual::carry::{CarryProblem, InStepProblem, Sampling};
 use crate::kinematics::dual::ik::{AcceptAll, ArmOptions};
@@ -90,23 +89,10 @@ pub struct JointTrajectoryPerArm {
 pub struct TrajectoryBothResponse {
     /// `both`.
     pub arm: BothArmsName,
-    /// Frame of Cartesian waypoints and of the hand paths (each arm's own for `arm_mount`,
-    /// `shoulder`).
-    pub frame: FrameName,
-    /// Kinematic model of the Cartesian path and the hand paths.
-    pub model: ModelName,
-    /// Units of the response.
-    pub units: Units,
-    /// The timing: a rest-to-rest profile, or `time_optimal` (joint paths only).
-    pub profile: ProfileName,
-    /// `joint` or `cartesian`.
-    pub path: PathKind,
-    /// `time_optimal`: the blends' largest deviation (angle unit).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub max_deviation: Option<f64>,
-    /// `cartesian`: the share of the path's steps achieved (1 when all of it).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub fraction: Option<f64>,
+    /// Frame, model, units, the timing, the sample times, collisions (against each other, the
+    /// body, the head, `obstacles`, `attached`).
+    #[serde(flatten)]
+    pub common: TrajectoryCommon,
     /// `cartesian`: where and why the path stops short (absent when `fraction` is 1).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub stopped_by: Option<BothStoppedBy>,
@@ -114,14 +100,8 @@ pub struct TrajectoryBothResponse {
     /// samples, in the left end-effector's frame.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub max_relative_error: Option<PoseErrorOut>,
-    /// Total duration \[s\]: both arms start at 0 and arrive at this time.
-    pub duration: f64,
-    /// Sampling step \[s\].
-    pub dt: f64,
     /// The joint waypoints (a Cartesian path: the start, then each waypoint reached).
     pub waypoints: Vec<JointsPerArm>,
-    /// When each waypoint is reached \[s\].
-    pub waypoint_times: Vec<f64>,
     /// The velocity caps used for timing.
     pub velocity_limits: JointsPerArm,
     /// The acceleration caps.
@@ -130,11 +110,6 @@ pub struct TrajectoryBothResponse {
     pub peak_velocity: JointsPerArm,
     /// Largest acceleration magnitude each joint reaches (measured over the samples).
     pub peak_acceleration: JointsPerArm,
-    /// Whether every measured peak is within its cap (velocities within 1e-3 and accelerations
-    /// within 1 %, relative; the rest-to-rest profiles are exact).
-    pub within_limits: bool,
-    /// Sample times \[s\].
-    pub times: Vec<f64>,
     /// Both arms' positions at each sample.
     pub positions: Vec<JointsPerArm>,
     /// Both arms' velocities at each sample.
@@ -158,17 +133,6 @@ pub struct TrajectoryBothResponse {
     /// With `effort_limits`: where an effort limit bounds the timing, per arm.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub limited_by: Option<LimitStretchesPerArm>,
-    /// Remarks on the answer (with `effort_limits`: the S1-spring caveat, and where s1 limits
-    /// the timing).
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub notes: Vec<String>,
-    /// With `check_collisions`: the first contact of each pair along the motion of both arms
-    /// (against each other, the body, the head, `obstacles`, `attached`), by time.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub collisions: Option<Vec<CollisionOut>>,
-    /// With `check_collisions`: no contact along the whole motion.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub collision_free: Option<bool>,
 }
 
 /// Each arm's torques against its effort limits.
@@ -731,27 +695,13 @@ pub fn answer(job: TrajectoryBothJob) -> Result<Reply, ApiError> {
         };
         return Ok(Reply::Media("text/csv", su.csv().into_bytes()));
     }
-    let (mut peak_v, mut peak_a) = ([0.0f64; DUAL_JOINTS], [0.0f64; DUAL_JOINTS]);
-    for i in 0..s.times.len() {
-        for k in 0..DUAL_JOINTS {
-            peak_v[k] = peak_v[k].max(s.v[i][k].abs());
-            peak_a[k] = peak_a[k].max(s.a[i][k].abs());
-        }
-    }
     // Each sample's torques, each arm's from its own model \[N·m\].
     let torques: Option<Vec<DualJointVector>> = job
         .dynamics
         .as_ref()
         .map(|d| (0..s.times.len()).map(|i| d.torques(&s.q[i], &s.v[i], &s.a[i])).collect());
-    let torque_ok = !job.effort_limits
-        || torques
-            .as_ref()
-            .is_none_or(|t| t.iter().all(|tau| (0..DUAL_JOINTS).all(|k| tau[k].abs() <= effort[k] * 1.01)));
-    let within_limits = torque_ok
-        && (0..DUAL_JOINTS).all(|k| {
-            peak_v[k] <= job.limits.velocity[k] * (1.0 + 1e-3)
-                && peak_a[k] <= job.limits.acceleration[k] * 1.01
-        });
+    let checked = torques.as_deref().filter(|_| job.effort_limits).map(|t| (t, &effort));
+    let (peak_v, peak_a, within_limits) = job.limits.measured_peaks(&s.v, &s.a, checked);
     let frame = job.common.frame.into();
     let x_frame_base = ArmPair::new(
         job.robot.left.x_base_frame(frame).inverse(),
@@ -853,34 +803,40 @@ pub fn answer(job: TrajectoryBothJob) -> Result<Reply, ApiError> {
     }
     let resp = TrajectoryBothResponse {
         arm: BothArmsName::Both,
-        frame: job.common.frame,
-        model: job.common.model,
-        units: Units::new(unit),
-        profile: job.profile_name,
-        path: if matches!(tr, BothArmsTrajectory::Path(_)) { PathKind::Cartesian } else { PathKind::Joint },
-        max_deviation: max_deviation.map(|d| unit.from_rad(d)),
-        fraction,
+        common: TrajectoryCommon {
+            frame: job.common.frame,
+            model: job.common.model,
+            units: Units::new(unit),
+            profile: job.profile_name,
+            path: if matches!(tr, BothArmsTrajectory::Path(_)) {
+                PathKind::Cartesian
+            } else {
+                PathKind::Joint
+            },
+            max_deviation: max_deviation.map(|d| unit.from_rad(d)),
+            fraction,
+            notes,
+            duration,
+            dt: job.dt,
+            waypoint_times,
+            within_limits,
+            times: s.times,
+            collisions,
+            collision_free,
+        },
         stopped_by,
         max_relative_error,
-        duration,
-        dt: job.dt,
         waypoints: waypoints.iter().map(|w| per_arm(w, unit)).collect(),
-        waypoint_times,
         velocity_limits: per_arm(&job.limits.velocity, unit),
         acceleration_limits: per_arm(&job.limits.acceleration, unit),
         peak_velocity: per_arm(&peak_v, unit),
         peak_acceleration: per_arm(&peak_a, unit),
-        within_limits,
         positions: s.q.iter().map(|v| per_arm(v, unit)).collect(),
         velocities: s.v.iter().map(|v| per_arm(v, unit)).collect(),
         accelerations: s.a.iter().map(|v| per_arm(v, unit)).collect(),
-        times: s.times,
         torques: torques_out,
         effort: effort_out,
         limited_by,
-        notes,
-        collisions,
-        collision_free,
         hand_path,
         joint_trajectory,
     };

@@ -72,6 +72,35 @@ pub struct TimingLimits<const N: usize = N_JOINTS> {
     pub acceleration: [f64; N],
 }
 
+impl<const N: usize> TimingLimits<N> {
+    /// The largest speed and acceleration magnitude of each joint over the sampled velocities
+    /// `v` \[rad/s\] and accelerations `a` \[rad/s²\], and whether they are within the caps as
+    /// measured peaks can be: velocities within 1e-3 and accelerations within 1 %, relative;
+    /// with `torques` (samples and effort limits \[N·m\]) every torque within 1 % of its limit
+    /// too.
+    pub fn measured_peaks(
+        &self,
+        v: &[[f64; N]],
+        a: &[[f64; N]],
+        torques: Option<(&[[f64; N]], &[f64; N])>,
+    ) -> ([f64; N], [f64; N], bool) {
+        let (mut peak_v, mut peak_a) = ([0.0f64; N], [0.0f64; N]);
+        for (vi, ai) in v.iter().zip(a) {
+            for k in 0..N {
+                peak_v[k] = peak_v[k].max(vi[k].abs());
+                peak_a[k] = peak_a[k].max(ai[k].abs());
+            }
+        }
+        let torque_ok = torques
+            .is_none_or(|(t, effort)| t.iter().all(|tau| (0..N).all(|k| tau[k].abs() <= effort[k] * 1.01)));
+        let ok = torque_ok
+            && (0..N).all(|k| {
+                peak_v[k] <= self.velocity[k] * (1.0 + 1e-3) && peak_a[k] <= self.acceleration[k] * 1.01
+            });
+        (peak_v, peak_a, ok)
+    }
+}
+
 /// One straight segment between two waypoints.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Segment<const N: usize = N_JOINTS> {
