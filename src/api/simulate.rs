@@ -470,40 +470,23 @@ impl Endpoint for SimulateOp {
     }
 
     fn answer(job: SimulateJob) -> Result<Reply, ApiError> {
-        let SimulateJob {
-            format,
-            arm,
-            unit,
-            q0,
-            v0,
-            model,
-            chain,
-            tool,
-            torques,
-            gains,
-            spec,
-            dt,
-            arm_name,
-            frame,
-            control_name,
-            duration_req,
-            sample_dt,
-            stops,
-            clamp,
-            collisions,
-        } = job;
-        let reference = match &spec {
-            Some(spec) => {
-                Some(resolve_and_plan(&arm, &chain, tool.as_ref(), q0.unwrap_or(arm.mid_range()), spec)?)
-            }
+        let (arm, unit, dt) = (&job.arm, job.unit, job.dt);
+        let reference = match &job.spec {
+            Some(spec) => Some(resolve_and_plan(
+                arm,
+                &job.chain,
+                job.tool.as_ref(),
+                job.q0.unwrap_or(arm.mid_range()),
+                spec,
+            )?),
             None => None,
         };
-        let q0 = match (q0, &reference) {
+        let q0 = match (job.q0, &reference) {
             (Some(q), _) => q,
             (None, Some(r)) => r.waypoints[0],
             (None, None) => return Err(ApiError::internal()),
         };
-        let duration = match (duration_req, &reference) {
+        let duration = match (job.duration_req, &reference) {
             (Some(d), _) => d,
             (None, Some(r)) => r.duration(),
             (None, None) => return Err(ApiError::internal()),
@@ -526,12 +509,12 @@ impl Endpoint for SimulateOp {
             ));
         }
         let steps = (steps_f as usize).max(1);
-        let record_every = match sample_dt {
+        let record_every = match job.sample_dt {
             Some(s) => ((s / dt).round() as usize).max(1),
             None => 1,
         };
         if steps / record_every + 2 > MAX_RECORDS {
-            let ptr = if sample_dt.is_some() { "/sample_dt" } else { "/dt" };
+            let ptr = if job.sample_dt.is_some() { "/sample_dt" } else { "/dt" };
             return Err(ApiError::invalid_field(
                 ptr,
                 format!(
@@ -539,10 +522,10 @@ impl Endpoint for SimulateOp {
                 ),
             ));
         }
-        let control = match (control_name, &reference, gains) {
+        let control = match (job.control_name, &reference, job.gains) {
             (ControlName::None, _, _) => Control::None,
             (ControlName::GravityCompensation, _, _) => Control::GravityCompensation,
-            (ControlName::Torques, _, _) => Control::Torques(torques.unwrap_or([0.0; N_JOINTS])),
+            (ControlName::Torques, _, _) => Control::Torques(job.torques.unwrap_or([0.0; N_JOINTS])),
             (ControlName::Pd, Some(r), Some(g)) => Control::Pd { reference: r, gains: g },
             (ControlName::ComputedTorque, Some(r), Some(g)) => {
                 Control::ComputedTorque { reference: r, gains: g }
@@ -554,18 +537,18 @@ impl Endpoint for SimulateOp {
             dt,
             steps,
             record_every,
-            stops: stops.then_some(arm.limits),
-            torque_limits: clamp.then_some(effort),
+            stops: job.stops.then_some(arm.limits),
+            torque_limits: job.clamp.then_some(effort),
         };
-        let rec = simulate::simulate(&model, &control, &q0, &v0, &settings)
+        let rec = simulate::simulate(&job.model, &control, &q0, &job.v0, &settings)
             .map_err(|e| ApiError::invalid_field("/dt", e.to_string()))?;
         let simulated = steps as f64 * dt;
 
-        if format != OutputFormat::Json {
+        if job.format != OutputFormat::Json {
             let (_, uv, _) = rate_units(unit);
             let (qu, vu) = (to_unit(&rec.positions, unit), to_unit(&rec.velocities, unit));
             let columns = vec![
-                position_column(&arm, unit, &qu),
+                position_column(arm, unit, &qu),
                 Column {
                     name: "velocity",
                     unit: uv,
@@ -582,13 +565,13 @@ impl Endpoint for SimulateOp {
                 title: format!(
                     "{} arm simulated for {simulated:.3} s (RK4, dt = {dt} s), control: {}",
                     arm.side.as_str(),
-                    control_label(control_name)
+                    control_label(job.control_name)
                 ),
                 joint_names: JOINT_NAMES,
                 times: &rec.times,
                 columns,
             };
-            return image_response(&figure, format);
+            return image_response(&figure, job.format);
         }
 
         let out = |v: &JointVector| JointsOut::from_rad(v, unit);
@@ -610,8 +593,8 @@ impl Endpoint for SimulateOp {
                 })
             })
             .collect();
-        let compensates = matches!(control_name, ControlName::GravityCompensation | ControlName::Pd);
-        let check = compensates.then(|| simulate::gravity_hold(&model, &q0, &effort));
+        let compensates = matches!(job.control_name, ControlName::GravityCompensation | ControlName::Pd);
+        let check = compensates.then(|| simulate::gravity_hold(&job.model, &q0, &effort));
         let mut notes = Vec::new();
         if let Some(g) = check.as_ref().filter(|g| !g.holds()) {
             let what: Vec<String> = g
@@ -629,7 +612,7 @@ impl Endpoint for SimulateOp {
             notes.push(format!(
                 "the arm cannot hold itself at the initial pose within the effort limits ({}){}",
                 what.join(", "),
-                if clamp { "; the torques are clamped and it sags" } else { "" }
+                if job.clamp { "; the torques are clamped and it sags" } else { "" }
             ));
         }
         let hold = check.map(|g| HoldOut {
@@ -638,7 +621,7 @@ impl Endpoint for SimulateOp {
             short: g.short().into_iter().map(|k| JOINT_NAMES[k].to_string()).collect(),
         });
         notes.push(S1_SPRINGS_NOTE.to_string());
-        let collision = collisions.as_ref().map(|c| c.check_samples(&rec.times, &rec.positions));
+        let collision = job.collisions.as_ref().map(|c| c.check_samples(&rec.times, &rec.positions));
         if let Some(note) = collision.as_ref().and_then(|c| c.note.clone()) {
             notes.push(note);
         }
@@ -647,10 +630,10 @@ impl Endpoint for SimulateOp {
             None => (None, None),
         };
         let resp = SimulateResponse {
-            arm: arm_name,
-            frame,
+            arm: job.arm_name,
+            frame: job.frame,
             units: Units::new(unit),
-            control: control_name,
+            control: job.control_name,
             integrator: "rk4".to_string(),
             dt,
             duration: simulated,
