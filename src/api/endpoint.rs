@@ -154,9 +154,9 @@ impl Op {
 }
 
 /// Declares the POST handler of an [`Endpoint`] and its OpenAPI operation: the 200 answer, the
-/// body errors ([`crate::api::error::BodyErrors`]) and a 422 described by `invalid`. With
-/// `negotiated`, the handler passes the `Accept` header to [`Endpoint::validate`] (pictures,
-/// CSV) and the document lists the 406 it may answer.
+/// body errors ([`crate::api::error::BodyErrors`]) and a 422 described by `invalid`. The handler
+/// passes the `Accept` header to [`Endpoint::validate`] (the endpoints without pictures or CSV
+/// ignore it); with `negotiated` the document also lists the 406 it may answer.
 ///
 /// ```ignore
 /// post_handler! {
@@ -169,6 +169,16 @@ impl Op {
 macro_rules! post_handler {
     (
         $(#[doc = $doc:literal])*
+        negotiated $name:ident: $($rest:tt)*
+    ) => {
+        $crate::api::endpoint::post_handler! {
+            @with [(status = 406, description = "Accept names no supported type", body = $crate::api::error::Problem, content_type = "application/problem+json"),]
+            $(#[doc = $doc])* $name: $($rest)*
+        }
+    };
+    (
+        @with [$($more:tt)*]
+        $(#[doc = $doc:literal])*
         $name:ident: $op:ty, $path:literal, tag $tag:literal, body $req:ident,
         ok ($($ok:tt)*), invalid $invalid:literal
     ) => {
@@ -176,25 +186,7 @@ macro_rules! post_handler {
         #[utoipa::path(post, path = $path, tag = $tag, request_body = $req, responses(
             ($($ok)*),
             $crate::api::error::BodyErrors,
-            (status = 422, description = $invalid, body = $crate::api::error::Problem, content_type = "application/problem+json"),
-        ))]
-        pub async fn $name(
-            axum::extract::State(state): axum::extract::State<$crate::api::AppState>,
-            $crate::api::extract::JsonObjectBytes(body): $crate::api::extract::JsonObjectBytes,
-        ) -> Result<axum::response::Response, $crate::api::error::ApiError> {
-            $crate::api::endpoint::post::<$op>(state, body, None).await
-        }
-    };
-    (
-        $(#[doc = $doc:literal])*
-        negotiated $name:ident: $op:ty, $path:literal, tag $tag:literal, body $req:ident,
-        ok ($($ok:tt)*), invalid $invalid:literal
-    ) => {
-        $(#[doc = $doc])*
-        #[utoipa::path(post, path = $path, tag = $tag, request_body = $req, responses(
-            ($($ok)*),
-            $crate::api::error::BodyErrors,
-            (status = 406, description = "Accept names no supported type", body = $crate::api::error::Problem, content_type = "application/problem+json"),
+            $($more)*
             (status = 422, description = $invalid, body = $crate::api::error::Problem, content_type = "application/problem+json"),
         ))]
         pub async fn $name(
@@ -205,6 +197,9 @@ macro_rules! post_handler {
             let accept = headers.get(axum::http::header::ACCEPT).and_then(|v| v.to_str().ok());
             $crate::api::endpoint::post::<$op>(state, body, accept).await
         }
+    };
+    ($(#[doc = $doc:literal])* $name:ident: $($rest:tt)*) => {
+        $crate::api::endpoint::post_handler! { @with [] $(#[doc = $doc])* $name: $($rest)* }
     };
 }
 pub(crate) use post_handler;
