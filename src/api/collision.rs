@@ -10,7 +10,7 @@ use super::AppState;
 use super::endpoint::{Endpoint, Reply};
 use super::error::{ApiError, Errors, FieldError};
 use super::wire::options::check;
-use super::wire::{AngleUnit, JointInput, JointVectorSchema, Units};
+use super::wire::{AngleUnit, JointInput, Units};
 use crate::collision::query::{
     Attached, DistanceReport, Obstacle, ObstacleShape, PairHit, RobotState, Scene, Scratch,
 };
@@ -102,11 +102,9 @@ pub struct ObjectInput {
 #[serde(deny_unknown_fields)]
 pub struct BothArms {
     /// The left arm.
-    #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
     pub left: Option<JointInput>,
     /// The right arm.
-    #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
     pub right: Option<JointInput>,
 }

@@ -10,8 +10,8 @@ use super::error::{ApiError, Errors, FieldError};
 use super::wire::envelope::Pointer;
 use super::wire::pointer::join as join_pointer;
 use super::wire::{
-    AngleUnit, Answer, ArmName, Common, CommonOptions, FrameName, Head, JointInput, JointVectorSchema,
-    JointsOut, Names, Position, Problems, Quantity, Takes, Units,
+    AngleUnit, Answer, ArmName, Common, CommonOptions, FrameName, Head, JointInput, JointsOut, Names,
+    Position, Problems, Quantity, Takes, Units,
 };
 use crate::dynamics::evaluate::{Engine, Mode, SingularMassMatrix, TermSet, evaluate, joints_over_effort};
 use crate::dynamics::{self, DynamicsModel, JointMatrix, MassPlacement, Payload, PointMassModel};
@@ -153,18 +153,14 @@ impl PayloadOrPerArmIn {
 #[serde(deny_unknown_fields)]
 pub struct DynamicsItem {
     /// Joint positions.
-    #[schema(value_type = JointVectorSchema)]
     pub joints: JointInput,
     /// Joint velocities (rad/s, or deg/s); zero when left out.
-    #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
     pub joint_velocities: Option<JointInput>,
     /// Inverse dynamics: joint accelerations (rad/s², or deg/s²).
-    #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
     pub joint_accelerations: Option<JointInput>,
     /// Forward dynamics: joint torques \[N·m\].
-    #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
     pub torques: Option<JointInput>,
 }
@@ -204,19 +200,15 @@ pub struct DynamicsRequest {
     #[serde(default)]
     pub include: Vec<IncludeTerm>,
     /// Joint positions (one problem).
-    #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
     pub joints: Option<JointInput>,
     /// Joint velocities (rad/s, or deg/s); zero when left out.
-    #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
     pub joint_velocities: Option<JointInput>,
     /// Inverse dynamics: joint accelerations (rad/s², or deg/s²).
-    #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
     pub joint_accelerations: Option<JointInput>,
     /// Forward dynamics: joint torques \[N·m\].
-    #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
     pub torques: Option<JointInput>,
     /// A batch: each item has its own `joints`, `joint_velocities` and `joint_accelerations` or

@@ -16,8 +16,8 @@ use super::fast_fk::batch_body::{single_joint_array, split_joint_batch};
 use super::fast_fk::{body, json_out};
 use super::wire::joints::BothJoints;
 use super::wire::{
-    Answer, ArmName, BothArmsName, Common, CommonOptions, FrameName, Head, JointInput, JointVectorSchema,
-    ModelName, Names, OneOrMany, PoseOut, Problems, Takes, Units,
+    Answer, ArmName, BothArmsName, Common, CommonOptions, FrameName, Head, JointInput, ModelName, Names,
+    OneOrMany, PoseOut, Problems, Takes, Units,
 };
 use crate::kinematics::fk::{hand_pose, joint_frames};
 use crate::math::Se3;
@@ -32,11 +32,9 @@ pub struct FkRequest {
     #[serde(flatten)]
     pub common: CommonOptions,
     /// One joint vector.
-    #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
     pub joints: Option<JointInput>,
     /// A batch of joint vectors; the response has `results` in the same order.
-    #[schema(value_type = Option<Vec<JointVectorSchema>>)]
     #[serde(default)]
     pub configurations: Option<Vec<JointInput>>,
     /// Also return every joint frame (`s0` … `w2`), the hand and the tool.

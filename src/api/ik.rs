@@ -16,9 +16,8 @@ use super::endpoint::{Endpoint, Reply};
 use super::error::{ApiError, Errors, FieldError};
 use super::wire::joints::limit_errors;
 use super::wire::{
-    AngleUnit, Answer, ArmName, CommonOptions, FrameName, Head, JointInput, JointVectorSchema, JointsOut,
-    ModelName, Names, PoseIn, PoseOrPerArm, PoseOrPerArmIn, PoseOut, Problems, Quantity, Takes, Units,
-    parse_pose,
+    AngleUnit, Answer, ArmName, CommonOptions, FrameName, Head, JointInput, JointsOut, ModelName, Names,
+    PoseIn, PoseOrPerArm, PoseOrPerArmIn, PoseOut, Problems, Quantity, Takes, Units, parse_pose,
 };
 use crate::collision::query::RobotState;
 use crate::kinematics::ik::geometric::{self, E0, GeometricModel, SphericalWristArm};
@@ -108,7 +107,6 @@ pub struct IkRequest {
     /// Where the search starts (default: the middle of every joint range); also the reference
     /// of `distance_from_seed`. With `"arm": "both"`: `{"left", "right"}`, 14 numbers or a
     /// JointState.
-    #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
     pub seed: Option<JointInput>,
     /// `pose` (default) or `position`.
@@ -152,7 +150,6 @@ pub struct IkRequest {
     #[serde(default)]
     pub clearance: Option<f64>,
     /// With `avoid_collisions`, one arm: the other arm's joints (default the SDK's untucked pose).
-    #[schema(value_type = Option<super::wire::JointVectorSchema>)]
     #[serde(default)]
     pub other_arm: Option<JointInput>,
     /// With `avoid_collisions`: the world as in `POST /collision` (`head_pan`, `obstacles`,

@@ -10,8 +10,8 @@ use super::endpoint::{Endpoint, Reply};
 use super::error::{ApiError, Errors};
 use super::wire::pose::bounded_or_default;
 use super::wire::{
-    AngleUnit, Answer, ArmName, Common, CommonOptions, FrameName, Head, JointInput, JointVectorSchema,
-    JointsOut, ModelName, Names, Problems, Takes, Units,
+    AngleUnit, Answer, ArmName, Common, CommonOptions, FrameName, Head, JointInput, JointsOut, ModelName,
+    Names, Problems, Takes, Units,
 };
 use crate::kinematics::analysis::{JacobianAnalysis, NEAR_SINGULAR_THRESHOLD};
 use crate::kinematics::jacobian::{Axes, ExpressedIn, per_degree};
@@ -52,11 +52,9 @@ pub struct JacobianRequest {
     #[serde(default)]
     pub expressed_in: ExpressedInName,
     /// One joint vector.
-    #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
     pub joints: Option<JointInput>,
     /// A batch of joint vectors; the response has `results` in the same order.
-    #[schema(value_type = Option<Vec<JointVectorSchema>>)]
     #[serde(default)]
     pub configurations: Option<Vec<JointInput>>,
     /// Also return the singular directions (default false).

@@ -11,7 +11,7 @@ use utoipa::ToSchema;
 use super::AppState;
 use super::collision::{WorldInput, WorldOptions};
 use super::error::{ApiError, Errors};
-use super::wire::{AngleUnit, JointInput, JointVectorSchema};
+use super::wire::{AngleUnit, JointInput};
 use crate::collision::CollisionModel;
 use crate::collision::query::{Party, RobotState, Scene, Scratch};
 use crate::model::{JointVector, N_JOINTS, Side};
@@ -44,7 +44,6 @@ pub struct MotionCollisionOptions {
     #[serde(default)]
     pub on_collision: Option<String>,
     /// The other arm's joints (default: the Baxter SDK's untucked pose).
-    #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
     pub other_arm: Option<JointInput>,
     /// Pairs not checked: link, obstacle or attached-object names.

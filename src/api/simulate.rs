@@ -18,8 +18,8 @@ use super::trajectory::{
 };
 use super::wire::format::{JSON_OR_PICTURE, choose};
 use super::wire::{
-    AngleUnit, ArmName, CommonOptions, FrameName, JointInput, JointVectorSchema, JointsOut, OutputFormat,
-    Quantity, Takes, Units, yes,
+    AngleUnit, ArmName, CommonOptions, FrameName, JointInput, JointsOut, OutputFormat, Quantity, Takes,
+    Units, yes,
 };
 use crate::dynamics::DynamicsModel;
 use crate::math::Se3;
@@ -109,11 +109,9 @@ pub struct SimulateRequest {
     #[serde(flatten)]
     pub common: CommonOptions,
     /// Start positions (default for `pd`/`computed_torque`: the first waypoint).
-    #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
     pub joints: Option<JointInput>,
     /// Start velocities (default zero; joints left out of an object are zero).
-    #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
     pub joint_velocities: Option<JointInput>,
     /// Simulated time \[s\] (at most 60; default for a tracking controller: the trajectory's
@@ -131,7 +129,6 @@ pub struct SimulateRequest {
     #[serde(default)]
     pub control: ControlName,
     /// Constant torques for `control: "torques"` \[N·m\] (joints left out are zero).
-    #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
     pub torques: Option<JointInput>,
     /// Gains for `pd` and `computed_torque`.

@@ -229,7 +229,6 @@ pub struct TrajectoryRequest {
     #[serde(default)]
     pub payload: Option<PayloadOrPerArmIn>,
     /// Where the IK of a first pose waypoint starts (default: mid-range).
-    #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
     pub seed: Option<JointInput>,
     /// `json` (default), an `svg`/`png` plot of time against position, velocity and
@@ -258,7 +257,6 @@ pub struct TrajectoryRequest {
     #[serde(default)]
     pub relative_pose: Option<PoseIn>,
     /// `cartesian` only: the joints the line starts from.
-    #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
     pub start: Option<JointInput>,
     /// `cartesian` only: cap on the end-effector's linear speed \[m/s\] (default 0.25).

@@ -12,8 +12,8 @@ use super::wire::envelope::Pointer;
 use super::wire::pointer::join as join_pointer;
 use super::wire::pose::bounded_or_default;
 use super::wire::{
-    AngleUnit, Answer, ArmName, Common, CommonOptions, FrameName, Head, JointInput, JointVectorSchema,
-    JointsOut, ModelName, Names, Problems, Quantity, Takes, Units,
+    AngleUnit, Answer, ArmName, Common, CommonOptions, FrameName, Head, JointInput, JointsOut, ModelName,
+    Names, Problems, Quantity, Takes, Units,
 };
 use crate::kinematics::analysis::{JacobianSvd, NEAR_SINGULAR_THRESHOLD};
 use crate::kinematics::jacobian::Axes;
@@ -129,7 +129,6 @@ pub enum Objective {
 #[serde(deny_unknown_fields)]
 pub struct NullSpaceIn {
     /// Wanted joint velocities (rad/s or deg/s).
-    #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
     pub joint_velocities: Option<JointInput>,
     /// A named objective whose gradient step is projected.
@@ -145,10 +144,8 @@ pub struct NullSpaceIn {
 #[serde(deny_unknown_fields)]
 pub struct VelocityItem {
     /// The configuration.
-    #[schema(value_type = JointVectorSchema)]
     pub joints: JointInput,
     /// Forward problem: joint velocities (rad/s or deg/s).
-    #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
     pub joint_velocities: Option<JointInput>,
     /// Inverse problem: the wanted twist.
@@ -173,11 +170,9 @@ pub struct VelocityRequest {
     #[serde(default)]
     pub expressed_in: ExpressedInName,
     /// The configuration (single problem).
-    #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
     pub joints: Option<JointInput>,
     /// Forward problem: joint velocities (single problem).
-    #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
     pub joint_velocities: Option<JointInput>,
     /// Inverse problem: the wanted twist (single problem).

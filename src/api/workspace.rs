@@ -154,7 +154,6 @@ pub struct WorkspaceRequest {
     #[serde(default)]
     pub collision_free: bool,
     /// With `collision_free`: the other arm's joints (default the SDK's untucked pose).
-    #[schema(value_type = Option<super::wire::JointVectorSchema>)]
     #[serde(default)]
     pub other_arm: Option<JointInput>,
     /// With `collision_free`: the world as in `POST /collision` (`head_pan`, `obstacles`,

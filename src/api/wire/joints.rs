@@ -853,6 +853,10 @@ impl utoipa::PartialSchema for JointVectorSchema {
 
 impl utoipa::ToSchema for JointVectorSchema {}
 
+// A request's joint vector is documented as one; fields read otherwise (a per-joint cap, held
+// joints) say so with their own `value_type`.
+super::options::documented_as!(JointInput => JointVectorSchema);
+
 #[cfg(test)]
 mod tests {
     use super::*;
