@@ -571,7 +571,7 @@ impl<'de> Visitor<'de> for JointsVisitor {
     }
 }
 
-/// An element of a joint array: a number, read without building a `Value`, or anything else.
+/// An element of a joint array: a number (read without allocating), or anything else.
 enum Element {
     Number(f64),
     Other(Value),
@@ -579,57 +579,12 @@ enum Element {
 
 impl<'de> Deserialize<'de> for Element {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        d.deserialize_any(ElementVisitor)
-    }
-}
-
-struct ElementVisitor;
-
-impl<'de> Visitor<'de> for ElementVisitor {
-    type Value = Element;
-
-    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
-        f.write_str("a joint value")
-    }
-
-    fn visit_f64<E: de::Error>(self, v: f64) -> Result<Element, E> {
-        Ok(Element::Number(v))
-    }
-
-    fn visit_i64<E: de::Error>(self, v: i64) -> Result<Element, E> {
-        Ok(Element::Number(v as f64))
-    }
-
-    fn visit_u64<E: de::Error>(self, v: u64) -> Result<Element, E> {
-        Ok(Element::Number(v as f64))
-    }
-
-    fn visit_seq<A: SeqAccess<'de>>(self, seq: A) -> Result<Element, A::Error> {
-        Strict::<true>.visit_seq(seq).map(|v| Element::Other(v.unwrap_or(Value::Null)))
-    }
-
-    fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<Element, A::Error> {
-        Strict::<true>.visit_map(map).map(|v| Element::Other(v.unwrap_or(Value::Null)))
-    }
-
-    fn visit_bool<E: de::Error>(self, v: bool) -> Result<Element, E> {
-        Ok(Element::Other(Value::Bool(v)))
-    }
-
-    fn visit_str<E: de::Error>(self, v: &str) -> Result<Element, E> {
-        Ok(Element::Other(Value::String(v.to_string())))
-    }
-
-    fn visit_unit<E: de::Error>(self) -> Result<Element, E> {
-        Ok(Element::Other(Value::Null))
-    }
-
-    fn visit_none<E: de::Error>(self) -> Result<Element, E> {
-        Ok(Element::Other(Value::Null))
-    }
-
-    fn visit_some<D: Deserializer<'de>>(self, d: D) -> Result<Element, D::Error> {
-        d.deserialize_any(self)
+        // The strict walk builds a number without allocating; anything else stays as it came.
+        let Walked(v) = Walked::<true>::deserialize(d)?;
+        Ok(match v.unwrap_or(Value::Null) {
+            Value::Number(n) => Element::Number(n.as_f64().unwrap_or(f64::NAN)),
+            other => Element::Other(other),
+        })
     }
 }
 
