@@ -891,10 +891,96 @@ super::endpoint::post_handler! {
 pub struct CartesianJob {
     start: JointVector,
     waypoints: Vec<Se3>,
-    max_linear_speed: f64,
-    max_angular_speed: f64,
-    resolution: f64,
-    angular_resolution: f64,
+    steps: CartesianSteps,
+}
+
+/// A Cartesian path's caps and IK steps, validated (SI).
+#[derive(Clone, Copy, Debug)]
+pub struct CartesianSteps {
+    /// `max_linear_speed` \[m/s\].
+    pub linear_speed: f64,
+    /// `max_angular_speed` \[rad/s\].
+    pub angular_speed: f64,
+    /// `resolution` \[m\].
+    pub resolution: f64,
+    /// `angular_resolution` \[rad\].
+    pub angular_resolution: f64,
+}
+
+impl TrajectoryRequest {
+    /// Refuses the fields of the other kind of path: the Cartesian ones on a joint path (but
+    /// `relative_pose`, which the caller checks), `durations` on a Cartesian one.
+    pub(super) fn check_path_fields(&self, errors: &mut Errors) {
+        if self.path == PathKind::Cartesian {
+            if self.durations.is_some() {
+                errors
+                    .push("/durations", "a Cartesian path takes no durations (it is timed within its caps)");
+            }
+            return;
+        }
+        for (given, pointer) in [
+            (self.start.is_some(), "/start"),
+            (self.max_linear_speed.is_some(), "/max_linear_speed"),
+            (self.max_angular_speed.is_some(), "/max_angular_speed"),
+            (self.resolution.is_some(), "/resolution"),
+            (self.angular_resolution.is_some(), "/angular_resolution"),
+        ] {
+            if given {
+                errors.push(pointer, format!("{} applies to \"path\": \"cartesian\" only", &pointer[1..]));
+            }
+        }
+    }
+
+    /// The caps and steps of a Cartesian path, each positive (the resolution at least
+    /// [`MIN_RESOLUTION`]) or its default.
+    pub(super) fn cartesian_steps(&self, unit: AngleUnit, errors: &mut Errors) -> CartesianSteps {
+        let r = unit.rad_per_unit();
+        let linear_speed =
+            positive(self.max_linear_speed, DEFAULT_MAX_LINEAR_SPEED, 1.0, "/max_linear_speed", errors);
+        let angular_speed =
+            positive(self.max_angular_speed, DEFAULT_MAX_ANGULAR_SPEED, r, "/max_angular_speed", errors);
+        let resolution = positive(self.resolution, DEFAULT_RESOLUTION, 1.0, "/resolution", errors);
+        if resolution < MIN_RESOLUTION {
+            errors.push("/resolution", format!("resolution must be at least {MIN_RESOLUTION} m"));
+        }
+        let angular_resolution =
+            positive(self.angular_resolution, DEFAULT_ANGULAR_RESOLUTION, r, "/angular_resolution", errors);
+        CartesianSteps { linear_speed, angular_speed, resolution, angular_resolution }
+    }
+
+    /// `max_deviation` \[rad\], finite and at least 0, or its default.
+    pub(super) fn max_deviation_rad(&self, unit: AngleUnit, errors: &mut Errors) -> f64 {
+        match self.max_deviation {
+            None => DEFAULT_MAX_DEVIATION,
+            Some(d) if d.is_finite() && d >= 0.0 => d * unit.rad_per_unit(),
+            Some(_) => {
+                errors.push("/max_deviation", "max_deviation must be a finite number at least 0");
+                DEFAULT_MAX_DEVIATION
+            }
+        }
+    }
+}
+
+/// A Cartesian waypoint at `pointer` (a pose, or `{"pose": pose}`) in `frame`, into the base
+/// frame by `x_base_frame`.
+pub(super) fn pose_waypoint(
+    v: &Value,
+    pointer: &str,
+    x_base_frame: &Se3,
+    unit: AngleUnit,
+    errors: &mut Errors,
+) -> Option<Se3> {
+    let (value, ptr) = match v.as_object().and_then(|m| m.get("pose")) {
+        Some(p) => (p.clone(), join_pointer(pointer, "pose")),
+        None => (v.clone(), pointer.to_string()),
+    };
+    match serde_json::from_value::<PoseIn>(value) {
+        Ok(p) => errors.take(parse_pose(&p, &ptr, unit)).map(|x| *x_base_frame * x),
+        Err(e) => {
+            errors.push(ptr, format!("a Cartesian waypoint is a pose: {e}"));
+            None
+        }
+    }
 }
 
 /// The validated trajectory request.
@@ -939,7 +1025,7 @@ pub enum TrajectoryValid {
 }
 
 /// A positive finite number at `pointer` (times `to_si`), or its default.
-pub(super) fn positive(v: Option<f64>, default: f64, to_si: f64, pointer: &str, errors: &mut Errors) -> f64 {
+fn positive(v: Option<f64>, default: f64, to_si: f64, pointer: &str, errors: &mut Errors) -> f64 {
     match v {
         None => default,
         Some(x) if x.is_finite() && x > 0.0 => x * to_si,
@@ -980,41 +1066,11 @@ fn parse_cartesian(
         return None;
     }
     let x_base_frame = arm.x_base_frame(frame.into());
-    let mut waypoints = Vec::with_capacity(req.waypoints.len());
-    for (i, w) in req.waypoints.iter().enumerate() {
-        let ptr = join_pointer("/waypoints", i);
-        let (value, pose_ptr) = match w.as_object().and_then(|m| m.get("pose")) {
-            Some(p) => (p.clone(), join_pointer(&ptr, "pose")),
-            None => (w.clone(), ptr.clone()),
-        };
-        match serde_json::from_value::<PoseIn>(value) {
-            Ok(p) => {
-                if let Some(x) = errors.take(parse_pose(&p, &pose_ptr, unit)) {
-                    waypoints.push(x_base_frame * x);
-                }
-            }
-            Err(e) => errors.push(&pose_ptr, format!("a Cartesian waypoint is a pose: {e}")),
-        }
-    }
-    let r = unit.rad_per_unit();
-    let max_linear_speed =
-        positive(req.max_linear_speed, DEFAULT_MAX_LINEAR_SPEED, 1.0, "/max_linear_speed", errors);
-    let max_angular_speed =
-        positive(req.max_angular_speed, DEFAULT_MAX_ANGULAR_SPEED, r, "/max_angular_speed", errors);
-    let resolution = positive(req.resolution, DEFAULT_RESOLUTION, 1.0, "/resolution", errors);
-    if resolution < MIN_RESOLUTION {
-        errors.push("/resolution", format!("resolution must be at least {MIN_RESOLUTION} m"));
-    }
-    let angular_resolution =
-        positive(req.angular_resolution, DEFAULT_ANGULAR_RESOLUTION, r, "/angular_resolution", errors);
-    Some(CartesianJob {
-        start: start?,
-        waypoints,
-        max_linear_speed,
-        max_angular_speed,
-        resolution,
-        angular_resolution,
-    })
+    let waypoints = (req.waypoints.iter().enumerate())
+        .filter_map(|(i, w)| pose_waypoint(w, &join_pointer("/waypoints", i), &x_base_frame, unit, errors))
+        .collect();
+    let steps = req.cartesian_steps(unit, errors);
+    Some(CartesianJob { start: start?, waypoints, steps })
 }
 
 impl Endpoint for TrajectoryOp {
@@ -1067,33 +1123,8 @@ impl Endpoint for TrajectoryOp {
             only(&mut errors, req.max_deviation.is_some(), "/max_deviation", "\"profile\": \"time_optimal\"");
             only(&mut errors, req.effort_limits, "/effort_limits", "\"profile\": \"time_optimal\"");
         }
-        if !cartesian_path {
-            only(&mut errors, req.start.is_some(), "/start", "\"path\": \"cartesian\"");
-            only(&mut errors, req.max_linear_speed.is_some(), "/max_linear_speed", "\"path\": \"cartesian\"");
-            only(
-                &mut errors,
-                req.max_angular_speed.is_some(),
-                "/max_angular_speed",
-                "\"path\": \"cartesian\"",
-            );
-            only(&mut errors, req.resolution.is_some(), "/resolution", "\"path\": \"cartesian\"");
-            only(
-                &mut errors,
-                req.angular_resolution.is_some(),
-                "/angular_resolution",
-                "\"path\": \"cartesian\"",
-            );
-        } else if req.durations.is_some() {
-            errors.push("/durations", "a Cartesian path takes no durations (it is timed within its caps)");
-        }
-        let max_deviation = time_optimal.then(|| match req.max_deviation {
-            None => DEFAULT_MAX_DEVIATION,
-            Some(d) if d.is_finite() && d >= 0.0 => d * unit.rad_per_unit(),
-            Some(_) => {
-                errors.push("/max_deviation", "max_deviation must be a finite number at least 0");
-                DEFAULT_MAX_DEVIATION
-            }
-        });
+        req.check_path_fields(&mut errors);
+        let max_deviation = time_optimal.then(|| req.max_deviation_rad(unit, &mut errors));
         let cartesian = if cartesian_path {
             parse_cartesian(&req, &arm, c.frame, unit, c.check_limits, &mut errors)
         } else {
@@ -1653,12 +1684,12 @@ fn plan_job(job: &TrajectoryJob) -> Result<(Timed, Option<ChordOutcome>), ApiErr
             x_hand_tool: job.tool,
             start: cj.start,
             waypoints: &cj.waypoints,
-            max_linear_speed: cj.max_linear_speed,
-            max_angular_speed: cj.max_angular_speed,
+            max_linear_speed: cj.steps.linear_speed,
+            max_angular_speed: cj.steps.angular_speed,
             joint_velocity: job.spec.limits.velocity,
             joint_acceleration: job.spec.limits.acceleration,
-            resolution: cj.resolution,
-            angular_resolution: cj.angular_resolution,
+            resolution: cj.steps.resolution,
+            angular_resolution: cj.steps.angular_resolution,
             deadline: Instant::now() + CARTESIAN_BUDGET,
         };
         let (planned, stop) = match &job.collisions {

@@ -27,16 +27,13 @@ use super::error::{ApiError, Errors};
 use super::ik_both::{JointsPerArm, PoseErrorOut, PosesPerArm};
 use super::motion_collisions::{CollisionAnswer, MotionCollisions};
 use super::trajectory::{
-    CARTESIAN_BUDGET, DEFAULT_ANGULAR_RESOLUTION, DEFAULT_MAX_ANGULAR_SPEED, DEFAULT_MAX_DEVIATION,
-    DEFAULT_MAX_LINEAR_SPEED, DEFAULT_RESOLUTION, EffortReport, JointTrajectoryOut, LimitStretch,
-    MAX_POSE_WAYPOINTS, MAX_SAMPLES, MAX_WAYPOINTS, MIN_DT, MIN_RESOLUTION, OutputFormat, PathKind,
-    ProfileName, S1_SPRING_NOTE, TrajectoryCommon, TrajectoryInclude, TrajectoryRequest, check_sampling,
-    effort_report, parse_caps, parse_gravity, positive, s1_bound_note, time_optimal_error,
+    CARTESIAN_BUDGET, EffortReport, JointTrajectoryOut, LimitStretch, MAX_POSE_WAYPOINTS, MAX_SAMPLES,
+    MAX_WAYPOINTS, MIN_DT, OutputFormat, PathKind, ProfileName, S1_SPRING_NOTE, TrajectoryCommon,
+    TrajectoryInclude, TrajectoryRequest, check_sampling, effort_report, parse_caps, parse_gravity,
+    pose_waypoint, s1_bound_note, time_optimal_error,
 };
 use super::wire::pointer::join as join_pointer;
-use super::wire::{
-    AngleUnit, BothArmsName, Common, JointInput, JointsOut, PoseIn, PoseOut, Units, parse_pose,
-};
+use super::wire::{AngleUnit, BothArmsName, Common, JointInput, JointsOut, PoseOut, Units, parse_pose};
 use crate::kinematics::dual::carry::{CarryProblem, InStepProblem, Sampling};
 use crate::kinematics::dual::ik::{AcceptAll, ArmOptions};
 use crate::kinematics::dual::{ArmPair, DUAL_JOINTS, DualJointVector, arms, end_effector, join, split};
@@ -238,27 +235,6 @@ fn both_joints(
     }
 }
 
-/// A pose input at `pointer` (a pose, or `{"pose": pose}`), in the base frame via `x_base_frame`.
-fn pose_at(
-    v: &Value,
-    pointer: &str,
-    x_base_frame: &Se3,
-    unit: AngleUnit,
-    errors: &mut Errors,
-) -> Option<Se3> {
-    let (value, ptr) = match v.as_object().and_then(|m| m.get("pose")) {
-        Some(p) => (p.clone(), join_pointer(pointer, "pose")),
-        None => (v.clone(), pointer.to_string()),
-    };
-    match serde_json::from_value::<PoseIn>(value) {
-        Ok(p) => errors.take(parse_pose(&p, &ptr, unit)).map(|x| *x_base_frame * x),
-        Err(e) => {
-            errors.push(ptr, format!("a Cartesian waypoint is a pose: {e}"));
-            None
-        }
-    }
-}
-
 /// The joint caps of both arms: `max_acceleration` one number, one joint vector for both arms,
 /// or `{"left", "right"}`.
 fn caps(
@@ -355,22 +331,10 @@ pub fn validate(
         Some(p) => errors.take(p.read(true)),
         None => Some([None, None]),
     };
-    if !cartesian {
-        for (given, pointer) in [
-            (req.start.is_some(), "/start"),
-            (req.relative_pose.is_some(), "/relative_pose"),
-            (req.max_linear_speed.is_some(), "/max_linear_speed"),
-            (req.max_angular_speed.is_some(), "/max_angular_speed"),
-            (req.resolution.is_some(), "/resolution"),
-            (req.angular_resolution.is_some(), "/angular_resolution"),
-        ] {
-            if given {
-                errors.push(pointer, format!("{} applies to \"path\": \"cartesian\" only", &pointer[1..]));
-            }
-        }
-    } else if req.durations.is_some() {
-        errors.push("/durations", "a Cartesian path takes no durations (it is timed within its caps)");
+    if !cartesian && req.relative_pose.is_some() {
+        errors.push("/relative_pose", "relative_pose applies to \"path\": \"cartesian\" only");
     }
+    req.check_path_fields(&mut errors);
     let max_pointer_waypoints = if cartesian { MAX_POSE_WAYPOINTS } else { MAX_WAYPOINTS };
     if req.waypoints.len() > max_pointer_waypoints {
         errors.push(
@@ -384,36 +348,12 @@ pub fn validate(
     }
     let frame = c.frame.into();
     let x_base_frame = ArmPair::new(robot.left.x_base_frame(frame), robot.right.x_base_frame(frame));
-    let r = unit.rad_per_unit();
-    let caps_cartesian = CartesianCaps {
-        linear_speed: positive(
-            req.max_linear_speed,
-            DEFAULT_MAX_LINEAR_SPEED,
-            1.0,
-            "/max_linear_speed",
-            &mut errors,
-        ),
-        angular_speed: positive(
-            req.max_angular_speed,
-            DEFAULT_MAX_ANGULAR_SPEED,
-            r,
-            "/max_angular_speed",
-            &mut errors,
-        ),
-    };
-    let resolution = positive(req.resolution, DEFAULT_RESOLUTION, 1.0, "/resolution", &mut errors);
-    if resolution < MIN_RESOLUTION {
-        errors.push("/resolution", format!("resolution must be at least {MIN_RESOLUTION} m"));
-    }
+    let steps = req.cartesian_steps(unit, &mut errors);
+    let caps_cartesian =
+        CartesianCaps { linear_speed: steps.linear_speed, angular_speed: steps.angular_speed };
     let sampling = Sampling {
-        max_step: resolution,
-        max_angle_step: positive(
-            req.angular_resolution,
-            DEFAULT_ANGULAR_RESOLUTION,
-            r,
-            "/angular_resolution",
-            &mut errors,
-        ),
+        max_step: steps.resolution,
+        max_angle_step: steps.angular_resolution,
         max_samples: MAX_SAMPLES,
         ..Sampling::default()
     };
@@ -437,7 +377,7 @@ pub fn validate(
                 let keyed = w.as_object().is_some_and(|m| m.contains_key("left") || m.contains_key("right"));
                 if keyed {
                     errors.push(&ptr, "with relative_pose a waypoint is the left end-effector's pose (the right hand follows at relative_pose), not a pose per hand");
-                } else if let Some(x) = pose_at(w, &ptr, &x_base_frame.left, unit, &mut errors) {
+                } else if let Some(x) = pose_waypoint(w, &ptr, &x_base_frame.left, unit, &mut errors) {
                     waypoints.push(x);
                 }
             }
@@ -462,9 +402,14 @@ pub fn validate(
                         format!("a waypoint is keyed by arm (\"left\", \"right\"), not \"{k}\""),
                     );
                 }
-                let l =
-                    pose_at(&map["left"], &join_pointer(&ptr, "left"), &x_base_frame.left, unit, &mut errors);
-                let r = pose_at(
+                let l = pose_waypoint(
+                    &map["left"],
+                    &join_pointer(&ptr, "left"),
+                    &x_base_frame.left,
+                    unit,
+                    &mut errors,
+                );
+                let r = pose_waypoint(
                     &map["right"],
                     &join_pointer(&ptr, "right"),
                     &x_base_frame.right,
@@ -493,14 +438,7 @@ pub fn validate(
                 waypoints.push(q);
             }
         }
-        let max_deviation = match req.max_deviation {
-            None => DEFAULT_MAX_DEVIATION,
-            Some(d) if d.is_finite() && d >= 0.0 => d * r,
-            Some(_) => {
-                errors.push("/max_deviation", "max_deviation must be a finite number at least 0");
-                DEFAULT_MAX_DEVIATION
-            }
-        };
+        let max_deviation = req.max_deviation_rad(unit, &mut errors);
         if let Some(d) = &req.durations {
             let n = req.waypoints.len().saturating_sub(1);
             if profile_name == ProfileName::TimeOptimal {
