@@ -143,6 +143,7 @@ from .stopped_by import StoppedBy
 from .tolerance_in import ToleranceIn
 from .tracking_error import TrackingError
 from .trajectory_both_response import TrajectoryBothResponse
+from .trajectory_common import TrajectoryCommon
 from .trajectory_include import TrajectoryInclude
 from .trajectory_request import TrajectoryRequest
 from .trajectory_response import TrajectoryResponse
@@ -164,6 +165,7 @@ from .workspace_request_fixed_type_0 import WorkspaceRequestFixedType0
 from .workspace_request_ranges_type_0 import WorkspaceRequestRangesType0
 from .workspace_response import WorkspaceResponse
 from .workspace_status import WorkspaceStatus
+from .world_options import WorldOptions
 from .xyz import Xyz
 
 __all__ = (
@@ -310,6 +312,7 @@ __all__ = (
     "ToleranceIn",
     "TrackingError",
     "TrajectoryBothResponse",
+    "TrajectoryCommon",
     "TrajectoryInclude",
     "TrajectoryRequest",
     "TrajectoryResponse",
@@ -331,5 +334,6 @@ __all__ = (
     "WorkspaceRequestRangesType0",
     "WorkspaceResponse",
     "WorkspaceStatus",
+    "WorldOptions",
     "Xyz",
 )

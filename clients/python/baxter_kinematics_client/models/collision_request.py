@@ -4,6 +4,7 @@ from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any, TypeVar, cast
 
 from attrs import define as _attrs_define
+from attrs import field as _attrs_field
 
 from ..models.angle_unit import AngleUnit
 from ..types import UNSET, Unset
@@ -24,18 +25,19 @@ class CollisionRequest:
         {'distances': True, 'joints': {'left': [0, -0.55, 0, 0.75, 0, 1.26, 0]}}
 
     Attributes:
+        head_pan (float | None | Unset): The head's pan angle (angle unit; default 0).
+        obstacles (list[ObjectInput] | Unset): Obstacles fixed in the base frame (at most 64), checked against the
+            moving links and
+            attached objects.
+        attached (list[ObjectInput] | Unset): Objects held in a hand (at most 8), checked against everything but their
+            own gripper.
+        padding (float | None | Unset): Growth of every robot shape \\[m\\] (default 0, at most 10).
         arm (None | str | Unset): Only `both` (the default): the whole robot is checked.
         angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
         check_limits (bool | Unset): Refuse joints outside the limits (default true).
         joints (BothArms | None | Unset):
         configurations (list[BothArms] | None | Unset): A batch of configurations; the answer has `results` in the same
             order.
-        head_pan (float | None | Unset): The head's pan angle (default 0).
-        obstacles (list[ObjectInput] | Unset): Obstacles (at most 64), checked against the moving links and attached
-            objects.
-        attached (list[ObjectInput] | Unset): Objects held in a hand (at most 8), checked against everything but their
-            own gripper.
-        padding (float | None | Unset): Growth of every robot shape \\[m\\] (default 0, at most 10).
         allowed_pairs (list[list[str]] | Unset): Pairs not checked in this request: link, obstacle or attached-object
             names.
         distances (bool | Unset): Also the minimum distance, the closest pair and the near pairs (default false).
@@ -45,22 +47,49 @@ class CollisionRequest:
             contact, `colliding` is left empty, and a batch runs on every core. Not with `distances`.
     """
 
+    head_pan: float | None | Unset = UNSET
+    obstacles: list[ObjectInput] | Unset = UNSET
+    attached: list[ObjectInput] | Unset = UNSET
+    padding: float | None | Unset = UNSET
     arm: None | str | Unset = UNSET
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
     joints: BothArms | None | Unset = UNSET
     configurations: list[BothArms] | None | Unset = UNSET
-    head_pan: float | None | Unset = UNSET
-    obstacles: list[ObjectInput] | Unset = UNSET
-    attached: list[ObjectInput] | Unset = UNSET
-    padding: float | None | Unset = UNSET
     allowed_pairs: list[list[str]] | Unset = UNSET
     distances: bool | Unset = UNSET
     distance_threshold: float | None | Unset = UNSET
     first_contact_only: bool | Unset = UNSET
+    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.both_arms import BothArms  # noqa: PLC0415
+
+        head_pan: float | None | Unset
+        if isinstance(self.head_pan, Unset):
+            head_pan = UNSET
+        else:
+            head_pan = self.head_pan
+
+        obstacles: list[dict[str, Any]] | Unset = UNSET
+        if not isinstance(self.obstacles, Unset):
+            obstacles = []
+            for obstacles_item_data in self.obstacles:
+                obstacles_item = obstacles_item_data.to_dict()
+                obstacles.append(obstacles_item)
+
+        attached: list[dict[str, Any]] | Unset = UNSET
+        if not isinstance(self.attached, Unset):
+            attached = []
+            for attached_item_data in self.attached:
+                attached_item = attached_item_data.to_dict()
+                attached.append(attached_item)
+
+        padding: float | None | Unset
+        if isinstance(self.padding, Unset):
+            padding = UNSET
+        else:
+            padding = self.padding
 
         arm: None | str | Unset
         if isinstance(self.arm, Unset):
@@ -94,32 +123,6 @@ class CollisionRequest:
         else:
             configurations = self.configurations
 
-        head_pan: float | None | Unset
-        if isinstance(self.head_pan, Unset):
-            head_pan = UNSET
-        else:
-            head_pan = self.head_pan
-
-        obstacles: list[dict[str, Any]] | Unset = UNSET
-        if not isinstance(self.obstacles, Unset):
-            obstacles = []
-            for obstacles_item_data in self.obstacles:
-                obstacles_item = obstacles_item_data.to_dict()
-                obstacles.append(obstacles_item)
-
-        attached: list[dict[str, Any]] | Unset = UNSET
-        if not isinstance(self.attached, Unset):
-            attached = []
-            for attached_item_data in self.attached:
-                attached_item = attached_item_data.to_dict()
-                attached.append(attached_item)
-
-        padding: float | None | Unset
-        if isinstance(self.padding, Unset):
-            padding = UNSET
-        else:
-            padding = self.padding
-
         allowed_pairs: list[list[str]] | Unset = UNSET
         if not isinstance(self.allowed_pairs, Unset):
             allowed_pairs = []
@@ -139,8 +142,16 @@ class CollisionRequest:
         first_contact_only = self.first_contact_only
 
         field_dict: dict[str, Any] = {}
-
+        field_dict.update(self.additional_properties)
         field_dict.update({})
+        if head_pan is not UNSET:
+            field_dict["head_pan"] = head_pan
+        if obstacles is not UNSET:
+            field_dict["obstacles"] = obstacles
+        if attached is not UNSET:
+            field_dict["attached"] = attached
+        if padding is not UNSET:
+            field_dict["padding"] = padding
         if arm is not UNSET:
             field_dict["arm"] = arm
         if angle_unit is not UNSET:
@@ -151,14 +162,6 @@ class CollisionRequest:
             field_dict["joints"] = joints
         if configurations is not UNSET:
             field_dict["configurations"] = configurations
-        if head_pan is not UNSET:
-            field_dict["head_pan"] = head_pan
-        if obstacles is not UNSET:
-            field_dict["obstacles"] = obstacles
-        if attached is not UNSET:
-            field_dict["attached"] = attached
-        if padding is not UNSET:
-            field_dict["padding"] = padding
         if allowed_pairs is not UNSET:
             field_dict["allowed_pairs"] = allowed_pairs
         if distances is not UNSET:
@@ -176,6 +179,42 @@ class CollisionRequest:
         from ..models.object_input import ObjectInput  # noqa: PLC0415
 
         d = dict(src_dict)
+
+        def _parse_head_pan(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        head_pan = _parse_head_pan(d.pop("head_pan", UNSET))
+
+        _obstacles = d.pop("obstacles", UNSET)
+        obstacles: list[ObjectInput] | Unset = UNSET
+        if _obstacles is not UNSET:
+            obstacles = []
+            for obstacles_item_data in _obstacles:
+                obstacles_item = ObjectInput.from_dict(obstacles_item_data)
+
+                obstacles.append(obstacles_item)
+
+        _attached = d.pop("attached", UNSET)
+        attached: list[ObjectInput] | Unset = UNSET
+        if _attached is not UNSET:
+            attached = []
+            for attached_item_data in _attached:
+                attached_item = ObjectInput.from_dict(attached_item_data)
+
+                attached.append(attached_item)
+
+        def _parse_padding(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        padding = _parse_padding(d.pop("padding", UNSET))
 
         def _parse_arm(data: object) -> None | str | Unset:
             if data is None:
@@ -234,42 +273,6 @@ class CollisionRequest:
 
         configurations = _parse_configurations(d.pop("configurations", UNSET))
 
-        def _parse_head_pan(data: object) -> float | None | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            return cast(float | None | Unset, data)
-
-        head_pan = _parse_head_pan(d.pop("head_pan", UNSET))
-
-        _obstacles = d.pop("obstacles", UNSET)
-        obstacles: list[ObjectInput] | Unset = UNSET
-        if _obstacles is not UNSET:
-            obstacles = []
-            for obstacles_item_data in _obstacles:
-                obstacles_item = ObjectInput.from_dict(obstacles_item_data)
-
-                obstacles.append(obstacles_item)
-
-        _attached = d.pop("attached", UNSET)
-        attached: list[ObjectInput] | Unset = UNSET
-        if _attached is not UNSET:
-            attached = []
-            for attached_item_data in _attached:
-                attached_item = ObjectInput.from_dict(attached_item_data)
-
-                attached.append(attached_item)
-
-        def _parse_padding(data: object) -> float | None | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            return cast(float | None | Unset, data)
-
-        padding = _parse_padding(d.pop("padding", UNSET))
-
         _allowed_pairs = d.pop("allowed_pairs", UNSET)
         allowed_pairs: list[list[str]] | Unset = UNSET
         if _allowed_pairs is not UNSET:
@@ -293,19 +296,36 @@ class CollisionRequest:
         first_contact_only = d.pop("first_contact_only", UNSET)
 
         collision_request = cls(
+            head_pan=head_pan,
+            obstacles=obstacles,
+            attached=attached,
+            padding=padding,
             arm=arm,
             angle_unit=angle_unit,
             check_limits=check_limits,
             joints=joints,
             configurations=configurations,
-            head_pan=head_pan,
-            obstacles=obstacles,
-            attached=attached,
-            padding=padding,
             allowed_pairs=allowed_pairs,
             distances=distances,
             distance_threshold=distance_threshold,
             first_contact_only=first_contact_only,
         )
 
+        collision_request.additional_properties = d
         return collision_request
+
+    @property
+    def additional_keys(self) -> list[str]:
+        return list(self.additional_properties.keys())
+
+    def __getitem__(self, key: str) -> Any:
+        return self.additional_properties[key]
+
+    def __setitem__(self, key: str, value: Any) -> None:
+        self.additional_properties[key] = value
+
+    def __delitem__(self, key: str) -> None:
+        del self.additional_properties[key]
+
+    def __contains__(self, key: str) -> bool:
+        return key in self.additional_properties

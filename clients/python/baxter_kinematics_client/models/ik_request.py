@@ -43,6 +43,13 @@ class IkRequest:
         angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
         check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
         tool (PoseIn | PosePerArm | Unset): A pose input, or (with `"arm": "both"`) one per arm: a tool, an IK target.
+        head_pan (float | None | Unset): The head's pan angle (angle unit; default 0).
+        obstacles (list[ObjectInput] | Unset): Obstacles fixed in the base frame (at most 64), checked against the
+            moving links and
+            attached objects.
+        attached (list[ObjectInput] | Unset): Objects held in a hand (at most 8), checked against everything but their
+            own gripper.
+        padding (float | None | Unset): Growth of every robot shape \\[m\\] (default 0, at most 10).
         target (None | PoseIn | PosePerArm | Unset):
         targets (list[PoseIn | PosePerArm] | None | Unset): A batch of targets (1 … 10,000: the server's default cap);
             the response has `results`
@@ -72,13 +79,6 @@ class IkRequest:
             pair of the
             padded geometry (default 0, at most 10).
         other_arm (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
-        head_pan (float | None | Unset): With `avoid_collisions`: the head's pan angle in `angle_unit` (default 0).
-        obstacles (list[ObjectInput] | Unset): With `avoid_collisions`: obstacles fixed in the base frame (at most 64),
-            as in `POST /collision`.
-        attached (list[ObjectInput] | Unset): With `avoid_collisions`, one arm: objects held in a hand (at most 8), as
-            in `POST /collision`.
-        padding (float | None | Unset): With `avoid_collisions`: grows every robot shape by this distance \\[m\\]
-            (default 0).
     """
 
     arm: ArmSelection | Unset = UNSET
@@ -87,6 +87,10 @@ class IkRequest:
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
     tool: PoseIn | PosePerArm | Unset = UNSET
+    head_pan: float | None | Unset = UNSET
+    obstacles: list[ObjectInput] | Unset = UNSET
+    attached: list[ObjectInput] | Unset = UNSET
+    padding: float | None | Unset = UNSET
     target: None | PoseIn | PosePerArm | Unset = UNSET
     targets: list[PoseIn | PosePerArm] | None | Unset = UNSET
     relative_pose: None | PoseIn | Unset = UNSET
@@ -102,10 +106,6 @@ class IkRequest:
     avoid_collisions: bool | Unset = UNSET
     clearance: float | None | Unset = UNSET
     other_arm: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
-    head_pan: float | None | Unset = UNSET
-    obstacles: list[ObjectInput] | Unset = UNSET
-    attached: list[ObjectInput] | Unset = UNSET
-    padding: float | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -141,6 +141,32 @@ class IkRequest:
             tool = self.tool.to_dict()
         else:
             tool = self.tool.to_dict()
+
+        head_pan: float | None | Unset
+        if isinstance(self.head_pan, Unset):
+            head_pan = UNSET
+        else:
+            head_pan = self.head_pan
+
+        obstacles: list[dict[str, Any]] | Unset = UNSET
+        if not isinstance(self.obstacles, Unset):
+            obstacles = []
+            for obstacles_item_data in self.obstacles:
+                obstacles_item = obstacles_item_data.to_dict()
+                obstacles.append(obstacles_item)
+
+        attached: list[dict[str, Any]] | Unset = UNSET
+        if not isinstance(self.attached, Unset):
+            attached = []
+            for attached_item_data in self.attached:
+                attached_item = attached_item_data.to_dict()
+                attached.append(attached_item)
+
+        padding: float | None | Unset
+        if isinstance(self.padding, Unset):
+            padding = UNSET
+        else:
+            padding = self.padding
 
         target: dict[str, Any] | None | Unset
         if isinstance(self.target, Unset):
@@ -255,32 +281,6 @@ class IkRequest:
         else:
             other_arm = self.other_arm
 
-        head_pan: float | None | Unset
-        if isinstance(self.head_pan, Unset):
-            head_pan = UNSET
-        else:
-            head_pan = self.head_pan
-
-        obstacles: list[dict[str, Any]] | Unset = UNSET
-        if not isinstance(self.obstacles, Unset):
-            obstacles = []
-            for obstacles_item_data in self.obstacles:
-                obstacles_item = obstacles_item_data.to_dict()
-                obstacles.append(obstacles_item)
-
-        attached: list[dict[str, Any]] | Unset = UNSET
-        if not isinstance(self.attached, Unset):
-            attached = []
-            for attached_item_data in self.attached:
-                attached_item = attached_item_data.to_dict()
-                attached.append(attached_item)
-
-        padding: float | None | Unset
-        if isinstance(self.padding, Unset):
-            padding = UNSET
-        else:
-            padding = self.padding
-
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update({})
@@ -296,6 +296,14 @@ class IkRequest:
             field_dict["check_limits"] = check_limits
         if tool is not UNSET:
             field_dict["tool"] = tool
+        if head_pan is not UNSET:
+            field_dict["head_pan"] = head_pan
+        if obstacles is not UNSET:
+            field_dict["obstacles"] = obstacles
+        if attached is not UNSET:
+            field_dict["attached"] = attached
+        if padding is not UNSET:
+            field_dict["padding"] = padding
         if target is not UNSET:
             field_dict["target"] = target
         if targets is not UNSET:
@@ -326,14 +334,6 @@ class IkRequest:
             field_dict["clearance"] = clearance
         if other_arm is not UNSET:
             field_dict["other_arm"] = other_arm
-        if head_pan is not UNSET:
-            field_dict["head_pan"] = head_pan
-        if obstacles is not UNSET:
-            field_dict["obstacles"] = obstacles
-        if attached is not UNSET:
-            field_dict["attached"] = attached
-        if padding is not UNSET:
-            field_dict["padding"] = padding
 
         return field_dict
 
@@ -396,6 +396,42 @@ class IkRequest:
             return componentsschemas_pose_or_per_arm_type_1
 
         tool = _parse_tool(d.pop("tool", UNSET))
+
+        def _parse_head_pan(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        head_pan = _parse_head_pan(d.pop("head_pan", UNSET))
+
+        _obstacles = d.pop("obstacles", UNSET)
+        obstacles: list[ObjectInput] | Unset = UNSET
+        if _obstacles is not UNSET:
+            obstacles = []
+            for obstacles_item_data in _obstacles:
+                obstacles_item = ObjectInput.from_dict(obstacles_item_data)
+
+                obstacles.append(obstacles_item)
+
+        _attached = d.pop("attached", UNSET)
+        attached: list[ObjectInput] | Unset = UNSET
+        if _attached is not UNSET:
+            attached = []
+            for attached_item_data in _attached:
+                attached_item = ObjectInput.from_dict(attached_item_data)
+
+                attached.append(attached_item)
+
+        def _parse_padding(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        padding = _parse_padding(d.pop("padding", UNSET))
 
         def _parse_target(data: object) -> None | PoseIn | PosePerArm | Unset:
             if data is None:
@@ -633,42 +669,6 @@ class IkRequest:
 
         other_arm = _parse_other_arm(d.pop("other_arm", UNSET))
 
-        def _parse_head_pan(data: object) -> float | None | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            return cast(float | None | Unset, data)
-
-        head_pan = _parse_head_pan(d.pop("head_pan", UNSET))
-
-        _obstacles = d.pop("obstacles", UNSET)
-        obstacles: list[ObjectInput] | Unset = UNSET
-        if _obstacles is not UNSET:
-            obstacles = []
-            for obstacles_item_data in _obstacles:
-                obstacles_item = ObjectInput.from_dict(obstacles_item_data)
-
-                obstacles.append(obstacles_item)
-
-        _attached = d.pop("attached", UNSET)
-        attached: list[ObjectInput] | Unset = UNSET
-        if _attached is not UNSET:
-            attached = []
-            for attached_item_data in _attached:
-                attached_item = ObjectInput.from_dict(attached_item_data)
-
-                attached.append(attached_item)
-
-        def _parse_padding(data: object) -> float | None | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            return cast(float | None | Unset, data)
-
-        padding = _parse_padding(d.pop("padding", UNSET))
-
         ik_request = cls(
             arm=arm,
             frame=frame,
@@ -676,6 +676,10 @@ class IkRequest:
             angle_unit=angle_unit,
             check_limits=check_limits,
             tool=tool,
+            head_pan=head_pan,
+            obstacles=obstacles,
+            attached=attached,
+            padding=padding,
             target=target,
             targets=targets,
             relative_pose=relative_pose,
@@ -691,10 +695,6 @@ class IkRequest:
             avoid_collisions=avoid_collisions,
             clearance=clearance,
             other_arm=other_arm,
-            head_pan=head_pan,
-            obstacles=obstacles,
-            attached=attached,
-            padding=padding,
         )
 
         ik_request.additional_properties = d

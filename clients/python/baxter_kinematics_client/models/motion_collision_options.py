@@ -12,7 +12,6 @@ from ..types import UNSET, Unset
 if TYPE_CHECKING:
     from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1
     from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2
-    from ..models.object_input import ObjectInput
 
 
 T = TypeVar("T", bound="MotionCollisionOptions")
@@ -30,20 +29,12 @@ class MotionCollisionOptions:
             collision (`stopped_by.reason` `collision`).
         on_collision (None | OnCollision | Unset):
         other_arm (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
-        head_pan (float | None | Unset): The head's pan angle (angle unit; default 0).
-        obstacles (list[ObjectInput] | Unset): Obstacles (at most 64, as in `/collision`).
-        attached (list[ObjectInput] | Unset): Objects held in a hand (at most 8, as in `/collision`).
-        padding (float | None | Unset): Growth of every robot shape \\[m\\] (default 0).
         allowed_pairs (list[list[str]] | Unset): Pairs not checked: link, obstacle or attached-object names.
     """
 
     check_collisions: bool | Unset = UNSET
     on_collision: None | OnCollision | Unset = UNSET
     other_arm: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
-    head_pan: float | None | Unset = UNSET
-    obstacles: list[ObjectInput] | Unset = UNSET
-    attached: list[ObjectInput] | Unset = UNSET
-    padding: float | None | Unset = UNSET
     allowed_pairs: list[list[str]] | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
@@ -74,32 +65,6 @@ class MotionCollisionOptions:
         else:
             other_arm = self.other_arm
 
-        head_pan: float | None | Unset
-        if isinstance(self.head_pan, Unset):
-            head_pan = UNSET
-        else:
-            head_pan = self.head_pan
-
-        obstacles: list[dict[str, Any]] | Unset = UNSET
-        if not isinstance(self.obstacles, Unset):
-            obstacles = []
-            for obstacles_item_data in self.obstacles:
-                obstacles_item = obstacles_item_data.to_dict()
-                obstacles.append(obstacles_item)
-
-        attached: list[dict[str, Any]] | Unset = UNSET
-        if not isinstance(self.attached, Unset):
-            attached = []
-            for attached_item_data in self.attached:
-                attached_item = attached_item_data.to_dict()
-                attached.append(attached_item)
-
-        padding: float | None | Unset
-        if isinstance(self.padding, Unset):
-            padding = UNSET
-        else:
-            padding = self.padding
-
         allowed_pairs: list[list[str]] | Unset = UNSET
         if not isinstance(self.allowed_pairs, Unset):
             allowed_pairs = []
@@ -117,14 +82,6 @@ class MotionCollisionOptions:
             field_dict["on_collision"] = on_collision
         if other_arm is not UNSET:
             field_dict["other_arm"] = other_arm
-        if head_pan is not UNSET:
-            field_dict["head_pan"] = head_pan
-        if obstacles is not UNSET:
-            field_dict["obstacles"] = obstacles
-        if attached is not UNSET:
-            field_dict["attached"] = attached
-        if padding is not UNSET:
-            field_dict["padding"] = padding
         if allowed_pairs is not UNSET:
             field_dict["allowed_pairs"] = allowed_pairs
 
@@ -134,7 +91,6 @@ class MotionCollisionOptions:
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
         from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
-        from ..models.object_input import ObjectInput  # noqa: PLC0415
 
         d = dict(src_dict)
         check_collisions = d.pop("check_collisions", UNSET)
@@ -191,42 +147,6 @@ class MotionCollisionOptions:
 
         other_arm = _parse_other_arm(d.pop("other_arm", UNSET))
 
-        def _parse_head_pan(data: object) -> float | None | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            return cast(float | None | Unset, data)
-
-        head_pan = _parse_head_pan(d.pop("head_pan", UNSET))
-
-        _obstacles = d.pop("obstacles", UNSET)
-        obstacles: list[ObjectInput] | Unset = UNSET
-        if _obstacles is not UNSET:
-            obstacles = []
-            for obstacles_item_data in _obstacles:
-                obstacles_item = ObjectInput.from_dict(obstacles_item_data)
-
-                obstacles.append(obstacles_item)
-
-        _attached = d.pop("attached", UNSET)
-        attached: list[ObjectInput] | Unset = UNSET
-        if _attached is not UNSET:
-            attached = []
-            for attached_item_data in _attached:
-                attached_item = ObjectInput.from_dict(attached_item_data)
-
-                attached.append(attached_item)
-
-        def _parse_padding(data: object) -> float | None | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            return cast(float | None | Unset, data)
-
-        padding = _parse_padding(d.pop("padding", UNSET))
-
         _allowed_pairs = d.pop("allowed_pairs", UNSET)
         allowed_pairs: list[list[str]] | Unset = UNSET
         if _allowed_pairs is not UNSET:
@@ -240,10 +160,6 @@ class MotionCollisionOptions:
             check_collisions=check_collisions,
             on_collision=on_collision,
             other_arm=other_arm,
-            head_pan=head_pan,
-            obstacles=obstacles,
-            attached=attached,
-            padding=padding,
             allowed_pairs=allowed_pairs,
         )
 

@@ -52,11 +52,14 @@ class SimulateRequest:
             collision (`stopped_by.reason` `collision`).
         on_collision (None | OnCollision | Unset):
         other_arm (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
-        head_pan (float | None | Unset): The head's pan angle (angle unit; default 0).
-        obstacles (list[ObjectInput] | Unset): Obstacles (at most 64, as in `/collision`).
-        attached (list[ObjectInput] | Unset): Objects held in a hand (at most 8, as in `/collision`).
-        padding (float | None | Unset): Growth of every robot shape \\[m\\] (default 0).
         allowed_pairs (list[list[str]] | Unset): Pairs not checked: link, obstacle or attached-object names.
+        head_pan (float | None | Unset): The head's pan angle (angle unit; default 0).
+        obstacles (list[ObjectInput] | Unset): Obstacles fixed in the base frame (at most 64), checked against the
+            moving links and
+            attached objects.
+        attached (list[ObjectInput] | Unset): Objects held in a hand (at most 8), checked against everything but their
+            own gripper.
+        padding (float | None | Unset): Growth of every robot shape \\[m\\] (default 0, at most 10).
         joints (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
         joint_velocities (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
         duration (float | None | Unset): Simulated time \\[s\\] (at most 60; default for a tracking controller: the
@@ -88,11 +91,11 @@ class SimulateRequest:
     check_collisions: bool | Unset = UNSET
     on_collision: None | OnCollision | Unset = UNSET
     other_arm: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
+    allowed_pairs: list[list[str]] | Unset = UNSET
     head_pan: float | None | Unset = UNSET
     obstacles: list[ObjectInput] | Unset = UNSET
     attached: list[ObjectInput] | Unset = UNSET
     padding: float | None | Unset = UNSET
-    allowed_pairs: list[list[str]] | Unset = UNSET
     joints: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
     joint_velocities: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
     duration: float | None | Unset = UNSET
@@ -166,6 +169,14 @@ class SimulateRequest:
         else:
             other_arm = self.other_arm
 
+        allowed_pairs: list[list[str]] | Unset = UNSET
+        if not isinstance(self.allowed_pairs, Unset):
+            allowed_pairs = []
+            for allowed_pairs_item_data in self.allowed_pairs:
+                allowed_pairs_item = allowed_pairs_item_data
+
+                allowed_pairs.append(allowed_pairs_item)
+
         head_pan: float | None | Unset
         if isinstance(self.head_pan, Unset):
             head_pan = UNSET
@@ -191,14 +202,6 @@ class SimulateRequest:
             padding = UNSET
         else:
             padding = self.padding
-
-        allowed_pairs: list[list[str]] | Unset = UNSET
-        if not isinstance(self.allowed_pairs, Unset):
-            allowed_pairs = []
-            for allowed_pairs_item_data in self.allowed_pairs:
-                allowed_pairs_item = allowed_pairs_item_data
-
-                allowed_pairs.append(allowed_pairs_item)
 
         joints: dict[str, Any] | list[float] | None | Unset
         if isinstance(self.joints, Unset):
@@ -327,6 +330,8 @@ class SimulateRequest:
             field_dict["on_collision"] = on_collision
         if other_arm is not UNSET:
             field_dict["other_arm"] = other_arm
+        if allowed_pairs is not UNSET:
+            field_dict["allowed_pairs"] = allowed_pairs
         if head_pan is not UNSET:
             field_dict["head_pan"] = head_pan
         if obstacles is not UNSET:
@@ -335,8 +340,6 @@ class SimulateRequest:
             field_dict["attached"] = attached
         if padding is not UNSET:
             field_dict["padding"] = padding
-        if allowed_pairs is not UNSET:
-            field_dict["allowed_pairs"] = allowed_pairs
         if joints is not UNSET:
             field_dict["joints"] = joints
         if joint_velocities is not UNSET:
@@ -483,6 +486,15 @@ class SimulateRequest:
 
         other_arm = _parse_other_arm(d.pop("other_arm", UNSET))
 
+        _allowed_pairs = d.pop("allowed_pairs", UNSET)
+        allowed_pairs: list[list[str]] | Unset = UNSET
+        if _allowed_pairs is not UNSET:
+            allowed_pairs = []
+            for allowed_pairs_item_data in _allowed_pairs:
+                allowed_pairs_item = cast(list[str], allowed_pairs_item_data)
+
+                allowed_pairs.append(allowed_pairs_item)
+
         def _parse_head_pan(data: object) -> float | None | Unset:
             if data is None:
                 return data
@@ -518,15 +530,6 @@ class SimulateRequest:
             return cast(float | None | Unset, data)
 
         padding = _parse_padding(d.pop("padding", UNSET))
-
-        _allowed_pairs = d.pop("allowed_pairs", UNSET)
-        allowed_pairs: list[list[str]] | Unset = UNSET
-        if _allowed_pairs is not UNSET:
-            allowed_pairs = []
-            for allowed_pairs_item_data in _allowed_pairs:
-                allowed_pairs_item = cast(list[str], allowed_pairs_item_data)
-
-                allowed_pairs.append(allowed_pairs_item)
 
         def _parse_joints(data: object) -> JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset:
             if data is None:
@@ -764,11 +767,11 @@ class SimulateRequest:
             check_collisions=check_collisions,
             on_collision=on_collision,
             other_arm=other_arm,
+            allowed_pairs=allowed_pairs,
             head_pan=head_pan,
             obstacles=obstacles,
             attached=attached,
             padding=padding,
-            allowed_pairs=allowed_pairs,
             joints=joints,
             joint_velocities=joint_velocities,
             duration=duration,

@@ -33,30 +33,38 @@ class TrajectoryBothResponse:
     """A both-arm trajectory, each arm's part keyed by arm.
 
     Attributes:
-        arm (BothArmsName): The `arm` a both-arm answer echoes: always `both` (its own type, so that the OpenAPI
-            document
-            tells a both-arm answer from a one-arm one).
         frame (FrameName): The frame poses are expressed in.
         model (ModelName): The kinematic model.
         units (Units): Units used in a response.
         profile (ProfileName): The time-scaling profile of every segment.
         path (PathKind): The kind of path.
-        duration (float): Total duration \\[s\\]: both arms start at 0 and arrive at this time.
+        duration (float): Total duration \\[s\\] (both arms start at 0 and arrive at this time).
         dt (float): Sampling step \\[s\\].
+        waypoint_times (list[float]): When each waypoint is reached \\[s\\] (`time_optimal`: at closest approach;
+            `cartesian`:
+            the start, then each waypoint reached).
+        within_limits (bool): Whether every peak is within its cap (always true when auto-timed; measured peaks within
+            1e-3 of the velocity caps and 1 % of the acceleration and effort caps).
+        times (list[float]): Sample times \\[s\\]: `0, dt, 2dt, …` and the end.
+        arm (BothArmsName): The `arm` a both-arm answer echoes: always `both` (its own type, so that the OpenAPI
+            document
+            tells a both-arm answer from a one-arm one).
         waypoints (list[JointsPerArm]): The joint waypoints (a Cartesian path: the start, then each waypoint reached).
-        waypoint_times (list[float]): When each waypoint is reached \\[s\\].
         velocity_limits (JointsPerArm): A joint vector per arm.
         acceleration_limits (JointsPerArm): A joint vector per arm.
         peak_velocity (JointsPerArm): A joint vector per arm.
         peak_acceleration (JointsPerArm): A joint vector per arm.
-        within_limits (bool): Whether every measured peak is within its cap (velocities within 1e-3 and accelerations
-            within 1 %, relative; the rest-to-rest profiles are exact).
-        times (list[float]): Sample times \\[s\\].
         positions (list[JointsPerArm]): Both arms' positions at each sample.
         velocities (list[JointsPerArm]): Both arms' velocities at each sample.
         accelerations (list[JointsPerArm]): Both arms' accelerations at each sample.
         max_deviation (float | None | Unset): `time_optimal`: the blends' largest deviation (angle unit).
         fraction (float | None | Unset): `cartesian`: the share of the path's steps achieved (1 when all of it).
+        notes (list[str] | Unset): Remarks on the answer (with `effort_limits`: the S1-spring caveat, and where s1
+            limits
+            the timing).
+        collisions (list[CollisionOut] | None | Unset): With `check_collisions`: the first contact of each pair along
+            the motion, by time.
+        collision_free (bool | None | Unset): With `check_collisions`: no contact along the whole motion.
         stopped_by (BothStoppedBy | None | Unset):
         max_relative_error (None | PoseErrorOut | Unset):
         hand_path (list[PosesPerArm] | None | Unset): With `include: ["cartesian"]`: both end-effector poses at each
@@ -68,16 +76,8 @@ class TrajectoryBothResponse:
             rigid-body model, `gravity` and its hand's `payload`) \\[N·m\\].
         effort (EffortPerArm | None | Unset):
         limited_by (LimitStretchesPerArm | None | Unset):
-        notes (list[str] | Unset): Remarks on the answer (with `effort_limits`: the S1-spring caveat, and where s1
-            limits
-            the timing).
-        collisions (list[CollisionOut] | None | Unset): With `check_collisions`: the first contact of each pair along
-            the motion of both arms
-            (against each other, the body, the head, `obstacles`, `attached`), by time.
-        collision_free (bool | None | Unset): With `check_collisions`: no contact along the whole motion.
     """
 
-    arm: BothArmsName
     frame: FrameName
     model: ModelName
     units: Units
@@ -85,19 +85,23 @@ class TrajectoryBothResponse:
     path: PathKind
     duration: float
     dt: float
-    waypoints: list[JointsPerArm]
     waypoint_times: list[float]
+    within_limits: bool
+    times: list[float]
+    arm: BothArmsName
+    waypoints: list[JointsPerArm]
     velocity_limits: JointsPerArm
     acceleration_limits: JointsPerArm
     peak_velocity: JointsPerArm
     peak_acceleration: JointsPerArm
-    within_limits: bool
-    times: list[float]
     positions: list[JointsPerArm]
     velocities: list[JointsPerArm]
     accelerations: list[JointsPerArm]
     max_deviation: float | None | Unset = UNSET
     fraction: float | None | Unset = UNSET
+    notes: list[str] | Unset = UNSET
+    collisions: list[CollisionOut] | None | Unset = UNSET
+    collision_free: bool | None | Unset = UNSET
     stopped_by: BothStoppedBy | None | Unset = UNSET
     max_relative_error: None | PoseErrorOut | Unset = UNSET
     hand_path: list[PosesPerArm] | None | Unset = UNSET
@@ -105,9 +109,6 @@ class TrajectoryBothResponse:
     torques: list[JointsPerArm] | None | Unset = UNSET
     effort: EffortPerArm | None | Unset = UNSET
     limited_by: LimitStretchesPerArm | None | Unset = UNSET
-    notes: list[str] | Unset = UNSET
-    collisions: list[CollisionOut] | None | Unset = UNSET
-    collision_free: bool | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -116,8 +117,6 @@ class TrajectoryBothResponse:
         from ..models.joint_trajectory_per_arm import JointTrajectoryPerArm  # noqa: PLC0415
         from ..models.limit_stretches_per_arm import LimitStretchesPerArm  # noqa: PLC0415
         from ..models.pose_error_out import PoseErrorOut  # noqa: PLC0415
-
-        arm = self.arm.value
 
         frame = self.frame.value
 
@@ -133,12 +132,18 @@ class TrajectoryBothResponse:
 
         dt = self.dt
 
+        waypoint_times = self.waypoint_times
+
+        within_limits = self.within_limits
+
+        times = self.times
+
+        arm = self.arm.value
+
         waypoints = []
         for waypoints_item_data in self.waypoints:
             waypoints_item = waypoints_item_data.to_dict()
             waypoints.append(waypoints_item)
-
-        waypoint_times = self.waypoint_times
 
         velocity_limits = self.velocity_limits.to_dict()
 
@@ -147,10 +152,6 @@ class TrajectoryBothResponse:
         peak_velocity = self.peak_velocity.to_dict()
 
         peak_acceleration = self.peak_acceleration.to_dict()
-
-        within_limits = self.within_limits
-
-        times = self.times
 
         positions = []
         for positions_item_data in self.positions:
@@ -178,6 +179,28 @@ class TrajectoryBothResponse:
             fraction = UNSET
         else:
             fraction = self.fraction
+
+        notes: list[str] | Unset = UNSET
+        if not isinstance(self.notes, Unset):
+            notes = self.notes
+
+        collisions: list[dict[str, Any]] | None | Unset
+        if isinstance(self.collisions, Unset):
+            collisions = UNSET
+        elif isinstance(self.collisions, list):
+            collisions = []
+            for collisions_type_0_item_data in self.collisions:
+                collisions_type_0_item = collisions_type_0_item_data.to_dict()
+                collisions.append(collisions_type_0_item)
+
+        else:
+            collisions = self.collisions
+
+        collision_free: bool | None | Unset
+        if isinstance(self.collision_free, Unset):
+            collision_free = UNSET
+        else:
+            collision_free = self.collision_free
 
         stopped_by: dict[str, Any] | None | Unset
         if isinstance(self.stopped_by, Unset):
@@ -243,33 +266,10 @@ class TrajectoryBothResponse:
         else:
             limited_by = self.limited_by
 
-        notes: list[str] | Unset = UNSET
-        if not isinstance(self.notes, Unset):
-            notes = self.notes
-
-        collisions: list[dict[str, Any]] | None | Unset
-        if isinstance(self.collisions, Unset):
-            collisions = UNSET
-        elif isinstance(self.collisions, list):
-            collisions = []
-            for collisions_type_0_item_data in self.collisions:
-                collisions_type_0_item = collisions_type_0_item_data.to_dict()
-                collisions.append(collisions_type_0_item)
-
-        else:
-            collisions = self.collisions
-
-        collision_free: bool | None | Unset
-        if isinstance(self.collision_free, Unset):
-            collision_free = UNSET
-        else:
-            collision_free = self.collision_free
-
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
             {
-                "arm": arm,
                 "frame": frame,
                 "model": model,
                 "units": units,
@@ -277,14 +277,15 @@ class TrajectoryBothResponse:
                 "path": path,
                 "duration": duration,
                 "dt": dt,
-                "waypoints": waypoints,
                 "waypoint_times": waypoint_times,
+                "within_limits": within_limits,
+                "times": times,
+                "arm": arm,
+                "waypoints": waypoints,
                 "velocity_limits": velocity_limits,
                 "acceleration_limits": acceleration_limits,
                 "peak_velocity": peak_velocity,
                 "peak_acceleration": peak_acceleration,
-                "within_limits": within_limits,
-                "times": times,
                 "positions": positions,
                 "velocities": velocities,
                 "accelerations": accelerations,
@@ -294,6 +295,12 @@ class TrajectoryBothResponse:
             field_dict["max_deviation"] = max_deviation
         if fraction is not UNSET:
             field_dict["fraction"] = fraction
+        if notes is not UNSET:
+            field_dict["notes"] = notes
+        if collisions is not UNSET:
+            field_dict["collisions"] = collisions
+        if collision_free is not UNSET:
+            field_dict["collision_free"] = collision_free
         if stopped_by is not UNSET:
             field_dict["stopped_by"] = stopped_by
         if max_relative_error is not UNSET:
@@ -308,12 +315,6 @@ class TrajectoryBothResponse:
             field_dict["effort"] = effort
         if limited_by is not UNSET:
             field_dict["limited_by"] = limited_by
-        if notes is not UNSET:
-            field_dict["notes"] = notes
-        if collisions is not UNSET:
-            field_dict["collisions"] = collisions
-        if collision_free is not UNSET:
-            field_dict["collision_free"] = collision_free
 
         return field_dict
 
@@ -330,8 +331,6 @@ class TrajectoryBothResponse:
         from ..models.units import Units  # noqa: PLC0415
 
         d = dict(src_dict)
-        arm = BothArmsName(d.pop("arm"))
-
         frame = FrameName(d.pop("frame"))
 
         model = ModelName(d.pop("model"))
@@ -346,14 +345,20 @@ class TrajectoryBothResponse:
 
         dt = d.pop("dt")
 
+        waypoint_times = cast(list[float], d.pop("waypoint_times"))
+
+        within_limits = d.pop("within_limits")
+
+        times = cast(list[float], d.pop("times"))
+
+        arm = BothArmsName(d.pop("arm"))
+
         waypoints = []
         _waypoints = d.pop("waypoints")
         for waypoints_item_data in _waypoints:
             waypoints_item = JointsPerArm.from_dict(waypoints_item_data)
 
             waypoints.append(waypoints_item)
-
-        waypoint_times = cast(list[float], d.pop("waypoint_times"))
 
         velocity_limits = JointsPerArm.from_dict(d.pop("velocity_limits"))
 
@@ -362,10 +367,6 @@ class TrajectoryBothResponse:
         peak_velocity = JointsPerArm.from_dict(d.pop("peak_velocity"))
 
         peak_acceleration = JointsPerArm.from_dict(d.pop("peak_acceleration"))
-
-        within_limits = d.pop("within_limits")
-
-        times = cast(list[float], d.pop("times"))
 
         positions = []
         _positions = d.pop("positions")
@@ -405,6 +406,39 @@ class TrajectoryBothResponse:
             return cast(float | None | Unset, data)
 
         fraction = _parse_fraction(d.pop("fraction", UNSET))
+
+        notes = cast(list[str], d.pop("notes", UNSET))
+
+        def _parse_collisions(data: object) -> list[CollisionOut] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                collisions_type_0 = []
+                _collisions_type_0 = data
+                for collisions_type_0_item_data in _collisions_type_0:
+                    collisions_type_0_item = CollisionOut.from_dict(collisions_type_0_item_data)
+
+                    collisions_type_0.append(collisions_type_0_item)
+
+                return collisions_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[CollisionOut] | None | Unset, data)
+
+        collisions = _parse_collisions(d.pop("collisions", UNSET))
+
+        def _parse_collision_free(data: object) -> bool | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(bool | None | Unset, data)
+
+        collision_free = _parse_collision_free(d.pop("collision_free", UNSET))
 
         def _parse_stopped_by(data: object) -> BothStoppedBy | None | Unset:
             if data is None:
@@ -535,41 +569,7 @@ class TrajectoryBothResponse:
 
         limited_by = _parse_limited_by(d.pop("limited_by", UNSET))
 
-        notes = cast(list[str], d.pop("notes", UNSET))
-
-        def _parse_collisions(data: object) -> list[CollisionOut] | None | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            try:
-                if not isinstance(data, list):
-                    raise TypeError()
-                collisions_type_0 = []
-                _collisions_type_0 = data
-                for collisions_type_0_item_data in _collisions_type_0:
-                    collisions_type_0_item = CollisionOut.from_dict(collisions_type_0_item_data)
-
-                    collisions_type_0.append(collisions_type_0_item)
-
-                return collisions_type_0
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            return cast(list[CollisionOut] | None | Unset, data)
-
-        collisions = _parse_collisions(d.pop("collisions", UNSET))
-
-        def _parse_collision_free(data: object) -> bool | None | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            return cast(bool | None | Unset, data)
-
-        collision_free = _parse_collision_free(d.pop("collision_free", UNSET))
-
         trajectory_both_response = cls(
-            arm=arm,
             frame=frame,
             model=model,
             units=units,
@@ -577,19 +577,23 @@ class TrajectoryBothResponse:
             path=path,
             duration=duration,
             dt=dt,
-            waypoints=waypoints,
             waypoint_times=waypoint_times,
+            within_limits=within_limits,
+            times=times,
+            arm=arm,
+            waypoints=waypoints,
             velocity_limits=velocity_limits,
             acceleration_limits=acceleration_limits,
             peak_velocity=peak_velocity,
             peak_acceleration=peak_acceleration,
-            within_limits=within_limits,
-            times=times,
             positions=positions,
             velocities=velocities,
             accelerations=accelerations,
             max_deviation=max_deviation,
             fraction=fraction,
+            notes=notes,
+            collisions=collisions,
+            collision_free=collision_free,
             stopped_by=stopped_by,
             max_relative_error=max_relative_error,
             hand_path=hand_path,
@@ -597,9 +601,6 @@ class TrajectoryBothResponse:
             torques=torques,
             effort=effort,
             limited_by=limited_by,
-            notes=notes,
-            collisions=collisions,
-            collision_free=collision_free,
         )
 
         trajectory_both_response.additional_properties = d

@@ -60,11 +60,14 @@ class TrajectoryRequest:
             collision (`stopped_by.reason` `collision`).
         on_collision (None | OnCollision | Unset):
         other_arm (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
-        head_pan (float | None | Unset): The head's pan angle (angle unit; default 0).
-        obstacles (list[ObjectInput] | Unset): Obstacles (at most 64, as in `/collision`).
-        attached (list[ObjectInput] | Unset): Objects held in a hand (at most 8, as in `/collision`).
-        padding (float | None | Unset): Growth of every robot shape \\[m\\] (default 0).
         allowed_pairs (list[list[str]] | Unset): Pairs not checked: link, obstacle or attached-object names.
+        head_pan (float | None | Unset): The head's pan angle (angle unit; default 0).
+        obstacles (list[ObjectInput] | Unset): Obstacles fixed in the base frame (at most 64), checked against the
+            moving links and
+            attached objects.
+        attached (list[ObjectInput] | Unset): Objects held in a hand (at most 8), checked against everything but their
+            own gripper.
+        padding (float | None | Unset): Growth of every robot shape \\[m\\] (default 0, at most 10).
         profile (None | ProfileName | Unset):
         durations (list[float] | None | Unset): Duration of each segment \\[s\\], one per pair of waypoints. Without it
             every segment takes
@@ -114,11 +117,11 @@ class TrajectoryRequest:
     check_collisions: bool | Unset = UNSET
     on_collision: None | OnCollision | Unset = UNSET
     other_arm: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
+    allowed_pairs: list[list[str]] | Unset = UNSET
     head_pan: float | None | Unset = UNSET
     obstacles: list[ObjectInput] | Unset = UNSET
     attached: list[ObjectInput] | Unset = UNSET
     padding: float | None | Unset = UNSET
-    allowed_pairs: list[list[str]] | Unset = UNSET
     profile: None | ProfileName | Unset = UNSET
     durations: list[float] | None | Unset = UNSET
     max_acceleration: float | list[float] | None | PerJointSchemaType1Type1 | PerJointSchemaType1Type2 | Unset = UNSET
@@ -216,6 +219,14 @@ class TrajectoryRequest:
         else:
             other_arm = self.other_arm
 
+        allowed_pairs: list[list[str]] | Unset = UNSET
+        if not isinstance(self.allowed_pairs, Unset):
+            allowed_pairs = []
+            for allowed_pairs_item_data in self.allowed_pairs:
+                allowed_pairs_item = allowed_pairs_item_data
+
+                allowed_pairs.append(allowed_pairs_item)
+
         head_pan: float | None | Unset
         if isinstance(self.head_pan, Unset):
             head_pan = UNSET
@@ -241,14 +252,6 @@ class TrajectoryRequest:
             padding = UNSET
         else:
             padding = self.padding
-
-        allowed_pairs: list[list[str]] | Unset = UNSET
-        if not isinstance(self.allowed_pairs, Unset):
-            allowed_pairs = []
-            for allowed_pairs_item_data in self.allowed_pairs:
-                allowed_pairs_item = allowed_pairs_item_data
-
-                allowed_pairs.append(allowed_pairs_item)
 
         profile: None | str | Unset
         if isinstance(self.profile, Unset):
@@ -414,6 +417,8 @@ class TrajectoryRequest:
             field_dict["on_collision"] = on_collision
         if other_arm is not UNSET:
             field_dict["other_arm"] = other_arm
+        if allowed_pairs is not UNSET:
+            field_dict["allowed_pairs"] = allowed_pairs
         if head_pan is not UNSET:
             field_dict["head_pan"] = head_pan
         if obstacles is not UNSET:
@@ -422,8 +427,6 @@ class TrajectoryRequest:
             field_dict["attached"] = attached
         if padding is not UNSET:
             field_dict["padding"] = padding
-        if allowed_pairs is not UNSET:
-            field_dict["allowed_pairs"] = allowed_pairs
         if profile is not UNSET:
             field_dict["profile"] = profile
         if durations is not UNSET:
@@ -627,6 +630,15 @@ class TrajectoryRequest:
 
         other_arm = _parse_other_arm(d.pop("other_arm", UNSET))
 
+        _allowed_pairs = d.pop("allowed_pairs", UNSET)
+        allowed_pairs: list[list[str]] | Unset = UNSET
+        if _allowed_pairs is not UNSET:
+            allowed_pairs = []
+            for allowed_pairs_item_data in _allowed_pairs:
+                allowed_pairs_item = cast(list[str], allowed_pairs_item_data)
+
+                allowed_pairs.append(allowed_pairs_item)
+
         def _parse_head_pan(data: object) -> float | None | Unset:
             if data is None:
                 return data
@@ -662,15 +674,6 @@ class TrajectoryRequest:
             return cast(float | None | Unset, data)
 
         padding = _parse_padding(d.pop("padding", UNSET))
-
-        _allowed_pairs = d.pop("allowed_pairs", UNSET)
-        allowed_pairs: list[list[str]] | Unset = UNSET
-        if _allowed_pairs is not UNSET:
-            allowed_pairs = []
-            for allowed_pairs_item_data in _allowed_pairs:
-                allowed_pairs_item = cast(list[str], allowed_pairs_item_data)
-
-                allowed_pairs.append(allowed_pairs_item)
 
         def _parse_profile(data: object) -> None | ProfileName | Unset:
             if data is None:
@@ -975,11 +978,11 @@ class TrajectoryRequest:
             check_collisions=check_collisions,
             on_collision=on_collision,
             other_arm=other_arm,
+            allowed_pairs=allowed_pairs,
             head_pan=head_pan,
             obstacles=obstacles,
             attached=attached,
             padding=padding,
-            allowed_pairs=allowed_pairs,
             profile=profile,
             durations=durations,
             max_acceleration=max_acceleration,

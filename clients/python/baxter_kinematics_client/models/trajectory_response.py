@@ -33,38 +33,41 @@ class TrajectoryResponse:
     """A sampled trajectory.
 
     Attributes:
-        arm (ArmName): Which arm a request is for (`both`: see [`ArmSelection`]); answers echo it.
         frame (FrameName): The frame poses are expressed in.
         model (ModelName): The kinematic model.
         units (Units): Units used in a response.
         profile (ProfileName): The time-scaling profile of every segment.
         path (PathKind): The kind of path.
-        duration (float): Total duration \\[s\\].
+        duration (float): Total duration \\[s\\] (both arms start at 0 and arrive at this time).
         dt (float): Sampling step \\[s\\].
-        waypoints (list[JointsOut]): The waypoints as joint vectors (pose waypoints solved).
         waypoint_times (list[float]): When each waypoint is reached \\[s\\] (`time_optimal`: at closest approach;
             `cartesian`:
             the start, then each waypoint reached).
+        within_limits (bool): Whether every peak is within its cap (always true when auto-timed; measured peaks within
+            1e-3 of the velocity caps and 1 % of the acceleration and effort caps).
+        times (list[float]): Sample times \\[s\\]: `0, dt, 2dt, …` and the end.
+        arm (ArmName): Which arm a request is for (`both`: see [`ArmSelection`]); answers echo it.
+        waypoints (list[JointsOut]): The waypoints as joint vectors (pose waypoints solved).
         segment_durations (list[float]): Duration of each segment \\[s\\].
         velocity_limits (JointsOut): A joint vector in a response: keyed by short name, in chain order.
         acceleration_limits (JointsOut): A joint vector in a response: keyed by short name, in chain order.
         peak_velocity (JointsOut): A joint vector in a response: keyed by short name, in chain order.
         peak_acceleration (JointsOut): A joint vector in a response: keyed by short name, in chain order.
-        within_limits (bool): Whether every peak is within its cap (always true when auto-timed; measured peaks within
-            1e-3 of the velocity caps and 1 % of the acceleration and effort caps).
-        times (list[float]): Sample times \\[s\\]: `0, dt, 2dt, …` and the end.
         positions (list[JointsOut]): Positions at each sample.
         velocities (list[JointsOut]): Velocities at each sample.
         accelerations (list[JointsOut]): Accelerations at each sample.
         max_deviation (float | None | Unset): `time_optimal`: the blends' largest deviation (angle unit).
-        method (None | str | Unset): `time_optimal` and `cartesian`: how the timing was computed (`phase_plane`: Kunz &
-            Stilman 2012; `reachability`: TOPP-RA, Pham & Pham 2018).
         fraction (float | None | Unset): `cartesian`: the share of the path's steps achieved (1 when all of it).
-        stopped_by (None | StoppedBy | Unset):
-        limited_by (list[LimitStretch] | None | Unset): With `effort_limits`: where an effort limit bounds the timing.
         notes (list[str] | Unset): Remarks on the answer (with `effort_limits`: the S1-spring caveat, and where s1
             limits
             the timing).
+        collisions (list[CollisionOut] | None | Unset): With `check_collisions`: the first contact of each pair along
+            the motion, by time.
+        collision_free (bool | None | Unset): With `check_collisions`: no contact along the whole motion.
+        method (None | str | Unset): `time_optimal` and `cartesian`: how the timing was computed (`phase_plane`: Kunz &
+            Stilman 2012; `reachability`: TOPP-RA, Pham & Pham 2018).
+        stopped_by (None | StoppedBy | Unset):
+        limited_by (list[LimitStretch] | None | Unset): With `effort_limits`: where an effort limit bounds the timing.
         torques (list[JointsOut] | None | Unset): With `include: ["torques"]`: inverse-dynamics torques at each sample
             \\[N·m\\].
         effort (EffortReport | None | Unset):
@@ -72,12 +75,8 @@ class TrajectoryResponse:
             in `frame`.
         joint_trajectory (JointTrajectoryOut | None | Unset):
         smoothing (None | SmoothingOut | Unset):
-        collisions (list[CollisionOut] | None | Unset): With `check_collisions`: the first contact of each pair along
-            the motion, by time.
-        collision_free (bool | None | Unset): With `check_collisions`: no contact along the whole motion.
     """
 
-    arm: ArmName
     frame: FrameName
     model: ModelName
     units: Units
@@ -85,31 +84,32 @@ class TrajectoryResponse:
     path: PathKind
     duration: float
     dt: float
-    waypoints: list[JointsOut]
     waypoint_times: list[float]
+    within_limits: bool
+    times: list[float]
+    arm: ArmName
+    waypoints: list[JointsOut]
     segment_durations: list[float]
     velocity_limits: JointsOut
     acceleration_limits: JointsOut
     peak_velocity: JointsOut
     peak_acceleration: JointsOut
-    within_limits: bool
-    times: list[float]
     positions: list[JointsOut]
     velocities: list[JointsOut]
     accelerations: list[JointsOut]
     max_deviation: float | None | Unset = UNSET
-    method: None | str | Unset = UNSET
     fraction: float | None | Unset = UNSET
+    notes: list[str] | Unset = UNSET
+    collisions: list[CollisionOut] | None | Unset = UNSET
+    collision_free: bool | None | Unset = UNSET
+    method: None | str | Unset = UNSET
     stopped_by: None | StoppedBy | Unset = UNSET
     limited_by: list[LimitStretch] | None | Unset = UNSET
-    notes: list[str] | Unset = UNSET
     torques: list[JointsOut] | None | Unset = UNSET
     effort: EffortReport | None | Unset = UNSET
     hand_path: list[PoseOut] | None | Unset = UNSET
     joint_trajectory: JointTrajectoryOut | None | Unset = UNSET
     smoothing: None | SmoothingOut | Unset = UNSET
-    collisions: list[CollisionOut] | None | Unset = UNSET
-    collision_free: bool | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -117,8 +117,6 @@ class TrajectoryResponse:
         from ..models.joint_trajectory_out import JointTrajectoryOut  # noqa: PLC0415
         from ..models.smoothing_out import SmoothingOut  # noqa: PLC0415
         from ..models.stopped_by import StoppedBy  # noqa: PLC0415
-
-        arm = self.arm.value
 
         frame = self.frame.value
 
@@ -134,12 +132,18 @@ class TrajectoryResponse:
 
         dt = self.dt
 
+        waypoint_times = self.waypoint_times
+
+        within_limits = self.within_limits
+
+        times = self.times
+
+        arm = self.arm.value
+
         waypoints = []
         for waypoints_item_data in self.waypoints:
             waypoints_item = waypoints_item_data.to_dict()
             waypoints.append(waypoints_item)
-
-        waypoint_times = self.waypoint_times
 
         segment_durations = self.segment_durations
 
@@ -150,10 +154,6 @@ class TrajectoryResponse:
         peak_velocity = self.peak_velocity.to_dict()
 
         peak_acceleration = self.peak_acceleration.to_dict()
-
-        within_limits = self.within_limits
-
-        times = self.times
 
         positions = []
         for positions_item_data in self.positions:
@@ -176,17 +176,39 @@ class TrajectoryResponse:
         else:
             max_deviation = self.max_deviation
 
-        method: None | str | Unset
-        if isinstance(self.method, Unset):
-            method = UNSET
-        else:
-            method = self.method
-
         fraction: float | None | Unset
         if isinstance(self.fraction, Unset):
             fraction = UNSET
         else:
             fraction = self.fraction
+
+        notes: list[str] | Unset = UNSET
+        if not isinstance(self.notes, Unset):
+            notes = self.notes
+
+        collisions: list[dict[str, Any]] | None | Unset
+        if isinstance(self.collisions, Unset):
+            collisions = UNSET
+        elif isinstance(self.collisions, list):
+            collisions = []
+            for collisions_type_0_item_data in self.collisions:
+                collisions_type_0_item = collisions_type_0_item_data.to_dict()
+                collisions.append(collisions_type_0_item)
+
+        else:
+            collisions = self.collisions
+
+        collision_free: bool | None | Unset
+        if isinstance(self.collision_free, Unset):
+            collision_free = UNSET
+        else:
+            collision_free = self.collision_free
+
+        method: None | str | Unset
+        if isinstance(self.method, Unset):
+            method = UNSET
+        else:
+            method = self.method
 
         stopped_by: dict[str, Any] | None | Unset
         if isinstance(self.stopped_by, Unset):
@@ -207,10 +229,6 @@ class TrajectoryResponse:
 
         else:
             limited_by = self.limited_by
-
-        notes: list[str] | Unset = UNSET
-        if not isinstance(self.notes, Unset):
-            notes = self.notes
 
         torques: list[dict[str, Any]] | None | Unset
         if isinstance(self.torques, Unset):
@@ -260,29 +278,10 @@ class TrajectoryResponse:
         else:
             smoothing = self.smoothing
 
-        collisions: list[dict[str, Any]] | None | Unset
-        if isinstance(self.collisions, Unset):
-            collisions = UNSET
-        elif isinstance(self.collisions, list):
-            collisions = []
-            for collisions_type_0_item_data in self.collisions:
-                collisions_type_0_item = collisions_type_0_item_data.to_dict()
-                collisions.append(collisions_type_0_item)
-
-        else:
-            collisions = self.collisions
-
-        collision_free: bool | None | Unset
-        if isinstance(self.collision_free, Unset):
-            collision_free = UNSET
-        else:
-            collision_free = self.collision_free
-
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
             {
-                "arm": arm,
                 "frame": frame,
                 "model": model,
                 "units": units,
@@ -290,15 +289,16 @@ class TrajectoryResponse:
                 "path": path,
                 "duration": duration,
                 "dt": dt,
-                "waypoints": waypoints,
                 "waypoint_times": waypoint_times,
+                "within_limits": within_limits,
+                "times": times,
+                "arm": arm,
+                "waypoints": waypoints,
                 "segment_durations": segment_durations,
                 "velocity_limits": velocity_limits,
                 "acceleration_limits": acceleration_limits,
                 "peak_velocity": peak_velocity,
                 "peak_acceleration": peak_acceleration,
-                "within_limits": within_limits,
-                "times": times,
                 "positions": positions,
                 "velocities": velocities,
                 "accelerations": accelerations,
@@ -306,16 +306,20 @@ class TrajectoryResponse:
         )
         if max_deviation is not UNSET:
             field_dict["max_deviation"] = max_deviation
-        if method is not UNSET:
-            field_dict["method"] = method
         if fraction is not UNSET:
             field_dict["fraction"] = fraction
+        if notes is not UNSET:
+            field_dict["notes"] = notes
+        if collisions is not UNSET:
+            field_dict["collisions"] = collisions
+        if collision_free is not UNSET:
+            field_dict["collision_free"] = collision_free
+        if method is not UNSET:
+            field_dict["method"] = method
         if stopped_by is not UNSET:
             field_dict["stopped_by"] = stopped_by
         if limited_by is not UNSET:
             field_dict["limited_by"] = limited_by
-        if notes is not UNSET:
-            field_dict["notes"] = notes
         if torques is not UNSET:
             field_dict["torques"] = torques
         if effort is not UNSET:
@@ -326,10 +330,6 @@ class TrajectoryResponse:
             field_dict["joint_trajectory"] = joint_trajectory
         if smoothing is not UNSET:
             field_dict["smoothing"] = smoothing
-        if collisions is not UNSET:
-            field_dict["collisions"] = collisions
-        if collision_free is not UNSET:
-            field_dict["collision_free"] = collision_free
 
         return field_dict
 
@@ -346,8 +346,6 @@ class TrajectoryResponse:
         from ..models.units import Units  # noqa: PLC0415
 
         d = dict(src_dict)
-        arm = ArmName(d.pop("arm"))
-
         frame = FrameName(d.pop("frame"))
 
         model = ModelName(d.pop("model"))
@@ -362,14 +360,20 @@ class TrajectoryResponse:
 
         dt = d.pop("dt")
 
+        waypoint_times = cast(list[float], d.pop("waypoint_times"))
+
+        within_limits = d.pop("within_limits")
+
+        times = cast(list[float], d.pop("times"))
+
+        arm = ArmName(d.pop("arm"))
+
         waypoints = []
         _waypoints = d.pop("waypoints")
         for waypoints_item_data in _waypoints:
             waypoints_item = JointsOut.from_dict(waypoints_item_data)
 
             waypoints.append(waypoints_item)
-
-        waypoint_times = cast(list[float], d.pop("waypoint_times"))
 
         segment_durations = cast(list[float], d.pop("segment_durations"))
 
@@ -380,10 +384,6 @@ class TrajectoryResponse:
         peak_velocity = JointsOut.from_dict(d.pop("peak_velocity"))
 
         peak_acceleration = JointsOut.from_dict(d.pop("peak_acceleration"))
-
-        within_limits = d.pop("within_limits")
-
-        times = cast(list[float], d.pop("times"))
 
         positions = []
         _positions = d.pop("positions")
@@ -415,15 +415,6 @@ class TrajectoryResponse:
 
         max_deviation = _parse_max_deviation(d.pop("max_deviation", UNSET))
 
-        def _parse_method(data: object) -> None | str | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            return cast(None | str | Unset, data)
-
-        method = _parse_method(d.pop("method", UNSET))
-
         def _parse_fraction(data: object) -> float | None | Unset:
             if data is None:
                 return data
@@ -432,6 +423,48 @@ class TrajectoryResponse:
             return cast(float | None | Unset, data)
 
         fraction = _parse_fraction(d.pop("fraction", UNSET))
+
+        notes = cast(list[str], d.pop("notes", UNSET))
+
+        def _parse_collisions(data: object) -> list[CollisionOut] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                collisions_type_0 = []
+                _collisions_type_0 = data
+                for collisions_type_0_item_data in _collisions_type_0:
+                    collisions_type_0_item = CollisionOut.from_dict(collisions_type_0_item_data)
+
+                    collisions_type_0.append(collisions_type_0_item)
+
+                return collisions_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[CollisionOut] | None | Unset, data)
+
+        collisions = _parse_collisions(d.pop("collisions", UNSET))
+
+        def _parse_collision_free(data: object) -> bool | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(bool | None | Unset, data)
+
+        collision_free = _parse_collision_free(d.pop("collision_free", UNSET))
+
+        def _parse_method(data: object) -> None | str | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(None | str | Unset, data)
+
+        method = _parse_method(d.pop("method", UNSET))
 
         def _parse_stopped_by(data: object) -> None | StoppedBy | Unset:
             if data is None:
@@ -471,8 +504,6 @@ class TrajectoryResponse:
             return cast(list[LimitStretch] | None | Unset, data)
 
         limited_by = _parse_limited_by(d.pop("limited_by", UNSET))
-
-        notes = cast(list[str], d.pop("notes", UNSET))
 
         def _parse_torques(data: object) -> list[JointsOut] | None | Unset:
             if data is None:
@@ -569,39 +600,7 @@ class TrajectoryResponse:
 
         smoothing = _parse_smoothing(d.pop("smoothing", UNSET))
 
-        def _parse_collisions(data: object) -> list[CollisionOut] | None | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            try:
-                if not isinstance(data, list):
-                    raise TypeError()
-                collisions_type_0 = []
-                _collisions_type_0 = data
-                for collisions_type_0_item_data in _collisions_type_0:
-                    collisions_type_0_item = CollisionOut.from_dict(collisions_type_0_item_data)
-
-                    collisions_type_0.append(collisions_type_0_item)
-
-                return collisions_type_0
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            return cast(list[CollisionOut] | None | Unset, data)
-
-        collisions = _parse_collisions(d.pop("collisions", UNSET))
-
-        def _parse_collision_free(data: object) -> bool | None | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            return cast(bool | None | Unset, data)
-
-        collision_free = _parse_collision_free(d.pop("collision_free", UNSET))
-
         trajectory_response = cls(
-            arm=arm,
             frame=frame,
             model=model,
             units=units,
@@ -609,31 +608,32 @@ class TrajectoryResponse:
             path=path,
             duration=duration,
             dt=dt,
-            waypoints=waypoints,
             waypoint_times=waypoint_times,
+            within_limits=within_limits,
+            times=times,
+            arm=arm,
+            waypoints=waypoints,
             segment_durations=segment_durations,
             velocity_limits=velocity_limits,
             acceleration_limits=acceleration_limits,
             peak_velocity=peak_velocity,
             peak_acceleration=peak_acceleration,
-            within_limits=within_limits,
-            times=times,
             positions=positions,
             velocities=velocities,
             accelerations=accelerations,
             max_deviation=max_deviation,
-            method=method,
             fraction=fraction,
+            notes=notes,
+            collisions=collisions,
+            collision_free=collision_free,
+            method=method,
             stopped_by=stopped_by,
             limited_by=limited_by,
-            notes=notes,
             torques=torques,
             effort=effort,
             hand_path=hand_path,
             joint_trajectory=joint_trajectory,
             smoothing=smoothing,
-            collisions=collisions,
-            collision_free=collision_free,
         )
 
         trajectory_response.additional_properties = d

@@ -43,6 +43,13 @@ class WorkspaceRequest:
         angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
         check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
         tool (PoseIn | PosePerArm | Unset): A pose input, or (with `"arm": "both"`) one per arm: a tool, an IK target.
+        head_pan (float | None | Unset): The head's pan angle (angle unit; default 0).
+        obstacles (list[ObjectInput] | Unset): Obstacles fixed in the base frame (at most 64), checked against the
+            moving links and
+            attached objects.
+        attached (list[ObjectInput] | Unset): Objects held in a hand (at most 8), checked against everything but their
+            own gripper.
+        padding (float | None | Unset): Growth of every robot shape \\[m\\] (default 0, at most 10).
         samples (int | None | Unset): Joint vectors to draw, 1 … 10,000,000 (default 100,000). Example: 1000000.
         seed (int | None | Unset): Seed of the random streams, 0 … 2⁶⁴−1 (default 0): the same request gives the same
             answer, whatever the number of threads. Example: 1.
@@ -69,11 +76,6 @@ class WorkspaceRequest:
             `attached` and `padding` as in `POST /collision`. The answer's `rejected_samples` counts
             the others; every number and the figure are of the kept samples only.
         other_arm (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
-        head_pan (float | None | Unset): With `collision_free`: the head's pan angle in `angle_unit` (default 0).
-        obstacles (list[ObjectInput] | Unset): With `collision_free`: obstacles (at most 64), as in `POST /collision`.
-        attached (list[ObjectInput] | Unset): With `collision_free`: objects held in a hand (at most 8), as in `POST
-            /collision`.
-        padding (float | None | Unset): With `collision_free`: growth of every robot shape \\[m\\] (default 0).
     """
 
     arm: ArmSelection | Unset = UNSET
@@ -82,6 +84,10 @@ class WorkspaceRequest:
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
     tool: PoseIn | PosePerArm | Unset = UNSET
+    head_pan: float | None | Unset = UNSET
+    obstacles: list[ObjectInput] | Unset = UNSET
+    attached: list[ObjectInput] | Unset = UNSET
+    padding: float | None | Unset = UNSET
     samples: int | None | Unset = UNSET
     seed: int | None | Unset = UNSET
     ranges: None | Unset | WorkspaceRequestRangesType0 = UNSET
@@ -96,10 +102,6 @@ class WorkspaceRequest:
     timeout_ms: int | None | Unset = UNSET
     collision_free: bool | Unset = UNSET
     other_arm: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
-    head_pan: float | None | Unset = UNSET
-    obstacles: list[ObjectInput] | Unset = UNSET
-    attached: list[ObjectInput] | Unset = UNSET
-    padding: float | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -134,6 +136,32 @@ class WorkspaceRequest:
             tool = self.tool.to_dict()
         else:
             tool = self.tool.to_dict()
+
+        head_pan: float | None | Unset
+        if isinstance(self.head_pan, Unset):
+            head_pan = UNSET
+        else:
+            head_pan = self.head_pan
+
+        obstacles: list[dict[str, Any]] | Unset = UNSET
+        if not isinstance(self.obstacles, Unset):
+            obstacles = []
+            for obstacles_item_data in self.obstacles:
+                obstacles_item = obstacles_item_data.to_dict()
+                obstacles.append(obstacles_item)
+
+        attached: list[dict[str, Any]] | Unset = UNSET
+        if not isinstance(self.attached, Unset):
+            attached = []
+            for attached_item_data in self.attached:
+                attached_item = attached_item_data.to_dict()
+                attached.append(attached_item)
+
+        padding: float | None | Unset
+        if isinstance(self.padding, Unset):
+            padding = UNSET
+        else:
+            padding = self.padding
 
         samples: int | None | Unset
         if isinstance(self.samples, Unset):
@@ -240,32 +268,6 @@ class WorkspaceRequest:
         else:
             other_arm = self.other_arm
 
-        head_pan: float | None | Unset
-        if isinstance(self.head_pan, Unset):
-            head_pan = UNSET
-        else:
-            head_pan = self.head_pan
-
-        obstacles: list[dict[str, Any]] | Unset = UNSET
-        if not isinstance(self.obstacles, Unset):
-            obstacles = []
-            for obstacles_item_data in self.obstacles:
-                obstacles_item = obstacles_item_data.to_dict()
-                obstacles.append(obstacles_item)
-
-        attached: list[dict[str, Any]] | Unset = UNSET
-        if not isinstance(self.attached, Unset):
-            attached = []
-            for attached_item_data in self.attached:
-                attached_item = attached_item_data.to_dict()
-                attached.append(attached_item)
-
-        padding: float | None | Unset
-        if isinstance(self.padding, Unset):
-            padding = UNSET
-        else:
-            padding = self.padding
-
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update({})
@@ -281,6 +283,14 @@ class WorkspaceRequest:
             field_dict["check_limits"] = check_limits
         if tool is not UNSET:
             field_dict["tool"] = tool
+        if head_pan is not UNSET:
+            field_dict["head_pan"] = head_pan
+        if obstacles is not UNSET:
+            field_dict["obstacles"] = obstacles
+        if attached is not UNSET:
+            field_dict["attached"] = attached
+        if padding is not UNSET:
+            field_dict["padding"] = padding
         if samples is not UNSET:
             field_dict["samples"] = samples
         if seed is not UNSET:
@@ -309,14 +319,6 @@ class WorkspaceRequest:
             field_dict["collision_free"] = collision_free
         if other_arm is not UNSET:
             field_dict["other_arm"] = other_arm
-        if head_pan is not UNSET:
-            field_dict["head_pan"] = head_pan
-        if obstacles is not UNSET:
-            field_dict["obstacles"] = obstacles
-        if attached is not UNSET:
-            field_dict["attached"] = attached
-        if padding is not UNSET:
-            field_dict["padding"] = padding
 
         return field_dict
 
@@ -381,6 +383,42 @@ class WorkspaceRequest:
             return componentsschemas_pose_or_per_arm_type_1
 
         tool = _parse_tool(d.pop("tool", UNSET))
+
+        def _parse_head_pan(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        head_pan = _parse_head_pan(d.pop("head_pan", UNSET))
+
+        _obstacles = d.pop("obstacles", UNSET)
+        obstacles: list[ObjectInput] | Unset = UNSET
+        if _obstacles is not UNSET:
+            obstacles = []
+            for obstacles_item_data in _obstacles:
+                obstacles_item = ObjectInput.from_dict(obstacles_item_data)
+
+                obstacles.append(obstacles_item)
+
+        _attached = d.pop("attached", UNSET)
+        attached: list[ObjectInput] | Unset = UNSET
+        if _attached is not UNSET:
+            attached = []
+            for attached_item_data in _attached:
+                attached_item = ObjectInput.from_dict(attached_item_data)
+
+                attached.append(attached_item)
+
+        def _parse_padding(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        padding = _parse_padding(d.pop("padding", UNSET))
 
         def _parse_samples(data: object) -> int | None | Unset:
             if data is None:
@@ -577,42 +615,6 @@ class WorkspaceRequest:
 
         other_arm = _parse_other_arm(d.pop("other_arm", UNSET))
 
-        def _parse_head_pan(data: object) -> float | None | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            return cast(float | None | Unset, data)
-
-        head_pan = _parse_head_pan(d.pop("head_pan", UNSET))
-
-        _obstacles = d.pop("obstacles", UNSET)
-        obstacles: list[ObjectInput] | Unset = UNSET
-        if _obstacles is not UNSET:
-            obstacles = []
-            for obstacles_item_data in _obstacles:
-                obstacles_item = ObjectInput.from_dict(obstacles_item_data)
-
-                obstacles.append(obstacles_item)
-
-        _attached = d.pop("attached", UNSET)
-        attached: list[ObjectInput] | Unset = UNSET
-        if _attached is not UNSET:
-            attached = []
-            for attached_item_data in _attached:
-                attached_item = ObjectInput.from_dict(attached_item_data)
-
-                attached.append(attached_item)
-
-        def _parse_padding(data: object) -> float | None | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            return cast(float | None | Unset, data)
-
-        padding = _parse_padding(d.pop("padding", UNSET))
-
         workspace_request = cls(
             arm=arm,
             frame=frame,
@@ -620,6 +622,10 @@ class WorkspaceRequest:
             angle_unit=angle_unit,
             check_limits=check_limits,
             tool=tool,
+            head_pan=head_pan,
+            obstacles=obstacles,
+            attached=attached,
+            padding=padding,
             samples=samples,
             seed=seed,
             ranges=ranges,
@@ -634,10 +640,6 @@ class WorkspaceRequest:
             timeout_ms=timeout_ms,
             collision_free=collision_free,
             other_arm=other_arm,
-            head_pan=head_pan,
-            obstacles=obstacles,
-            attached=attached,
-            padding=padding,
         )
 
         workspace_request.additional_properties = d
