@@ -108,9 +108,9 @@ impl MotionCollisionOptions {
     }
 
     /// Validates the options, with the request's `world`, for a motion of `side` (`None`: both
-    /// arms, which take no `other_arm`; errors point at the request's root); `None` when `check_collisions` is off
-    /// (then no other option may be given). `reject_ok`: the endpoint takes
-    /// `"on_collision": "reject"`.
+    /// arms, which take no `other_arm`; errors point at the request's root); `None` when
+    /// `check_collisions` is off (then no other option may be given). `reject_ok`: the endpoint
+    /// takes `"on_collision": "reject"`.
     pub fn validate(
         &self,
         world: &WorldOptions,
