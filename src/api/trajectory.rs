@@ -13,6 +13,7 @@ use serde_json::Value;
 use utoipa::ToSchema;
 
 use super::AppState;
+use super::collision::WorldOptions;
 use super::dynamics::{PayloadIn, PayloadOrPerArmIn, dynamics_model, parse_payload};
 use super::endpoint::{Endpoint, Reply};
 use super::error::{ApiError, Errors, FieldError};
@@ -228,7 +229,6 @@ pub struct TrajectoryRequest {
     #[serde(default)]
     pub payload: Option<PayloadOrPerArmIn>,
     /// Where the IK of a first pose waypoint starts (default: mid-range).
-    #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
     pub seed: Option<JointInput>,
     /// `json` (default), an `svg`/`png` plot of time against position, velocity and
@@ -257,7 +257,6 @@ pub struct TrajectoryRequest {
     #[serde(default)]
     pub relative_pose: Option<PoseIn>,
     /// `cartesian` only: the joints the line starts from.
-    #[schema(value_type = Option<JointVectorSchema>)]
     #[serde(default)]
     pub start: Option<JointInput>,
     /// `cartesian` only: cap on the end-effector's linear speed \[m/s\] (default 0.25).
@@ -286,9 +285,12 @@ pub struct TrajectoryRequest {
     #[serde(default)]
     pub jerk_limit: Option<JointInput>,
     /// Collision checking of the motion (`check_collisions`, `on_collision`, `other_arm`,
-    /// `head_pan`, `obstacles`, `attached`, `padding`, `allowed_pairs`).
+    /// `allowed_pairs`).
     #[serde(flatten)]
     pub collisions: MotionCollisionOptions,
+    /// With `check_collisions`: the world as in `/collision`.
+    #[serde(flatten)]
+    pub world: WorldOptions,
 }
 
 /// The smoothing of a jerk-limited time-optimal trajectory.
@@ -420,50 +422,71 @@ impl From<output::JointTrajectory> for JointTrajectoryOut {
     }
 }
 
-/// A sampled trajectory.
+/// The fields of every trajectory answer, one arm's or both arms' (flattened into it).
 #[derive(Debug, Serialize, Deserialize, ToSchema)]
-pub struct TrajectoryResponse {
-    /// The arm.
-    pub arm: ArmName,
-    /// Frame of pose waypoints and of the hand path.
+pub struct TrajectoryCommon {
+    /// Frame of pose waypoints and of the hand path (with both arms each arm's own for
+    /// `arm_mount`, `shoulder`).
     pub frame: FrameName,
     /// Kinematic model of pose waypoints and of the hand path.
     pub model: ModelName,
     /// Units of the response.
     pub units: Units,
-    /// Time scaling of every segment (`time_optimal` for a Cartesian path).
+    /// Time scaling of every segment: a rest-to-rest profile, or `time_optimal` (one arm: also
+    /// every Cartesian path; both arms: joint paths only).
     pub profile: ProfileName,
     /// `joint` or `cartesian`.
     pub path: PathKind,
     /// `time_optimal`: the blends' largest deviation (angle unit).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub max_deviation: Option<f64>,
+    /// `cartesian`: the share of the path's steps achieved (1 when all of it).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fraction: Option<f64>,
+    /// Remarks on the answer (with `effort_limits`: the S1-spring caveat, and where s1 limits
+    /// the timing).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub notes: Vec<String>,
+    /// Total duration \[s\] (both arms start at 0 and arrive at this time).
+    pub duration: f64,
+    /// Sampling step \[s\].
+    pub dt: f64,
+    /// When each waypoint is reached \[s\] (`time_optimal`: at closest approach; `cartesian`:
+    /// the start, then each waypoint reached).
+    pub waypoint_times: Vec<f64>,
+    /// Whether every peak is within its cap (always true when auto-timed; measured peaks within
+    /// 1e-3 of the velocity caps and 1 % of the acceleration and effort caps).
+    pub within_limits: bool,
+    /// Sample times \[s\]: `0, dt, 2dt, …` and the end.
+    pub times: Vec<f64>,
+    /// With `check_collisions`: the first contact of each pair along the motion, by time.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub collisions: Option<Vec<CollisionOut>>,
+    /// With `check_collisions`: no contact along the whole motion.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub collision_free: Option<bool>,
+}
+
+/// A sampled trajectory.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct TrajectoryResponse {
+    /// The arm.
+    pub arm: ArmName,
+    /// Frame, model, units, the timing, the sample times, collisions.
+    #[serde(flatten)]
+    pub common: TrajectoryCommon,
     /// `time_optimal` and `cartesian`: how the timing was computed (`phase_plane`: Kunz &
     /// Stilman 2012; `reachability`: TOPP-RA, Pham & Pham 2018).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub method: Option<String>,
-    /// `cartesian`: the share of the path's steps achieved (1 when all of it).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub fraction: Option<f64>,
     /// `cartesian`: where and why the path stops short (absent when `fraction` is 1).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub stopped_by: Option<StoppedBy>,
     /// With `effort_limits`: where an effort limit bounds the timing.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub limited_by: Option<Vec<LimitStretch>>,
-    /// Remarks on the answer (with `effort_limits`: the S1-spring caveat, and where s1 limits
-    /// the timing).
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub notes: Vec<String>,
-    /// Total duration \[s\].
-    pub duration: f64,
-    /// Sampling step \[s\].
-    pub dt: f64,
     /// The waypoints as joint vectors (pose waypoints solved).
     pub waypoints: Vec<JointsOut>,
-    /// When each waypoint is reached \[s\] (`time_optimal`: at closest approach; `cartesian`:
-    /// the start, then each waypoint reached).
-    pub waypoint_times: Vec<f64>,
     /// Duration of each segment \[s\].
     pub segment_durations: Vec<f64>,
     /// The velocity caps used for timing (`velocity_scale` × URDF limits).
@@ -475,11 +498,6 @@ pub struct TrajectoryResponse {
     pub peak_velocity: JointsOut,
     /// Largest acceleration magnitude each joint reaches (closed form, or measured).
     pub peak_acceleration: JointsOut,
-    /// Whether every peak is within its cap (always true when auto-timed; measured peaks within
-    /// 1e-3 of the velocity caps and 1 % of the acceleration and effort caps).
-    pub within_limits: bool,
-    /// Sample times \[s\]: `0, dt, 2dt, …` and the end.
-    pub times: Vec<f64>,
     /// Positions at each sample.
     pub positions: Vec<JointsOut>,
     /// Velocities at each sample.
@@ -501,12 +519,6 @@ pub struct TrajectoryResponse {
     /// With `jerk_limit`: the smoothing applied.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub smoothing: Option<SmoothingOut>,
-    /// With `check_collisions`: the first contact of each pair along the motion, by time.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub collisions: Option<Vec<CollisionOut>>,
-    /// With `check_collisions`: no contact along the whole motion.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub collision_free: Option<bool>,
 }
 
 /// What planning needs besides the waypoints.
@@ -879,10 +891,96 @@ super::endpoint::post_handler! {
 pub struct CartesianJob {
     start: JointVector,
     waypoints: Vec<Se3>,
-    max_linear_speed: f64,
-    max_angular_speed: f64,
-    resolution: f64,
-    angular_resolution: f64,
+    steps: CartesianSteps,
+}
+
+/// A Cartesian path's caps and IK steps, validated (SI).
+#[derive(Clone, Copy, Debug)]
+pub struct CartesianSteps {
+    /// `max_linear_speed` \[m/s\].
+    pub linear_speed: f64,
+    /// `max_angular_speed` \[rad/s\].
+    pub angular_speed: f64,
+    /// `resolution` \[m\].
+    pub resolution: f64,
+    /// `angular_resolution` \[rad\].
+    pub angular_resolution: f64,
+}
+
+impl TrajectoryRequest {
+    /// Refuses the fields of the other kind of path: the Cartesian ones on a joint path (but
+    /// `relative_pose`, which the caller checks), `durations` on a Cartesian one.
+    pub(super) fn check_path_fields(&self, errors: &mut Errors) {
+        if self.path == PathKind::Cartesian {
+            if self.durations.is_some() {
+                errors
+                    .push("/durations", "a Cartesian path takes no durations (it is timed within its caps)");
+            }
+            return;
+        }
+        for (given, pointer) in [
+            (self.start.is_some(), "/start"),
+            (self.max_linear_speed.is_some(), "/max_linear_speed"),
+            (self.max_angular_speed.is_some(), "/max_angular_speed"),
+            (self.resolution.is_some(), "/resolution"),
+            (self.angular_resolution.is_some(), "/angular_resolution"),
+        ] {
+            if given {
+                errors.push(pointer, format!("{} applies to \"path\": \"cartesian\" only", &pointer[1..]));
+            }
+        }
+    }
+
+    /// The caps and steps of a Cartesian path, each positive (the resolution at least
+    /// [`MIN_RESOLUTION`]) or its default.
+    pub(super) fn cartesian_steps(&self, unit: AngleUnit, errors: &mut Errors) -> CartesianSteps {
+        let r = unit.rad_per_unit();
+        let linear_speed =
+            positive(self.max_linear_speed, DEFAULT_MAX_LINEAR_SPEED, 1.0, "/max_linear_speed", errors);
+        let angular_speed =
+            positive(self.max_angular_speed, DEFAULT_MAX_ANGULAR_SPEED, r, "/max_angular_speed", errors);
+        let resolution = positive(self.resolution, DEFAULT_RESOLUTION, 1.0, "/resolution", errors);
+        if resolution < MIN_RESOLUTION {
+            errors.push("/resolution", format!("resolution must be at least {MIN_RESOLUTION} m"));
+        }
+        let angular_resolution =
+            positive(self.angular_resolution, DEFAULT_ANGULAR_RESOLUTION, r, "/angular_resolution", errors);
+        CartesianSteps { linear_speed, angular_speed, resolution, angular_resolution }
+    }
+
+    /// `max_deviation` \[rad\], finite and at least 0, or its default.
+    pub(super) fn max_deviation_rad(&self, unit: AngleUnit, errors: &mut Errors) -> f64 {
+        match self.max_deviation {
+            None => DEFAULT_MAX_DEVIATION,
+            Some(d) if d.is_finite() && d >= 0.0 => d * unit.rad_per_unit(),
+            Some(_) => {
+                errors.push("/max_deviation", "max_deviation must be a finite number at least 0");
+                DEFAULT_MAX_DEVIATION
+            }
+        }
+    }
+}
+
+/// A Cartesian waypoint at `pointer` (a pose, or `{"pose": pose}`) in `frame`, into the base
+/// frame by `x_base_frame`.
+pub(super) fn pose_waypoint(
+    v: &Value,
+    pointer: &str,
+    x_base_frame: &Se3,
+    unit: AngleUnit,
+    errors: &mut Errors,
+) -> Option<Se3> {
+    let (value, ptr) = match v.as_object().and_then(|m| m.get("pose")) {
+        Some(p) => (p.clone(), join_pointer(pointer, "pose")),
+        None => (v.clone(), pointer.to_string()),
+    };
+    match serde_json::from_value::<PoseIn>(value) {
+        Ok(p) => errors.take(parse_pose(&p, &ptr, unit)).map(|x| *x_base_frame * x),
+        Err(e) => {
+            errors.push(ptr, format!("a Cartesian waypoint is a pose: {e}"));
+            None
+        }
+    }
 }
 
 /// The validated trajectory request.
@@ -927,7 +1025,7 @@ pub enum TrajectoryValid {
 }
 
 /// A positive finite number at `pointer` (times `to_si`), or its default.
-pub(super) fn positive(v: Option<f64>, default: f64, to_si: f64, pointer: &str, errors: &mut Errors) -> f64 {
+fn positive(v: Option<f64>, default: f64, to_si: f64, pointer: &str, errors: &mut Errors) -> f64 {
     match v {
         None => default,
         Some(x) if x.is_finite() && x > 0.0 => x * to_si,
@@ -968,41 +1066,11 @@ fn parse_cartesian(
         return None;
     }
     let x_base_frame = arm.x_base_frame(frame.into());
-    let mut waypoints = Vec::with_capacity(req.waypoints.len());
-    for (i, w) in req.waypoints.iter().enumerate() {
-        let ptr = join_pointer("/waypoints", i);
-        let (value, pose_ptr) = match w.as_object().and_then(|m| m.get("pose")) {
-            Some(p) => (p.clone(), join_pointer(&ptr, "pose")),
-            None => (w.clone(), ptr.clone()),
-        };
-        match serde_json::from_value::<PoseIn>(value) {
-            Ok(p) => {
-                if let Some(x) = errors.take(parse_pose(&p, &pose_ptr, unit)) {
-                    waypoints.push(x_base_frame * x);
-                }
-            }
-            Err(e) => errors.push(&pose_ptr, format!("a Cartesian waypoint is a pose: {e}")),
-        }
-    }
-    let r = unit.rad_per_unit();
-    let max_linear_speed =
-        positive(req.max_linear_speed, DEFAULT_MAX_LINEAR_SPEED, 1.0, "/max_linear_speed", errors);
-    let max_angular_speed =
-        positive(req.max_angular_speed, DEFAULT_MAX_ANGULAR_SPEED, r, "/max_angular_speed", errors);
-    let resolution = positive(req.resolution, DEFAULT_RESOLUTION, 1.0, "/resolution", errors);
-    if resolution < MIN_RESOLUTION {
-        errors.push("/resolution", format!("resolution must be at least {MIN_RESOLUTION} m"));
-    }
-    let angular_resolution =
-        positive(req.angular_resolution, DEFAULT_ANGULAR_RESOLUTION, r, "/angular_resolution", errors);
-    Some(CartesianJob {
-        start: start?,
-        waypoints,
-        max_linear_speed,
-        max_angular_speed,
-        resolution,
-        angular_resolution,
-    })
+    let waypoints = (req.waypoints.iter().enumerate())
+        .filter_map(|(i, w)| pose_waypoint(w, &join_pointer("/waypoints", i), &x_base_frame, unit, errors))
+        .collect();
+    let steps = req.cartesian_steps(unit, errors);
+    Some(CartesianJob { start: start?, waypoints, steps })
 }
 
 impl Endpoint for TrajectoryOp {
@@ -1055,33 +1123,8 @@ impl Endpoint for TrajectoryOp {
             only(&mut errors, req.max_deviation.is_some(), "/max_deviation", "\"profile\": \"time_optimal\"");
             only(&mut errors, req.effort_limits, "/effort_limits", "\"profile\": \"time_optimal\"");
         }
-        if !cartesian_path {
-            only(&mut errors, req.start.is_some(), "/start", "\"path\": \"cartesian\"");
-            only(&mut errors, req.max_linear_speed.is_some(), "/max_linear_speed", "\"path\": \"cartesian\"");
-            only(
-                &mut errors,
-                req.max_angular_speed.is_some(),
-                "/max_angular_speed",
-                "\"path\": \"cartesian\"",
-            );
-            only(&mut errors, req.resolution.is_some(), "/resolution", "\"path\": \"cartesian\"");
-            only(
-                &mut errors,
-                req.angular_resolution.is_some(),
-                "/angular_resolution",
-                "\"path\": \"cartesian\"",
-            );
-        } else if req.durations.is_some() {
-            errors.push("/durations", "a Cartesian path takes no durations (it is timed within its caps)");
-        }
-        let max_deviation = time_optimal.then(|| match req.max_deviation {
-            None => DEFAULT_MAX_DEVIATION,
-            Some(d) if d.is_finite() && d >= 0.0 => d * unit.rad_per_unit(),
-            Some(_) => {
-                errors.push("/max_deviation", "max_deviation must be a finite number at least 0");
-                DEFAULT_MAX_DEVIATION
-            }
-        });
+        req.check_path_fields(&mut errors);
+        let max_deviation = time_optimal.then(|| req.max_deviation_rad(unit, &mut errors));
         let cartesian = if cartesian_path {
             parse_cartesian(&req, &arm, c.frame, unit, c.check_limits, &mut errors)
         } else {
@@ -1139,8 +1182,15 @@ impl Endpoint for TrajectoryOp {
         {
             errors.push("/jerk_limit", e.to_string());
         }
-        let collisions =
-            req.collisions.validate(state, Some(c.side()), unit, c.check_limits, true, &mut errors);
+        let collisions = req.collisions.validate(
+            &req.world,
+            state,
+            Some(c.side()),
+            unit,
+            c.check_limits,
+            true,
+            &mut errors,
+        );
         errors.finish()?;
         let (Some(spec), Some(seed), Some(gravity)) = (spec, seed, gravity) else {
             return Err(ApiError::internal());
@@ -1240,24 +1290,8 @@ impl Endpoint for TrajectoryOp {
                 (peak_v, peak_a, ok)
             }
             _ => {
-                let mut peak_v = [0.0f64; N_JOINTS];
-                let mut peak_a = [0.0f64; N_JOINTS];
-                for i in 0..times.len() {
-                    for k in 0..N_JOINTS {
-                        peak_v[k] = peak_v[k].max(v[i][k].abs());
-                        peak_a[k] = peak_a[k].max(a[i][k].abs());
-                    }
-                }
-                let torque_ok = !effort_limits
-                    || torques.as_ref().is_none_or(|t| {
-                        t.iter().all(|tau| (0..N_JOINTS).all(|k| tau[k].abs() <= effort[k] * 1.01))
-                    });
-                let ok = torque_ok
-                    && (0..N_JOINTS).all(|k| {
-                        peak_v[k] <= spec.limits.velocity[k] * (1.0 + 1e-3)
-                            && peak_a[k] <= spec.limits.acceleration[k] * 1.01
-                    });
-                (peak_v, peak_a, ok)
+                let checked = torques.as_deref().filter(|_| effort_limits).map(|t| (t, &effort));
+                spec.limits.measured_peaks(&v, &a, checked)
             }
         };
 
@@ -1422,43 +1456,46 @@ impl Endpoint for TrajectoryOp {
             Some(c) => (Some(c.collisions), Some(c.collision_free)),
             None => (None, None),
         };
+        let effort_out = torques.as_ref().filter(|_| with_torques).map(|t| effort_report(&times, t, &effort));
         let resp = TrajectoryResponse {
             arm: arm_name,
-            frame,
-            model,
-            units: Units::new(unit),
-            profile,
-            path: if matches!(timed, Timed::Line(_)) { PathKind::Cartesian } else { PathKind::Joint },
-            max_deviation: max_deviation.map(|d| unit.from_rad(d)),
+            common: TrajectoryCommon {
+                frame,
+                model,
+                units: Units::new(unit),
+                profile,
+                path: if matches!(timed, Timed::Line(_)) { PathKind::Cartesian } else { PathKind::Joint },
+                max_deviation: max_deviation.map(|d| unit.from_rad(d)),
+                fraction,
+                notes,
+                duration,
+                dt,
+                waypoint_times,
+                within_limits,
+                times,
+                collisions,
+                collision_free,
+            },
             method,
-            fraction,
             stopped_by,
             limited_by,
-            notes,
-            duration,
-            dt,
             waypoints: timed.waypoints().iter().map(out).collect(),
-            waypoint_times,
             segment_durations,
             velocity_limits: out(&spec.limits.velocity),
             acceleration_limits: out(&spec.limits.acceleration),
             peak_velocity: out(&peak_v),
             peak_acceleration: out(&peak_a),
-            within_limits,
-            effort: torques.as_ref().filter(|_| with_torques).map(|t| effort_report(&times, t, &effort)),
+            effort: effort_out,
             torques: torques
                 .as_ref()
                 .filter(|_| with_torques)
                 .map(|t| t.iter().map(JointsOut::from_array).collect()),
-            times,
             positions: q.iter().map(out).collect(),
             velocities: v.iter().map(out).collect(),
             accelerations: a.iter().map(out).collect(),
             hand_path,
             joint_trajectory,
             smoothing,
-            collisions,
-            collision_free,
         };
         Reply::json(&resp)
     }
@@ -1647,12 +1684,12 @@ fn plan_job(job: &TrajectoryJob) -> Result<(Timed, Option<ChordOutcome>), ApiErr
             x_hand_tool: job.tool,
             start: cj.start,
             waypoints: &cj.waypoints,
-            max_linear_speed: cj.max_linear_speed,
-            max_angular_speed: cj.max_angular_speed,
+            max_linear_speed: cj.steps.linear_speed,
+            max_angular_speed: cj.steps.angular_speed,
             joint_velocity: job.spec.limits.velocity,
             joint_acceleration: job.spec.limits.acceleration,
-            resolution: cj.resolution,
-            angular_resolution: cj.angular_resolution,
+            resolution: cj.steps.resolution,
+            angular_resolution: cj.steps.angular_resolution,
             deadline: Instant::now() + CARTESIAN_BUDGET,
         };
         let (planned, stop) = match &job.collisions {

@@ -25,19 +25,15 @@ use super::dynamics::dynamics_model;
 use super::endpoint::Reply;
 use super::error::{ApiError, Errors};
 use super::ik_both::{JointsPerArm, PoseErrorOut, PosesPerArm};
-use super::motion_collisions::{CollisionAnswer, CollisionOut, MotionCollisions};
+use super::motion_collisions::{CollisionAnswer, MotionCollisions};
 use super::trajectory::{
-    CARTESIAN_BUDGET, DEFAULT_ANGULAR_RESOLUTION, DEFAULT_MAX_ANGULAR_SPEED, DEFAULT_MAX_DEVIATION,
-    DEFAULT_MAX_LINEAR_SPEED, DEFAULT_RESOLUTION, EffortReport, JointTrajectoryOut, LimitStretch,
-    MAX_POSE_WAYPOINTS, MAX_SAMPLES, MAX_WAYPOINTS, MIN_DT, MIN_RESOLUTION, OutputFormat, PathKind,
-    ProfileName, S1_SPRING_NOTE, TrajectoryInclude, TrajectoryRequest, check_sampling, effort_report,
-    parse_caps, parse_gravity, positive, s1_bound_note, time_optimal_error,
+    CARTESIAN_BUDGET, EffortReport, JointTrajectoryOut, LimitStretch, MAX_POSE_WAYPOINTS, MAX_SAMPLES,
+    MAX_WAYPOINTS, MIN_DT, OutputFormat, PathKind, ProfileName, S1_SPRING_NOTE, TrajectoryCommon,
+    TrajectoryInclude, TrajectoryRequest, check_sampling, effort_report, parse_caps, parse_gravity,
+    pose_waypoint, s1_bound_note, time_optimal_error,
 };
 use super::wire::pointer::join as join_pointer;
-use super::wire::{
-    AngleUnit, BothArmsName, Common, FrameName, JointInput, JointsOut, ModelName, PoseIn, PoseOut, Units,
-    parse_pose,
-};
+use super::wire::{AngleUnit, BothArmsName, Common, JointInput, JointsOut, PoseOut, Units, parse_pose};
 use crate::kinematics::dual::carry::{CarryProblem, InStepProblem, Sampling};
 use crate::kinematics::dual::ik::{AcceptAll, ArmOptions};
 use crate::kinematics::dual::{ArmPair, DUAL_JOINTS, DualJointVector, arms, end_effector, join, split};
@@ -90,23 +86,10 @@ pub struct JointTrajectoryPerArm {
 pub struct TrajectoryBothResponse {
     /// `both`.
     pub arm: BothArmsName,
-    /// Frame of Cartesian waypoints and of the hand paths (each arm's own for `arm_mount`,
-    /// `shoulder`).
-    pub frame: FrameName,
-    /// Kinematic model of the Cartesian path and the hand paths.
-    pub model: ModelName,
-    /// Units of the response.
-    pub units: Units,
-    /// The timing: a rest-to-rest profile, or `time_optimal` (joint paths only).
-    pub profile: ProfileName,
-    /// `joint` or `cartesian`.
-    pub path: PathKind,
-    /// `time_optimal`: the blends' largest deviation (angle unit).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub max_deviation: Option<f64>,
-    /// `cartesian`: the share of the path's steps achieved (1 when all of it).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub fraction: Option<f64>,
+    /// Frame, model, units, the timing, the sample times, collisions (against each other, the
+    /// body, the head, `obstacles`, `attached`).
+    #[serde(flatten)]
+    pub common: TrajectoryCommon,
     /// `cartesian`: where and why the path stops short (absent when `fraction` is 1).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub stopped_by: Option<BothStoppedBy>,
@@ -114,14 +97,8 @@ pub struct TrajectoryBothResponse {
     /// samples, in the left end-effector's frame.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub max_relative_error: Option<PoseErrorOut>,
-    /// Total duration \[s\]: both arms start at 0 and arrive at this time.
-    pub duration: f64,
-    /// Sampling step \[s\].
-    pub dt: f64,
     /// The joint waypoints (a Cartesian path: the start, then each waypoint reached).
     pub waypoints: Vec<JointsPerArm>,
-    /// When each waypoint is reached \[s\].
-    pub waypoint_times: Vec<f64>,
     /// The velocity caps used for timing.
     pub velocity_limits: JointsPerArm,
     /// The acceleration caps.
@@ -130,11 +107,6 @@ pub struct TrajectoryBothResponse {
     pub peak_velocity: JointsPerArm,
     /// Largest acceleration magnitude each joint reaches (measured over the samples).
     pub peak_acceleration: JointsPerArm,
-    /// Whether every measured peak is within its cap (velocities within 1e-3 and accelerations
-    /// within 1 %, relative; the rest-to-rest profiles are exact).
-    pub within_limits: bool,
-    /// Sample times \[s\].
-    pub times: Vec<f64>,
     /// Both arms' positions at each sample.
     pub positions: Vec<JointsPerArm>,
     /// Both arms' velocities at each sample.
@@ -158,17 +130,6 @@ pub struct TrajectoryBothResponse {
     /// With `effort_limits`: where an effort limit bounds the timing, per arm.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub limited_by: Option<LimitStretchesPerArm>,
-    /// Remarks on the answer (with `effort_limits`: the S1-spring caveat, and where s1 limits
-    /// the timing).
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub notes: Vec<String>,
-    /// With `check_collisions`: the first contact of each pair along the motion of both arms
-    /// (against each other, the body, the head, `obstacles`, `attached`), by time.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub collisions: Option<Vec<CollisionOut>>,
-    /// With `check_collisions`: no contact along the whole motion.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub collision_free: Option<bool>,
 }
 
 /// Each arm's torques against its effort limits.
@@ -274,27 +235,6 @@ fn both_joints(
     }
 }
 
-/// A pose input at `pointer` (a pose, or `{"pose": pose}`), in the base frame via `x_base_frame`.
-fn pose_at(
-    v: &Value,
-    pointer: &str,
-    x_base_frame: &Se3,
-    unit: AngleUnit,
-    errors: &mut Errors,
-) -> Option<Se3> {
-    let (value, ptr) = match v.as_object().and_then(|m| m.get("pose")) {
-        Some(p) => (p.clone(), join_pointer(pointer, "pose")),
-        None => (v.clone(), pointer.to_string()),
-    };
-    match serde_json::from_value::<PoseIn>(value) {
-        Ok(p) => errors.take(parse_pose(&p, &ptr, unit)).map(|x| *x_base_frame * x),
-        Err(e) => {
-            errors.push(ptr, format!("a Cartesian waypoint is a pose: {e}"));
-            None
-        }
-    }
-}
-
 /// The joint caps of both arms: `max_acceleration` one number, one joint vector for both arms,
 /// or `{"left", "right"}`.
 fn caps(
@@ -391,22 +331,10 @@ pub fn validate(
         Some(p) => errors.take(p.read(true)),
         None => Some([None, None]),
     };
-    if !cartesian {
-        for (given, pointer) in [
-            (req.start.is_some(), "/start"),
-            (req.relative_pose.is_some(), "/relative_pose"),
-            (req.max_linear_speed.is_some(), "/max_linear_speed"),
-            (req.max_angular_speed.is_some(), "/max_angular_speed"),
-            (req.resolution.is_some(), "/resolution"),
-            (req.angular_resolution.is_some(), "/angular_resolution"),
-        ] {
-            if given {
-                errors.push(pointer, format!("{} applies to \"path\": \"cartesian\" only", &pointer[1..]));
-            }
-        }
-    } else if req.durations.is_some() {
-        errors.push("/durations", "a Cartesian path takes no durations (it is timed within its caps)");
+    if !cartesian && req.relative_pose.is_some() {
+        errors.push("/relative_pose", "relative_pose applies to \"path\": \"cartesian\" only");
     }
+    req.check_path_fields(&mut errors);
     let max_pointer_waypoints = if cartesian { MAX_POSE_WAYPOINTS } else { MAX_WAYPOINTS };
     if req.waypoints.len() > max_pointer_waypoints {
         errors.push(
@@ -420,36 +348,12 @@ pub fn validate(
     }
     let frame = c.frame.into();
     let x_base_frame = ArmPair::new(robot.left.x_base_frame(frame), robot.right.x_base_frame(frame));
-    let r = unit.rad_per_unit();
-    let caps_cartesian = CartesianCaps {
-        linear_speed: positive(
-            req.max_linear_speed,
-            DEFAULT_MAX_LINEAR_SPEED,
-            1.0,
-            "/max_linear_speed",
-            &mut errors,
-        ),
-        angular_speed: positive(
-            req.max_angular_speed,
-            DEFAULT_MAX_ANGULAR_SPEED,
-            r,
-            "/max_angular_speed",
-            &mut errors,
-        ),
-    };
-    let resolution = positive(req.resolution, DEFAULT_RESOLUTION, 1.0, "/resolution", &mut errors);
-    if resolution < MIN_RESOLUTION {
-        errors.push("/resolution", format!("resolution must be at least {MIN_RESOLUTION} m"));
-    }
+    let steps = req.cartesian_steps(unit, &mut errors);
+    let caps_cartesian =
+        CartesianCaps { linear_speed: steps.linear_speed, angular_speed: steps.angular_speed };
     let sampling = Sampling {
-        max_step: resolution,
-        max_angle_step: positive(
-            req.angular_resolution,
-            DEFAULT_ANGULAR_RESOLUTION,
-            r,
-            "/angular_resolution",
-            &mut errors,
-        ),
+        max_step: steps.resolution,
+        max_angle_step: steps.angular_resolution,
         max_samples: MAX_SAMPLES,
         ..Sampling::default()
     };
@@ -473,7 +377,7 @@ pub fn validate(
                 let keyed = w.as_object().is_some_and(|m| m.contains_key("left") || m.contains_key("right"));
                 if keyed {
                     errors.push(&ptr, "with relative_pose a waypoint is the left end-effector's pose (the right hand follows at relative_pose), not a pose per hand");
-                } else if let Some(x) = pose_at(w, &ptr, &x_base_frame.left, unit, &mut errors) {
+                } else if let Some(x) = pose_waypoint(w, &ptr, &x_base_frame.left, unit, &mut errors) {
                     waypoints.push(x);
                 }
             }
@@ -498,9 +402,14 @@ pub fn validate(
                         format!("a waypoint is keyed by arm (\"left\", \"right\"), not \"{k}\""),
                     );
                 }
-                let l =
-                    pose_at(&map["left"], &join_pointer(&ptr, "left"), &x_base_frame.left, unit, &mut errors);
-                let r = pose_at(
+                let l = pose_waypoint(
+                    &map["left"],
+                    &join_pointer(&ptr, "left"),
+                    &x_base_frame.left,
+                    unit,
+                    &mut errors,
+                );
+                let r = pose_waypoint(
                     &map["right"],
                     &join_pointer(&ptr, "right"),
                     &x_base_frame.right,
@@ -529,14 +438,7 @@ pub fn validate(
                 waypoints.push(q);
             }
         }
-        let max_deviation = match req.max_deviation {
-            None => DEFAULT_MAX_DEVIATION,
-            Some(d) if d.is_finite() && d >= 0.0 => d * r,
-            Some(_) => {
-                errors.push("/max_deviation", "max_deviation must be a finite number at least 0");
-                DEFAULT_MAX_DEVIATION
-            }
-        };
+        let max_deviation = req.max_deviation_rad(unit, &mut errors);
         if let Some(d) = &req.durations {
             let n = req.waypoints.len().saturating_sub(1);
             if profile_name == ProfileName::TimeOptimal {
@@ -564,7 +466,8 @@ pub fn validate(
         })
     };
     let limits = caps(&req, robot, unit, &mut errors);
-    let collisions = req.collisions.validate(state, None, unit, c.check_limits, true, &mut errors);
+    let collisions =
+        req.collisions.validate(&req.world, state, None, unit, c.check_limits, true, &mut errors);
     let dt = req.dt.unwrap_or(super::trajectory::DEFAULT_DT);
     if !(dt.is_finite() && dt >= MIN_DT) {
         errors.push("/dt", format!("dt must be at least {MIN_DT} s"));
@@ -730,27 +633,13 @@ pub fn answer(job: TrajectoryBothJob) -> Result<Reply, ApiError> {
         };
         return Ok(Reply::Media("text/csv", su.csv().into_bytes()));
     }
-    let (mut peak_v, mut peak_a) = ([0.0f64; DUAL_JOINTS], [0.0f64; DUAL_JOINTS]);
-    for i in 0..s.times.len() {
-        for k in 0..DUAL_JOINTS {
-            peak_v[k] = peak_v[k].max(s.v[i][k].abs());
-            peak_a[k] = peak_a[k].max(s.a[i][k].abs());
-        }
-    }
     // Each sample's torques, each arm's from its own model \[N·m\].
     let torques: Option<Vec<DualJointVector>> = job
         .dynamics
         .as_ref()
         .map(|d| (0..s.times.len()).map(|i| d.torques(&s.q[i], &s.v[i], &s.a[i])).collect());
-    let torque_ok = !job.effort_limits
-        || torques
-            .as_ref()
-            .is_none_or(|t| t.iter().all(|tau| (0..DUAL_JOINTS).all(|k| tau[k].abs() <= effort[k] * 1.01)));
-    let within_limits = torque_ok
-        && (0..DUAL_JOINTS).all(|k| {
-            peak_v[k] <= job.limits.velocity[k] * (1.0 + 1e-3)
-                && peak_a[k] <= job.limits.acceleration[k] * 1.01
-        });
+    let checked = torques.as_deref().filter(|_| job.effort_limits).map(|t| (t, &effort));
+    let (peak_v, peak_a, within_limits) = job.limits.measured_peaks(&s.v, &s.a, checked);
     let frame = job.common.frame.into();
     let x_frame_base = ArmPair::new(
         job.robot.left.x_base_frame(frame).inverse(),
@@ -852,34 +741,40 @@ pub fn answer(job: TrajectoryBothJob) -> Result<Reply, ApiError> {
     }
     let resp = TrajectoryBothResponse {
         arm: BothArmsName::Both,
-        frame: job.common.frame,
-        model: job.common.model,
-        units: Units::new(unit),
-        profile: job.profile_name,
-        path: if matches!(tr, BothArmsTrajectory::Path(_)) { PathKind::Cartesian } else { PathKind::Joint },
-        max_deviation: max_deviation.map(|d| unit.from_rad(d)),
-        fraction,
+        common: TrajectoryCommon {
+            frame: job.common.frame,
+            model: job.common.model,
+            units: Units::new(unit),
+            profile: job.profile_name,
+            path: if matches!(tr, BothArmsTrajectory::Path(_)) {
+                PathKind::Cartesian
+            } else {
+                PathKind::Joint
+            },
+            max_deviation: max_deviation.map(|d| unit.from_rad(d)),
+            fraction,
+            notes,
+            duration,
+            dt: job.dt,
+            waypoint_times,
+            within_limits,
+            times: s.times,
+            collisions,
+            collision_free,
+        },
         stopped_by,
         max_relative_error,
-        duration,
-        dt: job.dt,
         waypoints: waypoints.iter().map(|w| per_arm(w, unit)).collect(),
-        waypoint_times,
         velocity_limits: per_arm(&job.limits.velocity, unit),
         acceleration_limits: per_arm(&job.limits.acceleration, unit),
         peak_velocity: per_arm(&peak_v, unit),
         peak_acceleration: per_arm(&peak_a, unit),
-        within_limits,
         positions: s.q.iter().map(|v| per_arm(v, unit)).collect(),
         velocities: s.v.iter().map(|v| per_arm(v, unit)).collect(),
         accelerations: s.a.iter().map(|v| per_arm(v, unit)).collect(),
-        times: s.times,
         torques: torques_out,
         effort: effort_out,
         limited_by,
-        notes,
-        collisions,
-        collision_free,
         hand_path,
         joint_trajectory,
     };
