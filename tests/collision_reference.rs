@@ -431,3 +431,59 @@ fn an_attached_object_moves_with_the_hand_and_skips_its_own_gripper() {
     assert!(hits.iter().any(|h| (scene2.name(h.a), scene2.name(h.b)) == ("part", "probe")));
     let _ = scene;
 }
+
+/// A link in contact with the torso mesh: its depth is that of its deepest inner ball (radius
+/// `r` about a point `y` of the axis, depth `r − φ(y)`), found here by brute force on 2,001 points of
+/// the axis with the exact point distance (every triangle) and the three-ray inside test.
+#[test]
+fn a_mesh_contact_depth_is_the_deepest_inner_ball_by_brute_force() {
+    use baxter_kinematics::collision::shape::{Placed, ShapeInFrame};
+    let model = CollisionModel::embedded();
+    let torso = model.link_index("torso").unwrap();
+    let solid = model.solid_meshes[torso].as_ref().unwrap();
+    let (_, bytes, _) = EMBEDDED_MESHES[0];
+    let mesh = parse_mesh(bytes, "torso", [1.0; 3]).unwrap();
+    // The mesh in the base frame, as the model places it.
+    let x = model.links[torso].x_body_link * model.links[torso].info[0].x_link_shape;
+    let tris: Vec<[Vec3; 3]> = mesh
+        .triangles
+        .iter()
+        .map(|t| t.map(|i| x.rotation * Vec3::from(mesh.vertices[i as usize]) + x.translation))
+        .collect();
+    let phi = |y: &Vec3| -> f64 {
+        let d = tris.iter().map(|t| point_triangle_distance(y, t)).fold(f64::INFINITY, f64::min);
+        if solid.contains(&[y.x, y.y, y.z]) { -d } else { d }
+    };
+    let cylinder = ShapeInFrame::new(Shape::Cylinder { radius: 0.04, half_length: 0.15 }, Se3::identity());
+    let mut checked = 0;
+    for (i, (at, axis)) in [
+        ([0.05, 0.0, 0.3], [1.0, 0.2, 0.1]),
+        ([0.0, 0.12, 0.45], [0.1, 1.0, 0.0]),
+        ([-0.05, -0.1, 0.1], [0.3, 0.1, 1.0]),
+        ([0.1, 0.05, 0.6], [1.0, -1.0, 0.2]),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let z = Vec3::from(axis).normalize();
+        let rotation = baxter_kinematics::collision::shape::rotation_z_to(&z);
+        let p = Placed::at(&Se3 { rotation, translation: Vec3::from(at) }, &cylinder);
+        let Some(w) = solid.deepest_ball(&p) else { continue };
+        let (a, b) = (Vec3::from(p.inner_a), Vec3::from(p.inner_b));
+        let brute = (0..=2000)
+            .map(|k| p.inner_r - phi(&(a + (b - a) * (k as f64 / 2000.0))))
+            .fold(f64::NEG_INFINITY, f64::max);
+        assert!(brute > 0.0, "case {i}: in contact");
+        assert!((-w.distance - brute).abs() < 5e-4, "case {i}: depth {} brute force {brute}", -w.distance);
+        checked += 1;
+    }
+    assert!(checked >= 3, "{checked} cases in contact");
+}
+
+fn point_triangle_distance(p: &Vec3, t: &[Vec3; 3]) -> f64 {
+    use parry3d_f64::math::Vector;
+    use parry3d_f64::query::PointQuery;
+    let v = |q: &Vec3| Vector::new(q.x, q.y, q.z);
+    let tri = parry3d_f64::shape::Triangle::new(v(&t[0]), v(&t[1]), v(&t[2]));
+    tri.distance_to_local_point(v(p), true)
+}

@@ -27,6 +27,8 @@ pub struct SolidMesh {
     normals: Vec<[f64; 3]>,
     /// ... and a tree of their boxes, for the contact, distance and depth queries.
     tree: Bvh,
+    /// Per triangle: a ball holding it (centroid and radius \[m\]), a bound cheaper than GJK.
+    balls: Vec<([f64; 3], f64)>,
     /// The sampled signed distance: bounds that settle the clear cases first.
     pub grid: Option<DistanceGrid>,
 }
@@ -80,7 +82,15 @@ impl SolidMesh {
             let hi = t.a.max(t.b).max(t.c);
             (i as u32, [lo.x, lo.y, lo.z], [hi.x, hi.y, hi.z])
         }));
-        let mut mesh = SolidMesh { trimesh, triangles, normals, tree, grid: None };
+        let balls = triangles
+            .iter()
+            .map(|t| {
+                let c = (t.a + t.b + t.c) / 3.0;
+                let r = (t.a - c).length().max((t.b - c).length()).max((t.c - c).length());
+                ([c.x, c.y, c.z], r)
+            })
+            .collect();
+        let mut mesh = SolidMesh { trimesh, triangles, normals, tree, balls, grid: None };
         mesh.grid = super::grid::stored(&mesh);
         mesh
     }
@@ -111,6 +121,20 @@ impl SolidMesh {
         (lo, (dot(&n, &hi) - c).min(c - dot(&n, &low)).max(lo))
     }
 
+    /// A lower bound of the distance between triangle `t` and a placed shape \[m\]: the
+    /// triangle's ball against the shape's outer capsule.
+    #[inline(always)]
+    fn triangle_gap(&self, t: usize, pa: &Placed) -> f64 {
+        let (c, r) = &self.balls[t];
+        let d = sub(&pa.outer_b, &pa.outer_a);
+        let dd = dot(&d, &d);
+        let e = sub(c, &pa.outer_a);
+        let s = if dd > 0.0 { (dot(&e, &d) / dd).clamp(0.0, 1.0) } else { 0.0 };
+        let q = lerp(&pa.outer_a, &d, s);
+        let w = sub(c, &q);
+        dot(&w, &w).sqrt() - r - pa.outer_r
+    }
+
     /// The signed distance of a base-frame point to the solid (negative inside) and the nearest
     /// surface point \[m\]: the nearest triangle by the mesh's tree; the side from the distance
     /// grid where its bounds tell, else from [`SolidMesh::contains`].
@@ -119,12 +143,17 @@ impl SolidMesh {
         let v = Vector::new(p[0], p[1], p[2]);
         let q = self.trimesh.project_local_point(v, false).point;
         let d = (q - v).length();
-        let inside = match &self.grid {
+        (if self.inside(p) { -d } else { d }, [q.x, q.y, q.z])
+    }
+
+    /// [`SolidMesh::contains`], answered by the distance grid where its bounds tell.
+    #[inline]
+    pub fn inside(&self, p: &[f64; 3]) -> bool {
+        match &self.grid {
             Some(g) if g.lower(p) > 0.0 => false,
             Some(g) if g.upper(p).0 < 0.0 => true,
             _ => self.contains(p),
-        };
-        (if inside { -d } else { d }, [q.x, q.y, q.z])
+        }
     }
 
     /// The deepest ball of a shape inside the solid: among the balls of the shape's inner capsule
@@ -177,7 +206,7 @@ impl SolidMesh {
             };
             let (mut x1, mut x2) = (hi - G * (hi - lo), lo + G * (hi - lo));
             let (mut f1, mut f2) = (eval(x1), eval(x2));
-            for _ in 0..10 {
+            for _ in 0..8 {
                 if f1.0 >= f2.0 {
                     hi = x2;
                     (x2, f2) = (x1, f1);
@@ -464,13 +493,13 @@ impl NarrowScratch {
         let pose = pa.pose();
         let simplex = &mut self.simplex;
         let touches = m.tree.query(&pa.aabb_min, &pa.aabb_max, margin, |t| {
-            !matches!(
-                triangle_gjk(simplex, &m.triangles[t as usize], &a.shape, &pose, margin.max(0.0), false),
-                GJKResult::NoIntersection(_)
-            )
+            m.triangle_gap(t as usize, pa) <= margin.max(0.0)
+                && !matches!(
+                    triangle_gjk(simplex, &m.triangles[t as usize], &a.shape, &pose, margin.max(0.0), false),
+                    GJKResult::NoIntersection(_)
+                )
         });
-        // The inside test only where the grid cannot tell that the centre is outside.
-        touches || !m.grid.as_ref().is_some_and(|g| g.lower(centre) > 0.0) && m.contains(centre)
+        touches || m.inside(centre)
     }
 
     /// The signed distance of a shape to a solid mesh (`point_a` on the shape, `point_b` on the
@@ -503,6 +532,9 @@ impl NarrowScratch {
             let mut best: Option<(f64, Vector, Vector)> = None;
             let mut touched = false;
             m.tree.nearest(&pa.aabb_min, &pa.aabb_max, cutoff, |t, c| {
+                if m.triangle_gap(t as usize, pa) > c {
+                    return c;
+                }
                 match triangle_gjk(simplex, &m.triangles[t as usize], &a.shape, &pose, c, true) {
                     GJKResult::ClosestPoints(p1, p2, _) => {
                         let d = (p2 - p1).length();
@@ -540,7 +572,7 @@ impl NarrowScratch {
             }
             // Proven by the grid with no triangle touched: wholly inside, below.
         }
-        let inside = m.contains(&pa.p_base_shape);
+        let inside = m.inside(&pa.p_base_shape);
         let best = match best {
             Some(b) => Some(b),
             // Deep inside: the nearest triangle at any distance.
@@ -568,6 +600,9 @@ impl NarrowScratch {
         {
             let simplex = &mut self.simplex;
             m.tree.query(&pa.aabb_min, &pa.aabb_max, 0.0, |t| {
+                if m.triangle_gap(t as usize, pa) > 0.0 {
+                    return false;
+                }
                 match triangle_gjk(simplex, &m.triangles[t as usize], &a.shape, pose, 0.0, true) {
                     GJKResult::Intersection => {
                         let (lo, hi) = m.depth_bounds(t as usize, &a.shape, pa);

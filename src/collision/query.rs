@@ -612,10 +612,9 @@ impl<'m> Scene<'m> {
             let (a, b) = (a as usize, b as usize);
             // The links' balls first: no shape needs placing for a pair far apart.
             let (ca, cb) = (&s.sphere_center[a], &s.sphere_center[b]);
-            let gap = ((ca[0] - cb[0]).powi(2) + (ca[1] - cb[1]).powi(2) + (ca[2] - cb[2]).powi(2)).sqrt()
-                - s.sphere_local[a].1
-                - s.sphere_local[b].1;
-            if gap > v.reach(margin) {
+            let within = s.sphere_local[a].1 + s.sphere_local[b].1 + v.reach(margin);
+            let d2 = (ca[0] - cb[0]).powi(2) + (ca[1] - cb[1]).powi(2) + (ca[2] - cb[2]).powi(2);
+            if d2 > within * within {
                 continue;
             }
             s.ensure_link(m, a);
