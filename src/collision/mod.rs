@@ -10,8 +10,9 @@
 //! same body (a finger and its own hand, wrist, gripper base or other finger; the head and its
 //! screen; two links fixed to the base). On the embedded Baxter description 385 link pairs remain.
 //!
-//! A mesh is taken as its convex decomposition ([`mesh`]): solid, so a link wholly inside the
-//! torso is in contact. Every other shape is exact.
+//! A mesh is exact as a surface and solid (an inside test), so a link wholly inside the torso is
+//! in contact; its convex decomposition ([`mesh`]) is a broad phase only. Every other shape is
+//! exact.
 //!
 //! ## Queries ([`query`])
 //! A [`query::Scene`] is the model plus one request's world: obstacles (checked against the
@@ -27,12 +28,15 @@
 //! collision-free filter.
 //!
 //! ## Broad phase
-//! Each configuration places every moving shape and its axis-aligned bounding box; a link pair is
-//! tested only when the links' boxes (grown by the margin) overlap, and a shape pair only when
-//! the shapes' boxes do. The static links' convex pieces sit in a bounding-volume tree built once
-//! ([`bvh`]). Pairs that pass go to the narrow phase ([`narrow`]): capsule bounds first, closed
-//! forms for spheres, `parry3d`'s GJK/EPA for the rest. A static mesh's exact test runs on a tree
-//! of its own triangles ([`narrow::SolidMesh`]), pruned by the best distance found so far.
+//! Each configuration places every link's bounding ball (fixed in its body frame); a link pair is
+//! tested only when the balls (grown by the margin) meet, and only then are the two links' shapes
+//! placed with their axis-aligned boxes; then the links' boxes, then the shapes' boxes. The static
+//! links' convex pieces sit in a bounding-volume tree built once ([`bvh`]). Pairs that pass go to
+//! the narrow phase ([`narrow`]): capsule bounds first, closed forms for spheres, `parry3d`'s
+//! GJK/EPA for the rest. A static mesh is first asked of its signed-distance grid ([`grid`]),
+//! which settles the clear cases; the exact test runs on a tree of its own triangles
+//! ([`narrow::SolidMesh`]), pruned by the best distance found so far. A mesh contact's depth is
+//! that of the shape's deepest inner ball ([`narrow::SolidMesh::deepest_ball`]).
 
 pub mod batch;
 pub mod bvh;
@@ -117,7 +121,7 @@ pub enum Geometry {
         /// Full side lengths along x, y, z \[m\].
         size: [f64; 3],
     },
-    /// `<mesh filename>`, checked as its convex decomposition.
+    /// `<mesh filename>`: the triangle mesh, solid (its convex decomposition is its broad phase).
     Mesh {
         /// The URDF's file name.
         filename: String,

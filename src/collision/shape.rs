@@ -46,11 +46,14 @@ pub enum Shape {
     Convex(Arc<ConvexPolyhedron>),
 }
 
-/// A segment with a radius: the capsule bounds of a shape, in the shape frame (along z).
+/// A segment with a radius: the capsule bounds of a shape, in the shape frame (along one of its
+/// axes).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CapsuleBound {
-    /// Half the segment length along z \[m\].
+    /// Half the segment length along `axis` \[m\].
     pub half_length: f64,
+    /// The shape-frame axis of the segment: 0, 1 or 2 (x, y, z).
+    pub axis: usize,
     /// Radius \[m\]; negative for "no inner bound".
     pub radius: f64,
     /// Centre of the segment in the shape frame \[m\].
@@ -72,14 +75,22 @@ impl Shape {
     /// A capsule that contains the shape.
     pub fn outer_capsule(&self) -> CapsuleBound {
         match self {
-            Shape::Sphere { radius } => CapsuleBound { half_length: 0.0, radius: *radius, center: [0.0; 3] },
+            Shape::Sphere { radius } => {
+                CapsuleBound { half_length: 0.0, axis: 2, radius: *radius, center: [0.0; 3] }
+            }
             Shape::Cylinder { radius, half_length } | Shape::Capsule { radius, half_length } => {
-                CapsuleBound { half_length: *half_length, radius: *radius, center: [0.0; 3] }
+                CapsuleBound { half_length: *half_length, axis: 2, radius: *radius, center: [0.0; 3] }
             }
             Shape::Box { half } => {
-                // The longest axis as the segment would need its own direction; a ball is enough
-                // for the small boxes of the fingers.
-                CapsuleBound { half_length: 0.0, radius: Vec3::from(*half).norm(), center: [0.0; 3] }
+                // Along the longest side, as thick as the box's cross-section's half-diagonal.
+                let axis = longest(half);
+                let (j, k) = ((axis + 1) % 3, (axis + 2) % 3);
+                CapsuleBound {
+                    half_length: half[axis],
+                    axis,
+                    radius: half[j].hypot(half[k]),
+                    center: [0.0; 3],
+                }
             }
             Shape::Convex(poly) => {
                 let pts = poly.points();
@@ -96,7 +107,7 @@ impl Shape {
                     .iter()
                     .map(|p| ((p.x - c[0]).powi(2) + (p.y - c[1]).powi(2) + (p.z - c[2]).powi(2)).sqrt())
                     .fold(0.0, f64::max);
-                CapsuleBound { half_length: 0.0, radius: r, center: c }
+                CapsuleBound { half_length: 0.0, axis: 2, radius: r, center: c }
             }
         }
     }
@@ -104,21 +115,31 @@ impl Shape {
     /// A capsule inside the shape (radius < 0: none is used).
     pub fn inner_capsule(&self) -> CapsuleBound {
         match self {
-            Shape::Sphere { radius } => CapsuleBound { half_length: 0.0, radius: *radius, center: [0.0; 3] },
+            Shape::Sphere { radius } => {
+                CapsuleBound { half_length: 0.0, axis: 2, radius: *radius, center: [0.0; 3] }
+            }
             Shape::Capsule { radius, half_length } => {
-                CapsuleBound { half_length: *half_length, radius: *radius, center: [0.0; 3] }
+                CapsuleBound { half_length: *half_length, axis: 2, radius: *radius, center: [0.0; 3] }
             }
             Shape::Cylinder { radius, half_length } => {
                 if half_length >= radius {
-                    CapsuleBound { half_length: half_length - radius, radius: *radius, center: [0.0; 3] }
+                    CapsuleBound {
+                        half_length: half_length - radius,
+                        axis: 2,
+                        radius: *radius,
+                        center: [0.0; 3],
+                    }
                 } else {
-                    CapsuleBound { half_length: 0.0, radius: *half_length, center: [0.0; 3] }
+                    CapsuleBound { half_length: 0.0, axis: 2, radius: *half_length, center: [0.0; 3] }
                 }
             }
             Shape::Box { half } => {
-                CapsuleBound { half_length: 0.0, radius: half[0].min(half[1]).min(half[2]), center: [0.0; 3] }
+                // Along the longest side, as thick as the thinner of the other two.
+                let axis = longest(half);
+                let radius = half[(axis + 1) % 3].min(half[(axis + 2) % 3]);
+                CapsuleBound { half_length: (half[axis] - radius).max(0.0), axis, radius, center: [0.0; 3] }
             }
-            Shape::Convex(_) => CapsuleBound { half_length: 0.0, radius: -1.0, center: [0.0; 3] },
+            Shape::Convex(_) => CapsuleBound { half_length: 0.0, axis: 2, radius: -1.0, center: [0.0; 3] },
         }
     }
 
@@ -180,6 +201,17 @@ impl SupportMap for Shape {
     fn local_support_point(&self, dir: Vector) -> Vector {
         let p = self.support([dir.x, dir.y, dir.z]);
         Vector::new(p[0], p[1], p[2])
+    }
+}
+
+/// The index of a box's longest side.
+fn longest(half: &[f64; 3]) -> usize {
+    if half[0] >= half[1] && half[0] >= half[2] {
+        0
+    } else if half[1] >= half[2] {
+        1
+    } else {
+        2
     }
 }
 
@@ -275,8 +307,8 @@ impl Placed {
         let t: [f64; 3] = x_base_shape.translation.into();
         let seg = |c: &CapsuleBound| {
             let mid = rot(&r, &c.center);
-            let a: [f64; 3] = std::array::from_fn(|i| t[i] + mid[i] - r[2][i] * c.half_length);
-            let b: [f64; 3] = std::array::from_fn(|i| t[i] + mid[i] + r[2][i] * c.half_length);
+            let a: [f64; 3] = std::array::from_fn(|i| t[i] + mid[i] - r[c.axis][i] * c.half_length);
+            let b: [f64; 3] = std::array::from_fn(|i| t[i] + mid[i] + r[c.axis][i] * c.half_length);
             (a, b)
         };
         let (outer_a, outer_b) = seg(&s.outer);
