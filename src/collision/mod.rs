@@ -196,7 +196,43 @@ pub struct CollisionModel {
     pub chains: [Chain; 2],
     /// The links moved by each arm (left, right), indices into `links`.
     pub arm_links: [Vec<u16>; 2],
+    /// Indices into `pairs`, the pairs found in contact most often first, over
+    /// [`HIT_ORDER_DRAWS`] configurations of both arms drawn uniformly inside the joint limits at
+    /// build time: the order of a yes/no query, which stops at its first contact.
+    pub pair_hit_order: Vec<u32>,
     index: HashMap<String, u16>,
+}
+
+/// How many configurations order [`CollisionModel::pair_hit_order`].
+pub const HIT_ORDER_DRAWS: usize = 500;
+
+/// The pairs by how often they are in contact over uniform draws inside the limits (most often
+/// first; ties in model order). A fixed seed: the same model gives the same order.
+fn hit_order(model: &CollisionModel, limits: [&[crate::model::JointLimit; N_JOINTS]; 2]) -> Vec<u32> {
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0x0b47_7e12);
+    let scene = query::Scene::new(model);
+    let mut scratch = query::Scratch::new(model);
+    let mut hits = Vec::new();
+    let mut count = vec![0u32; model.pairs.len()];
+    for _ in 0..HIT_ORDER_DRAWS {
+        let mut draw = |l: &[crate::model::JointLimit; N_JOINTS]| -> JointVector {
+            std::array::from_fn(|k| rng.random_range(l[k].lower..=l[k].upper.max(l[k].lower)))
+        };
+        let state = query::RobotState { left: draw(limits[0]), right: draw(limits[1]), head_pan: 0.0 };
+        scene.update(&mut scratch, &state);
+        scene.colliding(&mut scratch, false, &mut hits);
+        for h in &hits {
+            if let (query::Party::Link(a), query::Party::Link(b)) = (h.a, h.b) {
+                if let Some(k) = model.pair_index(a as usize, b as usize) {
+                    count[k] += 1;
+                }
+            }
+        }
+    }
+    let mut order: Vec<u32> = (0..model.pairs.len() as u32).collect();
+    order.sort_by_key(|&k| std::cmp::Reverse(count[k as usize]));
+    order
 }
 
 /// Why a collision model cannot be built.
@@ -453,7 +489,7 @@ impl CollisionModel {
                 .map(|l| l as u16)
                 .collect()
         });
-        Ok(CollisionModel {
+        let mut model = CollisionModel {
             chains,
             arm_links,
             links,
@@ -466,8 +502,11 @@ impl CollisionModel {
             trees,
             solid_meshes,
             source: source.to_string(),
+            pair_hit_order: Vec::new(),
             index,
-        })
+        };
+        model.pair_hit_order = hit_order(&model, [&arms.left.limits, &arms.right.limits]);
+        Ok(model)
     }
 
     /// Reads a URDF, an SRDF (default: the embedded one) and the meshes (default folder: the

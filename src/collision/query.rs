@@ -209,6 +209,8 @@ pub struct Scene<'m> {
     /// mesh last (their exact test is the costly one, and by then a distance query's best
     /// distance, its reach, is small).
     pair_order: Vec<u32>,
+    /// The same pairs in the model's hit order (a yes/no query's order).
+    pair_order_hits: Vec<u32>,
     /// Extra allowed pairs involving obstacles or attached objects.
     allowed_extra: Vec<(Party, Party)>,
     left: Chain,
@@ -329,6 +331,9 @@ trait Visitor {
     fn reach(&self, margin: f64) -> f64;
     /// Returns `true` to stop the traversal.
     fn visit(&mut self, n: &mut NarrowScratch, c: &Ctx) -> bool;
+    /// A yes/no query: the pairs most often in contact first
+    /// ([`CollisionModel::pair_hit_order`]), so that it stops early.
+    const FIRST_CONTACT: bool = false;
 }
 
 #[inline(always)]
@@ -360,6 +365,7 @@ impl<'m> Scene<'m> {
             attached_shapes: Vec::new(),
             pair_on: vec![true; model.pairs.len()],
             pair_order: Vec::new(),
+            pair_order_hits: Vec::new(),
             allowed_extra: Vec::new(),
             left: robot[0],
             right: robot[1],
@@ -426,6 +432,12 @@ impl<'m> Scene<'m> {
         let plain = (0..m.pairs.len()).filter(on).filter(|&k| !with_mesh(&m.pairs[k]));
         let last = (0..m.pairs.len()).filter(on).filter(|&k| with_mesh(&m.pairs[k]));
         self.pair_order = plain.chain(last).map(|k| k as u32).collect();
+        self.pair_order_hits =
+            m.pair_hit_order.iter().copied().filter(|&k| self.pair_on[k as usize]).collect();
+        if self.pair_order_hits.len() != self.pair_order.len() {
+            // A model built before its order was known (the order's own draws).
+            self.pair_order_hits = self.pair_order.clone();
+        }
     }
 
     /// The party a name refers to: an obstacle, an attached object, then a link.
@@ -607,7 +619,8 @@ impl<'m> Scene<'m> {
         let pad = self.padding;
         // 1. The model's link pairs.
         let margin = 2.0 * pad;
-        for &k in &self.pair_order {
+        let order = if V::FIRST_CONTACT { &self.pair_order_hits } else { &self.pair_order };
+        for &k in order {
             let (a, b) = m.pairs[k as usize];
             let (a, b) = (a as usize, b as usize);
             // The links' balls first: no shape needs placing for a pair far apart.
@@ -775,6 +788,7 @@ impl<'m> Scene<'m> {
     pub fn in_collision(&self, s: &mut Scratch, clearance: f64) -> bool {
         struct V(f64);
         impl Visitor for V {
+            const FIRST_CONTACT: bool = true;
             #[inline]
             fn reach(&self, margin: f64) -> f64 {
                 margin + self.0
