@@ -266,6 +266,10 @@ impl DistanceGrid {
 
     /// Whether every point of the segment `a`–`b` has a signed distance of at least `need` \[m\]
     /// (proven by the bounds; `false` when they cannot prove it).
+    ///
+    /// Sphere tracing: a point `y` with `lower(y) = need + l`, `l > 0`, proves every point within
+    /// `l` of it, so the walk along the segment moves on by `l`; it gives up (the exact test
+    /// decides) where `l` falls under a quarter of the grid's spacing.
     #[inline]
     pub fn segment_clear(&self, a: &[f64; 3], b: &[f64; 3], need: f64) -> bool {
         let d: [f64; 3] = std::array::from_fn(|i| b[i] - a[i]);
@@ -275,14 +279,21 @@ impl DistanceGrid {
         if self.lower(&mid) - 0.5 * len >= need {
             return true;
         }
-        let steps = (len / self.spacing).ceil().max(1.0);
-        let half_step = 0.5 * len / steps;
-        let steps = steps as usize;
-        (0..=steps).all(|s| {
-            let t = s as f64 / steps as f64;
-            let p: [f64; 3] = std::array::from_fn(|i| a[i] + t * d[i]);
-            self.lower(&p) - half_step >= need
-        })
+        let min_step = 0.25 * self.spacing;
+        let inv_len = if len > 0.0 { 1.0 / len } else { 0.0 };
+        let mut t = 0.0;
+        loop {
+            let p: [f64; 3] = std::array::from_fn(|i| a[i] + (t * inv_len).min(1.0) * d[i]);
+            let l = self.lower(&p) - need;
+            if l < min_step {
+                return false;
+            }
+            // Proven up to t + l along the segment.
+            if t + l >= len {
+                return true;
+            }
+            t += l;
+        }
     }
 
     /// Whether the bounds prove that the capsule `a`–`b` of radius `r` (≥ 0) comes closer than
