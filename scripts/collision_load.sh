@@ -55,8 +55,18 @@ def get(path):
 robot = get("/robot")
 limits = {side: [(j["lower"], j["upper"]) for j in robot["arms"][side]["joints"]] for side in ("left", "right")}
 doc = get("/openapi.json")
-schema = doc["components"]["schemas"].get("CollisionRequest", {})
-yes_no = "first_contact_only" in schema.get("properties", {})
+schemas = doc["components"]["schemas"]
+
+def properties(schema):
+    """The fields of a schema, through $ref and allOf."""
+    if "$ref" in schema:
+        return properties(schemas.get(schema["$ref"].rsplit("/", 1)[-1], {}))
+    out = set(schema.get("properties", {}))
+    for part in schema.get("allOf", []):
+        out |= properties(part)
+    return out
+
+yes_no = "first_contact_only" in properties(schemas.get("CollisionRequest", {}))
 rng = random.Random(13)
 
 def q(side):
