@@ -454,6 +454,8 @@ fn a_mesh_contact_depth_is_the_deepest_inner_ball_by_brute_force() {
         let d = tris.iter().map(|t| point_triangle_distance(y, t)).fold(f64::INFINITY, f64::min);
         if solid.contains(&[y.x, y.y, y.z]) { -d } else { d }
     };
+    let mut solid_without_grid = (**solid).clone();
+    solid_without_grid.grid = None;
     let cylinder = ShapeInFrame::new(Shape::Cylinder { radius: 0.04, half_length: 0.15 }, Se3::identity());
     let mut checked = 0;
     for (i, (at, axis)) in [
@@ -475,6 +477,9 @@ fn a_mesh_contact_depth_is_the_deepest_inner_ball_by_brute_force() {
             .fold(f64::NEG_INFINITY, f64::max);
         assert!(brute > 0.0, "case {i}: in contact");
         assert!((-w.distance - brute).abs() < 5e-4, "case {i}: depth {} brute force {brute}", -w.distance);
+        // A mesh without a stored grid (another URDF's) has the same depth.
+        let plain = solid_without_grid.deepest_ball(&p).expect("in contact without the grid too");
+        assert!((plain.distance - w.distance).abs() < 1e-9, "case {i}: {plain:?} without the grid, {w:?}");
         checked += 1;
     }
     assert!(checked >= 3, "{checked} cases in contact");

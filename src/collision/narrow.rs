@@ -163,29 +163,34 @@ impl SolidMesh {
     ///
     /// The minimum translation that separates the shape from the solid separates each of its
     /// balls, so this depth is a lower bound of the shape's penetration depth. The axis is sampled
-    /// at most [`grid::SPACING`] apart; samples whose grid bounds cannot beat the best are
-    /// skipped, and a golden-section search refines the best one between its neighbours.
+    /// at most [`grid::SPACING`] apart (with a distance grid, samples whose bounds cannot beat the
+    /// best are skipped; without one, a mesh from another URDF, every sample is computed), and a
+    /// golden-section search refines the best one between its neighbours.
     pub fn deepest_ball(&self, pa: &Placed) -> Option<Witness> {
-        let g = self.grid.as_ref()?;
         if pa.inner_r < 0.0 {
             return None;
         }
+        let g = self.grid.as_ref();
         let (a, b, r) = (pa.inner_a, pa.inner_b, pa.inner_r);
         let d = sub(&b, &a);
         let len = dot(&d, &d).sqrt();
         let steps = (len / super::grid::SPACING).ceil().max(1.0) as usize;
         let at = |t: f64| lerp(&a, &d, t);
-        // Grid bounds of r − φ at each sample: the best is at least the largest lower bound.
+        // Grid bounds of r − φ at each sample (none without a grid: every sample is computed):
+        // the best is at least the largest lower bound.
+        let lower = |y: &[f64; 3]| g.map_or(f64::NEG_INFINITY, |g| g.lower(y));
         let mut floor = f64::NEG_INFINITY;
-        for k in 0..=steps {
-            let y = at(k as f64 / steps as f64);
-            floor = floor.max(r - g.upper(&y).0);
+        if let Some(g) = g {
+            for k in 0..=steps {
+                let y = at(k as f64 / steps as f64);
+                floor = floor.max(r - g.upper(&y).0);
+            }
         }
         let mut best: Option<(f64, f64, [f64; 3])> = None;
         for k in 0..=steps {
             let t = k as f64 / steps as f64;
             let y = at(t);
-            if r - g.lower(&y) < floor || best.is_some_and(|(depth, _, _)| r - g.lower(&y) <= depth) {
+            if r - lower(&y) < floor || best.is_some_and(|(depth, _, _)| r - lower(&y) <= depth) {
                 continue;
             }
             let (phi, q) = self.point_signed_distance(&y);
