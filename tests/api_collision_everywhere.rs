@@ -129,15 +129,58 @@ async fn a_collision_free_workspace_rejects_samples_and_loses_what_is_under_a_ta
     assert_eq!(status, 200, "{body_only}");
     let own = body_only["rejected_samples"].as_u64().unwrap();
     assert!(own > 100 && own < rejected, "{own} rejected by the robot alone, {rejected} with the table");
-    // The figure is drawn from the kept samples: a different picture.
+    // The figure: the free-space workspace of every sample above the collision-free one, each a
+    // row of three embedded density maps, the rows headed by their counts.
     let mut svg = json!({"arm": "left", "samples": 20000, "seed": 3, "format": "svg"});
     let plain_svg = post_text(&app, "/workspace", svg.to_string()).await;
     svg["collision_free"] = json!(true);
     let free_svg = post_text(&app, "/workspace", svg.to_string()).await;
     assert_eq!((plain_svg.status, free_svg.status), (200, 200));
     assert_eq!(free_svg.content_type, "image/svg+xml");
-    assert!(free_svg.body.as_str().unwrap().contains("<svg"));
-    assert_ne!(plain_svg.body, free_svg.body);
+    let figure = |text: &str| -> (Option<String>, Vec<String>, usize) {
+        let doc = roxmltree::Document::parse(text).expect("well-formed SVG");
+        let texts = doc
+            .descendants()
+            .filter(|n| n.is_text())
+            .filter_map(|n| n.text())
+            .map(|t| t.trim().to_string())
+            .collect();
+        let images = doc.descendants().filter(|n| n.has_tag_name("image")).count();
+        (doc.root_element().attribute("height").map(str::to_string), texts, images)
+    };
+    let (plain_h, plain_texts, plain_images) = figure(plain_svg.body.as_str().unwrap());
+    let (free_h, free_texts, free_images) = figure(free_svg.body.as_str().unwrap());
+    assert_eq!((plain_h.as_deref(), plain_images), (Some("600"), 3));
+    assert_eq!((free_h.as_deref(), free_images), (Some("1050"), 6), "two rows at the two-row default");
+    let thousands = |n: u64| {
+        let d = n.to_string();
+        let mut out = String::new();
+        for (i, c) in d.chars().enumerate() {
+            if i > 0 && (d.len() - i) % 3 == 0 {
+                out.push(',');
+            }
+            out.push(c);
+        }
+        out
+    };
+    let kept = 20000 - own;
+    for want in [
+        format!("Baxter left arm: collision-free workspace, {} samples of 20,000 drawn", thousands(kept)),
+        "free space: all 20,000 samples, collision ignored".to_string(),
+        format!("collision-free: {} samples kept, {} in collision left out", thousands(kept), thousands(own)),
+    ] {
+        assert!(free_texts.contains(&want), "{want:?} not in {free_texts:?}");
+    }
+    assert_eq!(free_texts.iter().filter(|t| *t == "top view (x–y)").count(), 2);
+    assert!(plain_texts.contains(&"Baxter left arm: reachable workspace, 20,000 samples".to_string()));
+    assert!(!plain_texts.iter().any(|t| t.starts_with("free space")), "one row without collision_free");
+    // The PNG of the same figure at its default size.
+    svg["format"] = json!("png");
+    let png_answer = app.client.post(app.url("/workspace")).json(&svg).send().await.unwrap();
+    assert_eq!(png_answer.status(), 200);
+    let bytes = png_answer.bytes().await.unwrap();
+    let info = png::Decoder::new(std::io::Cursor::new(bytes)).read_info().unwrap().info().clone();
+    assert_eq!((info.width, info.height), (3000, 2100));
 }
 
 #[tokio::test]

@@ -28,7 +28,7 @@ use crate::kinematics::workspace::{
     sample_workspace_filtered,
 };
 use crate::model::{Arm, JOINT_NAMES, JointVector, N_JOINTS};
-use crate::plot::workspace::{DEFAULT_PNG_SIZE, DEFAULT_SIZE, MAX_SIZE, MIN_SIZE, WorkspaceFigure, render};
+use crate::plot::workspace::{DEFAULT_SIZE, MAX_SIZE, MIN_SIZE, WorkspaceFigure, render};
 
 /// Largest `samples` a request may ask for.
 pub const MAX_SAMPLES: u64 = 10_000_000;
@@ -140,7 +140,8 @@ pub struct WorkspaceRequest {
     /// Figure width, 400 … 4000 px (default 1500 for SVG, 3000 for PNG).
     #[serde(default)]
     pub width: Option<u32>,
-    /// Figure height, 200 … 3000 px (default 600 for SVG, 1200 for PNG).
+    /// Figure height, 200 … 3000 px (default 600 for SVG, 1200 for PNG; with `collision_free`, 1050
+    /// and 2100).
     #[serde(default)]
     pub height: Option<u32>,
     /// Time budget, 1 … 30,000 ms (default 10,000); sampling stops when it runs out and the
@@ -543,7 +544,7 @@ fn run_job(job: Job) -> Result<WorkspaceAnswer, WorkspaceError> {
             frame: frame_name,
             p_frame_base: job.p_frame_base,
         };
-        let default = if format == crate::plot::ImageFormat::Png { DEFAULT_PNG_SIZE } else { DEFAULT_SIZE };
+        let default = fig.default_size(format);
         let (width, height) = (job.size.0.unwrap_or(default.0), job.size.1.unwrap_or(default.1));
         let bytes = render(&fig, format, width, height).map_err(|e| {
             tracing::error!(error = %e, "drawing the workspace figure failed");
@@ -601,7 +602,9 @@ super::endpoint::post_handler! {
     /// With `"collision_free": true` only the samples free of collision are kept (the whole
     /// robot, obstacles, attached objects, padding) and `rejected_samples` counts the others. With `"format": "svg"` or `"png"` (or an `Accept:
     /// image/svg+xml` / `image/png` header) the answer is a figure: the top, front and side
-    /// projections of the samples, shaded by density, with the base and shoulder marked.
+    /// projections of the samples, shaded by density, with the base and shoulder marked; with
+    /// `collision_free` in two rows on one scale, the free-space workspace of every sample drawn
+    /// above the collision-free one (default size 1500 × 1050 for SVG, twice that for PNG).
     negotiated workspace: WorkspaceOp, "/workspace", tag "kinematics", body WorkspaceRequest,
     ok (status = 200, description = "The workspace, as numbers or as a figure", content( (WorkspaceResponse = "application/json"), (ImageBytes = "image/svg+xml"), (ImageBytes = "image/png"), )),
     invalid "Invalid request (caps, ranges, limits, options)"

@@ -509,8 +509,12 @@ pub struct Workspace {
     pub singleton_voxels: u64,
     /// Occupied voxels × resolution³ \[m³\].
     pub volume: f64,
-    /// Density projections onto (x, y), (y, z) and (x, z), when asked for.
+    /// Density projections onto (x, y), (y, z) and (x, z) of the kept samples, when asked for.
     pub projections: Option<[Projection; 3]>,
+    /// With a filter and projections asked for: the same projections of the rejected samples
+    /// (their end-effector positions are computed before the filter runs), so a picture can show
+    /// the unfiltered workspace (kept + rejected) beside the kept one.
+    pub rejected_projections: Option<[Projection; 3]>,
 }
 
 /// The per-worker partial result.
@@ -524,6 +528,7 @@ struct Partial {
     reach2_max: f64,
     grid: VoxelGrid,
     projections: Option<[Projection; 3]>,
+    rejected_projections: Option<[Projection; 3]>,
 }
 
 impl Partial {
@@ -538,9 +543,14 @@ impl Partial {
         self.reach2_min = self.reach2_min.min(other.reach2_min);
         self.reach2_max = self.reach2_max.max(other.reach2_max);
         self.grid.merge(&other.grid);
-        if let (Some(a), Some(b)) = (self.projections.as_mut(), other.projections.as_ref()) {
-            for k in 0..3 {
-                a[k].merge(&b[k]);
+        for (mine, theirs) in [
+            (&mut self.projections, &other.projections),
+            (&mut self.rejected_projections, &other.rejected_projections),
+        ] {
+            if let (Some(a), Some(b)) = (mine.as_mut(), theirs.as_ref()) {
+                for k in 0..3 {
+                    a[k].merge(&b[k]);
+                }
             }
         }
         self
@@ -609,6 +619,13 @@ pub fn sample_workspace_filtered(
         .map_err(|_| WorkspaceError::Invalid("too many samples"))?;
     // A few partial results per thread: each holds a whole grid, merged at the end.
     let min_len = (n_chunks / (4 * rayon::current_num_threads())).max(1);
+    let new_projections = || {
+        [
+            Projection::new([0, 1], p_shoulder, half_width),
+            Projection::new([1, 2], p_shoulder, half_width),
+            Projection::new([0, 2], p_shoulder, half_width),
+        ]
+    };
     let new_partial = || Partial {
         samples: 0,
         rejected: 0,
@@ -618,13 +635,8 @@ pub fn sample_workspace_filtered(
         reach2_min: f64::INFINITY,
         reach2_max: f64::NEG_INFINITY,
         grid: empty_grid.empty_like(),
-        projections: spec.projections.then(|| {
-            [
-                Projection::new([0, 1], p_shoulder, half_width),
-                Projection::new([1, 2], p_shoulder, half_width),
-                Projection::new([0, 2], p_shoulder, half_width),
-            ]
-        }),
+        projections: spec.projections.then(new_projections),
+        rejected_projections: (spec.projections && filter.is_some()).then(new_projections),
     };
     let total = (0..n_chunks)
         .into_par_iter()
@@ -661,6 +673,7 @@ pub fn sample_workspace_filtered(
         singleton_voxels,
         volume,
         projections: total.projections,
+        rejected_projections: total.rejected_projections,
     })
 }
 
@@ -704,13 +717,18 @@ fn run_chunk(
         }
         let p = spec.chain.positions_batch(&s, &c);
         for b in 0..n {
+            let p = [p[0][b], p[1][b], p[2][b]];
             if let Some(keep) = keep.as_mut()
                 && !keep(&std::array::from_fn(|k| q[k][b]))
             {
                 acc.rejected += 1;
+                if let Some(pr) = acc.rejected_projections.as_mut() {
+                    for proj in pr.iter_mut() {
+                        proj.add(p);
+                    }
+                }
                 continue;
             }
-            let p = [p[0][b], p[1][b], p[2][b]];
             for a in 0..3 {
                 bmin[a] = bmin[a].min(p[a]);
                 bmax[a] = bmax[a].max(p[a]);
@@ -886,7 +904,11 @@ mod tests {
         // Accepting everything changes nothing.
         let all = |q: &JointVector| q.len() == N_JOINTS;
         let make_all = || Box::new(all) as Box<dyn FnMut(&JointVector) -> bool>;
-        assert_eq!(sample_workspace_filtered(&spec, Some(&make_all)).unwrap(), plain);
+        let mut everything = sample_workspace_filtered(&spec, Some(&make_all)).unwrap();
+        let none_rejected = everything.rejected_projections.take().expect("a filter projects the rejected");
+        assert!(none_rejected.iter().all(|p| p.counts.iter().all(|&c| c == 0)));
+        assert_eq!(everything, plain);
+        assert_eq!(plain.rejected_projections, None);
         // Keep the samples with S0 below 0.3 rad: the kept ones are those of the plain run.
         let made = std::sync::atomic::AtomicUsize::new(0);
         let half = || {
@@ -932,6 +954,12 @@ mod tests {
         assert!(ws.occupied_voxels < plain.occupied_voxels);
         let kept: u64 = ws.projections.as_ref().unwrap()[0].counts.iter().map(|&c| c as u64).sum();
         assert_eq!(kept, spec.samples - rejected, "the pictures are drawn from the kept samples");
+        // Kept and rejected projections add up, bin by bin, to the unfiltered run's.
+        let (kept, gone) = (ws.projections.as_ref().unwrap(), ws.rejected_projections.as_ref().unwrap());
+        for (k, all) in plain.projections.as_ref().unwrap().iter().enumerate() {
+            let sum: Vec<u32> = kept[k].counts.iter().zip(&gone[k].counts).map(|(a, b)| a + b).collect();
+            assert_eq!(sum, all.counts, "projection {k}");
+        }
         assert_eq!(plain.rejected, 0);
     }
 

@@ -3,6 +3,10 @@
 //! each bin shaded by its sample count on a log scale shared by the three panels (a numbered colour
 //! bar shows it), all three panels at the same scale in metres, with the robot base origin (×)
 //! and the shoulder (○) marked and keyed by the same markers.
+//!
+//! A workspace sampled with a filter (`collision_free`) is drawn in two rows on one scale and one
+//! shading: above, the free-space workspace of every sample drawn (collision ignored); below, the
+//! samples kept, so what the body and the world take away is seen between the two.
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -20,6 +24,10 @@ pub const DEFAULT_SIZE: (u32, u32) = (1500, 600);
 /// Default size of a PNG figure \[px\]: the SVG layout at twice the resolution (text and lines
 /// scale with the height), sharp enough for print at the width of a page.
 pub const DEFAULT_PNG_SIZE: (u32, u32) = (2 * DEFAULT_SIZE.0, 2 * DEFAULT_SIZE.1);
+/// Default size \[px\] of a two-row figure (a filtered workspace beside its free-space one).
+pub const DEFAULT_TWO_ROW_SIZE: (u32, u32) = (1500, 1050);
+/// Default size \[px\] of a two-row PNG figure.
+pub const DEFAULT_TWO_ROW_PNG_SIZE: (u32, u32) = (2 * DEFAULT_TWO_ROW_SIZE.0, 2 * DEFAULT_TWO_ROW_SIZE.1);
 
 /// Shades of the density scale.
 const LEVELS: usize = 48;
@@ -27,7 +35,8 @@ const LEVELS: usize = 48;
 /// What the figure shows. Positions are in the frame named by `frame` \[m\].
 #[derive(Clone, Copy, Debug)]
 pub struct WorkspaceFigure<'a> {
-    /// The sampled workspace; it must carry its projections.
+    /// The sampled workspace; it must carry its projections. With
+    /// [`Workspace::rejected_projections`] the figure has two rows (see the module docs).
     pub workspace: &'a Workspace,
     /// `"left"` or `"right"`.
     pub arm: &'a str,
@@ -35,6 +44,73 @@ pub struct WorkspaceFigure<'a> {
     pub frame: &'a str,
     /// The robot base frame's origin in that frame \[m\].
     pub p_frame_base: [f64; 3],
+}
+
+impl WorkspaceFigure<'_> {
+    /// True when the figure has two rows: the free-space workspace above the kept one.
+    pub fn two_rows(&self) -> bool {
+        self.workspace.rejected_projections.is_some()
+    }
+
+    /// The default size \[px\] of the figure in `format`.
+    pub fn default_size(&self, format: ImageFormat) -> (u32, u32) {
+        match (self.two_rows(), format) {
+            (false, ImageFormat::Svg) => DEFAULT_SIZE,
+            (false, ImageFormat::Png) => DEFAULT_PNG_SIZE,
+            (true, ImageFormat::Svg) => DEFAULT_TWO_ROW_SIZE,
+            (true, ImageFormat::Png) => DEFAULT_TWO_ROW_PNG_SIZE,
+        }
+    }
+}
+
+/// One row of panels: its heading (none in a one-row figure) and its three projections.
+struct Row {
+    heading: Option<String>,
+    projections: [Projection; 3],
+}
+
+/// The rows of the figure: the kept samples alone, or the free-space workspace (kept + rejected,
+/// bin by bin) above the kept one.
+fn rows(ws: &Workspace) -> Result<Vec<Row>, PlotError> {
+    let kept = ws.projections.as_ref().ok_or_else(no_projections)?;
+    let Some(rejected) = ws.rejected_projections.as_ref() else {
+        return Ok(vec![Row { heading: None, projections: kept.clone() }]);
+    };
+    let mut all = kept.clone();
+    for (a, r) in all.iter_mut().zip(rejected) {
+        for (c, d) in a.counts.iter_mut().zip(&r.counts) {
+            *c = c.saturating_add(*d);
+        }
+    }
+    let drawn = thousands(ws.samples);
+    let kept_n = thousands(ws.samples - ws.rejected);
+    Ok(vec![
+        Row {
+            heading: Some(format!("free space: all {drawn} samples, collision ignored")),
+            projections: all,
+        },
+        Row {
+            heading: Some(format!(
+                "collision-free: {kept_n} samples kept, {} in collision left out",
+                thousands(ws.rejected)
+            )),
+            projections: kept.clone(),
+        },
+    ])
+}
+
+/// The u and v extents \[m\] of a projection's non-empty bins, `None` when all are empty.
+fn occupied_extent(p: &Projection) -> Option<[(f64, f64); 2]> {
+    let (mut iu, mut iv) = ((usize::MAX, 0), (usize::MAX, 0));
+    for (i, _) in p.counts.iter().enumerate().filter(|(_, c)| **c > 0) {
+        let (u, v) = (i % p.n, i / p.n);
+        iu = (iu.0.min(u), iu.1.max(u + 1));
+        iv = (iv.0.min(v), iv.1.max(v + 1));
+    }
+    let at = |origin: f64, i: usize| origin + i as f64 * p.bin;
+    (iu.0 != usize::MAX).then(|| {
+        [(at(p.origin[0], iu.0), at(p.origin[0], iu.1)), (at(p.origin[1], iv.0), at(p.origin[1], iv.1))]
+    })
 }
 
 /// Draws the figure as an SVG document or a PNG image of `width × height` pixels.
@@ -70,10 +146,12 @@ pub fn render_svg(fig: &WorkspaceFigure, width: u32, height: u32) -> Result<Stri
         root.present().map_err(draw_error)?;
     }
     // Each panel's density map goes in as one embedded PNG image where its placeholder is.
-    let projections = fig.workspace.projections.as_ref().ok_or_else(no_projections)?;
-    for (i, crop) in crops.iter().enumerate() {
+    let rows = rows(fig.workspace)?;
+    let max = max_count(rows.iter().flat_map(|r| &r.projections));
+    let panels = rows.iter().flat_map(|r| &r.projections);
+    for (i, (crop, p)) in crops.iter().zip(panels).enumerate() {
         let Some(crop) = crop else { continue };
-        let (w, h, rgba) = heat_image(&projections[i], crop, max_count(projections));
+        let (w, h, rgba) = heat_image(p, crop, max);
         let png = encode_png(&rgba, w, h, png::ColorType::Rgba)?;
         svg = replace_placeholder(&svg, placeholder_colour(i), &base64(&png))?;
     }
@@ -177,9 +255,9 @@ fn shade(level: usize) -> RGBColor {
     RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
 }
 
-/// The largest sample count of any bin of the three projections: the top of the common scale.
-fn max_count(projections: &[Projection]) -> u32 {
-    projections.iter().flat_map(|p| p.counts.iter().copied()).max().unwrap_or(0)
+/// The largest sample count of any bin of the figure's projections: the top of the common scale.
+fn max_count<'a>(projections: impl IntoIterator<Item = &'a Projection>) -> u32 {
+    projections.into_iter().flat_map(|p| p.counts.iter().copied()).max().unwrap_or(0)
 }
 
 /// Where a count sits on the colour scale, 0 (one sample) … 1 (`max`): `ln(1+c) / ln(1+max)`.
@@ -347,49 +425,73 @@ fn no_projections() -> PlotError {
 const AXIS_NAMES: [&str; 3] = ["x", "y", "z"];
 const PANEL_NAMES: [&str; 3] = ["top view", "front view", "side view"];
 
-/// Draws the figure; returns each panel's crop of its projection.
+/// Draws the figure; returns each panel's crop of its projection, row by row.
 fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     fig: &WorkspaceFigure,
     heat: Heat,
-) -> Result<[Option<Crop>; 3], PlotError> {
+) -> Result<Vec<Option<Crop>>, PlotError> {
     let ws = fig.workspace;
-    let projections = ws.projections.as_ref().ok_or_else(no_projections)?;
-    let mut crops = [None; 3];
+    let rows = rows(ws)?;
+    let max = max_count(rows.iter().flat_map(|r| &r.projections));
+    let bin = rows[0].projections[0].bin;
     let (width, height) = root.dim_in_pixel();
-    let font = (f64::from(height) / 38.0).clamp(10.0, 64.0);
+    let font = (f64::from(height) / (38.0 * rows.len() as f64).min(60.0)).clamp(10.0, 64.0);
     root.fill(&WHITE).map_err(draw_error)?;
 
-    // Extent of every axis: the samples, the base and the shoulder, 5 cm around.
+    // Extent of every axis: the samples (the kept ones' box and every row's non-empty bins), the
+    // base and the shoulder, 5 cm around.
     let mut lo = [f64::INFINITY; 3];
     let mut hi = [f64::NEG_INFINITY; 3];
+    let mut widen = |a: usize, v: f64| {
+        if v.is_finite() {
+            lo[a] = lo[a].min(v - 0.05);
+            hi[a] = hi[a].max(v + 0.05);
+        }
+    };
     for a in 0..3 {
         for v in [ws.bbox_min[a], ws.bbox_max[a], fig.p_frame_base[a], ws.p_frame_shoulder[a]] {
-            if v.is_finite() {
-                lo[a] = lo[a].min(v - 0.05);
-                hi[a] = hi[a].max(v + 0.05);
+            widen(a, v);
+        }
+    }
+    // A filtered workspace's box is that of the kept samples: the free-space row reaches beyond.
+    if rows.len() > 1 {
+        for p in &rows[0].projections {
+            for (k, (e0, e1)) in occupied_extent(p).into_iter().flatten().enumerate() {
+                widen(p.axes[k], e0);
+                widen(p.axes[k], e1);
             }
         }
+    }
+    for a in 0..3 {
         if lo[a] >= hi[a] {
             lo[a] = ws.p_frame_shoulder[a] - 1.0;
             hi[a] = ws.p_frame_shoulder[a] + 1.0;
         }
     }
 
+    let kept = ws.samples - ws.rejected;
     let title = format!(
-        "Baxter {} arm: reachable workspace, {} samples{}",
+        "Baxter {} arm: {} workspace, {} samples{}",
         fig.arm,
-        thousands(ws.samples),
+        if rows.len() > 1 { "collision-free" } else { "reachable" },
+        thousands(if rows.len() > 1 { kept } else { ws.samples }),
         if ws.timed_out {
-            format!(" (of {} asked; time budget reached)", thousands(ws.samples_requested))
+            format!(
+                " ({} drawn of {} asked; time budget reached)",
+                thousands(ws.samples),
+                thousands(ws.samples_requested)
+            )
+        } else if rows.len() > 1 {
+            format!(" of {} drawn", thousands(ws.samples))
         } else {
             String::new()
         }
     );
     let subtitle = format!(
-        "frame \"{}\"; shading: samples per {:.0} mm bin, log scale, one scale for the three views",
+        "frame \"{}\"; shading: samples per {:.0} mm bin, log scale, one scale for every view",
         fig.frame,
-        projections[0].bin * 1000.0
+        bin * 1000.0
     );
     let title_h = (font * 2.4) as u32;
     let sub_h = (font * 1.6) as u32;
@@ -404,28 +506,101 @@ fn draw<DB: DrawingBackend>(
         .map_err(draw_error)?;
     let sub_style = centred(font * 0.95).color(&RGBColor(80, 80, 80));
     sub_area.draw_text(&subtitle, &sub_style, (width as i32 / 2, sub_h as i32 / 2)).map_err(draw_error)?;
-    draw_key(&key_area, font, max_count(projections))?;
+    draw_key(&key_area, font, max)?;
     // One scale [px/m] for all panels: fit the three horizontal extents side by side and the
-    // tallest vertical extent.
-    let margin = (font * 0.8) as u32;
-    let y_label = (font * 4.2) as u32;
-    let x_label = (font * 3.0) as u32;
-    let caption = (font * 1.6) as u32;
+    // tallest vertical extent once per row.
+    let layout = Layout {
+        margin: (font * 0.8) as u32,
+        y_label: (font * 4.2) as u32,
+        x_label: (font * 3.0) as u32,
+        caption: (font * 1.6) as u32,
+        heading: if rows.len() > 1 { (font * 1.9) as u32 } else { 0 },
+        font,
+        lo,
+        hi,
+        scale: 0.0,
+    };
     let (_, rest_h) = rest.dim_in_pixel();
-    let fixed_w = 3 * (y_label + 2 * margin);
-    let fixed_h = x_label + 2 * margin + caption;
+    let n_rows = rows.len() as u32;
+    let fixed_w = 3 * (layout.y_label + 2 * layout.margin);
+    let fixed_h = n_rows * (layout.x_label + 2 * layout.margin + layout.caption + layout.heading);
     let span = |a: usize| hi[a] - lo[a];
-    let h_sum: f64 = projections.iter().map(|p| span(p.axes[0])).sum();
-    let v_max = projections.iter().map(|p| span(p.axes[1])).fold(0.0, f64::max);
+    let axes = rows[0].projections.each_ref().map(|p| p.axes);
+    let h_sum: f64 = axes.iter().map(|a| span(a[0])).sum();
+    let v_max = axes.iter().map(|a| span(a[1])).fold(0.0, f64::max);
     let scale = (f64::from(width.saturating_sub(fixed_w).max(30)) / h_sum)
-        .min(f64::from(rest_h.saturating_sub(fixed_h).max(30)) / v_max);
+        .min(f64::from(rest_h.saturating_sub(fixed_h).max(30)) / (f64::from(n_rows) * v_max));
+    let layout = Layout { scale, ..layout };
 
+    let mut crops = Vec::with_capacity(3 * rows.len());
     let mut area = rest;
+    for (r, row) in rows.iter().enumerate() {
+        let row_h = rest_h / n_rows;
+        let (row_area, next) =
+            if r + 1 < rows.len() { area.split_vertically(row_h) } else { (area.clone(), area.clone()) };
+        area = next;
+        let row_area = match &row.heading {
+            Some(heading) => {
+                let (heading_area, panels) = row_area.split_vertically(layout.heading);
+                heading_area
+                    .draw_text(
+                        heading,
+                        &centred(font * 1.15).color(&RGBColor(30, 30, 30)),
+                        (width as i32 / 2, layout.heading as i32 / 2),
+                    )
+                    .map_err(draw_error)?;
+                panels
+            }
+            None => row_area,
+        };
+        crops.extend(draw_row(root, &row_area, fig, &row.projections, 3 * r, max, heat, &layout)?);
+    }
+    Ok(crops)
+}
+
+/// The geometry every row shares: sizes in pixels, the axes' extents \[m\] and the scale
+/// \[px/m\].
+#[derive(Clone, Copy)]
+struct Layout {
+    margin: u32,
+    y_label: u32,
+    x_label: u32,
+    caption: u32,
+    heading: u32,
+    font: f64,
+    lo: [f64; 3],
+    hi: [f64; 3],
+    scale: f64,
+}
+
+/// Draws one row of three panels into `area`; `first` is the index of its first panel (for the
+/// SVG placeholders). Returns each panel's crop.
+#[allow(clippy::too_many_arguments)]
+fn draw_row<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    area: &DrawingArea<DB, Shift>,
+    fig: &WorkspaceFigure,
+    projections: &[Projection; 3],
+    first: usize,
+    max: u32,
+    heat: Heat,
+    l: &Layout,
+) -> Result<[Option<Crop>; 3], PlotError> {
+    let ws = fig.workspace;
+    let (font, scale, lo, hi) = (l.font, l.scale, l.lo, l.hi);
+    let (margin, y_label, x_label, caption) = (l.margin, l.y_label, l.x_label, l.caption);
+    let span = |a: usize| hi[a] - lo[a];
+    let centred =
+        |size: f64| TextStyle::from((FONT, size).into_font()).pos(Pos::new(HPos::Center, VPos::Center));
+    let mut crops = [None; 3];
+    // Every panel keeps the common scale in both directions; the row is centred.
+    let panel_w = |p: &Projection| (span(p.axes[0]) * scale).round() as u32 + y_label + 2 * margin;
+    let row_w: u32 = projections.iter().map(panel_w).sum();
+    let (area_w, _) = area.dim_in_pixel();
+    let (_, mut area) = area.split_horizontally(area_w.saturating_sub(row_w) / 2);
     for (i, p) in projections.iter().enumerate() {
         let [u, v] = p.axes;
-        let panel_w = (span(u) * scale).round() as u32 + y_label + 2 * margin;
-        let (panel, next) =
-            if i < 2 { area.split_horizontally(panel_w) } else { (area.clone(), area.clone()) };
+        let (panel, next) = area.split_horizontally(panel_w(p));
         area = next;
         let (cap_area, plot_area) = panel.split_vertically(caption);
         let (cw, _) = cap_area.dim_in_pixel();
@@ -456,15 +631,18 @@ fn draw<DB: DrawingBackend>(
             match heat {
                 Heat::Cells => {
                     chart
-                        .draw_series(density_runs(p, &crop, max_count(projections)).into_iter().map(
-                            |(u0, v0, u1, v1, l)| Rectangle::new([(u0, v0), (u1, v1)], shade(l).filled()),
-                        ))
+                        .draw_series(density_runs(p, &crop, max).into_iter().map(|(u0, v0, u1, v1, l)| {
+                            Rectangle::new([(u0, v0), (u1, v1)], shade(l).filled())
+                        }))
                         .map(|_| ())
                 }
                 Heat::Placeholder => {
                     let (a, b) = crop.extent(p);
                     chart
-                        .draw_series(std::iter::once(Rectangle::new([a, b], placeholder_colour(i).filled())))
+                        .draw_series(std::iter::once(Rectangle::new(
+                            [a, b],
+                            placeholder_colour(first + i).filled(),
+                        )))
                         .map(|_| ())
                 }
             }

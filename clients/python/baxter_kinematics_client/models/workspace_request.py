@@ -66,7 +66,9 @@ class WorkspaceRequest:
             100,000).
         format_ (None | OutputFormat | Unset):
         width (int | None | Unset): Figure width, 400 … 4000 px (default 1500 for SVG, 3000 for PNG).
-        height (int | None | Unset): Figure height, 200 … 3000 px (default 600 for SVG, 1200 for PNG).
+        height (int | None | Unset): Figure height, 200 … 3000 px (default 600 for SVG, 1200 for PNG; with
+            `collision_free`, 1050
+            and 2100).
         timeout_ms (int | None | Unset): Time budget, 1 … 30,000 ms (default 10,000); sampling stops when it runs out
             and the
             answer says so (`"status": "timeout"`).

@@ -105,7 +105,9 @@ def sync_detailed(
     robot, obstacles, attached objects, padding) and `rejected_samples` counts the others. With
     `"format": "svg"` or `"png"` (or an `Accept:
     image/svg+xml` / `image/png` header) the answer is a figure: the top, front and side
-    projections of the samples, shaded by density, with the base and shoulder marked.
+    projections of the samples, shaded by density, with the base and shoulder marked; with
+    `collision_free` in two rows on one scale, the free-space workspace of every sample drawn
+    above the collision-free one (default size 1500 × 1050 for SVG, twice that for PNG).
 
     Args:
         body (WorkspaceRequest): A workspace request. Every option has a default; `{}` samples the
@@ -146,7 +148,9 @@ def sync(
     robot, obstacles, attached objects, padding) and `rejected_samples` counts the others. With
     `"format": "svg"` or `"png"` (or an `Accept:
     image/svg+xml` / `image/png` header) the answer is a figure: the top, front and side
-    projections of the samples, shaded by density, with the base and shoulder marked.
+    projections of the samples, shaded by density, with the base and shoulder marked; with
+    `collision_free` in two rows on one scale, the free-space workspace of every sample drawn
+    above the collision-free one (default size 1500 × 1050 for SVG, twice that for PNG).
 
     Args:
         body (WorkspaceRequest): A workspace request. Every option has a default; `{}` samples the
@@ -182,7 +186,9 @@ async def asyncio_detailed(
     robot, obstacles, attached objects, padding) and `rejected_samples` counts the others. With
     `"format": "svg"` or `"png"` (or an `Accept:
     image/svg+xml` / `image/png` header) the answer is a figure: the top, front and side
-    projections of the samples, shaded by density, with the base and shoulder marked.
+    projections of the samples, shaded by density, with the base and shoulder marked; with
+    `collision_free` in two rows on one scale, the free-space workspace of every sample drawn
+    above the collision-free one (default size 1500 × 1050 for SVG, twice that for PNG).
 
     Args:
         body (WorkspaceRequest): A workspace request. Every option has a default; `{}` samples the
@@ -221,7 +227,9 @@ async def asyncio(
     robot, obstacles, attached objects, padding) and `rejected_samples` counts the others. With
     `"format": "svg"` or `"png"` (or an `Accept:
     image/svg+xml` / `image/png` header) the answer is a figure: the top, front and side
-    projections of the samples, shaded by density, with the base and shoulder marked.
+    projections of the samples, shaded by density, with the base and shoulder marked; with
+    `collision_free` in two rows on one scale, the free-space workspace of every sample drawn
+    above the collision-free one (default size 1500 × 1050 for SVG, twice that for PNG).
 
     Args:
         body (WorkspaceRequest): A workspace request. Every option has a default; `{}` samples the
