@@ -9,6 +9,7 @@ use utoipa::ToSchema;
 use super::AppState;
 use super::endpoint::{Endpoint, Reply};
 use super::error::{ApiError, Errors, FieldError};
+use super::wire::envelope::{Answer, Head, OneOrMany};
 use super::wire::options::check;
 use super::wire::{AngleUnit, JointInput, Units};
 use crate::collision::query::{
@@ -71,8 +72,10 @@ pub struct ShapePose {
 #[schema(example = json!({"name": "table", "shape": "plane", "normal": {"x": 0, "y": 0, "z": 1}, "offset": -0.2}))]
 pub struct ObjectInput {
     /// Its name in answers (unique, and not a link's name).
+    #[schema(min_length = 1, max_length = 128)]
     pub name: String,
     /// `box`, `sphere`, `cylinder`, `capsule` or `plane` (obstacles only).
+    #[schema(schema_with = shape_schema)]
     pub shape: String,
     /// Full side lengths of a box \[m\].
     #[serde(default)]
@@ -94,7 +97,26 @@ pub struct ObjectInput {
     pub pose: Option<ShapePose>,
     /// Attached objects: the hand holding it, `left` or `right`.
     #[serde(default)]
+    #[schema(schema_with = holding_arm_schema)]
     pub arm: Option<String>,
+}
+
+fn shape_schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
+    super::wire::schema::string_enum(
+        &["box", "sphere", "cylinder", "capsule", "plane"],
+        "`box`, `sphere`, `cylinder`, `capsule` or `plane` (obstacles only).",
+    )
+}
+
+fn holding_arm_schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
+    super::wire::schema::string_enum(
+        &["left", "right"],
+        "Attached objects: the hand holding it, `left` or `right`.",
+    )
+}
+
+fn both_only_schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
+    super::wire::schema::string_enum(&["both"], "Only `both` (the default): the whole robot is checked.")
 }
 
 /// Both arms' joints; an omitted arm is at the Baxter SDK's untucked pose.
@@ -116,6 +138,7 @@ pub struct BothArms {
 pub struct CollisionRequest {
     /// Only `both` (the default): the whole robot is checked.
     #[serde(default)]
+    #[schema(schema_with = both_only_schema)]
     pub arm: Option<String>,
     /// `rad` (default) or `deg`, for joints and `head_pan`.
     #[serde(default)]
@@ -262,8 +285,10 @@ pub struct ClosestOut {
     /// Second party.
     pub b: String,
     /// The point of `a` nearest `b` (base frame) \[m\].
+    #[schema(min_items = 3, max_items = 3)]
     pub point_a: [f64; 3],
     /// The point of `b` nearest `a` \[m\].
+    #[schema(min_items = 3, max_items = 3)]
     pub point_b: [f64; 3],
     /// Signed distance of the padded shapes \[m\].
     pub distance: f64,
@@ -298,23 +323,24 @@ pub struct CollisionResult {
     pub pairs: Option<Vec<PairOut>>,
 }
 
-/// The answer: the echo, then one result's fields or `results`.
+/// What every collision answer echoes.
 #[derive(Debug, Serialize, Deserialize, ToSchema)]
-pub struct CollisionResponse {
+pub struct CollisionHead {
     /// Always `both`.
     pub arm: String,
     /// Units.
     pub units: Units,
     /// Link pairs and obstacle pairs checked.
     pub checked_pairs: usize,
-    /// One configuration's answer (with `joints`).
-    #[serde(flatten)]
-    #[schema(inline)]
-    pub single: Option<CollisionResult>,
-    /// With `configurations`, in the same order.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub results: Option<Vec<CollisionResult>>,
 }
+
+impl Head for CollisionHead {
+    const ANSWER: &'static str = "CollisionResponse";
+}
+
+/// The answer: the echo, then one configuration's result fields (with `joints`) or `results`
+/// in the order of `configurations`.
+pub type CollisionResponse = Answer<CollisionHead, CollisionResult>;
 
 super::endpoint::post_handler! {
     /// Self-collision and obstacles of the whole robot.
@@ -779,23 +805,13 @@ impl CollisionOp {
     fn reply(v: &CollisionProblems, scene: &Scene, results: Vec<CollisionResult>) -> Result<Reply, ApiError> {
         let checked_pairs = scene.checked_pairs();
         let units = Units::new(v.unit);
-        let answer = if v.batch {
-            CollisionResponse {
-                arm: "both".into(),
-                units,
-                checked_pairs,
-                single: None,
-                results: Some(results),
-            }
+        let head = CollisionHead { arm: "both".into(), units, checked_pairs };
+        let body = if v.batch {
+            OneOrMany::Many { results }
         } else {
-            CollisionResponse {
-                arm: "both".into(),
-                units,
-                checked_pairs,
-                single: results.into_iter().next(),
-                results: None,
-            }
+            OneOrMany::One(results.into_iter().next().ok_or_else(ApiError::internal)?)
         };
+        let answer = CollisionResponse { head, body };
         Reply::json(&answer)
     }
 }

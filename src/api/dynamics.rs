@@ -191,6 +191,7 @@ pub struct DynamicsRequest {
     pub mass_placement: Option<MassPlacementName>,
     /// Gravitational acceleration `[gx, gy, gz]` \[m/s²\] in `frame` (default `[0, 0, -9.81]`).
     #[serde(default)]
+    #[schema(min_items = 3, max_items = 3)]
     pub gravity: Option<[f64; 3]>,
     /// A payload on the hand, added to the W2 body (the point-mass model adds it as one more
     /// point mass and ignores its inertia).
@@ -266,6 +267,7 @@ pub struct DynamicsHead {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub mass_placement: Option<MassPlacementName>,
     /// The gravitational acceleration used, in `frame` \[m/s²\].
+    #[schema(min_items = 3, max_items = 3)]
     pub gravity: [f64; 3],
 }
 

@@ -85,6 +85,7 @@ pub struct JacobianResult {
     /// end-effector; m/rad and rad/rad (m/deg and deg/deg with `angle_unit: deg`).
     pub jacobian: [[f64; 7]; 6],
     /// `σ₁ ≥ … ≥ σ₆` of the SI Jacobian (m/rad; they do not depend on the axes).
+    #[schema(min_items = 6, max_items = 6)]
     pub singular_values: [f64; 6],
     /// `√det(J Jᵀ) = σ₁ ⋯ σ₆` of the SI Jacobian.
     pub manipulability: f64,

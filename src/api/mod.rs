@@ -194,6 +194,7 @@ fn routes() -> (Router<AppState>, utoipa::openapi::OpenApi) {
     ops::document(&mut doc);
     let components = doc.components.get_or_insert_with(Default::default);
     wire::pose::document(components);
+    wire::envelope::document(components);
     ik::document(components);
     (router, doc)
 }

@@ -78,7 +78,7 @@ pub struct GainsIn {
 #[serde(deny_unknown_fields)]
 pub struct TrajectorySpecIn {
     /// Waypoints (joint vectors or `{"pose": …}`), at least 2.
-    #[schema(value_type = Vec<WaypointSchema>)]
+    #[schema(value_type = Vec<WaypointSchema>, min_items = 2)]
     pub waypoints: Vec<Value>,
     /// Time scaling (default `quintic`).
     #[serde(default)]
@@ -140,6 +140,7 @@ pub struct SimulateRequest {
     pub trajectory: Option<TrajectorySpecIn>,
     /// Gravity \[m/s², axes of `frame`\] (default `[0, 0, -9.81]` in the base frame).
     #[serde(default)]
+    #[schema(min_items = 3, max_items = 3)]
     pub gravity: Option<[f64; 3]>,
     /// A load held by the hand (as in `/dynamics`); it is part of the simulated arm and of the
     /// controllers' model.

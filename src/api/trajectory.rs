@@ -194,7 +194,7 @@ pub struct TrajectoryRequest {
     #[serde(flatten)]
     pub common: CommonOptions,
     /// The waypoints, at least 2, passed through in order (at rest).
-    #[schema(value_type = Vec<WaypointSchema>)]
+    #[schema(value_type = Vec<WaypointSchema>, min_items = 2)]
     pub waypoints: Vec<Value>,
     /// Time scaling of every segment (default `quintic`), or `time_optimal` along the blended
     /// path. A Cartesian path is always timed time-optimally within its caps.
@@ -223,6 +223,7 @@ pub struct TrajectoryRequest {
     /// Gravity for the torques \[m/s², axes of `frame`\] (default `[0, 0, -9.81]` in the base
     /// frame).
     #[serde(default)]
+    #[schema(min_items = 3, max_items = 3)]
     pub gravity: Option<[f64; 3]>,
     /// A load held by the hand, for the torques (as in `/dynamics`); with `"arm": "both"` one
     /// held by each hand, or `{"left", "right"}`, each hand's own.

@@ -208,6 +208,7 @@ pub struct SliceOut {
     /// The value asked for \[m\].
     pub value: f64,
     /// The layer's extent along `axis`, `[low, high)` \[m\].
+    #[schema(min_items = 2, max_items = 2)]
     pub layer: [f64; 2],
     /// The slice's columns run along this axis (x for z and y slices, y for x slices).
     pub u_axis: Axis,
@@ -300,18 +301,25 @@ pub struct WorkspaceResponse {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
 pub struct JointRanges {
     /// S0.
+    #[schema(min_items = 2, max_items = 2)]
     pub s0: [f64; 2],
     /// S1.
+    #[schema(min_items = 2, max_items = 2)]
     pub s1: [f64; 2],
     /// E0.
+    #[schema(min_items = 2, max_items = 2)]
     pub e0: [f64; 2],
     /// E1.
+    #[schema(min_items = 2, max_items = 2)]
     pub e1: [f64; 2],
     /// W0.
+    #[schema(min_items = 2, max_items = 2)]
     pub w0: [f64; 2],
     /// W1.
+    #[schema(min_items = 2, max_items = 2)]
     pub w1: [f64; 2],
     /// W2.
+    #[schema(min_items = 2, max_items = 2)]
     pub w2: [f64; 2],
 }
 

@@ -117,6 +117,19 @@ impl<T> Problems<T> {
     }
 }
 
+/// Adds to the document what the request schemas cannot say field by field: exactly one of
+/// `joints` and `configurations` in every request that takes either (the rule
+/// [`Problems::select`] enforces; `IkRequest`'s targets are documented by `ik`).
+pub(crate) fn document(components: &mut utoipa::openapi::Components) {
+    use super::schema::{one_of, required_without, with_all_of};
+    let Names { single, batch, .. } = Names::JOINTS;
+    for name in ["FkRequest", "JacobianRequest", "VelocityRequest", "DynamicsRequest", "CollisionRequest"] {
+        let exactly_one =
+            one_of(vec![required_without(&[single], &[batch]), required_without(&[batch], &[single])]);
+        with_all_of(components, name, exactly_one);
+    }
+}
+
 /// Where a problem was given, as a JSON pointer built on demand.
 #[derive(Clone, Copy, Debug)]
 pub struct Pointer {

@@ -337,6 +337,20 @@ pub fn parse_joint_values(
                     )]);
                 }
             };
+            // The other quantities are not read here but must still be what the schema says.
+            for other in ["position", "velocity", "effort"].into_iter().filter(|f| *f != field) {
+                match map.get(other) {
+                    None => {}
+                    Some(Value::Array(items)) => {
+                        if let Some(i) = items.iter().position(|x| !x.is_number()) {
+                            errors.push(FieldError::new(join(&join(pointer, other), i), "must be a number"));
+                        }
+                    }
+                    Some(_) => {
+                        errors.push(FieldError::new(join(pointer, other), "must be an array of numbers"))
+                    }
+                }
+            }
             let Some(Value::Array(data)) = map.get(field) else {
                 return Err(vec![FieldError::new(
                     join(pointer, field),
@@ -889,6 +903,12 @@ mod tests {
         assert_eq!(e[0].pointer, "/joints/position");
         let e = positions(json!(vec![0; 14])).unwrap_err();
         assert!(e[0].detail.contains("both"), "{e:?}");
+        // A JointState's other quantities are not read but must be arrays of numbers.
+        let names: Vec<String> = JOINT_NAMES.iter().map(|j| format!("left_{j}")).collect();
+        let e = positions(json!({"name": names, "position": vec![0; 7], "effort": [0, "x"]})).unwrap_err();
+        assert_eq!((e.len(), e[0].pointer.as_str()), (1, "/joints/effort/1"), "{e:?}");
+        let e = positions(json!({"name": names, "position": vec![0; 7], "velocity": {}})).unwrap_err();
+        assert_eq!((e.len(), e[0].pointer.as_str()), (1, "/joints/velocity"), "{e:?}");
     }
 
     #[test]

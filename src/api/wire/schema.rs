@@ -30,6 +30,17 @@ pub fn required_without(fields: &[&str], absent: &[&str]) -> RefOr<Schema> {
     RefOr::T(Schema::Object(b.build()))
 }
 
+/// A string schema of one of `values`, described by `description`: for a field kept a `String` in
+/// Rust (so that a wrong value is answered with the field's own message) whose values are fixed.
+pub fn string_enum(values: &[&str], description: &str) -> RefOr<Schema> {
+    use utoipa::openapi::schema::{SchemaType, Type};
+    let b = ObjectBuilder::new()
+        .schema_type(SchemaType::Type(Type::String))
+        .enum_values(Some(values.iter().copied()))
+        .description(Some(description));
+    RefOr::T(Schema::Object(b.build()))
+}
+
 /// An object schema of at most `n` properties.
 pub fn at_most_properties(n: usize) -> RefOr<Schema> {
     RefOr::T(Schema::Object(ObjectBuilder::new().max_properties(Some(n)).build()))

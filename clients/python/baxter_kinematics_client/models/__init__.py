@@ -13,12 +13,15 @@ from .both_stopped_by import BothStoppedBy
 from .bounding_box import BoundingBox
 from .branches_out import BranchesOut
 from .closest_out import ClosestOut
+from .collision_batch_response import CollisionBatchResponse
+from .collision_head import CollisionHead
 from .collision_info import CollisionInfo
 from .collision_link_info import CollisionLinkInfo
 from .collision_out import CollisionOut
 from .collision_request import CollisionRequest
-from .collision_response import CollisionResponse
+from .collision_request_arm import CollisionRequestArm
 from .collision_result import CollisionResult
+from .collision_single_response import CollisionSingleResponse
 from .common_options import CommonOptions
 from .contact_out import ContactOut
 from .control_name import ControlName
@@ -95,6 +98,8 @@ from .model_name import ModelName
 from .motion_collision_options import MotionCollisionOptions
 from .null_space_in import NullSpaceIn
 from .object_input import ObjectInput
+from .object_input_arm import ObjectInputArm
+from .object_input_shape import ObjectInputShape
 from .objective import Objective
 from .on_collision import OnCollision
 from .output_format import OutputFormat
@@ -182,12 +187,15 @@ __all__ = (
     "BoundingBox",
     "BranchesOut",
     "ClosestOut",
+    "CollisionBatchResponse",
+    "CollisionHead",
     "CollisionInfo",
     "CollisionLinkInfo",
     "CollisionOut",
     "CollisionRequest",
-    "CollisionResponse",
+    "CollisionRequestArm",
     "CollisionResult",
+    "CollisionSingleResponse",
     "CommonOptions",
     "ContactOut",
     "ControlName",
@@ -264,6 +272,8 @@ __all__ = (
     "MotionCollisionOptions",
     "NullSpaceIn",
     "ObjectInput",
+    "ObjectInputArm",
+    "ObjectInputShape",
     "Objective",
     "OnCollision",
     "OutputFormat",

@@ -7,6 +7,7 @@ from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
 from ..models.angle_unit import AngleUnit
+from ..models.collision_request_arm import CollisionRequestArm
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
@@ -32,7 +33,7 @@ class CollisionRequest:
         attached (list[ObjectInput] | Unset): Objects held in a hand (at most 8), checked against everything but their
             own gripper.
         padding (float | None | Unset): Growth of every robot shape \\[m\\] (default 0, at most 10).
-        arm (None | str | Unset): Only `both` (the default): the whole robot is checked.
+        arm (CollisionRequestArm | Unset): Only `both` (the default): the whole robot is checked.
         angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
         check_limits (bool | Unset): Refuse joints outside the limits (default true).
         joints (BothArms | None | Unset):
@@ -51,7 +52,7 @@ class CollisionRequest:
     obstacles: list[ObjectInput] | Unset = UNSET
     attached: list[ObjectInput] | Unset = UNSET
     padding: float | None | Unset = UNSET
-    arm: None | str | Unset = UNSET
+    arm: CollisionRequestArm | Unset = UNSET
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
     joints: BothArms | None | Unset = UNSET
@@ -91,11 +92,9 @@ class CollisionRequest:
         else:
             padding = self.padding
 
-        arm: None | str | Unset
-        if isinstance(self.arm, Unset):
-            arm = UNSET
-        else:
-            arm = self.arm
+        arm: str | Unset = UNSET
+        if not isinstance(self.arm, Unset):
+            arm = self.arm.value
 
         angle_unit: str | Unset = UNSET
         if not isinstance(self.angle_unit, Unset):
@@ -216,14 +215,12 @@ class CollisionRequest:
 
         padding = _parse_padding(d.pop("padding", UNSET))
 
-        def _parse_arm(data: object) -> None | str | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            return cast(None | str | Unset, data)
-
-        arm = _parse_arm(d.pop("arm", UNSET))
+        _arm = d.pop("arm", UNSET)
+        arm: CollisionRequestArm | Unset
+        if isinstance(_arm, Unset):
+            arm = UNSET
+        else:
+            arm = CollisionRequestArm(_arm)
 
         _angle_unit = d.pop("angle_unit", UNSET)
         angle_unit: AngleUnit | Unset

@@ -5,6 +5,8 @@ from typing import TYPE_CHECKING, Any, TypeVar, cast
 
 from attrs import define as _attrs_define
 
+from ..models.object_input_arm import ObjectInputArm
+from ..models.object_input_shape import ObjectInputShape
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
@@ -24,7 +26,7 @@ class ObjectInput:
 
     Attributes:
         name (str): Its name in answers (unique, and not a link's name).
-        shape (str): `box`, `sphere`, `cylinder`, `capsule` or `plane` (obstacles only).
+        shape (ObjectInputShape): `box`, `sphere`, `cylinder`, `capsule` or `plane` (obstacles only).
         size (None | Unset | Xyz):
         radius (float | None | Unset): Radius of a sphere, cylinder or capsule \\[m\\].
         length (float | None | Unset): Length of a cylinder, or of a capsule's flat part, along the shape's z axis
@@ -32,18 +34,18 @@ class ObjectInput:
         normal (None | Unset | Xyz):
         offset (float | None | Unset): A plane's offset \\[m\\] along the unit normal.
         pose (None | ShapePose | Unset):
-        arm (None | str | Unset): Attached objects: the hand holding it, `left` or `right`.
+        arm (ObjectInputArm | Unset): Attached objects: the hand holding it, `left` or `right`.
     """
 
     name: str
-    shape: str
+    shape: ObjectInputShape
     size: None | Unset | Xyz = UNSET
     radius: float | None | Unset = UNSET
     length: float | None | Unset = UNSET
     normal: None | Unset | Xyz = UNSET
     offset: float | None | Unset = UNSET
     pose: None | ShapePose | Unset = UNSET
-    arm: None | str | Unset = UNSET
+    arm: ObjectInputArm | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.shape_pose import ShapePose  # noqa: PLC0415
@@ -51,7 +53,7 @@ class ObjectInput:
 
         name = self.name
 
-        shape = self.shape
+        shape = self.shape.value
 
         size: dict[str, Any] | None | Unset
         if isinstance(self.size, Unset):
@@ -95,11 +97,9 @@ class ObjectInput:
         else:
             pose = self.pose
 
-        arm: None | str | Unset
-        if isinstance(self.arm, Unset):
-            arm = UNSET
-        else:
-            arm = self.arm
+        arm: str | Unset = UNSET
+        if not isinstance(self.arm, Unset):
+            arm = self.arm.value
 
         field_dict: dict[str, Any] = {}
 
@@ -134,7 +134,7 @@ class ObjectInput:
         d = dict(src_dict)
         name = d.pop("name")
 
-        shape = d.pop("shape")
+        shape = ObjectInputShape(d.pop("shape"))
 
         def _parse_size(data: object) -> None | Unset | Xyz:
             if data is None:
@@ -214,14 +214,12 @@ class ObjectInput:
 
         pose = _parse_pose(d.pop("pose", UNSET))
 
-        def _parse_arm(data: object) -> None | str | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            return cast(None | str | Unset, data)
-
-        arm = _parse_arm(d.pop("arm", UNSET))
+        _arm = d.pop("arm", UNSET)
+        arm: ObjectInputArm | Unset
+        if isinstance(_arm, Unset):
+            arm = UNSET
+        else:
+            arm = ObjectInputArm(_arm)
 
         object_input = cls(
             name=name,

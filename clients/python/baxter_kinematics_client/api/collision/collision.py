@@ -5,8 +5,9 @@ import httpx
 
 from ... import errors
 from ...client import AuthenticatedClient, Client
+from ...models.collision_batch_response import CollisionBatchResponse
 from ...models.collision_request import CollisionRequest
-from ...models.collision_response import CollisionResponse
+from ...models.collision_single_response import CollisionSingleResponse
 from ...models.problem import Problem
 from ...types import Response
 
@@ -32,9 +33,25 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> CollisionResponse | Problem | None:
+) -> CollisionBatchResponse | CollisionSingleResponse | Problem | None:
     if response.status_code == 200:
-        response_200 = CollisionResponse.from_dict(response.json())
+
+        def _parse_response_200(data: object) -> CollisionBatchResponse | CollisionSingleResponse:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_collision_response_type_0 = CollisionSingleResponse.from_dict(data)
+
+                return componentsschemas_collision_response_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_collision_response_type_1 = CollisionBatchResponse.from_dict(data)
+
+            return componentsschemas_collision_response_type_1
+
+        response_200 = _parse_response_200(response.json())
 
         return response_200
 
@@ -76,7 +93,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[CollisionResponse | Problem]:
+) -> Response[CollisionBatchResponse | CollisionSingleResponse | Problem]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -89,7 +106,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
     body: CollisionRequest,
-) -> Response[CollisionResponse | Problem]:
+) -> Response[CollisionBatchResponse | CollisionSingleResponse | Problem]:
     """Self-collision and obstacles of the whole robot.
 
      Both arms (an omitted arm at the SDK's untucked pose), the head at `head_pan`, obstacles,
@@ -105,7 +122,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[CollisionResponse | Problem]
+        Response[CollisionBatchResponse | CollisionSingleResponse | Problem]
     """
 
     kwargs = _get_kwargs(
@@ -123,7 +140,7 @@ def sync(
     *,
     client: AuthenticatedClient,
     body: CollisionRequest,
-) -> CollisionResponse | Problem | None:
+) -> CollisionBatchResponse | CollisionSingleResponse | Problem | None:
     """Self-collision and obstacles of the whole robot.
 
      Both arms (an omitted arm at the SDK's untucked pose), the head at `head_pan`, obstacles,
@@ -139,7 +156,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        CollisionResponse | Problem
+        CollisionBatchResponse | CollisionSingleResponse | Problem
     """
 
     return sync_detailed(
@@ -152,7 +169,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     body: CollisionRequest,
-) -> Response[CollisionResponse | Problem]:
+) -> Response[CollisionBatchResponse | CollisionSingleResponse | Problem]:
     """Self-collision and obstacles of the whole robot.
 
      Both arms (an omitted arm at the SDK's untucked pose), the head at `head_pan`, obstacles,
@@ -168,7 +185,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[CollisionResponse | Problem]
+        Response[CollisionBatchResponse | CollisionSingleResponse | Problem]
     """
 
     kwargs = _get_kwargs(
@@ -184,7 +201,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
     body: CollisionRequest,
-) -> CollisionResponse | Problem | None:
+) -> CollisionBatchResponse | CollisionSingleResponse | Problem | None:
     """Self-collision and obstacles of the whole robot.
 
      Both arms (an omitted arm at the SDK's untucked pose), the head at `head_pan`, obstacles,
@@ -200,7 +217,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        CollisionResponse | Problem
+        CollisionBatchResponse | CollisionSingleResponse | Problem
     """
 
     return (

@@ -1,36 +1,34 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any, TypeVar, cast
+from typing import TYPE_CHECKING, Any, TypeVar
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
-
-from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
     from ..models.collision_result import CollisionResult
     from ..models.units import Units
 
 
-T = TypeVar("T", bound="CollisionResponse")
+T = TypeVar("T", bound="CollisionBatchResponse")
 
 
 @_attrs_define
-class CollisionResponse:
-    """The answer: the echo, then one result's fields or `results`.
+class CollisionBatchResponse:
+    """A batch
 
     Attributes:
         arm (str): Always `both`.
         units (Units): Units used in a response.
         checked_pairs (int): Link pairs and obstacle pairs checked.
-        results (list[CollisionResult] | None | Unset): With `configurations`, in the same order.
+        results (list[CollisionResult]): One result per problem, in order
     """
 
     arm: str
     units: Units
     checked_pairs: int
-    results: list[CollisionResult] | None | Unset = UNSET
+    results: list[CollisionResult]
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -40,17 +38,10 @@ class CollisionResponse:
 
         checked_pairs = self.checked_pairs
 
-        results: list[dict[str, Any]] | None | Unset
-        if isinstance(self.results, Unset):
-            results = UNSET
-        elif isinstance(self.results, list):
-            results = []
-            for results_type_0_item_data in self.results:
-                results_type_0_item = results_type_0_item_data.to_dict()
-                results.append(results_type_0_item)
-
-        else:
-            results = self.results
+        results = []
+        for results_item_data in self.results:
+            results_item = results_item_data.to_dict()
+            results.append(results_item)
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
@@ -59,10 +50,9 @@ class CollisionResponse:
                 "arm": arm,
                 "units": units,
                 "checked_pairs": checked_pairs,
+                "results": results,
             }
         )
-        if results is not UNSET:
-            field_dict["results"] = results
 
         return field_dict
 
@@ -78,37 +68,22 @@ class CollisionResponse:
 
         checked_pairs = d.pop("checked_pairs")
 
-        def _parse_results(data: object) -> list[CollisionResult] | None | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            try:
-                if not isinstance(data, list):
-                    raise TypeError()
-                results_type_0 = []
-                _results_type_0 = data
-                for results_type_0_item_data in _results_type_0:
-                    results_type_0_item = CollisionResult.from_dict(results_type_0_item_data)
+        results = []
+        _results = d.pop("results")
+        for results_item_data in _results:
+            results_item = CollisionResult.from_dict(results_item_data)
 
-                    results_type_0.append(results_type_0_item)
+            results.append(results_item)
 
-                return results_type_0
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            return cast(list[CollisionResult] | None | Unset, data)
-
-        results = _parse_results(d.pop("results", UNSET))
-
-        collision_response = cls(
+        collision_batch_response = cls(
             arm=arm,
             units=units,
             checked_pairs=checked_pairs,
             results=results,
         )
 
-        collision_response.additional_properties = d
-        return collision_response
+        collision_batch_response.additional_properties = d
+        return collision_batch_response
 
     @property
     def additional_keys(self) -> list[str]:

@@ -1,0 +1,84 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any, TypeVar
+
+from attrs import define as _attrs_define
+from attrs import field as _attrs_field
+
+if TYPE_CHECKING:
+    from ..models.units import Units
+
+
+T = TypeVar("T", bound="CollisionHead")
+
+
+@_attrs_define
+class CollisionHead:
+    """What every collision answer echoes.
+
+    Attributes:
+        arm (str): Always `both`.
+        units (Units): Units used in a response.
+        checked_pairs (int): Link pairs and obstacle pairs checked.
+    """
+
+    arm: str
+    units: Units
+    checked_pairs: int
+    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
+
+    def to_dict(self) -> dict[str, Any]:
+        arm = self.arm
+
+        units = self.units.to_dict()
+
+        checked_pairs = self.checked_pairs
+
+        field_dict: dict[str, Any] = {}
+        field_dict.update(self.additional_properties)
+        field_dict.update(
+            {
+                "arm": arm,
+                "units": units,
+                "checked_pairs": checked_pairs,
+            }
+        )
+
+        return field_dict
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.units import Units  # noqa: PLC0415
+
+        d = dict(src_dict)
+        arm = d.pop("arm")
+
+        units = Units.from_dict(d.pop("units"))
+
+        checked_pairs = d.pop("checked_pairs")
+
+        collision_head = cls(
+            arm=arm,
+            units=units,
+            checked_pairs=checked_pairs,
+        )
+
+        collision_head.additional_properties = d
+        return collision_head
+
+    @property
+    def additional_keys(self) -> list[str]:
+        return list(self.additional_properties.keys())
+
+    def __getitem__(self, key: str) -> Any:
+        return self.additional_properties[key]
+
+    def __setitem__(self, key: str, value: Any) -> None:
+        self.additional_properties[key] = value
+
+    def __delitem__(self, key: str) -> None:
+        del self.additional_properties[key]
+
+    def __contains__(self, key: str) -> bool:
+        return key in self.additional_properties
