@@ -211,6 +211,9 @@ pub struct Scene<'m> {
     pair_order: Vec<u32>,
     /// The same pairs in the model's hit order (a yes/no query's order).
     pair_order_hits: Vec<u32>,
+    /// `pair_order` cut into blocks of the same two link groups ([`link_groups`]):
+    /// `(group a, group b, end)`, each block ending at `end` in `pair_order`.
+    pair_blocks: Vec<(u8, u8, u32)>,
     /// Extra allowed pairs involving obstacles or attached objects.
     allowed_extra: Vec<(Party, Party)>,
     left: Chain,
@@ -230,6 +233,15 @@ pub struct Scratch {
     sphere_local: Vec<([f64; 3], f64)>,
     /// ... and its centre in the base frame for the current configuration \[m\].
     sphere_center: Vec<[f64; 3]>,
+    /// Per link: its group ([`link_groups`]).
+    group_of: Vec<u8>,
+    /// Per group: a ball holding its links' balls, centre in their body frame, radius \[m\], and
+    /// a link of the group ...
+    group_local: Vec<([f64; 3], f64, usize)>,
+    /// ... and its centre in the base frame for the current configuration \[m\].
+    group_center: Vec<[f64; 3]>,
+    /// Per arm and joint: the group of the links that joint moves (`u8::MAX`: none).
+    arm_groups: [[u8; crate::model::N_JOINTS]; 2],
     /// Each arm's joint frames for the current configuration (the bodies of its links).
     arm_frames: [[Se3; crate::model::N_JOINTS]; 2],
     attached: Vec<Placed>,
@@ -269,6 +281,39 @@ impl Scratch {
             self.sphere_local.push((c, r));
         }
         self.sphere_center = self.sphere_local.iter().map(|s| s.0).collect();
+        let (group_of, n_groups) = link_groups(model);
+        self.group_local = (0..n_groups)
+            .map(|g| {
+                let members: Vec<usize> =
+                    (0..model.links.len()).filter(|&l| group_of[l] as usize == g).collect();
+                let mut lo = [f64::INFINITY; 3];
+                let mut hi = [f64::NEG_INFINITY; 3];
+                for &l in &members {
+                    let (c, r) = self.sphere_local[l];
+                    for i in 0..3 {
+                        lo[i] = lo[i].min(c[i] - r);
+                        hi[i] = hi[i].max(c[i] + r);
+                    }
+                }
+                let c: [f64; 3] = std::array::from_fn(|i| 0.5 * (lo[i] + hi[i]));
+                let r = members
+                    .iter()
+                    .map(|&l| {
+                        let (e, r) = self.sphere_local[l];
+                        ((e[0] - c[0]).powi(2) + (e[1] - c[1]).powi(2) + (e[2] - c[2]).powi(2)).sqrt() + r
+                    })
+                    .fold(0.0, f64::max);
+                (c, r, members[0])
+            })
+            .collect();
+        self.group_center = self.group_local.iter().map(|g| g.0).collect();
+        self.arm_groups = [[u8::MAX; crate::model::N_JOINTS]; 2];
+        for (l, link) in model.links.iter().enumerate() {
+            if let Body::Arm(side, k) = link.body {
+                self.arm_groups[side as usize][k] = group_of[l];
+            }
+        }
+        self.group_of = group_of;
         self.arm_frames = [[Se3::identity(); crate::model::N_JOINTS]; 2];
         self.ready = true;
     }
@@ -336,6 +381,35 @@ trait Visitor {
     const FIRST_CONTACT: bool = false;
 }
 
+/// The link groups of the broad phase: the links an arm's joint moves (their shapes fixed to one
+/// another) form one group, every other link (static, head) a group of its own. Returns each
+/// link's group and the number of groups.
+fn link_groups(m: &CollisionModel) -> (Vec<u8>, usize) {
+    let mut arm_group = [[u8::MAX; crate::model::N_JOINTS]; 2];
+    let mut next = 0u8;
+    let group = m
+        .links
+        .iter()
+        .map(|link| {
+            let fresh = |next: &mut u8| {
+                *next += 1;
+                *next - 1
+            };
+            match link.body {
+                Body::Arm(side, k) => {
+                    let g = &mut arm_group[side as usize][k];
+                    if *g == u8::MAX {
+                        *g = fresh(&mut next);
+                    }
+                    *g
+                }
+                _ => fresh(&mut next),
+            }
+        })
+        .collect();
+    (group, next as usize)
+}
+
 #[inline(always)]
 fn boxes_within(amin: &[f64; 3], amax: &[f64; 3], bmin: &[f64; 3], bmax: &[f64; 3], reach: f64) -> bool {
     let d2 = box_distance_sq(amin, amax, bmin, bmax);
@@ -366,6 +440,7 @@ impl<'m> Scene<'m> {
             pair_on: vec![true; model.pairs.len()],
             pair_order: Vec::new(),
             pair_order_hits: Vec::new(),
+            pair_blocks: Vec::new(),
             allowed_extra: Vec::new(),
             left: robot[0],
             right: robot[1],
@@ -429,9 +504,24 @@ impl<'m> Scene<'m> {
             m.solid_meshes[a as usize].is_some() || m.solid_meshes[b as usize].is_some()
         };
         let on = |k: &usize| self.pair_on[*k];
-        let plain = (0..m.pairs.len()).filter(on).filter(|&k| !with_mesh(&m.pairs[k]));
-        let last = (0..m.pairs.len()).filter(on).filter(|&k| with_mesh(&m.pairs[k]));
-        self.pair_order = plain.chain(last).map(|k| k as u32).collect();
+        // Pairs with a mesh last; within each part, the pairs of the same two groups together.
+        let (group, _) = link_groups(m);
+        let key = |k: usize| {
+            let (a, b) = m.pairs[k];
+            let (ga, gb) = (group[a as usize], group[b as usize]);
+            (with_mesh(&m.pairs[k]), ga.min(gb), ga.max(gb))
+        };
+        let mut order: Vec<usize> = (0..m.pairs.len()).filter(on).collect();
+        order.sort_by_key(|&k| (key(k), k));
+        self.pair_blocks.clear();
+        for (i, &k) in order.iter().enumerate() {
+            let (_, ga, gb) = key(k);
+            match self.pair_blocks.last_mut() {
+                Some(last) if (last.0, last.1) == (ga, gb) => last.2 = i as u32 + 1,
+                _ => self.pair_blocks.push((ga, gb, i as u32 + 1)),
+            }
+        }
+        self.pair_order = order.into_iter().map(|k| k as u32).collect();
         self.pair_order_hits =
             m.pair_hit_order.iter().copied().filter(|&k| self.pair_on[k as usize]).collect();
         if self.pair_order_hits.len() != self.pair_order.len() {
@@ -504,6 +594,8 @@ impl<'m> Scene<'m> {
                         + x_base_head.rotation[(i, 2)] * c[2]
                         + x_base_head.translation[i]
                 });
+                // A head link is a group of its own: the group's ball is the link's.
+                s.group_center[s.group_of[l] as usize] = s.sphere_center[l];
             }
         }
     }
@@ -518,6 +610,18 @@ impl<'m> Scene<'m> {
         };
         let frames = joint_frames(chain, q);
         s.arm_frames[side as usize] = frames.x_base_joint;
+        for (k, x) in frames.x_base_joint.iter().enumerate() {
+            let g = s.arm_groups[side as usize][k];
+            if g != u8::MAX {
+                let c = s.group_local[g as usize].0;
+                s.group_center[g as usize] = std::array::from_fn(|i| {
+                    x.rotation[(i, 0)] * c[0]
+                        + x.rotation[(i, 1)] * c[1]
+                        + x.rotation[(i, 2)] * c[2]
+                        + x.translation[i]
+                });
+            }
+        }
         for &l in &m.arm_links[side as usize] {
             let l = l as usize;
             let Body::Arm(_, k) = m.links[l].body else { continue };
@@ -613,46 +717,74 @@ impl<'m> Scene<'m> {
         false
     }
 
+    /// Link pair `k` of the model (indices into [`CollisionModel::pairs`]), its links' balls
+    /// first: no shape needs placing for a pair far apart. Returns `true` when the visitor
+    /// stopped.
+    #[inline(always)]
+    fn link_pair<V: Visitor>(&self, s: &mut Scratch, v: &mut V, k: u32, margin: f64) -> bool {
+        let m = self.model;
+        let (a, b) = m.pairs[k as usize];
+        let (a, b) = (a as usize, b as usize);
+        let (ca, cb) = (&s.sphere_center[a], &s.sphere_center[b]);
+        let within = s.sphere_local[a].1 + s.sphere_local[b].1 + v.reach(margin);
+        let d2 = (ca[0] - cb[0]).powi(2) + (ca[1] - cb[1]).powi(2) + (ca[2] - cb[2]).powi(2);
+        if d2 > within * within {
+            return false;
+        }
+        s.ensure_link(m, a);
+        s.ensure_link(m, b);
+        let Scratch { placed, link_min, link_max, narrow: n, .. } = &mut *s;
+        let placed = &placed[..];
+        if !boxes_within(&link_min[a], &link_max[a], &link_min[b], &link_max[b], v.reach(margin)) {
+            return false;
+        }
+        // Iterate over the side without a tree.
+        let (outer, inner, flip) = if m.trees[a].is_some() { (b, a, true) } else { (a, b, false) };
+        for i in m.links[outer].shapes.clone() {
+            let pa = &placed[i];
+            if !boxes_within(&pa.aabb_min, &pa.aabb_max, &link_min[inner], &link_max[inner], v.reach(margin))
+            {
+                continue;
+            }
+            let party = Party::Link(outer as u16);
+            if self.shape_vs_link(placed, n, v, (party, &m.shapes[i], pa), inner, margin, flip) {
+                return true;
+            }
+        }
+        false
+    }
+
     /// The traversal shared by every query. Returns `true` when the visitor stopped it.
     fn walk<V: Visitor>(&self, s: &mut Scratch, v: &mut V) -> bool {
         let m = self.model;
         let pad = self.padding;
         // 1. The model's link pairs.
         let margin = 2.0 * pad;
-        let order = if V::FIRST_CONTACT { &self.pair_order_hits } else { &self.pair_order };
-        for &k in order {
-            let (a, b) = m.pairs[k as usize];
-            let (a, b) = (a as usize, b as usize);
-            // The links' balls first: no shape needs placing for a pair far apart.
-            let (ca, cb) = (&s.sphere_center[a], &s.sphere_center[b]);
-            let within = s.sphere_local[a].1 + s.sphere_local[b].1 + v.reach(margin);
-            let d2 = (ca[0] - cb[0]).powi(2) + (ca[1] - cb[1]).powi(2) + (ca[2] - cb[2]).powi(2);
-            if d2 > within * within {
-                continue;
+        if V::FIRST_CONTACT {
+            // The pairs most often in contact first, one by one.
+            for &k in &self.pair_order_hits {
+                if self.link_pair(s, v, k, margin) {
+                    return true;
+                }
             }
-            s.ensure_link(m, a);
-            s.ensure_link(m, b);
-            let Scratch { placed, link_min, link_max, narrow: n, .. } = &mut *s;
-            let placed = &placed[..];
-            if !boxes_within(&link_min[a], &link_max[a], &link_min[b], &link_max[b], v.reach(margin)) {
-                continue;
-            }
-            // Iterate over the side without a tree.
-            let (outer, inner, flip) = if m.trees[a].is_some() { (b, a, true) } else { (a, b, false) };
-            for i in m.links[outer].shapes.clone() {
-                let pa = &placed[i];
-                if !boxes_within(
-                    &pa.aabb_min,
-                    &pa.aabb_max,
-                    &link_min[inner],
-                    &link_max[inner],
-                    v.reach(margin),
-                ) {
+        } else {
+            // Block by block: the pairs of two link groups are skipped together when the groups'
+            // balls are out of reach (two arms' wrist groups: 49 link pairs, one test).
+            let mut start = 0;
+            for &(ga, gb, end) in &self.pair_blocks {
+                let (ga, gb) = (ga as usize, gb as usize);
+                let (ca, cb) = (&s.group_center[ga], &s.group_center[gb]);
+                let within = s.group_local[ga].1 + s.group_local[gb].1 + v.reach(margin);
+                let d2 = (ca[0] - cb[0]).powi(2) + (ca[1] - cb[1]).powi(2) + (ca[2] - cb[2]).powi(2);
+                let block = start as usize..end as usize;
+                start = end;
+                if d2 > within * within {
                     continue;
                 }
-                let party = Party::Link(outer as u16);
-                if self.shape_vs_link(placed, n, v, (party, &m.shapes[i], pa), inner, margin, flip) {
-                    return true;
+                for &k in &self.pair_order[block] {
+                    if self.link_pair(s, v, k, margin) {
+                        return true;
+                    }
                 }
             }
         }
@@ -915,5 +1047,76 @@ impl<'m> Scene<'m> {
         out.colliding.clear();
         let mut v = V { threshold: threshold.max(0.0), best: f64::INFINITY, out };
         self.walk(s, &mut v);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+
+    /// The broad phase skips a pair (or a block of pairs) only when its balls are apart, so each
+    /// ball must hold what it stands for: a link's ball every placed shape's outer capsule, a
+    /// group's ball every link ball of the group, in every configuration.
+    #[test]
+    fn link_and_group_balls_hold_their_shapes_in_every_configuration() {
+        let model = CollisionModel::embedded();
+        let robot = crate::model::Robot::embedded();
+        let scene = Scene::new(&model);
+        let mut s = Scratch::new(&model);
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+        let (group_of, n_groups) = link_groups(&model);
+        assert!(n_groups < model.links.len(), "some links share a group");
+        for _ in 0..300 {
+            let draw = |limits: &[crate::model::JointLimit; 7], rng: &mut rand_chacha::ChaCha8Rng| {
+                std::array::from_fn(|k| rng.random_range(limits[k].lower..=limits[k].upper))
+            };
+            let state = RobotState {
+                left: draw(&robot.left.limits, &mut rng),
+                right: draw(&robot.right.limits, &mut rng),
+                head_pan: rng.random_range(-1.5..1.5),
+            };
+            scene.update(&mut s, &state);
+            for (l, link) in model.links.iter().enumerate() {
+                s.ensure_link(&model, l);
+                let (c, r) = (s.sphere_center[l], s.sphere_local[l].1);
+                let dist =
+                    |a: &[f64; 3], b: &[f64; 3]| (0..3).map(|i| (a[i] - b[i]).powi(2)).sum::<f64>().sqrt();
+                for p in &s.placed[link.shapes.clone()] {
+                    for end in [p.outer_a, p.outer_b] {
+                        assert!(
+                            dist(&end, &c) + p.outer_r <= r + 1e-9,
+                            "{}: a shape leaves the link's ball",
+                            link.name
+                        );
+                    }
+                }
+                let g = group_of[l] as usize;
+                let (gc, gr) = (s.group_center[g], s.group_local[g].1);
+                assert!(dist(&c, &gc) + r <= gr + 1e-9, "{}: the link's ball leaves its group's", link.name);
+            }
+        }
+    }
+
+    /// Every checked pair is in exactly one block, and a block's pairs are those of its groups.
+    #[test]
+    fn blocks_cover_every_checked_pair_once() {
+        let model = CollisionModel::embedded();
+        let scene = Scene::new(&model);
+        let (group_of, _) = link_groups(&model);
+        let mut seen = vec![0; model.pairs.len()];
+        let mut start = 0usize;
+        for &(ga, gb, end) in &scene.pair_blocks {
+            for &k in &scene.pair_order[start..end as usize] {
+                let (a, b) = model.pairs[k as usize];
+                let (x, y) = (group_of[a as usize], group_of[b as usize]);
+                assert_eq!((x.min(y), x.max(y)), (ga, gb));
+                seen[k as usize] += 1;
+            }
+            start = end as usize;
+        }
+        assert_eq!(start, scene.pair_order.len());
+        assert!(seen.iter().all(|&n| n == 1), "every pair once");
+        assert!(scene.pair_blocks.len() < scene.pair_order.len() / 2, "{} blocks", scene.pair_blocks.len());
     }
 }
