@@ -257,8 +257,10 @@ impl SolidMesh {
         if (0..3).any(|i| p[i] < aabb.mins[i] || p[i] > aabb.maxs[i]) {
             return false;
         }
-        let votes: u32 = RAY_DIRECTIONS.iter().map(|d| ray_parity(&self.trimesh, p, d) as u32).sum();
-        votes >= 2
+        // The majority of three rays; the third is cast only when the first two disagree.
+        let parity = |d: &[f64; 3]| ray_parity(&self.trimesh, p, d);
+        let first = parity(&RAY_DIRECTIONS[0]);
+        if first == parity(&RAY_DIRECTIONS[1]) { first } else { parity(&RAY_DIRECTIONS[2]) }
     }
 }
 
