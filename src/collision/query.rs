@@ -214,6 +214,10 @@ pub struct Scene<'m> {
     /// `pair_order` cut into blocks of the same two link groups ([`link_groups`]):
     /// `(group a, group b, end)`, each block ending at `end` in `pair_order`.
     pair_blocks: Vec<(u8, u8, u32)>,
+    /// How many pairs of `pair_order_hits` a yes/no query checks first, one by one ...
+    hit_prefix: usize,
+    /// ... and, per model pair, whether it is one of them.
+    in_hit_prefix: Vec<bool>,
     /// Extra allowed pairs involving obstacles or attached objects.
     allowed_extra: Vec<(Party, Party)>,
     left: Chain,
@@ -381,6 +385,10 @@ trait Visitor {
     const FIRST_CONTACT: bool = false;
 }
 
+/// How many of the pairs most often in contact a yes/no query checks one by one before the
+/// others (block by block).
+const HIT_PREFIX: usize = 24;
+
 /// The link groups of the broad phase: the links an arm's joint moves (their shapes fixed to one
 /// another) form one group, every other link (static, head) a group of its own. Returns each
 /// link's group and the number of groups.
@@ -441,6 +449,8 @@ impl<'m> Scene<'m> {
             pair_order: Vec::new(),
             pair_order_hits: Vec::new(),
             pair_blocks: Vec::new(),
+            hit_prefix: 0,
+            in_hit_prefix: Vec::new(),
             allowed_extra: Vec::new(),
             left: robot[0],
             right: robot[1],
@@ -527,6 +537,11 @@ impl<'m> Scene<'m> {
         if self.pair_order_hits.len() != self.pair_order.len() {
             // A model built before its order was known (the order's own draws).
             self.pair_order_hits = self.pair_order.clone();
+        }
+        self.hit_prefix = HIT_PREFIX.min(self.pair_order_hits.len());
+        self.in_hit_prefix = vec![false; m.pairs.len()];
+        for &k in &self.pair_order_hits[..self.hit_prefix] {
+            self.in_hit_prefix[k as usize] = true;
         }
     }
 
@@ -760,14 +775,15 @@ impl<'m> Scene<'m> {
         let pad = self.padding;
         // 1. The model's link pairs.
         let margin = 2.0 * pad;
-        if V::FIRST_CONTACT {
-            // The pairs most often in contact first, one by one.
-            for &k in &self.pair_order_hits {
-                if self.link_pair(s, v, k, margin) {
-                    return true;
-                }
+        // A yes/no query takes the pairs most often in contact first, one by one, then the
+        // others block by block (the most common answer, no contact, must visit them all).
+        let first = if V::FIRST_CONTACT { &self.pair_order_hits[..self.hit_prefix] } else { &[] };
+        for &k in first {
+            if self.link_pair(s, v, k, margin) {
+                return true;
             }
-        } else {
+        }
+        {
             // Block by block: the pairs of two link groups are skipped together when the groups'
             // balls are out of reach (two arms' wrist groups: 49 link pairs, one test).
             let mut start = 0;
@@ -782,6 +798,9 @@ impl<'m> Scene<'m> {
                     continue;
                 }
                 for &k in &self.pair_order[block] {
+                    if V::FIRST_CONTACT && self.in_hit_prefix[k as usize] {
+                        continue;
+                    }
                     if self.link_pair(s, v, k, margin) {
                         return true;
                     }

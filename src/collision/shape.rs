@@ -283,8 +283,6 @@ pub struct Placed {
     pub aabb_min: [f64; 3],
     /// See `aabb_min`.
     pub aabb_max: [f64; 3],
-    /// The shape frame in the base frame as `parry3d`'s type (for GJK and EPA).
-    pub pose: Pose,
 }
 
 #[inline(always)]
@@ -344,19 +342,20 @@ impl Placed {
             inner_r: s.inner.radius,
             aabb_min,
             aabb_max,
-            // Columns of the rotation matrix; Shepperd's closed form (no iteration).
-            pose: Pose::from_parts(
-                Vector::new(t[0], t[1], t[2]),
-                parry3d_f64::math::Rotation::from_mat3(&parry3d_f64::math::Matrix::from_cols_array_2d(&r))
-                    .normalize(),
-            ),
         }
     }
 
-    /// The pose as `parry3d`'s type.
+    /// The shape frame in the base frame as `parry3d`'s type (for GJK and EPA), made when a
+    /// narrow-phase test needs it: most placed shapes are settled by their bounds.
     #[inline]
     pub fn pose(&self) -> Pose {
-        self.pose
+        let (r, t) = (&self.r_base_shape, &self.p_base_shape);
+        // Columns of the rotation matrix; Shepperd's closed form (no iteration).
+        Pose::from_parts(
+            Vector::new(t[0], t[1], t[2]),
+            parry3d_f64::math::Rotation::from_mat3(&parry3d_f64::math::Matrix::from_cols_array_2d(r))
+                .normalize(),
+        )
     }
 
     /// Maps a point of the shape frame to the base frame.
