@@ -296,6 +296,15 @@ impl DistanceGrid {
         }
     }
 
+    /// An upper bound of the distance from the capsule `a`–`b` of radius `r` (≥ 0) to the surface
+    /// \[m\] (0 when it may touch it): the least `upper(y).1 − r` over the axis's ends and
+    /// middle. The exact nearest-triangle search needs to look no farther.
+    #[inline]
+    pub fn capsule_surface_upper(&self, a: &[f64; 3], b: &[f64; 3], r: f64) -> f64 {
+        let mid: [f64; 3] = std::array::from_fn(|i| 0.5 * (a[i] + b[i]));
+        [a, &mid, b].into_iter().map(|p| self.upper(p).1 - r).fold(f64::INFINITY, f64::min).max(0.0)
+    }
+
     /// Whether the bounds prove that the capsule `a`–`b` of radius `r` (≥ 0) comes closer than
     /// `margin` (≥ 0) to the solid: a point of its axis strictly inside, or the surface nearer a
     /// point of its axis than `r + margin`.
@@ -359,6 +368,40 @@ mod tests {
                 assert!(upper - g.lower(&p) < 2.0 * g.spacing, "loose bounds at {p:?}");
             }
             assert!(checked[0] > 50 && checked[1] > 10, "{checked:?}");
+        }
+    }
+
+    /// The bound that ends the nearest-triangle search early is never below the capsule's exact
+    /// distance to the surface (the least over 1,001 axis points, minus the radius).
+    #[test]
+    fn the_capsule_surface_bound_is_never_below_the_distance() {
+        let model = CollisionModel::embedded();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        for mesh in model.solid_meshes.iter().flatten() {
+            let g = mesh.grid.as_ref().unwrap();
+            let (lo, hi) = (g.mesh_min, g.mesh_max);
+            let mut tight = 0;
+            for _ in 0..200 {
+                let a: [f64; 3] = std::array::from_fn(|i| rng.random_range(lo[i] - 0.04..hi[i] + 0.04));
+                let b: [f64; 3] = std::array::from_fn(|i| a[i] + rng.random_range(-0.15..0.15));
+                let r = rng.random_range(0.0..0.05);
+                let exact = (0..=1000)
+                    .map(|k| {
+                        let t = k as f64 / 1000.0;
+                        let v = Vector::new(
+                            a[0] + t * (b[0] - a[0]),
+                            a[1] + t * (b[1] - a[1]),
+                            a[2] + t * (b[2] - a[2]),
+                        );
+                        (mesh.trimesh.project_local_point(v, false).point - v).length() - r
+                    })
+                    .fold(f64::INFINITY, f64::min)
+                    .max(0.0);
+                let bound = g.capsule_surface_upper(&a, &b, r);
+                assert!(bound + 1e-9 >= exact - 3e-4, "bound {bound} < distance {exact}");
+                tight += usize::from(bound - exact < 2.0 * g.spacing);
+            }
+            assert!(tight > 100, "the bound is useful: {tight} of 200 within two spacings");
         }
     }
 

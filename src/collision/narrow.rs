@@ -569,7 +569,25 @@ impl NarrowScratch {
             g.upper(&pa.p_base_shape).0 < 0.0
                 || pa.inner_r >= 0.0 && g.capsule_touches(&pa.inner_a, &pa.inner_b, pa.inner_r, 0.0)
         });
-        let (best, touched) = if proven { (None, true) } else { nearest(&mut self.simplex, cutoff.max(0.0)) };
+        // The grid's bound of the distance from the inner capsule to the surface bounds the
+        // shape's: the nearest triangle is no farther, so the search may stop there (and looks
+        // again to the full cutoff in the rare case it then finds nothing, by rounding).
+        let bound = match &m.grid {
+            Some(g) if pa.inner_r >= 0.0 => {
+                g.capsule_surface_upper(&pa.inner_a, &pa.inner_b, pa.inner_r) + 1e-9
+            }
+            _ => f64::INFINITY,
+        };
+        let (best, touched) = if proven {
+            (None, true)
+        } else if bound < cutoff {
+            match nearest(&mut self.simplex, bound) {
+                (None, false) => nearest(&mut self.simplex, cutoff.max(0.0)),
+                found => found,
+            }
+        } else {
+            nearest(&mut self.simplex, cutoff.max(0.0))
+        };
         if touched {
             if let Some(w) = m.deepest_ball(pa).or_else(|| self.mesh_contact(a, pa, &pose, m)) {
                 return w;
