@@ -28,8 +28,11 @@
 //! collision-free filter.
 //!
 //! ## Broad phase
-//! Each configuration places every link's bounding ball (fixed in its body frame); a link pair is
-//! tested only when the balls (grown by the margin) meet, and only then are the two links' shapes
+//! The links one joint moves form a group with a ball fixed in that joint's frame; a query that
+//! visits every pair takes them block by block, two groups at a time, and skips a block whose
+//! groups' balls are out of reach (a yes/no query first checks the pairs most often in contact,
+//! one by one). Each configuration places every link's bounding ball (fixed in its body frame); a
+//! link pair is tested only when the balls (grown by the margin) meet, and only then are the two links' shapes
 //! placed with their axis-aligned boxes; then the links' boxes, then the shapes' boxes. The static
 //! links' convex pieces sit in a bounding-volume tree built once ([`bvh`]). Pairs that pass go to
 //! the narrow phase ([`narrow`]): capsule bounds first, closed forms for spheres, `parry3d`'s
