@@ -8,7 +8,6 @@
 use std::time::{Duration, Instant};
 
 use serde::{Deserialize, Serialize};
-use serde_json::Value;
 use utoipa::ToSchema;
 
 use super::AppState;
@@ -16,7 +15,7 @@ use super::collision::{WorldInput, WorldOptions};
 use super::endpoint::{Endpoint, Reply};
 use super::error::{ApiError, Errors, FieldError};
 use super::wire::format::{JSON_OR_PICTURE, choose};
-use super::wire::joints::{joint_index, json_kind, outside_limits};
+use super::wire::joints::{joint_index, outside_limits};
 use super::wire::pointer::join as join_pointer;
 use super::wire::{
     AngleUnit, ArmName, Common, CommonOptions, FrameName, JointInput, ModelName, OutputFormat, Position,
@@ -92,6 +91,11 @@ pub struct SliceIn {
     pub value: f64,
 }
 
+/// A sampling sub-range `[lower, upper]` of one joint (angle unit).
+#[derive(Clone, Copy, Debug, Deserialize, ToSchema)]
+#[schema(value_type = Vec<f64>, min_items = 2, max_items = 2)]
+pub struct Range(pub [f64; 2]);
+
 /// A workspace request. Every option has a default; `{}` samples the left arm's whole joint box.
 #[derive(Debug, Deserialize, ToSchema)]
 #[serde(deny_unknown_fields)]
@@ -113,9 +117,9 @@ pub struct WorkspaceRequest {
     pub seed: Option<serde_json::Number>,
     /// Sampling sub-ranges `{"e1": [lower, upper]}` by joint name; joints not named span their
     /// whole limits.
-    #[schema(value_type = Option<Object>, example = json!({"s0": [-0.5, 0.5]}))]
+    #[schema(example = json!({"s0": [-0.5, 0.5]}))]
     #[serde(default)]
-    pub ranges: Option<Value>,
+    pub ranges: Option<std::collections::BTreeMap<String, Range>>,
     /// Joints held at a value `{"e0": 0.0}` (or an array of 7).
     #[schema(value_type = Option<Object>, example = json!({"e0": 0.0}))]
     #[serde(default)]
@@ -395,52 +399,34 @@ fn joint_box(
         )
     };
     let mut ranged = [false; N_JOINTS];
-    match &req.ranges {
-        None => {}
-        Some(Value::Object(map)) => {
-            for (key, item) in map {
-                let p = join_pointer("/ranges", key);
-                let k = match joint_index(key, arm.side) {
-                    Ok(k) => k,
-                    Err(msg) => {
-                        errors.push(&p, msg);
-                        continue;
-                    }
-                };
-                if ranged[k] {
-                    errors.push(&p, format!("joint {} is given twice", JOINT_NAMES[k]));
-                    continue;
-                }
-                ranged[k] = true;
-                let pair = item.as_array().filter(|a| a.len() == 2).and_then(|a| {
-                    let lo = a[0].as_f64().filter(|x| x.is_finite())?;
-                    let hi = a[1].as_f64().filter(|x| x.is_finite())?;
-                    Some((unit.to_rad(lo), unit.to_rad(hi)))
-                });
-                match pair {
-                    None => errors.push(&p, "a range is [lower, upper]: two finite numbers"),
-                    Some((lo, hi)) if lo > hi => errors.push(
-                        &p,
-                        format!("the lower end exceeds the upper end of {}'s range", JOINT_NAMES[k]),
-                    ),
-                    Some((lo, hi)) if outside(k, lo) || outside(k, hi) => errors.push(
-                        &p,
-                        format!("the range of {} leaves the joint limits {}", JOINT_NAMES[k], limits_text(k)),
-                    ),
-                    Some((lo, hi)) => {
-                        lower[k] = lo;
-                        upper[k] = hi;
-                    }
-                }
+    for (key, Range([lo, hi])) in req.ranges.iter().flatten() {
+        let p = join_pointer("/ranges", key);
+        let k = match joint_index(key, arm.side) {
+            Ok(k) => k,
+            Err(msg) => {
+                errors.push(&p, msg);
+                continue;
             }
+        };
+        if ranged[k] {
+            errors.push(&p, format!("joint {} is given twice", JOINT_NAMES[k]));
+            continue;
         }
-        Some(other) => errors.push(
-            "/ranges",
-            format!(
-                "ranges is an object keyed by joint name, such as {{\"e1\": [0, 1.5]}}; found {}",
-                json_kind(other)
-            ),
-        ),
+        ranged[k] = true;
+        let (lo, hi) = (unit.to_rad(*lo), unit.to_rad(*hi));
+        if !(lo.is_finite() && hi.is_finite()) {
+            errors.push(&p, "a range is [lower, upper]: two finite numbers");
+        } else if lo > hi {
+            errors.push(&p, format!("the lower end exceeds the upper end of {}'s range", JOINT_NAMES[k]));
+        } else if outside(k, lo) || outside(k, hi) {
+            errors.push(
+                &p,
+                format!("the range of {} leaves the joint limits {}", JOINT_NAMES[k], limits_text(k)),
+            );
+        } else {
+            lower[k] = lo;
+            upper[k] = hi;
+        }
     }
     if let Some(fixed) = &req.fixed
         && let Some(parsed) = errors.take(fixed.values("/fixed", arm.side, unit, false, Quantity::Position))

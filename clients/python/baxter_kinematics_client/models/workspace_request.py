@@ -55,7 +55,7 @@ class WorkspaceRequest:
             answer, whatever the number of threads. Example: 1.
         ranges (None | Unset | WorkspaceRequestRangesType0): Sampling sub-ranges `{"e1": [lower, upper]}` by joint name;
             joints not named span their
-            whole limits.
+            whole limits. Example: {'s0': [-0.5, 0.5]}.
         fixed (None | Unset | WorkspaceRequestFixedType0): Joints held at a value `{"e0": 0.0}` (or an array of 7).
         resolution (float | None | Unset): Voxel edge of the occupancy grid, 0.01 … 1 m (default 0.05). Example: 0.05.
         max_points (int | None | Unset): Return up to this many occupied voxel centres, spread evenly over the occupied
