@@ -195,6 +195,7 @@ fn routes() -> (Router<AppState>, utoipa::openapi::OpenApi) {
     let components = doc.components.get_or_insert_with(Default::default);
     wire::pose::document(components);
     wire::envelope::document(components);
+    wire::options::document(components);
     ik::document(components);
     (router, doc)
 }

@@ -56,6 +56,19 @@ pub enum ArmSelection {
     Both,
 }
 
+/// Adds to the document what the shared [`CommonOptions`] cannot say per endpoint: the
+/// endpoints that compute one arm take `arm` `left` or `right` only ([`Takes::both_arms`]).
+pub(crate) fn document(components: &mut utoipa::openapi::Components) {
+    use super::schema::{property, string_enum, with_all_of};
+    for name in
+        ["JacobianRequest", "VelocityRequest", "DynamicsRequest", "WorkspaceRequest", "SimulateRequest"]
+    {
+        let one_arm =
+            string_enum(&["left", "right"], "This endpoint computes one arm: `left` (default) or `right`.");
+        with_all_of(components, name, property("arm", one_arm));
+    }
+}
+
 /// The `arm` a both-arm answer echoes: always `both` (its own type, so that the OpenAPI document
 /// tells a both-arm answer from a one-arm one).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, ToSchema)]

@@ -41,6 +41,11 @@ pub fn string_enum(values: &[&str], description: &str) -> RefOr<Schema> {
     RefOr::T(Schema::Object(b.build()))
 }
 
+/// An object schema that says only what its property `name` must be.
+pub fn property(name: &str, schema: RefOr<Schema>) -> RefOr<Schema> {
+    RefOr::T(Schema::Object(ObjectBuilder::new().property(name, schema).build()))
+}
+
 /// An object schema of at most `n` properties.
 pub fn at_most_properties(n: usize) -> RefOr<Schema> {
     RefOr::T(Schema::Object(ObjectBuilder::new().max_properties(Some(n)).build()))

@@ -35,6 +35,7 @@ from .dynamics_head import DynamicsHead
 from .dynamics_item import DynamicsItem
 from .dynamics_model_name import DynamicsModelName
 from .dynamics_request import DynamicsRequest
+from .dynamics_request_arm import DynamicsRequestArm
 from .dynamics_result import DynamicsResult
 from .dynamics_single_response import DynamicsSingleResponse
 from .effort_per_arm import EffortPerArm
@@ -77,6 +78,7 @@ from .include_term import IncludeTerm
 from .jacobian_batch_response import JacobianBatchResponse
 from .jacobian_header import JacobianHeader
 from .jacobian_request import JacobianRequest
+from .jacobian_request_arm import JacobianRequestArm
 from .jacobian_result import JacobianResult
 from .jacobian_single_response import JacobianSingleResponse
 from .joint_info import JointInfo
@@ -137,6 +139,7 @@ from .saturation_out import SaturationOut
 from .shape_info import ShapeInfo
 from .shape_pose import ShapePose
 from .simulate_request import SimulateRequest
+from .simulate_request_arm import SimulateRequestArm
 from .simulate_response import SimulateResponse
 from .singular_directions import SingularDirections
 from .slice_in import SliceIn
@@ -159,6 +162,7 @@ from .velocity_batch_response import VelocityBatchResponse
 from .velocity_header import VelocityHeader
 from .velocity_item import VelocityItem
 from .velocity_request import VelocityRequest
+from .velocity_request_arm import VelocityRequestArm
 from .velocity_result import VelocityResult
 from .velocity_single_response import VelocitySingleResponse
 from .voxels import Voxels
@@ -166,6 +170,7 @@ from .waypoint_schema_type_0_type_1 import WaypointSchemaType0Type1
 from .waypoint_schema_type_0_type_2 import WaypointSchemaType0Type2
 from .waypoint_schema_type_1 import WaypointSchemaType1
 from .workspace_request import WorkspaceRequest
+from .workspace_request_arm import WorkspaceRequestArm
 from .workspace_request_fixed_type_0 import WorkspaceRequestFixedType0
 from .workspace_request_ranges_type_0 import WorkspaceRequestRangesType0
 from .workspace_response import WorkspaceResponse
@@ -209,6 +214,7 @@ __all__ = (
     "DynamicsItem",
     "DynamicsModelName",
     "DynamicsRequest",
+    "DynamicsRequestArm",
     "DynamicsResult",
     "DynamicsSingleResponse",
     "EffortPerArm",
@@ -251,6 +257,7 @@ __all__ = (
     "JacobianBatchResponse",
     "JacobianHeader",
     "JacobianRequest",
+    "JacobianRequestArm",
     "JacobianResult",
     "JacobianSingleResponse",
     "JointInfo",
@@ -311,6 +318,7 @@ __all__ = (
     "ShapeInfo",
     "ShapePose",
     "SimulateRequest",
+    "SimulateRequestArm",
     "SimulateResponse",
     "SingularDirections",
     "SliceIn",
@@ -333,6 +341,7 @@ __all__ = (
     "VelocityHeader",
     "VelocityItem",
     "VelocityRequest",
+    "VelocityRequestArm",
     "VelocityResult",
     "VelocitySingleResponse",
     "Voxels",
@@ -340,6 +349,7 @@ __all__ = (
     "WaypointSchemaType0Type2",
     "WaypointSchemaType1",
     "WorkspaceRequest",
+    "WorkspaceRequestArm",
     "WorkspaceRequestFixedType0",
     "WorkspaceRequestRangesType0",
     "WorkspaceResponse",

@@ -7,8 +7,8 @@ from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
 from ..models.angle_unit import AngleUnit
-from ..models.arm_selection import ArmSelection
 from ..models.dynamics_model_name import DynamicsModelName
+from ..models.dynamics_request_arm import DynamicsRequestArm
 from ..models.frame_name import FrameName
 from ..models.include_term import IncludeTerm
 from ..models.mass_placement_name import MassPlacementName
@@ -39,8 +39,7 @@ class DynamicsRequest:
                 's1': -0.55, 'w0': 0.0, 'w1': 1.26, 'w2': 0.0}}
 
         Attributes:
-            arm (ArmSelection | Unset): The `arm` of a request: one arm, or `both` (only where an endpoint says so;
-                elsewhere 422).
+            arm (DynamicsRequestArm | Unset): This endpoint computes one arm: `left` (default) or `right`.
             frame (FrameName | Unset): The frame poses are expressed in.
             model (ModelName | Unset): The kinematic model.
             angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
@@ -61,7 +60,7 @@ class DynamicsRequest:
                 `torques`; the response has `results` in the same order.
     """
 
-    arm: ArmSelection | Unset = UNSET
+    arm: DynamicsRequestArm | Unset = UNSET
     frame: FrameName | Unset = UNSET
     model: ModelName | Unset = UNSET
     angle_unit: AngleUnit | Unset = UNSET
@@ -260,11 +259,11 @@ class DynamicsRequest:
 
         d = dict(src_dict)
         _arm = d.pop("arm", UNSET)
-        arm: ArmSelection | Unset
+        arm: DynamicsRequestArm | Unset
         if isinstance(_arm, Unset):
             arm = UNSET
         else:
-            arm = ArmSelection(_arm)
+            arm = DynamicsRequestArm(_arm)
 
         _frame = d.pop("frame", UNSET)
         frame: FrameName | Unset

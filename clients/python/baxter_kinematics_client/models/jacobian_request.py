@@ -7,9 +7,9 @@ from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
 from ..models.angle_unit import AngleUnit
-from ..models.arm_selection import ArmSelection
 from ..models.expressed_in_name import ExpressedInName
 from ..models.frame_name import FrameName
+from ..models.jacobian_request_arm import JacobianRequestArm
 from ..models.model_name import ModelName
 from ..types import UNSET, Unset
 
@@ -31,8 +31,7 @@ class JacobianRequest:
         {'arm': 'left', 'joints': {'e0': 0.0, 'e1': 0.75, 's0': 0.0, 's1': -0.55, 'w0': 0.0, 'w1': 1.26, 'w2': 0.0}}
 
     Attributes:
-        arm (ArmSelection | Unset): The `arm` of a request: one arm, or `both` (only where an endpoint says so;
-            elsewhere 422).
+        arm (JacobianRequestArm | Unset): This endpoint computes one arm: `left` (default) or `right`.
         frame (FrameName | Unset): The frame poses are expressed in.
         model (ModelName | Unset): The kinematic model.
         angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
@@ -50,7 +49,7 @@ class JacobianRequest:
             0.04; must be positive). A `tool` offset is at most 1000 m. Example: 0.04.
     """
 
-    arm: ArmSelection | Unset = UNSET
+    arm: JacobianRequestArm | Unset = UNSET
     frame: FrameName | Unset = UNSET
     model: ModelName | Unset = UNSET
     angle_unit: AngleUnit | Unset = UNSET
@@ -176,11 +175,11 @@ class JacobianRequest:
 
         d = dict(src_dict)
         _arm = d.pop("arm", UNSET)
-        arm: ArmSelection | Unset
+        arm: JacobianRequestArm | Unset
         if isinstance(_arm, Unset):
             arm = UNSET
         else:
-            arm = ArmSelection(_arm)
+            arm = JacobianRequestArm(_arm)
 
         _frame = d.pop("frame", UNSET)
         frame: FrameName | Unset

@@ -7,12 +7,12 @@ from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
 from ..models.angle_unit import AngleUnit
-from ..models.arm_selection import ArmSelection
 from ..models.control_name import ControlName
 from ..models.frame_name import FrameName
 from ..models.model_name import ModelName
 from ..models.on_collision import OnCollision
 from ..models.output_format import OutputFormat
+from ..models.simulate_request_arm import SimulateRequestArm
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
@@ -38,8 +38,7 @@ class SimulateRequest:
             's1': -0.55, 'w0': 0.0, 'w1': 1.26, 'w2': 0.0}, 'sample_dt': 0.01}
 
     Attributes:
-        arm (ArmSelection | Unset): The `arm` of a request: one arm, or `both` (only where an endpoint says so;
-            elsewhere 422).
+        arm (SimulateRequestArm | Unset): This endpoint computes one arm: `left` (default) or `right`.
         frame (FrameName | Unset): The frame poses are expressed in.
         model (ModelName | Unset): The kinematic model.
         angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
@@ -82,7 +81,7 @@ class SimulateRequest:
         format_ (None | OutputFormat | Unset):
     """
 
-    arm: ArmSelection | Unset = UNSET
+    arm: SimulateRequestArm | Unset = UNSET
     frame: FrameName | Unset = UNSET
     model: ModelName | Unset = UNSET
     angle_unit: AngleUnit | Unset = UNSET
@@ -384,11 +383,11 @@ class SimulateRequest:
 
         d = dict(src_dict)
         _arm = d.pop("arm", UNSET)
-        arm: ArmSelection | Unset
+        arm: SimulateRequestArm | Unset
         if isinstance(_arm, Unset):
             arm = UNSET
         else:
-            arm = ArmSelection(_arm)
+            arm = SimulateRequestArm(_arm)
 
         _frame = d.pop("frame", UNSET)
         frame: FrameName | Unset

@@ -7,11 +7,11 @@ from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
 from ..models.angle_unit import AngleUnit
-from ..models.arm_selection import ArmSelection
 from ..models.expressed_in_name import ExpressedInName
 from ..models.frame_name import FrameName
 from ..models.method_name import MethodName
 from ..models.model_name import ModelName
+from ..models.velocity_request_arm import VelocityRequestArm
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
@@ -38,8 +38,7 @@ class VelocityRequest:
                 'twist': {'angular': {'x': 0.0, 'y': 0.0, 'z': 0.0}, 'linear': {'x': 0.05, 'y': 0.0, 'z': 0.0}}}
 
         Attributes:
-            arm (ArmSelection | Unset): The `arm` of a request: one arm, or `both` (only where an endpoint says so;
-                elsewhere 422).
+            arm (VelocityRequestArm | Unset): This endpoint computes one arm: `left` (default) or `right`.
             frame (FrameName | Unset): The frame poses are expressed in.
             model (ModelName | Unset): The kinematic model.
             angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
@@ -61,7 +60,7 @@ class VelocityRequest:
                 velocity limits (default false).
     """
 
-    arm: ArmSelection | Unset = UNSET
+    arm: VelocityRequestArm | Unset = UNSET
     frame: FrameName | Unset = UNSET
     model: ModelName | Unset = UNSET
     angle_unit: AngleUnit | Unset = UNSET
@@ -233,11 +232,11 @@ class VelocityRequest:
 
         d = dict(src_dict)
         _arm = d.pop("arm", UNSET)
-        arm: ArmSelection | Unset
+        arm: VelocityRequestArm | Unset
         if isinstance(_arm, Unset):
             arm = UNSET
         else:
-            arm = ArmSelection(_arm)
+            arm = VelocityRequestArm(_arm)
 
         _frame = d.pop("frame", UNSET)
         frame: FrameName | Unset

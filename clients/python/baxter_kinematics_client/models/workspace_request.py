@@ -7,10 +7,10 @@ from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
 from ..models.angle_unit import AngleUnit
-from ..models.arm_selection import ArmSelection
 from ..models.frame_name import FrameName
 from ..models.model_name import ModelName
 from ..models.output_format import OutputFormat
+from ..models.workspace_request_arm import WorkspaceRequestArm
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
@@ -36,8 +36,7 @@ class WorkspaceRequest:
         {'arm': 'left', 'fixed': {'e0': 0.0}, 'query': [{'x': 0.7, 'y': 0.3, 'z': 0.2}], 'samples': 1000000, 'seed': 1}
 
     Attributes:
-        arm (ArmSelection | Unset): The `arm` of a request: one arm, or `both` (only where an endpoint says so;
-            elsewhere 422).
+        arm (WorkspaceRequestArm | Unset): This endpoint computes one arm: `left` (default) or `right`.
         frame (FrameName | Unset): The frame poses are expressed in.
         model (ModelName | Unset): The kinematic model.
         angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
@@ -80,7 +79,7 @@ class WorkspaceRequest:
         other_arm (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
     """
 
-    arm: ArmSelection | Unset = UNSET
+    arm: WorkspaceRequestArm | Unset = UNSET
     frame: FrameName | Unset = UNSET
     model: ModelName | Unset = UNSET
     angle_unit: AngleUnit | Unset = UNSET
@@ -338,11 +337,11 @@ class WorkspaceRequest:
 
         d = dict(src_dict)
         _arm = d.pop("arm", UNSET)
-        arm: ArmSelection | Unset
+        arm: WorkspaceRequestArm | Unset
         if isinstance(_arm, Unset):
             arm = UNSET
         else:
-            arm = ArmSelection(_arm)
+            arm = WorkspaceRequestArm(_arm)
 
         _frame = d.pop("frame", UNSET)
         frame: FrameName | Unset
