@@ -36,7 +36,10 @@ start() {
   exit 1
 }
 
-common=(--checks all --exclude-checks positive_data_acceptance --workers 2 --request-timeout 30
+# One worker: with two, hypothesis describes filter lambdas by `ast.parse` in two threads at once,
+# which CPython 3.11 can fail with "AST constructor recursion depth mismatch" (a runtime error of
+# the tool, not a finding).
+common=(--checks all --exclude-checks positive_data_acceptance --workers 1 --request-timeout 30
         --phases examples,coverage,fuzzing)
 
 echo "== schemathesis 1/2: no token, $EXAMPLES examples per operation"
