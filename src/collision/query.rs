@@ -239,9 +239,8 @@ pub struct Scratch {
     sphere_center: Vec<[f64; 3]>,
     /// Per link: its group ([`link_groups`]).
     group_of: Vec<u8>,
-    /// Per group: a ball holding its links' balls, centre in their body frame, radius \[m\], and
-    /// a link of the group ...
-    group_local: Vec<([f64; 3], f64, usize)>,
+    /// Per group: a ball holding its links' balls, centre in their body frame and radius \[m\] ...
+    group_local: Vec<([f64; 3], f64)>,
     /// ... and its centre in the base frame for the current configuration \[m\].
     group_center: Vec<[f64; 3]>,
     /// Per arm and joint: the group of the links that joint moves (`u8::MAX`: none).
@@ -307,7 +306,7 @@ impl Scratch {
                         ((e[0] - c[0]).powi(2) + (e[1] - c[1]).powi(2) + (e[2] - c[2]).powi(2)).sqrt() + r
                     })
                     .fold(0.0, f64::max);
-                (c, r, members[0])
+                (c, r)
             })
             .collect();
         self.group_center = self.group_local.iter().map(|g| g.0).collect();
@@ -416,6 +415,21 @@ fn link_groups(m: &CollisionModel) -> (Vec<u8>, usize) {
         })
         .collect();
     (group, next as usize)
+}
+
+/// A point given in frame `x`'s coordinates, in the base frame \[m\].
+#[inline(always)]
+fn point_in_base(x: &Se3, c: &[f64; 3]) -> [f64; 3] {
+    std::array::from_fn(|i| {
+        x.rotation[(i, 0)] * c[0] + x.rotation[(i, 1)] * c[1] + x.rotation[(i, 2)] * c[2] + x.translation[i]
+    })
+}
+
+/// Whether two balls (centres, radii \[m\]) are farther apart than `reach`.
+#[inline(always)]
+fn balls_apart(ca: &[f64; 3], ra: f64, cb: &[f64; 3], rb: f64, reach: f64) -> bool {
+    let within = ra + rb + reach;
+    (ca[0] - cb[0]).powi(2) + (ca[1] - cb[1]).powi(2) + (ca[2] - cb[2]).powi(2) > within * within
 }
 
 #[inline(always)]
@@ -602,13 +616,7 @@ impl<'m> Scene<'m> {
                     s.placed[i] = Placed::place(&x_base_head, &m.shapes[i]);
                 }
                 s.refresh_link_box(l, link.shapes.clone());
-                let c = s.sphere_local[l].0;
-                s.sphere_center[l] = std::array::from_fn(|i| {
-                    x_base_head.rotation[(i, 0)] * c[0]
-                        + x_base_head.rotation[(i, 1)] * c[1]
-                        + x_base_head.rotation[(i, 2)] * c[2]
-                        + x_base_head.translation[i]
-                });
+                s.sphere_center[l] = point_in_base(&x_base_head, &s.sphere_local[l].0);
                 // A head link is a group of its own: the group's ball is the link's.
                 s.group_center[s.group_of[l] as usize] = s.sphere_center[l];
             }
@@ -628,26 +636,13 @@ impl<'m> Scene<'m> {
         for (k, x) in frames.x_base_joint.iter().enumerate() {
             let g = s.arm_groups[side as usize][k];
             if g != u8::MAX {
-                let c = s.group_local[g as usize].0;
-                s.group_center[g as usize] = std::array::from_fn(|i| {
-                    x.rotation[(i, 0)] * c[0]
-                        + x.rotation[(i, 1)] * c[1]
-                        + x.rotation[(i, 2)] * c[2]
-                        + x.translation[i]
-                });
+                s.group_center[g as usize] = point_in_base(x, &s.group_local[g as usize].0);
             }
         }
         for &l in &m.arm_links[side as usize] {
             let l = l as usize;
             let Body::Arm(_, k) = m.links[l].body else { continue };
-            let x = &frames.x_base_joint[k];
-            let c = s.sphere_local[l].0;
-            s.sphere_center[l] = std::array::from_fn(|i| {
-                x.rotation[(i, 0)] * c[0]
-                    + x.rotation[(i, 1)] * c[1]
-                    + x.rotation[(i, 2)] * c[2]
-                    + x.translation[i]
-            });
+            s.sphere_center[l] = point_in_base(&frames.x_base_joint[k], &s.sphere_local[l].0);
             s.link_placed[l] = false;
         }
         if s.attached.len() != self.attached.len() {
@@ -741,9 +736,7 @@ impl<'m> Scene<'m> {
         let (a, b) = m.pairs[k as usize];
         let (a, b) = (a as usize, b as usize);
         let (ca, cb) = (&s.sphere_center[a], &s.sphere_center[b]);
-        let within = s.sphere_local[a].1 + s.sphere_local[b].1 + v.reach(margin);
-        let d2 = (ca[0] - cb[0]).powi(2) + (ca[1] - cb[1]).powi(2) + (ca[2] - cb[2]).powi(2);
-        if d2 > within * within {
+        if balls_apart(ca, s.sphere_local[a].1, cb, s.sphere_local[b].1, v.reach(margin)) {
             return false;
         }
         s.ensure_link(m, a);
@@ -783,27 +776,23 @@ impl<'m> Scene<'m> {
                 return true;
             }
         }
-        {
-            // Block by block: the pairs of two link groups are skipped together when the groups'
-            // balls are out of reach (two arms' wrist groups: 49 link pairs, one test).
-            let mut start = 0;
-            for &(ga, gb, end) in &self.pair_blocks {
-                let (ga, gb) = (ga as usize, gb as usize);
-                let (ca, cb) = (&s.group_center[ga], &s.group_center[gb]);
-                let within = s.group_local[ga].1 + s.group_local[gb].1 + v.reach(margin);
-                let d2 = (ca[0] - cb[0]).powi(2) + (ca[1] - cb[1]).powi(2) + (ca[2] - cb[2]).powi(2);
-                let block = start as usize..end as usize;
-                start = end;
-                if d2 > within * within {
+        // Block by block: the pairs of two link groups are skipped together when the groups'
+        // balls are out of reach (two arms' wrist groups: 49 link pairs, one test).
+        let mut start = 0;
+        for &(ga, gb, end) in &self.pair_blocks {
+            let (ga, gb) = (ga as usize, gb as usize);
+            let block = start as usize..end as usize;
+            start = end;
+            let (ca, cb) = (&s.group_center[ga], &s.group_center[gb]);
+            if balls_apart(ca, s.group_local[ga].1, cb, s.group_local[gb].1, v.reach(margin)) {
+                continue;
+            }
+            for &k in &self.pair_order[block] {
+                if V::FIRST_CONTACT && self.in_hit_prefix[k as usize] {
                     continue;
                 }
-                for &k in &self.pair_order[block] {
-                    if V::FIRST_CONTACT && self.in_hit_prefix[k as usize] {
-                        continue;
-                    }
-                    if self.link_pair(s, v, k, margin) {
-                        return true;
-                    }
+                if self.link_pair(s, v, k, margin) {
+                    return true;
                 }
             }
         }
