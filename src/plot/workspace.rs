@@ -138,15 +138,15 @@ fn check_size(width: u32, height: u32) -> Result<(), PlotError> {
 pub fn render_svg(fig: &WorkspaceFigure, width: u32, height: u32) -> Result<String, PlotError> {
     check_size(width, height)?;
     ensure_font()?;
+    let rows = rows(fig.workspace)?;
     let mut svg = String::new();
     let crops;
     {
         let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
-        crops = draw(&root, fig, Heat::Placeholder)?;
+        crops = draw(&root, fig, &rows, Heat::Placeholder)?;
         root.present().map_err(draw_error)?;
     }
     // Each panel's density map goes in as one embedded PNG image where its placeholder is.
-    let rows = rows(fig.workspace)?;
     let max = max_count(rows.iter().flat_map(|r| &r.projections));
     let panels = rows.iter().flat_map(|r| &r.projections);
     for (i, (crop, p)) in crops.iter().zip(panels).enumerate() {
@@ -230,10 +230,11 @@ fn base64(bytes: &[u8]) -> String {
 pub fn render_png(fig: &WorkspaceFigure, width: u32, height: u32) -> Result<Vec<u8>, PlotError> {
     check_size(width, height)?;
     ensure_font()?;
+    let rows = rows(fig.workspace)?;
     let mut rgb = vec![0u8; width as usize * height as usize * 3];
     {
         let root = BitMapBackend::with_buffer(&mut rgb, (width, height)).into_drawing_area();
-        draw(&root, fig, Heat::Cells)?;
+        draw(&root, fig, &rows, Heat::Cells)?;
         root.present().map_err(draw_error)?;
     }
     encode_png(&rgb, width, height, png::ColorType::Rgb)
@@ -425,14 +426,14 @@ fn no_projections() -> PlotError {
 const AXIS_NAMES: [&str; 3] = ["x", "y", "z"];
 const PANEL_NAMES: [&str; 3] = ["top view", "front view", "side view"];
 
-/// Draws the figure; returns each panel's crop of its projection, row by row.
+/// Draws the figure's `rows` ([`rows`]); returns each panel's crop of its projection, row by row.
 fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     fig: &WorkspaceFigure,
+    rows: &[Row],
     heat: Heat,
 ) -> Result<Vec<Option<Crop>>, PlotError> {
     let ws = fig.workspace;
-    let rows = rows(ws)?;
     let max = max_count(rows.iter().flat_map(|r| &r.projections));
     let bin = rows[0].projections[0].bin;
     let (width, height) = root.dim_in_pixel();
