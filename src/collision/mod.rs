@@ -43,6 +43,7 @@
 
 pub mod batch;
 pub mod bvh;
+pub mod epa;
 pub mod grid;
 pub mod ik;
 pub mod mesh;

@@ -7,8 +7,8 @@
 //! (distance, or proximity within the margin) and EPA (penetration depth), with the simplex and
 //! the EPA buffers kept in [`NarrowScratch`] so that nothing is allocated per call once warm.
 
+use super::epa::Epa;
 use parry3d_f64::math::{Pose, Vector};
-use parry3d_f64::query::epa::EPA;
 use parry3d_f64::query::gjk::{self, CsoPoint, GJKResult, VoronoiSimplex};
 
 use super::bvh::Bvh;
@@ -268,7 +268,7 @@ impl SolidMesh {
 #[derive(Default)]
 pub struct NarrowScratch {
     simplex: VoronoiSimplex,
-    epa: EPA,
+    epa: Epa,
     /// Triangles a shape overlaps, with their depth bounds (the depth query's buffer).
     candidates: Vec<(f64, f64, u32)>,
     /// GJK calls made (for tests and benchmarks).
