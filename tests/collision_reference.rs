@@ -476,7 +476,7 @@ fn a_mesh_contact_depth_is_the_deepest_inner_ball_by_brute_force() {
             .map(|k| p.inner_r - phi(&(a + (b - a) * (k as f64 / 2000.0))))
             .fold(f64::NEG_INFINITY, f64::max);
         assert!(brute > 0.0, "case {i}: in contact");
-        assert!((-w.distance - brute).abs() < 5e-4, "case {i}: depth {} brute force {brute}", -w.distance);
+        assert!((-w.distance - brute).abs() < 1e-4, "case {i}: depth {} brute force {brute}", -w.distance);
         // A mesh without a stored grid (another URDF's) has the same depth.
         let plain = solid_without_grid.deepest_ball(&p).expect("in contact without the grid too");
         assert!((plain.distance - w.distance).abs() < 1e-9, "case {i}: {plain:?} without the grid, {w:?}");

@@ -165,7 +165,7 @@ impl SolidMesh {
     /// balls, so this depth is a lower bound of the shape's penetration depth. The axis is sampled
     /// at most [`grid::SPACING`] apart (with a distance grid, samples whose bounds cannot beat the
     /// best are skipped; without one, a mesh from another URDF, every sample is computed), and a
-    /// golden-section search refines the best one between its neighbours.
+    /// bisection on the slope of `r − φ` refines the best one between its neighbours.
     pub fn deepest_ball(&self, pa: &Placed) -> Option<Witness> {
         if pa.inner_r < 0.0 {
             return None;
@@ -198,35 +198,31 @@ impl SolidMesh {
                 best = Some((r - phi, t, q));
             }
         }
+        /// Halvings of the bracket (two sample steps, at most 2 cm): to 0.3 mm.
+        const BISECTIONS: usize = 6;
         let (mut depth, t_best, mut q) = best?;
         let mut t_at = t_best;
-        if steps > 1 || len > 0.0 {
-            // Golden-section search for the largest r − φ between the neighbouring samples.
+        if len > 0.0 {
+            // Bisection on the slope of r − φ between the neighbouring samples: φ's gradient
+            // at `y` is the unit vector from the nearest surface point `q` (away from the
+            // surface outside, toward it inside), so the sign of its component along the axis
+            // says on which side of `y` the largest r − φ lies. At a kink of φ (a point as near
+            // two faces), the side changes there, and the bisection closes on it.
             let h = 1.0 / steps as f64;
             let (mut lo, mut hi) = ((t_best - h).max(0.0), (t_best + h).min(1.0));
-            const G: f64 = 0.618_033_988_749_894_8;
-            let eval = |t: f64| {
-                let (phi, q) = self.point_signed_distance(&at(t));
-                (r - phi, q)
-            };
-            let (mut x1, mut x2) = (hi - G * (hi - lo), lo + G * (hi - lo));
-            let (mut f1, mut f2) = (eval(x1), eval(x2));
-            for _ in 0..8 {
-                if f1.0 >= f2.0 {
-                    hi = x2;
-                    (x2, f2) = (x1, f1);
-                    x1 = hi - G * (hi - lo);
-                    f1 = eval(x1);
-                } else {
-                    lo = x1;
-                    (x1, f1) = (x2, f2);
-                    x2 = lo + G * (hi - lo);
-                    f2 = eval(x2);
+            for _ in 0..BISECTIONS {
+                let t = 0.5 * (lo + hi);
+                let y = at(t);
+                let (phi, qt) = self.point_signed_distance(&y);
+                if r - phi > depth {
+                    (depth, q, t_at) = (r - phi, qt, t);
                 }
-            }
-            for (t, f) in [(x1, f1), (x2, f2)] {
-                if f.0 > depth {
-                    (depth, q, t_at) = (f.0, f.1, t);
+                // dφ/dt = sign(φ) (y − q)·d / |y − q|; r − φ rises where it is negative.
+                let slope = dot(&sub(&y, &qt), &d) * phi.signum();
+                if slope < 0.0 {
+                    lo = t;
+                } else {
+                    hi = t;
                 }
             }
         }
