@@ -135,6 +135,17 @@ impl SolidMesh {
         dot(&w, &w).sqrt() - r - pa.outer_r
     }
 
+    /// A lower bound of the distance between triangle `t` and a shape \[m\], tighter than
+    /// [`SolidMesh::triangle_gap`] where the outer capsule is loose (a cylinder's ends, which the
+    /// capsule overshoots by the radius; a box): the exact distance from the shape to the
+    /// triangle's centroid, less the triangle's ball radius. `-∞` for a convex piece.
+    #[inline]
+    fn triangle_shape_gap(&self, t: usize, shape: &Shape, pa: &Placed) -> f64 {
+        let (c, r) = &self.balls[t];
+        let local = pa.dir_to_local(&sub(c, &pa.p_base_shape));
+        point_signed_distance(shape, &local).map_or(f64::NEG_INFINITY, |(d, _, _)| d - r)
+    }
+
     /// The signed distance of a base-frame point to the solid (negative inside) and the nearest
     /// surface point \[m\]: the nearest triangle by the mesh's tree; the side from the distance
     /// grid where its bounds tell, else from [`SolidMesh::contains`].
@@ -459,22 +470,51 @@ fn sphere_vs(a: &Shape, pa: &Placed, b: &Shape, pb: &Placed) -> Option<Witness> 
     Some(Witness { distance: d - radius, point_a, point_b })
 }
 
-/// GJK between a base-frame triangle and a shape at `pose` (shape frame in the base frame):
-/// [`GJKResult::NoIntersection`] as soon as the pair is proven farther than `max_dist`; with
-/// `exact`, the closest points (base frame, triangle first) of a pair within it.
+/// A mesh triangle in a placed shape's frame, for GJK and EPA against the shape with the
+/// identity between the two: each support point then costs no rotation.
+struct LocalTriangle(Triangle);
+
+impl LocalTriangle {
+    /// Triangle `tri` (base frame) in the frame of the shape placed at `pa`.
+    #[inline]
+    fn new(tri: &Triangle, pa: &Placed) -> LocalTriangle {
+        let local = |v: Vector| {
+            let l = pa.dir_to_local(&sub(&[v.x, v.y, v.z], &pa.p_base_shape));
+            Vector::new(l[0], l[1], l[2])
+        };
+        LocalTriangle(Triangle::new(local(tri.a), local(tri.b), local(tri.c)))
+    }
+}
+
+impl parry3d_f64::shape::SupportMap for LocalTriangle {
+    #[inline]
+    fn local_support_point(&self, dir: Vector) -> Vector {
+        self.0.local_support_point(dir)
+    }
+
+    /// Only ever used with the identity pose (see [`LocalTriangle`]): the transform is skipped.
+    #[inline]
+    fn support_point(&self, _identity: &Pose, dir: Vector) -> Vector {
+        self.0.local_support_point(dir)
+    }
+}
+
+/// GJK between a shape (first) and a triangle in its frame (second), the identity between
+/// them: [`GJKResult::NoIntersection`] as soon as the pair is proven farther than `max_dist`;
+/// with `exact`, the closest points (shape frame, shape first) of a pair within it. The simplex
+/// is left in the shape frame, for [`Epa`] on the same pair.
 #[inline]
 fn triangle_gjk(
     simplex: &mut VoronoiSimplex,
-    tri: &Triangle,
+    tri: &LocalTriangle,
     shape: &Shape,
-    pose: &Pose,
     max_dist: f64,
     exact: bool,
 ) -> GJKResult {
-    let centroid = (tri.a + tri.b + tri.c) / 3.0;
-    let dir = (pose.translation - centroid).try_normalize().unwrap_or(Vector::X);
-    simplex.reset(CsoPoint::from_shapes(pose, tri, shape, dir));
-    gjk::closest_points(pose, tri, shape, max_dist, exact, simplex)
+    let t = &tri.0;
+    let dir = ((t.a + t.b + t.c) / 3.0).try_normalize().unwrap_or(Vector::X);
+    simplex.reset(CsoPoint::from_shapes(&Pose::IDENTITY, shape, tri, dir));
+    gjk::closest_points(&Pose::IDENTITY, shape, tri, max_dist, exact, simplex)
 }
 
 impl NarrowScratch {
@@ -493,14 +533,15 @@ impl NarrowScratch {
             }
         }
         self.gjk_calls += 1;
-        let pose = pa.pose();
         let simplex = &mut self.simplex;
         let touches = m.tree.query(&pa.aabb_min, &pa.aabb_max, margin, |t| {
-            m.triangle_gap(t as usize, pa) <= margin.max(0.0)
-                && !matches!(
-                    triangle_gjk(simplex, &m.triangles[t as usize], &a.shape, &pose, margin.max(0.0), false),
+            m.triangle_gap(t as usize, pa) <= margin.max(0.0) && {
+                let tri = LocalTriangle::new(&m.triangles[t as usize], pa);
+                !matches!(
+                    triangle_gjk(simplex, &tri, &a.shape, margin.max(0.0), false),
                     GJKResult::NoIntersection(_)
                 )
+            }
         });
         touches || m.inside(centre)
     }
@@ -529,24 +570,24 @@ impl NarrowScratch {
             return far;
         }
         self.gjk_calls += 1;
-        let pose = pa.pose();
         let v = |p: Vector| [p.x, p.y, p.z];
         let nearest = |simplex: &mut VoronoiSimplex, cutoff: f64| {
             let mut best: Option<(f64, Vector, Vector)> = None;
             let mut touched = false;
             m.tree.nearest(&pa.aabb_min, &pa.aabb_max, cutoff, |t, c| {
-                if m.triangle_gap(t as usize, pa) > c {
+                if m.triangle_gap(t as usize, pa) > c || m.triangle_shape_gap(t as usize, &a.shape, pa) > c {
                     return c;
                 }
-                match triangle_gjk(simplex, &m.triangles[t as usize], &a.shape, &pose, c, true) {
-                    GJKResult::ClosestPoints(p1, p2, _) => {
-                        let d = (p2 - p1).length();
+                let tri = LocalTriangle::new(&m.triangles[t as usize], pa);
+                match triangle_gjk(simplex, &tri, &a.shape, c, true) {
+                    GJKResult::ClosestPoints(on_shape, on_tri, _) => {
+                        let d = (on_tri - on_shape).length();
                         if d <= 0.0 {
                             touched = true;
                             return -1.0;
                         }
                         if d < c || best.is_none() && d <= c {
-                            best = Some((d, p1, p2));
+                            best = Some((d, pa.to_base(&v(on_tri)).into(), pa.to_base(&v(on_shape)).into()));
                             return d;
                         }
                         c
@@ -585,7 +626,7 @@ impl NarrowScratch {
             nearest(&mut self.simplex, cutoff.max(0.0))
         };
         if touched {
-            if let Some(w) = m.deepest_ball(pa).or_else(|| self.mesh_contact(a, pa, &pose, m)) {
+            if let Some(w) = m.deepest_ball(pa).or_else(|| self.mesh_contact(a, pa, m)) {
                 return w;
             }
             if !proven {
@@ -612,7 +653,7 @@ impl NarrowScratch {
     /// `point_b` on the mesh; distance ≤ 0): EPA on each overlapping triangle, deepest bound
     /// first, skipping the triangles whose depth bound ([`SolidMesh::depth_bound`]) cannot beat
     /// the deepest found.
-    fn mesh_contact(&mut self, a: &ShapeInFrame, pa: &Placed, pose: &Pose, m: &SolidMesh) -> Option<Witness> {
+    fn mesh_contact(&mut self, a: &ShapeInFrame, pa: &Placed, m: &SolidMesh) -> Option<Witness> {
         let v = |p: Vector| [p.x, p.y, p.z];
         let mut candidates = std::mem::take(&mut self.candidates);
         candidates.clear();
@@ -624,14 +665,19 @@ impl NarrowScratch {
                 if m.triangle_gap(t as usize, pa) > 0.0 {
                     return false;
                 }
-                match triangle_gjk(simplex, &m.triangles[t as usize], &a.shape, pose, 0.0, true) {
+                let tri = LocalTriangle::new(&m.triangles[t as usize], pa);
+                match triangle_gjk(simplex, &tri, &a.shape, 0.0, true) {
                     GJKResult::Intersection => {
                         let (lo, hi) = m.depth_bounds(t as usize, &a.shape, pa);
                         deepest_lower = deepest_lower.max(lo);
                         candidates.push((hi, lo, t));
                     }
-                    GJKResult::ClosestPoints(p1, p2, _) if best.is_none() => {
-                        best = Some(Witness { distance: 0.0, point_a: v(p2), point_b: v(p1) });
+                    GJKResult::ClosestPoints(on_shape, on_tri, _) if best.is_none() => {
+                        best = Some(Witness {
+                            distance: 0.0,
+                            point_a: pa.to_base(&v(on_shape)),
+                            point_b: pa.to_base(&v(on_tri)),
+                        });
                     }
                     _ => {}
                 }
@@ -647,17 +693,21 @@ impl NarrowScratch {
             if best.is_some_and(|b| upper <= -b.distance) {
                 continue;
             }
-            let tri = &m.triangles[t as usize];
-            if !matches!(
-                triangle_gjk(&mut self.simplex, tri, &a.shape, pose, 0.0, true),
-                GJKResult::Intersection
-            ) {
+            let tri = LocalTriangle::new(&m.triangles[t as usize], pa);
+            if !matches!(triangle_gjk(&mut self.simplex, &tri, &a.shape, 0.0, true), GJKResult::Intersection)
+            {
                 continue;
             }
-            if let Some((p1, p2, n)) = self.epa.closest_points(pose, tri, &a.shape, &self.simplex) {
-                let dist = (p2 - p1).dot(n).min(0.0);
+            if let Some((on_shape, on_tri, n)) =
+                self.epa.closest_points(&Pose::IDENTITY, &a.shape, &tri, &self.simplex)
+            {
+                let dist = -(on_shape - on_tri).dot(n).max(0.0);
                 if best.is_none_or(|b| dist < b.distance) {
-                    best = Some(Witness { distance: dist, point_a: v(p2), point_b: v(p1) });
+                    best = Some(Witness {
+                        distance: dist,
+                        point_a: pa.to_base(&v(on_shape)),
+                        point_b: pa.to_base(&v(on_tri)),
+                    });
                 }
             }
         }
