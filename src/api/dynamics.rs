@@ -445,6 +445,10 @@ fn solve(
     })
 }
 
+/// The common options this endpoint reads (one arm, the URDF's inertias (no `model`), no `tool`): its validation checks them, and the
+/// OpenAPI document's `arm` values follow.
+pub(crate) const TAKES: Takes = Takes { both_arms: false, model: false, tool: false };
+
 super::endpoint::post_handler! {
     /// Inverse and forward dynamics.
     ///
@@ -481,8 +485,7 @@ impl Endpoint for DynamicsOp {
         _accept: Option<&str>,
     ) -> Result<DynamicsProblems, ApiError> {
         let mut errors = Errors::default();
-        let c: Common =
-            req.common.validate(Takes { both_arms: false, model: false, tool: false }, &mut errors);
+        let c: Common = req.common.validate(TAKES, &mut errors);
         let arm = state.robot.arm(c.side());
         let inc = term_set(&req.include);
         // One problem or a batch; a batch carries its vectors in its items.

@@ -272,6 +272,10 @@ pub enum IkAnswer {
     Both(Box<super::ik_both::IkBothResponse>),
 }
 
+/// The common options this endpoint reads (both arms too): its validation checks them, and the
+/// OpenAPI document's `arm` values follow.
+pub(crate) const TAKES: Takes = Takes { both_arms: true, ..Takes::ONE_ARM };
+
 super::endpoint::post_handler! {
     /// Inverse kinematics.
     ///
@@ -333,7 +337,7 @@ impl Endpoint for Ik {
 
     fn validate(mut req: IkRequest, state: &AppState, _accept: Option<&str>) -> Result<IkProblems, ApiError> {
         let mut errors = Errors::default();
-        let c = req.common.validate(Takes { both_arms: true, ..Takes::ONE_ARM }, &mut errors);
+        let c = req.common.validate(TAKES, &mut errors);
         if c.both && (req.other_arm.is_some() || !req.world.attached.is_empty()) {
             let at = if req.other_arm.is_some() { "/other_arm" } else { "/attached" };
             errors

@@ -140,6 +140,10 @@ pub(crate) fn svd_succeeded<T>(results: Option<T>) -> Result<T, ApiError> {
     })
 }
 
+/// The common options this endpoint reads (one arm): its validation checks them, and the
+/// OpenAPI document's `arm` values follow.
+pub(crate) const TAKES: Takes = Takes::ONE_ARM;
+
 super::endpoint::post_handler! {
     /// The geometric Jacobian.
     ///
@@ -176,7 +180,7 @@ impl Endpoint for JacobianOp {
         _accept: Option<&str>,
     ) -> Result<JacobianProblems, ApiError> {
         let mut errors = Errors::default();
-        let common = req.common.validate(Takes::ONE_ARM, &mut errors);
+        let common = req.common.validate(TAKES, &mut errors);
         let problems =
             Problems::select(req.joints, req.configurations, Names::JOINTS, state.limits.max_batch)?;
         let threshold = bounded_or_default(

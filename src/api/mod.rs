@@ -195,7 +195,22 @@ fn routes() -> (Router<AppState>, utoipa::openapi::OpenApi) {
     let components = doc.components.get_or_insert_with(Default::default);
     wire::pose::document(components);
     wire::envelope::document(components);
-    wire::options::document(components);
+    {
+        use utoipa::ToSchema;
+        wire::options::document(
+            components,
+            &[
+                (fk::FkRequest::name(), fk::TAKES),
+                (ik::IkRequest::name(), ik::TAKES),
+                (jacobian::JacobianRequest::name(), jacobian::TAKES),
+                (velocity::VelocityRequest::name(), velocity::TAKES),
+                (dynamics::DynamicsRequest::name(), dynamics::TAKES),
+                (workspace::WorkspaceRequest::name(), workspace::TAKES),
+                (trajectory::TrajectoryRequest::name(), trajectory::TAKES),
+                (simulate::SimulateRequest::name(), simulate::TAKES),
+            ],
+        );
+    }
     ik::document(components);
     (router, doc)
 }

@@ -264,6 +264,10 @@ pub struct SimulateResponse {
     pub collision_free: Option<bool>,
 }
 
+/// The common options this endpoint reads (one arm): its validation checks them, and the
+/// OpenAPI document's `arm` values follow.
+pub(crate) const TAKES: Takes = Takes::ONE_ARM;
+
 super::endpoint::post_handler! {
     /// Simulates the arm.
     ///
@@ -316,7 +320,7 @@ impl Endpoint for SimulateOp {
     ) -> Result<SimulateJob, ApiError> {
         let format = choose(req.format, accept, JSON_OR_PICTURE)?;
         let mut errors = Errors::default();
-        let c = req.common.validate(Takes::ONE_ARM, &mut errors);
+        let c = req.common.validate(TAKES, &mut errors);
         let arm = state.robot.arm(c.side()).clone();
         let unit = c.unit;
         let tracking = matches!(req.control, ControlName::Pd | ControlName::ComputedTorque);

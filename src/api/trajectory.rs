@@ -874,6 +874,10 @@ pub fn to_unit(values: &[JointVector], unit: AngleUnit) -> Vec<JointVector> {
     values.iter().map(|v| v.map(|x| unit.from_rad(x))).collect()
 }
 
+/// The common options this endpoint reads (both arms too): its validation checks them, and the
+/// OpenAPI document's `arm` values follow.
+pub(crate) const TAKES: Takes = Takes { both_arms: true, ..Takes::ONE_ARM };
+
 super::endpoint::post_handler! {
     /// A time-scaled trajectory through waypoints.
     ///
@@ -1085,7 +1089,7 @@ impl Endpoint for TrajectoryOp {
     ) -> Result<TrajectoryValid, ApiError> {
         let format = choose(req.format, accept, JSON_PICTURE_OR_CSV)?;
         let mut errors = Errors::default();
-        let c = req.common.validate(Takes { both_arms: true, ..Takes::ONE_ARM }, &mut errors);
+        let c = req.common.validate(TAKES, &mut errors);
         if c.both {
             // Smoothing is for one arm (not yet for both as one path).
             if req.jerk_limit.is_some() {

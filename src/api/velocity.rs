@@ -408,6 +408,10 @@ fn parse_item_into(
     Some((q?, problem))
 }
 
+/// The common options this endpoint reads (one arm): its validation checks them, and the
+/// OpenAPI document's `arm` values follow.
+pub(crate) const TAKES: Takes = Takes::ONE_ARM;
+
 super::endpoint::post_handler! {
     /// Velocity kinematics.
     ///
@@ -449,7 +453,7 @@ impl Endpoint for VelocityOp {
         _accept: Option<&str>,
     ) -> Result<VelocityProblems, ApiError> {
         let mut errors = Errors::default();
-        let common = req.common.validate(Takes::ONE_ARM, &mut errors);
+        let common = req.common.validate(TAKES, &mut errors);
         let single_given = req.joints.is_some() || req.joint_velocities.is_some() || req.twist.is_some();
         let single = single_given.then_some(RawItem {
             joints: req.joints,

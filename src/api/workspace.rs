@@ -586,6 +586,10 @@ fn run_job(job: Job) -> Result<WorkspaceAnswer, WorkspaceError> {
     })))
 }
 
+/// The common options this endpoint reads (one arm): its validation checks them, and the
+/// OpenAPI document's `arm` values follow.
+pub(crate) const TAKES: Takes = Takes::ONE_ARM;
+
 super::endpoint::post_handler! {
     /// Samples the reachable workspace.
     ///
@@ -615,7 +619,7 @@ impl Endpoint for WorkspaceOp {
         let started = Instant::now();
         let format = choose(req.format, accept, JSON_OR_PICTURE)?;
         let mut errors = Errors::default();
-        let c = req.common.validate(Takes::ONE_ARM, &mut errors);
+        let c = req.common.validate(TAKES, &mut errors);
         let arm = state.robot.arm(c.side());
 
         let samples = match &req.samples {

@@ -56,13 +56,15 @@ pub enum ArmSelection {
     Both,
 }
 
-/// Adds to the document what the shared [`CommonOptions`] cannot say per endpoint: the
-/// endpoints that compute one arm take `arm` `left` or `right` only ([`Takes::both_arms`]).
-pub(crate) fn document(components: &mut utoipa::openapi::Components) {
+/// Adds to the document what the shared [`CommonOptions`] cannot say per endpoint: a request
+/// (by schema name) of an endpoint that computes one arm ([`Takes::both_arms`] false) takes
+/// `arm` `left` or `right` only.
+pub(crate) fn document(
+    components: &mut utoipa::openapi::Components,
+    endpoints: &[(std::borrow::Cow<'_, str>, Takes)],
+) {
     use super::schema::{property, string_enum, with_all_of};
-    for name in
-        ["JacobianRequest", "VelocityRequest", "DynamicsRequest", "WorkspaceRequest", "SimulateRequest"]
-    {
+    for (name, _) in endpoints.iter().filter(|(_, t)| !t.both_arms) {
         let one_arm =
             string_enum(&["left", "right"], "This endpoint computes one arm: `left` (default) or `right`.");
         with_all_of(components, name, property("arm", one_arm));
