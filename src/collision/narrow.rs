@@ -4,14 +4,15 @@
 //! cannot be within the margin; (2) the inner capsules' distance, an upper bound, accepts a pair
 //! that must be; (3) a sphere against a cylinder, capsule, box or sphere is solved in closed form
 //! (the point's exact distance to the other shape); (4) anything else goes to `parry3d`'s GJK
-//! (distance, or proximity within the margin) and EPA (penetration depth), with the simplex and
-//! the EPA buffers kept in [`NarrowScratch`] so that nothing is allocated per call once warm.
+//! (distance, or proximity within the margin) and our EPA ([`super::epa`], penetration depth),
+//! with the simplex and the EPA buffers kept in [`NarrowScratch`] so that nothing is allocated
+//! per call once warm.
 
-use super::epa::Epa;
 use parry3d_f64::math::{Pose, Vector};
 use parry3d_f64::query::gjk::{self, CsoPoint, GJKResult, VoronoiSimplex};
 
 use super::bvh::Bvh;
+use super::epa::Epa;
 use super::grid::DistanceGrid;
 use super::shape::{Placed, Shape, ShapeInFrame};
 use parry3d_f64::shape::{TriMesh, Triangle};
