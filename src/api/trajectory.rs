@@ -34,13 +34,14 @@ use crate::math::{Mat3, Se3, Vec3};
 use crate::model::{Arm, Chain, JOINT_NAMES, JointVector, N_JOINTS};
 use crate::plot::ImageFormat;
 use crate::plot::timeseries::{Column, Figure};
-use crate::trajectory::cartesian::{self, CartesianSpec, CartesianTrajectory, StopReason};
+use crate::trajectory::cartesian::{self, CartesianSpec, StopReason};
 use crate::trajectory::effort;
 use crate::trajectory::output;
 use crate::trajectory::smoothing::{self, Smoothed};
 use crate::trajectory::time_optimal::{
-    self, Effort, LimitKind, Limits, RigidBodyPath, Settings, TimeOptimalError, TimeOptimalTrajectory,
+    self, Effort, LimitKind, Limits, RigidBodyPath, Settings, TimeOptimalError,
 };
+use crate::trajectory::timed::Timed;
 use crate::trajectory::waypoints::{Waypoint, solve_waypoints};
 use crate::trajectory::{self, PlanError, Profile, TimingLimits, Trajectory};
 
@@ -1506,78 +1507,6 @@ impl Endpoint for TrajectoryOp {
     }
 }
 
-/// A planned trajectory of any of the three kinds.
-enum Timed {
-    /// Rest-to-rest segments.
-    Segments(Trajectory),
-    /// Time-optimal along the blended path, with its waypoints as joints.
-    Optimal(TimeOptimalTrajectory<N_JOINTS>),
-    /// A Cartesian path.
-    Line(CartesianTrajectory),
-    /// Time-optimal, smoothed for a jerk limit.
-    Smoothed(Smoothed<N_JOINTS>),
-}
-
-impl Timed {
-    fn duration(&self) -> f64 {
-        match self {
-            Timed::Segments(t) => t.duration(),
-            Timed::Optimal(t) => t.duration(),
-            Timed::Line(t) => t.duration(),
-            Timed::Smoothed(t) => t.duration(),
-        }
-    }
-
-    fn sample(&self, t: f64) -> (JointVector, JointVector, JointVector) {
-        match self {
-            Timed::Segments(tr) => {
-                let s = tr.sample(t);
-                (s.q, s.v, s.a)
-            }
-            Timed::Optimal(tr) => {
-                let s = tr.sample(t);
-                (s.q, s.v, s.a)
-            }
-            Timed::Line(tr) => {
-                let s = tr.sample(t);
-                (s.q, s.v, s.a)
-            }
-            Timed::Smoothed(tr) => {
-                let s = tr.sample(t);
-                (s.q, s.v, s.a)
-            }
-        }
-    }
-
-    fn waypoint_times(&self) -> Vec<f64> {
-        match self {
-            Timed::Segments(t) => t.waypoint_times(),
-            Timed::Optimal(t) => t.waypoint_times(),
-            Timed::Line(t) => t.waypoint_times(),
-            Timed::Smoothed(t) => t.waypoint_times(),
-        }
-    }
-
-    fn waypoints(&self) -> Vec<JointVector> {
-        match self {
-            Timed::Segments(t) => t.waypoints.clone(),
-            Timed::Optimal(t) => t.path.waypoints.clone(),
-            Timed::Line(t) => t.waypoint_samples.iter().map(|&i| t.q[i]).collect(),
-            Timed::Smoothed(t) => t.base.path.waypoints.clone(),
-        }
-    }
-
-    /// The polyline segment (waypoint `i` to `i + 1`) at `t` \[s\].
-    fn segment_at(&self, t: f64) -> usize {
-        match self {
-            Timed::Segments(tr) => tr.segments.partition_point(|s| s.t0 <= t).saturating_sub(1),
-            Timed::Optimal(tr) => tr.segment_at(t),
-            Timed::Smoothed(tr) => tr.segment_at(t),
-            Timed::Line(tr) => tr.waypoint_times().partition_point(|w| *w <= t).saturating_sub(1),
-        }
-    }
-}
-
 /// The collision check of a planned trajectory, or the 422 of `on_collision: reject`. A
 /// Cartesian path was checked chord by chord while it was planned (`stop_pair`: the pair that
 /// stopped it); any other motion is checked at its own joint-speed bound (the closed-form peaks
@@ -1614,14 +1543,7 @@ fn check_collisions(
             first_segment: None,
         });
     }
-    let speed: JointVector = match timed {
-        Timed::Segments(tr) => tr.peaks().0,
-        Timed::Optimal(tr) | Timed::Smoothed(Smoothed { base: tr, .. }) => {
-            let bound = tr.joint_speed_bound();
-            std::array::from_fn(|k| bound[k].min(1.01 * limits.velocity[k]))
-        }
-        Timed::Line(_) => std::array::from_fn(|k| 1.01 * limits.velocity[k]),
-    };
+    let speed = timed.joint_speed_bound(&limits.velocity);
     if !speed.iter().all(|v| v.is_finite()) {
         return Err(ApiError::invalid_field(
             "/check_collisions",

@@ -24,6 +24,7 @@
 //! | [`smoothing`] | jerk-limited smoothing of a time-optimal trajectory (a moving average in time) |
 //! | [`collisions`] | collision checking of timed motions and of Cartesian paths' chords (conservative advancement) |
 //! | [`cartesian`] | straight end-effector lines, tracking IK, jump detection, timing |
+//! | [`timed`] | one sampling interface over every planned kind (segments, time-optimal, smoothed, Cartesian) |
 //! | [`waypoints`] | joint or pose waypoints, the poses solved by IK from the previous one |
 //! | [`effort`] | torques along a sampled path against the effort limits |
 //! | [`output`] | ROS 1 `JointTrajectory` shape and CSV rows of sampled trajectories |
@@ -46,6 +47,7 @@ pub mod reachability;
 pub mod smoothing;
 pub mod time_optimal;
 pub mod time_scaling;
+pub mod timed;
 pub mod waypoints;
 
 pub use time_scaling::{Profile, TimeScaling};
