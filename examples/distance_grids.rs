@@ -17,7 +17,7 @@ fn main() {
         let Some(mesh) = mesh else { continue };
         let name = &model.links[l].name;
         let t = std::time::Instant::now();
-        let grid = DistanceGrid::compute(mesh);
+        let grid = DistanceGrid::compute(&mesh.trimesh, |p| mesh.contains(p));
         let path = dir.join(format!("{name}.grid"));
         let bytes = grid.to_bytes();
         std::fs::write(&path, &bytes).unwrap_or_else(|e| panic!("{}: {e}", path.display()));

@@ -16,9 +16,8 @@
 
 use parry3d_f64::math::Vector;
 use parry3d_f64::query::PointQuery;
+use parry3d_f64::shape::TriMesh;
 use rayon::prelude::*;
-
-use super::narrow::SolidMesh;
 
 /// Distance between neighbouring nodes \[m\], doubled until the grid has at most [`MAX_NODES`].
 pub const SPACING: f64 = 0.01;
@@ -62,14 +61,14 @@ const ROUNDING: f64 = 1e-6;
 
 /// FNV-1a over the triangles' vertices (base frame, the `f64` bits) and indices: a stored grid
 /// is used only for the very mesh, at the very pose, it was computed for.
-pub fn triangles_hash(mesh: &SolidMesh) -> u64 {
+pub fn triangles_hash(trimesh: &TriMesh) -> u64 {
     let mut bytes = Vec::new();
-    for v in mesh.trimesh.vertices() {
+    for v in trimesh.vertices() {
         for c in [v.x, v.y, v.z] {
             bytes.extend_from_slice(&c.to_bits().to_le_bytes());
         }
     }
-    for t in mesh.trimesh.indices() {
+    for t in trimesh.indices() {
         for i in t {
             bytes.extend_from_slice(&i.to_le_bytes());
         }
@@ -84,9 +83,9 @@ pub const EMBEDDED_GRIDS: [&[u8]; 2] = [
     include_bytes!("../../assets/baxter_description/distance_grid/pedestal.grid"),
 ];
 
-/// The stored grid of `mesh`, if one was made for it.
-pub fn stored(mesh: &SolidMesh) -> Option<DistanceGrid> {
-    let hash = triangles_hash(mesh);
+/// The stored grid of the mesh of these triangles (base frame), if one was made for it.
+pub fn stored(trimesh: &TriMesh) -> Option<DistanceGrid> {
+    let hash = triangles_hash(trimesh);
     EMBEDDED_GRIDS.iter().find_map(|bytes| {
         let header = bytes.get(..40).and_then(|h| std::str::from_utf8(h).ok()).unwrap_or("");
         header.contains(&format!("{hash:016x}")).then(|| DistanceGrid::read(bytes)).flatten()
@@ -94,11 +93,11 @@ pub fn stored(mesh: &SolidMesh) -> Option<DistanceGrid> {
 }
 
 impl DistanceGrid {
-    /// The grid of `mesh`: the exact distance to the surface and the inside test of every node
-    /// (seconds for the torso: the embedded meshes' grids are computed once and stored, see
-    /// [`stored`]).
-    pub fn compute(mesh: &SolidMesh) -> DistanceGrid {
-        let aabb = mesh.trimesh.local_aabb();
+    /// The grid of the solid bounded by `trimesh` (base frame): the exact distance to the
+    /// surface and, away from it, the solid's inside test `contains` at every node (seconds for
+    /// the torso: the embedded meshes' grids are computed once and stored, see [`stored`]).
+    pub fn compute(trimesh: &TriMesh, contains: impl Fn(&[f64; 3]) -> bool + Sync) -> DistanceGrid {
+        let aabb = trimesh.local_aabb();
         let mesh_min = [aabb.mins.x, aabb.mins.y, aabb.mins.z];
         let mesh_max = [aabb.maxs.x, aabb.maxs.y, aabb.maxs.z];
         let origin = mesh_min.map(|v| v - BAND);
@@ -125,11 +124,11 @@ impl DistanceGrid {
                     origin[2] + z as f64 * spacing,
                 ];
                 let v = Vector::new(p[0], p[1], p[2]);
-                let d = (mesh.trimesh.project_local_point(v, false).point - v).length();
+                let d = (trimesh.project_local_point(v, false).point - v).length();
                 // Near the surface the sign is not trusted (an open seam may turn a ray's parity).
                 if d <= spacing {
                     step(d) + 1
-                } else if mesh.contains(&p) {
+                } else if contains(&p) {
                     step(-d)
                 } else {
                     step(d)
@@ -137,7 +136,7 @@ impl DistanceGrid {
             })
             .collect();
         DistanceGrid {
-            hash: triangles_hash(mesh),
+            hash: triangles_hash(trimesh),
             origin,
             dims,
             spacing,
@@ -326,6 +325,7 @@ impl DistanceGrid {
 mod tests {
     use super::*;
     use crate::collision::CollisionModel;
+    use crate::collision::narrow::SolidMesh;
     use rand::{Rng, SeedableRng};
 
     /// The exact signed distance of a point: the nearest triangle, the side by the inside test.
@@ -343,7 +343,7 @@ mod tests {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
         for mesh in meshes {
             let g = mesh.grid.as_ref().expect("a stored grid for an embedded mesh");
-            assert_eq!(g.hash(), triangles_hash(mesh));
+            assert_eq!(g.hash(), triangles_hash(&mesh.trimesh));
             // Round trip of the stored format.
             let again = DistanceGrid::read(&g.to_bytes()).unwrap();
             assert_eq!((again.values.len(), again.dims, again.spacing), (g.values.len(), g.dims, g.spacing));
@@ -407,7 +407,6 @@ mod tests {
 
     #[test]
     fn another_mesh_finds_no_stored_grid_and_a_bad_file_is_refused() {
-        use parry3d_f64::shape::TriMesh;
         let v = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
         let tm = TriMesh::new(
             v.iter().map(|p| Vector::new(p[0], p[1], p[2])).collect(),
@@ -416,7 +415,7 @@ mod tests {
         .unwrap();
         let mesh = SolidMesh::new(tm);
         assert!(mesh.grid.is_none());
-        let g = DistanceGrid::compute(&mesh);
+        let g = DistanceGrid::compute(&mesh.trimesh, |p| mesh.contains(p));
         // A tetrahedron: the centroid is inside, a far corner outside.
         assert!(g.upper(&[0.2, 0.2, 0.2]).0 < 0.0 || g.upper(&[0.2, 0.2, 0.2]).1 < 0.2);
         assert!(g.lower(&[1.0, 1.0, 1.0]) > 0.3);

@@ -92,7 +92,7 @@ impl SolidMesh {
             })
             .collect();
         let mut mesh = SolidMesh { trimesh, triangles, normals, tree, balls, grid: None };
-        mesh.grid = super::grid::stored(&mesh);
+        mesh.grid = super::grid::stored(&mesh.trimesh);
         mesh
     }
 
