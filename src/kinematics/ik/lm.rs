@@ -19,7 +19,44 @@
 
 use std::time::Instant;
 
-use super::numeric::{NEARBY_STEP, NumericSettings};
+/// Tuning of the search (the single-arm solver's, [`super::numeric`], and the both-arm one's).
+/// The defaults are what the benchmark (`examples/ik_bench.rs`) was tuned with.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NumericSettings {
+    /// `λ₀`, the constant part of the damping (m², rad²).
+    pub damping_bias: f64,
+    /// Iterations an attempt may take before it is abandoned.
+    pub max_iterations_per_attempt: u32,
+    /// An attempt is abandoned when `E` has not fallen below this fraction of its value
+    /// `stall_window` iterations earlier.
+    pub stall_ratio: f64,
+    /// See `stall_ratio`.
+    pub stall_window: u32,
+    /// Once a solution is found and more are wanted, the search ends after this many
+    /// consecutive attempts that bring nothing new, plus `16 × max_solutions`.
+    pub fruitless_attempts: u32,
+    /// Attempts made for the closest pose when the target is provably out of reach.
+    pub unreachable_attempts: u32,
+    /// At most this many attempts in all (1: a local polish from the seed, no restarts).
+    pub max_attempts: u32,
+}
+
+impl Default for NumericSettings {
+    fn default() -> Self {
+        Self {
+            damping_bias: 1e-12,
+            max_iterations_per_attempt: 60,
+            stall_ratio: 0.5,
+            stall_window: 4,
+            fruitless_attempts: 64,
+            unreachable_attempts: 8,
+            max_attempts: u32::MAX,
+        }
+    }
+}
+
+/// Step cap \[rad\] of the nearby attempts (short steps stay in the seed's basin).
+pub(crate) const NEARBY_STEP: f64 = 0.1;
 
 /// `Δq = Jrᵀ (Jr Jrᵀ + Λ)⁻¹ e` over the first `M` of the `R` rows of the `N` columns `cols`,
 /// `Λ = diag(lambda)`, with the columns of non-free joints left out (their `Δq` is 0).
