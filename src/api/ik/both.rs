@@ -15,16 +15,16 @@ use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use utoipa::ToSchema;
 
-use super::collision::{ContactOut, WorldInput};
-use super::endpoint::Reply;
-use super::error::{ApiError, Errors, FieldError};
-use super::ik::{IkMethod, IkModeName, IkRequest, IkStatusName, MAX_BATCH_SECONDS, search_settings};
-use super::wire::{
+use super::{IkMethod, IkModeName, IkRequest, IkStatusName, MAX_BATCH_SECONDS, search_settings};
+use crate::api::AppState;
+use crate::api::collision::{ContactOut, WorldInput};
+use crate::api::endpoint::Reply;
+use crate::api::error::{ApiError, Errors, FieldError};
+use crate::api::wire::joints::limit_errors;
+use crate::api::wire::{
     AngleUnit, Answer, BothArmsName, Common, FrameName, Head, JointInput, JointsOut, ModelName, Names,
     PoseOrPerArm, PoseOrPerArmIn, PoseOut, PosePerArm, Problems, Quantity, Units, parse_pose,
 };
-use crate::api::AppState;
-use crate::api::wire::joints::limit_errors;
 use crate::collision::CollisionModel;
 use crate::collision::ik::solve_dual_collision_free;
 use crate::collision::query::{RobotState, Scratch};
@@ -252,7 +252,7 @@ pub fn validate(
             )]);
         };
         let mut errs = Vec::new();
-        let mut one = |side: Side, pose: &Option<super::wire::PoseIn>| {
+        let mut one = |side: Side, pose: &Option<crate::api::wire::PoseIn>| {
             pose.as_ref().and_then(|pose| {
                 let key = if side == Side::Left { "left" } else { "right" };
                 match parse_pose(pose, &format!("{pointer}/{key}"), unit) {

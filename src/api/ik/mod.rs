@@ -5,6 +5,8 @@
 //! Answers are deterministic: random restarts are seeded from the request (`random_seed`), so
 //! only a search cut short by its time budget can differ between two runs.
 
+pub mod both;
+
 use std::time::{Duration, Instant};
 
 use rayon::prelude::*;
@@ -269,7 +271,7 @@ pub enum IkAnswer {
     /// One arm (`left` or `right`).
     One(IkResponse),
     /// Both arms.
-    Both(Box<super::ik_both::IkBothResponse>),
+    Both(Box<both::IkBothResponse>),
 }
 
 /// The common options this endpoint reads (both arms too): its validation checks them, and the
@@ -296,7 +298,7 @@ pub enum IkProblems {
     /// One arm.
     One(IkOne),
     /// Both arms (`"arm": "both"`).
-    Both(Box<super::ik_both::IkBoth>),
+    Both(Box<both::IkBoth>),
 }
 
 /// The validated one-arm IK request: the targets in the base frame and the search's settings.
@@ -344,7 +346,7 @@ impl Endpoint for Ik {
                 .push(at, "with \"arm\": \"both\" both arms are solved: no other_arm, and nothing attached");
         }
         if c.both {
-            return super::ik_both::validate(req, state, c, errors).map(|b| IkProblems::Both(Box::new(b)));
+            return both::validate(req, state, c, errors).map(|b| IkProblems::Both(Box::new(b)));
         }
         if req.relative_pose.is_some() {
             errors.push(
@@ -440,7 +442,7 @@ impl Endpoint for Ik {
     fn answer(v: IkProblems) -> Result<Reply, ApiError> {
         let v = match v {
             IkProblems::One(v) => v,
-            IkProblems::Both(v) => return super::ik_both::answer(*v),
+            IkProblems::Both(v) => return both::answer(*v),
         };
         let t = v.template;
         let arm = v.robot.arm(t.side);

@@ -20,20 +20,20 @@ use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use utoipa::ToSchema;
 
-use super::AppState;
-use super::dynamics::dynamics_model;
-use super::endpoint::Reply;
-use super::error::{ApiError, Errors};
-use super::ik_both::{JointsPerArm, PoseErrorOut, PosesPerArm};
-use super::motion_collisions::{CollisionAnswer, MotionCollisions};
-use super::trajectory::{
+use super::{
     CARTESIAN_BUDGET, EffortReport, JointTrajectoryOut, LimitStretch, MAX_POSE_WAYPOINTS, MAX_SAMPLES,
     MAX_WAYPOINTS, MIN_DT, OutputFormat, PathKind, ProfileName, S1_SPRING_NOTE, TrajectoryCommon,
     TrajectoryInclude, TrajectoryRequest, check_sampling, effort_report, parse_caps, parse_gravity,
     pose_waypoint, s1_bound_note, time_optimal_error,
 };
-use super::wire::pointer::join as join_pointer;
-use super::wire::{AngleUnit, BothArmsName, Common, JointInput, JointsOut, PoseOut, Units, parse_pose};
+use crate::api::AppState;
+use crate::api::dynamics::dynamics_model;
+use crate::api::endpoint::Reply;
+use crate::api::error::{ApiError, Errors};
+use crate::api::ik::both::{JointsPerArm, PoseErrorOut, PosesPerArm};
+use crate::api::motion_collisions::{CollisionAnswer, MotionCollisions};
+use crate::api::wire::pointer::join as join_pointer;
+use crate::api::wire::{AngleUnit, BothArmsName, Common, JointInput, JointsOut, PoseOut, Units, parse_pose};
 use crate::kinematics::dual::carry::{CarryProblem, InStepProblem, Sampling};
 use crate::kinematics::dual::ik::{AcceptAll, ArmOptions};
 use crate::kinematics::dual::{ArmPair, DUAL_JOINTS, DualJointVector, arms, end_effector, join, split};
@@ -54,7 +54,7 @@ use crate::trajectory::{Profile, TimingLimits};
 #[serde(untagged)]
 pub enum TrajectoryAnswer {
     /// One arm (`left` or `right`).
-    One(super::trajectory::TrajectoryResponse),
+    One(super::TrajectoryResponse),
     /// Both arms.
     Both(Box<TrajectoryBothResponse>),
 }
@@ -468,7 +468,7 @@ pub fn validate(
     let limits = caps(&req, robot, unit, &mut errors);
     let collisions =
         req.collisions.validate(&req.world, state, None, unit, c.check_limits, true, &mut errors);
-    let dt = req.dt.unwrap_or(super::trajectory::DEFAULT_DT);
+    let dt = req.dt.unwrap_or(super::DEFAULT_DT);
     if !(dt.is_finite() && dt >= MIN_DT) {
         errors.push("/dt", format!("dt must be at least {MIN_DT} s"));
     }

@@ -6,6 +6,8 @@
 //! solution nearest to where it already is. Timing and profiles are described in
 //! [`crate::trajectory`].
 
+pub mod both;
+
 use std::time::{Duration, Instant};
 
 use serde::{Deserialize, Serialize};
@@ -889,7 +891,7 @@ super::endpoint::post_handler! {
     /// accelerations every `dt`, optionally the inverse-dynamics torques (with effort-limit checks)
     /// and the end-effector path, or an SVG/PNG plot of them with the limits drawn.
     negotiated trajectory: TrajectoryOp, "/trajectory", tag "trajectories", body TrajectoryRequest,
-    ok (status = 200, description = "The sampled trajectory (JSON), its plot (`format` svg/png) or its samples as CSV (`format` csv)", content((super::trajectory_both::TrajectoryAnswer = "application/json"), (String = "image/svg+xml"), (Vec<u8> = "image/png"), (String = "text/csv"))),
+    ok (status = 200, description = "The sampled trajectory (JSON), its plot (`format` svg/png) or its samples as CSV (`format` csv)", content((both::TrajectoryAnswer = "application/json"), (String = "image/svg+xml"), (Vec<u8> = "image/png"), (String = "text/csv"))),
     invalid "Invalid request (waypoints, limits, durations, caps, unreachable pose)"
 }
 
@@ -1022,12 +1024,12 @@ pub struct TrajectoryJob {
 pub struct TrajectoryOp;
 
 /// The validated trajectory request: one arm, or both (`"arm": "both"`,
-/// [`super::trajectory_both`]).
+/// [`both`]).
 pub enum TrajectoryValid {
     /// One arm.
     One(Box<TrajectoryJob>),
     /// Both arms as one 14-joint path.
-    Both(Box<super::trajectory_both::TrajectoryBothJob>),
+    Both(Box<both::TrajectoryBothJob>),
 }
 
 /// A positive finite number at `pointer` (times `to_si`), or its default.
@@ -1096,8 +1098,7 @@ impl Endpoint for TrajectoryOp {
             if req.jerk_limit.is_some() {
                 errors.push("/jerk_limit", "jerk_limit is for one arm: not yet with \"arm\": \"both\"");
             }
-            return super::trajectory_both::validate(req, state, c, format, errors)
-                .map(|b| TrajectoryValid::Both(Box::new(b)));
+            return both::validate(req, state, c, format, errors).map(|b| TrajectoryValid::Both(Box::new(b)));
         }
         if req.relative_pose.is_some() {
             errors.push(
@@ -1240,7 +1241,7 @@ impl Endpoint for TrajectoryOp {
     fn answer(job: TrajectoryValid) -> Result<Reply, ApiError> {
         let job = match job {
             TrajectoryValid::One(job) => *job,
-            TrajectoryValid::Both(b) => return super::trajectory_both::answer(*b),
+            TrajectoryValid::Both(b) => return both::answer(*b),
         };
         let (timed, stop_pair) = plan_job(&job)?;
         let collision = match &job.collisions {
