@@ -36,10 +36,10 @@
 //! placed with their axis-aligned boxes; then the links' boxes, then the shapes' boxes. The static
 //! links' convex pieces sit in a bounding-volume tree built once ([`bvh`]). Pairs that pass go to
 //! the narrow phase ([`narrow`]): capsule bounds first, closed forms for spheres, `parry3d`'s
-//! GJK and our EPA ([`epa`]) for the rest. A static mesh is first asked of its signed-distance grid ([`grid`]),
-//! which settles the clear cases; the exact test runs on a tree of its own triangles
-//! ([`narrow::SolidMesh`]), pruned by the best distance found so far. A mesh contact's depth is
-//! that of the shape's deepest inner ball ([`narrow::SolidMesh::deepest_ball`]).
+//! GJK and our EPA ([`epa`]) for the rest. A static mesh is first asked of its signed-distance
+//! grid ([`grid`]), which settles the clear cases; the exact test runs on a tree of its own
+//! triangles ([`narrow::SolidMesh`]), pruned by the best distance found so far. A mesh contact's
+//! depth is that of the shape's deepest inner ball ([`narrow::SolidMesh::deepest_ball`]).
 
 pub mod batch;
 pub mod bvh;

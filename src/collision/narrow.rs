@@ -495,7 +495,8 @@ impl parry3d_f64::shape::SupportMap for LocalTriangle {
 
     /// Only ever used with the identity pose (see [`LocalTriangle`]): the transform is skipped.
     #[inline]
-    fn support_point(&self, _identity: &Pose, dir: Vector) -> Vector {
+    fn support_point(&self, identity: &Pose, dir: Vector) -> Vector {
+        debug_assert!(*identity == Pose::IDENTITY, "a LocalTriangle is in the shape's frame");
         self.0.local_support_point(dir)
     }
 }

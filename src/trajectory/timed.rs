@@ -82,9 +82,7 @@ impl Timed {
             Timed::Line(tr) => tr.waypoint_times().partition_point(|w| *w <= t).saturating_sub(1),
         }
     }
-}
 
-impl Timed {
     /// A bound of each joint's speed over the whole motion \[rad/s\] (what a collision check
     /// steps by): the closed-form peaks of rest-to-rest scalings; the time-optimal profile's own
     /// bound (the smoothing's being no larger), capped at 1 % over `velocity_limits`; for a
