@@ -62,7 +62,6 @@ pub struct ShapePose {
     /// Position \[m\].
     pub position: Xyz,
     /// Orientation (a unit quaternion within 1e-3, normalised).
-    #[serde(default)]
     pub orientation: Option<Quat>,
 }
 
@@ -78,25 +77,18 @@ pub struct ObjectInput {
     #[schema(schema_with = shape_schema)]
     pub shape: String,
     /// Full side lengths of a box \[m\].
-    #[serde(default)]
     pub size: Option<Xyz>,
     /// Radius of a sphere, cylinder or capsule \[m\].
-    #[serde(default)]
     pub radius: Option<f64>,
     /// Length of a cylinder, or of a capsule's flat part, along the shape's z axis \[m\].
-    #[serde(default)]
     pub length: Option<f64>,
     /// A plane's outward normal (base frame): the half-space `normal · p ≤ offset` is solid.
-    #[serde(default)]
     pub normal: Option<Xyz>,
     /// A plane's offset \[m\] along the unit normal.
-    #[serde(default)]
     pub offset: Option<f64>,
     /// The shape's pose (obstacle: base frame; attached: hand frame); default the origin.
-    #[serde(default)]
     pub pose: Option<ShapePose>,
     /// Attached objects: the hand holding it, `left` or `right`.
-    #[serde(default)]
     #[schema(schema_with = holding_arm_schema)]
     pub arm: Option<String>,
 }
@@ -124,10 +116,8 @@ fn both_only_schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema>
 #[serde(deny_unknown_fields)]
 pub struct BothArms {
     /// The left arm.
-    #[serde(default)]
     pub left: Option<JointInput>,
     /// The right arm.
-    #[serde(default)]
     pub right: Option<JointInput>,
 }
 
@@ -137,7 +127,6 @@ pub struct BothArms {
 #[schema(example = json!({"joints": {"left": [0, -0.55, 0, 0.75, 0, 1.26, 0]}, "distances": true}))]
 pub struct CollisionRequest {
     /// Only `both` (the default): the whole robot is checked.
-    #[serde(default)]
     #[schema(schema_with = both_only_schema)]
     pub arm: Option<String>,
     /// `rad` (default) or `deg`, for joints and `head_pan`.
@@ -147,10 +136,8 @@ pub struct CollisionRequest {
     #[serde(default = "yes")]
     pub check_limits: bool,
     /// One configuration: `{"left", "right"}` (`{}`: both arms untucked).
-    #[serde(default)]
     pub joints: Option<BothArms>,
     /// A batch of configurations; the answer has `results` in the same order.
-    #[serde(default)]
     pub configurations: Option<Vec<BothArms>>,
     /// The world: `head_pan`, `obstacles`, `attached`, `padding`.
     #[serde(flatten)]
@@ -162,7 +149,6 @@ pub struct CollisionRequest {
     #[serde(default)]
     pub distances: bool,
     /// Near pairs are those closer than this \[m\] (default 0.05).
-    #[serde(default)]
     pub distance_threshold: Option<f64>,
     /// Yes/no answers only (default false): each configuration's check stops at its first
     /// contact, `colliding` is left empty, and a batch runs on every core. Not with `distances`.
@@ -180,7 +166,6 @@ fn yes() -> bool {
 #[derive(Clone, Debug, Default, Deserialize, ToSchema)]
 pub struct WorldOptions {
     /// The head's pan angle (angle unit; default 0).
-    #[serde(default)]
     pub head_pan: Option<f64>,
     /// Obstacles fixed in the base frame (at most 64), checked against the moving links and
     /// attached objects.
@@ -190,7 +175,6 @@ pub struct WorldOptions {
     #[serde(default)]
     pub attached: Vec<ObjectInput>,
     /// Growth of every robot shape \[m\] (default 0, at most 10).
-    #[serde(default)]
     pub padding: Option<f64>,
 }
 

@@ -79,7 +79,6 @@ pub struct PayloadIn {
     /// Rotational inertia about the centre of mass, hand-frame axes, row-major 3×3 \[kg·m²\]:
     /// symmetric, positive semi-definite, principal moments obeying the triangle inequality.
     /// Left out: a point mass.
-    #[serde(default)]
     pub inertia: Option<[[f64; 3]; 3]>,
 }
 
@@ -109,10 +108,8 @@ pub enum PayloadOrPerArm {
 #[serde(deny_unknown_fields)]
 pub struct PayloadPerArm {
     /// The left hand's.
-    #[serde(default)]
     pub left: Option<PayloadIn>,
     /// The right hand's.
-    #[serde(default)]
     pub right: Option<PayloadIn>,
 }
 
@@ -155,13 +152,10 @@ pub struct DynamicsItem {
     /// Joint positions.
     pub joints: JointInput,
     /// Joint velocities (rad/s, or deg/s); zero when left out.
-    #[serde(default)]
     pub joint_velocities: Option<JointInput>,
     /// Inverse dynamics: joint accelerations (rad/s², or deg/s²).
-    #[serde(default)]
     pub joint_accelerations: Option<JointInput>,
     /// Forward dynamics: joint torques \[N·m\].
-    #[serde(default)]
     pub torques: Option<JointInput>,
 }
 
@@ -187,34 +181,26 @@ pub struct DynamicsRequest {
     #[serde(default)]
     pub dynamics_model: DynamicsModelName,
     /// Point-mass model only: `com` (default) or `link_end`.
-    #[serde(default)]
     pub mass_placement: Option<MassPlacementName>,
     /// Gravitational acceleration `[gx, gy, gz]` \[m/s²\] in `frame` (default `[0, 0, -9.81]`).
-    #[serde(default)]
     #[schema(min_items = 3, max_items = 3)]
     pub gravity: Option<[f64; 3]>,
     /// A payload on the hand, added to the W2 body (the point-mass model adds it as one more
     /// point mass and ignores its inertia).
-    #[serde(default)]
     pub payload: Option<PayloadIn>,
     /// Extra quantities to return.
     #[serde(default)]
     pub include: Vec<IncludeTerm>,
     /// Joint positions (one problem).
-    #[serde(default)]
     pub joints: Option<JointInput>,
     /// Joint velocities (rad/s, or deg/s); zero when left out.
-    #[serde(default)]
     pub joint_velocities: Option<JointInput>,
     /// Inverse dynamics: joint accelerations (rad/s², or deg/s²).
-    #[serde(default)]
     pub joint_accelerations: Option<JointInput>,
     /// Forward dynamics: joint torques \[N·m\].
-    #[serde(default)]
     pub torques: Option<JointInput>,
     /// A batch: each item has its own `joints`, `joint_velocities` and `joint_accelerations` or
     /// `torques`; the response has `results` in the same order.
-    #[serde(default)]
     pub configurations: Option<Vec<DynamicsItem>>,
 }
 

@@ -32,10 +32,8 @@ pub struct FkRequest {
     #[serde(flatten)]
     pub common: CommonOptions,
     /// One joint vector.
-    #[serde(default)]
     pub joints: Option<JointInput>,
     /// A batch of joint vectors; the response has `results` in the same order.
-    #[serde(default)]
     pub configurations: Option<Vec<JointInput>>,
     /// Also return every joint frame (`s0` … `w2`), the hand and the tool.
     #[serde(default)]

@@ -52,17 +52,14 @@ pub struct JacobianRequest {
     #[serde(default)]
     pub expressed_in: ExpressedInName,
     /// One joint vector.
-    #[serde(default)]
     pub joints: Option<JointInput>,
     /// A batch of joint vectors; the response has `results` in the same order.
-    #[serde(default)]
     pub configurations: Option<Vec<JointInput>>,
     /// Also return the singular directions (default false).
     #[serde(default)]
     pub singular_directions: bool,
     /// `near_singular` is set when the smallest singular value is below this (m/rad, default
     /// 0.04; must be positive). A `tool` offset is at most 1000 m.
-    #[serde(default)]
     #[schema(example = 0.04)]
     pub near_singular_threshold: Option<f64>,
 }

@@ -41,10 +41,8 @@ pub struct MotionCollisionOptions {
     /// `report` (default) or `reject` (`/trajectory`: a 422 at `/waypoints/<i>` of the segment
     /// where the first contact begins).
     #[schema(value_type = Option<OnCollision>)]
-    #[serde(default)]
     pub on_collision: Option<String>,
     /// The other arm's joints (default: the Baxter SDK's untucked pose).
-    #[serde(default)]
     pub other_arm: Option<JointInput>,
     /// Pairs not checked: link, obstacle or attached-object names.
     #[serde(default)]

@@ -84,14 +84,11 @@ pub struct TrajectorySpecIn {
     #[serde(default)]
     pub profile: ProfileName,
     /// Segment durations \[s\]; without them, the shortest within the limits.
-    #[serde(default)]
     pub durations: Option<Vec<f64>>,
     /// Acceleration cap (angle unit/s², default 4 rad/s²).
     #[schema(value_type = Option<PerJointSchema>)]
-    #[serde(default)]
     pub max_acceleration: Option<JointInput>,
     /// Fraction of the URDF velocity limits, in (0, 1] (default 1).
-    #[serde(default)]
     pub velocity_scale: Option<f64>,
 }
 
@@ -109,42 +106,32 @@ pub struct SimulateRequest {
     #[serde(flatten)]
     pub common: CommonOptions,
     /// Start positions (default for `pd`/`computed_torque`: the first waypoint).
-    #[serde(default)]
     pub joints: Option<JointInput>,
     /// Start velocities (default zero; joints left out of an object are zero).
-    #[serde(default)]
     pub joint_velocities: Option<JointInput>,
     /// Simulated time \[s\] (at most 60; default for a tracking controller: the trajectory's
     /// duration).
-    #[serde(default)]
     pub duration: Option<f64>,
     /// Integration step \[s\], in \[1e-5, 0.05\] (default 0.001); at most 200000 steps.
-    #[serde(default)]
     pub dt: Option<f64>,
     /// Recording step \[s\] (rounded to a whole number of steps; default `dt`); at most 20000
     /// samples.
-    #[serde(default)]
     pub sample_dt: Option<f64>,
     /// The controller (default `none`).
     #[serde(default)]
     pub control: ControlName,
     /// Constant torques for `control: "torques"` \[N·m\] (joints left out are zero).
-    #[serde(default)]
     pub torques: Option<JointInput>,
     /// Gains for `pd` and `computed_torque`.
-    #[serde(default)]
     pub gains: Option<GainsIn>,
     /// The reference for `pd` and `computed_torque` (as in `/trajectory`); after its end it
     /// holds the last waypoint.
-    #[serde(default)]
     pub trajectory: Option<TrajectorySpecIn>,
     /// Gravity \[m/s², axes of `frame`\] (default `[0, 0, -9.81]` in the base frame).
-    #[serde(default)]
     #[schema(min_items = 3, max_items = 3)]
     pub gravity: Option<[f64; 3]>,
     /// A load held by the hand (as in `/dynamics`); it is part of the simulated arm and of the
     /// controllers' model.
-    #[serde(default)]
     pub payload: Option<PayloadIn>,
     /// Joint position limits act as stops (default true): a joint reaching one stays on it and
     /// its velocity into the stop is zeroed (inelastic).
@@ -155,7 +142,6 @@ pub struct SimulateRequest {
     pub torque_limits: bool,
     /// `json` (default), `svg` or `png`: time against position, velocity and torque of every
     /// joint with the limits drawn (also selected by `Accept: image/svg+xml` or `image/png`).
-    #[serde(default)]
     pub format: Option<OutputFormat>,
     /// Collision checking of the simulated motion, along the joint-space chords between the
     /// recorded samples (`check_collisions`, `other_arm`, `allowed_pairs`; `on_collision` is

@@ -106,10 +106,8 @@ pub enum MethodName {
 pub struct DampingIn {
     /// `ε` (m/rad, default 0.04, within [1e-9, 1e3]): damping starts below this smallest
     /// singular value.
-    #[serde(default)]
     pub threshold: Option<f64>,
     /// `λ_max` (m/rad, default 0.04, within [1e-9, 1e3]): the damping at an exact singularity.
-    #[serde(default)]
     pub max: Option<f64>,
 }
 
@@ -129,13 +127,10 @@ pub enum Objective {
 #[serde(deny_unknown_fields)]
 pub struct NullSpaceIn {
     /// Wanted joint velocities (rad/s or deg/s).
-    #[serde(default)]
     pub joint_velocities: Option<JointInput>,
     /// A named objective whose gradient step is projected.
-    #[serde(default)]
     pub objective: Option<Objective>,
     /// Step size of the objective (SI, default 1; `z = gain · ∇`).
-    #[serde(default)]
     pub gain: Option<f64>,
 }
 
@@ -146,13 +141,10 @@ pub struct VelocityItem {
     /// The configuration.
     pub joints: JointInput,
     /// Forward problem: joint velocities (rad/s or deg/s).
-    #[serde(default)]
     pub joint_velocities: Option<JointInput>,
     /// Inverse problem: the wanted twist.
-    #[serde(default)]
     pub twist: Option<TwistDto>,
     /// Secondary task of this item (overrides the request's).
-    #[serde(default)]
     pub null_space: Option<NullSpaceIn>,
 }
 
@@ -170,25 +162,19 @@ pub struct VelocityRequest {
     #[serde(default)]
     pub expressed_in: ExpressedInName,
     /// The configuration (single problem).
-    #[serde(default)]
     pub joints: Option<JointInput>,
     /// Forward problem: joint velocities (single problem).
-    #[serde(default)]
     pub joint_velocities: Option<JointInput>,
     /// Inverse problem: the wanted twist (single problem).
-    #[serde(default)]
     pub twist: Option<TwistDto>,
     /// A batch of problems; the response has `results` in the same order.
-    #[serde(default)]
     pub configurations: Option<Vec<VelocityItem>>,
     /// Inverse problem: `damped` (default) or `pseudoinverse`.
     #[serde(default)]
     pub method: MethodName,
     /// Inverse problem: the damping schedule of `damped`.
-    #[serde(default)]
     pub damping: Option<DampingIn>,
     /// Inverse problem: a secondary task projected into the null space.
-    #[serde(default)]
     pub null_space: Option<NullSpaceIn>,
     /// Inverse problem: scale the joint velocities down (direction kept) to fit the URDF
     /// velocity limits (default false).

@@ -108,49 +108,37 @@ pub struct WorkspaceRequest {
     pub common: CommonOptions,
     /// Joint vectors to draw, 1 … 10,000,000 (default 100,000).
     #[schema(value_type = Option<u64>, example = 1000000)]
-    #[serde(default)]
     pub samples: Option<serde_json::Number>,
     /// Seed of the random streams, 0 … 2⁶⁴−1 (default 0): the same request gives the same
     /// answer, whatever the number of threads.
     #[schema(value_type = Option<u64>, example = 1)]
-    #[serde(default)]
     pub seed: Option<serde_json::Number>,
     /// Sampling sub-ranges `{"e1": [lower, upper]}` by joint name; joints not named span their
     /// whole limits.
     #[schema(example = json!({"s0": [-0.5, 0.5]}))]
-    #[serde(default)]
     pub ranges: Option<std::collections::BTreeMap<String, Range>>,
     /// Joints held at a value `{"e0": 0.0}` (or an array of 7).
     #[schema(value_type = Option<Object>, example = json!({"e0": 0.0}))]
-    #[serde(default)]
     pub fixed: Option<JointInput>,
     /// Voxel edge of the occupancy grid, 0.01 … 1 m (default 0.05).
     #[schema(example = 0.05)]
-    #[serde(default)]
     pub resolution: Option<f64>,
     /// Return up to this many occupied voxel centres, spread evenly over the occupied voxels
     /// (0 … 100,000; default 0: none).
-    #[serde(default)]
     pub max_points: Option<u64>,
     /// Occupancy slices wanted (at most 16).
-    #[serde(default)]
     pub slices: Option<Vec<SliceIn>>,
     /// Points \[m\] to test: each is reachable when its voxel was hit (at most 100,000).
-    #[serde(default)]
     pub query: Option<Vec<Position>>,
     /// `json`, `svg` or `png`; without it the `Accept` header decides (default JSON).
-    #[serde(default)]
     pub format: Option<OutputFormat>,
     /// Figure width, 400 … 4000 px (default 1500 for SVG, 3000 for PNG).
-    #[serde(default)]
     pub width: Option<u32>,
     /// Figure height, 200 … 3000 px (default 600 for SVG, 1200 for PNG; with `collision_free`, 1050
     /// and 2100).
-    #[serde(default)]
     pub height: Option<u32>,
     /// Time budget, 1 … 30,000 ms (default 10,000); sampling stops when it runs out and the
     /// answer says so (`"status": "timeout"`).
-    #[serde(default)]
     pub timeout_ms: Option<u64>,
     /// Keep only the samples free of collision (default false): the whole robot, this arm at
     /// the sample, the other arm at `other_arm`, the head at `head_pan`, with `obstacles`,
@@ -159,7 +147,6 @@ pub struct WorkspaceRequest {
     #[serde(default)]
     pub collision_free: bool,
     /// With `collision_free`: the other arm's joints (default the SDK's untucked pose).
-    #[serde(default)]
     pub other_arm: Option<JointInput>,
     /// With `collision_free`: the world as in `POST /collision` (`head_pan`, `obstacles`,
     /// `attached`, `padding`).

@@ -169,7 +169,6 @@ async fn close(socket: &mut WebSocket, code: u16, reason: String) {
 struct Envelope<'a> {
     #[serde(borrow, default)]
     id: Option<&'a RawValue>,
-    #[serde(default)]
     op: Option<std::borrow::Cow<'a, str>>,
     #[serde(borrow, default)]
     body: Option<&'a RawValue>,

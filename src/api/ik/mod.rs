@@ -69,12 +69,10 @@ pub enum IkMethod {
 pub struct ToleranceIn {
     /// Largest position error \[m\] (default 1e-6).
     #[schema(exclusive_minimum = 0)]
-    #[serde(default)]
     pub position: Option<f64>,
     /// Largest orientation error, the rotation angle (rad, or deg with `angle_unit: "deg"`;
     /// default 1e-6 rad).
     #[schema(exclusive_minimum = 0)]
-    #[serde(default)]
     pub orientation: Option<f64>,
 }
 
@@ -94,22 +92,18 @@ pub struct IkRequest {
     pub common: CommonOptions,
     /// The end-effector pose to reach; with `"arm": "both"`, `{"left": pose, "right": pose}`
     /// (either may be left out: that hand is free).
-    #[serde(default)]
     pub target: Option<PoseOrPerArmIn>,
     /// A batch of targets (1 … 10,000: the server's default cap); the response has `results`
     /// in the same order. Every other option applies to each target.
     #[schema(min_items = 1, max_items = 10000)]
-    #[serde(default)]
     pub targets: Option<Vec<PoseOrPerArmIn>>,
     /// `"arm": "both"` only: the right end-effector's pose in the left end-effector's frame (each
     /// the hand, or its tool), held as when both hands carry one object. Goes with a target for
     /// one hand or none, never both.
-    #[serde(default)]
     pub relative_pose: Option<PoseIn>,
     /// Where the search starts (default: the middle of every joint range); also the reference
     /// of `distance_from_seed`. With `"arm": "both"`: `{"left", "right"}`, 14 numbers or a
     /// JointState.
-    #[serde(default)]
     pub seed: Option<JointInput>,
     /// `pose` (default) or `position`.
     #[serde(default)]
@@ -117,7 +111,6 @@ pub struct IkRequest {
     /// Joints held at given values, keyed by name (`{"e0": 0.0}`); with `"arm": "both"` keyed by
     /// arm first (`{"left": {"e0": 0.0}}`).
     #[schema(value_type = Option<Object>, example = json!({"e0": 0.0}))]
-    #[serde(default)]
     pub fixed: Option<JointInput>,
     /// `numeric` (default) or `geometric`.
     #[serde(default)]
@@ -127,17 +120,13 @@ pub struct IkRequest {
     pub refine: bool,
     /// Distinct solutions wanted (default 1, at most 64); at least 0.1 rad apart in the max-norm.
     #[schema(minimum = 1, maximum = 64)]
-    #[serde(default)]
     pub solutions: Option<u32>,
     /// Accepted errors (default 1e-6 m and 1e-6 rad).
-    #[serde(default)]
     pub tolerance: Option<ToleranceIn>,
     /// Time budget of each target \[ms\] (default 50, at most 1000).
     #[schema(exclusive_minimum = 0, maximum = 1000)]
-    #[serde(default)]
     pub timeout_ms: Option<f64>,
     /// Seeds the random restarts (default 0): the same request always gives the same answer.
-    #[serde(default)]
     pub random_seed: Option<u64>,
     /// Only solutions free of collision (default false). One arm (numeric method): the whole
     /// robot with the other arm at `other_arm`, the head at `head_pan`, `obstacles`, `attached`
@@ -149,10 +138,8 @@ pub struct IkRequest {
     pub avoid_collisions: bool,
     /// With `avoid_collisions`: at least this distance \[m\] between every checked pair of the
     /// padded geometry (default 0, at most 10).
-    #[serde(default)]
     pub clearance: Option<f64>,
     /// With `avoid_collisions`, one arm: the other arm's joints (default the SDK's untucked pose).
-    #[serde(default)]
     pub other_arm: Option<JointInput>,
     /// With `avoid_collisions`: the world as in `POST /collision` (`head_pan`, `obstacles`,
     /// `attached`: one arm only, `padding`).

@@ -201,23 +201,18 @@ pub struct TrajectoryRequest {
     pub waypoints: Vec<Value>,
     /// Time scaling of every segment (default `quintic`), or `time_optimal` along the blended
     /// path. A Cartesian path is always timed time-optimally within its caps.
-    #[serde(default)]
     pub profile: Option<ProfileName>,
     /// Duration of each segment \[s\], one per pair of waypoints. Without it every segment takes
     /// the shortest time that keeps each joint within `velocity_scale` × its URDF velocity limit
     /// and `max_acceleration`.
-    #[serde(default)]
     pub durations: Option<Vec<f64>>,
     /// Acceleration cap of each joint (angle unit/s²; default 4 rad/s²); it times the segments
     /// and shapes trapezoids.
     #[schema(value_type = Option<PerJointSchema>)]
-    #[serde(default)]
     pub max_acceleration: Option<JointInput>,
     /// Fraction of the URDF velocity limits used for timing, in (0, 1] (default 1).
-    #[serde(default)]
     pub velocity_scale: Option<f64>,
     /// Sampling step \[s\] (default 0.01; at least 1e-4; at most 20000 samples).
-    #[serde(default)]
     pub dt: Option<f64>,
     /// Extra outputs: `"torques"` (inverse dynamics along the path, effort checks),
     /// `"cartesian"` (the end-effector path).
@@ -225,21 +220,17 @@ pub struct TrajectoryRequest {
     pub include: Vec<TrajectoryInclude>,
     /// Gravity for the torques \[m/s², axes of `frame`\] (default `[0, 0, -9.81]` in the base
     /// frame).
-    #[serde(default)]
     #[schema(min_items = 3, max_items = 3)]
     pub gravity: Option<[f64; 3]>,
     /// A load held by the hand, for the torques (as in `/dynamics`); with `"arm": "both"` one
     /// held by each hand, or `{"left", "right"}`, each hand's own.
-    #[serde(default)]
     pub payload: Option<PayloadOrPerArmIn>,
     /// Where the IK of a first pose waypoint starts (default: mid-range).
-    #[serde(default)]
     pub seed: Option<JointInput>,
     /// `json` (default), an `svg`/`png` plot of time against position, velocity and
     /// acceleration (and torque with `include: ["torques"]`) of every joint with its limits, or
     /// `csv` (a header, then time and each joint's position, velocity and acceleration per
     /// sample). An `Accept: image/svg+xml`, `image/png` or `text/csv` header also selects one.
-    #[serde(default)]
     pub format: Option<OutputFormat>,
     /// `joint` (default): through joint waypoints; `cartesian`: straight end-effector lines from
     /// `start` through pose waypoints.
@@ -258,10 +249,8 @@ pub struct TrajectoryRequest {
     /// `"arm": "both"` with `"path": "cartesian"` only: the right end-effector's pose in the left
     /// end-effector's frame (each the hand, or its tool), held along the path as when both hands
     /// carry one object; the waypoints are then poses of the left end-effector.
-    #[serde(default)]
     pub relative_pose: Option<PoseIn>,
     /// `cartesian` only: the joints the line starts from.
-    #[serde(default)]
     pub start: Option<JointInput>,
     /// `cartesian` only: cap on the end-effector's linear speed \[m/s\] (default 0.25).
     #[schema(nullable = false)]
@@ -286,7 +275,6 @@ pub struct TrajectoryRequest {
     /// limit, each piece lasts `τ` longer and the path leaves the blended one by at most
     /// `‖A‖ τ² / 24` (the answer's `smoothing`).
     #[schema(value_type = Option<PerJointSchema>)]
-    #[serde(default)]
     pub jerk_limit: Option<JointInput>,
     /// Collision checking of the motion (`check_collisions`, `on_collision`, `other_arm`,
     /// `allowed_pairs`).

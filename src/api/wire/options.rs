@@ -250,10 +250,8 @@ pub enum PoseOrPerArm {
 #[serde(deny_unknown_fields)]
 pub struct PosePerArm {
     /// The left arm's.
-    #[serde(default)]
     pub left: Option<PoseIn>,
     /// The right arm's.
-    #[serde(default)]
     pub right: Option<PoseIn>,
 }
 

@@ -101,13 +101,10 @@ pub struct PoseIn {
     /// Position \[m\].
     pub position: Position,
     /// Unit quaternion (within 1e-3 of unit length; it is normalised).
-    #[serde(default)]
     pub orientation: Option<Quaternion>,
     /// Rotation matrix, row-major.
-    #[serde(default)]
     pub rotation: Option<[[f64; 3]; 3]>,
     /// Fixed-axis XYZ angles.
-    #[serde(default)]
     pub rpy: Option<Rpy>,
 }
 
