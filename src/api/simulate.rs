@@ -17,6 +17,7 @@ use super::trajectory::{
     parse_per_joint, parse_plan, position_column, rate_units, resolve_and_plan, to_unit, torque_column,
 };
 use super::wire::format::{JSON_OR_PICTURE, choose};
+use super::wire::joints::parse_joint_values;
 use super::wire::{
     AngleUnit, ArmName, CommonOptions, FrameName, JointInput, JointsOut, OutputFormat, Quantity, Takes,
     Units, yes,
@@ -321,7 +322,15 @@ impl Endpoint for SimulateOp {
         };
         let v0 = match &req.joint_velocities {
             Some(v) => errors.take(
-                v.values("/joint_velocities", arm.side, unit, false, Quantity::Velocity).map(|p| p.vector()),
+                parse_joint_values(
+                    &v.to_value(),
+                    "/joint_velocities",
+                    arm.side,
+                    unit,
+                    false,
+                    Quantity::Velocity,
+                )
+                .map(|p| p.vector()),
             ),
             None => Some([0.0; N_JOINTS]),
         };
@@ -331,8 +340,15 @@ impl Endpoint for SimulateOp {
 
         let torques = match (req.control, &req.torques) {
             (ControlName::Torques, Some(v)) => errors.take(
-                v.values("/torques", arm.side, AngleUnit::Rad, false, Quantity::Effort)
-                    .map(|p| p.values.map(|x| x.unwrap_or(0.0))),
+                parse_joint_values(
+                    &v.to_value(),
+                    "/torques",
+                    arm.side,
+                    AngleUnit::Rad,
+                    false,
+                    Quantity::Effort,
+                )
+                .map(|p| p.values.map(|x| x.unwrap_or(0.0))),
             ),
             (ControlName::Torques, None) => {
                 errors.push("/torques", "control \"torques\" needs \"torques\"");

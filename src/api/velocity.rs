@@ -9,6 +9,7 @@ use super::endpoint::{BLOCKING_BATCH, Endpoint, Reply};
 use super::error::{ApiError, Errors, FieldError};
 use super::jacobian::{ExpressedInName, svd_succeeded};
 use super::wire::envelope::Pointer;
+use super::wire::joints::parse_joint_values;
 use super::wire::pointer::join as join_pointer;
 use super::wire::pose::bounded_or_default;
 use super::wire::{
@@ -35,7 +36,7 @@ fn parse_rates(
     arm: &Arm,
     unit: AngleUnit,
 ) -> Result<JointVector, Vec<FieldError>> {
-    let p = v.values(pointer, arm.side, unit, true, Quantity::Velocity)?;
+    let p = parse_joint_values(&v.to_value(), pointer, arm.side, unit, true, Quantity::Velocity)?;
     let errors: Vec<FieldError> = (0..N_JOINTS)
         .filter(|&k| p.vector()[k].abs() > MAX_RATE)
         .map(|k| FieldError::new(&p.pointers[k], format!("joint velocities are at most {MAX_RATE:e} rad/s")))

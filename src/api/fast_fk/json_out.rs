@@ -18,38 +18,34 @@ fn num(out: &mut Vec<u8>, buf: &mut zmij::Buffer, x: f64) {
 
 /// Appends a pose: `{"position":{..},"orientation":{..},"rotation":[[..]],"rpy":{..}}`.
 pub fn write_pose(out: &mut Vec<u8>, p: &PoseOut) {
+    let (t, o, r, e) = (&p.position, &p.orientation, &p.rotation, &p.rpy);
+    // Each number with the literal bytes before it; the closing bytes last.
+    let pieces: [(&[u8], f64); 19] = [
+        (b"{\"position\":{\"x\":", t.x),
+        (b",\"y\":", t.y),
+        (b",\"z\":", t.z),
+        (b"},\"orientation\":{\"x\":", o.x),
+        (b",\"y\":", o.y),
+        (b",\"z\":", o.z),
+        (b",\"w\":", o.w),
+        (b"},\"rotation\":[[", r[0][0]),
+        (b",", r[0][1]),
+        (b",", r[0][2]),
+        (b"],[", r[1][0]),
+        (b",", r[1][1]),
+        (b",", r[1][2]),
+        (b"],[", r[2][0]),
+        (b",", r[2][1]),
+        (b",", r[2][2]),
+        (b"]],\"rpy\":{\"roll\":", e.roll),
+        (b",\"pitch\":", e.pitch),
+        (b",\"yaw\":", e.yaw),
+    ];
     let mut b = zmij::Buffer::new();
-    let b = &mut b;
-    out.extend_from_slice(b"{\"position\":{\"x\":");
-    num(out, b, p.position.x);
-    out.extend_from_slice(b",\"y\":");
-    num(out, b, p.position.y);
-    out.extend_from_slice(b",\"z\":");
-    num(out, b, p.position.z);
-    out.extend_from_slice(b"},\"orientation\":{\"x\":");
-    num(out, b, p.orientation.x);
-    out.extend_from_slice(b",\"y\":");
-    num(out, b, p.orientation.y);
-    out.extend_from_slice(b",\"z\":");
-    num(out, b, p.orientation.z);
-    out.extend_from_slice(b",\"w\":");
-    num(out, b, p.orientation.w);
-    out.extend_from_slice(b"},\"rotation\":[");
-    for (i, row) in p.rotation.iter().enumerate() {
-        out.extend_from_slice(if i == 0 { b"[" } else { b",[" });
-        num(out, b, row[0]);
-        out.push(b',');
-        num(out, b, row[1]);
-        out.push(b',');
-        num(out, b, row[2]);
-        out.push(b']');
+    for (before, x) in pieces {
+        out.extend_from_slice(before);
+        num(out, &mut b, x);
     }
-    out.extend_from_slice(b"],\"rpy\":{\"roll\":");
-    num(out, b, p.rpy.roll);
-    out.extend_from_slice(b",\"pitch\":");
-    num(out, b, p.rpy.pitch);
-    out.extend_from_slice(b",\"yaw\":");
-    num(out, b, p.rpy.yaw);
     out.extend_from_slice(b"}}");
 }
 

@@ -20,7 +20,7 @@ use crate::api::AppState;
 use crate::api::collision::{ContactOut, WorldInput};
 use crate::api::endpoint::Reply;
 use crate::api::error::{ApiError, Errors, FieldError};
-use crate::api::wire::joints::limit_errors;
+use crate::api::wire::joints::{limit_errors, parse_joint_values};
 use crate::api::wire::{
     AngleUnit, Answer, BothArmsName, Common, FrameName, Head, JointInput, JointsOut, ModelName, Names,
     PoseOrPerArm, PoseOrPerArmIn, PoseOut, PosePerArm, Problems, Quantity, Units, parse_pose,
@@ -184,7 +184,7 @@ fn per_arm<T>(
     mut f: impl FnMut(Side, &JointInput, &str, &mut Errors) -> Option<T>,
 ) -> ArmPair<Option<T>> {
     let mut out = ArmPair::new(None, None);
-    match v.to_value() {
+    match &*v.to_value() {
         Value::Object(map) if map.keys().all(|k| k == "left" || k == "right") => {
             for (key, side) in [("left", Side::Left), ("right", Side::Right)] {
                 if let Some(part) = map.get(key) {
@@ -293,7 +293,14 @@ pub fn validate(
     if let Some(v) = &req.fixed {
         let fixed = per_arm(v, "/fixed", &mut errors, |side, part, pointer, errors| {
             let arm = robot.arm(side);
-            let parsed = errors.take(part.values(pointer, side, unit, false, Quantity::Position))?;
+            let parsed = errors.take(parse_joint_values(
+                &part.to_value(),
+                pointer,
+                side,
+                unit,
+                false,
+                Quantity::Position,
+            ))?;
             if check_limits {
                 errors.0.extend(limit_errors(arm, &parsed.values, &parsed.pointers, unit));
             }

@@ -16,7 +16,7 @@ use utoipa::ToSchema;
 use super::AppState;
 use super::endpoint::{Endpoint, Reply};
 use super::error::{ApiError, Errors, FieldError};
-use super::wire::joints::limit_errors;
+use super::wire::joints::{limit_errors, parse_joint_values};
 use super::wire::{
     AngleUnit, Answer, ArmName, CommonOptions, FrameName, Head, JointInput, JointsOut, ModelName, Names,
     PoseIn, PoseOrPerArm, PoseOrPerArmIn, PoseOut, Problems, Quantity, Takes, Units, parse_pose,
@@ -361,7 +361,14 @@ impl Endpoint for Ik {
         };
         let mut fixed = [None; N_JOINTS];
         if let Some(v) = &req.fixed {
-            if let Some(parsed) = errors.take(v.values("/fixed", arm.side, unit, false, Quantity::Position)) {
+            if let Some(parsed) = errors.take(parse_joint_values(
+                &v.to_value(),
+                "/fixed",
+                arm.side,
+                unit,
+                false,
+                Quantity::Position,
+            )) {
                 if check_limits {
                     errors.0.extend(limit_errors(arm, &parsed.values, &parsed.pointers, unit));
                 }

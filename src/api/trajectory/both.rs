@@ -243,7 +243,7 @@ fn caps(
     unit: AngleUnit,
     errors: &mut Errors,
 ) -> Option<TimingLimits<DUAL_JOINTS>> {
-    let keyed = req.max_acceleration.as_ref().map(|m| m.to_value()).and_then(|v| match v {
+    let keyed = req.max_acceleration.as_ref().map(|m| m.to_value()).and_then(|v| match v.into_owned() {
         Value::Object(map) if !map.is_empty() && map.keys().all(|k| k == "left" || k == "right") => Some(map),
         _ => None,
     });

@@ -24,7 +24,7 @@ use super::motion_collisions::{
 };
 pub use super::wire::format::OutputFormat;
 use super::wire::format::{JSON_PICTURE_OR_CSV, choose};
-use super::wire::joints::{json_kind, parse_joint_positions};
+use super::wire::joints::{json_kind, parse_joint_positions, parse_joint_values};
 use super::wire::pointer::join as join_pointer;
 use super::wire::{
     AngleUnit, ArmName, CommonOptions, FrameName, JointInput, JointVectorSchema, JointsOut, ModelName,
@@ -683,7 +683,14 @@ pub fn parse_per_joint(
             _ => Err(vec![FieldError::new(pointer, format!("{what} must be a finite number"))]),
         },
         JointInput::Array(_) | JointInput::Json(Value::Array(_) | Value::Object(_)) => {
-            let parsed = v.values(pointer, arm.side, AngleUnit::Rad, true, Quantity::Position)?;
+            let parsed = parse_joint_values(
+                &v.to_value(),
+                pointer,
+                arm.side,
+                AngleUnit::Rad,
+                true,
+                Quantity::Position,
+            )?;
             Ok(parsed.vector().map(|x| x * to_si))
         }
         JointInput::Json(other) => Err(vec![FieldError::new(

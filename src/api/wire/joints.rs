@@ -89,11 +89,12 @@ pub struct BothJoints {
 }
 
 impl JointInput {
-    /// The value as JSON (for validation with pointers and messages).
-    pub fn to_value(&self) -> Value {
+    /// The value as JSON (for validation with pointers and messages): the JSON given, or the
+    /// array's numbers.
+    pub fn to_value(&self) -> Cow<'_, Value> {
         match self {
-            JointInput::Array(a) => Value::Array(a.iter().map(|x| number(*x)).collect()),
-            JointInput::Json(v) => v.clone(),
+            JointInput::Array(a) => Cow::Owned(Value::Array(a.iter().map(|x| number(*x)).collect())),
+            JointInput::Json(v) => Cow::Borrowed(v),
         }
     }
 
@@ -115,7 +116,8 @@ impl JointInput {
             }
         }
         // The rare path: the general parser gives the messages and pointers.
-        let parsed = self.values(&pointer(), arm.side, unit, true, Quantity::Position)?;
+        let parsed =
+            parse_joint_values(&self.to_value(), &pointer(), arm.side, unit, true, Quantity::Position)?;
         if check_limits {
             let errors = limit_errors(arm, &parsed.values, &parsed.pointers, unit);
             if !errors.is_empty() {
@@ -140,26 +142,7 @@ impl JointInput {
                 return Ok(q);
             }
         }
-        self.values(pointer, side, unit, true, quantity).map(|p| p.vector())
-    }
-
-    /// The joint values of one arm (`side`) at `pointer`, converted from `unit` to radians. With
-    /// `require_all` every joint must be given; without, an object may name any subset (an array
-    /// must still have 7).
-    pub fn values(
-        &self,
-        pointer: &str,
-        side: Side,
-        unit: AngleUnit,
-        require_all: bool,
-        quantity: Quantity,
-    ) -> Result<ParsedJoints, Vec<FieldError>> {
-        match self {
-            JointInput::Json(v) => parse_joint_values(v, pointer, side, unit, require_all, quantity),
-            JointInput::Array(_) => {
-                parse_joint_values(&self.to_value(), pointer, side, unit, require_all, quantity)
-            }
-        }
+        parse_joint_values(&self.to_value(), pointer, side, unit, true, quantity).map(|p| p.vector())
     }
 
     /// Both arms' joint positions \[rad\] of an `"arm": "both"` request (14 numbers, `{"left",
@@ -185,7 +168,7 @@ impl JointInput {
                 }
             }
         };
-        match &value {
+        match &*value {
             Value::Array(items) if items.len() == 2 * N_JOINTS => {
                 let left = Value::Array(items[..N_JOINTS].to_vec());
                 let right = Value::Array(items[N_JOINTS..].to_vec());
