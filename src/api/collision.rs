@@ -11,7 +11,7 @@ use super::endpoint::{Endpoint, Reply};
 use super::error::{ApiError, Errors, FieldError};
 use super::wire::envelope::{Answer, Head, OneOrMany};
 use super::wire::options::check;
-use super::wire::{AngleUnit, JointInput, Units};
+use super::wire::{AngleUnit, JointInput, Units, Xyz, yes};
 use crate::collision::query::{
     Attached, DistanceReport, Obstacle, ObstacleShape, PairHit, RobotState, Scene, Scratch,
 };
@@ -28,18 +28,6 @@ pub const MAX_ATTACHED: usize = 8;
 pub const MAX_ALLOWED_PAIRS: usize = 1024;
 /// Largest padding, clearance or distance threshold \[m\].
 pub const MAX_LENGTH: f64 = 10.0;
-
-/// `{"x", "y", "z"}` \[m\] (or a direction).
-#[derive(Clone, Copy, Debug, Deserialize, Serialize, ToSchema)]
-#[serde(deny_unknown_fields)]
-pub struct Xyz {
-    /// x.
-    pub x: f64,
-    /// y.
-    pub y: f64,
-    /// z.
-    pub z: f64,
-}
 
 /// A unit quaternion, scalar last.
 #[derive(Clone, Copy, Debug, Deserialize, ToSchema)]
@@ -154,10 +142,6 @@ pub struct CollisionRequest {
     /// contact, `colliding` is left empty, and a batch runs on every core. Not with `distances`.
     #[serde(default)]
     pub first_contact_only: bool,
-}
-
-fn yes() -> bool {
-    true
 }
 
 /// The world around the arms, flattened into every request that checks collisions

@@ -14,7 +14,7 @@ use super::wire::pointer::join as join_pointer;
 use super::wire::pose::bounded_or_default;
 use super::wire::{
     AngleUnit, Answer, ArmName, Common, CommonOptions, FrameName, Head, JointInput, JointsOut, ModelName,
-    Names, Problems, Quantity, Takes, Units,
+    Names, Problems, Quantity, Takes, Units, Xyz,
 };
 use crate::kinematics::analysis::{JacobianSvd, NEAR_SINGULAR_THRESHOLD};
 use crate::kinematics::jacobian::Axes;
@@ -42,18 +42,6 @@ fn parse_rates(
         .map(|k| FieldError::new(&p.pointers[k], format!("joint velocities are at most {MAX_RATE:e} rad/s")))
         .collect();
     if errors.is_empty() { Ok(p.vector()) } else { Err(errors) }
-}
-
-/// A 3-vector `{x, y, z}`.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
-pub struct Xyz {
-    /// x component.
-    pub x: f64,
-    /// y component.
-    pub y: f64,
-    /// z component.
-    pub z: f64,
 }
 
 /// An end-effector twist: the velocity of the end-effector point \[m/s\] and the angular

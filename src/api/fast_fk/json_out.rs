@@ -16,11 +16,22 @@ fn num(out: &mut Vec<u8>, buf: &mut zmij::Buffer, x: f64) {
     }
 }
 
+/// Appends each number with the literal bytes before it, straight-line (each literal's length is
+/// known where it is copied).
+macro_rules! pieces {
+    ($out:expr, $buf:expr; $(($before:literal, $x:expr)),* $(,)?) => {
+        $(
+            $out.extend_from_slice($before);
+            num($out, $buf, $x);
+        )*
+    };
+}
+
 /// Appends a pose: `{"position":{..},"orientation":{..},"rotation":[[..]],"rpy":{..}}`.
 pub fn write_pose(out: &mut Vec<u8>, p: &PoseOut) {
     let (t, o, r, e) = (&p.position, &p.orientation, &p.rotation, &p.rpy);
-    // Each number with the literal bytes before it; the closing bytes last.
-    let pieces: [(&[u8], f64); 19] = [
+    let b = &mut zmij::Buffer::new();
+    pieces!(out, b;
         (b"{\"position\":{\"x\":", t.x),
         (b",\"y\":", t.y),
         (b",\"z\":", t.z),
@@ -40,12 +51,7 @@ pub fn write_pose(out: &mut Vec<u8>, p: &PoseOut) {
         (b"]],\"rpy\":{\"roll\":", e.roll),
         (b",\"pitch\":", e.pitch),
         (b",\"yaw\":", e.yaw),
-    ];
-    let mut b = zmij::Buffer::new();
-    for (before, x) in pieces {
-        out.extend_from_slice(before);
-        num(out, &mut b, x);
-    }
+    );
     out.extend_from_slice(b"}}");
 }
 

@@ -29,4 +29,4 @@ pub use options::{
     AngleUnit, ArmName, ArmSelection, BothArmsName, Common, CommonOptions, FrameName, ModelName,
     PoseOrPerArm, PoseOrPerArmIn, PosePerArm, Takes, Units, yes,
 };
-pub use pose::{PoseIn, PoseOut, Position, Quaternion, Rpy, parse_pose};
+pub use pose::{PoseIn, PoseOut, Position, Quaternion, Rpy, Xyz, parse_pose};

@@ -22,6 +22,19 @@ pub struct Position {
     pub z: f64,
 }
 
+/// `{"x", "y", "z"}` \[m\] (or a direction).
+// Also a twist's linear and angular parts, each in its own unit: one schema of that name.
+#[derive(Clone, Copy, Debug, PartialEq, Deserialize, Serialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Xyz {
+    /// x.
+    pub x: f64,
+    /// y.
+    pub y: f64,
+    /// z.
+    pub z: f64,
+}
+
 impl Position {
     /// From a vector \[m\].
     pub fn from_vec(v: &Vec3) -> Self {
