@@ -431,10 +431,6 @@ fn solve(
     })
 }
 
-/// The common options this endpoint reads (one arm, the URDF's inertias (no `model`), no `tool`): its validation checks them, and the
-/// OpenAPI document's `arm` values follow.
-pub(crate) const TAKES: Takes = Takes { both_arms: false, model: false, tool: false };
-
 super::endpoint::post_handler! {
     /// Inverse and forward dynamics.
     ///
@@ -462,6 +458,8 @@ pub struct DynamicsProblems {
 pub struct DynamicsOp;
 
 impl Endpoint for DynamicsOp {
+    // One arm, the URDF's inertias (no `model`), no `tool`.
+    const TAKES: Takes = Takes { both_arms: false, model: false, tool: false };
     type Request = DynamicsRequest;
     type Valid = DynamicsProblems;
 
@@ -471,7 +469,7 @@ impl Endpoint for DynamicsOp {
         _accept: Option<&str>,
     ) -> Result<DynamicsProblems, ApiError> {
         let mut errors = Errors::default();
-        let c: Common = req.common.validate(TAKES, &mut errors);
+        let c: Common = req.common.validate(Self::TAKES, &mut errors);
         let arm = state.robot.arm(c.side());
         let inc = term_set(&req.include);
         // One problem or a batch; a batch carries its vectors in its items.

@@ -9,6 +9,7 @@ use serde::de::DeserializeOwned;
 
 use crate::api::error::ApiError;
 use crate::api::extract::parse_json;
+use crate::api::wire::Takes;
 use crate::api::{AppState, run_blocking};
 
 /// Batches at least this large are answered on the blocking pool.
@@ -23,6 +24,10 @@ pub trait Endpoint {
     /// The request validated into domain values (SI units, checked limits, parsed poses).
     type Valid: Send + 'static;
 
+    /// The common options this endpoint reads (by default one arm, with `model` and `tool`): its
+    /// validation checks them, and the OpenAPI document's `arm` values follow.
+    const TAKES: Takes = Takes::ONE_ARM;
+
     /// Reads the body (by default: [`parse_json`]).
     fn parse(body: &[u8], _state: &AppState) -> Result<Self::Request, ApiError> {
         parse_json(body)
@@ -33,7 +38,10 @@ pub trait Endpoint {
     fn validate(req: Self::Request, state: &AppState, accept: Option<&str>) -> Result<Self::Valid, ApiError>;
 
     /// Whether [`Endpoint::answer`] should run off the async workers (a large batch, a search).
-    fn heavy(valid: &Self::Valid) -> bool;
+    /// By default always: an endpoint whose small requests answer in microseconds says when.
+    fn heavy(_valid: &Self::Valid) -> bool {
+        true
+    }
 
     /// Computes and writes the answer.
     fn answer(valid: Self::Valid) -> Result<Reply, ApiError>;

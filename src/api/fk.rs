@@ -137,10 +137,6 @@ const SINGLE_READ_BYTES: usize = 512;
 /// Bytes reserved per serialised result (a pose is about 480 bytes of JSON).
 const RESULT_BYTES: usize = 512;
 
-/// The common options this endpoint reads (both arms too): its validation checks them, and the
-/// OpenAPI document's `arm` values follow.
-pub(crate) const TAKES: Takes = Takes { both_arms: true, ..Takes::ONE_ARM };
-
 super::endpoint::post_handler! {
     /// Forward kinematics.
     ///
@@ -185,6 +181,7 @@ pub struct FkOne {
 pub struct Fk;
 
 impl Endpoint for Fk {
+    const TAKES: Takes = Takes { both_arms: true, ..Takes::ONE_ARM };
     type Request = FkRequest;
     type Valid = FkProblems;
 
@@ -194,7 +191,7 @@ impl Endpoint for Fk {
 
     fn validate(req: FkRequest, state: &AppState, _accept: Option<&str>) -> Result<FkProblems, ApiError> {
         let mut errors = Errors::default();
-        let common = req.common.validate(TAKES, &mut errors);
+        let common = req.common.validate(Self::TAKES, &mut errors);
         let problems =
             Problems::select(req.joints, req.configurations, Names::JOINTS, state.limits.max_batch)?;
         if common.both {

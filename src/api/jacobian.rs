@@ -11,7 +11,7 @@ use super::error::{ApiError, Errors};
 use super::wire::pose::bounded_or_default;
 use super::wire::{
     AngleUnit, Answer, ArmName, Common, CommonOptions, FrameName, Head, JointInput, JointsOut, ModelName,
-    Names, Problems, Takes, Units,
+    Names, Problems, Units,
 };
 use crate::kinematics::analysis::{JacobianAnalysis, NEAR_SINGULAR_THRESHOLD};
 use crate::kinematics::jacobian::{Axes, ExpressedIn, per_degree};
@@ -137,10 +137,6 @@ pub(crate) fn svd_succeeded<T>(results: Option<T>) -> Result<T, ApiError> {
     })
 }
 
-/// The common options this endpoint reads (one arm): its validation checks them, and the
-/// OpenAPI document's `arm` values follow.
-pub(crate) const TAKES: Takes = Takes::ONE_ARM;
-
 super::endpoint::post_handler! {
     /// The geometric Jacobian.
     ///
@@ -177,7 +173,7 @@ impl Endpoint for JacobianOp {
         _accept: Option<&str>,
     ) -> Result<JacobianProblems, ApiError> {
         let mut errors = Errors::default();
-        let common = req.common.validate(TAKES, &mut errors);
+        let common = req.common.validate(Self::TAKES, &mut errors);
         let problems =
             Problems::select(req.joints, req.configurations, Names::JOINTS, state.limits.max_batch)?;
         let threshold = bounded_or_default(

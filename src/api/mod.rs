@@ -78,7 +78,9 @@ use utoipa_axum::router::OpenApiRouter;
 use utoipa_axum::routes;
 
 use crate::model::Robot;
+use endpoint::Endpoint;
 use error::{ApiError, PROBLEM_JSON};
+use wire::Takes;
 
 /// Caps that bound the cost of every request.
 #[derive(Clone, Debug)]
@@ -193,24 +195,29 @@ fn routes() -> (Router<AppState>, utoipa::openapi::OpenApi) {
     let components = doc.components.get_or_insert_with(Default::default);
     wire::pose::document(components);
     wire::envelope::document(components);
-    {
-        use utoipa::ToSchema;
-        wire::options::document(
-            components,
-            &[
-                (fk::FkRequest::name(), fk::TAKES),
-                (ik::IkRequest::name(), ik::TAKES),
-                (jacobian::JacobianRequest::name(), jacobian::TAKES),
-                (velocity::VelocityRequest::name(), velocity::TAKES),
-                (dynamics::DynamicsRequest::name(), dynamics::TAKES),
-                (workspace::WorkspaceRequest::name(), workspace::TAKES),
-                (trajectory::TrajectoryRequest::name(), trajectory::TAKES),
-                (simulate::SimulateRequest::name(), simulate::TAKES),
-            ],
-        );
-    }
+    wire::options::document(
+        components,
+        &[
+            takes::<fk::Fk>(),
+            takes::<ik::Ik>(),
+            takes::<jacobian::JacobianOp>(),
+            takes::<velocity::VelocityOp>(),
+            takes::<dynamics::DynamicsOp>(),
+            takes::<workspace::WorkspaceOp>(),
+            takes::<trajectory::TrajectoryOp>(),
+            takes::<simulate::SimulateOp>(),
+        ],
+    );
     ik::document(components);
     (router, doc)
+}
+
+/// An endpoint's request schema name and the common options it takes, for the document.
+fn takes<E: Endpoint>() -> (std::borrow::Cow<'static, str>, Takes)
+where
+    E::Request: utoipa::ToSchema,
+{
+    (<E::Request as utoipa::ToSchema>::name(), E::TAKES)
 }
 
 /// The OpenAPI 3.1 document of the service (the committed `openapi/openapi.json`).

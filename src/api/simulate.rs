@@ -19,8 +19,7 @@ use super::trajectory::{
 use super::wire::format::{JSON_OR_PICTURE, choose};
 use super::wire::joints::parse_joint_values;
 use super::wire::{
-    AngleUnit, ArmName, CommonOptions, FrameName, JointInput, JointsOut, OutputFormat, Quantity, Takes,
-    Units, yes,
+    AngleUnit, ArmName, CommonOptions, FrameName, JointInput, JointsOut, OutputFormat, Quantity, Units, yes,
 };
 use crate::dynamics::DynamicsModel;
 use crate::math::Se3;
@@ -251,10 +250,6 @@ pub struct SimulateResponse {
     pub collision_free: Option<bool>,
 }
 
-/// The common options this endpoint reads (one arm): its validation checks them, and the
-/// OpenAPI document's `arm` values follow.
-pub(crate) const TAKES: Takes = Takes::ONE_ARM;
-
 super::endpoint::post_handler! {
     /// Simulates the arm.
     ///
@@ -307,7 +302,7 @@ impl Endpoint for SimulateOp {
     ) -> Result<SimulateJob, ApiError> {
         let format = choose(req.format, accept, JSON_OR_PICTURE)?;
         let mut errors = Errors::default();
-        let c = req.common.validate(TAKES, &mut errors);
+        let c = req.common.validate(Self::TAKES, &mut errors);
         let arm = state.robot.arm(c.side()).clone();
         let unit = c.unit;
         let tracking = matches!(req.control, ControlName::Pd | ControlName::ComputedTorque);
@@ -467,10 +462,6 @@ impl Endpoint for SimulateOp {
             clamp,
             collisions,
         })
-    }
-
-    fn heavy(_: &SimulateJob) -> bool {
-        true
     }
 
     fn answer(job: SimulateJob) -> Result<Reply, ApiError> {

@@ -14,7 +14,7 @@ use super::wire::pointer::join as join_pointer;
 use super::wire::pose::bounded_or_default;
 use super::wire::{
     AngleUnit, Answer, ArmName, Common, CommonOptions, FrameName, Head, JointInput, JointsOut, ModelName,
-    Names, Problems, Quantity, Takes, Units, Xyz,
+    Names, Problems, Quantity, Units, Xyz,
 };
 use crate::kinematics::analysis::{JacobianSvd, NEAR_SINGULAR_THRESHOLD};
 use crate::kinematics::jacobian::Axes;
@@ -383,10 +383,6 @@ fn parse_item_into(
     Some((q?, problem))
 }
 
-/// The common options this endpoint reads (one arm): its validation checks them, and the
-/// OpenAPI document's `arm` values follow.
-pub(crate) const TAKES: Takes = Takes::ONE_ARM;
-
 super::endpoint::post_handler! {
     /// Velocity kinematics.
     ///
@@ -428,7 +424,7 @@ impl Endpoint for VelocityOp {
         _accept: Option<&str>,
     ) -> Result<VelocityProblems, ApiError> {
         let mut errors = Errors::default();
-        let common = req.common.validate(TAKES, &mut errors);
+        let common = req.common.validate(Self::TAKES, &mut errors);
         let single_given = req.joints.is_some() || req.joint_velocities.is_some() || req.twist.is_some();
         let single = single_given.then_some(RawItem {
             joints: req.joints,

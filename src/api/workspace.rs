@@ -19,7 +19,7 @@ use super::wire::joints::{joint_index, outside_limits, parse_joint_values};
 use super::wire::pointer::join as join_pointer;
 use super::wire::{
     AngleUnit, ArmName, Common, CommonOptions, FrameName, JointInput, ModelName, OutputFormat, Position,
-    Quantity, Takes, Units,
+    Quantity, Units,
 };
 use crate::collision::query::RobotState;
 use crate::kinematics::workspace::{
@@ -580,10 +580,6 @@ fn run_job(job: Job) -> Result<WorkspaceAnswer, WorkspaceError> {
     })))
 }
 
-/// The common options this endpoint reads (one arm): its validation checks them, and the
-/// OpenAPI document's `arm` values follow.
-pub(crate) const TAKES: Takes = Takes::ONE_ARM;
-
 super::endpoint::post_handler! {
     /// Samples the reachable workspace.
     ///
@@ -613,7 +609,7 @@ impl Endpoint for WorkspaceOp {
         let started = Instant::now();
         let format = choose(req.format, accept, JSON_OR_PICTURE)?;
         let mut errors = Errors::default();
-        let c = req.common.validate(TAKES, &mut errors);
+        let c = req.common.validate(Self::TAKES, &mut errors);
         let arm = state.robot.arm(c.side());
 
         let samples = match &req.samples {
@@ -704,10 +700,6 @@ impl Endpoint for WorkspaceOp {
             collision,
         };
         Ok(job)
-    }
-
-    fn heavy(_: &Job) -> bool {
-        true
     }
 
     fn answer(job: Job) -> Result<Reply, ApiError> {

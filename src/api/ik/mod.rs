@@ -261,10 +261,6 @@ pub enum IkAnswer {
     Both(Box<both::IkBothResponse>),
 }
 
-/// The common options this endpoint reads (both arms too): its validation checks them, and the
-/// OpenAPI document's `arm` values follow.
-pub(crate) const TAKES: Takes = Takes { both_arms: true, ..Takes::ONE_ARM };
-
 super::endpoint::post_handler! {
     /// Inverse kinematics.
     ///
@@ -321,12 +317,13 @@ struct IkTemplate {
 pub struct Ik;
 
 impl Endpoint for Ik {
+    const TAKES: Takes = Takes { both_arms: true, ..Takes::ONE_ARM };
     type Request = IkRequest;
     type Valid = IkProblems;
 
     fn validate(mut req: IkRequest, state: &AppState, _accept: Option<&str>) -> Result<IkProblems, ApiError> {
         let mut errors = Errors::default();
-        let c = req.common.validate(TAKES, &mut errors);
+        let c = req.common.validate(Self::TAKES, &mut errors);
         if c.both && (req.other_arm.is_some() || !req.world.attached.is_empty()) {
             let at = if req.other_arm.is_some() { "/other_arm" } else { "/attached" };
             errors
@@ -427,10 +424,6 @@ impl Endpoint for Ik {
             targets,
             collision,
         }))
-    }
-
-    fn heavy(_: &IkProblems) -> bool {
-        true
     }
 
     fn answer(v: IkProblems) -> Result<Reply, ApiError> {

@@ -872,10 +872,6 @@ pub fn to_unit(values: &[JointVector], unit: AngleUnit) -> Vec<JointVector> {
     values.iter().map(|v| v.map(|x| unit.from_rad(x))).collect()
 }
 
-/// The common options this endpoint reads (both arms too): its validation checks them, and the
-/// OpenAPI document's `arm` values follow.
-pub(crate) const TAKES: Takes = Takes { both_arms: true, ..Takes::ONE_ARM };
-
 super::endpoint::post_handler! {
     /// A time-scaled trajectory through waypoints.
     ///
@@ -1077,6 +1073,7 @@ fn parse_cartesian(
 }
 
 impl Endpoint for TrajectoryOp {
+    const TAKES: Takes = Takes { both_arms: true, ..Takes::ONE_ARM };
     type Request = TrajectoryRequest;
     type Valid = TrajectoryValid;
 
@@ -1087,7 +1084,7 @@ impl Endpoint for TrajectoryOp {
     ) -> Result<TrajectoryValid, ApiError> {
         let format = choose(req.format, accept, JSON_PICTURE_OR_CSV)?;
         let mut errors = Errors::default();
-        let c = req.common.validate(TAKES, &mut errors);
+        let c = req.common.validate(Self::TAKES, &mut errors);
         if c.both {
             // Smoothing is for one arm (not yet for both as one path).
             if req.jerk_limit.is_some() {
@@ -1227,10 +1224,6 @@ impl Endpoint for TrajectoryOp {
             jerk_limit,
             collisions,
         })))
-    }
-
-    fn heavy(_: &TrajectoryValid) -> bool {
-        true
     }
 
     fn answer(job: TrajectoryValid) -> Result<Reply, ApiError> {
