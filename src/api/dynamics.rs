@@ -130,13 +130,7 @@ impl PayloadOrPerArmIn {
             OneOrPair::PerArm([l, r]) => {
                 let mut errors = Vec::new();
                 let mut one = |p: Option<PayloadIn>, key: &str| {
-                    p.and_then(|p| match parse_payload_at(&p, &join_pointer("/payload", key)) {
-                        Ok(x) => Some(x),
-                        Err(e) => {
-                            errors.extend(e);
-                            None
-                        }
-                    })
+                    parse_payload_at(&p?, &join_pointer("/payload", key)).map_err(|e| errors.extend(e)).ok()
                 };
                 let out = [one(l, "left"), one(r, "right")];
                 if errors.is_empty() { Ok(out) } else { Err(errors) }
@@ -146,6 +140,7 @@ impl PayloadOrPerArmIn {
 }
 
 /// One problem of a batch: the same fields as a single request's.
+// A single request's fields are read into one too.
 #[derive(Debug, Deserialize, ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct DynamicsItem {
@@ -289,18 +284,10 @@ fn term_set(terms: &[IncludeTerm]) -> TermSet {
     set
 }
 
-/// The raw vectors of one problem, from the top level or a batch item.
-struct RawProblem {
-    joints: JointInput,
-    velocities: Option<JointInput>,
-    accelerations: Option<JointInput>,
-    torques: Option<JointInput>,
-}
-
 /// Parses one problem's vectors, each at `<base>/<field>`.
 fn parse_problem(
     pointer: Pointer,
-    raw: RawProblem,
+    raw: DynamicsItem,
     arm: &Arm,
     unit: AngleUnit,
     check_limits: bool,
@@ -313,11 +300,11 @@ fn parse_problem(
         let quantity = if field == "torques" { Quantity::Effort } else { Quantity::Velocity };
         v.vector(&join_pointer(base, field), arm.side, unit, quantity)
     };
-    let v = match &raw.velocities {
+    let v = match &raw.joint_velocities {
         Some(v) => errors.take(vector(v, "joint_velocities", unit)),
         None => Some([0.0; N_JOINTS]),
     };
-    let mode = match (&raw.accelerations, &raw.torques) {
+    let mode = match (&raw.joint_accelerations, &raw.torques) {
         (Some(_), Some(_)) => {
             errors.push(
                 base.to_string(),
@@ -357,11 +344,6 @@ pub fn dynamics_model(
         Some(p) => model.with_payload(p).map_err(|e| ApiError::invalid_field("/payload", e.to_string())),
         None => Ok(model),
     }
-}
-
-/// Parses the payload at `/payload` into a validated [`Payload`].
-pub fn parse_payload(p: &PayloadIn) -> Result<Payload, Vec<FieldError>> {
-    parse_payload_at(p, "/payload")
 }
 
 /// Parses the payload at `pointer` into a validated [`Payload`].
@@ -473,17 +455,7 @@ impl Endpoint for DynamicsOp {
         let arm = state.robot.arm(c.side());
         let inc = term_set(&req.include);
         // One problem or a batch; a batch carries its vectors in its items.
-        let batch = req.configurations.map(|items| {
-            items
-                .into_iter()
-                .map(|item| RawProblem {
-                    joints: item.joints,
-                    velocities: item.joint_velocities,
-                    accelerations: item.joint_accelerations,
-                    torques: item.torques,
-                })
-                .collect::<Vec<_>>()
-        });
+        let batch = req.configurations;
         if batch.is_some() {
             for (name, given) in [
                 ("joint_velocities", req.joint_velocities.is_some()),
@@ -498,9 +470,10 @@ impl Endpoint for DynamicsOp {
                 }
             }
         }
-        let (velocities, accelerations, torques) =
+        let (joint_velocities, joint_accelerations, torques) =
             (req.joint_velocities, req.joint_accelerations, req.torques);
-        let single = req.joints.map(|joints| RawProblem { joints, velocities, accelerations, torques });
+        let single =
+            req.joints.map(|joints| DynamicsItem { joints, joint_velocities, joint_accelerations, torques });
         let problems = Problems::select(single, batch, Names::FIELDS, state.limits.max_batch)?;
         let problems = problems
             .validate(&mut errors, |p, raw| parse_problem(p, raw, arm, c.unit, c.check_limits, inc.any()));
@@ -509,7 +482,7 @@ impl Endpoint for DynamicsOp {
         if !gravity_in_frame.iter().all(|g| g.is_finite()) {
             errors.push("/gravity", "gravity must be three finite numbers [gx, gy, gz] in m/s²");
         }
-        let payload = req.payload.as_ref().and_then(|p| errors.take(parse_payload(p)));
+        let payload = req.payload.as_ref().and_then(|p| errors.take(parse_payload_at(p, "/payload")));
         if req.mass_placement.is_some() && req.dynamics_model == DynamicsModelName::RigidBody {
             errors
                 .push("/mass_placement", "mass_placement applies to \"dynamics_model\": \"point_mass\" only");

@@ -18,10 +18,6 @@ use super::wire::joints::{NoDuplicateKeys, json_kind};
 use super::wire::options::locate_error;
 use super::wire::pointer::from_path;
 
-/// A JSON request body of type `T`, rejected as problem+json.
-#[derive(Debug, Clone)]
-pub struct ApiJson<T>(pub T);
-
 /// Whether a `Content-Type` value is JSON (`application/json` or any `application/*+json`).
 pub fn is_json_content_type(value: &str) -> bool {
     match value.parse::<mime::Mime>() {
@@ -32,21 +28,8 @@ pub fn is_json_content_type(value: &str) -> bool {
     }
 }
 
-impl<T, S> FromRequest<S> for ApiJson<T>
-where
-    T: DeserializeOwned,
-    S: Send + Sync,
-{
-    type Rejection = ApiError;
-
-    async fn from_request(req: Request, state: &S) -> Result<Self, Self::Rejection> {
-        let JsonObjectBytes(bytes) = JsonObjectBytes::from_request(req, state).await?;
-        parse_json(&bytes).map(ApiJson)
-    }
-}
-
 /// The bytes of a JSON request body whose first token is `{`, for handlers that parse it
-/// themselves (with [`parse_json`] in the end); rejected as problem+json like [`ApiJson`].
+/// themselves (with [`parse_json`] in the end); rejected as problem+json.
 #[derive(Debug, Clone)]
 pub struct JsonObjectBytes(pub Bytes);
 

@@ -160,6 +160,34 @@ pub struct CollisionAnswer {
     pub first_segment: Option<usize>,
 }
 
+impl CollisionAnswer {
+    /// An answer's `collisions` and `collision_free` (both absent without a check); the check's
+    /// note, if any, goes to `notes`.
+    pub fn fields(
+        answer: Option<CollisionAnswer>,
+        notes: &mut Vec<String>,
+    ) -> (Option<Vec<CollisionOut>>, Option<bool>) {
+        match answer {
+            Some(c) => {
+                notes.extend(c.note);
+                (Some(c.collisions), Some(c.collision_free))
+            }
+            None => (None, None),
+        }
+    }
+}
+
+/// The 422 of a collision check of a motion that has no speed bound.
+fn needs_speed_bound(joint_speed: &[f64]) -> Result<(), ApiError> {
+    if joint_speed.iter().all(|v| v.is_finite()) {
+        return Ok(());
+    }
+    Err(ApiError::invalid_field(
+        "/check_collisions",
+        "a joint without a velocity limit has no speed bound: a collision check needs one",
+    ))
+}
+
 /// The wall-clock budget of one motion's collision check (the answer says when it ran out).
 pub const CHECK_BUDGET: std::time::Duration = std::time::Duration::from_secs(10);
 
@@ -208,31 +236,34 @@ impl MotionCollisions {
     }
 
     /// Checks `q_at(t)`, `t ∈ [0, duration]` \[s\], whose joint speeds stay within
-    /// `joint_speed` \[rad/s\]; `segment_at(t)` names the polyline segment.
+    /// `joint_speed` \[rad/s\]; `segment_at(t)` names the polyline segment. A 422 when a joint
+    /// has no speed bound, or with `on_collision: reject` when the motion collides.
     pub fn check(
         &self,
         duration: f64,
         joint_speed: &JointVector,
         q_at: impl FnMut(f64) -> JointVector,
         segment_at: impl FnMut(f64) -> usize,
-    ) -> CollisionAnswer {
+    ) -> Result<CollisionAnswer, ApiError> {
+        needs_speed_bound(joint_speed)?;
         let scene = self.scene();
         let motion = self.motion(&scene);
         let mut scratch = Scratch::new(&self.model);
         let report = motion.check(&mut scratch, duration, joint_speed, q_at, segment_at, self.reject);
-        self.answer(&scene, &report, true)
+        self.unless_rejected(self.answer(&scene, &report, true))
     }
 
     /// Checks the motion through samples `q` at `times` (joined by joint-space chords).
     /// Both arms' motion `q_at(t)` (left s0…w2, then right), `t ∈ [0, duration]` \[s\], whose
-    /// joint speeds never exceed `joint_speed` \[rad/s\], left then right.
+    /// joint speeds never exceed `joint_speed` \[rad/s\], left then right; its 422s as [`Self::check`].
     pub fn check_both(
         &self,
         duration: f64,
         joint_speed: &[f64; 2 * N_JOINTS],
         mut q_at: impl FnMut(f64) -> [f64; 2 * N_JOINTS],
         segment_at: impl FnMut(f64) -> usize,
-    ) -> CollisionAnswer {
+    ) -> Result<CollisionAnswer, ApiError> {
+        needs_speed_bound(joint_speed)?;
         let scene = self.scene();
         let motion = self.motion(&scene);
         let mut scratch = Scratch::new(&self.model);
@@ -250,7 +281,7 @@ impl MotionCollisions {
         };
         let report =
             motion.check_states(&mut scratch, duration, point_speed, state_at, segment_at, self.reject);
-        self.answer(&scene, &report, true)
+        self.unless_rejected(self.answer(&scene, &report, true))
     }
 
     pub fn check_samples(&self, times: &[f64], q: &[JointVector]) -> CollisionAnswer {
@@ -289,14 +320,13 @@ impl MotionCollisions {
         (out, outcome)
     }
 
-    /// The 422 of `on_collision: reject` when the motion collides.
-    pub fn rejection(&self, answer: &CollisionAnswer) -> Option<ApiError> {
-        if !self.reject {
-            return None;
-        }
-        let first = answer.collisions.first()?;
+    /// The answer, or the 422 of `on_collision: reject` when the motion collides.
+    fn unless_rejected(&self, answer: CollisionAnswer) -> Result<CollisionAnswer, ApiError> {
+        let Some(first) = answer.collisions.first().filter(|_| self.reject) else {
+            return Ok(answer);
+        };
         let segment = answer.first_segment.unwrap_or(0);
-        Some(ApiError::invalid_field(
+        Err(ApiError::invalid_field(
             format!("/waypoints/{segment}"),
             format!(
                 "the motion collides: {} meets {} at {:.3} s, on the segment from waypoint {segment} to {}",

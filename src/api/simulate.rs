@@ -11,13 +11,12 @@ use super::collision::WorldOptions;
 use super::dynamics::{PayloadIn, dynamics_model};
 use super::endpoint::{Endpoint, Reply};
 use super::error::{ApiError, Errors};
-use super::motion_collisions::{CollisionOut, MotionCollisionOptions, MotionCollisions};
+use super::motion_collisions::{CollisionAnswer, CollisionOut, MotionCollisionOptions, MotionCollisions};
 use super::trajectory::{
     PerJointSchema, PlanSpec, ProfileName, WaypointSchema, image_response, parse_gravity_and_payload,
     parse_per_joint, parse_plan, position_column, rate_units, resolve_and_plan, to_unit, torque_column,
 };
 use super::wire::format::{JSON_OR_PICTURE, choose};
-use super::wire::joints::parse_joint_values;
 use super::wire::{
     AngleUnit, ArmName, CommonOptions, FrameName, JointInput, JointsOut, OutputFormat, Quantity, Units, yes,
 };
@@ -316,17 +315,9 @@ impl Endpoint for SimulateOp {
             }
         };
         let v0 = match &req.joint_velocities {
-            Some(v) => errors.take(
-                parse_joint_values(
-                    &v.to_value(),
-                    "/joint_velocities",
-                    arm.side,
-                    unit,
-                    false,
-                    Quantity::Velocity,
-                )
+            Some(v) => errors
+                .take(v.partial("/joint_velocities", arm.side, unit, Quantity::Velocity))
                 .map(|p| p.vector()),
-            ),
             None => Some([0.0; N_JOINTS]),
         };
         let (gravity, payload) =
@@ -334,17 +325,9 @@ impl Endpoint for SimulateOp {
         let tool = c.x_hand_tool;
 
         let torques = match (req.control, &req.torques) {
-            (ControlName::Torques, Some(v)) => errors.take(
-                parse_joint_values(
-                    &v.to_value(),
-                    "/torques",
-                    arm.side,
-                    AngleUnit::Rad,
-                    false,
-                    Quantity::Effort,
-                )
-                .map(|p| p.values.map(|x| x.unwrap_or(0.0))),
-            ),
+            (ControlName::Torques, Some(v)) => errors
+                .take(v.partial("/torques", arm.side, AngleUnit::Rad, Quantity::Effort))
+                .map(|p| p.vector()),
             (ControlName::Torques, None) => {
                 errors.push("/torques", "control \"torques\" needs \"torques\"");
                 None
@@ -617,13 +600,7 @@ impl Endpoint for SimulateOp {
         });
         notes.push(S1_SPRINGS_NOTE.to_string());
         let collision = job.collisions.as_ref().map(|c| c.check_samples(&rec.times, &rec.positions));
-        if let Some(note) = collision.as_ref().and_then(|c| c.note.clone()) {
-            notes.push(note);
-        }
-        let (collisions, collision_free) = match collision {
-            Some(c) => (Some(c.collisions), Some(c.collision_free)),
-            None => (None, None),
-        };
+        let (collisions, collision_free) = CollisionAnswer::fields(collision, &mut notes);
         let resp = SimulateResponse {
             arm: job.arm_name,
             frame: job.frame,

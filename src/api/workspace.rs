@@ -15,7 +15,7 @@ use super::collision::{WorldInput, WorldOptions};
 use super::endpoint::{Endpoint, Reply};
 use super::error::{ApiError, Errors, FieldError};
 use super::wire::format::{JSON_OR_PICTURE, choose};
-use super::wire::joints::{joint_index, outside_limits, parse_joint_values};
+use super::wire::joints::{joint_index, outside_limits};
 use super::wire::pointer::join as join_pointer;
 use super::wire::{
     AngleUnit, ArmName, Common, CommonOptions, FrameName, JointInput, ModelName, OutputFormat, Position,
@@ -416,14 +416,7 @@ fn joint_box(
         }
     }
     if let Some(fixed) = &req.fixed
-        && let Some(parsed) = errors.take(parse_joint_values(
-            &fixed.to_value(),
-            "/fixed",
-            arm.side,
-            unit,
-            false,
-            Quantity::Position,
-        ))
+        && let Some(parsed) = errors.take(fixed.partial("/fixed", arm.side, unit, Quantity::Position))
     {
         for k in 0..N_JOINTS {
             let Some(x) = parsed.values[k] else { continue };

@@ -22,9 +22,9 @@ use utoipa::ToSchema;
 
 use super::{
     CARTESIAN_BUDGET, EffortReport, JointTrajectoryOut, LimitStretch, MAX_POSE_WAYPOINTS, MAX_SAMPLES,
-    MAX_WAYPOINTS, MIN_DT, OutputFormat, PathKind, ProfileName, S1_SPRING_NOTE, TrajectoryCommon,
-    TrajectoryInclude, TrajectoryRequest, check_sampling, effort_report, parse_caps, parse_gravity,
-    pose_waypoint, s1_bound_note, time_optimal_error,
+    MAX_WAYPOINTS, OutputFormat, PathKind, ProfileName, TrajectoryCommon, TrajectoryInclude,
+    TrajectoryRequest, check_sampling, effort_report, effort_stretches, parse_caps, parse_gravity,
+    pose_waypoint, time_optimal_error,
 };
 use crate::api::AppState;
 use crate::api::dynamics::dynamics_model;
@@ -40,10 +40,10 @@ use crate::kinematics::dual::{ArmPair, DUAL_JOINTS, DualJointVector, arms, end_e
 use crate::kinematics::fk::hand_pose;
 use crate::kinematics::ik::Tolerance;
 use crate::math::Se3;
-use crate::model::{JOINT_NAMES, JointVector, N_JOINTS};
+use crate::model::{JointVector, N_JOINTS};
 use crate::model::{KinematicModel, Robot, Side};
 use crate::trajectory::both_arms::{self, BothArmsTrajectory, CartesianCaps};
-use crate::trajectory::time_optimal::{BothArms, LimitKind, PathDynamics, RigidBodyPath, Settings};
+use crate::trajectory::time_optimal::{BothArms, PathDynamics, RigidBodyPath, Settings};
 use crate::trajectory::{Profile, TimingLimits};
 
 /// The answer of `/trajectory` as JSON: one arm's, or with `"arm": "both"` each arm's part keyed
@@ -468,10 +468,7 @@ pub fn validate(
     let limits = caps(&req, robot, unit, &mut errors);
     let collisions =
         req.collisions.validate(&req.world, state, None, unit, c.check_limits, true, &mut errors);
-    let dt = req.dt.unwrap_or(super::DEFAULT_DT);
-    if !(dt.is_finite() && dt >= MIN_DT) {
-        errors.push("/dt", format!("dt must be at least {MIN_DT} s"));
-    }
+    let dt = req.dt(&mut errors);
     errors.finish()?;
     let (Some(path), Some(limits), Some(gl), Some(gr), Some([pl, pr])) =
         (path, limits, gravity.left, gravity.right, payload)
@@ -524,12 +521,6 @@ fn check_collisions(
         }
         BothArmsTrajectory::Path(_) => std::array::from_fn(|k| 1.01 * limits.velocity[k]),
     };
-    if !speed.iter().all(|v| v.is_finite()) {
-        return Err(ApiError::invalid_field(
-            "/check_collisions",
-            "a joint without a velocity limit has no speed bound: a collision check needs one",
-        ));
-    }
     // The polyline segment at `t`: the time-optimal path knows it; otherwise the waypoint times.
     let mut times = tr.waypoint_times();
     if !matches!(tr, BothArmsTrajectory::Path(_)) {
@@ -539,11 +530,7 @@ fn check_collisions(
         BothArmsTrajectory::Optimal(o) => o.segment_at(t),
         _ => times.partition_point(|w| *w < t).min(times.len().saturating_sub(1)),
     };
-    let answer = c.check_both(tr.duration(), &speed, |t| tr.sample(t).q, segment_at);
-    match c.rejection(&answer) {
-        Some(e) => Err(e),
-        None => Ok(answer),
-    }
+    c.check_both(tr.duration(), &speed, |t| tr.sample(t).q, segment_at)
 }
 
 /// Plans, samples and writes the answer.
@@ -689,33 +676,13 @@ pub fn answer(job: TrajectoryBothJob) -> Result<Reply, ApiError> {
         }
     };
     let mut notes = Vec::new();
-    let (collisions, collision_free) = match collision {
-        Some(c) => {
-            notes.extend(c.note);
-            (Some(c.collisions), Some(c.collision_free))
-        }
-        None => (None, None),
-    };
+    let (collisions, collision_free) = CollisionAnswer::fields(collision, &mut notes);
     let mut limited_by = None;
     if let (true, BothArmsTrajectory::Optimal(t)) = (job.effort_limits, &tr) {
-        notes.push(format!("effort limits: {S1_SPRING_NOTE}"));
         let mut per_arm = LimitStretchesPerArm { left: Vec::new(), right: Vec::new() };
-        for l in t.active_limits.iter().filter(|l| l.kind == LimitKind::Effort) {
-            let stretch = LimitStretch {
-                joint: JOINT_NAMES[l.joint % N_JOINTS].to_string(),
-                kind: "effort".into(),
-                from: l.from,
-                to: l.to,
-            };
-            if l.joint < N_JOINTS { per_arm.left.push(stretch) } else { per_arm.right.push(stretch) }
+        for (k, stretch) in effort_stretches(&t.active_limits, |k| format!("{} ", full_name(k)), &mut notes) {
+            if k < N_JOINTS { per_arm.left.push(stretch) } else { per_arm.right.push(stretch) }
         }
-        let s1: Vec<String> = t
-            .active_limits
-            .iter()
-            .filter(|l| l.kind == LimitKind::Effort && l.joint % N_JOINTS == 1)
-            .map(|l| format!("{} {:.3}–{:.3} s", full_name(l.joint), l.from, l.to))
-            .collect();
-        notes.extend(s1_bound_note(&s1));
         limited_by = Some(per_arm);
     }
     let effort_out = torques.as_ref().filter(|_| job.with_torques).map(|t| {

@@ -16,7 +16,7 @@ use utoipa::ToSchema;
 
 use super::AppState;
 use super::collision::WorldOptions;
-use super::dynamics::{PayloadIn, PayloadOrPerArmIn, dynamics_model, parse_payload};
+use super::dynamics::{PayloadIn, PayloadOrPerArmIn, dynamics_model, parse_payload_at};
 use super::endpoint::{Endpoint, Reply};
 use super::error::{ApiError, Errors, FieldError};
 use super::motion_collisions::{
@@ -24,7 +24,7 @@ use super::motion_collisions::{
 };
 pub use super::wire::format::OutputFormat;
 use super::wire::format::{JSON_PICTURE_OR_CSV, choose};
-use super::wire::joints::{json_kind, parse_joint_positions, parse_joint_values};
+use super::wire::joints::{json_kind, parse_joint_positions};
 use super::wire::pointer::join as join_pointer;
 use super::wire::{
     AngleUnit, ArmName, CommonOptions, FrameName, JointInput, JointVectorSchema, JointsOut, ModelName,
@@ -41,7 +41,7 @@ use crate::trajectory::effort;
 use crate::trajectory::output;
 use crate::trajectory::smoothing::{self, Smoothed};
 use crate::trajectory::time_optimal::{
-    self, Effort, LimitKind, Limits, RigidBodyPath, Settings, TimeOptimalError,
+    self, ActiveLimit, Effort, LimitKind, Limits, RigidBodyPath, Settings, TimeOptimalError,
 };
 use crate::trajectory::timed::Timed;
 use crate::trajectory::waypoints::{Waypoint, solve_waypoints};
@@ -683,15 +683,7 @@ pub fn parse_per_joint(
             _ => Err(vec![FieldError::new(pointer, format!("{what} must be a finite number"))]),
         },
         JointInput::Array(_) | JointInput::Json(Value::Array(_) | Value::Object(_)) => {
-            let parsed = parse_joint_values(
-                &v.to_value(),
-                pointer,
-                arm.side,
-                AngleUnit::Rad,
-                true,
-                Quantity::Position,
-            )?;
-            Ok(parsed.vector().map(|x| x * to_si))
+            Ok(v.vector(pointer, arm.side, AngleUnit::Rad, Quantity::Position)?.map(|x| x * to_si))
         }
         JointInput::Json(other) => Err(vec![FieldError::new(
             pointer,
@@ -729,7 +721,7 @@ pub fn parse_gravity_and_payload(
 ) -> (Option<Vec3>, Option<dynamics::Payload>) {
     let r_base_frame = arm.x_base_frame(frame.into()).rotation;
     let gravity = errors.take(parse_gravity(gravity, "/gravity", &r_base_frame));
-    let payload = payload.and_then(|p| errors.take(parse_payload(p)));
+    let payload = payload.and_then(|p| errors.take(parse_payload_at(p, "/payload")));
     (gravity, payload)
 }
 
@@ -799,16 +791,34 @@ pub fn check_sampling(duration: f64, dt: f64, pointer: &str, max_samples: usize)
     }
 }
 
-/// The note saying where s1's effort limit bounds the timing (`stretches`: each as its text),
-/// if it does anywhere.
-pub fn s1_bound_note(stretches: &[String]) -> Option<String> {
-    (!stretches.is_empty()).then(|| {
-        format!(
+/// With `effort_limits`: where an effort limit bounds the timing, each with its joint index of
+/// the path (`active`: the time-optimal timing's active limits). Adds the S1-spring caveat to
+/// `notes`, and where s1's limit bounds the timing, a note saying so (`label` names joint `k` of
+/// the path in it: empty for one arm).
+pub fn effort_stretches(
+    active: &[ActiveLimit],
+    label: impl Fn(usize) -> String,
+    notes: &mut Vec<String>,
+) -> Vec<(usize, LimitStretch)> {
+    notes.push(format!("effort limits: {S1_SPRING_NOTE}"));
+    let effort = || active.iter().filter(|l| l.kind == LimitKind::Effort);
+    let s1: Vec<String> = effort()
+        .filter(|l| l.joint % N_JOINTS == 1)
+        .map(|l| format!("{}{:.3}–{:.3} s", label(l.joint), l.from, l.to))
+        .collect();
+    if !s1.is_empty() {
+        notes.push(format!(
             "s1's effort limit bounds the timing at {}; the real arm's S1 springs carry part of that load, \
              so the real robot could move faster there",
-            stretches.join(", ")
-        )
-    })
+            s1.join(", ")
+        ));
+    }
+    effort()
+        .map(|l| {
+            let joint = JOINT_NAMES[l.joint % N_JOINTS].to_string();
+            (l.joint, LimitStretch { joint, kind: "effort".into(), from: l.from, to: l.to })
+        })
+        .collect()
 }
 
 /// The effort report of the core ([`effort::effort_report`]) as the answer shows it.
@@ -907,6 +917,15 @@ pub struct CartesianSteps {
 }
 
 impl TrajectoryRequest {
+    /// The sampling step \[s\] (default [`DEFAULT_DT`], at least [`MIN_DT`]).
+    pub(super) fn dt(&self, errors: &mut Errors) -> f64 {
+        let dt = self.dt.unwrap_or(DEFAULT_DT);
+        if !(dt.is_finite() && dt >= MIN_DT) {
+            errors.push("/dt", format!("dt must be at least {MIN_DT} s"));
+        }
+        dt
+    }
+
     /// Refuses the fields of the other kind of path: the Cartesian ones on a joint path (but
     /// `relative_pose`, which the caller checks), `durations` on a Cartesian one.
     pub(super) fn check_path_fields(&self, errors: &mut Errors) {
@@ -1162,10 +1181,7 @@ impl Endpoint for TrajectoryOp {
         };
         let (gravity, _) = parse_gravity_and_payload(&arm, c.frame, req.gravity, None, &mut errors);
         let payload = req.payload.as_ref().and_then(|p| errors.take(p.read(false))).and_then(|[one, _]| one);
-        let dt = req.dt.unwrap_or(DEFAULT_DT);
-        if !(dt.is_finite() && dt >= MIN_DT) {
-            errors.push("/dt", format!("dt must be at least {MIN_DT} s"));
-        }
+        let dt = req.dt(&mut errors);
         let jerk_limit = match &req.jerk_limit {
             None => None,
             Some(_) if !time_optimal => {
@@ -1382,25 +1398,8 @@ impl Endpoint for TrajectoryOp {
                     .to_string(),
                 );
                 if effort_limits {
-                    notes.push(format!("effort limits: {S1_SPRING_NOTE}"));
-                    let stretches: Vec<LimitStretch> = tr
-                        .active_limits
-                        .iter()
-                        .filter(|l| l.kind == LimitKind::Effort)
-                        .map(|l| LimitStretch {
-                            joint: JOINT_NAMES[l.joint].to_string(),
-                            kind: "effort".into(),
-                            from: l.from,
-                            to: l.to,
-                        })
-                        .collect();
-                    let s1: Vec<String> = stretches
-                        .iter()
-                        .filter(|l| l.joint == "s1")
-                        .map(|l| format!("{:.3}–{:.3} s", l.from, l.to))
-                        .collect();
-                    notes.extend(s1_bound_note(&s1));
-                    limited_by = Some(stretches);
+                    let stretches = effort_stretches(&tr.active_limits, |_| String::new(), &mut notes);
+                    limited_by = Some(stretches.into_iter().map(|(_, s)| s).collect());
                 }
             }
             Timed::Line(tr) => {
@@ -1444,13 +1443,7 @@ impl Endpoint for TrajectoryOp {
             }
             _ => None,
         };
-        if let Some(note) = collision.as_ref().and_then(|c| c.note.clone()) {
-            notes.push(note);
-        }
-        let (collisions, collision_free) = match collision {
-            Some(c) => (Some(c.collisions), Some(c.collision_free)),
-            None => (None, None),
-        };
+        let (collisions, collision_free) = CollisionAnswer::fields(collision, &mut notes);
         let effort_out = torques.as_ref().filter(|_| with_torques).map(|t| effort_report(&times, t, &effort));
         let resp = TrajectoryResponse {
             arm: arm_name,
@@ -1533,22 +1526,7 @@ fn check_collisions(
         });
     }
     let speed = timed.joint_speed_bound(&limits.velocity);
-    if !speed.iter().all(|v| v.is_finite()) {
-        return Err(ApiError::invalid_field(
-            "/check_collisions",
-            "a joint without a velocity limit has no speed bound: a collision check needs one",
-        ));
-    }
-    let answer = c.check(timed.duration(), &speed, |t| timed.sample(t).0, |t| timed.segment_at(t));
-    match c.rejection(&answer) {
-        Some(e) => Err(e),
-        None => Ok(answer),
-    }
-}
-
-/// The 422 of a time-optimal planning error.
-fn time_optimal_error_one_arm(e: TimeOptimalError) -> ApiError {
-    time_optimal_error(e, &|k| JOINT_NAMES[k].to_string())
+    c.check(timed.duration(), &speed, |t| timed.sample(t).0, |t| timed.segment_at(t))
 }
 
 /// The 422 of a time-optimal timing that failed; `name` names joint `k` of the path.
@@ -1637,7 +1615,7 @@ fn plan_job(job: &TrajectoryJob) -> Result<(Timed, Option<ChordOutcome>), ApiErr
     } else {
         time_optimal::time_optimal(&joints, max_deviation, &limits, &settings)
     };
-    let tr = tr.map_err(time_optimal_error_one_arm)?;
+    let tr = tr.map_err(|e| time_optimal_error(e, &|k| JOINT_NAMES[k].to_string()))?;
     Ok((
         match &job.jerk_limit {
             Some(j) => {

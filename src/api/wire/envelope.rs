@@ -74,11 +74,6 @@ impl<T> Problems<T> {
         }
     }
 
-    /// The pointer of problem `i`: `/configurations/3`, or the single problem's.
-    pub fn pointer(&self, i: usize) -> String {
-        Pointer { is_batch: self.is_batch, names: self.names, index: i }.get()
-    }
-
     /// Validates every problem with `f(pointer, item)`, collecting every error in `errors`; the
     /// problems that failed are dropped (the request fails as a whole when `errors` is checked).
     /// The pointer is built only when asked for ([`Pointer::get`]): a valid batch builds none.

@@ -11,7 +11,7 @@
 //!
 //! [`JointInput`] keeps the common case, a plain array of seven numbers, as `[f64; 7]` (no
 //! `serde_json::Value` per element, no allocation) and everything else as JSON, read strictly
-//! (a key given twice is an error), which [`JointInput::values`] validates with a JSON pointer
+//! (a key given twice is an error), which [`parse_joint_values`] validates with a JSON pointer
 //! to every wrong element.
 
 use std::borrow::Cow;
@@ -34,12 +34,9 @@ pub enum JointInput {
     /// A plain array of seven numbers in chain order, in the request's angle unit.
     Array([f64; N_JOINTS]),
     /// Anything else (an object keyed by joint name, a JointState, both arms, a wrong length or
-    /// type), checked by [`JointInput::values`].
+    /// type), checked by [`parse_joint_values`].
     Json(Value),
 }
-
-/// The former name of [`JointInput`].
-pub type JointsIn = JointInput;
 
 /// Which field of a JointState-shaped object a vector is read from.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -116,15 +113,19 @@ impl JointInput {
             }
         }
         // The rare path: the general parser gives the messages and pointers.
-        let parsed =
-            parse_joint_values(&self.to_value(), &pointer(), arm.side, unit, true, Quantity::Position)?;
-        if check_limits {
-            let errors = limit_errors(arm, &parsed.values, &parsed.pointers, unit);
-            if !errors.is_empty() {
-                return Err(errors);
-            }
-        }
-        Ok(parsed.vector())
+        parse_joint_positions(&self.to_value(), &pointer(), arm, unit, check_limits)
+    }
+
+    /// Some or all joint values of one arm (`side`) of `quantity` at `pointer`, converted from
+    /// `unit`: an object may name any subset (an array must still have 7).
+    pub fn partial(
+        &self,
+        pointer: &str,
+        side: Side,
+        unit: AngleUnit,
+        quantity: Quantity,
+    ) -> Result<ParsedJoints, Vec<FieldError>> {
+        parse_joint_values(&self.to_value(), pointer, side, unit, false, quantity)
     }
 
     /// A complete joint vector of another quantity (velocities, accelerations, torques) in SI
@@ -159,14 +160,9 @@ impl JointInput {
         let mut out = BothJoints::default();
         let mut errors = Vec::new();
         let one = |side: Side, v: &Value, p: &str, errors: &mut Vec<FieldError>| {
-            let arm = robot.arm(side);
-            match JointInput::Json(v.clone()).positions(|| p.to_string(), arm, unit, check_limits) {
-                Ok(q) => Some(q),
-                Err(e) => {
-                    errors.extend(e);
-                    None
-                }
-            }
+            parse_joint_positions(v, p, robot.arm(side), unit, check_limits)
+                .map_err(|e| errors.extend(e))
+                .ok()
         };
         match &*value {
             Value::Array(items) if items.len() == 2 * N_JOINTS => {
@@ -585,21 +581,6 @@ impl<'de> Deserialize<'de> for Element {
     }
 }
 
-/// A JSON value whose objects may not repeat a key.
-#[derive(Clone, Debug, PartialEq)]
-pub struct StrictValue(pub Value);
-
-impl<'de> Deserialize<'de> for StrictValue {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        d.deserialize_any(Strict::<true>).map(|v| StrictValue(v.unwrap_or(Value::Null)))
-    }
-}
-
-/// `#[serde(deserialize_with = "strict_value")]` for an `Option<Value>` field.
-pub fn strict_value<'de, D: Deserializer<'de>>(d: D) -> Result<Option<Value>, D::Error> {
-    Option::<StrictValue>::deserialize(d).map(|v| v.map(|v| v.0))
-}
-
 /// Walks a JSON document and fails on the first object that repeats a key, building nothing
 /// (`serde::de::IgnoredAny` with a duplicate check); a batch of plain arrays costs no allocation.
 pub struct NoDuplicateKeys;
@@ -610,7 +591,7 @@ impl<'de> Deserialize<'de> for NoDuplicateKeys {
     }
 }
 
-/// The one duplicate-key walker: with `BUILD` it also builds the `Value` ([`StrictValue`]),
+/// The one duplicate-key walker: with `BUILD` it also builds the `Value` (a [`JointInput`]'s JSON),
 /// without it only checks ([`NoDuplicateKeys`]).
 struct Strict<const BUILD: bool>;
 
@@ -753,11 +734,6 @@ impl JointsOut {
     /// From radians (or rad/s, rad/s²), converted to `unit`.
     pub fn from_rad(v: &JointVector, unit: AngleUnit) -> Self {
         Self::from_array(&std::array::from_fn(|k| unit.from_rad(v[k])))
-    }
-
-    /// The values in chain order.
-    pub fn to_array(&self) -> JointVector {
-        [self.s0, self.s1, self.e0, self.e1, self.w0, self.w1, self.w2]
     }
 }
 

@@ -220,13 +220,8 @@ pub fn read_one_or_per_arm<T: serde::de::DeserializeOwned>(
         Value::Object(m) if !m.is_empty() && m.keys().all(|k| k == "left" || k == "right") => {
             let mut errors = Vec::new();
             let mut arm = |key: &str| {
-                m.get(key).filter(|v| !v.is_null()).and_then(|v| match one(v, &join(pointer, key)) {
-                    Ok(x) => Some(x),
-                    Err(e) => {
-                        errors.extend(e);
-                        None
-                    }
-                })
+                let v = m.get(key).filter(|v| !v.is_null())?;
+                one(v, &join(pointer, key)).map_err(|e| errors.extend(e)).ok()
             };
             let pair = [arm("left"), arm("right")];
             if errors.is_empty() { Ok(OneOrPair::PerArm(pair)) } else { Err(errors) }
