@@ -19,7 +19,7 @@ use super::wire::{
     Answer, ArmName, BothArmsName, Common, CommonOptions, FrameName, Head, JointInput, ModelName, Names,
     OneOrMany, PoseOut, Problems, Takes, Units,
 };
-use crate::kinematics::fk::{hand_pose, joint_frames};
+use crate::kinematics::fk::{end_effector, hand_pose, joint_frames};
 use crate::math::Se3;
 use crate::model::{Chain, JOINT_NAMES, JointVector, N_JOINTS};
 
@@ -369,19 +369,12 @@ pub fn fk_result(
     unit: super::wire::AngleUnit,
 ) -> FkResult {
     if !links {
-        let x_frame_hand = *x_frame_base * hand_pose(chain, q);
-        let x_frame_ee = match x_hand_tool {
-            Some(t) => x_frame_hand * *t,
-            None => x_frame_hand,
-        };
+        let x_frame_ee = end_effector(*x_frame_base * hand_pose(chain, q), x_hand_tool);
         return FkResult { pose: PoseOut::from_se3(&x_frame_ee, unit), links: None };
     }
     let frames = joint_frames(chain, q);
     let x_frame_hand = *x_frame_base * frames.x_base_hand;
-    let x_frame_ee = match x_hand_tool {
-        Some(t) => x_frame_hand * *t,
-        None => x_frame_hand,
-    };
+    let x_frame_ee = end_effector(x_frame_hand, x_hand_tool);
     let mut v: Vec<LinkPose> = (0..N_JOINTS)
         .map(|k| LinkPose {
             name: JOINT_NAMES[k].to_string(),

@@ -324,70 +324,58 @@ impl Endpoint for SimulateOp {
             parse_gravity_and_payload(&arm, c.frame, req.gravity, req.payload.as_ref(), &mut errors);
         let tool = c.x_hand_tool;
 
-        let torques = match (req.control, &req.torques) {
-            (ControlName::Torques, Some(v)) => errors
-                .take(v.partial("/torques", arm.side, AngleUnit::Rad, Quantity::Effort))
-                .map(|p| p.vector()),
-            (ControlName::Torques, None) => {
-                errors.push("/torques", "control \"torques\" needs \"torques\"");
-                None
-            }
-            (_, Some(_)) => {
-                errors.push("/torques", "\"torques\" only goes with control \"torques\"");
-                None
-            }
-            _ => None,
-        };
-        let gains = match (tracking, &req.gains) {
-            (true, Some(g)) => {
+        let torques = for_control(
+            (req.control == ControlName::Torques, req.torques.as_ref()),
+            "/torques",
+            ["control \"torques\" needs \"torques\"", "\"torques\" only goes with control \"torques\""],
+            &mut errors,
+            |v, errors| {
+                errors
+                    .take(v.partial("/torques", arm.side, AngleUnit::Rad, Quantity::Effort))
+                    .map(|p| p.vector())
+            },
+        );
+        let gains = for_control(
+            (tracking, req.gains.as_ref()),
+            "/gains",
+            [
+                "a tracking controller needs \"gains\": {\"kp\", \"kd\"}",
+                "\"gains\" only go with control \"pd\" or \"computed_torque\"",
+            ],
+            &mut errors,
+            |g, errors| {
                 let kp = errors.take(parse_per_joint(&g.kp, "/gains/kp", &arm, 1.0, "a gain"));
                 let kd = errors.take(parse_per_joint(&g.kd, "/gains/kd", &arm, 1.0, "a gain"));
-                match (kp, kd) {
-                    (Some(kp), Some(kd)) => {
-                        if kp.iter().chain(kd.iter()).any(|x| *x < 0.0) {
-                            errors.push("/gains", "gains must not be negative");
-                        }
-                        Some(Gains { kp, kd })
-                    }
-                    _ => None,
+                let (kp, kd) = (kp?, kd?);
+                if kp.iter().chain(kd.iter()).any(|x| *x < 0.0) {
+                    errors.push("/gains", "gains must not be negative");
                 }
-            }
-            (true, None) => {
-                errors.push("/gains", "a tracking controller needs \"gains\": {\"kp\", \"kd\"}");
-                None
-            }
-            (false, Some(_)) => {
-                errors.push("/gains", "\"gains\" only go with control \"pd\" or \"computed_torque\"");
-                None
-            }
-            (false, None) => None,
-        };
-        let spec = match (tracking, &req.trajectory) {
-            (true, Some(t)) => errors.take(parse_plan(
-                &arm,
-                "/trajectory",
-                c.frame,
-                unit,
-                c.check_limits,
-                &t.waypoints,
-                Some(t.profile),
-                t.durations.as_ref(),
-                t.max_acceleration.as_ref(),
-                t.velocity_scale,
-            )),
-            (true, None) => {
-                errors.push("/trajectory", "a tracking controller needs a reference \"trajectory\"");
-                None
-            }
-            (false, Some(_)) => {
-                errors.push(
+                Some(Gains { kp, kd })
+            },
+        );
+        let spec = for_control(
+            (tracking, req.trajectory.as_ref()),
+            "/trajectory",
+            [
+                "a tracking controller needs a reference \"trajectory\"",
+                "\"trajectory\" only goes with control \"pd\" or \"computed_torque\"",
+            ],
+            &mut errors,
+            |t, errors| {
+                errors.take(parse_plan(
+                    &arm,
                     "/trajectory",
-                    "\"trajectory\" only goes with control \"pd\" or \"computed_torque\"",
-                );
-                None
-            }
-            (false, None) => None,
-        };
+                    c.frame,
+                    unit,
+                    c.check_limits,
+                    &t.waypoints,
+                    Some(t.profile),
+                    t.durations.as_ref(),
+                    t.max_acceleration.as_ref(),
+                    t.velocity_scale,
+                ))
+            },
+        );
         let dt = req.dt.unwrap_or(DEFAULT_DT);
         if !(dt.is_finite() && (MIN_DT..=MAX_DT).contains(&dt)) {
             errors.push("/dt", format!("dt must be in [{MIN_DT}, {MAX_DT}] s"));
@@ -626,6 +614,30 @@ impl Endpoint for SimulateOp {
             collision_free,
         };
         Reply::json(&resp)
+    }
+}
+
+/// A field that goes with some controllers only (`wanted`, and the field if given): read by
+/// `read` when wanted and given; else, at `pointer`, the error of a missing one or of one given
+/// with another controller (`messages`: those two).
+fn for_control<T, U>(
+    (wanted, given): (bool, Option<T>),
+    pointer: &str,
+    messages: [&str; 2],
+    errors: &mut Errors,
+    read: impl FnOnce(T, &mut Errors) -> Option<U>,
+) -> Option<U> {
+    match (wanted, given) {
+        (true, Some(v)) => read(v, errors),
+        (true, None) => {
+            errors.push(pointer, messages[0]);
+            None
+        }
+        (false, Some(_)) => {
+            errors.push(pointer, messages[1]);
+            None
+        }
+        (false, None) => None,
     }
 }
 

@@ -17,6 +17,16 @@ use crate::math::sincos::joint_sin_cos;
 use crate::math::{Mat3, Se3, Vec3};
 use crate::model::{Chain, JointVector, N_JOINTS};
 
+/// The end-effector pose in the frame of `x_frame_hand` (the hand's pose in it): the hand, or
+/// `x_hand_tool` past it.
+#[inline]
+pub fn end_effector(x_frame_hand: Se3, x_hand_tool: Option<&Se3>) -> Se3 {
+    match x_hand_tool {
+        Some(t) => x_frame_hand * *t,
+        None => x_frame_hand,
+    }
+}
+
 /// A rotation as its three columns (the child frame's axes in the parent frame).
 pub(crate) type Cols = [[f64; 3]; 3];
 

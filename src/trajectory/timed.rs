@@ -53,6 +53,18 @@ impl Timed {
         }
     }
 
+    /// Positions, velocities and accelerations at each of `times` \[s\].
+    pub fn samples(&self, times: &[f64]) -> (Vec<JointVector>, Vec<JointVector>, Vec<JointVector>) {
+        let (q, (v, a)) = times
+            .iter()
+            .map(|t| {
+                let (q, v, a) = self.sample(*t);
+                (q, (v, a))
+            })
+            .unzip();
+        (q, v, a)
+    }
+
     /// The times the motion passes its waypoints \[s\].
     pub fn waypoint_times(&self) -> Vec<f64> {
         match self {

@@ -31,7 +31,7 @@ use super::wire::{
     PoseIn, PoseOut, Quantity, Takes, Units, parse_pose,
 };
 use crate::dynamics::{self, DynamicsModel};
-use crate::kinematics::fk::hand_pose;
+use crate::kinematics::fk::{end_effector, hand_pose};
 use crate::math::{Mat3, Se3, Vec3};
 use crate::model::{Arm, Chain, JOINT_NAMES, JointVector, N_JOINTS};
 use crate::plot::ImageFormat;
@@ -1277,15 +1277,7 @@ impl Endpoint for TrajectoryOp {
         let duration = timed.duration();
         check_sampling(duration, dt, "/dt", MAX_SAMPLES)?;
         let times = trajectory::sample_times(duration, dt);
-        let mut q = Vec::with_capacity(times.len());
-        let mut v = Vec::with_capacity(times.len());
-        let mut a = Vec::with_capacity(times.len());
-        for t in &times {
-            let (qi, vi, ai) = timed.sample(*t);
-            q.push(qi);
-            v.push(vi);
-            a.push(ai);
-        }
+        let (q, v, a) = timed.samples(&times);
         let effort = arm.limits.map(|l| l.effort);
         let torques: Option<Vec<JointVector>> = (with_torques || effort_limits).then(|| {
             (0..times.len()).map(|i| dynamics::rnea(&dynamics_model, &q[i], &v[i], &a[i])).collect()
@@ -1364,12 +1356,7 @@ impl Endpoint for TrajectoryOp {
         let hand_path = with_path.then(|| {
             q.iter()
                 .map(|qi| {
-                    let x_base_hand = hand_pose(&chain, qi);
-                    let x = match &tool {
-                        Some(t) => x_base_hand * *t,
-                        None => x_base_hand,
-                    };
-                    PoseOut::from_se3(&ee_in_frame(&x), unit)
+                    PoseOut::from_se3(&ee_in_frame(&end_effector(hand_pose(&chain, qi), tool.as_ref())), unit)
                 })
                 .collect()
         });

@@ -15,6 +15,7 @@ pub mod ik;
 
 use crate::kinematics::fk;
 use crate::kinematics::fk::ChainFrames;
+pub(crate) use crate::kinematics::fk::end_effector;
 use crate::math::Se3;
 use crate::model::{Chain, JointLimit, JointVector, KinematicModel, N_JOINTS, Robot, Side};
 
@@ -121,15 +122,6 @@ pub fn joint_frames(chains: ArmPair<&Chain>, q: &ArmPair<JointVector>) -> ArmPai
 #[inline]
 pub fn relative_pose(x_base_left: &Se3, x_base_right: &Se3) -> Se3 {
     x_base_left.inverse() * *x_base_right
-}
-
-/// The end-effector pose: the hand, or `x_hand_tool` past it.
-#[inline]
-pub(crate) fn end_effector(x_base_hand: Se3, x_hand_tool: Option<&Se3>) -> Se3 {
-    match x_hand_tool {
-        Some(t) => x_base_hand * *t,
-        None => x_base_hand,
-    }
 }
 
 #[cfg(test)]
