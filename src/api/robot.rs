@@ -101,7 +101,6 @@ pub struct Arms {
     pub right: ArmInfo,
 }
 
-/// The robot model the service computes with.
 /// The units of `/robot`.
 #[derive(Debug, Serialize, Deserialize, ToSchema)]
 pub struct RobotUnits {
@@ -119,6 +118,7 @@ pub struct RobotUnits {
     pub inertia: String,
 }
 
+/// The robot model the service computes with.
 #[derive(Debug, Serialize, Deserialize, ToSchema)]
 pub struct RobotResponse {
     /// The URDF's robot name.

@@ -18,14 +18,14 @@ T = TypeVar("T", bound="RobotResponse")
 
 @_attrs_define
 class RobotResponse:
-    """
+    """The robot model the service computes with.
+
     Attributes:
         name (str): The URDF's robot name.
         source (str): `embedded` or the file name given with `--urdf`.
         joint_names (list[str]): Joint names in chain order.
         base_frame (str): The base frame of poses with `frame: "base"`.
-        units (RobotUnits): The robot model the service computes with.
-            The units of `/robot`.
+        units (RobotUnits): The units of `/robot`.
         arms (Arms): Both arms.
         dh (DhTables): The DH tables (frame 0 = the shoulder frame, frame 7 = the hand).
         collision (CollisionInfo): The collision model of the whole robot.

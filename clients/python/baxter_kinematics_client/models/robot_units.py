@@ -11,16 +11,15 @@ T = TypeVar("T", bound="RobotUnits")
 
 @_attrs_define
 class RobotUnits:
-    """The robot model the service computes with.
-    The units of `/robot`.
+    """The units of `/robot`.
 
-        Attributes:
-            length (str): Lengths, positions, DH `d` and `a`: `"m"`.
-            angle (str): Joint limits, DH angles, rpy: `"rad"`.
-            velocity (str): Joint velocity limits: `"rad/s"`.
-            effort (str): Effort limits: `"N·m"`.
-            mass (str): Masses: `"kg"`.
-            inertia (str): Inertia tensors (about the centre of mass, in the joint frame): `"kg·m²"`.
+    Attributes:
+        length (str): Lengths, positions, DH `d` and `a`: `"m"`.
+        angle (str): Joint limits, DH angles, rpy: `"rad"`.
+        velocity (str): Joint velocity limits: `"rad/s"`.
+        effort (str): Effort limits: `"N·m"`.
+        mass (str): Masses: `"kg"`.
+        inertia (str): Inertia tensors (about the centre of mass, in the joint frame): `"kg·m²"`.
     """
 
     length: str
