@@ -253,6 +253,19 @@ async fn bad_both_arm_trajectories_are_422_at_the_field() {
     }
 }
 
+#[tokio::test]
+async fn both_arms_bad_acceleration_caps_are_each_reported() {
+    let app = spawn_app().await;
+    let fourteen: Vec<f64> = QL.iter().chain(QR.iter()).copied().collect();
+    let body = json!({"arm": "both", "waypoints": [fourteen, fourteen],
+                      "max_acceleration": {"left": 0.0, "right": -1.0}});
+    let (status, answer) = app.post("/trajectory", &body).await;
+    assert_problem(status, &answer, 422, Some("/max_acceleration/left"));
+    let pointers: Vec<&str> =
+        answer["errors"].as_array().unwrap().iter().filter_map(|e| e["pointer"].as_str()).collect();
+    assert!(pointers.contains(&"/max_acceleration/right"), "the right arm's cap is reported too: {answer}");
+}
+
 /// Five waypoints of both arms for the effort tests: the left arm's S1 low enough for its static
 /// torque to stay under 50 N·m, the right arm its mirror image (s0, e0, w0, w2 negated).
 fn effort_waypoints() -> Vec<Value> {

@@ -267,7 +267,9 @@ fn caps(
         });
         errors.take(r)
     };
-    let (l, r) = (one(Side::Left)?, one(Side::Right)?);
+    // Both arms' caps are read before either is given up on, so that every error is reported.
+    let (l, r) = (one(Side::Left), one(Side::Right));
+    let (l, r) = (l?, r?);
     Some(TimingLimits {
         velocity: join(&l.velocity, &r.velocity),
         acceleration: join(&l.acceleration, &r.acceleration),
