@@ -24,7 +24,7 @@ use super::{
     CARTESIAN_BUDGET, EffortReport, JointTrajectoryOut, LimitStretch, MAX_POSE_WAYPOINTS, MAX_SAMPLES,
     MAX_WAYPOINTS, OutputFormat, PathKind, ProfileName, TrajectoryCommon, TrajectoryInclude,
     TrajectoryRequest, check_sampling, effort_report, effort_stretches, parse_caps, parse_gravity,
-    pose_waypoint, time_optimal_error,
+    pose_waypoint, time_optimal_error, to_unit,
 };
 use crate::api::AppState;
 use crate::api::dynamics::dynamics_model;
@@ -611,14 +611,11 @@ pub fn answer(job: TrajectoryBothJob) -> Result<Reply, ApiError> {
     let s = both_arms::sample(&tr, job.dt, MAX_SAMPLES).ok_or_else(ApiError::internal)?;
     let unit = job.unit;
     if job.format == OutputFormat::Csv {
-        let to_unit = |x: &[DualJointVector]| -> Vec<DualJointVector> {
-            x.iter().map(|v| std::array::from_fn(|k| unit.from_rad(v[k]))).collect()
-        };
         let su = both_arms::Sampled {
             times: s.times.clone(),
-            q: to_unit(&s.q),
-            v: to_unit(&s.v),
-            a: to_unit(&s.a),
+            q: to_unit(&s.q, unit),
+            v: to_unit(&s.v, unit),
+            a: to_unit(&s.a, unit),
         };
         return Ok(Reply::Media("text/csv", su.csv().into_bytes()));
     }
@@ -696,14 +693,10 @@ pub fn answer(job: TrajectoryBothJob) -> Result<Reply, ApiError> {
             right: effort_report(&s.times, &r, &e.right),
         }
     });
-    let torques_out = torques.as_ref().filter(|_| job.with_torques).map(|t| {
-        t.iter()
-            .map(|tau| {
-                let q = split(tau);
-                JointsPerArm { left: JointsOut::from_array(&q.left), right: JointsOut::from_array(&q.right) }
-            })
-            .collect()
-    });
+    let torques_out = torques
+        .as_ref()
+        .filter(|_| job.with_torques)
+        .map(|t| t.iter().map(|tau| per_arm(tau, AngleUnit::Rad)).collect());
     let mut waypoint_times = tr.waypoint_times();
     if matches!(tr, BothArmsTrajectory::Path(_)) {
         waypoint_times.insert(0, 0.0);

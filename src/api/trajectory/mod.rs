@@ -878,7 +878,7 @@ pub fn torque_column<'a>(values: &'a [JointVector], effort: &JointVector) -> Col
 }
 
 /// Joint vectors converted from radians to `unit`.
-pub fn to_unit(values: &[JointVector], unit: AngleUnit) -> Vec<JointVector> {
+pub fn to_unit<const N: usize>(values: &[[f64; N]], unit: AngleUnit) -> Vec<[f64; N]> {
     values.iter().map(|v| v.map(|x| unit.from_rad(x))).collect()
 }
 
