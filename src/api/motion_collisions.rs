@@ -235,6 +235,18 @@ impl MotionCollisions {
         }
     }
 
+    /// Runs `check` on the motion scene of this world; its report as the answer.
+    fn run(
+        &self,
+        with_segments: bool,
+        check: impl FnOnce(&MotionScene<'_, '_>, &mut Scratch) -> MotionReport,
+    ) -> CollisionAnswer {
+        let scene = self.scene();
+        let motion = self.motion(&scene);
+        let report = check(&motion, &mut Scratch::new(&self.model));
+        self.answer(&scene, &report, with_segments)
+    }
+
     /// Checks `q_at(t)`, `t ∈ [0, duration]` \[s\], whose joint speeds stay within
     /// `joint_speed` \[rad/s\]; `segment_at(t)` names the polyline segment. A 422 when a joint
     /// has no speed bound, or with `on_collision: reject` when the motion collides.
@@ -246,16 +258,14 @@ impl MotionCollisions {
         segment_at: impl FnMut(f64) -> usize,
     ) -> Result<CollisionAnswer, ApiError> {
         needs_speed_bound(joint_speed)?;
-        let scene = self.scene();
-        let motion = self.motion(&scene);
-        let mut scratch = Scratch::new(&self.model);
-        let report = motion.check(&mut scratch, duration, joint_speed, q_at, segment_at, self.reject);
-        self.unless_rejected(self.answer(&scene, &report, true))
+        self.unless_rejected(self.run(true, |motion, scratch| {
+            motion.check(scratch, duration, joint_speed, q_at, segment_at, self.reject)
+        }))
     }
 
-    /// Checks the motion through samples `q` at `times` (joined by joint-space chords).
     /// Both arms' motion `q_at(t)` (left s0…w2, then right), `t ∈ [0, duration]` \[s\], whose
-    /// joint speeds never exceed `joint_speed` \[rad/s\], left then right; its 422s as [`Self::check`].
+    /// joint speeds never exceed `joint_speed` \[rad/s\], left then right; its 422s as
+    /// [`Self::check`].
     pub fn check_both(
         &self,
         duration: f64,
@@ -264,14 +274,10 @@ impl MotionCollisions {
         segment_at: impl FnMut(f64) -> usize,
     ) -> Result<CollisionAnswer, ApiError> {
         needs_speed_bound(joint_speed)?;
-        let scene = self.scene();
-        let motion = self.motion(&scene);
-        let mut scratch = Scratch::new(&self.model);
         let speed: [JointVector; 2] =
             [std::array::from_fn(|k| joint_speed[k]), std::array::from_fn(|k| joint_speed[N_JOINTS + k])];
-        let point_speed = motion.bounds.point_speed(&speed, 0.0);
         let head_pan = self.rest.head_pan;
-        let state_at = |t: f64| {
+        let state_at = move |t: f64| {
             let q = q_at(t);
             RobotState {
                 left: std::array::from_fn(|k| q[k]),
@@ -279,17 +285,15 @@ impl MotionCollisions {
                 head_pan,
             }
         };
-        let report =
-            motion.check_states(&mut scratch, duration, point_speed, state_at, segment_at, self.reject);
-        self.unless_rejected(self.answer(&scene, &report, true))
+        self.unless_rejected(self.run(true, |motion, scratch| {
+            let point_speed = motion.bounds.point_speed(&speed, 0.0);
+            motion.check_states(scratch, duration, point_speed, state_at, segment_at, self.reject)
+        }))
     }
 
+    /// Checks the motion through samples `q` at `times` (joined by joint-space chords).
     pub fn check_samples(&self, times: &[f64], q: &[JointVector]) -> CollisionAnswer {
-        let scene = self.scene();
-        let motion = self.motion(&scene);
-        let mut scratch = Scratch::new(&self.model);
-        let report = motion.check_samples(&mut scratch, times, q);
-        self.answer(&scene, &report, false)
+        self.run(false, |motion, scratch| motion.check_samples(scratch, times, q))
     }
 
     /// Runs `plan` with a hook that says whether the chord from the previous sample (from
