@@ -87,7 +87,13 @@ pub struct ApiError {
 pub const PROBLEM_TYPE_BASE: &str = "https://baxter-kinematics.dev/problems/";
 
 impl ApiError {
-    fn new(status: StatusCode, kind: &'static str, title: &'static str, detail: impl Into<String>) -> Self {
+    /// A problem of `status` with the `type` slug `kind`, `title` and `detail`.
+    pub(crate) fn new(
+        status: StatusCode,
+        kind: &'static str,
+        title: &'static str,
+        detail: impl Into<String>,
+    ) -> Self {
         Self { status, kind, title, detail: detail.into(), errors: Vec::new(), retry_after: None }
     }
 
@@ -199,17 +205,15 @@ impl ApiError {
             errors: self.errors.clone(),
         }
     }
-}
 
-fn display_pointer(p: &str) -> &str {
-    if p.is_empty() { "(body)" } else { p }
-}
-
-impl ApiError {
     /// The problem+json body.
     pub fn problem_bytes(&self) -> Vec<u8> {
         serde_json::to_vec(&self.problem()).unwrap_or_else(|_| b"{}".to_vec())
     }
+}
+
+fn display_pointer(p: &str) -> &str {
+    if p.is_empty() { "(body)" } else { p }
 }
 
 impl IntoResponse for ApiError {

@@ -75,25 +75,16 @@ impl Default for OpsConfig {
 
 /// 401: a missing or wrong bearer token.
 pub fn unauthorized(detail: impl Into<String>) -> ApiError {
-    ApiError {
-        status: StatusCode::UNAUTHORIZED,
-        kind: "unauthorized",
-        title: "Unauthorized",
-        detail: detail.into(),
-        errors: Vec::new(),
-        retry_after: None,
-    }
+    ApiError::new(StatusCode::UNAUTHORIZED, "unauthorized", "Unauthorized", detail)
 }
 
 /// 503: the request took longer than the server's limit.
 pub fn timed_out(limit: Duration, retry_after_s: u64) -> ApiError {
+    let detail =
+        format!("the request was not answered within the server's limit of {} ms", limit.as_millis());
     ApiError {
-        status: StatusCode::SERVICE_UNAVAILABLE,
-        kind: "timeout",
-        title: "Request timed out",
-        detail: format!("the request was not answered within the server's limit of {} ms", limit.as_millis()),
-        errors: Vec::new(),
         retry_after: Some(retry_after_s),
+        ..ApiError::new(StatusCode::SERVICE_UNAVAILABLE, "timeout", "Request timed out", detail)
     }
 }
 
