@@ -245,6 +245,22 @@ pub struct ContactOut {
     pub depth: Option<f64>,
 }
 
+impl ContactOut {
+    /// Each pair of `hits`, named as in `scene`.
+    pub fn of(scene: &Scene, hits: &[PairHit]) -> Vec<ContactOut> {
+        let name = |p| scene.name(p).to_string();
+        hits.iter().map(|h| ContactOut { a: name(h.a), b: name(h.b), depth: h.depth }).collect()
+    }
+}
+
+/// The pairs in contact, with their depths, of the robot at `state`.
+pub fn contacts_at(scene: &Scene, scratch: &mut Scratch, state: &RobotState) -> Vec<ContactOut> {
+    scene.update(scratch, state);
+    let mut hits = Vec::new();
+    scene.colliding(scratch, true, &mut hits);
+    ContactOut::of(scene, &hits)
+}
+
 /// The closest pair.
 #[derive(Debug, Serialize, Deserialize, ToSchema)]
 pub struct ClosestOut {
@@ -274,7 +290,7 @@ pub struct PairOut {
 }
 
 /// The answer for one configuration.
-#[derive(Debug, Serialize, Deserialize, ToSchema)]
+#[derive(Debug, Default, Serialize, Deserialize, ToSchema)]
 pub struct CollisionResult {
     /// Whether any checked pair is in contact.
     pub in_collision: bool,
@@ -570,9 +586,8 @@ fn arms_state(
             continue;
         };
         let p = format!("{pointer}/{}", side.as_str());
-        match q.positions(|| p.clone(), robot.arm(side), unit, check) {
-            Ok(v) => *s.arm_mut(side) = v,
-            Err(e) => errors.0.extend(e),
+        if let Some(v) = errors.take(q.positions(|| p.clone(), robot.arm(side), unit, check)) {
+            *s.arm_mut(side) = v;
         }
     }
     s
@@ -690,13 +705,8 @@ impl Endpoint for CollisionOp {
         if v.first_contact_only {
             // The broad phase and the first contact end each check; both cores share the batch.
             let hits = crate::collision::batch_in_collision(&scene, &v.states, 0.0);
-            let results = hits.into_iter().map(|in_collision| CollisionResult {
-                in_collision,
-                colliding: Vec::new(),
-                min_distance: None,
-                closest: None,
-                pairs: None,
-            });
+            let results =
+                hits.into_iter().map(|in_collision| CollisionResult { in_collision, ..Default::default() });
             return Self::reply(&v, &scene, results.collect());
         }
         let one =
@@ -707,11 +717,7 @@ impl Endpoint for CollisionOp {
                     scene.distances(scratch, v.threshold, report);
                     CollisionResult {
                         in_collision: !report.colliding.is_empty(),
-                        colliding: report
-                            .colliding
-                            .iter()
-                            .map(|h| ContactOut { a: name(h.a), b: name(h.b), depth: h.depth })
-                            .collect(),
+                        colliding: ContactOut::of(&scene, &report.colliding),
                         min_distance: report.closest.map(|c| c.distance),
                         closest: report.closest.map(|c| ClosestOut {
                             a: name(c.a),
@@ -728,31 +734,14 @@ impl Endpoint for CollisionOp {
                                 .collect(),
                         ),
                     }
-                } else if !v.batch {
-                    scene.colliding(scratch, true, hits);
-                    CollisionResult {
-                        in_collision: !hits.is_empty(),
-                        colliding: hits
-                            .iter()
-                            .map(|h| ContactOut { a: name(h.a), b: name(h.b), depth: h.depth })
-                            .collect(),
-                        min_distance: None,
-                        closest: None,
-                        pairs: None,
-                    }
                 } else {
-                    // A batch without distances: the yes/no answer, its first pair only is cheap;
-                    // the colliding pairs without depths.
-                    scene.colliding(scratch, false, hits);
+                    // Without distances, one configuration: its pairs with their depths. A batch:
+                    // the yes/no answer, its first pair only is cheap; the pairs without depths.
+                    scene.colliding(scratch, !v.batch, hits);
                     CollisionResult {
                         in_collision: !hits.is_empty(),
-                        colliding: hits
-                            .iter()
-                            .map(|h| ContactOut { a: name(h.a), b: name(h.b), depth: None })
-                            .collect(),
-                        min_distance: None,
-                        closest: None,
-                        pairs: None,
+                        colliding: ContactOut::of(&scene, hits),
+                        ..Default::default()
                     }
                 }
             };

@@ -17,7 +17,7 @@ use utoipa::ToSchema;
 
 use super::{IkMethod, IkModeName, IkRequest, IkStatusName, MAX_BATCH_SECONDS, search_settings};
 use crate::api::AppState;
-use crate::api::collision::{ContactOut, WorldInput};
+use crate::api::collision::{ContactOut, WorldInput, contacts_at};
 use crate::api::endpoint::Reply;
 use crate::api::error::{ApiError, Errors, FieldError};
 use crate::api::wire::joints::{limit_errors, parse_joint_values};
@@ -403,18 +403,7 @@ pub fn answer(v: IkBoth) -> Result<Reply, ApiError> {
             r.reason = Some("collision".into());
             if let Some(c) = &out.closest {
                 let state = RobotState { left: c.joints.left, right: c.joints.right, head_pan: cs.head_pan };
-                scene.update(&mut scratch, &state);
-                let mut hits = Vec::new();
-                scene.colliding(&mut scratch, true, &mut hits);
-                r.colliding = Some(
-                    hits.iter()
-                        .map(|h| ContactOut {
-                            a: scene.name(h.a).to_string(),
-                            b: scene.name(h.b).to_string(),
-                            depth: h.depth,
-                        })
-                        .collect(),
-                );
+                r.colliding = Some(contacts_at(&scene, &mut scratch, &state));
             }
         }
         Ok(r)

@@ -557,21 +557,11 @@ fn collision_free_result(
     {
         let mut s = *state;
         *s.arm_mut(side) = first.joints;
-        scene.update(&mut scratch, &s);
-        let mut hits = Vec::new();
-        scene.colliding(&mut scratch, true, &mut hits);
-        if !hits.is_empty() || clearance > 0.0 {
+        let contacts = super::collision::contacts_at(scene, &mut scratch, &s);
+        if !contacts.is_empty() || clearance > 0.0 {
             result.status = IkStatusName::NoSolution;
             result.reason = Some("collision".into());
-            result.colliding = Some(
-                hits.iter()
-                    .map(|h| super::collision::ContactOut {
-                        a: scene.name(h.a).to_string(),
-                        b: scene.name(h.b).to_string(),
-                        depth: h.depth,
-                    })
-                    .collect(),
-            );
+            result.colliding = Some(contacts);
             let pose = PoseOut::from_se3(&(v.x_frame_base * first.pose), v.unit);
             result.closest = Some(IkClosestOut {
                 joints: joints_out(&first.joints, v.unit),
