@@ -15,15 +15,14 @@ use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use utoipa::ToSchema;
 
-use super::{IkMethod, IkModeName, IkRequest, IkStatusName, MAX_BATCH_SECONDS, search_settings};
+use super::{IkMethod, IkModeName, IkRequest, IkStatusName, MAX_BATCH_SECONDS, parse_fixed, search_settings};
 use crate::api::AppState;
 use crate::api::collision::{ContactOut, WorldInput, contacts_at};
 use crate::api::endpoint::Reply;
 use crate::api::error::{ApiError, Errors, FieldError};
-use crate::api::wire::joints::{limit_errors, parse_joint_values};
 use crate::api::wire::{
     AngleUnit, Answer, BothArmsName, Common, FrameName, Head, JointInput, JointsOut, ModelName, Names,
-    PoseOrPerArm, PoseOrPerArmIn, PoseOut, PosePerArm, Problems, Quantity, Units, parse_pose,
+    PoseOrPerArm, PoseOrPerArmIn, PoseOut, PosePerArm, Problems, Units, parse_pose,
 };
 use crate::collision::CollisionModel;
 use crate::collision::ik::solve_dual_collision_free;
@@ -251,30 +250,23 @@ pub fn validate(
                 "with \"arm\": \"both\" the target is keyed by arm: {\"left\": pose, \"right\": pose}",
             )]);
         };
-        let mut errs = Vec::new();
+        let mut errs = Errors::default();
         let mut one = |side: Side, pose: &Option<crate::api::wire::PoseIn>| {
-            pose.as_ref().and_then(|pose| {
-                let key = if side == Side::Left { "left" } else { "right" };
-                match parse_pose(pose, &format!("{pointer}/{key}"), unit) {
-                    Ok(x) => Some(*x_base_frame.get(side) * x),
-                    Err(e) => {
-                        errs.extend(e);
-                        None
-                    }
-                }
-            })
+            let key = if side == Side::Left { "left" } else { "right" };
+            let x = errs.take(parse_pose(pose.as_ref()?, &format!("{pointer}/{key}"), unit))?;
+            Some(*x_base_frame.get(side) * x)
         };
         let out = ArmPair::new(one(Side::Left, &t.left), one(Side::Right, &t.right));
         if with_relative && t.left.is_some() && t.right.is_some() {
-            errs.push(FieldError::new(
+            errs.push(
                 "/relative_pose",
                 "relative_pose goes with a target for one hand or none, not with targets for both hands",
-            ));
+            );
         }
         if !with_relative && t.left.is_none() && t.right.is_none() {
-            errs.push(FieldError::new(pointer, "give a pose for at least one hand, or a relative_pose"));
+            errs.push(pointer, "give a pose for at least one hand, or a relative_pose");
         }
-        if errs.is_empty() { Ok(out) } else { Err(errs) }
+        if errs.is_empty() { Ok(out) } else { Err(errs.0) }
     });
     let kin = arms(robot, c.model.into());
     let mut template = DualIkProblem::new(&kin, ArmPair::new(None, None), relative, Instant::now());
@@ -292,19 +284,7 @@ pub fn validate(
     }
     if let Some(v) = &req.fixed {
         let fixed = per_arm(v, "/fixed", &mut errors, |side, part, pointer, errors| {
-            let arm = robot.arm(side);
-            let parsed = errors.take(parse_joint_values(
-                &part.to_value(),
-                pointer,
-                side,
-                unit,
-                false,
-                Quantity::Position,
-            ))?;
-            if check_limits {
-                errors.0.extend(limit_errors(arm, &parsed.values, &parsed.pointers, unit));
-            }
-            Some(parsed.values)
+            parse_fixed(part, pointer, robot.arm(side), unit, check_limits, errors).map(|p| p.values)
         });
         template.arm.left.fixed = fixed.left.unwrap_or([None; N_JOINTS]);
         template.arm.right.fixed = fixed.right.unwrap_or([None; N_JOINTS]);

@@ -16,7 +16,7 @@ use utoipa::ToSchema;
 use super::AppState;
 use super::endpoint::{Endpoint, Reply};
 use super::error::{ApiError, Errors, FieldError};
-use super::wire::joints::{limit_errors, parse_joint_values};
+use super::wire::joints::{ParsedJoints, limit_errors, parse_joint_values};
 use super::wire::{
     AngleUnit, Answer, ArmName, CommonOptions, FrameName, Head, JointInput, JointsOut, ModelName, Names,
     PoseIn, PoseOrPerArm, PoseOrPerArmIn, PoseOut, Problems, Quantity, Takes, Units, parse_pose,
@@ -25,9 +25,8 @@ use crate::collision::query::RobotState;
 use crate::kinematics::ik::geometric::{self, E0, GeometricModel, SphericalWristArm};
 use crate::kinematics::ik::{IkMode, IkOutcome, IkProblem, IkSolution, Tolerance, numeric};
 use crate::math::Se3;
-use crate::model::Robot;
 use crate::model::dh::{EXACT_TABLE, PAPER_TABLE};
-use crate::model::{JOINT_NAMES, JointVector, KinematicModel, N_JOINTS};
+use crate::model::{Arm, JOINT_NAMES, JointVector, KinematicModel, N_JOINTS, Robot};
 use std::sync::Arc;
 
 /// Default time budget of one target \[ms\].
@@ -358,17 +357,7 @@ impl Endpoint for Ik {
         };
         let mut fixed = [None; N_JOINTS];
         if let Some(v) = &req.fixed {
-            if let Some(parsed) = errors.take(parse_joint_values(
-                &v.to_value(),
-                "/fixed",
-                arm.side,
-                unit,
-                false,
-                Quantity::Position,
-            )) {
-                if check_limits {
-                    errors.0.extend(limit_errors(arm, &parsed.values, &parsed.pointers, unit));
-                }
+            if let Some(parsed) = parse_fixed(v, "/fixed", arm, unit, check_limits, &mut errors) {
                 if req.method == IkMethod::Geometric {
                     for k in (0..N_JOINTS).filter(|&k| k != E0 && parsed.values[k].is_some()) {
                         errors.push(
@@ -619,6 +608,23 @@ pub(super) fn search_settings(
 
 fn joints_out(q: &JointVector, unit: AngleUnit) -> JointsOut {
     JointsOut::from_rad(q, unit)
+}
+
+/// The `fixed` joints of `arm` at `pointer`, with the limit errors when `check_limits`.
+fn parse_fixed(
+    v: &JointInput,
+    pointer: &str,
+    arm: &Arm,
+    unit: AngleUnit,
+    check_limits: bool,
+    errors: &mut Errors,
+) -> Option<ParsedJoints> {
+    let parsed =
+        errors.take(parse_joint_values(&v.to_value(), pointer, arm.side, unit, false, Quantity::Position))?;
+    if check_limits {
+        errors.0.extend(limit_errors(arm, &parsed.values, &parsed.pointers, unit));
+    }
+    Some(parsed)
 }
 
 /// The response shape of one outcome, poses in the frame whose inverse pose is `x_frame_base`.
