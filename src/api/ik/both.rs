@@ -90,7 +90,7 @@ pub struct IkBothSolutionOut {
 }
 
 /// The answer for one both-arm problem.
-#[derive(Debug, Serialize, Deserialize, ToSchema)]
+#[derive(Debug, Default, Serialize, Deserialize, ToSchema)]
 pub struct IkBothResult {
     /// How the search ended.
     pub status: IkStatusName,
@@ -430,7 +430,6 @@ pub fn result(out: &DualIkOutcome, x_frame_base: &ArmPair<Se3>, unit: AngleUnit)
         },
         solutions: out.solutions.iter().map(|s| solution_out(s, x_frame_base, unit)).collect(),
         closest: out.closest.as_ref().map(|s| solution_out(s, x_frame_base, unit)),
-        reason: None,
-        colliding: None,
+        ..Default::default()
     }
 }

@@ -26,7 +26,7 @@ use crate::kinematics::ik::geometric::{self, E0, GeometricModel, SphericalWristA
 use crate::kinematics::ik::{IkMode, IkOutcome, IkProblem, IkSolution, Tolerance, numeric};
 use crate::math::Se3;
 use crate::model::dh::{EXACT_TABLE, PAPER_TABLE};
-use crate::model::{Arm, JOINT_NAMES, JointVector, KinematicModel, N_JOINTS, Robot};
+use crate::model::{Arm, JOINT_NAMES, KinematicModel, N_JOINTS, Robot};
 use std::sync::Arc;
 
 /// Default time budget of one target \[ms\].
@@ -175,19 +175,20 @@ pub struct IkClosestOut {
 }
 
 /// How the search for one target ended.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum IkStatusName {
     /// At least one solution within tolerance and limits.
     Solved,
     /// None exists (target out of reach; geometric: no branch inside the limits).
+    #[default]
     NoSolution,
     /// The time budget ran out first.
     Timeout,
 }
 
 /// The answer for one target.
-#[derive(Debug, Serialize, Deserialize, ToSchema)]
+#[derive(Debug, Default, Serialize, Deserialize, ToSchema)]
 pub struct IkResult {
     /// How the search ended.
     pub status: IkStatusName,
@@ -302,13 +303,8 @@ struct IkTemplate {
     model: KinematicModel,
     method: IkMethod,
     refine: bool,
-    mode: IkMode,
-    tool: Option<Se3>,
-    fixed: [Option<f64>; N_JOINTS],
-    seed: JointVector,
-    tolerance: Tolerance,
-    max_solutions: usize,
-    rng_seed: u64,
+    /// The problem of every target (its target and deadline are set when it is solved).
+    problem: IkProblem,
     budget: Duration,
 }
 
@@ -384,16 +380,20 @@ impl Endpoint for Ik {
             model: c.model.into(),
             method: req.method,
             refine: req.refine,
-            mode: match req.mode {
-                IkModeName::Pose => IkMode::Pose,
-                IkModeName::Position => IkMode::Position,
+            problem: IkProblem {
+                x_base_target: Se3::identity(),
+                x_hand_tool: c.x_hand_tool,
+                mode: match req.mode {
+                    IkModeName::Pose => IkMode::Pose,
+                    IkModeName::Position => IkMode::Position,
+                },
+                fixed,
+                seed,
+                tolerance,
+                deadline: Instant::now(),
+                max_solutions: max_solutions as usize,
+                rng_seed: req.random_seed.unwrap_or(0),
             },
-            tool: c.x_hand_tool,
-            fixed,
-            seed,
-            tolerance,
-            max_solutions: max_solutions as usize,
-            rng_seed: req.random_seed.unwrap_or(0),
             budget: Duration::from_secs_f64(timeout_ms / 1e3),
         };
         let head = IkHead {
@@ -435,18 +435,10 @@ impl Endpoint for Ik {
         let batch_deadline = Instant::now() + Duration::from_secs_f64(MAX_BATCH_SECONDS);
         let scene = v.collision.as_ref().map(|(model, world, _, _)| world.scene(model));
         let solve_one = |target: &Se3| -> IkResult {
-            let deadline = (Instant::now() + t.budget).min(batch_deadline);
-            let problem = IkProblem {
-                x_base_target: *target,
-                x_hand_tool: t.tool,
-                mode: t.mode,
-                fixed: t.fixed,
-                seed: t.seed,
-                tolerance: t.tolerance,
-                deadline,
-                max_solutions: t.max_solutions,
-                rng_seed: t.rng_seed,
-            };
+            // Field by field: `..t.problem` here is an ICE (broken MIR) of rustc 1.95 in release builds.
+            let mut problem = t.problem;
+            problem.x_base_target = *target;
+            problem.deadline = (Instant::now() + t.budget).min(batch_deadline);
             if let (Some(scene), Some((_, _, state, clearance))) = (&scene, &v.collision) {
                 return collision_free_result(
                     scene,
@@ -553,7 +545,7 @@ fn collision_free_result(
             result.colliding = Some(contacts);
             let pose = PoseOut::from_se3(&(v.x_frame_base * first.pose), v.unit);
             result.closest = Some(IkClosestOut {
-                joints: joints_out(&first.joints, v.unit),
+                joints: JointsOut::from_rad(&first.joints, v.unit),
                 pose,
                 position_error: first.position_error,
                 orientation_error: v.unit.from_rad(first.orientation_error),
@@ -606,10 +598,6 @@ pub(super) fn search_settings(
     (tolerance, max_solutions, timeout_ms)
 }
 
-fn joints_out(q: &JointVector, unit: AngleUnit) -> JointsOut {
-    JointsOut::from_rad(q, unit)
-}
-
 /// The `fixed` joints of `arm` at `pointer`, with the limit errors when `check_limits`.
 fn parse_fixed(
     v: &JointInput,
@@ -640,7 +628,7 @@ pub fn ik_result(outcome: &IkOutcome, x_frame_base: &Se3, unit: AngleUnit) -> Ik
             .solutions
             .iter()
             .map(|s| IkSolutionOut {
-                joints: joints_out(&s.joints, unit),
+                joints: JointsOut::from_rad(&s.joints, unit),
                 pose: pose(s),
                 position_error: s.position_error,
                 orientation_error: unit.from_rad(s.orientation_error),
@@ -648,15 +636,12 @@ pub fn ik_result(outcome: &IkOutcome, x_frame_base: &Se3, unit: AngleUnit) -> Ik
             })
             .collect(),
         closest: outcome.closest.as_ref().map(|s| IkClosestOut {
-            joints: joints_out(&s.joints, unit),
+            joints: JointsOut::from_rad(&s.joints, unit),
             pose: pose(s),
             position_error: s.position_error,
             orientation_error: unit.from_rad(s.orientation_error),
         }),
-        branches: None,
-        reason: None,
-        colliding: None,
-        rejected_solutions: None,
+        ..Default::default()
     }
 }
 
