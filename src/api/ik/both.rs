@@ -15,15 +15,14 @@ use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use utoipa::ToSchema;
 
-use super::{IkMethod, IkModeName, IkRequest, IkStatusName, MAX_BATCH_SECONDS, search_settings};
+use super::{IkMethod, IkModeName, IkRequest, IkStatusName, MAX_BATCH_SECONDS, parse_fixed, search_settings};
 use crate::api::AppState;
-use crate::api::collision::{ContactOut, WorldInput};
+use crate::api::collision::{ContactOut, WorldInput, contacts_at};
 use crate::api::endpoint::Reply;
 use crate::api::error::{ApiError, Errors, FieldError};
-use crate::api::wire::joints::{limit_errors, parse_joint_values};
 use crate::api::wire::{
     AngleUnit, Answer, BothArmsName, Common, FrameName, Head, JointInput, JointsOut, ModelName, Names,
-    PoseOrPerArm, PoseOrPerArmIn, PoseOut, PosePerArm, Problems, Quantity, Units, parse_pose,
+    PoseOrPerArm, PoseOrPerArmIn, PoseOut, PosePerArm, Problems, Units, parse_pose,
 };
 use crate::collision::CollisionModel;
 use crate::collision::ik::solve_dual_collision_free;
@@ -91,7 +90,7 @@ pub struct IkBothSolutionOut {
 }
 
 /// The answer for one both-arm problem.
-#[derive(Debug, Serialize, Deserialize, ToSchema)]
+#[derive(Debug, Default, Serialize, Deserialize, ToSchema)]
 pub struct IkBothResult {
     /// How the search ended.
     pub status: IkStatusName,
@@ -251,30 +250,23 @@ pub fn validate(
                 "with \"arm\": \"both\" the target is keyed by arm: {\"left\": pose, \"right\": pose}",
             )]);
         };
-        let mut errs = Vec::new();
+        let mut errs = Errors::default();
         let mut one = |side: Side, pose: &Option<crate::api::wire::PoseIn>| {
-            pose.as_ref().and_then(|pose| {
-                let key = if side == Side::Left { "left" } else { "right" };
-                match parse_pose(pose, &format!("{pointer}/{key}"), unit) {
-                    Ok(x) => Some(*x_base_frame.get(side) * x),
-                    Err(e) => {
-                        errs.extend(e);
-                        None
-                    }
-                }
-            })
+            let key = if side == Side::Left { "left" } else { "right" };
+            let x = errs.take(parse_pose(pose.as_ref()?, &format!("{pointer}/{key}"), unit))?;
+            Some(*x_base_frame.get(side) * x)
         };
         let out = ArmPair::new(one(Side::Left, &t.left), one(Side::Right, &t.right));
         if with_relative && t.left.is_some() && t.right.is_some() {
-            errs.push(FieldError::new(
+            errs.push(
                 "/relative_pose",
                 "relative_pose goes with a target for one hand or none, not with targets for both hands",
-            ));
+            );
         }
         if !with_relative && t.left.is_none() && t.right.is_none() {
-            errs.push(FieldError::new(pointer, "give a pose for at least one hand, or a relative_pose"));
+            errs.push(pointer, "give a pose for at least one hand, or a relative_pose");
         }
-        if errs.is_empty() { Ok(out) } else { Err(errs) }
+        if errs.is_empty() { Ok(out) } else { Err(errs.0) }
     });
     let kin = arms(robot, c.model.into());
     let mut template = DualIkProblem::new(&kin, ArmPair::new(None, None), relative, Instant::now());
@@ -292,19 +284,7 @@ pub fn validate(
     }
     if let Some(v) = &req.fixed {
         let fixed = per_arm(v, "/fixed", &mut errors, |side, part, pointer, errors| {
-            let arm = robot.arm(side);
-            let parsed = errors.take(parse_joint_values(
-                &part.to_value(),
-                pointer,
-                side,
-                unit,
-                false,
-                Quantity::Position,
-            ))?;
-            if check_limits {
-                errors.0.extend(limit_errors(arm, &parsed.values, &parsed.pointers, unit));
-            }
-            Some(parsed.values)
+            parse_fixed(part, pointer, robot.arm(side), unit, check_limits, errors).map(|p| p.values)
         });
         template.arm.left.fixed = fixed.left.unwrap_or([None; N_JOINTS]);
         template.arm.right.fixed = fixed.right.unwrap_or([None; N_JOINTS]);
@@ -403,18 +383,7 @@ pub fn answer(v: IkBoth) -> Result<Reply, ApiError> {
             r.reason = Some("collision".into());
             if let Some(c) = &out.closest {
                 let state = RobotState { left: c.joints.left, right: c.joints.right, head_pan: cs.head_pan };
-                scene.update(&mut scratch, &state);
-                let mut hits = Vec::new();
-                scene.colliding(&mut scratch, true, &mut hits);
-                r.colliding = Some(
-                    hits.iter()
-                        .map(|h| ContactOut {
-                            a: scene.name(h.a).to_string(),
-                            b: scene.name(h.b).to_string(),
-                            depth: h.depth,
-                        })
-                        .collect(),
-                );
+                r.colliding = Some(contacts_at(&scene, &mut scratch, &state));
             }
         }
         Ok(r)
@@ -461,7 +430,6 @@ pub fn result(out: &DualIkOutcome, x_frame_base: &ArmPair<Se3>, unit: AngleUnit)
         },
         solutions: out.solutions.iter().map(|s| solution_out(s, x_frame_base, unit)).collect(),
         closest: out.closest.as_ref().map(|s| solution_out(s, x_frame_base, unit)),
-        reason: None,
-        colliding: None,
+        ..Default::default()
     }
 }
