@@ -91,9 +91,23 @@ async fn collision_options_are_refused_where_they_do_not_apply() {
             json!({"arm": "both", "target": {"left": p}, "avoid_collisions": true, "padding": -0.1}),
             "/padding",
         ),
+        // The same bounds as one arm's: the head within ±10 rad, a clearance of at most 10 m.
+        (
+            json!({"arm": "both", "target": {"left": p}, "avoid_collisions": true, "head_pan": 20.0}),
+            "/head_pan",
+        ),
+        (
+            json!({"arm": "both", "target": {"left": p}, "avoid_collisions": true, "clearance": 11.0}),
+            "/clearance",
+        ),
     ];
     for (body, pointer) in cases {
         let (status, answer) = app.post("/ik", &body).await;
         assert_problem(status, &answer, 422, Some(pointer));
     }
+    // A clearance of 2 m is taken (as for one arm), and no pair of the robot is that far apart.
+    let body = json!({"arm": "both", "target": {"left": p}, "avoid_collisions": true, "clearance": 2.0, "timeout_ms": 20});
+    let (status, answer) = app.post("/ik", &body).await;
+    assert_eq!(status, 200, "{answer}");
+    assert!(matches!(answer["status"].as_str(), Some("no_solution" | "timeout")), "{answer}");
 }

@@ -225,12 +225,23 @@ impl WorldOptions {
                 *rest.arm_mut(other) = v;
             }
         }
-        match self.head_pan.map(|v| unit.to_rad(v)) {
-            None => {}
-            Some(v) if v.is_finite() && v.abs() <= 10.0 => rest.head_pan = v,
-            Some(_) => errors.push("/head_pan", "head_pan must be finite, within ±10 rad"),
+        if let Some(v) = head_pan_rad(self.head_pan, unit, errors) {
+            rest.head_pan = v;
         }
         (world, rest)
+    }
+}
+
+/// The head's pan \[rad\] given in `unit`, if given (finite, within ±10 rad; else an error at
+/// `/head_pan` and `None`).
+pub fn head_pan_rad(head_pan: Option<f64>, unit: AngleUnit, errors: &mut Errors) -> Option<f64> {
+    match head_pan.map(|v| unit.to_rad(v)) {
+        Some(v) if v.is_finite() && v.abs() <= 10.0 => Some(v),
+        Some(_) => {
+            errors.push("/head_pan", "head_pan must be finite, within ±10 rad");
+            None
+        }
+        None => None,
     }
 }
 

@@ -15,9 +15,11 @@ use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use utoipa::ToSchema;
 
-use super::{IkMethod, IkModeName, IkRequest, IkStatusName, MAX_BATCH_SECONDS, parse_fixed, search_settings};
+use super::{
+    IkMethod, IkModeName, IkRequest, IkStatusName, MAX_BATCH_SECONDS, clearance, parse_fixed, search_settings,
+};
 use crate::api::AppState;
-use crate::api::collision::{ContactOut, WorldInput, contacts_at};
+use crate::api::collision::{ContactOut, WorldInput, contacts_at, head_pan_rad};
 use crate::api::endpoint::Reply;
 use crate::api::error::{ApiError, Errors, FieldError};
 use crate::api::wire::{
@@ -299,22 +301,9 @@ pub fn validate(
             &[],
             &mut errors,
         );
-        let clearance = match req.clearance {
-            None => 0.0,
-            Some(c) if c.is_finite() && (0.0..=1.0).contains(&c) => c,
-            Some(_) => {
-                errors.push("/clearance", "clearance must be between 0 and 1 m");
-                0.0
-            }
-        };
-        let head_pan = match req.world.head_pan {
-            None => 0.0,
-            Some(h) if h.is_finite() => unit.to_rad(h),
-            Some(_) => {
-                errors.push("/head_pan", "head_pan must be a finite angle");
-                0.0
-            }
-        };
+        // The same bounds as one arm's (and /collision's head).
+        let clearance = clearance(req.clearance, &mut errors);
+        let head_pan = head_pan_rad(req.world.head_pan, unit, &mut errors).unwrap_or(0.0);
         Some(CollisionSetup { model: state.collision.clone(), world, head_pan, clearance })
     } else {
         refuse_collision_options(&req, "it applies with \"avoid_collisions\": true", &mut errors);

@@ -496,15 +496,20 @@ fn collision_options(
     }
     let (world, robot_state) =
         req.world.validate(state, Some((side, req.other_arm.as_ref())), &[], unit, check_limits, errors);
-    let clearance = match req.clearance {
+    Some((state.collision.clone(), world, robot_state, clearance(req.clearance, errors)))
+}
+
+/// The clearance \[m\] of collision-avoiding IK, one arm's or both arms' (default 0, at most
+/// [`super::collision::MAX_LENGTH`]).
+fn clearance(clearance: Option<f64>, errors: &mut Errors) -> f64 {
+    match clearance {
         None => 0.0,
         Some(c) if c.is_finite() && (0.0..=super::collision::MAX_LENGTH).contains(&c) => c,
         Some(_) => {
             errors.push("/clearance", format!("must be between 0 and {} m", super::collision::MAX_LENGTH));
             0.0
         }
-    };
-    Some((state.collision.clone(), world, robot_state, clearance))
+    }
 }
 
 /// One target solved by the collision-free solver: the solutions free of collision; with none
