@@ -172,10 +172,11 @@ pub struct VelocityRequest {
 }
 
 /// Forward or inverse.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum Direction {
     /// Joint velocities → twist.
+    #[default]
     Forward,
     /// Twist → joint velocities.
     Inverse,
@@ -191,7 +192,7 @@ pub struct ResidualNorm {
 }
 
 /// The answer to one velocity problem.
-#[derive(Debug, Serialize, Deserialize, ToSchema)]
+#[derive(Debug, Default, Serialize, Deserialize, ToSchema)]
 pub struct VelocityResult {
     /// Which problem this was.
     pub direction: Direction,
@@ -548,21 +549,10 @@ fn velocity_result(
     let (_, j) = axes.jacobian(chain, q, tool);
     let empty = |direction, ratio, exceeds, over| VelocityResult {
         direction,
-        twist: None,
-        joint_velocities: None,
-        achieved_twist: None,
-        residual: None,
-        residual_norm: None,
-        method: None,
-        damping: None,
-        null_space_velocities: None,
-        scale: None,
-        sigma_min: None,
-        rank: None,
-        near_singular: None,
         velocity_limit_ratio: ratio,
         exceeds_velocity_limits: exceeds,
         joints_over_velocity_limit: over,
+        ..Default::default()
     };
     match problem {
         ItemProblem::Forward(qd) => {

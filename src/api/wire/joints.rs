@@ -707,7 +707,7 @@ impl<'de, const BUILD: bool> Visitor<'de> for Strict<BUILD> {
 }
 
 /// A joint vector in a response: keyed by short name, in chain order.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize, utoipa::ToSchema)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize, utoipa::ToSchema)]
 pub struct JointsOut {
     /// S0, shoulder twist.
     pub s0: f64,
