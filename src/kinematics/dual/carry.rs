@@ -23,8 +23,8 @@ use std::time::Instant;
 use nalgebra::Rotation3;
 
 use super::ik::{ArmOptions, DualIkProblem, DualSettings, PairFilter, PoseError, solve_with};
-use super::{ArmKinematics, ArmPair, DualJointVector, end_effector, relative_pose};
-use crate::kinematics::fk::hand_pose;
+use super::{ArmKinematics, ArmPair, DualJointVector, relative_pose};
+use crate::kinematics::fk::{end_effector, hand_pose};
 use crate::kinematics::ik::{IkMode, IkStatus, Tolerance, log_so3};
 use crate::math::Se3;
 use crate::model::{JointVector, N_JOINTS, Side};

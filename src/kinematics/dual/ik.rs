@@ -318,7 +318,7 @@ fn arm_candidates(
         }
         None => {
             let q = clamped_seed(arm.limits, opts);
-            let x = super::end_effector(
+            let x = crate::kinematics::fk::end_effector(
                 crate::kinematics::fk::hand_pose(arm.chain, &q),
                 opts.x_hand_tool.as_ref(),
             );

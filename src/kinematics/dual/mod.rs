@@ -15,7 +15,6 @@ pub mod ik;
 
 use crate::kinematics::fk;
 use crate::kinematics::fk::ChainFrames;
-pub(crate) use crate::kinematics::fk::end_effector;
 use crate::math::Se3;
 use crate::model::{Chain, JointLimit, JointVector, KinematicModel, N_JOINTS, Robot, Side};
 
