@@ -22,8 +22,8 @@ pub struct Position {
     pub z: f64,
 }
 
-/// `{"x", "y", "z"}` \[m\] (or a direction).
-// Also a twist's linear and angular parts, each in its own unit: one schema of that name.
+/// `{"x", "y", "z"}`: a 3-vector in the unit its field names (a position or size \[m\], a
+/// direction, a twist's linear or angular velocity).
 #[derive(Clone, Copy, Debug, PartialEq, Deserialize, Serialize, ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Xyz {

@@ -20,7 +20,8 @@ class ShapePose:
     """A pose: `position` \\[m\\] and an optional `orientation` (identity when omitted).
 
     Attributes:
-        position (Xyz): `{"x", "y", "z"}` \\[m\\] (or a direction).
+        position (Xyz): `{"x", "y", "z"}`: a 3-vector in the unit its field names (a position or size \\[m\\], a
+            direction, a twist's linear or angular velocity).
         orientation (None | Quat | Unset):
     """
 

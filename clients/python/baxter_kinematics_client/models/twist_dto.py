@@ -19,8 +19,10 @@ class TwistDto:
     end-effector with `expressed_in: end_effector`).
 
         Attributes:
-            linear (Xyz): `{"x", "y", "z"}` \\[m\\] (or a direction).
-            angular (Xyz): `{"x", "y", "z"}` \\[m\\] (or a direction).
+            linear (Xyz): `{"x", "y", "z"}`: a 3-vector in the unit its field names (a position or size \\[m\\], a
+                direction, a twist's linear or angular velocity).
+            angular (Xyz): `{"x", "y", "z"}`: a 3-vector in the unit its field names (a position or size \\[m\\], a
+                direction, a twist's linear or angular velocity).
     """
 
     linear: Xyz

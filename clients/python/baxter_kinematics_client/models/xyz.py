@@ -10,12 +10,13 @@ T = TypeVar("T", bound="Xyz")
 
 @_attrs_define
 class Xyz:
-    """`{"x", "y", "z"}` \\[m\\] (or a direction).
+    """`{"x", "y", "z"}`: a 3-vector in the unit its field names (a position or size \\[m\\], a
+    direction, a twist's linear or angular velocity).
 
-    Attributes:
-        x (float): x.
-        y (float): y.
-        z (float): z.
+        Attributes:
+            x (float): x.
+            y (float): y.
+            z (float): z.
     """
 
     x: float
