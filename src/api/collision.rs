@@ -301,6 +301,7 @@ pub struct PairOut {
 }
 
 /// The answer for one configuration.
+#[serde_with::skip_serializing_none]
 #[derive(Debug, Default, Serialize, Deserialize, ToSchema)]
 pub struct CollisionResult {
     /// Whether any checked pair is in contact.
@@ -308,13 +309,10 @@ pub struct CollisionResult {
     /// Every pair in contact.
     pub colliding: Vec<ContactOut>,
     /// With `distances`: the minimum signed distance \[m\] (negative: a penetration depth).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub min_distance: Option<f64>,
     /// With `distances`: the closest pair and its witness points.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub closest: Option<ClosestOut>,
     /// With `distances`: every pair closer than `distance_threshold`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub pairs: Option<Vec<PairOut>>,
 }
 
@@ -608,11 +606,7 @@ impl Endpoint for CollisionOp {
     type Request = CollisionRequest;
     type Valid = CollisionProblems;
 
-    fn validate(
-        req: CollisionRequest,
-        state: &AppState,
-        _accept: Option<&str>,
-    ) -> Result<CollisionProblems, ApiError> {
+    fn validate(req: Self::Request, state: &AppState, _: Option<&str>) -> Result<Self::Valid, ApiError> {
         let mut errors = Errors::default();
         if let Some(a) = req.arm.as_deref().filter(|a| *a != "both") {
             errors.push("/arm", format!("/collision checks the whole robot: arm must be 'both' (got '{a}')"));
@@ -707,11 +701,11 @@ impl Endpoint for CollisionOp {
         })
     }
 
-    fn heavy(v: &CollisionProblems) -> bool {
+    fn heavy(v: &Self::Valid) -> bool {
         v.states.len() >= super::endpoint::BLOCKING_BATCH || v.distances && v.states.len() > 4
     }
 
-    fn answer(v: CollisionProblems) -> Result<Reply, ApiError> {
+    fn answer(v: Self::Valid) -> Result<Reply, ApiError> {
         let scene = v.world.scene(&v.model);
         if v.first_contact_only {
             // The broad phase and the first contact end each check; both cores share the batch.

@@ -200,36 +200,28 @@ pub struct DynamicsRequest {
 }
 
 /// The dynamics of one problem.
+#[serde_with::skip_serializing_none]
 #[derive(Debug, Default, Serialize, Deserialize, ToSchema)]
 pub struct DynamicsResult {
     /// Inverse dynamics: the joint torques `M q̈ + C q̇ + g` \[N·m\].
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub torques: Option<JointsOut>,
     /// Forward dynamics: the joint accelerations (rad/s², or deg/s²).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub joint_accelerations: Option<JointsOut>,
     /// Joints whose torque (computed, or given for forward dynamics) exceeds the URDF effort
     /// limit in magnitude; empty when all are within. Absent when no torques are involved.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub effort_limit_exceeded: Option<Vec<String>>,
     /// `M(q)`, row-major 7×7, in N·m per rad/s² (kg·m²), or per deg/s² with `angle_unit: "deg"`,
     /// so that `τ = M q̈ + C q̇ + g` holds in the request's units.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub mass_matrix: Option<Vec<[f64; N_JOINTS]>>,
     /// `C(q, q̇)`, row-major 7×7, in N·m per rad/s (or per deg/s); `Ṁ = C + Cᵀ`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub coriolis_matrix: Option<Vec<[f64; N_JOINTS]>>,
     /// `C(q, q̇) q̇` \[N·m\].
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub coriolis_torques: Option<JointsOut>,
     /// `g(q)`: the torques that hold the arm still against gravity \[N·m\].
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub gravity_torques: Option<JointsOut>,
     /// Kinetic energy \[J\].
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub kinetic_energy: Option<f64>,
     /// Potential energy `−Σ mᵢ gᵀ cᵢ` \[J\], zero with every centre of mass at the base origin.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub potential_energy: Option<f64>,
 }
 
@@ -445,11 +437,7 @@ impl Endpoint for DynamicsOp {
     type Request = DynamicsRequest;
     type Valid = DynamicsProblems;
 
-    fn validate(
-        req: DynamicsRequest,
-        state: &AppState,
-        _accept: Option<&str>,
-    ) -> Result<DynamicsProblems, ApiError> {
+    fn validate(req: Self::Request, state: &AppState, _: Option<&str>) -> Result<Self::Valid, ApiError> {
         let mut errors = Errors::default();
         let c: Common = req.common.validate(Self::TAKES, &mut errors);
         let arm = state.robot.arm(c.side());
@@ -510,11 +498,11 @@ impl Endpoint for DynamicsOp {
         Ok(DynamicsProblems { head, unit: c.unit, engine, efforts, inc, problems })
     }
 
-    fn heavy(v: &DynamicsProblems) -> bool {
+    fn heavy(v: &Self::Valid) -> bool {
         v.problems.len() >= BLOCKING_BATCH
     }
 
-    fn answer(v: DynamicsProblems) -> Result<Reply, ApiError> {
+    fn answer(v: Self::Valid) -> Result<Reply, ApiError> {
         let mut results = Vec::with_capacity(v.problems.len());
         let mut errors = Errors::default();
         for p in &v.problems.items {

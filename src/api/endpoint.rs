@@ -47,6 +47,16 @@ pub trait Endpoint {
     fn answer(valid: Self::Valid) -> Result<Reply, ApiError>;
 }
 
+/// A validated request of an endpoint that takes `"arm": "both"`: one arm's, or both arms'.
+// One per request, moved once: the size difference costs nothing.
+#[allow(clippy::large_enum_variant)]
+pub enum OneOrBoth<One, Both> {
+    /// One arm.
+    One(One),
+    /// Both arms (`"arm": "both"`).
+    Both(Box<Both>),
+}
+
 /// An answer's body.
 #[derive(Debug)]
 pub enum Reply {
@@ -211,3 +221,29 @@ macro_rules! post_handler {
     };
 }
 pub(crate) use post_handler;
+
+/// Declares the JSON answer of an endpoint that takes `"arm": "both"`, as the OpenAPI document
+/// shows it: the one-arm answer or the both-arm one, untagged.
+///
+/// ```ignore
+/// one_or_both_answer! {
+///     /// The answer of forward kinematics: one arm's, or with `"arm": "both"` …
+///     FkAnswer = FkResponse | FkBothResponse
+/// }
+/// ```
+macro_rules! one_or_both_answer {
+    ($(#[$doc:meta])* $name:ident = $one:ty | $both:ty) => {
+        $(#[$doc])*
+        // Only documents the answer (never built): its variants' sizes do not matter.
+        #[allow(clippy::large_enum_variant)]
+        #[derive(Debug, serde::Serialize, utoipa::ToSchema)]
+        #[serde(untagged)]
+        pub enum $name {
+            /// One arm (`left` or `right`).
+            One($one),
+            /// Both arms.
+            Both(Box<$both>),
+        }
+    };
+}
+pub(crate) use one_or_both_answer;

@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
 use super::AppState;
-use super::endpoint::{Endpoint, Reply, serialise_error};
+use super::endpoint::{Endpoint, OneOrBoth, Reply, serialise_error};
 use super::error::{ApiError, Errors};
 use super::extract::parse_json;
 use super::fast_fk::batch_body::{single_joint_array, split_joint_batch};
@@ -79,27 +79,19 @@ impl Head for FkHead {
 /// The answer to a forward kinematics request: the head, then `pose` (and `links`) or `results`.
 pub type FkResponse = Answer<FkHead, FkResult>;
 
-/// The answer of forward kinematics: one arm's, or with `"arm": "both"` each arm's part keyed by arm.
-// Only documents the answer (never built): its variants' sizes do not matter.
-#[allow(clippy::large_enum_variant)]
-#[derive(Debug, Serialize, ToSchema)]
-#[serde(untagged)]
-pub enum FkAnswer {
-    /// One arm (`left` or `right`).
-    One(FkResponse),
-    /// Both arms.
-    Both(Box<FkBothResponse>),
+super::endpoint::one_or_both_answer! {
+    /// The answer of forward kinematics: one arm's, or with `"arm": "both"` each arm's part keyed by arm.
+    FkAnswer = FkResponse | FkBothResponse
 }
 
 /// The forward kinematics of both arms' configuration (`"arm": "both"`): each arm's answer
 /// keyed by arm (only the arms the request gave).
+#[serde_with::skip_serializing_none]
 #[derive(Debug, Serialize, Deserialize, ToSchema)]
 pub struct FkBothResult {
     /// The left arm's answer.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub left: Option<FkResult>,
     /// The right arm's answer.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub right: Option<FkResult>,
 }
 
@@ -147,16 +139,6 @@ super::endpoint::post_handler! {
     invalid "Invalid request (limits, lengths, names, options)"
 }
 
-/// The validated FK request: one arm, or both.
-// One per request, moved once: the size difference costs nothing.
-#[allow(clippy::large_enum_variant)]
-pub enum FkProblems {
-    /// One arm.
-    One(FkOne),
-    /// Both arms (`"arm": "both"`).
-    Both(Box<FkBoth>),
-}
-
 /// The validated both-arm FK request.
 pub struct FkBoth {
     common: Common,
@@ -183,13 +165,13 @@ pub struct Fk;
 impl Endpoint for Fk {
     const TAKES: Takes = Takes { both_arms: true, ..Takes::ONE_ARM };
     type Request = FkRequest;
-    type Valid = FkProblems;
+    type Valid = OneOrBoth<FkOne, FkBoth>;
 
     fn parse(body: &[u8], state: &AppState) -> Result<FkRequest, ApiError> {
         parse_fk_request(body, state.limits.max_batch)
     }
 
-    fn validate(req: FkRequest, state: &AppState, _accept: Option<&str>) -> Result<FkProblems, ApiError> {
+    fn validate(req: Self::Request, state: &AppState, _: Option<&str>) -> Result<Self::Valid, ApiError> {
         let mut errors = Errors::default();
         let common = req.common.validate(Self::TAKES, &mut errors);
         let problems =
@@ -201,7 +183,7 @@ impl Endpoint for Fk {
             });
             errors.finish()?;
             let (model, frame) = (common.model.into(), common.frame.into());
-            return Ok(FkProblems::Both(Box::new(FkBoth {
+            return Ok(OneOrBoth::Both(Box::new(FkBoth {
                 common,
                 chains: [*robot.left.chain(model), *robot.right.chain(model)],
                 x_frame_base: [
@@ -217,7 +199,7 @@ impl Endpoint for Fk {
             item.positions(|| pointer.get(), arm, common.unit, common.check_limits)
         });
         errors.finish()?;
-        Ok(FkProblems::One(FkOne {
+        Ok(OneOrBoth::One(FkOne {
             common,
             chain: *arm.chain(common.model.into()),
             x_frame_base: arm.x_base_frame(common.frame.into()).inverse(),
@@ -226,17 +208,17 @@ impl Endpoint for Fk {
         }))
     }
 
-    fn heavy(valid: &FkProblems) -> bool {
+    fn heavy(valid: &Self::Valid) -> bool {
         match valid {
-            FkProblems::One(v) => v.configs.len() >= BLOCKING_BATCH,
-            FkProblems::Both(v) => v.configs.len() >= BLOCKING_BATCH / 2,
+            OneOrBoth::One(v) => v.configs.len() >= BLOCKING_BATCH,
+            OneOrBoth::Both(v) => v.configs.len() >= BLOCKING_BATCH / 2,
         }
     }
 
-    fn answer(v: FkProblems) -> Result<Reply, ApiError> {
+    fn answer(v: Self::Valid) -> Result<Reply, ApiError> {
         let v = match v {
-            FkProblems::One(v) => v,
-            FkProblems::Both(v) => return answer_both(*v),
+            OneOrBoth::One(v) => v,
+            OneOrBoth::Both(v) => return answer_both(*v),
         };
         let c = v.common;
         let head = FkHead { arm: c.arm, frame: c.frame, model: c.model, units: c.units() };

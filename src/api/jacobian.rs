@@ -167,11 +167,7 @@ impl Endpoint for JacobianOp {
     type Request = JacobianRequest;
     type Valid = JacobianProblems;
 
-    fn validate(
-        req: JacobianRequest,
-        state: &AppState,
-        _accept: Option<&str>,
-    ) -> Result<JacobianProblems, ApiError> {
+    fn validate(req: Self::Request, state: &AppState, _: Option<&str>) -> Result<Self::Valid, ApiError> {
         let mut errors = Errors::default();
         let common = req.common.validate(Self::TAKES, &mut errors);
         let problems =
@@ -198,11 +194,11 @@ impl Endpoint for JacobianOp {
         })
     }
 
-    fn heavy(v: &JacobianProblems) -> bool {
+    fn heavy(v: &Self::Valid) -> bool {
         v.configs.len() >= super::endpoint::BLOCKING_BATCH
     }
 
-    fn answer(v: JacobianProblems) -> Result<Reply, ApiError> {
+    fn answer(v: Self::Valid) -> Result<Reply, ApiError> {
         let c = v.common;
         let tool = c.x_hand_tool.as_ref();
         let results: Option<Vec<JacobianResult>> = v

@@ -142,25 +142,21 @@ pub struct RobotResponse {
 }
 
 /// One collision shape of a link, as the URDF gives it.
+#[serde_with::skip_serializing_none]
 #[derive(Debug, Serialize, Deserialize, ToSchema)]
 pub struct ShapeInfo {
     /// `sphere`, `cylinder` (along the shape's z), `capsule`, `box` or `mesh`.
     pub shape: String,
     /// Sphere, cylinder, capsule \[m\].
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub radius: Option<f64>,
     /// Cylinder: full length; capsule: length of its flat part \[m\].
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub length: Option<f64>,
     /// Box: full side lengths \[m\].
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub size: Option<Position>,
     /// Mesh: the URDF's file name (checked as its triangles, inside solid, with its convex
     /// pieces as the broad phase).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub mesh: Option<String>,
     /// Mesh: number of convex pieces.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub pieces: Option<usize>,
     /// The shape in its link's `frame`.
     pub pose: PoseOut,

@@ -192,6 +192,7 @@ pub struct HoldOut {
 pub const S1_SPRINGS_NOTE: &str = "the model has no S1 springs: the real Baxter carries much of the arm's weight on two springs at S1, so S1 needs more torque here than on the robot";
 
 /// The simulated motion.
+#[serde_with::skip_serializing_none]
 #[derive(Debug, Serialize, Deserialize, ToSchema)]
 pub struct SimulateResponse {
     /// The arm.
@@ -233,19 +234,15 @@ pub struct SimulateResponse {
     pub hit_stop: bool,
     /// For gravity compensation and PD (which add `g(q)`): the gravity torque each joint needs
     /// at the start against its effort limit, and whether the arm can hold itself there.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub hold: Option<HoldOut>,
     /// What the answer should be read with: warnings (a pose the arm cannot hold) and what the
     /// model leaves out (S1's springs).
     pub notes: Vec<String>,
     /// For `pd`/`computed_torque`: the deviation from the reference.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tracking_error: Option<TrackingError>,
     /// With `check_collisions`: the first contact of each pair along the recorded motion.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub collisions: Option<Vec<CollisionOut>>,
     /// With `check_collisions`: no contact along the whole recorded motion.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub collision_free: Option<bool>,
 }
 
@@ -294,11 +291,7 @@ impl Endpoint for SimulateOp {
     type Request = SimulateRequest;
     type Valid = SimulateJob;
 
-    fn validate(
-        req: SimulateRequest,
-        state: &AppState,
-        accept: Option<&str>,
-    ) -> Result<SimulateJob, ApiError> {
+    fn validate(req: Self::Request, state: &AppState, accept: Option<&str>) -> Result<Self::Valid, ApiError> {
         let format = choose(req.format, accept, JSON_OR_PICTURE)?;
         let mut errors = Errors::default();
         let c = req.common.validate(Self::TAKES, &mut errors);
@@ -435,7 +428,7 @@ impl Endpoint for SimulateOp {
         })
     }
 
-    fn answer(job: SimulateJob) -> Result<Reply, ApiError> {
+    fn answer(job: Self::Valid) -> Result<Reply, ApiError> {
         let (arm, unit, dt) = (&job.arm, job.unit, job.dt);
         let reference = match &job.spec {
             Some(spec) => Some(resolve_and_plan(

@@ -192,45 +192,34 @@ pub struct ResidualNorm {
 }
 
 /// The answer to one velocity problem.
+#[serde_with::skip_serializing_none]
 #[derive(Debug, Default, Serialize, Deserialize, ToSchema)]
 pub struct VelocityResult {
     /// Which problem this was.
     pub direction: Direction,
     /// Forward: the end-effector twist.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub twist: Option<TwistDto>,
     /// Inverse: the joint velocities (the input ones for a forward problem are not repeated).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub joint_velocities: Option<JointsOut>,
     /// Inverse: the twist the joint velocities achieve, `J q̇`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub achieved_twist: Option<TwistDto>,
     /// Inverse: wanted minus achieved twist.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub residual: Option<TwistDto>,
     /// Inverse: norms of `residual`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub residual_norm: Option<ResidualNorm>,
     /// Inverse: the method used.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub method: Option<MethodName>,
     /// Inverse: the damping λ used (m/rad; 0 away from singularities and for `pseudoinverse`).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub damping: Option<f64>,
     /// Inverse with a secondary task: the null-space term `(I − J⁺J) z` that was added.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub null_space_velocities: Option<JointsOut>,
     /// Inverse: the factor the joint velocities were scaled by to fit the limits (1 if not).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub scale: Option<f64>,
     /// Inverse: the smallest singular value of the Jacobian (m/rad).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sigma_min: Option<f64>,
     /// Inverse: the numerical rank of the Jacobian.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rank: Option<usize>,
     /// Inverse: whether the smallest singular value is below the damping threshold.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub near_singular: Option<bool>,
     /// `|q̇ᵢ| / v_max,i` of the (given or computed) joint velocities.
     pub velocity_limit_ratio: JointsOut,
@@ -419,11 +408,7 @@ impl Endpoint for VelocityOp {
     type Request = VelocityRequest;
     type Valid = VelocityProblems;
 
-    fn validate(
-        req: VelocityRequest,
-        state: &AppState,
-        _accept: Option<&str>,
-    ) -> Result<VelocityProblems, ApiError> {
+    fn validate(req: Self::Request, state: &AppState, _: Option<&str>) -> Result<Self::Valid, ApiError> {
         let mut errors = Errors::default();
         let common = req.common.validate(Self::TAKES, &mut errors);
         let single_given = req.joints.is_some() || req.joint_velocities.is_some() || req.twist.is_some();
@@ -488,11 +473,11 @@ impl Endpoint for VelocityOp {
         })
     }
 
-    fn heavy(v: &VelocityProblems) -> bool {
+    fn heavy(v: &Self::Valid) -> bool {
         v.problems.len() >= BLOCKING_BATCH
     }
 
-    fn answer(v: VelocityProblems) -> Result<Reply, ApiError> {
+    fn answer(v: Self::Valid) -> Result<Reply, ApiError> {
         let c = v.common;
         let results: Option<Vec<VelocityResult>> = v
             .problems

@@ -598,7 +598,7 @@ impl Endpoint for WorkspaceOp {
     type Request = WorkspaceRequest;
     type Valid = Job;
 
-    fn validate(req: WorkspaceRequest, state: &AppState, accept: Option<&str>) -> Result<Job, ApiError> {
+    fn validate(req: Self::Request, state: &AppState, accept: Option<&str>) -> Result<Self::Valid, ApiError> {
         let started = Instant::now();
         let format = choose(req.format, accept, JSON_OR_PICTURE)?;
         let mut errors = Errors::default();
@@ -695,7 +695,7 @@ impl Endpoint for WorkspaceOp {
         Ok(job)
     }
 
-    fn answer(job: Job) -> Result<Reply, ApiError> {
+    fn answer(job: Self::Valid) -> Result<Reply, ApiError> {
         let answer = run_job(job).map_err(|e| match e {
             WorkspaceError::GridTooLarge { .. } => {
                 ApiError::invalid(vec![FieldError::new("/resolution", e.to_string())])

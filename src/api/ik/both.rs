@@ -65,13 +65,12 @@ pub struct PosesPerArm {
 }
 
 /// Each hand's error against its target (a free hand has none).
+#[serde_with::skip_serializing_none]
 #[derive(Debug, Serialize, Deserialize, ToSchema)]
 pub struct ErrorsPerArm {
     /// The left hand's.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub left: Option<PoseErrorOut>,
     /// The right hand's.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub right: Option<PoseErrorOut>,
 }
 
@@ -92,6 +91,7 @@ pub struct IkBothSolutionOut {
 }
 
 /// The answer for one both-arm problem.
+#[serde_with::skip_serializing_none]
 #[derive(Debug, Default, Serialize, Deserialize, ToSchema)]
 pub struct IkBothResult {
     /// How the search ended.
@@ -100,13 +100,10 @@ pub struct IkBothResult {
     pub solutions: Vec<IkBothSolutionOut>,
     /// Without a solution: the closest pair reached (with `reason` `collision`: the first pair
     /// found, which collides).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub closest: Option<IkBothSolutionOut>,
     /// With `avoid_collisions`, `no_solution` because every pair found collides: `collision`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub reason: Option<String>,
     /// With `reason` `collision`: the pairs in contact at `closest`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub colliding: Option<Vec<ContactOut>>,
 }
 

@@ -14,7 +14,7 @@ use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
 use super::AppState;
-use super::endpoint::{Endpoint, Reply};
+use super::endpoint::{Endpoint, OneOrBoth, Reply};
 use super::error::{ApiError, Errors, FieldError};
 use super::wire::joints::{ParsedJoints, limit_errors, parse_joint_values};
 use super::wire::{
@@ -188,6 +188,7 @@ pub enum IkStatusName {
 }
 
 /// The answer for one target.
+#[serde_with::skip_serializing_none]
 #[derive(Debug, Default, Serialize, Deserialize, ToSchema)]
 pub struct IkResult {
     /// How the search ended.
@@ -196,21 +197,16 @@ pub struct IkResult {
     /// limits, with its true error).
     pub solutions: Vec<IkSolutionOut>,
     /// Without a solution: the closest pose reached.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub closest: Option<IkClosestOut>,
     /// Geometric method: how many closed-form branches the target has and how many of them the
     /// joint limits dropped (those inside are the solutions, or the refine's seeds).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub branches: Option<BranchesOut>,
     /// With `avoid_collisions` and no solution: `collision` when solutions were found but every
     /// one collides.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub reason: Option<String>,
     /// With `"reason": "collision"`: the pairs in contact of the first solution rejected.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub colliding: Option<Vec<super::collision::ContactOut>>,
     /// With `avoid_collisions`: converged solutions rejected because they collide.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rejected_solutions: Option<u32>,
 }
 
@@ -249,16 +245,9 @@ impl Head for IkHead {
 /// The answer to an inverse kinematics request: the head, then one target's result or `results`.
 pub type IkResponse = Answer<IkHead, IkResult>;
 
-/// The answer of inverse kinematics: one arm's, or with `"arm": "both"` each arm's part keyed by arm.
-// Only documents the answer (never built): its variants' sizes do not matter.
-#[allow(clippy::large_enum_variant)]
-#[derive(Debug, Serialize, ToSchema)]
-#[serde(untagged)]
-pub enum IkAnswer {
-    /// One arm (`left` or `right`).
-    One(IkResponse),
-    /// Both arms.
-    Both(Box<both::IkBothResponse>),
+super::endpoint::one_or_both_answer! {
+    /// The answer of inverse kinematics: one arm's, or with `"arm": "both"` each arm's part keyed by arm.
+    IkAnswer = IkResponse | both::IkBothResponse
 }
 
 super::endpoint::post_handler! {
@@ -272,16 +261,6 @@ super::endpoint::post_handler! {
     ik: Ik, "/ik", tag "kinematics", body IkRequest,
     ok (status = 200, description = "Solutions, or the closest pose reached", body = IkAnswer),
     invalid "Invalid request (degenerate pose, limits, names, options over the server's caps)"
-}
-
-/// The validated IK request: one arm, or both.
-// One per request, moved once: the size difference costs nothing.
-#[allow(clippy::large_enum_variant)]
-pub enum IkProblems {
-    /// One arm.
-    One(IkOne),
-    /// Both arms (`"arm": "both"`).
-    Both(Box<both::IkBoth>),
 }
 
 /// The validated one-arm IK request: the targets in the base frame and the search's settings.
@@ -314,9 +293,9 @@ pub struct Ik;
 impl Endpoint for Ik {
     const TAKES: Takes = Takes { both_arms: true, ..Takes::ONE_ARM };
     type Request = IkRequest;
-    type Valid = IkProblems;
+    type Valid = OneOrBoth<IkOne, both::IkBoth>;
 
-    fn validate(mut req: IkRequest, state: &AppState, _accept: Option<&str>) -> Result<IkProblems, ApiError> {
+    fn validate(mut req: Self::Request, state: &AppState, _: Option<&str>) -> Result<Self::Valid, ApiError> {
         let mut errors = Errors::default();
         let c = req.common.validate(Self::TAKES, &mut errors);
         if c.both && (req.other_arm.is_some() || !req.world.attached.is_empty()) {
@@ -325,7 +304,7 @@ impl Endpoint for Ik {
                 .push(at, "with \"arm\": \"both\" both arms are solved: no other_arm, and nothing attached");
         }
         if c.both {
-            return both::validate(req, state, c, errors).map(|b| IkProblems::Both(Box::new(b)));
+            return both::validate(req, state, c, errors).map(|b| OneOrBoth::Both(Box::new(b)));
         }
         if req.relative_pose.is_some() {
             errors.push(
@@ -404,7 +383,7 @@ impl Endpoint for Ik {
             mode: req.mode,
             units: c.units(),
         };
-        Ok(IkProblems::One(IkOne {
+        Ok(OneOrBoth::One(IkOne {
             head,
             robot: state.robot.clone(),
             unit,
@@ -415,10 +394,10 @@ impl Endpoint for Ik {
         }))
     }
 
-    fn answer(v: IkProblems) -> Result<Reply, ApiError> {
+    fn answer(v: Self::Valid) -> Result<Reply, ApiError> {
         let v = match v {
-            IkProblems::One(v) => v,
-            IkProblems::Both(v) => return both::answer(*v),
+            OneOrBoth::One(v) => v,
+            OneOrBoth::Both(v) => return both::answer(*v),
         };
         let t = v.template;
         let arm = v.robot.arm(t.side);

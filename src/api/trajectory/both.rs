@@ -46,17 +46,10 @@ use crate::trajectory::both_arms::{self, BothArmsTrajectory, CartesianCaps};
 use crate::trajectory::time_optimal::{BothArms, PathDynamics, RigidBodyPath, Settings};
 use crate::trajectory::{Profile, TimingLimits};
 
-/// The answer of `/trajectory` as JSON: one arm's, or with `"arm": "both"` each arm's part keyed
-/// by arm.
-// Only documents the answer (never built): its variants' sizes do not matter.
-#[allow(clippy::large_enum_variant)]
-#[derive(Debug, Serialize, ToSchema)]
-#[serde(untagged)]
-pub enum TrajectoryAnswer {
-    /// One arm (`left` or `right`).
-    One(super::TrajectoryResponse),
-    /// Both arms.
-    Both(Box<TrajectoryBothResponse>),
+crate::api::endpoint::one_or_both_answer! {
+    /// The answer of `/trajectory` as JSON: one arm's, or with `"arm": "both"` each arm's part keyed
+    /// by arm.
+    TrajectoryAnswer = super::TrajectoryResponse | TrajectoryBothResponse
 }
 
 /// Where and why a both-arm Cartesian path stops short.
@@ -82,6 +75,7 @@ pub struct JointTrajectoryPerArm {
 }
 
 /// A both-arm trajectory, each arm's part keyed by arm.
+#[serde_with::skip_serializing_none]
 #[derive(Debug, Serialize, Deserialize, ToSchema)]
 pub struct TrajectoryBothResponse {
     /// `both`.
@@ -91,11 +85,9 @@ pub struct TrajectoryBothResponse {
     #[serde(flatten)]
     pub common: TrajectoryCommon,
     /// `cartesian`: where and why the path stops short (absent when `fraction` is 1).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub stopped_by: Option<BothStoppedBy>,
     /// `cartesian` with `relative_pose`: the largest error of the relative pose over the IK
     /// samples, in the left end-effector's frame.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub max_relative_error: Option<PoseErrorOut>,
     /// The joint waypoints (a Cartesian path: the start, then each waypoint reached).
     pub waypoints: Vec<JointsPerArm>,
@@ -115,20 +107,15 @@ pub struct TrajectoryBothResponse {
     pub accelerations: Vec<JointsPerArm>,
     /// With `include: ["cartesian"]`: both end-effector poses at each sample, each in its arm's
     /// `frame`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub hand_path: Option<Vec<PosesPerArm>>,
     /// With `include: ["joint_trajectory"]`: one ROS 1 JointTrajectory per limb (radians).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub joint_trajectory: Option<JointTrajectoryPerArm>,
     /// With `include: ["torques"]`: each arm's inverse-dynamics torques at each sample (its own
     /// rigid-body model, `gravity` and its hand's `payload`) \[N·m\].
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub torques: Option<Vec<JointsPerArm>>,
     /// With `include: ["torques"]`: each arm's torques against its effort limits.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub effort: Option<EffortPerArm>,
     /// With `effort_limits`: where an effort limit bounds the timing, per arm.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub limited_by: Option<LimitStretchesPerArm>,
 }
 

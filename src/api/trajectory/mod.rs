@@ -17,7 +17,7 @@ use utoipa::ToSchema;
 use super::AppState;
 use super::collision::WorldOptions;
 use super::dynamics::{PayloadIn, PayloadOrPerArmIn, dynamics_model, parse_payload_at};
-use super::endpoint::{Endpoint, Reply};
+use super::endpoint::{Endpoint, OneOrBoth, Reply};
 use super::error::{ApiError, Errors, FieldError};
 use super::motion_collisions::{
     ChordOutcome, CollisionAnswer, CollisionOut, MotionCollisionOptions, MotionCollisions,
@@ -341,12 +341,12 @@ pub struct LimitStretch {
 }
 
 /// Where and why a Cartesian path stops short.
+#[serde_with::skip_serializing_none]
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
 pub struct StoppedBy {
     /// `joint_limit`, `singularity`, `jump`, `unreachable`, `collision` or `timeout`.
     pub reason: String,
     /// With `joint_limit`: the joint (short name).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub joint: Option<String>,
     /// The waypoint the unfinished line leads to.
     pub waypoint: usize,
@@ -357,7 +357,6 @@ pub struct StoppedBy {
     /// The end-effector pose the arm stops at, in `frame`.
     pub pose: PoseOut,
     /// With `collision`: the two parties that would meet on the next step.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub pair: Option<[String; 2]>,
 }
 
@@ -415,6 +414,7 @@ impl From<output::JointTrajectory> for JointTrajectoryOut {
 }
 
 /// The fields of every trajectory answer, one arm's or both arms' (flattened into it).
+#[serde_with::skip_serializing_none]
 #[derive(Debug, Serialize, Deserialize, ToSchema)]
 pub struct TrajectoryCommon {
     /// Frame of pose waypoints and of the hand path (with both arms each arm's own for
@@ -430,10 +430,8 @@ pub struct TrajectoryCommon {
     /// `joint` or `cartesian`.
     pub path: PathKind,
     /// `time_optimal`: the blends' largest deviation (angle unit).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub max_deviation: Option<f64>,
     /// `cartesian`: the share of the path's steps achieved (1 when all of it).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fraction: Option<f64>,
     /// Remarks on the answer (with `effort_limits`: the S1-spring caveat, and where s1 limits
     /// the timing).
@@ -452,14 +450,13 @@ pub struct TrajectoryCommon {
     /// Sample times \[s\]: `0, dt, 2dt, …` and the end.
     pub times: Vec<f64>,
     /// With `check_collisions`: the first contact of each pair along the motion, by time.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub collisions: Option<Vec<CollisionOut>>,
     /// With `check_collisions`: no contact along the whole motion.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub collision_free: Option<bool>,
 }
 
 /// A sampled trajectory.
+#[serde_with::skip_serializing_none]
 #[derive(Debug, Serialize, Deserialize, ToSchema)]
 pub struct TrajectoryResponse {
     /// The arm.
@@ -469,13 +466,10 @@ pub struct TrajectoryResponse {
     pub common: TrajectoryCommon,
     /// `time_optimal` and `cartesian`: how the timing was computed (`phase_plane`: Kunz &
     /// Stilman 2012; `reachability`: TOPP-RA, Pham & Pham 2018).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub method: Option<String>,
     /// `cartesian`: where and why the path stops short (absent when `fraction` is 1).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub stopped_by: Option<StoppedBy>,
     /// With `effort_limits`: where an effort limit bounds the timing.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub limited_by: Option<Vec<LimitStretch>>,
     /// The waypoints as joint vectors (pose waypoints solved).
     pub waypoints: Vec<JointsOut>,
@@ -497,19 +491,14 @@ pub struct TrajectoryResponse {
     /// Accelerations at each sample.
     pub accelerations: Vec<JointsOut>,
     /// With `include: ["torques"]`: inverse-dynamics torques at each sample \[N·m\].
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub torques: Option<Vec<JointsOut>>,
     /// With `include: ["torques"]`: the torques against the effort limits.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub effort: Option<EffortReport>,
     /// With `include: ["cartesian"]`: the end-effector pose at each sample, in `frame`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub hand_path: Option<Vec<PoseOut>>,
     /// With `include: ["joint_trajectory"]`: the samples as a ROS 1 JointTrajectory (radians).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub joint_trajectory: Option<JointTrajectoryOut>,
     /// With `jerk_limit`: the smoothing applied.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub smoothing: Option<SmoothingOut>,
 }
 
@@ -1033,15 +1022,6 @@ pub struct TrajectoryJob {
 /// `POST /trajectory` as an [`Endpoint`].
 pub struct TrajectoryOp;
 
-/// The validated trajectory request: one arm, or both (`"arm": "both"`,
-/// [`both`]).
-pub enum TrajectoryValid {
-    /// One arm.
-    One(Box<TrajectoryJob>),
-    /// Both arms as one 14-joint path.
-    Both(Box<both::TrajectoryBothJob>),
-}
-
 /// A positive finite number at `pointer` (times `to_si`), or its default.
 fn positive(v: Option<f64>, default: f64, to_si: f64, pointer: &str, errors: &mut Errors) -> f64 {
     match v {
@@ -1094,13 +1074,9 @@ fn parse_cartesian(
 impl Endpoint for TrajectoryOp {
     const TAKES: Takes = Takes { both_arms: true, ..Takes::ONE_ARM };
     type Request = TrajectoryRequest;
-    type Valid = TrajectoryValid;
+    type Valid = OneOrBoth<Box<TrajectoryJob>, both::TrajectoryBothJob>;
 
-    fn validate(
-        req: TrajectoryRequest,
-        state: &AppState,
-        accept: Option<&str>,
-    ) -> Result<TrajectoryValid, ApiError> {
+    fn validate(req: Self::Request, state: &AppState, accept: Option<&str>) -> Result<Self::Valid, ApiError> {
         let format = choose(req.format, accept, JSON_PICTURE_OR_CSV)?;
         let mut errors = Errors::default();
         let c = req.common.validate(Self::TAKES, &mut errors);
@@ -1109,7 +1085,7 @@ impl Endpoint for TrajectoryOp {
             if req.jerk_limit.is_some() {
                 errors.push("/jerk_limit", "jerk_limit is for one arm: not yet with \"arm\": \"both\"");
             }
-            return both::validate(req, state, c, format, errors).map(|b| TrajectoryValid::Both(Box::new(b)));
+            return both::validate(req, state, c, format, errors).map(|b| OneOrBoth::Both(Box::new(b)));
         }
         if req.relative_pose.is_some() {
             errors.push(
@@ -1216,7 +1192,7 @@ impl Endpoint for TrajectoryOp {
         let dynamics_model = dynamics_model(&arm, gravity, payload.as_ref())?;
         let chain = *arm.chain(c.model.into());
         let x_frame_base = arm.x_base_frame(c.frame.into()).inverse();
-        Ok(TrajectoryValid::One(Box::new(TrajectoryJob {
+        Ok(OneOrBoth::One(Box::new(TrajectoryJob {
             format,
             arm,
             unit,
@@ -1242,10 +1218,10 @@ impl Endpoint for TrajectoryOp {
         })))
     }
 
-    fn answer(job: TrajectoryValid) -> Result<Reply, ApiError> {
+    fn answer(job: Self::Valid) -> Result<Reply, ApiError> {
         let job = match job {
-            TrajectoryValid::One(job) => *job,
-            TrajectoryValid::Both(b) => return both::answer(*b),
+            OneOrBoth::One(job) => *job,
+            OneOrBoth::Both(b) => return both::answer(*b),
         };
         let (timed, stop_pair) = plan_job(&job)?;
         let collision = match &job.collisions {

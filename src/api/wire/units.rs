@@ -48,6 +48,7 @@ impl AngleUnit {
 }
 
 /// Units used in a response.
+#[serde_with::skip_serializing_none]
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
 pub struct Units {
     /// Always `"m"`.
@@ -56,15 +57,12 @@ pub struct Units {
     /// `"rad"` or `"deg"`, as the request asked.
     pub angle: AngleUnit,
     /// Joint torques (dynamics answers): always `"N·m"`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     #[schema(example = "N·m")]
     pub torque: Option<String>,
     /// Energies (dynamics answers): always `"J"`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     #[schema(example = "J")]
     pub energy: Option<String>,
     /// Masses (dynamics, `/robot`): always `"kg"`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     #[schema(example = "kg")]
     pub mass: Option<String>,
 }
