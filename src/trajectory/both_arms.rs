@@ -179,12 +179,58 @@ impl BothArmsTrajectory {
         }
     }
 
-    /// When each waypoint is reached \[s\].
+    /// When each waypoint is reached \[s\], the start's (0) first (a Cartesian path's: then the
+    /// waypoints reached).
     pub fn waypoint_times(&self) -> Vec<f64> {
         match self {
             Self::Segments(t) => t.waypoint_times(),
             Self::Optimal(t) => t.waypoint_times(),
-            Self::Path(t) => t.waypoint_times(),
+            Self::Path(t) => std::iter::once(0.0).chain(t.waypoint_times()).collect(),
+        }
+    }
+
+    /// The joint waypoints (a Cartesian path's: its start, then the sample ending each segment
+    /// reached).
+    pub fn waypoints(&self) -> Vec<DualJointVector> {
+        match self {
+            Self::Segments(t) => t.waypoints.clone(),
+            Self::Optimal(t) => t.path.waypoints.clone(),
+            Self::Path(t) => {
+                let s = &t.path.samples;
+                std::iter::once(0)
+                    .chain((1..s.len()).filter(|&i| i + 1 == s.len() || s[i + 1].segment != s[i].segment))
+                    .map(|i| s[i].joints)
+                    .collect()
+            }
+        }
+    }
+
+    /// The polyline segment (waypoint `i` to `i + 1`) at `t` \[s\]: the time-optimal path's own;
+    /// otherwise the number of waypoints after the start reached before `t` (at most the last
+    /// segment).
+    pub fn segment_at(&self, t: f64) -> usize {
+        match self {
+            Self::Segments(tr) => tr.segments.get(1..).map_or(0, |s| s.partition_point(|s| s.t0 < t)),
+            Self::Optimal(tr) => tr.segment_at(t),
+            Self::Path(tr) => {
+                let ends = tr.waypoint_times();
+                ends.partition_point(|w| *w < t).min(ends.len().saturating_sub(1))
+            }
+        }
+    }
+
+    /// A bound of each joint's speed over the whole motion \[rad/s\] (what a collision check
+    /// steps by): the closed-form peaks of rest-to-rest scalings; the time-optimal profile's own
+    /// bound capped at 1 % over `velocity_limits`; for a Cartesian path, timed within the limits,
+    /// 1 % over them.
+    pub fn joint_speed_bound(&self, velocity_limits: &DualJointVector) -> DualJointVector {
+        match self {
+            Self::Segments(t) => t.peaks().0,
+            Self::Optimal(t) => {
+                let bound = t.joint_speed_bound();
+                std::array::from_fn(|k| bound[k].min(1.01 * velocity_limits[k]))
+            }
+            Self::Path(_) => std::array::from_fn(|k| 1.01 * velocity_limits[k]),
         }
     }
 }
@@ -484,6 +530,29 @@ mod tests {
         }
     }
 
+    /// The joint waypoints come back as given, each with the time it is reached; the segment at a
+    /// time between two waypoints is the one between them; the speed bound of rest-to-rest
+    /// segments is no lower than any sampled speed.
+    #[test]
+    fn joint_space_waypoints_segments_and_speed_bound() {
+        let w = waypoints();
+        let lim = limits();
+        let tr = joint_space(&w, Profile::Quintic, None, &lim).unwrap();
+        assert_eq!(tr.waypoints(), w);
+        let times = tr.waypoint_times();
+        assert_eq!(times.len(), 3);
+        assert_eq!(times[0], 0.0);
+        for i in 0..2 {
+            assert_eq!(tr.segment_at(0.5 * (times[i] + times[i + 1])), i);
+        }
+        assert_eq!(tr.segment_at(times[2] + 1.0), 1);
+        let bound = tr.joint_speed_bound(&lim.velocity);
+        let s = sample(&tr, 0.005, 100_000).unwrap();
+        for v in &s.v {
+            assert!((0..DUAL_JOINTS).all(|k| v[k].abs() <= bound[k] * (1.0 + 1e-9)));
+        }
+    }
+
     /// Both arms start moving together and arrive together: within a segment every one of the
     /// 14 joints has covered the same fraction of its travel.
     #[test]
@@ -584,6 +653,11 @@ mod tests {
         let BothArmsTrajectory::Path(path) = &tr else { panic!() };
         assert_eq!(path.path.stopped_by, None);
         assert_eq!(path.waypoint_times(), vec![tr.duration()]);
+        // The answer's view: the start and the one waypoint, at 0 and at the end.
+        assert_eq!(tr.waypoint_times(), vec![0.0, tr.duration()]);
+        let w = tr.waypoints();
+        assert_eq!(w, vec![start.joined(), path.path.samples.last().unwrap().joints]);
+        assert_eq!((tr.segment_at(0.0), tr.segment_at(tr.duration() + 1.0)), (0, 0));
         let s = sample(&tr, 0.002, 100_000).unwrap();
         check_start_and_arrival(&s, &start.joined(), &path.path.samples.last().unwrap().joints, &lim, 1.02);
         let chains = ArmPair::new(a.left.chain, a.right.chain);

@@ -494,32 +494,15 @@ pub fn validate(
     })
 }
 
-/// The collision check of a planned both-arm trajectory at its joint-speed bound (the closed-form
-/// peaks of rest-to-rest scalings, the time-optimal profile's own bound, the joint caps of a
-/// Cartesian path), or the 422 of `on_collision: reject` at the segment of the first contact.
+/// The collision check of a planned both-arm trajectory at its joint-speed bound, or the 422 of
+/// `on_collision: reject` at the segment of the first contact.
 fn check_collisions(
     c: &MotionCollisions,
     tr: &BothArmsTrajectory,
     limits: &TimingLimits<DUAL_JOINTS>,
 ) -> Result<CollisionAnswer, ApiError> {
-    let speed: DualJointVector = match tr {
-        BothArmsTrajectory::Segments(t) => t.peaks().0,
-        BothArmsTrajectory::Optimal(t) => {
-            let bound = t.joint_speed_bound();
-            std::array::from_fn(|k| bound[k].min(1.01 * limits.velocity[k]))
-        }
-        BothArmsTrajectory::Path(_) => std::array::from_fn(|k| 1.01 * limits.velocity[k]),
-    };
-    // The polyline segment at `t`: the time-optimal path knows it; otherwise the waypoint times.
-    let mut times = tr.waypoint_times();
-    if !matches!(tr, BothArmsTrajectory::Path(_)) {
-        times.remove(0);
-    }
-    let segment_at = |t: f64| match tr {
-        BothArmsTrajectory::Optimal(o) => o.segment_at(t),
-        _ => times.partition_point(|w| *w < t).min(times.len().saturating_sub(1)),
-    };
-    c.check_both(tr.duration(), &speed, |t| tr.sample(t).q, segment_at)
+    let speed = tr.joint_speed_bound(&limits.velocity);
+    c.check_both(tr.duration(), &speed, |t| tr.sample(t).q, |t| tr.segment_at(t))
 }
 
 /// Plans, samples and writes the answer.
@@ -637,17 +620,9 @@ pub fn answer(job: TrajectoryBothJob) -> Result<Reply, ApiError> {
         let jt = s.joint_trajectories();
         JointTrajectoryPerArm { left: jt.left.into(), right: jt.right.into() }
     });
-    let (waypoints, fraction, stopped_by, max_relative_error) = match &tr {
-        BothArmsTrajectory::Segments(t) => (t.waypoints.clone(), None, None, None),
-        BothArmsTrajectory::Optimal(t) => (t.path.waypoints.clone(), None, None, None),
+    let (fraction, stopped_by, max_relative_error) = match &tr {
+        BothArmsTrajectory::Segments(_) | BothArmsTrajectory::Optimal(_) => (None, None, None),
         BothArmsTrajectory::Path(t) => {
-            let samples = &t.path.samples;
-            let mut w = vec![samples[0].joints];
-            w.extend(
-                (1..samples.len())
-                    .filter(|&i| i + 1 == samples.len() || samples[i + 1].segment != samples[i].segment)
-                    .map(|i| samples[i].joints),
-            );
             let stop = t.path.stopped_by.map(|st| BothStoppedBy {
                 reason: st.reason.as_str().to_string(),
                 waypoint: st.segment,
@@ -658,7 +633,7 @@ pub fn answer(job: TrajectoryBothJob) -> Result<Reply, ApiError> {
                 .path
                 .max_relative_error
                 .map(|e| PoseErrorOut { position: e.position, orientation: unit.from_rad(e.orientation) });
-            (w, Some(t.path.fraction), stop, rel)
+            (Some(t.path.fraction), stop, rel)
         }
     };
     let mut notes = Vec::new();
@@ -684,10 +659,6 @@ pub fn answer(job: TrajectoryBothJob) -> Result<Reply, ApiError> {
         .as_ref()
         .filter(|_| job.with_torques)
         .map(|t| t.iter().map(|tau| per_arm(tau, AngleUnit::Rad)).collect());
-    let mut waypoint_times = tr.waypoint_times();
-    if matches!(tr, BothArmsTrajectory::Path(_)) {
-        waypoint_times.insert(0, 0.0);
-    }
     let resp = TrajectoryBothResponse {
         arm: BothArmsName::Both,
         common: TrajectoryCommon {
@@ -705,7 +676,7 @@ pub fn answer(job: TrajectoryBothJob) -> Result<Reply, ApiError> {
             notes,
             duration,
             dt: job.dt,
-            waypoint_times,
+            waypoint_times: tr.waypoint_times(),
             within_limits,
             times: s.times,
             collisions,
@@ -713,7 +684,7 @@ pub fn answer(job: TrajectoryBothJob) -> Result<Reply, ApiError> {
         },
         stopped_by,
         max_relative_error,
-        waypoints: waypoints.iter().map(|w| per_arm(w, unit)).collect(),
+        waypoints: tr.waypoints().iter().map(|w| per_arm(w, unit)).collect(),
         velocity_limits: per_arm(&job.limits.velocity, unit),
         acceleration_limits: per_arm(&job.limits.acceleration, unit),
         peak_velocity: per_arm(&peak_v, unit),
