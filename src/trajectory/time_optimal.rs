@@ -166,6 +166,16 @@ pub enum Method {
     Reachability,
 }
 
+impl Method {
+    /// The name the service's answers give it.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Method::PhasePlane => "phase_plane",
+            Method::Reachability => "reachability",
+        }
+    }
+}
+
 /// Why no time-optimal trajectory was made.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum TimeOptimalError {

@@ -3,10 +3,10 @@
 //! sampling interface. Times in s, joints in rad (and rad/s, rad/s²).
 
 use crate::model::{JointVector, N_JOINTS};
-use crate::trajectory::Trajectory;
 use crate::trajectory::cartesian::CartesianTrajectory;
 use crate::trajectory::smoothing::Smoothed;
-use crate::trajectory::time_optimal::TimeOptimalTrajectory;
+use crate::trajectory::time_optimal::{Method, TimeOptimalTrajectory};
+use crate::trajectory::{TimingLimits, Trajectory};
 
 /// A planned trajectory of any of the three kinds.
 pub enum Timed {
@@ -85,6 +85,45 @@ impl Timed {
         }
     }
 
+    /// Each segment's duration \[s\] (waypoint `i` to `i + 1`).
+    pub fn segment_durations(&self) -> Vec<f64> {
+        match self {
+            Timed::Segments(tr) => tr.segments.iter().map(|s| s.scaling.duration).collect(),
+            _ => self.waypoint_times().windows(2).map(|w| w[1] - w[0]).collect(),
+        }
+    }
+
+    /// How the timing was found: the time-optimal method (a Cartesian line's is reachability);
+    /// `None` for rest-to-rest segments.
+    pub fn method(&self) -> Option<Method> {
+        match self {
+            Timed::Segments(_) => None,
+            Timed::Optimal(tr) | Timed::Smoothed(Smoothed { base: tr, .. }) => Some(tr.method),
+            Timed::Line(_) => Some(Method::Reachability),
+        }
+    }
+
+    /// The largest speed and acceleration magnitude of each joint \[rad/s, rad/s²\], and whether
+    /// the motion keeps within `limits`: rest-to-rest segments' closed-form peaks (within 1e-9,
+    /// relative); otherwise measured over the samples `v`, `a` ([`TimingLimits::measured_peaks`],
+    /// with `torques` checked against their effort limits when given).
+    pub fn peaks(
+        &self,
+        limits: &TimingLimits,
+        v: &[JointVector],
+        a: &[JointVector],
+        torques: Option<(&[JointVector], &JointVector)>,
+    ) -> (JointVector, JointVector, bool) {
+        let Timed::Segments(tr) = self else {
+            return limits.measured_peaks(v, a, torques);
+        };
+        let (peak_v, peak_a) = tr.peaks();
+        let tol = 1.0 + 1e-9;
+        let ok = (0..N_JOINTS)
+            .all(|k| peak_v[k] <= limits.velocity[k] * tol && peak_a[k] <= limits.acceleration[k] * tol);
+        (peak_v, peak_a, ok)
+    }
+
     /// The polyline segment (waypoint `i` to `i + 1`) at `t` \[s\].
     pub fn segment_at(&self, t: f64) -> usize {
         match self {
@@ -142,5 +181,32 @@ mod tests {
         }
         assert_eq!(timed.joint_speed_bound(&limits.velocity), peaks);
         assert!(peaks.iter().zip(&limits.velocity).all(|(p, l)| p <= &(l + 1e-9)));
+        // Rest-to-rest segments: no time-optimal method, their own durations, the closed-form
+        // peaks (within the limits, and out of them under tighter ones).
+        assert_eq!(timed.method(), None);
+        let d = timed.segment_durations();
+        assert_eq!(d.len(), 2);
+        assert!((d[0] + d[1] - timed.duration()).abs() < 1e-12 && (times[1] - d[0]).abs() < 1e-12);
+        let (pv, pa, ok) = timed.peaks(&limits, &[], &[], None);
+        assert_eq!((pv, pa, ok), (peaks, reference.peaks().1, true));
+        let tighter = TimingLimits { velocity: peaks.map(|p| 0.9 * p), ..limits };
+        assert!(!timed.peaks(&tighter, &[], &[], None).2);
+    }
+
+    #[test]
+    fn a_time_optimal_timing_names_its_method_and_measures_its_peaks() {
+        use crate::trajectory::time_optimal::{Limits, Settings, time_optimal};
+        let w = [[0.0; N_JOINTS], [0.5, -0.3, 0.2, 0.8, 0.0, -0.4, 0.1]];
+        let limits = TimingLimits { velocity: [1.5; N_JOINTS], acceleration: [4.0; N_JOINTS] };
+        let caps = Limits { velocity: limits.velocity, acceleration: limits.acceleration };
+        let timed = Timed::Optimal(time_optimal(&w, 0.1, &caps, &Settings::default()).expect("a timing"));
+        assert_eq!(timed.method(), Some(Method::PhasePlane));
+        assert_eq!(timed.segment_durations(), vec![timed.duration()]);
+        let times: Vec<f64> = (0..=200).map(|i| timed.duration() * i as f64 / 200.0).collect();
+        let (_, v, a) = timed.samples(&times);
+        let (pv, _, ok) = timed.peaks(&limits, &v, &a, None);
+        assert!(ok && pv.iter().any(|p| *p > 0.5 * 1.5), "{pv:?}");
+        let slow = TimingLimits { velocity: [0.5; N_JOINTS], ..limits };
+        assert!(!timed.peaks(&slow, &v, &a, None).2);
     }
 }

@@ -1258,21 +1258,8 @@ impl Endpoint for TrajectoryOp {
         let torques: Option<Vec<JointVector>> = (with_torques || effort_limits).then(|| {
             (0..times.len()).map(|i| dynamics::rnea(&dynamics_model, &q[i], &v[i], &a[i])).collect()
         });
-        let (peak_v, peak_a, within_limits) = match &timed {
-            Timed::Segments(tr) => {
-                let (peak_v, peak_a) = tr.peaks();
-                let tol = 1.0 + 1e-9;
-                let ok = (0..N_JOINTS).all(|k| {
-                    peak_v[k] <= spec.limits.velocity[k] * tol
-                        && peak_a[k] <= spec.limits.acceleration[k] * tol
-                });
-                (peak_v, peak_a, ok)
-            }
-            _ => {
-                let checked = torques.as_deref().filter(|_| effort_limits).map(|t| (t, &effort));
-                spec.limits.measured_peaks(&v, &a, checked)
-            }
-        };
+        let checked = torques.as_deref().filter(|_| effort_limits).map(|t| (t, &effort));
+        let (peak_v, peak_a, within_limits) = timed.peaks(&spec.limits, &v, &a, checked);
 
         if format == OutputFormat::Csv {
             let (qu, vu, au) = (to_unit(&q, unit), to_unit(&v, unit), to_unit(&a, unit));
@@ -1341,32 +1328,19 @@ impl Endpoint for TrajectoryOp {
             output::joint_trajectory(&arm.joint_names, &columns, &times, &q, &v, &a).into()
         });
         let waypoint_times = timed.waypoint_times();
-        let segment_durations = match &timed {
-            Timed::Segments(tr) => tr.segments.iter().map(|s| s.scaling.duration).collect(),
-            _ => waypoint_times.windows(2).map(|w| w[1] - w[0]).collect(),
-        };
         let mut notes = Vec::new();
         let mut limited_by = None;
-        let mut method = None;
         let mut fraction = None;
         let mut stopped_by = None;
         match &timed {
             Timed::Segments(_) => {}
             Timed::Optimal(tr) | Timed::Smoothed(Smoothed { base: tr, .. }) => {
-                method = Some(
-                    match tr.method {
-                        time_optimal::Method::PhasePlane => "phase_plane",
-                        time_optimal::Method::Reachability => "reachability",
-                    }
-                    .to_string(),
-                );
                 if effort_limits {
                     let stretches = effort_stretches(&tr.active_limits, |_| String::new(), &mut notes);
                     limited_by = Some(stretches.into_iter().map(|(_, s)| s).collect());
                 }
             }
             Timed::Line(tr) => {
-                method = Some("reachability".into());
                 fraction = Some(tr.fraction);
                 stopped_by = tr.stop.map(|st| StoppedBy {
                     reason: st.reason.as_str().to_string(),
@@ -1427,11 +1401,11 @@ impl Endpoint for TrajectoryOp {
                 collisions,
                 collision_free,
             },
-            method,
+            method: timed.method().map(|m| m.as_str().to_string()),
             stopped_by,
             limited_by,
             waypoints: timed.waypoints().iter().map(out).collect(),
-            segment_durations,
+            segment_durations: timed.segment_durations(),
             velocity_limits: out(&spec.limits.velocity),
             acceleration_limits: out(&spec.limits.acceleration),
             peak_velocity: out(&peak_v),
