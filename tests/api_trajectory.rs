@@ -238,3 +238,49 @@ async fn torques_agree_with_post_dynamics_with_a_payload() {
         assert!(d < 1e-9, "sample {i}: /trajectory and /dynamics torques differ by {d} N·m");
     }
 }
+
+/// Fields given where they do not apply are each refused at their pointer, in one answer and one
+/// message form ("<field> applies to <what> only"), on one arm and on both.
+#[tokio::test]
+async fn fields_that_do_not_apply_are_each_named() {
+    let app = spawn_app().await;
+    let details = |body: &Value| -> Vec<(String, String)> {
+        body["errors"]
+            .as_array()
+            .unwrap_or_else(|| panic!("errors in {body}"))
+            .iter()
+            .map(|e| (e["pointer"].as_str().unwrap().to_string(), e["detail"].as_str().unwrap().to_string()))
+            .collect()
+    };
+    let (status, body) = app
+        .post(
+            "/trajectory",
+            &json!({"waypoints": waypoints(), "profile": "quintic", "max_deviation": 0.05,
+                    "effort_limits": true, "jerk_limit": 50.0, "resolution": 0.01}),
+        )
+        .await;
+    assert_problem(status, &body, 422, None);
+    let time_optimal = "applies to \"profile\": \"time_optimal\" only";
+    let got = details(&body);
+    for (pointer, detail) in [
+        ("/max_deviation", format!("max_deviation {time_optimal}")),
+        ("/effort_limits", format!("effort_limits {time_optimal}")),
+        ("/jerk_limit", format!("jerk_limit {time_optimal}")),
+        ("/resolution", "resolution applies to \"path\": \"cartesian\" only".to_string()),
+    ] {
+        assert!(got.contains(&(pointer.to_string(), detail.clone())), "{pointer}: {detail} in {got:?}");
+    }
+    let both = json!({"arm": "both", "profile": "cubic", "max_deviation": 0.05,
+                      "relative_pose": {"position": [0, 0, 0.3], "orientation": {"x": 0, "y": 0, "z": 0, "w": 1}},
+                      "waypoints": [[0, -0.5, 0, 1, 0, 0.5, 0, 0, -0.5, 0, 1, 0, 0.5, 0],
+                                    [0.2, -0.5, 0, 1, 0, 0.5, 0, -0.2, -0.5, 0, 1, 0, 0.5, 0]]});
+    let (status, body) = app.post("/trajectory", &both).await;
+    assert_problem(status, &body, 422, None);
+    let got = details(&body);
+    for (pointer, detail) in [
+        ("/max_deviation", format!("max_deviation {time_optimal}")),
+        ("/relative_pose", "relative_pose applies to \"path\": \"cartesian\" only".to_string()),
+    ] {
+        assert!(got.contains(&(pointer.to_string(), detail.clone())), "{pointer}: {detail} in {got:?}");
+    }
+}

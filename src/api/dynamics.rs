@@ -471,10 +471,12 @@ impl Endpoint for DynamicsOp {
             errors.push("/gravity", "gravity must be three finite numbers [gx, gy, gz] in m/s²");
         }
         let payload = req.payload.as_ref().and_then(|p| errors.take(parse_payload_at(p, "/payload")));
-        if req.mass_placement.is_some() && req.dynamics_model == DynamicsModelName::RigidBody {
-            errors
-                .push("/mass_placement", "mass_placement applies to \"dynamics_model\": \"point_mass\" only");
-        }
+        let rigid_body = req.dynamics_model == DynamicsModelName::RigidBody;
+        errors.only(
+            rigid_body && req.mass_placement.is_some(),
+            "/mass_placement",
+            "\"dynamics_model\": \"point_mass\"",
+        );
         errors.finish()?;
 
         let gravity = arm.x_base_frame(c.frame.into()).rotation * Vec3::from(gravity_in_frame);

@@ -238,6 +238,14 @@ impl Errors {
         self.0.push(FieldError::new(pointer, detail));
     }
 
+    /// Records, when `given`, that the field at `pointer` (a top-level one, `/name`) applies to
+    /// `what` only.
+    pub fn only(&mut self, given: bool, pointer: &str, what: &str) {
+        if given {
+            self.push(pointer, format!("{} applies to {what} only", &pointer[1..]));
+        }
+    }
+
     /// Keeps the value of `r`, or records its errors and returns `None`.
     pub fn take<T>(&mut self, r: Result<T, Vec<FieldError>>) -> Option<T> {
         match r {

@@ -21,10 +21,10 @@ use serde_json::Value;
 use utoipa::ToSchema;
 
 use super::{
-    CARTESIAN_BUDGET, EffortReport, JointTrajectoryOut, LimitStretch, MAX_POSE_WAYPOINTS, MAX_SAMPLES,
-    MAX_WAYPOINTS, OutputFormat, PathKind, ProfileName, TrajectoryCommon, TrajectoryInclude,
-    TrajectoryRequest, check_sampling, effort_report, effort_stretches, parse_caps, parse_gravity,
-    pose_waypoint, time_optimal_error, to_unit,
+    CARTESIAN, CARTESIAN_BUDGET, EffortReport, JointTrajectoryOut, LimitStretch, MAX_POSE_WAYPOINTS,
+    MAX_SAMPLES, MAX_WAYPOINTS, OutputFormat, PathKind, ProfileName, TIME_OPTIMAL, TrajectoryCommon,
+    TrajectoryInclude, TrajectoryRequest, check_sampling, effort_report, effort_stretches, parse_caps,
+    parse_gravity, pose_waypoint, time_optimal_error, to_unit,
 };
 use crate::api::AppState;
 use crate::api::dynamics::dynamics_model;
@@ -295,9 +295,8 @@ pub fn validate(
             "a both-arm Cartesian path is timed by one rest-to-rest scaling: quintic, cubic or trapezoidal",
         );
     }
-    if profile_name != ProfileName::TimeOptimal && req.max_deviation.is_some() {
-        errors.push("/max_deviation", "max_deviation applies to \"profile\": \"time_optimal\" only");
-    }
+    let time_optimal = profile_name == ProfileName::TimeOptimal;
+    errors.only(!time_optimal && req.max_deviation.is_some(), "/max_deviation", TIME_OPTIMAL);
     if req.effort_limits && (cartesian || profile_name != ProfileName::TimeOptimal) {
         errors.push(
             "/effort_limits",
@@ -320,9 +319,7 @@ pub fn validate(
         Some(p) => errors.take(p.read(true)),
         None => Some([None, None]),
     };
-    if !cartesian && req.relative_pose.is_some() {
-        errors.push("/relative_pose", "relative_pose applies to \"path\": \"cartesian\" only");
-    }
+    errors.only(!cartesian && req.relative_pose.is_some(), "/relative_pose", CARTESIAN);
     req.check_path_fields(&mut errors);
     let max_pointer_waypoints = if cartesian { MAX_POSE_WAYPOINTS } else { MAX_WAYPOINTS };
     if req.waypoints.len() > max_pointer_waypoints {

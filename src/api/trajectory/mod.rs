@@ -47,6 +47,10 @@ use crate::trajectory::timed::Timed;
 use crate::trajectory::waypoints::{Waypoint, solve_waypoints};
 use crate::trajectory::{self, PlanError, Profile, TimingLimits, Trajectory};
 
+/// What `max_deviation`, `effort_limits` and `jerk_limit` apply to.
+pub const TIME_OPTIMAL: &str = "\"profile\": \"time_optimal\"";
+/// What the Cartesian path's fields apply to.
+pub const CARTESIAN: &str = "\"path\": \"cartesian\"";
 /// Most waypoints in one trajectory.
 pub const MAX_WAYPOINTS: usize = 1000;
 /// Most `{"pose": …}` waypoints in one trajectory (each is an IK solve).
@@ -932,9 +936,7 @@ impl TrajectoryRequest {
             (self.resolution.is_some(), "/resolution"),
             (self.angular_resolution.is_some(), "/angular_resolution"),
         ] {
-            if given {
-                errors.push(pointer, format!("{} applies to \"path\": \"cartesian\" only", &pointer[1..]));
-            }
+            errors.only(given, pointer, CARTESIAN);
         }
     }
 
@@ -1108,15 +1110,8 @@ impl Endpoint for TrajectoryOp {
             req.profile.unwrap_or_default()
         };
         let time_optimal = profile == ProfileName::TimeOptimal && !cartesian_path;
-        let only = |errors: &mut Errors, given: bool, pointer: &str, what: &str| {
-            if given {
-                errors.push(pointer, format!("{} applies to {what} only", &pointer[1..]));
-            }
-        };
-        if !time_optimal {
-            only(&mut errors, req.max_deviation.is_some(), "/max_deviation", "\"profile\": \"time_optimal\"");
-            only(&mut errors, req.effort_limits, "/effort_limits", "\"profile\": \"time_optimal\"");
-        }
+        errors.only(!time_optimal && req.max_deviation.is_some(), "/max_deviation", TIME_OPTIMAL);
+        errors.only(!time_optimal && req.effort_limits, "/effort_limits", TIME_OPTIMAL);
         req.check_path_fields(&mut errors);
         let max_deviation = time_optimal.then(|| req.max_deviation_rad(unit, &mut errors));
         let cartesian = if cartesian_path {
@@ -1161,7 +1156,7 @@ impl Endpoint for TrajectoryOp {
         let jerk_limit = match &req.jerk_limit {
             None => None,
             Some(_) if !time_optimal => {
-                errors.push("/jerk_limit", "jerk_limit applies to \"profile\": \"time_optimal\" only");
+                errors.only(true, "/jerk_limit", TIME_OPTIMAL);
                 None
             }
             Some(j) => {
