@@ -201,3 +201,86 @@ async fn bad_input_is_a_422_naming_the_field() {
     let (status, _) = app.post("/collision", &json!({"joints": {}, "head_pan": "x"})).await;
     assert_eq!(status, 422);
 }
+
+/// Both arms' joints come in every form of `"arm": "both"` (API.md): `{"left", "right"}`, 14
+/// numbers and a JointState give the same answer; an arm left out is at its untucked pose; one
+/// arm's seven numbers, an array of two vectors and a key other than an arm are each a 422 that
+/// says what is expected, at the pointer of the value.
+#[tokio::test]
+async fn both_arms_joints_come_in_every_form() {
+    let app = spawn_app().await;
+    let left = [-1.0, -2.07, 3.0, 2.55, 0.0, 0.01, 0.0];
+    let right = [1.0, -2.07, -3.0, 2.55, 0.0, 0.01, 0.0];
+    let names: Vec<String> = ["left", "right"]
+        .iter()
+        .flat_map(|a| ["s0", "s1", "e0", "e1", "w0", "w1", "w2"].map(|j| format!("{a}_{j}")))
+        .collect();
+    let fourteen: Vec<f64> = left.iter().chain(&right).copied().collect();
+    let keyed = app.post("/collision", &json!({"joints": {"left": left, "right": right}})).await;
+    assert_eq!(keyed.0, 200, "{}", keyed.1);
+    assert_eq!(keyed.1["in_collision"], true, "the tucked pose touches the head spheres");
+    for joints in [json!(fourteen), json!({"name": names, "position": fourteen})] {
+        let (status, body) = app.post("/collision", &json!({ "joints": joints })).await;
+        assert_eq!(status, 200, "{joints}: {body}");
+        assert_eq!(pairs(&body), pairs(&keyed.1), "{joints}");
+    }
+    // The right arm left out is at its untucked pose: the same as giving that pose.
+    let untucked_right = [0.08, -1.0, 1.19, 1.94, -0.67, 1.03, 0.50];
+    let (_, one) = app.post("/collision", &json!({"joints": {"left": left}})).await;
+    let (_, given) =
+        app.post("/collision", &json!({"joints": {"left": left, "right": untucked_right}})).await;
+    assert_eq!(pairs(&one), pairs(&given));
+    assert_eq!(one["checked_pairs"], given["checked_pairs"]);
+    for (joints, pointer, says) in [
+        (json!(left), "/joints", "both arms' joints are 14 numbers"),
+        (json!([left, right]), "/joints", "both arms' joints are 14 numbers"),
+        (json!({"left": left, "lefty": right}), "/joints/lefty", "keyed by arm"),
+    ] {
+        let (status, problem) = app.post("/collision", &json!({ "joints": joints })).await;
+        assert_problem(status, &problem, 422, Some(pointer));
+        let detail = problem["errors"][0]["detail"].as_str().unwrap();
+        assert!(detail.contains(says), "{joints}: {detail}");
+    }
+}
+
+/// An obstacle's pose is a pose input (API.md): a quaternion, a rotation matrix or rpy (in the
+/// request's angle unit) give the same answer for the same rotation, another rotation another
+/// one; a quaternion as an array is refused (its order is ambiguous), at its pointer.
+#[tokio::test]
+async fn an_obstacle_pose_takes_every_orientation_form() {
+    let app = spawn_app().await;
+    let h = std::f64::consts::FRAC_1_SQRT_2;
+    // A 2 m bar 0.9 m in front of the base, turned about x (lying along y) or not (standing).
+    let bar = |orientation: (&str, Value)| {
+        let mut pose = json!({"position": {"x": 0.9, "y": 0.0, "z": 0.3}});
+        pose[orientation.0] = orientation.1;
+        json!({"name": "bar", "shape": "box", "size": {"x": 0.02, "y": 0.02, "z": 2.0}, "pose": pose})
+    };
+    // The bar's nearest distance to the robot.
+    let distance = |body: &Value| {
+        let pairs = body["pairs"].as_array().unwrap_or_else(|| panic!("{body}"));
+        let bar = pairs.iter().filter(|p| p["a"] == "bar" || p["b"] == "bar");
+        bar.map(|p| p["distance"].as_f64().unwrap()).fold(f64::INFINITY, f64::min)
+    };
+    let ask = |obstacle: Value, unit: &str| json!({"joints": {}, "obstacles": [obstacle], "distances": true, "distance_threshold": 3.0, "angle_unit": unit});
+    let (status, quat) = app
+        .post("/collision", &ask(bar(("orientation", json!({"x": h, "y": 0, "z": 0, "w": h}))), "rad"))
+        .await;
+    assert_eq!(status, 200, "{quat}");
+    for (obstacle, unit) in [
+        (bar(("rotation", json!([[1, 0, 0], [0, 0, -1], [0, 1, 0]]))), "rad"),
+        (bar(("rpy", json!({"roll": std::f64::consts::FRAC_PI_2, "pitch": 0, "yaw": 0}))), "rad"),
+        (bar(("rpy", json!({"roll": 90, "pitch": 0, "yaw": 0}))), "deg"),
+    ] {
+        let (status, body) = app.post("/collision", &ask(obstacle.clone(), unit)).await;
+        assert_eq!(status, 200, "{obstacle}: {body}");
+        assert!((distance(&body) - distance(&quat)).abs() < 1e-9, "{obstacle}: {body} vs {quat}");
+    }
+    let (_, standing) =
+        app.post("/collision", &ask(bar(("rpy", json!({"roll": 0, "pitch": 0, "yaw": 0}))), "rad")).await;
+    assert!((distance(&standing) - distance(&quat)).abs() > 1e-3, "{standing} vs {quat}");
+    let (status, problem) =
+        app.post("/collision", &ask(bar(("orientation", json!([h, 0, 0, h]))), "rad")).await;
+    assert_problem(status, &problem, 422, Some("/obstacles/0/pose/orientation"));
+    assert!(problem["errors"][0]["detail"].as_str().unwrap().contains("ambiguous"), "{problem}");
+}

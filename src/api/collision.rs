@@ -10,8 +10,9 @@ use super::AppState;
 use super::endpoint::{Endpoint, Reply};
 use super::error::{ApiError, Errors, FieldError};
 use super::wire::envelope::{Answer, Head, OneOrMany};
+use super::wire::joints::BothArms;
 use super::wire::options::check;
-use super::wire::{AngleUnit, JointInput, Units, Xyz, yes};
+use super::wire::{AngleUnit, JointInput, PoseIn, Position, Units, Xyz, parse_pose, yes};
 use crate::collision::query::{
     Attached, DistanceReport, Obstacle, ObstacleShape, PairHit, RobotState, Scene, Scratch,
 };
@@ -28,30 +29,6 @@ pub const MAX_ATTACHED: usize = 8;
 pub const MAX_ALLOWED_PAIRS: usize = 1024;
 /// Largest padding, clearance or distance threshold \[m\].
 pub const MAX_LENGTH: f64 = 10.0;
-
-/// A unit quaternion, scalar last.
-#[derive(Clone, Copy, Debug, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
-pub struct Quat {
-    /// x.
-    pub x: f64,
-    /// y.
-    pub y: f64,
-    /// z.
-    pub z: f64,
-    /// w (the scalar).
-    pub w: f64,
-}
-
-/// A pose: `position` \[m\] and an optional `orientation` (identity when omitted).
-#[derive(Clone, Copy, Debug, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
-pub struct ShapePose {
-    /// Position \[m\].
-    pub position: Xyz,
-    /// Orientation (a unit quaternion within 1e-3, normalised).
-    pub orientation: Option<Quat>,
-}
 
 /// An obstacle (base frame) or an attached object (hand frame, with `arm`).
 #[derive(Clone, Debug, Deserialize, ToSchema)]
@@ -74,8 +51,9 @@ pub struct ObjectInput {
     pub normal: Option<Xyz>,
     /// A plane's offset \[m\] along the unit normal.
     pub offset: Option<f64>,
-    /// The shape's pose (obstacle: base frame; attached: hand frame); default the origin.
-    pub pose: Option<ShapePose>,
+    /// The shape's pose (obstacle: base frame; attached: hand frame), a pose input whose
+    /// orientation may be left out (then the frame's axes); default the origin.
+    pub pose: Option<PoseIn>,
     /// Attached objects: the hand holding it, `left` or `right`.
     #[schema(schema_with = holding_arm_schema)]
     pub arm: Option<String>,
@@ -99,16 +77,6 @@ fn both_only_schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema>
     super::wire::schema::string_enum(&["both"], "Only `both` (the default): the whole robot is checked.")
 }
 
-/// Both arms' joints; an omitted arm is at the Baxter SDK's untucked pose.
-#[derive(Clone, Debug, Default, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
-pub struct BothArms {
-    /// The left arm.
-    pub left: Option<JointInput>,
-    /// The right arm.
-    pub right: Option<JointInput>,
-}
-
 /// A collision request.
 #[derive(Debug, Deserialize, ToSchema)]
 #[serde(deny_unknown_fields)]
@@ -123,10 +91,13 @@ pub struct CollisionRequest {
     /// Refuse joints outside the limits (default true).
     #[serde(default = "yes")]
     pub check_limits: bool,
-    /// One configuration: `{"left", "right"}` (`{}`: both arms untucked).
-    pub joints: Option<BothArms>,
+    /// One configuration: both arms' joints; an arm left out of `{"left", "right"}` is at the
+    /// Baxter SDK's untucked pose (`{}`: both arms untucked).
+    #[schema(value_type = Option<BothArms>)]
+    pub joints: Option<JointInput>,
     /// A batch of configurations; the answer has `results` in the same order.
-    pub configurations: Option<Vec<BothArms>>,
+    #[schema(value_type = Option<Vec<BothArms>>)]
+    pub configurations: Option<Vec<JointInput>>,
     /// The world: `head_pan`, `obstacles`, `attached`, `padding`.
     #[serde(flatten)]
     pub world: WorldOptions,
@@ -211,6 +182,7 @@ impl WorldOptions {
             &self.attached,
             self.padding,
             allowed_pairs,
+            unit,
             errors,
         );
         let mut rest = RobotState::default();
@@ -373,30 +345,20 @@ fn finite_len(v: Option<f64>, pointer: &str, what: &str, errors: &mut Errors) ->
     }
 }
 
-fn pose_of(p: &Option<ShapePose>, pointer: &str, errors: &mut Errors) -> Se3 {
+/// A shape's pose at `pointer`: a pose input (rpy in `unit`) whose orientation may be left out,
+/// within 1000 m of the origin; the identity when not given.
+fn pose_of(p: &Option<PoseIn>, pointer: &str, unit: AngleUnit, errors: &mut Errors) -> Se3 {
     let Some(p) = p else { return Se3::identity() };
-    let t = Vec3::new(p.position.x, p.position.y, p.position.z);
-    if !t.iter().all(|v| v.is_finite() && v.abs() <= 1e3) {
+    let mut p = p.clone();
+    if !p.position.to_vec().iter().all(|v| v.is_finite() && v.abs() <= 1e3) {
         errors.push(format!("{pointer}/position"), "a position needs finite coordinates within 1000 m");
+        // The orientation is still checked, once.
+        p.position = Position::from_vec(&Vec3::zeros());
     }
-    let r = match p.orientation {
-        None => crate::math::Mat3::identity(),
-        Some(q) => {
-            let n = (q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w).sqrt();
-            if !n.is_finite() || (n - 1.0).abs() > 1e-3 {
-                errors.push(
-                    format!("{pointer}/orientation"),
-                    "a quaternion must be of unit length (within 1e-3)",
-                );
-                crate::math::Mat3::identity()
-            } else {
-                *nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q.w, q.x, q.y, q.z))
-                    .to_rotation_matrix()
-                    .matrix()
-            }
-        }
-    };
-    Se3::new(r, if t.iter().all(|v| v.is_finite()) { t } else { Vec3::zeros() })
+    if p.orientation.is_none() && p.rotation.is_none() && p.rpy.is_none() {
+        return Se3::new(crate::math::Mat3::identity(), p.position.to_vec());
+    }
+    errors.take(parse_pose(&p, pointer, unit)).unwrap_or_else(Se3::identity)
 }
 
 fn shape_of(o: &ObjectInput, pointer: &str, plane_ok: bool, errors: &mut Errors) -> Option<ObstacleShape> {
@@ -470,6 +432,7 @@ impl WorldInput {
         attached: &[ObjectInput],
         padding: Option<f64>,
         allowed_pairs: &[[String; 2]],
+        unit: AngleUnit,
         errors: &mut Errors,
     ) -> WorldInput {
         let mut w = WorldInput::default();
@@ -506,7 +469,7 @@ impl WorldInput {
                     "an obstacle is fixed in the base frame; `arm` is for attached objects",
                 );
             }
-            let x = pose_of(&o.pose, &format!("{pointer}/pose"), errors);
+            let x = pose_of(&o.pose, &format!("{pointer}/pose"), unit, errors);
             if let Some(shape) = shape_of(o, &pointer, true, errors) {
                 w.obstacles.push(Obstacle { name: o.name.clone(), shape, x_base_obstacle: x });
             }
@@ -530,7 +493,7 @@ impl WorldInput {
                     Side::Left
                 }
             };
-            let x = pose_of(&o.pose, &format!("{pointer}/pose"), errors);
+            let x = pose_of(&o.pose, &format!("{pointer}/pose"), unit, errors);
             if let Some(ObstacleShape::Solid(shape)) = shape_of(o, &pointer, false, errors) {
                 w.attached.push(Attached { name: o.name.clone(), side, shape, x_hand_object: x });
             }
@@ -579,9 +542,11 @@ pub struct CollisionProblems {
 /// `POST /collision` as an [`Endpoint`].
 pub struct CollisionOp;
 
+/// The robot's state of both arms' joints `joints` at `pointer` (an arm not given is at its
+/// untucked pose, as are both with `{}`), the head at `head_pan` \[rad\].
 fn arms_state(
     robot: &Robot,
-    both: &BothArms,
+    joints: &JointInput,
     head_pan: f64,
     pointer: &str,
     unit: AngleUnit,
@@ -589,14 +554,16 @@ fn arms_state(
     errors: &mut Errors,
 ) -> RobotState {
     let mut s = RobotState { head_pan, ..RobotState::default() };
-    for (side, q) in [(Side::Left, &both.left), (Side::Right, &both.right)] {
-        let Some(q) = q else {
-            *s.arm_mut(side) = untucked(side);
-            continue;
-        };
-        let p = format!("{pointer}/{}", side.as_str());
-        if let Some(v) = errors.take(q.positions(|| p.clone(), robot.arm(side), unit, check)) {
-            *s.arm_mut(side) = v;
+    *s.arm_mut(Side::Left) = untucked(Side::Left);
+    *s.arm_mut(Side::Right) = untucked(Side::Right);
+    if matches!(joints, JointInput::Json(serde_json::Value::Object(m)) if m.is_empty()) {
+        return s;
+    }
+    if let Some(b) = errors.take(joints.both_positions(pointer, robot, unit, check)) {
+        for (side, q) in [(Side::Left, b.left), (Side::Right, b.right)] {
+            if let Some(q) = q {
+                *s.arm_mut(side) = q;
+            }
         }
     }
     s
@@ -642,10 +609,9 @@ impl Endpoint for CollisionOp {
                 (Vec::new(), false)
             }
             (Some(j), None) => {
-                let both = j.clone();
                 let s = arms_state(
                     &state.robot,
-                    &both,
+                    j,
                     head_pan,
                     "/joints",
                     req.angle_unit,

@@ -296,6 +296,7 @@ pub fn validate(
             &[],
             req.world.padding,
             &[],
+            unit,
             &mut errors,
         );
         // The same bounds as one arm's (and /collision's head).

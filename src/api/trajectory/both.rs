@@ -193,21 +193,6 @@ fn both_joints(
     check_limits: bool,
     errors: &mut Errors,
 ) -> Option<DualJointVector> {
-    if let Some(map) = v
-        .as_object()
-        .filter(|m| !m.contains_key("name") && (m.contains_key("left") || m.contains_key("right")))
-    {
-        let unknown: Vec<&String> = map.keys().filter(|k| *k != "left" && *k != "right").collect();
-        for k in &unknown {
-            errors.push(
-                join_pointer(pointer, k.as_str()),
-                format!("both arms' joints are keyed by arm (\"left\", \"right\"), not \"{k}\""),
-            );
-        }
-        if !unknown.is_empty() {
-            return None;
-        }
-    }
     let b = errors.take(JointInput::Json(v.clone()).both_positions(pointer, robot, unit, check_limits))?;
     match (b.left, b.right) {
         (Some(l), Some(r)) => Some(join(&l, &r)),

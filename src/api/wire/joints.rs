@@ -183,7 +183,13 @@ impl JointInput {
                 out.left = one(Side::Left, &value, pointer, &mut errors);
                 out.right = one(Side::Right, &value, pointer, &mut errors);
             }
-            Value::Object(map) if !map.is_empty() && map.keys().all(|k| k == "left" || k == "right") => {
+            Value::Object(map) if map.contains_key("left") || map.contains_key("right") => {
+                for k in map.keys().filter(|k| *k != "left" && *k != "right") {
+                    errors.push(FieldError::new(
+                        join(pointer, k.as_str()),
+                        format!("both arms' joints are keyed by arm (\"left\", \"right\"), not \"{k}\""),
+                    ));
+                }
                 if let Some(v) = map.get("left") {
                     out.left = one(Side::Left, v, &join(pointer, "left"), &mut errors);
                 }
@@ -780,6 +786,51 @@ impl utoipa::PartialSchema for JointVectorSchema {
 }
 
 impl utoipa::ToSchema for JointVectorSchema {}
+
+/// The OpenAPI schema of both arms' joints (read by [`JointInput::both_positions`]):
+/// `{"left", "right"}`, 14 numbers or a JointState naming both arms' joints.
+pub struct BothArms;
+
+impl utoipa::PartialSchema for BothArms {
+    fn schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
+        use utoipa::openapi::Ref;
+        use utoipa::openapi::schema::{
+            AdditionalProperties, ArrayBuilder, ObjectBuilder, OneOfBuilder, Schema, Type,
+        };
+        let one = || Ref::from_schema_name("JointVectorSchema");
+        let joint_state = ObjectBuilder::new()
+            .title(Some("BothArmsJointState"))
+            .schema_type(Type::Object)
+            .property("name", ArrayBuilder::new().items(ObjectBuilder::new().schema_type(Type::String)))
+            .property("position", ArrayBuilder::new().items(ObjectBuilder::new().schema_type(Type::Number)))
+            .required("name")
+            .description(Some(
+                "A ROS sensor_msgs/JointState naming both arms' joints (left_s0 …, right_s0 …)",
+            ));
+        OneOfBuilder::new()
+            .item(
+                ObjectBuilder::new()
+                    .title(Some("BothArmsByArm"))
+                    .schema_type(Type::Object)
+                    .property("left", one())
+                    .property("right", one())
+                    .additional_properties(Some(AdditionalProperties::<Schema>::FreeForm(false)))
+                    .description(Some("Each arm's joint vector keyed by arm; an omitted arm is at the Baxter SDK's untucked pose where the endpoint says so")),
+            )
+            .item(
+                ArrayBuilder::new()
+                    .items(ObjectBuilder::new().schema_type(Type::Number))
+                    .min_items(Some(2 * N_JOINTS))
+                    .max_items(Some(2 * N_JOINTS))
+                    .description(Some("Fourteen values: the left arm's s0…w2, then the right arm's")),
+            )
+            .item(joint_state)
+            .description(Some("Both arms' joints (rad, or deg with angle_unit deg)"))
+            .into()
+    }
+}
+
+impl utoipa::ToSchema for BothArms {}
 
 // A request's joint vector is documented as one; fields read otherwise (a per-joint cap, held
 // joints) say so with their own `value_type`.

@@ -7,7 +7,8 @@ from .arm_name import ArmName
 from .arm_selection import ArmSelection
 from .arms import Arms
 from .axis import Axis
-from .both_arms import BothArms
+from .both_arms_by_arm import BothArmsByArm
+from .both_arms_joint_state import BothArmsJointState
 from .both_arms_name import BothArmsName
 from .both_stopped_by import BothStoppedBy
 from .bounding_box import BoundingBox
@@ -119,7 +120,6 @@ from .poses_per_arm import PosesPerArm
 from .position import Position
 from .problem import Problem
 from .profile_name import ProfileName
-from .quat import Quat
 from .quaternion import Quaternion
 from .query_out import QueryOut
 from .reach import Reach
@@ -137,7 +137,6 @@ from .ros_time import RosTime
 from .rpy import Rpy
 from .saturation_out import SaturationOut
 from .shape_info import ShapeInfo
-from .shape_pose import ShapePose
 from .simulate_request import SimulateRequest
 from .simulate_request_arm import SimulateRequestArm
 from .simulate_response import SimulateResponse
@@ -186,7 +185,8 @@ __all__ = (
     "Arms",
     "ArmSelection",
     "Axis",
-    "BothArms",
+    "BothArmsByArm",
+    "BothArmsJointState",
     "BothArmsName",
     "BothStoppedBy",
     "BoundingBox",
@@ -298,7 +298,6 @@ __all__ = (
     "Position",
     "Problem",
     "ProfileName",
-    "Quat",
     "Quaternion",
     "QueryOut",
     "Reach",
@@ -316,7 +315,6 @@ __all__ = (
     "Rpy",
     "SaturationOut",
     "ShapeInfo",
-    "ShapePose",
     "SimulateRequest",
     "SimulateRequestArm",
     "SimulateResponse",

@@ -11,7 +11,8 @@ from ..models.collision_request_arm import CollisionRequestArm
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
-    from ..models.both_arms import BothArms
+    from ..models.both_arms_by_arm import BothArmsByArm
+    from ..models.both_arms_joint_state import BothArmsJointState
     from ..models.object_input import ObjectInput
 
 
@@ -36,9 +37,9 @@ class CollisionRequest:
         arm (CollisionRequestArm | Unset): Only `both` (the default): the whole robot is checked.
         angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
         check_limits (bool | Unset): Refuse joints outside the limits (default true).
-        joints (BothArms | None | Unset):
-        configurations (list[BothArms] | None | Unset): A batch of configurations; the answer has `results` in the same
-            order.
+        joints (BothArmsByArm | BothArmsJointState | list[float] | None | Unset):
+        configurations (list[BothArmsByArm | BothArmsJointState | list[float]] | None | Unset): A batch of
+            configurations; the answer has `results` in the same order.
         allowed_pairs (list[list[str]] | Unset): Pairs not checked in this request: link, obstacle or attached-object
             names.
         distances (bool | Unset): Also the minimum distance, the closest pair and the near pairs (default false).
@@ -55,8 +56,8 @@ class CollisionRequest:
     arm: CollisionRequestArm | Unset = UNSET
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
-    joints: BothArms | None | Unset = UNSET
-    configurations: list[BothArms] | None | Unset = UNSET
+    joints: BothArmsByArm | BothArmsJointState | list[float] | None | Unset = UNSET
+    configurations: list[BothArmsByArm | BothArmsJointState | list[float]] | None | Unset = UNSET
     allowed_pairs: list[list[str]] | Unset = UNSET
     distances: bool | Unset = UNSET
     distance_threshold: float | None | Unset = UNSET
@@ -64,7 +65,8 @@ class CollisionRequest:
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
-        from ..models.both_arms import BothArms  # noqa: PLC0415
+        from ..models.both_arms_by_arm import BothArmsByArm  # noqa: PLC0415
+        from ..models.both_arms_joint_state import BothArmsJointState  # noqa: PLC0415
 
         head_pan: float | None | Unset
         if isinstance(self.head_pan, Unset):
@@ -102,21 +104,34 @@ class CollisionRequest:
 
         check_limits = self.check_limits
 
-        joints: dict[str, Any] | None | Unset
+        joints: dict[str, Any] | list[float] | None | Unset
         if isinstance(self.joints, Unset):
             joints = UNSET
-        elif isinstance(self.joints, BothArms):
+        elif isinstance(self.joints, BothArmsByArm):
+            joints = self.joints.to_dict()
+        elif isinstance(self.joints, list):
+            joints = self.joints
+
+        elif isinstance(self.joints, BothArmsJointState):
             joints = self.joints.to_dict()
         else:
             joints = self.joints
 
-        configurations: list[dict[str, Any]] | None | Unset
+        configurations: list[dict[str, Any] | list[float]] | None | Unset
         if isinstance(self.configurations, Unset):
             configurations = UNSET
         elif isinstance(self.configurations, list):
             configurations = []
             for configurations_type_0_item_data in self.configurations:
-                configurations_type_0_item = configurations_type_0_item_data.to_dict()
+                configurations_type_0_item: dict[str, Any] | list[float]
+                if isinstance(configurations_type_0_item_data, BothArmsByArm):
+                    configurations_type_0_item = configurations_type_0_item_data.to_dict()
+                elif isinstance(configurations_type_0_item_data, list):
+                    configurations_type_0_item = configurations_type_0_item_data
+
+                else:
+                    configurations_type_0_item = configurations_type_0_item_data.to_dict()
+
                 configurations.append(configurations_type_0_item)
 
         else:
@@ -174,7 +189,8 @@ class CollisionRequest:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.both_arms import BothArms  # noqa: PLC0415
+        from ..models.both_arms_by_arm import BothArmsByArm  # noqa: PLC0415
+        from ..models.both_arms_joint_state import BothArmsJointState  # noqa: PLC0415
         from ..models.object_input import ObjectInput  # noqa: PLC0415
 
         d = dict(src_dict)
@@ -231,7 +247,7 @@ class CollisionRequest:
 
         check_limits = d.pop("check_limits", UNSET)
 
-        def _parse_joints(data: object) -> BothArms | None | Unset:
+        def _parse_joints(data: object) -> BothArmsByArm | BothArmsJointState | list[float] | None | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -239,16 +255,34 @@ class CollisionRequest:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                joints_type_0 = BothArms.from_dict(data)
+                componentsschemas_both_arms_both_arms_by_arm = BothArmsByArm.from_dict(data)
 
-                return joints_type_0
+                return componentsschemas_both_arms_both_arms_by_arm
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(BothArms | None | Unset, data)
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                componentsschemas_both_arms_type_1 = cast(list[float], data)
+
+                return componentsschemas_both_arms_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_both_arms_both_arms_joint_state = BothArmsJointState.from_dict(data)
+
+                return componentsschemas_both_arms_both_arms_joint_state
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(BothArmsByArm | BothArmsJointState | list[float] | None | Unset, data)
 
         joints = _parse_joints(d.pop("joints", UNSET))
 
-        def _parse_configurations(data: object) -> list[BothArms] | None | Unset:
+        def _parse_configurations(
+            data: object,
+        ) -> list[BothArmsByArm | BothArmsJointState | list[float]] | None | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -259,14 +293,40 @@ class CollisionRequest:
                 configurations_type_0 = []
                 _configurations_type_0 = data
                 for configurations_type_0_item_data in _configurations_type_0:
-                    configurations_type_0_item = BothArms.from_dict(configurations_type_0_item_data)
+
+                    def _parse_configurations_type_0_item(
+                        data: object,
+                    ) -> BothArmsByArm | BothArmsJointState | list[float]:
+                        try:
+                            if not isinstance(data, dict):
+                                raise TypeError()
+                            componentsschemas_both_arms_both_arms_by_arm = BothArmsByArm.from_dict(data)
+
+                            return componentsschemas_both_arms_both_arms_by_arm
+                        except (TypeError, ValueError, AttributeError, KeyError):
+                            pass
+                        try:
+                            if not isinstance(data, list):
+                                raise TypeError()
+                            componentsschemas_both_arms_type_1 = cast(list[float], data)
+
+                            return componentsschemas_both_arms_type_1
+                        except (TypeError, ValueError, AttributeError, KeyError):
+                            pass
+                        if not isinstance(data, dict):
+                            raise TypeError()
+                        componentsschemas_both_arms_both_arms_joint_state = BothArmsJointState.from_dict(data)
+
+                        return componentsschemas_both_arms_both_arms_joint_state
+
+                    configurations_type_0_item = _parse_configurations_type_0_item(configurations_type_0_item_data)
 
                     configurations_type_0.append(configurations_type_0_item)
 
                 return configurations_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(list[BothArms] | None | Unset, data)
+            return cast(list[BothArmsByArm | BothArmsJointState | list[float]] | None | Unset, data)
 
         configurations = _parse_configurations(d.pop("configurations", UNSET))
 

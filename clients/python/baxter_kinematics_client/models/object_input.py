@@ -10,7 +10,7 @@ from ..models.object_input_shape import ObjectInputShape
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
-    from ..models.shape_pose import ShapePose
+    from ..models.pose_in import PoseIn
     from ..models.xyz import Xyz
 
 
@@ -33,7 +33,7 @@ class ObjectInput:
             \\[m\\].
         normal (None | Unset | Xyz):
         offset (float | None | Unset): A plane's offset \\[m\\] along the unit normal.
-        pose (None | ShapePose | Unset):
+        pose (None | PoseIn | Unset):
         arm (ObjectInputArm | Unset): Attached objects: the hand holding it, `left` or `right`.
     """
 
@@ -44,11 +44,11 @@ class ObjectInput:
     length: float | None | Unset = UNSET
     normal: None | Unset | Xyz = UNSET
     offset: float | None | Unset = UNSET
-    pose: None | ShapePose | Unset = UNSET
+    pose: None | PoseIn | Unset = UNSET
     arm: ObjectInputArm | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
-        from ..models.shape_pose import ShapePose  # noqa: PLC0415
+        from ..models.pose_in import PoseIn  # noqa: PLC0415
         from ..models.xyz import Xyz  # noqa: PLC0415
 
         name = self.name
@@ -92,7 +92,7 @@ class ObjectInput:
         pose: dict[str, Any] | None | Unset
         if isinstance(self.pose, Unset):
             pose = UNSET
-        elif isinstance(self.pose, ShapePose):
+        elif isinstance(self.pose, PoseIn):
             pose = self.pose.to_dict()
         else:
             pose = self.pose
@@ -128,7 +128,7 @@ class ObjectInput:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.shape_pose import ShapePose  # noqa: PLC0415
+        from ..models.pose_in import PoseIn  # noqa: PLC0415
         from ..models.xyz import Xyz  # noqa: PLC0415
 
         d = dict(src_dict)
@@ -197,7 +197,7 @@ class ObjectInput:
 
         offset = _parse_offset(d.pop("offset", UNSET))
 
-        def _parse_pose(data: object) -> None | ShapePose | Unset:
+        def _parse_pose(data: object) -> None | PoseIn | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -205,12 +205,12 @@ class ObjectInput:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                pose_type_0 = ShapePose.from_dict(data)
+                pose_type_0 = PoseIn.from_dict(data)
 
                 return pose_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(None | ShapePose | Unset, data)
+            return cast(None | PoseIn | Unset, data)
 
         pose = _parse_pose(d.pop("pose", UNSET))
 

@@ -12,26 +12,27 @@ if TYPE_CHECKING:
     from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2
 
 
-T = TypeVar("T", bound="BothArms")
+T = TypeVar("T", bound="BothArmsByArm")
 
 
 @_attrs_define
-class BothArms:
-    """Both arms' joints; an omitted arm is at the Baxter SDK's untucked pose.
+class BothArmsByArm:
+    """Each arm's joint vector keyed by arm; an omitted arm is at the Baxter SDK's untucked pose where the endpoint says so
 
     Attributes:
-        left (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
-        right (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
+        left (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | Unset): A joint vector (rad, or deg with
+            angle_unit deg)
+        right (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | Unset): A joint vector (rad, or deg with
+            angle_unit deg)
     """
 
-    left: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
-    right: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
+    left: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | Unset = UNSET
+    right: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
-        from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
 
-        left: dict[str, Any] | list[float] | None | Unset
+        left: dict[str, Any] | list[float] | Unset
         if isinstance(self.left, Unset):
             left = UNSET
         elif isinstance(self.left, list):
@@ -39,12 +40,10 @@ class BothArms:
 
         elif isinstance(self.left, JointVectorSchemaType1):
             left = self.left.to_dict()
-        elif isinstance(self.left, JointVectorSchemaType2):
-            left = self.left.to_dict()
         else:
-            left = self.left
+            left = self.left.to_dict()
 
-        right: dict[str, Any] | list[float] | None | Unset
+        right: dict[str, Any] | list[float] | Unset
         if isinstance(self.right, Unset):
             right = UNSET
         elif isinstance(self.right, list):
@@ -52,10 +51,8 @@ class BothArms:
 
         elif isinstance(self.right, JointVectorSchemaType1):
             right = self.right.to_dict()
-        elif isinstance(self.right, JointVectorSchemaType2):
-            right = self.right.to_dict()
         else:
-            right = self.right
+            right = self.right.to_dict()
 
         field_dict: dict[str, Any] = {}
 
@@ -74,9 +71,7 @@ class BothArms:
 
         d = dict(src_dict)
 
-        def _parse_left(data: object) -> JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset:
-            if data is None:
-                return data
+        def _parse_left(data: object) -> JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | Unset:
             if isinstance(data, Unset):
                 return data
             try:
@@ -95,21 +90,15 @@ class BothArms:
                 return componentsschemas_joint_vector_schema_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            try:
-                if not isinstance(data, dict):
-                    raise TypeError()
-                componentsschemas_joint_vector_schema_type_2 = JointVectorSchemaType2.from_dict(data)
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_joint_vector_schema_type_2 = JointVectorSchemaType2.from_dict(data)
 
-                return componentsschemas_joint_vector_schema_type_2
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            return cast(JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset, data)
+            return componentsschemas_joint_vector_schema_type_2
 
         left = _parse_left(d.pop("left", UNSET))
 
-        def _parse_right(data: object) -> JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset:
-            if data is None:
-                return data
+        def _parse_right(data: object) -> JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | Unset:
             if isinstance(data, Unset):
                 return data
             try:
@@ -128,21 +117,17 @@ class BothArms:
                 return componentsschemas_joint_vector_schema_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            try:
-                if not isinstance(data, dict):
-                    raise TypeError()
-                componentsschemas_joint_vector_schema_type_2 = JointVectorSchemaType2.from_dict(data)
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_joint_vector_schema_type_2 = JointVectorSchemaType2.from_dict(data)
 
-                return componentsschemas_joint_vector_schema_type_2
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            return cast(JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset, data)
+            return componentsschemas_joint_vector_schema_type_2
 
         right = _parse_right(d.pop("right", UNSET))
 
-        both_arms = cls(
+        both_arms_by_arm = cls(
             left=left,
             right=right,
         )
 
-        return both_arms
+        return both_arms_by_arm
