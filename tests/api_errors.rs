@@ -120,3 +120,42 @@ async fn batch_cap_is_a_422_naming_it() {
     let (status, body) = app.post("/fk", &json!({"configurations": vec![[0.0; 7]; 5]})).await;
     assert_eq!(status, 200, "{body}");
 }
+
+/// A value of the wrong type is said in JSON's words, at its pointer: a name (an enum) given as a
+/// number lists the names, a pose given as a string expects an object, a number given as an
+/// array expects a number. No Rust type name reaches the client.
+#[tokio::test]
+async fn wrong_types_are_said_in_json_words() {
+    let app = spawn_app().await;
+    let q = json!([0, -0.5, 0, 1, 0, 0.5, 0]);
+    let waypoints = json!([q, [0.2, -0.5, 0, 1, 0, 0.5, 0]]);
+    for (path, body, pointer, detail) in [
+        (
+            "/trajectory",
+            json!({"waypoints": waypoints, "profile": 1}),
+            "/profile",
+            "invalid type: a number, expected one of `quintic`, `cubic`, `trapezoidal`, `time_optimal`",
+        ),
+        (
+            "/jacobian",
+            json!({"joints": q, "expressed_in": null}),
+            "/expressed_in",
+            "invalid type: null, expected `frame` or `end_effector`",
+        ),
+        ("/fk", json!({"joints": q, "tool": "x"}), "/tool", "invalid type: string \"x\", expected an object"),
+        (
+            "/trajectory",
+            json!({"waypoints": waypoints, "dt": [0.01]}),
+            "/dt",
+            "invalid type: an array, expected a number",
+        ),
+    ] {
+        let (status, problem) = app.post(path, &body).await;
+        assert_problem(status, &problem, 422, Some(pointer));
+        let got = problem["errors"][0]["detail"].as_str().unwrap();
+        assert!(got.contains(detail), "{path} {body}: {got}");
+        for rust in ["f64", "usize", "u64", "struct ", "PoseIn"] {
+            assert!(!got.contains(rust), "{path} {body}: {got}");
+        }
+    }
+}

@@ -114,15 +114,41 @@ pub fn parse_json<T: DeserializeOwned>(bytes: &[u8]) -> Result<T, ApiError> {
                 serde_json::error::Category::Data => ApiError::invalid_field(pointer, strip_position(&inner)),
                 // serde_json reports some type mismatches (an enum given as `null` or a number) as
                 // syntax errors; in a well-formed body they are a 422 all the same.
-                _ => ApiError::invalid_field(
-                    pointer,
-                    format!("this value has the wrong type ({})", strip_position(&inner)),
-                ),
+                _ => {
+                    let detail = wrong_type::<T>(bytes, &pointer).unwrap_or_else(|| {
+                        format!("this value has the wrong type ({})", strip_position(&inner))
+                    });
+                    ApiError::invalid_field(pointer, detail)
+                }
             });
         }
     };
     de.end().map_err(|e| ApiError::malformed_json(format!("the body is not valid JSON: {e}")))?;
     Ok(value)
+}
+
+/// What a type mismatch that serde_json calls a syntax error (an enum given as a number or as
+/// `null`) is, said as a data error: what was found at `pointer` and, for a name, the names
+/// expected (read again from the body as a `Value`, where serde says it, and with a string
+/// there, where serde lists the names). Only on a failed request's path.
+fn wrong_type<T: DeserializeOwned>(bytes: &[u8], pointer: &str) -> Option<String> {
+    let mut body: serde_json::Value = serde_json::from_slice(bytes).ok()?;
+    let found = json_kind(body.pointer(pointer)?);
+    let at_pointer = |body: serde_json::Value| {
+        serde_path_to_error::deserialize::<_, T>(body)
+            .err()
+            .filter(|e| from_path(e.path()) == pointer)
+            .map(|e| serde_detail(&e.into_inner()))
+    };
+    let detail = at_pointer(body.clone())?;
+    *body.pointer_mut(pointer)? = serde_json::Value::String(String::new());
+    let names = at_pointer(body)
+        .filter(|d| d.starts_with("unknown variant"))
+        .and_then(|d| d.find(", expected ").map(|i| d[i + 2..].to_string()));
+    Some(match names {
+        Some(names) => format!("invalid type: {found}, {names}"),
+        None => detail,
+    })
 }
 
 /// 422 when an object anywhere in `bytes` (well-formed JSON) repeats a key.
@@ -141,16 +167,70 @@ pub fn reject_duplicate_keys(bytes: &[u8]) -> Result<(), ApiError> {
     }
 }
 
-/// serde_json's data errors end in " at line L column C"; a pointer says where more usefully.
-fn strip_position(e: &serde_json::Error) -> String {
+/// A serde error as a request's problem says it: without serde_json's " at line L column C" (a
+/// pointer says where more usefully), and in JSON's words ([`json_words`]).
+pub fn serde_detail(e: &serde_json::Error) -> String {
     strip_position_str(&e.to_string())
 }
 
+fn strip_position(e: &serde_json::Error) -> String {
+    serde_detail(e)
+}
+
 fn strip_position_str(s: &str) -> String {
-    match s.rfind(" at line ") {
-        Some(i) => s[..i].to_string(),
-        None => s.to_string(),
+    json_words(match s.rfind(" at line ") {
+        Some(i) => &s[..i],
+        None => s,
+    })
+}
+
+/// serde's words for the types it expected or found, said as JSON names them: `f64` is a
+/// number, `u64` or `usize` a non-negative integer, `struct PoseIn` an object, a sequence an
+/// array and a map an object; an enum (a name) is a string. A struct given as an array of the
+/// wrong length is expected as an object.
+pub fn json_words(s: &str) -> String {
+    let mut out = s.to_string();
+    // "invalid length 0, expected struct PoseIn with 4 elements": an array where an object goes.
+    if let (Some(i), Some(j)) = (out.find("invalid length "), out.find(", expected struct "))
+        && i < j
+        && out[j..].contains(" element")
+    {
+        out = format!("{}invalid type: an array, expected an object", &out[..i]);
     }
+    while let Some(i) = out.find("expected struct ") {
+        let name_end = out[i + 16..]
+            .find(|c: char| !(c.is_alphanumeric() || c == '_'))
+            .map_or(out.len(), |k| i + 16 + k);
+        let mut end = name_end;
+        if out[end..].starts_with(" with ") {
+            end = out[end..].find("element").map_or(end, |k| {
+                let e = end + k + "element".len();
+                if out[e..].starts_with('s') { e + 1 } else { e }
+            });
+        }
+        out.replace_range(i..end, "expected an object");
+    }
+    for (rust, json) in [
+        ("expected f64", "expected a number"),
+        ("expected f32", "expected a number"),
+        ("expected usize", "expected a non-negative integer"),
+        ("expected u64", "expected a non-negative integer"),
+        ("expected u32", "expected a non-negative integer"),
+        ("expected u16", "expected a non-negative integer"),
+        ("expected u8", "expected a non-negative integer"),
+        ("expected i64", "expected an integer"),
+        ("expected i32", "expected an integer"),
+        ("expected a sequence", "expected an array"),
+        ("expected a map", "expected an object"),
+        ("invalid type: sequence", "invalid type: an array"),
+        ("invalid type: map", "invalid type: an object"),
+        // A request's enums are names (serde would also read `{"name": null}`).
+        ("invalid value: map, expected map with a single key", "invalid type: an object, expected a string"),
+        ("expected string or map", "expected a string"),
+    ] {
+        out = out.replace(rust, json);
+    }
+    out
 }
 
 #[cfg(test)]
@@ -241,5 +321,48 @@ mod tests {
         assert!(is_json_content_type("application/merge-patch+json"));
         assert!(!is_json_content_type("text/plain"));
         assert!(!is_json_content_type("application/x-www-form-urlencoded"));
+    }
+
+    #[test]
+    fn type_errors_are_said_in_json_words() {
+        #[derive(Debug, serde::Deserialize)]
+        #[allow(dead_code)]
+        struct Inner {
+            a: f64,
+            b: f64,
+        }
+        #[derive(Debug, serde::Deserialize)]
+        #[allow(dead_code)]
+        struct Body {
+            x: Option<f64>,
+            n: Option<usize>,
+            inner: Option<Inner>,
+            list: Option<Vec<f64>>,
+            unit: Option<crate::api::wire::AngleUnit>,
+        }
+        for (body, pointer, detail) in [
+            (r#"{"x": "1"}"#, "/x", "invalid type: string \"1\", expected a number"),
+            (r#"{"x": [1]}"#, "/x", "invalid type: an array, expected a number"),
+            (r#"{"n": -1}"#, "/n", "invalid value: integer `-1`, expected a non-negative integer"),
+            (r#"{"inner": 3}"#, "/inner", "invalid type: integer `3`, expected an object"),
+            (r#"{"inner": []}"#, "/inner", "invalid type: an array, expected an object"),
+            (r#"{"list": {"a": 1}}"#, "/list", "invalid type: an object, expected an array"),
+            (r#"{"unit": {}}"#, "/unit", "invalid type: an object, expected `rad` or `deg`"),
+            (r#"{"unit": 1}"#, "/unit", "invalid type: a number, expected `rad` or `deg`"),
+        ] {
+            let e = parse_json::<Body>(body.as_bytes()).unwrap_err();
+            assert_eq!(e.status.as_u16(), 422, "{body}");
+            assert_eq!(
+                (e.errors[0].pointer.as_str(), e.errors[0].detail.as_str()),
+                (pointer, detail),
+                "{body}"
+            );
+        }
+        assert_eq!(
+            json_words("invalid type: floating point `1.5`, expected string or map"),
+            "invalid type: floating point `1.5`, expected a string"
+        );
+        // Words inside a message are left alone.
+        assert_eq!(json_words("unknown field `f64`, expected `a`"), "unknown field `f64`, expected `a`");
     }
 }

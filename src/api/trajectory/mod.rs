@@ -19,6 +19,7 @@ use super::collision::WorldOptions;
 use super::dynamics::{PayloadIn, PayloadOrPerArmIn, dynamics_model, parse_payload_at};
 use super::endpoint::{Endpoint, OneOrBoth, Reply};
 use super::error::{ApiError, Errors, FieldError};
+use super::extract::serde_detail;
 use super::motion_collisions::{
     ChordOutcome, CollisionAnswer, CollisionOut, MotionCollisionOptions, MotionCollisions,
 };
@@ -569,7 +570,7 @@ pub fn parse_plan(
                         parsed.push(Waypoint::Pose(x_base_frame * x_frame_target));
                     }
                 }
-                Err(e) => errors.push(&pose_ptr, format!("not a pose: {e}")),
+                Err(e) => errors.push(&pose_ptr, format!("not a pose: {}", serde_detail(&e))),
             }
             if w.as_object().is_some_and(|m| m.len() != 1) {
                 errors.push(&ptr, "a pose waypoint is {\"pose\": …} with no other field");
@@ -986,7 +987,7 @@ pub(super) fn pose_waypoint(
     match serde_json::from_value::<PoseIn>(value) {
         Ok(p) => errors.take(parse_pose(&p, &ptr, unit)).map(|x| *x_base_frame * x),
         Err(e) => {
-            errors.push(ptr, format!("a Cartesian waypoint is a pose: {e}"));
+            errors.push(ptr, format!("a Cartesian waypoint is a pose: {}", serde_detail(&e)));
             None
         }
     }

@@ -14,6 +14,7 @@ use super::pointer::{from_path, join};
 use super::pose::{PoseIn, parse_pose};
 pub use super::units::{AngleUnit, Units};
 use crate::api::error::{Errors, FieldError};
+use crate::api::extract::serde_detail;
 use crate::math::Se3;
 use crate::model::{Frame, KinematicModel, Side};
 
@@ -213,7 +214,7 @@ pub fn read_one_or_per_arm<T: serde::de::DeserializeOwned>(
 ) -> Result<OneOrPair<T>, Vec<FieldError>> {
     let one = |v: &Value, p: &str| {
         serde_path_to_error::deserialize::<_, T>(v).map_err(|e| {
-            vec![FieldError::new(format!("{p}{}", from_path(e.path())), e.into_inner().to_string())]
+            vec![FieldError::new(format!("{p}{}", from_path(e.path())), serde_detail(&e.into_inner()))]
         })
     };
     match v {
@@ -396,6 +397,6 @@ pub fn locate_error(body: &Value) -> Option<FieldError> {
 pub fn check<T: serde::de::DeserializeOwned>(key: &str, v: &Value) -> Option<FieldError> {
     serde_path_to_error::deserialize::<_, T>(v).err().map(|e| {
         let pointer = format!("{}{}", join("", key), from_path(e.path()));
-        FieldError::new(pointer, e.into_inner().to_string())
+        FieldError::new(pointer, serde_detail(&e.into_inner()))
     })
 }
