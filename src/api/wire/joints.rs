@@ -484,8 +484,13 @@ pub fn limit_errors(
     errors
 }
 
-/// A number for messages: up to six decimals, no trailing zeros.
+/// A number for messages: up to six decimals, no trailing zeros; a magnitude under 1e-6 or from
+/// 1e6 up in exponent form.
 pub fn fmt_num(x: f64) -> String {
+    // Very large or very small magnitudes in exponent form (1e300, not 301 digits).
+    if x.is_finite() && x != 0.0 && !(1e-6..1e6).contains(&x.abs()) {
+        return format!("{x:e}");
+    }
     let s = format!("{x:.6}");
     let s = s.trim_end_matches('0').trim_end_matches('.');
     s.to_string()
@@ -864,6 +869,17 @@ mod tests {
         assert_eq!(parse("[0, \"x\"]").unwrap(), JointInput::Json(json!([0.0, "x"])));
         assert_eq!(parse("null").unwrap(), JointInput::Json(Value::Null));
         assert_eq!(parse("{\"s0\": 1}").unwrap(), JointInput::Json(json!({"s0": 1})));
+    }
+
+    #[test]
+    fn numbers_in_messages_are_short() {
+        assert_eq!(fmt_num(2.5), "2.5");
+        assert_eq!(fmt_num(-0.05), "-0.05");
+        assert_eq!(fmt_num(3.0), "3");
+        assert_eq!(fmt_num(0.0), "0");
+        assert_eq!(fmt_num(1e300), "1e300");
+        assert_eq!(fmt_num(-2.5e-9), "-2.5e-9");
+        assert_eq!(fmt_num(123456.0), "123456");
     }
 
     #[test]
