@@ -263,7 +263,7 @@ fn envelope_error(text: &[u8]) -> (String, String) {
     match serde_path_to_error::deserialize::<_, Envelope>(&mut de) {
         Ok(_) => (String::new(), "a message is {\"id\", \"op\", \"body\"}".into()),
         Err(e) => {
-            let inner = crate::api::extract::serde_detail(e.inner());
+            let inner = crate::api::wire::words::serde_detail(e.inner());
             let path = e.path().to_string();
             let pointer = if path == "." { String::new() } else { format!("/{}", path.replace('.', "/")) };
             (pointer, format!("a message is {{\"id\", \"op\", \"body\"}}: {inner}"))

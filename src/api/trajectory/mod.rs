@@ -19,7 +19,6 @@ use super::collision::WorldOptions;
 use super::dynamics::{PayloadIn, PayloadOrPerArmIn, dynamics_model, parse_payload_at};
 use super::endpoint::{Endpoint, OneOrBoth, Reply};
 use super::error::{ApiError, Errors, FieldError};
-use super::extract::serde_detail;
 use super::motion_collisions::{
     ChordOutcome, CollisionAnswer, CollisionOut, MotionCollisionOptions, MotionCollisions,
 };
@@ -27,6 +26,7 @@ pub use super::wire::format::OutputFormat;
 use super::wire::format::{JSON_PICTURE_OR_CSV, choose};
 use super::wire::joints::{json_kind, parse_joint_positions};
 use super::wire::pointer::join as join_pointer;
+use super::wire::words::serde_detail;
 use super::wire::{
     AngleUnit, ArmName, CommonOptions, FrameName, JointInput, JointVectorSchema, JointsOut, ModelName,
     PoseIn, PoseOut, Quantity, Takes, Units, parse_pose,

@@ -21,6 +21,7 @@ pub mod pointer;
 pub mod pose;
 pub mod schema;
 pub mod units;
+pub mod words;
 
 pub use envelope::{Answer, Head, Names, OneOrMany, Problems};
 pub use format::OutputFormat;

@@ -13,8 +13,8 @@ use utoipa::ToSchema;
 use super::pointer::{from_path, join};
 use super::pose::{PoseIn, parse_pose};
 pub use super::units::{AngleUnit, Units};
+use super::words::serde_detail;
 use crate::api::error::{Errors, FieldError};
-use crate::api::extract::serde_detail;
 use crate::math::Se3;
 use crate::model::{Frame, KinematicModel, Side};
 
