@@ -14,7 +14,7 @@ use super::error::{ApiError, Errors};
 use super::extract::parse_json;
 use super::fast_fk::batch_body::{single_joint_array, split_joint_batch};
 use super::fast_fk::{body, json_out};
-use super::wire::joints::BothJoints;
+use super::wire::joints::{BothJoints, JointsOrBothArms};
 use super::wire::{
     Answer, ArmName, BothArmsName, Common, CommonOptions, FrameName, Head, JointInput, ModelName, Names,
     OneOrMany, PoseOut, Problems, Takes, Units,
@@ -31,9 +31,11 @@ pub struct FkRequest {
     /// The common options (`arm`, `frame`, `model`, `angle_unit`, `check_limits`, `tool`).
     #[serde(flatten)]
     pub common: CommonOptions,
-    /// One joint vector.
+    /// One joint vector (with `"arm": "both"`: both arms' joints, an arm left out not computed).
+    #[schema(value_type = Option<JointsOrBothArms>)]
     pub joints: Option<JointInput>,
     /// A batch of joint vectors; the response has `results` in the same order.
+    #[schema(value_type = Option<Vec<JointsOrBothArms>>)]
     pub configurations: Option<Vec<JointInput>>,
     /// Also return every joint frame (`s0` … `w2`), the hand and the tool.
     #[serde(default)]

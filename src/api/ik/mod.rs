@@ -16,7 +16,7 @@ use utoipa::ToSchema;
 use super::AppState;
 use super::endpoint::{Endpoint, OneOrBoth, Reply};
 use super::error::{ApiError, Errors, FieldError};
-use super::wire::joints::{ParsedJoints, limit_errors, parse_joint_values};
+use super::wire::joints::{JointsOrBothArms, ParsedJoints, limit_errors, parse_joint_values};
 use super::wire::{
     AngleUnit, Answer, ArmName, CommonOptions, FrameName, Head, JointInput, JointsOut, ModelName, Names,
     PoseIn, PoseOrPerArm, PoseOrPerArmIn, PoseOut, Problems, Quantity, Takes, Units, parse_pose,
@@ -103,6 +103,7 @@ pub struct IkRequest {
     /// Where the search starts (default: the middle of every joint range); also the reference
     /// of `distance_from_seed`. With `"arm": "both"`: `{"left", "right"}`, 14 numbers or a
     /// JointState.
+    #[schema(value_type = Option<JointsOrBothArms>)]
     pub seed: Option<JointInput>,
     /// `pose` (default) or `position`.
     #[serde(default)]

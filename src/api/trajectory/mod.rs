@@ -24,7 +24,7 @@ use super::motion_collisions::{
 };
 pub use super::wire::format::OutputFormat;
 use super::wire::format::{JSON_PICTURE_OR_CSV, choose};
-use super::wire::joints::{json_kind, parse_joint_positions};
+use super::wire::joints::{JointsOrBothArms, json_kind, parse_joint_positions};
 use super::wire::pointer::join as join_pointer;
 use super::wire::words::serde_detail;
 use super::wire::{
@@ -255,7 +255,8 @@ pub struct TrajectoryRequest {
     /// end-effector's frame (each the hand, or its tool), held along the path as when both hands
     /// carry one object; the waypoints are then poses of the left end-effector.
     pub relative_pose: Option<PoseIn>,
-    /// `cartesian` only: the joints the line starts from.
+    /// `cartesian` only: the joints the line starts from (with `"arm": "both"`, both arms').
+    #[schema(value_type = Option<JointsOrBothArms>)]
     pub start: Option<JointInput>,
     /// `cartesian` only: cap on the end-effector's linear speed \[m/s\] (default 0.25).
     #[schema(nullable = false)]

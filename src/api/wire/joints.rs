@@ -835,7 +835,36 @@ impl utoipa::PartialSchema for BothArms {
     }
 }
 
-impl utoipa::ToSchema for BothArms {}
+impl utoipa::ToSchema for BothArms {
+    fn schemas(schemas: &mut Vec<(String, utoipa::openapi::RefOr<utoipa::openapi::schema::Schema>)>) {
+        use utoipa::PartialSchema;
+        schemas.push(("JointVectorSchema".into(), JointVectorSchema::schema()));
+    }
+}
+
+/// The OpenAPI schema of the joints of an endpoint that takes `"arm": "both"`: one arm's joint
+/// vector, or with `"arm": "both"` both arms' ([`BothArms`]).
+pub struct JointsOrBothArms;
+
+impl utoipa::PartialSchema for JointsOrBothArms {
+    fn schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
+        use utoipa::openapi::Ref;
+        use utoipa::openapi::schema::AnyOfBuilder;
+        AnyOfBuilder::new()
+            .item(Ref::from_schema_name("JointVectorSchema"))
+            .item(Ref::from_schema_name("BothArms"))
+            .description(Some("One arm's joint vector; with \"arm\": \"both\", both arms' joints"))
+            .into()
+    }
+}
+
+impl utoipa::ToSchema for JointsOrBothArms {
+    fn schemas(schemas: &mut Vec<(String, utoipa::openapi::RefOr<utoipa::openapi::schema::Schema>)>) {
+        use utoipa::PartialSchema;
+        schemas.push(("JointVectorSchema".into(), JointVectorSchema::schema()));
+        schemas.push(("BothArms".into(), BothArms::schema()));
+    }
+}
 
 // A request's joint vector is documented as one; fields read otherwise (a per-joint cap, held
 // joints) say so with their own `value_type`.

@@ -13,6 +13,8 @@ from ..models.model_name import ModelName
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
+    from ..models.both_arms_by_arm import BothArmsByArm
+    from ..models.both_arms_joint_state import BothArmsJointState
     from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1
     from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2
     from ..models.pose_in import PoseIn
@@ -37,9 +39,10 @@ class FkRequest:
         angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
         check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
         tool (PoseIn | PosePerArm | Unset): A pose input, or (with `"arm": "both"`) one per arm: a tool, an IK target.
-        joints (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
-        configurations (list[JointVectorSchemaType1 | JointVectorSchemaType2 | list[float]] | None | Unset): A batch of
-            joint vectors; the response has `results` in the same order.
+        joints (BothArmsByArm | BothArmsJointState | JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] |
+            None | Unset):
+        configurations (list[BothArmsByArm | BothArmsJointState | JointVectorSchemaType1 | JointVectorSchemaType2 |
+            list[float]] | None | Unset): A batch of joint vectors; the response has `results` in the same order.
         links (bool | Unset): Also return every joint frame (`s0` … `w2`), the hand and the tool.
     """
 
@@ -49,12 +52,26 @@ class FkRequest:
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
     tool: PoseIn | PosePerArm | Unset = UNSET
-    joints: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
-    configurations: list[JointVectorSchemaType1 | JointVectorSchemaType2 | list[float]] | None | Unset = UNSET
+    joints: (
+        BothArmsByArm
+        | BothArmsJointState
+        | JointVectorSchemaType1
+        | JointVectorSchemaType2
+        | list[float]
+        | None
+        | Unset
+    ) = UNSET
+    configurations: (
+        list[BothArmsByArm | BothArmsJointState | JointVectorSchemaType1 | JointVectorSchemaType2 | list[float]]
+        | None
+        | Unset
+    ) = UNSET
     links: bool | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.both_arms_by_arm import BothArmsByArm  # noqa: PLC0415
+        from ..models.both_arms_joint_state import BothArmsJointState  # noqa: PLC0415
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
         from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
@@ -95,6 +112,10 @@ class FkRequest:
             joints = self.joints.to_dict()
         elif isinstance(self.joints, JointVectorSchemaType2):
             joints = self.joints.to_dict()
+        elif isinstance(self.joints, BothArmsByArm):
+            joints = self.joints.to_dict()
+        elif isinstance(self.joints, BothArmsJointState):
+            joints = self.joints.to_dict()
         else:
             joints = self.joints
 
@@ -109,6 +130,10 @@ class FkRequest:
                     configurations_type_0_item = configurations_type_0_item_data
 
                 elif isinstance(configurations_type_0_item_data, JointVectorSchemaType1):
+                    configurations_type_0_item = configurations_type_0_item_data.to_dict()
+                elif isinstance(configurations_type_0_item_data, JointVectorSchemaType2):
+                    configurations_type_0_item = configurations_type_0_item_data.to_dict()
+                elif isinstance(configurations_type_0_item_data, BothArmsByArm):
                     configurations_type_0_item = configurations_type_0_item_data.to_dict()
                 else:
                     configurations_type_0_item = configurations_type_0_item_data.to_dict()
@@ -146,6 +171,8 @@ class FkRequest:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.both_arms_by_arm import BothArmsByArm  # noqa: PLC0415
+        from ..models.both_arms_joint_state import BothArmsJointState  # noqa: PLC0415
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
         from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
@@ -201,7 +228,17 @@ class FkRequest:
 
         tool = _parse_tool(d.pop("tool", UNSET))
 
-        def _parse_joints(data: object) -> JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset:
+        def _parse_joints(
+            data: object,
+        ) -> (
+            BothArmsByArm
+            | BothArmsJointState
+            | JointVectorSchemaType1
+            | JointVectorSchemaType2
+            | list[float]
+            | None
+            | Unset
+        ):
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -230,13 +267,42 @@ class FkRequest:
                 return componentsschemas_joint_vector_schema_type_2
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_both_arms_both_arms_by_arm = BothArmsByArm.from_dict(data)
+
+                return componentsschemas_both_arms_both_arms_by_arm
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_both_arms_both_arms_joint_state = BothArmsJointState.from_dict(data)
+
+                return componentsschemas_both_arms_both_arms_joint_state
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(
+                BothArmsByArm
+                | BothArmsJointState
+                | JointVectorSchemaType1
+                | JointVectorSchemaType2
+                | list[float]
+                | None
+                | Unset,
+                data,
+            )
 
         joints = _parse_joints(d.pop("joints", UNSET))
 
         def _parse_configurations(
             data: object,
-        ) -> list[JointVectorSchemaType1 | JointVectorSchemaType2 | list[float]] | None | Unset:
+        ) -> (
+            list[BothArmsByArm | BothArmsJointState | JointVectorSchemaType1 | JointVectorSchemaType2 | list[float]]
+            | None
+            | Unset
+        ):
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -250,7 +316,13 @@ class FkRequest:
 
                     def _parse_configurations_type_0_item(
                         data: object,
-                    ) -> JointVectorSchemaType1 | JointVectorSchemaType2 | list[float]:
+                    ) -> (
+                        BothArmsByArm
+                        | BothArmsJointState
+                        | JointVectorSchemaType1
+                        | JointVectorSchemaType2
+                        | list[float]
+                    ):
                         try:
                             if not isinstance(data, list):
                                 raise TypeError()
@@ -267,11 +339,27 @@ class FkRequest:
                             return componentsschemas_joint_vector_schema_type_1
                         except (TypeError, ValueError, AttributeError, KeyError):
                             pass
+                        try:
+                            if not isinstance(data, dict):
+                                raise TypeError()
+                            componentsschemas_joint_vector_schema_type_2 = JointVectorSchemaType2.from_dict(data)
+
+                            return componentsschemas_joint_vector_schema_type_2
+                        except (TypeError, ValueError, AttributeError, KeyError):
+                            pass
+                        try:
+                            if not isinstance(data, dict):
+                                raise TypeError()
+                            componentsschemas_both_arms_both_arms_by_arm = BothArmsByArm.from_dict(data)
+
+                            return componentsschemas_both_arms_both_arms_by_arm
+                        except (TypeError, ValueError, AttributeError, KeyError):
+                            pass
                         if not isinstance(data, dict):
                             raise TypeError()
-                        componentsschemas_joint_vector_schema_type_2 = JointVectorSchemaType2.from_dict(data)
+                        componentsschemas_both_arms_both_arms_joint_state = BothArmsJointState.from_dict(data)
 
-                        return componentsschemas_joint_vector_schema_type_2
+                        return componentsschemas_both_arms_both_arms_joint_state
 
                     configurations_type_0_item = _parse_configurations_type_0_item(configurations_type_0_item_data)
 
@@ -280,7 +368,12 @@ class FkRequest:
                 return configurations_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(list[JointVectorSchemaType1 | JointVectorSchemaType2 | list[float]] | None | Unset, data)
+            return cast(
+                list[BothArmsByArm | BothArmsJointState | JointVectorSchemaType1 | JointVectorSchemaType2 | list[float]]
+                | None
+                | Unset,
+                data,
+            )
 
         configurations = _parse_configurations(d.pop("configurations", UNSET))
 

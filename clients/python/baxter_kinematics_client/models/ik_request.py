@@ -15,6 +15,8 @@ from ..models.model_name import ModelName
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
+    from ..models.both_arms_by_arm import BothArmsByArm
+    from ..models.both_arms_joint_state import BothArmsJointState
     from ..models.ik_request_fixed_type_0 import IkRequestFixedType0
     from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1
     from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2
@@ -55,7 +57,8 @@ class IkRequest:
             the response has `results`
             in the same order. Every other option applies to each target.
         relative_pose (None | PoseIn | Unset):
-        seed (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
+        seed (BothArmsByArm | BothArmsJointState | JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None
+            | Unset):
         mode (IkModeName | Unset): What the end-effector must match.
         fixed (IkRequestFixedType0 | None | Unset): Joints held at given values, keyed by name (`{"e0": 0.0}`); with
             `"arm": "both"` keyed by
@@ -94,7 +97,15 @@ class IkRequest:
     target: None | PoseIn | PosePerArm | Unset = UNSET
     targets: list[PoseIn | PosePerArm] | None | Unset = UNSET
     relative_pose: None | PoseIn | Unset = UNSET
-    seed: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
+    seed: (
+        BothArmsByArm
+        | BothArmsJointState
+        | JointVectorSchemaType1
+        | JointVectorSchemaType2
+        | list[float]
+        | None
+        | Unset
+    ) = UNSET
     mode: IkModeName | Unset = UNSET
     fixed: IkRequestFixedType0 | None | Unset = UNSET
     method: IkMethod | Unset = UNSET
@@ -109,6 +120,8 @@ class IkRequest:
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.both_arms_by_arm import BothArmsByArm  # noqa: PLC0415
+        from ..models.both_arms_joint_state import BothArmsJointState  # noqa: PLC0415
         from ..models.ik_request_fixed_type_0 import IkRequestFixedType0  # noqa: PLC0415
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
         from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
@@ -212,6 +225,10 @@ class IkRequest:
         elif isinstance(self.seed, JointVectorSchemaType1):
             seed = self.seed.to_dict()
         elif isinstance(self.seed, JointVectorSchemaType2):
+            seed = self.seed.to_dict()
+        elif isinstance(self.seed, BothArmsByArm):
+            seed = self.seed.to_dict()
+        elif isinstance(self.seed, BothArmsJointState):
             seed = self.seed.to_dict()
         else:
             seed = self.seed
@@ -339,6 +356,8 @@ class IkRequest:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.both_arms_by_arm import BothArmsByArm  # noqa: PLC0415
+        from ..models.both_arms_joint_state import BothArmsJointState  # noqa: PLC0415
         from ..models.ik_request_fixed_type_0 import IkRequestFixedType0  # noqa: PLC0415
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
         from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
@@ -513,7 +532,17 @@ class IkRequest:
 
         relative_pose = _parse_relative_pose(d.pop("relative_pose", UNSET))
 
-        def _parse_seed(data: object) -> JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset:
+        def _parse_seed(
+            data: object,
+        ) -> (
+            BothArmsByArm
+            | BothArmsJointState
+            | JointVectorSchemaType1
+            | JointVectorSchemaType2
+            | list[float]
+            | None
+            | Unset
+        ):
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -542,7 +571,32 @@ class IkRequest:
                 return componentsschemas_joint_vector_schema_type_2
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_both_arms_both_arms_by_arm = BothArmsByArm.from_dict(data)
+
+                return componentsschemas_both_arms_both_arms_by_arm
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_both_arms_both_arms_joint_state = BothArmsJointState.from_dict(data)
+
+                return componentsschemas_both_arms_both_arms_joint_state
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(
+                BothArmsByArm
+                | BothArmsJointState
+                | JointVectorSchemaType1
+                | JointVectorSchemaType2
+                | list[float]
+                | None
+                | Unset,
+                data,
+            )
 
         seed = _parse_seed(d.pop("seed", UNSET))
 

@@ -18,6 +18,8 @@ from ..models.trajectory_include import TrajectoryInclude
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
+    from ..models.both_arms_by_arm import BothArmsByArm
+    from ..models.both_arms_joint_state import BothArmsJointState
     from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1
     from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2
     from ..models.object_input import ObjectInput
@@ -95,7 +97,8 @@ class TrajectoryRequest:
             within the URDF effort limits. The URDF does not model the springs on Baxter's S1 joints,
             so s1's gravity torque is larger here than the real motor's.
         relative_pose (None | PoseIn | Unset):
-        start (JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset):
+        start (BothArmsByArm | BothArmsJointState | JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None
+            | Unset):
         max_linear_speed (float | Unset): `cartesian` only: cap on the end-effector's linear speed \\[m/s\\] (default
             0.25).
         max_angular_speed (float | Unset): `cartesian` only: cap on its angular speed (angle unit/s; default 1 rad/s).
@@ -136,7 +139,15 @@ class TrajectoryRequest:
     max_deviation: float | Unset = UNSET
     effort_limits: bool | Unset = UNSET
     relative_pose: None | PoseIn | Unset = UNSET
-    start: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
+    start: (
+        BothArmsByArm
+        | BothArmsJointState
+        | JointVectorSchemaType1
+        | JointVectorSchemaType2
+        | list[float]
+        | None
+        | Unset
+    ) = UNSET
     max_linear_speed: float | Unset = UNSET
     max_angular_speed: float | Unset = UNSET
     resolution: float | Unset = UNSET
@@ -145,6 +156,8 @@ class TrajectoryRequest:
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.both_arms_by_arm import BothArmsByArm  # noqa: PLC0415
+        from ..models.both_arms_joint_state import BothArmsJointState  # noqa: PLC0415
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
         from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
         from ..models.payload_in import PayloadIn  # noqa: PLC0415
@@ -368,6 +381,10 @@ class TrajectoryRequest:
             start = self.start.to_dict()
         elif isinstance(self.start, JointVectorSchemaType2):
             start = self.start.to_dict()
+        elif isinstance(self.start, BothArmsByArm):
+            start = self.start.to_dict()
+        elif isinstance(self.start, BothArmsJointState):
+            start = self.start.to_dict()
         else:
             start = self.start
 
@@ -472,6 +489,8 @@ class TrajectoryRequest:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.both_arms_by_arm import BothArmsByArm  # noqa: PLC0415
+        from ..models.both_arms_joint_state import BothArmsJointState  # noqa: PLC0415
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
         from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
         from ..models.object_input import ObjectInput  # noqa: PLC0415
@@ -891,7 +910,17 @@ class TrajectoryRequest:
 
         relative_pose = _parse_relative_pose(d.pop("relative_pose", UNSET))
 
-        def _parse_start(data: object) -> JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset:
+        def _parse_start(
+            data: object,
+        ) -> (
+            BothArmsByArm
+            | BothArmsJointState
+            | JointVectorSchemaType1
+            | JointVectorSchemaType2
+            | list[float]
+            | None
+            | Unset
+        ):
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -920,7 +949,32 @@ class TrajectoryRequest:
                 return componentsschemas_joint_vector_schema_type_2
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_both_arms_both_arms_by_arm = BothArmsByArm.from_dict(data)
+
+                return componentsschemas_both_arms_both_arms_by_arm
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_both_arms_both_arms_joint_state = BothArmsJointState.from_dict(data)
+
+                return componentsschemas_both_arms_both_arms_joint_state
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(
+                BothArmsByArm
+                | BothArmsJointState
+                | JointVectorSchemaType1
+                | JointVectorSchemaType2
+                | list[float]
+                | None
+                | Unset,
+                data,
+            )
 
         start = _parse_start(d.pop("start", UNSET))
 
