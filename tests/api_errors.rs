@@ -159,3 +159,67 @@ async fn wrong_types_are_said_in_json_words() {
         }
     }
 }
+
+/// An object of the contract given as an array of its fields in order is refused at its pointer,
+/// on every endpoint that reads one (serde's derive would take it: `"tolerance": [1e-3, 1e-2]` as
+/// position and orientation). Positions and rpy stay readable as arrays: their order is `x, y, z`
+/// and `roll, pitch, yaw`.
+#[tokio::test]
+async fn objects_given_as_arrays_of_their_fields_are_refused() {
+    let app = spawn_app().await;
+    let q = json!([0, -0.5, 0, 1, 0, 0.5, 0]);
+    let pose = json!({"position": [0.6, 0.2, 0.3], "rpy": [3.0, 0, 0]});
+    let quaternion = json!({"x": 0, "y": 1, "z": 0, "w": 0});
+    let ros_pose = json!({"position": {"x": 0.6, "y": 0.2, "z": 0.3}, "orientation": quaternion});
+    let sdk = "/ExternalTools/left/PositionKinematicsNode/IKService";
+    for (path, body, pointer) in [
+        ("/ik", json!({"target": pose, "tolerance": [1e-3, 1e-2]}), "/tolerance"),
+        ("/ik", json!({"target": [[0.6, 0.2, 0.3], quaternion, null, null]}), "/target"),
+        ("/fk", json!({"joints": q, "tool": [[0, 0, 0.1], null, null, [0, 0, 0]]}), "/tool"),
+        ("/velocity", json!({"joints": q, "twist": [[0.1, 0, 0], [0, 0, 0]]}), "/twist"),
+        (
+            "/velocity",
+            json!({"joints": q, "twist": {"linear": [0.1, 0, 0], "angular": [0, 0, 0]}, "damping": [0.04, 0.1]}),
+            "/damping",
+        ),
+        (
+            "/velocity",
+            json!({"configurations": [[q, {"linear": [0.1, 0, 0], "angular": [0, 0, 0]}]]}),
+            "/configurations/0",
+        ),
+        ("/dynamics", json!({"joints": q, "payload": [1.0, [0, 0, 0.1]]}), "/payload"),
+        (
+            "/collision",
+            json!({"obstacles": [["bar", "box", [0.1, 0.1, 0.1], {"position": [0.5, 0, 0]}]]}),
+            "/obstacles/0",
+        ),
+        ("/workspace", json!({"samples": 1000, "slices": [["z", 0.2]]}), "/slices/0"),
+        ("/simulate", json!({"joints": q, "control": "pd", "gains": [100.0, 20.0]}), "/gains"),
+        ("/simulate", json!({"joints": q, "control": "pd", "trajectory": [[q, q]]}), "/trajectory"),
+        (
+            sdk,
+            json!({"pose_stamp": [[{"seq": 0, "stamp": {"secs": 0, "nsecs": 0}, "frame_id": "base"}, ros_pose]]}),
+            "/pose_stamp/0",
+        ),
+        (
+            sdk,
+            json!({"pose_stamp": [{"header": {}, "pose": [{"x": 0.6, "y": 0.2, "z": 0.3}, quaternion]}]}),
+            "/pose_stamp/0/pose",
+        ),
+    ] {
+        let (status, problem) = app.post(path, &body).await;
+        assert_problem(status, &problem, 422, Some(pointer));
+        let at = problem["errors"].as_array().unwrap().iter().find(|e| e["pointer"] == pointer).unwrap();
+        assert!(
+            at["detail"].as_str().unwrap().contains("an array, expected an object"),
+            "{path} {body}: {problem}"
+        );
+    }
+    // Positions and rpy as arrays are read as before: the same pose as objects, the same joints.
+    let objects =
+        json!({"position": {"x": 0.6, "y": 0.2, "z": 0.3}, "rpy": {"roll": 3.0, "pitch": 0, "yaw": 0}});
+    let (status, arrays) = app.post("/ik", &json!({"target": pose, "seed": q})).await;
+    assert_eq!(status, 200, "{arrays}");
+    let (_, objects) = app.post("/ik", &json!({"target": objects, "seed": q})).await;
+    assert_eq!(arrays["solutions"][0]["joints"], objects["solutions"][0]["joints"]);
+}

@@ -200,6 +200,8 @@ async fn malformed_messages_get_their_problem_and_the_stream_lives_on() {
         ),
         (Message::text(r#"{"id": 13, "op": "fk", "body": [1, 2]}"#), json!(13), 422, None),
         (Message::text("[1, 2]"), Value::Null, 422, None),
+        // An envelope given as an array of its fields is not read as one.
+        (Message::text(r#"[14, "fk", {"joints": [0, 0, 0, 0, 0, 0, 0]}]"#), Value::Null, 422, Some("")),
         (Message::binary(vec![1u8, 2, 3]), Value::Null, 415, None),
     ];
     for (msg, id, status, pointer) in cases {

@@ -2,6 +2,7 @@
 //! itself, with obstacles and with the objects its hands hold; optionally the distances. Single
 //! (`joints`) or batch (`configurations`). The checker is [`crate::collision`].
 
+use crate::api::wire::objects::objects_only;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
@@ -32,7 +33,7 @@ pub const MAX_LENGTH: f64 = 10.0;
 
 /// An obstacle (base frame) or an attached object (hand frame, with `arm`).
 #[derive(Clone, Debug, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 #[schema(example = json!({"name": "table", "shape": "plane", "normal": {"x": 0, "y": 0, "z": 1}, "offset": -0.2}))]
 pub struct ObjectInput {
     /// Its name in answers (unique, and not a link's name).
@@ -743,3 +744,5 @@ impl CollisionOp {
         Reply::json(&answer)
     }
 }
+
+objects_only!(ObjectInput);

@@ -1,6 +1,7 @@
 //! `POST /dynamics`: inverse and forward dynamics, single or batch, with the rigid-body model
 //! (Featherstone's algorithms) or the seed paper's point-mass model.
 
+use crate::api::wire::objects::objects_only;
 use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
@@ -69,7 +70,7 @@ pub enum IncludeTerm {
 
 /// A load rigidly held by the hand.
 #[derive(Clone, Debug, Deserialize, Serialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 #[schema(example = json!({"mass": 1.0, "center_of_mass": {"x": 0.0, "y": 0.0, "z": 0.08}}))]
 pub struct PayloadIn {
     /// Mass \[kg\], at least zero.
@@ -105,7 +106,7 @@ pub enum PayloadOrPerArm {
 /// A payload per hand.
 #[allow(dead_code)] // documents the wire shape
 #[derive(Clone, Debug, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct PayloadPerArm {
     /// The left hand's.
     pub left: Option<PayloadIn>,
@@ -142,7 +143,7 @@ impl PayloadOrPerArmIn {
 /// One problem of a batch: the same fields as a single request's.
 // A single request's fields are read into one too.
 #[derive(Debug, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct DynamicsItem {
     /// Joint positions.
     pub joints: JointInput,
@@ -518,3 +519,5 @@ impl Endpoint for DynamicsOp {
         Reply::json(&DynamicsResponse { head: v.head, body })
     }
 }
+
+objects_only!(PayloadPerArm, DynamicsItem; serialize: PayloadIn);

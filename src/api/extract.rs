@@ -70,7 +70,7 @@ where
 /// 400 or 422 unless the body's first token is `{` (serde would also take a struct from an
 /// array); every request body is an object.
 pub fn check_json_object(bytes: &[u8]) -> Result<(), ApiError> {
-    if bytes.iter().find(|b| !b" \t\r\n".contains(b)) == Some(&b'{') {
+    if starts_object(bytes) {
         return Ok(());
     }
     Err(match serde_json::from_slice::<serde_json::Value>(bytes) {
@@ -80,6 +80,11 @@ pub fn check_json_object(bytes: &[u8]) -> Result<(), ApiError> {
             format!("the request body must be a JSON object, found {}", json_kind(&v)),
         ),
     })
+}
+
+/// Whether the first token of `bytes` (after JSON's white space) is `{`.
+pub fn starts_object(bytes: &[u8]) -> bool {
+    bytes.iter().find(|b| !b" \t\r\n".contains(b)) == Some(&b'{')
 }
 
 /// Parses a JSON body into `T`, with problem+json errors as described in the module docs.

@@ -3,6 +3,7 @@
 //! lab script written for the robot's ROS service changes its transport and nothing else.
 //! The request and answer types here only carry JSON; [`crate::sdk`] checks, solves and shapes.
 
+use crate::api::wire::objects::objects_only;
 use axum::extract::{Path, State};
 use axum::response::{IntoResponse, Response};
 use serde::{Deserialize, Serialize};
@@ -16,7 +17,7 @@ use crate::sdk;
 
 /// ROS 1 `time`.
 #[derive(Clone, Debug, Default, Deserialize, Serialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct RosTime {
     /// Seconds (ROS 2's `sec` is read too).
     #[serde(default, alias = "sec")]
@@ -30,7 +31,7 @@ pub struct RosTime {
 
 /// `std_msgs/Header`.
 #[derive(Clone, Debug, Default, Deserialize, Serialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct RosHeader {
     /// Sequence number (not used).
     #[serde(default)]
@@ -47,7 +48,7 @@ pub struct RosHeader {
 
 /// `geometry_msgs/Point` \[m\].
 #[derive(Clone, Debug, Deserialize, Serialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct RosPoint {
     /// x \[m\].
     pub x: f64,
@@ -59,7 +60,7 @@ pub struct RosPoint {
 
 /// `geometry_msgs/Quaternion`, scalar last; within 1e-3 of unit length (it is normalised).
 #[derive(Clone, Debug, Deserialize, Serialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct RosQuaternion {
     /// x.
     #[schema(minimum = -1.001, maximum = 1.001)]
@@ -77,7 +78,7 @@ pub struct RosQuaternion {
 
 /// `geometry_msgs/Pose`.
 #[derive(Clone, Debug, Deserialize, Serialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct RosPose {
     /// Position of the endpoint \[m\].
     pub position: RosPoint,
@@ -87,7 +88,7 @@ pub struct RosPose {
 
 /// `geometry_msgs/PoseStamped`: the endpoint (`<limb>_gripper`) pose in `base`.
 #[derive(Clone, Debug, Deserialize, Serialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct RosPoseStamped {
     /// The header (optional; `frame_id` defaults to `base`).
     #[serde(default)]
@@ -98,7 +99,7 @@ pub struct RosPoseStamped {
 
 /// `sensor_msgs/JointState`: names and positions \[rad\].
 #[derive(Clone, Debug, Default, Deserialize, Serialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct RosJointState {
     /// The header (not used).
     #[serde(default)]
@@ -300,3 +301,5 @@ fn from_core(resp: sdk::SolvePositionIkResponse) -> SolvePositionIkResponse {
         result_type: resp.result_type,
     }
 }
+
+objects_only!(; serialize: RosTime, RosHeader, RosPoint, RosQuaternion, RosPose, RosPoseStamped, RosJointState);

@@ -2,6 +2,7 @@
 //!
 //! See [`crate::simulate`] for the integrator, the stops and the controllers.
 
+use crate::api::wire::objects::objects_only;
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use utoipa::ToSchema;
@@ -62,7 +63,7 @@ pub enum ControlName {
 
 /// Gains of `pd` and `computed_torque`.
 #[derive(Debug, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct GainsIn {
     /// Position gains: one number or a joint vector (always per radian, whatever `angle_unit`).
     #[schema(value_type = PerJointSchema)]
@@ -74,7 +75,7 @@ pub struct GainsIn {
 
 /// The reference of `pd` and `computed_torque`: the fields of a `/trajectory` request.
 #[derive(Debug, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct TrajectorySpecIn {
     /// Waypoints (joint vectors or `{"pose": …}`), at least 2.
     #[schema(value_type = Vec<WaypointSchema>, min_items = 2)]
@@ -643,3 +644,5 @@ fn control_label(c: ControlName) -> &'static str {
         ControlName::ComputedTorque => "computed torque",
     }
 }
+
+objects_only!(GainsIn, TrajectorySpecIn);

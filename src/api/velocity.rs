@@ -1,6 +1,7 @@
 //! `POST /velocity`: forward (joint velocities → end-effector twist) and inverse (twist → joint
 //! velocities) velocity kinematics, single or batch.
 
+use crate::api::wire::objects::objects_only;
 use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
@@ -48,7 +49,7 @@ fn parse_rates(
 /// velocity \[rad/s, or deg/s with `angle_unit: deg`\], in the axes of `frame` (or of the
 /// end-effector with `expressed_in: end_effector`).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct TwistDto {
     /// Linear velocity \[m/s\].
     pub linear: Xyz,
@@ -91,7 +92,7 @@ pub enum MethodName {
 
 /// The damping schedule `λ² = (1 − (σ₆/threshold)²) · max²` while `σ₆ < threshold`, else 0.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct DampingIn {
     /// `ε` (m/rad, default 0.04, within [1e-9, 1e3]): damping starts below this smallest
     /// singular value.
@@ -113,7 +114,7 @@ pub enum Objective {
 /// A secondary task projected into the null space `(I − J⁺J)`: exactly one of
 /// `joint_velocities` and `objective`.
 #[derive(Clone, Debug, PartialEq, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct NullSpaceIn {
     /// Wanted joint velocities (rad/s or deg/s).
     pub joint_velocities: Option<JointInput>,
@@ -125,7 +126,7 @@ pub struct NullSpaceIn {
 
 /// One problem of a batch: a configuration with either joint velocities or a twist.
 #[derive(Clone, Debug, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct VelocityItem {
     /// The configuration.
     pub joints: JointInput,
@@ -573,3 +574,5 @@ fn velocity_result(
         }
     }
 }
+
+objects_only!(NullSpaceIn, VelocityItem; serialize: TwistDto, DampingIn);

@@ -5,6 +5,7 @@
 //! ([`crate::kinematics::workspace`]) and the drawing ([`crate::plot::workspace`]) run on the
 //! blocking pool (and rayon inside it) until the request's time budget runs out.
 
+use crate::api::wire::objects::objects_only;
 use std::time::{Duration, Instant};
 
 use serde::{Deserialize, Serialize};
@@ -82,7 +83,7 @@ impl Axis {
 
 /// An occupancy slice wanted: the layer of voxels containing the plane `axis = value`.
 #[derive(Clone, Copy, Debug, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct SliceIn {
     /// The axis normal to the plane.
     pub axis: Axis,
@@ -711,3 +712,5 @@ impl Endpoint for WorkspaceOp {
         }
     }
 }
+
+objects_only!(SliceIn);

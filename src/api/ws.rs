@@ -38,6 +38,8 @@ use tokio::sync::OwnedSemaphorePermit;
 
 use crate::api::endpoint::Op;
 use crate::api::error::{ApiError, FieldError, Problem};
+use crate::api::extract::starts_object;
+use crate::api::wire::pointer::from_path;
 use crate::api::{AppState, dispatch};
 use crate::model::{JOINT_NAMES, JointVector, N_JOINTS};
 
@@ -183,7 +185,13 @@ struct IdOnly<'a> {
 
 /// The answer message to one request message.
 async fn answer(state: &AppState, tracking: &mut Tracking, text: &[u8]) -> String {
+    // serde's derive would also read the envelope from an array `[id, op, body]`.
     let envelope: Envelope = match serde_json::from_slice(text) {
+        Ok(_) if !starts_object(text) => {
+            let err = ApiError::invalid_field("", "a message is {\"id\", \"op\", \"body\"}: found an array");
+            count("invalid", err.status);
+            return envelope_answer(None, err.status, &err.problem_bytes());
+        }
         Ok(e) => e,
         Err(e) => {
             let id = serde_json::from_slice::<IdOnly>(text).ok().and_then(|i| i.id);
@@ -264,9 +272,7 @@ fn envelope_error(text: &[u8]) -> (String, String) {
         Ok(_) => (String::new(), "a message is {\"id\", \"op\", \"body\"}".into()),
         Err(e) => {
             let inner = crate::api::wire::words::serde_detail(e.inner());
-            let path = e.path().to_string();
-            let pointer = if path == "." { String::new() } else { format!("/{}", path.replace('.', "/")) };
-            (pointer, format!("a message is {{\"id\", \"op\", \"body\"}}: {inner}"))
+            (from_path(e.path()), format!("a message is {{\"id\", \"op\", \"body\"}}: {inner}"))
         }
     }
 }

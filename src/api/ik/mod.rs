@@ -7,6 +7,7 @@
 
 pub mod both;
 
+use crate::api::wire::objects::objects_only;
 use std::time::{Duration, Instant};
 
 use rayon::prelude::*;
@@ -64,7 +65,7 @@ pub enum IkMethod {
 
 /// Accepted errors.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct ToleranceIn {
     /// Largest position error \[m\] (default 1e-6).
     #[schema(exclusive_minimum = 0)]
@@ -643,3 +644,5 @@ pub(super) fn document(components: &mut utoipa::openapi::Components) {
     ]);
     with_all_of(components, "IkRequest", exactly_one);
 }
+
+objects_only!(; serialize: ToleranceIn);

@@ -3,6 +3,7 @@
 //! | module | what lives there |
 //! |---|---|
 //! | [`joints`] | [`JointInput`], the one joint-vector input (array, names, JointState, both arms), the one limit check, the one duplicate-key walker |
+//! | [`objects`] | request structs read from JSON objects only (serde's derive also reads an array of the fields) |
 //! | [`options`] | [`CommonOptions`], the block of common options flattened into every request, validated once into [`Common`] |
 //! | [`envelope`] | [`Problems`] (one problem or a batch, with pointers) and [`Answer`] (head + one result or `results`) |
 //! | [`pose`] | pose inputs and outputs |
@@ -10,12 +11,14 @@
 //! | [`pointer`] | the one JSON-pointer escaper |
 //! | [`schema`] | cross-field constraints added to the OpenAPI document (exactly one of, at most one of) |
 //! | [`units`] | the angle unit and the answers' `units` block |
+//! | [`words`] | serde's messages in JSON's words |
 //!
 //! Nothing here imports an endpoint; every endpoint imports from here.
 
 pub mod envelope;
 pub mod format;
 pub mod joints;
+pub mod objects;
 pub mod options;
 pub mod pointer;
 pub mod pose;

@@ -6,6 +6,7 @@
 //! (filled in [`CommonOptions::validate`]), its type in [`locate_error`], and a flag in
 //! [`Takes`] when some endpoints do not use it. Nothing else changes.
 
+use crate::api::wire::objects::objects_only;
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use utoipa::ToSchema;
@@ -243,7 +244,7 @@ pub enum PoseOrPerArm {
 
 /// A pose per arm (a tool: in each hand's frame; an IK target: in each arm's `frame`).
 #[derive(Clone, Debug, PartialEq, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct PosePerArm {
     /// The left arm's.
     pub left: Option<PoseIn>,
@@ -400,3 +401,5 @@ pub fn check<T: serde::de::DeserializeOwned>(key: &str, v: &Value) -> Option<Fie
         FieldError::new(pointer, serde_detail(&e.into_inner()))
     })
 }
+
+objects_only!(PosePerArm);

@@ -1,6 +1,7 @@
 //! Poses on the wire: inputs (`position` and exactly one of `orientation`, `rotation`, `rpy`)
 //! and outputs (every form), and their validation into [`Se3`].
 
+use crate::api::wire::objects::objects_only;
 use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
@@ -109,7 +110,7 @@ pub struct Rpy {
 
 /// A pose given as input: `position` and exactly one of `orientation`, `rotation`, `rpy`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct PoseIn {
     /// Position \[m\].
     pub position: Position,
@@ -258,6 +259,8 @@ pub(crate) fn document(components: &mut utoipa::openapi::Components) {
     ]);
     with_all_of(components, "PoseIn", forms);
 }
+
+objects_only!(; serialize: PoseIn);
 
 #[cfg(test)]
 mod tests {
