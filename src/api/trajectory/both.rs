@@ -23,8 +23,8 @@ use utoipa::ToSchema;
 use super::{
     CARTESIAN, CARTESIAN_BUDGET, EffortReport, JointTrajectoryOut, LimitStretch, MAX_POSE_WAYPOINTS,
     MAX_SAMPLES, MAX_WAYPOINTS, OutputFormat, PathKind, ProfileName, TIME_OPTIMAL, TrajectoryCommon,
-    TrajectoryInclude, TrajectoryRequest, check_sampling, effort_report, effort_stretches, parse_caps,
-    parse_gravity, pose_waypoint, time_optimal_error, to_unit,
+    TrajectoryInclude, TrajectoryRequest, TrajectorySamplesPerArm, check_sampling, effort_report,
+    effort_stretches, parse_caps, parse_gravity, pose_waypoint, time_optimal_error, to_unit,
 };
 use crate::api::AppState;
 use crate::api::dynamics::dynamics_model;
@@ -89,30 +89,14 @@ pub struct TrajectoryBothResponse {
     /// `cartesian` with `relative_pose`: the largest error of the relative pose over the IK
     /// samples, in the left end-effector's frame.
     pub max_relative_error: Option<PoseErrorOut>,
-    /// The joint waypoints (a Cartesian path: the start, then each waypoint reached).
-    pub waypoints: Vec<JointsPerArm>,
-    /// The velocity caps used for timing.
-    pub velocity_limits: JointsPerArm,
-    /// The acceleration caps.
-    pub acceleration_limits: JointsPerArm,
-    /// Largest speed each joint reaches (measured over the samples).
-    pub peak_velocity: JointsPerArm,
-    /// Largest acceleration magnitude each joint reaches (measured over the samples).
-    pub peak_acceleration: JointsPerArm,
-    /// Both arms' positions at each sample.
-    pub positions: Vec<JointsPerArm>,
-    /// Both arms' velocities at each sample.
-    pub velocities: Vec<JointsPerArm>,
-    /// Both arms' accelerations at each sample.
-    pub accelerations: Vec<JointsPerArm>,
+    /// The waypoints, the caps, the peaks and the samples, each arm's keyed by arm.
+    #[serde(flatten)]
+    pub samples: TrajectorySamplesPerArm,
     /// With `include: ["cartesian"]`: both end-effector poses at each sample, each in its arm's
     /// `frame`.
     pub hand_path: Option<Vec<PosesPerArm>>,
     /// With `include: ["joint_trajectory"]`: one ROS 1 JointTrajectory per limb (radians).
     pub joint_trajectory: Option<JointTrajectoryPerArm>,
-    /// With `include: ["torques"]`: each arm's inverse-dynamics torques at each sample (its own
-    /// rigid-body model, `gravity` and its hand's `payload`) \[N·m\].
-    pub torques: Option<Vec<JointsPerArm>>,
     /// With `include: ["torques"]`: each arm's torques against its effort limits.
     pub effort: Option<EffortPerArm>,
     /// With `effort_limits`: where an effort limit bounds the timing, per arm.
@@ -666,15 +650,17 @@ pub fn answer(job: TrajectoryBothJob) -> Result<Reply, ApiError> {
         },
         stopped_by,
         max_relative_error,
-        waypoints: tr.waypoints().iter().map(|w| per_arm(w, unit)).collect(),
-        velocity_limits: per_arm(&job.limits.velocity, unit),
-        acceleration_limits: per_arm(&job.limits.acceleration, unit),
-        peak_velocity: per_arm(&peak_v, unit),
-        peak_acceleration: per_arm(&peak_a, unit),
-        positions: s.q.iter().map(|v| per_arm(v, unit)).collect(),
-        velocities: s.v.iter().map(|v| per_arm(v, unit)).collect(),
-        accelerations: s.a.iter().map(|v| per_arm(v, unit)).collect(),
-        torques: torques_out,
+        samples: TrajectorySamplesPerArm {
+            waypoints: tr.waypoints().iter().map(|w| per_arm(w, unit)).collect(),
+            velocity_limits: per_arm(&job.limits.velocity, unit),
+            acceleration_limits: per_arm(&job.limits.acceleration, unit),
+            peak_velocity: per_arm(&peak_v, unit),
+            peak_acceleration: per_arm(&peak_a, unit),
+            positions: s.q.iter().map(|v| per_arm(v, unit)).collect(),
+            velocities: s.v.iter().map(|v| per_arm(v, unit)).collect(),
+            accelerations: s.a.iter().map(|v| per_arm(v, unit)).collect(),
+            torques: torques_out,
+        },
         effort: effort_out,
         limited_by,
         hand_path,

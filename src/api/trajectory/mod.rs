@@ -19,6 +19,7 @@ use super::collision::WorldOptions;
 use super::dynamics::{PayloadIn, PayloadOrPerArmIn, dynamics_model, parse_payload_at};
 use super::endpoint::{Endpoint, OneOrBoth, Reply};
 use super::error::{ApiError, Errors, FieldError};
+use super::ik::both::JointsPerArm;
 use super::motion_collisions::{
     ChordOutcome, CollisionAnswer, CollisionOut, MotionCollisionOptions, MotionCollisions,
 };
@@ -461,6 +462,47 @@ pub struct TrajectoryCommon {
     pub collision_free: Option<bool>,
 }
 
+/// Declares the joint-space part of a trajectory answer (the waypoints, the caps, the peaks and
+/// the samples), written once for one arm's joint vectors and for both arms' keyed by arm.
+macro_rules! trajectory_samples {
+    ($($(#[$doc:meta])* $name:ident of $j:ty;)*) => {$(
+        $(#[$doc])*
+        #[serde_with::skip_serializing_none]
+        #[derive(Debug, Serialize, Deserialize, ToSchema)]
+        pub struct $name {
+            /// The joint waypoints (pose waypoints solved; a Cartesian path: the start, then each
+            /// waypoint reached).
+            pub waypoints: Vec<$j>,
+            /// The velocity caps used for timing (`velocity_scale` × URDF limits).
+            pub velocity_limits: $j,
+            /// The acceleration caps.
+            pub acceleration_limits: $j,
+            /// Largest speed each joint reaches (closed form for one arm's rest-to-rest profiles;
+            /// otherwise measured over the samples).
+            pub peak_velocity: $j,
+            /// Largest acceleration magnitude each joint reaches (closed form, or measured).
+            pub peak_acceleration: $j,
+            /// Positions at each sample.
+            pub positions: Vec<$j>,
+            /// Velocities at each sample.
+            pub velocities: Vec<$j>,
+            /// Accelerations at each sample.
+            pub accelerations: Vec<$j>,
+            /// With `include: ["torques"]`: inverse-dynamics torques at each sample \[N·m\]
+            /// (each arm's own rigid-body model, `gravity` and its hand's `payload`).
+            pub torques: Option<Vec<$j>>,
+        }
+    )*};
+}
+
+trajectory_samples! {
+    /// The waypoints, the caps, the peaks and the samples of one arm's trajectory.
+    TrajectorySamples of JointsOut;
+    /// The waypoints, the caps, the peaks and the samples of a both-arm trajectory, each arm's
+    /// keyed by arm.
+    TrajectorySamplesPerArm of JointsPerArm;
+}
+
 /// A sampled trajectory.
 #[serde_with::skip_serializing_none]
 #[derive(Debug, Serialize, Deserialize, ToSchema)]
@@ -477,27 +519,11 @@ pub struct TrajectoryResponse {
     pub stopped_by: Option<StoppedBy>,
     /// With `effort_limits`: where an effort limit bounds the timing.
     pub limited_by: Option<Vec<LimitStretch>>,
-    /// The waypoints as joint vectors (pose waypoints solved).
-    pub waypoints: Vec<JointsOut>,
     /// Duration of each segment \[s\].
     pub segment_durations: Vec<f64>,
-    /// The velocity caps used for timing (`velocity_scale` × URDF limits).
-    pub velocity_limits: JointsOut,
-    /// The acceleration caps.
-    pub acceleration_limits: JointsOut,
-    /// Largest speed each joint reaches (closed form for the rest-to-rest profiles; measured
-    /// over the samples for `time_optimal` and `cartesian`).
-    pub peak_velocity: JointsOut,
-    /// Largest acceleration magnitude each joint reaches (closed form, or measured).
-    pub peak_acceleration: JointsOut,
-    /// Positions at each sample.
-    pub positions: Vec<JointsOut>,
-    /// Velocities at each sample.
-    pub velocities: Vec<JointsOut>,
-    /// Accelerations at each sample.
-    pub accelerations: Vec<JointsOut>,
-    /// With `include: ["torques"]`: inverse-dynamics torques at each sample \[N·m\].
-    pub torques: Option<Vec<JointsOut>>,
+    /// The waypoints, the caps, the peaks and the samples.
+    #[serde(flatten)]
+    pub samples: TrajectorySamples,
     /// With `include: ["torques"]`: the torques against the effort limits.
     pub effort: Option<EffortReport>,
     /// With `include: ["cartesian"]`: the end-effector pose at each sample, in `frame`.
@@ -1401,20 +1427,22 @@ impl Endpoint for TrajectoryOp {
             method: timed.method().map(|m| m.as_str().to_string()),
             stopped_by,
             limited_by,
-            waypoints: timed.waypoints().iter().map(out).collect(),
             segment_durations: timed.segment_durations(),
-            velocity_limits: out(&spec.limits.velocity),
-            acceleration_limits: out(&spec.limits.acceleration),
-            peak_velocity: out(&peak_v),
-            peak_acceleration: out(&peak_a),
+            samples: TrajectorySamples {
+                waypoints: timed.waypoints().iter().map(out).collect(),
+                velocity_limits: out(&spec.limits.velocity),
+                acceleration_limits: out(&spec.limits.acceleration),
+                peak_velocity: out(&peak_v),
+                peak_acceleration: out(&peak_a),
+                positions: q.iter().map(out).collect(),
+                velocities: v.iter().map(out).collect(),
+                accelerations: a.iter().map(out).collect(),
+                torques: torques
+                    .as_ref()
+                    .filter(|_| with_torques)
+                    .map(|t| t.iter().map(JointsOut::from_array).collect()),
+            },
             effort: effort_out,
-            torques: torques
-                .as_ref()
-                .filter(|_| with_torques)
-                .map(|t| t.iter().map(JointsOut::from_array).collect()),
-            positions: q.iter().map(out).collect(),
-            velocities: v.iter().map(out).collect(),
-            accelerations: a.iter().map(out).collect(),
             hand_path,
             joint_trajectory,
             smoothing,

@@ -154,6 +154,8 @@ from .trajectory_common import TrajectoryCommon
 from .trajectory_include import TrajectoryInclude
 from .trajectory_request import TrajectoryRequest
 from .trajectory_response import TrajectoryResponse
+from .trajectory_samples import TrajectorySamples
+from .trajectory_samples_per_arm import TrajectorySamplesPerArm
 from .trajectory_spec_in import TrajectorySpecIn
 from .twist_dto import TwistDto
 from .units import Units
@@ -332,6 +334,8 @@ __all__ = (
     "TrajectoryInclude",
     "TrajectoryRequest",
     "TrajectoryResponse",
+    "TrajectorySamples",
+    "TrajectorySamplesPerArm",
     "TrajectorySpecIn",
     "TwistDto",
     "Units",

@@ -46,17 +46,19 @@ class TrajectoryBothResponse:
         within_limits (bool): Whether every peak is within its cap (always true when auto-timed; measured peaks within
             1e-3 of the velocity caps and 1 % of the acceleration and effort caps).
         times (list[float]): Sample times \\[s\\]: `0, dt, 2dt, …` and the end.
-        arm (BothArmsName): The `arm` a both-arm answer echoes: always `both` (its own type, so that the OpenAPI
-            document
-            tells a both-arm answer from a one-arm one).
-        waypoints (list[JointsPerArm]): The joint waypoints (a Cartesian path: the start, then each waypoint reached).
+        waypoints (list[JointsPerArm]): The joint waypoints (pose waypoints solved; a Cartesian path: the start, then
+            each
+            waypoint reached).
         velocity_limits (JointsPerArm): A joint vector per arm.
         acceleration_limits (JointsPerArm): A joint vector per arm.
         peak_velocity (JointsPerArm): A joint vector per arm.
         peak_acceleration (JointsPerArm): A joint vector per arm.
-        positions (list[JointsPerArm]): Both arms' positions at each sample.
-        velocities (list[JointsPerArm]): Both arms' velocities at each sample.
-        accelerations (list[JointsPerArm]): Both arms' accelerations at each sample.
+        positions (list[JointsPerArm]): Positions at each sample.
+        velocities (list[JointsPerArm]): Velocities at each sample.
+        accelerations (list[JointsPerArm]): Accelerations at each sample.
+        arm (BothArmsName): The `arm` a both-arm answer echoes: always `both` (its own type, so that the OpenAPI
+            document
+            tells a both-arm answer from a one-arm one).
         max_deviation (float | None | Unset): `time_optimal`: the blends' largest deviation (angle unit).
         fraction (float | None | Unset): `cartesian`: the share of the path's steps achieved (1 when all of it).
         notes (list[str] | Unset): Remarks on the answer (with `effort_limits`: the S1-spring caveat, and where s1
@@ -65,15 +67,15 @@ class TrajectoryBothResponse:
         collisions (list[CollisionOut] | None | Unset): With `check_collisions`: the first contact of each pair along
             the motion, by time.
         collision_free (bool | None | Unset): With `check_collisions`: no contact along the whole motion.
+        torques (list[JointsPerArm] | None | Unset): With `include: ["torques"]`: inverse-dynamics torques at each
+            sample \\[N·m\\]
+            (each arm's own rigid-body model, `gravity` and its hand's `payload`).
         stopped_by (BothStoppedBy | None | Unset):
         max_relative_error (None | PoseErrorOut | Unset):
         hand_path (list[PosesPerArm] | None | Unset): With `include: ["cartesian"]`: both end-effector poses at each
             sample, each in its arm's
             `frame`.
         joint_trajectory (JointTrajectoryPerArm | None | Unset):
-        torques (list[JointsPerArm] | None | Unset): With `include: ["torques"]`: each arm's inverse-dynamics torques at
-            each sample (its own
-            rigid-body model, `gravity` and its hand's `payload`) \\[N·m\\].
         effort (EffortPerArm | None | Unset):
         limited_by (LimitStretchesPerArm | None | Unset):
     """
@@ -88,7 +90,6 @@ class TrajectoryBothResponse:
     waypoint_times: list[float]
     within_limits: bool
     times: list[float]
-    arm: BothArmsName
     waypoints: list[JointsPerArm]
     velocity_limits: JointsPerArm
     acceleration_limits: JointsPerArm
@@ -97,16 +98,17 @@ class TrajectoryBothResponse:
     positions: list[JointsPerArm]
     velocities: list[JointsPerArm]
     accelerations: list[JointsPerArm]
+    arm: BothArmsName
     max_deviation: float | None | Unset = UNSET
     fraction: float | None | Unset = UNSET
     notes: list[str] | Unset = UNSET
     collisions: list[CollisionOut] | None | Unset = UNSET
     collision_free: bool | None | Unset = UNSET
+    torques: list[JointsPerArm] | None | Unset = UNSET
     stopped_by: BothStoppedBy | None | Unset = UNSET
     max_relative_error: None | PoseErrorOut | Unset = UNSET
     hand_path: list[PosesPerArm] | None | Unset = UNSET
     joint_trajectory: JointTrajectoryPerArm | None | Unset = UNSET
-    torques: list[JointsPerArm] | None | Unset = UNSET
     effort: EffortPerArm | None | Unset = UNSET
     limited_by: LimitStretchesPerArm | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
@@ -138,8 +140,6 @@ class TrajectoryBothResponse:
 
         times = self.times
 
-        arm = self.arm.value
-
         waypoints = []
         for waypoints_item_data in self.waypoints:
             waypoints_item = waypoints_item_data.to_dict()
@@ -167,6 +167,8 @@ class TrajectoryBothResponse:
         for accelerations_item_data in self.accelerations:
             accelerations_item = accelerations_item_data.to_dict()
             accelerations.append(accelerations_item)
+
+        arm = self.arm.value
 
         max_deviation: float | None | Unset
         if isinstance(self.max_deviation, Unset):
@@ -201,6 +203,18 @@ class TrajectoryBothResponse:
             collision_free = UNSET
         else:
             collision_free = self.collision_free
+
+        torques: list[dict[str, Any]] | None | Unset
+        if isinstance(self.torques, Unset):
+            torques = UNSET
+        elif isinstance(self.torques, list):
+            torques = []
+            for torques_type_0_item_data in self.torques:
+                torques_type_0_item = torques_type_0_item_data.to_dict()
+                torques.append(torques_type_0_item)
+
+        else:
+            torques = self.torques
 
         stopped_by: dict[str, Any] | None | Unset
         if isinstance(self.stopped_by, Unset):
@@ -238,18 +252,6 @@ class TrajectoryBothResponse:
         else:
             joint_trajectory = self.joint_trajectory
 
-        torques: list[dict[str, Any]] | None | Unset
-        if isinstance(self.torques, Unset):
-            torques = UNSET
-        elif isinstance(self.torques, list):
-            torques = []
-            for torques_type_0_item_data in self.torques:
-                torques_type_0_item = torques_type_0_item_data.to_dict()
-                torques.append(torques_type_0_item)
-
-        else:
-            torques = self.torques
-
         effort: dict[str, Any] | None | Unset
         if isinstance(self.effort, Unset):
             effort = UNSET
@@ -280,7 +282,6 @@ class TrajectoryBothResponse:
                 "waypoint_times": waypoint_times,
                 "within_limits": within_limits,
                 "times": times,
-                "arm": arm,
                 "waypoints": waypoints,
                 "velocity_limits": velocity_limits,
                 "acceleration_limits": acceleration_limits,
@@ -289,6 +290,7 @@ class TrajectoryBothResponse:
                 "positions": positions,
                 "velocities": velocities,
                 "accelerations": accelerations,
+                "arm": arm,
             }
         )
         if max_deviation is not UNSET:
@@ -301,6 +303,8 @@ class TrajectoryBothResponse:
             field_dict["collisions"] = collisions
         if collision_free is not UNSET:
             field_dict["collision_free"] = collision_free
+        if torques is not UNSET:
+            field_dict["torques"] = torques
         if stopped_by is not UNSET:
             field_dict["stopped_by"] = stopped_by
         if max_relative_error is not UNSET:
@@ -309,8 +313,6 @@ class TrajectoryBothResponse:
             field_dict["hand_path"] = hand_path
         if joint_trajectory is not UNSET:
             field_dict["joint_trajectory"] = joint_trajectory
-        if torques is not UNSET:
-            field_dict["torques"] = torques
         if effort is not UNSET:
             field_dict["effort"] = effort
         if limited_by is not UNSET:
@@ -351,8 +353,6 @@ class TrajectoryBothResponse:
 
         times = cast(list[float], d.pop("times"))
 
-        arm = BothArmsName(d.pop("arm"))
-
         waypoints = []
         _waypoints = d.pop("waypoints")
         for waypoints_item_data in _waypoints:
@@ -388,6 +388,8 @@ class TrajectoryBothResponse:
             accelerations_item = JointsPerArm.from_dict(accelerations_item_data)
 
             accelerations.append(accelerations_item)
+
+        arm = BothArmsName(d.pop("arm"))
 
         def _parse_max_deviation(data: object) -> float | None | Unset:
             if data is None:
@@ -439,6 +441,28 @@ class TrajectoryBothResponse:
             return cast(bool | None | Unset, data)
 
         collision_free = _parse_collision_free(d.pop("collision_free", UNSET))
+
+        def _parse_torques(data: object) -> list[JointsPerArm] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                torques_type_0 = []
+                _torques_type_0 = data
+                for torques_type_0_item_data in _torques_type_0:
+                    torques_type_0_item = JointsPerArm.from_dict(torques_type_0_item_data)
+
+                    torques_type_0.append(torques_type_0_item)
+
+                return torques_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[JointsPerArm] | None | Unset, data)
+
+        torques = _parse_torques(d.pop("torques", UNSET))
 
         def _parse_stopped_by(data: object) -> BothStoppedBy | None | Unset:
             if data is None:
@@ -513,28 +537,6 @@ class TrajectoryBothResponse:
 
         joint_trajectory = _parse_joint_trajectory(d.pop("joint_trajectory", UNSET))
 
-        def _parse_torques(data: object) -> list[JointsPerArm] | None | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            try:
-                if not isinstance(data, list):
-                    raise TypeError()
-                torques_type_0 = []
-                _torques_type_0 = data
-                for torques_type_0_item_data in _torques_type_0:
-                    torques_type_0_item = JointsPerArm.from_dict(torques_type_0_item_data)
-
-                    torques_type_0.append(torques_type_0_item)
-
-                return torques_type_0
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            return cast(list[JointsPerArm] | None | Unset, data)
-
-        torques = _parse_torques(d.pop("torques", UNSET))
-
         def _parse_effort(data: object) -> EffortPerArm | None | Unset:
             if data is None:
                 return data
@@ -580,7 +582,6 @@ class TrajectoryBothResponse:
             waypoint_times=waypoint_times,
             within_limits=within_limits,
             times=times,
-            arm=arm,
             waypoints=waypoints,
             velocity_limits=velocity_limits,
             acceleration_limits=acceleration_limits,
@@ -589,16 +590,17 @@ class TrajectoryBothResponse:
             positions=positions,
             velocities=velocities,
             accelerations=accelerations,
+            arm=arm,
             max_deviation=max_deviation,
             fraction=fraction,
             notes=notes,
             collisions=collisions,
             collision_free=collision_free,
+            torques=torques,
             stopped_by=stopped_by,
             max_relative_error=max_relative_error,
             hand_path=hand_path,
             joint_trajectory=joint_trajectory,
-            torques=torques,
             effort=effort,
             limited_by=limited_by,
         )

@@ -46,9 +46,8 @@ class TrajectoryResponse:
         within_limits (bool): Whether every peak is within its cap (always true when auto-timed; measured peaks within
             1e-3 of the velocity caps and 1 % of the acceleration and effort caps).
         times (list[float]): Sample times \\[s\\]: `0, dt, 2dt, …` and the end.
-        arm (ArmName): Which arm a request is for (`both`: see [`ArmSelection`]); answers echo it.
-        waypoints (list[JointsOut]): The waypoints as joint vectors (pose waypoints solved).
-        segment_durations (list[float]): Duration of each segment \\[s\\].
+        waypoints (list[JointsOut]): The joint waypoints (pose waypoints solved; a Cartesian path: the start, then each
+            waypoint reached).
         velocity_limits (JointsOut): A joint vector in a response: keyed by short name, in chain order.
         acceleration_limits (JointsOut): A joint vector in a response: keyed by short name, in chain order.
         peak_velocity (JointsOut): A joint vector in a response: keyed by short name, in chain order.
@@ -56,6 +55,8 @@ class TrajectoryResponse:
         positions (list[JointsOut]): Positions at each sample.
         velocities (list[JointsOut]): Velocities at each sample.
         accelerations (list[JointsOut]): Accelerations at each sample.
+        arm (ArmName): Which arm a request is for (`both`: see [`ArmSelection`]); answers echo it.
+        segment_durations (list[float]): Duration of each segment \\[s\\].
         max_deviation (float | None | Unset): `time_optimal`: the blends' largest deviation (angle unit).
         fraction (float | None | Unset): `cartesian`: the share of the path's steps achieved (1 when all of it).
         notes (list[str] | Unset): Remarks on the answer (with `effort_limits`: the S1-spring caveat, and where s1
@@ -64,12 +65,13 @@ class TrajectoryResponse:
         collisions (list[CollisionOut] | None | Unset): With `check_collisions`: the first contact of each pair along
             the motion, by time.
         collision_free (bool | None | Unset): With `check_collisions`: no contact along the whole motion.
+        torques (list[JointsOut] | None | Unset): With `include: ["torques"]`: inverse-dynamics torques at each sample
+            \\[N·m\\]
+            (each arm's own rigid-body model, `gravity` and its hand's `payload`).
         method (None | str | Unset): `time_optimal` and `cartesian`: how the timing was computed (`phase_plane`: Kunz &
             Stilman 2012; `reachability`: TOPP-RA, Pham & Pham 2018).
         stopped_by (None | StoppedBy | Unset):
         limited_by (list[LimitStretch] | None | Unset): With `effort_limits`: where an effort limit bounds the timing.
-        torques (list[JointsOut] | None | Unset): With `include: ["torques"]`: inverse-dynamics torques at each sample
-            \\[N·m\\].
         effort (EffortReport | None | Unset):
         hand_path (list[PoseOut] | None | Unset): With `include: ["cartesian"]`: the end-effector pose at each sample,
             in `frame`.
@@ -87,9 +89,7 @@ class TrajectoryResponse:
     waypoint_times: list[float]
     within_limits: bool
     times: list[float]
-    arm: ArmName
     waypoints: list[JointsOut]
-    segment_durations: list[float]
     velocity_limits: JointsOut
     acceleration_limits: JointsOut
     peak_velocity: JointsOut
@@ -97,15 +97,17 @@ class TrajectoryResponse:
     positions: list[JointsOut]
     velocities: list[JointsOut]
     accelerations: list[JointsOut]
+    arm: ArmName
+    segment_durations: list[float]
     max_deviation: float | None | Unset = UNSET
     fraction: float | None | Unset = UNSET
     notes: list[str] | Unset = UNSET
     collisions: list[CollisionOut] | None | Unset = UNSET
     collision_free: bool | None | Unset = UNSET
+    torques: list[JointsOut] | None | Unset = UNSET
     method: None | str | Unset = UNSET
     stopped_by: None | StoppedBy | Unset = UNSET
     limited_by: list[LimitStretch] | None | Unset = UNSET
-    torques: list[JointsOut] | None | Unset = UNSET
     effort: EffortReport | None | Unset = UNSET
     hand_path: list[PoseOut] | None | Unset = UNSET
     joint_trajectory: JointTrajectoryOut | None | Unset = UNSET
@@ -138,14 +140,10 @@ class TrajectoryResponse:
 
         times = self.times
 
-        arm = self.arm.value
-
         waypoints = []
         for waypoints_item_data in self.waypoints:
             waypoints_item = waypoints_item_data.to_dict()
             waypoints.append(waypoints_item)
-
-        segment_durations = self.segment_durations
 
         velocity_limits = self.velocity_limits.to_dict()
 
@@ -169,6 +167,10 @@ class TrajectoryResponse:
         for accelerations_item_data in self.accelerations:
             accelerations_item = accelerations_item_data.to_dict()
             accelerations.append(accelerations_item)
+
+        arm = self.arm.value
+
+        segment_durations = self.segment_durations
 
         max_deviation: float | None | Unset
         if isinstance(self.max_deviation, Unset):
@@ -204,6 +206,18 @@ class TrajectoryResponse:
         else:
             collision_free = self.collision_free
 
+        torques: list[dict[str, Any]] | None | Unset
+        if isinstance(self.torques, Unset):
+            torques = UNSET
+        elif isinstance(self.torques, list):
+            torques = []
+            for torques_type_0_item_data in self.torques:
+                torques_type_0_item = torques_type_0_item_data.to_dict()
+                torques.append(torques_type_0_item)
+
+        else:
+            torques = self.torques
+
         method: None | str | Unset
         if isinstance(self.method, Unset):
             method = UNSET
@@ -229,18 +243,6 @@ class TrajectoryResponse:
 
         else:
             limited_by = self.limited_by
-
-        torques: list[dict[str, Any]] | None | Unset
-        if isinstance(self.torques, Unset):
-            torques = UNSET
-        elif isinstance(self.torques, list):
-            torques = []
-            for torques_type_0_item_data in self.torques:
-                torques_type_0_item = torques_type_0_item_data.to_dict()
-                torques.append(torques_type_0_item)
-
-        else:
-            torques = self.torques
 
         effort: dict[str, Any] | None | Unset
         if isinstance(self.effort, Unset):
@@ -292,9 +294,7 @@ class TrajectoryResponse:
                 "waypoint_times": waypoint_times,
                 "within_limits": within_limits,
                 "times": times,
-                "arm": arm,
                 "waypoints": waypoints,
-                "segment_durations": segment_durations,
                 "velocity_limits": velocity_limits,
                 "acceleration_limits": acceleration_limits,
                 "peak_velocity": peak_velocity,
@@ -302,6 +302,8 @@ class TrajectoryResponse:
                 "positions": positions,
                 "velocities": velocities,
                 "accelerations": accelerations,
+                "arm": arm,
+                "segment_durations": segment_durations,
             }
         )
         if max_deviation is not UNSET:
@@ -314,14 +316,14 @@ class TrajectoryResponse:
             field_dict["collisions"] = collisions
         if collision_free is not UNSET:
             field_dict["collision_free"] = collision_free
+        if torques is not UNSET:
+            field_dict["torques"] = torques
         if method is not UNSET:
             field_dict["method"] = method
         if stopped_by is not UNSET:
             field_dict["stopped_by"] = stopped_by
         if limited_by is not UNSET:
             field_dict["limited_by"] = limited_by
-        if torques is not UNSET:
-            field_dict["torques"] = torques
         if effort is not UNSET:
             field_dict["effort"] = effort
         if hand_path is not UNSET:
@@ -366,16 +368,12 @@ class TrajectoryResponse:
 
         times = cast(list[float], d.pop("times"))
 
-        arm = ArmName(d.pop("arm"))
-
         waypoints = []
         _waypoints = d.pop("waypoints")
         for waypoints_item_data in _waypoints:
             waypoints_item = JointsOut.from_dict(waypoints_item_data)
 
             waypoints.append(waypoints_item)
-
-        segment_durations = cast(list[float], d.pop("segment_durations"))
 
         velocity_limits = JointsOut.from_dict(d.pop("velocity_limits"))
 
@@ -405,6 +403,10 @@ class TrajectoryResponse:
             accelerations_item = JointsOut.from_dict(accelerations_item_data)
 
             accelerations.append(accelerations_item)
+
+        arm = ArmName(d.pop("arm"))
+
+        segment_durations = cast(list[float], d.pop("segment_durations"))
 
         def _parse_max_deviation(data: object) -> float | None | Unset:
             if data is None:
@@ -457,6 +459,28 @@ class TrajectoryResponse:
 
         collision_free = _parse_collision_free(d.pop("collision_free", UNSET))
 
+        def _parse_torques(data: object) -> list[JointsOut] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                torques_type_0 = []
+                _torques_type_0 = data
+                for torques_type_0_item_data in _torques_type_0:
+                    torques_type_0_item = JointsOut.from_dict(torques_type_0_item_data)
+
+                    torques_type_0.append(torques_type_0_item)
+
+                return torques_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[JointsOut] | None | Unset, data)
+
+        torques = _parse_torques(d.pop("torques", UNSET))
+
         def _parse_method(data: object) -> None | str | Unset:
             if data is None:
                 return data
@@ -504,28 +528,6 @@ class TrajectoryResponse:
             return cast(list[LimitStretch] | None | Unset, data)
 
         limited_by = _parse_limited_by(d.pop("limited_by", UNSET))
-
-        def _parse_torques(data: object) -> list[JointsOut] | None | Unset:
-            if data is None:
-                return data
-            if isinstance(data, Unset):
-                return data
-            try:
-                if not isinstance(data, list):
-                    raise TypeError()
-                torques_type_0 = []
-                _torques_type_0 = data
-                for torques_type_0_item_data in _torques_type_0:
-                    torques_type_0_item = JointsOut.from_dict(torques_type_0_item_data)
-
-                    torques_type_0.append(torques_type_0_item)
-
-                return torques_type_0
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            return cast(list[JointsOut] | None | Unset, data)
-
-        torques = _parse_torques(d.pop("torques", UNSET))
 
         def _parse_effort(data: object) -> EffortReport | None | Unset:
             if data is None:
@@ -611,9 +613,7 @@ class TrajectoryResponse:
             waypoint_times=waypoint_times,
             within_limits=within_limits,
             times=times,
-            arm=arm,
             waypoints=waypoints,
-            segment_durations=segment_durations,
             velocity_limits=velocity_limits,
             acceleration_limits=acceleration_limits,
             peak_velocity=peak_velocity,
@@ -621,15 +621,17 @@ class TrajectoryResponse:
             positions=positions,
             velocities=velocities,
             accelerations=accelerations,
+            arm=arm,
+            segment_durations=segment_durations,
             max_deviation=max_deviation,
             fraction=fraction,
             notes=notes,
             collisions=collisions,
             collision_free=collision_free,
+            torques=torques,
             method=method,
             stopped_by=stopped_by,
             limited_by=limited_by,
-            torques=torques,
             effort=effort,
             hand_path=hand_path,
             joint_trajectory=joint_trajectory,
