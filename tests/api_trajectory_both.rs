@@ -266,6 +266,52 @@ async fn both_arms_bad_acceleration_caps_are_each_reported() {
     assert!(pointers.contains(&"/max_acceleration/right"), "the right arm's cap is reported too: {answer}");
 }
 
+/// Every bad duration is reported, with the same pointers and words for one arm and for both.
+#[tokio::test]
+async fn bad_durations_are_each_reported_alike_for_one_arm_and_both() {
+    let app = spawn_app().await;
+    let fourteen: Vec<f64> = QL.iter().chain(QR.iter()).copied().collect();
+    let errors_of = |answer: &Value| -> Vec<(String, String)> {
+        let mut e: Vec<(String, String)> = answer["errors"]
+            .as_array()
+            .unwrap_or_else(|| panic!("{answer}"))
+            .iter()
+            .map(|e| (e["pointer"].as_str().unwrap().to_string(), e["detail"].as_str().unwrap().to_string()))
+            .collect();
+        e.sort();
+        e
+    };
+    let durations = json!([-1.0, 0.0, 1.0]);
+    let one = json!({"arm": "left", "waypoints": [QL, QL, QL], "durations": durations, "profile": "cubic"});
+    let both = json!({"arm": "both", "waypoints": [fourteen, fourteen, fourteen], "durations": durations,
+                      "profile": "cubic"});
+    let (status, one_answer) = app.post("/trajectory", &one).await;
+    assert_problem(status, &one_answer, 422, Some("/durations"));
+    let (status, both_answer) = app.post("/trajectory", &both).await;
+    assert_problem(status, &both_answer, 422, Some("/durations"));
+    let expected: Vec<(String, String)> = vec![
+        ("/durations".into(), "2 durations are needed (one per pair of waypoints), found 3".into()),
+        ("/durations/0".into(), "a duration must be a positive number of seconds".into()),
+        ("/durations/1".into(), "a duration must be a positive number of seconds".into()),
+    ];
+    assert_eq!(errors_of(&one_answer), expected, "{one_answer}");
+    assert_eq!(errors_of(&both_answer), expected, "{both_answer}");
+    for (arm, waypoints) in [("left", json!([QL, QL])), ("both", json!([fourteen, fourteen]))] {
+        let body = json!({"arm": arm, "waypoints": waypoints, "durations": [1.0], "profile": "time_optimal"});
+        let (status, answer) = app.post("/trajectory", &body).await;
+        assert_problem(status, &answer, 422, Some("/durations"));
+        assert_eq!(
+            errors_of(&answer),
+            vec![(
+                "/durations".to_string(),
+                "a time-optimal trajectory takes no durations (it is as fast as the limits allow)"
+                    .to_string()
+            )],
+            "{arm}: {answer}"
+        );
+    }
+}
+
 /// Five waypoints of both arms for the effort tests: the left arm's S1 low enough for its static
 /// torque to stay under 50 N·m, the right arm its mirror image (s0, e0, w0, w2 negated).
 fn effort_waypoints() -> Vec<Value> {

@@ -22,9 +22,10 @@ use utoipa::ToSchema;
 
 use super::{
     CARTESIAN, CARTESIAN_BUDGET, EffortReport, JointTrajectoryOut, LimitStretch, MAX_POSE_WAYPOINTS,
-    MAX_SAMPLES, MAX_WAYPOINTS, OutputFormat, PathKind, ProfileName, TIME_OPTIMAL, TrajectoryCommon,
-    TrajectoryInclude, TrajectoryRequest, TrajectorySamplesPerArm, check_sampling, effort_report,
-    effort_stretches, parse_caps, parse_gravity, pose_waypoint, time_optimal_error, to_unit,
+    MAX_SAMPLES, MAX_WAYPOINTS, OutputFormat, PathKind, ProfileName, TIME_OPTIMAL, TIME_OPTIMAL_NO_DURATIONS,
+    TrajectoryCommon, TrajectoryInclude, TrajectoryRequest, TrajectorySamplesPerArm, check_durations,
+    check_sampling, effort_report, effort_stretches, parse_caps, parse_gravity, pose_waypoint,
+    time_optimal_error, to_unit,
 };
 use crate::api::AppState;
 use crate::api::dynamics::dynamics_model;
@@ -395,22 +396,10 @@ pub fn validate(
         }
         let max_deviation = req.max_deviation_rad(unit, &mut errors);
         if let Some(d) = &req.durations {
-            let n = req.waypoints.len().saturating_sub(1);
             if profile_name == ProfileName::TimeOptimal {
-                errors.push("/durations", "time_optimal takes no durations");
-            } else if d.len() != n {
-                errors.push(
-                    "/durations",
-                    format!(
-                        "{n} segment durations are needed (one per pair of waypoints), found {}",
-                        d.len()
-                    ),
-                );
-            } else if let Some(i) = d.iter().position(|t| !(t.is_finite() && *t > 0.0)) {
-                errors.push(
-                    join_pointer("/durations", i),
-                    "a segment duration must be a positive finite number of seconds",
-                );
+                errors.push("/durations", TIME_OPTIMAL_NO_DURATIONS);
+            } else {
+                check_durations(d, req.waypoints.len(), "/durations", &mut errors);
             }
         }
         Some(BothPath::Joint {

@@ -51,6 +51,9 @@ use crate::trajectory::{self, PlanError, Profile, TimingLimits, Trajectory};
 
 /// What `max_deviation`, `effort_limits` and `jerk_limit` apply to.
 pub const TIME_OPTIMAL: &str = "\"profile\": \"time_optimal\"";
+/// Why a time-optimal trajectory refuses `durations`.
+pub const TIME_OPTIMAL_NO_DURATIONS: &str =
+    "a time-optimal trajectory takes no durations (it is as fast as the limits allow)";
 /// What the Cartesian path's fields apply to.
 pub const CARTESIAN: &str = "\"path\": \"cartesian\"";
 /// Most waypoints in one trajectory.
@@ -606,23 +609,9 @@ pub fn parse_plan(
             parsed.push(Waypoint::Joints(q));
         }
     }
-    let n_segments = waypoints.len().saturating_sub(1);
     let durations_pointer = join_pointer(base, "durations");
     if let Some(d) = durations {
-        if d.len() != n_segments {
-            errors.push(
-                &durations_pointer,
-                format!("{n_segments} durations are needed (one per pair of waypoints), found {}", d.len()),
-            );
-        }
-        for (i, t) in d.iter().enumerate() {
-            if !(t.is_finite() && *t > 0.0) {
-                errors.push(
-                    join_pointer(&durations_pointer, i),
-                    "a duration must be a positive number of seconds",
-                );
-            }
-        }
+        check_durations(d, waypoints.len(), &durations_pointer, &mut errors);
     }
     let caps = errors.take(parse_caps(arm, base, unit, max_acceleration, velocity_scale));
     let profile = profile.unwrap_or_default();
@@ -632,10 +621,7 @@ pub fn parse_plan(
             if !base.is_empty() {
                 errors.push(join_pointer(base, "profile"), "time_optimal is available in /trajectory only");
             } else if durations.is_some() {
-                errors.push(
-                    &durations_pointer,
-                    "a time-optimal trajectory takes no durations (it is as fast as the limits allow)",
-                );
+                errors.push(&durations_pointer, TIME_OPTIMAL_NO_DURATIONS);
             }
             Profile::Quintic
         }
@@ -649,6 +635,26 @@ pub fn parse_plan(
         limits: caps.unwrap_or(TimingLimits { velocity: [1.0; N_JOINTS], acceleration: [1.0; N_JOINTS] }),
         durations_pointer,
     })
+}
+
+/// Checks segment durations at `pointer`: one per pair of `n_waypoints` waypoints, each a
+/// positive number of seconds (every bad one is reported).
+pub fn check_durations(durations: &[f64], n_waypoints: usize, pointer: &str, errors: &mut Errors) {
+    let n_segments = n_waypoints.saturating_sub(1);
+    if durations.len() != n_segments {
+        errors.push(
+            pointer,
+            format!(
+                "{n_segments} durations are needed (one per pair of waypoints), found {}",
+                durations.len()
+            ),
+        );
+    }
+    for (i, t) in durations.iter().enumerate() {
+        if !(t.is_finite() && *t > 0.0) {
+            errors.push(join_pointer(pointer, i), "a duration must be a positive number of seconds");
+        }
+    }
 }
 
 /// The timing caps: `velocity_scale` × the URDF velocity limits, and `max_acceleration` (one
