@@ -14,6 +14,7 @@
 //! | [`extract`], [`error`] | the JSON body extractor and the one problem+json error |
 //! | [`fast_fk`] | the fenced FK fast path (batch reader, pose writer, body of parts) |
 //! | `fk`, `ik`, `jacobian`, `velocity`, `dynamics`, `workspace`, `trajectory`, `simulate` | one file per endpoint: its request and answer types, validation, a thin handler |
+//! | `ik`, `trajectory` | directories: the wire shape and handler in `mod.rs`, the both-arm half in `both.rs` (and `/trajectory`'s one-arm half in `one.rs`, the fields it shares with `/simulate` in `fields.rs`) |
 //! | [`ws`] | `GET /ws`: a WebSocket stream of requests run through [`dispatch`], IK tracking |
 //! | [`sdk_ik`] | the Baxter SDK's IK service route (JSON in and out; [`crate::sdk`] does the work) |
 //! | [`robot`], [`metrics`], [`ops`] | `GET /robot`, health, metrics; the operations layers |

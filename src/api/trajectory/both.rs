@@ -243,6 +243,10 @@ pub fn validate(
 ) -> Result<TrajectoryBothJob, ApiError> {
     let robot = &state.robot;
     let unit = c.unit;
+    // Smoothing is for one arm (not yet for both as one path).
+    if req.jerk_limit.is_some() {
+        errors.push("/jerk_limit", "jerk_limit is for one arm: not yet with \"arm\": \"both\"");
+    }
     let not_both = |errors: &mut Errors, given: bool, pointer: &str, why: &str| {
         if given {
             errors.push(pointer, format!("{} does not apply with \"arm\": \"both\": {why}", &pointer[1..]));
