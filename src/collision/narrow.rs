@@ -175,7 +175,7 @@ impl SolidMesh {
     ///
     /// The minimum translation that separates the shape from the solid separates each of its
     /// balls, so this depth is a lower bound of the shape's penetration depth. The axis is sampled
-    /// at most [`grid::SPACING`] apart (with a distance grid, samples whose bounds cannot beat the
+    /// at most [`super::grid::SPACING`] apart (with a distance grid, samples whose bounds cannot beat the
     /// best are skipped; without one, a mesh from another URDF, every sample is computed), and a
     /// bisection on the slope of `r − φ` refines the best one between its neighbours.
     pub fn deepest_ball(&self, pa: &Placed) -> Option<Witness> {

@@ -8,8 +8,8 @@
 //! |---|---|
 //! | [`joint_space`] | the rest-to-rest segments of [`super::plan`] with `N = 14`: every joint of both arms on one scaling per segment |
 //! | [`time_optimal`] | [`super::time_optimal`] with `N = 14` (effort limits through [`BothArms`]) |
-//! | [`carry`] | the left end-effector along straight lines, the right one held at the relative pose ([`dual::carry::carry`]) |
-//! | [`in_step`] | each hand along its own lines, in step ([`dual::carry::in_step`]) |
+//! | [`carry`] | the left end-effector along straight lines, the right one held at the relative pose ([`crate::kinematics::dual::carry::carry`]) |
+//! | [`in_step`] | each hand along its own lines, in step ([`crate::kinematics::dual::carry::in_step`]) |
 //!
 //! The two Cartesian kinds are joint samples `q_i` of the path parameter `σ_i = i/N`, timed by
 //! one rest-to-rest scaling `σ(t)` ([`time_path_capped`]); between samples the

@@ -39,7 +39,7 @@
 //!   two agree to rounding).
 //! - **Each switching point is computed once.** The candidates on the acceleration limit curve
 //!   (eq. 38–41) and the switching points of each arc on the velocity limit curve (eq. 42–43:
-//!   a scan of the arc at [`SCAN_ANGLE`] of its turn, at most [`SCAN_STEP`] of arc length,
+//!   a scan of the arc at `SCAN_ANGLE` of its turn, at most `SCAN_STEP` of arc length,
 //!   then bisection to `EPS`) are memoised per piece, where the reference scans the rest of the
 //!   path again after every stop of the forward integration. The velocity scan stops at the next
 //!   acceleration switching point (a later one cannot be chosen).

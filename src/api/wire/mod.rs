@@ -7,8 +7,8 @@
 //! | [`options`] | [`CommonOptions`], the block of common options flattened into every request, validated once into [`Common`] |
 //! | [`envelope`] | [`Problems`] (one problem or a batch, with pointers) and [`Answer`] (head + one result or `results`) |
 //! | [`pose`] | pose inputs and outputs |
-//! | [`format`] | the answer's format: the `format` field or `Accept` with q-values, 406 |
-//! | [`pointer`] | the one JSON-pointer escaper |
+//! | [`format`](mod@format) | the answer's format: the `format` field or `Accept` with q-values, 406 |
+//! | [`pointer`](mod@pointer) | the one JSON-pointer escaper |
 //! | [`schema`] | cross-field constraints added to the OpenAPI document (exactly one of, at most one of) |
 //! | [`units`] | the angle unit and the answers' `units` block |
 //! | [`words`] | serde's messages in JSON's words |

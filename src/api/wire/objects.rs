@@ -4,7 +4,7 @@
 //! `"tolerance": [1e-3, 1e-2]` would be taken as position and orientation, `"target": [[x, y, z],
 //! {…}, null, null]` as a pose. The schema says an object, and the order of a struct's fields is
 //! no part of the contract. Each request struct derives with `#[serde(remote = "Self")]`, which
-//! makes the derived code an inherent `deserialize` (and `serialize`), and [`objects_only!`] gives
+//! makes the derived code an inherent `deserialize` (and `serialize`), and `objects_only!` gives
 //! it the trait impls: the derived code over [`ObjectOnly`], which refuses everything but an
 //! object as the derived code would refuse a string ("invalid type: an array, expected an
 //! object"). Inside an untagged enum the refusal passes to the next variant, as any type error

@@ -26,7 +26,7 @@
 //! …) with steps of at most 0.1 rad, and the nearest solution wins; tracking a moving target
 //! thus does not flip to another branch where a nearby one exists.
 //!
-//! The step itself is [`super::lm`]'s (shared with the both-arm solver). The inner loop works
+//! The step itself is `super::lm`'s (shared with the both-arm solver). The inner loop works
 //! on fixed-size arrays and never allocates.
 
 use std::time::Instant;
