@@ -14,8 +14,8 @@ use super::endpoint::{Endpoint, Reply};
 use super::error::{ApiError, Errors};
 use super::motion_collisions::{CollisionAnswer, CollisionOut, MotionCollisionOptions, MotionCollisions};
 use super::trajectory::{
-    PerJointSchema, PlanSpec, ProfileName, WaypointSchema, image_response, parse_gravity_and_payload,
-    parse_per_joint, parse_plan, position_column, rate_units, resolve_and_plan, to_unit, torque_column,
+    PerJointSchema, PlanSpec, ProfileName, Rate, WaypointSchema, image_response, parse_gravity_and_payload,
+    parse_per_joint, parse_plan, position_column, rate_column, resolve_and_plan, to_unit, torque_column,
 };
 use super::wire::format::{JSON_OR_PICTURE, choose};
 use super::wire::{
@@ -25,7 +25,7 @@ use crate::dynamics::DynamicsModel;
 use crate::math::Se3;
 use crate::model::{Arm, Chain};
 use crate::model::{JOINT_NAMES, JointVector, N_JOINTS};
-use crate::plot::timeseries::{Column, Figure};
+use crate::plot::timeseries::Figure;
 use crate::simulate::control::Gains;
 use crate::simulate::{self, Control, SimSettings};
 
@@ -505,20 +505,11 @@ impl Endpoint for SimulateOp {
         let simulated = steps as f64 * dt;
 
         if job.format != OutputFormat::Json {
-            let (_, uv, _) = rate_units(unit);
             let (qu, vu) = (to_unit(&rec.positions, unit), to_unit(&rec.velocities, unit));
+            let velocity_limits = arm.limits.map(|l| l.velocity);
             let columns = vec![
                 position_column(arm, unit, &qu),
-                Column {
-                    name: "velocity",
-                    unit: uv,
-                    values: &vu,
-                    limits: std::array::from_fn(|k| {
-                        let c = unit.from_rad(arm.limits[k].velocity);
-                        (Some(-c), Some(c))
-                    }),
-                    cap: false,
-                },
+                rate_column(Rate::Velocity, unit, &vu, &velocity_limits, false),
                 torque_column(&rec.torques, &effort),
             ];
             let figure = Figure {

@@ -362,7 +362,7 @@ pub fn effort_report(times: &[f64], torques: &[JointVector], limit: &JointVector
 }
 
 /// The unit strings of positions, velocities and accelerations.
-pub fn rate_units(unit: AngleUnit) -> (&'static str, &'static str, &'static str) {
+fn rate_units(unit: AngleUnit) -> (&'static str, &'static str, &'static str) {
     match unit {
         AngleUnit::Rad => ("rad", "rad/s", "rad/s²"),
         AngleUnit::Deg => ("deg", "deg/s", "deg/s²"),
@@ -380,6 +380,42 @@ pub fn position_column<'a>(arm: &Arm, unit: AngleUnit, values: &'a [JointVector]
             (Some(unit.from_rad(arm.limits[k].lower)), Some(unit.from_rad(arm.limits[k].upper)))
         }),
         cap: false,
+    }
+}
+
+/// Which rate a plot column shows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Rate {
+    /// Joint velocities.
+    Velocity,
+    /// Joint accelerations.
+    Acceleration,
+}
+
+/// The plot column of joint velocities or accelerations `values` (already in `unit`) with
+/// `±bound_rad` \[rad/s or rad/s²\] drawn (none where a bound is infinite); `cap`: the bounds are
+/// caps of the request or the server rather than the URDF's limits.
+pub fn rate_column<'a>(
+    rate: Rate,
+    unit: AngleUnit,
+    values: &'a [JointVector],
+    bound_rad: &JointVector,
+    cap: bool,
+) -> Column<'a> {
+    let (_, velocity, acceleration) = rate_units(unit);
+    let (name, unit_name) = match rate {
+        Rate::Velocity => ("velocity", velocity),
+        Rate::Acceleration => ("acceleration", acceleration),
+    };
+    Column {
+        name,
+        unit: unit_name,
+        values,
+        limits: std::array::from_fn(|k| {
+            let c = unit.from_rad(bound_rad[k]);
+            (c.is_finite().then_some(-c), c.is_finite().then_some(c))
+        }),
+        cap,
     }
 }
 

@@ -6,9 +6,9 @@
 use std::time::Instant;
 
 use super::fields::{
-    CartesianSteps, PlanSpec, check_sampling, effort_report, effort_stretches, image_response, parse_caps,
-    parse_gravity_and_payload, parse_per_joint, parse_plan, pose_waypoint, position_column, rate_units,
-    resolve_and_plan, resolve_waypoints, time_optimal_error, to_unit, torque_column,
+    CartesianSteps, PlanSpec, Rate, check_sampling, effort_report, effort_stretches, image_response,
+    parse_caps, parse_gravity_and_payload, parse_per_joint, parse_plan, pose_waypoint, position_column,
+    rate_column, resolve_and_plan, resolve_waypoints, time_optimal_error, to_unit, torque_column,
 };
 use super::{
     CARTESIAN_BUDGET, MAX_POSE_WAYPOINTS, MAX_SAMPLES, OutputFormat, PathKind, ProfileName, SmoothingOut,
@@ -26,7 +26,7 @@ use crate::dynamics::{self, DynamicsModel};
 use crate::kinematics::fk::{end_effector, hand_pose};
 use crate::math::Se3;
 use crate::model::{Arm, Chain, JOINT_NAMES, JointVector, N_JOINTS};
-use crate::plot::timeseries::{Column, Figure};
+use crate::plot::timeseries::Figure;
 use crate::trajectory::cartesian::{self, CartesianSpec, StopReason};
 use crate::trajectory::output;
 use crate::trajectory::smoothing::{self, Smoothed};
@@ -273,33 +273,19 @@ pub fn answer(job: TrajectoryJob) -> Result<Reply, ApiError> {
         return Ok(Reply::Media("text/csv", text.into_bytes()));
     }
     if format != OutputFormat::Json {
-        let (_, uv, ua) = rate_units(unit);
         let (qu, vu, au) = (to_unit(&q, unit), to_unit(&v, unit), to_unit(&a, unit));
-        let lim = |f: &dyn Fn(usize) -> (Option<f64>, Option<f64>)| std::array::from_fn(f);
         let mut columns = vec![
             position_column(&arm, unit, &qu),
-            Column {
-                name: "velocity",
-                unit: uv,
-                values: &vu,
-                limits: lim(&|k| {
-                    let c = unit.from_rad(spec.limits.velocity[k]);
-                    (c.is_finite().then_some(-c), c.is_finite().then_some(c))
-                }),
-                // velocity_scale × the URDF limit is a cap unless the scale is 1.
-                cap: (0..N_JOINTS).any(|k| spec.limits.velocity[k] != arm.limits[k].velocity),
-            },
-            Column {
-                name: "acceleration",
-                unit: ua,
-                values: &au,
-                limits: lim(&|k| {
-                    let c = unit.from_rad(spec.limits.acceleration[k]);
-                    (Some(-c), Some(c))
-                }),
-                // The URDF has no acceleration limits: max_acceleration or its default.
-                cap: true,
-            },
+            // velocity_scale × the URDF limit is a cap unless the scale is 1.
+            rate_column(
+                Rate::Velocity,
+                unit,
+                &vu,
+                &spec.limits.velocity,
+                (0..N_JOINTS).any(|k| spec.limits.velocity[k] != arm.limits[k].velocity),
+            ),
+            // The URDF has no acceleration limits: max_acceleration or its default.
+            rate_column(Rate::Acceleration, unit, &au, &spec.limits.acceleration, true),
         ];
         if let (Some(t), true) = (&torques, with_torques) {
             columns.push(torque_column(t, &effort));
