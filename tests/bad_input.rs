@@ -113,9 +113,16 @@ const ENDPOINTS: &[Endpoint] = &[
             item: r#"{"left": [0, -0.5, 0, 1, 0, 0.5, 0]}"#,
             item_joints: Some("/left"),
         }),
-        bad_options: &[
+        bad_options: common_bad_options![
+            // The whole robot, in the base frame, with the URDF's geometry and no tool.
             ("/arm", "\"left\""),
-            ("/angle_unit", "\"grad\""),
+            ("/arm", "\"right\""),
+            ("/frame", "\"base\""),
+            ("/model", "\"urdf\""),
+            (
+                "/tool",
+                "{\"position\": {\"x\": 0, \"y\": 0, \"z\": 0.1}, \"rpy\": {\"roll\": 0, \"pitch\": 0, \"yaw\": 0}}"
+            ),
             ("/padding", "-1"),
             ("/distance_threshold", "\"far\""),
             ("/head_pan", "1e300"),
@@ -551,10 +558,17 @@ async fn batch_cases_on_every_endpoint() {
         let a = post_text(&app, path, serde_json::to_vec(&batch_of(MAX_BATCH)).unwrap()).await;
         assert_eq!(a.status, 200, "{path}: a batch at the cap: {}", a.body);
         assert_eq!(a.body["results"].as_array().map(|r| r.len()), Some(MAX_BATCH), "{path}");
+        // Every endpoint reads its single-or-batch envelope alike: the same pointers, the same words.
+        let only_error = |case: &str, a: &Answer, pointer: &str, detail: &str| {
+            check(case, a, 422, None);
+            assert_eq!(a.body["errors"], json!([{"pointer": pointer, "detail": detail}]), "{case}");
+        };
         let a = post_text(&app, path, serde_json::to_vec(&batch_of(MAX_BATCH + 1)).unwrap()).await;
-        check(&format!("{path}: over the cap"), &a, 422, Some(&field));
+        let over =
+            format!("a batch holds at most {MAX_BATCH} items (the server's cap), found {}", MAX_BATCH + 1);
+        only_error(&format!("{path}: over the cap"), &a, &field, &over);
         let a = post_text(&app, path, serde_json::to_vec(&batch_of(0)).unwrap()).await;
-        check(&format!("{path}: empty batch"), &a, 422, Some(&field));
+        only_error(&format!("{path}: empty batch"), &a, &field, "a batch needs at least one item");
         for (name, site, raw) in [
             ("null batch item", format!("{field}/0"), "null"),
             ("string batch", field.clone(), "\"all\""),
@@ -565,21 +579,24 @@ async fn batch_cases_on_every_endpoint() {
             check(&format!("{path}: {name}"), &a, 422, None);
         }
         // Both the single and the batch field, or neither.
+        let (single, batch) = (b.single, b.field);
         let mut both = batch_of(1);
-        set(&mut both, &format!("/{}", b.single), valid[b.single].clone());
-        check(
+        set(&mut both, &format!("/{single}"), valid[single].clone());
+        only_error(
             &format!("{path}: single and batch"),
             &post_text(&app, path, serde_json::to_vec(&both).unwrap()).await,
-            422,
-            None,
+            "",
+            &format!("give either \"{single}\" (one problem) or \"{batch}\" (a batch), not both"),
         );
         let mut neither = valid.clone();
-        neither.as_object_mut().unwrap().remove(b.single);
-        check(
+        for f in std::iter::once(&single).chain(b.also) {
+            neither.as_object_mut().unwrap().remove(*f);
+        }
+        only_error(
             &format!("{path}: neither"),
             &post_text(&app, path, serde_json::to_vec(&neither).unwrap()).await,
-            422,
-            None,
+            "",
+            &format!("the request needs \"{single}\" (one problem) or \"{batch}\" (a batch)"),
         );
         // Several bad items are all reported, each with its index.
         if b.item_joints == Some("") {

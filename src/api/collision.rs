@@ -10,10 +10,12 @@ use utoipa::ToSchema;
 use super::AppState;
 use super::endpoint::{Endpoint, Reply};
 use super::error::{ApiError, Errors, FieldError};
-use super::wire::envelope::{Answer, Head, OneOrMany};
+use super::wire::envelope::{Answer, Head, Names, Problems};
 use super::wire::joints::BothArms;
 use super::wire::options::check;
-use super::wire::{AngleUnit, JointInput, PoseIn, Position, Units, Xyz, parse_pose, yes};
+use super::wire::{
+    AngleUnit, BothArmsName, CommonOptions, JointInput, PoseIn, Position, Takes, Units, Xyz, parse_pose,
+};
 use crate::collision::query::{
     Attached, DistanceReport, Obstacle, ObstacleShape, PairHit, RobotState, Scene, Scratch,
 };
@@ -74,24 +76,16 @@ fn holding_arm_schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schem
     )
 }
 
-fn both_only_schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
-    super::wire::schema::string_enum(&["both"], "Only `both` (the default): the whole robot is checked.")
-}
-
 /// A collision request.
 #[derive(Debug, Deserialize, ToSchema)]
 #[serde(deny_unknown_fields)]
 #[schema(example = json!({"joints": {"left": [0, -0.55, 0, 0.75, 0, 1.26, 0]}, "distances": true}))]
 pub struct CollisionRequest {
-    /// Only `both` (the default): the whole robot is checked.
-    #[schema(schema_with = both_only_schema)]
-    pub arm: Option<String>,
-    /// `rad` (default) or `deg`, for joints and `head_pan`.
-    #[serde(default)]
-    pub angle_unit: AngleUnit,
-    /// Refuse joints outside the limits (default true).
-    #[serde(default = "yes")]
-    pub check_limits: bool,
+    /// The common options: `arm` only `both` (the default: the whole robot is checked),
+    /// `angle_unit` (joints and `head_pan`), `check_limits`; no `frame` (obstacles are in the
+    /// base frame, attached objects in their hand's), `model` or `tool`.
+    #[serde(flatten)]
+    pub common: CommonOptions,
     /// One configuration: both arms' joints; an arm left out of `{"left", "right"}` is at the
     /// Baxter SDK's untucked pose (`{}`: both arms untucked).
     #[schema(value_type = Option<BothArms>)]
@@ -293,7 +287,7 @@ pub struct CollisionResult {
 #[derive(Debug, Serialize, Deserialize, ToSchema)]
 pub struct CollisionHead {
     /// Always `both`.
-    pub arm: String,
+    pub arm: BothArmsName,
     /// Units.
     pub units: Units,
     /// Link pairs and obstacle pairs checked.
@@ -533,8 +527,7 @@ pub struct CollisionProblems {
     model: std::sync::Arc<CollisionModel>,
     world: WorldInput,
     unit: AngleUnit,
-    states: Vec<RobotState>,
-    batch: bool,
+    states: Problems<RobotState>,
     distances: bool,
     threshold: f64,
     first_contact_only: bool,
@@ -552,42 +545,35 @@ fn arms_state(
     pointer: &str,
     unit: AngleUnit,
     check: bool,
-    errors: &mut Errors,
-) -> RobotState {
+) -> Result<RobotState, Vec<FieldError>> {
     let mut s = RobotState { head_pan, ..RobotState::default() };
     *s.arm_mut(Side::Left) = untucked(Side::Left);
     *s.arm_mut(Side::Right) = untucked(Side::Right);
     if matches!(joints, JointInput::Json(serde_json::Value::Object(m)) if m.is_empty()) {
-        return s;
+        return Ok(s);
     }
-    if let Some(b) = errors.take(joints.both_positions(pointer, robot, unit, check)) {
-        for (side, q) in [(Side::Left, b.left), (Side::Right, b.right)] {
-            if let Some(q) = q {
-                *s.arm_mut(side) = q;
-            }
+    let b = joints.both_positions(pointer, robot, unit, check)?;
+    for (side, q) in [(Side::Left, b.left), (Side::Right, b.right)] {
+        if let Some(q) = q {
+            *s.arm_mut(side) = q;
         }
     }
-    s
+    Ok(s)
 }
 
 impl Endpoint for CollisionOp {
+    const TAKES: Takes = Takes::WHOLE_ROBOT;
     type Request = CollisionRequest;
     type Valid = CollisionProblems;
 
     fn validate(req: Self::Request, state: &AppState, _: Option<&str>) -> Result<Self::Valid, ApiError> {
         let mut errors = Errors::default();
-        if let Some(a) = req.arm.as_deref().filter(|a| *a != "both") {
-            errors.push("/arm", format!("/collision checks the whole robot: arm must be 'both' (got '{a}')"));
-        }
+        let c = req.common.validate(Self::TAKES, &mut errors);
+        let problems =
+            Problems::select(req.joints, req.configurations, Names::JOINTS, state.limits.max_batch)?;
         let model = state.collision.clone();
-        let (world, rest) = req.world.validate(
-            state,
-            None,
-            &req.allowed_pairs,
-            req.angle_unit,
-            req.check_limits,
-            &mut errors,
-        );
+        let (world, rest) =
+            req.world.validate(state, None, &req.allowed_pairs, c.unit, c.check_limits, &mut errors);
         let head_pan = rest.head_pan;
         let threshold = match req.distance_threshold {
             None => 0.05,
@@ -597,61 +583,9 @@ impl Endpoint for CollisionOp {
                 0.05
             }
         };
-        let (states, batch) = match (&req.joints, &req.configurations) {
-            (Some(_), Some(_)) => {
-                errors.push("/configurations", "give `joints` or `configurations`, not both");
-                (Vec::new(), false)
-            }
-            (None, None) => {
-                errors.push(
-                    "/joints",
-                    "give `joints` ({\"left\", \"right\"}, either may be omitted) or `configurations`",
-                );
-                (Vec::new(), false)
-            }
-            (Some(j), None) => {
-                let s = arms_state(
-                    &state.robot,
-                    j,
-                    head_pan,
-                    "/joints",
-                    req.angle_unit,
-                    req.check_limits,
-                    &mut errors,
-                );
-                (vec![s], false)
-            }
-            (None, Some(c)) => {
-                if c.is_empty() {
-                    errors.push("/configurations", "a batch needs at least one configuration");
-                } else if c.len() > state.limits.max_batch {
-                    return Err(ApiError::invalid_field(
-                        "/configurations",
-                        format!(
-                            "at most {} configurations in one request (got {})",
-                            state.limits.max_batch,
-                            c.len()
-                        ),
-                    ));
-                }
-                let s = c
-                    .iter()
-                    .enumerate()
-                    .map(|(i, b)| {
-                        arms_state(
-                            &state.robot,
-                            b,
-                            head_pan,
-                            &format!("/configurations/{i}"),
-                            req.angle_unit,
-                            req.check_limits,
-                            &mut errors,
-                        )
-                    })
-                    .collect();
-                (s, true)
-            }
-        };
+        let states = problems.validate(&mut errors, |pointer, joints| {
+            arms_state(&state.robot, &joints, head_pan, &pointer.get(), c.unit, c.check_limits)
+        });
         if req.first_contact_only && req.distances {
             errors.push("/first_contact_only", "first_contact_only answers yes or no: not with distances");
         }
@@ -659,9 +593,8 @@ impl Endpoint for CollisionOp {
         Ok(CollisionProblems {
             model,
             world,
-            unit: req.angle_unit,
+            unit: c.unit,
             states,
-            batch,
             distances: req.distances,
             threshold,
             first_contact_only: req.first_contact_only,
@@ -676,7 +609,7 @@ impl Endpoint for CollisionOp {
         let scene = v.world.scene(&v.model);
         if v.first_contact_only {
             // The broad phase and the first contact end each check; both cores share the batch.
-            let hits = crate::collision::batch_in_collision(&scene, &v.states, 0.0);
+            let hits = crate::collision::batch_in_collision(&scene, &v.states.items, 0.0);
             let results =
                 hits.into_iter().map(|in_collision| CollisionResult { in_collision, ..Default::default() });
             return Self::reply(&v, &scene, results.collect());
@@ -709,7 +642,7 @@ impl Endpoint for CollisionOp {
                 } else {
                     // Without distances, one configuration: its pairs with their depths. A batch:
                     // the yes/no answer, its first pair only is cheap; the pairs without depths.
-                    scene.colliding(scratch, !v.batch, hits);
+                    scene.colliding(scratch, !v.states.is_batch, hits);
                     CollisionResult {
                         in_collision: !hits.is_empty(),
                         colliding: ContactOut::of(&scene, hits),
@@ -719,6 +652,7 @@ impl Endpoint for CollisionOp {
             };
         let results: Vec<CollisionResult> = v
             .states
+            .items
             .par_chunks(256)
             .flat_map_iter(|chunk| {
                 let mut scratch = Scratch::new(&v.model);
@@ -734,13 +668,8 @@ impl CollisionOp {
     fn reply(v: &CollisionProblems, scene: &Scene, results: Vec<CollisionResult>) -> Result<Reply, ApiError> {
         let checked_pairs = scene.checked_pairs();
         let units = Units::new(v.unit);
-        let head = CollisionHead { arm: "both".into(), units, checked_pairs };
-        let body = if v.batch {
-            OneOrMany::Many { results }
-        } else {
-            OneOrMany::One(results.into_iter().next().ok_or_else(ApiError::internal)?)
-        };
-        let answer = CollisionResponse { head, body };
+        let head = CollisionHead { arm: BothArmsName::Both, units, checked_pairs };
+        let answer = CollisionResponse { head, body: v.states.answer(results)? };
         Reply::json(&answer)
     }
 }

@@ -434,7 +434,7 @@ pub struct DynamicsOp;
 
 impl Endpoint for DynamicsOp {
     // One arm, the URDF's inertias (no `model`), no `tool`.
-    const TAKES: Takes = Takes { both_arms: false, model: false, tool: false };
+    const TAKES: Takes = Takes { model: false, tool: false, ..Takes::ONE_ARM };
     type Request = DynamicsRequest;
     type Valid = DynamicsProblems;
 

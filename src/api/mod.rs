@@ -200,6 +200,7 @@ fn routes() -> (Router<AppState>, utoipa::openapi::OpenApi) {
         components,
         &[
             takes::<fk::Fk>(),
+            takes::<collision::CollisionOp>(),
             takes::<ik::Ik>(),
             takes::<jacobian::JacobianOp>(),
             takes::<velocity::VelocityOp>(),

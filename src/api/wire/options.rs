@@ -60,16 +60,23 @@ pub enum ArmSelection {
 
 /// Adds to the document what the shared [`CommonOptions`] cannot say per endpoint: a request
 /// (by schema name) of an endpoint that computes one arm ([`Takes::both_arms`] false) takes
-/// `arm` `left` or `right` only.
+/// `arm` `left` or `right` only, and one of the whole robot ([`Takes::one_arm`] false) `both`
+/// only.
 pub(crate) fn document(
     components: &mut utoipa::openapi::Components,
     endpoints: &[(std::borrow::Cow<'_, str>, Takes)],
 ) {
     use super::schema::{property, string_enum, with_all_of};
-    for (name, _) in endpoints.iter().filter(|(_, t)| !t.both_arms) {
-        let one_arm =
-            string_enum(&["left", "right"], "This endpoint computes one arm: `left` (default) or `right`.");
-        with_all_of(components, name, property("arm", one_arm));
+    for (name, takes) in endpoints {
+        let arm = match (takes.one_arm, takes.both_arms) {
+            (true, false) => string_enum(
+                &["left", "right"],
+                "This endpoint computes one arm: `left` (default) or `right`.",
+            ),
+            (false, _) => string_enum(&["both"], "Only `both` (the default): the whole robot is checked."),
+            (true, true) => continue,
+        };
+        with_all_of(components, name, property("arm", arm));
     }
 }
 
@@ -127,12 +134,13 @@ impl From<ModelName> for KinematicModel {
 }
 
 /// The options every request shares (flattened into it). An endpoint that does not use one of
-/// them (say [`Takes::tool`]) answers 422 naming it.
+/// them (say `tool`) answers 422 naming it.
 #[derive(Clone, Debug, Default, PartialEq, Deserialize, ToSchema)]
 pub struct CommonOptions {
     /// Which arm (default `left`; `both` only where the endpoint says so).
-    #[serde(default)]
-    pub arm: ArmSelection,
+    #[schema(nullable = false)]
+    #[serde(default, deserialize_with = "present")]
+    pub arm: Option<ArmSelection>,
     /// Frame of every pose in the request and response (default `base`).
     #[schema(nullable = false)]
     #[serde(default, deserialize_with = "present")]
@@ -260,8 +268,12 @@ pub fn present<'de, D: serde::Deserializer<'de>, T: Deserialize<'de>>(d: D) -> R
 /// Which common options an endpoint uses; a request giving another one is a 422.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Takes {
+    /// `"arm": "left"` or `"right"` (without it, `arm` is `both` or left out).
+    pub one_arm: bool,
     /// `"arm": "both"`.
     pub both_arms: bool,
+    /// `frame`.
+    pub frame: bool,
     /// `model`.
     pub model: bool,
     /// `tool`.
@@ -270,7 +282,12 @@ pub struct Takes {
 
 impl Takes {
     /// One arm, every other option.
-    pub const ONE_ARM: Takes = Takes { both_arms: false, model: true, tool: true };
+    pub const ONE_ARM: Takes =
+        Takes { one_arm: true, both_arms: false, frame: true, model: true, tool: true };
+    /// The whole robot (`"arm": "both"`, the default), in the base frame, with the URDF's
+    /// geometry and no tool.
+    pub const WHOLE_ROBOT: Takes =
+        Takes { one_arm: false, both_arms: true, frame: false, model: false, tool: false };
 }
 
 /// The longest tool offset accepted \[m\]: keeps every product of the Jacobian analysis far
@@ -314,7 +331,16 @@ impl CommonOptions {
     /// Validates the options an endpoint `takes`; errors go to `errors` (the values then fall
     /// back to their defaults so that the rest of the request is still checked).
     pub fn validate(&self, takes: Takes, errors: &mut Errors) -> Common {
-        let (arm, both) = match self.arm {
+        let default_arm = if takes.one_arm { ArmSelection::Left } else { ArmSelection::Both };
+        let (arm, both) = match self.arm.unwrap_or(default_arm) {
+            a @ (ArmSelection::Left | ArmSelection::Right) if !takes.one_arm => {
+                let name = if a == ArmSelection::Left { "left" } else { "right" };
+                errors.push(
+                    "/arm",
+                    format!("this endpoint checks the whole robot: \"arm\" is \"both\" (the default), not \"{name}\""),
+                );
+                (ArmName::Left, true)
+            }
             ArmSelection::Left => (ArmName::Left, false),
             ArmSelection::Right => (ArmName::Right, false),
             ArmSelection::Both if takes.both_arms => (ArmName::Left, true),
@@ -324,6 +350,9 @@ impl CommonOptions {
                 (ArmName::Left, false)
             }
         };
+        if self.frame.is_some() && !takes.frame {
+            errors.push("/frame", "this endpoint has no frame option (its poses are in the base frame)");
+        }
         if self.model.is_some() && !takes.model {
             errors.push("/model", "this endpoint has no kinematic model option (it uses the URDF)");
         }

@@ -6,6 +6,8 @@ from typing import TYPE_CHECKING, Any, TypeVar
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..models.both_arms_name import BothArmsName
+
 if TYPE_CHECKING:
     from ..models.collision_result import CollisionResult
     from ..models.units import Units
@@ -19,20 +21,22 @@ class CollisionBatchResponse:
     """A batch
 
     Attributes:
-        arm (str): Always `both`.
+        arm (BothArmsName): The `arm` a both-arm answer echoes: always `both` (its own type, so that the OpenAPI
+            document
+            tells a both-arm answer from a one-arm one).
         units (Units): Units used in a response.
         checked_pairs (int): Link pairs and obstacle pairs checked.
         results (list[CollisionResult]): One result per problem, in order
     """
 
-    arm: str
+    arm: BothArmsName
     units: Units
     checked_pairs: int
     results: list[CollisionResult]
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
-        arm = self.arm
+        arm = self.arm.value
 
         units = self.units.to_dict()
 
@@ -62,7 +66,7 @@ class CollisionBatchResponse:
         from ..models.units import Units  # noqa: PLC0415
 
         d = dict(src_dict)
-        arm = d.pop("arm")
+        arm = BothArmsName(d.pop("arm"))
 
         units = Units.from_dict(d.pop("units"))
 

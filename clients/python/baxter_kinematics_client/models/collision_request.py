@@ -8,12 +8,16 @@ from attrs import field as _attrs_field
 
 from ..models.angle_unit import AngleUnit
 from ..models.collision_request_arm import CollisionRequestArm
+from ..models.frame_name import FrameName
+from ..models.model_name import ModelName
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
     from ..models.both_arms_by_arm import BothArmsByArm
     from ..models.both_arms_joint_state import BothArmsJointState
     from ..models.object_input import ObjectInput
+    from ..models.pose_in import PoseIn
+    from ..models.pose_per_arm import PosePerArm
 
 
 T = TypeVar("T", bound="CollisionRequest")
@@ -27,6 +31,12 @@ class CollisionRequest:
         {'distances': True, 'joints': {'left': [0, -0.55, 0, 0.75, 0, 1.26, 0]}}
 
     Attributes:
+        arm (CollisionRequestArm | Unset): Only `both` (the default): the whole robot is checked.
+        frame (FrameName | Unset): The frame poses are expressed in.
+        model (ModelName | Unset): The kinematic model.
+        angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
+        check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
+        tool (PoseIn | PosePerArm | Unset): A pose input, or (with `"arm": "both"`) one per arm: a tool, an IK target.
         head_pan (float | None | Unset): The head's pan angle (angle unit; default 0).
         obstacles (list[ObjectInput] | Unset): Obstacles fixed in the base frame (at most 64), checked against the
             moving links and
@@ -34,9 +44,6 @@ class CollisionRequest:
         attached (list[ObjectInput] | Unset): Objects held in a hand (at most 8), checked against everything but their
             own gripper.
         padding (float | None | Unset): Growth of every robot shape \\[m\\] (default 0, at most 10).
-        arm (CollisionRequestArm | Unset): Only `both` (the default): the whole robot is checked.
-        angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
-        check_limits (bool | Unset): Refuse joints outside the limits (default true).
         joints (BothArmsByArm | BothArmsJointState | list[float] | None | Unset):
         configurations (list[BothArmsByArm | BothArmsJointState | list[float]] | None | Unset): A batch of
             configurations; the answer has `results` in the same order.
@@ -49,13 +56,16 @@ class CollisionRequest:
             contact, `colliding` is left empty, and a batch runs on every core. Not with `distances`.
     """
 
+    arm: CollisionRequestArm | Unset = UNSET
+    frame: FrameName | Unset = UNSET
+    model: ModelName | Unset = UNSET
+    angle_unit: AngleUnit | Unset = UNSET
+    check_limits: bool | Unset = UNSET
+    tool: PoseIn | PosePerArm | Unset = UNSET
     head_pan: float | None | Unset = UNSET
     obstacles: list[ObjectInput] | Unset = UNSET
     attached: list[ObjectInput] | Unset = UNSET
     padding: float | None | Unset = UNSET
-    arm: CollisionRequestArm | Unset = UNSET
-    angle_unit: AngleUnit | Unset = UNSET
-    check_limits: bool | Unset = UNSET
     joints: BothArmsByArm | BothArmsJointState | list[float] | None | Unset = UNSET
     configurations: list[BothArmsByArm | BothArmsJointState | list[float]] | None | Unset = UNSET
     allowed_pairs: list[list[str]] | Unset = UNSET
@@ -67,6 +77,33 @@ class CollisionRequest:
     def to_dict(self) -> dict[str, Any]:
         from ..models.both_arms_by_arm import BothArmsByArm  # noqa: PLC0415
         from ..models.both_arms_joint_state import BothArmsJointState  # noqa: PLC0415
+        from ..models.pose_in import PoseIn  # noqa: PLC0415
+
+        arm: str | Unset = UNSET
+        if not isinstance(self.arm, Unset):
+            arm = self.arm.value
+
+        frame: str | Unset = UNSET
+        if not isinstance(self.frame, Unset):
+            frame = self.frame.value
+
+        model: str | Unset = UNSET
+        if not isinstance(self.model, Unset):
+            model = self.model.value
+
+        angle_unit: str | Unset = UNSET
+        if not isinstance(self.angle_unit, Unset):
+            angle_unit = self.angle_unit.value
+
+        check_limits = self.check_limits
+
+        tool: dict[str, Any] | Unset
+        if isinstance(self.tool, Unset):
+            tool = UNSET
+        elif isinstance(self.tool, PoseIn):
+            tool = self.tool.to_dict()
+        else:
+            tool = self.tool.to_dict()
 
         head_pan: float | None | Unset
         if isinstance(self.head_pan, Unset):
@@ -93,16 +130,6 @@ class CollisionRequest:
             padding = UNSET
         else:
             padding = self.padding
-
-        arm: str | Unset = UNSET
-        if not isinstance(self.arm, Unset):
-            arm = self.arm.value
-
-        angle_unit: str | Unset = UNSET
-        if not isinstance(self.angle_unit, Unset):
-            angle_unit = self.angle_unit.value
-
-        check_limits = self.check_limits
 
         joints: dict[str, Any] | list[float] | None | Unset
         if isinstance(self.joints, Unset):
@@ -158,6 +185,18 @@ class CollisionRequest:
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update({})
+        if arm is not UNSET:
+            field_dict["arm"] = arm
+        if frame is not UNSET:
+            field_dict["frame"] = frame
+        if model is not UNSET:
+            field_dict["model"] = model
+        if angle_unit is not UNSET:
+            field_dict["angle_unit"] = angle_unit
+        if check_limits is not UNSET:
+            field_dict["check_limits"] = check_limits
+        if tool is not UNSET:
+            field_dict["tool"] = tool
         if head_pan is not UNSET:
             field_dict["head_pan"] = head_pan
         if obstacles is not UNSET:
@@ -166,12 +205,6 @@ class CollisionRequest:
             field_dict["attached"] = attached
         if padding is not UNSET:
             field_dict["padding"] = padding
-        if arm is not UNSET:
-            field_dict["arm"] = arm
-        if angle_unit is not UNSET:
-            field_dict["angle_unit"] = angle_unit
-        if check_limits is not UNSET:
-            field_dict["check_limits"] = check_limits
         if joints is not UNSET:
             field_dict["joints"] = joints
         if configurations is not UNSET:
@@ -192,8 +225,58 @@ class CollisionRequest:
         from ..models.both_arms_by_arm import BothArmsByArm  # noqa: PLC0415
         from ..models.both_arms_joint_state import BothArmsJointState  # noqa: PLC0415
         from ..models.object_input import ObjectInput  # noqa: PLC0415
+        from ..models.pose_in import PoseIn  # noqa: PLC0415
+        from ..models.pose_per_arm import PosePerArm  # noqa: PLC0415
 
         d = dict(src_dict)
+        _arm = d.pop("arm", UNSET)
+        arm: CollisionRequestArm | Unset
+        if isinstance(_arm, Unset):
+            arm = UNSET
+        else:
+            arm = CollisionRequestArm(_arm)
+
+        _frame = d.pop("frame", UNSET)
+        frame: FrameName | Unset
+        if isinstance(_frame, Unset):
+            frame = UNSET
+        else:
+            frame = FrameName(_frame)
+
+        _model = d.pop("model", UNSET)
+        model: ModelName | Unset
+        if isinstance(_model, Unset):
+            model = UNSET
+        else:
+            model = ModelName(_model)
+
+        _angle_unit = d.pop("angle_unit", UNSET)
+        angle_unit: AngleUnit | Unset
+        if isinstance(_angle_unit, Unset):
+            angle_unit = UNSET
+        else:
+            angle_unit = AngleUnit(_angle_unit)
+
+        check_limits = d.pop("check_limits", UNSET)
+
+        def _parse_tool(data: object) -> PoseIn | PosePerArm | Unset:
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_pose_or_per_arm_type_0 = PoseIn.from_dict(data)
+
+                return componentsschemas_pose_or_per_arm_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_pose_or_per_arm_type_1 = PosePerArm.from_dict(data)
+
+            return componentsschemas_pose_or_per_arm_type_1
+
+        tool = _parse_tool(d.pop("tool", UNSET))
 
         def _parse_head_pan(data: object) -> float | None | Unset:
             if data is None:
@@ -230,22 +313,6 @@ class CollisionRequest:
             return cast(float | None | Unset, data)
 
         padding = _parse_padding(d.pop("padding", UNSET))
-
-        _arm = d.pop("arm", UNSET)
-        arm: CollisionRequestArm | Unset
-        if isinstance(_arm, Unset):
-            arm = UNSET
-        else:
-            arm = CollisionRequestArm(_arm)
-
-        _angle_unit = d.pop("angle_unit", UNSET)
-        angle_unit: AngleUnit | Unset
-        if isinstance(_angle_unit, Unset):
-            angle_unit = UNSET
-        else:
-            angle_unit = AngleUnit(_angle_unit)
-
-        check_limits = d.pop("check_limits", UNSET)
 
         def _parse_joints(data: object) -> BothArmsByArm | BothArmsJointState | list[float] | None | Unset:
             if data is None:
@@ -353,13 +420,16 @@ class CollisionRequest:
         first_contact_only = d.pop("first_contact_only", UNSET)
 
         collision_request = cls(
+            arm=arm,
+            frame=frame,
+            model=model,
+            angle_unit=angle_unit,
+            check_limits=check_limits,
+            tool=tool,
             head_pan=head_pan,
             obstacles=obstacles,
             attached=attached,
             padding=padding,
-            arm=arm,
-            angle_unit=angle_unit,
-            check_limits=check_limits,
             joints=joints,
             configurations=configurations,
             allowed_pairs=allowed_pairs,

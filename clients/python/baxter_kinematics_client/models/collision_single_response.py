@@ -6,6 +6,7 @@ from typing import TYPE_CHECKING, Any, TypeVar, cast
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..models.both_arms_name import BothArmsName
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
@@ -23,7 +24,9 @@ class CollisionSingleResponse:
     """One problem
 
     Attributes:
-        arm (str): Always `both`.
+        arm (BothArmsName): The `arm` a both-arm answer echoes: always `both` (its own type, so that the OpenAPI
+            document
+            tells a both-arm answer from a one-arm one).
         units (Units): Units used in a response.
         checked_pairs (int): Link pairs and obstacle pairs checked.
         in_collision (bool): Whether any checked pair is in contact.
@@ -34,7 +37,7 @@ class CollisionSingleResponse:
         pairs (list[PairOut] | None | Unset): With `distances`: every pair closer than `distance_threshold`.
     """
 
-    arm: str
+    arm: BothArmsName
     units: Units
     checked_pairs: int
     in_collision: bool
@@ -47,7 +50,7 @@ class CollisionSingleResponse:
     def to_dict(self) -> dict[str, Any]:
         from ..models.closest_out import ClosestOut  # noqa: PLC0415
 
-        arm = self.arm
+        arm = self.arm.value
 
         units = self.units.to_dict()
 
@@ -114,7 +117,7 @@ class CollisionSingleResponse:
         from ..models.units import Units  # noqa: PLC0415
 
         d = dict(src_dict)
-        arm = d.pop("arm")
+        arm = BothArmsName(d.pop("arm"))
 
         units = Units.from_dict(d.pop("units"))
 

@@ -23,7 +23,7 @@ T = TypeVar("T", bound="CommonOptions")
 @_attrs_define
 class CommonOptions:
     """The options every request shares (flattened into it). An endpoint that does not use one of
-    them (say [`Takes::tool`]) answers 422 naming it.
+    them (say `tool`) answers 422 naming it.
 
         Attributes:
             arm (ArmSelection | Unset): The `arm` of a request: one arm, or `both` (only where an endpoint says so;
