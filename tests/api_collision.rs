@@ -284,3 +284,33 @@ async fn an_obstacle_pose_takes_every_orientation_form() {
     assert_problem(status, &problem, 422, Some("/obstacles/0/pose/orientation"));
     assert!(problem["errors"][0]["detail"].as_str().unwrap().contains("ambiguous"), "{problem}");
 }
+
+/// The common options of the whole robot: `arm` is `both` (the default) and there is no frame,
+/// model or tool; each refusal says so at its field.
+#[tokio::test]
+async fn the_whole_robot_takes_arm_both_only_and_no_frame_model_or_tool() {
+    let app = spawn_app().await;
+    for arm in [None, Some("both")] {
+        let mut body = json!({"joints": {}, "angle_unit": "deg", "head_pan": 10});
+        if let Some(a) = arm {
+            body["arm"] = json!(a);
+        }
+        let (status, answer) = app.post("/collision", &body).await;
+        assert_eq!(status, 200, "{answer}");
+        assert_eq!((answer["arm"].as_str(), answer["units"]["angle"].as_str()), (Some("both"), Some("deg")));
+    }
+    let body = json!({"arm": "right", "joints": {}, "frame": "base", "model": "dh",
+                      "tool": {"position": {"x": 0, "y": 0, "z": 0.1}}});
+    let (status, answer) = app.post("/collision", &body).await;
+    assert_problem(status, &answer, 422, Some("/arm"));
+    assert_eq!(
+        answer["errors"],
+        json!([
+            {"pointer": "/arm", "detail": "this endpoint checks the whole robot: \"arm\" is \"both\" (the default), not \"right\""},
+            {"pointer": "/frame", "detail": "this endpoint has no frame option: obstacles are in the base frame, attached objects in their hand's"},
+            {"pointer": "/model", "detail": "this endpoint has no kinematic model option (it uses the URDF)"},
+            {"pointer": "/tool", "detail": "this endpoint takes no tool"},
+        ]),
+        "{answer}"
+    );
+}

@@ -350,8 +350,9 @@ impl CommonOptions {
                 (ArmName::Left, false)
             }
         };
+        // Only the whole robot's check (`/collision`) takes no frame.
         if self.frame.is_some() && !takes.frame {
-            errors.push("/frame", "this endpoint has no frame option (its poses are in the base frame)");
+            errors.push("/frame", "this endpoint has no frame option: obstacles are in the base frame, attached objects in their hand's");
         }
         if self.model.is_some() && !takes.model {
             errors.push("/model", "this endpoint has no kinematic model option (it uses the URDF)");
