@@ -16,7 +16,7 @@ use clap::{Parser, Subcommand};
 /// from RUST_LOG (default `info`; per-request lines are at `info`, so `RUST_LOG=warn` keeps only
 /// warnings and errors).
 #[derive(Parser, Debug)]
-#[command(name = "baxter-kinematics", version, about, long_about)]
+#[command(name = "baxter-kinematics", version, about, long_about, args_conflicts_with_subcommands = true)]
 struct Cli {
     /// Load this Baxter URDF instead of the embedded model.
     #[arg(long, global = true, env = "BAXTER_URDF", value_name = "FILE")]
@@ -32,6 +32,10 @@ struct Cli {
     /// Log format on standard error: `human` (default) or `json` (one object a line).
     #[arg(long, global = true, env = "BAXTER_LOG_FORMAT", value_enum, default_value_t = LogFormat::Human)]
     log_format: LogFormat,
+    /// `serve`'s options, taken at the top level too: `serve` is the default command, so
+    /// `baxter-kinematics --listen ADDR` is `baxter-kinematics serve --listen ADDR`.
+    #[command(flatten)]
+    serve: ServeArgs,
     #[command(subcommand)]
     command: Option<Command>,
 }
@@ -140,12 +144,10 @@ fn init_tracing(format: LogFormat) {
 }
 
 fn main() -> std::process::ExitCode {
-    let mut cli = Cli::parse();
-    if cli.command.is_none() {
-        // No subcommand: serve, with the options from the environment (and any global flags).
-        cli = Cli::parse_from(std::env::args_os().chain(["serve".into()]));
-    }
-    if let Some(Command::Healthcheck(args)) = &cli.command {
+    let cli = Cli::parse();
+    // No subcommand: serve, with the options given at the top level (or from the environment).
+    let command = cli.command.unwrap_or(Command::Serve(cli.serve));
+    if let Command::Healthcheck(args) = &command {
         return healthcheck(args);
     }
     init_tracing(cli.log_format);
@@ -168,7 +170,7 @@ fn main() -> std::process::ExitCode {
             return std::process::ExitCode::from(2);
         }
     };
-    match cli.command.expect("a subcommand") {
+    match command {
         Command::Openapi => {
             print!("{}", api::openapi_json());
             std::process::ExitCode::SUCCESS

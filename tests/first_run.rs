@@ -72,12 +72,53 @@ fn address_in_use_says_how_to_choose_another() {
     drop(taken);
 }
 
-/// The README's first commands: the run command shows `--listen`, which `serve` accepts.
+/// `serve` is the default command: its flags work without it (`baxter-kinematics --listen ADDR`),
+/// after it, and from the environment, and each of the three serves on the address it names.
 #[test]
-fn the_readme_shows_how_to_choose_the_address() {
-    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
-    let first_block = readme.split("```sh").nth(1).and_then(|b| b.split("```").next()).unwrap();
-    assert!(first_block.contains("cargo run --release -- --listen"), "{first_block}");
-    let help = Command::new(BIN).args(["serve", "--help"]).output().unwrap();
-    assert!(String::from_utf8_lossy(&help.stdout).contains("--listen <LISTEN>"));
+fn serve_flags_work_at_the_top_level_after_serve_and_from_the_environment() {
+    for how in ["top level", "serve", "environment"] {
+        let addr = free_addr();
+        let mut cmd = Command::new(BIN);
+        match how {
+            "top level" => cmd.args(["--listen", &addr, "--max-batch", "7"]),
+            "serve" => cmd.args(["serve", "--listen", &addr, "--max-batch", "7"]),
+            _ => cmd.env("BAXTER_LISTEN", &addr).env("BAXTER_MAX_BATCH", "7"),
+        };
+        let mut child = cmd.stdout(Stdio::null()).stderr(Stdio::null()).spawn().unwrap();
+        let deadline = Instant::now() + Duration::from_secs(20);
+        while !healthy(&addr) {
+            if let Some(status) = child.try_wait().unwrap() {
+                panic!("{how}: the server exited with {status} instead of serving on {addr}");
+            }
+            assert!(Instant::now() < deadline, "{how}: the server did not come up on {addr}");
+            std::thread::sleep(Duration::from_millis(50));
+        }
+        // The other flag took effect too: a batch of 8 is over the cap of 7.
+        let body = r#"{"configurations": [[0,0,0,0,0,0,0],[0,0,0,0,0,0,0],[0,0,0,0,0,0,0],[0,0,0,0,0,0,0],[0,0,0,0,0,0,0],[0,0,0,0,0,0,0],[0,0,0,0,0,0,0],[0,0,0,0,0,0,0]]}"#;
+        let answer = post(&addr, "/fk", body);
+        child.kill().unwrap();
+        child.wait().unwrap();
+        assert!(answer.starts_with("HTTP/1.1 422"), "{how}: {answer}");
+        assert!(answer.contains("at most 7 items"), "{how}: {answer}");
+    }
+    // A typo is still refused, naming the flag.
+    let out = Command::new(BIN).args(["--lisen", "127.0.0.1:1"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--lisen"));
+}
+
+/// One HTTP/1.1 POST on a plain TCP connection; the whole answer, head and body.
+fn post(addr: &str, path: &str, body: &str) -> String {
+    use std::io::{Read, Write};
+    let mut s = std::net::TcpStream::connect(addr).unwrap();
+    s.set_read_timeout(Some(Duration::from_secs(10))).unwrap();
+    write!(
+        s,
+        "POST {path} HTTP/1.1\r\nHost: {addr}\r\ncontent-type: application/json\r\ncontent-length: {}\r\nConnection: close\r\n\r\n{body}",
+        body.len()
+    )
+    .unwrap();
+    let mut out = String::new();
+    s.read_to_string(&mut out).unwrap();
+    out
 }
