@@ -176,4 +176,11 @@ async fn bad_requests_are_422_naming_the_field() {
     }
     let (status, body) = app.post(&path("middle"), &json!({"pose_stamp": [ok]})).await;
     assert_problem(status, &body, 404, None);
+    let detail = body["detail"].as_str().unwrap();
+    assert!(detail.contains("there is no limb \"middle\"; the limb is \"left\" or \"right\""), "{detail}");
+    // A capitalised limb is told to write it in lower case.
+    let (status, body) = app.post(&path("Left"), &json!({"pose_stamp": [ok]})).await;
+    assert_problem(status, &body, 404, None);
+    let detail = body["detail"].as_str().unwrap();
+    assert!(detail.contains("the limb is written in lower case: \"left\""), "{detail}");
 }

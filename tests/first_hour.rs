@@ -157,7 +157,7 @@ async fn an_unknown_route_lists_the_endpoints() {
         let (status, v) = app.get(path).await;
         assert_eq!(status, 404, "{v}");
         let d = v["detail"].as_str().unwrap();
-        for e in ["POST /fk", "POST /ik", "POST /simulate", "GET /robot", "/docs"] {
+        for e in ["GET / (the viewer)", "POST /fk", "POST /ik", "POST /simulate", "GET /robot", "/docs"] {
             assert!(d.contains(e), "{path}: {e} missing from {d}");
         }
     }
@@ -185,4 +185,118 @@ async fn pictures_default_to_print_resolution_and_draw_the_acceleration_cap_as_a
     let svg = res.text().await.unwrap();
     assert!(svg.contains("s0 acceleration (cap ±4 rad/s²)"), "the default cap is not named as one");
     assert!(svg.contains("caps ±4 off scale"), "far caps are not named as caps");
+}
+
+#[tokio::test]
+async fn an_unknown_field_is_told_the_nearest_name_and_the_fields_there() {
+    let app = spawn_app().await;
+    let (status, v) = app.post("/fk", &json!({"joint": [0, 0, 0, 0, 0, 0, 0]})).await;
+    assert_problem(status, &v, 422, Some("/joint"));
+    let d = detail_at(&v, "/joint");
+    assert!(d.starts_with("unknown field `joint`: did you mean `joints`? The fields here are "), "{d}");
+    for field in ["`arm`", "`frame`", "`angle_unit`", "`joints`", "`configurations`", "`links`"] {
+        assert!(d.contains(field), "{field} missing from {d}");
+    }
+    // Inside a nested object, with serde's own list replaced by the same words.
+    let target =
+        json!({"positon": {"x": 0.7, "y": 0.4, "z": 0.2}, "rpy": {"roll": 3.14, "pitch": 0, "yaw": 0}});
+    let (status, v) = app.post("/ik", &json!({"target": target})).await;
+    assert_problem(status, &v, 422, Some("/target/positon"));
+    let d = detail_at(&v, "/target/positon");
+    assert!(d.starts_with("unknown field `positon`: did you mean `position`?"), "{d}");
+    // In a batch item, and over the WebSocket stream's operations alike (the same reader).
+    let (status, v) = app
+        .post("/velocity", &json!({"configurations": [{"joints": [0, 0, 0, 0, 0, 0, 0], "jointVelocities": [0, 0, 0, 0, 0, 0, 0]}]}))
+        .await;
+    assert_problem(status, &v, 422, Some("/configurations/0/jointVelocities"));
+    assert!(
+        detail_at(&v, "/configurations/0/jointVelocities").contains("did you mean `joint_velocities`?"),
+        "{v}"
+    );
+    // A name near nothing gets the list alone.
+    let (status, v) = app.post("/jacobian", &json!({"joints": [0, 0, 0, 0, 0, 0, 0], "zzz": 1})).await;
+    assert_problem(status, &v, 422, Some("/zzz"));
+    let d = detail_at(&v, "/zzz");
+    assert!(d.starts_with("unknown field `zzz`; the fields here are ") && !d.contains("did you mean"), "{d}");
+}
+
+#[tokio::test]
+async fn the_other_arm_s_joint_names_are_one_error_and_no_joint_is_said_missing_twice() {
+    let app = spawn_app().await;
+    let right: serde_json::Map<String, Value> = ["s0", "s1", "e0", "e1", "w0", "w1", "w2"]
+        .iter()
+        .map(|j| (format!("right_{j}"), json!(0.1)))
+        .collect();
+    let (status, v) = app.post("/fk", &json!({"arm": "left", "joints": right})).await;
+    assert_problem(status, &v, 422, Some("/joints"));
+    assert_eq!(v["errors"].as_array().unwrap().len(), 1, "{v}");
+    let d = detail_at(&v, "/joints");
+    assert!(d.contains("these are the right arm's joints") && d.contains("set \"arm\": \"right\""), "{d}");
+    // One joint of the other arm among this arm's: that joint's error alone, not also "missing".
+    let mixed = json!({"s0": 0, "s1": 0, "e0": 0, "e1": 0.5, "w0": 0, "w1": 0, "right_w2": 0});
+    let (status, v) = app.post("/fk", &json!({"arm": "left", "joints": mixed})).await;
+    assert_problem(status, &v, 422, Some("/joints/right_w2"));
+    let errors = v["errors"].as_array().unwrap();
+    assert_eq!(errors.len(), 1, "{v}");
+    assert!(errors[0]["detail"].as_str().unwrap().contains("belongs to the right arm"), "{v}");
+}
+
+#[tokio::test]
+async fn a_target_out_of_reach_says_so_and_by_how_much() {
+    let app = spawn_app().await;
+    let rpy = json!({"roll": 0, "pitch": 0, "yaw": 0});
+    let (status, v) =
+        app.post("/ik", &json!({"target": {"position": {"x": 2.0, "y": 0, "z": 0}, "rpy": rpy}})).await;
+    assert_eq!(status, 200, "{v}");
+    assert_eq!(v["status"], "no_solution", "{v}");
+    assert_eq!(v["reason"], "out_of_reach", "{v}");
+    let d = v["detail"].as_str().unwrap();
+    assert!(d.contains("from the shoulder") && d.contains("farther than the hand can ever reach"), "{d}");
+    assert!(v["closest"].is_object(), "{v}");
+    // The numbers in the words: distance, reach and their difference agree.
+    let nums: Vec<f64> =
+        d.split(|c: char| !(c.is_ascii_digit() || c == '.')).filter_map(|s| s.parse().ok()).collect();
+    let (distance, reach, by) = (nums[0], nums[nums.len() - 2], nums[nums.len() - 1]);
+    assert!(distance > 1.5 && reach > 1.0 && reach < distance, "{d}");
+    assert!((distance - reach - by).abs() < 2e-3, "{d}");
+    // A reachable target has no such reason; a tool is said to be the one that cannot reach.
+    let (_, v) = app.post("/ik", &json!({"target": {"position": {"x": 0.7, "y": 0.4, "z": 0.2}, "rpy": {"roll": 3.14159, "pitch": 0, "yaw": 0}}})).await;
+    assert_eq!(v["status"], "solved", "{v}");
+    assert!(v.get("reason").is_none() && v.get("detail").is_none(), "{v}");
+    let tool = json!({"position": {"x": 0, "y": 0, "z": 0.1}, "rpy": rpy});
+    let (_, v) = app
+        .post("/ik", &json!({"tool": tool, "target": {"position": {"x": 0, "y": 0, "z": 3.0}, "rpy": rpy}}))
+        .await;
+    assert_eq!(v["reason"], "out_of_reach", "{v}");
+    assert!(v["detail"].as_str().unwrap().contains("the tool can ever reach"), "{v}");
+}
+
+#[tokio::test]
+async fn answers_print_no_negative_zero() {
+    let app = spawn_app().await;
+    let zero = [0.0; 7];
+    let client = reqwest::Client::new();
+    let bodies = [
+        ("/velocity", json!({"joints": zero, "joint_velocities": zero})),
+        ("/velocity", json!({"configurations": [{"joints": zero, "joint_velocities": zero}]})),
+        ("/fk", json!({"joints": zero, "links": true})),
+        ("/fk", json!({"configurations": [zero, [0.3, -0.5, 0.2, 1.1, -0.4, 0.9, 0.1]]})),
+        (
+            "/dynamics",
+            json!({"joints": zero, "joint_velocities": zero, "joint_accelerations": zero, "include": ["coriolis_matrix", "coriolis_torques"]}),
+        ),
+    ];
+    for (path, body) in bodies {
+        let text = client.post(app.url(path)).json(&body).send().await.unwrap().text().await.unwrap();
+        assert!(text.starts_with('{') && !text.contains("\"errors\""), "{path}: {text}");
+        assert!(
+            !text.contains("-0.0,") && !text.contains("-0.0}") && !text.contains("-0.0]"),
+            "{path}: {text}"
+        );
+    }
+    // The CSV of a trajectory that holds a joint at 0 the whole time.
+    let traj = json!({"format": "csv", "waypoints": [zero, [0.0, -0.5, 0.0, 1.0, 0.0, 0.5, 0.0]]});
+    let csv = client.post(app.url("/trajectory")).json(&traj).send().await.unwrap().text().await.unwrap();
+    assert!(csv.starts_with("time,"), "{csv}");
+    assert!(!csv.split([',', '\n']).any(|f| f == "-0"), "a -0 in the CSV");
 }

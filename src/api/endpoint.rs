@@ -19,8 +19,8 @@ pub const BLOCKING_BATCH: usize = 64;
 /// cheap ones (parsing, validation) run where the request arrived and the costly one
 /// ([`Endpoint::answer`], when [`Endpoint::heavy`]) on the blocking pool.
 pub trait Endpoint {
-    /// The request as serde reads it.
-    type Request: DeserializeOwned;
+    /// The request as serde reads it (its schema names the fields an unknown one is told of).
+    type Request: DeserializeOwned + utoipa::ToSchema;
     /// The request validated into domain values (SI units, checked limits, parsed poses).
     type Valid: Send + 'static;
 
@@ -71,7 +71,7 @@ pub enum Reply {
 impl Reply {
     /// `value` serialised as JSON.
     pub fn json<T: Serialize>(value: &T) -> Result<Reply, ApiError> {
-        serde_json::to_vec(value).map(Reply::Json).map_err(serialise_error)
+        crate::api::wire::json::to_vec(value).map(Reply::Json).map_err(serialise_error)
     }
 
     /// The body's bytes, in one piece.
@@ -113,9 +113,25 @@ pub fn serialise_error(e: serde_json::Error) -> ApiError {
     ApiError::internal()
 }
 
+/// [`Endpoint::parse`], with an unknown field told of the fields known there
+/// ([`crate::api::known_fields`]).
+fn parse<E: Endpoint>(body: &[u8], state: &AppState) -> Result<E::Request, ApiError> {
+    E::parse(body, state).map_err(crate::api::known_fields::explain::<E::Request>)
+}
+
+/// [`Endpoint::validate`], likewise: values read during validation (poses, obstacles) meet
+/// unknown fields there.
+fn validate<E: Endpoint>(
+    req: E::Request,
+    state: &AppState,
+    accept: Option<&str>,
+) -> Result<E::Valid, ApiError> {
+    E::validate(req, state, accept).map_err(crate::api::known_fields::explain::<E::Request>)
+}
+
 /// Runs `E` on a body already known to be a JSON object: parse, validate, answer.
 pub fn run<E: Endpoint>(state: &AppState, body: &[u8], accept: Option<&str>) -> Result<Reply, ApiError> {
-    let valid = E::validate(E::parse(body, state)?, state, accept)?;
+    let valid = validate::<E>(parse::<E>(body, state)?, state, accept)?;
     E::answer(valid)
 }
 
@@ -125,7 +141,7 @@ pub async fn post<E: Endpoint>(
     body: Bytes,
     accept: Option<&str>,
 ) -> Result<Response, ApiError> {
-    let valid = E::validate(E::parse(&body, &state)?, &state, accept)?;
+    let valid = validate::<E>(parse::<E>(&body, &state)?, &state, accept)?;
     drop(body);
     let reply =
         if E::heavy(&valid) { run_blocking(move || E::answer(valid)).await?? } else { E::answer(valid)? };

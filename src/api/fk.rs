@@ -235,7 +235,7 @@ impl Endpoint for Fk {
             }
             // `pose` follows `units` in the answer: reopen the object and append it.
             let mut out = Vec::with_capacity(per_result + 128);
-            serde_json::to_writer(&mut out, &head).map_err(serialise_error)?;
+            crate::api::wire::json::to_writer(&mut out, &head).map_err(serialise_error)?;
             out.pop();
             out.extend_from_slice(b",\"pose\":");
             json_out::write_pose(&mut out, &r.pose);
@@ -253,7 +253,7 @@ impl Endpoint for Fk {
         };
         let configs = &v.configs.items;
         // `results` is the last field of the answer: reopen the object and append it.
-        let mut out = serde_json::to_vec(&head).map_err(serialise_error)?;
+        let mut out = crate::api::wire::json::to_vec(&head).map_err(serialise_error)?;
         out.pop();
         out.extend_from_slice(b",\"results\":[");
         if configs.len() < BLOCKING_BATCH {
@@ -334,7 +334,7 @@ pub fn parse_fk_request(body: &[u8], max_batch: usize) -> Result<FkRequest, ApiE
 /// Appends one FK result as serde_json would write it (results with links go through serde_json).
 pub fn write_fk_result(out: &mut Vec<u8>, r: &FkResult) -> Result<(), serde_json::Error> {
     if r.links.is_some() {
-        return serde_json::to_writer(out, r);
+        return crate::api::wire::json::to_writer(out, r);
     }
     out.extend_from_slice(b"{\"pose\":");
     json_out::write_pose(out, &r.pose);

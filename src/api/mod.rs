@@ -54,6 +54,7 @@ pub mod fast_fk;
 pub mod fk;
 pub mod ik;
 pub mod jacobian;
+pub mod known_fields;
 pub mod metrics;
 pub mod motion_collisions;
 pub mod ops;
@@ -275,7 +276,8 @@ fn endpoint_list() -> &'static str {
     static LIST: std::sync::OnceLock<String> = std::sync::OnceLock::new();
     LIST.get_or_init(|| {
         let doc = openapi();
-        let mut out = Vec::new();
+        // The viewer's page is served beside the API, outside the document.
+        let mut out = vec!["GET / (the viewer)".to_string()];
         for (path, item) in &doc.paths.paths {
             for (method, op) in [("GET", &item.get), ("POST", &item.post)] {
                 if op.is_some() {

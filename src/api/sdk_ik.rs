@@ -213,12 +213,22 @@ async fn serve(state: AppState, limb: &str, body: &[u8]) -> Result<SolvePosition
         "left" => Side::Left,
         "right" => Side::Right,
         _ => {
-            return Err(ApiError::not_found(&format!(
-                "/ExternalTools/{limb}/PositionKinematicsNode/IKService"
-            )));
+            let mut e =
+                ApiError::not_found(&format!("/ExternalTools/{limb}/PositionKinematicsNode/IKService"));
+            let hint = match limb.to_ascii_lowercase().as_str() {
+                l @ ("left" | "right") => format!("; the limb is written in lower case: \"{l}\""),
+                _ => String::new(),
+            };
+            e.detail = format!(
+                "{}: there is no limb \"{limb}\"; the limb is \"left\" or \"right\" \
+                 (POST /ExternalTools/left/PositionKinematicsNode/IKService){hint}",
+                e.detail
+            );
+            return Err(e);
         }
     };
-    let req: SolvePositionIkRequest = parse_json(body)?;
+    let req: SolvePositionIkRequest =
+        parse_json(body).map_err(crate::api::known_fields::explain::<SolvePositionIkRequest>)?;
     let request = to_core(&req);
     let max = state.limits.max_batch;
     let plans = sdk::plan(state.robot.arm(side), &request, max).map_err(invalid)?;

@@ -83,9 +83,10 @@ pub fn csv<const N: usize>(
     }
     out.push('\n');
     for i in 0..times.len() {
-        let _ = write!(out, "{}", times[i]);
+        // `+ 0.0`: a negative zero is written as 0.
+        let _ = write!(out, "{}", times[i] + 0.0);
         for k in 0..N {
-            let _ = write!(out, ",{},{},{}", q[i][k], v[i][k], a[i][k]);
+            let _ = write!(out, ",{},{},{}", q[i][k] + 0.0, v[i][k] + 0.0, a[i][k] + 0.0);
         }
         out.push('\n');
     }

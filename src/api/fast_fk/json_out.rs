@@ -1,8 +1,8 @@
 //! Hand-written JSON output for the hot answers (batch poses), byte for byte what serde_json
 //! writes for the same structs, without its per-token overhead.
 //!
-//! Numbers are formatted with `zmij` exactly as serde_json formats `f64` (non-finite values are
-//! `null`); keys are fixed literals. Tests compare the output with serde_json's.
+//! Numbers are formatted with `zmij` exactly as [`crate::api::wire::json`] formats `f64` (non-finite
+//! values are `null`, no negative zero); keys are fixed literals. Tests compare the output with serde_json's.
 
 use crate::api::wire::PoseOut;
 
@@ -10,7 +10,8 @@ use crate::api::wire::PoseOut;
 #[inline]
 fn num(out: &mut Vec<u8>, buf: &mut zmij::Buffer, x: f64) {
     if x.is_finite() {
-        out.extend_from_slice(buf.format_finite(x).as_bytes());
+        // `-0.0 + 0.0` is `0.0`: no negative zero, as in `wire::json`.
+        out.extend_from_slice(buf.format_finite(x + 0.0).as_bytes());
     } else {
         out.extend_from_slice(b"null");
     }
@@ -101,11 +102,11 @@ mod tests {
             let p = pose(v);
             let mut ours = Vec::new();
             write_pose(&mut ours, &p);
-            assert_eq!(String::from_utf8(ours).unwrap(), serde_json::to_string(&p).unwrap());
+            assert_eq!(ours, crate::api::wire::json::to_vec(&p).unwrap());
         }
         let p = PoseOut::from_se3(&Se3::identity(), AngleUnit::Deg);
         let mut ours = Vec::new();
         write_pose(&mut ours, &p);
-        assert_eq!(ours, serde_json::to_vec(&p).unwrap());
+        assert_eq!(ours, crate::api::wire::json::to_vec(&p).unwrap());
     }
 }

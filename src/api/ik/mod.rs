@@ -203,9 +203,13 @@ pub struct IkResult {
     /// Geometric method: how many closed-form branches the target has and how many of them the
     /// joint limits dropped (those inside are the solutions, or the refine's seeds).
     pub branches: Option<BranchesOut>,
-    /// With `avoid_collisions` and no solution: `collision` when solutions were found but every
-    /// one collides.
+    /// Why there is no solution, where it is known: `out_of_reach` (the target is farther from
+    /// the shoulder than the arm can ever reach; `detail` says by how much), or, with
+    /// `avoid_collisions`, `collision` (solutions were found but every one collides).
     pub reason: Option<String>,
+    /// With `reason`: why, in words (for `out_of_reach`, the target's distance from the shoulder,
+    /// the arm's reach and the difference, in m).
+    pub detail: Option<String>,
     /// With `"reason": "collision"`: the pairs in contact of the first solution rejected.
     pub colliding: Option<Vec<super::collision::ContactOut>>,
     /// With `avoid_collisions`: converged solutions rejected because they collide.
@@ -420,28 +424,22 @@ impl Endpoint for Ik {
             let mut problem = t.problem;
             problem.x_base_target = *target;
             problem.deadline = (Instant::now() + t.budget).min(batch_deadline);
-            if let (Some(scene), Some((_, _, state, clearance))) = (&scene, &v.collision) {
-                return collision_free_result(
-                    scene,
-                    state,
-                    *clearance,
-                    t.side,
-                    chain,
-                    &arm.limits,
-                    &problem,
-                    &v,
-                );
-            }
-            let outcome = match t.method {
-                IkMethod::Numeric => numeric::solve(chain, &arm.limits, &problem),
-                IkMethod::Geometric => geometric::solve(&geometric_model, &problem, t.refine),
+            let mut result = if let (Some(scene), Some((_, _, state, clearance))) = (&scene, &v.collision) {
+                collision_free_result(scene, state, *clearance, t.side, chain, &arm.limits, &problem, &v)
+            } else {
+                let outcome = match t.method {
+                    IkMethod::Numeric => numeric::solve(chain, &arm.limits, &problem),
+                    IkMethod::Geometric => geometric::solve(&geometric_model, &problem, t.refine),
+                };
+                let mut result = ik_result(&outcome, &v.x_frame_base, v.unit);
+                if t.method == IkMethod::Geometric {
+                    let (found, inside) = geometric::branch_counts(&geometric_model, &problem);
+                    result.branches =
+                        Some(BranchesOut { found, within_limits: inside, dropped_by_limits: found - inside });
+                }
+                result
             };
-            let mut result = ik_result(&outcome, &v.x_frame_base, v.unit);
-            if t.method == IkMethod::Geometric {
-                let (found, inside) = geometric::branch_counts(&geometric_model, &problem);
-                result.branches =
-                    Some(BranchesOut { found, within_limits: inside, dropped_by_limits: found - inside });
-            }
+            explain_out_of_reach(&mut result, chain, &problem);
             result
         };
         let targets = &v.targets.items;
@@ -599,6 +597,25 @@ fn parse_fixed(
         errors.0.extend(limit_errors(arm, &parsed.values, &parsed.pointers, unit));
     }
     Some(parsed)
+}
+
+/// Without a solution, and with no other reason: `"reason": "out_of_reach"` and a `detail` in
+/// words when the target is farther from the shoulder than the arm can ever reach.
+fn explain_out_of_reach(result: &mut IkResult, chain: &crate::model::Chain, problem: &IkProblem) {
+    if result.status == IkStatusName::Solved || result.reason.is_some() {
+        return;
+    }
+    if let Some(r) = crate::kinematics::ik::out_of_reach(chain, problem) {
+        result.reason = Some("out_of_reach".into());
+        result.detail = Some(format!(
+            "the target is {:.3} m from the shoulder (the S0 joint), farther than the {} can ever \
+             reach ({:.3} m) by {:.3} m",
+            r.distance,
+            if problem.x_hand_tool.is_some() { "tool" } else { "hand" },
+            r.reach,
+            r.distance - r.reach
+        ));
+    }
 }
 
 /// The response shape of one outcome, poses in the frame whose inverse pose is `x_frame_base`.

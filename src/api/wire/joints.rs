@@ -390,11 +390,40 @@ pub fn parse_joint_values(
                 ));
                 return Err(errors);
             }
+            // The other arm's full names: one error for them all, and no joint said missing
+            // that was given under the other arm's name.
+            let other_side = match side {
+                Side::Left => Side::Right,
+                Side::Right => Side::Left,
+            };
+            let of_other_arm = |key: &str| {
+                key.strip_prefix(other_side.as_str())
+                    .and_then(|r| r.strip_prefix('_'))
+                    .and_then(|short| JOINT_NAMES.iter().position(|n| *n == short))
+            };
+            let given_as_other: Vec<usize> = map.keys().filter_map(|k| of_other_arm(k)).collect();
+            if !given_as_other.is_empty() && given_as_other.len() == map.len() {
+                let (o, s) = (other_side.as_str(), side.as_str());
+                errors.push(FieldError::new(
+                    pointer,
+                    format!(
+                        "these are the {o} arm's joints ({o}_s0 …), but the request is for the {s} arm: \
+                         set \"arm\": \"{o}\", or name the joints s0 … w2 (or {s}_s0 …)"
+                    ),
+                ));
+                return Err(errors);
+            }
             for (key, item) in map {
                 let p = join(pointer, key);
                 match joint_index(key, side) {
                     Ok(k) => put(k, item, p, key, &mut errors),
                     Err(msg) => errors.push(FieldError::new(&p, msg)),
+                }
+            }
+            if require_all {
+                for k in given_as_other {
+                    // Said once, under the name it was given by.
+                    pointers[k] = join(pointer, format!("{}_{}", other_side.as_str(), JOINT_NAMES[k]));
                 }
             }
         }
@@ -487,6 +516,7 @@ pub fn limit_errors(
 /// A number for messages: up to six decimals, no trailing zeros; a magnitude under 1e-6 or from
 /// 1e6 up in exponent form.
 pub fn fmt_num(x: f64) -> String {
+    let x = x + 0.0; // no "-0"
     // Very large or very small magnitudes in exponent form (1e300, not 301 digits).
     if x.is_finite() && x != 0.0 && !(1e-6..1e6).contains(&x.abs()) {
         return format!("{x:e}");

@@ -3,6 +3,7 @@
 //! | module | what lives there |
 //! |---|---|
 //! | [`joints`] | [`JointInput`], the one joint-vector input (array, names, JointState, both arms), the one limit check, the one duplicate-key walker |
+//! | [`json`] | how answers write JSON (no negative zero) |
 //! | [`objects`] | request structs read from JSON objects only (serde's derive also reads an array of the fields) |
 //! | [`options`] | [`CommonOptions`], the block of common options flattened into every request, validated once into [`Common`] |
 //! | [`envelope`] | [`Problems`] (one problem or a batch, with pointers) and [`Answer`] (head + one result or `results`) |
@@ -18,6 +19,7 @@
 pub mod envelope;
 pub mod format;
 pub mod joints;
+pub mod json;
 pub mod objects;
 pub mod options;
 pub mod pointer;

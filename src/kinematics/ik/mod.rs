@@ -277,3 +277,82 @@ mod tests {
         assert!((a - Vec3::new(1e-9, -2e-10, 3e-9)).norm() < 1e-17, "{a:?}");
     }
 }
+
+/// A target farther from the shoulder than the arm can ever reach.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OutOfReach {
+    /// The target's distance from the S0 joint's origin \[m\].
+    pub distance: f64,
+    /// The most the end-effector can be from it, whatever the joints \[m\] ([`max_reach`]).
+    pub reach: f64,
+}
+
+/// An upper bound on the end-effector's distance from the S0 joint's origin, whatever the joints
+/// \[m\]: the distances between consecutive joint origins (each fixed by the chain, since joint
+/// `k` turns about its own axis through its origin) and from W2's origin to the hand (or tool)
+/// point, added up. The bound is sound (the arm never reaches farther) but not tight: it takes
+/// every link as if stretched along one line.
+pub fn max_reach(chain: &Chain, x_hand_tool: Option<&Se3>) -> f64 {
+    let links: f64 = chain.x_parent_joint[1..].iter().map(|x| x.translation.norm()).sum();
+    let x_w2_ee = match x_hand_tool {
+        Some(tool) => chain.x_w2_hand * *tool,
+        None => chain.x_w2_hand,
+    };
+    links + x_w2_ee.translation.norm()
+}
+
+/// `Some` when the problem's target position is farther from the shoulder (the S0 joint's
+/// origin, which no joint moves) than [`max_reach`]: then no joint vector reaches it.
+pub fn out_of_reach(chain: &Chain, problem: &IkProblem) -> Option<OutOfReach> {
+    let shoulder_in_base = chain.x_parent_joint[0].translation;
+    let distance = (problem.x_base_target.translation - shoulder_in_base).norm();
+    let reach = max_reach(chain, problem.x_hand_tool.as_ref());
+    (distance > reach).then_some(OutOfReach { distance, reach })
+}
+
+#[cfg(test)]
+mod reach_tests {
+    use super::*;
+    use crate::kinematics::fk::{end_effector, hand_pose};
+    use crate::model::Robot;
+
+    #[test]
+    fn no_configuration_reaches_past_the_bound_and_the_bound_is_near_the_real_reach() {
+        let robot = Robot::embedded();
+        let arm = &robot.left;
+        let chain = &arm.urdf_chain;
+        let tool = Se3 { rotation: Mat3::identity(), translation: Vec3::new(0.0, 0.0, 0.2) };
+        let shoulder = chain.x_parent_joint[0].translation;
+        let mut farthest: f64 = 0.0;
+        let mut state = 7u64;
+        for _ in 0..20_000 {
+            let q: JointVector = std::array::from_fn(|k| {
+                state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                let u = (state >> 11) as f64 / (1u64 << 53) as f64;
+                arm.limits[k].lower + u * (arm.limits[k].upper - arm.limits[k].lower)
+            });
+            for t in [None, Some(&tool)] {
+                let d = (end_effector(hand_pose(chain, &q), t).translation - shoulder).norm();
+                assert!(d <= max_reach(chain, t) + 1e-12, "{d} > {}", max_reach(chain, t));
+                if t.is_none() {
+                    farthest = farthest.max(d);
+                }
+            }
+        }
+        let bound = max_reach(chain, None);
+        // Stretched out, the arm comes within a few centimetres of the bound.
+        assert!(bound - farthest < 0.1, "bound {bound}, farthest sampled {farthest}");
+    }
+
+    #[test]
+    fn a_target_two_metres_away_is_out_of_reach_and_a_near_one_is_not() {
+        let robot = Robot::embedded();
+        let chain = &robot.left.urdf_chain;
+        let deadline = Instant::now();
+        let far = Se3 { rotation: Mat3::identity(), translation: Vec3::new(2.0, 0.0, 0.0) };
+        let r = out_of_reach(chain, &IkProblem::new(&robot.left.limits, far, deadline)).unwrap();
+        assert!(r.distance > r.reach && r.reach > 1.0 && r.reach < 1.5, "{r:?}");
+        let near = Se3 { rotation: Mat3::identity(), translation: Vec3::new(0.7, 0.4, 0.2) };
+        assert_eq!(out_of_reach(chain, &IkProblem::new(&robot.left.limits, near, deadline)), None);
+    }
+}
