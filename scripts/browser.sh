@@ -3,7 +3,7 @@
 # selenium (PyPI) into a venv under target/, starts the release binary on loopback and runs
 # tests/browser/test_viewer.py against it (checks, performance numbers, a screenshot in
 # target/browser/viewer.png), then tests/browser/test_viewer_head_shapes.py (head_pan, the
-# collision-shape view). README_SCREENSHOT=docs/viewer.png also refreshes the README's
+# collision-shape view), then tests/browser/test_viewer_waiting.py (what a waiting page says). README_SCREENSHOT=docs/viewer.png also refreshes the README's
 # picture. GOALS=report prints a missed performance goal instead of failing (a busy host).
 # Exit status: non-zero if either test failed.
 set -euo pipefail
@@ -41,6 +41,8 @@ status=0
 "$VENV/bin/python" tests/browser/test_viewer.py "http://127.0.0.1:$PORT" "${args[@]}" || status=$?
 # The head (head_pan) and the collision-shape view; the slider's frame and readout latencies.
 "$VENV/bin/python" tests/browser/test_viewer_head_shapes.py "http://127.0.0.1:$PORT" || status=$?
+# A page that waits says what for: the model held back, WebGL off, virtual time.
+"$VENV/bin/python" tests/browser/test_viewer_waiting.py "http://127.0.0.1:$PORT" || status=$?
 if [ "$status" != 0 ]; then
   echo "browser: server log (last lines):" >&2
   tail -n 20 "$WORK/server.log" >&2 || true

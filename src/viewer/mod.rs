@@ -39,6 +39,7 @@ macro_rules! asset {
 /// Every file the viewer serves.
 static ASSETS: &[Asset] = &[
     asset!("index.html", "text/html; charset=utf-8"),
+    asset!("boot.js", JS),
     asset!("viewer.js", JS),
     asset!("viewer.css", "text/css; charset=utf-8"),
     asset!("three/three.module.min.js", JS),

@@ -285,7 +285,17 @@ const softwareGl = (() => {
 })();
 // Partial redraw (see drawFrame) keeps the last frame in the drawing buffer: only on software GL.
 const PARTIAL = softwareGl && !/[?&]partial=0/.test(location.search);
-const renderer = new THREE.WebGLRenderer({ canvas, antialias: !softwareGl, preserveDrawingBuffer: PARTIAL });
+// What the page waits for, said in the status line (boot.js, a classic script, keeps it current).
+const boot = window.baxterBoot || { waiting() {}, failed() {} };
+boot.waiting('WebGL (the 3D canvas)', 'WebGL may be turned off in this browser: enable hardware acceleration, or try another browser');
+let renderer;
+try {
+  renderer = new THREE.WebGLRenderer({ canvas, antialias: !softwareGl, preserveDrawingBuffer: PARTIAL });
+} catch (e) {
+  boot.failed();
+  setStatus(`WebGL is not available in this browser, so the robot cannot be drawn: ${e.message || e}`, true);
+  throw e;
+}
 renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
 renderer.setClearColor(0x2b2f36);
 const scene = new THREE.Scene();
@@ -1427,6 +1437,7 @@ async function start() {
   // The meshes load while the model and the API description arrive; they are used only for the
   // embedded robot (a --urdf robot is drawn from its collision shapes).
   const shapesOnly = /[?&]shapes=collision/.test(location.search);
+  boot.waiting('the model (GET /robot, GET /openapi.json, /viewer/robot/robot.json)', 'the server does not answer: is it still running? See its log');
   const manifest = http('GET', '/viewer/robot/robot.json');
   const meshes = shapesOnly ? null : loadMeshes(manifest);
   if (meshes) meshes.catch(() => {});
@@ -1447,7 +1458,10 @@ async function start() {
   // A browser cannot put the bearer token in a WebSocket upgrade's Authorization header, and the
   // server takes it only there: with a token the page stays on POST.
   if (token) S.features.ws = false;
-  if (S.features.ws) await stream.open().catch(() => { S.features.ws = false; });
+  if (S.features.ws) {
+    boot.waiting('the WebSocket stream (GET /ws)', 'a proxy may be holding the upgrade; the page goes on over HTTP when it fails');
+    await stream.open().catch(() => { S.features.ws = false; });
+  }
   buildPanel();
   wire();
   showWaypoints();
@@ -1462,9 +1476,13 @@ async function start() {
     $('collision-info').textContent = 'this server has no POST /collision';
   }
   const useMeshes = robot.source === 'embedded' && !shapesOnly;
-  if (useMeshes) await buildFromMeshes(meshes);
+  if (useMeshes) {
+    boot.waiting('the robot meshes (/viewer/robot/robot.glb)', 'the meshes are slow to arrive: is the connection to the server slow?');
+    await buildFromMeshes(meshes);
+  }
   placeHead();
   metrics.marks.meshes = performance.now();
+  boot.waiting('the first poses (POST /fk)', 'the server does not answer: is it still running? See its log');
   await Promise.all(ARMS.map(updateArm));
   metrics.marks.fk = performance.now();
   if (!useMeshes) {
@@ -1475,6 +1493,7 @@ async function start() {
     }
     buildFromShapes(first);
   }
+  boot.waiting('the first frame (WebGL drawing)', 'the browser is drawing slowly or not at all: a software renderer can take several seconds, a hidden tab draws nothing');
   requestAnimationFrame(loop);
   await settled();
   await nextFrame();
@@ -1490,6 +1509,7 @@ async function start() {
 }
 
 start().catch((e) => {
+  boot.failed();
   showError(e);
   if (e.status === 401) setStatus('this server wants a token: open /#token=YOUR_TOKEN', true);
 });
