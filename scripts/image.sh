@@ -11,9 +11,15 @@
 # are Docker's v2s2, which keep the HEALTHCHECK: `podman load -i FILE`, `docker load -i FILE`) and
 # target/image/inspect.json (`buildah inspect` of the image). Installs buildah (Debian) if
 # missing. Run as root (buildah's chroot isolation). Builds the release binary if it is missing.
+#
+# The sizes (the archive, the unpacked root filesystem, the binary) are checked against the line of
+# docs/deployment.md that states them (`The image is X MB as an archive and Y MB unpacked; the
+# binary is Z MB.`): more than 10 % off fails. `scripts/image.sh --update-docs` rewrites the line.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+UPDATE_DOCS=no
+[ "${1:-}" = "--update-docs" ] && UPDATE_DOCS=yes
 BIN=${BIN:-target/release/baxter-kinematics}
 OUT=${OUT:-target/image}
 NAME=baxter-kinematics
@@ -85,3 +91,28 @@ buildah inspect --type image "$TAG" >"$OUT/inspect.json"
 size=$(stat -c %s "$OUT/$NAME.oci.tar")
 echo "image: $TAG ($REVISION) -> $OUT/$NAME.oci.tar, $(awk -v s="$size" 'BEGIN {printf "%.1f MB", s / 1e6}')"
 echo "image: contents: $ENTRY, $(echo "$libs" | wc -w) shared libraries ($(echo $libs | tr ' ' ',')), /etc/passwd, /etc/group, /tmp"
+
+# The sizes, against what docs/deployment.md says.
+unpacked=$(du -sb --apparent-size "$ROOT" | cut -f1)
+binary=$(stat -c %s "$ROOT$ENTRY")
+python3 - docs/deployment.md "$size" "$unpacked" "$binary" "$UPDATE_DOCS" <<'PY'
+import re, sys
+path, sizes, update = sys.argv[1], [int(v) / 1e6 for v in sys.argv[2:5]], sys.argv[5] == "yes"
+pattern = re.compile(r"The image is ([0-9.]+) MB as an archive and ([0-9.]+) MB unpacked; the binary is ([0-9.]+) MB\.")
+line = "The image is %.1f MB as an archive and %.1f MB unpacked; the binary is %.1f MB." % tuple(sizes)
+print("image: " + line)
+text = open(path, encoding="utf-8").read()
+m = pattern.search(text)
+if update:
+    text = pattern.sub(line, text) if m else text
+    open(path, "w", encoding="utf-8").write(text)
+    sys.exit(0 if m else f"image: {path} has no line 'The image is ... MB ...' to update")
+if not m:
+    sys.exit(f"image: {path} does not state the image's sizes ('The image is X MB as an archive and ...')")
+said = [float(v) for v in m.groups()]
+off = [(what, s, a) for what, s, a in zip(("archive", "unpacked", "binary"), said, sizes) if abs(s - a) > 0.1 * a]
+if off:
+    sys.exit("image: %s says %s; the image built here is %s: run scripts/image.sh --update-docs"
+             % (path, ", ".join("%s %.1f MB" % (w, s) for w, s, _ in off), ", ".join("%s %.1f MB" % (w, a) for w, _, a in off)))
+print("image: docs/deployment.md states these sizes (within 10 %)")
+PY
