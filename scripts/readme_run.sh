@@ -117,7 +117,8 @@ while read -r block kind where; do
   else
     printf 'python3 %q\n' "$block.run" >>"$script"
   fi
-  printf '\necho "-- ok: %s"\n' "$where" >>"$script"
+  # A newline first: an answer printed without one would hide the mark.
+  printf '\necho; echo "-- ok: %s"\n' "$where" >>"$script"
 done <"$WORK/blocks.txt"
 
 passed=0
@@ -130,6 +131,6 @@ for file in "${order[@]}"; do
     echo "readme: $passed passed, 1 failed"
     exit 1
   fi
-  passed=$((passed + $(grep -c '^-- ok: ' "$script.log")))
+  passed=$((passed + $(grep -c '^-- ok: ' "$script.log" || true)))
 done
 echo "readme: $passed passed, 0 failed"
