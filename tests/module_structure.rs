@@ -1,10 +1,11 @@
-//! The crate's module structure: no two modules of `src/` import each other.
+//! The crate's module structure: no circle of imports between the modules of `src/`, of any
+//! length (`a → b → a`, `a → b → c → a`, ...).
 //!
 //! Every `.rs` file under `src/` is a module (`a/b.rs` and `a/b/mod.rs` are `a::b`). A module
 //! uses another when its production code (above its `#[cfg(test)]`, comment lines left out)
 //! names it by a `crate::…` or `super::…` path. A module and the modules inside it are one
-//! unit (a parent and its children use each other by design); any other pair that uses each
-//! other both ways is a circle, and fails this test.
+//! unit (a parent and its children use each other by design); any other way of imports from a
+//! module back to itself is a circle, and fails this test.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
@@ -47,7 +48,7 @@ fn paths_after<'a>(code: &'a str, prefix: &'a str) -> impl Iterator<Item = Vec<&
 }
 
 #[test]
-fn no_two_modules_import_each_other() {
+fn no_circle_of_imports() {
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
     let mut paths = Vec::new();
     files(&src, &mut paths);
@@ -85,13 +86,123 @@ fn no_two_modules_import_each_other() {
         "the reader misses a known import (api::fk uses kinematics::fk): {:?}",
         uses.get("api::fk")
     );
-    let mut circles = Vec::new();
-    for (a, refs) in &uses {
-        for b in refs {
-            if *a < b.as_str() && uses.get(b.as_str()).is_some_and(|r| r.contains(*a)) {
-                circles.push(format!("{a} <-> {b}"));
+    let circles = circles(&uses);
+    assert!(circles.is_empty(), "modules that import each other, around a circle: {circles:#?}");
+}
+
+/// Every circle of imports (`a → b → … → a`, of any length), one per strongly connected group
+/// of modules, written as one path around it.
+fn circles(uses: &BTreeMap<&str, BTreeSet<String>>) -> Vec<String> {
+    // Tarjan's strongly connected components, iteration order fixed by the BTreeMaps.
+    struct Walk<'a> {
+        uses: &'a BTreeMap<&'a str, BTreeSet<String>>,
+        index: BTreeMap<&'a str, usize>,
+        low: BTreeMap<&'a str, usize>,
+        stack: Vec<&'a str>,
+        on_stack: BTreeSet<&'a str>,
+        groups: Vec<Vec<&'a str>>,
+    }
+    impl<'a> Walk<'a> {
+        fn visit(&mut self, v: &'a str) {
+            let n = self.index.len();
+            self.index.insert(v, n);
+            self.low.insert(v, n);
+            self.stack.push(v);
+            self.on_stack.insert(v);
+            let uses = self.uses;
+            for w in uses.get(v).into_iter().flatten() {
+                let Some((w, _)) = uses.get_key_value(w.as_str()) else { continue };
+                if !self.index.contains_key(w) {
+                    self.visit(w);
+                    let lw = self.low[w];
+                    let lv = self.low.get_mut(v).unwrap();
+                    *lv = (*lv).min(lw);
+                } else if self.on_stack.contains(w) {
+                    let iw = self.index[w];
+                    let lv = self.low.get_mut(v).unwrap();
+                    *lv = (*lv).min(iw);
+                }
+            }
+            if self.low[v] == self.index[v] {
+                let mut group = Vec::new();
+                while let Some(w) = self.stack.pop() {
+                    self.on_stack.remove(w);
+                    group.push(w);
+                    if w == v {
+                        break;
+                    }
+                }
+                if group.len() > 1 {
+                    self.groups.push(group);
+                }
             }
         }
     }
-    assert!(circles.is_empty(), "modules that import each other: {circles:#?}");
+    let mut walk = Walk {
+        uses,
+        index: BTreeMap::new(),
+        low: BTreeMap::new(),
+        stack: Vec::new(),
+        on_stack: BTreeSet::new(),
+        groups: Vec::new(),
+    };
+    for v in uses.keys() {
+        if !walk.index.contains_key(v) {
+            walk.visit(v);
+        }
+    }
+    // One circle through each group: a shortest way back to its first module (breadth first).
+    walk.groups
+        .iter()
+        .map(|group| {
+            let inside: BTreeSet<&str> = group.iter().copied().collect();
+            let start = *inside.iter().next().unwrap();
+            let mut came_from: BTreeMap<&str, &str> = BTreeMap::new();
+            let mut queue = std::collections::VecDeque::from([start]);
+            let mut back = None;
+            while let Some(v) = queue.pop_front() {
+                for w in uses[v].iter().map(String::as_str).filter(|w| inside.contains(w)) {
+                    if w == start {
+                        back = Some(v);
+                        break;
+                    }
+                    if !came_from.contains_key(w) {
+                        came_from.insert(w, v);
+                        queue.push_back(w);
+                    }
+                }
+                if back.is_some() {
+                    break;
+                }
+            }
+            let mut path = vec![start];
+            let mut v = back.unwrap_or(start);
+            let mut tail = Vec::new();
+            while v != start {
+                tail.push(v);
+                v = came_from[v];
+            }
+            path.extend(tail.into_iter().rev());
+            path.push(start);
+            format!("{} (a group of {})", path.join(" → "), group.len())
+        })
+        .collect()
+}
+
+#[test]
+fn the_circle_finder_finds_circles_of_any_length_and_nothing_else() {
+    let graph = |edges: &[(&'static str, &'static str)]| {
+        let mut uses: BTreeMap<&str, BTreeSet<String>> = BTreeMap::new();
+        for (a, b) in edges {
+            uses.entry(a).or_default().insert(b.to_string());
+            uses.entry(b).or_default();
+        }
+        uses
+    };
+    assert!(circles(&graph(&[("a", "b"), ("b", "c"), ("a", "c")])).is_empty());
+    assert_eq!(circles(&graph(&[("a", "b"), ("b", "a")])), vec!["a → b → a (a group of 2)"]);
+    assert_eq!(
+        circles(&graph(&[("a", "b"), ("b", "c"), ("c", "a"), ("c", "d")])),
+        vec!["a → b → c → a (a group of 3)"]
+    );
 }

@@ -12,12 +12,12 @@ use axum::extract::{FromRequest, Request};
 use axum::http::header;
 use serde::de::DeserializeOwned;
 
-use super::collision::WorldOptions;
 use super::error::{ApiError, FieldError};
 use super::wire::joints::{NoDuplicateKeys, json_kind};
 use super::wire::options::locate_error;
 use super::wire::pointer::from_path;
 use super::wire::words::{serde_detail, strip_position_str};
+use super::wire::world::WorldOptions;
 
 /// Whether a `Content-Type` value is JSON (`application/json` or any `application/*+json`).
 pub fn is_json_content_type(value: &str) -> bool {

@@ -9,8 +9,8 @@ use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
 use super::AppState;
-use super::collision::{WorldInput, WorldOptions};
 use super::error::{ApiError, Errors};
+use super::wire::world::{WorldInput, WorldOptions};
 use super::wire::{AngleUnit, JointInput};
 use crate::collision::CollisionModel;
 use crate::collision::query::{Party, RobotState, Scene, Scratch};
@@ -192,7 +192,7 @@ fn needs_speed_bound(joint_speed: &[f64]) -> Result<(), ApiError> {
 pub const CHECK_BUDGET: std::time::Duration = std::time::Duration::from_secs(10);
 
 impl MotionCollisions {
-    fn scene(&self) -> Scene<'_> {
+    fn scene(&self) -> Result<Scene<'_>, ApiError> {
         self.world.scene(&self.model)
     }
 
@@ -240,11 +240,11 @@ impl MotionCollisions {
         &self,
         with_segments: bool,
         check: impl FnOnce(&MotionScene<'_, '_>, &mut Scratch) -> MotionReport,
-    ) -> CollisionAnswer {
-        let scene = self.scene();
+    ) -> Result<CollisionAnswer, ApiError> {
+        let scene = self.scene()?;
         let motion = self.motion(&scene);
         let report = check(&motion, &mut Scratch::new(&self.model));
-        self.answer(&scene, &report, with_segments)
+        Ok(self.answer(&scene, &report, with_segments))
     }
 
     /// Checks `q_at(t)`, `t ∈ [0, duration]` \[s\], whose joint speeds stay within
@@ -260,7 +260,7 @@ impl MotionCollisions {
         needs_speed_bound(joint_speed)?;
         self.unless_rejected(self.run(true, |motion, scratch| {
             motion.check(scratch, duration, joint_speed, q_at, segment_at, self.reject)
-        }))
+        })?)
     }
 
     /// Both arms' motion `q_at(t)` (left s0…w2, then right), `t ∈ [0, duration]` \[s\], whose
@@ -288,11 +288,11 @@ impl MotionCollisions {
         self.unless_rejected(self.run(true, |motion, scratch| {
             let point_speed = motion.bounds.point_speed(&speed, 0.0);
             motion.check_states(scratch, duration, point_speed, state_at, segment_at, self.reject)
-        }))
+        })?)
     }
 
     /// Checks the motion through samples `q` at `times` (joined by joint-space chords).
-    pub fn check_samples(&self, times: &[f64], q: &[JointVector]) -> CollisionAnswer {
+    pub fn check_samples(&self, times: &[f64], q: &[JointVector]) -> Result<CollisionAnswer, ApiError> {
         self.run(false, |motion, scratch| motion.check_samples(scratch, times, q))
     }
 
@@ -302,8 +302,8 @@ impl MotionCollisions {
         &self,
         start: &JointVector,
         plan: impl FnOnce(&mut dyn FnMut(&JointVector) -> bool) -> T,
-    ) -> (T, Option<ChordOutcome>) {
-        let scene = self.scene();
+    ) -> Result<(T, Option<ChordOutcome>), ApiError> {
+        let scene = self.scene()?;
         let motion = self.motion(&scene);
         let mut scratch = Scratch::new(&self.model);
         let mut chords = motion.chords(start);
@@ -321,7 +321,7 @@ impl MotionCollisions {
             }
             ChordStop::Budget => ChordOutcome::Cap,
         });
-        (out, outcome)
+        Ok((out, outcome))
     }
 
     /// The answer, or the 422 of `on_collision: reject` when the motion collides.

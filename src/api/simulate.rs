@@ -8,7 +8,6 @@ use serde_json::Value;
 use utoipa::ToSchema;
 
 use super::AppState;
-use super::collision::WorldOptions;
 use super::dynamics::{PayloadIn, dynamics_model};
 use super::endpoint::{Endpoint, Reply};
 use super::error::{ApiError, Errors};
@@ -18,6 +17,7 @@ use super::trajectory::{
     parse_per_joint, parse_plan, position_column, rate_column, resolve_and_plan, to_unit, torque_column,
 };
 use super::wire::format::{JSON_OR_PICTURE, choose};
+use super::wire::world::WorldOptions;
 use super::wire::{
     AngleUnit, ArmName, CommonOptions, FrameName, JointInput, JointsOut, OutputFormat, Quantity, Units, yes,
 };
@@ -572,7 +572,8 @@ impl Endpoint for SimulateOp {
             short: g.short().into_iter().map(|k| JOINT_NAMES[k].to_string()).collect(),
         });
         notes.push(S1_SPRINGS_NOTE.to_string());
-        let collision = job.collisions.as_ref().map(|c| c.check_samples(&rec.times, &rec.positions));
+        let collision =
+            job.collisions.as_ref().map(|c| c.check_samples(&rec.times, &rec.positions)).transpose()?;
         let (collisions, collision_free) = CollisionAnswer::fields(collision, &mut notes);
         let resp = SimulateResponse {
             arm: job.arm_name,

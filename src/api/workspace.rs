@@ -12,12 +12,12 @@ use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
 use super::AppState;
-use super::collision::{WorldInput, WorldOptions};
 use super::endpoint::{Endpoint, Reply};
 use super::error::{ApiError, Errors, FieldError};
 use super::wire::format::{JSON_OR_PICTURE, choose};
 use super::wire::joints::{joint_index, outside_limits};
 use super::wire::pointer::join as join_pointer;
+use super::wire::world::{WorldInput, WorldOptions};
 use super::wire::{
     AngleUnit, ArmName, Common, CommonOptions, FrameName, JointInput, ModelName, OutputFormat, Position,
     Quantity, Units,
@@ -508,7 +508,9 @@ fn run_job(job: Job) -> Result<WorkspaceAnswer, WorkspaceError> {
     let ws: Workspace = match &job.collision {
         None => sample_workspace(&job.spec)?,
         Some((collision, world, state)) => {
-            let scene = world.scene(collision);
+            let scene = world
+                .scene(collision)
+                .map_err(|_| WorkspaceError::Invalid("the collision scene could not be built"))?;
             let keep = crate::collision::free_sample_filter(&scene, *state, arm.into(), 0.0);
             sample_workspace_filtered(&job.spec, Some(&keep))?
         }

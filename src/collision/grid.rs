@@ -73,7 +73,7 @@ pub fn triangles_hash(trimesh: &TriMesh) -> u64 {
             bytes.extend_from_slice(&i.to_le_bytes());
         }
     }
-    super::mesh::fnv1a64(&bytes)
+    crate::math::hash::fnv1a64(&bytes)
 }
 
 /// The stored grids of the embedded Baxter meshes (torso, pedestal), made by

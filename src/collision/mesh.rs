@@ -35,15 +35,7 @@ pub struct Decomposition {
     pub hulls: Vec<Vec<[f64; 3]>>,
 }
 
-/// FNV-1a, 64 bits: the tag that ties a stored decomposition to the mesh bytes it came from.
-pub fn fnv1a64(bytes: &[u8]) -> u64 {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in bytes {
-        h ^= u64::from(*b);
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
-    }
-    h
-}
+pub use crate::math::hash::fnv1a64;
 
 /// Reads a mesh file's bytes; `name` (the file name) chooses the format by its extension. Every
 /// sub-mesh is merged; `scale` multiplies the coordinates (URDF `<mesh scale>`).

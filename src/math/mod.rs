@@ -8,6 +8,7 @@
 //! [`sincos`] is the sine/cosine kernel of joint angles under FK, the Jacobian and the dynamics;
 //! [`atan2_3`] the branch-free three-lane `atan2` under rpy.
 
+pub mod hash;
 pub mod sincos;
 
 use nalgebra::{Matrix3, Matrix4, Rotation3, UnitQuaternion, Vector3};

@@ -10,6 +10,7 @@
 //! so a browser revalidates and gets `304 Not Modified` when the binary has not changed. An
 //! unknown asset path has no route and falls through to the application's 404 problem+json.
 
+use crate::math::hash::fnv1a64;
 use std::sync::LazyLock;
 
 use axum::Router;
@@ -78,16 +79,6 @@ pub fn asset_paths() -> impl Iterator<Item = &'static str> {
 /// (which then sends the token on every API call). Any other `/viewer/...` path is not public.
 pub fn is_public(path: &str) -> bool {
     path == "/" || path.strip_prefix("/viewer/").is_some_and(|p| asset(p).is_some())
-}
-
-/// FNV-1a, 64 bits: a content hash for ETags (not a security measure).
-fn fnv1a64(bytes: &[u8]) -> u64 {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for &b in bytes {
-        h ^= u64::from(b);
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
-    }
-    h
 }
 
 /// Strong ETags of every asset, in `ASSETS` order, computed once.

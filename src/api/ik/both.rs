@@ -19,9 +19,10 @@ use super::{
     IkMethod, IkModeName, IkRequest, IkStatusName, MAX_BATCH_SECONDS, clearance, parse_fixed, search_settings,
 };
 use crate::api::AppState;
-use crate::api::collision::{ContactOut, WorldInput, contacts_at, head_pan_rad};
+use crate::api::collision::{ContactOut, contacts_at};
 use crate::api::endpoint::Reply;
 use crate::api::error::{ApiError, Errors, FieldError};
+use crate::api::wire::world::{WorldInput, head_pan_rad};
 use crate::api::wire::{
     AngleUnit, Answer, BothArmsName, Common, FrameName, Head, JointInput, JointsOut, ModelName, Names,
     PoseOrPerArm, PoseOrPerArmIn, PoseOut, PosePerArm, Problems, Units, parse_pose,
@@ -352,7 +353,7 @@ pub fn answer(v: IkBoth) -> Result<Reply, ApiError> {
             let out = crate::kinematics::dual::ik::solve(&kin, &problem, &AcceptAll).map_err(refused)?;
             return Ok(result(&out, &v.x_frame_base, v.unit));
         };
-        let scene = cs.world.scene(&cs.model);
+        let scene = cs.world.scene(&cs.model)?;
         let mut scratch = Scratch::new(&cs.model);
         let settings = DualSettings::default();
         let out = solve_dual_collision_free(

@@ -145,7 +145,7 @@ pub struct IkRequest {
     /// With `avoid_collisions`: the world as in `POST /collision` (`head_pan`, `obstacles`,
     /// `attached`: one arm only, `padding`).
     #[serde(flatten)]
-    pub world: super::collision::WorldOptions,
+    pub world: super::wire::world::WorldOptions,
 }
 
 /// One joint solution.
@@ -278,7 +278,8 @@ pub struct IkOne {
     template: IkTemplate,
     targets: Problems<Se3>,
     /// With `avoid_collisions`: the model, the world, the rest of the robot and the clearance.
-    collision: Option<(Arc<crate::collision::CollisionModel>, super::collision::WorldInput, RobotState, f64)>,
+    collision:
+        Option<(Arc<crate::collision::CollisionModel>, super::wire::world::WorldInput, RobotState, f64)>,
 }
 
 /// What every target's search shares.
@@ -418,7 +419,7 @@ impl Endpoint for Ik {
             limits: &arm.limits,
         };
         let batch_deadline = Instant::now() + Duration::from_secs_f64(MAX_BATCH_SECONDS);
-        let scene = v.collision.as_ref().map(|(model, world, _, _)| world.scene(model));
+        let scene = v.collision.as_ref().map(|(model, world, _, _)| world.scene(model)).transpose()?;
         let solve_one = |target: &Se3| -> IkResult {
             // Field by field: `..t.problem` here is an ICE (broken MIR) of rustc 1.95 in release builds.
             let mut problem = t.problem;
@@ -461,7 +462,7 @@ fn collision_options(
     unit: AngleUnit,
     check_limits: bool,
     errors: &mut Errors,
-) -> Option<(Arc<crate::collision::CollisionModel>, super::collision::WorldInput, RobotState, f64)> {
+) -> Option<(Arc<crate::collision::CollisionModel>, super::wire::world::WorldInput, RobotState, f64)> {
     if !req.avoid_collisions {
         let given = [("/clearance", req.clearance.is_some()), ("/other_arm", req.other_arm.is_some())];
         let given = given.into_iter().filter_map(|(p, g)| g.then_some(p)).chain(req.world.given());
@@ -479,13 +480,13 @@ fn collision_options(
 }
 
 /// The clearance \[m\] of collision-avoiding IK, one arm's or both arms' (default 0, at most
-/// [`super::collision::MAX_LENGTH`]).
+/// [`super::wire::world::MAX_LENGTH`]).
 fn clearance(clearance: Option<f64>, errors: &mut Errors) -> f64 {
     match clearance {
         None => 0.0,
-        Some(c) if c.is_finite() && (0.0..=super::collision::MAX_LENGTH).contains(&c) => c,
+        Some(c) if c.is_finite() && (0.0..=super::wire::world::MAX_LENGTH).contains(&c) => c,
         Some(_) => {
-            errors.push("/clearance", format!("must be between 0 and {} m", super::collision::MAX_LENGTH));
+            errors.push("/clearance", format!("must be between 0 and {} m", super::wire::world::MAX_LENGTH));
             0.0
         }
     }

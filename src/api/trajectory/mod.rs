@@ -23,7 +23,6 @@ use serde_json::Value;
 use utoipa::ToSchema;
 
 use super::AppState;
-use super::collision::WorldOptions;
 use super::dynamics::PayloadOrPerArmIn;
 use super::endpoint::{Endpoint, OneOrBoth, Reply};
 use super::error::{ApiError, Errors};
@@ -32,6 +31,7 @@ use super::motion_collisions::{CollisionOut, MotionCollisionOptions};
 pub use super::wire::format::OutputFormat;
 use super::wire::format::{JSON_PICTURE_OR_CSV, choose};
 use super::wire::joints::JointsOrBothArms;
+use super::wire::world::WorldOptions;
 use super::wire::{
     ArmName, CommonOptions, FrameName, JointInput, JointVectorSchema, JointsOut, ModelName, PoseIn, PoseOut,
     Takes, Units,

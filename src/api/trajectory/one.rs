@@ -475,7 +475,7 @@ fn plan_job(job: &TrajectoryJob) -> Result<(Timed, Option<ChordOutcome>), ApiErr
             deadline: Instant::now() + CARTESIAN_BUDGET,
         };
         let (planned, stop) = match &job.collisions {
-            Some(c) => c.with_chords(&cj.start, |hook| cartesian::plan_cartesian(&spec, hook)),
+            Some(c) => c.with_chords(&cj.start, |hook| cartesian::plan_cartesian(&spec, hook))?,
             None => (cartesian::plan_cartesian(&spec, &mut |_| false), None),
         };
         return planned.map(|t| (Timed::Line(t), stop)).map_err(|e| match e {

@@ -13,6 +13,7 @@
 //! | [`schema`] | cross-field constraints added to the OpenAPI document (exactly one of, at most one of) |
 //! | [`units`] | the angle unit and the answers' `units` block |
 //! | [`words`] | serde's messages in JSON's words |
+//! | [`world`] | the world around the robot as requests give it (obstacles, attached objects, padding, allowed pairs, head pan), validated into a checkable scene |
 //!
 //! Nothing here imports an endpoint; every endpoint imports from here.
 
@@ -27,6 +28,7 @@ pub mod pose;
 pub mod schema;
 pub mod units;
 pub mod words;
+pub mod world;
 
 pub use envelope::{Answer, Head, Names, OneOrMany, Problems};
 pub use format::OutputFormat;

@@ -5,9 +5,9 @@ use crate::api::wire::objects::objects_only;
 use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
-use super::joints::fmt_num;
 use super::pointer::join;
 use super::units::AngleUnit;
+use super::words::fmt_num;
 use crate::api::error::{Errors, FieldError};
 use crate::math::{self, Mat3, Se3, Vec3};
 

@@ -63,3 +63,16 @@ pub fn json_words(s: &str) -> String {
     }
     out
 }
+
+/// A number for messages: up to six decimals, no trailing zeros; a magnitude under 1e-6 or from
+/// 1e6 up in exponent form.
+pub fn fmt_num(x: f64) -> String {
+    let x = x + 0.0; // no "-0"
+    // Very large or very small magnitudes in exponent form (1e300, not 301 digits).
+    if x.is_finite() && x != 0.0 && !(1e-6..1e6).contains(&x.abs()) {
+        return format!("{x:e}");
+    }
+    let s = format!("{x:.6}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    s.to_string()
+}
