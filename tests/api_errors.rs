@@ -223,3 +223,20 @@ async fn objects_given_as_arrays_of_their_fields_are_refused() {
     let (_, objects) = app.post("/ik", &json!({"target": objects, "seed": q})).await;
     assert_eq!(arrays["solutions"][0]["joints"], objects["solutions"][0]["joints"]);
 }
+
+/// A request refused for its envelope (neither one problem nor a batch) still hears of the option
+/// errors found before: every error at once, not one round trip each.
+#[tokio::test]
+async fn the_envelope_s_refusal_keeps_the_option_errors_found_before_it() {
+    let app = spawn_app().await;
+    let bad_tool =
+        json!({"position": {"x": 0, "y": 0, "z": 0}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 2}});
+    for path in ["/fk", "/jacobian", "/ik"] {
+        let (status, v) = app.post(path, &json!({"tool": bad_tool})).await;
+        assert_eq!(status, 422, "{path}: {v}");
+        let pointers: Vec<&str> =
+            v["errors"].as_array().unwrap().iter().map(|e| e["pointer"].as_str().unwrap()).collect();
+        assert!(pointers.iter().any(|p| p.starts_with("/tool")), "{path}: {v}");
+        assert!(pointers.contains(&""), "{path}: the envelope's refusal is missing: {v}");
+    }
+}

@@ -52,6 +52,22 @@ fn bodies(op: Op) -> Vec<Value> {
             json!({"configurations": [{"joints": q, "joint_velocities": q}]}),
             json!({"joints": q}),
         ],
+        Op::Workspace => vec![
+            json!({"samples": 2000, "seed": 3}),
+            json!({"samples": 2000, "seed": 3, "points": 5, "arm": "right"}),
+            json!({"samples": 0}),
+            json!({"samples": 2000, "format": "png"}),
+        ],
+        Op::Trajectory => vec![
+            json!({"waypoints": [q, [0, -0.5, 0, 1, 0, 0.5, 0]]}),
+            json!({"waypoints": [q, [0, -0.5, 0, 1, 0, 0.5, 0]], "profile": "time_optimal", "dt": 0.05}),
+            json!({"waypoints": [q]}),
+            json!({"waypoints": [q, [0, -0.5, 0, 1, 0, 0.5, 0]], "format": "csv"}),
+        ],
+        Op::Simulate => vec![
+            json!({"joints": q, "duration": 0.05, "dt": 0.001, "control": "gravity_compensation"}),
+            json!({"joints": q, "duration": -1}),
+        ],
         Op::Dynamics => vec![
             json!({"joints": q, "joint_velocities": q, "joint_accelerations": q, "include": ["mass_matrix"]}),
             json!({"configurations": [{"joints": q, "torques": [1, 2, 3, 4, 5, 6, 7]}]}),
@@ -68,7 +84,7 @@ async fn dispatch_answers_as_the_post_endpoints_do() {
     let state = AppState::new(Robot::embedded(), ServiceLimits { max_batch: 8, ..Default::default() });
     let router = app(state.clone());
     let mut statuses = std::collections::BTreeSet::new();
-    for op in Op::ALL {
+    for &op in Op::ALL {
         assert_eq!(Op::from_name(op.name()), Some(op));
         for body in bodies(op) {
             let bytes = serde_json::to_vec(&body).unwrap();
@@ -80,6 +96,18 @@ async fn dispatch_answers_as_the_post_endpoints_do() {
             let http_status = res.status();
             let http_body = axum::body::to_bytes(res.into_body(), usize::MAX).await.unwrap();
             let (status, answer) = dispatch(&state, op, &bytes);
+            if body.get("format").is_some_and(|f| f == "png" || f == "csv") {
+                // A picture or a table is POST's alone: a stream of JSON answers says so.
+                assert_eq!(http_status, 200, "{} {body}", op.name());
+                let problem: Value = serde_json::from_slice(&answer).unwrap();
+                assert_eq!(
+                    (status.as_u16(), &problem["errors"][0]["pointer"]),
+                    (422, &json!("/format")),
+                    "{problem}"
+                );
+                assert!(problem["detail"].as_str().unwrap().contains("answers here are JSON"), "{problem}");
+                continue;
+            }
             assert_eq!(status, http_status, "{} {body}", op.name());
             if op == Op::Ik {
                 // A search with a time budget may differ in its last digits; compare the shape.
@@ -113,11 +141,14 @@ async fn dispatch_answers_as_the_post_endpoints_do() {
 #[tokio::test]
 async fn both_arms_go_only_where_they_are_taken() {
     let state = AppState::new(Robot::embedded(), ServiceLimits::default());
-    for op in Op::ALL {
-        let body: &[u8] = if op == Op::Ik {
-            br#"{"arm": "both", "target": {"position": {"x": 0.6, "y": 0.4, "z": 0.1}, "rpy": {"roll": 0, "pitch": 0, "yaw": 0}}}"#
-        } else {
-            br#"{"arm": "both", "joints": [0, 0, 0, 0, 0, 0, 0]}"#
+    for &op in Op::ALL {
+        let body: &[u8] = match op {
+            Op::Ik => {
+                br#"{"arm": "both", "target": {"position": {"x": 0.6, "y": 0.4, "z": 0.1}, "rpy": {"roll": 0, "pitch": 0, "yaw": 0}}}"#
+            }
+            Op::Workspace => br#"{"arm": "both", "samples": 100}"#,
+            Op::Trajectory => br#"{"arm": "both", "waypoints": [[0, 0, 0, 0, 0, 0, 0], [0, 0, 0, 0.5, 0, 0, 0]]}"#,
+            _ => br#"{"arm": "both", "joints": [0, 0, 0, 0, 0, 0, 0]}"#,
         };
         let (status, problem) = dispatch_value(&state, op, body);
         assert_eq!(status.as_u16(), 422, "{problem}");
@@ -126,6 +157,7 @@ async fn both_arms_go_only_where_they_are_taken() {
         let pointer = match op {
             Op::Fk | Op::Collision => "/joints",
             Op::Ik => "/target",
+            Op::Trajectory => "/waypoints/0",
             _ => "/arm",
         };
         assert_eq!(problem["errors"][0]["pointer"], pointer, "{op:?}: {problem}");

@@ -200,7 +200,8 @@ impl Endpoint for CollisionOp {
         let mut errors = Errors::default();
         let c = req.common.validate(Self::TAKES, &mut errors);
         let problems =
-            Problems::select(req.joints, req.configurations, Names::JOINTS, state.limits.max_batch)?;
+            Problems::select(req.joints, req.configurations, Names::JOINTS, state.limits.max_batch)
+                .map_err(|e| errors.fail(e))?;
         let model = state.collision.clone();
         let (world, rest) =
             req.world.validate(state, None, &req.allowed_pairs, c.unit, c.check_limits, &mut errors);

@@ -463,7 +463,8 @@ impl Endpoint for DynamicsOp {
             (req.joint_velocities, req.joint_accelerations, req.torques);
         let single =
             req.joints.map(|joints| DynamicsItem { joints, joint_velocities, joint_accelerations, torques });
-        let problems = Problems::select(single, batch, Names::FIELDS, state.limits.max_batch)?;
+        let problems = Problems::select(single, batch, Names::FIELDS, state.limits.max_batch)
+            .map_err(|e| errors.fail(e))?;
         let problems = problems
             .validate(&mut errors, |p, raw| parse_problem(p, raw, arm, c.unit, c.check_limits, inc.any()));
 

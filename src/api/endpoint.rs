@@ -148,44 +148,9 @@ pub async fn post<E: Endpoint>(
     Ok(reply.into_response())
 }
 
-/// The compute operations [`crate::api::dispatch`] runs.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Op {
-    /// `POST /fk`.
-    Fk,
-    /// `POST /ik`.
-    Ik,
-    /// `POST /jacobian`.
-    Jacobian,
-    /// `POST /velocity`.
-    Velocity,
-    /// `POST /dynamics`.
-    Dynamics,
-    /// `POST /collision`.
-    Collision,
-}
-
-impl Op {
-    /// Every operation.
-    pub const ALL: [Op; 6] = [Op::Fk, Op::Ik, Op::Jacobian, Op::Velocity, Op::Dynamics, Op::Collision];
-
-    /// The operation's name (its path without the slash).
-    pub fn name(self) -> &'static str {
-        match self {
-            Op::Fk => "fk",
-            Op::Ik => "ik",
-            Op::Jacobian => "jacobian",
-            Op::Velocity => "velocity",
-            Op::Dynamics => "dynamics",
-            Op::Collision => "collision",
-        }
-    }
-
-    /// The operation named `name`, if any.
-    pub fn from_name(name: &str) -> Option<Op> {
-        Op::ALL.into_iter().find(|op| op.name() == name)
-    }
-}
+/// The compute operations [`crate::api::dispatch`] runs: every compute endpoint, generated with
+/// the routes from the one table in [`crate::api`].
+pub use crate::api::Op;
 
 /// Declares the POST handler of an [`Endpoint`] and its OpenAPI operation: the 200 answer, the
 /// body errors ([`crate::api::error::BodyErrors`]) and a 422 described by `invalid`. The handler

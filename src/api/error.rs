@@ -257,6 +257,18 @@ impl Errors {
         }
     }
 
+    /// `e` with the errors recorded so far before its own, when both are 422s of the request
+    /// (an early refusal, such as [`crate::api::wire::Problems::select`]'s, then keeps the option
+    /// errors already found); any other error as it is.
+    pub fn fail(&mut self, mut e: ApiError) -> ApiError {
+        if e.status != StatusCode::UNPROCESSABLE_ENTITY || self.0.is_empty() {
+            return e;
+        }
+        let mut all = std::mem::take(&mut self.0);
+        all.append(&mut e.errors);
+        ApiError::invalid(all)
+    }
+
     /// `Ok(())` when nothing was recorded, else the 422.
     pub fn finish(self) -> Result<(), ApiError> {
         if self.0.is_empty() { Ok(()) } else { Err(ApiError::invalid(self.0)) }

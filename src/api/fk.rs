@@ -177,7 +177,8 @@ impl Endpoint for Fk {
         let mut errors = Errors::default();
         let common = req.common.validate(Self::TAKES, &mut errors);
         let problems =
-            Problems::select(req.joints, req.configurations, Names::JOINTS, state.limits.max_batch)?;
+            Problems::select(req.joints, req.configurations, Names::JOINTS, state.limits.max_batch)
+                .map_err(|e| errors.fail(e))?;
         if common.both {
             let robot = &state.robot;
             let configs = problems.validate(&mut errors, |pointer, item| {

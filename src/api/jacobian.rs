@@ -59,7 +59,7 @@ pub struct JacobianRequest {
     #[serde(default)]
     pub singular_directions: bool,
     /// `near_singular` is set when the smallest singular value is below this (m/rad, default
-    /// 0.04; must be positive). A `tool` offset is at most 1000 m.
+    /// 0.04; must be positive).
     #[schema(example = 0.04)]
     pub near_singular_threshold: Option<f64>,
 }
@@ -171,7 +171,8 @@ impl Endpoint for JacobianOp {
         let mut errors = Errors::default();
         let common = req.common.validate(Self::TAKES, &mut errors);
         let problems =
-            Problems::select(req.joints, req.configurations, Names::JOINTS, state.limits.max_batch)?;
+            Problems::select(req.joints, req.configurations, Names::JOINTS, state.limits.max_batch)
+                .map_err(|e| errors.fail(e))?;
         let threshold = bounded_or_default(
             req.near_singular_threshold,
             NEAR_SINGULAR_THRESHOLD,

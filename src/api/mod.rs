@@ -34,16 +34,21 @@
 //! assert_eq!(status.as_u16(), 200); // `body`: the JSON answer, or the problem+json of the error
 //! ```
 //!
-//! `dispatch` is CPU-bound (a large batch, an IK search): call it from a blocking thread.
-//! Adding an operation: a variant of [`endpoint::Op`] and a line in [`dispatch`].
+//! `dispatch` is CPU-bound (a large batch, an IK search): call it from a blocking thread. Every
+//! compute endpoint is an [`Op`]: they come from one table (`compute_endpoints!` in this file).
 //!
 //! ## Adding an endpoint
 //!
-//! Copy `jacobian.rs`: a request struct with `#[serde(flatten)] common: CommonOptions` and its own
-//! fields, an answer `Answer<Head, Result>`, an `impl Endpoint` (validate with
-//! `CommonOptions::validate`, `Problems::select` and `JointInput::positions`; answer), and a
-//! handler `post::<E>(state, body, None).await` with its `#[utoipa::path]`; then a `.routes(...)`
-//! line in `routes()` and a row in `tests/bad_input.rs`.
+//! Copy `jacobian.rs`, the smallest whole endpoint:
+//! - a request struct with `#[serde(flatten)] common: CommonOptions` and its own fields, and an
+//!   answer `Answer<Head, Result>`;
+//! - an `impl Endpoint` (its `TAKES`; `validate` with `CommonOptions::validate`,
+//!   `Problems::select` and `JointInput::positions`, collecting every error in `Errors`; `answer`);
+//! - the handler and its OpenAPI operation, declared by `post_handler!` (no handler is written by
+//!   hand);
+//! - then one line in the `compute_endpoints!` table of this file (its name, its `Endpoint`, its
+//!   handler): that gives it its route, its `arm` values in the document, its [`Op`] and its
+//!   place in [`dispatch`] (so `/ws` serves it); and a row in `tests/bad_input.rs`.
 
 pub mod collision;
 pub mod dynamics;
@@ -174,19 +179,79 @@ impl AppState {
 )]
 struct ApiDoc;
 
+/// Every compute endpoint, once: its operation's name (the `/ws` op, and its path), its
+/// [`Endpoint`] and its POST handler (declared with `post_handler!` in its file). From this table
+/// come [`Op`], the routes, the document's `takes` list and [`dispatch`]: adding an endpoint is
+/// its own file and one line here, and every compute endpoint is reachable over `/ws`.
+macro_rules! compute_endpoints {
+    ($($(#[doc = $doc:literal])* $variant:ident $name:literal => $module:ident :: $op:ident, $handler:ident;)*) => {
+        /// A compute operation: what [`dispatch`] runs, and a `/ws` message's `op`.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+        pub enum Op {
+            $($(#[doc = $doc])* $variant,)*
+        }
+
+        impl Op {
+            /// Every operation, in the table's order.
+            pub const ALL: &'static [Op] = &[$(Op::$variant),*];
+
+            /// The operation's name (its path without the slash).
+            pub fn name(self) -> &'static str {
+                match self {
+                    $(Op::$variant => $name,)*
+                }
+            }
+
+            /// The operation named `name`, if any.
+            pub fn from_name(name: &str) -> Option<Op> {
+                Op::ALL.iter().copied().find(|op| op.name() == name)
+            }
+        }
+
+        /// The compute endpoints' routes, added to `router`.
+        fn compute_routes(router: OpenApiRouter<AppState>) -> OpenApiRouter<AppState> {
+            router $(.routes(routes!($module::$handler)))*
+        }
+
+        /// What each compute endpoint's request takes (for the document's `arm` values).
+        fn compute_takes() -> Vec<(std::borrow::Cow<'static, str>, Takes)> {
+            vec![$(takes::<$module::$op>()),*]
+        }
+
+        /// Runs `op` on `body` through its endpoint's stages.
+        fn run_op(state: &AppState, op: Op, body: &[u8]) -> Result<endpoint::Reply, ApiError> {
+            match op {
+                $(Op::$variant => endpoint::run::<$module::$op>(state, body, None),)*
+            }
+        }
+    };
+}
+
+compute_endpoints! {
+    /// `POST /fk`.
+    Fk "fk" => fk::Fk, fk;
+    /// `POST /ik`.
+    Ik "ik" => ik::Ik, ik;
+    /// `POST /jacobian`.
+    Jacobian "jacobian" => jacobian::JacobianOp, jacobian;
+    /// `POST /velocity`.
+    Velocity "velocity" => velocity::VelocityOp, velocity;
+    /// `POST /dynamics`.
+    Dynamics "dynamics" => dynamics::DynamicsOp, dynamics;
+    /// `POST /collision`.
+    Collision "collision" => collision::CollisionOp, collision;
+    /// `POST /workspace`.
+    Workspace "workspace" => workspace::WorkspaceOp, workspace;
+    /// `POST /trajectory`.
+    Trajectory "trajectory" => trajectory::TrajectoryOp, trajectory;
+    /// `POST /simulate`.
+    Simulate "simulate" => simulate::SimulateOp, simulate;
+}
+
 /// The routes and the OpenAPI document they generate.
 fn routes() -> (Router<AppState>, utoipa::openapi::OpenApi) {
-    let (router, mut doc) = OpenApiRouter::with_openapi(ApiDoc::openapi())
-        .routes(routes!(fk::fk))
-        .routes(routes!(jacobian::jacobian))
-        .routes(routes!(velocity::velocity))
-        .routes(routes!(ik::ik))
-        .routes(routes!(collision::collision))
-        .routes(routes!(dynamics::dynamics))
-        .routes(routes!(workspace::workspace))
+    let (router, mut doc) = compute_routes(OpenApiRouter::with_openapi(ApiDoc::openapi()))
         .routes(routes!(robot::robot))
-        .routes(routes!(trajectory::trajectory))
-        .routes(routes!(simulate::simulate))
         .routes(routes!(robot::healthz))
         .routes(routes!(robot::readyz))
         .routes(routes!(metrics::metrics))
@@ -197,20 +262,7 @@ fn routes() -> (Router<AppState>, utoipa::openapi::OpenApi) {
     let components = doc.components.get_or_insert_with(Default::default);
     wire::pose::document(components);
     wire::envelope::document(components);
-    wire::options::document(
-        components,
-        &[
-            takes::<fk::Fk>(),
-            takes::<collision::CollisionOp>(),
-            takes::<ik::Ik>(),
-            takes::<jacobian::JacobianOp>(),
-            takes::<velocity::VelocityOp>(),
-            takes::<dynamics::DynamicsOp>(),
-            takes::<workspace::WorkspaceOp>(),
-            takes::<trajectory::TrajectoryOp>(),
-            takes::<simulate::SimulateOp>(),
-        ],
-    );
+    wire::options::document(components, &compute_takes());
     ik::document(components);
     (router, doc)
 }
@@ -339,16 +391,20 @@ where
 /// compute, answer. Returns the HTTP status the request would have had and the answer's JSON
 /// bytes (the response, or the problem+json body of the error).
 pub fn dispatch(state: &AppState, op: endpoint::Op, body: &[u8]) -> (StatusCode, Vec<u8>) {
-    use endpoint::{Op, run};
-    let reply = extract::check_json_object(body).and_then(|()| match op {
-        Op::Fk => run::<fk::Fk>(state, body, None),
-        Op::Ik => run::<ik::Ik>(state, body, None),
-        Op::Jacobian => run::<jacobian::JacobianOp>(state, body, None),
-        Op::Velocity => run::<velocity::VelocityOp>(state, body, None),
-        Op::Dynamics => run::<dynamics::DynamicsOp>(state, body, None),
-        Op::Collision => run::<collision::CollisionOp>(state, body, None),
-    });
+    let reply = extract::check_json_object(body).and_then(|()| run_op(state, op, body));
     match reply {
+        Ok(endpoint::Reply::Media(media_type, _)) => {
+            // A picture or a CSV table has no place in a stream of JSON answers.
+            let e = ApiError::invalid_field(
+                "/format",
+                format!(
+                    "this answer would be {media_type}; answers here are JSON: leave out \"format\", or \
+                     POST /{} for it",
+                    op.name()
+                ),
+            );
+            (e.status, e.problem_bytes())
+        }
         Ok(r) => (StatusCode::OK, r.into_bytes()),
         Err(e) => (e.status, e.problem_bytes()),
     }

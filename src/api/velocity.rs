@@ -430,7 +430,8 @@ impl Endpoint for VelocityOp {
                 })
                 .collect()
         });
-        let problems = Problems::select(single, batch, Names::FIELDS, state.limits.max_batch)?;
+        let problems = Problems::select(single, batch, Names::FIELDS, state.limits.max_batch)
+            .map_err(|e| errors.fail(e))?;
         let damping = req.damping.unwrap_or_default();
         let threshold = bounded_or_default(
             damping.threshold,

@@ -1,7 +1,8 @@
 //! `GET /ws`: one WebSocket, many requests.
 //!
 //! Each text message is one request `{"id": any, "op": "fk" | "ik" | "jacobian" | "velocity" |
-//! "dynamics" | "collision", "body": {...}}`, `body` exactly the POST body of that endpoint; each is answered,
+//! "dynamics" | "collision" | "workspace" | "trajectory" | "simulate", "body": {...}}` (every
+//! [`crate::api::Op`]), `body` exactly the POST body of that endpoint; each is answered,
 //! in order, by one text message `{"id", "status", "body"}`: the request's `id` (verbatim; `null`
 //! when it could not be read), the HTTP status the POST would have had, and its answer or
 //! problem+json. The body runs through [`crate::api::dispatch`], the very path of the POST
@@ -59,9 +60,10 @@ const CLOSE_NORMAL: u16 = 1000;
     tag = "streaming",
     summary = "A WebSocket stream of compute requests.",
     description = "Upgrades to a WebSocket. Each text message is one request \
-`{\"id\": any, \"op\": \"fk\" | \"ik\" | \"jacobian\" | \"velocity\" | \"dynamics\" | \"collision\", \"body\": {...}}` with \
+`{\"id\": any, \"op\": \"fk\" | \"ik\" | \"jacobian\" | \"velocity\" | \"dynamics\" | \"collision\" | \"workspace\" | \"trajectory\" | \"simulate\", \"body\": {...}}` with \
 `body` the POST body of that endpoint; answers come in order as `{\"id\", \"status\", \"body\"}` (the \
-HTTP status and the answer or problem+json the POST would have had). An `ik` request without `seed` \
+HTTP status and the answer or problem+json the POST would have had; answers are JSON, so a `format` \
+asking for a picture or CSV is a 422 at `/format`). An `ik` request without `seed` \
 is seeded by the stream's previous solution for the same arm (its `closest` after a failure). A \
 malformed message is answered with its problem and the stream goes on. Bounded: message size, answers \
 held for one write, idle time, open streams (server flags `--ws-*`).",

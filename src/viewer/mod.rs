@@ -251,7 +251,13 @@ mod tests {
         let end = start + page[start..].find("</script>").unwrap();
         let want = format!("'sha256-{}'", base64(&sha256(&page.as_bytes()[start..end])));
         assert!(CONTENT_SECURITY_POLICY.contains(&want), "the CSP should name {want}");
-        assert_eq!(page.matches("<script").count(), 2, "one inline import map and one module script");
+        // The import map, the classic boot script and the module: the map is the only inline one.
+        assert_eq!(page.matches("<script").count(), 3, "the import map, boot.js and viewer.js");
+        assert_eq!(
+            page.matches("<script src=\"/viewer/").count()
+                + page.matches("<script type=\"module\" src=\"/viewer/").count(),
+            2
+        );
     }
 
     #[test]

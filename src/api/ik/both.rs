@@ -229,7 +229,8 @@ pub fn validate(
         }
         other => other,
     };
-    let problems = Problems::select(target, targets, Names::TARGETS, state.limits.max_batch)?;
+    let problems = Problems::select(target, targets, Names::TARGETS, state.limits.max_batch)
+        .map_err(|e| errors.fail(e))?;
     let with_relative = req.relative_pose.is_some();
     let targets = problems.validate(&mut errors, |p, t| {
         let pointer = p.get();

@@ -322,7 +322,8 @@ impl Endpoint for Ik {
         let (unit, check_limits) = (c.unit, c.check_limits);
         let arm = state.robot.arm(c.side());
         let problems =
-            Problems::select(req.target.take(), req.targets.take(), Names::TARGETS, state.limits.max_batch)?;
+            Problems::select(req.target.take(), req.targets.take(), Names::TARGETS, state.limits.max_batch)
+                .map_err(|e| errors.fail(e))?;
         let x_base_frame = arm.x_base_frame(c.frame.into());
         let targets = problems.validate(&mut errors, |p, pose| match pose.read(&p.get())? {
             PoseOrPerArm::One(pose) => {
