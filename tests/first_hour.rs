@@ -199,7 +199,7 @@ async fn an_unknown_field_is_told_the_nearest_name_and_the_fields_there() {
     }
     // Inside a nested object, with serde's own list replaced by the same words.
     let target =
-        json!({"positon": {"x": 0.7, "y": 0.4, "z": 0.2}, "rpy": {"roll": 3.14, "pitch": 0, "yaw": 0}});
+        json!({"positon": {"x": 0.7, "y": 0.4, "z": 0.2}, "rpy": {"roll": std::f64::consts::PI, "pitch": 0, "yaw": 0}});
     let (status, v) = app.post("/ik", &json!({"target": target})).await;
     assert_problem(status, &v, 422, Some("/target/positon"));
     let d = detail_at(&v, "/target/positon");
@@ -260,7 +260,7 @@ async fn a_target_out_of_reach_says_so_and_by_how_much() {
     assert!(distance > 1.5 && reach > 1.0 && reach < distance, "{d}");
     assert!((distance - reach - by).abs() < 2e-3, "{d}");
     // A reachable target has no such reason; a tool is said to be the one that cannot reach.
-    let (_, v) = app.post("/ik", &json!({"target": {"position": {"x": 0.7, "y": 0.4, "z": 0.2}, "rpy": {"roll": 3.14159, "pitch": 0, "yaw": 0}}})).await;
+    let (_, v) = app.post("/ik", &json!({"target": {"position": {"x": 0.7, "y": 0.4, "z": 0.2}, "rpy": {"roll": std::f64::consts::PI, "pitch": 0, "yaw": 0}}})).await;
     assert_eq!(v["status"], "solved", "{v}");
     assert!(v.get("reason").is_none() && v.get("detail").is_none(), "{v}");
     let tool = json!({"position": {"x": 0, "y": 0, "z": 0.1}, "rpy": rpy});

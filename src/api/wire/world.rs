@@ -397,7 +397,7 @@ mod tests {
         // checker disagreeing.
         let world =
             WorldInput { allowed: vec![("left_hand".into(), "no such thing".into())], ..Default::default() };
-        let e = world.scene(&model).err().expect("no scene without the request's world");
+        let Err(e) = world.scene(&model) else { panic!("no scene without the request's world") };
         assert_eq!(e.status.as_u16(), 500);
         let ok =
             WorldInput { allowed: vec![("left_wrist".into(), "right_wrist".into())], ..Default::default() };
