@@ -198,8 +198,7 @@ async fn an_unknown_field_is_told_the_nearest_name_and_the_fields_there() {
         assert!(d.contains(field), "{field} missing from {d}");
     }
     // Inside a nested object, with serde's own list replaced by the same words.
-    let target =
-        json!({"positon": {"x": 0.7, "y": 0.4, "z": 0.2}, "rpy": {"roll": std::f64::consts::PI, "pitch": 0, "yaw": 0}});
+    let target = json!({"positon": {"x": 0.7, "y": 0.4, "z": 0.2}, "rpy": {"roll": std::f64::consts::PI, "pitch": 0, "yaw": 0}});
     let (status, v) = app.post("/ik", &json!({"target": target})).await;
     assert_problem(status, &v, 422, Some("/target/positon"));
     let d = detail_at(&v, "/target/positon");
