@@ -91,7 +91,7 @@ impl WorldOptions {
     /// deserialise in a body that failed at its root, as [`locate_error`] does for the common
     /// options: a flattened block is read without its path.
     ///
-    /// [`locate_error`]: super::wire::options::locate_error
+    /// [`locate_error`]: crate::api::wire::options::locate_error
     pub fn locate_error(body: &serde_json::Value) -> Option<FieldError> {
         body.as_object()?.iter().find_map(|(key, v)| match key.as_str() {
             "head_pan" | "padding" => check::<Option<f64>>(key, v),
