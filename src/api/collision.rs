@@ -537,12 +537,13 @@ pub struct CollisionProblems {
 pub struct CollisionOp;
 
 /// The robot's state of both arms' joints `joints` at `pointer` (an arm not given is at its
-/// untucked pose, as are both with `{}`), the head at `head_pan` \[rad\].
+/// untucked pose, as are both with `{}`), the head at `head_pan` \[rad\]. The pointer is built
+/// only when an error needs it.
 fn arms_state(
     robot: &Robot,
     joints: &JointInput,
     head_pan: f64,
-    pointer: &str,
+    pointer: impl FnOnce() -> String,
     unit: AngleUnit,
     check: bool,
 ) -> Result<RobotState, Vec<FieldError>> {
@@ -584,7 +585,7 @@ impl Endpoint for CollisionOp {
             }
         };
         let states = problems.validate(&mut errors, |pointer, joints| {
-            arms_state(&state.robot, &joints, head_pan, &pointer.get(), c.unit, c.check_limits)
+            arms_state(&state.robot, &joints, head_pan, || pointer.get(), c.unit, c.check_limits)
         });
         if req.first_contact_only && req.distances {
             errors.push("/first_contact_only", "first_contact_only answers yes or no: not with distances");

@@ -161,9 +161,11 @@ fn wrong_type<T: DeserializeOwned>(bytes: &[u8], pointer: &str) -> Option<String
 ///
 /// Struct fields are checked by serde itself, but free-form values (a joint object held as a
 /// `serde_json::Value`) would silently keep the last of the repeated keys. Only bodies with more
-/// than one object are walked, so a batch of plain joint arrays costs one `memchr` scan.
+/// than one object are walked, so a batch of plain joint arrays costs one `memchr` scan; the
+/// walk tracks no path, and only a body that fails it is walked again to say where.
 pub fn reject_duplicate_keys(bytes: &[u8]) -> Result<(), ApiError> {
-    if memchr::memchr_iter(b'{', bytes).nth(1).is_none() {
+    if memchr::memchr_iter(b'{', bytes).nth(1).is_none() || serde_json::from_slice::<NoDuplicateKeys>(bytes).is_ok()
+    {
         return Ok(());
     }
     let mut de = serde_json::Deserializer::from_slice(bytes);

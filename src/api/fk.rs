@@ -181,7 +181,7 @@ impl Endpoint for Fk {
         if common.both {
             let robot = &state.robot;
             let configs = problems.validate(&mut errors, |pointer, item| {
-                item.both_positions(&pointer.get(), robot, common.unit, common.check_limits)
+                item.both_positions(|| pointer.get(), robot, common.unit, common.check_limits)
             });
             errors.finish()?;
             let (model, frame) = (common.model.into(), common.frame.into());

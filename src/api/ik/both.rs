@@ -272,7 +272,7 @@ pub fn validate(
     template.arm.left.x_hand_tool = c.tools[0];
     template.arm.right.x_hand_tool = c.tools[1];
     if let Some(v) = &req.seed {
-        if let Some(b) = errors.take(v.both_positions("/seed", robot, unit, check_limits)) {
+        if let Some(b) = errors.take(v.both_positions(|| "/seed".into(), robot, unit, check_limits)) {
             if let Some(q) = b.left {
                 template.arm.left.seed = q;
             }

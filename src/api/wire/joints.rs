@@ -33,6 +33,15 @@ pub const LIMIT_SLACK_RAD: f64 = 1e-9;
 pub enum JointInput {
     /// A plain array of seven numbers in chain order, in the request's angle unit.
     Array([f64; N_JOINTS]),
+    /// Both arms as `{"left": [7 numbers], "right": [7 numbers]}` (keys in that order, either
+    /// left out but not both), in the request's angle unit: a batch of both arms' configurations
+    /// allocates nothing per item.
+    Arms {
+        /// The left arm's seven numbers, if given.
+        left: Option<[f64; N_JOINTS]>,
+        /// The right arm's seven numbers, if given.
+        right: Option<[f64; N_JOINTS]>,
+    },
     /// Anything else (an object keyed by joint name, a JointState, both arms, a wrong length or
     /// type), checked by [`parse_joint_values`].
     Json(Value),
@@ -90,7 +99,16 @@ impl JointInput {
     /// array's numbers.
     pub fn to_value(&self) -> Cow<'_, Value> {
         match self {
-            JointInput::Array(a) => Cow::Owned(Value::Array(a.iter().map(|x| number(*x)).collect())),
+            JointInput::Array(a) => Cow::Owned(numbers(a)),
+            JointInput::Arms { left, right } => {
+                let mut map = Map::new();
+                for (key, q) in [("left", left), ("right", right)] {
+                    if let Some(q) = q {
+                        map.insert(key.to_string(), numbers(q));
+                    }
+                }
+                Cow::Owned(Value::Object(map))
+            }
             JointInput::Json(v) => Cow::Borrowed(v),
         }
     }
@@ -105,12 +123,10 @@ impl JointInput {
         unit: AngleUnit,
         check_limits: bool,
     ) -> Result<JointVector, Vec<FieldError>> {
-        if let JointInput::Array(a) = self {
-            let q: JointVector = std::array::from_fn(|k| unit.to_rad(a[k]));
-            let finite = q.iter().all(|x| x.is_finite());
-            if finite && (!check_limits || !(0..N_JOINTS).any(|k| outside_limits(arm, k, q[k]))) {
-                return Ok(q);
-            }
+        if let JointInput::Array(a) = self
+            && let Some(q) = plain_positions(a, arm, unit, check_limits)
+        {
+            return Ok(q);
         }
         // The rare path: the general parser gives the messages and pointers.
         parse_joint_positions(&self.to_value(), &pointer(), arm, unit, check_limits)
@@ -149,13 +165,25 @@ impl JointInput {
     /// Both arms' joint positions \[rad\] of an `"arm": "both"` request (14 numbers, `{"left",
     /// "right"}` or a JointState naming both arms' joints), checked against each arm's limits
     /// unless `check_limits` is false. An arm left out of the object forms is `None`.
+    /// The pointer is built only for the rare path (errors, or forms other than plain arrays).
     pub fn both_positions(
         &self,
-        pointer: &str,
+        pointer: impl FnOnce() -> String,
         robot: &Robot,
         unit: AngleUnit,
         check_limits: bool,
     ) -> Result<BothJoints, Vec<FieldError>> {
+        if let JointInput::Arms { left, right } = self {
+            let arm = |side: Side, q: &Option<[f64; N_JOINTS]>| match q {
+                None => Some(None),
+                Some(a) => plain_positions(a, robot.arm(side), unit, check_limits).map(Some),
+            };
+            if let (Some(left), Some(right)) = (arm(Side::Left, left), arm(Side::Right, right)) {
+                return Ok(BothJoints { left, right });
+            }
+        }
+        // The rare path: the general parser gives the messages and pointers.
+        let pointer = &*pointer();
         let value = self.to_value();
         let mut out = BothJoints::default();
         let mut errors = Vec::new();
@@ -212,6 +240,19 @@ impl JointInput {
 
 fn number(x: f64) -> Value {
     Number::from_f64(x).map(Value::Number).unwrap_or(Value::Null)
+}
+
+fn numbers(a: &[f64]) -> Value {
+    Value::Array(a.iter().map(|x| number(*x)).collect())
+}
+
+/// Seven numbers in `unit` as one arm's positions \[rad\], when all are finite and (with
+/// `check_limits`) within `arm`'s limits; `None` sends the caller to the general parser.
+#[inline]
+fn plain_positions(a: &[f64; N_JOINTS], arm: &Arm, unit: AngleUnit, check_limits: bool) -> Option<JointVector> {
+    let q: JointVector = std::array::from_fn(|k| unit.to_rad(a[k]));
+    let finite = q.iter().all(|x| x.is_finite());
+    (finite && (!check_limits || !(0..N_JOINTS).any(|k| outside_limits(arm, k, q[k])))).then_some(q)
 }
 
 fn describe(v: &Value) -> String {
@@ -538,8 +579,32 @@ impl<'de> Visitor<'de> for JointsVisitor {
         })
     }
 
-    fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<JointInput, A::Error> {
-        Strict::<true>.visit_map(map).map(|v| JointInput::Json(v.unwrap_or(Value::Null)))
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<JointInput, A::Error> {
+        // Both arms' plain arrays, `{"left": [...], "right": [...]}`, are kept as numbers; at the
+        // first entry of any other kind the object so far becomes JSON and the strict walk goes on.
+        let (mut left, mut right) = (None, None);
+        while let Some(Key(key)) = map.next_key::<Key<'de>>()? {
+            let is_left = match &*key {
+                "left" if left.is_none() && right.is_none() => true,
+                "right" if right.is_none() => false,
+                _ => return strict_rest(map, JointInput::Arms { left, right }, Some(key)).map(JointInput::Json),
+            };
+            match map.next_value::<JointInput>()? {
+                JointInput::Array(q) if is_left => left = Some(q),
+                JointInput::Array(q) => right = Some(q),
+                other => {
+                    let mut seen = JointInput::Arms { left, right }.to_value().into_owned();
+                    if let Value::Object(m) = &mut seen {
+                        m.insert(key.into_owned(), other.to_value().into_owned());
+                    }
+                    return strict_rest(map, JointInput::Json(seen), None).map(JointInput::Json);
+                }
+            }
+        }
+        Ok(match (left, right) {
+            (None, None) => JointInput::Json(Value::Object(Map::new())),
+            (left, right) => JointInput::Arms { left, right },
+        })
     }
 
     fn visit_bool<E: de::Error>(self, v: bool) -> Result<JointInput, E> {
@@ -606,6 +671,58 @@ impl<'de> Deserialize<'de> for NoDuplicateKeys {
 /// without it only checks ([`NoDuplicateKeys`]).
 struct Strict<const BUILD: bool>;
 
+/// The rest of a joint object read strictly into JSON: `read` holds the entries read so far
+/// (a [`JointInput::Arms`] or a JSON object), `pending` a key read whose value comes next.
+fn strict_rest<'de, A: MapAccess<'de>>(
+    mut map: A,
+    read: JointInput,
+    pending: Option<Cow<'de, str>>,
+) -> Result<Value, A::Error> {
+    let out = match read.to_value().into_owned() {
+        Value::Object(m) => m,
+        _ => Map::new(),
+    };
+    let keys = out.keys().map(|k| Cow::Owned(k.clone())).collect();
+    strict_entries::<A, true>(&mut map, keys, out, pending).map(Value::Object)
+}
+
+/// The strict walk of an object's entries from where it stands: `few` holds the keys read so
+/// far and `out` their values (when building), `pending` a key read whose value comes next. A
+/// key given twice is an error.
+fn strict_entries<'de, A: MapAccess<'de>, const BUILD: bool>(
+    map: &mut A,
+    mut few: Vec<Cow<'de, str>>,
+    mut out: Map<String, Value>,
+    mut pending: Option<Cow<'de, str>>,
+) -> Result<Map<String, Value>, A::Error> {
+    // A short list for the usual small objects, a set for large ones (no quadratic cost).
+    let mut many: std::collections::HashSet<Cow<'de, str>> = std::collections::HashSet::new();
+    loop {
+        let k = match pending.take() {
+            Some(k) => k,
+            None => match map.next_key::<Key<'de>>()? {
+                Some(Key(k)) => k,
+                None => return Ok(out),
+            },
+        };
+        let repeated = if many.is_empty() && few.len() < 16 {
+            let r = few.contains(&k);
+            few.push(k.clone());
+            r
+        } else {
+            many.extend(few.drain(..));
+            !many.insert(k.clone())
+        };
+        if repeated {
+            return Err(de::Error::custom(format_args!("the key \"{k}\" is given twice")));
+        }
+        let Walked(v) = map.next_value::<Walked<BUILD>>()?;
+        if let Some(v) = v {
+            out.insert(k.into_owned(), v);
+        }
+    }
+}
+
 /// A value of the walk: the built value, or nothing when not building.
 struct Walked<const BUILD: bool>(Option<Value>);
 
@@ -656,27 +773,7 @@ impl<'de, const BUILD: bool> Visitor<'de> for Strict<BUILD> {
     }
 
     fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Option<Value>, A::Error> {
-        // A short list for the usual small objects, a set for large ones (no quadratic cost).
-        let mut few: Vec<Cow<'de, str>> = Vec::new();
-        let mut many: std::collections::HashSet<Cow<'de, str>> = std::collections::HashSet::new();
-        let mut out = Map::new();
-        while let Some(Key(k)) = map.next_key::<Key<'de>>()? {
-            let repeated = if many.is_empty() && few.len() < 16 {
-                let r = few.contains(&k);
-                few.push(k.clone());
-                r
-            } else {
-                many.extend(few.drain(..));
-                !many.insert(k.clone())
-            };
-            if repeated {
-                return Err(de::Error::custom(format_args!("the key \"{k}\" is given twice")));
-            }
-            let Walked(v) = map.next_value::<Walked<BUILD>>()?;
-            if let Some(v) = v {
-                out.insert(k.into_owned(), v);
-            }
-        }
+        let out = strict_entries::<A, BUILD>(&mut map, Vec::new(), Map::new(), None)?;
         Ok(BUILD.then_some(Value::Object(out)))
     }
 
@@ -972,7 +1069,7 @@ mod tests {
         let mut fourteen = vec![0.0; 14];
         fourteen[3] = 1.0;
         fourteen[10] = 1.5;
-        let read = |v: Value| JointInput::Json(v).both_positions("/joints", &robot, AngleUnit::Rad, true);
+        let read = |v: Value| JointInput::Json(v).both_positions(|| "/joints".into(), &robot, AngleUnit::Rad, true);
         let a = read(json!(fourteen)).unwrap();
         assert_eq!(a.left.unwrap()[3], 1.0);
         assert_eq!(a.right.unwrap()[3], 1.5);
