@@ -314,3 +314,85 @@ async fn the_whole_robot_takes_arm_both_only_and_no_frame_model_or_tool() {
         "{answer}"
     );
 }
+
+/// A batch of both arms' configurations in every form: the plain `{"left", "right"}` arrays
+/// (read without building JSON) answer as the same configurations given one at a time, in any
+/// key order; a bad item is refused at its own pointer with the words of a single request, and
+/// a key given twice inside a configuration is refused.
+#[tokio::test]
+async fn a_batch_of_both_arms_reads_every_form_as_one_configuration_does() {
+    let app = spawn_app().await;
+    let left = [0.3, -0.55, 0.0, 0.75, 0.0, 1.26, 0.0];
+    let right = [-0.3, -0.55, 0.0, 0.75, 0.0, 1.26, 0.0];
+    let tucked_right = [1.0, -2.07, -3.0, 2.55, 0.0, 0.01, 0.0];
+    let configurations = [
+        json!({"left": left, "right": right}),
+        json!({"right": tucked_right}),
+        json!({"left": left}),
+        json!({"left": {"s0": 0.3, "s1": -0.55, "e0": 0, "e1": 0.75, "w0": 0, "w1": 1.26, "w2": 0}, "right": right}),
+        json!({}),
+    ];
+    for first_contact_only in [false, true] {
+        let (status, batch) = app
+            .post(
+                "/collision",
+                &json!({"configurations": configurations, "first_contact_only": first_contact_only}),
+            )
+            .await;
+        assert_eq!(status, 200, "{batch}");
+        let results = batch["results"].as_array().unwrap();
+        assert_eq!(results.len(), configurations.len());
+        for (c, result) in configurations.iter().zip(results) {
+            let (status, one) = app.post("/collision", &json!({"joints": c})).await;
+            assert_eq!(status, 200, "{one}");
+            assert_eq!(result["in_collision"], one["in_collision"], "{c}");
+        }
+        assert_eq!(results[0]["in_collision"], results[3]["in_collision"]);
+    }
+    // The right arm given before the left: the same answer.
+    let text = format!(r#"{{"configurations": [{{"right": {right:?}, "left": {left:?}}}]}}"#);
+    let reordered = post_text(&app, "/collision", text).await;
+    assert_eq!(reordered.status, 200, "{}", reordered.body);
+    let (_, one) = app.post("/collision", &json!({"joints": {"left": left, "right": right}})).await;
+    assert_eq!(reordered.body["results"][0]["in_collision"], one["in_collision"]);
+    // Bad items: each at its own pointer, as a single request says it.
+    let mut outside = right;
+    outside[3] = 9.0;
+    let bad = [
+        json!({"left": left, "right": right}),
+        json!({"left": left, "right": outside}),
+        json!({"left": left, "s0": 1}),
+        json!({"left": [0, 1], "right": right}),
+    ];
+    let (status, problem) = app.post("/collision", &json!({"configurations": bad})).await;
+    assert_problem(status, &problem, 422, Some("/configurations/1/right/3"));
+    let errors: Vec<(&str, &str)> = problem["errors"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|e| (e["pointer"].as_str().unwrap(), e["detail"].as_str().unwrap()))
+        .collect();
+    let pointers: Vec<&str> = errors.iter().map(|e| e.0).collect();
+    assert_eq!(pointers, ["/configurations/1/right/3", "/configurations/2/s0", "/configurations/3/left"], "{errors:?}");
+    assert!(errors[0].1.contains("outside the joint limits"), "{errors:?}");
+    assert!(errors[1].1.contains("keyed by arm"), "{errors:?}");
+    assert!(errors[2].1.contains("a joint vector has 7 values"), "{errors:?}");
+    for (i, (pointer, detail)) in errors.iter().enumerate() {
+        let c = &bad[i + 1];
+        let (status, single) = app.post("/collision", &json!({"joints": c})).await;
+        let at = pointer.replacen(&format!("/configurations/{}", i + 1), "/joints", 1);
+        assert_problem(status, &single, 422, Some(&at));
+        assert_eq!(single["errors"][0]["detail"].as_str().unwrap(), *detail, "{c}");
+    }
+    // A key given twice inside a configuration.
+    for twice in [
+        format!(r#"{{"configurations": [{{"left": {left:?}, "left": {left:?}}}]}}"#),
+        format!(r#"{{"configurations": [{{"left": {left:?}, "right": {right:?}, "right": {right:?}}}]}}"#),
+    ] {
+        let answer = post_text(&app, "/collision", twice.clone()).await;
+        assert_eq!(answer.status, 422, "{twice}: {}", answer.body);
+        let error = &answer.body["errors"][0];
+        assert!(error["pointer"].as_str().unwrap().starts_with("/configurations/0"), "{}", answer.body);
+        assert!(error["detail"].as_str().unwrap().contains("given twice"), "{}", answer.body);
+    }
+}

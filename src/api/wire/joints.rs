@@ -998,6 +998,87 @@ mod tests {
     }
 
     #[test]
+    fn both_arms_plain_arrays_stay_unboxed_and_read_as_their_json() {
+        let q = [0.0, -0.5, 0.0, 1.0, 0.0, 0.5, 0.0];
+        let r = [0.1, -0.4, 0.0, 1.2, 0.0, 0.6, 0.0];
+        let both = parse(&format!("{{\"left\": {q:?}, \"right\": {r:?}}}")).unwrap();
+        assert_eq!(both, JointInput::Arms { left: Some(q), right: Some(r) });
+        assert_eq!(*both.to_value(), json!({"left": q, "right": r}));
+        assert_eq!(parse(&format!("{{\"right\": {r:?}}}")).unwrap(), JointInput::Arms { left: None, right: Some(r) });
+        // `{}` stays an empty object (both arms untucked where the endpoint says so).
+        assert_eq!(parse("{}").unwrap(), JointInput::Json(json!({})));
+        // Any other form stays JSON, every entry as given and in order.
+        let forms = [
+            format!("{{\"right\": {r:?}, \"left\": {q:?}}}"),
+            format!("{{\"left\": {q:?}, \"s0\": 1}}"),
+            format!("{{\"s0\": 1, \"left\": {q:?}}}"),
+            format!("{{\"left\": {q:?}, \"right\": {{\"s0\": 1}}}}"),
+            format!("{{\"left\": [0, 1], \"right\": {r:?}}}"),
+            format!("{{\"left\": {{\"left\": {q:?}}}}}"),
+            "{\"left\": null}".to_string(),
+        ];
+        for form in forms {
+            let got = parse(&form).unwrap();
+            assert!(matches!(got, JointInput::Json(_)), "{form}: {got:?}");
+            let v: Value = serde_json::from_str(&form).unwrap();
+            let text = |v: &Value| serde_json::to_string(v).unwrap();
+            assert_eq!(text(&got.to_value()), text(&parse_value(&v)), "{form}");
+        }
+        for twice in [
+            format!("{{\"left\": {q:?}, \"left\": {q:?}}}"),
+            format!("{{\"left\": {q:?}, \"right\": {r:?}, \"right\": {r:?}}}"),
+            format!("{{\"right\": {r:?}, \"left\": {q:?}, \"right\": {r:?}}}"),
+            format!("{{\"left\": {q:?}, \"s0\": 1, \"left\": {q:?}}}"),
+        ] {
+            let e = parse(&twice).unwrap_err();
+            assert!(e.to_string().contains("given twice"), "{twice}: {e}");
+        }
+    }
+
+    /// A joint input's JSON as the general path reads it: floats for the numbers of arrays.
+    fn parse_value(v: &Value) -> Value {
+        match v {
+            Value::Object(m) => Value::Object(m.iter().map(|(k, v)| (k.clone(), parse_value(v))).collect()),
+            Value::Array(a) if a.iter().all(Value::is_number) => {
+                Value::Array(a.iter().map(|x| number(x.as_f64().unwrap())).collect())
+            }
+            other => other.clone(),
+        }
+    }
+
+    #[test]
+    fn both_arms_fast_and_general_paths_agree() {
+        let robot = Robot::embedded();
+        let read = |v: &JointInput, check| v.both_positions(|| "/joints".into(), &robot, AngleUnit::Rad, check);
+        let inside = [0.0, -0.5, 0.0, 1.0, 0.0, 0.5, 0.0];
+        let mut outside = inside;
+        outside[3] = 9.0;
+        let mut infinite = inside;
+        infinite[1] = f64::INFINITY;
+        for (left, right) in [
+            (Some(inside), Some(inside)),
+            (None, Some(inside)),
+            (Some(outside), Some(inside)),
+            (Some(inside), Some(outside)),
+            (Some(outside), None),
+            (Some(infinite), Some(outside)),
+        ] {
+            let fast = JointInput::Arms { left, right };
+            let general = JointInput::Json(fast.to_value().into_owned());
+            for check in [true, false] {
+                assert_eq!(read(&fast, check), read(&general, check), "{left:?} {right:?} {check}");
+            }
+        }
+        let e = read(&JointInput::Arms { left: Some(inside), right: Some(outside) }, true).unwrap_err();
+        assert_eq!(e[0].pointer, "/joints/right/3");
+        // One arm's reader refuses the both-arm form with its words.
+        let e = JointInput::Arms { left: Some(inside), right: None }
+            .positions(|| "/joints".into(), &robot.left, AngleUnit::Rad, true)
+            .unwrap_err();
+        assert!(e[0].detail.contains("only taken with \"arm\": \"both\""), "{e:?}");
+    }
+
+    #[test]
     fn numbers_in_messages_are_short() {
         assert_eq!(fmt_num(2.5), "2.5");
         assert_eq!(fmt_num(-0.05), "-0.05");
