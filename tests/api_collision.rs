@@ -373,7 +373,11 @@ async fn a_batch_of_both_arms_reads_every_form_as_one_configuration_does() {
         .map(|e| (e["pointer"].as_str().unwrap(), e["detail"].as_str().unwrap()))
         .collect();
     let pointers: Vec<&str> = errors.iter().map(|e| e.0).collect();
-    assert_eq!(pointers, ["/configurations/1/right/3", "/configurations/2/s0", "/configurations/3/left"], "{errors:?}");
+    assert_eq!(
+        pointers,
+        ["/configurations/1/right/3", "/configurations/2/s0", "/configurations/3/left"],
+        "{errors:?}"
+    );
     assert!(errors[0].1.contains("outside the joint limits"), "{errors:?}");
     assert!(errors[1].1.contains("keyed by arm"), "{errors:?}");
     assert!(errors[2].1.contains("a joint vector has 7 values"), "{errors:?}");

@@ -164,7 +164,8 @@ fn wrong_type<T: DeserializeOwned>(bytes: &[u8], pointer: &str) -> Option<String
 /// than one object are walked, so a batch of plain joint arrays costs one `memchr` scan; the
 /// walk tracks no path, and only a body that fails it is walked again to say where.
 pub fn reject_duplicate_keys(bytes: &[u8]) -> Result<(), ApiError> {
-    if memchr::memchr_iter(b'{', bytes).nth(1).is_none() || serde_json::from_slice::<NoDuplicateKeys>(bytes).is_ok()
+    if memchr::memchr_iter(b'{', bytes).nth(1).is_none()
+        || serde_json::from_slice::<NoDuplicateKeys>(bytes).is_ok()
     {
         return Ok(());
     }

@@ -178,7 +178,12 @@ fn both_joints(
     check_limits: bool,
     errors: &mut Errors,
 ) -> Option<DualJointVector> {
-    let b = errors.take(JointInput::Json(v.clone()).both_positions(|| pointer.into(), robot, unit, check_limits))?;
+    let b = errors.take(JointInput::Json(v.clone()).both_positions(
+        || pointer.into(),
+        robot,
+        unit,
+        check_limits,
+    ))?;
     match (b.left, b.right) {
         (Some(l), Some(r)) => Some(join(&l, &r)),
         (l, _) => {

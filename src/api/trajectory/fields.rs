@@ -200,9 +200,7 @@ pub fn parse_per_joint(
             Some(x) if x.is_finite() => Ok([x * to_si; N_JOINTS]),
             _ => Err(vec![FieldError::new(pointer, format!("{what} must be a finite number"))]),
         },
-        JointInput::Array(_)
-        | JointInput::Arms { .. }
-        | JointInput::Json(Value::Array(_) | Value::Object(_)) => {
+        JointInput::Array(_) | JointInput::Arms(_) | JointInput::Json(Value::Array(_) | Value::Object(_)) => {
             Ok(v.vector(pointer, arm.side, AngleUnit::Rad, Quantity::Position)?.map(|x| x * to_si))
         }
         JointInput::Json(other) => Err(vec![FieldError::new(

@@ -35,16 +35,21 @@ pub enum JointInput {
     Array([f64; N_JOINTS]),
     /// Both arms as `{"left": [7 numbers], "right": [7 numbers]}` (keys in that order, either
     /// left out but not both), in the request's angle unit: a batch of both arms' configurations
-    /// allocates nothing per item.
-    Arms {
-        /// The left arm's seven numbers, if given.
-        left: Option<[f64; N_JOINTS]>,
-        /// The right arm's seven numbers, if given.
-        right: Option<[f64; N_JOINTS]>,
-    },
+    /// costs one allocation per item, no JSON. Boxed, so that a batch of one arm's arrays stays
+    /// as compact as it was.
+    Arms(Box<ArmArrays>),
     /// Anything else (an object keyed by joint name, a JointState, both arms, a wrong length or
     /// type), checked by [`parse_joint_values`].
     Json(Value),
+}
+
+/// Both arms' plain arrays of a [`JointInput::Arms`], in the request's angle unit.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ArmArrays {
+    /// The left arm's seven numbers, if given.
+    pub left: Option<[f64; N_JOINTS]>,
+    /// The right arm's seven numbers, if given.
+    pub right: Option<[f64; N_JOINTS]>,
 }
 
 /// Which field of a JointState-shaped object a vector is read from.
@@ -100,15 +105,7 @@ impl JointInput {
     pub fn to_value(&self) -> Cow<'_, Value> {
         match self {
             JointInput::Array(a) => Cow::Owned(numbers(a)),
-            JointInput::Arms { left, right } => {
-                let mut map = Map::new();
-                for (key, q) in [("left", left), ("right", right)] {
-                    if let Some(q) = q {
-                        map.insert(key.to_string(), numbers(q));
-                    }
-                }
-                Cow::Owned(Value::Object(map))
-            }
+            JointInput::Arms(a) => Cow::Owned(Value::Object(arms_map(&a.left, &a.right))),
             JointInput::Json(v) => Cow::Borrowed(v),
         }
     }
@@ -173,12 +170,12 @@ impl JointInput {
         unit: AngleUnit,
         check_limits: bool,
     ) -> Result<BothJoints, Vec<FieldError>> {
-        if let JointInput::Arms { left, right } = self {
+        if let JointInput::Arms(a) = self {
             let arm = |side: Side, q: &Option<[f64; N_JOINTS]>| match q {
                 None => Some(None),
                 Some(a) => plain_positions(a, robot.arm(side), unit, check_limits).map(Some),
             };
-            if let (Some(left), Some(right)) = (arm(Side::Left, left), arm(Side::Right, right)) {
+            if let (Some(left), Some(right)) = (arm(Side::Left, &a.left), arm(Side::Right, &a.right)) {
                 return Ok(BothJoints { left, right });
             }
         }
@@ -246,10 +243,26 @@ fn numbers(a: &[f64]) -> Value {
     Value::Array(a.iter().map(|x| number(*x)).collect())
 }
 
+/// Both arms' arrays as the JSON object they came as.
+fn arms_map(left: &Option<[f64; N_JOINTS]>, right: &Option<[f64; N_JOINTS]>) -> Map<String, Value> {
+    let mut map = Map::new();
+    for (key, q) in [("left", left), ("right", right)] {
+        if let Some(q) = q {
+            map.insert(key.to_string(), numbers(q));
+        }
+    }
+    map
+}
+
 /// Seven numbers in `unit` as one arm's positions \[rad\], when all are finite and (with
 /// `check_limits`) within `arm`'s limits; `None` sends the caller to the general parser.
 #[inline]
-fn plain_positions(a: &[f64; N_JOINTS], arm: &Arm, unit: AngleUnit, check_limits: bool) -> Option<JointVector> {
+fn plain_positions(
+    a: &[f64; N_JOINTS],
+    arm: &Arm,
+    unit: AngleUnit,
+    check_limits: bool,
+) -> Option<JointVector> {
     let q: JointVector = std::array::from_fn(|k| unit.to_rad(a[k]));
     let finite = q.iter().all(|x| x.is_finite());
     (finite && (!check_limits || !(0..N_JOINTS).any(|k| outside_limits(arm, k, q[k])))).then_some(q)
@@ -587,23 +600,21 @@ impl<'de> Visitor<'de> for JointsVisitor {
             let is_left = match &*key {
                 "left" if left.is_none() && right.is_none() => true,
                 "right" if right.is_none() => false,
-                _ => return strict_rest(map, JointInput::Arms { left, right }, Some(key)).map(JointInput::Json),
+                _ => return strict_rest(map, arms_map(&left, &right), Some(key)).map(JointInput::Json),
             };
             match map.next_value::<JointInput>()? {
                 JointInput::Array(q) if is_left => left = Some(q),
                 JointInput::Array(q) => right = Some(q),
                 other => {
-                    let mut seen = JointInput::Arms { left, right }.to_value().into_owned();
-                    if let Value::Object(m) = &mut seen {
-                        m.insert(key.into_owned(), other.to_value().into_owned());
-                    }
-                    return strict_rest(map, JointInput::Json(seen), None).map(JointInput::Json);
+                    let mut seen = arms_map(&left, &right);
+                    seen.insert(key.into_owned(), other.to_value().into_owned());
+                    return strict_rest(map, seen, None).map(JointInput::Json);
                 }
             }
         }
         Ok(match (left, right) {
             (None, None) => JointInput::Json(Value::Object(Map::new())),
-            (left, right) => JointInput::Arms { left, right },
+            (left, right) => JointInput::Arms(Box::new(ArmArrays { left, right })),
         })
     }
 
@@ -671,17 +682,13 @@ impl<'de> Deserialize<'de> for NoDuplicateKeys {
 /// without it only checks ([`NoDuplicateKeys`]).
 struct Strict<const BUILD: bool>;
 
-/// The rest of a joint object read strictly into JSON: `read` holds the entries read so far
-/// (a [`JointInput::Arms`] or a JSON object), `pending` a key read whose value comes next.
+/// The rest of a joint object read strictly into JSON: `out` holds the entries read so far,
+/// `pending` a key read whose value comes next.
 fn strict_rest<'de, A: MapAccess<'de>>(
     mut map: A,
-    read: JointInput,
+    out: Map<String, Value>,
     pending: Option<Cow<'de, str>>,
 ) -> Result<Value, A::Error> {
-    let out = match read.to_value().into_owned() {
-        Value::Object(m) => m,
-        _ => Map::new(),
-    };
     let keys = out.keys().map(|k| Cow::Owned(k.clone())).collect();
     strict_entries::<A, true>(&mut map, keys, out, pending).map(Value::Object)
 }
@@ -976,6 +983,10 @@ mod tests {
         serde_json::from_str(s)
     }
 
+    fn arms(left: Option<[f64; N_JOINTS]>, right: Option<[f64; N_JOINTS]>) -> JointInput {
+        JointInput::Arms(Box::new(ArmArrays { left, right }))
+    }
+
     fn positions(v: Value) -> Result<JointVector, Vec<FieldError>> {
         let robot = Robot::embedded();
         JointInput::Json(v).positions(|| "/joints".into(), &robot.left, AngleUnit::Rad, true)
@@ -1002,9 +1013,9 @@ mod tests {
         let q = [0.0, -0.5, 0.0, 1.0, 0.0, 0.5, 0.0];
         let r = [0.1, -0.4, 0.0, 1.2, 0.0, 0.6, 0.0];
         let both = parse(&format!("{{\"left\": {q:?}, \"right\": {r:?}}}")).unwrap();
-        assert_eq!(both, JointInput::Arms { left: Some(q), right: Some(r) });
+        assert_eq!(both, arms(Some(q), Some(r)));
         assert_eq!(*both.to_value(), json!({"left": q, "right": r}));
-        assert_eq!(parse(&format!("{{\"right\": {r:?}}}")).unwrap(), JointInput::Arms { left: None, right: Some(r) });
+        assert_eq!(parse(&format!("{{\"right\": {r:?}}}")).unwrap(), arms(None, Some(r)));
         // `{}` stays an empty object (both arms untucked where the endpoint says so).
         assert_eq!(parse("{}").unwrap(), JointInput::Json(json!({})));
         // Any other form stays JSON, every entry as given and in order.
@@ -1049,7 +1060,8 @@ mod tests {
     #[test]
     fn both_arms_fast_and_general_paths_agree() {
         let robot = Robot::embedded();
-        let read = |v: &JointInput, check| v.both_positions(|| "/joints".into(), &robot, AngleUnit::Rad, check);
+        let read =
+            |v: &JointInput, check| v.both_positions(|| "/joints".into(), &robot, AngleUnit::Rad, check);
         let inside = [0.0, -0.5, 0.0, 1.0, 0.0, 0.5, 0.0];
         let mut outside = inside;
         outside[3] = 9.0;
@@ -1063,16 +1075,16 @@ mod tests {
             (Some(outside), None),
             (Some(infinite), Some(outside)),
         ] {
-            let fast = JointInput::Arms { left, right };
+            let fast = arms(left, right);
             let general = JointInput::Json(fast.to_value().into_owned());
             for check in [true, false] {
                 assert_eq!(read(&fast, check), read(&general, check), "{left:?} {right:?} {check}");
             }
         }
-        let e = read(&JointInput::Arms { left: Some(inside), right: Some(outside) }, true).unwrap_err();
+        let e = read(&arms(Some(inside), Some(outside)), true).unwrap_err();
         assert_eq!(e[0].pointer, "/joints/right/3");
         // One arm's reader refuses the both-arm form with its words.
-        let e = JointInput::Arms { left: Some(inside), right: None }
+        let e = arms(Some(inside), None)
             .positions(|| "/joints".into(), &robot.left, AngleUnit::Rad, true)
             .unwrap_err();
         assert!(e[0].detail.contains("only taken with \"arm\": \"both\""), "{e:?}");
@@ -1150,7 +1162,8 @@ mod tests {
         let mut fourteen = vec![0.0; 14];
         fourteen[3] = 1.0;
         fourteen[10] = 1.5;
-        let read = |v: Value| JointInput::Json(v).both_positions(|| "/joints".into(), &robot, AngleUnit::Rad, true);
+        let read =
+            |v: Value| JointInput::Json(v).both_positions(|| "/joints".into(), &robot, AngleUnit::Rad, true);
         let a = read(json!(fourteen)).unwrap();
         assert_eq!(a.left.unwrap()[3], 1.0);
         assert_eq!(a.right.unwrap()[3], 1.5);
