@@ -33,9 +33,23 @@ pub const LIMIT_SLACK_RAD: f64 = 1e-9;
 pub enum JointInput {
     /// A plain array of seven numbers in chain order, in the request's angle unit.
     Array([f64; N_JOINTS]),
+    /// Both arms as `{"left": [7 numbers], "right": [7 numbers]}` (keys in that order, either
+    /// left out but not both), in the request's angle unit: a batch of both arms' configurations
+    /// costs one allocation per item, no JSON. Boxed, so that a batch of one arm's arrays stays
+    /// as compact as it was.
+    Arms(Box<ArmArrays>),
     /// Anything else (an object keyed by joint name, a JointState, both arms, a wrong length or
     /// type), checked by [`parse_joint_values`].
     Json(Value),
+}
+
+/// Both arms' plain arrays of a [`JointInput::Arms`], in the request's angle unit.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ArmArrays {
+    /// The left arm's seven numbers, if given.
+    pub left: Option<[f64; N_JOINTS]>,
+    /// The right arm's seven numbers, if given.
+    pub right: Option<[f64; N_JOINTS]>,
 }
 
 /// Which field of a JointState-shaped object a vector is read from.
@@ -90,7 +104,8 @@ impl JointInput {
     /// array's numbers.
     pub fn to_value(&self) -> Cow<'_, Value> {
         match self {
-            JointInput::Array(a) => Cow::Owned(Value::Array(a.iter().map(|x| number(*x)).collect())),
+            JointInput::Array(a) => Cow::Owned(numbers(a)),
+            JointInput::Arms(a) => Cow::Owned(Value::Object(arms_map(&a.left, &a.right))),
             JointInput::Json(v) => Cow::Borrowed(v),
         }
     }
@@ -105,12 +120,10 @@ impl JointInput {
         unit: AngleUnit,
         check_limits: bool,
     ) -> Result<JointVector, Vec<FieldError>> {
-        if let JointInput::Array(a) = self {
-            let q: JointVector = std::array::from_fn(|k| unit.to_rad(a[k]));
-            let finite = q.iter().all(|x| x.is_finite());
-            if finite && (!check_limits || !(0..N_JOINTS).any(|k| outside_limits(arm, k, q[k]))) {
-                return Ok(q);
-            }
+        if let JointInput::Array(a) = self
+            && let Some(q) = plain_positions(a, arm, unit, check_limits)
+        {
+            return Ok(q);
         }
         // The rare path: the general parser gives the messages and pointers.
         parse_joint_positions(&self.to_value(), &pointer(), arm, unit, check_limits)
@@ -149,13 +162,25 @@ impl JointInput {
     /// Both arms' joint positions \[rad\] of an `"arm": "both"` request (14 numbers, `{"left",
     /// "right"}` or a JointState naming both arms' joints), checked against each arm's limits
     /// unless `check_limits` is false. An arm left out of the object forms is `None`.
+    /// The pointer is built only for the rare path (errors, or forms other than plain arrays).
     pub fn both_positions(
         &self,
-        pointer: &str,
+        pointer: impl FnOnce() -> String,
         robot: &Robot,
         unit: AngleUnit,
         check_limits: bool,
     ) -> Result<BothJoints, Vec<FieldError>> {
+        if let JointInput::Arms(a) = self {
+            let arm = |side: Side, q: &Option<[f64; N_JOINTS]>| match q {
+                None => Some(None),
+                Some(a) => plain_positions(a, robot.arm(side), unit, check_limits).map(Some),
+            };
+            if let (Some(left), Some(right)) = (arm(Side::Left, &a.left), arm(Side::Right, &a.right)) {
+                return Ok(BothJoints { left, right });
+            }
+        }
+        // The rare path: the general parser gives the messages and pointers.
+        let pointer = &*pointer();
         let value = self.to_value();
         let mut out = BothJoints::default();
         let mut errors = Vec::new();
@@ -212,6 +237,35 @@ impl JointInput {
 
 fn number(x: f64) -> Value {
     Number::from_f64(x).map(Value::Number).unwrap_or(Value::Null)
+}
+
+fn numbers(a: &[f64]) -> Value {
+    Value::Array(a.iter().map(|x| number(*x)).collect())
+}
+
+/// Both arms' arrays as the JSON object they came as.
+fn arms_map(left: &Option<[f64; N_JOINTS]>, right: &Option<[f64; N_JOINTS]>) -> Map<String, Value> {
+    let mut map = Map::new();
+    for (key, q) in [("left", left), ("right", right)] {
+        if let Some(q) = q {
+            map.insert(key.to_string(), numbers(q));
+        }
+    }
+    map
+}
+
+/// Seven numbers in `unit` as one arm's positions \[rad\], when all are finite and (with
+/// `check_limits`) within `arm`'s limits; `None` sends the caller to the general parser.
+#[inline]
+fn plain_positions(
+    a: &[f64; N_JOINTS],
+    arm: &Arm,
+    unit: AngleUnit,
+    check_limits: bool,
+) -> Option<JointVector> {
+    let q: JointVector = std::array::from_fn(|k| unit.to_rad(a[k]));
+    let finite = q.iter().all(|x| x.is_finite());
+    (finite && (!check_limits || !(0..N_JOINTS).any(|k| outside_limits(arm, k, q[k])))).then_some(q)
 }
 
 fn describe(v: &Value) -> String {
@@ -557,8 +611,30 @@ impl<'de> Visitor<'de> for JointsVisitor {
         })
     }
 
-    fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<JointInput, A::Error> {
-        Strict::<true>.visit_map(map).map(|v| JointInput::Json(v.unwrap_or(Value::Null)))
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<JointInput, A::Error> {
+        // Both arms' plain arrays, `{"left": [...], "right": [...]}`, are kept as numbers; at the
+        // first entry of any other kind the object so far becomes JSON and the strict walk goes on.
+        let (mut left, mut right) = (None, None);
+        while let Some(Key(key)) = map.next_key::<Key<'de>>()? {
+            let is_left = match &*key {
+                "left" if left.is_none() && right.is_none() => true,
+                "right" if right.is_none() => false,
+                _ => return strict_rest(map, arms_map(&left, &right), Some(key)).map(JointInput::Json),
+            };
+            match map.next_value::<JointInput>()? {
+                JointInput::Array(q) if is_left => left = Some(q),
+                JointInput::Array(q) => right = Some(q),
+                other => {
+                    let mut seen = arms_map(&left, &right);
+                    seen.insert(key.into_owned(), other.to_value().into_owned());
+                    return strict_rest(map, seen, None).map(JointInput::Json);
+                }
+            }
+        }
+        Ok(match (left, right) {
+            (None, None) => JointInput::Json(Value::Object(Map::new())),
+            (left, right) => JointInput::Arms(Box::new(ArmArrays { left, right })),
+        })
     }
 
     fn visit_bool<E: de::Error>(self, v: bool) -> Result<JointInput, E> {
@@ -625,6 +701,54 @@ impl<'de> Deserialize<'de> for NoDuplicateKeys {
 /// without it only checks ([`NoDuplicateKeys`]).
 struct Strict<const BUILD: bool>;
 
+/// The rest of a joint object read strictly into JSON: `out` holds the entries read so far,
+/// `pending` a key read whose value comes next.
+fn strict_rest<'de, A: MapAccess<'de>>(
+    mut map: A,
+    out: Map<String, Value>,
+    pending: Option<Cow<'de, str>>,
+) -> Result<Value, A::Error> {
+    let keys = out.keys().map(|k| Cow::Owned(k.clone())).collect();
+    strict_entries::<A, true>(&mut map, keys, out, pending).map(Value::Object)
+}
+
+/// The strict walk of an object's entries from where it stands: `few` holds the keys read so
+/// far and `out` their values (when building), `pending` a key read whose value comes next. A
+/// key given twice is an error.
+fn strict_entries<'de, A: MapAccess<'de>, const BUILD: bool>(
+    map: &mut A,
+    mut few: Vec<Cow<'de, str>>,
+    mut out: Map<String, Value>,
+    mut pending: Option<Cow<'de, str>>,
+) -> Result<Map<String, Value>, A::Error> {
+    // A short list for the usual small objects, a set for large ones (no quadratic cost).
+    let mut many: std::collections::HashSet<Cow<'de, str>> = std::collections::HashSet::new();
+    loop {
+        let k = match pending.take() {
+            Some(k) => k,
+            None => match map.next_key::<Key<'de>>()? {
+                Some(Key(k)) => k,
+                None => return Ok(out),
+            },
+        };
+        let repeated = if many.is_empty() && few.len() < 16 {
+            let r = few.contains(&k);
+            few.push(k.clone());
+            r
+        } else {
+            many.extend(few.drain(..));
+            !many.insert(k.clone())
+        };
+        if repeated {
+            return Err(de::Error::custom(format_args!("the key \"{k}\" is given twice")));
+        }
+        let Walked(v) = map.next_value::<Walked<BUILD>>()?;
+        if let Some(v) = v {
+            out.insert(k.into_owned(), v);
+        }
+    }
+}
+
 /// A value of the walk: the built value, or nothing when not building.
 struct Walked<const BUILD: bool>(Option<Value>);
 
@@ -675,27 +799,7 @@ impl<'de, const BUILD: bool> Visitor<'de> for Strict<BUILD> {
     }
 
     fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Option<Value>, A::Error> {
-        // A short list for the usual small objects, a set for large ones (no quadratic cost).
-        let mut few: Vec<Cow<'de, str>> = Vec::new();
-        let mut many: std::collections::HashSet<Cow<'de, str>> = std::collections::HashSet::new();
-        let mut out = Map::new();
-        while let Some(Key(k)) = map.next_key::<Key<'de>>()? {
-            let repeated = if many.is_empty() && few.len() < 16 {
-                let r = few.contains(&k);
-                few.push(k.clone());
-                r
-            } else {
-                many.extend(few.drain(..));
-                !many.insert(k.clone())
-            };
-            if repeated {
-                return Err(de::Error::custom(format_args!("the key \"{k}\" is given twice")));
-            }
-            let Walked(v) = map.next_value::<Walked<BUILD>>()?;
-            if let Some(v) = v {
-                out.insert(k.into_owned(), v);
-            }
-        }
+        let out = strict_entries::<A, BUILD>(&mut map, Vec::new(), Map::new(), None)?;
         Ok(BUILD.then_some(Value::Object(out)))
     }
 
@@ -898,6 +1002,10 @@ mod tests {
         serde_json::from_str(s)
     }
 
+    fn arms(left: Option<[f64; N_JOINTS]>, right: Option<[f64; N_JOINTS]>) -> JointInput {
+        JointInput::Arms(Box::new(ArmArrays { left, right }))
+    }
+
     fn positions(v: Value) -> Result<JointVector, Vec<FieldError>> {
         let robot = Robot::embedded();
         JointInput::Json(v).positions(|| "/joints".into(), &robot.left, AngleUnit::Rad, true)
@@ -917,6 +1025,88 @@ mod tests {
         assert_eq!(parse("[0, \"x\"]").unwrap(), JointInput::Json(json!([0.0, "x"])));
         assert_eq!(parse("null").unwrap(), JointInput::Json(Value::Null));
         assert_eq!(parse("{\"s0\": 1}").unwrap(), JointInput::Json(json!({"s0": 1})));
+    }
+
+    #[test]
+    fn both_arms_plain_arrays_stay_unboxed_and_read_as_their_json() {
+        let q = [0.0, -0.5, 0.0, 1.0, 0.0, 0.5, 0.0];
+        let r = [0.1, -0.4, 0.0, 1.2, 0.0, 0.6, 0.0];
+        let both = parse(&format!("{{\"left\": {q:?}, \"right\": {r:?}}}")).unwrap();
+        assert_eq!(both, arms(Some(q), Some(r)));
+        assert_eq!(*both.to_value(), json!({"left": q, "right": r}));
+        assert_eq!(parse(&format!("{{\"right\": {r:?}}}")).unwrap(), arms(None, Some(r)));
+        // `{}` stays an empty object (both arms untucked where the endpoint says so).
+        assert_eq!(parse("{}").unwrap(), JointInput::Json(json!({})));
+        // Any other form stays JSON, every entry as given and in order.
+        let forms = [
+            format!("{{\"right\": {r:?}, \"left\": {q:?}}}"),
+            format!("{{\"left\": {q:?}, \"s0\": 1}}"),
+            format!("{{\"s0\": 1, \"left\": {q:?}}}"),
+            format!("{{\"left\": {q:?}, \"right\": {{\"s0\": 1}}}}"),
+            format!("{{\"left\": [0, 1], \"right\": {r:?}}}"),
+            format!("{{\"left\": {{\"left\": {q:?}}}}}"),
+            "{\"left\": null}".to_string(),
+        ];
+        for form in forms {
+            let got = parse(&form).unwrap();
+            assert!(matches!(got, JointInput::Json(_)), "{form}: {got:?}");
+            let v: Value = serde_json::from_str(&form).unwrap();
+            let text = |v: &Value| serde_json::to_string(v).unwrap();
+            assert_eq!(text(&got.to_value()), text(&parse_value(&v)), "{form}");
+        }
+        for twice in [
+            format!("{{\"left\": {q:?}, \"left\": {q:?}}}"),
+            format!("{{\"left\": {q:?}, \"right\": {r:?}, \"right\": {r:?}}}"),
+            format!("{{\"right\": {r:?}, \"left\": {q:?}, \"right\": {r:?}}}"),
+            format!("{{\"left\": {q:?}, \"s0\": 1, \"left\": {q:?}}}"),
+        ] {
+            let e = parse(&twice).unwrap_err();
+            assert!(e.to_string().contains("given twice"), "{twice}: {e}");
+        }
+    }
+
+    /// A joint input's JSON as the general path reads it: floats for the numbers of arrays.
+    fn parse_value(v: &Value) -> Value {
+        match v {
+            Value::Object(m) => Value::Object(m.iter().map(|(k, v)| (k.clone(), parse_value(v))).collect()),
+            Value::Array(a) if a.iter().all(Value::is_number) => {
+                Value::Array(a.iter().map(|x| number(x.as_f64().unwrap())).collect())
+            }
+            other => other.clone(),
+        }
+    }
+
+    #[test]
+    fn both_arms_fast_and_general_paths_agree() {
+        let robot = Robot::embedded();
+        let read =
+            |v: &JointInput, check| v.both_positions(|| "/joints".into(), &robot, AngleUnit::Rad, check);
+        let inside = [0.0, -0.5, 0.0, 1.0, 0.0, 0.5, 0.0];
+        let mut outside = inside;
+        outside[3] = 9.0;
+        let mut infinite = inside;
+        infinite[1] = f64::INFINITY;
+        for (left, right) in [
+            (Some(inside), Some(inside)),
+            (None, Some(inside)),
+            (Some(outside), Some(inside)),
+            (Some(inside), Some(outside)),
+            (Some(outside), None),
+            (Some(infinite), Some(outside)),
+        ] {
+            let fast = arms(left, right);
+            let general = JointInput::Json(fast.to_value().into_owned());
+            for check in [true, false] {
+                assert_eq!(read(&fast, check), read(&general, check), "{left:?} {right:?} {check}");
+            }
+        }
+        let e = read(&arms(Some(inside), Some(outside)), true).unwrap_err();
+        assert_eq!(e[0].pointer, "/joints/right/3");
+        // One arm's reader refuses the both-arm form with its words.
+        let e = arms(Some(inside), None)
+            .positions(|| "/joints".into(), &robot.left, AngleUnit::Rad, true)
+            .unwrap_err();
+        assert!(e[0].detail.contains("only taken with \"arm\": \"both\""), "{e:?}");
     }
 
     #[test]
@@ -991,7 +1181,8 @@ mod tests {
         let mut fourteen = vec![0.0; 14];
         fourteen[3] = 1.0;
         fourteen[10] = 1.5;
-        let read = |v: Value| JointInput::Json(v).both_positions("/joints", &robot, AngleUnit::Rad, true);
+        let read =
+            |v: Value| JointInput::Json(v).both_positions(|| "/joints".into(), &robot, AngleUnit::Rad, true);
         let a = read(json!(fourteen)).unwrap();
         assert_eq!(a.left.unwrap()[3], 1.0);
         assert_eq!(a.right.unwrap()[3], 1.5);
