@@ -677,4 +677,54 @@ mod tests {
         let x_end = hand_poses(chains, &split(s.q.last().unwrap())).left;
         assert!((x_end.translation - end[0].translation).norm() < 1e-5);
     }
+
+    #[test]
+    #[ignore]
+    fn diag_carry() {
+        let a = kin();
+        let x_base_left = Se3::new(rot_x(std::f64::consts::FRAC_PI_2), Vec3::new(0.75, 0.2, 0.05));
+        let rel = Se3::new(rot_x(std::f64::consts::PI), Vec3::new(0.0, 0.0, 0.45));
+        let far = Instant::now() + Duration::from_secs(60);
+        let mut p = DualIkProblem::new(&a, ArmPair::new(Some(x_base_left), None), Some(rel), far);
+        p.rng_seed = 1;
+        let out = solve(&a, &p, &AcceptAll).unwrap();
+        let start = out.solutions[0].joints;
+        let end = [Se3::new(x_base_left.rotation, x_base_left.translation + Vec3::new(0.0, 0.0, 0.3))];
+        let opts = ArmPair::new(ArmOptions::new(a.left.limits), ArmOptions::new(a.right.limits));
+        let problem = CarryProblem {
+            start,
+            waypoints: &end,
+            x_left_right: Some(rel),
+            arm: opts,
+            sampling: Sampling::default(),
+            tolerance: Tolerance::default(),
+            deadline: far,
+        };
+        let lim = limits();
+        let caps = CartesianCaps { linear_speed: 0.25, angular_speed: 1.0 };
+        let path = dual_carry::carry(&a, &problem, &AcceptAll).unwrap();
+        let jp = path.joint_path();
+        let n = jp.len() - 1;
+        eprintln!("samples {}", jp.len());
+        let h = 1.0 / n as f64;
+        for k in 0..DUAL_JOINTS {
+            let (mut d1, mut d2, mut at) = (0.0f64, 0.0f64, 0usize);
+            for i in 1..n {
+                d1 = d1.max(((jp[i + 1][k] - jp[i - 1][k]) / (2.0 * h)).abs());
+                let x = ((jp[i + 1][k] - 2.0 * jp[i][k] + jp[i - 1][k]) / (h * h)).abs();
+                if x > d2 {
+                    d2 = x;
+                    at = i;
+                }
+            }
+            eprintln!(
+                "joint {k}: d1 {d1:.4} d2 {d2:.4} at {at} total {:.4} vcap {:.4} acap {:.4}",
+                jp[n][k] - jp[0][k],
+                lim.velocity[k] / d1,
+                (4.0 / (2.0 * d2)).sqrt()
+            );
+        }
+        let tc = TimedCarry::new(path, Profile::Quintic, &lim, &caps);
+        eprintln!("duration {}", tc.duration());
+    }
 }

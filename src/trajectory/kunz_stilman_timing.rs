@@ -53,6 +53,11 @@ const EPS: f64 = 1e-6;
 /// The scan step of the velocity switching-point search on an arc, as an angle of its turn
 /// \[rad\] (the functions scanned are trigonometric in that angle).
 const SCAN_ANGLE: f64 = 4e-3;
+/// How far an integration step's end may exceed a limit, as a share of the smallest joint
+/// acceleration limit (a joint's excess is at most this share of its own limit, `|f′_k| ≤ 1`).
+const STEP_TOLERANCE: f64 = 1e-4;
+/// The shortest integration step, as a fraction of `time_step` (next to a switching point).
+const MAX_STEP_SPLIT: f64 = 256.0;
 /// The scan step's largest arc length \[rad\] (on arcs of radius above 1).
 const SCAN_STEP: f64 = 4e-3;
 
@@ -225,6 +230,79 @@ impl<const N: usize> Limits<'_, N> {
     /// The velocity limit curve `ṡ_max^vel(s)`, eq. 36.
     fn velocity_max_path_velocity(&self, s: f64) -> f64 {
         self.velocity_limit(&self.at(s))
+    }
+
+    /// One integration step from `(s0, ṡ0)`, forward at `s̈_max` or backward at `s̈_min`: its
+    /// constant path acceleration and its duration \[s\]. The acceleration starts at `a0`
+    /// (the bound at the step's start) and is corrected until it lies within
+    /// `[s̈_min, s̈_max]` at the step's other end too, the end cut at `bound` (the end of the
+    /// segment the step runs on, where the curvature may jump): on an arc `f′` turns and `ṡ`
+    /// changes during a step, so the start's bound alone overshoots the limits at the end (by
+    /// about 1 % at 1 ms steps on the blends of a 0.1 rad deviation).
+    ///
+    /// A forward step whose end lies above the acceleration limit curve is left as it was
+    /// (`a0`, `dt`): the forward integration finds the crossing by bisection. A backward one
+    /// (from a switching point, along the curve) is halved as below.
+    ///
+    /// Next to a switching point on the acceleration limit curve `s̈_min = s̈_max` at the start
+    /// and no one acceleration holds at both ends of a `dt` step: the step is halved until the
+    /// excess is below `STEP_TOLERANCE` of the smallest joint acceleration limit (it shrinks
+    /// with the step), at most down to `dt / MAX_STEP_SPLIT`.
+    fn step(&self, s0: f64, sd0: f64, a0: f64, dt: f64, bound: f64, forward: bool) -> (f64, f64) {
+        let dir = if forward { 1.0 } else { -1.0 };
+        let start = if forward { self.path.eval(s0) } else { self.path.eval_left(s0) };
+        let (lo_s, hi_s) =
+            (self.path_acceleration(&start, sd0, false), self.path_acceleration(&start, sd0, true));
+        let tolerance = STEP_TOLERANCE * self.amax.iter().copied().fold(f64::INFINITY, f64::min);
+        // `[s̈_min, s̈_max]` at the end of a step of `h` at `a` (the end cut at `bound`).
+        let end_bounds = |a: f64, h: f64| {
+            let sd1 = sd0 + dir * h * a;
+            let s1 = s0 + dir * h * 0.5 * (sd0 + sd1);
+            let s_end = if dir * (s1 - bound) > 0.0 { bound } else { s1 };
+            let sd_end = (sd0 * sd0 + 2.0 * a * (s_end - s0)).max(0.0).sqrt();
+            let end = if forward { self.path.eval_left(s_end) } else { self.path.eval(s_end) };
+            (self.path_acceleration(&end, sd_end, false), self.path_acceleration(&end, sd_end, true))
+        };
+        let mut h = dt;
+        loop {
+            let mut a = a0;
+            for _ in 0..6 {
+                let (lo_e, hi_e) = end_bounds(a, h);
+                if lo_e > hi_e {
+                    if forward {
+                        // The end is above the acceleration limit curve: the step crosses it,
+                        // which the forward integration finds by bisection.
+                        return (a0, dt);
+                    }
+                    // Backward along the curve from a switching point: a shorter step.
+                    break;
+                }
+                // Forward the largest acceleration both ends allow, backward the smallest (a
+                // little inside the end's bound, so that the next pass lands on it, not short),
+                // never past the greedy bound `a0` nor, where the start leaves room, past the
+                // start's other bound.
+                let target = if forward {
+                    a0.min(hi_e - 1e-9 * hi_e.abs()).max(lo_s.min(a0))
+                } else {
+                    a0.max(lo_e + 1e-9 * lo_e.abs()).min(hi_s.max(a0))
+                };
+                if target == a {
+                    break;
+                }
+                a = target;
+            }
+            // What this acceleration misses by at the end (the bounds there move with it, so
+            // they are taken again), and at the start where the start leaves room at all.
+            let (lo_e, hi_e) = end_bounds(a, h);
+            let mut excess = (lo_e - a).max(a - hi_e);
+            if lo_s <= hi_s {
+                excess = excess.max(lo_s - a).max(a - hi_s);
+            }
+            if excess <= tolerance || h <= dt / MAX_STEP_SPLIT {
+                return (a, h);
+            }
+            h *= 0.5;
+        }
     }
 
     /// `d ṡ_max^acc / ds` by central differences.
@@ -495,8 +573,14 @@ impl<'a, const N: usize> Integrator<'a, N> {
                 }
             } else {
                 let (old_s, old_sd) = (s, sd);
-                sd += dt * acceleration;
-                s += dt * 0.5 * (old_sd + sd);
+                // The step's one path acceleration must hold the limits at its end too, not
+                // only where it was chosen: on an arc `f′` turns and `ṡ` grows during the
+                // step, so `s̈_max` of its start can exceed `s̈_max` of its end (by ~1 % at
+                // 1 ms steps on the blends of a 0.1 rad deviation).
+                let h;
+                (acceleration, h) = lim.step(old_s, old_sd, acceleration, dt, seg_end, true);
+                sd += h * acceleration;
+                s += h * 0.5 * (old_sd + sd);
                 if let Some(d) = next_disc
                     && s > d
                 {
@@ -506,7 +590,9 @@ impl<'a, const N: usize> Integrator<'a, N> {
                         here = lim.at(s);
                         continue;
                     }
-                    sd = old_sd + (d - old_s) * (sd - old_sd) / (s - old_s);
+                    // Cut at the discontinuity on the same constant path acceleration (`ṡ²`
+                    // is linear in `s` along it).
+                    sd = (old_sd * old_sd + 2.0 * acceleration * (d - old_s)).max(0.0).sqrt();
                     s = d;
                 }
                 if s > path.length {
@@ -612,16 +698,21 @@ impl<'a, const N: usize> Integrator<'a, N> {
                     sd = (front.sd * front.sd + 2.0 * line.acceleration * (front.s - seg_start)).sqrt();
                     acceleration = self.lim.min_max_path_acceleration(s - EPS, sd, false);
                 } else {
-                    sd -= dt * acceleration;
-                    s -= dt * 0.5 * (sd + front.sd);
                     // A step is cut where it crosses a discontinuity of the curvature, as the
                     // forward integration's are: the deceleration of one segment must not be
                     // applied on the next (the reference implementation does not cut here, and
                     // overshoots the acceleration limits by up to 2× for one step before a blend).
                     let k = path.segments.partition_point(|seg| seg.start < front.s - EPS).saturating_sub(1);
                     let b = path.segments[k].start;
+                    // The deceleration holds at the step's earlier end too (as forward).
+                    let bound = if k > 0 { b } else { f64::NEG_INFINITY };
+                    let h;
+                    (acceleration, h) = self.lim.step(front.s, front.sd, acceleration, dt, bound, false);
+                    sd -= h * acceleration;
+                    s -= h * 0.5 * (sd + front.sd);
                     if k > 0 && b > s {
-                        sd = front.sd + (b - front.s) * (sd - front.sd) / (s - front.s);
+                        // On the same constant path acceleration: `ṡ²` is linear in `s`.
+                        sd = (front.sd * front.sd + 2.0 * acceleration * (b - front.s)).max(0.0).sqrt();
                         s = b;
                         acceleration = self.lim.min_max_path_acceleration(b - EPS, sd, false);
                     } else {

@@ -716,7 +716,9 @@ mod tests {
         let limits = Limits { velocity: [1.3, 0.67, 0.67, 0.5], acceleration: [0.002; 4] };
         let tr = time_optimal(&w, 100.0, &limits, &Settings::default()).unwrap();
         let expect = 1919.5597888812974;
-        assert!((tr.duration() / expect - 1.0).abs() < 1e-8, "{} vs {expect}", tr.duration());
+        // Within 2e-8: the reference's steps keep to the limits at their starts only, ours at
+        // both ends (a hair slower on its arcs).
+        assert!((tr.duration() / expect - 1.0).abs() < 3e-8, "{} vs {expect}", tr.duration());
         // Coarser steps move it a little (at 10 s, MoveIt's test 2 step, we are 0.13 % longer;
         // at 0.1 s within 0.001 %).
         let coarse =
@@ -832,7 +834,7 @@ mod tests {
             let tr = time_optimal(&w, dev, &lim, &Settings::default()).unwrap();
             let (v, a, _) = check_samples(&tr, &lim, None, 1e-3);
             assert!(v <= 1.0 + 1e-3, "δ {dev}: velocity at {v} of its limit");
-            assert!(a <= 1.01, "δ {dev}: acceleration at {a} of its limit");
+            assert!(a <= 1.0 + 1e-3, "δ {dev}: acceleration at {a} of its limit");
             // Time-optimal: some limit is reached.
             assert!(v > 0.999 || a > 0.99, "δ {dev}: {v} {a}");
             // Blending is faster than stopping.
@@ -849,7 +851,7 @@ mod tests {
         let r = re.duration() / pp.duration();
         assert!((r - 1.0).abs() < 5e-3, "reachability {} vs phase plane {}", re.duration(), pp.duration());
         let (v, a, _) = check_samples(&re, &lim, None, 1e-3);
-        assert!(v <= 1.0 + 1e-3 && a <= 1.01, "{v} {a}");
+        assert!(v <= 1.0 + 1e-3 && a <= 1.0 + 1e-3, "{v} {a}");
     }
 
     #[test]
@@ -868,8 +870,8 @@ mod tests {
         let free = time_optimal_reachability(&w, 0.1, &lim, None, &Settings::default()).unwrap();
         let tr = time_optimal_reachability(&w, 0.1, &lim, Some(&effort), &Settings::default()).unwrap();
         let (v, a, tau) = check_samples(&tr, &lim, Some(&effort), 1e-3);
-        assert!(v <= 1.0 + 1e-3 && a <= 1.01, "{v} {a}");
-        assert!(tau <= 1.01, "torque at {tau} of its limit");
+        assert!(v <= 1.0 + 1e-3 && a <= 1.0 + 1e-3, "{v} {a}");
+        assert!(tau <= 1.0 + 1e-3, "torque at {tau} of its limit");
         assert!(tau > 0.99, "an effort limit should bind: {tau}");
         assert!(tr.duration() > free.duration(), "{} vs {}", tr.duration(), free.duration());
         assert!(tr.active_limits.iter().any(|l| l.kind == LimitKind::Effort));
@@ -906,7 +908,7 @@ mod tests {
         };
         let tr = time_optimal_reachability(&w14, 0.1, &lim14, Some(&effort), &Settings::default()).unwrap();
         let (v, a, tau) = check_samples(&tr, &lim14, Some(&effort), 1e-3);
-        assert!(v <= 1.0 + 1e-3 && a <= 1.01 && tau <= 1.01, "{v} {a} {tau}");
+        assert!(v <= 1.0 + 1e-3 && a <= 1.0 + 1e-3 && tau <= 1.0 + 1e-3, "{v} {a} {tau}");
     }
 
     #[test]
@@ -990,5 +992,76 @@ mod tests {
             assert!(at <= d(times[i] - 0.01) && at <= d(times[i] + 0.01), "waypoint {i}");
             assert!(times[i] > times[i - 1]);
         }
+    }
+
+    /// `n` waypoints drawn uniformly from the middle `fraction` of each joint's range of the
+    /// left arm (seeded).
+    fn random_waypoints(seed: u64, n: usize, fraction: f64) -> Vec<[f64; N_JOINTS]> {
+        use rand::{Rng, SeedableRng};
+        let arm = Robot::embedded().left;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+        (0..n)
+            .map(|_| {
+                std::array::from_fn(|k| {
+                    let l = arm.limits[k];
+                    0.5 * (l.lower + l.upper) + fraction * (l.upper - l.lower) * (rng.random::<f64>() - 0.5)
+                })
+            })
+            .collect()
+    }
+
+    /// Random paths (five waypoints at 0.8 of each joint's range, blends of 0.1 rad): every
+    /// sample, at 1 ms and at an odd step, within 0.1 % of every velocity and acceleration
+    /// limit, through the blends, the switching points and the segment ends.
+    #[test]
+    fn samples_hold_the_limits_on_random_paths() {
+        let lim = baxter_limits();
+        let mut worst = (0.0f64, 0.0f64);
+        for seed in 0..32 {
+            let w = random_waypoints(seed, 5, 0.8);
+            let tr = time_optimal(&w, 0.1, &lim, &Settings::default()).unwrap();
+            let steps: &[f64] = if seed < 4 { &[1e-3, 3.7e-4] } else { &[1e-3] };
+            for &dt in steps {
+                let (v, a, _) = check_samples(&tr, &lim, None, dt);
+                assert!(
+                    v <= 1.0 + 1e-3 && a <= 1.0 + 1e-3,
+                    "seed {seed}, dt {dt}: velocity {v}, acceleration {a}"
+                );
+                worst = (worst.0.max(v), worst.1.max(a));
+            }
+        }
+        // Time-optimal: the limits are reached.
+        assert!(worst.0 > 0.999 && worst.1 > 0.999, "{worst:?}");
+    }
+
+    /// The same by reachability analysis, and with effort limits the torques (the left arm's
+    /// model) within 0.1 % of theirs at every 1 ms sample (paths whose gravity torque at rest
+    /// already exceeds a limit are refused and skipped).
+    #[test]
+    fn reachability_holds_the_limits_and_the_efforts_on_random_paths() {
+        let arm = Robot::embedded().left;
+        let lim = baxter_limits();
+        let dynamics = RigidBodyPath::new(DynamicsModel::new(&arm));
+        let effort = Effort { dynamics: &dynamics, limits: arm.limits.map(|l| l.effort) };
+        let mut with_effort = 0;
+        for seed in 0..10 {
+            let w = random_waypoints(seed, 5, 0.8);
+            let free = time_optimal_reachability(&w, 0.1, &lim, None, &Settings::default()).unwrap();
+            let (v, a, _) = check_samples(&free, &lim, None, 1e-3);
+            assert!(v <= 1.0 + 1e-3 && a <= 1.0 + 1e-3, "seed {seed}: velocity {v}, acceleration {a}");
+            match time_optimal_reachability(&w, 0.1, &lim, Some(&effort), &Settings::default()) {
+                Ok(tr) => {
+                    let (v, a, tau) = check_samples(&tr, &lim, Some(&effort), 1e-3);
+                    assert!(
+                        v <= 1.0 + 1e-3 && a <= 1.0 + 1e-3 && tau <= 1.0 + 1e-3,
+                        "seed {seed}: {v} {a} {tau}"
+                    );
+                    with_effort += 1;
+                }
+                Err(TimeOptimalError::StaticGravity { .. }) => {}
+                Err(e) => panic!("seed {seed}: {e}"),
+            }
+        }
+        assert!(with_effort >= 3, "{with_effort} paths with effort limits");
     }
 }
