@@ -19,9 +19,11 @@
 //!
 //! Joint angles in rad, times in s, Cartesian speeds in m/s and rad/s; no HTTP or JSON here.
 
+use super::cartesian;
 use super::output::{self, JointTrajectory};
 use super::time_optimal::{
-    self as optimal, BothArms, Effort, Limits, Settings, TimeOptimalError, TimeOptimalTrajectory,
+    self as optimal, BothArms, Effort, Limits, PhaseProfile, Settings, TimeOptimalError,
+    TimeOptimalTrajectory,
 };
 use super::{
     JointState, PlanError, Profile, TimeScaling, TimingLimits, Trajectory, plan, sample_count, sample_times,
@@ -49,8 +51,34 @@ pub enum BothArmsTrajectory {
 pub struct TimedCarry {
     /// The joint samples, the relative pose held, where it stopped short.
     pub path: CarryPath,
-    /// The scaling and the time of each sample.
-    pub timed: TimedPath,
+    /// How the samples are timed.
+    pub timing: CarryTiming,
+}
+
+/// How a both-arm Cartesian path is timed.
+#[derive(Clone, Debug, PartialEq)]
+pub enum CarryTiming {
+    /// Time-optimal along the samples: the cubic Hermite curve through them (Catmull–Rom
+    /// tangents within each line) timed by reachability analysis within the joint limits and
+    /// both hands' Cartesian speed caps, at rest at the start, at every waypoint and at the end
+    /// (as one arm's Cartesian path, [`super::cartesian`]).
+    Optimal(HermiteTiming),
+    /// One rest-to-rest scaling of the whole path (a `profile`): every joint on the same
+    /// scaling, paced by the path's largest derivatives anywhere along it.
+    Scaling(TimedPath),
+}
+
+/// The Hermite curve through a path's joint samples and its time-optimal timing.
+#[derive(Clone, Debug, PartialEq)]
+pub struct HermiteTiming {
+    /// The joint samples (the path's, as 14-vectors) \[rad\].
+    pub q: Vec<DualJointVector>,
+    /// Hermite tangents `dq/ds` leaving each sample (`s` in samples).
+    pub tangent_out: Vec<DualJointVector>,
+    /// Hermite tangents arriving at each sample.
+    pub tangent_in: Vec<DualJointVector>,
+    /// The timing over `s` = sample index.
+    pub profile: PhaseProfile,
 }
 
 /// Cartesian speed caps of a both-arm path (each hand's; `f64::INFINITY`: none).
@@ -63,38 +91,91 @@ pub struct CartesianCaps {
 }
 
 impl TimedCarry {
-    /// Times `path` with `profile` under the joint `limits` and the Cartesian `caps` (measured
-    /// on the samples' end-effector poses, both hands).
+    /// Times `path` with `profile` (`None`: time-optimally) under the joint `limits` and the
+    /// Cartesian `caps` (measured on the samples' end-effector poses, both hands).
     pub fn new(
         path: CarryPath,
-        profile: Profile,
+        profile: Option<Profile>,
         limits: &TimingLimits<DUAL_JOINTS>,
         caps: &CartesianCaps,
     ) -> Self {
-        let n = path.samples.len().saturating_sub(1);
-        // The largest distance and rotation of a hand between consecutive samples.
-        let (mut step, mut turn) = (0.0f64, 0.0f64);
-        for w in path.samples.windows(2) {
-            for side in [Side::Left, Side::Right] {
-                let (a, b) = (w[0].pose.get(side), w[1].pose.get(side));
-                step = step.max((b.translation - a.translation).norm());
-                turn =
-                    turn.max(crate::kinematics::ik::log_so3(&(a.rotation.transpose() * b.rotation)).norm());
+        // The distance and rotation of the faster hand between consecutive samples.
+        let steps: Vec<(f64, f64)> = path
+            .samples
+            .windows(2)
+            .map(|w| {
+                let (mut step, mut turn) = (0.0f64, 0.0f64);
+                for side in [Side::Left, Side::Right] {
+                    let (a, b) = (w[0].pose.get(side), w[1].pose.get(side));
+                    step = step.max((b.translation - a.translation).norm());
+                    turn = turn
+                        .max(crate::kinematics::ik::log_so3(&(a.rotation.transpose() * b.rotation)).norm());
+                }
+                (step, turn)
+            })
+            .collect();
+        let joints = path.joint_path();
+        let timing = match profile {
+            None => {
+                let s = &path.samples;
+                // At rest at the start, at the end of every segment and at the end.
+                let corners: Vec<usize> = std::iter::once(0)
+                    .chain((1..s.len()).filter(|&i| i + 1 == s.len() || s[i + 1].segment != s[i].segment))
+                    .collect();
+                let (tangent_out, tangent_in) = cartesian::hermite_tangents(&joints, &corners);
+                // A hand moving `step` per sample at ṡ samples/s moves at `step · ṡ` m/s.
+                let speed_cap = |i: usize| {
+                    let (step, turn) = steps[i];
+                    let mut x = f64::INFINITY;
+                    if step > 0.0 {
+                        x = x.min((caps.linear_speed / step).powi(2));
+                    }
+                    if turn > 0.0 {
+                        x = x.min((caps.angular_speed / turn).powi(2));
+                    }
+                    x
+                };
+                let profile = cartesian::time_hermite(
+                    &joints,
+                    &tangent_out,
+                    &tangent_in,
+                    &corners,
+                    &limits.velocity,
+                    &limits.acceleration,
+                    &speed_cap,
+                )
+                // Rest is always feasible; should the analysis fail, the path stays at its start.
+                .unwrap_or_else(|| PhaseProfile::from_points([(0.0, 0.0)]));
+                CarryTiming::Optimal(HermiteTiming { q: joints, tangent_out, tangent_in, profile })
             }
-        }
-        // A hand moves `step` per 1/N of σ: speed = step · N · σ̇.
-        let cap = |limit: f64, per_sample: f64| {
-            if per_sample > 0.0 && n > 0 { limit / (per_sample * n as f64) } else { f64::INFINITY }
+            Some(profile) => {
+                let n = path.samples.len().saturating_sub(1);
+                // The largest distance and rotation of a hand between consecutive samples.
+                let (step, turn) =
+                    steps.iter().fold((0.0f64, 0.0f64), |acc, (a, b)| (acc.0.max(*a), acc.1.max(*b)));
+                // A hand moves `step` per 1/N of σ: speed = step · N · σ̇.
+                let cap = |limit: f64, per_sample: f64| {
+                    if per_sample > 0.0 && n > 0 { limit / (per_sample * n as f64) } else { f64::INFINITY }
+                };
+                let rate_cap = cap(caps.linear_speed, step).min(cap(caps.angular_speed, turn));
+                CarryTiming::Scaling(time_path_capped(
+                    &joints,
+                    profile,
+                    &limits.velocity,
+                    &limits.acceleration,
+                    rate_cap,
+                ))
+            }
         };
-        let rate_cap = cap(caps.linear_speed, step).min(cap(caps.angular_speed, turn));
-        let timed =
-            time_path_capped(&path.joint_path(), profile, &limits.velocity, &limits.acceleration, rate_cap);
-        Self { path, timed }
+        Self { path, timing }
     }
 
     /// Total duration \[s\].
     pub fn duration(&self) -> f64 {
-        self.timed.scaling.duration
+        match &self.timing {
+            CarryTiming::Optimal(h) => h.profile.duration(),
+            CarryTiming::Scaling(t) => t.scaling.duration,
+        }
     }
 
     /// The state at `t` \[s\] (at rest at the first sample before the start and at the last one
@@ -109,7 +190,14 @@ impl TimedCarry {
         if t >= self.duration() {
             return rest(n);
         }
-        let (sigma, sd, sdd) = self.timed.scaling.eval(t);
+        let timed = match &self.timing {
+            CarryTiming::Optimal(h) => {
+                let st = cartesian::hermite_state(&h.q, &h.tangent_out, &h.tangent_in, &h.profile, t);
+                return JointState { q: st.q, v: st.v, a: st.a };
+            }
+            CarryTiming::Scaling(timed) => timed,
+        };
+        let (sigma, sd, sdd) = timed.scaling.eval(t);
         let u = (sigma * n as f64).clamp(0.0, n as f64);
         let i = (u.floor() as usize).min(n - 1);
         let tau = u - i as f64;
@@ -152,7 +240,10 @@ impl TimedCarry {
         let s = &self.path.samples;
         (1..s.len())
             .filter(|&i| i + 1 == s.len() || s[i + 1].segment != s[i].segment)
-            .map(|i| self.timed.times[i])
+            .map(|i| match &self.timing {
+                CarryTiming::Optimal(h) => h.profile.time_at(i as f64),
+                CarryTiming::Scaling(t) => t.times[i],
+            })
             .collect()
     }
 }
@@ -268,13 +359,14 @@ pub fn time_optimal(
 }
 
 /// The carry: the left end-effector through `problem.waypoints`, the right one at the relative
-/// pose, timed with `profile` within the joint `limits` and the Cartesian `caps`. A carry that
+/// pose, timed with `profile` (`None`: time-optimally along the samples) within the joint
+/// `limits` and the Cartesian `caps`. A carry that
 /// stops short is timed to where it stopped (`path.stopped_by` says why).
 pub fn carry(
     arms: &ArmPair<ArmKinematics<'_>>,
     problem: &CarryProblem<'_>,
     filter: &impl PairFilter,
-    profile: Profile,
+    profile: Option<Profile>,
     limits: &TimingLimits<DUAL_JOINTS>,
     caps: &CartesianCaps,
 ) -> Result<BothArmsTrajectory, CarryError> {
@@ -287,7 +379,7 @@ pub fn in_step(
     arms: &ArmPair<ArmKinematics<'_>>,
     problem: &InStepProblem<'_>,
     filter: &impl PairFilter,
-    profile: Profile,
+    profile: Option<Profile>,
     limits: &TimingLimits<DUAL_JOINTS>,
     caps: &CartesianCaps,
 ) -> Result<BothArmsTrajectory, CarryError> {
@@ -588,9 +680,8 @@ mod tests {
         let w = waypoints();
         let lim = limits();
         let tr = time_optimal(&w, 0.05, &lim, None, &Settings::default()).unwrap();
-        let s = sample(&tr, 0.005, 100_000).unwrap();
-        // The phase-plane integration's 1 ms steps: accelerations within 1 %.
-        check_start_and_arrival(&s, &w[0], &w[2], &lim, 1.01);
+        let s = sample(&tr, 0.001, 100_000).unwrap();
+        check_start_and_arrival(&s, &w[0], &w[2], &lim, 1.0 + 1e-3);
         // Faster than stopping at the middle waypoint.
         let rest = joint_space(&w, Profile::Trapezoidal, None, &lim).unwrap();
         assert!(tr.duration() < rest.duration());
@@ -649,7 +740,34 @@ mod tests {
         };
         let lim = limits();
         let caps = CartesianCaps { linear_speed: 0.2, angular_speed: 1.0 };
-        let tr = carry(&a, &problem, &AcceptAll, Profile::Quintic, &lim, &caps).unwrap();
+        let mut durations = Vec::new();
+        for profile in [None, Some(Profile::Quintic)] {
+            let tr = carry(&a, &problem, &AcceptAll, profile, &lim, &caps).unwrap();
+            // The scaling's caps come from the samples' central differences, not the Hermite
+            // curve's own derivatives: within 2 % there; the time-optimal timing within 0.1 %.
+            let margin = if profile.is_none() { 1.0 + 1e-3 } else { 1.02 };
+            check_timed_carry(&tr, &start, &rel, &end[0], &lim, margin);
+            durations.push(tr.duration());
+        }
+        // Time-optimal along the samples: about the line at the hand's speed cap (0.3 m at
+        // 0.2 m/s, and the ramps), faster than one quintic scaling (1.875 × 0.3 m / 0.2 m/s at
+        // best).
+        assert!(durations[0] < 1.7 && durations[0] > 1.5, "{durations:?}");
+        assert!(durations[0] < durations[1] && durations[1] >= 2.8, "{durations:?}");
+    }
+
+    /// The checks of a timed carry: its waypoints and their times, the caps at every sample, the
+    /// relative pose held between the IK samples, the hand's speed cap, the arrival.
+    fn check_timed_carry(
+        tr: &BothArmsTrajectory,
+        start: &ArmPair<crate::model::JointVector>,
+        rel: &Se3,
+        end: &Se3,
+        lim: &TimingLimits<DUAL_JOINTS>,
+        margin: f64,
+    ) {
+        let a = kin();
+        let start = *start;
         let BothArmsTrajectory::Path(path) = &tr else { panic!() };
         assert_eq!(path.path.stopped_by, None);
         assert_eq!(path.waypoint_times(), vec![tr.duration()]);
@@ -659,12 +777,12 @@ mod tests {
         assert_eq!(w, vec![start.joined(), path.path.samples.last().unwrap().joints]);
         assert_eq!((tr.segment_at(0.0), tr.segment_at(tr.duration() + 1.0)), (0, 0));
         let s = sample(&tr, 0.002, 100_000).unwrap();
-        check_start_and_arrival(&s, &start.joined(), &path.path.samples.last().unwrap().joints, &lim, 1.02);
+        check_start_and_arrival(&s, &start.joined(), &path.path.samples.last().unwrap().joints, lim, margin);
         let chains = ArmPair::new(a.left.chain, a.right.chain);
         let mut fastest = 0.0f64;
         for i in 0..s.times.len() {
             let x = hand_poses(chains, &split(&s.q[i]));
-            let e = PoseError::between(&rel, &relative_pose(&x.left, &x.right));
+            let e = PoseError::between(rel, &relative_pose(&x.left, &x.right));
             assert!(e.position <= 1e-4 && e.orientation <= 0.1f64.to_radians(), "t = {}: {e:?}", s.times[i]);
             if i > 0 {
                 let prev = hand_poses(chains, &split(&s.q[i - 1]));
@@ -673,58 +791,8 @@ mod tests {
                 fastest = fastest.max(speed);
             }
         }
-        assert!(fastest <= 0.2 * 1.02, "the hand's speed cap: {fastest} m/s");
+        assert!(fastest <= 0.2 * margin, "the hand's speed cap: {fastest} m/s");
         let x_end = hand_poses(chains, &split(s.q.last().unwrap())).left;
-        assert!((x_end.translation - end[0].translation).norm() < 1e-5);
-    }
-
-    #[test]
-    #[ignore]
-    fn diag_carry() {
-        let a = kin();
-        let x_base_left = Se3::new(rot_x(std::f64::consts::FRAC_PI_2), Vec3::new(0.75, 0.2, 0.05));
-        let rel = Se3::new(rot_x(std::f64::consts::PI), Vec3::new(0.0, 0.0, 0.45));
-        let far = Instant::now() + Duration::from_secs(60);
-        let mut p = DualIkProblem::new(&a, ArmPair::new(Some(x_base_left), None), Some(rel), far);
-        p.rng_seed = 1;
-        let out = solve(&a, &p, &AcceptAll).unwrap();
-        let start = out.solutions[0].joints;
-        let end = [Se3::new(x_base_left.rotation, x_base_left.translation + Vec3::new(0.0, 0.0, 0.3))];
-        let opts = ArmPair::new(ArmOptions::new(a.left.limits), ArmOptions::new(a.right.limits));
-        let problem = CarryProblem {
-            start,
-            waypoints: &end,
-            x_left_right: Some(rel),
-            arm: opts,
-            sampling: Sampling::default(),
-            tolerance: Tolerance::default(),
-            deadline: far,
-        };
-        let lim = limits();
-        let caps = CartesianCaps { linear_speed: 0.25, angular_speed: 1.0 };
-        let path = dual_carry::carry(&a, &problem, &AcceptAll).unwrap();
-        let jp = path.joint_path();
-        let n = jp.len() - 1;
-        eprintln!("samples {}", jp.len());
-        let h = 1.0 / n as f64;
-        for k in 0..DUAL_JOINTS {
-            let (mut d1, mut d2, mut at) = (0.0f64, 0.0f64, 0usize);
-            for i in 1..n {
-                d1 = d1.max(((jp[i + 1][k] - jp[i - 1][k]) / (2.0 * h)).abs());
-                let x = ((jp[i + 1][k] - 2.0 * jp[i][k] + jp[i - 1][k]) / (h * h)).abs();
-                if x > d2 {
-                    d2 = x;
-                    at = i;
-                }
-            }
-            eprintln!(
-                "joint {k}: d1 {d1:.4} d2 {d2:.4} at {at} total {:.4} vcap {:.4} acap {:.4}",
-                jp[n][k] - jp[0][k],
-                lim.velocity[k] / d1,
-                (4.0 / (2.0 * d2)).sqrt()
-            );
-        }
-        let tc = TimedCarry::new(path, Profile::Quintic, &lim, &caps);
-        eprintln!("duration {}", tc.duration());
+        assert!((x_end.translation - end.translation).norm() < 1e-5);
     }
 }

@@ -386,15 +386,55 @@ fn time_samples(
     fraction: f64,
     stop: Option<Stop>,
 ) -> Result<CartesianTrajectory, CartesianError> {
+    let (tangent_out, tangent_in) = hermite_tangents(&q, &corners);
+    // End-effector speed: the line's step per sample.
+    let steps: Vec<(f64, f64)> = targets
+        .windows(2)
+        .map(|w| {
+            let dp = (w[1].translation - w[0].translation).norm();
+            let dth = log_so3(&(w[0].rotation.transpose() * w[1].rotation)).norm();
+            (dp, dth)
+        })
+        .collect();
+    let speed_cap = |i: usize| {
+        let (dp, dth) = steps[i];
+        let mut x = f64::INFINITY;
+        if dp > 0.0 {
+            x = x.min((spec.max_linear_speed / dp).powi(2));
+        }
+        if dth > 0.0 {
+            x = x.min((spec.max_angular_speed / dth).powi(2));
+        }
+        x
+    };
+    let profile = time_hermite(
+        &q,
+        &tangent_out,
+        &tangent_in,
+        &corners,
+        &spec.joint_velocity,
+        &spec.joint_acceleration,
+        &speed_cap,
+    )
+    .ok_or(CartesianError::Timing)?;
+    let waypoint_samples = corners;
+    Ok(CartesianTrajectory { q, targets, tangent_out, tangent_in, profile, waypoint_samples, fraction, stop })
+}
+
+/// Catmull–Rom tangents `dq/ds` (`s` in samples) leaving and arriving at each sample of `q`,
+/// within each stretch between consecutive `corners` (sample indices, ascending, the first 0
+/// and the last `q.len() − 1`), one-sided at a stretch's ends: the curve is continuous in
+/// position everywhere and in velocity inside each stretch.
+pub fn hermite_tangents<const N: usize>(q: &[[f64; N]], corners: &[usize]) -> (Vec<[f64; N]>, Vec<[f64; N]>) {
     let n = q.len();
-    let mut tangent_out = vec![[0.0; N_JOINTS]; n];
-    let mut tangent_in = vec![[0.0; N_JOINTS]; n];
-    // Catmull–Rom within each line, one-sided at its ends.
+    let mut tangent_out = vec![[0.0; N]; n];
+    let mut tangent_in = vec![[0.0; N]; n];
+    let sub = |a: &[f64; N], b: &[f64; N]| -> [f64; N] { std::array::from_fn(|k| a[k] - b[k]) };
     for c in corners.windows(2) {
         let (a, b) = (c[0], c[1]);
         for i in a..=b {
             let t = if b == a {
-                [0.0; N_JOINTS]
+                [0.0; N]
             } else if i == a {
                 sub(&q[a + 1], &q[a])
             } else if i == b {
@@ -410,67 +450,118 @@ fn time_samples(
             }
         }
     }
-    let waypoint_samples = corners.clone();
+    (tangent_out, tangent_in)
+}
+
+/// Intervals each Hermite segment's acceleration rows divide it into ([`time_hermite`]).
+const HERMITE_ROWS: usize = 4;
+
+/// `(H′(τ), H″(τ))` of the cubic Hermite segment from 0 to `d` with end tangents `m0`, `m1`.
+#[inline]
+fn hermite_derivatives(d: f64, m0: f64, m1: f64, tau: f64) -> (f64, f64) {
+    let (c2, c3) = (3.0 * d - 2.0 * m0 - m1, -2.0 * d + m0 + m1);
+    (m0 + 2.0 * c2 * tau + 3.0 * c3 * tau * tau, 2.0 * c2 + 6.0 * c3 * tau)
+}
+
+/// The time-optimal timing by reachability analysis ([`super::reachability`]) of the cubic
+/// Hermite curve through the joint samples `q` with the given tangents, on the grid
+/// `s = 0, 1, …, n − 1` (one interval per pair of samples): joint `velocity` \[rad/s\] and
+/// `acceleration` \[rad/s²\] limits at both ends of every interval and at three points inside, `ṡ² ≤ speed_cap(i)` at
+/// both ends of interval `i` (\[samples²/s²\]: a Cartesian speed cap), at rest at every corner.
+/// `None` when the analysis fails (rest is always feasible: it should not).
+pub fn time_hermite<const N: usize>(
+    q: &[[f64; N]],
+    tangent_out: &[[f64; N]],
+    tangent_in: &[[f64; N]],
+    corners: &[usize],
+    velocity: &[f64; N],
+    acceleration: &[f64; N],
+    speed_cap: &dyn Fn(usize) -> f64,
+) -> Option<PhaseProfile> {
+    let n = q.len();
     if n < 2 {
-        return Ok(CartesianTrajectory {
-            q,
-            targets,
-            tangent_out,
-            tangent_in,
-            profile: PhaseProfile::from_points([(0.0, 0.0)]),
-            waypoint_samples,
-            fraction,
-            stop,
-        });
+        return Some(PhaseProfile::from_points([(0.0, 0.0)]));
     }
-    // The reachability problem on the grid s = 0, 1, …, n − 1.
     let m = n - 1;
     let mut problem = reachability::Problem {
         grid: (0..n).map(|i| i as f64).collect(),
         x_max: vec![f64::INFINITY; n],
-        rows: Vec::with_capacity(m * 2 * N_JOINTS),
+        rows: Vec::with_capacity(m * (HERMITE_ROWS + 1) * N),
         row_ranges: Vec::with_capacity(m),
     };
-    let cap = |x_max: &mut f64, d: &JointVector| {
-        for k in 0..N_JOINTS {
-            *x_max = x_max.min((spec.joint_velocity[k] / d[k].abs()).powi(2));
+    let cap = |x_max: &mut f64, d: &[f64; N]| {
+        for k in 0..N {
+            *x_max = x_max.min((velocity[k] / d[k].abs()).powi(2));
         }
     };
     for i in 0..m {
         let (m0, m1) = (tangent_out[i], tangent_in[i + 1]);
-        let d = sub(&q[i + 1], &q[i]);
-        // H″(0) = 6Δ − 4m₀ − 2m₁, H″(1) = −6Δ + 2m₀ + 4m₁.
-        let h0: JointVector = std::array::from_fn(|k| 6.0 * d[k] - 4.0 * m0[k] - 2.0 * m1[k]);
-        let h1: JointVector = std::array::from_fn(|k| -6.0 * d[k] + 2.0 * m0[k] + 4.0 * m1[k]);
+        let d: [f64; N] = std::array::from_fn(|k| q[i + 1][k] - q[i][k]);
         let start = problem.rows.len();
-        for k in 0..N_JOINTS {
-            let a = spec.joint_acceleration[k];
-            problem.rows.push(Row { a: m0[k], b: h0[k], lo: -a, hi: a });
-            // End of the interval: x_{i+1} = x_i + 2u (Δ = 1).
-            problem.rows.push(Row { a: m1[k] + 2.0 * h1[k], b: h1[k], lo: -a, hi: a });
+        // Within the interval `q̈(τ) = H′(τ) u + H″(τ) x(τ)` with `x(τ) = x_i + 2uτ` is a
+        // quadratic in τ that may bulge past both ends: a row at each τ = j/4,
+        // `(H′(τ) + 2τ H″(τ)) u + H″(τ) x_i` (at τ = 1: `x_{i+1} = x_i + 2u`, Δ = 1).
+        for j in 0..=HERMITE_ROWS {
+            let tau = j as f64 / HERMITE_ROWS as f64;
+            for k in 0..N {
+                let (tangent, curvature) = hermite_derivatives(d[k], m0[k], m1[k], tau);
+                let a = acceleration[k];
+                problem.rows.push(Row { a: tangent + 2.0 * tau * curvature, b: curvature, lo: -a, hi: a });
+            }
         }
         problem.row_ranges.push(start..problem.rows.len());
+        // The speed at the middle too (`x(½)` is between the ends' `x`).
+        let tangent_mid: [f64; N] = std::array::from_fn(|k| hermite_derivatives(d[k], m0[k], m1[k], 0.5).0);
+        cap(&mut problem.x_max[i], &tangent_mid);
+        cap(&mut problem.x_max[i + 1], &tangent_mid);
         cap(&mut problem.x_max[i], &m0);
         cap(&mut problem.x_max[i + 1], &m1);
-        // End-effector speed: the line's step per sample.
-        let dp = (targets[i + 1].translation - targets[i].translation).norm();
-        let dth = log_so3(&(targets[i].rotation.transpose() * targets[i + 1].rotation)).norm();
-        for j in [i, i + 1] {
-            if dp > 0.0 {
-                problem.x_max[j] = problem.x_max[j].min((spec.max_linear_speed / dp).powi(2));
-            }
-            if dth > 0.0 {
-                problem.x_max[j] = problem.x_max[j].min((spec.max_angular_speed / dth).powi(2));
-            }
-        }
+        let x = speed_cap(i);
+        problem.x_max[i] = problem.x_max[i].min(x);
+        problem.x_max[i + 1] = problem.x_max[i + 1].min(x);
     }
-    for &c in &corners {
+    for &c in corners {
         problem.x_max[c] = 0.0;
     }
-    let sol = reachability::solve(&problem).map_err(|_| CartesianError::Timing)?;
-    let profile =
-        PhaseProfile::from_points(problem.grid.iter().zip(&sol.x).map(|(s, x)| (*s, x.max(0.0).sqrt())));
-    Ok(CartesianTrajectory { q, targets, tangent_out, tangent_in, profile, waypoint_samples, fraction, stop })
+    let sol = reachability::solve(&problem).ok()?;
+    Some(PhaseProfile::from_points(problem.grid.iter().zip(&sol.x).map(|(s, x)| (*s, x.max(0.0).sqrt()))))
+}
+
+/// The state at `t` \[s\] of the Hermite curve through `q` (tangents `tangent_out`,
+/// `tangent_in`) timed by `profile` over `s` = sample index: at rest at the ends, exactly the
+/// last sample at the end.
+pub fn hermite_state<const N: usize>(
+    q: &[[f64; N]],
+    tangent_out: &[[f64; N]],
+    tangent_in: &[[f64; N]],
+    profile: &PhaseProfile,
+    t: f64,
+) -> State<N> {
+    let n = q.len();
+    let rest = |q: [f64; N]| State { q, v: [0.0; N], a: [0.0; N] };
+    if n < 2 || t.is_nan() || t <= 0.0 {
+        return rest(q[0]);
+    }
+    if t >= profile.duration() {
+        return rest(q[n - 1]);
+    }
+    let (s, sd, sdd) = profile.at(t);
+    let i = (s.floor() as usize).min(n - 2);
+    let tau = s - i as f64;
+    let (p0, p1, m0, m1) = (&q[i], &q[i + 1], &tangent_out[i], &tangent_in[i + 1]);
+    let (t2, t3) = (tau * tau, tau * tau * tau);
+    let mut st = rest([0.0; N]);
+    for k in 0..N {
+        let d = p1[k] - p0[k];
+        let pos =
+            p0[k] + m0[k] * tau + (3.0 * d - 2.0 * m0[k] - m1[k]) * t2 + (-2.0 * d + m0[k] + m1[k]) * t3;
+        let d1 = m0[k] + 2.0 * (3.0 * d - 2.0 * m0[k] - m1[k]) * tau + 3.0 * (-2.0 * d + m0[k] + m1[k]) * t2;
+        let d2 = 2.0 * (3.0 * d - 2.0 * m0[k] - m1[k]) + 6.0 * (-2.0 * d + m0[k] + m1[k]) * tau;
+        st.q[k] = pos;
+        st.v[k] = d1 * sd;
+        st.a[k] = d1 * sdd + d2 * sd * sd;
+    }
+    st
 }
 
 impl CartesianTrajectory {
@@ -481,32 +572,7 @@ impl CartesianTrajectory {
 
     /// The joint state at `t` \[s\] (at rest at the ends; exactly the last sample at the end).
     pub fn sample(&self, t: f64) -> State<N_JOINTS> {
-        let n = self.q.len();
-        let rest = |q: JointVector| State { q, v: [0.0; N_JOINTS], a: [0.0; N_JOINTS] };
-        if n < 2 || t.is_nan() || t <= 0.0 {
-            return rest(self.q[0]);
-        }
-        if t >= self.duration() {
-            return rest(self.q[n - 1]);
-        }
-        let (s, sd, sdd) = self.profile.at(t);
-        let i = (s.floor() as usize).min(n - 2);
-        let tau = s - i as f64;
-        let (p0, p1, m0, m1) = (&self.q[i], &self.q[i + 1], &self.tangent_out[i], &self.tangent_in[i + 1]);
-        let (t2, t3) = (tau * tau, tau * tau * tau);
-        let mut st = rest([0.0; N_JOINTS]);
-        for k in 0..N_JOINTS {
-            let d = p1[k] - p0[k];
-            let pos =
-                p0[k] + m0[k] * tau + (3.0 * d - 2.0 * m0[k] - m1[k]) * t2 + (-2.0 * d + m0[k] + m1[k]) * t3;
-            let d1 =
-                m0[k] + 2.0 * (3.0 * d - 2.0 * m0[k] - m1[k]) * tau + 3.0 * (-2.0 * d + m0[k] + m1[k]) * t2;
-            let d2 = 2.0 * (3.0 * d - 2.0 * m0[k] - m1[k]) + 6.0 * (-2.0 * d + m0[k] + m1[k]) * tau;
-            st.q[k] = pos;
-            st.v[k] = d1 * sd;
-            st.a[k] = d1 * sdd + d2 * sd * sd;
-        }
-        st
+        hermite_state(&self.q, &self.tangent_out, &self.tangent_in, &self.profile, t)
     }
 
     /// The time at which each reached waypoint (the start first) is passed \[s\].

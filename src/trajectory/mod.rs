@@ -76,10 +76,9 @@ pub struct TimingLimits<const N: usize = N_JOINTS> {
 
 impl<const N: usize> TimingLimits<N> {
     /// The largest speed and acceleration magnitude of each joint over the sampled velocities
-    /// `v` \[rad/s\] and accelerations `a` \[rad/s²\], and whether they are within the caps as
-    /// measured peaks can be: velocities within 1e-3 and accelerations within 1 %, relative;
-    /// with `torques` (samples and effort limits \[N·m\]) every torque within 1 % of its limit
-    /// too.
+    /// `v` \[rad/s\] and accelerations `a` \[rad/s²\], and whether they are within the caps:
+    /// velocities and accelerations within 0.1 %, relative; with `torques` (samples and effort
+    /// limits \[N·m\]) every torque within 0.1 % of its limit too.
     pub fn measured_peaks(
         &self,
         v: &[[f64; N]],
@@ -93,11 +92,13 @@ impl<const N: usize> TimingLimits<N> {
                 peak_a[k] = peak_a[k].max(ai[k].abs());
             }
         }
-        let torque_ok = torques
-            .is_none_or(|(t, effort)| t.iter().all(|tau| (0..N).all(|k| tau[k].abs() <= effort[k] * 1.01)));
+        let torque_ok = torques.is_none_or(|(t, effort)| {
+            t.iter().all(|tau| (0..N).all(|k| tau[k].abs() <= effort[k] * (1.0 + 1e-3)))
+        });
         let ok = torque_ok
             && (0..N).all(|k| {
-                peak_v[k] <= self.velocity[k] * (1.0 + 1e-3) && peak_a[k] <= self.acceleration[k] * 1.01
+                peak_v[k] <= self.velocity[k] * (1.0 + 1e-3)
+                    && peak_a[k] <= self.acceleration[k] * (1.0 + 1e-3)
             });
         (peak_v, peak_a, ok)
     }

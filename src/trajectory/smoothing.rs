@@ -312,7 +312,7 @@ mod tests {
                 worst_dev = worst_dev.max(distance_to_polyline(&w, &st.q));
             }
             assert!(worst_v <= 1.0 + 1e-3, "{jerk}: velocity at {worst_v} of its limit");
-            assert!(worst_a <= 1.01, "{jerk}: acceleration at {worst_a} of its limit");
+            assert!(worst_a <= 1.0 + 1e-3, "{jerk}: acceleration at {worst_a} of its limit");
             assert!(worst_j <= 1.01, "{jerk}: jerk at {worst_j} of its limit");
             assert!(worst_j > 0.25, "{jerk}: the jerk limit should nearly bind ({worst_j})");
             assert!(

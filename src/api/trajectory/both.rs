@@ -5,8 +5,10 @@
 //! end-effector in the left one's frame) the waypoints are poses of the left end-effector, the
 //! carried object's frame, and the right one follows at the relative pose; without it the
 //! waypoints are `{"left": pose, "right": pose}` and each hand follows its own line, in step. A
-//! Cartesian path is timed by one rest-to-rest scaling (`profile`, default quintic) within the
-//! joint and Cartesian caps. `include: ["torques"]` adds each arm's inverse-dynamics torques
+//! Cartesian path is timed time-optimally along its samples (`profile` left out or
+//! `time_optimal`: as one arm's line, by reachability analysis within the joint limits and both
+//! hands' Cartesian caps), or by one rest-to-rest scaling of the whole path (`quintic`, `cubic`,
+//! `trapezoidal`: every joint paced by the path's largest derivatives anywhere along it). `include: ["torques"]` adds each arm's inverse-dynamics torques
 //! (its own rigid-body model, `gravity`, its hand's `payload`); `effort_limits` keeps them within
 //! the URDF effort limits in the time-optimal timing. The answer keys each arm's part by arm;
 //! `joint_trajectory` is one JointTrajectory per limb, CSV has both arms' columns.
@@ -262,14 +264,11 @@ pub fn validate(
         errors.push("/format", "a plot shows one arm; with \"arm\": \"both\" ask for json or csv");
     }
     let cartesian = req.path == PathKind::Cartesian;
-    let profile_name = req.profile.unwrap_or_default();
-    if cartesian && profile_name == ProfileName::TimeOptimal {
-        errors.push(
-            "/profile",
-            "a both-arm Cartesian path is timed by one rest-to-rest scaling: quintic, cubic or trapezoidal",
-        );
-    }
-    let time_optimal = profile_name == ProfileName::TimeOptimal;
+    // A Cartesian path is timed time-optimally along its samples unless a rest-to-rest profile
+    // is asked for.
+    let profile_name =
+        req.profile.unwrap_or(if cartesian { ProfileName::TimeOptimal } else { ProfileName::default() });
+    let time_optimal = profile_name == ProfileName::TimeOptimal && !cartesian;
     errors.only(!time_optimal && req.max_deviation.is_some(), "/max_deviation", TIME_OPTIMAL);
     if req.effort_limits && (cartesian || profile_name != ProfileName::TimeOptimal) {
         errors.push(
@@ -479,7 +478,8 @@ pub fn answer(job: TrajectoryBothJob) -> Result<Reply, ApiError> {
             CarryError::BadSampling => ApiError::invalid_field("/resolution", e.to_string()),
         }
     };
-    let profile = job.profile_name.scaling().unwrap_or(Profile::Quintic);
+    // A Cartesian path's timing: `None` is time-optimal along its samples.
+    let profile = job.profile_name.scaling();
     // Each arm's URDF effort limits \[N·m\] (left s0…w2, then right).
     let effort: DualJointVector =
         join(&job.robot.left.limits.map(|l| l.effort), &job.robot.right.limits.map(|l| l.effort));
