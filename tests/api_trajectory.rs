@@ -284,3 +284,70 @@ async fn fields_that_do_not_apply_are_each_named() {
         assert!(got.contains(&(pointer.to_string(), detail.clone())), "{pointer}: {detail} in {got:?}");
     }
 }
+
+/// Seeded random paths (five waypoints drawn from the middle 0.8 of each joint's range) timed
+/// with `"profile": "time_optimal"` and `max_deviation` 0.1 and sampled at 1 ms: every sample
+/// within 0.1 % of every velocity and acceleration limit and `within_limits` true; with
+/// `effort_limits` every sampled torque within 0.1 % of its effort limit as well (a path whose
+/// gravity torque at rest is already over a limit is refused with a 422 and skipped).
+#[tokio::test]
+async fn time_optimal_samples_hold_every_limit_on_random_paths() {
+    use rand::{Rng, SeedableRng};
+    let app = spawn_app().await;
+    let robot = baxter_kinematics::model::Robot::embedded();
+    let limits = robot.left.limits;
+    let mut with_effort = 0;
+    for seed in 0..6u64 {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+        let w: Vec<[f64; 7]> = (0..5)
+            .map(|_| {
+                std::array::from_fn(|k| {
+                    let (lo, hi) = (limits[k].lower, limits[k].upper);
+                    0.5 * (lo + hi) + 0.8 * (hi - lo) * (rng.random::<f64>() - 0.5)
+                })
+            })
+            .collect();
+        for effort in [false, true] {
+            let mut req =
+                json!({"waypoints": w, "profile": "time_optimal", "max_deviation": 0.1, "dt": 0.001});
+            if effort {
+                req["effort_limits"] = json!(true);
+                req["include"] = json!(["torques"]);
+            }
+            let (status, body) = app.post("/trajectory", &req).await;
+            if effort && status == 422 {
+                assert!(body["detail"].as_str().unwrap_or("").contains("gravity torque"), "{body}");
+                continue;
+            }
+            assert_eq!(status, 200, "seed {seed}: {body}");
+            assert_eq!(body["within_limits"], true, "seed {seed}, effort {effort}");
+            let vlim = vec7(&body["velocity_limits"]);
+            let alim = vec7(&body["acceleration_limits"]);
+            let (mut worst_v, mut worst_a) = (0.0f64, 0.0f64);
+            for (v, a) in
+                body["velocities"].as_array().unwrap().iter().zip(body["accelerations"].as_array().unwrap())
+            {
+                let (v, a) = (vec7(v), vec7(a));
+                for k in 0..7 {
+                    worst_v = worst_v.max(v[k].abs() / vlim[k]);
+                    worst_a = worst_a.max(a[k].abs() / alim[k]);
+                }
+            }
+            assert!(worst_v <= 1.0 + 1e-3 && worst_a <= 1.0 + 1e-3, "seed {seed}: {worst_v} {worst_a}");
+            // Time-optimal: some limit is reached.
+            assert!(worst_v > 0.999 || worst_a > 0.999, "seed {seed}: {worst_v} {worst_a}");
+            if effort {
+                let mut worst_tau = 0.0f64;
+                for tau in body["torques"].as_array().unwrap() {
+                    let tau = vec7(tau);
+                    for k in 0..7 {
+                        worst_tau = worst_tau.max(tau[k].abs() / limits[k].effort);
+                    }
+                }
+                assert!(worst_tau <= 1.0 + 1e-3, "seed {seed}: torque at {worst_tau} of its limit");
+                with_effort += 1;
+            }
+        }
+    }
+    assert!(with_effort >= 2, "{with_effort} paths timed with effort limits");
+}

@@ -241,8 +241,8 @@ async fn bad_both_arm_trajectories_are_422_at_the_field() {
         (json!({"arm": "left", "waypoints": [QL, QR], "relative_pose": rel}), "/relative_pose"),
         (
             json!({"arm": "both", "path": "cartesian", "start": start, "relative_pose": rel,
-                   "waypoints": [left], "profile": "time_optimal"}),
-            "/profile",
+                   "waypoints": [left], "max_deviation": 0.1}),
+            "/max_deviation",
         ),
         (json!({"arm": "both", "waypoints": [fourteen, fourteen], "relative_pose": rel}), "/relative_pose"),
         (json!({"arm": "both", "waypoints": [fourteen, fourteen], "format": "svg"}), "/format"),
@@ -576,4 +576,72 @@ async fn both_arm_motions_are_checked_for_collisions_of_the_whole_robot() {
         )
         .await;
     assert_problem(status, &answer, 422, Some("/other_arm"));
+}
+
+/// The carry is timed by its hands: a 0.45 m box held by both hands carried 0.3 m up takes at
+/// most 1.25 × the slower hand's own line (each hand alone from the same joints along the same
+/// 0.3 m, through `/trajectory`), keeps to every joint limit at every sample, and is faster with
+/// a higher hand speed cap; `"profile": "time_optimal"` is the default's timing.
+#[tokio::test]
+async fn a_carry_takes_about_as_long_as_its_slower_hand_alone() {
+    let app = spawn_app().await;
+    let rel = json!({"position": {"x": 0.0, "y": 0.0, "z": 0.45}, "rpy": {"roll": 3.14159265, "pitch": 0.0, "yaw": 0.0}});
+    let left = json!({"position": {"x": 0.75, "y": 0.2, "z": 0.05}, "rpy": {"roll": 1.5708, "pitch": 0.0, "yaw": 0.0}});
+    let (status, ik) = app
+        .post(
+            "/ik",
+            &json!({"arm": "both", "avoid_collisions": true, "target": {"left": left}, "relative_pose": rel}),
+        )
+        .await;
+    assert_eq!(status, 200, "{ik}");
+    let start = ik["solutions"][0]["joints"].clone();
+    let up = json!({"position": {"x": 0.75, "y": 0.2, "z": 0.35}, "rpy": {"roll": 1.5708, "pitch": 0.0, "yaw": 0.0}});
+    let carry = json!({"arm": "both", "path": "cartesian", "start": start, "dt": 0.1, "relative_pose": rel,
+                       "waypoints": [up]});
+    let (status, body) = app.post("/trajectory", &carry).await;
+    assert_eq!(status, 200, "{body}");
+    assert_eq!(body["fraction"], 1.0, "{body}");
+    assert_eq!(body["profile"], "time_optimal");
+    assert_eq!(body["within_limits"], true);
+    let duration = body["duration"].as_f64().unwrap();
+    // Each hand alone, from the same joints, along its own 0.3 m up.
+    let mut alone = Vec::new();
+    for side in ["left", "right"] {
+        let (_, fk) = app.post("/fk", &json!({"arm": side, "joints": start[side]})).await;
+        let pose = &fk["pose"];
+        let target = json!({"position": {"x": pose["position"]["x"], "y": pose["position"]["y"],
+                                         "z": pose["position"]["z"].as_f64().unwrap() + 0.3},
+                            "orientation": pose["orientation"]});
+        let req =
+            json!({"arm": side, "path": "cartesian", "start": start[side], "dt": 0.1, "waypoints": [target]});
+        let (status, line) = app.post("/trajectory", &req).await;
+        assert_eq!(status, 200, "{side}: {line}");
+        assert_eq!(line["fraction"], 1.0, "{side}: {line}");
+        alone.push(line["duration"].as_f64().unwrap());
+    }
+    let slower = alone[0].max(alone[1]);
+    assert!(
+        duration <= 1.25 * slower || body["limited_by"].is_object(),
+        "the carry takes {duration} s, the hands alone {alone:?}: {:?}",
+        body["limited_by"]
+    );
+    assert!(duration <= 1.25 * slower, "the carry takes {duration} s, the hands alone {alone:?}");
+    // The same timing when asked for by name; a faster hand speed cap makes it faster.
+    let mut named = carry.clone();
+    named["profile"] = json!("time_optimal");
+    let (_, same) = app.post("/trajectory", &named).await;
+    assert_eq!(same["duration"], body["duration"]);
+    let mut fast = carry.clone();
+    fast["max_linear_speed"] = json!(1.0);
+    let (status, faster) = app.post("/trajectory", &fast).await;
+    assert_eq!(status, 200, "{faster}");
+    assert!(faster["duration"].as_f64().unwrap() < 0.9 * duration, "{} vs {duration}", faster["duration"]);
+    assert_eq!(faster["within_limits"], true);
+    // A rest-to-rest profile still times the whole carry by one scaling, and says so.
+    let mut quintic = carry.clone();
+    quintic["profile"] = json!("quintic");
+    let (status, q) = app.post("/trajectory", &quintic).await;
+    assert_eq!(status, 200, "{q}");
+    assert_eq!(q["profile"], "quintic");
+    assert!(q["duration"].as_f64().unwrap() > duration);
 }
