@@ -644,4 +644,13 @@ async fn a_carry_takes_about_as_long_as_its_slower_hand_alone() {
     assert_eq!(status, 200, "{q}");
     assert_eq!(q["profile"], "quintic");
     assert!(q["duration"].as_f64().unwrap() > duration);
+    let notes: Vec<&str> = q["notes"].as_array().unwrap().iter().filter_map(|n| n.as_str()).collect();
+    assert!(
+        notes
+            .iter()
+            .any(|n| n.contains("one rest-to-rest scaling, paced everywhere by") && n.contains("sample")),
+        "{notes:?}"
+    );
+    // The time-optimal answer has no such note.
+    assert!(body["notes"].as_array().is_none_or(|n| n.is_empty()), "{}", body["notes"]);
 }

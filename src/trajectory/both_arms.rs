@@ -11,11 +11,15 @@
 //! | [`carry`] | the left end-effector along straight lines, the right one held at the relative pose ([`crate::kinematics::dual::carry::carry`]) |
 //! | [`in_step`] | each hand along its own lines, in step ([`crate::kinematics::dual::carry::in_step`]) |
 //!
-//! The two Cartesian kinds are joint samples `q_i` of the path parameter `σ_i = i/N`, timed by
-//! one rest-to-rest scaling `σ(t)` ([`time_path_capped`]); between samples the
-//! joints follow the cubic Hermite curve through them with central-difference tangents
-//! (Catmull–Rom), so positions pass through every sample and velocities are continuous:
-//! `q̇ = q_σ σ̇`, `q̈ = q_σσ σ̇² + q_σ σ̈`.
+//! The two Cartesian kinds are joint samples `q_i`, `i = 0…N`, solved one after the other
+//! along the lines; between samples the joints follow the cubic Hermite curve through them with
+//! central-difference tangents (Catmull–Rom), so positions pass through every sample and
+//! velocities are continuous. They are timed ([`CarryTiming`]) either time-optimally along the
+//! samples, as one arm's Cartesian line is ([`super::cartesian::time_hermite`]: reachability
+//! analysis within the joint limits and both hands' speed caps, at rest at every waypoint), or
+//! by one rest-to-rest scaling `σ(t)` of the whole path (`σ_i = i/N`, [`time_path_capped`]:
+//! `q̇ = q_σ σ̇`, `q̈ = q_σσ σ̇² + q_σ σ̈`), whose pace is set by the path's largest derivatives
+//! anywhere along it ([`Pace`]).
 //!
 //! Joint angles in rad, times in s, Cartesian speeds in m/s and rad/s; no HTTP or JSON here.
 
@@ -467,6 +471,37 @@ pub struct TimedPath {
     pub peak_velocity: DualJointVector,
     /// See `peak_velocity`.
     pub peak_acceleration: DualJointVector,
+    /// What sets the scaling's pace (`None` for a path that does not move).
+    pub paced_by: Option<Pace>,
+}
+
+/// What sets the pace of one rest-to-rest scaling of a whole path: the largest of its caps,
+/// found at one sample and applied to all of them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Pace {
+    /// A hand's Cartesian speed cap (the `rate_cap` given).
+    HandSpeed,
+    /// Joint `joint`'s velocity limit over its largest rate of travel `|q′|`, at `sample`.
+    Velocity {
+        /// Joint index (0…13).
+        joint: usize,
+        /// The sample where `|q′|` is largest.
+        sample: usize,
+    },
+    /// Joint `joint`'s acceleration limit over its largest curvature `|q″|`, at `sample`.
+    Curvature {
+        /// Joint index (0…13).
+        joint: usize,
+        /// The sample where `|q″|` is largest.
+        sample: usize,
+    },
+    /// Joint `joint`'s acceleration limit over its largest `|q′|` (the path acceleration).
+    Acceleration {
+        /// Joint index (0…13).
+        joint: usize,
+        /// The sample where `|q′|` is largest.
+        sample: usize,
+    },
 }
 
 /// Times a sampled both-arm path (equally spaced in its parameter, as [`dual_carry::carry`] and [`dual_carry::in_step`]
@@ -501,29 +536,56 @@ pub fn time_path_capped(
     let n = path.len().saturating_sub(1);
     let mut d1 = [0.0f64; DUAL_JOINTS];
     let mut d2 = [0.0f64; DUAL_JOINTS];
+    // Where each joint's |q′| and |q″| are largest.
+    let (mut at1, mut at2) = ([0usize; DUAL_JOINTS], [0usize; DUAL_JOINTS]);
     if n >= 1 {
         let h = 1.0 / n as f64;
         for i in 0..=n {
             let (a, b) = (i.saturating_sub(1), (i + 1).min(n));
             for k in 0..DUAL_JOINTS {
-                d1[k] = d1[k].max(((path[b][k] - path[a][k]) / ((b - a) as f64 * h)).abs());
+                let x1 = ((path[b][k] - path[a][k]) / ((b - a) as f64 * h)).abs();
+                if x1 > d1[k] {
+                    (d1[k], at1[k]) = (x1, i);
+                }
                 if i > 0 && i < n {
-                    d2[k] = d2[k].max(((path[i + 1][k] - 2.0 * path[i][k] + path[i - 1][k]) / (h * h)).abs());
+                    let x2 = ((path[i + 1][k] - 2.0 * path[i][k] + path[i - 1][k]) / (h * h)).abs();
+                    if x2 > d2[k] {
+                        (d2[k], at2[k]) = (x2, i);
+                    }
                 }
             }
         }
     }
-    let (mut rate_cap, mut accel_cap) = (rate_cap, f64::INFINITY);
+    let (mut rate_pace, mut accel_pace) = ((rate_cap, Pace::HandSpeed), (f64::INFINITY, None));
     for k in 0..DUAL_JOINTS {
         if d1[k] > 0.0 {
-            rate_cap = rate_cap.min(velocity[k] / d1[k]);
-            accel_cap = accel_cap.min(acceleration[k] / (2.0 * d1[k]));
+            let (v, a) = (velocity[k] / d1[k], acceleration[k] / (2.0 * d1[k]));
+            if v < rate_pace.0 {
+                rate_pace = (v, Pace::Velocity { joint: k, sample: at1[k] });
+            }
+            if a < accel_pace.0 {
+                accel_pace = (a, Some(Pace::Acceleration { joint: k, sample: at1[k] }));
+            }
         }
         if d2[k] > 0.0 {
-            rate_cap = rate_cap.min((acceleration[k] / (2.0 * d2[k])).sqrt());
+            let c = (acceleration[k] / (2.0 * d2[k])).sqrt();
+            if c < rate_pace.0 {
+                rate_pace = (c, Pace::Curvature { joint: k, sample: at2[k] });
+            }
         }
     }
+    let (rate_cap, accel_cap) = (rate_pace.0, accel_pace.0);
     let scaling = TimeScaling::shortest(profile, rate_cap, accel_cap);
+    // The cap that sets the duration: the one whose scaling alone is the longer.
+    let by_rate = TimeScaling::shortest(profile, rate_cap, f64::INFINITY).duration;
+    let by_accel = TimeScaling::shortest(profile, f64::INFINITY, accel_cap).duration;
+    let paced_by = if scaling.duration <= 0.0 {
+        None
+    } else if by_rate >= by_accel || accel_pace.1.is_none() {
+        Some(rate_pace.1)
+    } else {
+        accel_pace.1
+    };
     let big_t = scaling.duration;
     let times = (0..=n)
         .map(|i| {
@@ -549,6 +611,7 @@ pub fn time_path_capped(
         times,
         peak_velocity: std::array::from_fn(|k| d1[k] * rate),
         peak_acceleration: std::array::from_fn(|k| d2[k] * rate * rate + d1[k] * accel),
+        paced_by,
     }
 }
 

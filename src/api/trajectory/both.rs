@@ -46,6 +46,7 @@ use crate::math::Se3;
 use crate::model::{JointVector, N_JOINTS};
 use crate::model::{KinematicModel, Robot, Side};
 use crate::trajectory::both_arms::{self, BothArmsTrajectory, CartesianCaps};
+use crate::trajectory::both_arms::{CarryTiming, Pace};
 use crate::trajectory::time_optimal::{BothArms, PathDynamics, RigidBodyPath, Settings};
 use crate::trajectory::{Profile, TimingLimits};
 
@@ -596,6 +597,12 @@ pub fn answer(job: TrajectoryBothJob) -> Result<Reply, ApiError> {
         }
     };
     let mut notes = Vec::new();
+    if let BothArmsTrajectory::Path(t) = &tr
+        && let CarryTiming::Scaling(timed) = &t.timing
+        && let Some(pace) = timed.paced_by
+    {
+        notes.push(pace_note(job.profile_name, pace, t.path.samples.len(), &full_name));
+    }
     let (collisions, collision_free) = CollisionAnswer::fields(collision, &mut notes);
     let mut limited_by = None;
     if let (true, BothArmsTrajectory::Optimal(t)) = (job.effort_limits, &tr) {
@@ -660,4 +667,37 @@ pub fn answer(job: TrajectoryBothJob) -> Result<Reply, ApiError> {
         joint_trajectory,
     };
     Reply::json(&resp)
+}
+
+/// What sets the pace of a Cartesian path timed by one rest-to-rest `profile`, in words.
+fn pace_note<'a>(
+    profile: ProfileName,
+    pace: Pace,
+    samples: usize,
+    name: &dyn Fn(usize) -> &'a str,
+) -> String {
+    let what = match pace {
+        Pace::HandSpeed => {
+            "the hands' Cartesian speed caps (max_linear_speed, max_angular_speed)".to_string()
+        }
+        Pace::Velocity { joint, sample } => {
+            format!(
+                "{}'s velocity limit where the path moves it fastest (sample {sample} of {samples})",
+                name(joint)
+            )
+        }
+        Pace::Curvature { joint, sample } => format!(
+            "{}'s acceleration limit where the path bends it most (sample {sample} of {samples})",
+            name(joint)
+        ),
+        Pace::Acceleration { joint, sample } => format!(
+            "{}'s acceleration limit where the path moves it fastest (sample {sample} of {samples})",
+            name(joint)
+        ),
+    };
+    format!(
+        "\"profile\": \"{}\" times the whole Cartesian path by one rest-to-rest scaling, paced everywhere \
+         by {what}; leave profile out (or say time_optimal) to time it along its samples",
+        profile.as_str()
+    )
 }

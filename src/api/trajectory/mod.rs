@@ -199,7 +199,8 @@ pub struct TrajectoryRequest {
     #[schema(value_type = Vec<WaypointSchema>, min_items = 2)]
     pub waypoints: Vec<Value>,
     /// Time scaling of every segment (default `quintic`), or `time_optimal` along the blended
-    /// path. A Cartesian path is always timed time-optimally within its caps.
+    /// path. A Cartesian path is timed time-optimally within its caps (default); with `"arm":
+    /// "both"` a rest-to-rest profile may instead time the whole Cartesian path by one scaling.
     pub profile: Option<ProfileName>,
     /// Duration of each segment \[s\], one per pair of waypoints. Without it every segment takes
     /// the shortest time that keeps each joint within `velocity_scale` × its URDF velocity limit
@@ -424,8 +425,8 @@ pub struct TrajectoryCommon {
     pub model: ModelName,
     /// Units of the response.
     pub units: Units,
-    /// Time scaling of every segment: a rest-to-rest profile, or `time_optimal` (one arm: also
-    /// every Cartesian path; both arms: joint paths only).
+    /// Time scaling of every segment: a rest-to-rest profile, or `time_optimal` (also every
+    /// Cartesian path, unless both arms ask for a rest-to-rest profile).
     pub profile: ProfileName,
     /// `joint` or `cartesian`.
     pub path: PathKind,

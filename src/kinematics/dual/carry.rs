@@ -15,7 +15,8 @@
 //! deadline.
 //!
 //! The answer is a path, not a trajectory: joint samples of both arms ([`DualJointVector`]) with
-//! the distance and angle travelled, ready to be timed as one 14-joint path (`trajectory::both_arms::time_path` times it with one
+//! the distance and angle travelled, ready to be timed as one 14-joint path
+//! (`trajectory::both_arms::TimedCarry` times it time-optimally along the samples, or with one
 //! rest-to-rest scaling of the existing trajectory timing).
 
 use std::time::Instant;
