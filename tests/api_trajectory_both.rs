@@ -585,8 +585,8 @@ async fn both_arm_motions_are_checked_for_collisions_of_the_whole_robot() {
 #[tokio::test]
 async fn a_carry_takes_about_as_long_as_its_slower_hand_alone() {
     let app = spawn_app().await;
-    let rel = json!({"position": {"x": 0.0, "y": 0.0, "z": 0.45}, "rpy": {"roll": 3.14159265, "pitch": 0.0, "yaw": 0.0}});
-    let left = json!({"position": {"x": 0.75, "y": 0.2, "z": 0.05}, "rpy": {"roll": 1.5708, "pitch": 0.0, "yaw": 0.0}});
+    let rel = pose_json([0.0, 0.0, 0.45], std::f64::consts::PI);
+    let left = pose_json([0.75, 0.2, 0.05], std::f64::consts::FRAC_PI_2);
     let (status, ik) = app
         .post(
             "/ik",
@@ -595,7 +595,7 @@ async fn a_carry_takes_about_as_long_as_its_slower_hand_alone() {
         .await;
     assert_eq!(status, 200, "{ik}");
     let start = ik["solutions"][0]["joints"].clone();
-    let up = json!({"position": {"x": 0.75, "y": 0.2, "z": 0.35}, "rpy": {"roll": 1.5708, "pitch": 0.0, "yaw": 0.0}});
+    let up = pose_json([0.75, 0.2, 0.35], std::f64::consts::FRAC_PI_2);
     let carry = json!({"arm": "both", "path": "cartesian", "start": start, "dt": 0.1, "relative_pose": rel,
                        "waypoints": [up]});
     let (status, body) = app.post("/trajectory", &carry).await;

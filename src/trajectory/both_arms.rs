@@ -839,7 +839,7 @@ mod tests {
         let w = tr.waypoints();
         assert_eq!(w, vec![start.joined(), path.path.samples.last().unwrap().joints]);
         assert_eq!((tr.segment_at(0.0), tr.segment_at(tr.duration() + 1.0)), (0, 0));
-        let s = sample(&tr, 0.002, 100_000).unwrap();
+        let s = sample(tr, 0.002, 100_000).unwrap();
         check_start_and_arrival(&s, &start.joined(), &path.path.samples.last().unwrap().joints, lim, margin);
         let chains = ArmPair::new(a.left.chain, a.right.chain);
         let mut fastest = 0.0f64;
