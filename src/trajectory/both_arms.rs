@@ -11,17 +11,23 @@
 //! | [`carry`] | the left end-effector along straight lines, the right one held at the relative pose ([`crate::kinematics::dual::carry::carry`]) |
 //! | [`in_step`] | each hand along its own lines, in step ([`crate::kinematics::dual::carry::in_step`]) |
 //!
-//! The two Cartesian kinds are joint samples `q_i` of the path parameter `σ_i = i/N`, timed by
-//! one rest-to-rest scaling `σ(t)` ([`time_path_capped`]); between samples the
-//! joints follow the cubic Hermite curve through them with central-difference tangents
-//! (Catmull–Rom), so positions pass through every sample and velocities are continuous:
-//! `q̇ = q_σ σ̇`, `q̈ = q_σσ σ̇² + q_σ σ̈`.
+//! The two Cartesian kinds are joint samples `q_i`, `i = 0…N`, solved one after the other
+//! along the lines; between samples the joints follow the cubic Hermite curve through them with
+//! central-difference tangents (Catmull–Rom), so positions pass through every sample and
+//! velocities are continuous. They are timed ([`CarryTiming`]) either time-optimally along the
+//! samples, as one arm's Cartesian line is ([`super::cartesian::time_hermite`]: reachability
+//! analysis within the joint limits and both hands' speed caps, at rest at every waypoint), or
+//! by one rest-to-rest scaling `σ(t)` of the whole path (`σ_i = i/N`, [`time_path_capped`]:
+//! `q̇ = q_σ σ̇`, `q̈ = q_σσ σ̇² + q_σ σ̈`), whose pace is set by the path's largest derivatives
+//! anywhere along it ([`Pace`]).
 //!
 //! Joint angles in rad, times in s, Cartesian speeds in m/s and rad/s; no HTTP or JSON here.
 
+use super::cartesian;
 use super::output::{self, JointTrajectory};
 use super::time_optimal::{
-    self as optimal, BothArms, Effort, Limits, Settings, TimeOptimalError, TimeOptimalTrajectory,
+    self as optimal, BothArms, Effort, Limits, PhaseProfile, Settings, TimeOptimalError,
+    TimeOptimalTrajectory,
 };
 use super::{
     JointState, PlanError, Profile, TimeScaling, TimingLimits, Trajectory, plan, sample_count, sample_times,
@@ -49,8 +55,34 @@ pub enum BothArmsTrajectory {
 pub struct TimedCarry {
     /// The joint samples, the relative pose held, where it stopped short.
     pub path: CarryPath,
-    /// The scaling and the time of each sample.
-    pub timed: TimedPath,
+    /// How the samples are timed.
+    pub timing: CarryTiming,
+}
+
+/// How a both-arm Cartesian path is timed.
+#[derive(Clone, Debug, PartialEq)]
+pub enum CarryTiming {
+    /// Time-optimal along the samples: the cubic Hermite curve through them (Catmull–Rom
+    /// tangents within each line) timed by reachability analysis within the joint limits and
+    /// both hands' Cartesian speed caps, at rest at the start, at every waypoint and at the end
+    /// (as one arm's Cartesian path, [`super::cartesian`]).
+    Optimal(HermiteTiming),
+    /// One rest-to-rest scaling of the whole path (a `profile`): every joint on the same
+    /// scaling, paced by the path's largest derivatives anywhere along it.
+    Scaling(TimedPath),
+}
+
+/// The Hermite curve through a path's joint samples and its time-optimal timing.
+#[derive(Clone, Debug, PartialEq)]
+pub struct HermiteTiming {
+    /// The joint samples (the path's, as 14-vectors) \[rad\].
+    pub q: Vec<DualJointVector>,
+    /// Hermite tangents `dq/ds` leaving each sample (`s` in samples).
+    pub tangent_out: Vec<DualJointVector>,
+    /// Hermite tangents arriving at each sample.
+    pub tangent_in: Vec<DualJointVector>,
+    /// The timing over `s` = sample index.
+    pub profile: PhaseProfile,
 }
 
 /// Cartesian speed caps of a both-arm path (each hand's; `f64::INFINITY`: none).
@@ -63,38 +95,91 @@ pub struct CartesianCaps {
 }
 
 impl TimedCarry {
-    /// Times `path` with `profile` under the joint `limits` and the Cartesian `caps` (measured
-    /// on the samples' end-effector poses, both hands).
+    /// Times `path` with `profile` (`None`: time-optimally) under the joint `limits` and the
+    /// Cartesian `caps` (measured on the samples' end-effector poses, both hands).
     pub fn new(
         path: CarryPath,
-        profile: Profile,
+        profile: Option<Profile>,
         limits: &TimingLimits<DUAL_JOINTS>,
         caps: &CartesianCaps,
     ) -> Self {
-        let n = path.samples.len().saturating_sub(1);
-        // The largest distance and rotation of a hand between consecutive samples.
-        let (mut step, mut turn) = (0.0f64, 0.0f64);
-        for w in path.samples.windows(2) {
-            for side in [Side::Left, Side::Right] {
-                let (a, b) = (w[0].pose.get(side), w[1].pose.get(side));
-                step = step.max((b.translation - a.translation).norm());
-                turn =
-                    turn.max(crate::kinematics::ik::log_so3(&(a.rotation.transpose() * b.rotation)).norm());
+        // The distance and rotation of the faster hand between consecutive samples.
+        let steps: Vec<(f64, f64)> = path
+            .samples
+            .windows(2)
+            .map(|w| {
+                let (mut step, mut turn) = (0.0f64, 0.0f64);
+                for side in [Side::Left, Side::Right] {
+                    let (a, b) = (w[0].pose.get(side), w[1].pose.get(side));
+                    step = step.max((b.translation - a.translation).norm());
+                    turn = turn
+                        .max(crate::kinematics::ik::log_so3(&(a.rotation.transpose() * b.rotation)).norm());
+                }
+                (step, turn)
+            })
+            .collect();
+        let joints = path.joint_path();
+        let timing = match profile {
+            None => {
+                let s = &path.samples;
+                // At rest at the start, at the end of every segment and at the end.
+                let corners: Vec<usize> = std::iter::once(0)
+                    .chain((1..s.len()).filter(|&i| i + 1 == s.len() || s[i + 1].segment != s[i].segment))
+                    .collect();
+                let (tangent_out, tangent_in) = cartesian::hermite_tangents(&joints, &corners);
+                // A hand moving `step` per sample at ṡ samples/s moves at `step · ṡ` m/s.
+                let speed_cap = |i: usize| {
+                    let (step, turn) = steps[i];
+                    let mut x = f64::INFINITY;
+                    if step > 0.0 {
+                        x = x.min((caps.linear_speed / step).powi(2));
+                    }
+                    if turn > 0.0 {
+                        x = x.min((caps.angular_speed / turn).powi(2));
+                    }
+                    x
+                };
+                let profile = cartesian::time_hermite(
+                    &joints,
+                    &tangent_out,
+                    &tangent_in,
+                    &corners,
+                    &limits.velocity,
+                    &limits.acceleration,
+                    &speed_cap,
+                )
+                // Rest is always feasible; should the analysis fail, the path stays at its start.
+                .unwrap_or_else(|| PhaseProfile::from_points([(0.0, 0.0)]));
+                CarryTiming::Optimal(HermiteTiming { q: joints, tangent_out, tangent_in, profile })
             }
-        }
-        // A hand moves `step` per 1/N of σ: speed = step · N · σ̇.
-        let cap = |limit: f64, per_sample: f64| {
-            if per_sample > 0.0 && n > 0 { limit / (per_sample * n as f64) } else { f64::INFINITY }
+            Some(profile) => {
+                let n = path.samples.len().saturating_sub(1);
+                // The largest distance and rotation of a hand between consecutive samples.
+                let (step, turn) =
+                    steps.iter().fold((0.0f64, 0.0f64), |acc, (a, b)| (acc.0.max(*a), acc.1.max(*b)));
+                // A hand moves `step` per 1/N of σ: speed = step · N · σ̇.
+                let cap = |limit: f64, per_sample: f64| {
+                    if per_sample > 0.0 && n > 0 { limit / (per_sample * n as f64) } else { f64::INFINITY }
+                };
+                let rate_cap = cap(caps.linear_speed, step).min(cap(caps.angular_speed, turn));
+                CarryTiming::Scaling(time_path_capped(
+                    &joints,
+                    profile,
+                    &limits.velocity,
+                    &limits.acceleration,
+                    rate_cap,
+                ))
+            }
         };
-        let rate_cap = cap(caps.linear_speed, step).min(cap(caps.angular_speed, turn));
-        let timed =
-            time_path_capped(&path.joint_path(), profile, &limits.velocity, &limits.acceleration, rate_cap);
-        Self { path, timed }
+        Self { path, timing }
     }
 
     /// Total duration \[s\].
     pub fn duration(&self) -> f64 {
-        self.timed.scaling.duration
+        match &self.timing {
+            CarryTiming::Optimal(h) => h.profile.duration(),
+            CarryTiming::Scaling(t) => t.scaling.duration,
+        }
     }
 
     /// The state at `t` \[s\] (at rest at the first sample before the start and at the last one
@@ -109,7 +194,14 @@ impl TimedCarry {
         if t >= self.duration() {
             return rest(n);
         }
-        let (sigma, sd, sdd) = self.timed.scaling.eval(t);
+        let timed = match &self.timing {
+            CarryTiming::Optimal(h) => {
+                let st = cartesian::hermite_state(&h.q, &h.tangent_out, &h.tangent_in, &h.profile, t);
+                return JointState { q: st.q, v: st.v, a: st.a };
+            }
+            CarryTiming::Scaling(timed) => timed,
+        };
+        let (sigma, sd, sdd) = timed.scaling.eval(t);
         let u = (sigma * n as f64).clamp(0.0, n as f64);
         let i = (u.floor() as usize).min(n - 1);
         let tau = u - i as f64;
@@ -152,7 +244,10 @@ impl TimedCarry {
         let s = &self.path.samples;
         (1..s.len())
             .filter(|&i| i + 1 == s.len() || s[i + 1].segment != s[i].segment)
-            .map(|i| self.timed.times[i])
+            .map(|i| match &self.timing {
+                CarryTiming::Optimal(h) => h.profile.time_at(i as f64),
+                CarryTiming::Scaling(t) => t.times[i],
+            })
             .collect()
     }
 }
@@ -268,13 +363,14 @@ pub fn time_optimal(
 }
 
 /// The carry: the left end-effector through `problem.waypoints`, the right one at the relative
-/// pose, timed with `profile` within the joint `limits` and the Cartesian `caps`. A carry that
+/// pose, timed with `profile` (`None`: time-optimally along the samples) within the joint
+/// `limits` and the Cartesian `caps`. A carry that
 /// stops short is timed to where it stopped (`path.stopped_by` says why).
 pub fn carry(
     arms: &ArmPair<ArmKinematics<'_>>,
     problem: &CarryProblem<'_>,
     filter: &impl PairFilter,
-    profile: Profile,
+    profile: Option<Profile>,
     limits: &TimingLimits<DUAL_JOINTS>,
     caps: &CartesianCaps,
 ) -> Result<BothArmsTrajectory, CarryError> {
@@ -287,7 +383,7 @@ pub fn in_step(
     arms: &ArmPair<ArmKinematics<'_>>,
     problem: &InStepProblem<'_>,
     filter: &impl PairFilter,
-    profile: Profile,
+    profile: Option<Profile>,
     limits: &TimingLimits<DUAL_JOINTS>,
     caps: &CartesianCaps,
 ) -> Result<BothArmsTrajectory, CarryError> {
@@ -375,6 +471,37 @@ pub struct TimedPath {
     pub peak_velocity: DualJointVector,
     /// See `peak_velocity`.
     pub peak_acceleration: DualJointVector,
+    /// What sets the scaling's pace (`None` for a path that does not move).
+    pub paced_by: Option<Pace>,
+}
+
+/// What sets the pace of one rest-to-rest scaling of a whole path: the largest of its caps,
+/// found at one sample and applied to all of them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Pace {
+    /// A hand's Cartesian speed cap (the `rate_cap` given).
+    HandSpeed,
+    /// Joint `joint`'s velocity limit over its largest rate of travel `|q′|`, at `sample`.
+    Velocity {
+        /// Joint index (0…13).
+        joint: usize,
+        /// The sample where `|q′|` is largest.
+        sample: usize,
+    },
+    /// Joint `joint`'s acceleration limit over its largest curvature `|q″|`, at `sample`.
+    Curvature {
+        /// Joint index (0…13).
+        joint: usize,
+        /// The sample where `|q″|` is largest.
+        sample: usize,
+    },
+    /// Joint `joint`'s acceleration limit over its largest `|q′|` (the path acceleration).
+    Acceleration {
+        /// Joint index (0…13).
+        joint: usize,
+        /// The sample where `|q′|` is largest.
+        sample: usize,
+    },
 }
 
 /// Times a sampled both-arm path (equally spaced in its parameter, as [`dual_carry::carry`] and [`dual_carry::in_step`]
@@ -409,29 +536,56 @@ pub fn time_path_capped(
     let n = path.len().saturating_sub(1);
     let mut d1 = [0.0f64; DUAL_JOINTS];
     let mut d2 = [0.0f64; DUAL_JOINTS];
+    // Where each joint's |q′| and |q″| are largest.
+    let (mut at1, mut at2) = ([0usize; DUAL_JOINTS], [0usize; DUAL_JOINTS]);
     if n >= 1 {
         let h = 1.0 / n as f64;
         for i in 0..=n {
             let (a, b) = (i.saturating_sub(1), (i + 1).min(n));
             for k in 0..DUAL_JOINTS {
-                d1[k] = d1[k].max(((path[b][k] - path[a][k]) / ((b - a) as f64 * h)).abs());
+                let x1 = ((path[b][k] - path[a][k]) / ((b - a) as f64 * h)).abs();
+                if x1 > d1[k] {
+                    (d1[k], at1[k]) = (x1, i);
+                }
                 if i > 0 && i < n {
-                    d2[k] = d2[k].max(((path[i + 1][k] - 2.0 * path[i][k] + path[i - 1][k]) / (h * h)).abs());
+                    let x2 = ((path[i + 1][k] - 2.0 * path[i][k] + path[i - 1][k]) / (h * h)).abs();
+                    if x2 > d2[k] {
+                        (d2[k], at2[k]) = (x2, i);
+                    }
                 }
             }
         }
     }
-    let (mut rate_cap, mut accel_cap) = (rate_cap, f64::INFINITY);
+    let (mut rate_pace, mut accel_pace) = ((rate_cap, Pace::HandSpeed), (f64::INFINITY, None));
     for k in 0..DUAL_JOINTS {
         if d1[k] > 0.0 {
-            rate_cap = rate_cap.min(velocity[k] / d1[k]);
-            accel_cap = accel_cap.min(acceleration[k] / (2.0 * d1[k]));
+            let (v, a) = (velocity[k] / d1[k], acceleration[k] / (2.0 * d1[k]));
+            if v < rate_pace.0 {
+                rate_pace = (v, Pace::Velocity { joint: k, sample: at1[k] });
+            }
+            if a < accel_pace.0 {
+                accel_pace = (a, Some(Pace::Acceleration { joint: k, sample: at1[k] }));
+            }
         }
         if d2[k] > 0.0 {
-            rate_cap = rate_cap.min((acceleration[k] / (2.0 * d2[k])).sqrt());
+            let c = (acceleration[k] / (2.0 * d2[k])).sqrt();
+            if c < rate_pace.0 {
+                rate_pace = (c, Pace::Curvature { joint: k, sample: at2[k] });
+            }
         }
     }
+    let (rate_cap, accel_cap) = (rate_pace.0, accel_pace.0);
     let scaling = TimeScaling::shortest(profile, rate_cap, accel_cap);
+    // The cap that sets the duration: the one whose scaling alone is the longer.
+    let by_rate = TimeScaling::shortest(profile, rate_cap, f64::INFINITY).duration;
+    let by_accel = TimeScaling::shortest(profile, f64::INFINITY, accel_cap).duration;
+    let paced_by = if scaling.duration <= 0.0 {
+        None
+    } else if by_rate >= by_accel || accel_pace.1.is_none() {
+        Some(rate_pace.1)
+    } else {
+        accel_pace.1
+    };
     let big_t = scaling.duration;
     let times = (0..=n)
         .map(|i| {
@@ -457,6 +611,7 @@ pub fn time_path_capped(
         times,
         peak_velocity: std::array::from_fn(|k| d1[k] * rate),
         peak_acceleration: std::array::from_fn(|k| d2[k] * rate * rate + d1[k] * accel),
+        paced_by,
     }
 }
 
@@ -588,9 +743,8 @@ mod tests {
         let w = waypoints();
         let lim = limits();
         let tr = time_optimal(&w, 0.05, &lim, None, &Settings::default()).unwrap();
-        let s = sample(&tr, 0.005, 100_000).unwrap();
-        // The phase-plane integration's 1 ms steps: accelerations within 1 %.
-        check_start_and_arrival(&s, &w[0], &w[2], &lim, 1.01);
+        let s = sample(&tr, 0.001, 100_000).unwrap();
+        check_start_and_arrival(&s, &w[0], &w[2], &lim, 1.0 + 1e-3);
         // Faster than stopping at the middle waypoint.
         let rest = joint_space(&w, Profile::Trapezoidal, None, &lim).unwrap();
         assert!(tr.duration() < rest.duration());
@@ -649,7 +803,34 @@ mod tests {
         };
         let lim = limits();
         let caps = CartesianCaps { linear_speed: 0.2, angular_speed: 1.0 };
-        let tr = carry(&a, &problem, &AcceptAll, Profile::Quintic, &lim, &caps).unwrap();
+        let mut durations = Vec::new();
+        for profile in [None, Some(Profile::Quintic)] {
+            let tr = carry(&a, &problem, &AcceptAll, profile, &lim, &caps).unwrap();
+            // The scaling's caps come from the samples' central differences, not the Hermite
+            // curve's own derivatives: within 2 % there; the time-optimal timing within 0.1 %.
+            let margin = if profile.is_none() { 1.0 + 1e-3 } else { 1.02 };
+            check_timed_carry(&tr, &start, &rel, &end[0], &lim, margin);
+            durations.push(tr.duration());
+        }
+        // Time-optimal along the samples: about the line at the hand's speed cap (0.3 m at
+        // 0.2 m/s, and the ramps), faster than one quintic scaling (1.875 × 0.3 m / 0.2 m/s at
+        // best).
+        assert!(durations[0] < 1.7 && durations[0] > 1.5, "{durations:?}");
+        assert!(durations[0] < durations[1] && durations[1] >= 2.8, "{durations:?}");
+    }
+
+    /// The checks of a timed carry: its waypoints and their times, the caps at every sample, the
+    /// relative pose held between the IK samples, the hand's speed cap, the arrival.
+    fn check_timed_carry(
+        tr: &BothArmsTrajectory,
+        start: &ArmPair<crate::model::JointVector>,
+        rel: &Se3,
+        end: &Se3,
+        lim: &TimingLimits<DUAL_JOINTS>,
+        margin: f64,
+    ) {
+        let a = kin();
+        let start = *start;
         let BothArmsTrajectory::Path(path) = &tr else { panic!() };
         assert_eq!(path.path.stopped_by, None);
         assert_eq!(path.waypoint_times(), vec![tr.duration()]);
@@ -658,13 +839,13 @@ mod tests {
         let w = tr.waypoints();
         assert_eq!(w, vec![start.joined(), path.path.samples.last().unwrap().joints]);
         assert_eq!((tr.segment_at(0.0), tr.segment_at(tr.duration() + 1.0)), (0, 0));
-        let s = sample(&tr, 0.002, 100_000).unwrap();
-        check_start_and_arrival(&s, &start.joined(), &path.path.samples.last().unwrap().joints, &lim, 1.02);
+        let s = sample(tr, 0.002, 100_000).unwrap();
+        check_start_and_arrival(&s, &start.joined(), &path.path.samples.last().unwrap().joints, lim, margin);
         let chains = ArmPair::new(a.left.chain, a.right.chain);
         let mut fastest = 0.0f64;
         for i in 0..s.times.len() {
             let x = hand_poses(chains, &split(&s.q[i]));
-            let e = PoseError::between(&rel, &relative_pose(&x.left, &x.right));
+            let e = PoseError::between(rel, &relative_pose(&x.left, &x.right));
             assert!(e.position <= 1e-4 && e.orientation <= 0.1f64.to_radians(), "t = {}: {e:?}", s.times[i]);
             if i > 0 {
                 let prev = hand_poses(chains, &split(&s.q[i - 1]));
@@ -673,8 +854,8 @@ mod tests {
                 fastest = fastest.max(speed);
             }
         }
-        assert!(fastest <= 0.2 * 1.02, "the hand's speed cap: {fastest} m/s");
+        assert!(fastest <= 0.2 * margin, "the hand's speed cap: {fastest} m/s");
         let x_end = hand_poses(chains, &split(s.q.last().unwrap())).left;
-        assert!((x_end.translation - end[0].translation).norm() < 1e-5);
+        assert!((x_end.translation - end.translation).norm() < 1e-5);
     }
 }

@@ -5,8 +5,10 @@
 //! end-effector in the left one's frame) the waypoints are poses of the left end-effector, the
 //! carried object's frame, and the right one follows at the relative pose; without it the
 //! waypoints are `{"left": pose, "right": pose}` and each hand follows its own line, in step. A
-//! Cartesian path is timed by one rest-to-rest scaling (`profile`, default quintic) within the
-//! joint and Cartesian caps. `include: ["torques"]` adds each arm's inverse-dynamics torques
+//! Cartesian path is timed time-optimally along its samples (`profile` left out or
+//! `time_optimal`: as one arm's line, by reachability analysis within the joint limits and both
+//! hands' Cartesian caps), or by one rest-to-rest scaling of the whole path (`quintic`, `cubic`,
+//! `trapezoidal`: every joint paced by the path's largest derivatives anywhere along it). `include: ["torques"]` adds each arm's inverse-dynamics torques
 //! (its own rigid-body model, `gravity`, its hand's `payload`); `effort_limits` keeps them within
 //! the URDF effort limits in the time-optimal timing. The answer keys each arm's part by arm;
 //! `joint_trajectory` is one JointTrajectory per limb, CSV has both arms' columns.
@@ -44,6 +46,7 @@ use crate::math::Se3;
 use crate::model::{JointVector, N_JOINTS};
 use crate::model::{KinematicModel, Robot, Side};
 use crate::trajectory::both_arms::{self, BothArmsTrajectory, CartesianCaps};
+use crate::trajectory::both_arms::{CarryTiming, Pace};
 use crate::trajectory::time_optimal::{BothArms, PathDynamics, RigidBodyPath, Settings};
 use crate::trajectory::{Profile, TimingLimits};
 
@@ -267,14 +270,11 @@ pub fn validate(
         errors.push("/format", "a plot shows one arm; with \"arm\": \"both\" ask for json or csv");
     }
     let cartesian = req.path == PathKind::Cartesian;
-    let profile_name = req.profile.unwrap_or_default();
-    if cartesian && profile_name == ProfileName::TimeOptimal {
-        errors.push(
-            "/profile",
-            "a both-arm Cartesian path is timed by one rest-to-rest scaling: quintic, cubic or trapezoidal",
-        );
-    }
-    let time_optimal = profile_name == ProfileName::TimeOptimal;
+    // A Cartesian path is timed time-optimally along its samples unless a rest-to-rest profile
+    // is asked for.
+    let profile_name =
+        req.profile.unwrap_or(if cartesian { ProfileName::TimeOptimal } else { ProfileName::default() });
+    let time_optimal = profile_name == ProfileName::TimeOptimal && !cartesian;
     errors.only(!time_optimal && req.max_deviation.is_some(), "/max_deviation", TIME_OPTIMAL);
     if req.effort_limits && (cartesian || profile_name != ProfileName::TimeOptimal) {
         errors.push(
@@ -484,7 +484,8 @@ pub fn answer(job: TrajectoryBothJob) -> Result<Reply, ApiError> {
             CarryError::BadSampling => ApiError::invalid_field("/resolution", e.to_string()),
         }
     };
-    let profile = job.profile_name.scaling().unwrap_or(Profile::Quintic);
+    // A Cartesian path's timing: `None` is time-optimal along its samples.
+    let profile = job.profile_name.scaling();
     // Each arm's URDF effort limits \[N·m\] (left s0…w2, then right).
     let effort: DualJointVector =
         join(&job.robot.left.limits.map(|l| l.effort), &job.robot.right.limits.map(|l| l.effort));
@@ -601,6 +602,12 @@ pub fn answer(job: TrajectoryBothJob) -> Result<Reply, ApiError> {
         }
     };
     let mut notes = Vec::new();
+    if let BothArmsTrajectory::Path(t) = &tr
+        && let CarryTiming::Scaling(timed) = &t.timing
+        && let Some(pace) = timed.paced_by
+    {
+        notes.push(pace_note(job.profile_name, pace, t.path.samples.len(), &full_name));
+    }
     let (collisions, collision_free) = CollisionAnswer::fields(collision, &mut notes);
     let mut limited_by = None;
     if let (true, BothArmsTrajectory::Optimal(t)) = (job.effort_limits, &tr) {
@@ -665,4 +672,37 @@ pub fn answer(job: TrajectoryBothJob) -> Result<Reply, ApiError> {
         joint_trajectory,
     };
     Reply::json(&resp)
+}
+
+/// What sets the pace of a Cartesian path timed by one rest-to-rest `profile`, in words.
+fn pace_note<'a>(
+    profile: ProfileName,
+    pace: Pace,
+    samples: usize,
+    name: &dyn Fn(usize) -> &'a str,
+) -> String {
+    let what = match pace {
+        Pace::HandSpeed => {
+            "the hands' Cartesian speed caps (max_linear_speed, max_angular_speed)".to_string()
+        }
+        Pace::Velocity { joint, sample } => {
+            format!(
+                "{}'s velocity limit where the path moves it fastest (sample {sample} of {samples})",
+                name(joint)
+            )
+        }
+        Pace::Curvature { joint, sample } => format!(
+            "{}'s acceleration limit where the path bends it most (sample {sample} of {samples})",
+            name(joint)
+        ),
+        Pace::Acceleration { joint, sample } => format!(
+            "{}'s acceleration limit where the path moves it fastest (sample {sample} of {samples})",
+            name(joint)
+        ),
+    };
+    format!(
+        "\"profile\": \"{}\" times the whole Cartesian path by one rest-to-rest scaling, paced everywhere \
+         by {what}; leave profile out (or say time_optimal) to time it along its samples",
+        profile.as_str()
+    )
 }
