@@ -11,6 +11,7 @@
 //! | [`model`] | the robot: arms, joints, limits, inertias, the embedded URDF, DH tables |
 //! | [`kinematics`] | forward kinematics and the kernels built on it |
 //! | [`plot`] | pictures (SVG, PNG): the reachable-workspace figure, joint time series |
+//! | [`calibration`] | kinematic calibration: identification Jacobian, Gauss–Newton, identifiability, DH and URDF export, the next poses to measure |
 //! | [`collision`] | the robot's collision shapes (URDF + SRDF), obstacles, collision and distance queries |
 //! | [`dynamics`] | rigid-body (Featherstone) and point-mass (Euler–Lagrange) dynamics |
 //! | [`trajectory`] | time-scaled joint trajectories through waypoints, and their plots |
@@ -41,6 +42,7 @@
 //! Units are SI throughout (m, rad, s, kg, N·m); the API converts degrees at its edge.
 
 pub mod api;
+pub mod calibration;
 pub mod collision;
 pub mod dynamics;
 pub mod kinematics;

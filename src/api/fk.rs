@@ -165,7 +165,7 @@ pub struct FkOne {
 pub struct Fk;
 
 impl Endpoint for Fk {
-    const TAKES: Takes = Takes { both_arms: true, ..Takes::ONE_ARM };
+    const TAKES: Takes = Takes { both_arms: true, calibration: true, ..Takes::ONE_ARM };
     type Request = FkRequest;
     type Valid = OneOrBoth<FkOne, FkBoth>;
 
@@ -196,7 +196,8 @@ impl Endpoint for Fk {
                 configs,
             })));
         }
-        let arm = state.robot.arm(common.side());
+        let robot = common.robot(&state.robot);
+        let arm = robot.arm(common.side());
         let configs = problems.validate(&mut errors, |pointer, item| {
             item.positions(|| pointer.get(), arm, common.unit, common.check_limits)
         });

@@ -11,7 +11,7 @@ use super::error::{ApiError, Errors};
 use super::wire::pose::bounded_or_default;
 use super::wire::{
     AngleUnit, Answer, ArmName, Common, CommonOptions, FrameName, Head, JointInput, JointsOut, ModelName,
-    Names, Problems, Units,
+    Names, Problems, Takes, Units,
 };
 use crate::kinematics::analysis::{JacobianAnalysis, NEAR_SINGULAR_THRESHOLD};
 use crate::kinematics::jacobian::{Axes, ExpressedIn, per_degree};
@@ -164,6 +164,7 @@ pub struct JacobianProblems {
 pub struct JacobianOp;
 
 impl Endpoint for JacobianOp {
+    const TAKES: Takes = Takes { calibration: true, ..Takes::ONE_ARM };
     type Request = JacobianRequest;
     type Valid = JacobianProblems;
 
@@ -179,7 +180,8 @@ impl Endpoint for JacobianOp {
             "/near_singular_threshold",
             &mut errors,
         );
-        let arm = state.robot.arm(common.side());
+        let robot = common.robot(&state.robot);
+        let arm = robot.arm(common.side());
         let configs = problems
             .validate(&mut errors, |p, q| q.positions(|| p.get(), arm, common.unit, common.check_limits));
         errors.finish()?;

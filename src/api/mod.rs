@@ -45,6 +45,7 @@
 //! handler `post::<E>(state, body, None).await` with its `#[utoipa::path]`; then a `.routes(...)`
 //! line in `routes()` and a row in `tests/bad_input.rs`.
 
+pub mod calibrate;
 pub mod collision;
 pub mod dynamics;
 pub mod endpoint;
@@ -178,6 +179,7 @@ fn routes() -> (Router<AppState>, utoipa::openapi::OpenApi) {
     let (router, mut doc) = OpenApiRouter::with_openapi(ApiDoc::openapi())
         .routes(routes!(fk::fk))
         .routes(routes!(jacobian::jacobian))
+        .routes(routes!(calibrate::calibrate))
         .routes(routes!(velocity::velocity))
         .routes(routes!(ik::ik))
         .routes(routes!(collision::collision))
@@ -203,6 +205,7 @@ fn routes() -> (Router<AppState>, utoipa::openapi::OpenApi) {
             takes::<collision::CollisionOp>(),
             takes::<ik::Ik>(),
             takes::<jacobian::JacobianOp>(),
+            takes::<calibrate::CalibrateOp>(),
             takes::<velocity::VelocityOp>(),
             takes::<dynamics::DynamicsOp>(),
             takes::<workspace::WorkspaceOp>(),

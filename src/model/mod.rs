@@ -205,6 +205,8 @@ pub struct Robot {
     pub name: String,
     /// Where the model came from: `"embedded"` or the file name given with `--urdf`.
     pub source: String,
+    /// The URDF text the model was read from (calibration writes a corrected copy of it).
+    pub urdf_text: std::sync::Arc<str>,
     /// The left arm.
     pub left: Arm,
     /// The right arm.

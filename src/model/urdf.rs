@@ -45,7 +45,7 @@ pub fn robot_from_urdf_str(text: &str, source: &str) -> Result<Robot, UrdfError>
     let tree = Tree::new(&parsed)?;
     let left = tree.arm(Side::Left)?;
     let right = tree.arm(Side::Right)?;
-    Ok(Robot { name: parsed.name.clone(), source: source.to_string(), left, right })
+    Ok(Robot { name: parsed.name.clone(), source: source.to_string(), urdf_text: text.into(), left, right })
 }
 
 fn invalid(msg: impl Into<String>) -> UrdfError {

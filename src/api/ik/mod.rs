@@ -293,7 +293,7 @@ struct IkTemplate {
 pub struct Ik;
 
 impl Endpoint for Ik {
-    const TAKES: Takes = Takes { both_arms: true, ..Takes::ONE_ARM };
+    const TAKES: Takes = Takes { both_arms: true, calibration: true, ..Takes::ONE_ARM };
     type Request = IkRequest;
     type Valid = OneOrBoth<IkOne, both::IkBoth>;
 
@@ -315,7 +315,8 @@ impl Endpoint for Ik {
             );
         }
         let (unit, check_limits) = (c.unit, c.check_limits);
-        let arm = state.robot.arm(c.side());
+        let robot = c.robot(&state.robot);
+        let arm = robot.arm(c.side());
         let problems =
             Problems::select(req.target.take(), req.targets.take(), Names::TARGETS, state.limits.max_batch)?;
         let x_base_frame = arm.x_base_frame(c.frame.into());
@@ -387,7 +388,7 @@ impl Endpoint for Ik {
         };
         Ok(OneOrBoth::One(IkOne {
             head,
-            robot: state.robot.clone(),
+            robot: robot.clone(),
             unit,
             x_frame_base: x_base_frame.inverse(),
             template,

@@ -161,6 +161,12 @@ pub struct CommonOptions {
     #[schema(nullable = false)]
     #[serde(default, deserialize_with = "present")]
     pub tool: Option<PoseOrPerArmIn>,
+    /// A calibrated arm: the `model_patch` of a `/calibrate` answer. The arm it names is computed
+    /// with the calibrated geometry (mount, joint origins, hand, encoder offsets) instead of the
+    /// loaded model's; `model` is then left out.
+    #[schema(nullable = false)]
+    #[serde(default, deserialize_with = "present")]
+    pub calibration: Option<crate::api::calibrate::ModelPatch>,
 }
 
 /// A pose input, or (with `"arm": "both"`) one per arm, as the request gave it: read by
@@ -278,16 +284,24 @@ pub struct Takes {
     pub model: bool,
     /// `tool`.
     pub tool: bool,
+    /// `calibration` (a `/calibrate` answer's `model_patch`).
+    pub calibration: bool,
 }
 
 impl Takes {
     /// One arm, every other option.
     pub const ONE_ARM: Takes =
-        Takes { one_arm: true, both_arms: false, frame: true, model: true, tool: true };
+        Takes { one_arm: true, both_arms: false, frame: true, model: true, tool: true, calibration: false };
     /// The whole robot (`"arm": "both"`, the default), in the base frame, with the URDF's
     /// geometry and no tool.
-    pub const WHOLE_ROBOT: Takes =
-        Takes { one_arm: false, both_arms: true, frame: false, model: false, tool: false };
+    pub const WHOLE_ROBOT: Takes = Takes {
+        one_arm: false,
+        both_arms: true,
+        frame: false,
+        model: false,
+        tool: false,
+        calibration: false,
+    };
 }
 
 /// The longest tool offset accepted \[m\]: keeps every product of the Jacobian analysis far
@@ -313,6 +327,8 @@ pub struct Common {
     pub x_hand_tool: Option<Se3>,
     /// With `both`: each arm's tool in its hand frame (`[left, right]`).
     pub tools: [Option<Se3>; 2],
+    /// The calibrated geometry of the request's arm, if it sent one.
+    pub calibration: Option<crate::calibration::Geometry>,
 }
 
 impl Common {
@@ -324,6 +340,21 @@ impl Common {
     /// The `units` block of an answer.
     pub fn units(&self) -> Units {
         Units::new(self.unit)
+    }
+
+    /// The robot to compute with: `robot`, or a copy whose arm has the request's calibration.
+    pub fn robot(&self, robot: &std::sync::Arc<crate::model::Robot>) -> std::sync::Arc<crate::model::Robot> {
+        match &self.calibration {
+            None => robot.clone(),
+            Some(g) => {
+                let mut r = (**robot).clone();
+                match self.side() {
+                    Side::Left => r.left = g.apply_to(&r.left),
+                    Side::Right => r.right = g.apply_to(&r.right),
+                }
+                std::sync::Arc::new(r)
+            }
+        }
     }
 }
 
@@ -394,7 +425,28 @@ impl CommonOptions {
             }
             _ => (None, [None, None]),
         };
+        let calibration = match &self.calibration {
+            None => None,
+            Some(_) if !takes.calibration => {
+                errors.push("/calibration", "this endpoint takes no calibration");
+                None
+            }
+            Some(_) if both => {
+                errors.push(
+                    "/calibration",
+                    "a calibration is one arm's: it goes with \"arm\": \"left\" or \"right\"",
+                );
+                None
+            }
+            Some(p) => {
+                if self.model.is_some() {
+                    errors.push("/model", "a calibration carries its arm's whole geometry: leave out model");
+                }
+                errors.take(p.geometry("/calibration", arm))
+            }
+        };
         Common {
+            calibration,
             arm,
             both,
             frame: self.frame.unwrap_or_default(),
@@ -420,6 +472,7 @@ pub fn locate_error(body: &Value) -> Option<FieldError> {
         "angle_unit" => check::<AngleUnit>(key, v),
         "check_limits" => check::<bool>(key, v),
         "tool" => check::<PoseOrPerArmIn>(key, v),
+        "calibration" => check::<crate::api::calibrate::ModelPatch>(key, v),
         _ => None,
     })
 }
