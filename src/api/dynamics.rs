@@ -434,14 +434,15 @@ pub struct DynamicsOp;
 
 impl Endpoint for DynamicsOp {
     // One arm, the URDF's inertias (no `model`), no `tool`.
-    const TAKES: Takes = Takes { model: false, tool: false, ..Takes::ONE_ARM };
+    const TAKES: Takes = Takes { model: false, tool: false, calibration: true, ..Takes::ONE_ARM };
     type Request = DynamicsRequest;
     type Valid = DynamicsProblems;
 
     fn validate(req: Self::Request, state: &AppState, _: Option<&str>) -> Result<Self::Valid, ApiError> {
         let mut errors = Errors::default();
         let c: Common = req.common.validate(Self::TAKES, &mut errors);
-        let arm = state.robot.arm(c.side());
+        let robot = c.robot(&state.robot);
+        let arm = robot.arm(c.side());
         let inc = term_set(&req.include);
         // One problem or a batch; a batch carries its vectors in its items.
         let batch = req.configurations;

@@ -406,6 +406,7 @@ pub struct VelocityProblems {
 pub struct VelocityOp;
 
 impl Endpoint for VelocityOp {
+    const TAKES: super::wire::Takes = super::wire::Takes { calibration: true, ..super::wire::Takes::ONE_ARM };
     type Request = VelocityRequest;
     type Valid = VelocityProblems;
 
@@ -446,7 +447,8 @@ impl Endpoint for VelocityOp {
             MethodName::Damped => InverseMethod::Damped(schedule),
             MethodName::Pseudoinverse => InverseMethod::PseudoInverse,
         };
-        let arm = state.robot.arm(common.side());
+        let robot = common.robot(&state.robot);
+        let arm = robot.arm(common.side());
         // The request's null-space task: of the single problem, or the default of every batch item.
         let null_space = req.null_space;
         let is_batch = problems.is_batch;

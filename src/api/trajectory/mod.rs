@@ -545,7 +545,7 @@ super::endpoint::post_handler! {
 pub struct TrajectoryOp;
 
 impl Endpoint for TrajectoryOp {
-    const TAKES: Takes = Takes { both_arms: true, ..Takes::ONE_ARM };
+    const TAKES: Takes = Takes { both_arms: true, calibration: true, ..Takes::ONE_ARM };
     type Request = TrajectoryRequest;
     type Valid = OneOrBoth<Box<one::TrajectoryJob>, both::TrajectoryBothJob>;
 

@@ -119,7 +119,7 @@ pub fn validate(
         errors
             .push("/relative_pose", "relative_pose holds two hands together: it goes with \"arm\": \"both\"");
     }
-    let arm = state.robot.arm(c.side()).clone();
+    let arm = c.robot(&state.robot).arm(c.side()).clone();
     let unit = c.unit;
     let cartesian_path = req.path == PathKind::Cartesian;
     let profile = if cartesian_path {
