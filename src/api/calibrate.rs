@@ -10,8 +10,10 @@ use utoipa::ToSchema;
 use super::AppState;
 use super::endpoint::{Endpoint, Reply};
 use super::error::{ApiError, Errors, FieldError};
+use super::wire::format::{JSON_OR_PICTURE, choose};
 use super::wire::{
-    AngleUnit, ArmName, ArmSelection, CommonOptions, JointInput, JointsOut, ModelName, Position, Takes, yes,
+    AngleUnit, ArmName, ArmSelection, CommonOptions, JointInput, JointsOut, ModelName, OutputFormat,
+    Position, Takes, yes,
 };
 use crate::calibration::{
     self, Estimate, Geometry, LossChoice, Measurement, Param, ParameterSet, Problem, design, export,
@@ -19,6 +21,7 @@ use crate::calibration::{
 };
 use crate::math::{Se3, Vec3, rpy_from_rotation};
 use crate::model::{Arm, JOINT_NAMES, JointVector, N_JOINTS};
+use crate::plot::calibration::ResidualPoint;
 
 /// Most measurements in one request.
 pub const MAX_MEASUREMENTS: usize = 5_000;
@@ -127,6 +130,9 @@ pub struct CalibrateRequest {
     pub seed: Option<u64>,
     /// Gauss–Newton iteration cap (1 to 200, default 50).
     pub max_iterations: Option<u32>,
+    /// `json` (default), or `svg` / `png`: the figure of each measurement's position error
+    /// before and after (also chosen by an `Accept: image/svg+xml` or `image/png` header).
+    pub format: Option<OutputFormat>,
 }
 
 /// A joint origin, mount or hand placement: URDF `<origin>` numbers.
@@ -399,8 +405,11 @@ super::endpoint::post_handler! {
     /// error and identifiability, what the data cannot tell apart, residuals before and after,
     /// outliers, held-out accuracy, and the calibrated arm as a DH table, URDF text and a
     /// `model_patch` that other endpoints take as `calibration`.
-    calibrate: CalibrateOp, "/calibrate", tag "kinematics", body CalibrateRequest,
-    ok (status = 200, description = "The calibration", body = CalibrateResponse),
+    ///
+    /// With `"format": "svg"` or `"png"` (or an `Accept: image/svg+xml` / `image/png` header) the
+    /// answer is the figure of each measurement's position error before and after, on a log scale.
+    negotiated calibrate: CalibrateOp, "/calibrate", tag "kinematics", body CalibrateRequest,
+    ok (status = 200, description = "The calibration, as numbers or as the residual figure", content( (CalibrateResponse = "application/json"), (super::workspace::ImageBytes = "image/svg+xml"), (super::workspace::ImageBytes = "image/png"), )),
     invalid "Invalid request (measurements, limits, too few measurements for the unknowns)"
 }
 
@@ -423,6 +432,7 @@ pub struct CalibrateValid {
     suggest: u32,
     seed: u64,
     max_iterations: u32,
+    format: OutputFormat,
 }
 
 /// `POST /calibrate` as an [`Endpoint`].
@@ -433,7 +443,8 @@ impl Endpoint for CalibrateOp {
     type Valid = CalibrateValid;
     const TAKES: Takes = Takes { frame: false, tool: false, ..Takes::ONE_ARM };
 
-    fn validate(req: Self::Request, state: &AppState, _: Option<&str>) -> Result<Self::Valid, ApiError> {
+    fn validate(req: Self::Request, state: &AppState, accept: Option<&str>) -> Result<Self::Valid, ApiError> {
+        let format = choose(req.format, accept, JSON_OR_PICTURE)?;
         let mut errors = Errors::default();
         let options = CommonOptions {
             arm: req.arm,
@@ -554,11 +565,34 @@ impl Endpoint for CalibrateOp {
             suggest,
             seed,
             max_iterations,
+            format,
         })
     }
 
     fn answer(v: Self::Valid) -> Result<Reply, ApiError> {
-        Reply::json(&answer(&v)?)
+        let a = answer(&v)?;
+        let Some(image) = v.format.image() else { return Reply::json(&a) };
+        let points: Vec<ResidualPoint> = a
+            .residuals
+            .iter()
+            .map(|r| ResidualPoint {
+                before: Vec3::from(r.before).norm(),
+                after: r.error,
+                held_out: r.held_out,
+                outlier: r.outlier,
+            })
+            .collect();
+        let title = format!(
+            "{} arm: position error per measurement, RMS {:.3} mm before, {:.3} mm after",
+            match v.arm_name {
+                ArmName::Left => "left",
+                ArmName::Right => "right",
+            },
+            a.residual_rms.before * 1e3,
+            a.residual_rms.after * 1e3
+        );
+        let bytes = crate::plot::calibration::residuals(&points, &title, image).map_err(internal)?;
+        Ok(Reply::Media(image.media_type(), bytes))
     }
 }
 

@@ -5,9 +5,11 @@
 //! `DejaVuSans.LICENSE`), registered as the `sans-serif` family.
 //!
 //! - [`workspace`]: the reachable-workspace figure (three density projections).
+//! - [`calibration`]: a calibration's residuals per measurement, before and after.
 //! - [`timeseries`]: joint time series in a joints × quantities grid with limits (trajectories,
 //!   simulations).
 
+pub mod calibration;
 pub mod timeseries;
 pub mod workspace;
 
