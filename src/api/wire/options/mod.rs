@@ -6,6 +6,8 @@
 //! (filled in [`CommonOptions::validate`]), its type in [`locate_error`], and a flag in
 //! [`Takes`] when some endpoints do not use it. Nothing else changes.
 
+pub mod patch;
+
 use crate::api::wire::objects::objects_only;
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
@@ -166,7 +168,7 @@ pub struct CommonOptions {
     /// loaded model's; `model` is then left out.
     #[schema(nullable = false)]
     #[serde(default, deserialize_with = "present")]
-    pub calibration: Option<crate::api::calibrate::ModelPatch>,
+    pub calibration: Option<patch::ModelPatch>,
 }
 
 /// A pose input, or (with `"arm": "both"`) one per arm, as the request gave it: read by
@@ -472,7 +474,7 @@ pub fn locate_error(body: &Value) -> Option<FieldError> {
         "angle_unit" => check::<AngleUnit>(key, v),
         "check_limits" => check::<bool>(key, v),
         "tool" => check::<PoseOrPerArmIn>(key, v),
-        "calibration" => check::<crate::api::calibrate::ModelPatch>(key, v),
+        "calibration" => check::<patch::ModelPatch>(key, v),
         _ => None,
     })
 }
