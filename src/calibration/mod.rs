@@ -403,7 +403,7 @@ pub fn reduce(est: &Estimate, limits: &[JointLimit; N_JOINTS], candidates: &[Par
                     .collect(),
                 None => Vec::new(),
             };
-            with.sort_by(|a, b| b.1.abs().total_cmp(&a.1.abs()).then(std::cmp::Ordering::Equal));
+            with.sort_by(|a, b| b.1.abs().total_cmp(&a.1.abs()));
             dropped.push(Redundant { param: candidates[j], with });
         }
     }
@@ -630,7 +630,7 @@ pub fn fit(
             }
             let trial_res = residuals(&trial, data);
             let after = cost(loss, &trial_res);
-            if after <= before || after.is_nan() && before.is_nan() {
+            if after <= before {
                 let rel = (before - after).abs() / before.max(f64::MIN_POSITIVE);
                 est = trial;
                 res = trial_res;

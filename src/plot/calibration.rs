@@ -66,7 +66,8 @@ where
     let mm = |v: f64| (v * 1e3).max(1e-4);
     let all = points.iter().flat_map(|p| [mm(p.before), mm(p.after)]);
     let (lo, hi) = all.fold((f64::INFINITY, 0.0f64), |(a, b), v| (a.min(v), b.max(v)));
-    let (lo, hi) = if lo.is_finite() { (lo / 2.0, hi * 2.0) } else { (1e-3, 10.0) };
+    // Headroom above the points for the legend.
+    let (lo, hi) = if lo.is_finite() { (lo / 2.0, hi * 12.0) } else { (1e-3, 10.0) };
     let n = points.len().max(1) as f64;
     let mut chart = ChartBuilder::on(root)
         .margin(12)
@@ -78,6 +79,7 @@ where
     chart
         .configure_mesh()
         .x_desc("measurement")
+        .x_label_formatter(&|x| format!("{x:.0}"))
         .y_desc("position error [mm]")
         .label_style((FONT, 14))
         .axis_desc_style((FONT, 15))
