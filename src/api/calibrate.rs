@@ -11,6 +11,7 @@ use super::AppState;
 use super::endpoint::{Endpoint, Reply};
 use super::error::{ApiError, Errors};
 use super::wire::format::{JSON_OR_PICTURE, choose};
+use super::wire::objects::objects_only;
 pub use super::wire::options::patch::{ModelPatch, Origin};
 use super::wire::{
     AngleUnit, ArmName, ArmSelection, CommonOptions, JointInput, JointsOut, ModelName, OutputFormat,
@@ -76,7 +77,7 @@ pub enum LossName {
 
 /// One measurement.
 #[derive(Clone, Debug, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct MeasurementIn {
     /// The joint readings, in the request's angle unit.
     #[schema(value_type = super::wire::JointVectorSchema)]
@@ -760,3 +761,5 @@ fn suggestions(
         .map(|s| SuggestionOut { joints: JointsOut::from_rad(&s.q, v.unit), gain: s.gain })
         .collect())
 }
+
+objects_only!(MeasurementIn);

@@ -6,6 +6,7 @@ use utoipa::ToSchema;
 
 use super::ArmName;
 use crate::api::error::FieldError;
+use crate::api::wire::objects::objects_only;
 use crate::calibration::Geometry;
 use crate::math::{Se3, Vec3, rpy_from_rotation};
 use crate::model::N_JOINTS;
@@ -15,7 +16,7 @@ pub const MAX_PATCH_LENGTH: f64 = 10.0;
 
 /// A joint origin, mount or hand placement: URDF `<origin>` numbers.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct Origin {
     /// Translation \[m\].
     pub xyz: [f64; 3],
@@ -48,7 +49,7 @@ impl Origin {
 /// `/velocity`, `/dynamics`, `/trajectory`): the arm's whole kinematic geometry, in m and rad
 /// whatever the request's `angle_unit`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct ModelPatch {
     /// The arm it calibrates (the request's arm must be the same).
     pub arm: ArmName,
@@ -104,3 +105,5 @@ impl ModelPatch {
         }
     }
 }
+
+objects_only!(; serialize: ModelPatch, Origin);
