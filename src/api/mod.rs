@@ -50,6 +50,7 @@
 //!   handler): that gives it its route, its `arm` values in the document, its [`Op`] and its
 //!   place in [`dispatch`] (so `/ws` serves it); and a row in `tests/bad_input.rs`.
 
+pub mod calibrate;
 pub mod collision;
 pub mod dynamics;
 pub mod endpoint;
@@ -246,6 +247,8 @@ compute_endpoints! {
     Trajectory "trajectory" => trajectory::TrajectoryOp, trajectory;
     /// `POST /simulate`.
     Simulate "simulate" => simulate::SimulateOp, simulate;
+    /// `POST /calibrate`.
+    Calibrate "calibrate" => calibrate::CalibrateOp, calibrate;
 }
 
 /// The routes and the OpenAPI document they generate.

@@ -298,7 +298,7 @@ struct IkTemplate {
 pub struct Ik;
 
 impl Endpoint for Ik {
-    const TAKES: Takes = Takes { both_arms: true, ..Takes::ONE_ARM };
+    const TAKES: Takes = Takes { both_arms: true, calibration: true, ..Takes::ONE_ARM };
     type Request = IkRequest;
     type Valid = OneOrBoth<IkOne, both::IkBoth>;
 
@@ -320,7 +320,8 @@ impl Endpoint for Ik {
             );
         }
         let (unit, check_limits) = (c.unit, c.check_limits);
-        let arm = state.robot.arm(c.side());
+        let robot = c.robot(&state.robot);
+        let arm = robot.arm(c.side());
         let problems =
             Problems::select(req.target.take(), req.targets.take(), Names::TARGETS, state.limits.max_batch)
                 .map_err(|e| errors.fail(e))?;
@@ -393,7 +394,7 @@ impl Endpoint for Ik {
         };
         Ok(OneOrBoth::One(IkOne {
             head,
-            robot: state.robot.clone(),
+            robot: robot.clone(),
             unit,
             x_frame_base: x_base_frame.inverse(),
             template,
