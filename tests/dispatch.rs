@@ -68,6 +68,10 @@ fn bodies(op: Op) -> Vec<Value> {
             json!({"joints": q, "duration": 0.05, "dt": 0.001, "control": "gravity_compensation"}),
             json!({"joints": q, "duration": -1}),
         ],
+        Op::Calibrate => vec![
+            json!({"measurements": []}),
+            json!({"measurements": [{"joints": q, "position": {"x": 0.6, "y": 0.3, "z": 0.2}}]}),
+        ],
         Op::Dynamics => vec![
             json!({"joints": q, "joint_velocities": q, "joint_accelerations": q, "include": ["mass_matrix"]}),
             json!({"configurations": [{"joints": q, "torques": [1, 2, 3, 4, 5, 6, 7]}]}),
@@ -148,6 +152,7 @@ async fn both_arms_go_only_where_they_are_taken() {
             }
             Op::Workspace => br#"{"arm": "both", "samples": 100}"#,
             Op::Trajectory => br#"{"arm": "both", "waypoints": [[0, 0, 0, 0, 0, 0, 0], [0, 0, 0, 0.5, 0, 0, 0]]}"#,
+            Op::Calibrate => br#"{"arm": "both", "measurements": []}"#,
             _ => br#"{"arm": "both", "joints": [0, 0, 0, 0, 0, 0, 0]}"#,
         };
         let (status, problem) = dispatch_value(&state, op, body);

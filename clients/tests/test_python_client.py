@@ -22,7 +22,7 @@ from baxter_kinematics_client import AuthenticatedClient
 from baxter_kinematics_client import models as m
 from baxter_kinematics_client.api.collision import collision
 from baxter_kinematics_client.api.dynamics import dynamics, simulate
-from baxter_kinematics_client.api.kinematics import fk, ik, jacobian, velocity, workspace
+from baxter_kinematics_client.api.kinematics import calibrate, fk, ik, jacobian, velocity, workspace
 from baxter_kinematics_client.api.model import robot
 from baxter_kinematics_client.api.operations import healthz, metrics, readyz
 from baxter_kinematics_client.api.sdk import ik_service
@@ -339,6 +339,34 @@ def test_simulation_holds_still_under_gravity_compensation_and_falls_without(cli
     assert moved > 1e-3, "without torques the arm falls"
     # No friction and no torque: the energy is conserved by RK4 to a small drift.
     assert max(free.energy) - min(free.energy) < 1e-3 * max(1.0, abs(free.energy[0]))
+
+
+@covers("POST", "/calibrate")
+def test_calibration_recovers_encoder_offsets_and_its_patch_moves_fk(client):
+    import random
+
+    rnd = random.Random(5)
+    bounds, _ = limits_of(client, "left")
+    true_offsets = [0.0015, -0.0010, 0.0008, -0.0012, 0.0005, -0.0007, 0.0004]
+    marker = {"x": 0.02, "y": -0.01, "z": 0.06}
+    tool = m.PoseIn(position=m.Position(**marker), orientation=m.Quaternion(x=0.0, y=0.0, z=0.0, w=1.0))
+    measurements = []
+    for _ in range(40):
+        q = [lo + 0.1 * (hi - lo) + 0.8 * (hi - lo) * rnd.random() for lo, hi in bounds]
+        actual = [a + d for a, d in zip(q, true_offsets)]
+        pose = ok(fk.sync(client=client, body=m.FkRequest(joints=actual, tool=tool)), m.FkSingleResponse).pose
+        measurements.append({"joints": q, "position": {"x": pose.position.x, "y": pose.position.y, "z": pose.position.z}})
+    body = m.CalibrateRequest.from_dict({"arm": "left", "measurements": measurements, "point": marker})
+    answer = ok(calibrate.sync(client=client, body=body), m.CalibrateResponse).to_dict()
+    found = {p["name"]: p["value"] for p in answer["parameters"]}
+    close([found[f"{k}_offset"] for k in JOINTS], true_offsets, 1e-6, "the encoder offsets found")
+    assert answer["residual_rms"]["after"] < 1e-7 < answer["residual_rms"]["before"], answer["residual_rms"]
+    # The calibrated arm, sent back as `calibration`, predicts the measured positions.
+    for meas in measurements[:5]:
+        fk_body = m.FkRequest.from_dict({"joints": meas["joints"], "tool": tool.to_dict(), "calibration": answer["model_patch"]})
+        pose = ok(fk.sync(client=client, body=fk_body), m.FkSingleResponse).pose
+        p = meas["position"]
+        close([pose.position.x, pose.position.y, pose.position.z], [p["x"], p["y"], p["z"]], 1e-7, "FK of the calibrated arm")
 
 
 # --- streaming and the SDK's shape ------------------------------------------------------------

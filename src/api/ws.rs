@@ -1,7 +1,7 @@
 //! `GET /ws`: one WebSocket, many requests.
 //!
 //! Each text message is one request `{"id": any, "op": "fk" | "ik" | "jacobian" | "velocity" |
-//! "dynamics" | "collision" | "workspace" | "trajectory" | "simulate", "body": {...}}` (every
+//! "dynamics" | "collision" | "workspace" | "trajectory" | "simulate" | "calibrate", "body": {...}}` (every
 //! [`crate::api::Op`]), `body` exactly the POST body of that endpoint; each is answered,
 //! in order, by one text message `{"id", "status", "body"}`: the request's `id` (verbatim; `null`
 //! when it could not be read), the HTTP status the POST would have had, and its answer or
@@ -60,7 +60,7 @@ const CLOSE_NORMAL: u16 = 1000;
     tag = "streaming",
     summary = "A WebSocket stream of compute requests.",
     description = "Upgrades to a WebSocket. Each text message is one request \
-`{\"id\": any, \"op\": \"fk\" | \"ik\" | \"jacobian\" | \"velocity\" | \"dynamics\" | \"collision\" | \"workspace\" | \"trajectory\" | \"simulate\", \"body\": {...}}` with \
+`{\"id\": any, \"op\": \"fk\" | \"ik\" | \"jacobian\" | \"velocity\" | \"dynamics\" | \"collision\" | \"workspace\" | \"trajectory\" | \"simulate\" | \"calibrate\", \"body\": {...}}` with \
 `body` the POST body of that endpoint; answers come in order as `{\"id\", \"status\", \"body\"}` (the \
 HTTP status and the answer or problem+json the POST would have had; answers are JSON, so a `format` \
 asking for a picture or CSV is a 422 at `/format`). An `ik` request without `seed` \
