@@ -7,12 +7,16 @@ from .arm_name import ArmName
 from .arm_selection import ArmSelection
 from .arms import Arms
 from .axis import Axis
+from .before_after import BeforeAfter
 from .both_arms_by_arm import BothArmsByArm
 from .both_arms_joint_state import BothArmsJointState
 from .both_arms_name import BothArmsName
 from .both_stopped_by import BothStoppedBy
 from .bounding_box import BoundingBox
 from .branches_out import BranchesOut
+from .calibrate_request import CalibrateRequest
+from .calibrate_request_arm import CalibrateRequestArm
+from .calibrate_response import CalibrateResponse
 from .closest_out import ClosestOut
 from .collision_batch_response import CollisionBatchResponse
 from .collision_head import CollisionHead
@@ -27,7 +31,9 @@ from .common_options import CommonOptions
 from .contact_out import ContactOut
 from .control_name import ControlName
 from .damping_in import DampingIn
+from .dh_out import DhOut
 from .dh_row_info import DhRowInfo
+from .dh_row_out import DhRowOut
 from .dh_tables import DhTables
 from .direction import Direction
 from .disabled_pair import DisabledPair
@@ -58,6 +64,7 @@ from .frame_name import FrameName
 from .gains_in import GainsIn
 from .health import Health
 from .hold_out import HoldOut
+from .holdout_out import HoldoutOut
 from .ik_batch_response import IkBatchResponse
 from .ik_both_batch_response import IkBothBatchResponse
 from .ik_both_head import IkBothHead
@@ -95,9 +102,13 @@ from .limit_stretch import LimitStretch
 from .limit_stretches_per_arm import LimitStretchesPerArm
 from .link_mass import LinkMass
 from .link_pose import LinkPose
+from .loss_name import LossName
 from .mass_placement_name import MassPlacementName
+from .measurement_frame import MeasurementFrame
+from .measurement_in import MeasurementIn
 from .method_name import MethodName
 from .model_name import ModelName
+from .model_patch import ModelPatch
 from .motion_collision_options import MotionCollisionOptions
 from .null_space_in import NullSpaceIn
 from .object_input import ObjectInput
@@ -105,8 +116,11 @@ from .object_input_arm import ObjectInputArm
 from .object_input_shape import ObjectInputShape
 from .objective import Objective
 from .on_collision import OnCollision
+from .origin import Origin
 from .output_format import OutputFormat
 from .pair_out import PairOut
+from .parameter_group import ParameterGroup
+from .parameter_out import ParameterOut
 from .path_kind import PathKind
 from .payload_in import PayloadIn
 from .payload_per_arm import PayloadPerArm
@@ -124,6 +138,7 @@ from .quaternion import Quaternion
 from .query_out import QueryOut
 from .reach import Reach
 from .residual_norm import ResidualNorm
+from .residual_out import ResidualOut
 from .robot_response import RobotResponse
 from .robot_units import RobotUnits
 from .ros_duration_out import RosDurationOut
@@ -147,6 +162,7 @@ from .smoothing_out import SmoothingOut
 from .solve_position_ik_request import SolvePositionIkRequest
 from .solve_position_ik_response import SolvePositionIkResponse
 from .stopped_by import StoppedBy
+from .suggestion_out import SuggestionOut
 from .tolerance_in import ToleranceIn
 from .tracking_error import TrackingError
 from .trajectory_both_response import TrajectoryBothResponse
@@ -158,6 +174,7 @@ from .trajectory_samples import TrajectorySamples
 from .trajectory_samples_per_arm import TrajectorySamplesPerArm
 from .trajectory_spec_in import TrajectorySpecIn
 from .twist_dto import TwistDto
+from .unidentifiable_out import UnidentifiableOut
 from .units import Units
 from .velocity_batch_response import VelocityBatchResponse
 from .velocity_header import VelocityHeader
@@ -187,12 +204,16 @@ __all__ = (
     "Arms",
     "ArmSelection",
     "Axis",
+    "BeforeAfter",
     "BothArmsByArm",
     "BothArmsJointState",
     "BothArmsName",
     "BothStoppedBy",
     "BoundingBox",
     "BranchesOut",
+    "CalibrateRequest",
+    "CalibrateRequestArm",
+    "CalibrateResponse",
     "ClosestOut",
     "CollisionBatchResponse",
     "CollisionHead",
@@ -207,7 +228,9 @@ __all__ = (
     "ContactOut",
     "ControlName",
     "DampingIn",
+    "DhOut",
     "DhRowInfo",
+    "DhRowOut",
     "DhTables",
     "Direction",
     "DisabledPair",
@@ -238,6 +261,7 @@ __all__ = (
     "GainsIn",
     "Health",
     "HoldOut",
+    "HoldoutOut",
     "IkBatchResponse",
     "IkBothBatchResponse",
     "IkBothHead",
@@ -275,9 +299,13 @@ __all__ = (
     "LimitStretchesPerArm",
     "LinkMass",
     "LinkPose",
+    "LossName",
     "MassPlacementName",
+    "MeasurementFrame",
+    "MeasurementIn",
     "MethodName",
     "ModelName",
+    "ModelPatch",
     "MotionCollisionOptions",
     "NullSpaceIn",
     "ObjectInput",
@@ -285,8 +313,11 @@ __all__ = (
     "ObjectInputShape",
     "Objective",
     "OnCollision",
+    "Origin",
     "OutputFormat",
     "PairOut",
+    "ParameterGroup",
+    "ParameterOut",
     "PathKind",
     "PayloadIn",
     "PayloadPerArm",
@@ -304,6 +335,7 @@ __all__ = (
     "QueryOut",
     "Reach",
     "ResidualNorm",
+    "ResidualOut",
     "RobotResponse",
     "RobotUnits",
     "RosDurationOut",
@@ -327,6 +359,7 @@ __all__ = (
     "SolvePositionIkRequest",
     "SolvePositionIkResponse",
     "StoppedBy",
+    "SuggestionOut",
     "ToleranceIn",
     "TrackingError",
     "TrajectoryBothResponse",
@@ -338,6 +371,7 @@ __all__ = (
     "TrajectorySamplesPerArm",
     "TrajectorySpecIn",
     "TwistDto",
+    "UnidentifiableOut",
     "Units",
     "VelocityBatchResponse",
     "VelocityHeader",

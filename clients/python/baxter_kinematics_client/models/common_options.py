@@ -13,6 +13,7 @@ from ..models.model_name import ModelName
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
+    from ..models.model_patch import ModelPatch
     from ..models.pose_in import PoseIn
     from ..models.pose_per_arm import PosePerArm
 
@@ -33,6 +34,10 @@ class CommonOptions:
             angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
             check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
             tool (PoseIn | PosePerArm | Unset): A pose input, or (with `"arm": "both"`) one per arm: a tool, an IK target.
+            calibration (ModelPatch | Unset): A calibrated arm as a request sends it back in `calibration` (`/fk`, `/ik`,
+                `/jacobian`,
+                `/velocity`, `/dynamics`, `/trajectory`): the arm's whole kinematic geometry, in m and rad
+                whatever the request's `angle_unit`.
     """
 
     arm: ArmSelection | Unset = UNSET
@@ -41,6 +46,7 @@ class CommonOptions:
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
     tool: PoseIn | PosePerArm | Unset = UNSET
+    calibration: ModelPatch | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -72,6 +78,10 @@ class CommonOptions:
         else:
             tool = self.tool.to_dict()
 
+        calibration: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.calibration, Unset):
+            calibration = self.calibration.to_dict()
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update({})
@@ -87,11 +97,14 @@ class CommonOptions:
             field_dict["check_limits"] = check_limits
         if tool is not UNSET:
             field_dict["tool"] = tool
+        if calibration is not UNSET:
+            field_dict["calibration"] = calibration
 
         return field_dict
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.model_patch import ModelPatch  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
         from ..models.pose_per_arm import PosePerArm  # noqa: PLC0415
 
@@ -145,6 +158,13 @@ class CommonOptions:
 
         tool = _parse_tool(d.pop("tool", UNSET))
 
+        _calibration = d.pop("calibration", UNSET)
+        calibration: ModelPatch | Unset
+        if isinstance(_calibration, Unset):
+            calibration = UNSET
+        else:
+            calibration = ModelPatch.from_dict(_calibration)
+
         common_options = cls(
             arm=arm,
             frame=frame,
@@ -152,6 +172,7 @@ class CommonOptions:
             angle_unit=angle_unit,
             check_limits=check_limits,
             tool=tool,
+            calibration=calibration,
         )
 
         common_options.additional_properties = d

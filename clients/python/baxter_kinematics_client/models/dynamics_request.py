@@ -19,6 +19,7 @@ if TYPE_CHECKING:
     from ..models.dynamics_item import DynamicsItem
     from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1
     from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2
+    from ..models.model_patch import ModelPatch
     from ..models.payload_in import PayloadIn
     from ..models.pose_in import PoseIn
     from ..models.pose_per_arm import PosePerArm
@@ -45,6 +46,10 @@ class DynamicsRequest:
             angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
             check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
             tool (PoseIn | PosePerArm | Unset): A pose input, or (with `"arm": "both"`) one per arm: a tool, an IK target.
+            calibration (ModelPatch | Unset): A calibrated arm as a request sends it back in `calibration` (`/fk`, `/ik`,
+                `/jacobian`,
+                `/velocity`, `/dynamics`, `/trajectory`): the arm's whole kinematic geometry, in m and rad
+                whatever the request's `angle_unit`.
             dynamics_model (DynamicsModelName | Unset): The dynamic model.
             mass_placement (MassPlacementName | None | Unset):
             gravity (list[float] | None | Unset): Gravitational acceleration `[gx, gy, gz]` \\[m/s²\\] in `frame` (default
@@ -66,6 +71,7 @@ class DynamicsRequest:
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
     tool: PoseIn | PosePerArm | Unset = UNSET
+    calibration: ModelPatch | Unset = UNSET
     dynamics_model: DynamicsModelName | Unset = UNSET
     mass_placement: MassPlacementName | None | Unset = UNSET
     gravity: list[float] | None | Unset = UNSET
@@ -109,6 +115,10 @@ class DynamicsRequest:
             tool = self.tool.to_dict()
         else:
             tool = self.tool.to_dict()
+
+        calibration: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.calibration, Unset):
+            calibration = self.calibration.to_dict()
 
         dynamics_model: str | Unset = UNSET
         if not isinstance(self.dynamics_model, Unset):
@@ -225,6 +235,8 @@ class DynamicsRequest:
             field_dict["check_limits"] = check_limits
         if tool is not UNSET:
             field_dict["tool"] = tool
+        if calibration is not UNSET:
+            field_dict["calibration"] = calibration
         if dynamics_model is not UNSET:
             field_dict["dynamics_model"] = dynamics_model
         if mass_placement is not UNSET:
@@ -253,6 +265,7 @@ class DynamicsRequest:
         from ..models.dynamics_item import DynamicsItem  # noqa: PLC0415
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
         from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
+        from ..models.model_patch import ModelPatch  # noqa: PLC0415
         from ..models.payload_in import PayloadIn  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
         from ..models.pose_per_arm import PosePerArm  # noqa: PLC0415
@@ -306,6 +319,13 @@ class DynamicsRequest:
             return componentsschemas_pose_or_per_arm_type_1
 
         tool = _parse_tool(d.pop("tool", UNSET))
+
+        _calibration = d.pop("calibration", UNSET)
+        calibration: ModelPatch | Unset
+        if isinstance(_calibration, Unset):
+            calibration = UNSET
+        else:
+            calibration = ModelPatch.from_dict(_calibration)
 
         _dynamics_model = d.pop("dynamics_model", UNSET)
         dynamics_model: DynamicsModelName | Unset
@@ -541,6 +561,7 @@ class DynamicsRequest:
             angle_unit=angle_unit,
             check_limits=check_limits,
             tool=tool,
+            calibration=calibration,
             dynamics_model=dynamics_model,
             mass_placement=mass_placement,
             gravity=gravity,

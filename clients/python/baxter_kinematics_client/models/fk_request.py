@@ -17,6 +17,7 @@ if TYPE_CHECKING:
     from ..models.both_arms_joint_state import BothArmsJointState
     from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1
     from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2
+    from ..models.model_patch import ModelPatch
     from ..models.pose_in import PoseIn
     from ..models.pose_per_arm import PosePerArm
 
@@ -39,6 +40,10 @@ class FkRequest:
         angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
         check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
         tool (PoseIn | PosePerArm | Unset): A pose input, or (with `"arm": "both"`) one per arm: a tool, an IK target.
+        calibration (ModelPatch | Unset): A calibrated arm as a request sends it back in `calibration` (`/fk`, `/ik`,
+            `/jacobian`,
+            `/velocity`, `/dynamics`, `/trajectory`): the arm's whole kinematic geometry, in m and rad
+            whatever the request's `angle_unit`.
         joints (BothArmsByArm | BothArmsJointState | JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] |
             None | Unset):
         configurations (list[BothArmsByArm | BothArmsJointState | JointVectorSchemaType1 | JointVectorSchemaType2 |
@@ -52,6 +57,7 @@ class FkRequest:
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
     tool: PoseIn | PosePerArm | Unset = UNSET
+    calibration: ModelPatch | Unset = UNSET
     joints: (
         BothArmsByArm
         | BothArmsJointState
@@ -101,6 +107,10 @@ class FkRequest:
             tool = self.tool.to_dict()
         else:
             tool = self.tool.to_dict()
+
+        calibration: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.calibration, Unset):
+            calibration = self.calibration.to_dict()
 
         joints: dict[str, Any] | list[float] | None | Unset
         if isinstance(self.joints, Unset):
@@ -160,6 +170,8 @@ class FkRequest:
             field_dict["check_limits"] = check_limits
         if tool is not UNSET:
             field_dict["tool"] = tool
+        if calibration is not UNSET:
+            field_dict["calibration"] = calibration
         if joints is not UNSET:
             field_dict["joints"] = joints
         if configurations is not UNSET:
@@ -175,6 +187,7 @@ class FkRequest:
         from ..models.both_arms_joint_state import BothArmsJointState  # noqa: PLC0415
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
         from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
+        from ..models.model_patch import ModelPatch  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
         from ..models.pose_per_arm import PosePerArm  # noqa: PLC0415
 
@@ -227,6 +240,13 @@ class FkRequest:
             return componentsschemas_pose_or_per_arm_type_1
 
         tool = _parse_tool(d.pop("tool", UNSET))
+
+        _calibration = d.pop("calibration", UNSET)
+        calibration: ModelPatch | Unset
+        if isinstance(_calibration, Unset):
+            calibration = UNSET
+        else:
+            calibration = ModelPatch.from_dict(_calibration)
 
         def _parse_joints(
             data: object,
@@ -386,6 +406,7 @@ class FkRequest:
             angle_unit=angle_unit,
             check_limits=check_limits,
             tool=tool,
+            calibration=calibration,
             joints=joints,
             configurations=configurations,
             links=links,

@@ -20,6 +20,7 @@ if TYPE_CHECKING:
     from ..models.ik_request_fixed_type_0 import IkRequestFixedType0
     from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1
     from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2
+    from ..models.model_patch import ModelPatch
     from ..models.object_input import ObjectInput
     from ..models.pose_in import PoseIn
     from ..models.pose_per_arm import PosePerArm
@@ -45,6 +46,10 @@ class IkRequest:
         angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
         check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
         tool (PoseIn | PosePerArm | Unset): A pose input, or (with `"arm": "both"`) one per arm: a tool, an IK target.
+        calibration (ModelPatch | Unset): A calibrated arm as a request sends it back in `calibration` (`/fk`, `/ik`,
+            `/jacobian`,
+            `/velocity`, `/dynamics`, `/trajectory`): the arm's whole kinematic geometry, in m and rad
+            whatever the request's `angle_unit`.
         head_pan (float | None | Unset): The head's pan angle (angle unit; default 0).
         obstacles (list[ObjectInput] | Unset): Obstacles fixed in the base frame (at most 64), checked against the
             moving links and
@@ -90,6 +95,7 @@ class IkRequest:
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
     tool: PoseIn | PosePerArm | Unset = UNSET
+    calibration: ModelPatch | Unset = UNSET
     head_pan: float | None | Unset = UNSET
     obstacles: list[ObjectInput] | Unset = UNSET
     attached: list[ObjectInput] | Unset = UNSET
@@ -154,6 +160,10 @@ class IkRequest:
             tool = self.tool.to_dict()
         else:
             tool = self.tool.to_dict()
+
+        calibration: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.calibration, Unset):
+            calibration = self.calibration.to_dict()
 
         head_pan: float | None | Unset
         if isinstance(self.head_pan, Unset):
@@ -313,6 +323,8 @@ class IkRequest:
             field_dict["check_limits"] = check_limits
         if tool is not UNSET:
             field_dict["tool"] = tool
+        if calibration is not UNSET:
+            field_dict["calibration"] = calibration
         if head_pan is not UNSET:
             field_dict["head_pan"] = head_pan
         if obstacles is not UNSET:
@@ -361,6 +373,7 @@ class IkRequest:
         from ..models.ik_request_fixed_type_0 import IkRequestFixedType0  # noqa: PLC0415
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
         from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
+        from ..models.model_patch import ModelPatch  # noqa: PLC0415
         from ..models.object_input import ObjectInput  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
         from ..models.pose_per_arm import PosePerArm  # noqa: PLC0415
@@ -415,6 +428,13 @@ class IkRequest:
             return componentsschemas_pose_or_per_arm_type_1
 
         tool = _parse_tool(d.pop("tool", UNSET))
+
+        _calibration = d.pop("calibration", UNSET)
+        calibration: ModelPatch | Unset
+        if isinstance(_calibration, Unset):
+            calibration = UNSET
+        else:
+            calibration = ModelPatch.from_dict(_calibration)
 
         def _parse_head_pan(data: object) -> float | None | Unset:
             if data is None:
@@ -730,6 +750,7 @@ class IkRequest:
             angle_unit=angle_unit,
             check_limits=check_limits,
             tool=tool,
+            calibration=calibration,
             head_pan=head_pan,
             obstacles=obstacles,
             attached=attached,

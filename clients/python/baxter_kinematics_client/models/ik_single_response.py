@@ -42,9 +42,13 @@ class IkSingleResponse:
             limits, with its true error).
         closest (IkClosestOut | None | Unset):
         branches (BranchesOut | None | Unset):
-        reason (None | str | Unset): With `avoid_collisions` and no solution: `collision` when solutions were found but
-            every
-            one collides.
+        reason (None | str | Unset): Why there is no solution, where it is known: `out_of_reach` (the target is farther
+            from
+            the shoulder than the arm can ever reach; `detail` says by how much), or, with
+            `avoid_collisions`, `collision` (solutions were found but every one collides).
+        detail (None | str | Unset): With `reason`: why, in words (for `out_of_reach`, the target's distance from the
+            shoulder,
+            the arm's reach and the difference, in m).
         colliding (list[ContactOut] | None | Unset): With `"reason": "collision"`: the pairs in contact of the first
             solution rejected.
         rejected_solutions (int | None | Unset): With `avoid_collisions`: converged solutions rejected because they
@@ -62,6 +66,7 @@ class IkSingleResponse:
     closest: IkClosestOut | None | Unset = UNSET
     branches: BranchesOut | None | Unset = UNSET
     reason: None | str | Unset = UNSET
+    detail: None | str | Unset = UNSET
     colliding: list[ContactOut] | None | Unset = UNSET
     rejected_solutions: int | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
@@ -111,6 +116,12 @@ class IkSingleResponse:
         else:
             reason = self.reason
 
+        detail: None | str | Unset
+        if isinstance(self.detail, Unset):
+            detail = UNSET
+        else:
+            detail = self.detail
+
         colliding: list[dict[str, Any]] | None | Unset
         if isinstance(self.colliding, Unset):
             colliding = UNSET
@@ -149,6 +160,8 @@ class IkSingleResponse:
             field_dict["branches"] = branches
         if reason is not UNSET:
             field_dict["reason"] = reason
+        if detail is not UNSET:
+            field_dict["detail"] = detail
         if colliding is not UNSET:
             field_dict["colliding"] = colliding
         if rejected_solutions is not UNSET:
@@ -229,6 +242,15 @@ class IkSingleResponse:
 
         reason = _parse_reason(d.pop("reason", UNSET))
 
+        def _parse_detail(data: object) -> None | str | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(None | str | Unset, data)
+
+        detail = _parse_detail(d.pop("detail", UNSET))
+
         def _parse_colliding(data: object) -> list[ContactOut] | None | Unset:
             if data is None:
                 return data
@@ -272,6 +294,7 @@ class IkSingleResponse:
             closest=closest,
             branches=branches,
             reason=reason,
+            detail=detail,
             colliding=colliding,
             rejected_solutions=rejected_solutions,
         )

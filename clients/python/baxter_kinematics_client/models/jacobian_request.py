@@ -16,6 +16,7 @@ from ..types import UNSET, Unset
 if TYPE_CHECKING:
     from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1
     from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2
+    from ..models.model_patch import ModelPatch
     from ..models.pose_in import PoseIn
     from ..models.pose_per_arm import PosePerArm
 
@@ -37,6 +38,10 @@ class JacobianRequest:
         angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
         check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
         tool (PoseIn | PosePerArm | Unset): A pose input, or (with `"arm": "both"`) one per arm: a tool, an IK target.
+        calibration (ModelPatch | Unset): A calibrated arm as a request sends it back in `calibration` (`/fk`, `/ik`,
+            `/jacobian`,
+            `/velocity`, `/dynamics`, `/trajectory`): the arm's whole kinematic geometry, in m and rad
+            whatever the request's `angle_unit`.
         expressed_in (ExpressedInName | Unset): The axes a Jacobian or twist is expressed in; the reference point is
             always the
             end-effector.
@@ -46,7 +51,7 @@ class JacobianRequest:
         singular_directions (bool | Unset): Also return the singular directions (default false).
         near_singular_threshold (float | None | Unset): `near_singular` is set when the smallest singular value is below
             this (m/rad, default
-            0.04; must be positive). A `tool` offset is at most 1000 m. Example: 0.04.
+            0.04; must be positive). Example: 0.04.
     """
 
     arm: JacobianRequestArm | Unset = UNSET
@@ -55,6 +60,7 @@ class JacobianRequest:
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
     tool: PoseIn | PosePerArm | Unset = UNSET
+    calibration: ModelPatch | Unset = UNSET
     expressed_in: ExpressedInName | Unset = UNSET
     joints: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
     configurations: list[JointVectorSchemaType1 | JointVectorSchemaType2 | list[float]] | None | Unset = UNSET
@@ -92,6 +98,10 @@ class JacobianRequest:
             tool = self.tool.to_dict()
         else:
             tool = self.tool.to_dict()
+
+        calibration: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.calibration, Unset):
+            calibration = self.calibration.to_dict()
 
         expressed_in: str | Unset = UNSET
         if not isinstance(self.expressed_in, Unset):
@@ -153,6 +163,8 @@ class JacobianRequest:
             field_dict["check_limits"] = check_limits
         if tool is not UNSET:
             field_dict["tool"] = tool
+        if calibration is not UNSET:
+            field_dict["calibration"] = calibration
         if expressed_in is not UNSET:
             field_dict["expressed_in"] = expressed_in
         if joints is not UNSET:
@@ -170,6 +182,7 @@ class JacobianRequest:
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
         from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
+        from ..models.model_patch import ModelPatch  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
         from ..models.pose_per_arm import PosePerArm  # noqa: PLC0415
 
@@ -222,6 +235,13 @@ class JacobianRequest:
             return componentsschemas_pose_or_per_arm_type_1
 
         tool = _parse_tool(d.pop("tool", UNSET))
+
+        _calibration = d.pop("calibration", UNSET)
+        calibration: ModelPatch | Unset
+        if isinstance(_calibration, Unset):
+            calibration = UNSET
+        else:
+            calibration = ModelPatch.from_dict(_calibration)
 
         _expressed_in = d.pop("expressed_in", UNSET)
         expressed_in: ExpressedInName | Unset
@@ -331,6 +351,7 @@ class JacobianRequest:
             angle_unit=angle_unit,
             check_limits=check_limits,
             tool=tool,
+            calibration=calibration,
             expressed_in=expressed_in,
             joints=joints,
             configurations=configurations,

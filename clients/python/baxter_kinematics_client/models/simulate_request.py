@@ -19,6 +19,7 @@ if TYPE_CHECKING:
     from ..models.gains_in import GainsIn
     from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1
     from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2
+    from ..models.model_patch import ModelPatch
     from ..models.object_input import ObjectInput
     from ..models.payload_in import PayloadIn
     from ..models.pose_in import PoseIn
@@ -44,6 +45,10 @@ class SimulateRequest:
         angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
         check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
         tool (PoseIn | PosePerArm | Unset): A pose input, or (with `"arm": "both"`) one per arm: a tool, an IK target.
+        calibration (ModelPatch | Unset): A calibrated arm as a request sends it back in `calibration` (`/fk`, `/ik`,
+            `/jacobian`,
+            `/velocity`, `/dynamics`, `/trajectory`): the arm's whole kinematic geometry, in m and rad
+            whatever the request's `angle_unit`.
         check_collisions (bool | Unset): Check the whole motion for collisions (default false): against the robot's own
             body,
             `other_arm`, the head at `head_pan`, `obstacles` and `attached` objects, with `padding`.
@@ -87,6 +92,7 @@ class SimulateRequest:
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
     tool: PoseIn | PosePerArm | Unset = UNSET
+    calibration: ModelPatch | Unset = UNSET
     check_collisions: bool | Unset = UNSET
     on_collision: None | OnCollision | Unset = UNSET
     other_arm: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
@@ -144,6 +150,10 @@ class SimulateRequest:
             tool = self.tool.to_dict()
         else:
             tool = self.tool.to_dict()
+
+        calibration: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.calibration, Unset):
+            calibration = self.calibration.to_dict()
 
         check_collisions = self.check_collisions
 
@@ -323,6 +333,8 @@ class SimulateRequest:
             field_dict["check_limits"] = check_limits
         if tool is not UNSET:
             field_dict["tool"] = tool
+        if calibration is not UNSET:
+            field_dict["calibration"] = calibration
         if check_collisions is not UNSET:
             field_dict["check_collisions"] = check_collisions
         if on_collision is not UNSET:
@@ -375,6 +387,7 @@ class SimulateRequest:
         from ..models.gains_in import GainsIn  # noqa: PLC0415
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
         from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
+        from ..models.model_patch import ModelPatch  # noqa: PLC0415
         from ..models.object_input import ObjectInput  # noqa: PLC0415
         from ..models.payload_in import PayloadIn  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
@@ -430,6 +443,13 @@ class SimulateRequest:
             return componentsschemas_pose_or_per_arm_type_1
 
         tool = _parse_tool(d.pop("tool", UNSET))
+
+        _calibration = d.pop("calibration", UNSET)
+        calibration: ModelPatch | Unset
+        if isinstance(_calibration, Unset):
+            calibration = UNSET
+        else:
+            calibration = ModelPatch.from_dict(_calibration)
 
         check_collisions = d.pop("check_collisions", UNSET)
 
@@ -763,6 +783,7 @@ class SimulateRequest:
             angle_unit=angle_unit,
             check_limits=check_limits,
             tool=tool,
+            calibration=calibration,
             check_collisions=check_collisions,
             on_collision=on_collision,
             other_arm=other_arm,

@@ -22,6 +22,7 @@ if TYPE_CHECKING:
     from ..models.both_arms_joint_state import BothArmsJointState
     from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1
     from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2
+    from ..models.model_patch import ModelPatch
     from ..models.object_input import ObjectInput
     from ..models.payload_in import PayloadIn
     from ..models.payload_per_arm import PayloadPerArm
@@ -55,6 +56,10 @@ class TrajectoryRequest:
         angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
         check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
         tool (PoseIn | PosePerArm | Unset): A pose input, or (with `"arm": "both"`) one per arm: a tool, an IK target.
+        calibration (ModelPatch | Unset): A calibrated arm as a request sends it back in `calibration` (`/fk`, `/ik`,
+            `/jacobian`,
+            `/velocity`, `/dynamics`, `/trajectory`): the arm's whole kinematic geometry, in m and rad
+            whatever the request's `angle_unit`.
         check_collisions (bool | Unset): Check the whole motion for collisions (default false): against the robot's own
             body,
             `other_arm`, the head at `head_pan`, `obstacles` and `attached` objects, with `padding`.
@@ -117,6 +122,7 @@ class TrajectoryRequest:
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
     tool: PoseIn | PosePerArm | Unset = UNSET
+    calibration: ModelPatch | Unset = UNSET
     check_collisions: bool | Unset = UNSET
     on_collision: None | OnCollision | Unset = UNSET
     other_arm: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
@@ -208,6 +214,10 @@ class TrajectoryRequest:
             tool = self.tool.to_dict()
         else:
             tool = self.tool.to_dict()
+
+        calibration: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.calibration, Unset):
+            calibration = self.calibration.to_dict()
 
         check_collisions = self.check_collisions
 
@@ -428,6 +438,8 @@ class TrajectoryRequest:
             field_dict["check_limits"] = check_limits
         if tool is not UNSET:
             field_dict["tool"] = tool
+        if calibration is not UNSET:
+            field_dict["calibration"] = calibration
         if check_collisions is not UNSET:
             field_dict["check_collisions"] = check_collisions
         if on_collision is not UNSET:
@@ -493,6 +505,7 @@ class TrajectoryRequest:
         from ..models.both_arms_joint_state import BothArmsJointState  # noqa: PLC0415
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
         from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
+        from ..models.model_patch import ModelPatch  # noqa: PLC0415
         from ..models.object_input import ObjectInput  # noqa: PLC0415
         from ..models.payload_in import PayloadIn  # noqa: PLC0415
         from ..models.payload_per_arm import PayloadPerArm  # noqa: PLC0415
@@ -594,6 +607,13 @@ class TrajectoryRequest:
             return componentsschemas_pose_or_per_arm_type_1
 
         tool = _parse_tool(d.pop("tool", UNSET))
+
+        _calibration = d.pop("calibration", UNSET)
+        calibration: ModelPatch | Unset
+        if isinstance(_calibration, Unset):
+            calibration = UNSET
+        else:
+            calibration = ModelPatch.from_dict(_calibration)
 
         check_collisions = d.pop("check_collisions", UNSET)
 
@@ -1029,6 +1049,7 @@ class TrajectoryRequest:
             angle_unit=angle_unit,
             check_limits=check_limits,
             tool=tool,
+            calibration=calibration,
             check_collisions=check_collisions,
             on_collision=on_collision,
             other_arm=other_arm,

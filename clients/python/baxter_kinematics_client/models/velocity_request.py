@@ -18,6 +18,7 @@ if TYPE_CHECKING:
     from ..models.damping_in import DampingIn
     from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1
     from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2
+    from ..models.model_patch import ModelPatch
     from ..models.null_space_in import NullSpaceIn
     from ..models.pose_in import PoseIn
     from ..models.pose_per_arm import PosePerArm
@@ -44,6 +45,10 @@ class VelocityRequest:
             angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
             check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
             tool (PoseIn | PosePerArm | Unset): A pose input, or (with `"arm": "both"`) one per arm: a tool, an IK target.
+            calibration (ModelPatch | Unset): A calibrated arm as a request sends it back in `calibration` (`/fk`, `/ik`,
+                `/jacobian`,
+                `/velocity`, `/dynamics`, `/trajectory`): the arm's whole kinematic geometry, in m and rad
+                whatever the request's `angle_unit`.
             expressed_in (ExpressedInName | Unset): The axes a Jacobian or twist is expressed in; the reference point is
                 always the
                 end-effector.
@@ -66,6 +71,7 @@ class VelocityRequest:
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
     tool: PoseIn | PosePerArm | Unset = UNSET
+    calibration: ModelPatch | Unset = UNSET
     expressed_in: ExpressedInName | Unset = UNSET
     joints: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
     joint_velocities: JointVectorSchemaType1 | JointVectorSchemaType2 | list[float] | None | Unset = UNSET
@@ -110,6 +116,10 @@ class VelocityRequest:
             tool = self.tool.to_dict()
         else:
             tool = self.tool.to_dict()
+
+        calibration: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.calibration, Unset):
+            calibration = self.calibration.to_dict()
 
         expressed_in: str | Unset = UNSET
         if not isinstance(self.expressed_in, Unset):
@@ -198,6 +208,8 @@ class VelocityRequest:
             field_dict["check_limits"] = check_limits
         if tool is not UNSET:
             field_dict["tool"] = tool
+        if calibration is not UNSET:
+            field_dict["calibration"] = calibration
         if expressed_in is not UNSET:
             field_dict["expressed_in"] = expressed_in
         if joints is not UNSET:
@@ -224,6 +236,7 @@ class VelocityRequest:
         from ..models.damping_in import DampingIn  # noqa: PLC0415
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
         from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
+        from ..models.model_patch import ModelPatch  # noqa: PLC0415
         from ..models.null_space_in import NullSpaceIn  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
         from ..models.pose_per_arm import PosePerArm  # noqa: PLC0415
@@ -279,6 +292,13 @@ class VelocityRequest:
             return componentsschemas_pose_or_per_arm_type_1
 
         tool = _parse_tool(d.pop("tool", UNSET))
+
+        _calibration = d.pop("calibration", UNSET)
+        calibration: ModelPatch | Unset
+        if isinstance(_calibration, Unset):
+            calibration = UNSET
+        else:
+            calibration = ModelPatch.from_dict(_calibration)
 
         _expressed_in = d.pop("expressed_in", UNSET)
         expressed_in: ExpressedInName | Unset
@@ -444,6 +464,7 @@ class VelocityRequest:
             angle_unit=angle_unit,
             check_limits=check_limits,
             tool=tool,
+            calibration=calibration,
             expressed_in=expressed_in,
             joints=joints,
             joint_velocities=joint_velocities,

@@ -16,6 +16,7 @@ from ..types import UNSET, Unset
 if TYPE_CHECKING:
     from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1
     from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2
+    from ..models.model_patch import ModelPatch
     from ..models.object_input import ObjectInput
     from ..models.pose_in import PoseIn
     from ..models.pose_per_arm import PosePerArm
@@ -42,6 +43,10 @@ class WorkspaceRequest:
         angle_unit (AngleUnit | Unset): The unit of every angle in a request and its response.
         check_limits (bool | Unset): Reject joint values outside the URDF limits (default true).
         tool (PoseIn | PosePerArm | Unset): A pose input, or (with `"arm": "both"`) one per arm: a tool, an IK target.
+        calibration (ModelPatch | Unset): A calibrated arm as a request sends it back in `calibration` (`/fk`, `/ik`,
+            `/jacobian`,
+            `/velocity`, `/dynamics`, `/trajectory`): the arm's whole kinematic geometry, in m and rad
+            whatever the request's `angle_unit`.
         head_pan (float | None | Unset): The head's pan angle (angle unit; default 0).
         obstacles (list[ObjectInput] | Unset): Obstacles fixed in the base frame (at most 64), checked against the
             moving links and
@@ -85,6 +90,7 @@ class WorkspaceRequest:
     angle_unit: AngleUnit | Unset = UNSET
     check_limits: bool | Unset = UNSET
     tool: PoseIn | PosePerArm | Unset = UNSET
+    calibration: ModelPatch | Unset = UNSET
     head_pan: float | None | Unset = UNSET
     obstacles: list[ObjectInput] | Unset = UNSET
     attached: list[ObjectInput] | Unset = UNSET
@@ -137,6 +143,10 @@ class WorkspaceRequest:
             tool = self.tool.to_dict()
         else:
             tool = self.tool.to_dict()
+
+        calibration: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.calibration, Unset):
+            calibration = self.calibration.to_dict()
 
         head_pan: float | None | Unset
         if isinstance(self.head_pan, Unset):
@@ -284,6 +294,8 @@ class WorkspaceRequest:
             field_dict["check_limits"] = check_limits
         if tool is not UNSET:
             field_dict["tool"] = tool
+        if calibration is not UNSET:
+            field_dict["calibration"] = calibration
         if head_pan is not UNSET:
             field_dict["head_pan"] = head_pan
         if obstacles is not UNSET:
@@ -327,6 +339,7 @@ class WorkspaceRequest:
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.joint_vector_schema_type_1 import JointVectorSchemaType1  # noqa: PLC0415
         from ..models.joint_vector_schema_type_2 import JointVectorSchemaType2  # noqa: PLC0415
+        from ..models.model_patch import ModelPatch  # noqa: PLC0415
         from ..models.object_input import ObjectInput  # noqa: PLC0415
         from ..models.pose_in import PoseIn  # noqa: PLC0415
         from ..models.pose_per_arm import PosePerArm  # noqa: PLC0415
@@ -384,6 +397,13 @@ class WorkspaceRequest:
             return componentsschemas_pose_or_per_arm_type_1
 
         tool = _parse_tool(d.pop("tool", UNSET))
+
+        _calibration = d.pop("calibration", UNSET)
+        calibration: ModelPatch | Unset
+        if isinstance(_calibration, Unset):
+            calibration = UNSET
+        else:
+            calibration = ModelPatch.from_dict(_calibration)
 
         def _parse_head_pan(data: object) -> float | None | Unset:
             if data is None:
@@ -623,6 +643,7 @@ class WorkspaceRequest:
             angle_unit=angle_unit,
             check_limits=check_limits,
             tool=tool,
+            calibration=calibration,
             head_pan=head_pan,
             obstacles=obstacles,
             attached=attached,

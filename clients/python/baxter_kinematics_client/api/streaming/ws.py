@@ -61,12 +61,13 @@ def sync_detailed(
     """A WebSocket stream of compute requests.
 
      Upgrades to a WebSocket. Each text message is one request `{"id": any, "op": "fk" | "ik" |
-    "jacobian" | "velocity" | "dynamics" | "collision", "body": {...}}` with `body` the POST body of
-    that endpoint; answers come in order as `{"id", "status", "body"}` (the HTTP status and the answer
-    or problem+json the POST would have had). An `ik` request without `seed` is seeded by the stream's
-    previous solution for the same arm (its `closest` after a failure). A malformed message is answered
-    with its problem and the stream goes on. Bounded: message size, answers held for one write, idle
-    time, open streams (server flags `--ws-*`).
+    "jacobian" | "velocity" | "dynamics" | "collision" | "workspace" | "trajectory" | "simulate" |
+    "calibrate", "body": {...}}` with `body` the POST body of that endpoint; answers come in order as
+    `{"id", "status", "body"}` (the HTTP status and the answer or problem+json the POST would have had;
+    answers are JSON, so a `format` asking for a picture or CSV is a 422 at `/format`). An `ik` request
+    without `seed` is seeded by the stream's previous solution for the same arm (its `closest` after a
+    failure). A malformed message is answered with its problem and the stream goes on. Bounded: message
+    size, answers held for one write, idle time, open streams (server flags `--ws-*`).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -92,12 +93,13 @@ def sync(
     """A WebSocket stream of compute requests.
 
      Upgrades to a WebSocket. Each text message is one request `{"id": any, "op": "fk" | "ik" |
-    "jacobian" | "velocity" | "dynamics" | "collision", "body": {...}}` with `body` the POST body of
-    that endpoint; answers come in order as `{"id", "status", "body"}` (the HTTP status and the answer
-    or problem+json the POST would have had). An `ik` request without `seed` is seeded by the stream's
-    previous solution for the same arm (its `closest` after a failure). A malformed message is answered
-    with its problem and the stream goes on. Bounded: message size, answers held for one write, idle
-    time, open streams (server flags `--ws-*`).
+    "jacobian" | "velocity" | "dynamics" | "collision" | "workspace" | "trajectory" | "simulate" |
+    "calibrate", "body": {...}}` with `body` the POST body of that endpoint; answers come in order as
+    `{"id", "status", "body"}` (the HTTP status and the answer or problem+json the POST would have had;
+    answers are JSON, so a `format` asking for a picture or CSV is a 422 at `/format`). An `ik` request
+    without `seed` is seeded by the stream's previous solution for the same arm (its `closest` after a
+    failure). A malformed message is answered with its problem and the stream goes on. Bounded: message
+    size, answers held for one write, idle time, open streams (server flags `--ws-*`).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -119,12 +121,13 @@ async def asyncio_detailed(
     """A WebSocket stream of compute requests.
 
      Upgrades to a WebSocket. Each text message is one request `{"id": any, "op": "fk" | "ik" |
-    "jacobian" | "velocity" | "dynamics" | "collision", "body": {...}}` with `body` the POST body of
-    that endpoint; answers come in order as `{"id", "status", "body"}` (the HTTP status and the answer
-    or problem+json the POST would have had). An `ik` request without `seed` is seeded by the stream's
-    previous solution for the same arm (its `closest` after a failure). A malformed message is answered
-    with its problem and the stream goes on. Bounded: message size, answers held for one write, idle
-    time, open streams (server flags `--ws-*`).
+    "jacobian" | "velocity" | "dynamics" | "collision" | "workspace" | "trajectory" | "simulate" |
+    "calibrate", "body": {...}}` with `body` the POST body of that endpoint; answers come in order as
+    `{"id", "status", "body"}` (the HTTP status and the answer or problem+json the POST would have had;
+    answers are JSON, so a `format` asking for a picture or CSV is a 422 at `/format`). An `ik` request
+    without `seed` is seeded by the stream's previous solution for the same arm (its `closest` after a
+    failure). A malformed message is answered with its problem and the stream goes on. Bounded: message
+    size, answers held for one write, idle time, open streams (server flags `--ws-*`).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -148,12 +151,13 @@ async def asyncio(
     """A WebSocket stream of compute requests.
 
      Upgrades to a WebSocket. Each text message is one request `{"id": any, "op": "fk" | "ik" |
-    "jacobian" | "velocity" | "dynamics" | "collision", "body": {...}}` with `body` the POST body of
-    that endpoint; answers come in order as `{"id", "status", "body"}` (the HTTP status and the answer
-    or problem+json the POST would have had). An `ik` request without `seed` is seeded by the stream's
-    previous solution for the same arm (its `closest` after a failure). A malformed message is answered
-    with its problem and the stream goes on. Bounded: message size, answers held for one write, idle
-    time, open streams (server flags `--ws-*`).
+    "jacobian" | "velocity" | "dynamics" | "collision" | "workspace" | "trajectory" | "simulate" |
+    "calibrate", "body": {...}}` with `body` the POST body of that endpoint; answers come in order as
+    `{"id", "status", "body"}` (the HTTP status and the answer or problem+json the POST would have had;
+    answers are JSON, so a `format` asking for a picture or CSV is a 422 at `/format`). An `ik` request
+    without `seed` is seeded by the stream's previous solution for the same arm (its `closest` after a
+    failure). A malformed message is answered with its problem and the stream goes on. Bounded: message
+    size, answers held for one write, idle time, open streams (server flags `--ws-*`).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
