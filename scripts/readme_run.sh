@@ -107,7 +107,9 @@ while read -r block kind where; do
     script="$WORK/session-$(echo "$file" | tr '/.' '__').sh"
     sessions[$file]=$script
     order+=("$file")
-    printf 'set -e -o pipefail\ncurl() { command curl --fail-with-body "$@"; }\n' >"$script"
+    # curl fails on an error status: --fail-with-body, unless the block already says -f/--fail.
+    printf '%s\n' 'set -e -o pipefail' \
+      'curl() { local a; for a in "$@"; do case $a in --fail*|-[!-]*f*) command curl "$@"; return; esac; done; command curl --fail-with-body "$@"; }' >"$script"
   fi
   printf 'echo "== %s (%s)"\n' "$where" "$kind" >>"$script"
   if [ "$kind" = sh ]; then
