@@ -16,7 +16,7 @@ use clap::{Parser, Subcommand};
 /// from RUST_LOG (default `info`; per-request lines are at `info`, so `RUST_LOG=warn` keeps only
 /// warnings and errors).
 #[derive(Parser, Debug)]
-#[command(name = "baxter-kinematics", version, about, long_about, args_conflicts_with_subcommands = true)]
+#[command(name = "baxter-kinematics", version, about, long_about)]
 struct Cli {
     /// Load this Baxter URDF instead of the embedded model.
     #[arg(long, global = true, env = "BAXTER_URDF", value_name = "FILE")]
