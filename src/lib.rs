@@ -48,6 +48,7 @@ pub mod dynamics;
 pub mod kinematics;
 pub mod math;
 pub mod model;
+pub mod planning;
 pub mod plot;
 pub mod sdk;
 pub mod simulate;

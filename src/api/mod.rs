@@ -64,6 +64,7 @@ pub mod known_fields;
 pub mod metrics;
 pub mod motion_collisions;
 pub mod ops;
+pub mod plan;
 pub mod robot;
 pub mod sdk_ik;
 pub mod simulate;
@@ -249,6 +250,8 @@ compute_endpoints! {
     Simulate "simulate" => simulate::SimulateOp, simulate;
     /// `POST /calibrate`.
     Calibrate "calibrate" => calibrate::CalibrateOp, calibrate;
+    /// `POST /plan`.
+    Plan "plan" => plan::PlanOp, plan;
 }
 
 /// The routes and the OpenAPI document they generate.
