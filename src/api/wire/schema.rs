@@ -41,6 +41,18 @@ pub fn string_enum(values: &[&str], description: &str) -> RefOr<Schema> {
     RefOr::T(Schema::Object(b.build()))
 }
 
+/// `schema` (a type's own, such as a string enum's derived schema) with `description` instead of
+/// its own: for a field whose doc says more than its type's.
+pub fn described(schema: RefOr<Schema>, description: &str) -> RefOr<Schema> {
+    match schema {
+        RefOr::T(Schema::Object(mut o)) => {
+            o.description = Some(description.to_string());
+            RefOr::T(Schema::Object(o))
+        }
+        other => other,
+    }
+}
+
 /// An object schema that says only what its property `name` must be.
 pub fn property(name: &str, schema: RefOr<Schema>) -> RefOr<Schema> {
     RefOr::T(Schema::Object(ObjectBuilder::new().property(name, schema).build()))

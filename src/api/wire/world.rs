@@ -7,13 +7,13 @@ use crate::api::AppState;
 use crate::api::error::{ApiError, Errors, FieldError};
 use crate::api::wire::objects::objects_only;
 use crate::api::wire::options::check;
-use crate::api::wire::{AngleUnit, JointInput, PoseIn, Position, Xyz, parse_pose};
+use crate::api::wire::{AngleUnit, ArmName, JointInput, PoseIn, Position, Xyz, parse_pose};
 use crate::collision::CollisionModel;
 use crate::collision::query::{Attached, Obstacle, ObstacleShape, RobotState, Scene};
 use crate::collision::shape::Shape;
 use crate::math::{Se3, Vec3};
 use crate::model::Side;
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
 /// Most obstacles in one request.
@@ -33,7 +33,7 @@ pub struct ObjectInput {
     /// Its name in answers (unique, and not a link's name).
     #[schema(min_length = 1, max_length = 128)]
     pub name: String,
-    /// `box`, `sphere`, `cylinder`, `capsule` or `plane` (obstacles only).
+    /// `box`, `sphere`, `cylinder`, `capsule` or `plane` (obstacles only): a [`ShapeName`].
     #[schema(schema_with = shape_schema)]
     pub shape: String,
     /// Full side lengths of a box \[m\].
@@ -49,21 +49,72 @@ pub struct ObjectInput {
     /// The shape's pose (obstacle: base frame; attached: hand frame), a pose input whose
     /// orientation may be left out (then the frame's axes); default the origin.
     pub pose: Option<PoseIn>,
-    /// Attached objects: the hand holding it, `left` or `right`.
+    /// Attached objects: the hand holding it, `left` or `right` (an [`ArmName`]).
     #[schema(schema_with = holding_arm_schema)]
     pub arm: Option<String>,
 }
 
+/// The shape of an obstacle or of an attached object (an attached object is not a plane). The
+/// field stays a string in [`ObjectInput`], so that a wrong value is answered with its pointer
+/// among the world's other errors; this enum gives its schema and its reading.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum ShapeName {
+    /// A box of full side lengths `size`.
+    Box,
+    /// A sphere of `radius`.
+    Sphere,
+    /// A cylinder of `radius` and `length` along its z axis.
+    Cylinder,
+    /// A capsule: a cylinder of `radius` and `length` with a half-sphere at each end.
+    Capsule,
+    /// The solid half-space `normal · p ≤ offset` (obstacles only).
+    Plane,
+}
+
+impl ShapeName {
+    /// Every shape, in the order messages list them.
+    pub const ALL: [ShapeName; 5] =
+        [ShapeName::Box, ShapeName::Sphere, ShapeName::Cylinder, ShapeName::Capsule, ShapeName::Plane];
+
+    /// Its JSON name.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            ShapeName::Box => "box",
+            ShapeName::Sphere => "sphere",
+            ShapeName::Cylinder => "cylinder",
+            ShapeName::Capsule => "capsule",
+            ShapeName::Plane => "plane",
+        }
+    }
+
+    /// The shape of a JSON name.
+    pub fn from_name(name: &str) -> Option<ShapeName> {
+        ShapeName::ALL.into_iter().find(|s| s.as_str() == name)
+    }
+
+    /// The names of the shapes that `plane_ok` allows, for messages: "box, sphere, … or plane".
+    fn expected(plane_ok: bool) -> String {
+        let names: Vec<&str> = ShapeName::ALL
+            .into_iter()
+            .filter(|s| plane_ok || *s != ShapeName::Plane)
+            .map(ShapeName::as_str)
+            .collect();
+        let (last, rest) = names.split_last().expect("at least one shape");
+        format!("{} or {last}", rest.join(", "))
+    }
+}
+
 fn shape_schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
-    crate::api::wire::schema::string_enum(
-        &["box", "sphere", "cylinder", "capsule", "plane"],
+    crate::api::wire::schema::described(
+        <ShapeName as utoipa::PartialSchema>::schema(),
         "`box`, `sphere`, `cylinder`, `capsule` or `plane` (obstacles only).",
     )
 }
 
 fn holding_arm_schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
-    crate::api::wire::schema::string_enum(
-        &["left", "right"],
+    crate::api::wire::schema::described(
+        <ArmName as utoipa::PartialSchema>::schema(),
         "Attached objects: the hand holding it, `left` or `right`.",
     )
 }
@@ -215,20 +266,25 @@ fn pose_of(p: &Option<PoseIn>, pointer: &str, unit: AngleUnit, errors: &mut Erro
 
 fn shape_of(o: &ObjectInput, pointer: &str, plane_ok: bool, errors: &mut Errors) -> Option<ObstacleShape> {
     let p = |f: &str| format!("{pointer}/{f}");
-    Some(match o.shape.as_str() {
-        "sphere" => ObstacleShape::Solid(Shape::Sphere {
+    let Some(name) = ShapeName::from_name(&o.shape).filter(|s| plane_ok || *s != ShapeName::Plane) else {
+        let (shape, expected) = (&o.shape, ShapeName::expected(plane_ok));
+        errors.push(p("shape"), format!("unknown shape '{shape}': expected {expected}"));
+        return None;
+    };
+    Some(match name {
+        ShapeName::Sphere => ObstacleShape::Solid(Shape::Sphere {
             radius: finite_len(o.radius, &p("radius"), "radius", errors),
         }),
-        "cylinder" | "capsule" => {
+        ShapeName::Cylinder | ShapeName::Capsule => {
             let radius = finite_len(o.radius, &p("radius"), "radius", errors);
             let half_length = 0.5 * finite_len(o.length, &p("length"), "length", errors);
-            ObstacleShape::Solid(if o.shape == "cylinder" {
+            ObstacleShape::Solid(if name == ShapeName::Cylinder {
                 Shape::Cylinder { radius, half_length }
             } else {
                 Shape::Capsule { radius, half_length }
             })
         }
-        "box" => match o.size {
+        ShapeName::Box => match o.size {
             Some(s) => {
                 let half = [("x", s.x), ("y", s.y), ("z", s.z)].map(|(k, v)| {
                     0.5 * finite_len(Some(v), &format!("{pointer}/size/{k}"), "a box side", errors)
@@ -240,39 +296,34 @@ fn shape_of(o: &ObjectInput, pointer: &str, plane_ok: bool, errors: &mut Errors)
                 return None;
             }
         },
-        "plane" if plane_ok => {
-            let n = o.normal.map(|n| Vec3::new(n.x, n.y, n.z));
-            let normal = match n {
-                Some(n) if n.iter().all(|v| v.is_finite()) && n.norm() > 1e-9 => n.normalize(),
-                Some(_) => {
-                    errors.push(p("normal"), "a plane's normal must be finite and not zero");
-                    Vec3::z()
-                }
-                None => {
-                    errors.push(p("normal"), "a plane needs a normal {x, y, z}");
-                    Vec3::z()
-                }
-            };
-            let offset = match o.offset {
-                Some(v) if v.is_finite() && v.abs() <= 1e3 => v,
-                Some(_) => {
-                    errors.push(p("offset"), "a plane's offset must be finite, within 1000 m");
-                    0.0
-                }
-                None => 0.0,
-            };
-            ObstacleShape::Plane { normal, offset }
-        }
-        other => {
-            let allowed = if plane_ok {
-                "box, sphere, cylinder, capsule or plane"
-            } else {
-                "box, sphere, cylinder or capsule"
-            };
-            errors.push(p("shape"), format!("unknown shape '{other}': expected {allowed}"));
-            return None;
-        }
+        ShapeName::Plane => plane_of(o, pointer, errors),
     })
+}
+
+/// A plane obstacle's normal (unit, base frame) and offset \[m\].
+fn plane_of(o: &ObjectInput, pointer: &str, errors: &mut Errors) -> ObstacleShape {
+    let p = |f: &str| format!("{pointer}/{f}");
+    let n = o.normal.map(|n| Vec3::new(n.x, n.y, n.z));
+    let normal = match n {
+        Some(n) if n.iter().all(|v| v.is_finite()) && n.norm() > 1e-9 => n.normalize(),
+        Some(_) => {
+            errors.push(p("normal"), "a plane's normal must be finite and not zero");
+            Vec3::z()
+        }
+        None => {
+            errors.push(p("normal"), "a plane needs a normal {x, y, z}");
+            Vec3::z()
+        }
+    };
+    let offset = match o.offset {
+        Some(v) if v.is_finite() && v.abs() <= 1e3 => v,
+        Some(_) => {
+            errors.push(p("offset"), "a plane's offset must be finite, within 1000 m");
+            0.0
+        }
+        None => 0.0,
+    };
+    ObstacleShape::Plane { normal, offset }
 }
 
 impl WorldInput {
@@ -330,10 +381,9 @@ impl WorldInput {
             check_name(&names, "attached", i, &o.name, errors);
             names.push(&o.name);
             let pointer = format!("/attached/{i}");
-            let side = match o.arm.as_deref() {
-                Some("left") => Side::Left,
-                Some("right") => Side::Right,
-                Some(other) => {
+            let side = match o.arm.as_deref().map(|name| (name, ArmName::from_name(name))) {
+                Some((_, Some(arm))) => arm.into(),
+                Some((other, None)) => {
                     errors.push(
                         format!("{pointer}/arm"),
                         format!("unknown arm '{other}': expected left or right"),
@@ -389,6 +439,30 @@ objects_only!(ObjectInput);
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_shapes_schema_lists_every_name_the_reader_takes() {
+        let names = |schema: utoipa::openapi::RefOr<utoipa::openapi::schema::Schema>| {
+            let json = serde_json::to_value(schema).unwrap();
+            (json["enum"].clone(), json["description"].clone())
+        };
+        let (listed, description) = names(shape_schema());
+        assert_eq!(listed, serde_json::json!(ShapeName::ALL.map(ShapeName::as_str)));
+        assert!(description.as_str().unwrap().starts_with("`box`"), "{description}");
+        for s in ShapeName::ALL {
+            assert_eq!(ShapeName::from_name(s.as_str()), Some(s));
+            assert_eq!(serde_json::to_value(s).unwrap(), s.as_str());
+        }
+        assert_eq!(ShapeName::from_name("cone"), None);
+        assert_eq!(ShapeName::expected(true), "box, sphere, cylinder, capsule or plane");
+        assert_eq!(ShapeName::expected(false), "box, sphere, cylinder or capsule");
+        let (arms, _) = names(holding_arm_schema());
+        assert_eq!(arms, serde_json::json!(["left", "right"]));
+        for a in ["left", "right"] {
+            assert_eq!(ArmName::from_name(a).map(|a| serde_json::to_value(a).unwrap()), Some(a.into()));
+        }
+        assert_eq!(ArmName::from_name("both"), None);
+    }
 
     #[test]
     fn a_world_the_checker_cannot_build_fails_closed_with_a_500() {

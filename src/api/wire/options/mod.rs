@@ -37,6 +37,18 @@ pub enum ArmName {
     Right,
 }
 
+impl ArmName {
+    /// The arm of a JSON name (`left`, `right`), for a field read as a string so that a wrong
+    /// value is answered with the field's own message.
+    pub fn from_name(name: &str) -> Option<ArmName> {
+        match name {
+            "left" => Some(ArmName::Left),
+            "right" => Some(ArmName::Right),
+            _ => None,
+        }
+    }
+}
+
 impl From<ArmName> for Side {
     fn from(a: ArmName) -> Side {
         match a {
