@@ -371,29 +371,7 @@ impl Endpoint for CalibrateOp {
                 format!("at most {MAX_MEASUREMENTS} measurements, {n} given"),
             ));
         }
-        let reach = match req.frame {
-            MeasurementFrame::Base => MAX_DISTANCE_BASE,
-            MeasurementFrame::Tracker => MAX_DISTANCE_TRACKER,
-        };
-        let mut data = Vec::with_capacity(n);
-        for (i, m) in req.measurements.iter().enumerate() {
-            let q = errors.take(m.joints.positions(
-                || format!("/measurements/{i}/joints"),
-                arm,
-                c.unit,
-                c.check_limits,
-            ));
-            let p = m.position.to_vec();
-            if !p.iter().all(|v| v.is_finite()) || p.norm() > reach {
-                errors.push(
-                    format!("/measurements/{i}/position"),
-                    format!("a measured position is within {reach} m of the frame's origin"),
-                );
-            }
-            if let Some(q) = q {
-                data.push(Measurement { q, p_frame_point: p });
-            }
-        }
+        let data = read_measurements(&req, arm, c.unit, c.check_limits, &mut errors);
         let point = req.point.map(|p| p.to_vec());
         if let Some(p) = point
             && !(p.iter().all(|v| v.is_finite()) && p.norm() <= MAX_POINT_OFFSET)
@@ -407,55 +385,12 @@ impl Endpoint for CalibrateOp {
             point: point.is_none(),
             tracker: req.frame == MeasurementFrame::Tracker,
         };
-        match (req.loss, req.loss_scale) {
-            (LossName::Squared, Some(_)) => {
-                errors.push("/loss_scale", "loss_scale goes with \"loss\": \"huber\"")
-            }
-            (_, Some(s)) if !(s.is_finite() && s > 0.0 && s <= 1.0) => {
-                errors.push("/loss_scale", "loss_scale is a length above 0 and at most 1 m")
-            }
-            _ => {}
-        }
-        let holdout = req.holdout.unwrap_or(0.0);
-        if !(0.0..=0.5).contains(&holdout) {
-            errors.push("/holdout", "holdout is a share from 0 to 0.5");
-        }
-        let suggest = req.suggest.unwrap_or(0);
-        if req.suggest.is_some() && !(1..=MAX_SUGGEST).contains(&suggest) {
-            errors.push("/suggest", format!("suggest is 1 to {MAX_SUGGEST} poses"));
-        }
-        let max_iterations = req.max_iterations.unwrap_or(DEFAULT_ITERATIONS);
-        if !(1..=MAX_ITERATIONS).contains(&max_iterations) {
-            errors.push("/max_iterations", format!("max_iterations is 1 to {MAX_ITERATIONS}"));
-        }
+        let (holdout, suggest, max_iterations) = check_settings(&req, &mut errors);
         errors.finish()?;
         let seed = req.seed.unwrap_or(1);
-        let mut held_out = vec![false; n];
-        let k = (holdout * n as f64).round() as usize;
-        let mut order: Vec<usize> = (0..n).collect();
-        order.shuffle(&mut rand_chacha::ChaCha8Rng::seed_from_u64(seed));
-        for &i in &order[..k] {
-            held_out[i] = true;
-        }
+        let held_out = held_out(n, holdout, seed);
         let nominal = Geometry::of_arm(arm, c.model.into());
-        // More equations than identifiable unknowns, so that the residual variance is defined.
-        let candidates = set.candidates();
-        let reduced = calibration::structure(&nominal, point, &set, &arm.limits);
-        let p = reduced.kept.len();
-        let fitted = n - k;
-        let needed = p / 3 + 1;
-        if fitted < needed {
-            let held = if k > 0 { format!(" ({k} held out)") } else { String::new() };
-            return Err(ApiError::invalid_field(
-                "/measurements",
-                format!(
-                    "{p} identifiable unknowns (of the {} asked for) need at least {needed} fitted measurements \
-                     (3 coordinates each, more equations than unknowns): {fitted} given{held}, {} more needed",
-                    candidates.len(),
-                    needed - fitted
-                ),
-            ));
-        }
+        enough_measurements(&nominal, point, &set, arm, &held_out)?;
         Ok(CalibrateValid {
             arm: arm.clone(),
             arm_name: c.arm,
@@ -505,6 +440,107 @@ impl Endpoint for CalibrateOp {
     }
 }
 
+/// The measurements of a request, each pose read as `arm`'s joint positions in `unit` (checked
+/// against the limits with `check_limits`) and each position within the frame's reach; errors go
+/// to `errors`.
+fn read_measurements(
+    req: &CalibrateRequest,
+    arm: &Arm,
+    unit: AngleUnit,
+    check_limits: bool,
+    errors: &mut Errors,
+) -> Vec<Measurement> {
+    let reach = match req.frame {
+        MeasurementFrame::Base => MAX_DISTANCE_BASE,
+        MeasurementFrame::Tracker => MAX_DISTANCE_TRACKER,
+    };
+    let mut data = Vec::with_capacity(req.measurements.len());
+    for (i, m) in req.measurements.iter().enumerate() {
+        let q =
+            errors.take(m.joints.positions(|| format!("/measurements/{i}/joints"), arm, unit, check_limits));
+        let p = m.position.to_vec();
+        if !p.iter().all(|v| v.is_finite()) || p.norm() > reach {
+            errors.push(
+                format!("/measurements/{i}/position"),
+                format!("a measured position is within {reach} m of the frame's origin"),
+            );
+        }
+        if let Some(q) = q {
+            data.push(Measurement { q, p_frame_point: p });
+        }
+    }
+    data
+}
+
+/// The fit's settings, checked (errors go to `errors`): the held-out share, the number of poses
+/// to suggest and the iteration cap.
+fn check_settings(req: &CalibrateRequest, errors: &mut Errors) -> (f64, u32, u32) {
+    match (req.loss, req.loss_scale) {
+        (LossName::Squared, Some(_)) => {
+            errors.push("/loss_scale", "loss_scale goes with \"loss\": \"huber\"")
+        }
+        (_, Some(s)) if !(s.is_finite() && s > 0.0 && s <= 1.0) => {
+            errors.push("/loss_scale", "loss_scale is a length above 0 and at most 1 m")
+        }
+        _ => {}
+    }
+    let holdout = req.holdout.unwrap_or(0.0);
+    if !(0.0..=0.5).contains(&holdout) {
+        errors.push("/holdout", "holdout is a share from 0 to 0.5");
+    }
+    let suggest = req.suggest.unwrap_or(0);
+    if req.suggest.is_some() && !(1..=MAX_SUGGEST).contains(&suggest) {
+        errors.push("/suggest", format!("suggest is 1 to {MAX_SUGGEST} poses"));
+    }
+    let max_iterations = req.max_iterations.unwrap_or(DEFAULT_ITERATIONS);
+    if !(1..=MAX_ITERATIONS).contains(&max_iterations) {
+        errors.push("/max_iterations", format!("max_iterations is 1 to {MAX_ITERATIONS}"));
+    }
+    (holdout, suggest, max_iterations)
+}
+
+/// Which of `n` measurements are held out: a share `holdout` of them, drawn with `seed`.
+fn held_out(n: usize, holdout: f64, seed: u64) -> Vec<bool> {
+    let mut held_out = vec![false; n];
+    let k = (holdout * n as f64).round() as usize;
+    let mut order: Vec<usize> = (0..n).collect();
+    order.shuffle(&mut rand_chacha::ChaCha8Rng::seed_from_u64(seed));
+    for &i in &order[..k] {
+        held_out[i] = true;
+    }
+    held_out
+}
+
+/// A 422 unless the fitted measurements (`held_out` false) give more equations than the
+/// identifiable unknowns of `set` at the `nominal` arm, so that the residual variance is defined.
+fn enough_measurements(
+    nominal: &Geometry,
+    point: Option<Vec3>,
+    set: &ParameterSet,
+    arm: &Arm,
+    held_out: &[bool],
+) -> Result<(), ApiError> {
+    let candidates = set.candidates();
+    let reduced = calibration::structure(nominal, point, set, &arm.limits);
+    let p = reduced.kept.len();
+    let k = held_out.iter().filter(|h| **h).count();
+    let fitted = held_out.len() - k;
+    let needed = p / 3 + 1;
+    if fitted < needed {
+        let held = if k > 0 { format!(" ({k} held out)") } else { String::new() };
+        return Err(ApiError::invalid_field(
+            "/measurements",
+            format!(
+                "{p} identifiable unknowns (of the {} asked for) need at least {needed} fitted measurements \
+                 (3 coordinates each, more equations than unknowns): {fitted} given{held}, {} more needed",
+                candidates.len(),
+                needed - fitted
+            ),
+        ));
+    }
+    Ok(())
+}
+
 fn describe(with: &[(Param, f64)]) -> String {
     if !with.is_empty() && with.iter().all(|(p, _)| matches!(p, Param::Point(_))) {
         return "the estimated point".into();
@@ -529,12 +565,16 @@ fn internal(e: impl std::fmt::Display) -> ApiError {
     ApiError::internal()
 }
 
+/// The measurements of `v` that are fitted (`held_out == false`) or held out (`true`), in request
+/// order.
+fn measurements_held(v: &CalibrateValid, held_out: bool) -> Vec<Measurement> {
+    v.data.iter().zip(&v.held_out).filter(|(_, h)| **h == held_out).map(|(m, _)| *m).collect()
+}
+
 /// The whole answer of a validated request.
 pub fn answer(v: &CalibrateValid) -> Result<CalibrateResponse, ApiError> {
-    let fit_data: Vec<Measurement> =
-        v.data.iter().zip(&v.held_out).filter(|(_, h)| !**h).map(|(m, _)| *m).collect();
-    let test_data: Vec<Measurement> =
-        v.data.iter().zip(&v.held_out).filter(|(_, h)| **h).map(|(m, _)| *m).collect();
+    let fit_data = measurements_held(v, false);
+    let test_data = measurements_held(v, true);
     let loss = match v.loss {
         LossName::Squared => LossChoice::Squared,
         LossName::Huber => LossChoice::Huber(v.loss_scale),
@@ -550,39 +590,94 @@ pub fn answer(v: &CalibrateValid) -> Result<CalibrateResponse, ApiError> {
     };
     let out = calibration::calibrate(&problem).map_err(internal)?;
     let fit = &out.fit;
-    if !fit.params.is_empty() && fit.identified.iter().all(|i| !i) {
-        let rank = fit.singular_values.len() - fit.unidentified.len();
-        let p = fit.params.len();
-        return Err(ApiError::invalid_field(
-            "/measurements",
-            format!(
-                "these measurements identify none of the {p} parameters (rank {rank} of {p}: the poses are too \
-                 alike); measure at least {} more in other poses (\"suggest\" proposes some)",
-                (p - rank).div_ceil(3)
-            ),
-        ));
-    }
-    let est = &fit.estimate;
-    let start = &out.start;
-    // Parameters: the estimated ones, then the redundant ones at their nominal value.
-    let coordinate = |e: &Estimate, p: Param| -> f64 {
-        let g = &e.geometry;
-        match p {
-            Param::Offset(k) => g.joint_offsets[k],
-            Param::Origin(k, a) if a < 3 => g.x_parent_joint[k].translation[a],
-            Param::Hand(a) => g.x_w2_hand.translation[a],
-            Param::Mount(a) if a < 3 => g.x_base_mount.translation[a],
-            Param::Point(a) => e.p_hand_point[a],
-            _ => 0.0,
+    identifies_some(fit)?;
+    let (est, start) = (&fit.estimate, &out.start);
+    let (residuals, outliers) = residuals_out(v, &out);
+    let (rms_b, max_b) = rms_max(&out.residuals_before);
+    let (rms_a, max_a) = rms_max(&fit.residuals);
+    let holdout = (!test_data.is_empty()).then(|| {
+        let (rb, mb) = rms_max(&calibration::residuals(start, &test_data));
+        let (ra, ma) = rms_max(&calibration::residuals(est, &test_data));
+        HoldoutOut {
+            count: test_data.len(),
+            rms: BeforeAfter { before: rb, after: ra },
+            max: BeforeAfter { before: mb, after: ma },
         }
-    };
-    let mut parameters = Vec::new();
+    });
+    let urdf = export::patched_urdf(&v.urdf_text, &v.arm, &est.geometry).map_err(internal)?;
+    let suggestions = (v.suggest > 0).then(|| suggestions(v, est, fit)).transpose()?;
+    Ok(CalibrateResponse {
+        arm: v.arm_name,
+        model: v.model,
+        frame: v.frame,
+        loss: v.loss,
+        loss_scale: match out.loss {
+            calibration::Loss::Huber { scale } => Some(scale),
+            calibration::Loss::Squared => None,
+        },
+        fitted: fit_data.len(),
+        parameters: parameters_out(&out),
+        unidentifiable: unidentifiable_out(&out),
+        residual_rms: BeforeAfter { before: rms_b, after: rms_a },
+        residual_max: BeforeAfter { before: max_b, after: max_a },
+        residuals,
+        outliers,
+        holdout,
+        sigma: fit.sigma,
+        condition_number: fit.condition_number,
+        singular_values: fit.singular_values.clone(),
+        iterations: fit.iterations,
+        converged: fit.converged,
+        point: Position::from_vec(&est.p_hand_point),
+        tracker: v.set.tracker.then(|| Origin::of(&est.x_frame_base.inverse())),
+        dh: dh_out(&est.geometry),
+        urdf,
+        model_patch: ModelPatch::of(v.arm_name, &est.geometry),
+        suggestions,
+    })
+}
+
+/// A 422 when the measurements identify none of the parameters (the poses are too alike).
+fn identifies_some(fit: &calibration::Fit) -> Result<(), ApiError> {
+    if fit.params.is_empty() || fit.identified.iter().any(|i| *i) {
+        return Ok(());
+    }
+    let rank = fit.singular_values.len() - fit.unidentified.len();
+    let p = fit.params.len();
+    Err(ApiError::invalid_field(
+        "/measurements",
+        format!(
+            "these measurements identify none of the {p} parameters (rank {rank} of {p}: the poses are too \
+             alike); measure at least {} more in other poses (\"suggest\" proposes some)",
+            (p - rank).div_ceil(3)
+        ),
+    ))
+}
+
+/// The value of parameter `p`'s coordinate in estimate `e` (0 for a rotation, which is reported
+/// as its change).
+fn coordinate(e: &Estimate, p: Param) -> f64 {
+    let g = &e.geometry;
+    match p {
+        Param::Offset(k) => g.joint_offsets[k],
+        Param::Origin(k, a) if a < 3 => g.x_parent_joint[k].translation[a],
+        Param::Hand(a) => g.x_w2_hand.translation[a],
+        Param::Mount(a) if a < 3 => g.x_base_mount.translation[a],
+        Param::Point(a) => e.p_hand_point[a],
+        _ => 0.0,
+    }
+}
+
+/// The parameters: the estimated ones, then the redundant ones at their nominal value.
+fn parameters_out(out: &calibration::Outcome) -> Vec<ParameterOut> {
+    let (fit, start) = (&out.fit, &out.start);
+    let mut parameters = Vec::with_capacity(fit.params.len() + out.reduced.dropped.len());
     for (j, p) in fit.params.iter().enumerate() {
         let nominal = coordinate(start, *p);
         let value = if matches!(p, Param::Origin(_, 3..) | Param::Mount(3..) | Param::Tracker(_)) {
             fit.change[j]
         } else {
-            coordinate(est, *p)
+            coordinate(&fit.estimate, *p)
         };
         parameters.push(ParameterOut {
             name: p.name(),
@@ -596,7 +691,6 @@ pub fn answer(v: &CalibrateValid) -> Result<CalibrateResponse, ApiError> {
             estimated: true,
         });
     }
-    let mut unidentifiable = Vec::new();
     for d in &out.reduced.dropped {
         let nominal = coordinate(start, d.param);
         parameters.push(ParameterOut {
@@ -610,6 +704,15 @@ pub fn answer(v: &CalibrateValid) -> Result<CalibrateResponse, ApiError> {
             identified: false,
             estimated: false,
         });
+    }
+    parameters
+}
+
+/// What cannot be identified: the parameters left out as redundant, with what they turn into,
+/// then the combinations that the measurements do not identify.
+fn unidentifiable_out(out: &calibration::Outcome) -> Vec<UnidentifiableOut> {
+    let mut unidentifiable = Vec::new();
+    for d in &out.reduced.dropped {
         let reason = if d.with.is_empty() {
             format!(
                 "{} moves nothing the other parameters cannot move; it is kept at its nominal value",
@@ -630,7 +733,7 @@ pub fn answer(v: &CalibrateValid) -> Result<CalibrateResponse, ApiError> {
             reason,
         });
     }
-    for c in &fit.unidentified {
+    for c in &out.fit.unidentified {
         let names: Vec<String> = c.params.iter().map(|(p, _)| p.name()).collect();
         let reason = format!(
             "the measurements move {} only together (singular value {:.1e} of the largest): measure in more varied \
@@ -644,9 +747,15 @@ pub fn answer(v: &CalibrateValid) -> Result<CalibrateResponse, ApiError> {
             reason,
         });
     }
-    // Residuals of every measurement, in request order.
-    let before_all = calibration::residuals(start, &v.data);
-    let after_all = calibration::residuals(est, &v.data);
+    unidentifiable
+}
+
+/// The residuals of every measurement before and after, in request order, and the indices of
+/// the outliers among them.
+fn residuals_out(v: &CalibrateValid, out: &calibration::Outcome) -> (Vec<ResidualOut>, Vec<usize>) {
+    let fit = &out.fit;
+    let before_all = calibration::residuals(&out.start, &v.data);
+    let after_all = calibration::residuals(&fit.estimate, &v.data);
     let mut fit_index = 0;
     let mut outliers = Vec::new();
     let mut residuals = Vec::with_capacity(v.data.len());
@@ -671,19 +780,13 @@ pub fn answer(v: &CalibrateValid) -> Result<CalibrateResponse, ApiError> {
             outlier,
         });
     }
-    let (rms_b, max_b) = rms_max(&out.residuals_before);
-    let (rms_a, max_a) = rms_max(&fit.residuals);
-    let holdout = (!test_data.is_empty()).then(|| {
-        let (rb, mb) = rms_max(&calibration::residuals(start, &test_data));
-        let (ra, ma) = rms_max(&calibration::residuals(est, &test_data));
-        HoldoutOut {
-            count: test_data.len(),
-            rms: BeforeAfter { before: rb, after: ra },
-            max: BeforeAfter { before: mb, after: ma },
-        }
-    });
-    let table = export::dh_table(&est.geometry);
-    let dh = DhOut {
+    (residuals, outliers)
+}
+
+/// The calibrated geometry as a Denavit–Hartenberg table.
+fn dh_out(geometry: &Geometry) -> DhOut {
+    let table = export::dh_table(geometry);
+    DhOut {
         shoulder: Origin::of(&table.x_base_shoulder),
         rows: table
             .rows
@@ -691,38 +794,7 @@ pub fn answer(v: &CalibrateValid) -> Result<CalibrateResponse, ApiError> {
             .map(|r| DhRowOut { theta_offset: r.theta_offset, d: r.d, a: r.a, alpha: r.alpha })
             .collect(),
         hand: Origin::of(&table.x_dh7_hand),
-    };
-    let urdf = export::patched_urdf(&v.urdf_text, &v.arm, &est.geometry).map_err(internal)?;
-    let suggestions = (v.suggest > 0).then(|| suggestions(v, est, fit)).transpose()?;
-    Ok(CalibrateResponse {
-        arm: v.arm_name,
-        model: v.model,
-        frame: v.frame,
-        loss: v.loss,
-        loss_scale: match out.loss {
-            calibration::Loss::Huber { scale } => Some(scale),
-            calibration::Loss::Squared => None,
-        },
-        fitted: fit_data.len(),
-        parameters,
-        unidentifiable,
-        residual_rms: BeforeAfter { before: rms_b, after: rms_a },
-        residual_max: BeforeAfter { before: max_b, after: max_a },
-        residuals,
-        outliers,
-        holdout,
-        sigma: fit.sigma,
-        condition_number: fit.condition_number,
-        singular_values: fit.singular_values.clone(),
-        iterations: fit.iterations,
-        converged: fit.converged,
-        point: Position::from_vec(&est.p_hand_point),
-        tracker: v.set.tracker.then(|| Origin::of(&est.x_frame_base.inverse())),
-        dh,
-        urdf,
-        model_patch: ModelPatch::of(v.arm_name, &est.geometry),
-        suggestions,
-    })
+    }
 }
 
 /// `suggest` poses: random candidates within limits, free of self-collision with the other arm
@@ -753,8 +825,7 @@ fn suggestions(
             candidates.push(q);
         }
     }
-    let fitted: Vec<Measurement> =
-        v.data.iter().zip(&v.held_out).filter(|(_, h)| !**h).map(|(m, _)| *m).collect();
+    let fitted = measurements_held(v, false);
     let picks = design::suggest(est, &fit.params, &fitted, &fit.weights, &candidates, n);
     Ok(picks
         .iter()

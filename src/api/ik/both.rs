@@ -232,83 +232,15 @@ pub fn validate(
     let problems = Problems::select(target, targets, Names::TARGETS, state.limits.max_batch)
         .map_err(|e| errors.fail(e))?;
     let with_relative = req.relative_pose.is_some();
-    let targets = problems.validate(&mut errors, |p, t| {
-        let pointer = p.get();
-        let empty = t.0.as_object().is_some_and(|m| m.is_empty());
-        let t = if empty && with_relative {
-            PoseOrPerArm::PerArm(PosePerArm { left: None, right: None })
-        } else if empty {
-            return Err(vec![FieldError::new(
-                pointer,
-                "give a pose for at least one hand, or a relative_pose",
-            )]);
-        } else {
-            t.read(&pointer)?
-        };
-        let PoseOrPerArm::PerArm(t) = t else {
-            return Err(vec![FieldError::new(
-                pointer,
-                "with \"arm\": \"both\" the target is keyed by arm: {\"left\": pose, \"right\": pose}",
-            )]);
-        };
-        let mut errs = Errors::default();
-        let mut one = |side: Side, pose: &Option<crate::api::wire::PoseIn>| {
-            let key = if side == Side::Left { "left" } else { "right" };
-            let x = errs.take(parse_pose(pose.as_ref()?, &format!("{pointer}/{key}"), unit))?;
-            Some(*x_base_frame.get(side) * x)
-        };
-        let out = ArmPair::new(one(Side::Left, &t.left), one(Side::Right, &t.right));
-        if with_relative && t.left.is_some() && t.right.is_some() {
-            errs.push(
-                "/relative_pose",
-                "relative_pose goes with a target for one hand or none, not with targets for both hands",
-            );
-        }
-        if !with_relative && t.left.is_none() && t.right.is_none() {
-            errs.push(pointer, "give a pose for at least one hand, or a relative_pose");
-        }
-        if errs.is_empty() { Ok(out) } else { Err(errs.0) }
-    });
+    let targets =
+        problems.validate(&mut errors, |p, t| target_of(&p.get(), &t, with_relative, &x_base_frame, unit));
     let kin = arms(robot, c.model.into());
     let mut template = DualIkProblem::new(&kin, ArmPair::new(None, None), relative, Instant::now());
     template.arm.left.x_hand_tool = c.tools[0];
     template.arm.right.x_hand_tool = c.tools[1];
-    if let Some(v) = &req.seed {
-        if let Some(b) = errors.take(v.both_positions(|| "/seed".into(), robot, unit, check_limits)) {
-            if let Some(q) = b.left {
-                template.arm.left.seed = q;
-            }
-            if let Some(q) = b.right {
-                template.arm.right.seed = q;
-            }
-        }
-    }
-    if let Some(v) = &req.fixed {
-        let fixed = per_arm(v, "/fixed", &mut errors, |side, part, pointer, errors| {
-            parse_fixed(part, pointer, robot.arm(side), unit, check_limits, errors).map(|p| p.values)
-        });
-        template.arm.left.fixed = fixed.left.unwrap_or([None; N_JOINTS]);
-        template.arm.right.fixed = fixed.right.unwrap_or([None; N_JOINTS]);
-    }
+    seeds_and_fixed(&req, robot, unit, check_limits, &mut template, &mut errors);
     let (tolerance, max_solutions, timeout_ms) = search_settings(&req, unit, &mut errors);
-    let collision = if req.avoid_collisions {
-        let world = WorldInput::validate(
-            &state.collision,
-            &req.world.obstacles,
-            &[],
-            req.world.padding,
-            &[],
-            unit,
-            &mut errors,
-        );
-        // The same bounds as one arm's (and /collision's head).
-        let clearance = clearance(req.clearance, &mut errors);
-        let head_pan = head_pan_rad(req.world.head_pan, unit, &mut errors).unwrap_or(0.0);
-        Some(CollisionSetup { model: state.collision.clone(), world, head_pan, clearance })
-    } else {
-        refuse_collision_options(&req, "it applies with \"avoid_collisions\": true", &mut errors);
-        None
-    };
+    let collision = collision_setup(&req, state, unit, &mut errors);
     errors.finish()?;
     template.tolerance = tolerance;
     template.max_solutions = max_solutions as usize;
@@ -335,6 +267,104 @@ pub fn validate(
         targets,
         collision,
     })
+}
+
+/// One problem's targets: each hand's pose (in its arm's frame, `x_base_frame` of it) in the base
+/// frame, from a target at `pointer` keyed by arm; `{}` with a relative pose asks for none.
+fn target_of(
+    pointer: &str,
+    t: &PoseOrPerArmIn,
+    with_relative: bool,
+    x_base_frame: &ArmPair<Se3>,
+    unit: AngleUnit,
+) -> Result<Targets, Vec<FieldError>> {
+    let empty = t.0.as_object().is_some_and(|m| m.is_empty());
+    let t = if empty && with_relative {
+        PoseOrPerArm::PerArm(PosePerArm { left: None, right: None })
+    } else if empty {
+        return Err(vec![FieldError::new(pointer, "give a pose for at least one hand, or a relative_pose")]);
+    } else {
+        t.read(pointer)?
+    };
+    let PoseOrPerArm::PerArm(t) = t else {
+        return Err(vec![FieldError::new(
+            pointer,
+            "with \"arm\": \"both\" the target is keyed by arm: {\"left\": pose, \"right\": pose}",
+        )]);
+    };
+    let mut errs = Errors::default();
+    let mut one = |side: Side, pose: &Option<crate::api::wire::PoseIn>| {
+        let key = if side == Side::Left { "left" } else { "right" };
+        let x = errs.take(parse_pose(pose.as_ref()?, &format!("{pointer}/{key}"), unit))?;
+        Some(*x_base_frame.get(side) * x)
+    };
+    let out = ArmPair::new(one(Side::Left, &t.left), one(Side::Right, &t.right));
+    if with_relative && t.left.is_some() && t.right.is_some() {
+        errs.push(
+            "/relative_pose",
+            "relative_pose goes with a target for one hand or none, not with targets for both hands",
+        );
+    }
+    if !with_relative && t.left.is_none() && t.right.is_none() {
+        errs.push(pointer, "give a pose for at least one hand, or a relative_pose");
+    }
+    if errs.is_empty() { Ok(out) } else { Err(errs.0) }
+}
+
+/// Each arm's `seed` and `fixed` joints of a both-arm request, into `template`.
+fn seeds_and_fixed(
+    req: &IkRequest,
+    robot: &Robot,
+    unit: AngleUnit,
+    check_limits: bool,
+    template: &mut DualIkProblem,
+    errors: &mut Errors,
+) {
+    if let Some(v) = &req.seed {
+        if let Some(b) = errors.take(v.both_positions(|| "/seed".into(), robot, unit, check_limits)) {
+            if let Some(q) = b.left {
+                template.arm.left.seed = q;
+            }
+            if let Some(q) = b.right {
+                template.arm.right.seed = q;
+            }
+        }
+    }
+    if let Some(v) = &req.fixed {
+        let fixed = per_arm(v, "/fixed", errors, |side, part, pointer, errors| {
+            parse_fixed(part, pointer, robot.arm(side), unit, check_limits, errors).map(|p| p.values)
+        });
+        template.arm.left.fixed = fixed.left.unwrap_or([None; N_JOINTS]);
+        template.arm.right.fixed = fixed.right.unwrap_or([None; N_JOINTS]);
+    }
+}
+
+/// The world to avoid with `"avoid_collisions": true` (obstacles, padding, head pan, clearance);
+/// without it, the collision options are refused.
+fn collision_setup(
+    req: &IkRequest,
+    state: &AppState,
+    unit: AngleUnit,
+    errors: &mut Errors,
+) -> Option<CollisionSetup> {
+    if req.avoid_collisions {
+        let world = WorldInput::validate(
+            &state.collision,
+            &req.world.obstacles,
+            &[],
+            req.world.padding,
+            &[],
+            unit,
+            errors,
+        );
+        // The same bounds as one arm's (and /collision's head).
+        let clearance = clearance(req.clearance, errors);
+        let head_pan = head_pan_rad(req.world.head_pan, unit, errors).unwrap_or(0.0);
+        Some(CollisionSetup { model: state.collision.clone(), world, head_pan, clearance })
+    } else {
+        refuse_collision_options(req, "it applies with \"avoid_collisions\": true", errors);
+        None
+    }
 }
 
 /// Solves every problem (a batch in parallel) and writes the answer.
