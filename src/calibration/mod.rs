@@ -34,6 +34,10 @@
 
 pub mod design;
 pub mod export;
+mod redundancy;
+pub mod synthetic;
+
+pub use redundancy::{Reduced, Redundant, reduce, spread_poses};
 
 use nalgebra::{DMatrix, DVector, Rotation3};
 
@@ -302,112 +306,6 @@ pub fn jacobian_row(
         row[j] = r_fb * d_base;
     }
     p_frame
-}
-
-/// A structurally redundant parameter: it is kept at its nominal value, and `with` are the kept
-/// parameters whose combination moves the point as it does (coefficient: change of the kept one
-/// per unit change of the dropped one).
-#[derive(Clone, Debug, PartialEq)]
-pub struct Redundant {
-    /// The dropped parameter.
-    pub param: Param,
-    /// The kept parameters it turns into, with their coefficients.
-    pub with: Vec<(Param, f64)>,
-}
-
-/// The outcome of [`reduce`].
-#[derive(Clone, Debug, PartialEq)]
-pub struct Reduced {
-    /// The minimal set that is estimated, in priority order.
-    pub kept: Vec<Param>,
-    /// Parameters asked for whose effect the kept ones already cover.
-    pub dropped: Vec<Redundant>,
-}
-
-/// Deterministic poses spread over the joint ranges (a golden-ratio sequence).
-pub fn spread_poses(limits: &[JointLimit; N_JOINTS], n: usize) -> Vec<JointVector> {
-    const STEPS: [f64; N_JOINTS] =
-        [0.618_034, 0.414_214, 0.732_051, 0.236_068, 0.645_751, 0.162_278, 0.872_983];
-    (0..n)
-        .map(|i| {
-            std::array::from_fn(|k| {
-                let l = limits[k];
-                let t = (0.5 + (i + 1) as f64 * STEPS[k]).fract();
-                l.lower + (l.upper - l.lower) * (0.1 + 0.8 * t)
-            })
-        })
-        .collect()
-}
-
-/// Keeps a minimal, complete subset of `candidates` (in their order) on the identification
-/// Jacobian of [`spread_poses`] at `est`.
-pub fn reduce(est: &Estimate, limits: &[JointLimit; N_JOINTS], candidates: &[Param]) -> Reduced {
-    let poses = spread_poses(limits, DESIGN_POSES);
-    let rows = 3 * poses.len();
-    let mut cols = DMatrix::<f64>::zeros(rows, candidates.len());
-    let chain = est.geometry.chain();
-    let mut row = vec![Vec3::zeros(); candidates.len()];
-    for (i, q) in poses.iter().enumerate() {
-        jacobian_row(est, &chain, q, candidates, &mut row);
-        for (j, d) in row.iter().enumerate() {
-            for r in 0..3 {
-                cols[(3 * i + r, j)] = d[r];
-            }
-        }
-    }
-    // Unit columns: translations and rotations compare by their effect's shape, not size.
-    let norms: Vec<f64> =
-        (0..candidates.len()).map(|j| cols.column(j).norm().max(f64::MIN_POSITIVE)).collect();
-    for j in 0..candidates.len() {
-        let n = norms[j];
-        cols.column_mut(j).scale_mut(1.0 / n);
-    }
-    let mut basis: Vec<DVector<f64>> = Vec::new();
-    let mut kept_idx = Vec::new();
-    let mut dropped_idx = Vec::new();
-    for j in 0..candidates.len() {
-        let mut v = cols.column(j).into_owned();
-        for b in &basis {
-            let d = b.dot(&v);
-            v.axpy(-d, b, 1.0);
-        }
-        // Twice is enough (Kahan–Parlett).
-        for b in &basis {
-            let d = b.dot(&v);
-            v.axpy(-d, b, 1.0);
-        }
-        let n = v.norm();
-        if n > REDUNDANT_RATIO {
-            basis.push(v / n);
-            kept_idx.push(j);
-        } else {
-            dropped_idx.push(j);
-        }
-    }
-    let kept: Vec<Param> = kept_idx.iter().map(|&j| candidates[j]).collect();
-    let mut dropped = Vec::new();
-    if !dropped_idx.is_empty() {
-        let k = DMatrix::from_fn(rows, kept_idx.len(), |r, c| cols[(r, kept_idx[c])]);
-        let ktk = k.transpose() * &k;
-        let chol = ktk.cholesky();
-        for &j in &dropped_idx {
-            let c = cols.column(j).into_owned();
-            let beta = chol.as_ref().map(|ch| ch.solve(&(k.transpose() * &c)));
-            let mut with: Vec<(Param, f64)> = match beta {
-                Some(beta) => kept_idx
-                    .iter()
-                    .enumerate()
-                    .filter(|(i, _)| beta[*i].abs() > 0.2)
-                    // In physical units: per unit of the dropped parameter.
-                    .map(|(i, &kj)| (candidates[kj], beta[i] * norms[j] / norms[kj]))
-                    .collect(),
-                None => Vec::new(),
-            };
-            with.sort_by(|a, b| b.1.abs().total_cmp(&a.1.abs()));
-            dropped.push(Redundant { param: candidates[j], with });
-        }
-    }
-    Reduced { kept, dropped }
 }
 
 /// One measurement: joint readings and the point's measured position in the measurement frame.
@@ -856,94 +754,3 @@ pub fn calibrate(pb: &Problem) -> Result<Outcome, FitError> {
 
 #[cfg(test)]
 mod tests;
-
-/// Synthetic arms and measurements, for tests, examples and benchmarks: a seeded generator of
-/// perturbed geometries and noisy measurements.
-pub mod synthetic {
-    use rand::{Rng, SeedableRng};
-    use rand_chacha::ChaCha8Rng;
-
-    use super::{Geometry, Measurement};
-    use crate::math::{Se3, Vec3};
-    use crate::model::{JointLimit, JointVector, N_JOINTS};
-
-    /// A seeded source of uniform and normal numbers.
-    pub struct Source(ChaCha8Rng);
-
-    impl Source {
-        /// A source seeded with `seed`.
-        pub fn new(seed: u64) -> Source {
-            Source(ChaCha8Rng::seed_from_u64(seed))
-        }
-
-        /// Uniform in `[-h, h]`.
-        pub fn within(&mut self, h: f64) -> f64 {
-            self.0.random_range(-h..=h)
-        }
-
-        /// Standard normal (Box–Muller).
-        pub fn normal(&mut self) -> f64 {
-            let u: f64 = self.0.random_range(f64::MIN_POSITIVE..1.0);
-            let v: f64 = self.0.random_range(0.0..1.0);
-            (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
-        }
-
-        /// A pose uniform in the middle `share` of every joint range.
-        pub fn pose(&mut self, limits: &[JointLimit; N_JOINTS], share: f64) -> JointVector {
-            std::array::from_fn(|k| {
-                let l = limits[k];
-                let h = 0.5 * share * (l.upper - l.lower);
-                l.mid() + self.within(h)
-            })
-        }
-    }
-
-    fn nudge(x: &Se3, src: &mut Source, angle: f64, length: f64) -> Se3 {
-        let d = Se3::from_xyz_rpy(
-            [src.within(length), src.within(length), src.within(length)],
-            [src.within(angle), src.within(angle), src.within(angle)],
-        );
-        *x * d
-    }
-
-    /// `g` with every encoder offset changed by up to `angle` \[rad\] and, when `lengths`, every
-    /// joint origin, the hand and the mount moved by up to `length` \[m\] and turned by up to
-    /// `angle` on each axis.
-    pub fn perturbed(g: &Geometry, src: &mut Source, angle: f64, length: f64, lengths: bool) -> Geometry {
-        let mut out = *g;
-        for k in 0..N_JOINTS {
-            out.joint_offsets[k] += src.within(angle);
-        }
-        if lengths {
-            for k in 0..N_JOINTS {
-                out.x_parent_joint[k] = nudge(&out.x_parent_joint[k], src, angle, length);
-            }
-            out.x_w2_hand.translation +=
-                Vec3::new(src.within(length), src.within(length), src.within(length));
-        }
-        out
-    }
-
-    /// Measurements of the point `p_hand_point` on the arm `truth` at `poses`, in the frame
-    /// `x_frame_base`, with normal noise of `sigma` \[m\] on each coordinate.
-    pub fn measure(
-        truth: &Geometry,
-        p_hand_point: &Vec3,
-        x_frame_base: &Se3,
-        poses: &[JointVector],
-        sigma: f64,
-        src: &mut Source,
-    ) -> Vec<Measurement> {
-        let chain = truth.chain();
-        poses
-            .iter()
-            .map(|q| {
-                let p = x_frame_base.transform_point(
-                    &crate::kinematics::fk::hand_pose(&chain, q).transform_point(p_hand_point),
-                );
-                let noise = Vec3::new(src.normal(), src.normal(), src.normal()) * sigma;
-                Measurement { q: *q, p_frame_point: p + noise }
-            })
-            .collect()
-    }
-}

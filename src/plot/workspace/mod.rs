@@ -12,8 +12,11 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
+mod panels;
+
 use super::{FONT, ImageFormat, PlotError, encode_png, ensure_font};
 use crate::kinematics::workspace::{Projection, Workspace};
+use panels::{Layout, draw_row};
 
 /// Smallest and largest figure sizes \[px\].
 pub const MIN_SIZE: (u32, u32) = (400, 200);
@@ -423,25 +426,10 @@ fn no_projections() -> PlotError {
     PlotError::Draw("the workspace has no projections".into())
 }
 
-const AXIS_NAMES: [&str; 3] = ["x", "y", "z"];
-const PANEL_NAMES: [&str; 3] = ["top view", "front view", "side view"];
-
-/// Draws the figure's `rows` ([`rows`]); returns each panel's crop of its projection, row by row.
-fn draw<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    fig: &WorkspaceFigure,
-    rows: &[Row],
-    heat: Heat,
-) -> Result<Vec<Option<Crop>>, PlotError> {
+/// The extent \[m\] of every axis, `(lo, hi)`: the samples (the kept ones' box and, in two rows,
+/// the free-space row's non-empty bins), the base and the shoulder, 5 cm around.
+fn extent(fig: &WorkspaceFigure, rows: &[Row]) -> ([f64; 3], [f64; 3]) {
     let ws = fig.workspace;
-    let max = max_count(rows.iter().flat_map(|r| &r.projections));
-    let bin = rows[0].projections[0].bin;
-    let (width, height) = root.dim_in_pixel();
-    let font = (f64::from(height) / (38.0 * rows.len() as f64).min(60.0)).clamp(10.0, 64.0);
-    root.fill(&WHITE).map_err(draw_error)?;
-
-    // Extent of every axis: the samples (the kept ones' box and every row's non-empty bins), the
-    // base and the shoulder, 5 cm around.
     let mut lo = [f64::INFINITY; 3];
     let mut hi = [f64::NEG_INFINITY; 3];
     let mut widen = |a: usize, v: f64| {
@@ -470,7 +458,12 @@ fn draw<DB: DrawingBackend>(
             hi[a] = ws.p_frame_shoulder[a] + 1.0;
         }
     }
+    (lo, hi)
+}
 
+/// The figure's title and subtitle; `bin` is the bins' side \[m\].
+fn titles(fig: &WorkspaceFigure, rows: &[Row], bin: f64) -> (String, String) {
+    let ws = fig.workspace;
     let kept = ws.samples - ws.rejected;
     let title = format!(
         "Baxter {} arm: {} workspace, {} samples{}",
@@ -494,6 +487,24 @@ fn draw<DB: DrawingBackend>(
         fig.frame,
         bin * 1000.0
     );
+    (title, subtitle)
+}
+
+/// Draws the figure's `rows` ([`rows`]); returns each panel's crop of its projection, row by row.
+fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    fig: &WorkspaceFigure,
+    rows: &[Row],
+    heat: Heat,
+) -> Result<Vec<Option<Crop>>, PlotError> {
+    let max = max_count(rows.iter().flat_map(|r| &r.projections));
+    let bin = rows[0].projections[0].bin;
+    let (width, height) = root.dim_in_pixel();
+    let font = (f64::from(height) / (38.0 * rows.len() as f64).min(60.0)).clamp(10.0, 64.0);
+    root.fill(&WHITE).map_err(draw_error)?;
+
+    let (lo, hi) = extent(fig, rows);
+    let (title, subtitle) = titles(fig, rows, bin);
     let title_h = (font * 2.4) as u32;
     let sub_h = (font * 1.6) as u32;
     let key_h = (font * 3.0) as u32;
@@ -559,150 +570,6 @@ fn draw<DB: DrawingBackend>(
     Ok(crops)
 }
 
-/// The geometry every row shares: sizes in pixels, the axes' extents \[m\] and the scale
-/// \[px/m\].
-#[derive(Clone, Copy)]
-struct Layout {
-    margin: u32,
-    y_label: u32,
-    x_label: u32,
-    caption: u32,
-    heading: u32,
-    font: f64,
-    lo: [f64; 3],
-    hi: [f64; 3],
-    scale: f64,
-}
-
-/// Draws one row of three panels into `area`; `first` is the index of its first panel (for the
-/// SVG placeholders). Returns each panel's crop.
-#[allow(clippy::too_many_arguments)]
-fn draw_row<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    area: &DrawingArea<DB, Shift>,
-    fig: &WorkspaceFigure,
-    projections: &[Projection; 3],
-    first: usize,
-    max: u32,
-    heat: Heat,
-    l: &Layout,
-) -> Result<[Option<Crop>; 3], PlotError> {
-    let ws = fig.workspace;
-    let (font, scale, lo, hi) = (l.font, l.scale, l.lo, l.hi);
-    let (margin, y_label, x_label, caption) = (l.margin, l.y_label, l.x_label, l.caption);
-    let span = |a: usize| hi[a] - lo[a];
-    let centred =
-        |size: f64| TextStyle::from((FONT, size).into_font()).pos(Pos::new(HPos::Center, VPos::Center));
-    let mut crops = [None; 3];
-    // Every panel keeps the common scale in both directions; the row is centred.
-    let panel_w = |p: &Projection| (span(p.axes[0]) * scale).round() as u32 + y_label + 2 * margin;
-    let row_w: u32 = projections.iter().map(panel_w).sum();
-    let (area_w, _) = area.dim_in_pixel();
-    let (_, mut area) = area.split_horizontally(area_w.saturating_sub(row_w) / 2);
-    for (i, p) in projections.iter().enumerate() {
-        let [u, v] = p.axes;
-        let (panel, next) = area.split_horizontally(panel_w(p));
-        area = next;
-        let (cap_area, plot_area) = panel.split_vertically(caption);
-        let (cw, _) = cap_area.dim_in_pixel();
-        cap_area
-            .draw_text(
-                &format!("{} ({}–{})", PANEL_NAMES[i], AXIS_NAMES[u], AXIS_NAMES[v]),
-                &centred(font * 1.05),
-                (
-                    (y_label + margin) as i32 + (cw.saturating_sub(y_label + margin) as i32) / 2,
-                    caption as i32 / 2,
-                ),
-            )
-            .map_err(draw_error)?;
-        // Widen the vertical range to the panel's height, keeping the common scale.
-        let (_, ph) = plot_area.dim_in_pixel();
-        let v_room = f64::from(ph.saturating_sub(x_label + 2 * margin).max(1)) / scale;
-        let v_mid = 0.5 * (lo[v] + hi[v]);
-        let (v0, v1) = (v_mid - 0.5 * v_room.max(span(v)), v_mid + 0.5 * v_room.max(span(v)));
-        let mut chart = ChartBuilder::on(&plot_area)
-            .margin(margin)
-            .x_label_area_size(x_label)
-            .y_label_area_size(y_label)
-            .build_cartesian_2d(lo[u]..hi[u], v0..v1)
-            .map_err(draw_error)?;
-        let crop = Crop::new(p, (lo[u], hi[u]), (v0, v1));
-        crops[i] = crop;
-        if let Some(crop) = crop {
-            match heat {
-                Heat::Cells => {
-                    chart
-                        .draw_series(density_runs(p, &crop, max).into_iter().map(|(u0, v0, u1, v1, l)| {
-                            Rectangle::new([(u0, v0), (u1, v1)], shade(l).filled())
-                        }))
-                        .map(|_| ())
-                }
-                Heat::Placeholder => {
-                    let (a, b) = crop.extent(p);
-                    chart
-                        .draw_series(std::iter::once(Rectangle::new(
-                            [a, b],
-                            placeholder_colour(first + i).filled(),
-                        )))
-                        .map(|_| ())
-                }
-            }
-            .map_err(draw_error)?;
-        }
-        let label_font = (FONT, font * 1.0).into_font();
-        chart
-            .configure_mesh()
-            .light_line_style(TRANSPARENT)
-            .bold_line_style(RGBAColor(120, 120, 120, 0.25))
-            .x_desc(format!("{} [m]", AXIS_NAMES[u]))
-            .y_desc(format!("{} [m]", AXIS_NAMES[v]))
-            .axis_desc_style((FONT, font * 1.05))
-            .label_style(label_font)
-            .set_all_tick_mark_size((font * 0.4).max(3.0) as u32)
-            .x_labels(((span(u) * scale) / (font * 4.0)).clamp(2.0, 12.0) as usize)
-            .y_labels(((v1 - v0) * scale / (font * 2.5)).clamp(2.0, 12.0) as usize)
-            .x_label_formatter(&|x| tick(*x))
-            .y_label_formatter(&|y| tick(*y))
-            .draw()
-            .map_err(draw_error)?;
-        let marker_font = (FONT, font * 0.9).into_font();
-        let r = (font * 0.5) as i32;
-        // The base's label goes below left of its cross, the shoulder's to the right of its circle.
-        let markers = [
-            ((fig.p_frame_base[u], fig.p_frame_base[v]), "base", BLACK, true),
-            ((ws.p_frame_shoulder[u], ws.p_frame_shoulder[v]), "shoulder", RGBColor(200, 0, 0), false),
-        ];
-        for (k, (at, name, colour, left)) in markers.into_iter().enumerate() {
-            let (tw, th) =
-                root.estimate_text_size(name, &TextStyle::from(marker_font.clone())).map_err(draw_error)?;
-            let (dx, dy) = if left { (-(tw as i32) - r - 3, r / 2) } else { (r + 3, -(th as i32) / 2) };
-            let label = Rectangle::new(
-                [(dx - 2, dy - 1), (dx + tw as i32 + 2, dy + th as i32 + 1)],
-                RGBAColor(255, 255, 255, 0.8).filled(),
-            );
-            let text = Text::new(name, (dx, dy), marker_font.color(&colour));
-            let style = colour.stroke_width(((font / 8.0).round() as u32).max(2));
-            if k == 0 {
-                chart.draw_series(std::iter::once(
-                    EmptyElement::at(at) + Cross::new((0, 0), r, style) + label + text,
-                ))
-            } else {
-                chart.draw_series(std::iter::once(
-                    EmptyElement::at(at) + Circle::new((0, 0), r, style) + label + text,
-                ))
-            }
-            .map_err(draw_error)?;
-        }
-    }
-    Ok(crops)
-}
-
-/// A tick label in metres with one decimal, never `-0.0`.
-fn tick(v: f64) -> String {
-    let s = format!("{v:.1}");
-    if s == "-0.0" { "0.0".into() } else { s }
-}
-
 /// `1234567` as `"1,234,567"`.
 fn thousands(n: u64) -> String {
     let digits = n.to_string();
@@ -718,6 +585,7 @@ fn thousands(n: u64) -> String {
 
 #[cfg(test)]
 mod tests {
+    use super::panels::tick;
     use super::*;
     use crate::kinematics::workspace::{PositionChain, WorkspaceSpec, sample_workspace};
     use crate::model::{Frame, KinematicModel, Robot};
