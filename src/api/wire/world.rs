@@ -266,10 +266,18 @@ fn pose_of(p: &Option<PoseIn>, pointer: &str, unit: AngleUnit, errors: &mut Erro
 
 fn shape_of(o: &ObjectInput, pointer: &str, plane_ok: bool, errors: &mut Errors) -> Option<ObstacleShape> {
     let p = |f: &str| format!("{pointer}/{f}");
-    let Some(name) = ShapeName::from_name(&o.shape).filter(|s| plane_ok || *s != ShapeName::Plane) else {
-        let (shape, expected) = (&o.shape, ShapeName::expected(plane_ok));
-        errors.push(p("shape"), format!("unknown shape '{shape}': expected {expected}"));
-        return None;
+    let expected = || ShapeName::expected(plane_ok);
+    let name = match ShapeName::from_name(&o.shape) {
+        Some(ShapeName::Plane) if !plane_ok => {
+            let detail = format!("a plane cannot be held in a hand: expected {}", expected());
+            errors.push(p("shape"), detail);
+            return None;
+        }
+        Some(name) => name,
+        None => {
+            errors.push(p("shape"), format!("unknown shape '{}': expected {}", o.shape, expected()));
+            return None;
+        }
     };
     Some(match name {
         ShapeName::Sphere => ObstacleShape::Solid(Shape::Sphere {
@@ -462,6 +470,52 @@ mod tests {
             assert_eq!(ArmName::from_name(a).map(|a| serde_json::to_value(a).unwrap()), Some(a.into()));
         }
         assert_eq!(ArmName::from_name("both"), None);
+    }
+
+    #[test]
+    fn wrong_shapes_and_arms_are_said_at_their_pointers() {
+        let model = CollisionModel::embedded();
+        let object = |name: &str, shape: &str, arm: Option<&str>| ObjectInput {
+            name: name.into(),
+            shape: shape.into(),
+            size: None,
+            radius: Some(0.1),
+            length: Some(0.1),
+            normal: None,
+            offset: None,
+            pose: None,
+            arm: arm.map(Into::into),
+        };
+        let obstacles = [object("cone", "cone", None), object("ball", "sphere", Some("left"))];
+        let attached = [
+            object("sheet", "plane", Some("left")),
+            object("cup", "cylinder", Some("middle")),
+            object("pen", "capsule", None),
+        ];
+        let mut errors = Errors::default();
+        let world =
+            WorldInput::validate(&model, &obstacles, &attached, None, &[], AngleUnit::Rad, &mut errors);
+        let said: Vec<(&str, &str)> =
+            errors.0.iter().map(|e| (e.pointer.as_str(), e.detail.as_str())).collect();
+        assert_eq!(
+            said,
+            [
+                (
+                    "/obstacles/0/shape",
+                    "unknown shape 'cone': expected box, sphere, cylinder, capsule or plane"
+                ),
+                ("/obstacles/1/arm", "an obstacle is fixed in the base frame; `arm` is for attached objects"),
+                (
+                    "/attached/0/shape",
+                    "a plane cannot be held in a hand: expected box, sphere, cylinder or capsule"
+                ),
+                ("/attached/1/arm", "unknown arm 'middle': expected left or right"),
+                ("/attached/2/arm", "an attached object needs the arm holding it"),
+            ]
+        );
+        // Every object whose shape was read is in the world, with the arm it names.
+        assert_eq!(world.obstacles.len(), 1);
+        assert_eq!(world.attached.len(), 2);
     }
 
     #[test]
