@@ -256,8 +256,12 @@ async fn bad_input_is_a_422_at_its_pointer() {
     let ok = json!({"arm": "left", "start": START, "goal": GOAL});
     let cases: Vec<(Value, &str, &str)> = vec![
         (json!({"arm": "left", "goal": GOAL}), "/start", "start"),
-        (json!({"arm": "left", "start": START}), "/goal", "exactly one"),
-        (json!({"arm": "left", "start": START, "goal": GOAL, "goals": [GOAL]}), "/goal", "exactly one"),
+        (json!({"arm": "left", "start": START}), "/goal", "needs a goal"),
+        (
+            json!({"arm": "left", "start": START, "goal": GOAL, "goals": [GOAL]}),
+            "/goals",
+            "goal is given too",
+        ),
         (json!({"arm": "left", "start": vec![0.0; 15], "goal": GOAL}), "/start", ""),
         (json!({"arm": "left", "start": START, "goal": {"right_s0": 0.0}}), "/goal", ""),
         (json!({"arm": "left", "start": START, "goal": GOAL, "timeout_ms": 1e9}), "/timeout_ms", "cap"),

@@ -312,6 +312,38 @@ const ENDPOINTS: &[Endpoint] = &[
         ],
     },
     Endpoint {
+        path: "/plan",
+        valid: r#"{"start": [0, -0.5, 0, 1, 0, 0.5, 0], "goal": [0.2, -0.4, 0.1, 1.2, 0, 0.6, 0.1], "seed": 1}"#,
+        joints: &["/start", "/goal"],
+        batch: None,
+        bad_options: common_bad_options![
+            ("/goal", "null"),
+            ("/goals", "[]"),
+            ("/goals", "\"many\""),
+            ("/goal_pose", "{\"position\": {\"x\": 0.6}}"),
+            ("/timeout_ms", "0"),
+            ("/timeout_ms", "1e9"),
+            ("/timeout_ms", "\"soon\""),
+            ("/seed", "-1"),
+            ("/simplify", "\"yes\""),
+            ("/max_deviation", "-0.1"),
+            ("/max_deviation", "\"wide\""),
+            ("/velocity_scale", "0"),
+            ("/max_acceleration", "-2"),
+            ("/effort_limits", "\"yes\""),
+            ("/dt", "0"),
+            ("/include", "[\"everything\"]"),
+            ("/format", "\"gif\""),
+            ("/other_arm", "[0, 0]"),
+            ("/obstacles", "[{\"name\": \"b\", \"shape\": \"cube\"}]"),
+            ("/padding", "-1"),
+            ("/allowed_pairs", "[[\"left_hand\", \"nothing\"]]"),
+            ("/problems", "[]"),
+            ("/problems", "[1]"),
+            ("/relative_pose", "{\"position\": {\"x\": 0, \"y\": 0, \"z\": 0.2}}"),
+        ],
+    },
+    Endpoint {
         path: "/ExternalTools/left/PositionKinematicsNode/IKService",
         valid: r#"{"pose_stamp": [{"header": {"frame_id": "base"}, "pose": {"position": {"x": 0.657579481614, "y": 0.851981417433, "z": 0.0388352386502}, "orientation": {"x": -0.366894936773, "y": 0.885980397775, "z": 0.108155782462, "w": 0.262162481772}}}]}"#,
         joints: &[],
@@ -555,6 +587,14 @@ async fn joint_vector_cases_on_every_endpoint() {
             set(&mut d, site, json!([0, 0, 0, 3, 0, 0, 0]));
             set(&mut d, "/check_limits", json!(false));
             let a = post_text(&app, ep.path, serde_json::to_vec(&d).unwrap()).await;
+            if ep.path == "/plan" {
+                // e1 = 3 folds the forearm into the body: the limits pass, the collision check
+                // then refuses it at the same pointer.
+                let v = &a.body;
+                assert_eq!((a.status, &v["errors"][0]["pointer"]), (422, &json!(site)), "{}", a.body);
+                assert!(v["detail"].as_str().unwrap().contains("in collision"), "{}", a.body);
+                continue;
+            }
             assert_eq!(a.status, 200, "{} {site} with check_limits false: {}", ep.path, a.body);
         }
         still_answers(&app, ep.path, ep.valid, "the joint-vector cases").await;

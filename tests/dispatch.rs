@@ -72,6 +72,13 @@ fn bodies(op: Op) -> Vec<Value> {
             json!({"measurements": []}),
             json!({"measurements": [{"joints": q, "position": {"x": 0.6, "y": 0.3, "z": 0.2}}]}),
         ],
+        Op::Plan => vec![
+            json!({"start": q, "goal": [0, -0.5, 0, 1, 0, 0.5, 0], "seed": 2}),
+            json!({"arm": "both", "start": {"left": q}, "goal": {"left": [0, -0.5, 0, 1, 0, 0.5, 0]}}),
+            json!({"problems": [{"start": q, "goal": [0, -0.5, 0, 1, 0, 0.5, 0]}, {"start": q, "goal": q}]}),
+            json!({"start": q, "goal": [0, -0.5, 0, 1, 0, 0.5, 0], "format": "csv"}),
+            json!({"start": q, "goal": q, "goals": [q]}),
+        ],
         Op::Dynamics => vec![
             json!({"joints": q, "joint_velocities": q, "joint_accelerations": q, "include": ["mass_matrix"]}),
             json!({"configurations": [{"joints": q, "torques": [1, 2, 3, 4, 5, 6, 7]}]}),
@@ -121,6 +128,17 @@ async fn dispatch_answers_as_the_post_endpoints_do() {
                     a.as_object().map(|o| o.keys().collect::<Vec<_>>()),
                     b.as_object().map(|o| o.keys().collect::<Vec<_>>())
                 );
+            } else if op == Op::Plan {
+                // The same plan; only the stages' wall times differ.
+                let strip = |b: &[u8]| {
+                    let mut v: Value = serde_json::from_slice(b).unwrap();
+                    for r in v.get_mut("results").and_then(Value::as_array_mut).into_iter().flatten() {
+                        r.as_object_mut().unwrap().remove("planning_time_ms");
+                    }
+                    v.as_object_mut().unwrap().remove("planning_time_ms");
+                    v
+                };
+                assert_eq!(strip(&answer), strip(&http_body), "{body}");
             } else {
                 assert_eq!(
                     String::from_utf8_lossy(&answer),
@@ -163,6 +181,8 @@ async fn both_arms_go_only_where_they_are_taken() {
             Op::Fk | Op::Collision => "/joints",
             Op::Ik => "/target",
             Op::Trajectory => "/waypoints/0",
+            // /plan takes both arms; `joints` is not one of its fields.
+            Op::Plan => "/joints",
             _ => "/arm",
         };
         assert_eq!(problem["errors"][0]["pointer"], pointer, "{op:?}: {problem}");

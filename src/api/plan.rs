@@ -393,9 +393,18 @@ fn validate_one(req: PlanRequest, raw: &Value, state: &AppState) -> Result<AnyJo
     let mut errors = Errors::default();
     let common = req.common.validate(PlanOp::TAKES, &mut errors);
     let unit = common.unit;
-    let given = [req.goal.is_some(), req.goals.is_some(), req.goal_pose.is_some()];
-    if given.iter().filter(|g| **g).count() != 1 {
-        errors.push("/goal", "a plan takes exactly one of goal, goals and goal_pose");
+    let given = [
+        ("/goal", req.goal.is_some()),
+        ("/goals", req.goals.is_some()),
+        ("/goal_pose", req.goal_pose.is_some()),
+    ];
+    match given.iter().filter(|g| g.1).map(|g| g.0).collect::<Vec<_>>()[..] {
+        [_] => {}
+        [] => errors.push("/goal", "a plan needs a goal: exactly one of goal, goals and goal_pose"),
+        [first, .., last] => errors.push(
+            last,
+            format!("a plan takes exactly one of goal, goals and goal_pose; {} is given too", &first[1..]),
+        ),
     }
     if req.relative_pose.is_some() && !common.both {
         errors
