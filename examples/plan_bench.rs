@@ -4,7 +4,7 @@
 //! ```text
 //! cargo run --release &                        # the server on 127.0.0.1:8080
 //! cargo run --release --example plan_bench -- [--addr 127.0.0.1:8080] [--clutter 40] [--seed 1]
-//!     [--mbm SCENES.json] [--limit N] [--write-clutter FILE.json] [--core]
+//!     [--mbm SCENES.json] [--limit N] [--write-clutter FILE.json] [--core] [--min-success 0.9]
 //! ```
 //! - `--clutter N`: N generated problems of each table-clutter family: a table and 5 to 20
 //!   random boxes, spheres and cylinders in front of the robot; both arms to a joint goal, one
@@ -15,7 +15,9 @@
 //!   against that gripper's links (found by the collision checker at the goal).
 //! - `--write-clutter FILE.json`: the both-arm clutter problems as `../bench/vamp/bench.py
 //!   scenes` reads them, to time VAMP on the same scenes.
-//! - `--core`: no HTTP: the planner called in-process (same stages, no JSON).
+//! - `--core`: no HTTP: the planner called in-process (same stages, no JSON; both-arm joint
+//!   goals only).
+//! - `--min-success F`: exit 1 when a family solves less than that share.
 
 use std::collections::BTreeMap;
 use std::time::{Duration, Instant};
@@ -269,6 +271,7 @@ async fn main() {
     let mut addr = "127.0.0.1:8080".to_string();
     let (mut clutter, mut seed, mut limit) = (0usize, 1u64, usize::MAX);
     let (mut mbm, mut write_clutter, mut core) = (None, None, false);
+    let mut min_success = 0.0f64;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         match a.as_str() {
@@ -279,6 +282,9 @@ async fn main() {
             "--mbm" => mbm = Some(args.next().expect("--mbm FILE")),
             "--write-clutter" => write_clutter = Some(args.next().expect("--write-clutter FILE")),
             "--core" => core = true,
+            "--min-success" => {
+                min_success = args.next().and_then(|v| v.parse().ok()).expect("--min-success F")
+            }
             other => panic!("unknown argument {other}"),
         }
     }
@@ -369,5 +375,12 @@ async fn main() {
     if failures > 0 {
         eprintln!("{failures} requests refused (see above)");
         std::process::exit(1);
+    }
+    for (fam, r) in &rows {
+        let share = r.iter().filter(|x| x.0).count() as f64 / r.len().max(1) as f64;
+        if share < min_success {
+            eprintln!("{fam}: solved {:.0} % < --min-success {:.0} %", 100.0 * share, 100.0 * min_success);
+            std::process::exit(1);
+        }
     }
 }
