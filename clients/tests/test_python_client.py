@@ -27,7 +27,7 @@ from baxter_kinematics_client.api.model import robot
 from baxter_kinematics_client.api.operations import healthz, metrics, readyz
 from baxter_kinematics_client.api.sdk import ik_service
 from baxter_kinematics_client.api.streaming import ws
-from baxter_kinematics_client.api.trajectories import trajectory
+from baxter_kinematics_client.api.trajectories import plan, trajectory
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
 VECTORS = REPO / "tests" / "fixtures" / "vectors"
@@ -323,6 +323,31 @@ def test_trajectory_goes_through_its_waypoints_within_limits(client):
     for sample in answer.velocities:
         assert all(abs(v) <= lim * (1 + 1e-9) for v, lim in zip(vec(sample), velocity_limits))
     assert max(abs(v) for v in vec(answer.peak_velocity)) > 0
+
+
+@covers("POST", "/plan")
+def test_plan_goes_around_a_post_and_every_sample_is_free(client):
+    start = [-0.3, -0.55, 0.0, 0.75, 0.0, 1.26, 0.0]
+    goal = [0.9, -0.55, 0.0, 0.75, 0.0, 1.26, 0.0]
+    post = {"name": "post", "shape": "box", "size": {"x": 0.12, "y": 0.12, "z": 0.7},
+            "pose": {"position": {"x": 0.44, "y": 0.97, "z": 0.22}}}
+    body = m.PlanRequest.from_dict({"arm": "left", "start": start, "goal": goal, "obstacles": [post], "seed": 1})
+    answer = plan.sync(client=client, body=body)
+    assert answer is not None and not isinstance(answer, m.Problem), answer
+    d = answer.to_dict()
+    assert d["status"] == "solved", d
+    assert d["path_length"] > max(abs(a - b) for a, b in zip(start, goal))
+    positions = d["positions"]  # the timed motion's samples, keyed by joint (untyped: flattened in)
+    row = lambda p: [p[k] for k in JOINTS] if isinstance(p, dict) else list(p)
+    close(row(positions[0]), start, 1e-9, "start")
+    close(row(positions[-1]), goal, 1e-9, "goal")
+    assert len(d["times"]) == len(positions) and d["within_limits"] is True
+    # Every sample is free: the collision endpoint says so too.
+    check = m.CollisionRequest.from_dict({"configurations": [{"left": row(p)} for p in positions], "obstacles": [post]})
+    checked = collision.sync(client=client, body=check)
+    assert not isinstance(checked, m.Problem), checked.to_dict()
+    results = checked.to_dict()["results"]
+    assert len(results) == len(positions) and not any(r["in_collision"] for r in results), results
 
 
 @covers("POST", "/simulate")

@@ -126,6 +126,14 @@ from .payload_in import PayloadIn
 from .payload_per_arm import PayloadPerArm
 from .per_joint_schema_type_1_type_1 import PerJointSchemaType1Type1
 from .per_joint_schema_type_1_type_2 import PerJointSchemaType1Type2
+from .plan_batch_response import PlanBatchResponse
+from .plan_request import PlanRequest
+from .plan_request_goal_pose_type_0 import PlanRequestGoalPoseType0
+from .plan_request_problems_type_0_item import PlanRequestProblemsType0Item
+from .plan_request_relative_pose_type_0 import PlanRequestRelativePoseType0
+from .plan_response import PlanResponse
+from .plan_stats import PlanStats
+from .planning_time_ms import PlanningTimeMs
 from .pose_error_out import PoseErrorOut
 from .pose_in import PoseIn
 from .pose_out import PoseOut
@@ -323,6 +331,14 @@ __all__ = (
     "PayloadPerArm",
     "PerJointSchemaType1Type1",
     "PerJointSchemaType1Type2",
+    "PlanBatchResponse",
+    "PlanningTimeMs",
+    "PlanRequest",
+    "PlanRequestGoalPoseType0",
+    "PlanRequestProblemsType0Item",
+    "PlanRequestRelativePoseType0",
+    "PlanResponse",
+    "PlanStats",
     "PoseErrorOut",
     "PoseIn",
     "PoseOut",
