@@ -3,7 +3,7 @@
 //! check `/dynamics` uses too). Torques and limits in N·m, times in s.
 
 use crate::dynamics::evaluate::exceeds_effort;
-use crate::model::{JointVector, N_JOINTS};
+use crate::model::N_JOINTS;
 
 /// A stretch of samples during which one joint's torque is above its effort limit.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -18,20 +18,27 @@ pub struct EffortStretch {
     pub peak: f64,
 }
 
-/// Peaks and stretches above the limits.
+/// Peaks and stretches above the limits, of `N` joints (one arm's 7, or both arms' 14 as one
+/// path: left s0…w2, then right).
 #[derive(Clone, Debug, PartialEq)]
-pub struct EffortReport {
+pub struct EffortReport<const N: usize = N_JOINTS> {
     /// Largest torque magnitude of each joint \[N·m\].
-    pub peak: JointVector,
+    pub peak: [f64; N],
+    /// The effort limits the torques were checked against \[N·m\].
+    pub limit: [f64; N],
     /// Every stretch above a limit, by joint then time.
     pub stretches: Vec<EffortStretch>,
 }
 
 /// The report of `torques` sampled at `times` against `effort` (the limits).
-pub fn effort_report(times: &[f64], torques: &[JointVector], effort: &JointVector) -> EffortReport {
-    let mut peak = [0.0f64; N_JOINTS];
+pub fn effort_report<const N: usize>(
+    times: &[f64],
+    torques: &[[f64; N]],
+    effort: &[f64; N],
+) -> EffortReport<N> {
+    let mut peak = [0.0f64; N];
     let mut stretches = Vec::new();
-    for k in 0..N_JOINTS {
+    for k in 0..N {
         let mut open: Option<EffortStretch> = None;
         for (&t, tau) in times.iter().zip(torques) {
             let m = tau[k].abs();
@@ -46,7 +53,7 @@ pub fn effort_report(times: &[f64], torques: &[JointVector], effort: &JointVecto
         }
         stretches.extend(open);
     }
-    EffortReport { peak, stretches }
+    EffortReport { peak, limit: *effort, stretches }
 }
 
 #[cfg(test)]

@@ -27,6 +27,7 @@
 //! | [`timed`] | one sampling interface over every planned kind (segments, time-optimal, smoothed, Cartesian) |
 //! | [`waypoints`] | joint or pose waypoints, the poses solved by IK from the previous one |
 //! | [`effort`] | torques along a sampled path against the effort limits |
+//! | [`report`] | a timed trajectory as data: samples, torques, peaks, effort, stop (one arm or both) |
 //! | [`output`] | ROS 1 `JointTrajectory` shape and CSV rows of sampled trajectories |
 //!
 //! Beyond the rest-to-rest segments above, [`time_optimal`] passes the waypoints without
@@ -44,6 +45,7 @@ pub mod kunz_stilman_path;
 pub mod kunz_stilman_timing;
 pub mod output;
 pub mod reachability;
+pub mod report;
 pub mod smoothing;
 pub mod time_optimal;
 pub mod time_scaling;

@@ -22,32 +22,34 @@ use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use utoipa::ToSchema;
 
+use super::convert::{Heading, csv_reply, effort_out, report_error};
 use super::{
     CARTESIAN, CARTESIAN_BUDGET, EffortReport, JointTrajectoryOut, LimitStretch, MAX_POSE_WAYPOINTS,
     MAX_SAMPLES, MAX_WAYPOINTS, OutputFormat, PathKind, ProfileName, TIME_OPTIMAL, TIME_OPTIMAL_NO_DURATIONS,
     TrajectoryCommon, TrajectoryInclude, TrajectoryRequest, TrajectorySamplesPerArm, check_durations,
-    check_sampling, effort_report, effort_stretches, parse_caps, parse_gravity, pose_waypoint,
-    time_optimal_error, to_unit,
+    check_sampling, effort_stretches, parse_caps, parse_gravity, pose_waypoint, time_optimal_error,
 };
 use crate::api::AppState;
 use crate::api::dynamics::dynamics_model;
 use crate::api::endpoint::Reply;
 use crate::api::error::{ApiError, Errors};
-use crate::api::ik::both::{JointsPerArm, PoseErrorOut, PosesPerArm};
+use crate::api::ik::both::{PoseErrorOut, PosesPerArm};
 use crate::api::motion_collisions::{CollisionAnswer, MotionCollisions};
 use crate::api::wire::pointer::join as join_pointer;
-use crate::api::wire::{AngleUnit, BothArmsName, Common, JointInput, JointsOut, PoseOut, Units, parse_pose};
-use crate::kinematics::dual::carry::{CarryProblem, InStepProblem, Sampling};
+use crate::api::wire::{AngleUnit, BothArmsName, Common, JointInput, PoseOut, parse_pose};
+use crate::kinematics::dual::carry::{
+    CarryError, CarryProblem, InStepProblem, Sampling, StopReason as CarryStopReason,
+};
 use crate::kinematics::dual::ik::{AcceptAll, ArmOptions};
-use crate::kinematics::dual::{ArmPair, DUAL_JOINTS, DualJointVector, arms, join, split};
-use crate::kinematics::fk::{end_effector, hand_pose};
+use crate::kinematics::dual::{ArmKinematics, ArmPair, DUAL_JOINTS, DualJointVector, arms, join, split};
 use crate::kinematics::ik::Tolerance;
 use crate::math::Se3;
-use crate::model::{JointVector, N_JOINTS};
+use crate::model::N_JOINTS;
 use crate::model::{KinematicModel, Robot, Side};
-use crate::trajectory::both_arms::{self, BothArmsTrajectory, CartesianCaps};
-use crate::trajectory::both_arms::{CarryTiming, Pace};
-use crate::trajectory::time_optimal::{BothArms, PathDynamics, RigidBodyPath, Settings};
+use crate::trajectory::both_arms::{self, BothArmsTrajectory, CartesianCaps, Pace};
+use crate::trajectory::output;
+use crate::trajectory::report::{self, PathStop, ReportSpec, StopCause, TrajectoryReport};
+use crate::trajectory::time_optimal::{BothArms, Effort, RigidBodyPath, Settings};
 use crate::trajectory::{Profile, TimingLimits};
 
 crate::api::endpoint::one_or_both_answer! {
@@ -56,11 +58,64 @@ crate::api::endpoint::one_or_both_answer! {
     TrajectoryAnswer = super::TrajectoryResponse | TrajectoryBothResponse
 }
 
+/// Why a both-arm Cartesian path stops short.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BothStopReasonName {
+    /// A sample did not converge with a joint at its limit.
+    JointLimit,
+    /// A sample did not converge inside the limits (a singularity or the workspace's edge).
+    Singularity,
+    /// Consecutive samples differ by more than the largest joint step.
+    Jump,
+    /// The collision check refused a sample.
+    Collision,
+    /// The time budget ran out.
+    Deadline,
+}
+
+impl BothStopReasonName {
+    /// Every value, in the document's order.
+    pub const ALL: [Self; 5] =
+        [Self::JointLimit, Self::Singularity, Self::Jump, Self::Collision, Self::Deadline];
+
+    /// The value's name on the wire.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::JointLimit => "joint_limit",
+            Self::Singularity => "singularity",
+            Self::Jump => "jump",
+            Self::Collision => "collision",
+            Self::Deadline => "deadline",
+        }
+    }
+}
+
+fn both_stop_reason_schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
+    crate::api::wire::schema::string_enum(
+        &BothStopReasonName::ALL.map(BothStopReasonName::as_str),
+        "`joint_limit`, `singularity`, `jump`, `collision` or `deadline`.",
+    )
+}
+
+impl From<CarryStopReason> for BothStopReasonName {
+    fn from(r: CarryStopReason) -> Self {
+        match r {
+            CarryStopReason::JointLimit => Self::JointLimit,
+            CarryStopReason::Singularity => Self::Singularity,
+            CarryStopReason::Jump => Self::Jump,
+            CarryStopReason::Collision => Self::Collision,
+            CarryStopReason::Deadline => Self::Deadline,
+        }
+    }
+}
+
 /// Where and why a both-arm Cartesian path stops short.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
 pub struct BothStoppedBy {
     /// `joint_limit`, `singularity`, `jump`, `collision` or `deadline`.
-    pub reason: String,
+    #[schema(schema_with = both_stop_reason_schema)]
+    pub reason: BothStopReasonName,
     /// The waypoint the unfinished line leads to.
     pub waypoint: usize,
     /// JSON Pointer to that waypoint.
@@ -166,12 +221,6 @@ pub struct TrajectoryBothJob {
     collisions: Option<MotionCollisions>,
 }
 
-/// Both arms' values of a 14-vector, in `unit`.
-fn per_arm(v: &DualJointVector, unit: AngleUnit) -> JointsPerArm {
-    let q = split(v);
-    JointsPerArm { left: JointsOut::from_rad(&q.left, unit), right: JointsOut::from_rad(&q.right, unit) }
-}
-
 /// Both arms' joints at `pointer`: both must be given.
 fn both_joints(
     v: &Value,
@@ -241,6 +290,24 @@ fn caps(
     })
 }
 
+/// Refuses what is for one arm only: `jerk_limit`, `seed` and a plot.
+fn refuse_one_arm_fields(req: &TrajectoryRequest, format: OutputFormat, errors: &mut Errors) {
+    // Smoothing is for one arm (not yet for both as one path).
+    if req.jerk_limit.is_some() {
+        errors.push("/jerk_limit", "jerk_limit is for one arm: not yet with \"arm\": \"both\"");
+    }
+    if req.seed.is_some() {
+        errors.push(
+            "/seed",
+            "seed does not apply with \"arm\": \"both\": joint waypoints are joints of both arms (Cartesian \
+             paths start from start)",
+        );
+    }
+    if matches!(format, OutputFormat::Svg | OutputFormat::Png) {
+        errors.push("/format", "a plot shows one arm; with \"arm\": \"both\" ask for json or csv");
+    }
+}
+
 /// Validates a both-arm `/trajectory` request (the common options already read into `c`).
 pub fn validate(
     req: TrajectoryRequest,
@@ -251,24 +318,7 @@ pub fn validate(
 ) -> Result<TrajectoryBothJob, ApiError> {
     let robot = &state.robot;
     let unit = c.unit;
-    // Smoothing is for one arm (not yet for both as one path).
-    if req.jerk_limit.is_some() {
-        errors.push("/jerk_limit", "jerk_limit is for one arm: not yet with \"arm\": \"both\"");
-    }
-    let not_both = |errors: &mut Errors, given: bool, pointer: &str, why: &str| {
-        if given {
-            errors.push(pointer, format!("{} does not apply with \"arm\": \"both\": {why}", &pointer[1..]));
-        }
-    };
-    not_both(
-        &mut errors,
-        req.seed.is_some(),
-        "/seed",
-        "joint waypoints are joints of both arms (Cartesian paths start from start)",
-    );
-    if matches!(format, OutputFormat::Svg | OutputFormat::Png) {
-        errors.push("/format", "a plot shows one arm; with \"arm\": \"both\" ask for json or csv");
-    }
+    refuse_one_arm_fields(&req, format, &mut errors);
     let cartesian = req.path == PathKind::Cartesian;
     // A Cartesian path is timed time-optimally along its samples unless a rest-to-rest profile
     // is asked for.
@@ -323,100 +373,9 @@ pub fn validate(
         ..Sampling::default()
     };
     let path = if cartesian {
-        let start = match &req.start {
-            Some(v) => both_joints(&v.to_value(), "/start", robot, unit, c.check_limits, &mut errors),
-            None => {
-                errors.push("/start", "a Cartesian path needs the joints both arms start from, \"start\"");
-                None
-            }
-        };
-        if req.waypoints.is_empty() {
-            errors.push("/waypoints", "a Cartesian path needs at least 1 waypoint after start");
-        }
-        let relative =
-            req.relative_pose.as_ref().and_then(|p| errors.take(parse_pose(p, "/relative_pose", unit)));
-        if req.relative_pose.is_some() {
-            let mut waypoints = Vec::with_capacity(req.waypoints.len());
-            for (i, w) in req.waypoints.iter().enumerate() {
-                let ptr = join_pointer("/waypoints", i);
-                let keyed = w.as_object().is_some_and(|m| m.contains_key("left") || m.contains_key("right"));
-                if keyed {
-                    errors.push(&ptr, "with relative_pose a waypoint is the left end-effector's pose (the right hand follows at relative_pose), not a pose per hand");
-                } else if let Some(x) = pose_waypoint(w, &ptr, &x_base_frame.left, unit, &mut errors) {
-                    waypoints.push(x);
-                }
-            }
-            match (start, relative) {
-                (Some(q), Some(x_left_right)) => {
-                    Some(BothPath::Carry { start: split(&q), waypoints, x_left_right })
-                }
-                _ => None,
-            }
-        } else {
-            let mut waypoints = Vec::with_capacity(req.waypoints.len());
-            for (i, w) in req.waypoints.iter().enumerate() {
-                let ptr = join_pointer("/waypoints", i);
-                let Some(map) = w.as_object().filter(|m| m.contains_key("left") && m.contains_key("right"))
-                else {
-                    errors.push(&ptr, "without relative_pose a both-arm Cartesian waypoint is {\"left\": pose, \"right\": pose}");
-                    continue;
-                };
-                for k in map.keys().filter(|k| *k != "left" && *k != "right") {
-                    errors.push(
-                        join_pointer(&ptr, k.as_str()),
-                        format!("a waypoint is keyed by arm (\"left\", \"right\"), not \"{k}\""),
-                    );
-                }
-                let l = pose_waypoint(
-                    &map["left"],
-                    &join_pointer(&ptr, "left"),
-                    &x_base_frame.left,
-                    unit,
-                    &mut errors,
-                );
-                let r = pose_waypoint(
-                    &map["right"],
-                    &join_pointer(&ptr, "right"),
-                    &x_base_frame.right,
-                    unit,
-                    &mut errors,
-                );
-                if let (Some(l), Some(r)) = (l, r) {
-                    waypoints.push(ArmPair::new(l, r));
-                }
-            }
-            start.map(|q| BothPath::InStep { start: split(&q), waypoints })
-        }
+        cartesian_path(&req, robot, &c, &x_base_frame, &mut errors)
     } else {
-        if req.waypoints.len() < 2 {
-            errors.push(
-                "/waypoints",
-                format!("a trajectory needs at least 2 waypoints, found {}", req.waypoints.len()),
-            );
-        }
-        let mut waypoints = Vec::with_capacity(req.waypoints.len());
-        for (i, w) in req.waypoints.iter().enumerate() {
-            let ptr = join_pointer("/waypoints", i);
-            if w.as_object().is_some_and(|m| m.contains_key("pose")) {
-                errors.push(&ptr, "with \"arm\": \"both\" a joint waypoint is both arms' joints; poses go with \"path\": \"cartesian\"");
-            } else if let Some(q) = both_joints(w, &ptr, robot, unit, c.check_limits, &mut errors) {
-                waypoints.push(q);
-            }
-        }
-        let max_deviation = req.max_deviation_rad(unit, &mut errors);
-        if let Some(d) = &req.durations {
-            if profile_name == ProfileName::TimeOptimal {
-                errors.push("/durations", TIME_OPTIMAL_NO_DURATIONS);
-            } else {
-                check_durations(d, req.waypoints.len(), "/durations", &mut errors);
-            }
-        }
-        Some(BothPath::Joint {
-            waypoints,
-            profile: profile_name.scaling(),
-            durations: req.durations.clone(),
-            max_deviation,
-        })
+        joint_path(&req, robot, &c, profile_name, &mut errors)
     };
     let limits = caps(&req, robot, unit, &mut errors);
     let collisions =
@@ -458,6 +417,115 @@ pub fn validate(
     })
 }
 
+/// The Cartesian path of a both-arm request: `start`, and with `relative_pose` the left
+/// end-effector's poses (a carry), else `{"left": pose, "right": pose}` waypoints (in step);
+/// poses into each arm's base frame by `x_base_frame`.
+fn cartesian_path(
+    req: &TrajectoryRequest,
+    robot: &Robot,
+    c: &Common,
+    x_base_frame: &ArmPair<Se3>,
+    errors: &mut Errors,
+) -> Option<BothPath> {
+    let unit = c.unit;
+
+    let start = match &req.start {
+        Some(v) => both_joints(&v.to_value(), "/start", robot, unit, c.check_limits, errors),
+        None => {
+            errors.push("/start", "a Cartesian path needs the joints both arms start from, \"start\"");
+            None
+        }
+    };
+    if req.waypoints.is_empty() {
+        errors.push("/waypoints", "a Cartesian path needs at least 1 waypoint after start");
+    }
+    let relative =
+        req.relative_pose.as_ref().and_then(|p| errors.take(parse_pose(p, "/relative_pose", unit)));
+    if req.relative_pose.is_some() {
+        let mut waypoints = Vec::with_capacity(req.waypoints.len());
+        for (i, w) in req.waypoints.iter().enumerate() {
+            let ptr = join_pointer("/waypoints", i);
+            let keyed = w.as_object().is_some_and(|m| m.contains_key("left") || m.contains_key("right"));
+            if keyed {
+                errors.push(&ptr, "with relative_pose a waypoint is the left end-effector's pose (the right hand follows at relative_pose), not a pose per hand");
+            } else if let Some(x) = pose_waypoint(w, &ptr, &x_base_frame.left, unit, errors) {
+                waypoints.push(x);
+            }
+        }
+        match (start, relative) {
+            (Some(q), Some(x_left_right)) => {
+                Some(BothPath::Carry { start: split(&q), waypoints, x_left_right })
+            }
+            _ => None,
+        }
+    } else {
+        let mut waypoints = Vec::with_capacity(req.waypoints.len());
+        for (i, w) in req.waypoints.iter().enumerate() {
+            let ptr = join_pointer("/waypoints", i);
+            let Some(map) = w.as_object().filter(|m| m.contains_key("left") && m.contains_key("right"))
+            else {
+                errors.push(&ptr, "without relative_pose a both-arm Cartesian waypoint is {\"left\": pose, \"right\": pose}");
+                continue;
+            };
+            for k in map.keys().filter(|k| *k != "left" && *k != "right") {
+                errors.push(
+                    join_pointer(&ptr, k.as_str()),
+                    format!("a waypoint is keyed by arm (\"left\", \"right\"), not \"{k}\""),
+                );
+            }
+            let l =
+                pose_waypoint(&map["left"], &join_pointer(&ptr, "left"), &x_base_frame.left, unit, errors);
+            let r =
+                pose_waypoint(&map["right"], &join_pointer(&ptr, "right"), &x_base_frame.right, unit, errors);
+            if let (Some(l), Some(r)) = (l, r) {
+                waypoints.push(ArmPair::new(l, r));
+            }
+        }
+        start.map(|q| BothPath::InStep { start: split(&q), waypoints })
+    }
+}
+
+/// The joint path of a both-arm request: both arms' joint waypoints, the profile's fields.
+fn joint_path(
+    req: &TrajectoryRequest,
+    robot: &Robot,
+    c: &Common,
+    profile_name: ProfileName,
+    errors: &mut Errors,
+) -> Option<BothPath> {
+    let unit = c.unit;
+
+    if req.waypoints.len() < 2 {
+        errors.push(
+            "/waypoints",
+            format!("a trajectory needs at least 2 waypoints, found {}", req.waypoints.len()),
+        );
+    }
+    let mut waypoints = Vec::with_capacity(req.waypoints.len());
+    for (i, w) in req.waypoints.iter().enumerate() {
+        let ptr = join_pointer("/waypoints", i);
+        if w.as_object().is_some_and(|m| m.contains_key("pose")) {
+            errors.push(&ptr, "with \"arm\": \"both\" a joint waypoint is both arms' joints; poses go with \"path\": \"cartesian\"");
+        } else if let Some(q) = both_joints(w, &ptr, robot, unit, c.check_limits, errors) {
+            waypoints.push(q);
+        }
+    }
+    let max_deviation = req.max_deviation_rad(unit, errors);
+    if let Some(d) = &req.durations {
+        if profile_name == ProfileName::TimeOptimal {
+            errors.push("/durations", TIME_OPTIMAL_NO_DURATIONS);
+        } else {
+            check_durations(d, req.waypoints.len(), "/durations", errors);
+        }
+    }
+    Some(BothPath::Joint {
+        waypoints,
+        profile: profile_name.scaling(),
+        durations: req.durations.clone(),
+        max_deviation,
+    })
+}
+
 /// The collision check of a planned both-arm trajectory at its joint-speed bound, or the 422 of
 /// `on_collision: reject` at the segment of the first contact.
 fn check_collisions(
@@ -469,204 +537,164 @@ fn check_collisions(
     c.check_both(tr.duration(), &speed, |t| tr.sample(t).q, |t| tr.segment_at(t))
 }
 
-/// Plans, samples and writes the answer.
+/// Plans, reports ([`report::report`]: samples, each arm's torques, peaks) and converts the
+/// report into the answer (JSON or CSV).
 pub fn answer(job: TrajectoryBothJob) -> Result<Reply, ApiError> {
     let kin = arms(&job.robot, job.model);
-    let mut opts = ArmPair::new(ArmOptions::new(kin.left.limits), ArmOptions::new(kin.right.limits));
-    opts.left.x_hand_tool = job.tools.left;
-    opts.right.x_hand_tool = job.tools.right;
-    let deadline = Instant::now() + CARTESIAN_BUDGET;
-    let carry_error = |e: crate::kinematics::dual::carry::CarryError| {
-        use crate::kinematics::dual::carry::CarryError;
-        match e {
-            CarryError::TooManySamples { .. } => ApiError::invalid_field("/resolution", e.to_string()),
-            CarryError::StartOffRelativePose { .. } => ApiError::invalid_field("/start", e.to_string()),
-            CarryError::BadSampling => ApiError::invalid_field("/resolution", e.to_string()),
-        }
-    };
-    // A Cartesian path's timing: `None` is time-optimal along its samples.
-    let profile = job.profile_name.scaling();
-    // Each arm's URDF effort limits \[N·m\] (left s0…w2, then right).
-    let effort: DualJointVector =
-        join(&job.robot.left.limits.map(|l| l.effort), &job.robot.right.limits.map(|l| l.effort));
-    let names = both_arms::joint_names();
-    let full_name = |k: usize| names[k].as_str();
-    let (tr, max_deviation) = match &job.path {
-        BothPath::Joint { waypoints, profile: Some(p), durations, .. } => (
-            both_arms::joint_space(waypoints, *p, durations.as_deref(), &job.limits)
-                .map_err(|e| ApiError::invalid_field("/durations", e.to_string()))?,
-            None,
-        ),
-        BothPath::Joint { waypoints, profile: None, max_deviation, .. } => {
-            let effort = job.dynamics.as_ref().filter(|_| job.effort_limits).map(|d| (d, effort));
-            (
-                both_arms::time_optimal(waypoints, *max_deviation, &job.limits, effort, &Settings::default())
-                    .map_err(|e| time_optimal_error(e, &|k| full_name(k).to_string()))?,
-                Some(*max_deviation),
-            )
-        }
-        BothPath::Carry { start, waypoints, x_left_right } => {
-            let problem = CarryProblem {
-                start: *start,
-                waypoints,
-                x_left_right: Some(*x_left_right),
-                arm: opts,
-                sampling: job.sampling,
-                tolerance: Tolerance::default(),
-                deadline,
-            };
-            (
-                both_arms::carry(&kin, &problem, &AcceptAll, profile, &job.limits, &job.caps)
-                    .map_err(carry_error)?,
-                None,
-            )
-        }
-        BothPath::InStep { start, waypoints } => {
-            let problem = InStepProblem {
-                start: *start,
-                waypoints,
-                arm: opts,
-                sampling: job.sampling,
-                tolerance: Tolerance::default(),
-                deadline,
-            };
-            (
-                both_arms::in_step(&kin, &problem, &AcceptAll, profile, &job.limits, &job.caps)
-                    .map_err(carry_error)?,
-                None,
-            )
-        }
-    };
-    let duration = tr.duration();
-    check_sampling(duration, job.dt, "/dt", MAX_SAMPLES)?;
+    let tr = plan(&job, &kin)?;
+    check_sampling(tr.duration(), job.dt, "/dt", MAX_SAMPLES)?;
     let collision = match &job.collisions {
         Some(c) => Some(check_collisions(c, &tr, &job.limits)?),
         None => None,
     };
-    let s = both_arms::sample(&tr, job.dt, MAX_SAMPLES).ok_or_else(ApiError::internal)?;
-    let unit = job.unit;
+    let effort = job.dynamics.as_ref().map(|d| Effort { dynamics: d, limits: effort_limits(&job.robot) });
+    let spec = ReportSpec {
+        limits: job.limits,
+        dt: job.dt,
+        max_samples: MAX_SAMPLES,
+        effort: effort.as_ref(),
+        effort_bounds_timing: job.effort_limits,
+    };
+    let r = report::report(&tr, &spec).map_err(report_error)?;
     if job.format == OutputFormat::Csv {
-        let su = both_arms::Sampled {
-            times: s.times.clone(),
-            q: to_unit(&s.q, unit),
-            v: to_unit(&s.v, unit),
-            a: to_unit(&s.a, unit),
-        };
-        return Ok(Reply::Media("text/csv", su.csv().into_bytes()));
+        let names = both_arms::joint_names();
+        return Ok(csv_reply(&std::array::from_fn(|k| names[k].as_str()), &r, job.unit));
     }
-    // Each sample's torques, each arm's from its own model \[N·m\].
-    let torques: Option<Vec<DualJointVector>> = job
-        .dynamics
-        .as_ref()
-        .map(|d| (0..s.times.len()).map(|i| d.torques(&s.q[i], &s.v[i], &s.a[i])).collect());
-    let checked = torques.as_deref().filter(|_| job.effort_limits).map(|t| (t, &effort));
-    let (peak_v, peak_a, within_limits) = job.limits.measured_peaks(&s.v, &s.a, checked);
+    json_answer(&job, &kin, r, collision)
+}
+
+/// Each arm's URDF effort limits \[N·m\] (left s0…w2, then right).
+fn effort_limits(robot: &Robot) -> DualJointVector {
+    join(&robot.left.limits.map(|l| l.effort), &robot.right.limits.map(|l| l.effort))
+}
+
+/// Plans the job's both-arm trajectory (the IK of a Cartesian path, then the timing).
+/// CPU-bound.
+fn plan(job: &TrajectoryBothJob, kin: &ArmPair<ArmKinematics<'_>>) -> Result<BothArmsTrajectory, ApiError> {
+    let mut opts = ArmPair::new(ArmOptions::new(kin.left.limits), ArmOptions::new(kin.right.limits));
+    opts.left.x_hand_tool = job.tools.left;
+    opts.right.x_hand_tool = job.tools.right;
+    let deadline = Instant::now() + CARTESIAN_BUDGET;
+    let carry_error = |e: CarryError| match e {
+        CarryError::TooManySamples { .. } => ApiError::invalid_field("/resolution", e.to_string()),
+        CarryError::StartOffRelativePose { .. } => ApiError::invalid_field("/start", e.to_string()),
+        CarryError::BadSampling => ApiError::invalid_field("/resolution", e.to_string()),
+    };
+    // A Cartesian path's timing: `None` is time-optimal along its samples.
+    let profile = job.profile_name.scaling();
+    let (sampling, tolerance) = (job.sampling, Tolerance::default());
+    match &job.path {
+        BothPath::Joint { waypoints, profile: Some(p), durations, .. } => {
+            both_arms::joint_space(waypoints, *p, durations.as_deref(), &job.limits)
+                .map_err(|e| ApiError::invalid_field("/durations", e.to_string()))
+        }
+        BothPath::Joint { waypoints, profile: None, max_deviation, .. } => {
+            let effort =
+                job.dynamics.as_ref().filter(|_| job.effort_limits).map(|d| (d, effort_limits(&job.robot)));
+            let names = both_arms::joint_names();
+            both_arms::time_optimal(waypoints, *max_deviation, &job.limits, effort, &Settings::default())
+                .map_err(|e| time_optimal_error(e, &|k| names[k].clone()))
+        }
+        BothPath::Carry { start, waypoints, x_left_right } => {
+            let x_left_right = Some(*x_left_right);
+            let problem = CarryProblem {
+                start: *start,
+                waypoints,
+                x_left_right,
+                arm: opts,
+                sampling,
+                tolerance,
+                deadline,
+            };
+            both_arms::carry(kin, &problem, &AcceptAll, profile, &job.limits, &job.caps).map_err(carry_error)
+        }
+        BothPath::InStep { start, waypoints } => {
+            let problem =
+                InStepProblem { start: *start, waypoints, arm: opts, sampling, tolerance, deadline };
+            both_arms::in_step(kin, &problem, &AcceptAll, profile, &job.limits, &job.caps)
+                .map_err(carry_error)
+        }
+    }
+}
+
+/// The JSON answer of a both-arm report: its fields in `unit`, each arm's keyed by arm, the hand
+/// paths in each arm's `frame`, the notes.
+fn json_answer(
+    job: &TrajectoryBothJob,
+    kin: &ArmPair<ArmKinematics<'_>>,
+    r: TrajectoryReport<DUAL_JOINTS>,
+    collision: Option<CollisionAnswer>,
+) -> Result<Reply, ApiError> {
+    let unit = job.unit;
+    let names = both_arms::joint_names();
+    let full_name = |k: usize| names[k].as_str();
     let frame = job.common.frame.into();
     let x_frame_base = ArmPair::new(
         job.robot.left.x_base_frame(frame).inverse(),
         job.robot.right.x_base_frame(frame).inverse(),
     );
     let hand_path = job.with_path.then(|| {
-        s.q.iter()
-            .map(|q| {
-                let qs = split(q);
-                let x = ArmPair::new(
-                    end_effector(hand_pose(kin.left.chain, &qs.left), job.tools.left.as_ref()),
-                    end_effector(hand_pose(kin.right.chain, &qs.right), job.tools.right.as_ref()),
-                );
-                PosesPerArm {
-                    left: PoseOut::from_se3(&(x_frame_base.left * x.left), unit),
-                    right: PoseOut::from_se3(&(x_frame_base.right * x.right), unit),
-                }
+        (report::hand_paths(kin, &job.tools, &r.positions).iter())
+            .map(|x| PosesPerArm {
+                left: PoseOut::from_se3(&(x_frame_base.left * x.left), unit),
+                right: PoseOut::from_se3(&(x_frame_base.right * x.right), unit),
             })
             .collect()
     });
     let joint_trajectory = job.with_joint_trajectory.then(|| {
-        let jt = s.joint_trajectories();
-        JointTrajectoryPerArm { left: jt.left.into(), right: jt.right.into() }
+        let limb = |off: usize| {
+            let columns: Vec<usize> = (off..off + N_JOINTS).collect();
+            let (times, q, v, a) = (&r.times, &r.positions, &r.velocities, &r.accelerations);
+            output::joint_trajectory(&names[off..off + N_JOINTS], &columns, times, q, v, a).into()
+        };
+        JointTrajectoryPerArm { left: limb(0), right: limb(N_JOINTS) }
     });
-    let (fraction, stopped_by, max_relative_error) = match &tr {
-        BothArmsTrajectory::Segments(_) | BothArmsTrajectory::Optimal(_) => (None, None, None),
-        BothArmsTrajectory::Path(t) => {
-            let stop = t.path.stopped_by.map(|st| BothStoppedBy {
-                reason: st.reason.as_str().to_string(),
-                waypoint: st.segment,
-                pointer: join_pointer("/waypoints", st.segment),
-                segment_fraction: st.segment_fraction,
-            });
-            let rel = t
-                .path
-                .max_relative_error
-                .map(|e| PoseErrorOut { position: e.position, orientation: unit.from_rad(e.orientation) });
-            (Some(t.path.fraction), stop, rel)
+    let stopped_by = match r.path.and_then(|p| p.stop) {
+        Some(PathStop { reason: StopCause::Carry(reason), waypoint, segment_fraction, .. }) => {
+            let pointer = join_pointer("/waypoints", waypoint);
+            Some(BothStoppedBy { reason: reason.into(), waypoint, pointer, segment_fraction })
         }
+        Some(_) => return Err(ApiError::internal()),
+        None => None,
     };
+    let max_relative_error = (r.path.and_then(|p| p.max_relative_error))
+        .map(|e| PoseErrorOut { position: e.position, orientation: unit.from_rad(e.orientation) });
     let mut notes = Vec::new();
-    if let BothArmsTrajectory::Path(t) = &tr
-        && let CarryTiming::Scaling(timed) = &t.timing
-        && let Some(pace) = timed.paced_by
+    if let Some(path) = r.path
+        && let Some(pace) = path.paced_by
     {
-        notes.push(pace_note(job.profile_name, pace, t.path.samples.len(), &full_name));
+        notes.push(pace_note(job.profile_name, pace, path.samples, &full_name));
     }
-    let (collisions, collision_free) = CollisionAnswer::fields(collision, &mut notes);
-    let mut limited_by = None;
-    if let (true, BothArmsTrajectory::Optimal(t)) = (job.effort_limits, &tr) {
+    let collision_fields = CollisionAnswer::fields(collision, &mut notes);
+    let limited_by = r.limited_by.as_ref().map(|active| {
         let mut per_arm = LimitStretchesPerArm { left: Vec::new(), right: Vec::new() };
-        for (k, stretch) in effort_stretches(&t.active_limits, |k| format!("{} ", full_name(k)), &mut notes) {
+        for (k, stretch) in effort_stretches(active, |k| format!("{} ", full_name(k)), &mut notes) {
             if k < N_JOINTS { per_arm.left.push(stretch) } else { per_arm.right.push(stretch) }
         }
-        limited_by = Some(per_arm);
-    }
-    let effort_out = torques.as_ref().filter(|_| job.with_torques).map(|t| {
-        let (l, r): (Vec<JointVector>, Vec<JointVector>) =
-            t.iter().map(split).map(|p| (p.left, p.right)).unzip();
-        let e = split(&effort);
-        EffortPerArm {
-            left: effort_report(&s.times, &l, &e.left),
-            right: effort_report(&s.times, &r, &e.right),
-        }
+        per_arm
     });
-    let torques_out = torques
-        .as_ref()
-        .filter(|_| job.with_torques)
-        .map(|t| t.iter().map(|tau| per_arm(tau, AngleUnit::Rad)).collect());
+    let effort = (r.effort.as_ref().filter(|_| job.with_torques)).map(|e| EffortPerArm {
+        left: effort_out(e, 0..N_JOINTS),
+        right: effort_out(e, N_JOINTS..DUAL_JOINTS),
+    });
+    let max_deviation = match &job.path {
+        BothPath::Joint { profile: None, max_deviation, .. } => Some(*max_deviation),
+        _ => None,
+    };
+    let heading = Heading {
+        frame: job.common.frame,
+        model: job.common.model,
+        unit,
+        profile: job.profile_name,
+        max_deviation,
+    };
     let resp = TrajectoryBothResponse {
         arm: BothArmsName::Both,
-        common: TrajectoryCommon {
-            frame: job.common.frame,
-            model: job.common.model,
-            units: Units::new(unit),
-            profile: job.profile_name,
-            path: if matches!(tr, BothArmsTrajectory::Path(_)) {
-                PathKind::Cartesian
-            } else {
-                PathKind::Joint
-            },
-            max_deviation: max_deviation.map(|d| unit.from_rad(d)),
-            fraction,
-            notes,
-            duration,
-            dt: job.dt,
-            waypoint_times: tr.waypoint_times(),
-            within_limits,
-            times: s.times,
-            collisions,
-            collision_free,
-        },
+        common: TrajectoryCommon::from_report(&r, &heading, notes, collision_fields),
         stopped_by,
         max_relative_error,
-        samples: TrajectorySamplesPerArm {
-            waypoints: tr.waypoints().iter().map(|w| per_arm(w, unit)).collect(),
-            velocity_limits: per_arm(&job.limits.velocity, unit),
-            acceleration_limits: per_arm(&job.limits.acceleration, unit),
-            peak_velocity: per_arm(&peak_v, unit),
-            peak_acceleration: per_arm(&peak_a, unit),
-            positions: s.q.iter().map(|v| per_arm(v, unit)).collect(),
-            velocities: s.v.iter().map(|v| per_arm(v, unit)).collect(),
-            accelerations: s.a.iter().map(|v| per_arm(v, unit)).collect(),
-            torques: torques_out,
-        },
-        effort: effort_out,
+        samples: TrajectorySamplesPerArm::from_report(&r, &job.limits, unit, job.with_torques),
+        effort,
         limited_by,
         hand_path,
         joint_trajectory,

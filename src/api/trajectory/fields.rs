@@ -7,9 +7,9 @@ use serde_json::Value;
 
 use super::{
     CARTESIAN, DEFAULT_ANGULAR_RESOLUTION, DEFAULT_DT, DEFAULT_MAX_ACCELERATION, DEFAULT_MAX_ANGULAR_SPEED,
-    DEFAULT_MAX_DEVIATION, DEFAULT_MAX_LINEAR_SPEED, DEFAULT_RESOLUTION, EffortReport, EffortViolation,
-    LimitStretch, MAX_GRAVITY, MAX_POSE_WAYPOINTS, MAX_WAYPOINTS, MIN_DT, MIN_RESOLUTION, OutputFormat,
-    PathKind, ProfileName, S1_SPRING_NOTE, TIME_OPTIMAL_NO_DURATIONS, TrajectoryRequest,
+    DEFAULT_MAX_DEVIATION, DEFAULT_MAX_LINEAR_SPEED, DEFAULT_RESOLUTION, LimitStretch, MAX_GRAVITY,
+    MAX_POSE_WAYPOINTS, MAX_WAYPOINTS, MIN_DT, MIN_RESOLUTION, OutputFormat, PathKind, ProfileName,
+    S1_SPRING_NOTE, TIME_OPTIMAL_NO_DURATIONS, TrajectoryRequest,
 };
 use crate::api::dynamics::{PayloadIn, parse_payload_at};
 use crate::api::endpoint::Reply;
@@ -17,13 +17,12 @@ use crate::api::error::{ApiError, Errors, FieldError};
 use crate::api::wire::joints::{json_kind, parse_joint_positions};
 use crate::api::wire::pointer::join as join_pointer;
 use crate::api::wire::words::serde_detail;
-use crate::api::wire::{AngleUnit, FrameName, JointInput, JointsOut, PoseIn, Quantity, parse_pose};
+use crate::api::wire::{AngleUnit, FrameName, JointInput, PoseIn, Quantity, parse_pose};
 use crate::dynamics;
 use crate::math::{Mat3, Se3, Vec3};
 use crate::model::{Arm, Chain, JOINT_NAMES, JointVector, N_JOINTS};
 use crate::plot::ImageFormat;
 use crate::plot::timeseries::{Column, Figure};
-use crate::trajectory::effort;
 use crate::trajectory::time_optimal::{ActiveLimit, LimitKind, TimeOptimalError};
 use crate::trajectory::waypoints::{Waypoint, solve_waypoints};
 use crate::trajectory::{self, PlanError, Profile, TimingLimits, Trajectory};
@@ -334,31 +333,9 @@ pub fn effort_stretches(
     effort()
         .map(|l| {
             let joint = JOINT_NAMES[l.joint % N_JOINTS].to_string();
-            (l.joint, LimitStretch { joint, kind: "effort".into(), from: l.from, to: l.to })
+            (l.joint, LimitStretch { joint, kind: l.kind.into(), from: l.from, to: l.to })
         })
         .collect()
-}
-
-/// The effort report of the core ([`effort::effort_report`]) as the answer shows it.
-pub fn effort_report(times: &[f64], torques: &[JointVector], limit: &JointVector) -> EffortReport {
-    let r = effort::effort_report(times, torques, limit);
-    let violations: Vec<EffortViolation> = r
-        .stretches
-        .iter()
-        .map(|s| EffortViolation {
-            joint: JOINT_NAMES[s.joint].to_string(),
-            from: s.from,
-            to: s.to,
-            peak: s.peak,
-            limit: limit[s.joint],
-        })
-        .collect();
-    EffortReport {
-        peak: JointsOut::from_array(&r.peak),
-        limit: JointsOut::from_array(limit),
-        exceeded: !violations.is_empty(),
-        violations,
-    }
 }
 
 /// The unit strings of positions, velocities and accelerations.

@@ -11,6 +11,7 @@
 //! and `/simulate`'s `trajectory` share.
 
 pub mod both;
+pub mod convert;
 pub mod fields;
 pub mod one;
 
@@ -33,11 +34,16 @@ use super::wire::format::{JSON_PICTURE_OR_CSV, choose};
 use super::wire::joints::JointsOrBothArms;
 use super::wire::world::WorldOptions;
 use super::wire::{
-    ArmName, CommonOptions, FrameName, JointInput, JointVectorSchema, JointsOut, ModelName, PoseIn, PoseOut,
-    Takes, Units,
+    AngleUnit, ArmName, CommonOptions, FrameName, JointInput, JointVectorSchema, JointsOut, ModelName,
+    PoseIn, PoseOut, Takes, Units,
 };
-use crate::trajectory::Profile;
+use crate::kinematics::dual::DUAL_JOINTS;
+use crate::model::N_JOINTS;
+use crate::trajectory::cartesian::StopReason as LineStopReason;
 use crate::trajectory::output;
+use crate::trajectory::report::TrajectoryReport;
+use crate::trajectory::time_optimal::LimitKind;
+use crate::trajectory::{Profile, TimingLimits};
 
 /// What `max_deviation`, `effort_limits` and `jerk_limit` apply to.
 pub const TIME_OPTIMAL: &str = "\"profile\": \"time_optimal\"";
@@ -328,13 +334,109 @@ pub struct EffortReport {
     pub violations: Vec<EffortViolation>,
 }
 
+/// Which limit bounds the timing on a stretch.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LimitKindName {
+    /// A joint's effort limit.
+    Effort,
+    /// A joint's acceleration limit.
+    Acceleration,
+}
+
+impl LimitKindName {
+    /// Every value, in the document's order.
+    pub const ALL: [Self; 2] = [Self::Effort, Self::Acceleration];
+
+    /// The value's name on the wire.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::Effort => "effort",
+            Self::Acceleration => "acceleration",
+        }
+    }
+}
+
+fn limit_kind_schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
+    super::wire::schema::string_enum(
+        &LimitKindName::ALL.map(LimitKindName::as_str),
+        "`\"effort\"` or `\"acceleration\"`.",
+    )
+}
+
+impl From<LimitKind> for LimitKindName {
+    fn from(k: LimitKind) -> Self {
+        match k {
+            LimitKind::Effort => Self::Effort,
+            LimitKind::Acceleration => Self::Acceleration,
+        }
+    }
+}
+
+/// Why one arm's Cartesian path stops short.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StopReasonName {
+    /// The IK cannot follow the line without passing a joint's limit.
+    JointLimit,
+    /// The line passes (too near) a singularity.
+    Singularity,
+    /// A joint step larger than the Cartesian step allows.
+    Jump,
+    /// The line leaves the reachable workspace.
+    Unreachable,
+    /// The collision check refused a sample.
+    Collision,
+    /// The time budget ran out.
+    Timeout,
+}
+
+impl StopReasonName {
+    /// Every value, in the document's order.
+    pub const ALL: [Self; 6] =
+        [Self::JointLimit, Self::Singularity, Self::Jump, Self::Unreachable, Self::Collision, Self::Timeout];
+
+    /// The value's name on the wire.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::JointLimit => "joint_limit",
+            Self::Singularity => "singularity",
+            Self::Jump => "jump",
+            Self::Unreachable => "unreachable",
+            Self::Collision => "collision",
+            Self::Timeout => "timeout",
+        }
+    }
+}
+
+fn stop_reason_schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
+    super::wire::schema::string_enum(
+        &StopReasonName::ALL.map(StopReasonName::as_str),
+        "`joint_limit`, `singularity`, `jump`, `unreachable`, `collision` or `timeout`.",
+    )
+}
+
+impl From<LineStopReason> for StopReasonName {
+    fn from(r: LineStopReason) -> Self {
+        match r {
+            LineStopReason::JointLimit { .. } => Self::JointLimit,
+            LineStopReason::Singularity => Self::Singularity,
+            LineStopReason::Jump => Self::Jump,
+            LineStopReason::Unreachable => Self::Unreachable,
+            LineStopReason::Collision => Self::Collision,
+            LineStopReason::Timeout => Self::Timeout,
+        }
+    }
+}
+
 /// A stretch of time during which a joint's limit bounds the timing.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
 pub struct LimitStretch {
     /// Short joint name.
     pub joint: String,
     /// `"effort"` or `"acceleration"`.
-    pub kind: String,
+    #[schema(schema_with = limit_kind_schema)]
+    pub kind: LimitKindName,
     /// Start \[s\].
     pub from: f64,
     /// End \[s\].
@@ -346,7 +448,8 @@ pub struct LimitStretch {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
 pub struct StoppedBy {
     /// `joint_limit`, `singularity`, `jump`, `unreachable`, `collision` or `timeout`.
-    pub reason: String,
+    #[schema(schema_with = stop_reason_schema)]
+    pub reason: StopReasonName,
     /// With `joint_limit`: the joint (short name).
     pub joint: Option<String>,
     /// The waypoint the unfinished line leads to.
@@ -459,7 +562,7 @@ pub struct TrajectoryCommon {
 /// Declares the joint-space part of a trajectory answer (the waypoints, the caps, the peaks and
 /// the samples), written once for one arm's joint vectors and for both arms' keyed by arm.
 macro_rules! trajectory_samples {
-    ($($(#[$doc:meta])* $name:ident of $j:ty;)*) => {$(
+    ($($(#[$doc:meta])* $name:ident of $j:ty, $n:expr, by $out:path;)*) => {$(
         $(#[$doc])*
         #[serde_with::skip_serializing_none]
         #[derive(Debug, Serialize, Deserialize, ToSchema)]
@@ -486,15 +589,42 @@ macro_rules! trajectory_samples {
             /// (each arm's own rigid-body model, `gravity` and its hand's `payload`).
             pub torques: Option<Vec<$j>>,
         }
+
+        impl $name {
+            /// The waypoints, the caps `limits` \[rad/s, rad/s²\], the peaks and the samples of
+            /// `report`, in `unit`; its torques (N·m) with `with_torques`. What any answer with a
+            /// timed trajectory (`/trajectory`, a planner's) fills these fields with.
+            pub fn from_report(
+                report: &TrajectoryReport<$n>,
+                limits: &TimingLimits<$n>,
+                unit: AngleUnit,
+                with_torques: bool,
+            ) -> Self {
+                let out = |v: &[f64; $n]| $out(v, unit);
+                let all = |vs: &[[f64; $n]]| vs.iter().map(out).collect();
+                Self {
+                    waypoints: all(&report.waypoints),
+                    velocity_limits: out(&limits.velocity),
+                    acceleration_limits: out(&limits.acceleration),
+                    peak_velocity: out(&report.peak_velocity),
+                    peak_acceleration: out(&report.peak_acceleration),
+                    positions: all(&report.positions),
+                    velocities: all(&report.velocities),
+                    accelerations: all(&report.accelerations),
+                    torques: (report.torques.as_ref().filter(|_| with_torques))
+                        .map(|t| t.iter().map(|tau| $out(tau, AngleUnit::Rad)).collect()),
+                }
+            }
+        }
     )*};
 }
 
 trajectory_samples! {
     /// The waypoints, the caps, the peaks and the samples of one arm's trajectory.
-    TrajectorySamples of JointsOut;
+    TrajectorySamples of JointsOut, N_JOINTS, by JointsOut::from_rad;
     /// The waypoints, the caps, the peaks and the samples of a both-arm trajectory, each arm's
     /// keyed by arm.
-    TrajectorySamplesPerArm of JointsPerArm;
+    TrajectorySamplesPerArm of JointsPerArm, DUAL_JOINTS, by convert::per_arm;
 }
 
 /// A sampled trajectory.

@@ -5,10 +5,11 @@
 
 use std::time::Instant;
 
+use super::convert::{Heading, csv_reply, effort_out, report_error};
 use super::fields::{
-    CartesianSteps, PlanSpec, Rate, check_sampling, effort_report, effort_stretches, image_response,
-    parse_caps, parse_gravity_and_payload, parse_per_joint, parse_plan, pose_waypoint, position_column,
-    rate_column, resolve_and_plan, resolve_waypoints, time_optimal_error, to_unit, torque_column,
+    CartesianSteps, PlanSpec, Rate, check_sampling, effort_stretches, image_response, parse_caps,
+    parse_gravity_and_payload, parse_per_joint, parse_plan, pose_waypoint, position_column, rate_column,
+    resolve_and_plan, resolve_waypoints, time_optimal_error, to_unit, torque_column,
 };
 use super::{
     CARTESIAN_BUDGET, MAX_POSE_WAYPOINTS, MAX_SAMPLES, OutputFormat, PathKind, ProfileName, SmoothingOut,
@@ -21,18 +22,18 @@ use crate::api::endpoint::Reply;
 use crate::api::error::{ApiError, Errors};
 use crate::api::motion_collisions::{ChordOutcome, CollisionAnswer, MotionCollisions};
 use crate::api::wire::pointer::join as join_pointer;
-use crate::api::wire::{AngleUnit, ArmName, Common, FrameName, JointsOut, ModelName, PoseOut, Units};
-use crate::dynamics::{self, DynamicsModel};
-use crate::kinematics::fk::{end_effector, hand_pose};
+use crate::api::wire::{AngleUnit, ArmName, Common, FrameName, JointsOut, ModelName, PoseOut};
+use crate::dynamics::DynamicsModel;
 use crate::math::Se3;
 use crate::model::{Arm, Chain, JOINT_NAMES, JointVector, N_JOINTS};
 use crate::plot::timeseries::Figure;
 use crate::trajectory::cartesian::{self, CartesianSpec, StopReason};
 use crate::trajectory::output;
+use crate::trajectory::report::{self, PathStop, ReportSpec, StopCause, TrajectoryReport};
 use crate::trajectory::smoothing::{self, Smoothed};
-use crate::trajectory::time_optimal::{self, Effort, Limits, RigidBodyPath, Settings};
+use crate::trajectory::time_optimal::{Effort, RigidBodyPath, Settings};
 use crate::trajectory::timed::Timed;
-use crate::trajectory::{self, Profile, TimingLimits};
+use crate::trajectory::{Profile, TimingLimits};
 
 /// What a Cartesian request asks for, validated (poses in the chain's base frame).
 pub struct CartesianJob {
@@ -228,193 +229,162 @@ pub fn validate(
     })
 }
 
-/// Plans, samples and writes the answer.
+/// Plans, reports ([`report::report`]: samples, torques, peaks) and converts the report into
+/// the answer (JSON, CSV or a plot).
 pub fn answer(job: TrajectoryJob) -> Result<Reply, ApiError> {
     let (timed, stop_pair) = plan_job(&job)?;
     let collision = match &job.collisions {
         Some(c) => Some(check_collisions(c, &timed, &job.spec.limits, stop_pair.as_ref())?),
         None => None,
     };
-    let TrajectoryJob {
-        format,
-        arm,
-        unit,
-        spec,
-        tool,
-        dt,
-        dynamics_model,
-        chain,
-        x_frame_base,
-        with_torques,
-        with_path,
-        with_joint_trajectory,
-        arm_name,
-        frame,
-        model,
-        profile,
-        max_deviation,
-        effort_limits,
-        jerk_limit: job_jerk,
-        ..
-    } = job;
-    let duration = timed.duration();
-    check_sampling(duration, dt, "/dt", MAX_SAMPLES)?;
-    let times = trajectory::sample_times(duration, dt);
-    let (q, v, a) = timed.samples(&times);
+    check_sampling(timed.duration(), job.dt, "/dt", MAX_SAMPLES)?;
+    let dynamics = RigidBodyPath::new(job.dynamics_model);
+    let effort = Effort { dynamics: &dynamics, limits: job.arm.limits.map(|l| l.effort) };
+    let spec = ReportSpec {
+        limits: job.spec.limits,
+        dt: job.dt,
+        max_samples: MAX_SAMPLES,
+        effort: (job.with_torques || job.effort_limits).then_some(&effort),
+        effort_bounds_timing: job.effort_limits,
+    };
+    let r = report::report(&timed, &spec).map_err(report_error)?;
+    match job.format {
+        OutputFormat::Csv => Ok(csv_reply(&JOINT_NAMES, &r, job.unit)),
+        OutputFormat::Json => json_answer(&job, r, collision, stop_pair.as_ref()),
+        _ => plot(&job, &r),
+    }
+}
+
+/// The plot of a report: time against position, velocity, acceleration (and torque) with the
+/// limits and caps drawn.
+fn plot(job: &TrajectoryJob, r: &TrajectoryReport<N_JOINTS>) -> Result<Reply, ApiError> {
+    let (arm, unit, limits) = (&job.arm, job.unit, &job.spec.limits);
+    let (qu, vu, au) =
+        (to_unit(&r.positions, unit), to_unit(&r.velocities, unit), to_unit(&r.accelerations, unit));
+    let mut columns = vec![
+        position_column(arm, unit, &qu),
+        // velocity_scale × the URDF limit is a cap unless the scale is 1.
+        rate_column(
+            Rate::Velocity,
+            unit,
+            &vu,
+            &limits.velocity,
+            (0..N_JOINTS).any(|k| limits.velocity[k] != arm.limits[k].velocity),
+        ),
+        // The URDF has no acceleration limits: max_acceleration or its default.
+        rate_column(Rate::Acceleration, unit, &au, &limits.acceleration, true),
+    ];
     let effort = arm.limits.map(|l| l.effort);
-    let torques: Option<Vec<JointVector>> = (with_torques || effort_limits)
-        .then(|| (0..times.len()).map(|i| dynamics::rnea(&dynamics_model, &q[i], &v[i], &a[i])).collect());
-    let checked = torques.as_deref().filter(|_| effort_limits).map(|t| (t, &effort));
-    let (peak_v, peak_a, within_limits) = timed.peaks(&spec.limits, &v, &a, checked);
-
-    if format == OutputFormat::Csv {
-        let (qu, vu, au) = (to_unit(&q, unit), to_unit(&v, unit), to_unit(&a, unit));
-        let text = output::csv(&JOINT_NAMES, &times, &qu, &vu, &au);
-        return Ok(Reply::Media("text/csv", text.into_bytes()));
+    if let (Some(t), true) = (&r.torques, job.with_torques) {
+        columns.push(torque_column(t, &effort));
     }
-    if format != OutputFormat::Json {
-        let (qu, vu, au) = (to_unit(&q, unit), to_unit(&v, unit), to_unit(&a, unit));
-        let mut columns = vec![
-            position_column(&arm, unit, &qu),
-            // velocity_scale × the URDF limit is a cap unless the scale is 1.
-            rate_column(
-                Rate::Velocity,
-                unit,
-                &vu,
-                &spec.limits.velocity,
-                (0..N_JOINTS).any(|k| spec.limits.velocity[k] != arm.limits[k].velocity),
-            ),
-            // The URDF has no acceleration limits: max_acceleration or its default.
-            rate_column(Rate::Acceleration, unit, &au, &spec.limits.acceleration, true),
-        ];
-        if let (Some(t), true) = (&torques, with_torques) {
-            columns.push(torque_column(t, &effort));
-        }
-        let figure = Figure {
-            title: format!(
-                "{} arm, {} {}trajectory through {} waypoints ({:.3} s)",
-                arm.side.as_str(),
-                profile.as_str(),
-                if matches!(timed, Timed::Line(_)) { "Cartesian " } else { "" },
-                timed.waypoints().len(),
-                duration
-            ),
-            joint_names: JOINT_NAMES,
-            times: &times,
-            columns,
-        };
-        return image_response(&figure, format);
-    }
+    let figure = Figure {
+        title: format!(
+            "{} arm, {} {}trajectory through {} waypoints ({:.3} s)",
+            arm.side.as_str(),
+            job.profile.as_str(),
+            if r.path.is_some() { "Cartesian " } else { "" },
+            r.waypoints.len(),
+            r.duration
+        ),
+        joint_names: JOINT_NAMES,
+        times: &r.times,
+        columns,
+    };
+    image_response(&figure, job.format)
+}
 
-    let out = |v: &JointVector| JointsOut::from_rad(v, unit);
-    let ee_in_frame = |x_base_ee: &Se3| x_frame_base * *x_base_ee;
-    let hand_path = with_path.then(|| {
-        q.iter()
-            .map(|qi| {
-                PoseOut::from_se3(&ee_in_frame(&end_effector(hand_pose(&chain, qi), tool.as_ref())), unit)
-            })
-            .collect()
+/// The JSON answer of a report: its fields in `unit`, the hand path in `frame`, the notes.
+fn json_answer(
+    job: &TrajectoryJob,
+    r: TrajectoryReport<N_JOINTS>,
+    collision: Option<CollisionAnswer>,
+    stop_pair: Option<&ChordOutcome>,
+) -> Result<Reply, ApiError> {
+    let unit = job.unit;
+    let in_frame = |x_base_ee: &Se3| PoseOut::from_se3(&(job.x_frame_base * *x_base_ee), unit);
+    let hand_path = job.with_path.then(|| {
+        report::hand_path(&job.chain, job.tool.as_ref(), &r.positions).iter().map(in_frame).collect()
     });
-    let joint_trajectory = with_joint_trajectory.then(|| {
+    let joint_trajectory = job.with_joint_trajectory.then(|| {
         let columns: Vec<usize> = (0..N_JOINTS).collect();
-        output::joint_trajectory(&arm.joint_names, &columns, &times, &q, &v, &a).into()
+        let (times, q, v, a) = (&r.times, &r.positions, &r.velocities, &r.accelerations);
+        output::joint_trajectory(&job.arm.joint_names, &columns, times, q, v, a).into()
     });
-    let waypoint_times = timed.waypoint_times();
     let mut notes = Vec::new();
-    let mut limited_by = None;
-    let mut fraction = None;
-    let mut stopped_by = None;
-    match &timed {
-        Timed::Segments(_) => {}
-        Timed::Optimal(tr) | Timed::Smoothed(Smoothed { base: tr, .. }) => {
-            if effort_limits {
-                let stretches = effort_stretches(&tr.active_limits, |_| String::new(), &mut notes);
-                limited_by = Some(stretches.into_iter().map(|(_, s)| s).collect());
-            }
-        }
-        Timed::Line(tr) => {
-            fraction = Some(tr.fraction);
-            stopped_by = tr.stop.map(|st| StoppedBy {
-                reason: st.reason.as_str().to_string(),
-                joint: match st.reason {
-                    StopReason::JointLimit { joint } => Some(JOINT_NAMES[joint].to_string()),
-                    _ => None,
-                },
-                waypoint: st.waypoint,
-                pointer: join_pointer("/waypoints", st.waypoint),
-                segment_fraction: st.segment_fraction,
-                pose: PoseOut::from_se3(&ee_in_frame(&st.reached), unit),
-                pair: match &stop_pair {
-                    Some(ChordOutcome::Contact(p)) if st.reason == StopReason::Collision => Some(p.clone()),
-                    _ => None,
-                },
-            });
-        }
-    }
-    let smoothing = match (&timed, &job_jerk) {
-        (Timed::Smoothed(sm), Some(j)) => {
-            if effort_limits {
-                notes.push(
-                        "jerk_limit: the smoothing keeps velocities and accelerations within their caps; torques \
-                         stay near the time-optimal ones but are not guaranteed within the effort limits (see \
-                         within_limits)"
-                            .into(),
-                    );
+    let limited_by = (r.limited_by.as_ref()).map(|active| {
+        effort_stretches(active, |_| String::new(), &mut notes).into_iter().map(|(_, s)| s).collect()
+    });
+    let stopped_by = match r.path.and_then(|p| p.stop) {
+        Some(st) => Some(stopped_by(&st, stop_pair, in_frame).ok_or_else(ApiError::internal)?),
+        None => None,
+    };
+    let smoothing = match (&r.smoothing, &job.jerk_limit) {
+        (Some(sm), Some(j)) => {
+            if job.effort_limits {
+                notes.push(JERK_EFFORT_NOTE.into());
             }
             Some(SmoothingOut {
-                jerk_limit: out(j),
+                jerk_limit: JointsOut::from_rad(j, unit),
                 window: sm.window,
-                added_duration: sm.window * sm.base.profiles.len() as f64,
-                max_path_deviation: unit.from_rad(sm.deviation_bound()),
+                added_duration: sm.added_duration,
+                max_path_deviation: unit.from_rad(sm.max_path_deviation),
             })
         }
         _ => None,
     };
-    let (collisions, collision_free) = CollisionAnswer::fields(collision, &mut notes);
-    let effort_out = torques.as_ref().filter(|_| with_torques).map(|t| effort_report(&times, t, &effort));
+    let collision_fields = CollisionAnswer::fields(collision, &mut notes);
+    let heading = Heading {
+        frame: job.frame,
+        model: job.model,
+        unit,
+        profile: job.profile,
+        max_deviation: job.max_deviation,
+    };
     let resp = TrajectoryResponse {
-        arm: arm_name,
-        common: TrajectoryCommon {
-            frame,
-            model,
-            units: Units::new(unit),
-            profile,
-            path: if matches!(timed, Timed::Line(_)) { PathKind::Cartesian } else { PathKind::Joint },
-            max_deviation: max_deviation.map(|d| unit.from_rad(d)),
-            fraction,
-            notes,
-            duration,
-            dt,
-            waypoint_times,
-            within_limits,
-            times,
-            collisions,
-            collision_free,
-        },
-        method: timed.method().map(|m| m.as_str().to_string()),
+        arm: job.arm_name,
+        common: TrajectoryCommon::from_report(&r, &heading, notes, collision_fields),
+        method: r.method.map(|m| m.as_str().to_string()),
         stopped_by,
         limited_by,
-        segment_durations: timed.segment_durations(),
-        samples: TrajectorySamples {
-            waypoints: timed.waypoints().iter().map(out).collect(),
-            velocity_limits: out(&spec.limits.velocity),
-            acceleration_limits: out(&spec.limits.acceleration),
-            peak_velocity: out(&peak_v),
-            peak_acceleration: out(&peak_a),
-            positions: q.iter().map(out).collect(),
-            velocities: v.iter().map(out).collect(),
-            accelerations: a.iter().map(out).collect(),
-            torques: torques
-                .as_ref()
-                .filter(|_| with_torques)
-                .map(|t| t.iter().map(JointsOut::from_array).collect()),
-        },
-        effort: effort_out,
+        samples: TrajectorySamples::from_report(&r, &job.spec.limits, unit, job.with_torques),
+        effort: r.effort.as_ref().filter(|_| job.with_torques).map(|e| effort_out(e, 0..N_JOINTS)),
+        segment_durations: r.segment_durations,
         hand_path,
         joint_trajectory,
         smoothing,
     };
     Reply::json(&resp)
+}
+
+/// What the answer says when a jerk limit smooths an effort-limited timing.
+const JERK_EFFORT_NOTE: &str = "jerk_limit: the smoothing keeps velocities and accelerations within their \
+     caps; torques stay near the time-optimal ones but are not guaranteed within the effort limits (see \
+     within_limits)";
+
+/// Where and why a Cartesian line stopped short, as the answer shows it (`None`: not a line's
+/// stop); `in_frame` writes a base-frame pose in `frame`.
+fn stopped_by(
+    st: &PathStop,
+    stop_pair: Option<&ChordOutcome>,
+    in_frame: impl Fn(&Se3) -> PoseOut,
+) -> Option<StoppedBy> {
+    let (StopCause::Line(reason), Some(reached)) = (st.reason, st.reached) else { return None };
+    Some(StoppedBy {
+        reason: reason.into(),
+        joint: match reason {
+            StopReason::JointLimit { joint } => Some(JOINT_NAMES[joint].to_string()),
+            _ => None,
+        },
+        waypoint: st.waypoint,
+        pointer: join_pointer("/waypoints", st.waypoint),
+        segment_fraction: st.segment_fraction,
+        pose: in_frame(&reached),
+        pair: match stop_pair {
+            Some(ChordOutcome::Contact(p)) if reason == StopReason::Collision => Some(p.clone()),
+            _ => None,
+        },
+    })
 }
 
 /// The collision check of a planned trajectory, or the 422 of `on_collision: reject`. A
@@ -494,16 +464,12 @@ fn plan_job(job: &TrajectoryJob) -> Result<(Timed, Option<ChordOutcome>), ApiErr
             .map(|t| (Timed::Segments(t), None));
     };
     let joints = resolve_waypoints(&job.arm, &job.chain, job.tool.as_ref(), job.seed, &job.spec)?;
-    let limits = Limits { velocity: job.spec.limits.velocity, acceleration: job.spec.limits.acceleration };
-    let settings = Settings::default();
-    let tr = if job.effort_limits {
-        let dynamics = RigidBodyPath::new(job.dynamics_model);
-        let effort = Effort { dynamics: &dynamics, limits: job.arm.limits.map(|l| l.effort) };
-        time_optimal::time_optimal_reachability(&joints, max_deviation, &limits, Some(&effort), &settings)
-    } else {
-        time_optimal::time_optimal(&joints, max_deviation, &limits, &settings)
-    };
-    let tr = tr.map_err(|e| time_optimal_error(e, &|k| JOINT_NAMES[k].to_string()))?;
+    let limits = job.spec.limits;
+    let dynamics = RigidBodyPath::new(job.dynamics_model);
+    let effort = Effort { dynamics: &dynamics, limits: job.arm.limits.map(|l| l.effort) };
+    let effort = job.effort_limits.then_some(&effort);
+    let tr = report::time_optimal_timing(&joints, max_deviation, &limits, effort, &Settings::default())
+        .map_err(|e| time_optimal_error(e, &|k| JOINT_NAMES[k].to_string()))?;
     Ok((
         match &job.jerk_limit {
             Some(j) => {
