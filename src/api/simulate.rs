@@ -19,7 +19,8 @@ use super::trajectory::{
 use super::wire::format::{JSON_OR_PICTURE, choose};
 use super::wire::world::WorldOptions;
 use super::wire::{
-    AngleUnit, ArmName, CommonOptions, FrameName, JointInput, JointsOut, OutputFormat, Quantity, Units, yes,
+    AngleUnit, ArmName, Common, CommonOptions, FrameName, JointInput, JointsOut, OutputFormat, Quantity,
+    Units, yes,
 };
 use crate::dynamics::DynamicsModel;
 use crate::math::Se3;
@@ -27,7 +28,9 @@ use crate::model::{Arm, Chain};
 use crate::model::{JOINT_NAMES, JointVector, N_JOINTS};
 use crate::plot::timeseries::Figure;
 use crate::simulate::control::Gains;
-use crate::simulate::{self, Control, SimSettings};
+use crate::simulate::report::{self, SimulationReport, Steps, StepsError};
+use crate::simulate::{Control, SimSettings};
+use crate::trajectory::Trajectory;
 
 /// Longest simulated time \[s\].
 pub const MAX_DURATION: f64 = 60.0;
@@ -318,58 +321,7 @@ impl Endpoint for SimulateOp {
             parse_gravity_and_payload(&arm, c.frame, req.gravity, req.payload.as_ref(), &mut errors);
         let tool = c.x_hand_tool;
 
-        let torques = for_control(
-            (req.control == ControlName::Torques, req.torques.as_ref()),
-            "/torques",
-            ["control \"torques\" needs \"torques\"", "\"torques\" only goes with control \"torques\""],
-            &mut errors,
-            |v, errors| {
-                errors
-                    .take(v.partial("/torques", arm.side, AngleUnit::Rad, Quantity::Effort))
-                    .map(|p| p.vector())
-            },
-        );
-        let gains = for_control(
-            (tracking, req.gains.as_ref()),
-            "/gains",
-            [
-                "a tracking controller needs \"gains\": {\"kp\", \"kd\"}",
-                "\"gains\" only go with control \"pd\" or \"computed_torque\"",
-            ],
-            &mut errors,
-            |g, errors| {
-                let kp = errors.take(parse_per_joint(&g.kp, "/gains/kp", &arm, 1.0, "a gain"));
-                let kd = errors.take(parse_per_joint(&g.kd, "/gains/kd", &arm, 1.0, "a gain"));
-                let (kp, kd) = (kp?, kd?);
-                if kp.iter().chain(kd.iter()).any(|x| *x < 0.0) {
-                    errors.push("/gains", "gains must not be negative");
-                }
-                Some(Gains { kp, kd })
-            },
-        );
-        let spec = for_control(
-            (tracking, req.trajectory.as_ref()),
-            "/trajectory",
-            [
-                "a tracking controller needs a reference \"trajectory\"",
-                "\"trajectory\" only goes with control \"pd\" or \"computed_torque\"",
-            ],
-            &mut errors,
-            |t, errors| {
-                errors.take(parse_plan(
-                    &arm,
-                    "/trajectory",
-                    c.frame,
-                    unit,
-                    c.check_limits,
-                    &t.waypoints,
-                    Some(t.profile),
-                    t.durations.as_ref(),
-                    t.max_acceleration.as_ref(),
-                    t.velocity_scale,
-                ))
-            },
-        );
+        let (torques, gains, spec) = control_fields(&req, &arm, &c, tracking, &mut errors);
         let dt = req.dt.unwrap_or(DEFAULT_DT);
         if !(dt.is_finite() && (MIN_DT..=MAX_DT).contains(&dt)) {
             errors.push("/dt", format!("dt must be in [{MIN_DT}, {MAX_DT}] s"));
@@ -430,58 +382,21 @@ impl Endpoint for SimulateOp {
     }
 
     fn answer(job: Self::Valid) -> Result<Reply, ApiError> {
-        let (arm, unit, dt) = (&job.arm, job.unit, job.dt);
+        let arm = &job.arm;
         let reference = match &job.spec {
-            Some(spec) => Some(resolve_and_plan(
-                arm,
-                &job.chain,
-                job.tool.as_ref(),
-                job.q0.unwrap_or(arm.mid_range()),
-                spec,
-            )?),
+            Some(spec) => {
+                let seed = job.q0.unwrap_or(arm.mid_range());
+                Some(resolve_and_plan(arm, &job.chain, job.tool.as_ref(), seed, spec)?)
+            }
             None => None,
         };
-        let q0 = match (job.q0, &reference) {
-            (Some(q), _) => q,
-            (None, Some(r)) => r.waypoints[0],
-            (None, None) => return Err(ApiError::internal()),
-        };
-        let duration = match (job.duration_req, &reference) {
-            (Some(d), _) => d,
-            (None, Some(r)) => r.duration(),
-            (None, None) => return Err(ApiError::internal()),
-        };
-        if !(duration > 0.0 && duration <= MAX_DURATION) {
-            return Err(ApiError::invalid_field(
-                "/duration",
-                format!(
-                    "the reference lasts {duration:.3} s; the simulated time must be in (0, {MAX_DURATION}] s"
-                ),
-            ));
-        }
-        let steps_f = (duration / dt).round();
-        if steps_f > MAX_STEPS as f64 {
-            return Err(ApiError::invalid_field(
-                "/dt",
-                format!(
-                    "{duration} s at dt = {dt} s is more than {MAX_STEPS} steps (the server's cap); use a larger dt"
-                ),
-            ));
-        }
-        let steps = (steps_f as usize).max(1);
-        let record_every = match job.sample_dt {
-            Some(s) => ((s / dt).round() as usize).max(1),
-            None => 1,
-        };
-        if steps / record_every + 2 > MAX_RECORDS {
-            let ptr = if job.sample_dt.is_some() { "/sample_dt" } else { "/dt" };
-            return Err(ApiError::invalid_field(
-                ptr,
-                format!(
-                    "more than {MAX_RECORDS} recorded samples (the server's cap); set a larger sample_dt"
-                ),
-            ));
-        }
+        let (q0, duration) = start_and_duration(&job, reference.as_ref())?;
+        let Steps { steps, record_every } =
+            report::steps(duration, job.dt, job.sample_dt, MAX_STEPS, MAX_RECORDS).map_err(|e| {
+                let records = matches!(e, StepsError::TooManyRecords { .. });
+                let ptr = if records && job.sample_dt.is_some() { "/sample_dt" } else { "/dt" };
+                ApiError::invalid_field(ptr, e.to_string())
+            })?;
         let control = match (job.control_name, &reference, job.gains) {
             (ControlName::None, _, _) => Control::None,
             (ControlName::GravityCompensation, _, _) => Control::GravityCompensation,
@@ -494,113 +409,206 @@ impl Endpoint for SimulateOp {
         };
         let effort = arm.limits.map(|l| l.effort);
         let settings = SimSettings {
-            dt,
+            dt: job.dt,
             steps,
             record_every,
             stops: job.stops.then_some(arm.limits),
             torque_limits: job.clamp.then_some(effort),
         };
-        let rec = simulate::simulate(&job.model, &control, &q0, &job.v0, &settings)
+        let r = report::simulation_report(&job.model, &control, &q0, &job.v0, &settings, &effort)
             .map_err(|e| ApiError::invalid_field("/dt", e.to_string()))?;
-        let simulated = steps as f64 * dt;
-
         if job.format != OutputFormat::Json {
-            let (qu, vu) = (to_unit(&rec.positions, unit), to_unit(&rec.velocities, unit));
-            let velocity_limits = arm.limits.map(|l| l.velocity);
-            let columns = vec![
-                position_column(arm, unit, &qu),
-                rate_column(Rate::Velocity, unit, &vu, &velocity_limits, false),
-                torque_column(&rec.torques, &effort),
-            ];
-            let figure = Figure {
-                title: format!(
-                    "{} arm simulated for {simulated:.3} s (RK4, dt = {dt} s), control: {}",
-                    arm.side.as_str(),
-                    control_label(job.control_name)
-                ),
-                joint_names: JOINT_NAMES,
-                times: &rec.times,
-                columns,
-            };
-            return image_response(&figure, job.format);
+            return plot(&job, &r);
         }
+        json_answer(&job, r)
+    }
+}
 
-        let out = |v: &JointVector| JointsOut::from_rad(v, unit);
-        let tracking_error = reference.as_ref().map(|r| {
-            let e = rec.tracking_error(r, simulated, &q0);
-            TrackingError { max: out(&e.max), final_error: out(&e.final_error) }
-        });
-        let saturation: Vec<SaturationOut> = rec
-            .saturation
-            .iter()
-            .enumerate()
-            .filter_map(|(k, s)| {
-                s.map(|s| SaturationOut {
-                    joint: JOINT_NAMES[k].to_string(),
-                    from: s.first,
-                    to: s.last,
-                    peak_demand: s.peak_demand,
-                    limit: s.limit,
-                })
+/// The start positions (given, or the reference's first waypoint) and the simulated time
+/// (given, or the reference's duration, within the cap).
+fn start_and_duration(
+    job: &SimulateJob,
+    reference: Option<&Trajectory>,
+) -> Result<(JointVector, f64), ApiError> {
+    let q0 = match (job.q0, reference) {
+        (Some(q), _) => q,
+        (None, Some(r)) => r.waypoints[0],
+        (None, None) => return Err(ApiError::internal()),
+    };
+    let duration = match (job.duration_req, reference) {
+        (Some(d), _) => d,
+        (None, Some(r)) => r.duration(),
+        (None, None) => return Err(ApiError::internal()),
+    };
+    if !(duration > 0.0 && duration <= MAX_DURATION) {
+        return Err(ApiError::invalid_field(
+            "/duration",
+            format!(
+                "the reference lasts {duration:.3} s; the simulated time must be in (0, {MAX_DURATION}] s"
+            ),
+        ));
+    }
+    Ok((q0, duration))
+}
+
+/// The plot of a simulation: time against position, velocity and torque with the limits.
+fn plot(job: &SimulateJob, r: &SimulationReport) -> Result<Reply, ApiError> {
+    let (arm, unit, rec) = (&job.arm, job.unit, &r.record);
+    let (qu, vu) = (to_unit(&rec.positions, unit), to_unit(&rec.velocities, unit));
+    let velocity_limits = arm.limits.map(|l| l.velocity);
+    let columns = vec![
+        position_column(arm, unit, &qu),
+        rate_column(Rate::Velocity, unit, &vu, &velocity_limits, false),
+        torque_column(&rec.torques, &arm.limits.map(|l| l.effort)),
+    ];
+    let figure = Figure {
+        title: format!(
+            "{} arm simulated for {:.3} s (RK4, dt = {} s), control: {}",
+            arm.side.as_str(),
+            r.duration,
+            job.dt,
+            control_label(job.control_name)
+        ),
+        joint_names: JOINT_NAMES,
+        times: &rec.times,
+        columns,
+    };
+    image_response(&figure, job.format)
+}
+
+/// The JSON answer of a simulation report, in the request's unit, with its notes.
+fn json_answer(job: &SimulateJob, r: SimulationReport) -> Result<Reply, ApiError> {
+    let unit = job.unit;
+    let out = |v: &JointVector| JointsOut::from_rad(v, unit);
+    let tracking_error =
+        r.tracking_error.map(|e| TrackingError { max: out(&e.max), final_error: out(&e.final_error) });
+    let rec = r.record;
+    let saturation: Vec<SaturationOut> = (rec.saturation.iter().enumerate())
+        .filter_map(|(k, s)| {
+            s.map(|s| SaturationOut {
+                joint: JOINT_NAMES[k].to_string(),
+                from: s.first,
+                to: s.last,
+                peak_demand: s.peak_demand,
+                limit: s.limit,
+            })
+        })
+        .collect();
+    let mut notes = Vec::new();
+    if let Some(g) = r.hold.as_ref().filter(|g| !g.holds()) {
+        let what: Vec<String> = (g.short().into_iter())
+            .map(|k| {
+                format!(
+                    "{} needs {:.2} N·m against its {} N·m limit",
+                    JOINT_NAMES[k],
+                    g.needed[k].abs(),
+                    g.limit[k]
+                )
             })
             .collect();
-        let compensates = matches!(job.control_name, ControlName::GravityCompensation | ControlName::Pd);
-        let check = compensates.then(|| simulate::gravity_hold(&job.model, &q0, &effort));
-        let mut notes = Vec::new();
-        if let Some(g) = check.as_ref().filter(|g| !g.holds()) {
-            let what: Vec<String> = g
-                .short()
-                .into_iter()
-                .map(|k| {
-                    format!(
-                        "{} needs {:.2} N·m against its {} N·m limit",
-                        JOINT_NAMES[k],
-                        g.needed[k].abs(),
-                        effort[k]
-                    )
-                })
-                .collect();
-            notes.push(format!(
-                "the arm cannot hold itself at the initial pose within the effort limits ({}){}",
-                what.join(", "),
-                if job.clamp { "; the torques are clamped and it sags" } else { "" }
-            ));
-        }
-        let hold = check.map(|g| HoldOut {
-            holds: g.holds(),
-            needed: JointsOut::from_array(&g.needed),
-            short: g.short().into_iter().map(|k| JOINT_NAMES[k].to_string()).collect(),
-        });
-        notes.push(S1_SPRINGS_NOTE.to_string());
-        let collision =
-            job.collisions.as_ref().map(|c| c.check_samples(&rec.times, &rec.positions)).transpose()?;
-        let (collisions, collision_free) = CollisionAnswer::fields(collision, &mut notes);
-        let resp = SimulateResponse {
-            arm: job.arm_name,
-            frame: job.frame,
-            units: Units::new(unit),
-            control: job.control_name,
-            integrator: "rk4".to_string(),
-            dt,
-            duration: simulated,
-            energy: rec.energy(),
-            times: rec.times,
-            positions: rec.positions.iter().map(out).collect(),
-            velocities: rec.velocities.iter().map(out).collect(),
-            torques: rec.torques.iter().map(JointsOut::from_array).collect(),
-            kinetic_energy: rec.kinetic_energy,
-            potential_energy: rec.potential_energy,
-            saturated: rec.saturated,
-            saturation,
-            hit_stop: rec.hit_stop,
-            hold,
-            notes,
-            tracking_error,
-            collisions,
-            collision_free,
-        };
-        Reply::json(&resp)
+        notes.push(format!(
+            "the arm cannot hold itself at the initial pose within the effort limits ({}){}",
+            what.join(", "),
+            if job.clamp { "; the torques are clamped and it sags" } else { "" }
+        ));
     }
+    let hold = r.hold.map(|g| HoldOut {
+        holds: g.holds(),
+        needed: JointsOut::from_array(&g.needed),
+        short: g.short().into_iter().map(|k| JOINT_NAMES[k].to_string()).collect(),
+    });
+    notes.push(S1_SPRINGS_NOTE.to_string());
+    let collision =
+        job.collisions.as_ref().map(|c| c.check_samples(&rec.times, &rec.positions)).transpose()?;
+    let (collisions, collision_free) = CollisionAnswer::fields(collision, &mut notes);
+    let resp = SimulateResponse {
+        arm: job.arm_name,
+        frame: job.frame,
+        units: Units::new(unit),
+        control: job.control_name,
+        integrator: "rk4".to_string(),
+        dt: job.dt,
+        duration: r.duration,
+        energy: r.energy,
+        positions: rec.positions.iter().map(out).collect(),
+        velocities: rec.velocities.iter().map(out).collect(),
+        torques: rec.torques.iter().map(JointsOut::from_array).collect(),
+        times: rec.times,
+        kinetic_energy: rec.kinetic_energy,
+        potential_energy: rec.potential_energy,
+        saturated: rec.saturated,
+        saturation,
+        hit_stop: rec.hit_stop,
+        hold,
+        notes,
+        tracking_error,
+        collisions,
+        collision_free,
+    };
+    Reply::json(&resp)
+}
+
+/// The fields of the controller: `torques` (for `torques`), `gains` and the reference
+/// `trajectory` (for `pd` and `computed_torque`), each refused with another controller.
+fn control_fields(
+    req: &SimulateRequest,
+    arm: &Arm,
+    c: &Common,
+    tracking: bool,
+    errors: &mut Errors,
+) -> (Option<JointVector>, Option<Gains>, Option<PlanSpec>) {
+    let unit = c.unit;
+    let torques = for_control(
+        (req.control == ControlName::Torques, req.torques.as_ref()),
+        "/torques",
+        ["control \"torques\" needs \"torques\"", "\"torques\" only goes with control \"torques\""],
+        errors,
+        |v, errors| {
+            errors.take(v.partial("/torques", arm.side, AngleUnit::Rad, Quantity::Effort)).map(|p| p.vector())
+        },
+    );
+    let gains = for_control(
+        (tracking, req.gains.as_ref()),
+        "/gains",
+        [
+            "a tracking controller needs \"gains\": {\"kp\", \"kd\"}",
+            "\"gains\" only go with control \"pd\" or \"computed_torque\"",
+        ],
+        errors,
+        |g, errors| {
+            let kp = errors.take(parse_per_joint(&g.kp, "/gains/kp", arm, 1.0, "a gain"));
+            let kd = errors.take(parse_per_joint(&g.kd, "/gains/kd", arm, 1.0, "a gain"));
+            let (kp, kd) = (kp?, kd?);
+            if kp.iter().chain(kd.iter()).any(|x| *x < 0.0) {
+                errors.push("/gains", "gains must not be negative");
+            }
+            Some(Gains { kp, kd })
+        },
+    );
+    let spec = for_control(
+        (tracking, req.trajectory.as_ref()),
+        "/trajectory",
+        [
+            "a tracking controller needs a reference \"trajectory\"",
+            "\"trajectory\" only goes with control \"pd\" or \"computed_torque\"",
+        ],
+        errors,
+        |t, errors| {
+            errors.take(parse_plan(
+                arm,
+                "/trajectory",
+                c.frame,
+                unit,
+                c.check_limits,
+                &t.waypoints,
+                Some(t.profile),
+                t.durations.as_ref(),
+                t.max_acceleration.as_ref(),
+                t.velocity_scale,
+            ))
+        },
+    );
+    (torques, gains, spec)
 }
 
 /// A field that goes with some controllers only (`wanted`, and the field if given): read by

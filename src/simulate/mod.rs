@@ -12,6 +12,7 @@
 //! |---|---|
 //! | this file | [`ArmDynamics`], [`simulate`], joint stops, the record |
 //! | [`control`] | the controllers: none, gravity compensation, constant torques, PD, computed torque |
+//! | [`report`] | a simulation as data: step counts within caps, the record, energy, tracking error, hold check |
 //!
 //! **Joint stops.** With stops on, after every step each joint outside `[lower, upper]` is put
 //! back on the limit and its velocity *into* the stop is set to zero (a perfectly inelastic
@@ -28,6 +29,7 @@
 //! real one, and some poses the real arm holds need more than S1's 50 N·m here.
 
 pub mod control;
+pub mod report;
 
 pub use control::Control;
 

@@ -12,6 +12,8 @@
 //!
 //! Joint angles in rad (rad/s, rad/s²), torques in N·m, times in s.
 
+use std::ops::Range;
+
 use crate::kinematics::dual::carry::StopReason as CarryStopReason;
 use crate::kinematics::dual::ik::PoseError;
 use crate::kinematics::dual::{ArmKinematics, ArmPair, DUAL_JOINTS, split};
@@ -21,6 +23,7 @@ use crate::model::{Chain, JointVector, N_JOINTS};
 use crate::trajectory::both_arms::{BothArmsTrajectory, CarryTiming, Pace};
 use crate::trajectory::cartesian::StopReason as LineStopReason;
 use crate::trajectory::effort::{self, EffortReport};
+use crate::trajectory::output::{self, JointTrajectory};
 use crate::trajectory::smoothing::Smoothed;
 use crate::trajectory::time_optimal::{
     self, ActiveLimit, Effort, LimitKind, Limits, Method, Settings, TimeOptimalError, TimeOptimalTrajectory,
@@ -204,10 +207,7 @@ pub fn report<const N: usize>(
     spec: &ReportSpec<'_, N>,
 ) -> Result<TrajectoryReport<N>, ReportError> {
     let duration = motion.duration();
-    let too_many = || ReportError::TooManySamples { duration, dt: spec.dt, max_samples: spec.max_samples };
-    if sample_count(duration, spec.dt).is_none_or(|n| n > spec.max_samples) {
-        return Err(too_many());
-    }
+    check_sample_count(duration, spec.dt, spec.max_samples)?;
     let times = sample_times(duration, spec.dt);
     let n = times.len();
     let (mut q, mut v, mut a) = (Vec::with_capacity(n), Vec::with_capacity(n), Vec::with_capacity(n));
@@ -253,6 +253,32 @@ pub fn report<const N: usize>(
         path: motion.path_outcome(),
         smoothing: motion.smoothing(),
     })
+}
+
+/// The number of samples of `duration` \[s\] every `dt` \[s\] ([`sample_count`]), or the
+/// error of more than `max_samples` (or of a `dt` that is not positive): what [`report`] checks
+/// first, for a caller that must refuse a request before other costly work.
+pub fn check_sample_count(duration: f64, dt: f64, max_samples: usize) -> Result<usize, ReportError> {
+    match sample_count(duration, dt) {
+        Some(n) if n <= max_samples => Ok(n),
+        _ => Err(ReportError::TooManySamples { duration, dt, max_samples }),
+    }
+}
+
+impl<const N: usize> TrajectoryReport<N> {
+    /// The ROS 1 `JointTrajectory` of the joints `joints` (indices into each sample: `0..7`
+    /// for one arm; `0..7` and `7..14` for each limb of both), named `names` \[rad\].
+    pub fn joint_trajectory(&self, names: &[String], joints: Range<usize>) -> JointTrajectory {
+        let columns: Vec<usize> = joints.collect();
+        output::joint_trajectory(
+            names,
+            &columns,
+            &self.times,
+            &self.positions,
+            &self.velocities,
+            &self.accelerations,
+        )
+    }
 }
 
 /// The time-optimal trajectory through the joint-space polyline `waypoints` \[rad\], blends of
@@ -487,6 +513,10 @@ mod tests {
         assert_eq!(r.segment_durations, vec![r.duration]);
         assert_eq!((r.method, r.torques.is_none(), r.effort.is_none()), (None, true, true));
         assert!(r.limited_by.is_none() && r.path.is_none() && r.smoothing.is_none());
+        let names: Vec<String> = (0..N_JOINTS).map(|k| format!("j{k}")).collect();
+        let jt = r.joint_trajectory(&names[2..4], 2..4);
+        assert_eq!((jt.joint_names.len(), jt.points.len()), (2, r.times.len()));
+        assert_eq!(jt.points[1].positions, vec![r.positions[1][2], r.positions[1][3]]);
         // Too many samples is refused before sampling, and so is a step that is not positive.
         let tight = ReportSpec { max_samples: 3, ..spec };
         assert!(matches!(report(&timed, &tight), Err(ReportError::TooManySamples { max_samples: 3, .. })));

@@ -16,6 +16,7 @@
 //! The core is [`crate::trajectory::both_arms`]; this file reads the request into it and writes
 //! its answer.
 
+use std::ops::Range;
 use std::time::Instant;
 
 use serde::{Deserialize, Serialize};
@@ -27,7 +28,7 @@ use super::{
     CARTESIAN, CARTESIAN_BUDGET, EffortReport, JointTrajectoryOut, LimitStretch, MAX_POSE_WAYPOINTS,
     MAX_SAMPLES, MAX_WAYPOINTS, OutputFormat, PathKind, ProfileName, TIME_OPTIMAL, TIME_OPTIMAL_NO_DURATIONS,
     TrajectoryCommon, TrajectoryInclude, TrajectoryRequest, TrajectorySamplesPerArm, check_durations,
-    check_sampling, effort_stretches, parse_caps, parse_gravity, pose_waypoint, time_optimal_error,
+    effort_stretches, parse_caps, parse_gravity, pose_waypoint, time_optimal_error,
 };
 use crate::api::AppState;
 use crate::api::dynamics::dynamics_model;
@@ -47,7 +48,6 @@ use crate::math::Se3;
 use crate::model::N_JOINTS;
 use crate::model::{KinematicModel, Robot, Side};
 use crate::trajectory::both_arms::{self, BothArmsTrajectory, CartesianCaps, Pace};
-use crate::trajectory::output;
 use crate::trajectory::report::{self, PathStop, ReportSpec, StopCause, TrajectoryReport};
 use crate::trajectory::time_optimal::{BothArms, Effort, RigidBodyPath, Settings};
 use crate::trajectory::{Profile, TimingLimits};
@@ -78,24 +78,11 @@ impl BothStopReasonName {
     /// Every value, in the document's order.
     pub const ALL: [Self; 5] =
         [Self::JointLimit, Self::Singularity, Self::Jump, Self::Collision, Self::Deadline];
-
-    /// The value's name on the wire.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Self::JointLimit => "joint_limit",
-            Self::Singularity => "singularity",
-            Self::Jump => "jump",
-            Self::Collision => "collision",
-            Self::Deadline => "deadline",
-        }
-    }
 }
 
 fn both_stop_reason_schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
-    crate::api::wire::schema::string_enum(
-        &BothStopReasonName::ALL.map(BothStopReasonName::as_str),
-        "`joint_limit`, `singularity`, `jump`, `collision` or `deadline`.",
-    )
+    let description = "`joint_limit`, `singularity`, `jump`, `collision` or `deadline`.";
+    super::convert::enum_schema(&BothStopReasonName::ALL, description)
 }
 
 impl From<CarryStopReason> for BothStopReasonName {
@@ -542,7 +529,7 @@ fn check_collisions(
 pub fn answer(job: TrajectoryBothJob) -> Result<Reply, ApiError> {
     let kin = arms(&job.robot, job.model);
     let tr = plan(&job, &kin)?;
-    check_sampling(tr.duration(), job.dt, "/dt", MAX_SAMPLES)?;
+    report::check_sample_count(tr.duration(), job.dt, MAX_SAMPLES).map_err(report_error)?;
     let collision = match &job.collisions {
         Some(c) => Some(check_collisions(c, &tr, &job.limits)?),
         None => None,
@@ -642,12 +629,8 @@ fn json_answer(
             .collect()
     });
     let joint_trajectory = job.with_joint_trajectory.then(|| {
-        let limb = |off: usize| {
-            let columns: Vec<usize> = (off..off + N_JOINTS).collect();
-            let (times, q, v, a) = (&r.times, &r.positions, &r.velocities, &r.accelerations);
-            output::joint_trajectory(&names[off..off + N_JOINTS], &columns, times, q, v, a).into()
-        };
-        JointTrajectoryPerArm { left: limb(0), right: limb(N_JOINTS) }
+        let limb = |k: Range<usize>| r.joint_trajectory(&names[k.clone()], k).into();
+        JointTrajectoryPerArm { left: limb(0..N_JOINTS), right: limb(N_JOINTS..DUAL_JOINTS) }
     });
     let stopped_by = match r.path.and_then(|p| p.stop) {
         Some(PathStop { reason: StopCause::Carry(reason), waypoint, segment_fraction, .. }) => {

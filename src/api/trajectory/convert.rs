@@ -12,11 +12,15 @@
 
 use std::ops::Range;
 
+use utoipa::openapi::RefOr;
+use utoipa::openapi::schema::Schema;
+
 use super::{EffortReport, EffortViolation, PathKind, ProfileName, TrajectoryCommon, to_unit};
 use crate::api::endpoint::Reply;
 use crate::api::error::ApiError;
 use crate::api::ik::both::JointsPerArm;
 use crate::api::motion_collisions::CollisionOut;
+use crate::api::wire::schema::string_enum;
 use crate::api::wire::{AngleUnit, FrameName, JointsOut, ModelName, Units};
 use crate::kinematics::dual::{DUAL_JOINTS, split};
 use crate::model::{JOINT_NAMES, N_JOINTS};
@@ -115,26 +119,19 @@ pub fn report_error(e: ReportError) -> ApiError {
     }
 }
 
+/// The OpenAPI schema of a string field with the serde names of `values` as its `enum` list,
+/// described by `description` (the field's own doc comment is not used by `schema_with`).
+pub fn enum_schema<T: serde::Serialize>(values: &[T], description: &str) -> RefOr<Schema> {
+    let names: Vec<String> = (values.iter().filter_map(|v| serde_json::to_value(v).ok()))
+        .filter_map(|v| v.as_str().map(str::to_string))
+        .collect();
+    string_enum(&names.iter().map(String::as_str).collect::<Vec<_>>(), description)
+}
+
 #[cfg(test)]
 mod tests {
-    use super::super::both::BothStopReasonName;
-    use super::super::{LimitKindName, StopReasonName};
     use super::*;
     use crate::trajectory::effort::EffortStretch;
-
-    #[test]
-    fn the_documented_enum_values_are_the_serialised_ones() {
-        let json = |v: serde_json::Value| v.as_str().map(str::to_string);
-        for k in LimitKindName::ALL {
-            assert_eq!(json(serde_json::to_value(k).unwrap()).as_deref(), Some(k.as_str()));
-        }
-        for r in StopReasonName::ALL {
-            assert_eq!(json(serde_json::to_value(r).unwrap()).as_deref(), Some(r.as_str()));
-        }
-        for r in BothStopReasonName::ALL {
-            assert_eq!(json(serde_json::to_value(r).unwrap()).as_deref(), Some(r.as_str()));
-        }
-    }
 
     #[test]
     fn a_fourteen_joint_effort_report_splits_into_each_arms() {

@@ -292,22 +292,6 @@ pub fn image_response(figure: &Figure<'_>, format: OutputFormat) -> Result<Reply
     }
 }
 
-/// Checks a sampling step and the number of samples it gives; errors point at `pointer`.
-pub fn check_sampling(duration: f64, dt: f64, pointer: &str, max_samples: usize) -> Result<usize, ApiError> {
-    if !(dt.is_finite() && dt >= MIN_DT) {
-        return Err(ApiError::invalid_field(pointer, format!("dt must be at least {MIN_DT} s")));
-    }
-    match trajectory::sample_count(duration, dt) {
-        Some(n) if n <= max_samples => Ok(n),
-        _ => Err(ApiError::invalid_field(
-            pointer,
-            format!(
-                "{duration:.3} s at dt = {dt} s gives more than {max_samples} samples (the server's cap); use a larger dt"
-            ),
-        )),
-    }
-}
-
 /// With `effort_limits`: where an effort limit bounds the timing, each with its joint index of
 /// the path (`active`: the time-optimal timing's active limits). Adds the S1-spring caveat to
 /// `notes`, and where s1's limit bounds the timing, a note saying so (`label` names joint `k` of

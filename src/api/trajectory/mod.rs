@@ -347,21 +347,10 @@ pub enum LimitKindName {
 impl LimitKindName {
     /// Every value, in the document's order.
     pub const ALL: [Self; 2] = [Self::Effort, Self::Acceleration];
-
-    /// The value's name on the wire.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Self::Effort => "effort",
-            Self::Acceleration => "acceleration",
-        }
-    }
 }
 
 fn limit_kind_schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
-    super::wire::schema::string_enum(
-        &LimitKindName::ALL.map(LimitKindName::as_str),
-        "`\"effort\"` or `\"acceleration\"`.",
-    )
+    convert::enum_schema(&LimitKindName::ALL, "`\"effort\"` or `\"acceleration\"`.")
 }
 
 impl From<LimitKind> for LimitKindName {
@@ -395,25 +384,11 @@ impl StopReasonName {
     /// Every value, in the document's order.
     pub const ALL: [Self; 6] =
         [Self::JointLimit, Self::Singularity, Self::Jump, Self::Unreachable, Self::Collision, Self::Timeout];
-
-    /// The value's name on the wire.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Self::JointLimit => "joint_limit",
-            Self::Singularity => "singularity",
-            Self::Jump => "jump",
-            Self::Unreachable => "unreachable",
-            Self::Collision => "collision",
-            Self::Timeout => "timeout",
-        }
-    }
 }
 
 fn stop_reason_schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
-    super::wire::schema::string_enum(
-        &StopReasonName::ALL.map(StopReasonName::as_str),
-        "`joint_limit`, `singularity`, `jump`, `unreachable`, `collision` or `timeout`.",
-    )
+    let description = "`joint_limit`, `singularity`, `jump`, `unreachable`, `collision` or `timeout`.";
+    convert::enum_schema(&StopReasonName::ALL, description)
 }
 
 impl From<LineStopReason> for StopReasonName {

@@ -7,9 +7,9 @@ use std::time::Instant;
 
 use super::convert::{Heading, csv_reply, effort_out, report_error};
 use super::fields::{
-    CartesianSteps, PlanSpec, Rate, check_sampling, effort_stretches, image_response, parse_caps,
-    parse_gravity_and_payload, parse_per_joint, parse_plan, pose_waypoint, position_column, rate_column,
-    resolve_and_plan, resolve_waypoints, time_optimal_error, to_unit, torque_column,
+    CartesianSteps, PlanSpec, Rate, effort_stretches, image_response, parse_caps, parse_gravity_and_payload,
+    parse_per_joint, parse_plan, pose_waypoint, position_column, rate_column, resolve_and_plan,
+    resolve_waypoints, time_optimal_error, to_unit, torque_column,
 };
 use super::{
     CARTESIAN_BUDGET, MAX_POSE_WAYPOINTS, MAX_SAMPLES, OutputFormat, PathKind, ProfileName, SmoothingOut,
@@ -28,7 +28,6 @@ use crate::math::Se3;
 use crate::model::{Arm, Chain, JOINT_NAMES, JointVector, N_JOINTS};
 use crate::plot::timeseries::Figure;
 use crate::trajectory::cartesian::{self, CartesianSpec, StopReason};
-use crate::trajectory::output;
 use crate::trajectory::report::{self, PathStop, ReportSpec, StopCause, TrajectoryReport};
 use crate::trajectory::smoothing::{self, Smoothed};
 use crate::trajectory::time_optimal::{Effort, RigidBodyPath, Settings};
@@ -237,7 +236,6 @@ pub fn answer(job: TrajectoryJob) -> Result<Reply, ApiError> {
         Some(c) => Some(check_collisions(c, &timed, &job.spec.limits, stop_pair.as_ref())?),
         None => None,
     };
-    check_sampling(timed.duration(), job.dt, "/dt", MAX_SAMPLES)?;
     let dynamics = RigidBodyPath::new(job.dynamics_model);
     let effort = Effort { dynamics: &dynamics, limits: job.arm.limits.map(|l| l.effort) };
     let spec = ReportSpec {
@@ -306,11 +304,8 @@ fn json_answer(
     let hand_path = job.with_path.then(|| {
         report::hand_path(&job.chain, job.tool.as_ref(), &r.positions).iter().map(in_frame).collect()
     });
-    let joint_trajectory = job.with_joint_trajectory.then(|| {
-        let columns: Vec<usize> = (0..N_JOINTS).collect();
-        let (times, q, v, a) = (&r.times, &r.positions, &r.velocities, &r.accelerations);
-        output::joint_trajectory(&job.arm.joint_names, &columns, times, q, v, a).into()
-    });
+    let joint_trajectory =
+        job.with_joint_trajectory.then(|| r.joint_trajectory(&job.arm.joint_names, 0..N_JOINTS).into());
     let mut notes = Vec::new();
     let limited_by = (r.limited_by.as_ref()).map(|active| {
         effort_stretches(active, |_| String::new(), &mut notes).into_iter().map(|(_, s)| s).collect()
