@@ -91,6 +91,7 @@ pub struct PlanRequest {
     #[schema(value_type = Option<Object>)]
     pub relative_pose: Option<Value>,
     /// The search's budget \[ms\] (default 1000, at most 10000).
+    #[schema(exclusive_minimum = 0.0, maximum = 10000.0)]
     pub timeout_ms: Option<f64>,
     /// Seeds the search (default 0): the same request with the same seed gives the same answer.
     pub seed: Option<u64>,
@@ -177,11 +178,11 @@ pub struct PlanResponse {
     /// `left`, `right` or `both`.
     pub arm: String,
     /// `solved`, `no_solution` (see `reason`) or `timeout`.
-    pub status: String,
-    /// With `no_solution`: `goal_unreachable` (no IK solution of `goal_pose`),
-    /// `goal_in_collision` (every IK solution collides) or `search_exhausted`.
+    pub status: PlanStatus,
+    /// With `no_solution`: `goal_unreachable` (no IK solution of `goal_pose`) or
+    /// `goal_in_collision` (every IK solution collides).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub reason: Option<String>,
+    pub reason: Option<NoSolutionReason>,
     /// In words.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub detail: Option<String>,
@@ -215,6 +216,29 @@ pub struct PlanResponse {
 pub struct PlanBatchResponse {
     /// One answer per problem, in order.
     pub results: Vec<PlanResponse>,
+}
+
+/// How a plan ended.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum PlanStatus {
+    /// A motion was found, proven free and timed.
+    #[default]
+    Solved,
+    /// The goal cannot be reached (see `reason`).
+    NoSolution,
+    /// No path within `timeout_ms`.
+    Timeout,
+}
+
+/// Why a plan has no solution.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum NoSolutionReason {
+    /// No IK solution reaches `goal_pose`.
+    GoalUnreachable,
+    /// Every IK solution of `goal_pose` collides.
+    GoalInCollision,
 }
 
 /// A plan's answer: one plan's fields, or a batch's `results`.
@@ -658,7 +682,7 @@ fn run<const N: usize>(state: &AppState, job: Job<N>, accept: Option<&str>) -> R
     let mut checker = Checker::new(&scene, &space);
     let mut answer = PlanResponse {
         arm: job.arm.clone(),
-        status: String::new(),
+        status: PlanStatus::Solved,
         reason: None,
         detail: None,
         colliding: None,
@@ -675,8 +699,8 @@ fn run<const N: usize>(state: &AppState, job: Job<N>, accept: Option<&str>) -> R
             Ok(g) => ((0..g.len()).collect(), g),
             Err(PoseGoal::Refused(e)) => return Err(e),
             Err(PoseGoal::NoSolution { reason, detail, colliding }) => {
-                answer.status = "no_solution".into();
-                answer.reason = Some(reason.into());
+                answer.status = PlanStatus::NoSolution;
+                answer.reason = Some(reason);
                 answer.detail = Some(detail);
                 answer.colliding = colliding;
                 answer.planning_time_ms.plan = ms(t0.elapsed());
@@ -699,7 +723,7 @@ fn run<const N: usize>(state: &AppState, job: Job<N>, accept: Option<&str>) -> R
     let path = match report.outcome {
         Ok(p) => p,
         Err(failure) => {
-            answer.status = "timeout".into();
+            answer.status = PlanStatus::Timeout;
             answer.detail = Some(match failure {
                 SearchFailure::Timeout => {
                     format!("no path found within timeout_ms ({} ms)", job.timeout.as_millis())
@@ -749,7 +773,7 @@ fn run<const N: usize>(state: &AppState, job: Job<N>, accept: Option<&str>) -> R
     };
     timed.remove("arm");
     answer.trajectory = timed;
-    answer.status = "solved".into();
+    answer.status = PlanStatus::Solved;
     answer.planning_time_ms.timing = ms(t2.elapsed());
     answer.planning_time_ms.total = ms(t0.elapsed());
     Ok(Answered::Plan(Box::new(answer)))
@@ -768,7 +792,7 @@ fn joints_value<const N: usize>(q: &[f64; N], moving: Moving, unit: AngleUnit) -
 
 enum PoseGoal {
     Refused(ApiError),
-    NoSolution { reason: &'static str, detail: String, colliding: Option<Vec<ContactOut>> },
+    NoSolution { reason: NoSolutionReason, detail: String, colliding: Option<Vec<ContactOut>> },
 }
 
 /// The collision-free goal configurations of a pose goal, by `/ik`.
@@ -794,7 +818,11 @@ fn pose_goals<const N: usize>(
         let detail = v["detail"].as_str().map_or("no IK solution reaches goal_pose".to_string(), |d| {
             format!("no IK solution reaches goal_pose: {d}")
         });
-        return Err(PoseGoal::NoSolution { reason: "goal_unreachable", detail, colliding: None });
+        return Err(PoseGoal::NoSolution {
+            reason: NoSolutionReason::GoalUnreachable,
+            detail,
+            colliding: None,
+        });
     }
     let mut errors = Errors::default();
     let mut free = Vec::new();
@@ -811,7 +839,7 @@ fn pose_goals<const N: usize>(
     }
     if free.is_empty() {
         return Err(PoseGoal::NoSolution {
-            reason: "goal_in_collision",
+            reason: NoSolutionReason::GoalInCollision,
             detail: format!("all {} IK solutions of goal_pose are in collision", solutions.len()),
             colliding: first_hit,
         });
