@@ -12,6 +12,7 @@ from .both_arms_by_arm import BothArmsByArm
 from .both_arms_joint_state import BothArmsJointState
 from .both_arms_name import BothArmsName
 from .both_stopped_by import BothStoppedBy
+from .both_stopped_by_reason import BothStoppedByReason
 from .bounding_box import BoundingBox
 from .branches_out import BranchesOut
 from .calibrate_request import CalibrateRequest
@@ -99,6 +100,7 @@ from .joint_vector_schema_type_2 import JointVectorSchemaType2
 from .joints_out import JointsOut
 from .joints_per_arm import JointsPerArm
 from .limit_stretch import LimitStretch
+from .limit_stretch_kind import LimitStretchKind
 from .limit_stretches_per_arm import LimitStretchesPerArm
 from .link_mass import LinkMass
 from .link_pose import LinkPose
@@ -110,6 +112,7 @@ from .method_name import MethodName
 from .model_name import ModelName
 from .model_patch import ModelPatch
 from .motion_collision_options import MotionCollisionOptions
+from .no_solution_reason import NoSolutionReason
 from .null_space_in import NullSpaceIn
 from .object_input import ObjectInput
 from .object_input_arm import ObjectInputArm
@@ -133,6 +136,7 @@ from .plan_request_problems_type_0_item import PlanRequestProblemsType0Item
 from .plan_request_relative_pose_type_0 import PlanRequestRelativePoseType0
 from .plan_response import PlanResponse
 from .plan_stats import PlanStats
+from .plan_status import PlanStatus
 from .planning_time_ms import PlanningTimeMs
 from .pose_error_out import PoseErrorOut
 from .pose_in import PoseIn
@@ -170,6 +174,7 @@ from .smoothing_out import SmoothingOut
 from .solve_position_ik_request import SolvePositionIkRequest
 from .solve_position_ik_response import SolvePositionIkResponse
 from .stopped_by import StoppedBy
+from .stopped_by_reason import StoppedByReason
 from .suggestion_out import SuggestionOut
 from .tolerance_in import ToleranceIn
 from .tracking_error import TrackingError
@@ -217,6 +222,7 @@ __all__ = (
     "BothArmsJointState",
     "BothArmsName",
     "BothStoppedBy",
+    "BothStoppedByReason",
     "BoundingBox",
     "BranchesOut",
     "CalibrateRequest",
@@ -305,6 +311,7 @@ __all__ = (
     "JointVectorSchemaType2",
     "LimitStretch",
     "LimitStretchesPerArm",
+    "LimitStretchKind",
     "LinkMass",
     "LinkPose",
     "LossName",
@@ -315,6 +322,7 @@ __all__ = (
     "ModelName",
     "ModelPatch",
     "MotionCollisionOptions",
+    "NoSolutionReason",
     "NullSpaceIn",
     "ObjectInput",
     "ObjectInputArm",
@@ -339,6 +347,7 @@ __all__ = (
     "PlanRequestRelativePoseType0",
     "PlanResponse",
     "PlanStats",
+    "PlanStatus",
     "PoseErrorOut",
     "PoseIn",
     "PoseOut",
@@ -375,6 +384,7 @@ __all__ = (
     "SolvePositionIkRequest",
     "SolvePositionIkResponse",
     "StoppedBy",
+    "StoppedByReason",
     "SuggestionOut",
     "ToleranceIn",
     "TrackingError",

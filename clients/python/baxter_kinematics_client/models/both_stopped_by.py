@@ -6,6 +6,8 @@ from typing import Any, TypeVar
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..models.both_stopped_by_reason import BothStoppedByReason
+
 T = TypeVar("T", bound="BothStoppedBy")
 
 
@@ -14,20 +16,20 @@ class BothStoppedBy:
     """Where and why a both-arm Cartesian path stops short.
 
     Attributes:
-        reason (str): `joint_limit`, `singularity`, `jump`, `collision` or `deadline`.
+        reason (BothStoppedByReason): `joint_limit`, `singularity`, `jump`, `collision` or `deadline`.
         waypoint (int): The waypoint the unfinished line leads to.
         pointer (str): JSON Pointer to that waypoint.
         segment_fraction (float): The share of that line achieved, in \\[0, 1).
     """
 
-    reason: str
+    reason: BothStoppedByReason
     waypoint: int
     pointer: str
     segment_fraction: float
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
-        reason = self.reason
+        reason = self.reason.value
 
         waypoint = self.waypoint
 
@@ -51,7 +53,7 @@ class BothStoppedBy:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         d = dict(src_dict)
-        reason = d.pop("reason")
+        reason = BothStoppedByReason(d.pop("reason"))
 
         waypoint = d.pop("waypoint")
 

@@ -6,6 +6,8 @@ from typing import Any, TypeVar
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..models.limit_stretch_kind import LimitStretchKind
+
 T = TypeVar("T", bound="LimitStretch")
 
 
@@ -15,13 +17,13 @@ class LimitStretch:
 
     Attributes:
         joint (str): Short joint name.
-        kind (str): `"effort"` or `"acceleration"`.
+        kind (LimitStretchKind): `"effort"` or `"acceleration"`.
         from_ (float): Start \\[s\\].
         to (float): End \\[s\\].
     """
 
     joint: str
-    kind: str
+    kind: LimitStretchKind
     from_: float
     to: float
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
@@ -29,7 +31,7 @@ class LimitStretch:
     def to_dict(self) -> dict[str, Any]:
         joint = self.joint
 
-        kind = self.kind
+        kind = self.kind.value
 
         from_ = self.from_
 
@@ -53,7 +55,7 @@ class LimitStretch:
         d = dict(src_dict)
         joint = d.pop("joint")
 
-        kind = d.pop("kind")
+        kind = LimitStretchKind(d.pop("kind"))
 
         from_ = d.pop("from")
 

@@ -6,6 +6,8 @@ from typing import TYPE_CHECKING, Any, TypeVar, cast
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..models.no_solution_reason import NoSolutionReason
+from ..models.plan_status import PlanStatus
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
@@ -25,11 +27,10 @@ class PlanResponse:
 
         Attributes:
             arm (str): `left`, `right` or `both`.
-            status (str): `solved`, `no_solution` (see `reason`) or `timeout`.
+            status (PlanStatus): How a plan ended.
             planning_time_ms (PlanningTimeMs): The stages' wall times \\[ms\\].
             stats (PlanStats): What the search did.
-            reason (None | str | Unset): With `no_solution`: `goal_unreachable` (no IK solution of `goal_pose`),
-                `goal_in_collision` (every IK solution collides) or `search_exhausted`.
+            reason (None | NoSolutionReason | Unset):
             detail (None | str | Unset): In words.
             colliding (list[ContactOut] | None | Unset): With `goal_in_collision`: the pairs in contact at the first IK
                 solution.
@@ -43,10 +44,10 @@ class PlanResponse:
     """
 
     arm: str
-    status: str
+    status: PlanStatus
     planning_time_ms: PlanningTimeMs
     stats: PlanStats
-    reason: None | str | Unset = UNSET
+    reason: None | NoSolutionReason | Unset = UNSET
     detail: None | str | Unset = UNSET
     colliding: list[ContactOut] | None | Unset = UNSET
     goal_index: int | None | Unset = UNSET
@@ -57,7 +58,7 @@ class PlanResponse:
     def to_dict(self) -> dict[str, Any]:
         arm = self.arm
 
-        status = self.status
+        status = self.status.value
 
         planning_time_ms = self.planning_time_ms.to_dict()
 
@@ -66,6 +67,8 @@ class PlanResponse:
         reason: None | str | Unset
         if isinstance(self.reason, Unset):
             reason = UNSET
+        elif isinstance(self.reason, NoSolutionReason):
+            reason = self.reason.value
         else:
             reason = self.reason
 
@@ -139,18 +142,26 @@ class PlanResponse:
         d = dict(src_dict)
         arm = d.pop("arm")
 
-        status = d.pop("status")
+        status = PlanStatus(d.pop("status"))
 
         planning_time_ms = PlanningTimeMs.from_dict(d.pop("planning_time_ms"))
 
         stats = PlanStats.from_dict(d.pop("stats"))
 
-        def _parse_reason(data: object) -> None | str | Unset:
+        def _parse_reason(data: object) -> None | NoSolutionReason | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
                 return data
-            return cast(None | str | Unset, data)
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                reason_type_0 = NoSolutionReason(data)
+
+                return reason_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | NoSolutionReason | Unset, data)
 
         reason = _parse_reason(d.pop("reason", UNSET))
 

@@ -6,6 +6,7 @@ from typing import TYPE_CHECKING, Any, TypeVar, cast
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..models.stopped_by_reason import StoppedByReason
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
@@ -20,7 +21,7 @@ class StoppedBy:
     """Where and why a Cartesian path stops short.
 
     Attributes:
-        reason (str): `joint_limit`, `singularity`, `jump`, `unreachable`, `collision` or `timeout`.
+        reason (StoppedByReason): `joint_limit`, `singularity`, `jump`, `unreachable`, `collision` or `timeout`.
         waypoint (int): The waypoint the unfinished line leads to.
         pointer (str): JSON Pointer to that waypoint.
         segment_fraction (float): The share of that line achieved, in \\[0, 1).
@@ -29,7 +30,7 @@ class StoppedBy:
         pair (list[str] | None | Unset): With `collision`: the two parties that would meet on the next step.
     """
 
-    reason: str
+    reason: StoppedByReason
     waypoint: int
     pointer: str
     segment_fraction: float
@@ -39,7 +40,7 @@ class StoppedBy:
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
-        reason = self.reason
+        reason = self.reason.value
 
         waypoint = self.waypoint
 
@@ -87,7 +88,7 @@ class StoppedBy:
         from ..models.pose_out import PoseOut  # noqa: PLC0415
 
         d = dict(src_dict)
-        reason = d.pop("reason")
+        reason = StoppedByReason(d.pop("reason"))
 
         waypoint = d.pop("waypoint")
 
