@@ -122,7 +122,9 @@ pub struct PlanRequest {
     /// `Accept` header also selects one).
     pub format: Option<crate::api::wire::OutputFormat>,
     /// A batch of plans (at most 64), answered as `results` in the same order: each item is a
-    /// request of its own whose fields are added to (or replace) this request's.
+    /// request of its own whose fields are added to (or replace) this request's. The batch
+    /// shares one budget of 10 s (the cap of one plan): a plan that finds it spent answers
+    /// `timeout`.
     #[schema(value_type = Option<Vec<Object>>)]
     pub problems: Option<Vec<Value>>,
 }
@@ -382,11 +384,20 @@ impl Endpoint for PlanOp {
     fn answer(v: PlanJobs) -> Result<Reply, ApiError> {
         let PlanJobs { state, accept, jobs, batch } = v;
         let accept = if batch { None } else { accept.as_deref() };
+        // A batch shares one budget: the server's cap on one plan's.
+        let deadline = Instant::now() + Duration::from_secs_f64(MAX_TIMEOUT_MS / 1e3);
         let mut results = Vec::with_capacity(jobs.len());
         for (i, job) in jobs.into_iter().enumerate() {
+            let left = deadline.saturating_duration_since(Instant::now());
             let out = match job {
-                AnyJob::One(j) => run(&state, j, accept),
-                AnyJob::Both(j) => run(&state, j, accept),
+                AnyJob::One(mut j) => {
+                    j.timeout = j.timeout.min(left);
+                    run(&state, j, accept)
+                }
+                AnyJob::Both(mut j) => {
+                    j.timeout = j.timeout.min(left);
+                    run(&state, j, accept)
+                }
             };
             match out {
                 Ok(Answered::Media(reply)) if !batch => return Ok(reply),
