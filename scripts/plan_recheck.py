@@ -254,6 +254,16 @@ class World:
         kept = {(min(p.first, p.second), max(p.first, p.second)) for p in g.collisionPairs}
         self.inside_pairs = [(x, y) for x, y in checker.inside_pairs if (min(x, y), max(x, y)) in kept]
 
+    def min_distance(self, q14):
+        """coal's smallest distance [m] over the checked pairs at one configuration, and its pair
+        (meshes as surfaces: negative in contact, positive for a link inside a mesh)."""
+        c = self.c
+        pin.computeDistances(c.model, c.data, self.g, self.gd, c.q(q14))
+        d = [r.min_distance for r in self.gd.distanceResults]
+        k = int(np.argmin(d))
+        pr = self.g.collisionPairs[k]
+        return d[k], (self.names[pr.first], self.names[pr.second])
+
     def contacts(self, q14):
         """Pairs in contact at one configuration: [(link_a, link_b, depth_m, kind)], kind 'coal'
         (coal's contact, depth its penetration, the deepest of the link's shapes) or 'inside' (a link's centre inside a fixed mesh,
@@ -365,6 +375,50 @@ def crosscheck(a, world, start, goal, obstacles, allowed):
     return out
 
 
+def random_selfcheck(a, checker):
+    """Compares coal with `POST /collision` pair by pair at uniform random configurations of both
+    arms without obstacles (self-collision: arms, body, head), and prints the figures."""
+    w = checker.world([], [])
+    m = checker.model
+    lo = np.array([m.lowerPositionLimit[i] for i in checker.q_index])
+    hi = np.array([m.upperPositionLimit[i] for i in checker.q_index])
+    rng = np.random.default_rng(3)
+    both = inside = marginal = 0
+    depth_diff = {"primitive": (0.0, None), "mesh": (0.0, None)}
+    dis = []
+    for n in range(a.random_selfcheck):
+        q = lo + (hi - lo) * rng.random(14)
+        ours = {frozenset((x, y)): (d, k) for x, y, d, k in w.contacts(q)}
+        _, col = post(a.server, "/collision", {"joints": joints(q)})
+        srv = {frozenset((c["a"], c["b"])): c["depth"] for c in col["colliding"]}
+        for pr in set(srv) | set(ours):
+            if pr in srv and pr in ours:
+                both += 1
+                if ours[pr][1] == "inside":
+                    inside += 1
+                    continue
+                kind = "mesh" if pr & {"torso", "pedestal"} else "primitive"
+                diff = abs(srv[pr] - ours[pr][0])
+                if diff > depth_diff[kind][0]:
+                    depth_diff[kind] = (diff, (n, sorted(pr), srv[pr], ours[pr][0]))
+                continue
+            depth = srv[pr] if pr in srv else ours[pr][0]
+            if depth <= a.tolerance:
+                marginal += 1
+                continue
+            dis.append((n, sorted(pr), "server only" if pr in srv else f"coal only ({ours[pr][1]})", depth, q))
+    print(f"# self-collision at {a.random_selfcheck} random configurations (seed 3): {both} pairs in contact "
+          f"for both ({inside} of them a link inside a mesh by the parity test, in contact for the server), "
+          f"{marginal} for one alone within {a.tolerance * 1000:g} mm, {len(dis)} disagreements")
+    for kind, (diff, ex) in depth_diff.items():
+        if ex:
+            print(f"#   largest depth difference, {kind} pairs: {diff * 1000:.3f} mm (configuration {ex[0]}, "
+                  f"{ex[1][0]} - {ex[1][1]}: server {ex[2] * 1000:.3f} mm, coal {ex[3] * 1000:.3f} mm)")
+    for n, pr, by, depth, q in dis[:2 * a.show]:
+        print(f"#   configuration {n}: {pr[0]} - {pr[1]}: {by}, depth {depth * 1000:.2f} mm; "
+              f"q = {json.dumps([round(x, 6) for x in q.tolist()])}")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--mbm", required=True, help="problems as scripts/plan_scenes.py mbm writes them")
@@ -384,6 +438,11 @@ def main():
     ap.add_argument("--control", action="store_true",
                     help="re-check the answers without the allowed pairs: each must then collide at its end "
                          "(the fingers around the can), a control that the check finds contacts")
+    ap.add_argument("--distances", action="store_true",
+                    help="also coal's smallest distance over each answer's samples (about 2 ms a sample), "
+                         "beside the answer's clearance")
+    ap.add_argument("--random-selfcheck", type=int, default=0, metavar="N",
+                    help="first compare coal with POST /collision at N random configurations, no obstacles")
     ap.add_argument("--show", type=int, default=5, help="colliding answers listed per family")
     ap.add_argument("--json", default=None, help="write every problem's record to this file")
     a = ap.parse_args()
@@ -416,6 +475,9 @@ def main():
           f"step {a.step} rad; loaded in {time.time() - t0:.1f} s")
     for pr in sorted(map(sorted, ours_self ^ server_self)):
         print(f"#   self pair only in {'coal' if frozenset(pr) in ours_self else 'server'}: {pr[0]} - {pr[1]}")
+
+    if a.random_selfcheck:
+        random_selfcheck(a, checker)
 
     records = []
     for n, p in enumerate(chosen):
@@ -480,6 +542,9 @@ def main():
             checks += 1
             for x, y, d, k in path_world.contacts(q):
                 hits.append({"t": tt, "pair": [x, y], "depth": d, "kind": k})
+        if a.distances:
+            dmin = min((world.min_distance(q) + (tt,) for tt, q in zip(times, pos)), key=lambda x: x[0])
+            rec["coal_min_distance"] = {"distance": dmin[0], "pair": list(dmin[1]), "t": dmin[2]}
         rec["check_s"] = time.perf_counter() - tc
         rec["checks"] = checks
         rec["contacts"] = hits
@@ -518,8 +583,18 @@ def main():
                 for k, h in list(first.items())[:6]))
         for r in other[:a.show]:
             print(f"  index {r['index']}: {r.get('status')}: {json.dumps(r.get('detail'))[:300]}")
+        dm = [r for r in solved if "coal_min_distance" in r]
+        if dm:
+            lo = min(dm, key=lambda r: r["coal_min_distance"]["distance"])
+            print(f"  coal's smallest distance over each answer's samples: median "
+                  f"{statistics.median(r['coal_min_distance']['distance'] for r in dm) * 1000:.3f} mm, least "
+                  f"{lo['coal_min_distance']['distance'] * 1000:.3f} mm (index {lo['index']}, "
+                  f"{' - '.join(lo['coal_min_distance']['pair'])}, t = {lo['coal_min_distance']['t']:.2f} s; "
+                  f"its clearance {lo['clearance'] * 1000:.3f} mm); the answers' clearance: median "
+                  f"{statistics.median(r['clearance'] for r in dm) * 1000:.3f} mm, least "
+                  f"{min(r['clearance'] for r in dm) * 1000:.3f} mm")
         cc = [r["crosscheck"] for r in rs if "crosscheck" in r]
-        if cc:
+        if cc and sum(c["configurations"] for c in cc):
             cd = [(r, d) for r in rs for d in r.get("crosscheck", {}).get("disagree", [])]
             print(f"  cross-check with POST /collision on the straight lines start-goal: "
                   f"{sum(c['configurations'] for c in cc)} configurations, "
