@@ -48,9 +48,9 @@ import urllib.error
 import urllib.request
 import xml.etree.ElementTree as ET
 
+import coal
 import numpy as np
 import pinocchio as pin
-import coal
 
 ARM_JOINTS = [f"{s}_{j}" for s in ("left", "right") for j in ("s0", "s1", "e0", "e1", "w0", "w1", "w2")]
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -266,8 +266,8 @@ class World:
 
     def contacts(self, q14):
         """Pairs in contact at one configuration: [(link_a, link_b, depth_m, kind)], kind 'coal'
-        (coal's contact, depth its penetration, the deepest of the link's shapes) or 'inside' (a link's centre inside a fixed mesh,
-        coal finding no contact)."""
+        (coal's contact, depth its penetration, the deepest of the link's shapes) or 'inside' (a
+        shape's centre inside a fixed mesh, coal finding no contact; depth nan)."""
         c, g, gd = self.c, self.g, self.gd
         q = c.q(q14)
         hit = pin.computeCollisions(c.model, c.data, g, gd, q, False)
@@ -278,7 +278,7 @@ class World:
                     pr = g.collisionPairs[k]
                     d = pin.computeDistance(g, gd, k).min_distance
                     out.append((self.names[pr.first], self.names[pr.second], max(0.0, -d), "coal"))
-                    touched.add((pr.first, pr.second))
+                    touched.add((min(pr.first, pr.second), max(pr.first, pr.second)))
         if self.inside_pairs:
             pts, which = [], []
             for link, mesh in self.inside_pairs:
@@ -447,7 +447,8 @@ def main():
     ap.add_argument("--json", default=None, help="write every problem's record to this file")
     a = ap.parse_args()
 
-    problems = json.load(open(a.mbm))
+    with open(a.mbm) as f:
+        problems = json.load(f)
     fams = [f.strip() for f in a.families.split(",")] if a.families else None
     chosen, per = [], {}
     for p in sorted(problems, key=lambda p: (p["family"], p["index"])):
@@ -515,7 +516,8 @@ def main():
             rec["skipped_at"] = [w for w in ("/start", "/goal") if f'"{w}' in where] or ["?"]
             named = server_pairs(ans)
             rec["server_pairs"] = sorted(map(sorted, named))
-            coal_at = {w.strip("/"): {frozenset(c[:2]) for c in ends[w.strip("/")]} for w in rec["skipped_at"] if w != "?"}
+            coal_at = {w.strip("/"): {frozenset(c[:2]) for c in ends[w.strip("/")]}
+                       for w in rec["skipped_at"] if w != "?"}
             rec["disagree"] = [{"at": w, "pair": sorted(pr), "by": "server only"}
                                for w, prs in coal_at.items() for pr in named if pr not in prs]
             if not named:
@@ -560,6 +562,9 @@ def main():
         walls = [r["wall_s"] for r in planned]
         bad = [r for r in solved if r["contacts"]]
         bad_total += len(bad)
+        def n_kind(kind, bad=bad):
+            return sum(any(h["kind"] == kind for h in r["contacts"]) for r in bad)
+
         other = [r for r in rs if r.get("status") not in ("solved", "timeout", "no_solution", "skipped")]
         print(f"\n{fam}: {len(rs)} problems, {sum(r.get('status') == 'skipped' for r in rs)} skipped "
               f"(start or goal in collision at the server), {len(solved)} solved, "
@@ -568,8 +573,7 @@ def main():
               f"wall median {statistics.median(walls) if walls else float('nan'):.3f} s, "
               f"p95 {percentile(walls, 0.95):.3f} s; "
               f"{sum(r['checks'] for r in solved)} configurations checked; "
-              f"{len(bad)} answers with contact (coal: {sum(any(h['kind'] == 'coal' for h in r['contacts']) for r in bad)}, "
-              f"inside a fixed mesh: {sum(any(h['kind'] == 'inside' for h in r['contacts']) for r in bad)})")
+              f"{len(bad)} answers with contact (coal: {n_kind('coal')}, inside a fixed mesh: {n_kind('inside')})")
         for r in bad[:a.show]:
             first = {}
             for h in r["contacts"]:
@@ -615,7 +619,8 @@ def main():
             if r.get("status") == "skipped" and "server_detail" in r:
                 print(f"  index {r['index']} skipped, no pair named: {json.dumps(r['server_detail'])[:200]}")
     if a.json:
-        json.dump(records, open(a.json, "w"), indent=1, default=float)
+        with open(a.json, "w") as f:
+            json.dump(records, f, indent=1, default=float)
     print(f"\n{bad_total} solved answers with a contact; {time.time() - t0:.0f} s in all")
     return 1 if bad_total else 0
 
