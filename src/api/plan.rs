@@ -304,7 +304,7 @@ super::endpoint::post_handler! {
     /// stepped over). A start or goal in collision is a 422 at `/start` or `/goal` naming the
     /// pairs.
     negotiated plan: PlanOp, "/plan", tag "trajectories", body PlanRequest,
-    ok (status = 200, description = "The plan (or `results`), with its timed trajectory", body = PlanAnswer),
+    ok (status = 200, description = "The plan (or `results`), with its timed trajectory (JSON); the motion's plot (`format` svg/png) or its samples as CSV (`format` csv)", content((PlanAnswer = "application/json"), (String = "image/svg+xml"), (Vec<u8> = "image/png"), (String = "text/csv"))),
     invalid "Invalid request (joints, goals, world, timing options)"
 }
 

@@ -99,7 +99,9 @@ class PlanRequest:
         format_ (None | OutputFormat | Unset):
         problems (list[PlanRequestProblemsType0Item] | None | Unset): A batch of plans (at most 64), answered as
             `results` in the same order: each item is a
-            request of its own whose fields are added to (or replace) this request's.
+            request of its own whose fields are added to (or replace) this request's. The batch
+            shares one budget of 10 s (the cap of one plan): a plan that finds it spent answers
+            `timeout`.
     """
 
     arm: ArmSelection | Unset = UNSET
